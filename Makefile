@@ -1,0 +1,49 @@
+# gearfault — every target creates or reuses .venv itself.
+#   make reproduce   whole DAG on config/config.yaml (results/)
+#   make test        ruff + import contracts + every test (pytest)
+#   make bench       timed benchmarks (results/bench/)
+#   make lint        ruff + import-linter only
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+CORES ?= 2
+# The venv is rebuilt when the pins change.
+STAMP := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | sha256sum | cut -c1-16)
+
+.PHONY: all venv reproduce test lint bench clean distclean
+
+all: test
+
+$(STAMP): pyproject.toml constraints.txt
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --upgrade "pip==26.3" 2>&1 | grep -v "^WARNING: Location" || true
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[dev]' 2>&1 | grep -v "^WARNING: Location" || true
+	$(BIN)/python -c "import gearfault, snakemake, xarray, netCDF4, pytest" 
+	@rm -f $(VENV)/.installed-*
+	@touch $@
+
+venv: $(STAMP)
+
+reproduce: venv
+	$(BIN)/snakemake --cores $(CORES)
+	@echo "Artefacts under results/: verification/*.nc, figures/"
+
+lint: venv
+	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff format --check src tests benchmarks
+	$(BIN)/lint-imports
+
+test: lint
+	$(BIN)/python -m pytest
+
+bench: venv
+	@mkdir -p results/bench
+	$(BIN)/python -m pytest benchmarks --benchmark-enable --benchmark-json=results/bench/latest.json -q
+
+clean:
+	rm -rf results/verification results/figures results/bench logs .snakemake .test/results .test/logs
+
+distclean: clean
+	rm -rf $(VENV)

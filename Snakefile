@@ -1,0 +1,22 @@
+# gearfault: reproduction of the thesis as a Snakemake DAG.
+#   make reproduce                         # whole DAG on config/config.yaml
+#   snakemake -c2 --configfile .test/config/config.yaml   # seconds-long CI config (merged over the default)
+from pathlib import Path
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/verification.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        all_targets(),

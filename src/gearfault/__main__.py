@@ -1,0 +1,5 @@
+"""``python -m gearfault`` is the same as the ``gearfault`` command."""
+
+from gearfault.cli import main
+
+raise SystemExit(main())

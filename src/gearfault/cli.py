@@ -1,0 +1,150 @@
+"""The ``gearfault`` command: ``gearfault <stage> ...``. Argument parsing only.
+
+Every Snakemake rule calls one sub-command. Errors the user can fix (bad
+config, bad input, unreadable files) are printed as one line,
+``gearfault <stage>: error: <message>``, with exit status 2; ``--debug`` shows
+the traceback instead. An unexpected internal error exits with 3.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from gearfault import __version__
+from gearfault.core.errors import ConfigError, GearfaultError
+
+
+def _json_arg(text: str) -> dict[str, Any]:
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ConfigError(f"--params is not valid JSON ({exc.msg} at character {exc.pos})") from None
+    if not isinstance(value, dict):
+        raise ConfigError(f"--params must be a JSON object, got {type(value).__name__}")
+    return value
+
+
+def _params(args: argparse.Namespace) -> dict[str, Any]:
+    if args.params_file:
+        from gearfault.io.config import load_yaml
+
+        return load_yaml(args.params_file)
+    return _json_arg(args.params)
+
+
+def _cmd_kinematics(args: argparse.Namespace) -> None:
+    from gearfault.stages import run_kinematics
+
+    run_kinematics(_params(args), args.out)
+
+
+def _cmd_modal(args: argparse.Namespace) -> None:
+    from gearfault.stages import run_modal_table
+
+    run_modal_table(_params(args), args.out)
+
+
+def _cmd_phasing(args: argparse.Namespace) -> None:
+    from gearfault.stages import run_mesh_phasing
+
+    run_mesh_phasing(_params(args), args.out)
+
+
+def _cmd_figure_modes(args: argparse.Namespace) -> None:
+    from gearfault.stages import run_figure_modes
+
+    run_figure_modes(args.input, args.n_planets, args.out, _params(args))
+
+
+def _cmd_validate(args: argparse.Namespace) -> None:
+    from gearfault.io.config import load_yaml, validate_config
+
+    merged: dict[str, Any] = {}
+    for path in args.configfile:
+        _deep_update(merged, load_yaml(path))
+    validate_config(merged, source=" + ".join(args.configfile))
+    print(f"{' + '.join(args.configfile)}: valid")
+
+
+def _deep_update(base: dict[str, Any], new: dict[str, Any]) -> None:
+    for k, v in new.items():
+        if isinstance(v, dict) and isinstance(base.get(k), dict):
+            _deep_update(base[k], v)
+        else:
+            base[k] = v
+
+
+def _stage_parser(sub: Any, name: str, help_text: str, func: Callable[[argparse.Namespace], None]) -> Any:
+    p = sub.add_parser(name, help=help_text, description=help_text)
+    g = p.add_mutually_exclusive_group(required=True)
+    g.add_argument("--params", help="stage parameters as a JSON object (what the Snakemake rule passes)")
+    g.add_argument("--params-file", help="stage parameters as a YAML/JSON file (a config file works)")
+    p.set_defaults(func=func)
+    return p
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``gearfault`` command."""
+    parser = argparse.ArgumentParser(
+        prog="gearfault",
+        description="Planetary-gearbox fault detection: one sub-command per workflow stage.",
+    )
+    parser.add_argument("--version", action="version", version=f"gearfault {__version__}")
+    parser.add_argument("--debug", action="store_true", help="show full tracebacks on errors")
+    parser.add_argument("-v", "--verbose", action="store_true", help="log progress to stderr")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="<stage>")
+    p = _stage_parser(sub, "kinematics", "speeds, mesh and fault frequencies, printed-constant check", _cmd_kinematics)
+    p.add_argument("--out", required=True, help="output .nc (results/verification/kinematics.nc)")
+    p = _stage_parser(sub, "modal-table", "Lin & Parker (1999) modal table", _cmd_modal)
+    p.add_argument("--out", required=True, help="output .nc (results/verification/modal_table.nc)")
+    p = _stage_parser(sub, "mesh-phasing", "Parker & Lin (2004) mesh phasing", _cmd_phasing)
+    p.add_argument("--out", required=True, help="output .nc (results/verification/mesh_phasing.nc)")
+    p = _stage_parser(sub, "figure-modes", "mode-shape gallery from a modal-table artefact", _cmd_figure_modes)
+    p.add_argument("--input", required=True, help="modal_table.nc")
+    p.add_argument("--n-planets", type=int, required=True, help="which model to draw")
+    p.add_argument("--out", required=True, help="output image (.png, .svg or .pdf)")
+    p = sub.add_parser("validate-config", help="check config files (merged left to right) against the schema")
+    p.add_argument("configfile", nargs="+")
+    p.set_defaults(func=_cmd_validate)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(
+        level=logging.INFO if args.verbose else logging.WARNING,
+        format="%(levelname)s %(name)s: %(message)s",
+        stream=sys.stderr,
+    )
+    try:
+        args.func(args)
+    except GearfaultError as exc:
+        if args.debug:
+            raise
+        msg = " ".join(str(exc).split())
+        print(f"gearfault {args.command}: error: {msg}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"gearfault {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:
+        if args.debug:
+            raise
+        print(
+            f"gearfault {args.command}: internal error: {type(exc).__name__}: {' '.join(str(exc).split())[:300]} "
+            "(this is a bug; rerun with --debug for the traceback and report it)",
+            file=sys.stderr,
+        )
+        return 3
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

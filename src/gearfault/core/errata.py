@@ -1,0 +1,40 @@
+"""Registry of the thesis misprints gearfault corrects (see docs/ERRATA.md).
+
+Each artefact lists, in its ``errata`` attribute, the entries that changed one
+of its numbers. The identifiers are anchors in docs/ERRATA.md.
+"""
+
+from __future__ import annotations
+
+ERRATA: dict[str, str] = {
+    "E-LP-1": "Table 3.1: stiffnesses are N/m (not N/mm), k_ru = 1e9 N/m acts on u = r theta, and the "
+    "required carrier bearing k_c = 1e8 N/m is missing.",
+    "E-LP-2": "Table 3.2 'Computed' column (1476.3, 2663.6, ...) is not reproducible; gearfault compares "
+    "with Lin & Parker's published column (to 0.1 %).",
+    "E-MP-1": "Eq 3.63 prints B1P1 = M1P1 + M1B1; the numbers require M1P1 - M1B1.",
+    "E-MP-2": "Table 3.6 gamma_rs = -0.2811 follows only from the sun's base pitch and the wrong sign; the "
+    "planet-consistent geometry gives +0.3264, confirmed by an independent tooth-angle formula.",
+    "E-MP-3": "Table 3.5 calls 97.8 mm the ring 'root' radius; it is the ring tip (inner) radius. The "
+    "internal contact length of eq 3.8 is +a sin(alpha), not -R_c sin(alpha).",
+    "E-MP-4": "Table 3.5 planet base tooth thickness 5.7072 mm equals the planet base pitch (zero tooth "
+    "space); a standard planet has 4.7165 mm, which gives gamma_rs = 0.5.",
+    "E-MP-5": "28/36/100 with 3 equally spaced planets violates the assembly condition ((Z_s+Z_r)/N = 128/3), "
+    "so gamma_rs differs per planet and 'gamma_rn = gamma_sn' does not hold.",
+    "E-MP-6": "Eqs 3.71/3.72 print psi_n = pi/p, n = 0..3; Table 3.6 uses psi_n = 2 pi (n-1)/N, n = 1..N.",
+    "E-K-1": "Section 3.2.2.7: mesh frequency 600 Hz at a 360 rpm sun; 28/36/100 with a fixed ring gives "
+    "131.25 Hz (600 = Z_r f_sun).",
+    "E-K-2": "Table 4.2: sun 23.33 Hz and planet 17 Hz are inconsistent with carrier 6 Hz / mesh 438.09 Hz "
+    "(17 Hz is a planet speed relative to the carrier at another speed).",
+    "E-K-3": "Section 7.2: f_p = 24.18 Hz and f_p/f_c = 4.04 are a sign error; relative to the carrier the "
+    "planet turns at 18.19 Hz, and f_p/f_c = Z_r/Z_p = 3.04.",
+    "E-K-4": "Table 4.1: Z_s + 2 Z_p = 71 != Z_r = 73, so the rig's gears must be profile shifted.",
+    "E-K-5": "Table 4.1 pitch radii 22.85 / 23 / 149 mm are mutually inconsistent; gearfault assumes module 2 mm.",
+}
+
+
+def errata_attr(*ids: str) -> str:
+    """Text for an artefact's ``errata`` attribute: one ``ID: summary`` line per entry."""
+    unknown = [i for i in ids if i not in ERRATA]
+    if unknown:
+        raise KeyError(f"unknown errata ids {unknown}")
+    return "\n".join(f"{i}: {ERRATA[i]} (docs/ERRATA.md#{i.lower()})" for i in ids)

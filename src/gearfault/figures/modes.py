@@ -1,0 +1,122 @@
+"""Mode-shape figures of the planetary model (thesis Figs 3.6-3.11)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+from matplotlib.patches import Circle
+
+from gearfault.figures.style import new_figure, save
+
+# Drawing radii (arbitrary units): ring, carrier (planet-centre circle), sun, planet.
+_R = {"ring": 1.0, "carrier": 0.62, "sun": 0.30, "planet": 0.26}
+_COLOURS = {"ring": "0.35", "carrier": "tab:green", "sun": "tab:orange", "planet": "tab:blue"}
+
+
+def _draw_body(ax, centre, radius, angle, colour, *, ghost: bool) -> None:  # type: ignore[no-untyped-def]
+    style = dict(fill=False, lw=0.8 if ghost else 1.4, ls="--" if ghost else "-", ec="0.75" if ghost else colour)
+    ax.add_patch(Circle(centre, radius, **style))
+    # A radius marker shows the rotation.
+    ax.plot(
+        [centre[0], centre[0] + radius * math.cos(angle)],
+        [centre[1], centre[1] + radius * math.sin(angle)],
+        color=style["ec"],
+        lw=style["lw"],
+    )
+
+
+def draw_mode(ax, shape: np.ndarray, labels: list[str], n_planets: int, *, amplitude: float = 0.12) -> None:  # type: ignore[no-untyped-def]
+    """Draw one mode shape of the Lin & Parker model on ``ax`` (undeformed dashed, deformed solid)."""
+    values = dict(zip(labels, shape, strict=True))
+    trans = [abs(values[k]) for k in labels if k.endswith((".x", ".y", ".zeta", ".eta"))]
+    rot = [abs(values[k]) for k in labels if k.endswith(".u")]
+    scale = amplitude / max(max(trans), max(rot) * 0.5, 1e-300)
+    for ghost in (True, False):
+        s = 0.0 if ghost else scale
+        for member in ("ring", "sun"):
+            c = (s * values[f"{member}.x"], s * values[f"{member}.y"])
+            _draw_body(
+                ax,
+                c,
+                _R[member],
+                s * values[f"{member}.u"] / _R[member] * 2.5 + math.pi / 2,
+                _COLOURS[member],
+                ghost=ghost,
+            )
+        cc = np.array([s * values["carrier.x"], s * values["carrier.y"]])
+        carrier_rot = s * values["carrier.u"] / _R["carrier"] * 2.5
+        ax.add_patch(Circle(tuple(cc), _R["carrier"], fill=False, lw=0.6, ls=":", ec="0.75" if ghost else "tab:green"))
+        for n in range(1, n_planets + 1):
+            psi = 2 * math.pi * (n - 1) / n_planets
+            er, et = np.array([math.cos(psi), math.sin(psi)]), np.array([-math.sin(psi), math.cos(psi)])
+            base = cc + _R["carrier"] * (math.cos(carrier_rot) * er + math.sin(carrier_rot) * et)
+            centre = (
+                _R["carrier"] * er
+                if ghost
+                else base + s * (values[f"planet{n}.zeta"] * er + values[f"planet{n}.eta"] * et)
+            )
+            _draw_body(
+                ax,
+                tuple(centre),
+                _R["planet"],
+                psi + s * values[f"planet{n}.u"] / _R["planet"] * 2.5,
+                _COLOURS["planet"],
+                ghost=ghost,
+            )
+    ax.set_xlim(-1.2, 1.2)
+    ax.set_ylim(-1.2, 1.2)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for sp in ax.spines.values():
+        sp.set_visible(False)
+
+
+def mode_shape_gallery(modal: xr.Dataset, n_planets: int, path: str | Path, *, dpi: int = 120) -> Path:
+    """One panel per distinct non-zero frequency of the ``n_planets`` model (thesis Figs 3.6-3.11).
+
+    Parameters
+    ----------
+    modal : xarray.Dataset
+        A ``modal_table`` artefact.
+    n_planets : int
+        Which model of the artefact to draw.
+    path : path-like
+        Output image file.
+    dpi : int
+        Raster resolution.
+    """
+    sel = modal.sel(n_planets=n_planets)
+    freqs = sel["frequency_hz"].values
+    valid = ~np.isnan(freqs)
+    labels = [str(x) for x in sel["dof_label"].values[valid]]
+    picks: list[int] = []
+    for j in np.flatnonzero(valid):
+        if freqs[j] <= 1e-6:
+            continue
+        if picks and abs(freqs[j] - freqs[picks[-1]]) <= 1e-6 * freqs[j]:
+            continue
+        picks.append(int(j))
+    ncol = 4
+    nrow = math.ceil(len(picks) / ncol)
+    fig, axes = new_figure(nrow, ncol, figsize=(2.4 * ncol, 2.5 * nrow))
+    for ax in np.ravel(axes):
+        ax.set_axis_off()
+    for ax, j in zip(np.ravel(axes), picks, strict=False):
+        ax.set_axis_on()
+        shape = sel["mode_shape"].values[valid][:, j]
+        draw_mode(ax, shape, labels, n_planets)
+        kind = str(sel["mode_type"].values[j])
+        ax.set_title(f"{freqs[j]:.1f} Hz\n{kind} (m = {int(sel['multiplicity'].values[j])})", fontsize=8)
+    fig.suptitle(
+        f"Mode shapes, Lin & Parker (1999) example, N = {n_planets} (thesis Figs 3.6-3.11)\n"
+        "dashed: undeformed; solid: deformed; radius markers show rotation",
+        fontsize=9,
+    )
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save(fig, path, dpi=dpi)
+    return path

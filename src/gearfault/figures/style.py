@@ -1,0 +1,42 @@
+"""Shared matplotlib setup: the Agg backend and a quiet, readable house style."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+
+from gearfault.core.atomic import atomic_path
+
+RC = {
+    "figure.dpi": 100,
+    "axes.grid": False,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "font.size": 9,
+    "savefig.bbox": "tight",
+    "svg.hashsalt": "gearfault",  # deterministic SVG ids
+    "pdf.compression": 6,
+}
+
+
+def new_figure(*args, **kwargs):  # type: ignore[no-untyped-def]
+    """``plt.subplots`` under the house style."""
+    with plt.rc_context(RC):
+        return plt.subplots(*args, **kwargs)
+
+
+def save(fig, path, *, dpi: int) -> None:  # type: ignore[no-untyped-def]
+    """Save a figure without timestamps in the metadata, so equal figures give equal files."""
+    meta = {"Software": "gearfault", "CreationDate": None} if str(path).endswith(".pdf") else {"Software": "gearfault"}
+    if str(path).endswith(".svg"):
+        meta = {"Date": None, "Creator": "gearfault"}
+    try:
+        with atomic_path(path) as tmp, plt.rc_context(RC):
+            fig.savefig(tmp, dpi=dpi, metadata=meta, format=Path(path).suffix.lstrip("."))
+    finally:
+        plt.close(fig)

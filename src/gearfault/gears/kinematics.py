@@ -1,0 +1,181 @@
+"""Rigid-body kinematics of a planetary gear set and its characteristic frequencies.
+
+Sign convention: speeds are in Hz (revolutions per second), counter-clockwise
+positive. The Willis equation ``(f_s - f_c)/(f_r - f_c) = -Z_r/Z_s`` ties the
+sun, carrier and ring together; the fixed member has speed 0.
+
+Characteristic frequencies follow Feng & Zuo (2012, J. Sound Vib. 331):
+
+- mesh frequency ``f_m = Z_r |f_r - f_c| = Z_s |f_s - f_c|``;
+- sun local fault ``N |f_s - f_c|`` (the faulty sun tooth meets N planets);
+- planet local fault ``f_m / Z_p`` per flank side, ``2 f_m / Z_p`` for the sun
+  and ring sides together;
+- ring local fault ``N |f_r - f_c|`` (N planets pass the faulty ring tooth);
+- planet pass ``N |f_c|`` (past a sensor fixed to the housing).
+
+Hunting periods count revolutions of the carrier relative to the ring. A local
+planet fault meets the ring at the same place again after
+``Z_p / gcd(Z_p, Z_r)`` of them, and a sun fault meets the same planet at the
+same place after ``Z_s / gcd(Z_s, Z_r)``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+from gearfault.core.errors import InputError
+from gearfault.core.validation import require_positive
+from gearfault.gears.planetary import PlanetaryGearSet
+
+
+@dataclass(frozen=True, slots=True)
+class KinematicsResult:
+    """Speeds and characteristic frequencies of a gear set at one operating point.
+
+    Speeds are signed (counter-clockwise positive, Hz). Frequencies are positive (Hz).
+    """
+
+    gearset_name: str
+    sun_speed_hz: float
+    carrier_speed_hz: float
+    ring_speed_hz: float
+    planet_speed_rel_carrier_hz: float
+    planet_speed_abs_hz: float
+    mesh_frequency_hz: float
+    sun_fault_hz: float
+    planet_fault_one_side_hz: float
+    planet_fault_both_sides_hz: float
+    ring_fault_hz: float
+    planet_pass_hz: float
+    mesh_period_s: float
+    carrier_period_s: float
+    mesh_order_carrier: float
+    hunting_period_planet_fault_carrier_revs: int
+    hunting_period_sun_fault_carrier_revs: int
+    concentricity_error_m: float
+    assembly_ratio: float
+    assemblable: bool
+    concentric: bool
+
+    def as_dict(self) -> dict[str, float | int | str | bool]:
+        """All fields as a plain dictionary."""
+        return asdict(self)
+
+
+def _willis(zs: int, zr: int, fixed: str, given: str, value: float) -> tuple[float, float, float]:
+    """Signed (sun, carrier, ring) speeds from one given speed with the fixed member at rest."""
+    # Willis: Z_s f_s + Z_r f_r = (Z_s + Z_r) f_c.
+    if fixed == "ring":
+        if given == "sun":
+            fs = value
+            fc = zs * fs / (zs + zr)
+        else:
+            fc = value
+            fs = (zs + zr) * fc / zs
+        return fs, fc, 0.0
+    if fixed == "sun":
+        if given == "carrier":
+            fc = value
+            fr = (zs + zr) * fc / zr
+        else:
+            fr = value
+            fc = zr * fr / (zs + zr)
+        return 0.0, fc, fr
+    # carrier fixed
+    if given == "sun":
+        fs = value
+        fr = -zs * fs / zr
+    else:
+        fr = value
+        fs = -zr * fr / zs
+    return fs, 0.0, fr
+
+
+def kinematics(
+    gearset: PlanetaryGearSet,
+    *,
+    sun_speed_hz: float | None = None,
+    carrier_speed_hz: float | None = None,
+    ring_speed_hz: float | None = None,
+) -> KinematicsResult:
+    """Speeds and characteristic frequencies from exactly one member speed.
+
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+        The gear set; its ``fixed_member`` is at rest and its input member
+        turns in ``input_direction``.
+    sun_speed_hz, carrier_speed_hz, ring_speed_hz : float, optional
+        Magnitude of one member's speed (Hz, > 0). Give exactly one, and not
+        that of the fixed member.
+
+    Returns
+    -------
+    KinematicsResult
+        Signed speeds, frequencies, hunting periods and geometry flags.
+
+    Examples
+    --------
+    The thesis's simulated set (28/36/100) at a 360 rpm sun:
+
+    >>> from gearfault.gears.examples import thesis_simulation_gearset
+    >>> k = kinematics(thesis_simulation_gearset(), sun_speed_hz=6.0)
+    >>> round(k.mesh_frequency_hz, 4), round(abs(k.carrier_speed_hz), 4)
+    (131.25, 1.3125)
+    """
+    given = {
+        name: value
+        for name, value in (("sun", sun_speed_hz), ("carrier", carrier_speed_hz), ("ring", ring_speed_hz))
+        if value is not None
+    }
+    if len(given) != 1:
+        raise InputError(
+            f"kinematics() got speeds for {sorted(given) or 'no member'}: give exactly one of "
+            "sun_speed_hz, carrier_speed_hz or ring_speed_hz"
+        )
+    ((member, value),) = given.items()
+    if member == gearset.fixed_member:
+        raise InputError(
+            f"{member}_speed_hz = {value}: the {member} is the fixed member of gear set "
+            f"{gearset.name!r}; give the speed of a rotating member"
+        )
+    value = require_positive(value, f"{member}_speed_hz")
+    zs, zp, zr, n = gearset.n_teeth_sun, gearset.n_teeth_planet, gearset.n_teeth_ring, gearset.n_planets
+    fs, fc, fr = _willis(zs, zr, gearset.fixed_member, member, value)
+    speeds = {"sun": fs, "carrier": fc, "ring": fr}
+    sense = 1.0 if gearset.input_direction == "ccw" else -1.0
+    if speeds[gearset.input_member] * sense < 0:
+        fs, fc, fr = -fs + 0.0, -fc + 0.0, -fr + 0.0
+    f_pc = zr * (fr - fc) / zp
+    f_m = zr * abs(fr - fc)
+    return KinematicsResult(
+        gearset_name=gearset.name,
+        sun_speed_hz=fs,
+        carrier_speed_hz=fc,
+        ring_speed_hz=fr,
+        planet_speed_rel_carrier_hz=f_pc,
+        planet_speed_abs_hz=f_pc + fc,
+        mesh_frequency_hz=f_m,
+        sun_fault_hz=n * abs(fs - fc),
+        planet_fault_one_side_hz=f_m / zp,
+        planet_fault_both_sides_hz=2 * f_m / zp,
+        ring_fault_hz=n * abs(fr - fc),
+        planet_pass_hz=n * abs(fc),
+        mesh_period_s=1.0 / f_m,
+        carrier_period_s=math.inf if fc == 0 else 1.0 / abs(fc),
+        mesh_order_carrier=math.inf if fc == 0 else f_m / abs(fc),
+        hunting_period_planet_fault_carrier_revs=zp // math.gcd(zp, zr),
+        hunting_period_sun_fault_carrier_revs=zs // math.gcd(zs, zr),
+        concentricity_error_m=gearset.concentricity_error_m,
+        assembly_ratio=gearset.assembly_ratio,
+        assemblable=not gearset.assembly_violations(),
+        concentric=abs(gearset.concentricity_error_m) <= 1e-3 * gearset.centre_distance_sun_planet_m,
+    )
+
+
+def planet_rotation_relative_to_carrier(gearset: PlanetaryGearSet) -> str:
+    """Sense ("cw" or "ccw") in which the planets spin relative to the carrier."""
+    member = "sun" if gearset.fixed_member != "sun" else "carrier"
+    k = kinematics(gearset, **{f"{member}_speed_hz": 1.0})
+    return "ccw" if k.planet_speed_rel_carrier_hz > 0 else "cw"

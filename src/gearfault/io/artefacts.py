@@ -1,0 +1,241 @@
+"""netCDF artefacts: the only place where results become files.
+
+Every artefact gearfault writes goes through :func:`write_artefact`:
+
+- CF conventions (``Conventions = "CF-1.11"``), named dimensions and a
+  ``units`` attribute on every variable and coordinate (``"1"`` when
+  dimensionless);
+- provenance attributes: the stage's config as sorted JSON and its sha256,
+  the versions of the packages that computed it, the git commit of the source
+  tree, the artefact's schema name and version;
+- no wall-clock timestamps, so equal inputs give byte-identical files;
+- an atomic write: a temporary file in the same folder, flushed and fsynced,
+  then renamed over the target. A failed or killed job leaves no partial file.
+
+:func:`read_artefact` refuses a missing, foreign, corrupt or wrong-schema file
+with an :class:`~gearfault.core.errors.ArtefactError` that names the file.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import subprocess
+from collections.abc import Mapping
+from functools import cache
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from gearfault.core.atomic import atomic_path
+from gearfault.core.errors import ArtefactError
+
+CONVENTIONS = "CF-1.11"
+#: Version of the artefact layout; bump when the attribute scheme changes.
+ARTEFACT_FORMAT_VERSION = 1
+PROVENANCE_PACKAGES = (
+    "gearfault",
+    "numpy",
+    "scipy",
+    "xarray",
+    "netCDF4",
+    "PyWavelets",
+    "numba",
+    "matplotlib",
+    "rerun-sdk",
+)
+_INSTITUTION = "gearfault (open planetary-gearbox fault detection)"
+
+
+def canonical_json(obj: Any) -> str:
+    """JSON with sorted keys and no whitespace: the form that is hashed."""
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), default=_json_default)
+
+
+def _json_default(o: Any) -> Any:
+    if isinstance(o, np.integer | np.floating):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, tuple):
+        return list(o)
+    raise TypeError(f"cannot serialise {type(o).__name__} to JSON")
+
+
+def config_sha256(config: Mapping[str, Any]) -> str:
+    """sha256 of the canonical JSON of ``config``."""
+    return hashlib.sha256(canonical_json(config).encode()).hexdigest()
+
+
+@cache
+def package_versions() -> dict[str, str]:
+    """Installed versions of the packages that shape results (from package metadata)."""
+    out = {}
+    for name in PROVENANCE_PACKAGES:
+        try:
+            out[name] = version(name)
+        except PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+@cache
+def git_commit() -> str:
+    """Commit of the source tree gearfault runs from, with ``-dirty`` if modified, or ``"unknown"``."""
+    here = Path(__file__).resolve().parent
+    try:
+        sha = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", "src"],
+            cwd=here,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return sha + ("-dirty" if dirty else "")
+
+
+def _check_units(ds: xr.Dataset) -> None:
+    missing = [str(n) for n in list(ds.data_vars) + list(ds.coords) if "units" not in ds[n].attrs]
+    if missing:
+        raise ArtefactError(
+            f"artefact variables without a 'units' attribute: {', '.join(missing)} "
+            "(use '1' for dimensionless quantities)"
+        )
+
+
+def _encoding(ds: xr.Dataset) -> dict[str, dict[str, Any]]:
+    enc: dict[str, dict[str, Any]] = {}
+    for name in list(ds.data_vars) + list(ds.coords):
+        var = ds[name]
+        e: dict[str, Any] = {}
+        if var.dtype.kind == "f":
+            e["_FillValue"] = None if name in ds.coords else np.nan
+            if var.size >= 4096:
+                e.update(zlib=True, complevel=1, shuffle=True)
+        elif var.dtype.kind in "iub":
+            e["_FillValue"] = None
+        enc[str(name)] = e
+    return enc
+
+
+def write_artefact(
+    ds: xr.Dataset,
+    path: str | os.PathLike[str],
+    *,
+    schema: str,
+    config: Mapping[str, Any],
+    title: str,
+    extra_attrs: Mapping[str, str | int | float] | None = None,
+) -> Path:
+    """Write ``ds`` to ``path`` atomically with CF and provenance attributes.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The data. Every variable and coordinate must carry ``units``.
+    path : path-like
+        Target ``.nc`` file; its folder is created if needed.
+    schema : str
+        Schema name and version of this kind of artefact, e.g.
+        ``"gearfault.verification.kinematics/1"``.
+    config : mapping
+        The configuration that produced the data (stored as JSON and hashed).
+    title : str
+        CF ``title``.
+    extra_attrs : mapping, optional
+        More global attributes (str or number).
+
+    Returns
+    -------
+    pathlib.Path
+        The written file.
+    """
+    path = Path(path)
+    _check_units(ds)
+    ds = ds.copy()
+    cfg_json = canonical_json(config)
+    attrs: dict[str, Any] = {
+        "Conventions": CONVENTIONS,
+        "title": title,
+        "institution": _INSTITUTION,
+        "source": f"gearfault {package_versions()['gearfault']}",
+        "gearfault_schema": schema,
+        "gearfault_artefact_format": ARTEFACT_FORMAT_VERSION,
+        "config_json": cfg_json,
+        "config_sha256": hashlib.sha256(cfg_json.encode()).hexdigest(),
+        "software_versions": canonical_json(package_versions()),
+        "python_version": platform.python_version(),
+        "git_commit": git_commit(),
+    }
+    attrs.update(dict(ds.attrs))
+    if extra_attrs:
+        attrs.update(extra_attrs)
+    for key, value in attrs.items():
+        if isinstance(value, bool):
+            attrs[key] = int(value)
+    ds.attrs = attrs
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=_encoding(ds))
+    return path
+
+
+def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) -> xr.Dataset:
+    """Load a gearfault artefact fully into memory and check that it is one.
+
+    Parameters
+    ----------
+    path : path-like
+        The ``.nc`` file.
+    schema : str, optional
+        Expected ``gearfault_schema`` (name/version). Checked when given.
+
+    Returns
+    -------
+    xarray.Dataset
+
+    Raises
+    ------
+    ArtefactError
+        If the file is missing, not netCDF, corrupt, not written by gearfault,
+        or of another schema.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ArtefactError(f"{path}: artefact not found (run the stage that writes it, e.g. via snakemake)")
+    try:
+        with xr.open_dataset(path, engine="netcdf4") as handle:
+            ds = handle.load()
+    except (OSError, ValueError, RuntimeError, KeyError) as exc:
+        raise ArtefactError(
+            f"{path}: not a readable netCDF file ({type(exc).__name__}: {str(exc).splitlines()[0][:200]}); "
+            "delete it and rerun the stage that writes it"
+        ) from exc
+    found = ds.attrs.get("gearfault_schema")
+    if found is None or "config_sha256" not in ds.attrs:
+        raise ArtefactError(
+            f"{path}: a netCDF file, but not a gearfault artefact (no gearfault_schema/config_sha256 attributes)"
+        )
+    if int(ds.attrs.get("gearfault_artefact_format", -1)) != ARTEFACT_FORMAT_VERSION:
+        raise ArtefactError(
+            f"{path}: artefact format {ds.attrs.get('gearfault_artefact_format')!r}, this gearfault reads "
+            f"{ARTEFACT_FORMAT_VERSION}; rerun the stage with this version"
+        )
+    if schema is not None and found != schema:
+        raise ArtefactError(f"{path}: artefact schema {found!r}, expected {schema!r}")
+    return ds
+
+
+def artefact_config(ds: xr.Dataset) -> dict[str, Any]:
+    """The configuration stored in an artefact's ``config_json`` attribute."""
+    return json.loads(ds.attrs["config_json"])

@@ -1,0 +1,257 @@
+"""Configuration: YAML in, validated plain dicts and typed parameter objects out.
+
+The schema is ``workflow/schemas/config.schema.yaml`` (shipped in the package
+as ``gearfault/io/config.schema.yaml``). :func:`validate_config` checks a config
+against it, fills the schema's defaults, and turns every violation into a
+one-line :class:`~gearfault.core.errors.ConfigError` that names the key, the
+value and what would be valid. Unit conversions from the config's degrees to
+radians happen here and nowhere else.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+from collections.abc import Mapping
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+from gearfault.core.errors import ConfigError, GearfaultError
+from gearfault.dynamics.lin_parker import LinParkerModel
+from gearfault.gears.planetary import PlanetaryGearSet
+
+SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
+
+
+@cache
+def config_schema() -> dict[str, Any]:
+    """The config JSON schema as a dict."""
+    with open(SCHEMA_PATH, encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
+
+
+def load_yaml(path: str | Path) -> dict[str, Any]:
+    """Read a YAML mapping with ``yaml.safe_load``; errors name the file."""
+    path = Path(path)
+    try:
+        with open(path, encoding="utf-8") as fh:
+            data = yaml.safe_load(fh)
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: config file not found") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        raise ConfigError(f"{path}:{where} not valid YAML ({getattr(exc, 'problem', exc)})") from None
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: the top level must be a mapping of keys, got {type(data).__name__}")
+    return data
+
+
+def _key(path: Any) -> str:
+    parts = [str(p) for p in path]
+    return ".".join(parts) if parts else "<top level>"
+
+
+def _resolve(schema: dict[str, Any], root: dict[str, Any]) -> dict[str, Any]:
+    while "$ref" in schema:
+        ref = schema["$ref"]
+        node: Any = root
+        for part in ref.lstrip("#/").split("/"):
+            node = node[part]
+        schema = node
+    return schema
+
+
+def _describe(value: Any) -> str:
+    return f"{value!r} ({type(value).__name__})"
+
+
+def _format_error(err: jsonschema.ValidationError) -> str:
+    key = _key(err.absolute_path)
+    v, s = err.validator, err.schema
+    inst = err.instance
+    if v == "additionalProperties":
+        allowed = sorted(s.get("properties", {}))
+        extra = sorted(set(inst) - set(allowed)) if isinstance(inst, dict) else []
+        lines = []
+        for name in extra:
+            full = f"{key}.{name}" if err.absolute_path else name
+            near = difflib.get_close_matches(name, allowed, n=1)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            lines.append(f"unknown config key {full!r}{hint} Valid keys here: {', '.join(allowed)}")
+        return "; ".join(lines)
+    if v == "type":
+        expected = s["type"] if isinstance(s["type"], str) else " or ".join(s["type"])
+        msg = f"config key {key!r} = {_describe(inst)}: must be of type {expected}"
+        if isinstance(inst, str):
+            try:
+                float(inst)
+                msg += (
+                    " (a number was given as a string; note that nested values given with "
+                    "snakemake --config arrive as strings: use --configfile for them)"
+                )
+            except ValueError:
+                pass
+        return msg
+    if v == "enum":
+        return f"config key {key!r} = {inst!r}: must be one of {', '.join(map(repr, s['enum']))}"
+    bounds = {
+        "minimum": ">=",
+        "maximum": "<=",
+        "exclusiveMinimum": ">",
+        "exclusiveMaximum": "<",
+    }
+    if v in bounds:
+        unit = s.get("unit", "")
+        unit = "" if unit in ("1", "-") else f" {unit}"
+        rng = []
+        for b, op in bounds.items():
+            if b in s:
+                rng.append(f"{op} {s[b]}")
+        return f"config key {key!r} = {inst!r}{unit}: must be {' and '.join(rng)}{unit}"
+    if v == "required":
+        return f"config key {key!r}: {err.message}"
+    if v in ("minProperties", "maxProperties") and "operating_points" in key:
+        return f"config key {key!r} = {inst!r}: give exactly one of sun_speed_hz, carrier_speed_hz, ring_speed_hz"
+    if v in ("minItems", "minProperties"):
+        return f"config key {key!r} = {inst!r}: must not be empty"
+    return f"config key {key!r}: {err.message}"
+
+
+def _fill_defaults(instance: Any, schema: dict[str, Any], root: dict[str, Any]) -> None:
+    schema = _resolve(schema, root)
+    if not isinstance(instance, dict):
+        return
+    for name, sub in schema.get("properties", {}).items():
+        sub_r = _resolve(sub, root)
+        if name not in instance and "default" in sub_r:
+            instance[name] = copy.deepcopy(sub_r["default"])
+        if name in instance:
+            _fill_defaults(instance[name], sub_r, root)
+    extra = schema.get("additionalProperties")
+    if isinstance(extra, dict):
+        for name, value in instance.items():
+            if name not in schema.get("properties", {}):
+                _fill_defaults(value, extra, root)
+
+
+def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dict[str, Any]:
+    """Validate ``config`` against the schema and return a copy with defaults filled in.
+
+    Also builds every gear set and model once, so that geometric errors
+    (concentricity, assembly, base pitches) surface here with their key.
+
+    Parameters
+    ----------
+    config : mapping
+        The configuration (as loaded from YAML or given by Snakemake).
+    source : str
+        Where it came from, for messages (a file name).
+
+    Raises
+    ------
+    ConfigError
+        For the first problem found, naming the key.
+    """
+    schema = config_schema()
+    cfg = copy.deepcopy(dict(config))
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(cfg), key=lambda e: (list(map(str, e.absolute_path)), e.validator))
+    if errors:
+        raise ConfigError(f"{source}: {_format_error(errors[0])}")
+    _fill_defaults(cfg, schema, schema)
+    for name, spec in cfg["gearsets"].items():
+        gearset_from_config(name, spec, source=source)
+    given = set(config)
+    for stage in ("kinematics", "mesh_phasing"):
+        if stage not in given:
+            continue
+        for name in cfg[stage]["gearsets"]:
+            if name not in cfg["gearsets"]:
+                raise ConfigError(
+                    f"{source}: config key '{stage}.gearsets' names {name!r}, which is not under 'gearsets' "
+                    f"(defined: {', '.join(sorted(cfg['gearsets']))})"
+                )
+    kin = cfg["kinematics"] if "kinematics" in given else {}
+    for name in kin.get("gearsets", []):
+        if name not in kin.get("operating_points", {}):
+            raise ConfigError(f"{source}: config key 'kinematics.operating_points' has no speed for gear set {name!r}")
+    if "modal_table" in given:
+        for n in cfg["modal_table"]["n_planets"]:
+            lin_parker_from_config(cfg["modal_table"]["model"], n_planets=n, source=source)
+    return cfg
+
+
+def gearset_from_config(name: str, spec: Mapping[str, Any], *, source: str = "config") -> PlanetaryGearSet:
+    """Build a :class:`PlanetaryGearSet` from the config entry ``gearsets.<name>``."""
+    key = f"gearsets.{name}"
+    has_r, has_m = "radii" in spec, "module" in spec
+    if has_r == has_m:
+        raise ConfigError(
+            f"{source}: config key {key!r}: give exactly one of 'radii' (tabulated base/tip radii) or "
+            f"'module' (module and profile shift); got {'both' if has_r else 'neither'}"
+        )
+    common: dict[str, Any] = dict(
+        n_teeth_sun=spec["n_teeth_sun"],
+        n_teeth_planet=spec["n_teeth_planet"],
+        n_teeth_ring=spec["n_teeth_ring"],
+        n_planets=spec["n_planets"],
+        fixed_member=spec.get("fixed_member", "ring"),
+        input_member=spec.get("input_member", "sun"),
+        input_direction=spec.get("input_direction", "cw"),
+        allow_nonconcentric=spec.get("allow_nonconcentric", False),
+        allow_unassemblable=spec.get("allow_unassemblable", False),
+        name=name,
+    )
+    angles = spec.get("planet_angles_deg")
+    if angles is not None:
+        common["planet_angles_rad"] = tuple(math.radians(a) for a in angles)
+    try:
+        if has_r:
+            r = spec["radii"]
+            return PlanetaryGearSet(
+                base_radius_sun_m=r["base_radius_sun_m"],
+                base_radius_planet_m=r["base_radius_planet_m"],
+                base_radius_ring_m=r["base_radius_ring_m"],
+                tip_radius_sun_m=r["tip_radius_sun_m"],
+                tip_radius_planet_m=r["tip_radius_planet_m"],
+                tip_radius_ring_m=r["tip_radius_ring_m"],
+                pressure_angle_sun_rad=math.radians(r["pressure_angle_sun_deg"]),
+                pressure_angle_ring_rad=math.radians(r["pressure_angle_ring_deg"]),
+                planet_base_thickness_m=r.get("planet_base_thickness_m"),
+                **common,
+            )
+        m = spec["module"]
+        return PlanetaryGearSet.from_module(
+            module_m=m["module_m"],
+            pressure_angle_rad=math.radians(m["pressure_angle_deg"]),
+            centre_distance_m=m.get("centre_distance_m"),
+            profile_shift_planet=m.get("profile_shift_planet"),
+            addendum_coefficient=m.get("addendum_coefficient", 1.0),
+            **common,
+        )
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key {key!r}: {exc}") from None
+
+
+def lin_parker_from_config(model: Mapping[str, Any], *, n_planets: int, source: str = "config") -> LinParkerModel:
+    """Build a :class:`LinParkerModel` from ``modal_table.model`` (degrees converted to radians)."""
+    params = {k: v for k, v in model.items() if not k.endswith("_deg")}
+    try:
+        return LinParkerModel(
+            n_planets=n_planets,
+            pressure_angle_sun_rad=math.radians(model["pressure_angle_sun_deg"]),
+            pressure_angle_ring_rad=math.radians(model["pressure_angle_ring_deg"]),
+            **params,
+        )
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'modal_table.model': {exc}") from None
+    except TypeError as exc:
+        raise ConfigError(f"{source}: config key 'modal_table.model': {exc}") from None

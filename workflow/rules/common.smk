@@ -1,0 +1,41 @@
+# Config validation and target-path helpers. No science here.
+import json
+import sys
+from pathlib import Path
+
+from gearfault.core.errors import ConfigError
+from gearfault.io.config import validate_config
+
+try:
+    CFG = validate_config(config, source="workflow config")
+except ConfigError as exc:
+    raise WorkflowError(f"gearfault: {exc}") from None
+
+# Every rule runs the `gearfault` command of the environment that runs Snakemake
+# (the project's .venv): put its bin folder first on PATH for the shell jobs.
+shell.prefix(f'set -euo pipefail; export PATH="{Path(sys.executable).parent}:$PATH"; ')
+FIG_EXT = CFG["figures"]["format"]
+
+
+def stage_params(stage, *, gearsets=True):
+    """The config a stage depends on, as canonical JSON (Snakemake reruns the stage when it changes)."""
+    part = {stage: CFG[stage]}
+    if gearsets:
+        part["gearsets"] = {name: CFG["gearsets"][name] for name in CFG[stage]["gearsets"]}
+    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+
+
+def figure_params():
+    return json.dumps(CFG["figures"], sort_keys=True, separators=(",", ":"))
+
+
+def all_targets():
+    targets = [
+        "results/verification/kinematics.nc",
+        "results/verification/modal_table.nc",
+        "results/verification/mesh_phasing.nc",
+    ]
+    targets += expand(
+        "results/figures/ch3/modes_N{n}.{ext}", n=CFG["modal_table"]["n_planets"], ext=FIG_EXT
+    )
+    return targets

@@ -1,0 +1,44 @@
+# Model verification against the literature: kinematics, the Lin & Parker (1999)
+# modal table and the Parker & Lin (2004) mesh phasing.
+
+
+rule kinematics:
+    output:
+        "results/verification/kinematics.nc",
+    params:
+        cfg=stage_params("kinematics"),
+    log:
+        "logs/verification/kinematics.log",
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "gearfault -v kinematics --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule modal_table:
+    output:
+        "results/verification/modal_table.nc",
+    params:
+        cfg=stage_params("modal_table", gearsets=False),
+    log:
+        "logs/verification/modal_table.log",
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "gearfault -v modal-table --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule mesh_phasing:
+    output:
+        "results/verification/mesh_phasing.nc",
+    params:
+        cfg=stage_params("mesh_phasing"),
+    log:
+        "logs/verification/mesh_phasing.log",
+    resources:
+        mem_mb=500,
+        runtime=5,
+    shell:
+        "gearfault -v mesh-phasing --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"

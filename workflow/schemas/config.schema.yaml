@@ -1,0 +1,293 @@
+# JSON Schema (draft 2020-12, written in YAML) for gearfault's workflow config.
+# Every leaf key has a `type`, a `unit` ("1" for dimensionless, "-" for labels)
+# and a `description`. Unknown keys are errors (additionalProperties: false).
+# gearfault.io.config validates against this file and prints one-line errors
+# that name the key; docs/config-reference.md is generated from it.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: gearfault workflow configuration
+type: object
+additionalProperties: false
+$defs:
+  speed:
+    type: number
+    unit: Hz
+    exclusiveMinimum: 0
+    description: Rotation speed in revolutions per second.
+  gearset:
+    type: object
+    additionalProperties: false
+    required: [n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets]
+    properties:
+      description:
+        type: string
+        unit: "-"
+        description: Free text shown in artefacts and figures.
+        default: ""
+      n_teeth_sun:
+        type: integer
+        unit: "1"
+        minimum: 3
+        description: Number of sun teeth Z_s.
+      n_teeth_planet:
+        type: integer
+        unit: "1"
+        minimum: 3
+        description: Number of teeth of each planet Z_p.
+      n_teeth_ring:
+        type: integer
+        unit: "1"
+        minimum: 3
+        description: Number of ring teeth Z_r (internal gear).
+      n_planets:
+        type: integer
+        unit: "1"
+        minimum: 3
+        description: Number of planets N (at least 3).
+      planet_angles_deg:
+        type: [array, "null"]
+        unit: deg
+        items: {type: number}
+        description: Planet positions counter-clockwise from planet 1 (first = 0); null for equal spacing.
+        default: null
+      fixed_member:
+        type: string
+        unit: "-"
+        enum: [ring, sun, carrier]
+        description: Member held stationary.
+        default: ring
+      input_member:
+        type: string
+        unit: "-"
+        enum: [sun, carrier, ring]
+        description: Driven member.
+        default: sun
+      input_direction:
+        type: string
+        unit: "-"
+        enum: [cw, ccw]
+        description: Sense of rotation of the input member (thesis Table 3.4).
+        default: cw
+      allow_nonconcentric:
+        type: boolean
+        unit: "-"
+        description: Accept different sun-planet and ring-planet centre distances instead of an error.
+        default: false
+      allow_unassemblable:
+        type: boolean
+        unit: "-"
+        description: Accept planet angles that violate the assembly condition (needed by the thesis's 28/36/100 set).
+        default: false
+      radii:
+        type: object
+        unit: "-"
+        description: Geometry as tabulated radii (thesis Table 3.5). Give either `radii` or `module`.
+        additionalProperties: false
+        required: [base_radius_sun_m, base_radius_planet_m, base_radius_ring_m, tip_radius_sun_m,
+                   tip_radius_planet_m, tip_radius_ring_m, pressure_angle_sun_deg, pressure_angle_ring_deg]
+        properties:
+          base_radius_sun_m: {type: number, unit: m, exclusiveMinimum: 0, description: Sun base-circle radius.}
+          base_radius_planet_m: {type: number, unit: m, exclusiveMinimum: 0, description: Planet base-circle radius.}
+          base_radius_ring_m: {type: number, unit: m, exclusiveMinimum: 0, description: Ring base-circle radius.}
+          tip_radius_sun_m: {type: number, unit: m, exclusiveMinimum: 0, description: Sun tip radius.}
+          tip_radius_planet_m: {type: number, unit: m, exclusiveMinimum: 0, description: Planet tip radius.}
+          tip_radius_ring_m:
+            type: number
+            unit: m
+            exclusiveMinimum: 0
+            description: Ring tip (inner) radius; the thesis's Table 3.5 calls it the root radius.
+          pressure_angle_sun_deg:
+            type: number
+            unit: deg
+            exclusiveMinimum: 0
+            exclusiveMaximum: 45
+            description: Operating pressure angle of the sun-planet mesh.
+          pressure_angle_ring_deg:
+            type: number
+            unit: deg
+            exclusiveMinimum: 0
+            exclusiveMaximum: 45
+            description: Operating pressure angle of the ring-planet mesh.
+          planet_base_thickness_m:
+            type: [number, "null"]
+            unit: m
+            exclusiveMinimum: 0
+            description: Planet tooth thickness on its base circle (needed for gamma_rs); null if unknown.
+            default: null
+      module:
+        type: object
+        unit: "-"
+        description: Geometry from a module and profile shifts. Give either `radii` or `module`.
+        additionalProperties: false
+        required: [module_m, pressure_angle_deg]
+        properties:
+          module_m: {type: number, unit: m, exclusiveMinimum: 0, description: Module.}
+          pressure_angle_deg:
+            type: number
+            unit: deg
+            exclusiveMinimum: 0
+            exclusiveMaximum: 45
+            description: Standard (generating) pressure angle.
+          centre_distance_m:
+            type: [number, "null"]
+            unit: m
+            exclusiveMinimum: 0
+            description: >-
+              Operating centre distance; null for standard gears if concentric, else the ring-planet
+              standard distance m (Z_r - Z_p)/2.
+            default: null
+          profile_shift_planet:
+            type: [number, "null"]
+            unit: "1"
+            description: Planet profile-shift coefficient; null splits the sun-planet shift sum equally.
+            default: null
+          addendum_coefficient:
+            type: number
+            unit: "1"
+            exclusiveMinimum: 0
+            description: Addendum coefficient h_a.
+            default: 1.0
+  operating_point:
+    type: object
+    unit: "-"
+    description: One member speed (exactly one key).
+    additionalProperties: false
+    minProperties: 1
+    maxProperties: 1
+    properties:
+      sun_speed_hz: {$ref: "#/$defs/speed"}
+      carrier_speed_hz: {$ref: "#/$defs/speed"}
+      ring_speed_hz: {$ref: "#/$defs/speed"}
+properties:
+  gearsets:
+    type: object
+    unit: "-"
+    description: Gear sets by name; stages refer to them by that name.
+    default: {}
+    additionalProperties: {$ref: "#/$defs/gearset"}
+  kinematics:
+    type: object
+    unit: "-"
+    description: Stage `kinematics` -> results/verification/kinematics.nc.
+    additionalProperties: false
+    default: {}
+    properties:
+      gearsets:
+        type: array
+        unit: "-"
+        items: {type: string}
+        minItems: 1
+        description: Gear sets to analyse (names under `gearsets`).
+        default: [thesis_simulation, thesis_rig]
+      operating_points:
+        type: object
+        unit: "-"
+        description: Speed of each analysed gear set, by name.
+        additionalProperties: {$ref: "#/$defs/operating_point"}
+        default:
+          thesis_simulation: {sun_speed_hz: 6.0}
+          thesis_rig: {carrier_speed_hz: 6.0012}
+      consistency_rtol:
+        type: number
+        unit: "1"
+        exclusiveMinimum: 0
+        maximum: 1
+        description: Relative difference under which a printed thesis constant counts as consistent.
+        default: 0.01
+  modal_table:
+    type: object
+    unit: "-"
+    description: Stage `modal-table` (Lin & Parker 1999) -> results/verification/modal_table.nc.
+    additionalProperties: false
+    default: {}
+    properties:
+      n_planets:
+        type: array
+        unit: "1"
+        items: {type: integer, minimum: 3}
+        minItems: 1
+        description: Numbers of planets to analyse; published reference values exist for 3, 4 and 5.
+        default: [3, 4, 5]
+      reference_rtol:
+        type: number
+        unit: "1"
+        exclusiveMinimum: 0
+        description: Relative tolerance against Lin & Parker's published frequencies.
+        default: 0.001
+      model:
+        type: object
+        unit: "-"
+        description: Parameters of the lumped model; the defaults are Lin & Parker's example (thesis Table 3.1, corrected).
+        additionalProperties: false
+        default: {}
+        properties:
+          mass_carrier_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 5.43, description: Carrier mass.}
+          mass_ring_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 2.35, description: Ring mass.}
+          mass_sun_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.4, description: Sun mass.}
+          mass_planet_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.66, description: Planet mass.}
+          inertia_carrier_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 6.29, description: Carrier I/r^2.}
+          inertia_ring_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 3.0, description: Ring I/r^2.}
+          inertia_sun_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.39, description: Sun I/r^2.}
+          inertia_planet_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.61, description: Planet I/r^2.}
+          mesh_stiffness_sun_n_m:
+            {type: number, unit: N/m, exclusiveMinimum: 0, default: 5.0e+8, description: Sun-planet mesh stiffness.}
+          mesh_stiffness_ring_n_m:
+            {type: number, unit: N/m, exclusiveMinimum: 0, default: 5.0e+8, description: Ring-planet mesh stiffness.}
+          bearing_stiffness_carrier_n_m:
+            {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Carrier bearing stiffness.}
+          bearing_stiffness_ring_n_m:
+            {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Ring support stiffness.}
+          bearing_stiffness_sun_n_m:
+            {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Sun bearing stiffness.}
+          bearing_stiffness_planet_n_m:
+            {type: number, unit: N/m, exclusiveMinimum: 0, default: 1.0e+8, description: Planet bearing stiffness.}
+          torsional_stiffness_carrier_n_m:
+            {type: number, unit: N/m, minimum: 0, default: 0.0, description: Carrier torsional support on u = r theta.}
+          torsional_stiffness_ring_n_m:
+            {type: number, unit: N/m, minimum: 0, default: 1.0e+9, description: Ring torsional support on u = r theta.}
+          torsional_stiffness_sun_n_m:
+            {type: number, unit: N/m, minimum: 0, default: 0.0, description: Sun torsional support on u = r theta.}
+          pressure_angle_sun_deg:
+            type: number
+            unit: deg
+            exclusiveMinimum: 0
+            exclusiveMaximum: 45
+            default: 24.6
+            description: Sun-planet pressure angle.
+          pressure_angle_ring_deg:
+            type: number
+            unit: deg
+            exclusiveMinimum: 0
+            exclusiveMaximum: 45
+            default: 24.6
+            description: Ring-planet pressure angle.
+  mesh_phasing:
+    type: object
+    unit: "-"
+    description: Stage `mesh-phasing` (Parker & Lin 2004) -> results/verification/mesh_phasing.nc.
+    additionalProperties: false
+    default: {}
+    properties:
+      gearsets:
+        type: array
+        unit: "-"
+        items: {type: string}
+        minItems: 1
+        description: Gear sets to analyse (names under `gearsets`).
+        default: [thesis_simulation, thesis_rig]
+      base_pitch:
+        type: string
+        unit: "-"
+        enum: [planet, sun, ring]
+        description: >-
+          Base pitch used in eqs 3.68-3.70. `planet` is consistent with the construction; `sun`
+          reproduces the thesis's |gamma_rs| = 0.2811 (docs/ERRATA.md E-MP-2).
+        default: planet
+  figures:
+    type: object
+    unit: "-"
+    description: Figure output.
+    additionalProperties: false
+    default: {}
+    properties:
+      dpi: {type: integer, unit: "1/inch", minimum: 30, maximum: 600, default: 120, description: Raster resolution.}
+      format: {type: string, unit: "-", enum: [png, svg, pdf], default: png, description: File format.}
