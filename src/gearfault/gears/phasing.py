@@ -60,7 +60,9 @@ TABLE_3_4_PLANET_ROTATION: dict[tuple[str, str, str], str] = {
 
 
 def dec(x: float) -> float:
-    """Decimal part keeping the sign, ``x - trunc(x)``, in (-1, 1)."""
+    """Decimal part keeping the sign, ``x - trunc(x)``, in (-1, 1); NaN stays NaN."""
+    if math.isnan(x):
+        return x
     return x - math.trunc(x)
 
 
@@ -235,7 +237,9 @@ def mesh_phasing(
     if variant == "thesis":
         gamma_rs = -magnitude
     else:
-        gamma_rs = magnitude if q3_before_p2 else -magnitude
+        # Q3 before P2 -> positive (the thesis's own rule); = (B2P2 - B2Q3)/p in both cases. The decimal
+        # part covers a B2P2 longer than one base pitch, which eq 3.70 does not foresee.
+        gamma_rs = dec(magnitude if q3_before_p2 else -magnitude)
     per_planet = tuple(dec(gamma_rs - sgn * (zs + zr) * p / (2 * math.pi)) + 0.0 for p in psi)
     rn_hat = tuple(dec(grn + gamma_rs) + 0.0 for grn in gamma_rn)
     return MeshPhasingResult(

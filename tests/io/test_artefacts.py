@@ -1,0 +1,104 @@
+"""Artefact I/O: CF attributes, provenance, byte reproducibility, atomic writes, refusal of bad files."""
+
+import hashlib
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from gearfault.core.errors import ArtefactError
+from gearfault.io.artefacts import config_sha256, read_artefact, write_artefact
+
+
+def _ds():
+    t = np.arange(5000) / 1000.0
+    return xr.Dataset(
+        {"x": ("time", np.sin(t), {"units": "m s-2"}), "flag": ("time", (t > 1).astype(np.int8), {"units": "1"})},
+        coords={"time": ("time", t, {"units": "s"})},
+    )
+
+
+def test_roundtrip_and_attributes(tmp_path):
+    cfg = {"b": 2, "a": [1, 2]}
+    p = write_artefact(_ds(), tmp_path / "a.nc", schema="test/1", config=cfg, title="t")
+    ds = read_artefact(p, schema="test/1")
+    assert ds.attrs["Conventions"] == "CF-1.11"
+    assert json.loads(ds.attrs["config_json"]) == cfg
+    assert ds.attrs["config_sha256"] == config_sha256(cfg)
+    assert ds.attrs["config_sha256"] == hashlib.sha256(b'{"a":[1,2],"b":2}').hexdigest()
+    versions = json.loads(ds.attrs["software_versions"])
+    assert {"numpy", "xarray", "gearfault"} <= set(versions)
+    assert ds.attrs["git_commit"]
+    assert ds["x"].attrs["units"] == "m s-2"
+    xr.testing.assert_identical(ds[["x"]].drop_attrs(), _ds()[["x"]].drop_attrs())
+
+
+@pytest.mark.golden
+def test_byte_identical(tmp_path):
+    """No wall-clock timestamps: equal inputs give byte-identical files."""
+    a = write_artefact(_ds(), tmp_path / "a.nc", schema="test/1", config={"k": 1}, title="t")
+    b = write_artefact(_ds(), tmp_path / "b.nc", schema="test/1", config={"k": 1}, title="t")
+    assert a.read_bytes() == b.read_bytes()
+
+
+def test_units_required(tmp_path):
+    ds = _ds()
+    ds["y"] = ("time", np.zeros(5000))
+    with pytest.raises(ArtefactError, match="without a 'units' attribute: y"):
+        write_artefact(ds, tmp_path / "a.nc", schema="test/1", config={}, title="t")
+    assert not list(tmp_path.iterdir())
+
+
+def test_failed_write_leaves_nothing(tmp_path, monkeypatch):
+    target = tmp_path / "a.nc"
+    target.write_bytes(b"old complete artefact")
+
+    def boom(self, path, **kw):
+        with open(path, "wb") as fh:
+            fh.write(b"partial")
+        raise KeyboardInterrupt  # as if the job were killed mid-write
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", boom)
+    with pytest.raises(KeyboardInterrupt):
+        write_artefact(_ds(), target, schema="test/1", config={}, title="t")
+    assert target.read_bytes() == b"old complete artefact"
+    assert [p.name for p in tmp_path.iterdir()] == ["a.nc"]
+
+
+@pytest.mark.badinput
+def test_missing_file(tmp_path):
+    with pytest.raises(ArtefactError, match=r"nope\.nc: artefact not found"):
+        read_artefact(tmp_path / "nope.nc")
+
+
+@pytest.mark.badinput
+def test_corrupt_file(tmp_path):
+    p = write_artefact(_ds(), tmp_path / "a.nc", schema="test/1", config={}, title="t")
+    data = p.read_bytes()
+    p.write_bytes(data[: len(data) // 3])
+    with pytest.raises(ArtefactError, match=r"a\.nc: not a readable netCDF file"):
+        read_artefact(p)
+
+
+@pytest.mark.badinput
+def test_not_netcdf(tmp_path):
+    p = tmp_path / "x.nc"
+    p.write_text("hello")
+    with pytest.raises(ArtefactError, match="not a readable netCDF file"):
+        read_artefact(p)
+
+
+@pytest.mark.badinput
+def test_foreign_netcdf(tmp_path):
+    p = tmp_path / "foreign.nc"
+    _ds().to_netcdf(p)
+    with pytest.raises(ArtefactError, match="not a gearfault artefact"):
+        read_artefact(p)
+
+
+@pytest.mark.badinput
+def test_wrong_schema(tmp_path):
+    p = write_artefact(_ds(), tmp_path / "a.nc", schema="test/1", config={}, title="t")
+    with pytest.raises(ArtefactError, match="schema 'test/1', expected 'other/2'"):
+        read_artefact(p, schema="other/2")

@@ -1,0 +1,62 @@
+"""badinput: the command line prints one-line errors (exit 2) and no traceback unless --debug."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from gearfault.cli import main
+
+pytestmark = pytest.mark.badinput
+
+
+def _run(*args):
+    return subprocess.run([sys.executable, "-m", "gearfault", *args], capture_output=True, text=True, timeout=120)
+
+
+def test_bad_params_one_line(tmp_path):
+    params = {"gearsets": {}, "modal_table": {"model": {"mass_sun_kg": -1.0}}}
+    r = _run("modal-table", "--params", json.dumps(params), "--out", str(tmp_path / "m.nc"))
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert "modal_table.model.mass_sun_kg" in lines[0] and "-1.0" in lines[0] and "must be > 0" in lines[0]
+    assert "Traceback" not in r.stderr
+    assert not (tmp_path / "m.nc").exists()
+
+
+def test_debug_shows_traceback(tmp_path):
+    params = {"gearsets": {}, "modal_table": {"n_planets": [2]}}
+    r = _run("--debug", "modal-table", "--params", json.dumps(params), "--out", str(tmp_path / "m.nc"))
+    assert r.returncode != 0
+    assert "Traceback" in r.stderr
+
+
+def test_invalid_json(capsys, tmp_path):
+    assert main(["kinematics", "--params", "{not json", "--out", str(tmp_path / "k.nc")]) == 2
+    err = capsys.readouterr().err
+    assert "--params is not valid JSON" in err
+
+
+def test_missing_artefact(capsys, tmp_path):
+    rc = main(
+        [
+            "figure-modes",
+            "--input",
+            str(tmp_path / "none.nc"),
+            "--n-planets",
+            "3",
+            "--out",
+            str(tmp_path / "f.png"),
+            "--params",
+            "{}",
+        ]
+    )
+    assert rc == 2
+    assert "none.nc: artefact not found" in capsys.readouterr().err
+
+
+def test_validate_config(capsys, repo):
+    assert main(["validate-config", str(repo / "config/config.yaml"), str(repo / ".test/config/config.yaml")]) == 0
+    assert "valid" in capsys.readouterr().out

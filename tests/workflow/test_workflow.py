@@ -1,0 +1,114 @@
+"""workflow: snakemake --lint, a dry run, a real run of the CI config, no-op rerun and selective reruns.
+
+The DAG runs in a temporary working directory with the repository's Snakefile
+and `.test/config/config.yaml` merged over the default config.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from gearfault.io.artefacts import read_artefact
+
+pytestmark = pytest.mark.workflow
+REPO = Path(__file__).resolve().parents[2]
+CI_CONFIG = REPO / ".test" / "config" / "config.yaml"
+
+
+def snakemake(workdir: Path, *args: str, configfiles: tuple[Path, ...] = ()) -> subprocess.CompletedProcess:
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(REPO / "Snakefile"),
+        "--directory",
+        str(workdir),
+        "--cores",
+        "2",
+        "--configfile",
+        str(CI_CONFIG),
+        *map(str, configfiles),
+        *args,
+    ]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+
+
+def planned_rules(result: subprocess.CompletedProcess) -> set[str]:
+    return set(re.findall(r"^(?:local)?rule (\w+):", result.stdout + result.stderr, flags=re.M))
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory) -> Path:
+    wd = tmp_path_factory.mktemp("dag")
+    r = snakemake(wd)
+    assert r.returncode == 0, r.stderr[-3000:]
+    return wd
+
+
+def test_lint_only_flags_missing_conda_envs(tmp_path):
+    """The only lint is the request for a conda env per rule: gearfault deploys with its pinned venv
+    (constraints.txt) instead, which `make` builds. Any other lint fails this test."""
+    r = snakemake(tmp_path, "--lint")
+    text = r.stdout + r.stderr
+    lints = set(re.findall(r"^\s+\* (.+?):\s*$", text, flags=re.M))
+    assert lints <= {"Specify a conda environment or container for each rule."}, lints
+
+
+def test_dry_run_plans_every_stage(tmp_path):
+    r = snakemake(tmp_path, "-n")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert planned_rules(r) == {"kinematics", "modal_table", "mesh_phasing", "figure_modes", "all"}
+
+
+def test_run_writes_checked_artefacts(workdir):
+    kin = read_artefact(workdir / "results/verification/kinematics.nc", schema="gearfault.verification.kinematics/1")
+    fm = dict(zip(kin["gearset"].values, kin["mesh_frequency_hz"].values, strict=True))
+    assert fm["thesis_simulation"] == pytest.approx(131.25)
+    assert fm["thesis_rig"] == pytest.approx(438.0876, abs=1e-3)
+    assert int(kin.attrs["n_inconsistent_printed"]) == 8
+    modal = read_artefact(workdir / "results/verification/modal_table.nc")
+    assert list(modal["n_planets"].values) == [3, 4]  # the CI config
+    assert modal.attrs["reference_check_passed"] == 1
+    assert float(modal.attrs["max_relative_error"]) < 1e-3
+    ph = read_artefact(workdir / "results/verification/mesh_phasing.nc")
+    sim = ph.sel(gearset="thesis_simulation")
+    assert float(sim["gamma_rs"]) == pytest.approx(0.3264, abs=1e-4)
+    assert float(sim["gamma_rs_thesis_variant"]) == pytest.approx(-0.2811, abs=1e-4)
+    assert float(ph.attrs["thesis_printed_gamma_rs"]) == -0.2811
+    assert "E-MP-2" in ph.attrs["errata"]
+    for n in (3, 4):
+        png = workdir / f"results/figures/ch3/modes_N{n}.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (workdir / "logs/verification/kinematics.log").exists()
+    assert not list((workdir / "results").rglob("*.tmp"))
+
+
+def test_second_run_is_a_no_op(workdir):
+    r = snakemake(workdir, "-n")
+    assert r.returncode == 0
+    assert "Nothing to be done" in r.stdout + r.stderr
+
+
+def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
+    over = tmp_path / "over.yaml"
+    over.write_text("modal_table:\n  model:\n    mesh_stiffness_sun_n_m: 4.0e+8\n")
+    r = snakemake(workdir, "-n", configfiles=(over,))
+    assert planned_rules(r) == {"modal_table", "figure_modes", "all"}
+    over.write_text("gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n")
+    r = snakemake(workdir, "-n", configfiles=(over,))
+    assert planned_rules(r) == {"kinematics", "mesh_phasing", "all"}
+
+
+def test_bad_config_is_one_clear_error(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("gearsets:\n  thesis_rig:\n    n_planets: 2\n")
+    r = snakemake(tmp_path, "-n", configfiles=(bad,))
+    assert r.returncode != 0
+    assert "config key 'gearsets.thesis_rig.n_planets' = 2: must be >= 3" in r.stdout + r.stderr
+    assert "Traceback" not in r.stdout + r.stderr
