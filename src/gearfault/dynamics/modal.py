@@ -131,8 +131,8 @@ def modal_analysis(model: LinearModel, *, rtol_multiplicity: float = 1e-6) -> Mo
     --------
     >>> from gearfault.dynamics.lin_parker import lin_parker_1999_example
     >>> res = modal_analysis(lin_parker_1999_example(3))
-    >>> [round(f, 1) for f in res.of_type("rotational")]
-    [0.0, 1475.8, 1930.3, 2658.3, 7462.8, 11775.3]
+    >>> [round(float(f), 2) for f in res.of_type("rotational")]
+    [0.0, 1475.75, 1930.35, 2658.32, 7462.8, 11775.27]
     """
     m = np.asarray(model.mass_matrix(), dtype=float)
     k = np.asarray(model.stiffness_matrix(), dtype=float)
