@@ -79,3 +79,50 @@ mesh_phasing:
 figures:
   dpi: 120
   format: png
+
+spur:                          # 6-DOF spur pair of Parey et al. (2006), thesis section 3.2.1 / Table 3.3
+  cases: [healthy, pitted, cracked]
+  duration_s: 0.42             # 7 pinion revolutions at 1000 rpm
+  discard_s: 0.06              # the first revolution is dropped
+  time_step_s: 1.0e-6          # RK4; shortest natural period 0.32 ms
+  output_every: 10             # 100 kHz output
+  n_harmonics_table: 5
+  convergence_steps_s: [4.0e-6, 2.0e-6, 1.0e-6, 5.0e-7]
+  pair:
+    n_teeth_pinion: 20
+    n_teeth_gear: 21
+    module_m: 0.01
+    pressure_angle_deg: 20.0
+    face_width_m: 0.015        # pinion 15 mm, gear 30 mm: 15 mm in contact
+    addendum_coefficient: 1.0
+    dedendum_coefficient: 1.4
+    youngs_modulus_pa: 2.06e+11
+    poisson_ratio: 0.3
+  model:
+    mass_pinion_kg: 3.67       # Table 3.3 prints the weight 36 N (E-DY-9)
+    mass_gear_kg: 8.15         # 80 N
+    inertia_motor_kg_m2: 0.1   # not in the thesis: assumed
+    inertia_load_kg_m2: 0.1    # not in the thesis: assumed
+    shaft_stiffness_pinion_n_m_rad: 1917.0
+    shaft_stiffness_gear_n_m_rad: 3383.0
+    shaft_damping_pinion_n_m_s_rad: 0.268881
+    shaft_damping_gear_n_m_s_rad: 0.357188
+    bearing_stiffness_pinion_n_m: 1.0e+8
+    bearing_stiffness_gear_n_m: 1.0e+9
+    bearing_damping_pinion_n_s_m: 8740.15
+    bearing_damping_gear_n_s_m: 8740.15
+    mesh_damping_ratio: 0.07   # assumed
+    drive_torque_n_m: 200.0
+    pinion_speed_hz: 16.666666666666668   # 1000 rpm
+    backlash_m: 1.0e-4         # assumed
+    gear_error_m: 2.0e-6       # assumed gear error at the mesh frequency
+  pitting:                     # pit on pinion tooth 0 (assumed dimensions)
+    radius_m: 0.104
+    length_m: 0.001
+    width_m: 0.005
+    height_m: 5.0e-6
+    damping_ratio: 0.1
+  crack:
+    depth_ratio: 0.3
+  stiffness_profile_shifts: [0.3, 0.0, -0.3]
+  crack_depth_ratios: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]

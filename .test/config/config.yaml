@@ -5,3 +5,9 @@ modal_table:
   n_planets: [3, 4]
 figures:
   dpi: 60
+spur:
+  duration_s: 0.12
+  discard_s: 0.06
+  time_step_s: 2.0e-6
+  output_every: 5
+  convergence_steps_s: [4.0e-6, 2.0e-6, 1.0e-6]

@@ -61,6 +61,32 @@ def _cmd_figure_modes(args: argparse.Namespace) -> None:
     run_figure_modes(args.input, args.n_planets, args.out, _params(args))
 
 
+def _cmd_spur(args: argparse.Namespace) -> None:
+    from gearfault import stages
+
+    params = _params(args)
+    if args.what == "stiffness":
+        stages.run_spur_stiffness(params, args.out)
+    elif args.what == "case":
+        stages.run_spur_case(params, args.case, args.out)
+    elif args.what == "convergence":
+        stages.run_spur_convergence(params, args.out)
+    else:
+        stages.run_spur_comparison(params, args.inputs, args.out, args.markdown)
+
+
+def _cmd_figure_spur(args: argparse.Namespace) -> None:
+    from gearfault.stages import figures
+
+    params = _params(args)
+    if args.what == "stiffness":
+        figures.run_figure_spur_stiffness(args.inputs[0], args.out, params)
+    elif args.what == "case":
+        figures.run_figure_spur_case(args.inputs[0], args.out, params)
+    else:
+        figures.run_figure_spur_comparison(args.inputs, args.out, params)
+
+
 def _cmd_validate(args: argparse.Namespace) -> None:
     from gearfault.io.config import load_yaml, validate_config
 
@@ -108,6 +134,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--input", required=True, help="modal_table.nc")
     p.add_argument("--n-planets", type=int, required=True, help="which model to draw")
     p.add_argument("--out", required=True, help="output image (.png, .svg or .pdf)")
+    p = _stage_parser(
+        sub, "spur", "6-DOF spur pair (Parey et al. 2006): stiffness, cases, convergence, comparison", _cmd_spur
+    )
+    p.add_argument("what", choices=["stiffness", "case", "convergence", "comparison"])
+    p.add_argument("--case", choices=["healthy", "pitted", "cracked"], help="for 'case'")
+    p.add_argument("--inputs", nargs="*", default=[], help="case artefacts, for 'comparison'")
+    p.add_argument("--markdown", help="markdown table, for 'comparison'")
+    p.add_argument("--out", required=True, help="output .nc")
+    p = _stage_parser(sub, "figure-spur", "spur-pair figures from artefacts", _cmd_figure_spur)
+    p.add_argument("what", choices=["stiffness", "case", "comparison"])
+    p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--out", required=True)
     p = sub.add_parser("validate-config", help="check config files (merged left to right) against the schema")
     p.add_argument("configfile", nargs="+")
     p.set_defaults(func=_cmd_validate)

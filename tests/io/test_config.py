@@ -102,6 +102,16 @@ def _set(cfg, path, value):
         ("kinematics.gearsets", ["thesis_rig", "other"], r"'kinematics\.gearsets' names 'other'"),
         ("kinematics.operating_points.thesis_rig", {"sun_speed_hz": 1, "carrier_speed_hz": 1}, r"exactly one of"),
         ("mesh_phasing.base_pitch", "carrier", r"base_pitch' = 'carrier': must be one of"),
+        (
+            "spur.crack.depth_ratio",
+            0.8,
+            r"'spur\.crack\.depth_ratio': crack depth_ratio = 0\.8: must lie in \[0, 0\.8\)",
+        ),
+        ("spur.pitting.width_m", 0.02, r"'spur\.pitting': pitting width_m = 20\.000 mm is larger than the tooth"),
+        ("spur.model.backlash_m", -1e-5, r"'spur\.model': backlash_m = -1e-05: must be >= 0"),
+        ("spur.pair.addendum_coefficient", 0.5, r"'spur\.pair': contact ratio = 0\.\d+: must be >= 1"),
+        ("spur.time_step_s", 0.0, r"'spur\.time_step_s' = 0\.0 s: must be > 0 s"),
+        ("spur.cases", ["broken"], r"'spur\.cases\.0' = 'broken': must be one of"),
     ],
 )
 def test_bad_config_values(cfg, path, value, match):

@@ -63,7 +63,20 @@ def test_lint_only_flags_missing_conda_envs(tmp_path):
 def test_dry_run_plans_every_stage(tmp_path):
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
-    assert planned_rules(r) == {"kinematics", "modal_table", "mesh_phasing", "figure_modes", "all"}
+    assert planned_rules(r) == {
+        "kinematics",
+        "modal_table",
+        "mesh_phasing",
+        "figure_modes",
+        "spur_stiffness",
+        "spur_case",
+        "spur_convergence",
+        "spur_comparison",
+        "figure_spur_stiffness",
+        "figure_spur_case",
+        "figure_spur_comparison",
+        "all",
+    }
 
 
 def test_run_writes_checked_artefacts(workdir):
@@ -86,6 +99,16 @@ def test_run_writes_checked_artefacts(workdir):
         png = workdir / f"results/figures/ch3/modes_N{n}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (workdir / "logs/verification/kinematics.log").exists()
+    for case in ("healthy", "pitted", "cracked"):
+        ds = read_artefact(workdir / f"results/spur/{case}.nc", schema="gearfault.spur.case/1")
+        assert ds.attrs["case"] == case
+        assert float(ds.attrs["mesh_frequency_hz"]) == pytest.approx(1000 / 60 * 20)
+        assert "E-DY-9" in ds.attrs["errata"]
+        assert (workdir / f"results/figures/ch3/spur_{case}.png").exists()
+    comp = read_artefact(workdir / "results/spur/comparison.nc")
+    assert list(comp["case"].values) == ["healthy", "pitted", "cracked"]
+    assert float(comp["kurtosis"].sel(case="pitted")) > float(comp["kurtosis"].sel(case="healthy"))
+    assert "333.33 Hz" in (workdir / "results/spur/comparison.md").read_text()
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -103,6 +126,18 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
     over.write_text("gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n")
     r = snakemake(workdir, "-n", configfiles=(over,))
     assert planned_rules(r) == {"kinematics", "mesh_phasing", "all"}
+    over.write_text("spur:\n  crack:\n    depth_ratio: 0.4\n")
+    r = snakemake(workdir, "-n", configfiles=(over,))
+    assert planned_rules(r) == {
+        "spur_stiffness",
+        "spur_case",
+        "spur_convergence",
+        "spur_comparison",
+        "figure_spur_stiffness",
+        "figure_spur_case",
+        "figure_spur_comparison",
+        "all",
+    }
 
 
 def test_bad_config_is_one_clear_error(tmp_path):

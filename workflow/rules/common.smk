@@ -20,6 +20,8 @@ FIG_EXT = CFG["figures"]["format"]
 def stage_params(stage, *, gearsets=True):
     """The config a stage depends on, as canonical JSON (Snakemake reruns the stage when it changes)."""
     part = {stage: CFG[stage]}
+    if not gearsets:
+        part["gearsets"] = {}
     if gearsets:
         part["gearsets"] = {name: CFG["gearsets"][name] for name in CFG[stage]["gearsets"]}
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
@@ -38,4 +40,15 @@ def all_targets():
     targets += expand(
         "results/figures/ch3/modes_N{n}.{ext}", n=CFG["modal_table"]["n_planets"], ext=FIG_EXT
     )
+    spur_cases = CFG["spur"]["cases"]
+    targets += expand("results/spur/{case}.nc", case=spur_cases)
+    targets += [
+        "results/spur/mesh_stiffness.nc",
+        "results/spur/convergence.nc",
+        "results/spur/comparison.nc",
+        "results/spur/comparison.md",
+        f"results/figures/ch3/spur_mesh_stiffness.{FIG_EXT}",
+        f"results/figures/ch3/spur_comparison.{FIG_EXT}",
+    ]
+    targets += expand("results/figures/ch3/spur_{case}.{ext}", case=spur_cases, ext=FIG_EXT)
     return targets

@@ -19,3 +19,49 @@ rule figure_modes:
     shell:
         "gearfault figure-modes --input {input:q} --n-planets {wildcards.n} --out {output:q}"
         " --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_spur_stiffness:
+    input:
+        "results/spur/mesh_stiffness.nc",
+    output:
+        "results/figures/ch3/spur_mesh_stiffness.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/spur_mesh_stiffness_{ext}.log",
+    shell:
+        "gearfault figure-spur stiffness --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_spur_case:
+    input:
+        "results/spur/{case}.nc",
+    output:
+        "results/figures/ch3/spur_{case}.{ext}",
+    wildcard_constraints:
+        case="healthy|pitted|cracked",
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/spur_{case}_{ext}.log",
+    shell:
+        "gearfault figure-spur case --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_spur_comparison:
+    input:
+        expand("results/spur/{case}.nc", case=CFG["spur"]["cases"]),
+    output:
+        "results/figures/ch3/spur_comparison.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/spur_comparison_{ext}.log",
+    shell:
+        "gearfault figure-spur comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"

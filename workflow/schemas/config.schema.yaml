@@ -282,6 +282,145 @@ properties:
           Base pitch used in eqs 3.68-3.70. `planet` is consistent with the construction; `sun`
           reproduces the thesis's |gamma_rs| = 0.2811 (docs/ERRATA.md E-MP-2).
         default: planet
+  spur:
+    type: object
+    unit: "-"
+    description: Stage `spur` (Parey et al. 2006 comparison) -> results/spur/{healthy,pitted,cracked}.nc.
+    additionalProperties: false
+    default: {}
+    properties:
+      cases:
+        type: array
+        unit: "-"
+        items: {type: string, enum: [healthy, pitted, cracked]}
+        minItems: 1
+        description: Cases to simulate.
+        default: [healthy, pitted, cracked]
+      duration_s: {type: number, unit: s, exclusiveMinimum: 0, default: 0.42, description: Simulated time.}
+      discard_s:
+        type: number
+        unit: s
+        minimum: 0
+        default: 0.06
+        description: Initial time dropped from the analysis window (start-up transient).
+      time_step_s:
+        type: number
+        unit: s
+        exclusiveMinimum: 0
+        default: 1.0e-6
+        description: Fixed RK4 integration step.
+      output_every:
+        type: integer
+        unit: "1"
+        minimum: 1
+        default: 10
+        description: Store every n-th step (output rate 1/(n h)).
+      n_harmonics_table:
+        type: integer
+        unit: "1"
+        minimum: 1
+        maximum: 15
+        default: 5
+        description: Mesh harmonics listed in the comparison table.
+      convergence_steps_s:
+        type: array
+        unit: s
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 3
+        default: [4.0e-6, 2.0e-6, 1.0e-6, 5.0e-7]
+        description: Steps of the step-refinement study (healthy case, 0.03 s).
+      pair:
+        type: object
+        unit: "-"
+        description: Gear geometry (thesis Table 3.3).
+        additionalProperties: false
+        default: {}
+        properties:
+          n_teeth_pinion: {type: integer, unit: "1", minimum: 6, default: 20, description: Pinion teeth.}
+          n_teeth_gear: {type: integer, unit: "1", minimum: 6, default: 21, description: Gear teeth.}
+          module_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.01, description: Module.}
+          pressure_angle_deg:
+            {type: number, unit: deg, exclusiveMinimum: 0, exclusiveMaximum: 45, default: 20.0, description: Pressure angle.}
+          face_width_m:
+            {type: number, unit: m, exclusiveMinimum: 0, default: 0.015, description: Face width in contact (narrower gear).}
+          addendum_coefficient: {type: number, unit: "1", exclusiveMinimum: 0, default: 1.0, description: Addendum h_a.}
+          dedendum_coefficient: {type: number, unit: "1", exclusiveMinimum: 0, default: 1.4, description: Dedendum h_f.}
+          youngs_modulus_pa: {type: number, unit: Pa, exclusiveMinimum: 0, default: 2.06e+11, description: Young's modulus.}
+          poisson_ratio:
+            {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 0.5, default: 0.3, description: Poisson's ratio.}
+      model:
+        type: object
+        unit: "-"
+        description: Dynamic parameters (Table 3.3; masses corrected from weights, E-DY-9).
+        additionalProperties: false
+        default: {}
+        properties:
+          mass_pinion_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 3.67, description: Pinion mass (36 N weight).}
+          mass_gear_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 8.15, description: Gear mass (80 N weight).}
+          inertia_motor_kg_m2:
+            {type: number, unit: kg m2, exclusiveMinimum: 0, default: 0.1, description: Prime-mover inertia (assumed; not in the thesis).}
+          inertia_load_kg_m2:
+            {type: number, unit: kg m2, exclusiveMinimum: 0, default: 0.1, description: Load inertia (assumed; not in the thesis).}
+          shaft_stiffness_pinion_n_m_rad:
+            {type: number, unit: N m/rad, exclusiveMinimum: 0, default: 1917.0, description: Pinion shaft torsional stiffness.}
+          shaft_stiffness_gear_n_m_rad:
+            {type: number, unit: N m/rad, exclusiveMinimum: 0, default: 3383.0, description: Gear shaft torsional stiffness.}
+          shaft_damping_pinion_n_m_s_rad:
+            {type: number, unit: N m s/rad, minimum: 0, default: 0.268881, description: Pinion shaft damping.}
+          shaft_damping_gear_n_m_s_rad:
+            {type: number, unit: N m s/rad, minimum: 0, default: 0.357188, description: Gear shaft damping.}
+          bearing_stiffness_pinion_n_m:
+            {type: number, unit: N/m, exclusiveMinimum: 0, default: 1.0e+8, description: Pinion bearing stiffness.}
+          bearing_stiffness_gear_n_m:
+            {type: number, unit: N/m, exclusiveMinimum: 0, default: 1.0e+9, description: Gear bearing stiffness.}
+          bearing_damping_pinion_n_s_m:
+            {type: number, unit: N s/m, minimum: 0, default: 8740.15, description: Pinion bearing damping.}
+          bearing_damping_gear_n_s_m:
+            {type: number, unit: N s/m, minimum: 0, default: 8740.15, description: Gear bearing damping.}
+          mesh_damping_ratio:
+            {type: number, unit: "1", minimum: 0, default: 0.07, description: "zeta of c_m = 2 zeta sqrt(k_m m_e) (assumed)."}
+          drive_torque_n_m: {type: number, unit: N m, minimum: 0, default: 200.0, description: Drive torque.}
+          pinion_speed_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 16.666666666666668, description: Pinion speed (1000 rpm).}
+          backlash_m: {type: number, unit: m, default: 1.0e-4, description: Backlash along the line of action (>= 0; assumed).}
+          gear_error_m:
+            {type: number, unit: m, minimum: 0, default: 2.0e-6, description: Amplitude of the gear (transmission) error at the mesh frequency (assumed).}
+      pitting:
+        type: object
+        unit: "-"
+        description: Pit on pinion tooth 0 (case `pitted`); pulse of eq 3.43 (parameters assumed).
+        additionalProperties: false
+        default: {}
+        properties:
+          radius_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.104, description: Radius of the pit on the pinion.}
+          length_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.001, description: Pit length b along the profile.}
+          width_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.005, description: Pit width f along the face.}
+          height_m: {type: number, unit: m, exclusiveMinimum: 0, default: 5.0e-6, description: Pulse height k.}
+          damping_ratio:
+            {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: Pulse damping ratio.}
+      crack:
+        type: object
+        unit: "-"
+        description: Root crack on pinion tooth 0 (case `cracked`).
+        additionalProperties: false
+        default: {}
+        properties:
+          depth_ratio:
+            type: number
+            unit: "1"
+            default: 0.3
+            description: Crack depth over tooth thickness a/h, in [0, 0.8).
+      stiffness_profile_shifts:
+        type: array
+        unit: "1"
+        items: {type: number}
+        default: [0.3, 0.0, -0.3]
+        description: Profile shifts X_1 = -X_2 for the mesh-stiffness figures (thesis Figs 3.15-3.17).
+      crack_depth_ratios:
+        type: array
+        unit: "1"
+        items: {type: number}
+        default: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]
+        description: Crack depths of the stiffness-against-depth study.
   figures:
     type: object
     unit: "-"

@@ -21,6 +21,13 @@ ERRATA: dict[str, str] = {
     "E-MP-5": "28/36/100 with 3 equally spaced planets violates the assembly condition ((Z_s+Z_r)/N = 128/3), "
     "so gamma_rs differs per planet and 'gamma_rn = gamma_sn' does not hold.",
     "E-MP-6": "Eqs 3.71/3.72 print psi_n = pi/p, n = 0..3; Table 3.6 uses psi_n = 2 pi (n-1)/N, n = 1..N.",
+    "E-DY-5": "Eq 3.14 lacks the shaft term +k_t2 (theta_2 - theta_L); it is included.",
+    "E-DY-6": "Eqs 3.19/3.20 shift rows 3-4 of K and C one column left (non-symmetric); symmetric matrices are used.",
+    "E-DY-7": "Eq '30.23' (K_d) has -c_m r2 r1 in row 3; the correct entry is -c_m r2^2.",
+    "E-DY-8": "Eq 3.44 writes +y2 - y1, opposite to the mesh deflection of eqs 3.13-3.17; one sign is used throughout.",
+    "E-DY-9": "Table 3.3 'mass 36 N / 80 N' are weights: m = 3.67 / 8.15 kg.",
+    "E-DY-10": "Eqs 3.39/3.40: the contact time is t_mesh = CR T (not CR theta) and the angular pitch is 2 pi/z (not z/m).",
+    "E-DY-12": "Eq 3.48 K_theta/d^2 cos(alpha): the crack compliance is d^2 cos^2(alpha)/K_theta.",
     "E-K-1": "Section 3.2.2.7: mesh frequency 600 Hz at a 360 rpm sun; 28/36/100 with a fixed ring gives "
     "131.25 Hz (600 = Z_r f_sun).",
     "E-K-2": "Table 4.2: sun 23.33 Hz and planet 17 Hz are inconsistent with carrier 6 Hz / mesh 438.09 Hz "

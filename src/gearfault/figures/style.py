@@ -21,6 +21,7 @@ RC = {
     "savefig.bbox": "tight",
     "svg.hashsalt": "gearfault",  # deterministic SVG ids
     "pdf.compression": 6,
+    "figure.constrained_layout.use": True,
 }
 
 

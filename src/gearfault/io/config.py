@@ -183,6 +183,17 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
     for name in kin.get("gearsets", []):
         if name not in kin.get("operating_points", {}):
             raise ConfigError(f"{source}: config key 'kinematics.operating_points' has no speed for gear set {name!r}")
+    if "spur" in given:
+        for case in cfg["spur"]["cases"]:
+            model = spur_model_from_config(cfg["spur"], case, source=source)
+            if cfg["spur"]["discard_s"] >= cfg["spur"]["duration_s"]:
+                raise ConfigError(
+                    f"{source}: config key 'spur.discard_s' = {cfg['spur']['discard_s']}: must be shorter than "
+                    f"spur.duration_s = {cfg['spur']['duration_s']}"
+                )
+        for x in cfg["spur"]["stiffness_profile_shifts"]:
+            spur_pair_from_config(cfg["spur"]["pair"], profile_shift=x, source=source)
+        del model
     if "modal_table" in given:
         for n in cfg["modal_table"]["n_planets"]:
             lin_parker_from_config(cfg["modal_table"]["model"], n_planets=n, source=source)
@@ -255,3 +266,44 @@ def lin_parker_from_config(model: Mapping[str, Any], *, n_planets: int, source: 
         raise ConfigError(f"{source}: config key 'modal_table.model': {exc}") from None
     except TypeError as exc:
         raise ConfigError(f"{source}: config key 'modal_table.model': {exc}") from None
+
+
+def spur_pair_from_config(pair: Mapping[str, Any], *, profile_shift: float = 0.0, source: str = "config") -> Any:
+    """Build a :class:`~gearfault.gears.spur_pair.SpurPair` from ``spur.pair`` (X_1 = -X_2 = profile_shift)."""
+    from gearfault.gears.spur_pair import SpurPair
+
+    params = {k: v for k, v in pair.items() if k != "pressure_angle_deg"}
+    try:
+        return SpurPair(
+            pressure_angle_rad=math.radians(pair["pressure_angle_deg"]),
+            profile_shift_pinion=profile_shift,
+            profile_shift_gear=-profile_shift,
+            **params,
+        )
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'spur.pair': {exc}") from None
+
+
+def spur_model_from_config(spur: Mapping[str, Any], case: str, *, source: str = "config") -> Any:
+    """Build the :class:`~gearfault.dynamics.spur.SpurModel` of one case (healthy, pitted, cracked)."""
+    from gearfault.dynamics.spur import SpurModel, SpurModelParams
+    from gearfault.gears.faults import ToothPitting
+    from gearfault.gears.mesh_stiffness import ToothCrack
+
+    pair = spur_pair_from_config(spur["pair"], source=source)
+    try:
+        params = SpurModelParams(**spur["model"])
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'spur.model': {exc}") from None
+    crack = pitting = None
+    try:
+        if case == "cracked":
+            crack = ToothCrack(depth_ratio=spur["crack"]["depth_ratio"])
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'spur.crack.depth_ratio': {exc}") from None
+    try:
+        if case == "pitted":
+            pitting = ToothPitting(**spur["pitting"])
+        return SpurModel(pair=pair, params=params, crack=crack, pitting=pitting)
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'spur.pitting': {exc}") from None

@@ -8,6 +8,7 @@ from typing import Any
 
 from gearfault.core.errors import InputError
 from gearfault.figures.modes import mode_shape_gallery
+from gearfault.figures.spur import comparison_figure, response_figure, stiffness_figure
 from gearfault.io.artefacts import read_artefact
 from gearfault.stages.verification import SCHEMA_MODAL
 
@@ -19,3 +20,25 @@ def run_figure_modes(modal_artefact: str | Path, n_planets: int, out: str | Path
     if n_planets not in available:
         raise InputError(f"n_planets = {n_planets}: {modal_artefact} holds models for N = {available}")
     return mode_shape_gallery(ds, n_planets, out, dpi=int(params.get("dpi", 120)))
+
+
+def run_figure_spur_stiffness(artefact: str | Path, out: str | Path, params: Mapping[str, Any]) -> Path:
+    """Mesh-stiffness figures (thesis Figs 3.15-3.17 and 3.23)."""
+    from gearfault.stages.spur import SCHEMA_STIFFNESS
+
+    return stiffness_figure(read_artefact(artefact, schema=SCHEMA_STIFFNESS), out, dpi=int(params.get("dpi", 120)))
+
+
+def run_figure_spur_case(artefact: str | Path, out: str | Path, params: Mapping[str, Any]) -> Path:
+    """Response figure of one spur case (thesis Figs 3.24-3.38)."""
+    from gearfault.stages.spur import SCHEMA_CASE
+
+    return response_figure(read_artefact(artefact, schema=SCHEMA_CASE), out, dpi=int(params.get("dpi", 120)))
+
+
+def run_figure_spur_comparison(artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
+    """Healthy-against-faulty figure of the spur cases."""
+    from gearfault.stages.spur import SCHEMA_CASE
+
+    cases = [read_artefact(a, schema=SCHEMA_CASE) for a in artefacts]
+    return comparison_figure(cases, out, dpi=int(params.get("dpi", 120)))

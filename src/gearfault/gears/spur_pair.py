@@ -1,0 +1,192 @@
+"""Involute geometry of an external spur-gear pair (pinion 1 drives gear 2).
+
+Lengths in metres, angles in radians. Profile shifts follow the usual
+convention: tip radius ``m (Z/2 + h_a + x)``, root radius ``m (Z/2 - h_f + x)``,
+operating pressure angle from ``inv a' = inv a + 2 tan a (x_1 + x_2)/(Z_1 + Z_2)``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from gearfault.core.errors import GeometryError
+from gearfault.core.validation import (
+    require_in_open_interval,
+    require_int,
+    require_positive,
+    require_real,
+)
+from gearfault.gears.geometry import base_thickness_from_pitch, inverse_involute, involute
+
+
+@dataclass(frozen=True, slots=True)
+class SpurPair:
+    """An external spur-gear pair.
+
+    Parameters
+    ----------
+    n_teeth_pinion, n_teeth_gear : int
+        Tooth counts Z_1 (driving) and Z_2 (>= 6).
+    module_m : float
+        Module (m).
+    pressure_angle_rad : float
+        Standard pressure angle (rad), in (0, 45 deg).
+    face_width_m : float
+        Effective face width in contact (m): the narrower of the two gears.
+    profile_shift_pinion, profile_shift_gear : float
+        Addendum-modification (profile-shift) coefficients X_1, X_2.
+    addendum_coefficient, dedendum_coefficient : float
+        h_a and h_f in modules (Table 3.3: 1.0 and 1.4).
+    youngs_modulus_pa : float
+        E (Pa); 206 GPa steel by default.
+    poisson_ratio : float
+        nu, in (0, 0.5).
+    """
+
+    n_teeth_pinion: int
+    n_teeth_gear: int
+    module_m: float
+    pressure_angle_rad: float
+    face_width_m: float
+    profile_shift_pinion: float = 0.0
+    profile_shift_gear: float = 0.0
+    addendum_coefficient: float = 1.0
+    dedendum_coefficient: float = 1.25
+    youngs_modulus_pa: float = 2.06e11
+    poisson_ratio: float = 0.3
+
+    def __post_init__(self) -> None:
+        for key in ("n_teeth_pinion", "n_teeth_gear"):
+            object.__setattr__(self, key, require_int(getattr(self, key), key, minimum=6))
+        for key in ("module_m", "face_width_m", "addendum_coefficient", "dedendum_coefficient", "youngs_modulus_pa"):
+            object.__setattr__(self, key, require_positive(getattr(self, key), key))
+        a = require_real(self.pressure_angle_rad, "pressure_angle_rad")
+        require_in_open_interval(math.degrees(a), "pressure_angle (deg)", 0.0, 45.0, unit="deg")
+        require_in_open_interval(self.poisson_ratio, "poisson_ratio", 0.0, 0.5)
+        for key in ("profile_shift_pinion", "profile_shift_gear"):
+            require_in_open_interval(getattr(self, key), key, -1.0, 1.5)
+        if self.contact_ratio < 1.0:
+            raise GeometryError(
+                f"contact ratio = {self.contact_ratio:.4f}: must be >= 1 for continuous meshing (contact length "
+                f"{self.contact_length_m * 1e3:.3f} mm < base pitch {self.base_pitch_m * 1e3:.3f} mm); "
+                "increase the addendum or reduce the profile shifts"
+            )
+        for gear in (1, 2):
+            if self.root_radius(gear) <= 0:
+                raise GeometryError(f"root radius of gear {gear} is not positive: check dedendum_coefficient")
+
+    # ------------------------------------------------------------ radii
+    def _z_x(self, gear: int) -> tuple[int, float]:
+        return (
+            (self.n_teeth_pinion, self.profile_shift_pinion)
+            if gear == 1
+            else (self.n_teeth_gear, self.profile_shift_gear)
+        )
+
+    def pitch_radius(self, gear: int) -> float:
+        """Reference (generating) pitch radius m Z / 2 (m)."""
+        z, _ = self._z_x(gear)
+        return self.module_m * z / 2
+
+    def base_radius(self, gear: int) -> float:
+        """Base radius (m)."""
+        return self.pitch_radius(gear) * math.cos(self.pressure_angle_rad)
+
+    def tip_radius(self, gear: int) -> float:
+        """Tip radius m (Z/2 + h_a + x) (m)."""
+        z, x = self._z_x(gear)
+        return self.module_m * (z / 2 + self.addendum_coefficient + x)
+
+    def root_radius(self, gear: int) -> float:
+        """Root radius m (Z/2 - h_f + x) (m)."""
+        z, x = self._z_x(gear)
+        return self.module_m * (z / 2 - self.dedendum_coefficient + x)
+
+    def base_thickness(self, gear: int) -> float:
+        """Tooth thickness on the base circle (m)."""
+        _, x = self._z_x(gear)
+        s = self.module_m * (math.pi / 2 + 2 * x * math.tan(self.pressure_angle_rad))
+        return base_thickness_from_pitch(s, self.pitch_radius(gear), self.pressure_angle_rad)
+
+    # ------------------------------------------------------------ mesh
+    @property
+    def operating_pressure_angle_rad(self) -> float:
+        """Operating pressure angle a' (rad)."""
+        xs = self.profile_shift_pinion + self.profile_shift_gear
+        if xs == 0.0:
+            return self.pressure_angle_rad
+        a = self.pressure_angle_rad
+        return inverse_involute(involute(a) + 2 * math.tan(a) * xs / (self.n_teeth_pinion + self.n_teeth_gear))
+
+    @property
+    def centre_distance_m(self) -> float:
+        """Operating centre distance a' (m)."""
+        a0 = self.pitch_radius(1) + self.pitch_radius(2)
+        return a0 * math.cos(self.pressure_angle_rad) / math.cos(self.operating_pressure_angle_rad)
+
+    @property
+    def line_of_action_m(self) -> float:
+        """Distance T1T2 between the base tangent points, a' sin a' (m)."""
+        return self.centre_distance_m * math.sin(self.operating_pressure_angle_rad)
+
+    @property
+    def contact_start_m(self) -> float:
+        """Start of contact on T1T2, measured from T1 (the gear tip circle) (m)."""
+        return self.line_of_action_m - math.sqrt(self.tip_radius(2) ** 2 - self.base_radius(2) ** 2)
+
+    @property
+    def contact_end_m(self) -> float:
+        """End of contact on T1T2, measured from T1 (the pinion tip circle) (m)."""
+        return math.sqrt(self.tip_radius(1) ** 2 - self.base_radius(1) ** 2)
+
+    @property
+    def pitch_point_m(self) -> float:
+        """Position of the pitch point on T1T2, from T1 (m)."""
+        return self.base_radius(1) * math.tan(self.operating_pressure_angle_rad)
+
+    @property
+    def contact_length_m(self) -> float:
+        """Length of the path of contact (m)."""
+        return self.contact_end_m - self.contact_start_m
+
+    @property
+    def base_pitch_m(self) -> float:
+        """Base pitch pi m cos a (m)."""
+        return math.pi * self.module_m * math.cos(self.pressure_angle_rad)
+
+    @property
+    def contact_ratio(self) -> float:
+        """Transverse contact ratio: contact length / base pitch."""
+        return self.contact_length_m / self.base_pitch_m
+
+    @property
+    def gear_ratio(self) -> float:
+        """Z_2 / Z_1."""
+        return self.n_teeth_gear / self.n_teeth_pinion
+
+    def contact_radii(self, s_m: float) -> tuple[float, float]:
+        """Radii of the contact point on pinion and gear at position ``s_m`` on T1T2 (m)."""
+        return (
+            math.hypot(self.base_radius(1), s_m),
+            math.hypot(self.base_radius(2), self.line_of_action_m - s_m),
+        )
+
+
+def parey_2006_pair(**overrides: float) -> SpurPair:
+    """The spur pair of Parey et al. (2006), thesis Table 3.3.
+
+    Z = 20/21, module 10 mm, 20 deg, addendum 1.0 and dedendum 1.4 modules,
+    face widths 15/30 mm (15 mm in contact), steel.
+    """
+    params = dict(
+        n_teeth_pinion=20,
+        n_teeth_gear=21,
+        module_m=0.01,
+        pressure_angle_rad=math.radians(20.0),
+        face_width_m=0.015,
+        addendum_coefficient=1.0,
+        dedendum_coefficient=1.4,
+    )
+    params.update(overrides)
+    return SpurPair(**params)  # type: ignore[arg-type]

@@ -1,0 +1,60 @@
+# Spur pair (Parey et al. 2006): mesh stiffness, healthy/pitted/cracked simulations, convergence, comparison.
+
+
+rule spur_stiffness:
+    output:
+        "results/spur/mesh_stiffness.nc",
+    params:
+        cfg=stage_params("spur", gearsets=False),
+    log:
+        "logs/spur/mesh_stiffness.log",
+    resources:
+        mem_mb=800,
+        runtime=5,
+    shell:
+        "gearfault -v spur stiffness --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule spur_case:
+    output:
+        "results/spur/{case}.nc",
+    wildcard_constraints:
+        case="healthy|pitted|cracked",
+    params:
+        cfg=stage_params("spur", gearsets=False),
+    log:
+        "logs/spur/{case}.log",
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    shell:
+        "gearfault -v spur case --case {wildcards.case} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule spur_convergence:
+    output:
+        "results/spur/convergence.nc",
+    params:
+        cfg=stage_params("spur", gearsets=False),
+    log:
+        "logs/spur/convergence.log",
+    resources:
+        mem_mb=800,
+        runtime=10,
+    shell:
+        "gearfault -v spur convergence --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule spur_comparison:
+    input:
+        expand("results/spur/{case}.nc", case=CFG["spur"]["cases"]),
+    output:
+        nc="results/spur/comparison.nc",
+        md="results/spur/comparison.md",
+    params:
+        cfg=stage_params("spur", gearsets=False),
+    log:
+        "logs/spur/comparison.log",
+    shell:
+        "gearfault -v spur comparison --params {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
+        " --markdown {output.md:q} > {log:q} 2>&1"
