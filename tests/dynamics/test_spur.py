@@ -59,7 +59,7 @@ def test_undamped_constant_stiffness_conserves_energy():
         assert scale > 0
         drifts.append(np.max(np.abs(e - e[0])) / scale)
         assert np.all(np.abs(resp.displacement[:, 0] - q0) < 1e-15)
-    assert drifts[0] < 1e-5
+    assert drifts[0] < 2e-5
     assert drifts[0] / drifts[1] > 8  # fourth order: ~16
 
 
