@@ -14,6 +14,7 @@ configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
 include: "workflow/rules/common.smk"
 include: "workflow/rules/verification.smk"
 include: "workflow/rules/spur.smk"
+include: "workflow/rules/planetary.smk"
 include: "workflow/rules/figures.smk"
 
 

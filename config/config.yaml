@@ -126,3 +126,53 @@ spur:                          # 6-DOF spur pair of Parey et al. (2006), thesis 
     depth_ratio: 0.3
   stiffness_profile_shifts: [0.3, 0.0, -0.3]
   crack_depth_ratios: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]
+
+planetary:                     # thesis sections 3.2.2-3.2.3: fault simulations on the 28/36/100 set
+  gearset: thesis_simulation
+  models: [rotational, nonlinear]
+  cases: [healthy, sun_crack, planet_crack]
+  model:                       # the Lin & Parker example parameters (as section 3.1)
+    mass_carrier_kg: 5.43
+    mass_ring_kg: 2.35
+    mass_sun_kg: 0.4
+    mass_planet_kg: 0.66
+    inertia_carrier_kg: 6.29
+    inertia_ring_kg: 3.0
+    inertia_sun_kg: 0.39
+    inertia_planet_kg: 0.61
+    mesh_stiffness_sun_n_m: 5.0e+8
+    mesh_stiffness_ring_n_m: 5.0e+8
+    bearing_stiffness_carrier_n_m: 1.0e+8
+    bearing_stiffness_ring_n_m: 1.0e+8
+    bearing_stiffness_sun_n_m: 1.0e+8
+    bearing_stiffness_planet_n_m: 1.0e+8
+    torsional_stiffness_carrier_n_m: 0.0
+    torsional_stiffness_ring_n_m: 1.0e+9
+    torsional_stiffness_sun_n_m: 0.0
+    pressure_angle_sun_deg: 24.6
+    pressure_angle_ring_deg: 24.6
+  sun_speed_hz: 6.0            # 360 rpm: f_m = 131.25 Hz (E-K-1)
+  input_torque_n_m: 100.0      # not in the thesis: assumed
+  damping_model: stiffness     # section 3.2.2.1; E-DY-13
+  damping_ratio: 0.02
+  damping_reference_hz: 3000.0
+  crack_depth_ratio: 0.3
+  faulty_sun_tooth: 0
+  faulty_planet: 0
+  faulty_planet_tooth: 0
+  stiffness_form: geometry     # or fourier (thesis: 15 harmonics)
+  n_harmonics: 15
+  points_per_mesh: 64
+  face_width_m: 0.02
+  rho_inf: 0.8                 # the thesis's alpha_m = alpha_f = 1/2 is rho_inf = 1 (E-DY-15)
+  transient_s: 0.1
+  carrier_revolutions: 2
+  output_rate_hz: 20000.0
+  rotational_step_s: 1.0e-5
+  nonlinear_step_s: 5.0e-6
+  newton_tol: 1.0e-7
+  sideband_harmonics: 20
+  sideband_l_max: 8
+  sideband_p_max: 3
+  sideband_r_max: 2
+  sideband_rise_factor: 1.5

@@ -11,3 +11,7 @@ spur:
   time_step_s: 2.0e-6
   output_every: 5
   convergence_steps_s: [4.0e-6, 2.0e-6, 1.0e-6]
+planetary:
+  carrier_revolutions: 1
+  transient_s: 0.02
+  points_per_mesh: 32

@@ -87,6 +87,24 @@ def _cmd_figure_spur(args: argparse.Namespace) -> None:
         figures.run_figure_spur_comparison(args.inputs, args.out, params)
 
 
+def _cmd_planetary(args: argparse.Namespace) -> None:
+    from gearfault.stages import planetary
+
+    params = _params(args)
+    if args.what == "case":
+        planetary.run_planetary_case(params, args.model, args.case, args.out)
+    elif args.what == "sidebands":
+        planetary.run_planetary_sidebands(params, args.inputs, args.out, args.markdown)
+    else:
+        planetary.run_planetary_validation(params, args.out)
+
+
+def _cmd_figure_planetary(args: argparse.Namespace) -> None:
+    from gearfault.stages import figures
+
+    figures.run_figure_planetary(args.what, args.inputs, args.out, _params(args))
+
+
 def _cmd_validate(args: argparse.Namespace) -> None:
     from gearfault.io.config import load_yaml, validate_config
 
@@ -144,6 +162,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output .nc")
     p = _stage_parser(sub, "figure-spur", "spur-pair figures from artefacts", _cmd_figure_spur)
     p.add_argument("what", choices=["stiffness", "case", "comparison"])
+    p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--out", required=True)
+    p = _stage_parser(
+        sub, "planetary", "planetary fault simulations: one case, the sideband table, validation", _cmd_planetary
+    )
+    p.add_argument("what", choices=["case", "sidebands", "validation"])
+    p.add_argument("--model", choices=["rotational", "nonlinear"], help="for 'case'")
+    p.add_argument("--case", choices=["healthy", "sun_crack", "planet_crack"], help="for 'case'")
+    p.add_argument("--inputs", nargs="*", default=[], help="case artefacts, for 'sidebands'")
+    p.add_argument("--markdown", help="markdown table, for 'sidebands'")
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "figure-planetary", "planetary figures from artefacts", _cmd_figure_planetary)
+    p.add_argument("what", choices=["stiffness", "case", "comparison", "validation"])
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--out", required=True)
     p = sub.add_parser("validate-config", help="check config files (merged left to right) against the schema")

@@ -11,6 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from gearfault.io.artefacts import read_artefact
@@ -109,6 +110,19 @@ def test_run_writes_checked_artefacts(workdir):
     assert list(comp["case"].values) == ["healthy", "pitted", "cracked"]
     assert float(comp["kurtosis"].sel(case="pitted")) > float(comp["kurtosis"].sel(case="healthy"))
     assert "333.33 Hz" in (workdir / "results/spur/comparison.md").read_text()
+    for model in ("rotational", "nonlinear"):
+        for case in ("healthy", "sun_crack", "planet_crack"):
+            ds = read_artefact(workdir / f"results/planetary/{model}_{case}.nc", schema="gearfault.planetary.case/1")
+            assert float(ds.attrs["mesh_frequency_hz"]) == pytest.approx(131.25)
+            assert ds["acceleration"].shape[0] == (6 if model == "rotational" else 15)
+            assert (workdir / f"results/figures/ch3/planetary_{model}_{case}.png").exists()
+    val = read_artefact(workdir / "results/planetary/validation.nc")
+    assert float(val.attrs["max_relative_frequency_difference"]) < 1e-9
+    ratio = val["nonlinear_harmonic_amplitude"] / val["rotational_harmonic_amplitude"]
+    assert np.all(np.abs(ratio.values - 1) < 0.15)
+    sb = read_artefact(workdir / "results/planetary/sidebands.nc")
+    assert set(sb["case"].values) <= {"sun_crack", "planet_crack"}
+    assert "k·f_m + l·f_c + p·f_s" in (workdir / "results/planetary/sidebands.md").read_text()
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -126,6 +140,18 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
     over.write_text("gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n")
     r = snakemake(workdir, "-n", configfiles=(over,))
     assert planned_rules(r) == {"kinematics", "mesh_phasing", "all"}
+    over.write_text("planetary:\n  crack_depth_ratio: 0.35\n")
+    r = snakemake(workdir, "-n", configfiles=(over,))
+    assert planned_rules(r) == {
+        "planetary_case",
+        "planetary_sidebands",
+        "planetary_validation",
+        "figure_planetary_stiffness",
+        "figure_planetary_case",
+        "figure_planetary_comparison",
+        "figure_planetary_validation",
+        "all",
+    }
     over.write_text("spur:\n  crack:\n    depth_ratio: 0.4\n")
     r = snakemake(workdir, "-n", configfiles=(over,))
     assert planned_rules(r) == {

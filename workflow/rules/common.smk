@@ -27,6 +27,13 @@ def stage_params(stage, *, gearsets=True):
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
+def planetary_params():
+    """The planetary stage depends on its own section and on the gear set it simulates."""
+    name = CFG["planetary"]["gearset"]
+    part = {"planetary": CFG["planetary"], "gearsets": {name: CFG["gearsets"][name]}}
+    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+
+
 def figure_params():
     return json.dumps(CFG["figures"], sort_keys=True, separators=(",", ":"))
 
@@ -51,4 +58,14 @@ def all_targets():
         f"results/figures/ch3/spur_comparison.{FIG_EXT}",
     ]
     targets += expand("results/figures/ch3/spur_{case}.{ext}", case=spur_cases, ext=FIG_EXT)
+    pl = CFG["planetary"]
+    targets += expand("results/planetary/{model}_{case}.nc", model=pl["models"], case=pl["cases"])
+    targets += ["results/planetary/sidebands.nc", "results/planetary/sidebands.md",
+                f"results/figures/ch3/planetary_comparison.{FIG_EXT}"]
+    targets += expand("results/figures/ch3/planetary_{model}_{case}.{ext}", model=pl["models"], case=pl["cases"],
+                      ext=FIG_EXT)
+    if "rotational" in pl["models"]:
+        targets += expand("results/figures/ch3/planetary_mesh_stiffness_{case}.{ext}", case=pl["cases"], ext=FIG_EXT)
+    if "nonlinear" in pl["models"]:
+        targets += ["results/planetary/validation.nc", f"results/figures/ch3/planetary_validation.{FIG_EXT}"]
     return targets

@@ -65,3 +65,70 @@ rule figure_spur_comparison:
         "logs/figures/spur_comparison_{ext}.log",
     shell:
         "gearfault figure-spur comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_planetary_stiffness:
+    input:
+        "results/planetary/rotational_{case}.nc",
+    output:
+        "results/figures/ch3/planetary_mesh_stiffness_{case}.{ext}",
+    wildcard_constraints:
+        case="healthy|sun_crack|planet_crack",
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/planetary_mesh_stiffness_{case}_{ext}.log",
+    shell:
+        "gearfault figure-planetary stiffness --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_planetary_case:
+    input:
+        "results/planetary/{model}_{case}.nc",
+    output:
+        "results/figures/ch3/planetary_{model}_{case}.{ext}",
+    wildcard_constraints:
+        model="rotational|nonlinear",
+        case="healthy|sun_crack|planet_crack",
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/planetary_{model}_{case}_{ext}.log",
+    shell:
+        "gearfault figure-planetary case --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_planetary_comparison:
+    input:
+        expand(
+            "results/planetary/{model}_{case}.nc",
+            model=CFG["planetary"]["models"],
+            case=CFG["planetary"]["cases"],
+        ),
+    output:
+        "results/figures/ch3/planetary_comparison.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/planetary_comparison_{ext}.log",
+    shell:
+        "gearfault figure-planetary comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_planetary_validation:
+    input:
+        "results/planetary/validation.nc",
+    output:
+        "results/figures/ch3/planetary_validation.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/planetary_validation_{ext}.log",
+    shell:
+        "gearfault figure-planetary validation --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"

@@ -146,6 +146,53 @@ $defs:
             exclusiveMinimum: 0
             description: Addendum coefficient h_a.
             default: 1.0
+  lumped_model:
+    type: object
+    unit: "-"
+    description: Lumped-parameter planetary model parameters; the defaults are Lin & Parker's example (thesis Table 3.1, corrected).
+    additionalProperties: false
+    default: {}
+    properties:
+      mass_carrier_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 5.43, description: Carrier mass.}
+      mass_ring_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 2.35, description: Ring mass.}
+      mass_sun_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.4, description: Sun mass.}
+      mass_planet_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.66, description: Planet mass.}
+      inertia_carrier_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 6.29, description: Carrier I/r^2.}
+      inertia_ring_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 3.0, description: Ring I/r^2.}
+      inertia_sun_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.39, description: Sun I/r^2.}
+      inertia_planet_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.61, description: Planet I/r^2.}
+      mesh_stiffness_sun_n_m:
+        {type: number, unit: N/m, exclusiveMinimum: 0, default: 5.0e+8, description: Sun-planet mesh stiffness.}
+      mesh_stiffness_ring_n_m:
+        {type: number, unit: N/m, exclusiveMinimum: 0, default: 5.0e+8, description: Ring-planet mesh stiffness.}
+      bearing_stiffness_carrier_n_m:
+        {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Carrier bearing stiffness.}
+      bearing_stiffness_ring_n_m:
+        {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Ring support stiffness.}
+      bearing_stiffness_sun_n_m:
+        {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Sun bearing stiffness.}
+      bearing_stiffness_planet_n_m:
+        {type: number, unit: N/m, exclusiveMinimum: 0, default: 1.0e+8, description: Planet bearing stiffness.}
+      torsional_stiffness_carrier_n_m:
+        {type: number, unit: N/m, minimum: 0, default: 0.0, description: Carrier torsional support on u = r theta.}
+      torsional_stiffness_ring_n_m:
+        {type: number, unit: N/m, minimum: 0, default: 1.0e+9, description: Ring torsional support on u = r theta.}
+      torsional_stiffness_sun_n_m:
+        {type: number, unit: N/m, minimum: 0, default: 0.0, description: Sun torsional support on u = r theta.}
+      pressure_angle_sun_deg:
+        type: number
+        unit: deg
+        exclusiveMinimum: 0
+        exclusiveMaximum: 45
+        default: 24.6
+        description: Sun-planet pressure angle.
+      pressure_angle_ring_deg:
+        type: number
+        unit: deg
+        exclusiveMinimum: 0
+        exclusiveMaximum: 45
+        default: 24.6
+        description: Ring-planet pressure angle.
   operating_point:
     type: object
     unit: "-"
@@ -214,52 +261,7 @@ properties:
         description: Relative tolerance against Lin & Parker's published frequencies.
         default: 0.001
       model:
-        type: object
-        unit: "-"
-        description: Parameters of the lumped model; the defaults are Lin & Parker's example (thesis Table 3.1, corrected).
-        additionalProperties: false
-        default: {}
-        properties:
-          mass_carrier_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 5.43, description: Carrier mass.}
-          mass_ring_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 2.35, description: Ring mass.}
-          mass_sun_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.4, description: Sun mass.}
-          mass_planet_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.66, description: Planet mass.}
-          inertia_carrier_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 6.29, description: Carrier I/r^2.}
-          inertia_ring_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 3.0, description: Ring I/r^2.}
-          inertia_sun_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.39, description: Sun I/r^2.}
-          inertia_planet_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.61, description: Planet I/r^2.}
-          mesh_stiffness_sun_n_m:
-            {type: number, unit: N/m, exclusiveMinimum: 0, default: 5.0e+8, description: Sun-planet mesh stiffness.}
-          mesh_stiffness_ring_n_m:
-            {type: number, unit: N/m, exclusiveMinimum: 0, default: 5.0e+8, description: Ring-planet mesh stiffness.}
-          bearing_stiffness_carrier_n_m:
-            {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Carrier bearing stiffness.}
-          bearing_stiffness_ring_n_m:
-            {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Ring support stiffness.}
-          bearing_stiffness_sun_n_m:
-            {type: number, unit: N/m, minimum: 0, default: 1.0e+8, description: Sun bearing stiffness.}
-          bearing_stiffness_planet_n_m:
-            {type: number, unit: N/m, exclusiveMinimum: 0, default: 1.0e+8, description: Planet bearing stiffness.}
-          torsional_stiffness_carrier_n_m:
-            {type: number, unit: N/m, minimum: 0, default: 0.0, description: Carrier torsional support on u = r theta.}
-          torsional_stiffness_ring_n_m:
-            {type: number, unit: N/m, minimum: 0, default: 1.0e+9, description: Ring torsional support on u = r theta.}
-          torsional_stiffness_sun_n_m:
-            {type: number, unit: N/m, minimum: 0, default: 0.0, description: Sun torsional support on u = r theta.}
-          pressure_angle_sun_deg:
-            type: number
-            unit: deg
-            exclusiveMinimum: 0
-            exclusiveMaximum: 45
-            default: 24.6
-            description: Sun-planet pressure angle.
-          pressure_angle_ring_deg:
-            type: number
-            unit: deg
-            exclusiveMinimum: 0
-            exclusiveMaximum: 45
-            default: 24.6
-            description: Ring-planet pressure angle.
+        $ref: "#/$defs/lumped_model"
   mesh_phasing:
     type: object
     unit: "-"
@@ -421,6 +423,69 @@ properties:
         items: {type: number}
         default: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]
         description: Crack depths of the stiffness-against-depth study.
+  planetary:
+    type: object
+    unit: "-"
+    description: Stage `planetary` (fault simulations) -> results/planetary/{model}_{case}.nc and the sideband table.
+    additionalProperties: false
+    default: {}
+    properties:
+      gearset:
+        type: string
+        unit: "-"
+        description: Gear set to simulate (a name under `gearsets`; ring fixed, sun input).
+        default: thesis_simulation
+      models:
+        type: array
+        unit: "-"
+        items: {type: string, enum: [rotational, nonlinear]}
+        minItems: 1
+        description: Models to run (purely rotational, 15-DOF nonlinear).
+        default: [rotational, nonlinear]
+      cases:
+        type: array
+        unit: "-"
+        items: {type: string, enum: [healthy, sun_crack, planet_crack]}
+        minItems: 1
+        description: Fault cases.
+        default: [healthy, sun_crack, planet_crack]
+      model:
+        $ref: "#/$defs/lumped_model"
+      sun_speed_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 6.0, description: Sun speed (360 rpm).}
+      input_torque_n_m: {type: number, unit: N m, minimum: 0, default: 100.0, description: Torque on the sun (assumed; not in the thesis).}
+      damping_model:
+        type: string
+        unit: "-"
+        enum: [stiffness, modal, mass]
+        default: stiffness
+        description: Damping of the rotational model (the 15-DOF model is always stiffness proportional on its deformations).
+      damping_ratio: {type: number, unit: "1", minimum: 0, default: 0.02, description: Damping ratio at the reference frequency.}
+      damping_reference_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 3000.0, description: Reference frequency of the damping ratio.}
+      crack_depth_ratio: {type: number, unit: "1", default: 0.3, description: "Root-crack depth a/h of the faulty sun or planet tooth, in [0, 0.8)."}
+      faulty_sun_tooth: {type: integer, unit: "1", minimum: 0, default: 0, description: Cracked sun tooth (case sun_crack).}
+      faulty_planet: {type: integer, unit: "1", minimum: 0, default: 0, description: Cracked planet, zero based (case planet_crack).}
+      faulty_planet_tooth: {type: integer, unit: "1", minimum: 0, default: 0, description: Cracked tooth of that planet.}
+      stiffness_form:
+        type: string
+        unit: "-"
+        enum: [geometry, fourier]
+        default: geometry
+        description: Mesh stiffness from the gear geometry, or its Fourier series (thesis's 15 harmonics).
+      n_harmonics: {type: integer, unit: "1", minimum: 1, default: 15, description: Harmonics of the Fourier form.}
+      points_per_mesh: {type: integer, unit: "1", minimum: 16, default: 64, description: Mesh-stiffness table points per mesh period.}
+      face_width_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.02, description: Face width for the tooth-stiffness shape (the curve is scaled to the mean stiffness).}
+      rho_inf: {type: number, unit: "1", minimum: 0, maximum: 1, default: 0.8, description: Generalized-alpha spectral radius.}
+      transient_s: {type: number, unit: s, minimum: 0, default: 0.1, description: Simulated time dropped before the analysis window.}
+      carrier_revolutions: {type: integer, unit: "1", minimum: 1, default: 2, description: Analysis window in carrier revolutions.}
+      output_rate_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 20000.0, description: Sampling rate of the stored responses.}
+      rotational_step_s: {type: number, unit: s, exclusiveMinimum: 0, default: 1.0e-5, description: Step of the rotational model.}
+      nonlinear_step_s: {type: number, unit: s, exclusiveMinimum: 0, default: 5.0e-6, description: Step of the 15-DOF model.}
+      newton_tol: {type: number, unit: "1", exclusiveMinimum: 0, default: 1.0e-7, description: Newton tolerance relative to the largest generalised force.}
+      sideband_harmonics: {type: integer, unit: "1", minimum: 1, default: 20, description: Mesh harmonics k of the sideband table.}
+      sideband_l_max: {type: integer, unit: "1", minimum: 0, default: 8, description: Largest |l| (carrier orders) of k f_m + l f_c + p f_s.}
+      sideband_p_max: {type: integer, unit: "1", minimum: 0, default: 3, description: Largest |p| (sun orders).}
+      sideband_r_max: {type: integer, unit: "1", minimum: 0, default: 2, description: Largest |r| (orders of the planet-fault frequency f_m/Z_p).}
+      sideband_rise_factor: {type: number, unit: "1", exclusiveMinimum: 1, default: 1.5, description: Faulty/healthy amplitude ratio for a line to count as risen.}
   figures:
     type: object
     unit: "-"

@@ -28,6 +28,14 @@ ERRATA: dict[str, str] = {
     "E-DY-9": "Table 3.3 'mass 36 N / 80 N' are weights: m = 3.67 / 8.15 kg.",
     "E-DY-10": "Eqs 3.39/3.40: the contact time is t_mesh = CR T (not CR theta) and the angular pitch is 2 pi/z (not z/m).",
     "E-DY-12": "Eq 3.48 K_theta/d^2 cos(alpha): the crack compliance is d^2 cos^2(alpha)/K_theta.",
+    "E-DY-1": "Eq 3.4 writes (R_c + eta) for the planet coordinates; eq 3.100 (-eta sin, +eta cos) is used.",
+    "E-DY-2": "Eq 3.11 has I_i (theta_c' + theta_i') theta_i'^2; the kinetic energy is I_p (theta_c' + theta_i')^2.",
+    "E-DY-3": "Eqs 3.10/3.102 list 15 DOFs for an '18-DOF' model and eta_2 twice; the DOF vector is made consistent.",
+    "E-DY-4": "Eq 3.101 psi = (y - y_s)/(x - x_s) is an angle's tangent; atan2 is used.",
+    "E-DY-11": "Eq 3.74 (theta_s - theta_c)/(N (f_s - f_c)) is dimensionally wrong; the sun-fault period is 1/(N (f_s - f_c)).",
+    "E-DY-13": "Three damping descriptions (stiffness, mass, constant modal ratio); one model is chosen, stated and configurable.",
+    "E-DY-14": "Eq 3.137 a0 = -M^-1 N omits f(0); a0 = M^-1 (f(0) - N).",
+    "E-DY-15": "Eqs 3.93/3.94 alpha_m = alpha_f = 1/2 is rho_inf = 1 (no numerical dissipation); rho_inf = 0.8 by default.",
     "E-K-1": "Section 3.2.2.7: mesh frequency 600 Hz at a 360 rpm sun; 28/36/100 with a fixed ring gives "
     "131.25 Hz (600 = Z_r f_sun).",
     "E-K-2": "Table 4.2: sun 23.33 Hz and planet 17 Hz are inconsistent with carrier 6 Hz / mesh 438.09 Hz "

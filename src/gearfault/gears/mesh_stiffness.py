@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -161,7 +162,7 @@ class FourierStiffness:
         return self.mean_n_m + np.sum(self.cos_n_m * np.cos(n * w * th) + self.sin_n_m * np.sin(n * w * th), axis=-1)
 
 
-def pair_stiffness(pair: SpurPair, s_m: FloatArray, *, crack_spring_n_m_rad: float = math.inf) -> FloatArray:
+def pair_stiffness(pair: SpurPair | Any, s_m: FloatArray, *, crack_spring_n_m_rad: float = math.inf) -> FloatArray:
     """Stiffness of one tooth pair in contact at position ``s_m`` on T1T2 (N/m), eqs 3.32-3.35.
 
     ``1/k = 1/(k_1(r_1) f) + 1/(k_2(r_2) f) + 1/(k_h f)`` (+ the crack compliance on the pinion tooth).
@@ -193,7 +194,7 @@ def pair_stiffness(pair: SpurPair, s_m: FloatArray, *, crack_spring_n_m_rad: flo
     return 1.0 / compliance
 
 
-def contact_positions(pair: SpurPair, angle_rad: FloatArray) -> FloatArray:
+def contact_positions(pair: SpurPair | Any, angle_rad: FloatArray) -> FloatArray:
     """Position on T1T2 of every pinion tooth at the given pinion angles, shape (n_teeth, n) (m).
 
     Tooth k enters contact at pinion angle 2 pi k / Z_1; a position outside
@@ -207,7 +208,7 @@ def contact_positions(pair: SpurPair, angle_rad: FloatArray) -> FloatArray:
 
 
 def mesh_stiffness_curve(
-    pair: SpurPair, *, points_per_mesh: int = 256, crack: ToothCrack | None = None
+    pair: SpurPair | Any, *, points_per_mesh: int = 256, crack: ToothCrack | None = None
 ) -> MeshStiffnessCurve:
     """Mesh stiffness over one pinion revolution, summing the pairs in contact.
 

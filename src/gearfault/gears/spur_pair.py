@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from gearfault.core.errors import GeometryError
 from gearfault.core.validation import (
     require_in_open_interval,
@@ -165,12 +167,13 @@ class SpurPair:
         """Z_2 / Z_1."""
         return self.n_teeth_gear / self.n_teeth_pinion
 
-    def contact_radii(self, s_m: float) -> tuple[float, float]:
-        """Radii of the contact point on pinion and gear at position ``s_m`` on T1T2 (m)."""
-        return (
-            math.hypot(self.base_radius(1), s_m),
-            math.hypot(self.base_radius(2), self.line_of_action_m - s_m),
-        )
+    #: An external pair: gear 2 is not an internal (ring) gear.
+    internal_gear = False
+
+    def contact_radii(self, s_m):  # type: ignore[no-untyped-def]
+        """Radii of the contact point on gear 1 and gear 2 at position(s) ``s_m`` on T1T2 (m)."""
+        s = np.asarray(s_m, dtype=float)
+        return np.hypot(self.base_radius(1), s), np.hypot(self.base_radius(2), self.line_of_action_m - s)
 
 
 def parey_2006_pair(**overrides: float) -> SpurPair:

@@ -194,6 +194,10 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
         for x in cfg["spur"]["stiffness_profile_shifts"]:
             spur_pair_from_config(cfg["spur"]["pair"], profile_shift=x, source=source)
         del model
+    if "planetary" in given:
+        for kind in cfg["planetary"]["models"]:
+            for case in cfg["planetary"]["cases"]:
+                planetary_model_from_config(cfg, kind, case, source=source)
     if "modal_table" in given:
         for n in cfg["modal_table"]["n_planets"]:
             lin_parker_from_config(cfg["modal_table"]["model"], n_planets=n, source=source)
@@ -307,3 +311,51 @@ def spur_model_from_config(spur: Mapping[str, Any], case: str, *, source: str = 
         return SpurModel(pair=pair, params=params, crack=crack, pitting=pitting)
     except GearfaultError as exc:
         raise ConfigError(f"{source}: config key 'spur.pitting': {exc}") from None
+
+
+def planetary_model_from_config(cfg: Mapping[str, Any], kind: str, case: str, *, source: str = "config") -> Any:
+    """Build the rotational or 15-DOF planetary model of one case from a validated config."""
+    from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
+    from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
+    from gearfault.gears.mesh_stiffness import ToothCrack
+
+    p = cfg["planetary"]
+    name = p["gearset"]
+    if name not in cfg["gearsets"]:
+        raise ConfigError(
+            f"{source}: config key 'planetary.gearset' = {name!r}: not under 'gearsets' "
+            f"(defined: {', '.join(sorted(cfg['gearsets'])) or 'none'})"
+        )
+    gearset = gearset_from_config(name, cfg["gearsets"][name], source=source)
+    params = lin_parker_from_config(p["model"], n_planets=gearset.n_planets, source=source)
+    try:
+        sun_crack = ToothCrack(p["crack_depth_ratio"], tooth=p["faulty_sun_tooth"]) if case == "sun_crack" else None
+        planet_crack = (
+            ToothCrack(p["crack_depth_ratio"], tooth=p["faulty_planet_tooth"]) if case == "planet_crack" else None
+        )
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'planetary.crack_depth_ratio': {exc}") from None
+    common = dict(
+        sun_speed_hz=p["sun_speed_hz"],
+        input_torque_n_m=p["input_torque_n_m"],
+        sun_crack=sun_crack,
+        planet_crack=planet_crack,
+        faulty_planet=p["faulty_planet"],
+        points_per_mesh=p["points_per_mesh"],
+        face_width_m=p["face_width_m"],
+    )
+    try:
+        if kind == "rotational":
+            return RotationalPlanetaryModel(
+                gearset,
+                params,
+                damping=Damping(p["damping_model"], p["damping_ratio"], p["damping_reference_hz"]),
+                stiffness_form=p["stiffness_form"],
+                n_harmonics=p["n_harmonics"],
+                **common,
+            )
+        return NonlinearPlanetaryModel(
+            gearset, params, damping_ratio=p["damping_ratio"], damping_reference_hz=p["damping_reference_hz"], **common
+        )
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'planetary': {exc}") from None

@@ -18,11 +18,12 @@ def _signal(x: FloatArray, name: str = "x") -> FloatArray:
     return a
 
 
-def amplitude_spectrum(x: FloatArray, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
-    """Single-sided amplitude spectrum with a rectangular window.
+def amplitude_spectrum(x: FloatArray, *, fs_hz: float, window: str = "rect") -> tuple[FloatArray, FloatArray]:
+    """Single-sided amplitude spectrum, rectangular or Hann window (amplitude corrected).
 
-    A sine of amplitude A at a bin frequency gives a line of height A. Use a
-    record that spans an integer number of periods of the lines of interest.
+    A sine of amplitude A at a bin frequency gives a line of height A. With the
+    rectangular window use a record that spans an integer number of periods of
+    the lines of interest; the Hann window tolerates lines between bins.
 
     Parameters
     ----------
@@ -47,7 +48,16 @@ def amplitude_spectrum(x: FloatArray, *, fs_hz: float) -> tuple[FloatArray, Floa
     a = _signal(x)
     fs = require_positive(fs_hz, "fs_hz")
     n = a.size
-    amp = np.abs(np.fft.rfft(a)) / n
+    if window == "hann":
+        w = np.hanning(n)
+        amp = np.abs(np.fft.rfft((a - a.mean()) * w)) / w.sum()
+    elif window == "rect":
+        amp = np.abs(np.fft.rfft(a)) / n
+    else:
+        raise InputError(f"window = {window!r}: must be 'rect' or 'hann'")
+    if window == "hann":
+        amp[1 : (n + 1) // 2] *= 2.0
+        return np.fft.rfftfreq(n, d=1.0 / fs), amp
     amp[1 : (n + 1) // 2] *= 2.0
     return np.fft.rfftfreq(n, d=1.0 / fs), amp
 

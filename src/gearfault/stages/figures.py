@@ -42,3 +42,21 @@ def run_figure_spur_comparison(artefacts: list[str | Path], out: str | Path, par
 
     cases = [read_artefact(a, schema=SCHEMA_CASE) for a in artefacts]
     return comparison_figure(cases, out, dpi=int(params.get("dpi", 120)))
+
+
+def run_figure_planetary(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
+    """Planetary figures: ``stiffness`` (one case), ``case`` (one case), ``comparison`` (cases), ``validation``."""
+    from gearfault.figures import planetary as fig
+    from gearfault.stages.planetary import SCHEMA_CASE, SCHEMA_VALIDATION
+
+    dpi = int(params.get("dpi", 120))
+    if what == "validation":
+        return fig.validation_figure(read_artefact(artefacts[0], schema=SCHEMA_VALIDATION), out, dpi=dpi)
+    data = [read_artefact(a, schema=SCHEMA_CASE) for a in artefacts]
+    if what == "stiffness":
+        return fig.stiffness_figure(data[0], out, dpi=dpi)
+    if what == "case":
+        return fig.case_figure(data[0], out, dpi=dpi)
+    if what == "comparison":
+        return fig.comparison_figure(data, out, dpi=dpi)
+    raise InputError(f"figure {what!r}: must be stiffness, case, comparison or validation")

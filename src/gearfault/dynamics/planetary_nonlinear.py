@@ -1,0 +1,692 @@
+"""Fifteen-DOF nonlinear planetary model with translational DOFs and a planet-tooth crack (thesis section 3.2.3).
+
+Degrees of freedom (N = 3 gives 15; thesis eq 3.102 with its duplicate eta_2 removed, E-DY-3)::
+
+    q = [x_s, y_s, theta_s, x_c, y_c, theta_c, (xi_n, eta_n, theta_n) for n = 1..N]
+
+Sun and carrier translations and (total) rotations; planet radial and tangential
+motion relative to its pin on the carrier, and its rotation relative to the
+carrier. The ring is fixed.
+
+Kinematics (eq 3.100, corrected E-DY-1): the planet centre is
+``p_n = r_c + (R_c + xi_n) e_r(b_n) + eta_n e_t(b_n)``, ``b_n = theta_c + phi_n``.
+Kinetic energy (eq 3.104, E-DY-2)::
+
+    T = 1/2 m_s |r_s'|^2 + 1/2 I_s theta_s'^2 + 1/2 m_c |r_c'|^2 + 1/2 I_c theta_c'^2
+        + sum_n 1/2 m_p |p_n'|^2 + 1/2 I_p (theta_c' + theta_n')^2.
+
+With ``p_n' = J_n(q) q'`` the equations of motion follow in Kane's form, which
+is Lagrange's for these holonomic coordinates:
+``M(q) q'' + sum_n m_p J_n^T (J_n' q') + dV/dq + D q' = Q``, where
+``M(q) = sum m J^T J + ...`` and ``J_n' q'`` holds the Coriolis and centripetal
+accelerations ``(-2 b' eta' - b'^2 (R_c + xi)) e_r + (2 b' xi' - b'^2 eta) e_t``.
+``tests/dynamics/test_planetary_nonlinear.py`` checks them against a
+finite-difference Lagrangian.
+
+Potential energy (eq 3.105) uses the mesh deflections of eqs 3.106/3.107 with the
+planet angles by atan2 (E-DY-4)::
+
+    delta_sn = w_n . (sin(a_s - psi_sn), cos(a_s - psi_sn)) + R_s (theta_s - theta_c) + R_p theta_n,
+    w_n = r_s - r_c - xi_n e_r - eta_n e_t,      psi_sn = atan2(p_ny - y_s, p_nx - x_s),
+    delta_rn = u_n . (sin(psi_rn + a_r), -cos(psi_rn + a_r)) - R_r theta_c - R_p theta_n,
+    u_n = r_c + xi_n e_r + eta_n e_t,             psi_rn = atan2(p_ny, p_nx).
+
+Damping is stiffness proportional on the deformations only (mesh deflections and
+bearing deflections), so it never damps the rigid rotation: ``c = beta k``.
+
+Time integration is generalized-alpha in the Arnold & Bruels form with Newton
+iterations; the iteration matrix ``S = beta' M + gamma' C_t + K_t`` is formed by
+finite differences of the residual inside the compiled kernel and reused (modified
+Newton) until convergence slows.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numba
+import numpy as np
+import scipy.linalg
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_int, require_non_negative, require_positive
+from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha, TimeIntegration
+from gearfault.dynamics.lin_parker import LinParkerModel
+from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
+from gearfault.gears.mesh_stiffness import ToothCrack
+from gearfault.gears.planetary import PlanetaryGearSet
+
+# Parameter vector layout (floats):
+# 0 m_s, 1 I_s, 2 m_c, 3 I_c, 4 m_p, 5 I_p, 6 R_s, 7 R_p, 8 R_r, 9 R_c, 10 a_s, 11 a_r,
+# 12 k_s, 13 k_c, 14 k_p, 15 beta (stiffness-proportional damping), 16 table_dt, 17 N
+_P_LEN = 18
+
+
+@numba.njit(cache=True)
+def _deflections(q, i, phi, pr, grad_s, grad_r):  # pragma: no cover - compiled
+    """delta_s, delta_r of planet i and their gradients (full length) written into grad_s, grad_r."""
+    rs, rp, rr, rc, a_s, a_r = pr[6], pr[7], pr[8], pr[9], pr[10], pr[11]
+    xs, ys, xc, yc, thc = q[0], q[1], q[3], q[4], q[5]
+    o = 6 + 3 * i
+    xi, eta = q[o], q[o + 1]
+    b = thc + phi
+    cb, sb = math.cos(b), math.sin(b)
+    px = xc + (rc + xi) * cb - eta * sb
+    py = yc + (rc + xi) * sb + eta * cb
+    # derivatives of p wrt theta_c, xi, eta
+    dpx_t = -(rc + xi) * sb - eta * cb
+    dpy_t = (rc + xi) * cb - eta * sb
+    for k in range(grad_s.shape[0]):
+        grad_s[k] = 0.0
+        grad_r[k] = 0.0
+    # ---- sun mesh
+    wx = xs - xc - xi * cb + eta * sb
+    wy = ys - yc - xi * sb - eta * cb
+    dx = px - xs
+    dy = py - ys
+    r2 = dx * dx + dy * dy
+    psi = math.atan2(dy, dx)
+    ds_x = math.sin(a_s - psi)
+    ds_y = math.cos(a_s - psi)
+    dd_x = -math.cos(a_s - psi)
+    dd_y = math.sin(a_s - psi)
+    wdd = wx * dd_x + wy * dd_y
+    delta_s = wx * ds_x + wy * ds_y + rs * (q[2] - q[5]) + rp * q[o + 2]
+    # psi derivatives: dpsi = (dx dY - dy dX)/r2 with X = px - xs, Y = py - ys
+    # x_s
+    grad_s[0] = ds_x + wdd * (dy / r2)
+    grad_s[1] = ds_y + wdd * (-dx / r2)
+    grad_s[2] = rs
+    grad_s[3] = -ds_x + wdd * (-dy / r2)
+    grad_s[4] = -ds_y + wdd * (dx / r2)
+    dw_t_x = xi * sb + eta * cb
+    dw_t_y = -xi * cb + eta * sb
+    grad_s[5] = dw_t_x * ds_x + dw_t_y * ds_y + wdd * ((dx * dpy_t - dy * dpx_t) / r2) - rs
+    grad_s[o] = -cb * ds_x - sb * ds_y + wdd * ((dx * sb - dy * cb) / r2)
+    grad_s[o + 1] = sb * ds_x - cb * ds_y + wdd * ((dx * cb + dy * sb) / r2)
+    grad_s[o + 2] = rp
+    # ---- ring mesh (ring fixed at the origin)
+    ux = xc + xi * cb - eta * sb
+    uy = yc + xi * sb + eta * cb
+    pr2 = px * px + py * py
+    psr = math.atan2(py, px)
+    dr_x = math.sin(psr + a_r)
+    dr_y = -math.cos(psr + a_r)
+    ddr_x = math.cos(psr + a_r)
+    ddr_y = math.sin(psr + a_r)
+    udd = ux * ddr_x + uy * ddr_y
+    delta_r = ux * dr_x + uy * dr_y - rr * q[5] - rp * q[o + 2]
+    grad_r[3] = dr_x + udd * (-py / pr2)
+    grad_r[4] = dr_y + udd * (px / pr2)
+    du_t_x = -xi * sb - eta * cb
+    du_t_y = xi * cb - eta * sb
+    grad_r[5] = du_t_x * dr_x + du_t_y * dr_y + udd * ((px * dpy_t - py * dpx_t) / pr2) - rr
+    grad_r[o] = cb * dr_x + sb * dr_y + udd * ((px * sb - py * cb) / pr2)
+    grad_r[o + 1] = -sb * dr_x + cb * dr_y + udd * ((px * cb + py * sb) / pr2)
+    grad_r[o + 2] = -rp
+    return delta_s, delta_r
+
+
+@numba.njit(cache=True)
+def _table(tables, j, t, dt):  # pragma: no cover - compiled
+    p = tables.shape[1]
+    x = t / dt
+    i0 = int(math.floor(x))
+    fr = x - i0
+    i0 = i0 % p
+    return tables[j, i0] * (1.0 - fr) + tables[j, (i0 + 1) % p] * fr
+
+
+@numba.njit(cache=True)
+def _residual(q, v, a, t, pr, phis, tables, force, out):  # pragma: no cover - compiled
+    """out = M(q) a + h(q, v) + dV/dq + D v - force."""
+    n = q.shape[0]
+    npl = phis.shape[0]
+    ms, i_s, mc, i_c, mp, i_p = pr[0], pr[1], pr[2], pr[3], pr[4], pr[5]
+    rc = pr[9]
+    ks, kc, kp, beta, dt = pr[12], pr[13], pr[14], pr[15], pr[16]
+    for k in range(n):
+        out[k] = -force[k]
+    # sun and carrier inertia + bearings
+    out[0] += ms * a[0] + ks * q[0] + beta * ks * v[0]
+    out[1] += ms * a[1] + ks * q[1] + beta * ks * v[1]
+    out[2] += i_s * a[2]
+    out[3] += mc * a[3] + kc * q[3] + beta * kc * v[3]
+    out[4] += mc * a[4] + kc * q[4] + beta * kc * v[4]
+    out[5] += i_c * a[5]
+    gs = np.empty(n)
+    gr = np.empty(n)
+    thd = v[5]
+    thdd = a[5]
+    for i in range(npl):
+        o = 6 + 3 * i
+        b = q[5] + phis[i]
+        cb, sb = math.cos(b), math.sin(b)
+        xi, eta = q[o], q[o + 1]
+        xid, etad = v[o], v[o + 1]
+        # planet centre acceleration in the rotating (e_r, e_t) frame, plus the carrier's
+        ar = a[o] - 2.0 * thd * etad - thd * thd * (rc + xi) - thdd * eta
+        at = a[o + 1] + 2.0 * thd * xid - thd * thd * eta + thdd * (rc + xi)
+        ax = a[3] + ar * cb - at * sb
+        ay = a[4] + ar * sb + at * cb
+        fx, fy = mp * ax, mp * ay
+        # J^T (m a): columns x_c, y_c, theta_c, xi, eta
+        out[3] += fx
+        out[4] += fy
+        fr_ = fx * cb + fy * sb  # radial component
+        ft_ = -fx * sb + fy * cb  # tangential component
+        out[5] += ft_ * (rc + xi) - fr_ * eta
+        out[o] += fr_ + kp * xi + beta * kp * xid
+        out[o + 1] += ft_ + kp * eta + beta * kp * etad
+        # planet rotation: I_p (theta_c'' + theta_n'')
+        rot = i_p * (a[5] + a[o + 2])
+        out[5] += rot
+        out[o + 2] += rot
+        # meshes
+        d_s, d_r = _deflections(q, i, phis[i], pr, gs, gr)
+        k_s = _table(tables, i, t, dt)
+        k_r = _table(tables, npl + i, t, dt)
+        vs = 0.0
+        vr = 0.0
+        for k in range(n):
+            vs += gs[k] * v[k]
+            vr += gr[k] * v[k]
+        fs = k_s * d_s + beta * k_s * vs
+        fr2 = k_r * d_r + beta * k_r * vr
+        for k in range(n):
+            out[k] += fs * gs[k] + fr2 * gr[k]
+
+
+@numba.njit(cache=True)
+def _potential(q, t, pr, phis, tables):  # pragma: no cover - compiled
+    """V(q, t): mesh and bearing strain energy (J)."""
+    n = q.shape[0]
+    npl = phis.shape[0]
+    gs = np.empty(n)
+    gr = np.empty(n)
+    v = 0.5 * pr[12] * (q[0] ** 2 + q[1] ** 2) + 0.5 * pr[13] * (q[3] ** 2 + q[4] ** 2)
+    for i in range(npl):
+        o = 6 + 3 * i
+        v += 0.5 * pr[14] * (q[o] ** 2 + q[o + 1] ** 2)
+        d_s, d_r = _deflections(q, i, phis[i], pr, gs, gr)
+        v += 0.5 * _table(tables, i, t, pr[16]) * d_s**2 + 0.5 * _table(tables, npl + i, t, pr[16]) * d_r**2
+    return v
+
+
+@numba.njit(cache=True)
+def _lu(a):  # pragma: no cover - compiled
+    """In-place LU with partial pivoting; returns the pivot vector."""
+    n = a.shape[0]
+    piv = np.arange(n)
+    for col in range(n):
+        p = col
+        best = abs(a[col, col])
+        for r in range(col + 1, n):
+            if abs(a[r, col]) > best:
+                best = abs(a[r, col])
+                p = r
+        if p != col:
+            for c in range(n):
+                tmp = a[col, c]
+                a[col, c] = a[p, c]
+                a[p, c] = tmp
+            tmp2 = piv[col]
+            piv[col] = piv[p]
+            piv[p] = tmp2
+        inv = 1.0 / a[col, col]
+        for r in range(col + 1, n):
+            a[r, col] *= inv
+            f = a[r, col]
+            if f != 0.0:
+                for c in range(col + 1, n):
+                    a[r, c] -= f * a[col, c]
+    return piv
+
+
+@numba.njit(cache=True)
+def _lu_solve(lu, piv, b):  # pragma: no cover - compiled
+    n = b.shape[0]
+    x = np.empty(n)
+    for i in range(n):
+        x[i] = b[piv[i]]
+    for i in range(n):
+        s = x[i]
+        for k in range(i):
+            s -= lu[i, k] * x[k]
+        x[i] = s
+    for i in range(n - 1, -1, -1):
+        s = x[i]
+        for k in range(i + 1, n):
+            s -= lu[i, k] * x[k]
+        x[i] = s / lu[i, i]
+    return x
+
+
+@numba.njit(cache=True)
+def _genalpha_kernel(
+    q0, v0, a0, h, n_steps, every, pr, phis, tables, force, am, af, g, bt, tol, max_iter, eps, eps_w
+):  # pragma: no cover
+    n = q0.shape[0]
+    n_out = n_steps // every + 1
+    out = np.empty((3, n, n_out))
+    q = q0.copy()
+    v = v0.copy()
+    acc = a0.copy()
+    pseudo = a0.copy()
+    bp = (1.0 - am) / (h * h * bt * (1.0 - af))
+    gp = g / (h * bt)
+    r = np.empty(n)
+    r2 = np.empty(n)
+    s_mat = np.empty((n, n))
+    piv = np.arange(n)
+    have_s = False
+    x_acc = np.zeros(n)
+    qt = np.empty(n)
+    vt = np.empty(n)
+    at = np.empty(n)
+    total_iter = 0
+    n_refresh = 0
+    j = 0
+    fail_t = -1.0
+    fail_res = 0.0
+    for step in range(n_steps + 1):
+        if step % every == 0:
+            for k in range(n):
+                out[0, k, j] = q[k]
+                out[1, k, j] = v[k]
+                out[2, k, j] = acc[k]
+            j += 1
+        if step == n_steps:
+            break
+        t1 = (step + 1) * h
+        for k in range(n):
+            anew = (af * acc[k] - am * pseudo[k]) / (1.0 - am)
+            q[k] = q[k] + h * v[k] + h * h * (0.5 - bt) * pseudo[k] + h * h * bt * anew
+            v[k] = v[k] + h * (1.0 - g) * pseudo[k] + h * g * anew
+            pseudo[k] = anew  # holds the predicted pseudo-acceleration for now
+            x_acc[k] = 0.0
+        scale = 1.0
+        for k in range(n):
+            if abs(force[k]) > scale:
+                scale = abs(force[k])
+        converged = False
+        prev = 1e300
+        for it in range(max_iter):
+            _residual(q, v, x_acc, t1, pr, phis, tables, force, r)
+            res = 0.0
+            for k in range(n):
+                if abs(r[k]) > res:
+                    res = abs(r[k])
+            if res != res:  # NaN
+                break
+            if res <= tol * scale:
+                converged = True
+                break
+            if (not have_s) or (it > 0 and res > 0.25 * prev):
+                # Iteration matrix by finite differences along (dq, gp dq, bp dq).
+                for c in range(n):
+                    for k in range(n):
+                        qt[k] = q[k]
+                        vt[k] = v[k]
+                        at[k] = x_acc[k]
+                    e = eps[c]
+                    qt[c] += e
+                    vt[c] += gp * e
+                    at[c] += bp * e
+                    _residual(qt, vt, at, t1, pr, phis, tables, force, r2)
+                    for k in range(n):
+                        s_mat[k, c] = (r2[k] - r[k]) / e
+                piv = _lu(s_mat)
+                have_s = True
+                n_refresh += 1
+            prev = res
+            rhs = np.empty(n)
+            for k in range(n):
+                rhs[k] = -r[k]
+            dx = _lu_solve(s_mat, piv, rhs)
+            step_norm = 0.0
+            for k in range(n):
+                q[k] += dx[k]
+                v[k] += gp * dx[k]
+                x_acc[k] += bp * dx[k]
+                if abs(dx[k]) * eps_w[k] > step_norm:
+                    step_norm = abs(dx[k]) * eps_w[k]
+            total_iter += 1
+            # The residual has a round-off floor (total angles are large): also accept a correction that
+            # moves no contact point by more than 1e-14 m.
+            if step_norm < 1e-14 and it > 0:
+                converged = True
+                break
+        if not converged:
+            fail_t = t1
+            fail_res = res
+            break
+        for k in range(n):
+            pseudo[k] += (1.0 - af) / (1.0 - am) * x_acc[k]
+            acc[k] = x_acc[k]
+    return out, total_iter, n_refresh, fail_t, fail_res
+
+
+@dataclass(frozen=True)
+class NonlinearPlanetaryModel:
+    """The 15-DOF model (see the module docstring).
+
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+        Geometry (base radii, planet-centre radius = sun-planet centre distance).
+    params : LinParkerModel
+        Masses, I/r**2 (converted with the base radii and R_c), mean mesh stiffnesses,
+        bearing stiffnesses k_s (sun), k_c (carrier), k_p (planets), pressure angles.
+    sun_speed_hz, input_torque_n_m : float
+    damping_ratio, damping_reference_hz : float
+        Stiffness-proportional damping: beta = 2 zeta / (2 pi f_ref).
+    sun_crack, planet_crack : ToothCrack, optional
+    faulty_planet : int
+    points_per_mesh : int
+    face_width_m : float
+    """
+
+    gearset: PlanetaryGearSet
+    params: LinParkerModel
+    sun_speed_hz: float = 6.0
+    input_torque_n_m: float = 100.0
+    damping_ratio: float = 0.02
+    damping_reference_hz: float = 3000.0
+    sun_crack: ToothCrack | None = None
+    planet_crack: ToothCrack | None = None
+    faulty_planet: int = 0
+    points_per_mesh: int = 64
+    face_width_m: float = 0.02
+    constant_mesh_stiffness: bool = False
+    _rot: RotationalPlanetaryModel = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        require_positive(self.sun_speed_hz, "sun_speed_hz")
+        require_non_negative(self.input_torque_n_m, "input_torque_n_m")
+        require_non_negative(self.damping_ratio, "damping_ratio")
+        require_positive(self.damping_reference_hz, "damping_reference_hz")
+        rot = RotationalPlanetaryModel(
+            self.gearset,
+            self.params,
+            sun_speed_hz=self.sun_speed_hz,
+            input_torque_n_m=self.input_torque_n_m,
+            damping=Damping("stiffness", self.damping_ratio, self.damping_reference_hz),
+            sun_crack=self.sun_crack,
+            planet_crack=self.planet_crack,
+            faulty_planet=self.faulty_planet,
+            points_per_mesh=self.points_per_mesh,
+            face_width_m=self.face_width_m,
+        )
+        object.__setattr__(self, "_rot", rot)
+
+    # ------------------------------------------------------------------ geometry
+    @property
+    def n_dof(self) -> int:
+        """6 + 3 N."""
+        return 6 + 3 * self.gearset.n_planets
+
+    @property
+    def dof_labels(self) -> tuple[str, ...]:
+        """Labels in DOF order."""
+        lab = ["sun.x", "sun.y", "sun.theta", "carrier.x", "carrier.y", "carrier.theta"]
+        for n in range(1, self.gearset.n_planets + 1):
+            lab += [f"planet{n}.xi", f"planet{n}.eta", f"planet{n}.theta"]
+        return tuple(lab)
+
+    def radii(self) -> tuple[float, float, float, float]:
+        """R_s, R_p, R_r (base radii) and R_c (planet-centre radius) (m)."""
+        g = self.gearset
+        return g.base_radius_sun_m, g.base_radius_planet_m, g.base_radius_ring_m, g.centre_distance_sun_planet_m
+
+    def nominal_speeds_rad_s(self) -> tuple[float, float, float]:
+        """Rigid-body speeds (sun, carrier, planet relative to carrier) consistent with the radii (rad/s)."""
+        rs, rp, rr, _ = self.radii()
+        k = self._rot.kin
+        ws = 2 * math.pi * k.sun_speed_hz
+        wc = ws * rs / (rs + rr)
+        wp = -rr * wc / rp
+        return ws, wc, wp
+
+    def parameter_vector(self, *, beta: float | None = None, dt: float = 1.0) -> FloatArray:
+        """Packed parameters for the compiled kernel."""
+        p = self.params
+        rs, rp, rr, rc = self.radii()
+        if beta is None:
+            beta = 2 * self.damping_ratio / (2 * math.pi * self.damping_reference_hz)
+        return np.array(
+            [
+                p.mass_sun_kg,
+                p.inertia_sun_kg * rs**2,
+                p.mass_carrier_kg,
+                p.inertia_carrier_kg * rc**2,
+                p.mass_planet_kg,
+                p.inertia_planet_kg * rp**2,
+                rs,
+                rp,
+                rr,
+                rc,
+                p.pressure_angle_sun_rad,
+                p.pressure_angle_ring_rad,
+                p.bearing_stiffness_sun_n_m,
+                p.bearing_stiffness_carrier_n_m,
+                p.bearing_stiffness_planet_n_m,
+                beta,
+                dt,
+                float(self.gearset.n_planets),
+            ]
+        )
+
+    def forces(self) -> FloatArray:
+        """Generalised forces: sun torque on theta_s, balancing carrier torque on theta_c."""
+        rs, _, rr, _ = self.radii()
+        ws, _, _ = self.nominal_speeds_rad_s()
+        t = self.input_torque_n_m * (1 if ws > 0 else -1)
+        f = np.zeros(self.n_dof)
+        f[2] = t
+        f[5] = -t * (rs + rr) / rs
+        return f
+
+    def tables(self) -> tuple[FloatArray, float]:
+        """Mesh-stiffness tables (same as the rotational model's)."""
+        tab, dt = self._rot.stiffness_tables()
+        if self.constant_mesh_stiffness:
+            tab = np.repeat(tab.mean(axis=1, keepdims=True), tab.shape[1], axis=1)
+        return tab, dt
+
+    def residual(
+        self,
+        q: FloatArray,
+        v: FloatArray,
+        a: FloatArray,
+        t: float,
+        *,
+        beta: float | None = None,
+        include_force: bool = True,
+    ) -> FloatArray:
+        """M(q) a + h(q, v) + dV/dq + D v - f (numpy-callable wrapper of the compiled residual)."""
+        tab, dt = self.tables()
+        out = np.empty(self.n_dof)
+        f = self.forces() if include_force else np.zeros(self.n_dof)
+        _residual(
+            np.asarray(q, float),
+            np.asarray(v, float),
+            np.asarray(a, float),
+            float(t),
+            self.parameter_vector(beta=beta, dt=dt),
+            np.asarray(self.gearset.planet_angles, float),
+            tab,
+            f,
+            out,
+        )
+        return out
+
+    def mass_matrix(self, q: FloatArray) -> FloatArray:
+        """M(q) from the residual's dependence on a."""
+        z = np.zeros(self.n_dof)
+        base = self.residual(q, z, z, 0.0, beta=0.0, include_force=False)
+        m = np.empty((self.n_dof, self.n_dof))
+        for c in range(self.n_dof):
+            e = np.zeros(self.n_dof)
+            e[c] = 1.0
+            m[:, c] = self.residual(q, z, e, 0.0, beta=0.0, include_force=False) - base
+        return m
+
+    def kinetic_energy(self, q: FloatArray, v: FloatArray) -> float:
+        """T = 1/2 v^T M(q) v (J)."""
+        return 0.5 * float(v @ self.mass_matrix(q) @ v)
+
+    def potential_energy(self, q: FloatArray, t: float = 0.0) -> float:
+        """V(q, t) (J)."""
+        tab, dt = self.tables()
+        return float(
+            _potential(
+                np.asarray(q, float),
+                float(t),
+                self.parameter_vector(dt=dt),
+                np.asarray(self.gearset.planet_angles, float),
+                tab,
+            )
+        )
+
+    def linearised_stiffness(self, *, t: float = 0.0, eps: float = 1e-9) -> FloatArray:
+        """dN/dq at rest (q = 0, no speed, no load), by central differences."""
+        n = self.n_dof
+        z = np.zeros(n)
+        k = np.empty((n, n))
+        for c in range(n):
+            e = np.zeros(n)
+            e[c] = eps
+            k[:, c] = (
+                self.residual(e, z, z, t, beta=0.0, include_force=False)
+                - self.residual(-e, z, z, t, beta=0.0, include_force=False)
+            ) / (2 * eps)
+        return k
+
+    def natural_frequencies_hz(self) -> FloatArray:
+        """Frequencies of the linearisation at rest with mean mesh stiffness (Hz)."""
+        mean = NonlinearPlanetaryModel(**{**self._init_kwargs(), "constant_mesh_stiffness": True})
+        k = mean.linearised_stiffness()
+        m = mean.mass_matrix(np.zeros(self.n_dof))
+        lam = scipy.linalg.eigh(0.5 * (k + k.T), m, eigvals_only=True)
+        return np.sqrt(np.clip(lam, 0, None)) / (2 * math.pi)
+
+    def _init_kwargs(self) -> dict:
+        return {
+            f: getattr(self, f)
+            for f in (
+                "gearset",
+                "params",
+                "sun_speed_hz",
+                "input_torque_n_m",
+                "damping_ratio",
+                "damping_reference_hz",
+                "sun_crack",
+                "planet_crack",
+                "faulty_planet",
+                "points_per_mesh",
+                "face_width_m",
+                "constant_mesh_stiffness",
+            )
+        }
+
+    def initial_state(self, *, static: bool = True) -> tuple[FloatArray, FloatArray]:
+        """Nominal rigid rotation plus (optionally) the static deflection under the torques, carrier angle held."""
+        n = self.n_dof
+        ws, wc, wp = self.nominal_speeds_rad_s()
+        v = np.zeros(n)
+        v[2], v[5] = ws, wc
+        for i in range(self.gearset.n_planets):
+            v[8 + 3 * i] = wp
+        q = np.zeros(n)
+        if static:
+            free = [k for k in range(n) if k != 5]
+            for _ in range(30):
+                r = self.residual(q, v, np.zeros(n), 0.0, beta=0.0)
+                if np.max(np.abs(r[free])) < 1e-9 * max(1.0, np.max(np.abs(self.forces()))):
+                    break
+                jac = np.empty((n, n))
+                for c in range(n):
+                    e = np.zeros(n)
+                    h = 1e-9 if c not in (2, 5) and (c - 8) % 3 != 0 else 1e-8
+                    e[c] = h
+                    jac[:, c] = (self.residual(q + e, v, np.zeros(n), 0.0, beta=0.0) - r) / h
+                q[free] -= np.linalg.solve(jac[np.ix_(free, free)], r[free])
+        return q, v
+
+    def simulate(
+        self,
+        *,
+        duration_s: float,
+        step_s: float,
+        rho_inf: float = 0.8,
+        output_every: int = 1,
+        tol: float = 1e-7,
+        max_iter: int = 25,
+        static_start: bool = True,
+        perturbation: tuple[FloatArray, FloatArray] | None = None,
+    ) -> tuple[TimeIntegration, dict[str, float]]:
+        """Integrate with generalized-alpha (Arnold & Bruels) and Newton iterations.
+
+        ``perturbation = (dq, dv)`` is added to the initial state. The Newton
+        tolerance ``tol`` is relative to the largest generalised force (at least 1).
+        Returns the solution and statistics (Newton iterations per step, matrix refreshes).
+        """
+        ga = GeneralizedAlpha(rho_inf)
+        h = require_positive(step_s, "step_s")
+        mesh_period = self._rot.kin.mesh_period_s
+        if require_positive(duration_s, "duration_s") < mesh_period:
+            raise InputError(f"duration_s = {duration_s:g} s: shorter than one mesh period ({mesh_period:.4g} s)")
+        require_int(output_every, "output_every", minimum=1)
+        tab, dt = self.tables()
+        pr = self.parameter_vector(dt=dt)
+        q0, v0 = self.initial_state(static=static_start)
+        if perturbation is not None:
+            q0 = q0 + np.asarray(perturbation[0], float)
+            v0 = v0 + np.asarray(perturbation[1], float)
+        phis = np.asarray(self.gearset.planet_angles, float)
+        f = self.forces()
+        m0 = self.mass_matrix(q0)
+        r0 = np.empty(self.n_dof)
+        _residual(q0, v0, np.zeros(self.n_dof), 0.0, pr, phis, tab, f, r0)
+        a0 = np.linalg.solve(m0, -r0)  # M a0 = f - N(q0, v0): eq 3.137 corrected (E-DY-14)
+        eps = np.array([1e-8 if lab.endswith("theta") else 1e-10 for lab in self.dof_labels])
+        eps_w = np.array([self.radii()[3] if lab.endswith("theta") else 1.0 for lab in self.dof_labels])
+        n_steps = round(duration_s / h)
+        out, iters, refresh, fail_t, fail_res = _genalpha_kernel(
+            q0,
+            v0,
+            a0,
+            h,
+            n_steps,
+            output_every,
+            pr,
+            phis,
+            tab,
+            f,
+            ga.alpha_m,
+            ga.alpha_f,
+            ga.gamma,
+            ga.beta,
+            tol,
+            max_iter,
+            eps,
+            eps_w,
+        )
+        if fail_t >= 0:
+            raise ConvergenceError(
+                f"Newton iteration did not converge at t = {fail_t:.6g} s (residual {fail_res:.3e}); "
+                "reduce step_s or rho_inf"
+            )
+        t = np.arange(out.shape[2]) * h * output_every
+        sol = TimeIntegration(t, out[0], out[1], out[2], rho_inf, h)
+        return sol, {"newton_iterations_per_step": iters / n_steps, "matrix_refreshes": float(refresh)}
+
+
+def lin_parker_clamped_ring(params: LinParkerModel) -> tuple[FloatArray, FloatArray]:
+    """Lin & Parker M and K with the ring's three DOFs removed (a fixed ring), for validation."""
+    m, k = params.mass_matrix(), params.stiffness_matrix()
+    keep = [i for i in range(params.n_dof) if i not in (3, 4, 5)]
+    return m[np.ix_(keep, keep)], k[np.ix_(keep, keep)]

@@ -1,0 +1,372 @@
+"""Purely rotational planetary model with time-varying, phased mesh stiffness and a sun-tooth crack
+(thesis section 3.2.2).
+
+It is the Lin & Parker (1999) model of :mod:`gearfault.dynamics.lin_parker`
+with every translation constrained: the planet pins move with the carrier
+(eta_n = u_c, zeta_n = 0), so the mesh deflections are
+
+    delta_sn = u_s + u_n - u_c cos(a_s),   delta_rn = u_r - u_n - u_c cos(a_r),
+
+with ``u = r theta`` (base radii; the carrier's r is the planet-centre radius)
+and DOFs ``[u_c, u_r, u_s, u_1 .. u_N]`` (N + 3; six for three planets, as in
+the thesis). The carrier's mass includes the planets' translation, I_c/r_c**2 + N m_p.
+The ring is held by its torsional support k_ru (fixed ring); the sun is driven
+by a torque and the carrier carries the balancing load torque.
+
+Mesh stiffness comes from the gear geometry (:mod:`gearfault.gears.mesh_line`,
+Kuang & Yang teeth in series with Hertz contact), scaled to the model's mean mesh
+stiffness, with the phases of Parker & Lin (2004): planet n's sun mesh is the sun
+curve delayed by its angle in the sun's sense of rotation (so gamma_sn follows),
+and its ring mesh is the ring curve delayed by gamma_rn + gamma_rs. A root crack
+on a sun tooth reduces the sun-mesh stiffness of whichever planet that tooth
+meets; the contacts follow from the relative rotation of sun and carrier, one
+every 1/(N |f_s - f_c|) (eqs 3.73-3.77 corrected, docs/ERRATA.md E-DY-11).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+import scipy.linalg
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_choice, require_int, require_non_negative, require_positive
+from gearfault.dynamics.integrators import LinearTimeVaryingSystem, TimeIntegration, integrate_linear
+from gearfault.dynamics.lin_parker import LinParkerModel
+from gearfault.gears.kinematics import KinematicsResult, kinematics
+from gearfault.gears.mesh_line import planetary_mesh_line
+from gearfault.gears.mesh_stiffness import FourierStiffness, ToothCrack, mesh_stiffness_curve
+from gearfault.gears.phasing import mesh_phasing
+from gearfault.gears.planetary import PlanetaryGearSet
+
+DampingModel = Literal["modal", "stiffness", "mass"]
+StiffnessForm = Literal["geometry", "fourier"]
+
+
+@dataclass(frozen=True, slots=True)
+class Damping:
+    """Damping model: a constant modal ratio, stiffness-proportional (C = beta K(t)) or mass-proportional (C = alpha M).
+
+    ``ratio`` is the modal damping ratio for "modal"; for "stiffness" and "mass"
+    the proportionality constant is chosen so that the mode at ``reference_hz``
+    has that ratio (beta = 2 zeta / w, alpha = 2 zeta w).
+    """
+
+    model: DampingModel = "modal"
+    ratio: float = 0.02
+    reference_hz: float = 1000.0
+
+    def __post_init__(self) -> None:
+        require_choice(self.model, ("modal", "stiffness", "mass"), "damping model")
+        require_non_negative(self.ratio, "damping ratio")
+        require_positive(self.reference_hz, "damping reference_hz")
+
+    def describe(self) -> str:
+        """One line for artefacts."""
+        if self.model == "modal":
+            return f"constant modal damping ratio {self.ratio:g} on the mean-stiffness modes"
+        if self.model == "stiffness":
+            return f"stiffness-proportional C = beta K(t), ratio {self.ratio:g} at {self.reference_hz:g} Hz"
+        return f"mass-proportional C = alpha M, ratio {self.ratio:g} at {self.reference_hz:g} Hz"
+
+
+def pitch_referenced_curve(line, *, points_per_mesh: int, crack: ToothCrack | None = None) -> tuple[FloatArray, int]:  # type: ignore[no-untyped-def]
+    """Mesh stiffness over one revolution of gear 1 with angle 0 at tooth 0's pitch-point contact.
+
+    Returns the table and the number of mesh periods it spans (Z_1).
+    """
+    curve = mesh_stiffness_curve(line, points_per_mesh=points_per_mesh, crack=crack)
+    shift = (line.pitch_point_m - line.contact_start_m) / line.base_radius(1)  # rad of gear 1
+    n = curve.stiffness_n_m.size
+    k = np.roll(curve.stiffness_n_m, -round(shift / (2 * math.pi) * n))
+    return k, line.n_teeth_pinion
+
+
+@dataclass(frozen=True)
+class RotationalPlanetaryModel:
+    """The purely rotational planetary model (see the module docstring).
+
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+        Geometry and arrangement (ring fixed, sun input).
+    params : LinParkerModel
+        Masses, inertias, mean mesh stiffnesses, ring support and pressure
+        angles (the translational stiffnesses are not used).
+    sun_speed_hz : float
+        Sun speed (Hz).
+    input_torque_n_m : float
+        Torque on the sun (N m).
+    damping : Damping
+    sun_crack : ToothCrack, optional
+        Root crack on a sun tooth.
+    planet_crack : ToothCrack, optional
+        Root crack on a tooth of planet ``faulty_planet``; it opens on the sun side,
+        so it reduces that planet's sun-mesh stiffness (thesis section 3.2.3).
+    faulty_planet : int
+        Zero-based index of the cracked planet.
+    stiffness_form : {"geometry", "fourier"}
+        The geometric stiffness, or its Fourier series with ``n_harmonics`` terms (thesis's 15).
+    n_harmonics : int
+    points_per_mesh : int
+        Table resolution per mesh period.
+    face_width_m : float
+        Face width for the tooth-stiffness shape (the curve is scaled to the mean stiffness).
+    """
+
+    gearset: PlanetaryGearSet
+    params: LinParkerModel
+    sun_speed_hz: float = 6.0
+    input_torque_n_m: float = 100.0
+    damping: Damping = field(default_factory=Damping)
+    sun_crack: ToothCrack | None = None
+    planet_crack: ToothCrack | None = None
+    faulty_planet: int = 0
+    stiffness_form: StiffnessForm = "geometry"
+    n_harmonics: int = 15
+    points_per_mesh: int = 64
+    face_width_m: float = 0.02
+
+    def __post_init__(self) -> None:
+        g = self.gearset
+        if g.fixed_member != "ring" or g.input_member != "sun":
+            raise InputError(
+                f"gear set {g.name!r}: the rotational model needs the ring fixed and the sun as input "
+                f"(got fixed {g.fixed_member!r}, input {g.input_member!r})"
+            )
+        if self.params.n_planets != g.n_planets:
+            raise InputError(f"params.n_planets = {self.params.n_planets}: the gear set has {g.n_planets} planets")
+        require_positive(self.sun_speed_hz, "sun_speed_hz")
+        require_non_negative(self.input_torque_n_m, "input_torque_n_m")
+        require_choice(self.stiffness_form, ("geometry", "fourier"), "stiffness_form")
+        require_int(self.n_harmonics, "n_harmonics", minimum=1)
+        require_int(self.points_per_mesh, "points_per_mesh", minimum=16)
+        if self.sun_crack is not None and self.sun_crack.tooth >= g.n_teeth_sun:
+            raise InputError(
+                f"faulty tooth = {self.sun_crack.tooth}: must be below the sun's tooth count {g.n_teeth_sun}"
+            )
+        if self.planet_crack is not None and self.planet_crack.tooth >= g.n_teeth_planet:
+            raise InputError(
+                f"faulty tooth = {self.planet_crack.tooth}: must be below the planet's tooth count {g.n_teeth_planet}"
+            )
+        require_int(self.faulty_planet, "faulty_planet", minimum=0)
+        if self.faulty_planet >= g.n_planets:
+            raise InputError(f"faulty_planet = {self.faulty_planet}: must be below n_planets = {g.n_planets}")
+
+    @property
+    def kin(self) -> KinematicsResult:
+        """Kinematics at the model's sun speed."""
+        return kinematics(self.gearset, sun_speed_hz=self.sun_speed_hz)
+
+    @property
+    def n_dof(self) -> int:
+        """N + 3."""
+        return self.gearset.n_planets + 3
+
+    @property
+    def dof_labels(self) -> tuple[str, ...]:
+        """``carrier.u``, ``ring.u``, ``sun.u``, ``planet1.u`` ..."""
+        return ("carrier.u", "ring.u", "sun.u", *(f"planet{n}.u" for n in range(1, self.gearset.n_planets + 1)))
+
+    @property
+    def radii_m(self) -> FloatArray:
+        """Radius that converts each u to an angle: planet-centre radius, ring, sun and planet base radii (m)."""
+        g = self.gearset
+        return np.array(
+            [
+                g.centre_distance_sun_planet_m,
+                g.base_radius_ring_m,
+                g.base_radius_sun_m,
+                *([g.base_radius_planet_m] * g.n_planets),
+            ]
+        )
+
+    def mass_matrix(self) -> FloatArray:
+        """Diagonal mass matrix in u coordinates (kg)."""
+        p = self.params
+        n = self.gearset.n_planets
+        return np.diag(
+            [
+                p.inertia_carrier_kg + n * p.mass_planet_kg,
+                p.inertia_ring_kg,
+                p.inertia_sun_kg,
+                *([p.inertia_planet_kg] * n),
+            ]
+        )
+
+    def spring_vectors(self) -> FloatArray:
+        """Deflection vectors: rows 0..N-1 sun meshes, N..2N-1 ring meshes."""
+        n = self.gearset.n_planets
+        cs, cr = math.cos(self.params.pressure_angle_sun_rad), math.cos(self.params.pressure_angle_ring_rad)
+        b = np.zeros((2 * n, self.n_dof))
+        for i in range(n):
+            b[i, [2, 3 + i, 0]] = (1.0, 1.0, -cs)
+            b[n + i, [1, 3 + i, 0]] = (1.0, -1.0, -cr)
+        return b
+
+    def support_stiffness(self) -> FloatArray:
+        """Torsional supports (ring fixed through k_ru; k_su, k_cu if given)."""
+        p = self.params
+        k = np.zeros((self.n_dof, self.n_dof))
+        k[0, 0], k[1, 1], k[2, 2] = (
+            p.torsional_stiffness_carrier_n_m,
+            p.torsional_stiffness_ring_n_m,
+            p.torsional_stiffness_sun_n_m,
+        )
+        return k
+
+    def external_forces(self) -> FloatArray:
+        """Generalised forces: sun torque / r_bs and the carrier load that balances it exactly.
+
+        Along the rigid-body mode u_s = u_c (cos a_s + cos a_r), so the carrier force is
+        -F_s (cos a_s + cos a_r); for consistent radii this is the load torque T_s (r_bs + r_br)/r_bs.
+        """
+        g = self.gearset
+        f = np.zeros(self.n_dof)
+        t_s = self.input_torque_n_m * (1 if self.kin.sun_speed_hz > 0 else -1)
+        f[2] = t_s / g.base_radius_sun_m
+        f[0] = -f[2] * (math.cos(self.params.pressure_angle_sun_rad) + math.cos(self.params.pressure_angle_ring_rad))
+        return f
+
+    # ------------------------------------------------------------------ stiffness tables
+    def stiffness_tables(self) -> tuple[FloatArray, float]:
+        """Tables k_j(t) of every mesh over lcm(Z_s, Z_p) mesh periods, and their time step (s).
+
+        Rows 0..N-1 are the sun meshes, N..2N-1 the ring meshes; t = 0 is a pitch-point
+        contact of planet 1's sun mesh.
+        """
+        g, k = self.gearset, self.kin
+        ppm = self.points_per_mesh
+        n, zs, zp = g.n_planets, g.n_teeth_sun, g.n_teeth_planet
+        period = math.lcm(zs, zp)
+        p_len = period * ppm
+        sun_line = planetary_mesh_line(g, "sun_planet", face_width_m=self.face_width_m)
+        ring_line = planetary_mesh_line(g, "planet_ring", face_width_m=self.face_width_m)
+        healthy_sun, _ = pitch_referenced_curve(sun_line, points_per_mesh=ppm)
+        scale_sun = self.params.mesh_stiffness_sun_n_m / healthy_sun.mean()
+        sun_curve = pitch_referenced_curve(sun_line, points_per_mesh=ppm, crack=self.sun_crack)[0] * scale_sun
+        ring_curve, _ = pitch_referenced_curve(ring_line, points_per_mesh=ppm)
+        ring_period = ring_curve[:ppm] * (self.params.mesh_stiffness_ring_n_m / ring_curve[:ppm].mean())
+        planet_ratio = None
+        if self.planet_crack is not None:
+            pl_line = planetary_mesh_line(g, "planet_sun", face_width_m=self.face_width_m)
+            healthy_pl, _ = pitch_referenced_curve(pl_line, points_per_mesh=ppm)
+            cracked_pl, _ = pitch_referenced_curve(pl_line, points_per_mesh=ppm, crack=self.planet_crack)
+            # Contact runs from the planet tip to its root while the sun drives: reverse the planet's angle.
+            # The crack enters as the cracked/healthy ratio of the planet-referenced curve, applied to the
+            # sun-referenced curve, so that nothing but the crack differs from the healthy mesh.
+            planet_ratio = np.roll(cracked_pl[::-1], 1) / np.roll(healthy_pl[::-1], 1)
+        if self.stiffness_form == "fourier":
+            sun_curve = _fourier_resample(sun_curve, ppm, self.n_harmonics, zs)
+            ring_period = _fourier_resample(ring_period, ppm, self.n_harmonics, 1)
+        phases = mesh_phasing(g)
+        s_dir = 1.0 if k.sun_speed_hz - k.carrier_speed_hz > 0 else -1.0
+        tables = np.empty((2 * n, p_len))
+        idx = np.arange(p_len, dtype=float)
+
+        def sample(curve: FloatArray, shift_pts: float) -> FloatArray:
+            c = np.append(curve, curve[0])
+            return np.interp((idx - shift_pts) % curve.size, np.arange(curve.size + 1), c)
+
+        for i, psi in enumerate(g.planet_angles):
+            # Sun mesh of planet i: the sun curve at the sun angle |w_rel| t - s_dir psi_i (gamma_sn follows).
+            shift_i = s_dir * psi / (2 * math.pi) * zs * ppm
+            tables[i] = sample(sun_curve, shift_i)
+            if planet_ratio is not None and i == self.faulty_planet:
+                tables[i] = tables[i] * sample(planet_ratio, 0.0)
+            # Ring mesh of planet i: delayed by gamma_rn_hat = gamma_rn + gamma_rs^(1) mesh periods.
+            tables[n + i] = sample(ring_period, phases.gamma_rn_hat[i] * ppm)
+        return tables, k.mesh_period_s / ppm
+
+    def natural_frequencies_hz(self) -> FloatArray:
+        """Natural frequencies at the mean mesh stiffness (Hz)."""
+        k = self.mean_stiffness()
+        lam = scipy.linalg.eigh(k, self.mass_matrix(), eigvals_only=True)
+        return np.sqrt(np.clip(lam, 0, None)) / (2 * math.pi)
+
+    def mean_stiffness(self) -> FloatArray:
+        """K at the mean mesh stiffnesses."""
+        b = self.spring_vectors()
+        n = self.gearset.n_planets
+        kk = np.r_[np.full(n, self.params.mesh_stiffness_sun_n_m), np.full(n, self.params.mesh_stiffness_ring_n_m)]
+        return self.support_stiffness() + np.einsum("j,ji,jk->ik", kk, b, b)
+
+    def system(self) -> LinearTimeVaryingSystem:
+        """The linear time-varying system M a + C(t) v + K(t) d = f."""
+        tables, dt = self.stiffness_tables()
+        m = self.mass_matrix()
+        k0 = self.support_stiffness()
+        d = self.damping
+        c0 = np.zeros_like(m)
+        beta_k = 0.0
+        w_ref = 2 * math.pi * d.reference_hz
+        if d.model == "modal":
+            lam, phi = scipy.linalg.eigh(self.mean_stiffness(), m)
+            w = np.sqrt(np.clip(lam, 0, None))
+            c0 = m @ phi @ np.diag(2 * d.ratio * w) @ phi.T @ m
+        elif d.model == "stiffness":
+            beta_k = 2 * d.ratio / w_ref
+            c0 = beta_k * k0
+        else:
+            c0 = 2 * d.ratio * w_ref * m
+        return LinearTimeVaryingSystem(m, c0, k0, self.spring_vectors(), tables, dt, beta_k, self.external_forces())
+
+    def static_deflection(self) -> FloatArray:
+        """Static deflection under the torques at mean stiffness, with the carrier held (u_c = 0)."""
+        k = self.mean_stiffness()
+        f = self.external_forces()
+        free = list(range(1, self.n_dof))
+        d = np.zeros(self.n_dof)
+        d[free] = np.linalg.solve(k[np.ix_(free, free)], f[free])
+        return d
+
+    def simulate(
+        self,
+        *,
+        duration_s: float,
+        step_s: float,
+        rho_inf: float = 0.8,
+        output_every: int = 1,
+        engine: Literal["numba", "numpy"] = "numba",
+    ) -> TimeIntegration:
+        """Integrate with generalized-alpha from the static deflection.
+
+        No modal truncation (thesis eq 3.138) is offered: dropping even the
+        highest mode changes the response below 3 kHz by 15-60 %, because the
+        mesh-stiffness excitation acts through the quasi-static deflection that
+        the high modes carry.
+        """
+        mesh_period = self.kin.mesh_period_s
+        if require_positive(duration_s, "duration_s") < mesh_period:
+            raise InputError(
+                f"duration_s = {duration_s:g} s: shorter than one mesh period ({mesh_period:.4g} s at "
+                f"{self.kin.mesh_frequency_hz:g} Hz)"
+            )
+        n_steps = round(duration_s / require_positive(step_s, "step_s"))
+        return integrate_linear(
+            self.system(),
+            self.static_deflection(),
+            np.zeros(self.n_dof),
+            step_s=step_s,
+            n_steps=n_steps,
+            rho_inf=rho_inf,
+            output_every=output_every,
+            engine=engine,
+        )
+
+
+def _fourier_resample(table: FloatArray, ppm: int, n_harmonics: int, n_periods: int) -> FloatArray:
+    """Keep the mean and the first n_harmonics mesh harmonics (and their sidebands for a cracked table)."""
+    c = np.fft.rfft(table)
+    keep = np.zeros_like(c)
+    limit = n_harmonics * n_periods
+    keep[: limit + 1] = c[: limit + 1]
+    del ppm
+    return np.fft.irfft(keep, n=table.size)
+
+
+__all__ = ["Damping", "FourierStiffness", "RotationalPlanetaryModel", "pitch_referenced_curve"]

@@ -1,0 +1,193 @@
+"""The two meshes of a planetary set as lines of action, for the mesh-stiffness model.
+
+:class:`MeshLine` offers the same interface as :class:`~gearfault.gears.spur_pair.SpurPair`
+(gear 1 external, gear 2 external or internal), built from a
+:class:`~gearfault.gears.planetary.PlanetaryGearSet`'s base and tip radii and
+operating pressure angles, so that :func:`~gearfault.gears.mesh_stiffness.mesh_stiffness_curve`
+applies to the sun-planet and ring-planet meshes unchanged.
+
+The Kuang & Yang tooth-stiffness fit needs a module and a pitch radius per gear;
+for a set given by radii they are taken on the operating pitch circle,
+``R = r_b / cos a'`` and ``m = 2 R / Z``, with zero profile shift. For the
+internal ring tooth the fit is applied with the load position mirrored about
+the pitch circle (its tip points inwards); Kuang & Yang fitted external teeth
+only, so this is an approximation, stated in the artefacts.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from gearfault.core.errors import GeometryError
+from gearfault.core.validation import require_choice, require_positive
+from gearfault.gears.planetary import PlanetaryGearSet
+
+
+@dataclass(frozen=True, slots=True)
+class MeshLine:
+    """One mesh (gear 1 external, gear 2 external or internal) given by radii along its line of action."""
+
+    n_teeth_pinion: int
+    n_teeth_gear: int
+    base_radii_m: tuple[float, float]
+    tip_radii_m: tuple[float, float]
+    pressure_angle_rad: float
+    internal_gear: bool
+    face_width_m: float
+    base_thickness_pinion_m: float
+    youngs_modulus_pa: float = 2.06e11
+    poisson_ratio: float = 0.3
+    profile_shift_pinion: float = 0.0
+    profile_shift_gear: float = 0.0
+
+    def __post_init__(self) -> None:
+        require_positive(self.face_width_m, "face_width_m")
+        if self.contact_ratio < 1.0:
+            raise GeometryError(f"contact ratio = {self.contact_ratio:.4f}: must be >= 1 for continuous meshing")
+
+    @property
+    def operating_pressure_angle_rad(self) -> float:
+        """Operating pressure angle (rad)."""
+        return self.pressure_angle_rad
+
+    def base_radius(self, gear: int) -> float:
+        """Base radius of gear 1 or 2 (m)."""
+        return self.base_radii_m[gear - 1]
+
+    def tip_radius(self, gear: int) -> float:
+        """Tip radius (m); for the internal gear its inner radius."""
+        return self.tip_radii_m[gear - 1]
+
+    def pitch_radius(self, gear: int) -> float:
+        """Operating pitch radius r_b / cos a' (m)."""
+        return self.base_radius(gear) / math.cos(self.pressure_angle_rad)
+
+    @property
+    def module_m(self) -> float:
+        """Module on the operating pitch circle of gear 1, 2 R_1 / Z_1 (m)."""
+        return 2 * self.pitch_radius(1) / self.n_teeth_pinion
+
+    def root_radius(self, gear: int) -> float:
+        """Root radius, taken as the base radius less 0.25 module (m) (for the crack's moment arm)."""
+        return self.base_radius(gear) - 0.25 * self.module_m
+
+    def base_thickness(self, gear: int) -> float:
+        """Tooth thickness of gear 1 on its base circle (m)."""
+        return self.base_thickness_pinion_m
+
+    @property
+    def line_of_action_m(self) -> float:
+        """Distance between the two base tangent points (m)."""
+        if self.internal_gear:
+            return (self.base_radius(2) - self.base_radius(1)) * math.tan(self.pressure_angle_rad)
+        return (self.base_radius(1) + self.base_radius(2)) * math.tan(self.pressure_angle_rad)
+
+    def contact_radii(self, s_m):  # type: ignore[no-untyped-def]
+        """Radii of the contact point on gear 1 and gear 2 at position(s) ``s_m`` from T1 (m)."""
+        s = np.asarray(s_m, dtype=float)
+        if self.internal_gear:
+            return np.hypot(self.base_radius(1), s), np.hypot(self.base_radius(2), s + self.line_of_action_m)
+        return np.hypot(self.base_radius(1), s), np.hypot(self.base_radius(2), self.line_of_action_m - s)
+
+    @property
+    def contact_start_m(self) -> float:
+        """Start of contact, from T1 (m)."""
+        r2 = math.sqrt(self.tip_radius(2) ** 2 - self.base_radius(2) ** 2)
+        return r2 - self.line_of_action_m if self.internal_gear else self.line_of_action_m - r2
+
+    @property
+    def contact_end_m(self) -> float:
+        """End of contact (the tip of gear 1), from T1 (m)."""
+        return math.sqrt(self.tip_radius(1) ** 2 - self.base_radius(1) ** 2)
+
+    @property
+    def pitch_point_m(self) -> float:
+        """Pitch point, from T1 (m)."""
+        return self.base_radius(1) * math.tan(self.pressure_angle_rad)
+
+    @property
+    def contact_length_m(self) -> float:
+        """Length of the path of contact (m)."""
+        return self.contact_end_m - self.contact_start_m
+
+    @property
+    def base_pitch_m(self) -> float:
+        """Base pitch of gear 1 (m)."""
+        return 2 * math.pi * self.base_radius(1) / self.n_teeth_pinion
+
+    @property
+    def contact_ratio(self) -> float:
+        """Contact ratio."""
+        return self.contact_length_m / self.base_pitch_m
+
+    @property
+    def gear_ratio(self) -> float:
+        """Z_2 / Z_1."""
+        return self.n_teeth_gear / self.n_teeth_pinion
+
+
+Mesh = Literal["sun_planet", "planet_sun", "planet_ring"]
+
+
+def planetary_mesh_line(gearset: PlanetaryGearSet, mesh: Mesh, *, face_width_m: float) -> MeshLine:
+    """A mesh of the gear set as a :class:`MeshLine`.
+
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+    mesh : {"sun_planet", "planet_sun", "planet_ring"}
+        "sun_planet" has the sun as gear 1 (for a sun-tooth crack), "planet_sun"
+        the planet (for a planet-tooth crack on the sun side), "planet_ring" the
+        planet meshing with the internal ring.
+    face_width_m : float
+        Face width in contact (m).
+    """
+    require_choice(mesh, ("sun_planet", "planet_sun", "planet_ring"), "mesh")
+    g = gearset
+    zs, zp, zr = g.n_teeth_sun, g.n_teeth_planet, g.n_teeth_ring
+    if g.planet_base_thickness_m is not None:
+        tb_planet = g.planet_base_thickness_m
+    else:
+        tb_planet = g.base_pitch_of("planet") / 2
+    # A standard-proportioned sun tooth (half the base pitch less the involute allowance) when none is given.
+    r_w_sun = g.base_radius_sun_m / math.cos(g.pressure_angle_sun_rad)
+    s_sun = math.pi * r_w_sun / zs
+    tb_sun = g.base_radius_sun_m * (
+        s_sun / r_w_sun + 2 * (math.tan(g.pressure_angle_sun_rad) - g.pressure_angle_sun_rad)
+    )
+    if mesh == "sun_planet":
+        return MeshLine(
+            zs,
+            zp,
+            (g.base_radius_sun_m, g.base_radius_planet_m),
+            (g.tip_radius_sun_m, g.tip_radius_planet_m),
+            g.pressure_angle_sun_rad,
+            False,
+            face_width_m,
+            tb_sun,
+        )
+    if mesh == "planet_sun":
+        return MeshLine(
+            zp,
+            zs,
+            (g.base_radius_planet_m, g.base_radius_sun_m),
+            (g.tip_radius_planet_m, g.tip_radius_sun_m),
+            g.pressure_angle_sun_rad,
+            False,
+            face_width_m,
+            tb_planet,
+        )
+    return MeshLine(
+        zp,
+        zr,
+        (g.base_radius_planet_m, g.base_radius_ring_m),
+        (g.tip_radius_planet_m, g.tip_radius_ring_m),
+        g.pressure_angle_ring_rad,
+        True,
+        face_width_m,
+        tb_planet,
+    )

@@ -1,0 +1,392 @@
+"""Planetary fault simulations: rotational and 15-DOF models, healthy / sun crack / planet crack, sidebands."""
+
+from __future__ import annotations
+
+import itertools
+import logging
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from gearfault.core.atomic import atomic_path
+from gearfault.core.errata import errata_attr
+from gearfault.core.errors import InputError
+from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
+from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.config import planetary_model_from_config, validate_config
+from gearfault.signals import amplitude_spectrum
+
+log = logging.getLogger(__name__)
+
+SCHEMA_CASE = "gearfault.planetary.case/1"
+SCHEMA_SIDEBANDS = "gearfault.planetary.sidebands/1"
+PLANETARY_ERRATA = ("E-K-1", "E-MP-2", "E-MP-5", "E-DY-11", "E-DY-13", "E-DY-14", "E-DY-15")
+NONLINEAR_ERRATA = ("E-DY-1", "E-DY-2", "E-DY-3", "E-DY-4")
+
+
+def _cfg(stage_config: Mapping[str, Any]) -> dict[str, Any]:
+    return validate_config(stage_config, source="stage parameters")
+
+
+def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, out: str | Path) -> Path:
+    """Simulate one planetary model and case; write every DOF's acceleration and spectrum."""
+    if kind not in ("rotational", "nonlinear"):
+        raise InputError(f"model = {kind!r}: must be 'rotational' or 'nonlinear'")
+    if case not in ("healthy", "sun_crack", "planet_crack"):
+        raise InputError(f"case = {case!r}: must be 'healthy', 'sun_crack' or 'planet_crack'")
+    cfg = _cfg(stage_config)
+    p = cfg["planetary"]
+    model = planetary_model_from_config(cfg, kind, case)
+    rot = model if kind == "rotational" else model._rot
+    kin = rot.kin
+    h = p["rotational_step_s"] if kind == "rotational" else p["nonlinear_step_s"]
+    every = round(1.0 / (h * p["output_rate_hz"]))
+    if every < 1 or abs(every * h * p["output_rate_hz"] - 1) > 1e-9:
+        raise InputError(
+            f"planetary.output_rate_hz = {p['output_rate_hz']:g}: must be 1/(n x step) for an integer n (step {h:g} s)"
+        )
+    fs = 1.0 / (h * every)
+    t_rev = 1.0 / abs(kin.carrier_speed_hz)
+    duration = p["transient_s"] + p["carrier_revolutions"] * t_rev
+    stats: dict[str, float] = {}
+    if kind == "rotational":
+        sol = model.simulate(duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every)
+        radii = model.radii_m
+        acc = sol.acceleration / radii[:, None]
+        labels = [lab.replace(".u", ".theta") for lab in model.dof_labels]
+        units = ["rad s-2"] * len(labels)
+    else:
+        sol, stats = model.simulate(
+            duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every, tol=p["newton_tol"]
+        )
+        acc = sol.acceleration
+        labels = list(model.dof_labels)
+        units = ["rad s-2" if lab.endswith("theta") else "m s-2" for lab in labels]
+    start = math.ceil(p["transient_s"] * fs)
+    n_win = round(p["carrier_revolutions"] * t_rev * fs)
+    w = slice(start, min(start + n_win, acc.shape[1]))
+    t = sol.time_s[w]
+    a = acc[:, w]
+    tables, dt = rot.stiffness_tables()
+    kt = np.array(
+        [
+            np.interp((t / dt) % tables.shape[1], np.arange(tables.shape[1] + 1), np.append(tab, tab[0]))
+            for tab in tables
+        ]
+    )
+    n_pl = rot.gearset.n_planets
+    mesh_labels = [f"sun_planet{i + 1}" for i in range(n_pl)] + [f"ring_planet{i + 1}" for i in range(n_pl)]
+    f, _ = amplitude_spectrum(a[0], fs_hz=fs, window="hann")
+    spec = np.array([amplitude_spectrum(x, fs_hz=fs, window="hann")[1] for x in a])
+    ds = xr.Dataset(
+        {
+            "acceleration": (
+                ("dof", "time"),
+                a,
+                {"units": "mixed: see dof_units", "long_name": "acceleration of every DOF (rotations: rad s-2)"},
+            ),
+            "dof_units": ("dof", np.array(units, dtype=object), {"units": "1"}),
+            "acceleration_spectrum": (
+                ("dof", "frequency"),
+                spec,
+                {"units": "mixed: see dof_units", "long_name": "Hann-window amplitude spectrum"},
+            ),
+            "mesh_stiffness": (("mesh", "time"), kt, {"units": "N m-1"}),
+        },
+        coords={
+            "dof": ("dof", np.array(labels, dtype=object), {"units": "1"}),
+            "time": ("time", t, {"units": "s", "standard_name": "time"}),
+            "frequency": ("frequency", f, {"units": "Hz"}),
+            "mesh": ("mesh", np.array(mesh_labels, dtype=object), {"units": "1"}),
+        },
+    )
+    fn = rot.natural_frequencies_hz() if kind == "rotational" else model.natural_frequencies_hz()
+    ds = ds.assign_coords(mode=("mode", np.arange(fn.size, dtype=np.int32), {"units": "1"}))
+    ds["natural_frequency"] = ("mode", fn, {"units": "Hz", "long_name": "at mean mesh stiffness, at rest"})
+    damping = (
+        rot.damping.describe()
+        if kind == "rotational"
+        else (
+            f"stiffness-proportional on mesh and bearing deformations, ratio {p['damping_ratio']:g} at "
+            f"{p['damping_reference_hz']:g} Hz"
+        )
+    )
+    attrs: dict[str, Any] = {
+        "model": kind,
+        "case": case,
+        "gearset": rot.gearset.name,
+        "mesh_frequency_hz": kin.mesh_frequency_hz,
+        "carrier_frequency_hz": abs(kin.carrier_speed_hz),
+        "sun_frequency_hz": abs(kin.sun_speed_hz),
+        "sun_fault_frequency_hz": kin.sun_fault_hz,
+        "planet_fault_frequency_hz": kin.planet_fault_one_side_hz,
+        "sampling_rate_hz": fs,
+        "damping": damping,
+        "integrator": f"generalized-alpha (Chung & Hulbert), rho_inf = {p['rho_inf']:g}, step {h:g} s"
+        + (", Newton (Arnold & Bruels form)" if kind == "nonlinear" else ""),
+        "analysis_window": f"{p['carrier_revolutions']} carrier revolutions after {p['transient_s']:g} s",
+        "mesh_stiffness": f"{p['stiffness_form']} (Kuang & Yang teeth + Hertz, scaled to the mean stiffness; "
+        "ring teeth approximated with the external-tooth fit)",
+        "errata": errata_attr(*PLANETARY_ERRATA, *(NONLINEAR_ERRATA if kind == "nonlinear" else ())),
+    }
+    if stats:
+        attrs.update({k: float(v) for k, v in stats.items()})
+    if case != "healthy":
+        attrs["crack_depth_ratio"] = p["crack_depth_ratio"]
+    log.info("planetary %s %s: %d samples at %g Hz %s", kind, case, t.size, fs, stats)
+    return write_artefact(
+        ds,
+        out,
+        schema=SCHEMA_CASE,
+        config=stage_config,
+        title=f"Planetary gearbox, {kind} model, {case.replace('_', ' ')}",
+        extra_attrs=attrs,
+    )
+
+
+def _line_amplitude(f: np.ndarray, a: np.ndarray, freq: float) -> float:
+    i = int(np.argmin(np.abs(f - freq)))
+    return float(a[max(i - 1, 0) : i + 2].max())
+
+
+def run_planetary_sidebands(
+    stage_config: Mapping[str, Any], inputs: Sequence[str | Path], out: str | Path, markdown: str | Path
+) -> Path:
+    """Which k f_m + l f_c + p f_s lines of the sun's acceleration rise in each faulty case against healthy."""
+    p = _cfg(stage_config)["planetary"]
+    by_key = {}
+    for path in inputs:
+        ds = read_artefact(path, schema=SCHEMA_CASE)
+        by_key[(str(ds.attrs["model"]), str(ds.attrs["case"]))] = ds
+    rows: list[dict[str, Any]] = []
+    for (kind, case), ds in sorted(by_key.items()):
+        if case == "healthy" or (kind, "healthy") not in by_key:
+            continue
+        ref = by_key[(kind, "healthy")]
+        fm, fc, fsun = (float(ds.attrs[k]) for k in ("mesh_frequency_hz", "carrier_frequency_hz", "sun_frequency_hz"))
+        fpl = float(ds.attrs["planet_fault_frequency_hz"])
+        f = ds["frequency"].values
+        dof = "sun.theta"
+        af = ds["acceleration_spectrum"].sel(dof=dof).values
+        ah = ref["acceleration_spectrum"].sel(dof=dof).values
+        floor = 1e-3 * af.max()
+        seen: set[int] = set()
+        combos = sorted(
+            itertools.product(
+                range(1, p["sideband_harmonics"] + 1),
+                range(-p["sideband_l_max"], p["sideband_l_max"] + 1),
+                range(-p["sideband_p_max"], p["sideband_p_max"] + 1),
+                range(-p["sideband_r_max"], p["sideband_r_max"] + 1),
+            ),
+            key=lambda c: (abs(c[1]) + abs(c[2]) + abs(c[3]), abs(c[3]), c),
+        )  # the simplest label claims a frequency bin first
+        for k, l, pp, rr in combos:
+            freq = k * fm + l * fc + pp * fsun + rr * fpl
+            if freq <= 0 or freq >= f[-1]:
+                continue
+            b = int(np.argmin(np.abs(f - freq)))
+            peak = max(b - 1, 0) + int(np.argmax(af[max(b - 1, 0) : b + 2]))
+            if peak in seen:
+                continue
+            seen.add(peak)
+            fa, ha = float(af[peak]), _line_amplitude(f, ah, f[peak])
+            if fa >= floor and fa >= p["sideband_rise_factor"] * ha:
+                rows.append(
+                    {
+                        "model": kind,
+                        "case": case,
+                        "k": k,
+                        "l": l,
+                        "p": pp,
+                        "r": rr,
+                        "frequency_hz": freq,
+                        "healthy": ha,
+                        "faulty": fa,
+                        "ratio": fa / max(ha, 1e-300),
+                    }
+                )
+    rows.sort(key=lambda r: (r["model"], r["case"], -r["ratio"]))
+    n = len(rows)
+    out_ds = xr.Dataset(
+        {
+            "model": ("line", np.array([r["model"] for r in rows], dtype=object), {"units": "1"}),
+            "case": ("line", np.array([r["case"] for r in rows], dtype=object), {"units": "1"}),
+            "k": (
+                "line",
+                np.array([r["k"] for r in rows], dtype=np.int32),
+                {"units": "1", "long_name": "mesh harmonic"},
+            ),
+            "l": (
+                "line",
+                np.array([r["l"] for r in rows], dtype=np.int32),
+                {"units": "1", "long_name": "carrier order"},
+            ),
+            "p": ("line", np.array([r["p"] for r in rows], dtype=np.int32), {"units": "1", "long_name": "sun order"}),
+            "r": (
+                "line",
+                np.array([r["r"] for r in rows], dtype=np.int32),
+                {"units": "1", "long_name": "order of the planet-fault frequency f_m/Z_p"},
+            ),
+            "line_frequency": ("line", np.array([r["frequency_hz"] for r in rows]), {"units": "Hz"}),
+            "healthy_amplitude": ("line", np.array([r["healthy"] for r in rows]), {"units": "rad s-2"}),
+            "faulty_amplitude": ("line", np.array([r["faulty"] for r in rows]), {"units": "rad s-2"}),
+            "rise_ratio": ("line", np.array([r["ratio"] for r in rows]), {"units": "1"}),
+        },
+        coords={"line": ("line", np.arange(n, dtype=np.int32), {"units": "1"})},
+    )
+    path = write_artefact(
+        out_ds,
+        out,
+        schema=SCHEMA_SIDEBANDS,
+        config=stage_config,
+        title="Sideband lines k f_m + l f_c + p f_s of the sun acceleration that rise with a fault",
+        extra_attrs={
+            "dof": "sun.theta",
+            "rise_factor": p["sideband_rise_factor"],
+            "reference": "thesis section 3.2.2.7 (Figs 3.54-3.55); lines per [63]",
+        },
+    )
+    lines = [
+        "# Planetary sidebands: lines of the sun's angular acceleration that rise with a fault",
+        "",
+        f"Lines k·f_m + l·f_c + p·f_s + r·f_m/Z_p (k ≤ {p['sideband_harmonics']}, |l| ≤ {p['sideband_l_max']}, "
+        f"|p| ≤ {p['sideband_p_max']}, |r| ≤ {p['sideband_r_max']}) whose amplitude is at least "
+        f"{p['sideband_rise_factor']:g}× the healthy one and above 1e-3 of the largest line. A planet-tooth fault "
+        "repeats at f_m/Z_p, which is not an integer combination of f_c and f_s, hence the fourth index r. When "
+        "several labels fall in one frequency bin the simplest is listed. The 15 strongest rises per model and "
+        "case:",
+        "",
+    ]
+    for (kind, case), group in itertools.groupby(rows, key=lambda r: (r["model"], r["case"])):
+        lines += [
+            f"## {kind}, {case.replace('_', ' ')}",
+            "",
+            "| k | l | p | r | frequency (Hz) | healthy (rad/s²) | faulty (rad/s²) | ratio |",
+            "|---|---|---|---|---|---|---|---|",
+        ]
+        for r in list(group)[:15]:
+            lines.append(
+                f"| {r['k']} | {r['l']} | {r['p']} | {r['r']} | {r['frequency_hz']:.3f} | {r['healthy']:.4g} | "
+                f"{r['faulty']:.4g} | {r['ratio']:.2f} |"
+            )
+        lines.append("")
+    if not rows:
+        lines.append("No line rose by the factor above.")
+    with atomic_path(markdown) as tmp:
+        Path(tmp).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+__all__ = ["NonlinearPlanetaryModel", "run_planetary_case", "run_planetary_sidebands"]
+
+
+SCHEMA_VALIDATION = "gearfault.planetary.validation/1"
+
+
+def run_planetary_validation(stage_config: Mapping[str, Any], out: str | Path) -> Path:
+    """Validation of the 15-DOF model: (a) stiff bearings vs the rotational model, (b) linearisation vs
+    Lin & Parker with a fixed ring, (c) energy conservation without damping and forcing."""
+    import dataclasses
+
+    import scipy.linalg
+
+    from gearfault.dynamics.planetary_nonlinear import lin_parker_clamped_ring
+
+    cfg = _cfg(stage_config)
+    p = cfg["planetary"]
+    rot = planetary_model_from_config(cfg, "rotational", "healthy")
+    non = planetary_model_from_config(cfg, "nonlinear", "healthy")
+    # (b) linearisation at rest against Lin & Parker with the ring's DOFs removed
+    f_nl = non.natural_frequencies_hz()
+    m_lp, k_lp = lin_parker_clamped_ring(non.params)
+    f_lp = np.sqrt(np.clip(scipy.linalg.eigh(k_lp, m_lp, eigvals_only=True), 0, None)) / (2 * math.pi)
+    # (a) very stiff bearings: the rotational DOFs follow the rotational model (ring held as stiffly)
+    stiff = 1e11
+    params_stiff = dataclasses.replace(
+        non.params,
+        bearing_stiffness_sun_n_m=stiff,
+        bearing_stiffness_carrier_n_m=stiff,
+        bearing_stiffness_planet_n_m=stiff,
+        torsional_stiffness_ring_n_m=1e13,
+    )
+    non_s = dataclasses.replace(non, params=params_stiff)
+    rot_s = dataclasses.replace(rot, params=params_stiff)
+    kin = rot.kin
+    h = 5e-6
+    n_rev = 0.25
+    t_end = p["transient_s"] + n_rev / abs(kin.carrier_speed_hz)
+    sol_r = rot_s.simulate(duration_s=t_end, step_s=h, rho_inf=p["rho_inf"], output_every=10)
+    sol_n, _ = non_s.simulate(duration_s=t_end, step_s=h, rho_inf=p["rho_inf"], output_every=10, tol=p["newton_tol"])
+    fs = 1.0 / (10 * h)
+    win = sol_r.time_s >= p["transient_s"]
+    a_r = sol_r.acceleration[2, win] / rot_s.radii_m[2]
+    a_n = sol_n.acceleration[2, win]
+    n_w = min(a_r.size, a_n.size)
+    fr, ar = amplitude_spectrum(a_r[:n_w], fs_hz=fs, window="hann")
+    _, an = amplitude_spectrum(a_n[:n_w], fs_hz=fs, window="hann")
+    harmonics = np.arange(1, 11)
+    amp_r = np.array([_line_amplitude(fr, ar, k * kin.mesh_frequency_hz) for k in harmonics])
+    amp_n = np.array([_line_amplitude(fr, an, k * kin.mesh_frequency_hz) for k in harmonics])
+    # (c) energy: no damping, no load, constant mesh stiffness, rho_inf = 1
+    cons = dataclasses.replace(non, input_torque_n_m=0.0, damping_ratio=0.0, constant_mesh_stiffness=True)
+    rng = np.random.default_rng(12345)
+    pert = (1e-6 * rng.standard_normal(non.n_dof), 1e-3 * rng.standard_normal(non.n_dof))
+    drift = []
+    steps = (1e-5, 5e-6)
+    for hh in steps:
+        s, _ = cons.simulate(
+            duration_s=0.02, step_s=hh, rho_inf=1.0, static_start=False, tol=1e-9, max_iter=50, perturbation=pert
+        )
+        idx = range(0, s.time_s.size, max(1, s.time_s.size // 200))
+        e = np.array(
+            [
+                cons.kinetic_energy(s.displacement[:, i], s.velocity[:, i])
+                + cons.potential_energy(s.displacement[:, i])
+                for i in idx
+            ]
+        )
+        v = np.array([cons.potential_energy(s.displacement[:, i]) for i in idx])
+        drift.append(float((e.max() - e.min()) / v.max()))
+    ds = xr.Dataset(
+        {
+            "linearised_frequency": ("mode", f_nl, {"units": "Hz", "long_name": "15-DOF model linearised at rest"}),
+            "lin_parker_frequency": (
+                "mode",
+                f_lp,
+                {"units": "Hz", "long_name": "Lin & Parker model, ring DOFs removed"},
+            ),
+            "rotational_harmonic_amplitude": ("harmonic", amp_r, {"units": "rad s-2"}),
+            "nonlinear_harmonic_amplitude": ("harmonic", amp_n, {"units": "rad s-2"}),
+            "stiff_frequency": ("frequency", fr, {"units": "Hz"}),
+            "stiff_rotational_spectrum": ("frequency", ar, {"units": "rad s-2"}),
+            "stiff_nonlinear_spectrum": ("frequency", an, {"units": "rad s-2"}),
+            "energy_relative_variation": (
+                "step",
+                np.array(drift),
+                {"units": "1", "long_name": "(max E - min E) / max V over 0.02 s"},
+            ),
+        },
+        coords={
+            "mode": ("mode", np.arange(f_nl.size, dtype=np.int32), {"units": "1"}),
+            "harmonic": ("harmonic", harmonics.astype(np.int32), {"units": "1"}),
+            "step": ("step", np.array(steps), {"units": "s"}),
+        },
+    )
+    max_f = float(np.max(np.abs(f_nl[1:] - f_lp[1:]) / f_lp[1:]))
+    log.info("validation: (b) max rel %.2e, (a) harmonic ratios %s, (c) %s", max_f, amp_n / amp_r, drift)
+    return write_artefact(
+        ds,
+        out,
+        schema=SCHEMA_VALIDATION,
+        config=stage_config,
+        title="Validation of the 15-DOF planetary model",
+        extra_attrs={
+            "max_relative_frequency_difference": max_f,
+            "stiff_bearing_n_m": stiff,
+            "errata": errata_attr(*NONLINEAR_ERRATA, "E-DY-15"),
+        },
+    )

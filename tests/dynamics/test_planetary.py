@@ -1,0 +1,227 @@
+"""analytic + literature + crosscheck + badinput: the rotational and 15-DOF planetary models."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from gearfault.core.errors import InputError
+from gearfault.dynamics.integrators import ConvergenceError
+from gearfault.dynamics.lin_parker import lin_parker_1999_example
+from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel, lin_parker_clamped_ring
+from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
+from gearfault.gears.examples import thesis_simulation_gearset
+from gearfault.gears.mesh_stiffness import ToothCrack
+from gearfault.gears.phasing import mesh_phasing, wrap01
+from gearfault.signals import amplitude_spectrum
+
+G = thesis_simulation_gearset()
+P = lin_parker_1999_example(3)
+
+
+@pytest.fixture(scope="module")
+def rot():
+    return RotationalPlanetaryModel(G, P)
+
+
+def test_mesh_frequency_of_the_thesis_speed(rot):
+    assert rot.kin.mesh_frequency_hz == pytest.approx(131.25)
+
+
+@pytest.mark.analytic
+def test_tables_carry_the_mesh_phasing(rot):
+    """k_sn(t) = k_s1(t - gamma_sn T_m) and k_rn(t) = k_r1(t - (gamma_rn_hat - gamma_rs) T_m), to the table step."""
+    tab, _ = rot.stiffness_tables()
+    ppm = rot.points_per_mesh
+    ph = mesh_phasing(G)
+    for n in range(1, 3):
+        for row, gamma in ((n, ph.gamma_sn[n]), (3 + n, ph.gamma_rn_hat[n] - ph.gamma_rn_hat[0])):
+            shift = round(wrap01(gamma) * ppm)
+            ref = tab[0] if row < 3 else tab[3]
+            a, b = np.roll(ref, shift)[: ppm * 20], tab[row][: ppm * 20]
+            # the shift is rounded to the table step: only the samples next to a stiffness jump may differ
+            assert np.mean(np.abs(a - b) / b > 0.02) < 6 / ppm, (n, row)
+
+
+@pytest.mark.analytic
+def test_sun_crack_meets_each_planet_at_the_sun_fault_period():
+    """The cracked sun tooth reduces one planet's stiffness every 1/(N |f_s - f_c|) (eqs 3.73-3.77 corrected)."""
+    healthy, dt = RotationalPlanetaryModel(G, P).stiffness_tables()
+    cracked, _ = RotationalPlanetaryModel(G, P, sun_crack=ToothCrack(0.3)).stiffness_tables()
+    onsets = []
+    for n in range(3):
+        low = cracked[n] < healthy[n] * (1 - 1e-6)
+        start = np.flatnonzero(low & ~np.roll(low, 1))
+        onsets += list(start * dt)
+    onsets = np.sort(np.array(onsets))
+    kin = RotationalPlanetaryModel(G, P).kin
+    period = 1 / kin.sun_fault_hz
+    assert np.diff(onsets) == pytest.approx(period, abs=2 * dt)
+    assert np.all(cracked[3:] == healthy[3:])  # ring meshes untouched
+
+
+@pytest.mark.analytic
+def test_planet_crack_only_touches_its_sun_mesh():
+    healthy, _ = RotationalPlanetaryModel(G, P).stiffness_tables()
+    cracked, _ = RotationalPlanetaryModel(G, P, planet_crack=ToothCrack(0.3), faulty_planet=1).stiffness_tables()
+    changed = np.any(cracked != healthy, axis=1)
+    assert changed.tolist() == [False, True, False, False, False, False]
+    share = np.mean(cracked[1] < healthy[1] * (1 - 1e-6))
+    assert share == pytest.approx(G.contact_ratio_sun_planet / G.n_teeth_planet, rel=0.1)
+
+
+@pytest.mark.analytic
+def test_rotational_rigid_mode_and_balance(rot):
+    f = rot.natural_frequencies_hz()
+    assert f[0] == pytest.approx(0.0, abs=1e-2)
+    assert f[1] > 100.0
+    # The forces do no work along the rigid-body mode (torques balance).
+    _, phi = scipy.linalg.eigh(rot.mean_stiffness(), rot.mass_matrix())
+    assert abs(rot.external_forces() @ phi[:, 0]) < 1e-9 * np.abs(rot.external_forces()).max()
+
+
+@pytest.mark.crosscheck
+def test_fourier_form_is_close_to_the_geometric_form(rot):
+    tab, _ = rot.stiffness_tables()
+    four, _ = dataclasses.replace(rot, stiffness_form="fourier").stiffness_tables()
+    assert four.mean(axis=1) == pytest.approx(tab.mean(axis=1), rel=1e-9)
+    assert np.sqrt(np.mean((four - tab) ** 2)) / tab.mean() < 0.06
+
+
+@pytest.mark.analytic
+@pytest.mark.parametrize("model", ["modal", "stiffness", "mass"])
+def test_damping_choices_are_stated_and_dissipative(model):
+    r = RotationalPlanetaryModel(G, P, damping=Damping(model, 0.02, 2000.0))
+    c = r.system().damping
+    assert np.all(np.linalg.eigvalsh(0.5 * (c + c.T)) >= -1e-9 * np.abs(c).max())
+    assert model in r.damping.describe() or "modal" in r.damping.describe()
+
+
+@pytest.mark.crosscheck
+def test_rotational_numba_equals_numpy(rot):
+    a = rot.simulate(duration_s=0.01, step_s=1e-5, engine="numba")
+    b = rot.simulate(duration_s=0.01, step_s=1e-5, engine="numpy")
+    np.testing.assert_allclose(a.acceleration, b.acceleration, rtol=1e-9, atol=1e-6)
+
+
+# ----------------------------------------------------------------------------- 15-DOF model
+@pytest.fixture(scope="module")
+def non():
+    return NonlinearPlanetaryModel(G, P)
+
+
+@pytest.mark.literature
+def test_linearisation_matches_lin_parker_with_fixed_ring(non):
+    """Validation (b): the 15-DOF model linearised at rest has Lin & Parker's frequencies (ring DOFs removed)."""
+    m, k = lin_parker_clamped_ring(P)
+    ref = np.sqrt(np.clip(scipy.linalg.eigh(k, m, eigvals_only=True), 0, None)) / (2 * math.pi)
+    assert non.natural_frequencies_hz()[1:] == pytest.approx(ref[1:], rel=1e-9)
+
+
+@pytest.mark.analytic
+def test_equations_of_motion_against_a_finite_difference_lagrangian(non):
+    """M(q) a + h(q, v) + dV/dq = d/dt(dL/dv) - dL/dq, with L = T - V differentiated numerically."""
+    rng = np.random.default_rng(5)
+    q = 1e-5 * rng.standard_normal(non.n_dof)
+    q[[2, 5]] += (0.3, 0.1)
+    q[[8, 11, 14]] += 0.2
+    v = 0.5 * rng.standard_normal(non.n_dof)
+    v[[2, 5, 8, 11, 14]] = (-37.7, -8.2, 30.0, 30.0, 30.0)
+    a = 100 * rng.standard_normal(non.n_dof)
+    t = 0.01
+
+    def lagr(qq, vv):
+        return non.kinetic_energy(qq, vv) - non.potential_energy(qq, t)
+
+    n = non.n_dof
+    h = np.where(np.array([lab.endswith("theta") for lab in non.dof_labels]), 1e-6, 1e-9)
+    dl_dq = np.array(
+        [(lagr(q + h[i] * np.eye(n)[i], v) - lagr(q - h[i] * np.eye(n)[i], v)) / (2 * h[i]) for i in range(n)]
+    )
+    # d/dt (M(q) v) = M(q) a + sum_k dM/dq_k v_k v
+    m = non.mass_matrix(q)
+    dm = sum(
+        ((non.mass_matrix(q + h[k] * np.eye(n)[k]) - non.mass_matrix(q - h[k] * np.eye(n)[k])) / (2 * h[k])) * v[k]
+        for k in range(n)
+    )
+    lagrange = m @ a + dm @ v - dl_dq
+    ours = non.residual(q, v, a, t, beta=0.0, include_force=False)
+    scale = np.abs(ours).max()
+    assert np.max(np.abs(ours - lagrange)) < 2e-5 * scale
+
+
+@pytest.mark.analytic
+def test_energy_is_conserved_without_damping_and_forcing(non):
+    """Validation (c): rho_inf = 1, constant stiffness, no damping, no load; the variation falls ~h^2."""
+    cons = dataclasses.replace(non, input_torque_n_m=0.0, damping_ratio=0.0, constant_mesh_stiffness=True)
+    rng = np.random.default_rng(0)
+    pert = (1e-6 * rng.standard_normal(15), 1e-3 * rng.standard_normal(15))
+    var = []
+    for h in (1e-5, 5e-6):
+        s, _ = cons.simulate(
+            duration_s=0.01, step_s=h, rho_inf=1.0, static_start=False, tol=1e-9, max_iter=50, perturbation=pert
+        )
+        idx = range(0, s.time_s.size, 20)
+        e = np.array(
+            [
+                cons.kinetic_energy(s.displacement[:, i], s.velocity[:, i])
+                + cons.potential_energy(s.displacement[:, i])
+                for i in idx
+            ]
+        )
+        pot = np.array([cons.potential_energy(s.displacement[:, i]) for i in idx])
+        var.append((e.max() - e.min()) / pot.max())
+    assert var[0] < 2e-5
+    assert var[0] / var[1] > 2.5
+
+
+@pytest.mark.crosscheck
+def test_stiff_bearings_reproduce_the_rotational_model():
+    """Validation (a): with 1e11 N/m bearings the sun's mesh-harmonic amplitudes match the rotational model's."""
+    stiff = dataclasses.replace(
+        P,
+        bearing_stiffness_sun_n_m=1e11,
+        bearing_stiffness_carrier_n_m=1e11,
+        bearing_stiffness_planet_n_m=1e11,
+        torsional_stiffness_ring_n_m=1e13,
+    )
+    damping = Damping("stiffness", 0.02, 3000.0)
+    r = RotationalPlanetaryModel(G, stiff, damping=damping, points_per_mesh=32)
+    n = NonlinearPlanetaryModel(G, stiff, damping_ratio=0.02, damping_reference_hz=3000.0, points_per_mesh=32)
+    sr = r.simulate(duration_s=0.25, step_s=5e-6, output_every=10)
+    sn, _ = n.simulate(duration_s=0.25, step_s=5e-6, output_every=10)
+    w = sr.time_s > 0.05
+    f, ar = amplitude_spectrum(sr.acceleration[2, w] / r.radii_m[2], fs_hz=2e4, window="hann")
+    _, an = amplitude_spectrum(sn.acceleration[2, w], fs_hz=2e4, window="hann")
+    fm = r.kin.mesh_frequency_hz
+    idx = [int(np.argmin(np.abs(f - k * fm))) for k in range(1, 9)]
+    ratios = np.array([an[i - 1 : i + 2].max() / ar[i - 1 : i + 2].max() for i in idx])
+    assert ratios == pytest.approx(np.ones(8), abs=0.15)
+
+
+@pytest.mark.badinput
+def test_bad_inputs():
+    with pytest.raises(InputError, match=r"duration_s = 0.001 s: shorter than one mesh period"):
+        RotationalPlanetaryModel(G, P).simulate(duration_s=1e-3, step_s=1e-5)
+    with pytest.raises(InputError, match=r"duration_s = 0.001 s: shorter than one mesh period"):
+        NonlinearPlanetaryModel(G, P).simulate(duration_s=1e-3, step_s=1e-5)
+    with pytest.raises(InputError, match=r"faulty tooth = 28: must be below the sun's tooth count 28"):
+        RotationalPlanetaryModel(G, P, sun_crack=ToothCrack(0.3, tooth=28))
+    with pytest.raises(InputError, match=r"faulty tooth = 40: must be below the planet's tooth count 36"):
+        NonlinearPlanetaryModel(G, P, planet_crack=ToothCrack(0.3, tooth=40))
+    with pytest.raises(InputError, match=r"crack depth_ratio = 0\.9"):
+        ToothCrack(0.9)
+    with pytest.raises(InputError, match=r"rho_inf = 1\.2"):
+        NonlinearPlanetaryModel(G, P).simulate(duration_s=0.01, step_s=1e-5, rho_inf=1.2)
+    with pytest.raises(InputError, match=r"step_s = -1e-05"):
+        NonlinearPlanetaryModel(G, P).simulate(duration_s=0.01, step_s=-1e-5)
+    with pytest.raises(InputError, match="ring fixed and the sun as input"):
+        RotationalPlanetaryModel(dataclasses.replace(G, input_member="carrier"), P)
+
+
+@pytest.mark.badinput
+def test_newton_failure_is_an_error_not_nan(non):
+    with pytest.raises(ConvergenceError, match=r"did not converge at t = .* s \(residual"):
+        non.simulate(duration_s=0.01, step_s=5e-6, max_iter=1)

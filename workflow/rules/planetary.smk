@@ -1,0 +1,53 @@
+# Planetary fault simulations: rotational and 15-DOF nonlinear models, healthy / sun crack / planet crack.
+
+
+rule planetary_case:
+    output:
+        "results/planetary/{model}_{case}.nc",
+    wildcard_constraints:
+        model="rotational|nonlinear",
+        case="healthy|sun_crack|planet_crack",
+    params:
+        cfg=planetary_params(),
+    log:
+        "logs/planetary/{model}_{case}.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    shell:
+        "gearfault -v planetary case --model {wildcards.model} --case {wildcards.case} --params {params.cfg:q}"
+        " --out {output:q} > {log:q} 2>&1"
+
+
+rule planetary_sidebands:
+    input:
+        expand(
+            "results/planetary/{model}_{case}.nc",
+            model=CFG["planetary"]["models"],
+            case=CFG["planetary"]["cases"],
+        ),
+    output:
+        nc="results/planetary/sidebands.nc",
+        md="results/planetary/sidebands.md",
+    params:
+        cfg=planetary_params(),
+    log:
+        "logs/planetary/sidebands.log",
+    shell:
+        "gearfault -v planetary sidebands --params {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
+        " --markdown {output.md:q} > {log:q} 2>&1"
+
+
+rule planetary_validation:
+    output:
+        "results/planetary/validation.nc",
+    params:
+        cfg=planetary_params(),
+    log:
+        "logs/planetary/validation.log",
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    shell:
+        "gearfault -v planetary validation --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
