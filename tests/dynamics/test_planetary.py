@@ -225,3 +225,38 @@ def test_bad_inputs():
 def test_newton_failure_is_an_error_not_nan(non):
     with pytest.raises(ConvergenceError, match=r"did not converge at t = .* s \(residual"):
         non.simulate(duration_s=0.01, step_s=5e-6, max_iter=1)
+
+
+@pytest.mark.crosscheck
+def test_compiled_15dof_kernel_equals_the_numpy_integrator(non):
+    """The numba kernel and gearfault.dynamics.integrators.integrate_nonlinear (numpy, exact-derivative-free
+    Newton with finite-difference tangents) follow the same Arnold & Bruels algorithm: equal trajectories."""
+    from gearfault.dynamics.integrators import integrate_nonlinear
+
+    n = non.n_dof
+    h, steps = 5e-6, 1560  # just over one mesh period (7.6 ms)
+    q0, v0 = non.initial_state()
+    f = non.forces()
+
+    def internal(x, v, t):
+        return non.residual(x, v, np.zeros(n), t, include_force=False)
+
+    def tangent(x, v, a, t):
+        eps = np.where(np.array([lab.endswith("theta") for lab in non.dof_labels]), 1e-8, 1e-10)
+        r0 = non.residual(x, v, a, t, include_force=False)
+        kt, ct = np.empty((n, n)), np.empty((n, n))
+        for c in range(n):
+            e = np.zeros(n)
+            e[c] = eps[c]
+            kt[:, c] = (non.residual(x + e, v, a, t, include_force=False) - r0) / eps[c]
+            ct[:, c] = (non.residual(x, v + e, a, t, include_force=False) - r0) / eps[c]
+        return kt, ct
+
+    ref = integrate_nonlinear(
+        non.mass_matrix, internal, tangent, lambda t: f, q0, v0, step_s=h, n_steps=steps, tol=1e-11, max_iter=30
+    )
+    ours, _ = non.simulate(duration_s=steps * h, step_s=h, tol=1e-9, max_iter=40)
+    scale = np.abs(ref.acceleration).max(axis=1, keepdims=True)
+    assert np.max(np.abs(ours.acceleration - ref.acceleration) / scale) < 1e-4
+    dscale = np.abs(ref.displacement).max(axis=1, keepdims=True)
+    assert np.max(np.abs(ours.displacement - ref.displacement) / dscale) < 1e-6

@@ -216,6 +216,59 @@ def _potential(q, t, pr, phis, tables):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
+def _mass_matrix(q, pr, phis):  # pragma: no cover - compiled
+    """M(q) = diag(sun, carrier) + sum_n m_p J_n^T J_n + I_p (e_c + e_n)(e_c + e_n)^T."""
+    n = q.shape[0]
+    m = np.zeros((n, n))
+    m[0, 0] = m[1, 1] = pr[0]
+    m[2, 2] = pr[1]
+    m[3, 3] = m[4, 4] = pr[2]
+    m[5, 5] = pr[3]
+    mp, ip, rc = pr[4], pr[5], pr[9]
+    jx = np.zeros(n)
+    jy = np.zeros(n)
+    for i in range(phis.shape[0]):
+        o = 6 + 3 * i
+        b = q[5] + phis[i]
+        cb, sb = math.cos(b), math.sin(b)
+        xi, eta = q[o], q[o + 1]
+        for k in range(n):
+            jx[k] = 0.0
+            jy[k] = 0.0
+        jx[3] = 1.0
+        jy[4] = 1.0
+        jx[5] = -(rc + xi) * sb - eta * cb
+        jy[5] = (rc + xi) * cb - eta * sb
+        jx[o] = cb
+        jy[o] = sb
+        jx[o + 1] = -sb
+        jy[o + 1] = cb
+        for r in (3, 4, 5, o, o + 1):
+            for c in (3, 4, 5, o, o + 1):
+                m[r, c] += mp * (jx[r] * jx[c] + jy[r] * jy[c])
+        m[5, 5] += ip
+        m[5, o + 2] += ip
+        m[o + 2, 5] += ip
+        m[o + 2, o + 2] += ip
+    return m
+
+
+@numba.njit(cache=True)
+def _first_order_rhs(t, y, pr, phis, tables, force):  # pragma: no cover - compiled
+    """y' for y = [q, v]: v and M(q)^-1 (f - N(q, v, t)), for scipy's solve_ivp."""
+    n = y.shape[0] // 2
+    q = y[:n].copy()
+    v = y[n:].copy()
+    r = np.empty(n)
+    _residual(q, v, np.zeros(n), t, pr, phis, tables, force, r)
+    m = _mass_matrix(q, pr, phis)
+    out = np.empty(2 * n)
+    out[:n] = v
+    out[n:] = np.linalg.solve(m, -r)
+    return out
+
+
+@numba.njit(cache=True)
 def _lu(a):  # pragma: no cover - compiled
     """In-place LU with partial pivoting; returns the pivot vector."""
     n = a.shape[0]
@@ -402,6 +455,7 @@ class NonlinearPlanetaryModel:
     face_width_m: float = 0.02
     constant_mesh_stiffness: bool = False
     _rot: RotationalPlanetaryModel = field(init=False, repr=False, compare=False)
+    _cache: dict = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         require_positive(self.sun_speed_hz, "sun_speed_hz")
@@ -490,11 +544,14 @@ class NonlinearPlanetaryModel:
         return f
 
     def tables(self) -> tuple[FloatArray, float]:
-        """Mesh-stiffness tables (same as the rotational model's)."""
-        tab, dt = self._rot.stiffness_tables()
-        if self.constant_mesh_stiffness:
-            tab = np.repeat(tab.mean(axis=1, keepdims=True), tab.shape[1], axis=1)
-        return tab, dt
+        """Mesh-stiffness tables (same as the rotational model's), computed once per model."""
+        if "tables" not in self._cache:
+            tab, dt = self._rot.stiffness_tables()
+            if self.constant_mesh_stiffness:
+                tab = np.repeat(tab.mean(axis=1, keepdims=True), tab.shape[1], axis=1)
+            tab.setflags(write=False)
+            self._cache["tables"] = (tab, dt)
+        return self._cache["tables"]
 
     def residual(
         self,
@@ -524,15 +581,23 @@ class NonlinearPlanetaryModel:
         return out
 
     def mass_matrix(self, q: FloatArray) -> FloatArray:
-        """M(q) from the residual's dependence on a."""
-        z = np.zeros(self.n_dof)
-        base = self.residual(q, z, z, 0.0, beta=0.0, include_force=False)
-        m = np.empty((self.n_dof, self.n_dof))
-        for c in range(self.n_dof):
-            e = np.zeros(self.n_dof)
-            e[c] = 1.0
-            m[:, c] = self.residual(q, z, e, 0.0, beta=0.0, include_force=False) - base
-        return m
+        """M(q) (kg, kg m, kg m**2 entries)."""
+        return _mass_matrix(
+            np.asarray(q, float), self.parameter_vector(), np.asarray(self.gearset.planet_angles, float)
+        )
+
+    def first_order_rhs(self) -> tuple[object, FloatArray]:
+        """``(f, y0)`` with ``f(t, y)`` the compiled first-order right-hand side, for scipy's solve_ivp."""
+        tab, dt = self.tables()
+        pr = self.parameter_vector(dt=dt)
+        phis = np.asarray(self.gearset.planet_angles, float)
+        force = self.forces()
+        q0, v0 = self.initial_state()
+
+        def rhs(t: float, y: FloatArray) -> FloatArray:
+            return _first_order_rhs(float(t), np.asarray(y, float), pr, phis, tab, force)
+
+        return rhs, np.concatenate([q0, v0])
 
     def kinetic_energy(self, q: FloatArray, v: FloatArray) -> float:
         """T = 1/2 v^T M(q) v (J)."""
@@ -594,6 +659,10 @@ class NonlinearPlanetaryModel:
 
     def initial_state(self, *, static: bool = True) -> tuple[FloatArray, FloatArray]:
         """Nominal rigid rotation plus (optionally) the static deflection under the torques, carrier angle held."""
+        key = ("initial", static)
+        if key in self._cache:
+            q, v = self._cache[key]
+            return q.copy(), v.copy()
         n = self.n_dof
         ws, wc, wp = self.nominal_speeds_rad_s()
         v = np.zeros(n)
@@ -614,6 +683,7 @@ class NonlinearPlanetaryModel:
                     e[c] = h
                     jac[:, c] = (self.residual(q + e, v, np.zeros(n), 0.0, beta=0.0) - r) / h
                 q[free] -= np.linalg.solve(jac[np.ix_(free, free)], r[free])
+        self._cache[key] = (q.copy(), v.copy())
         return q, v
 
     def simulate(
