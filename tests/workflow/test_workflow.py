@@ -76,6 +76,13 @@ def test_dry_run_plans_every_stage(tmp_path):
         "figure_spur_stiffness",
         "figure_spur_case",
         "figure_spur_comparison",
+        "planetary_case",
+        "planetary_sidebands",
+        "planetary_validation",
+        "figure_planetary_stiffness",
+        "figure_planetary_case",
+        "figure_planetary_comparison",
+        "figure_planetary_validation",
         "all",
     }
 
