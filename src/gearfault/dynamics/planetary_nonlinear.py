@@ -355,11 +355,12 @@ def _genalpha_kernel(
             break
         t1 = (step + 1) * h
         for k in range(n):
-            anew = (af * acc[k] - am * pseudo[k]) / (1.0 - am)
+            # Predictor: x''_{n+1} = x''_n (closer than Arnold & Bruels's 0; same fixed point, fewer iterations).
+            anew = (acc[k] - am * pseudo[k]) / (1.0 - am)
             q[k] = q[k] + h * v[k] + h * h * (0.5 - bt) * pseudo[k] + h * h * bt * anew
             v[k] = v[k] + h * (1.0 - g) * pseudo[k] + h * g * anew
             pseudo[k] = anew  # holds the predicted pseudo-acceleration for now
-            x_acc[k] = 0.0
+            x_acc[k] = acc[k]
         scale = 1.0
         for k in range(n):
             if abs(force[k]) > scale:
@@ -417,7 +418,7 @@ def _genalpha_kernel(
             fail_res = res
             break
         for k in range(n):
-            pseudo[k] += (1.0 - af) / (1.0 - am) * x_acc[k]
+            pseudo[k] += (1.0 - af) / (1.0 - am) * (x_acc[k] - acc[k])
             acc[k] = x_acc[k]
     return out, total_iter, n_refresh, fail_t, fail_res
 
