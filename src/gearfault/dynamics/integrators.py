@@ -36,6 +36,7 @@ import numpy as np
 from gearfault.core.errors import GearfaultError, InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_positive, require_real
+from gearfault.dynamics._linalg import lu_factor, lu_solve
 
 
 class ConvergenceError(GearfaultError, RuntimeError):
@@ -212,37 +213,9 @@ def _linear_numpy(sys: LinearTimeVaryingSystem, d0, v0, h, n_steps, every, ga: G
 
 @numba.njit(cache=True)
 def _solve_inplace(a, b):  # pragma: no cover - compiled
-    """Gaussian elimination with partial pivoting; overwrites a and b, returns x."""
-    n = b.shape[0]
-    for col in range(n):
-        piv = col
-        best = abs(a[col, col])
-        for r in range(col + 1, n):
-            if abs(a[r, col]) > best:
-                best = abs(a[r, col])
-                piv = r
-        if piv != col:
-            for cc in range(n):
-                tmp = a[col, cc]
-                a[col, cc] = a[piv, cc]
-                a[piv, cc] = tmp
-            tmp = b[col]
-            b[col] = b[piv]
-            b[piv] = tmp
-        inv = 1.0 / a[col, col]
-        for r in range(col + 1, n):
-            fct = a[r, col] * inv
-            if fct != 0.0:
-                for cc in range(col, n):
-                    a[r, cc] -= fct * a[col, cc]
-                b[r] -= fct * b[col]
-    x = np.empty(n)
-    for r in range(n - 1, -1, -1):
-        s = b[r]
-        for cc in range(r + 1, n):
-            s -= a[r, cc] * x[cc]
-        x[r] = s / a[r, r]
-    return x
+    """Solve a x = b with partial pivoting; overwrites a."""
+    piv = lu_factor(a)
+    return lu_solve(a, piv, b)
 
 
 @numba.njit(cache=True)

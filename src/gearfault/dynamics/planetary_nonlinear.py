@@ -52,6 +52,8 @@ import scipy.linalg
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_non_negative, require_positive
+from gearfault.dynamics._linalg import lu_factor as _lu
+from gearfault.dynamics._linalg import lu_solve as _lu_solve
 from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha, TimeIntegration
 from gearfault.dynamics.lin_parker import LinParkerModel
 from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
@@ -266,55 +268,6 @@ def _first_order_rhs(t, y, pr, phis, tables, force):  # pragma: no cover - compi
     out[:n] = v
     out[n:] = np.linalg.solve(m, -r)
     return out
-
-
-@numba.njit(cache=True)
-def _lu(a):  # pragma: no cover - compiled
-    """In-place LU with partial pivoting; returns the pivot vector."""
-    n = a.shape[0]
-    piv = np.arange(n)
-    for col in range(n):
-        p = col
-        best = abs(a[col, col])
-        for r in range(col + 1, n):
-            if abs(a[r, col]) > best:
-                best = abs(a[r, col])
-                p = r
-        if p != col:
-            for c in range(n):
-                tmp = a[col, c]
-                a[col, c] = a[p, c]
-                a[p, c] = tmp
-            tmp2 = piv[col]
-            piv[col] = piv[p]
-            piv[p] = tmp2
-        inv = 1.0 / a[col, col]
-        for r in range(col + 1, n):
-            a[r, col] *= inv
-            f = a[r, col]
-            if f != 0.0:
-                for c in range(col + 1, n):
-                    a[r, c] -= f * a[col, c]
-    return piv
-
-
-@numba.njit(cache=True)
-def _lu_solve(lu, piv, b):  # pragma: no cover - compiled
-    n = b.shape[0]
-    x = np.empty(n)
-    for i in range(n):
-        x[i] = b[piv[i]]
-    for i in range(n):
-        s = x[i]
-        for k in range(i):
-            s -= lu[i, k] * x[k]
-        x[i] = s
-    for i in range(n - 1, -1, -1):
-        s = x[i]
-        for k in range(i + 1, n):
-            s -= lu[i, k] * x[k]
-        x[i] = s / lu[i, i]
-    return x
 
 
 @numba.njit(cache=True)
