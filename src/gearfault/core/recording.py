@@ -1,0 +1,73 @@
+"""A vibration recording: one channel in SI units, its sampling rate and its speed reference."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+
+
+@dataclass(frozen=True)
+class Recording:
+    """One measured or synthetic channel.
+
+    Attributes
+    ----------
+    signal : ndarray, shape (n,)
+        Samples in ``units`` (SI, e.g. m/s**2).
+    fs_hz : float
+        Sampling rate (Hz).
+    channel : str
+        Channel name.
+    units : str
+        Units of ``signal``.
+    source : str
+        File the data came from, or "synthetic".
+    tacho : ndarray, shape (n,), optional
+        Tacho waveform sampled with the signal.
+    pulse_times_s : ndarray, optional
+        Tacho pulse times (s).
+    pulses_per_rev : int
+        Tacho pulses per revolution of the reference shaft.
+    metadata : mapping
+        Free-form labels (gear set, condition, "synthetic": 1, ...).
+    """
+
+    signal: FloatArray
+    fs_hz: float
+    channel: str
+    units: str = "m s-2"
+    source: str = "unknown"
+    tacho: FloatArray | None = None
+    pulse_times_s: FloatArray | None = None
+    pulses_per_rev: int = 1
+    metadata: Mapping[str, str | float | int] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        x = np.asarray(self.signal, dtype=float)
+        if x.ndim != 1 or x.size < 2:
+            raise InputError(f"{self.source}: channel {self.channel!r} has shape {x.shape}; need a 1-D signal")
+        bad = int(np.sum(~np.isfinite(x)))
+        if bad:
+            first = int(np.flatnonzero(~np.isfinite(x))[0])
+            raise InputError(
+                f"{self.source}: channel {self.channel!r} has {bad} NaN/Inf samples (first at sample {first}); "
+                "clean or cut the recording"
+            )
+        if not (isinstance(self.fs_hz, int | float) and np.isfinite(self.fs_hz) and self.fs_hz > 0):
+            raise InputError(f"{self.source}: fs_hz = {self.fs_hz!r}: must be a positive sampling rate in Hz")
+        object.__setattr__(self, "signal", x)
+        if self.tacho is not None:
+            tac = np.asarray(self.tacho, dtype=float)
+            if tac.shape != x.shape:
+                raise InputError(f"{self.source}: tacho has {tac.size} samples, the signal {x.size}")
+            object.__setattr__(self, "tacho", tac)
+
+    @property
+    def duration_s(self) -> float:
+        """Record length (s)."""
+        return self.signal.size / self.fs_hz

@@ -1,0 +1,107 @@
+"""crosscheck + badinput: every reader round-trips a recording written in its format; bad files give clear errors."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from gearfault.core.errors import InputError
+from gearfault.core.recording import Recording
+from gearfault.io.readers import ClippingWarning, read_recording, write_recording
+
+FS = 51200.0
+CASES = [
+    (".csv", "accel", None, "5"),
+    (".tsv", "accel", None, "5"),
+    (".npy", "0", FS, "5"),
+    (".npz", "accel", None, "5"),
+    (".mat", "accel", None, "5"),
+    (".mat", "accel", None, "7.3"),
+    (".wav", "0", None, "5"),
+    (".h5", "accel", None, "5"),
+    (".nc", "accel", None, "5"),
+    (".tdms", "data/accel", None, "5"),
+]
+
+
+@pytest.fixture
+def rec():
+    rng = np.random.default_rng(7)
+    n = 4096
+    tacho = (np.arange(n) % 512 < 20).astype(float)
+    return Recording(0.5 * rng.standard_normal(n), FS, "accel", tacho=tacho, source="synthetic")
+
+
+@pytest.mark.parametrize(("ext", "channel", "fs", "mat"), CASES)
+def test_round_trip(tmp_path, rec, ext, channel, fs, mat):
+    path = write_recording(rec, tmp_path / f"rec{ext}", mat_version=mat)
+    tacho = "1" if ext in (".npy", ".wav") else ("data/tacho" if ext == ".tdms" else "tacho")
+    back = read_recording(path, channel=channel, fs_hz=fs, tacho_channel=tacho)
+    tol = 1e-6 if ext == ".wav" else 0.0  # WAV stores float32
+    np.testing.assert_allclose(back.signal, rec.signal, rtol=0, atol=tol)
+    np.testing.assert_allclose(back.tacho, rec.tacho, atol=tol)
+    assert back.fs_hz == pytest.approx(FS, rel=1e-9)
+
+
+def test_sensitivity_converts_to_si(tmp_path, rec):
+    path = write_recording(rec, tmp_path / "r.npz")
+    back = read_recording(path, channel="accel", sensitivity=0.1)
+    np.testing.assert_allclose(back.signal, rec.signal / 0.1)
+
+
+@pytest.mark.badinput
+def test_unknown_format(tmp_path):
+    p = tmp_path / "x.xyz"
+    p.write_text("1,2,3")
+    with pytest.raises(InputError, match=r"x\.xyz: unknown recording format '\.xyz'; supported extensions"):
+        read_recording(p, channel="a", fs_hz=1.0)
+
+
+@pytest.mark.badinput
+@pytest.mark.parametrize("ext", [".npz", ".h5", ".wav", ".mat", ".nc", ".tdms"])
+def test_corrupt_file(tmp_path, rec, ext):
+    path = write_recording(rec, tmp_path / f"r{ext}")
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 4])
+    with pytest.raises(InputError, match=rf"r\{ext}: cannot read as .*is the file complete and in this format\?"):
+        read_recording(path, channel="data/accel" if ext == ".tdms" else "accel", fs_hz=FS)
+
+
+@pytest.mark.badinput
+def test_missing_channel_lists_the_channels(tmp_path, rec):
+    path = write_recording(rec, tmp_path / "r.npz")
+    with pytest.raises(InputError, match=r"channel 'vib' not found; the file has 'accel', 'tacho'"):
+        read_recording(path, channel="vib")
+
+
+@pytest.mark.badinput
+def test_fs_missing_or_inconsistent(tmp_path, rec):
+    p1 = write_recording(rec, tmp_path / "r.npy")
+    with pytest.raises(InputError, match="stores no sampling rate; give fs_hz"):
+        read_recording(p1, channel="0")
+    p2 = write_recording(rec, tmp_path / "r.wav")
+    with pytest.raises(InputError, match=r"fs_hz = 48000 Hz in the manifest, but the file says 51200 Hz"):
+        read_recording(p2, channel="0", fs_hz=48000.0)
+    with pytest.raises(InputError, match=r"fs_hz = -1.0: must be > 0 Hz"):
+        read_recording(p1, channel="0", fs_hz=-1.0)
+
+
+@pytest.mark.badinput
+def test_nan_in_signal(tmp_path):
+    x = np.ones(100)
+    x[37] = np.nan
+    np.save(tmp_path / "n.npy", x)
+    with pytest.raises(InputError, match=r"n\.npy: channel '0' has 1 NaN/Inf samples \(first at sample 37\)"):
+        read_recording(tmp_path / "n.npy", channel="0", fs_hz=1000.0)
+
+
+@pytest.mark.badinput
+def test_clipped_signal_warns(tmp_path):
+    x = np.clip(np.sin(np.linspace(0, 60, 6000)) * 2, -1, 1)
+    np.save(tmp_path / "c.npy", x)
+    with pytest.warns(ClippingWarning, match="looks clipped"):
+        read_recording(tmp_path / "c.npy", channel="0", fs_hz=1000.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        np.save(tmp_path / "ok.npy", np.sin(np.linspace(0, 60, 6000)))
+        read_recording(tmp_path / "ok.npy", channel="0", fs_hz=1000.0)
