@@ -8,9 +8,23 @@ harmonic_amplitudes
     Amplitudes at multiples of a fundamental.
 waveform_statistics
     RMS, peak, crest factor and kurtosis.
+synchronous_average
+    Angle-domain time-synchronous average from tacho pulses or a nominal speed.
+pulse_times_from_tacho
+    Tacho waveform to pulse times.
 """
 
+from gearfault.signals.angle import pulse_times_from_tacho
 from gearfault.signals.spectra import amplitude_spectrum, harmonic_amplitudes
 from gearfault.signals.statistics import WaveformStatistics, waveform_statistics
+from gearfault.signals.synchronous_average import SynchronousAverage, synchronous_average
 
-__all__ = ["WaveformStatistics", "amplitude_spectrum", "harmonic_amplitudes", "waveform_statistics"]
+__all__ = [
+    "SynchronousAverage",
+    "WaveformStatistics",
+    "amplitude_spectrum",
+    "harmonic_amplitudes",
+    "pulse_times_from_tacho",
+    "synchronous_average",
+    "waveform_statistics",
+]

@@ -1,0 +1,78 @@
+"""Shaft angle from a tacho: pulse detection and smooth angle interpolation.
+
+Between pulses the angle is interpolated with a cubic spline of pulse time
+against revolution number, not with a constant speed per revolution (with a
+few percent of speed fluctuation that misplaces the angle by radians at carrier
+order 1000). The spline's own error grows with the speed-fluctuation frequency
+relative to the pulse rate: a reference with several pulses per fluctuation
+period (for instance the input shaft, or n pulses per revolution) keeps it small.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.interpolate
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_int, require_positive
+
+
+def pulse_times_from_tacho(
+    tacho: FloatArray, *, fs_hz: float, threshold: float | None = None, name: str = "tacho"
+) -> FloatArray:
+    """Rising-edge crossing times of a tacho waveform, with linear sub-sample interpolation (s).
+
+    Parameters
+    ----------
+    tacho : ndarray, shape (n,)
+        Tacho signal (any unit).
+    fs_hz : float
+        Sampling rate (Hz).
+    threshold : float, optional
+        Crossing level; the mid-range of the signal by default.
+    name : str
+        Name used in error messages (e.g. the recording's file).
+    """
+    x = np.asarray(tacho, dtype=float)
+    fs = require_positive(fs_hz, "fs_hz")
+    if x.ndim != 1 or x.size < 3:
+        raise InputError(f"{name}: tacho has shape {x.shape}; need a 1-D signal of at least 3 samples")
+    if not np.all(np.isfinite(x)):
+        raise InputError(f"{name}: tacho contains NaN or Inf samples")
+    level = 0.5 * (x.max() + x.min()) if threshold is None else float(threshold)
+    above = x >= level
+    idx = np.flatnonzero(~above[:-1] & above[1:])
+    frac = (level - x[idx]) / (x[idx + 1] - x[idx])
+    return (idx + frac) / fs
+
+
+def check_pulses(pulse_times_s: FloatArray, *, max_speed_jump: float = 0.2, name: str = "tacho") -> FloatArray:
+    """Validate pulse times: at least 2, strictly increasing, no interval changing by more than ``max_speed_jump``."""
+    p = np.asarray(pulse_times_s, dtype=float)
+    if p.ndim != 1 or p.size < 2:
+        raise InputError(f"{name}: {p.size} tacho pulse(s); need at least 2 to define a speed")
+    if not np.all(np.isfinite(p)):
+        raise InputError(f"{name}: tacho pulse times contain NaN or Inf")
+    d = np.diff(p)
+    if np.any(d <= 0):
+        i = int(np.flatnonzero(d <= 0)[0])
+        raise InputError(
+            f"{name}: tacho pulse times must increase strictly; pulse {i + 1} at {p[i + 1]:.6g} s follows {p[i]:.6g} s"
+        )
+    if d.size >= 2:
+        jump = np.abs(np.diff(d)) / d[:-1]
+        if np.any(jump > max_speed_jump):
+            i = int(np.argmax(jump))
+            raise InputError(
+                f"{name}: the speed changes by {jump[i] * 100:.1f} % between pulse intervals {i + 1} and {i + 2} "
+                f"(limit {max_speed_jump * 100:.0f} %): a missed or extra pulse? Raise max_speed_jump if it is real"
+            )
+    return p
+
+
+def revolution_times(pulse_times_s: FloatArray, *, pulses_per_rev: int = 1) -> scipy.interpolate.CubicSpline:
+    """Cubic spline t(r): time at which the shaft has turned r revolutions since the first pulse."""
+    ppr = require_int(pulses_per_rev, "pulses_per_rev", minimum=1)
+    p = np.asarray(pulse_times_s, dtype=float)
+    return scipy.interpolate.CubicSpline(np.arange(p.size) / ppr, p, bc_type="not-a-knot", extrapolate=True)

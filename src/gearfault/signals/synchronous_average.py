@@ -1,0 +1,132 @@
+"""Time-synchronous averaging in the angle domain.
+
+The record is resampled at equal angle steps of the reference shaft (from tacho
+pulses, through the spline of :mod:`gearfault.signals.angle`, or from a nominal
+speed), cut into periods of ``revs_per_average`` revolutions and averaged.
+``revs_per_average = 1`` is the thesis's one-revolution TSA; for a planet-tooth
+fault use the hunting period (24 carrier revolutions for 23/24/73), which keeps
+the fault energy that a one-revolution average spreads out.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.interpolate
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_choice, require_int, require_positive
+from gearfault.signals.angle import check_pulses, revolution_times
+
+Interpolation = Literal["linear", "cubic"]
+
+
+@dataclass(frozen=True)
+class SynchronousAverage:
+    """Result of :func:`synchronous_average`.
+
+    Attributes
+    ----------
+    average : ndarray, shape (revs_per_average * samples_per_rev,)
+        The average over one averaging period, on the angle grid (units of the signal).
+    angle_rev : ndarray, same shape
+        Reference-shaft angle of each sample (revolutions, from the first pulse).
+    n_averages : int
+        Number of periods averaged.
+    samples_per_rev : int
+    revs_per_average : int
+    """
+
+    average: FloatArray
+    angle_rev: FloatArray
+    n_averages: int
+    samples_per_rev: int
+    revs_per_average: int
+
+    def order_spectrum(self) -> tuple[FloatArray, FloatArray]:
+        """Amplitude spectrum against the reference shaft's order (cycles per revolution)."""
+        n = self.average.size
+        amp = np.abs(np.fft.rfft(self.average)) / n
+        amp[1 : (n + 1) // 2] *= 2
+        return np.fft.rfftfreq(n, d=1.0 / self.samples_per_rev), amp
+
+
+def synchronous_average(
+    x: FloatArray,
+    *,
+    fs_hz: float,
+    pulse_times_s: FloatArray | None = None,
+    pulses_per_rev: int = 1,
+    nominal_speed_hz: float | None = None,
+    samples_per_rev: int = 8192,
+    revs_per_average: int = 1,
+    interpolation: Interpolation = "cubic",
+    max_speed_jump: float = 0.2,
+    name: str = "signal",
+) -> SynchronousAverage:
+    """Time-synchronous average of ``x`` over periods of ``revs_per_average`` reference revolutions.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n,)
+        Signal sampled at ``fs_hz``.
+    fs_hz : float
+        Sampling rate (Hz).
+    pulse_times_s : ndarray, optional
+        Tacho pulse times (s), ``pulses_per_rev`` per revolution of the reference shaft.
+    pulses_per_rev : int
+    nominal_speed_hz : float, optional
+        Constant reference speed instead of pulses (revolution 0 at t = 0).
+    samples_per_rev : int
+        Angle-grid points per revolution (a power of two >= fs / f_rot is advisable).
+    revs_per_average : int
+        Revolutions per averaging period.
+    interpolation : {"linear", "cubic"}
+        How the signal is sampled between its samples; cubic keeps the error below 1 % up to fs/5.
+    max_speed_jump : float
+        Largest relative change between successive pulse intervals.
+    name : str
+        Name of the recording in error messages.
+    """
+    a = np.asarray(x, dtype=float)
+    fs = require_positive(fs_hz, "fs_hz")
+    spr = require_int(samples_per_rev, "samples_per_rev", minimum=8)
+    k = require_int(revs_per_average, "revs_per_average", minimum=1)
+    require_choice(interpolation, ("linear", "cubic"), "interpolation")
+    if a.ndim != 1 or a.size < 4:
+        raise InputError(f"{name}: signal has shape {a.shape}; need a 1-D signal")
+    if not np.all(np.isfinite(a)):
+        raise InputError(f"{name}: the signal contains {int(np.sum(~np.isfinite(a)))} NaN or Inf samples")
+    t_end = (a.size - 1) / fs
+    if (pulse_times_s is None) == (nominal_speed_hz is None):
+        raise InputError(f"{name}: give either pulse_times_s or nominal_speed_hz as the speed reference")
+    if pulse_times_s is not None:
+        p = check_pulses(pulse_times_s, max_speed_jump=max_speed_jump, name=name)
+        t_of_rev = revolution_times(p, pulses_per_rev=pulses_per_rev)
+        total_revs = (np.searchsorted(p, t_end, side="right") - 1) / pulses_per_rev
+    else:
+        f = require_positive(nominal_speed_hz, "nominal_speed_hz")
+
+        def t_of_rev(r: FloatArray) -> FloatArray:
+            return np.asarray(r) / f
+
+        total_revs = t_end * f
+    n_avg = int(np.floor(total_revs / k + 1e-9))
+    if n_avg < 2:
+        raise InputError(
+            f"{name}: the record covers {total_revs:.2f} revolutions; averaging over {k} revolution(s) needs at "
+            f"least {2 * k} (two periods)"
+        )
+    times = t_of_rev(np.arange(n_avg * k * spr) / spr)
+    pos = times * fs
+    if interpolation == "linear":
+        y = np.interp(pos, np.arange(a.size), a)
+    else:
+        y = scipy.interpolate.CubicSpline(np.arange(a.size), a, bc_type="not-a-knot")(pos)
+    avg = y.reshape(n_avg, k * spr).mean(axis=0)
+    return SynchronousAverage(
+        average=avg, angle_rev=np.arange(k * spr) / spr, n_averages=n_avg, samples_per_rev=spr, revs_per_average=k
+    )
