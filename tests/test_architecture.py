@@ -11,7 +11,7 @@ from pathlib import Path
 import gearfault
 
 PKG = Path(gearfault.__file__).parent
-SCIENCE = ("core", "gears", "dynamics", "signals", "tsmodels", "diagnosis")
+SCIENCE = ("core", "gears", "dynamics", "signals", "tsmodels", "diagnosis", "rig")
 FORBIDDEN = {"xarray", "rerun", "snakemake", "matplotlib", "yaml", "netCDF4", "h5py"}
 
 

@@ -1,0 +1,249 @@
+"""Synthetic ring-sensor signal of a planetary gearbox (McFadden & Smith 1985; Inalpolat & Kahraman 2009).
+
+The model (REFERENCE-signals section 2.3), ring fixed, sun input:
+
+1. Carrier angle from a fluctuating speed, ``f_c(t) = f_c0 (1 + a sin(2 pi f_fl t + phi))``; the sun
+   (input shaft) turns (Z_s + Z_r)/Z_s times faster and carries the once-per-revolution tacho.
+2. Each planet n meshes at ``sum_k A_k cos(2 pi k (Z_r theta_c + Z_r psi_n / 2 pi) + phi_k)`` (theta_c in
+   revolutions), with a small amplitude and phase modulation at the sun and planet rotation rates
+   (gear errors).
+3. The vibration reaches the sensor through a window ``w`` of the planet's angle from the sensor: a Hann
+   lobe over a floor. Summed over equally spaced planets, only carrier orders that are multiples of N survive
+   (for 73 teeth: 72 and 75, not 73).
+4. A local fault makes an impact on each contact, which rings the gearbox's structural resonances
+   (1-10 kHz) and is weighted by the window at that instant:
+   - planet tooth: meets the ring once per planet revolution relative to the carrier, and the sun half a
+     revolution later (weaker path, gain 0.3); its carrier angle drifts from revolution to revolution and
+     repeats after Z_p / gcd(Z_p, Z_r) revolutions (the hunting period);
+   - sun tooth: meets a planet every 1/(N |f_s - f_c|);
+   - ring tooth: passed by a planet N times per carrier revolution, at a fixed place.
+   A missing tooth also removes most of that planet's mesh vibration while it is in contact.
+5. White noise at a given SNR (relative to the healthy gear-mesh signal).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+import scipy.signal
+
+from gearfault.core.errors import InputError
+from gearfault.core.recording import Recording
+from gearfault.core.validation import require_choice, require_non_negative, require_positive
+from gearfault.gears.examples import thesis_rig_gearset
+from gearfault.gears.planetary import PlanetaryGearSet
+
+#: Conditions and the default severity of each (impact amplitude relative to the first mesh harmonic).
+CONDITIONS: dict[str, tuple[str, float]] = {
+    "healthy": ("none", 0.0),
+    "mild_pitting": ("planet", 0.25),
+    "severe_pitting": ("planet", 0.6),
+    "chipped_tooth": ("planet", 1.2),
+    "missing_tooth": ("planet", 2.5),
+    "sun_fault": ("sun", 0.6),
+    "ring_fault": ("ring", 0.6),
+}
+
+
+@dataclass(frozen=True, slots=True)
+class RigParameters:
+    """Parameters of the synthetic rig (SI units)."""
+
+    carrier_speed_hz: float = 6.0
+    fs_hz: float = 51200.0
+    speed_fluctuation: float = 0.01
+    fluctuation_hz: float = 0.5
+    mesh_amplitudes_m_s2: tuple[float, ...] = (5.0, 2.0, 1.0)
+    gear_error_modulation: float = 0.05
+    window_floor: float = 0.05
+    window_power: float = 2.0
+    sensor_angle_rad: float = 0.0
+    resonances_hz: tuple[float, ...] = (1800.0, 3200.0, 6500.0)
+    resonance_damping: tuple[float, ...] = (0.04, 0.03, 0.02)
+    resonance_gains: tuple[float, ...] = (1.0, 0.8, 0.5)
+    sun_side_gain: float = 0.3
+    snr_db: float = 30.0
+
+    def __post_init__(self) -> None:
+        for key in ("carrier_speed_hz", "fs_hz", "fluctuation_hz"):
+            require_positive(getattr(self, key), key)
+        for key in ("speed_fluctuation", "gear_error_modulation", "window_floor", "sun_side_gain"):
+            require_non_negative(getattr(self, key), key)
+        if self.speed_fluctuation >= 0.5:
+            raise InputError(
+                f"speed_fluctuation = {self.speed_fluctuation}: must be below 0.5 (a fraction of the speed)"
+            )
+        if not (len(self.resonances_hz) == len(self.resonance_damping) == len(self.resonance_gains)):
+            raise InputError("resonances_hz, resonance_damping and resonance_gains need the same length")
+        if max(self.resonances_hz) >= self.fs_hz / 2:
+            raise InputError(f"resonance at {max(self.resonances_hz)} Hz is at or above Nyquist ({self.fs_hz / 2} Hz)")
+
+
+def _window(phi: np.ndarray, floor: float, power: float) -> np.ndarray:
+    """Transmission-path weight of a planet at angle ``phi`` (rad) from the sensor: Hann lobe over a floor."""
+    c = 0.5 * (1.0 + np.cos(np.angle(np.exp(1j * phi))))
+    return floor + (1.0 - floor) * c**power
+
+
+def _impacts(times: np.ndarray, weights: np.ndarray, n: int, fs: float) -> np.ndarray:
+    """An impulse train on the sample grid (linear split between the two nearest samples)."""
+    train = np.zeros(n)
+    pos = times * fs
+    i = np.floor(pos).astype(int)
+    f = pos - i
+    ok = (i >= 0) & (i + 1 < n)
+    np.add.at(train, i[ok], weights[ok] * (1 - f[ok]))
+    np.add.at(train, i[ok] + 1, weights[ok] * f[ok])
+    return train
+
+
+def _crossings(angle: np.ndarray, t: np.ndarray, offset: float = 0.0) -> np.ndarray:
+    """Times at which a monotonic angle (in cycles) passes integers + offset."""
+    a = angle - offset
+    k = np.floor(a)
+    idx = np.flatnonzero(np.diff(k) > 0)
+    frac = (np.ceil(a[idx]) - a[idx]) / (a[idx + 1] - a[idx])
+    return t[idx] + frac * (t[idx + 1] - t[idx])
+
+
+def simulate_recording(
+    *,
+    condition: str,
+    duration_s: float,
+    rng: np.random.Generator,
+    severity: float | None = None,
+    gearset: PlanetaryGearSet | None = None,
+    params: RigParameters | None = None,
+    faulty_planet: int = 0,
+) -> Recording:
+    """One synthetic ring-top accelerometer recording.
+
+    Parameters
+    ----------
+    condition : str
+        One of :data:`CONDITIONS`.
+    duration_s : float
+        Record length (s).
+    rng : numpy.random.Generator
+        The only source of randomness (phases, noise).
+    severity : float, optional
+        Impact amplitude relative to the first mesh harmonic; the condition's default if None.
+    gearset : PlanetaryGearSet, optional
+        Default: the thesis's rig, 23/24/73 with three planets.
+    params : RigParameters, optional
+    faulty_planet : int
+        Which planet carries a planet fault.
+
+    Returns
+    -------
+    Recording
+        Acceleration (m/s**2), the sun-shaft tacho waveform and its pulse times, and metadata
+        (``synthetic = 1``, condition, severity, speeds).
+    """
+    require_choice(condition, tuple(CONDITIONS), "condition")
+    if not isinstance(rng, np.random.Generator):
+        raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator (e.g. numpy.random.default_rng(seed))")
+    g = gearset or thesis_rig_gearset()
+    p = params or RigParameters()
+    kind, default = CONDITIONS[condition]
+    sev = default if severity is None else require_non_negative(severity, "severity")
+    dur = require_positive(duration_s, "duration_s")
+    if g.fixed_member != "ring" or g.input_member != "sun":
+        raise InputError(f"gear set {g.name!r}: the synthetic rig models a fixed ring and a sun input")
+    if not 0 <= faulty_planet < g.n_planets:
+        raise InputError(f"faulty_planet = {faulty_planet}: must be in [0, {g.n_planets})")
+    fs = p.fs_hz
+    n = int(round(dur * fs))
+    t = np.arange(n) / fs
+    zs, zp, zr, nplan = g.n_teeth_sun, g.n_teeth_planet, g.n_teeth_ring, g.n_planets
+    # 1. angles (cycles)
+    phase0 = rng.uniform(0, 2 * np.pi)
+    w_fl = 2 * np.pi * p.fluctuation_hz
+    theta_c = p.carrier_speed_hz * (t + p.speed_fluctuation * (np.cos(phase0) - np.cos(w_fl * t + phase0)) / w_fl)
+    theta_s = theta_c * (zs + zr) / zs
+    theta_pc = theta_c * zr / zp  # planet relative to carrier
+    psi = np.asarray(g.planet_angles)
+    # 2.-3. mesh vibration per planet through the window
+    mesh_phases = rng.uniform(0, 2 * np.pi, size=len(p.mesh_amplitudes_m_s2))
+    am = 1 + p.gear_error_modulation * (np.cos(2 * np.pi * (theta_s - theta_c)) + np.cos(2 * np.pi * theta_pc))
+    x_mesh = np.zeros(n)
+    windows = []
+    missing_gate = np.ones(n)
+    if condition == "missing_tooth":
+        rel = np.mod(theta_pc, 1.0)
+        missing_gate = np.where(rel < 1.6 / zp, 0.2, 1.0)  # the gap silences most of that planet's mesh
+    for i, ps in enumerate(psi):
+        w = _window(2 * np.pi * theta_c + ps - p.sensor_angle_rad, p.window_floor, p.window_power)
+        windows.append(w)
+        v = np.zeros(n)
+        for k, (a_k, ph) in enumerate(zip(p.mesh_amplitudes_m_s2, mesh_phases, strict=True), start=1):
+            v += a_k * np.cos(2 * np.pi * k * zr * (theta_c + ps / (2 * np.pi)) + ph)
+        gate = missing_gate if (condition == "missing_tooth" and i == faulty_planet) else 1.0
+        x_mesh += w * v * am * gate
+    # 4. impacts through the structural resonances
+    amp = sev * p.mesh_amplitudes_m_s2[0]
+    times = np.empty(0)
+    weights = np.empty(0)
+    if kind == "planet" and sev > 0:
+        ring_t = _crossings(theta_pc, t)
+        sun_t = _crossings(theta_pc, t, offset=0.5)
+        wf = windows[faulty_planet]
+        times = np.r_[ring_t, sun_t]
+        weights = np.r_[np.interp(ring_t, t, wf), p.sun_side_gain * np.interp(sun_t, t, wf)]
+    elif kind == "sun" and sev > 0:
+        contact = _crossings(nplan * (theta_s - theta_c), t)
+        # the k-th contact is with planet (k mod N); its window weights the impact
+        which = np.arange(contact.size) % nplan
+        weights = np.array([np.interp(tc, t, windows[j]) for tc, j in zip(contact, which, strict=True)])
+        times = contact
+    elif kind == "ring" and sev > 0:
+        times = np.concatenate([_crossings(theta_c + ps / (2 * np.pi), t) for ps in psi])
+        weights = np.full(
+            times.size, _window(np.array(p.sensor_angle_rad * 0.0 + 0.3), p.window_floor, p.window_power).item()
+        )
+    x_fault = np.zeros(n)
+    if times.size:
+        train = _impacts(times, amp * weights, n, fs)
+        tk = np.arange(int(0.02 * fs)) / fs
+        kernel = sum(
+            gain * np.exp(-z * 2 * np.pi * f * tk) * np.sin(2 * np.pi * f * math.sqrt(1 - z * z) * tk)
+            for f, z, gain in zip(p.resonances_hz, p.resonance_damping, p.resonance_gains, strict=True)
+        )
+        x_fault = scipy.signal.fftconvolve(train, kernel)[:n]
+    # 5. noise relative to the gear-mesh signal
+    p_sig = float(np.mean(x_mesh**2))
+    noise = rng.standard_normal(n) * math.sqrt(p_sig / 10 ** (p.snr_db / 10))
+    x = x_mesh + x_fault + noise
+    # tacho on the sun (input) shaft: a 5 V pulse of 10 % duty per revolution
+    pulses = _crossings(theta_s, t)
+    tacho = np.where(np.mod(theta_s, 1.0) < 0.1, 5.0, 0.0)
+    meta = {
+        "synthetic": 1,
+        "condition": condition,
+        "severity": float(sev),
+        "fault_location": kind,
+        "gearset": g.name,
+        "carrier_speed_hz": p.carrier_speed_hz,
+        "sun_speed_hz": p.carrier_speed_hz * (zs + zr) / zs,
+        "speed_fluctuation": p.speed_fluctuation,
+        "snr_db": p.snr_db,
+        "faulty_planet": faulty_planet,
+    }
+    return Recording(
+        signal=x,
+        fs_hz=fs,
+        channel="ring_top",
+        units="m s-2",
+        source="synthetic",
+        tacho=tacho,
+        pulse_times_s=pulses,
+        pulses_per_rev=1,
+        metadata=meta,
+    )
+
+
+def without_noise(params: RigParameters | None = None) -> RigParameters:
+    """The same parameters with the noise switched off (for tests and illustrations)."""
+    return replace(params or RigParameters(), snr_db=300.0)
