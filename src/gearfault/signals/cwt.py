@@ -1,0 +1,123 @@
+"""Continuous wavelet transform with MATLAB's 'bump' wavelet (the thesis's), Morlet or generalized Morse.
+
+The transform itself is ssqueezepy's (its bump wavelet is modelled on MATLAB's);
+this module fixes the frequency axis (ascending, in Hz), returns magnitudes and
+adds a cone of influence: at time t the coefficients below ``coi_hz(t)`` feel the
+record's edges, because the wavelet's e**-2 half-width there, ``n_c / f``,
+exceeds the distance to the nearer edge. ``n_c`` (in cycles) is measured once
+per wavelet from the transform of a unit impulse.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from functools import cache
+from typing import Literal
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_choice, require_int, require_positive
+
+WaveletName = Literal["bump", "morlet", "gmw"]
+os.environ.setdefault("SSQ_PARALLEL", "0")  # one thread per job: the workflow runs jobs in parallel
+
+
+@dataclass(frozen=True)
+class Scalogram:
+    """|CWT| on an ascending frequency axis.
+
+    Attributes
+    ----------
+    magnitude : ndarray, shape (n_freqs, n_times)
+        Modulus of the coefficients (units of the signal).
+    frequency_hz : ndarray, shape (n_freqs,)
+        Non-decreasing (ssqueezepy maps scales onto FFT-bin frequencies, so neighbouring
+        low-frequency scales can share one).
+    time_s : ndarray, shape (n_times,)
+    coi_hz : ndarray, shape (n_times,)
+        Cone of influence: frequencies below it are affected by the record's edges.
+    wavelet : str
+    """
+
+    magnitude: FloatArray
+    frequency_hz: FloatArray
+    time_s: FloatArray
+    coi_hz: FloatArray
+    wavelet: str
+
+    def ridge_hz(self) -> FloatArray:
+        """Frequency of the largest coefficient at every time (Hz)."""
+        return self.frequency_hz[np.argmax(self.magnitude, axis=0)]
+
+
+def _raw(x: FloatArray, fs: float, wavelet: str, nv: int) -> tuple[np.ndarray, np.ndarray]:
+    import ssqueezepy
+    from ssqueezepy.experimental import scale_to_freq
+
+    wx, scales = ssqueezepy.cwt(np.asarray(x, dtype=float), wavelet, fs=fs, nv=nv)
+    f = np.asarray(scale_to_freq(scales, wavelet, len(x), fs=fs), dtype=float)
+    return np.abs(wx), f
+
+
+@cache
+def _half_width_cycles(wavelet: str, nv: int) -> float:
+    n = 4096
+    imp = np.zeros(n)
+    imp[n // 2] = 1.0
+    mag, f = _raw(imp, 1.0, wavelet, nv)
+    widths = []
+    for row, fr in zip(mag, f, strict=True):
+        if not (0.01 < fr < 0.2) or row.max() <= 0:
+            continue
+        above = np.flatnonzero(row >= row.max() * np.exp(-2))
+        widths.append((above[-1] - above[0]) / 2 * fr)
+    return float(np.median(widths))
+
+
+def cwt_scalogram(
+    x: FloatArray,
+    *,
+    fs_hz: float,
+    wavelet: WaveletName = "bump",
+    voices_per_octave: int = 32,
+    f_min_hz: float | None = None,
+    f_max_hz: float | None = None,
+) -> Scalogram:
+    """Scalogram of ``x`` with a cone of influence.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n,)
+    fs_hz : float
+    wavelet : {"bump", "morlet", "gmw"}
+        MATLAB-compatible bump (thesis), Morlet, or generalized Morse (MATLAB's default family).
+    voices_per_octave : int
+    f_min_hz, f_max_hz : float, optional
+        Keep only this band.
+    """
+    a = np.asarray(x, dtype=float)
+    fs = require_positive(fs_hz, "fs_hz")
+    require_choice(wavelet, ("bump", "morlet", "gmw"), "wavelet")
+    nv = require_int(voices_per_octave, "voices_per_octave", minimum=4)
+    if a.ndim != 1 or a.size < 64:
+        raise InputError(f"signal has shape {a.shape}: need a 1-D signal of at least 64 samples")
+    if not np.all(np.isfinite(a)):
+        raise InputError("signal contains NaN or Inf samples")
+    mag, f = _raw(a, fs, wavelet, nv)
+    order = np.argsort(f)
+    mag, f = mag[order], f[order]
+    keep = np.ones(f.size, dtype=bool)
+    if f_min_hz is not None:
+        keep &= f >= f_min_hz
+    if f_max_hz is not None:
+        if f_max_hz > fs / 2:
+            raise InputError(f"f_max_hz = {f_max_hz:g}: above the Nyquist frequency {fs / 2:g} Hz")
+        keep &= f <= f_max_hz
+    keep &= f < fs / 2 * 0.999
+    t = np.arange(a.size) / fs
+    edge = np.minimum(t, t[-1] - t) + 0.5 / fs
+    coi = _half_width_cycles(wavelet, nv) / edge
+    return Scalogram(magnitude=mag[keep], frequency_hz=f[keep], time_s=t, coi_hz=coi, wavelet=wavelet)
