@@ -261,8 +261,8 @@ class RotationalPlanetaryModel:
             # sun-referenced curve, so that nothing but the crack differs from the healthy mesh.
             planet_ratio = np.roll(cracked_pl[::-1], 1) / np.roll(healthy_pl[::-1], 1)
         if self.stiffness_form == "fourier":
-            sun_curve = _fourier_resample(sun_curve, ppm, self.n_harmonics, zs)
-            ring_period = _fourier_resample(ring_period, ppm, self.n_harmonics, 1)
+            sun_curve = _fourier_resample(sun_curve, self.n_harmonics, zs)
+            ring_period = _fourier_resample(ring_period, self.n_harmonics, 1)
         phases = mesh_phasing(g)
         s_dir = 1.0 if k.sun_speed_hz - k.carrier_speed_hz > 0 else -1.0
         tables = np.empty((2 * n, p_len))
@@ -359,13 +359,13 @@ class RotationalPlanetaryModel:
         )
 
 
-def _fourier_resample(table: FloatArray, ppm: int, n_harmonics: int, n_periods: int) -> FloatArray:
-    """Keep the mean and the first n_harmonics mesh harmonics (and their sidebands for a cracked table)."""
+def _fourier_resample(table: FloatArray, n_harmonics: int, n_periods: int) -> FloatArray:
+    """Keep the mean and the first n_harmonics mesh harmonics of a table spanning n_periods mesh periods
+    (for a cracked table, the lines in between too: its fault repeats once per table)."""
     c = np.fft.rfft(table)
     keep = np.zeros_like(c)
     limit = n_harmonics * n_periods
     keep[: limit + 1] = c[: limit + 1]
-    del ppm
     return np.fft.irfft(keep, n=table.size)
 
 

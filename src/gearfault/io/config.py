@@ -185,7 +185,7 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
             raise ConfigError(f"{source}: config key 'kinematics.operating_points' has no speed for gear set {name!r}")
     if "spur" in given:
         for case in cfg["spur"]["cases"]:
-            model = spur_model_from_config(cfg["spur"], case, source=source)
+            spur_model_from_config(cfg["spur"], case, source=source)
             if cfg["spur"]["discard_s"] >= cfg["spur"]["duration_s"]:
                 raise ConfigError(
                     f"{source}: config key 'spur.discard_s' = {cfg['spur']['discard_s']}: must be shorter than "
@@ -193,7 +193,6 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
                 )
         for x in cfg["spur"]["stiffness_profile_shifts"]:
             spur_pair_from_config(cfg["spur"]["pair"], profile_shift=x, source=source)
-        del model
     if "planetary" in given:
         for kind in cfg["planetary"]["models"]:
             for case in cfg["planetary"]["cases"]:
