@@ -105,6 +105,12 @@ def _cmd_figure_planetary(args: argparse.Namespace) -> None:
     figures.run_figure_planetary(args.what, args.inputs, args.out, _params(args))
 
 
+def _cmd_config_reference(args: argparse.Namespace) -> None:
+    from gearfault.io.config import config_reference_markdown
+
+    print(config_reference_markdown(), end="")
+
+
 def _cmd_validate(args: argparse.Namespace) -> None:
     from gearfault.io.config import load_yaml, validate_config
 
@@ -177,6 +183,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("what", choices=["stiffness", "case", "comparison", "validation"])
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--out", required=True)
+    p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")
+    p.set_defaults(func=_cmd_config_reference)
     p = sub.add_parser("validate-config", help="check config files (merged left to right) against the schema")
     p.add_argument("configfile", nargs="+")
     p.set_defaults(func=_cmd_validate)

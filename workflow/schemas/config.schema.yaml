@@ -15,6 +15,8 @@ $defs:
     description: Rotation speed in revolutions per second.
   gearset:
     type: object
+    unit: "-"
+    description: A planetary gear set (tooth counts, planets, geometry as radii or module, arrangement).
     additionalProperties: false
     required: [n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets]
     properties:

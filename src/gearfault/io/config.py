@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import copy
 import difflib
+import json
 import math
 from collections.abc import Mapping
 from functools import cache
@@ -358,3 +359,53 @@ def planetary_model_from_config(cfg: Mapping[str, Any], kind: str, case: str, *,
         )
     except GearfaultError as exc:
         raise ConfigError(f"{source}: config key 'planetary': {exc}") from None
+
+
+def config_reference_markdown() -> str:
+    """The config reference (docs/config-reference.md), generated from the schema."""
+    schema = config_schema()
+    lines = [
+        "# Configuration reference",
+        "",
+        "Generated from `workflow/schemas/config.schema.yaml` by `gearfault config-reference`; do not edit by hand.",
+        "Keys are given as paths; `<name>` stands for a name you choose (a gear set).",
+        "",
+        "| key | type | unit | default | description |",
+        "|---|---|---|---|---|",
+    ]
+
+    def fmt_default(node: dict[str, Any]) -> str:
+        if "default" not in node:
+            return "required" if node.get("_required") else ""
+        return "`" + json.dumps(node["default"]) + "`"
+
+    def walk(node: dict[str, Any], path: str, required: bool = False) -> None:
+        node = _resolve(node, schema)
+        typ = node.get("type", "")
+        typ = " or ".join(typ) if isinstance(typ, list) else typ
+        if path:
+            desc = " ".join(str(node.get("description", "")).split())
+            rng = [
+                f"{op} {node[k]}"
+                for k, op in (
+                    ("minimum", ">="),
+                    ("exclusiveMinimum", ">"),
+                    ("maximum", "<="),
+                    ("exclusiveMaximum", "<"),
+                )
+                if k in node
+            ]
+            if "enum" in node:
+                rng.append("one of " + ", ".join(map(str, node["enum"])))
+            extra = f" ({'; '.join(rng)})" if rng else ""
+            default = fmt_default({**node, "_required": required})
+            lines.append(f"| `{path}` | {typ} | {node.get('unit', '')} | {default} | {desc}{extra} |")
+        req = set(node.get("required", []))
+        for name, sub in node.get("properties", {}).items():
+            walk(sub, f"{path}.{name}" if path else name, name in req)
+        extra_props = node.get("additionalProperties")
+        if isinstance(extra_props, dict):
+            walk(extra_props, f"{path}.<name>" if path else "<name>")
+
+    walk(schema, "")
+    return "\n".join(lines) + "\n"
