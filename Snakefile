@@ -15,6 +15,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/verification.smk"
 include: "workflow/rules/spur.smk"
 include: "workflow/rules/planetary.smk"
+include: "workflow/rules/measured.smk"
 include: "workflow/rules/figures.smk"
 
 

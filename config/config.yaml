@@ -176,3 +176,23 @@ planetary:                     # thesis sections 3.2.2-3.2.3: fault simulations 
   sideband_p_max: 3
   sideband_r_max: 2
   sideband_rise_factor: 1.5
+
+measured:                      # chapters 4-7 data: the built-in synthetic rig (the thesis's recordings are not available)
+  source: synthetic            # or "recordings" with the manifest below (see docs/user-guide.md)
+  gearset: thesis_rig
+  conditions: [healthy, mild_pitting, severe_pitting, chipped_tooth, missing_tooth]
+  seed: 20261214
+  duration_s: 8.2              # 49 carrier revolutions: two 24-revolution hunting periods
+  carrier_speed_hz: 6.0
+  speed_fluctuation: 0.01
+  snr_db: 20.0
+  recordings: {}
+  bandpass_low_hz: 10.0        # thesis section 4.2.1
+  bandpass_high_hz: 10000.0
+  samples_per_rev: 8192
+  interpolation: cubic
+  long_average_revs: null      # null: the planet-fault hunting period (24 for 23/24/73)
+  sideband_harmonics: 3
+  sideband_orders: 12
+  cwt_wavelet: bump            # the thesis used MATLAB's bump wavelet
+  cwt_voices_per_octave: 16

@@ -15,3 +15,8 @@ planetary:
   carrier_revolutions: 1
   transient_s: 0.02
   points_per_mesh: 32
+measured:
+  conditions: [healthy, severe_pitting]
+  duration_s: 1.2
+  long_average_revs: 2
+  samples_per_rev: 2048

@@ -105,6 +105,26 @@ def _cmd_figure_planetary(args: argparse.Namespace) -> None:
     figures.run_figure_planetary(args.what, args.inputs, args.out, _params(args))
 
 
+def _cmd_measured(args: argparse.Namespace) -> None:
+    from gearfault.stages import measured
+
+    params = _params(args)
+    if args.what == "recording":
+        measured.run_recording(params, args.condition, args.out)
+    elif args.what == "tsa":
+        measured.run_tsa(params, args.inputs[0], args.out)
+    elif args.what == "spectra":
+        measured.run_spectra(params, args.inputs[0], args.out)
+    else:
+        measured.run_cwt(params, args.inputs[0], args.out)
+
+
+def _cmd_figure_measured(args: argparse.Namespace) -> None:
+    from gearfault.stages import figures
+
+    figures.run_figure_measured(args.what, args.inputs, args.out, _params(args))
+
+
 def _cmd_config_reference(args: argparse.Namespace) -> None:
     from gearfault.io.config import config_reference_markdown
 
@@ -181,6 +201,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "figure-planetary", "planetary figures from artefacts", _cmd_figure_planetary)
     p.add_argument("what", choices=["stiffness", "case", "comparison", "validation"])
+    p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--out", required=True)
+    p = _stage_parser(
+        sub, "measured", "measured-data path: recording, TSA, spectra, CWT of one condition", _cmd_measured
+    )
+    p.add_argument("what", choices=["recording", "tsa", "spectra", "cwt"])
+    p.add_argument("--condition", help="for 'recording'")
+    p.add_argument("--inputs", nargs="*", default=[], help="the previous artefact")
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "figure-measured", "measured-data figures", _cmd_figure_measured)
+    p.add_argument("what", choices=["condition", "comparison"])
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--out", required=True)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")

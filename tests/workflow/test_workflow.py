@@ -83,6 +83,12 @@ def test_dry_run_plans_every_stage(tmp_path):
         "figure_planetary_case",
         "figure_planetary_comparison",
         "figure_planetary_validation",
+        "measured_recording",
+        "measured_tsa",
+        "measured_spectra",
+        "measured_cwt",
+        "figure_measured_condition",
+        "figure_measured_comparison",
         "all",
     }
 
@@ -130,6 +136,16 @@ def test_run_writes_checked_artefacts(workdir):
     sb = read_artefact(workdir / "results/planetary/sidebands.nc")
     assert set(sb["case"].values) <= {"sun_crack", "planet_crack"}
     assert "k·f_m + l·f_c + p·f_s" in (workdir / "results/planetary/sidebands.md").read_text()
+    for cond in ("healthy", "severe_pitting"):
+        rig = read_artefact(workdir / f"results/rig/{cond}.nc", schema="gearfault.measured.recording/1")
+        assert int(rig.attrs["synthetic"]) == 1
+        sp = read_artefact(workdir / f"results/spectra/{cond}.nc", schema="gearfault.measured.spectra/1")
+        assert int(sp.attrs["synthetic"]) == 1
+        a = sp["order_spectrum"]
+        assert float(a.sel(order=73)) < 1e-2 * float(a.sel(order=72))  # McFadden: 73 vanishes at the ring sensor
+        cwt = read_artefact(workdir / f"results/cwt/{cond}.nc", schema="gearfault.measured.cwt/1")
+        assert cwt["magnitude"].shape[1] == cwt["coi"].size
+        assert (workdir / f"results/figures/ch4/measured_{cond}.png").exists()
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -146,7 +162,18 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
     assert planned_rules(r) == {"modal_table", "figure_modes", "all"}
     over.write_text("gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n")
     r = snakemake(workdir, "-n", configfiles=(over,))
-    assert planned_rules(r) == {"kinematics", "mesh_phasing", "all"}
+    # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
+    assert planned_rules(r) == {
+        "kinematics",
+        "mesh_phasing",
+        "measured_recording",
+        "measured_tsa",
+        "measured_spectra",
+        "measured_cwt",
+        "figure_measured_condition",
+        "figure_measured_comparison",
+        "all",
+    }
     over.write_text("planetary:\n  crack_depth_ratio: 0.35\n")
     r = snakemake(workdir, "-n", configfiles=(over,))
     assert planned_rules(r) == {
@@ -157,6 +184,17 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
         "figure_planetary_case",
         "figure_planetary_comparison",
         "figure_planetary_validation",
+        "all",
+    }
+    over.write_text("measured:\n  snr_db: 15.0\n")
+    r = snakemake(workdir, "-n", configfiles=(over,))
+    assert planned_rules(r) == {
+        "measured_recording",
+        "measured_tsa",
+        "measured_spectra",
+        "measured_cwt",
+        "figure_measured_condition",
+        "figure_measured_comparison",
         "all",
     }
     over.write_text("spur:\n  crack:\n    depth_ratio: 0.4\n")

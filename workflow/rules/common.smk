@@ -34,6 +34,13 @@ def planetary_params():
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
+def measured_params():
+    """The measured-data stages depend on their section and on the gear set."""
+    name = CFG["measured"]["gearset"]
+    part = {"measured": CFG["measured"], "gearsets": {name: CFG["gearsets"][name]}}
+    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+
+
 def figure_params():
     return json.dumps(CFG["figures"], sort_keys=True, separators=(",", ":"))
 
@@ -68,4 +75,9 @@ def all_targets():
         targets += expand("results/figures/ch3/planetary_mesh_stiffness_{case}.{ext}", case=pl["cases"], ext=FIG_EXT)
     if "nonlinear" in pl["models"]:
         targets += ["results/planetary/validation.nc", f"results/figures/ch3/planetary_validation.{FIG_EXT}"]
+    conds = CFG["measured"]["conditions"]
+    for stage in ("rig", "tsa", "spectra", "cwt"):
+        targets += expand(f"results/{stage}/{{condition}}.nc", condition=conds)
+    targets += expand("results/figures/ch4/measured_{condition}.{ext}", condition=conds, ext=FIG_EXT)
+    targets += [f"results/figures/ch4/spectra_comparison.{FIG_EXT}"]
     return targets

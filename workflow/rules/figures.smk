@@ -132,3 +132,35 @@ rule figure_planetary_validation:
         "logs/figures/planetary_validation_{ext}.log",
     shell:
         "gearfault figure-planetary validation --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_measured_condition:
+    input:
+        "results/tsa/{condition}.nc",
+        "results/spectra/{condition}.nc",
+        "results/cwt/{condition}.nc",
+    output:
+        "results/figures/ch4/measured_{condition}.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/measured_{condition}_{ext}.log",
+    shell:
+        "gearfault figure-measured condition --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_measured_comparison:
+    input:
+        expand("results/spectra/{condition}.nc", condition=CFG["measured"]["conditions"]),
+    output:
+        "results/figures/ch4/spectra_comparison.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/spectra_comparison_{ext}.log",
+    shell:
+        "gearfault figure-measured comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"

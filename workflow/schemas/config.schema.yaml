@@ -488,6 +488,66 @@ properties:
       sideband_p_max: {type: integer, unit: "1", minimum: 0, default: 3, description: Largest |p| (sun orders).}
       sideband_r_max: {type: integer, unit: "1", minimum: 0, default: 2, description: Largest |r| (orders of the planet-fault frequency f_m/Z_p).}
       sideband_rise_factor: {type: number, unit: "1", exclusiveMinimum: 1, default: 1.5, description: Faulty/healthy amplitude ratio for a line to count as risen.}
+  measured:
+    type: object
+    unit: "-"
+    description: Measured-data path -> results/{rig,tsa,spectra,cwt}/{condition}.nc (synthetic rig by default).
+    additionalProperties: false
+    default: {}
+    properties:
+      source:
+        type: string
+        unit: "-"
+        enum: [synthetic, recordings]
+        default: synthetic
+        description: Generate the built-in synthetic rig, or read the recordings listed under `recordings`.
+      gearset: {type: string, unit: "-", default: thesis_rig, description: Gear set of the gearbox (a name under `gearsets`).}
+      conditions:
+        type: array
+        unit: "-"
+        items: {type: string}
+        minItems: 1
+        default: [healthy, mild_pitting, severe_pitting, chipped_tooth, missing_tooth]
+        description: Conditions to process (the thesis's five by default); with `recordings`, the keys used there.
+      seed: {type: integer, unit: "1", minimum: 0, default: 20261214, description: Seed of the synthetic rig's numpy Generator.}
+      duration_s: {type: number, unit: s, exclusiveMinimum: 0, default: 8.2, description: Length of each synthetic recording.}
+      carrier_speed_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 6.0, description: Synthetic rig carrier speed.}
+      speed_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.5, default: 0.01, description: Relative speed fluctuation of the synthetic rig.}
+      snr_db: {type: number, unit: dB, default: 20.0, description: Signal-to-noise ratio of the synthetic rig.}
+      recordings:
+        type: object
+        unit: "-"
+        default: {}
+        description: Manifest of real recordings, one entry per condition (used when source = recordings).
+        additionalProperties:
+          type: object
+          unit: "-"
+          description: One recording.
+          additionalProperties: false
+          required: [path, channel]
+          properties:
+            path: {type: string, unit: "-", description: "File (CSV/TSV, NPY/NPZ, MAT, WAV, HDF5, netCDF, TDMS)."}
+            channel: {type: string, unit: "-", description: Accelerometer channel.}
+            fs_hz: {type: [number, "null"], unit: Hz, default: null, description: Sampling rate when the file stores none.}
+            units: {type: string, unit: "-", default: "m s-2", description: Units after the sensitivity.}
+            sensitivity: {type: number, unit: raw per SI unit, default: 1.0, description: "Sensor sensitivity (e.g. V per m/s^2)."}
+            tacho_channel: {type: [string, "null"], unit: "-", default: null, description: Tacho channel; null uses nominal_speed_hz.}
+            pulses_per_rev: {type: number, unit: "1", exclusiveMinimum: 0, default: 1, description: Tacho pulses per input-shaft revolution.}
+            nominal_speed_hz: {type: [number, "null"], unit: Hz, default: null, description: Carrier speed when there is no tacho.}
+      bandpass_low_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10.0, description: Band-pass lower edge (thesis 10 Hz).}
+      bandpass_high_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10000.0, description: Band-pass upper edge (thesis 10 kHz).}
+      samples_per_rev: {type: integer, unit: "1", minimum: 64, default: 8192, description: TSA angle-grid points per carrier revolution.}
+      interpolation: {type: string, unit: "-", enum: [cubic, linear], default: cubic, description: TSA interpolation.}
+      long_average_revs:
+        type: [integer, "null"]
+        unit: "1"
+        minimum: 1
+        default: null
+        description: Revolutions of the second (long) average; null uses the planet-fault hunting period.
+      sideband_harmonics: {type: integer, unit: "1", minimum: 1, default: 3, description: Mesh harmonics of the sideband table.}
+      sideband_orders: {type: integer, unit: "1", minimum: 1, default: 12, description: Carrier orders either side of each mesh harmonic.}
+      cwt_wavelet: {type: string, unit: "-", enum: [bump, morlet, gmw], default: bump, description: CWT wavelet (thesis bump).}
+      cwt_voices_per_octave: {type: integer, unit: "1", minimum: 4, default: 16, description: CWT voices per octave.}
   figures:
     type: object
     unit: "-"

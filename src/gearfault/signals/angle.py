@@ -15,7 +15,7 @@ import scipy.interpolate
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
-from gearfault.core.validation import require_int, require_positive
+from gearfault.core.validation import require_positive
 
 
 def pulse_times_from_tacho(
@@ -71,8 +71,12 @@ def check_pulses(pulse_times_s: FloatArray, *, max_speed_jump: float = 0.2, name
     return p
 
 
-def revolution_times(pulse_times_s: FloatArray, *, pulses_per_rev: int = 1) -> scipy.interpolate.CubicSpline:
-    """Cubic spline t(r): time at which the shaft has turned r revolutions since the first pulse."""
-    ppr = require_int(pulses_per_rev, "pulses_per_rev", minimum=1)
+def revolution_times(pulse_times_s: FloatArray, *, pulses_per_rev: float = 1) -> scipy.interpolate.CubicSpline:
+    """Cubic spline t(r): time at which the shaft has turned r revolutions since the first pulse.
+
+    ``pulses_per_rev`` may be fractional: a once-per-revolution tacho on the sun gives
+    (Z_s + Z_r)/Z_s pulses per carrier revolution.
+    """
+    ppr = require_positive(pulses_per_rev, "pulses_per_rev")
     p = np.asarray(pulse_times_s, dtype=float)
     return scipy.interpolate.CubicSpline(np.arange(p.size) / ppr, p, bc_type="not-a-knot", extrapolate=True)

@@ -59,7 +59,7 @@ def synchronous_average(
     *,
     fs_hz: float,
     pulse_times_s: FloatArray | None = None,
-    pulses_per_rev: int = 1,
+    pulses_per_rev: float = 1,
     nominal_speed_hz: float | None = None,
     samples_per_rev: int = 8192,
     revs_per_average: int = 1,
@@ -77,7 +77,8 @@ def synchronous_average(
         Sampling rate (Hz).
     pulse_times_s : ndarray, optional
         Tacho pulse times (s), ``pulses_per_rev`` per revolution of the reference shaft.
-    pulses_per_rev : int
+    pulses_per_rev : float
+        Pulses per reference revolution; fractional for a tacho on another shaft.
     nominal_speed_hz : float, optional
         Constant reference speed instead of pulses (revolution 0 at t = 0).
     samples_per_rev : int
@@ -107,6 +108,8 @@ def synchronous_average(
         p = check_pulses(pulse_times_s, max_speed_jump=max_speed_jump, name=name)
         t_of_rev = revolution_times(p, pulses_per_rev=pulses_per_rev)
         total_revs = (np.searchsorted(p, t_end, side="right") - 1) / pulses_per_rev
+        # the spline must not extrapolate past the last pulse
+        total_revs = min(total_revs, (p.size - 1) / pulses_per_rev)
     else:
         f = require_positive(nominal_speed_hz, "nominal_speed_hz")
 

@@ -60,3 +60,21 @@ def run_figure_planetary(what: str, artefacts: list[str | Path], out: str | Path
     if what == "comparison":
         return fig.comparison_figure(data, out, dpi=dpi)
     raise InputError(f"figure {what!r}: must be stiffness, case, comparison or validation")
+
+
+def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
+    """``condition`` (tsa, spectra, cwt artefacts of one condition) or ``comparison`` (spectra of all)."""
+    from gearfault.figures import measured as fig
+    from gearfault.stages.measured import SCHEMA_CWT, SCHEMA_SPECTRA, SCHEMA_TSA
+
+    dpi = int(params.get("dpi", 120))
+    if what == "condition":
+        tsa, sp, cw = artefacts
+        return fig.condition_figure(
+            read_artefact(tsa, schema=SCHEMA_TSA),
+            read_artefact(sp, schema=SCHEMA_SPECTRA),
+            read_artefact(cw, schema=SCHEMA_CWT),
+            out,
+            dpi=dpi,
+        )
+    return fig.spectra_comparison_figure([read_artefact(a, schema=SCHEMA_SPECTRA) for a in artefacts], out, dpi=dpi)
