@@ -96,3 +96,26 @@ def test_bad_speed_references():
         synchronous_average(x, fs_hz=FS, nominal_speed_hz=25.0)
     with pytest.raises(InputError, match="either pulse_times_s or nominal_speed_hz"):
         synchronous_average(np.zeros(100), fs_hz=FS)
+
+
+@pytest.mark.analytic
+def test_regular_residual_and_difference_signals():
+    """regular + difference = TSA; the residual keeps the sidebands, the difference drops them too."""
+    t = np.arange(int(3.0 * FS)) / FS
+    f_shaft, zr = 6.0, 73
+    x = (
+        np.cos(2 * np.pi * zr * f_shaft * t)
+        + 0.5 * np.cos(2 * np.pi * 2 * zr * f_shaft * t)
+        + 0.3 * np.cos(2 * np.pi * (zr + 1) * f_shaft * t)
+        + 0.1 * np.cos(2 * np.pi * 40 * f_shaft * t)
+    )
+    a = synchronous_average(x, fs_hz=FS, nominal_speed_hz=f_shaft, samples_per_rev=4096)
+    th = a.angle_rev
+    reg = a.regular(mesh_order=zr, n_harmonics=2, n_sidebands=1)
+    dif = a.difference(mesh_order=zr, n_harmonics=2, n_sidebands=1)
+    res = a.residual(mesh_order=zr, n_harmonics=2, n_sidebands=1)
+    np.testing.assert_allclose(reg + dif, a.average, atol=1e-12)
+    np.testing.assert_allclose(dif, 0.1 * np.cos(2 * np.pi * 40 * th), atol=1e-6)
+    np.testing.assert_allclose(
+        res, 0.3 * np.cos(2 * np.pi * (zr + 1) * th) + 0.1 * np.cos(2 * np.pi * 40 * th), atol=1e-6
+    )

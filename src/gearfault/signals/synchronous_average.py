@@ -46,6 +46,44 @@ class SynchronousAverage:
     samples_per_rev: int
     revs_per_average: int
 
+    def _keep(self, orders: FloatArray) -> FloatArray:
+        """The average with only the given shaft orders (per reference revolution) kept."""
+        c = np.fft.rfft(self.average)
+        k = np.fft.rfftfreq(self.average.size, d=1.0 / self.samples_per_rev)  # orders per revolution
+        mask = np.zeros(c.size, dtype=bool)
+        for o in np.atleast_1d(orders):
+            mask |= np.abs(k - o) < 0.5 / self.revs_per_average
+        return np.fft.irfft(np.where(mask, c, 0), n=self.average.size)
+
+    def _line_orders(self, mesh_order: float, n_harmonics: int, n_sidebands: int) -> tuple[list[float], list[float]]:
+        mesh = [h * mesh_order for h in range(1, n_harmonics + 1)]
+        shaft = [float(o) for o in range(1, n_sidebands + 1)]
+        side = [m + s for m in mesh for s in range(-n_sidebands, n_sidebands + 1) if s != 0]
+        return mesh + shaft, side
+
+    def regular(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+        """Regular signal: the mesh harmonics k x mesh_order, their +-n_sidebands orders and the first
+        n_sidebands shaft orders (MATLAB ``tsaregular``; orders of the reference shaft)."""
+        main, side = self._line_orders(
+            mesh_order,
+            require_int(n_harmonics, "n_harmonics", minimum=1),
+            require_int(n_sidebands, "n_sidebands", minimum=0),
+        )
+        return self._keep(np.array(main + side))
+
+    def residual(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+        """Residual signal: the average less its mesh harmonics and shaft orders (MATLAB ``tsaresidual``)."""
+        main, _ = self._line_orders(
+            mesh_order,
+            require_int(n_harmonics, "n_harmonics", minimum=1),
+            require_int(n_sidebands, "n_sidebands", minimum=0),
+        )
+        return self.average - self._keep(np.array(main))
+
+    def difference(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+        """Difference signal: the average less the regular signal (MATLAB ``tsadifference``)."""
+        return self.average - self.regular(mesh_order=mesh_order, n_harmonics=n_harmonics, n_sidebands=n_sidebands)
+
     def order_spectrum(self) -> tuple[FloatArray, FloatArray]:
         """Amplitude spectrum against the reference shaft's order (cycles per revolution)."""
         n = self.average.size
