@@ -20,6 +20,34 @@ pytestmark = pytest.mark.workflow
 REPO = Path(__file__).resolve().parents[2]
 CI_CONFIG = REPO / ".test" / "config" / "config.yaml"
 
+SPUR_RULES = {
+    "spur_stiffness",
+    "spur_case",
+    "spur_convergence",
+    "spur_comparison",
+    "figure_spur_stiffness",
+    "figure_spur_case",
+    "figure_spur_comparison",
+}
+PLANETARY_RULES = {
+    "planetary_case",
+    "planetary_sidebands",
+    "planetary_validation",
+    "figure_planetary_stiffness",
+    "figure_planetary_case",
+    "figure_planetary_comparison",
+    "figure_planetary_validation",
+}
+MEASURED_RULES = {
+    "measured_recording",
+    "measured_tsa",
+    "measured_spectra",
+    "measured_cwt",
+    "figure_measured_condition",
+    "figure_measured_comparison",
+}
+VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
+
 
 def snakemake(workdir: Path, *args: str, configfiles: tuple[Path, ...] = ()) -> subprocess.CompletedProcess:
     cmd = [
@@ -64,33 +92,7 @@ def test_lint_only_flags_missing_conda_envs(tmp_path):
 def test_dry_run_plans_every_stage(tmp_path):
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
-    assert planned_rules(r) == {
-        "kinematics",
-        "modal_table",
-        "mesh_phasing",
-        "figure_modes",
-        "spur_stiffness",
-        "spur_case",
-        "spur_convergence",
-        "spur_comparison",
-        "figure_spur_stiffness",
-        "figure_spur_case",
-        "figure_spur_comparison",
-        "planetary_case",
-        "planetary_sidebands",
-        "planetary_validation",
-        "figure_planetary_stiffness",
-        "figure_planetary_case",
-        "figure_planetary_comparison",
-        "figure_planetary_validation",
-        "measured_recording",
-        "measured_tsa",
-        "measured_spectra",
-        "measured_cwt",
-        "figure_measured_condition",
-        "figure_measured_comparison",
-        "all",
-    }
+    assert planned_rules(r) == VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | {"all"}
 
 
 def test_run_writes_checked_artefacts(workdir):
@@ -157,58 +159,21 @@ def test_second_run_is_a_no_op(workdir):
 
 def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
     over = tmp_path / "over.yaml"
-    over.write_text("modal_table:\n  model:\n    mesh_stiffness_sun_n_m: 4.0e+8\n")
-    r = snakemake(workdir, "-n", configfiles=(over,))
-    assert planned_rules(r) == {"modal_table", "figure_modes", "all"}
-    over.write_text("gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n")
-    r = snakemake(workdir, "-n", configfiles=(over,))
-    # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
-    assert planned_rules(r) == {
-        "kinematics",
-        "mesh_phasing",
-        "measured_recording",
-        "measured_tsa",
-        "measured_spectra",
-        "measured_cwt",
-        "figure_measured_condition",
-        "figure_measured_comparison",
-        "all",
-    }
-    over.write_text("planetary:\n  crack_depth_ratio: 0.35\n")
-    r = snakemake(workdir, "-n", configfiles=(over,))
-    assert planned_rules(r) == {
-        "planetary_case",
-        "planetary_sidebands",
-        "planetary_validation",
-        "figure_planetary_stiffness",
-        "figure_planetary_case",
-        "figure_planetary_comparison",
-        "figure_planetary_validation",
-        "all",
-    }
-    over.write_text("measured:\n  snr_db: 15.0\n")
-    r = snakemake(workdir, "-n", configfiles=(over,))
-    assert planned_rules(r) == {
-        "measured_recording",
-        "measured_tsa",
-        "measured_spectra",
-        "measured_cwt",
-        "figure_measured_condition",
-        "figure_measured_comparison",
-        "all",
-    }
-    over.write_text("spur:\n  crack:\n    depth_ratio: 0.4\n")
-    r = snakemake(workdir, "-n", configfiles=(over,))
-    assert planned_rules(r) == {
-        "spur_stiffness",
-        "spur_case",
-        "spur_convergence",
-        "spur_comparison",
-        "figure_spur_stiffness",
-        "figure_spur_case",
-        "figure_spur_comparison",
-        "all",
-    }
+    cases = [
+        ("modal_table:\n  model:\n    mesh_stiffness_sun_n_m: 4.0e+8\n", {"modal_table", "figure_modes"}),
+        # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
+        (
+            "gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n",
+            {"kinematics", "mesh_phasing"} | MEASURED_RULES,
+        ),
+        ("planetary:\n  crack_depth_ratio: 0.35\n", PLANETARY_RULES),
+        ("measured:\n  snr_db: 15.0\n", MEASURED_RULES),
+        ("spur:\n  crack:\n    depth_ratio: 0.4\n", SPUR_RULES),
+    ]
+    for text, expected in cases:
+        over.write_text(text)
+        r = snakemake(workdir, "-n", configfiles=(over,))
+        assert planned_rules(r) == expected | {"all"}, text
 
 
 def test_bad_config_is_one_clear_error(tmp_path):

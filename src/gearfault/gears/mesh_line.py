@@ -24,11 +24,12 @@ import numpy as np
 
 from gearfault.core.errors import GeometryError
 from gearfault.core.validation import require_choice, require_positive
+from gearfault.gears._line_of_action import LineOfActionMixin
 from gearfault.gears.planetary import PlanetaryGearSet
 
 
 @dataclass(frozen=True, slots=True)
-class MeshLine:
+class MeshLine(LineOfActionMixin):
     """One mesh (gear 1 external, gear 2 external or internal) given by radii along its line of action."""
 
     n_teeth_pinion: int
@@ -98,36 +99,6 @@ class MeshLine:
         """Start of contact, from T1 (m)."""
         r2 = math.sqrt(self.tip_radius(2) ** 2 - self.base_radius(2) ** 2)
         return r2 - self.line_of_action_m if self.internal_gear else self.line_of_action_m - r2
-
-    @property
-    def contact_end_m(self) -> float:
-        """End of contact (the tip of gear 1), from T1 (m)."""
-        return math.sqrt(self.tip_radius(1) ** 2 - self.base_radius(1) ** 2)
-
-    @property
-    def pitch_point_m(self) -> float:
-        """Pitch point, from T1 (m)."""
-        return self.base_radius(1) * math.tan(self.pressure_angle_rad)
-
-    @property
-    def contact_length_m(self) -> float:
-        """Length of the path of contact (m)."""
-        return self.contact_end_m - self.contact_start_m
-
-    @property
-    def base_pitch_m(self) -> float:
-        """Base pitch of gear 1 (m)."""
-        return 2 * math.pi * self.base_radius(1) / self.n_teeth_pinion
-
-    @property
-    def contact_ratio(self) -> float:
-        """Contact ratio."""
-        return self.contact_length_m / self.base_pitch_m
-
-    @property
-    def gear_ratio(self) -> float:
-        """Z_2 / Z_1."""
-        return self.n_teeth_gear / self.n_teeth_pinion
 
 
 Mesh = Literal["sun_planet", "planet_sun", "planet_ring"]

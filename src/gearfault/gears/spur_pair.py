@@ -19,11 +19,12 @@ from gearfault.core.validation import (
     require_positive,
     require_real,
 )
+from gearfault.gears._line_of_action import LineOfActionMixin
 from gearfault.gears.geometry import base_thickness_from_pitch, inverse_involute, involute
 
 
 @dataclass(frozen=True, slots=True)
-class SpurPair:
+class SpurPair(LineOfActionMixin):
     """An external spur-gear pair.
 
     Parameters
@@ -136,36 +137,6 @@ class SpurPair:
     def contact_start_m(self) -> float:
         """Start of contact on T1T2, measured from T1 (the gear tip circle) (m)."""
         return self.line_of_action_m - math.sqrt(self.tip_radius(2) ** 2 - self.base_radius(2) ** 2)
-
-    @property
-    def contact_end_m(self) -> float:
-        """End of contact on T1T2, measured from T1 (the pinion tip circle) (m)."""
-        return math.sqrt(self.tip_radius(1) ** 2 - self.base_radius(1) ** 2)
-
-    @property
-    def pitch_point_m(self) -> float:
-        """Position of the pitch point on T1T2, from T1 (m)."""
-        return self.base_radius(1) * math.tan(self.operating_pressure_angle_rad)
-
-    @property
-    def contact_length_m(self) -> float:
-        """Length of the path of contact (m)."""
-        return self.contact_end_m - self.contact_start_m
-
-    @property
-    def base_pitch_m(self) -> float:
-        """Base pitch pi m cos a (m)."""
-        return math.pi * self.module_m * math.cos(self.pressure_angle_rad)
-
-    @property
-    def contact_ratio(self) -> float:
-        """Transverse contact ratio: contact length / base pitch."""
-        return self.contact_length_m / self.base_pitch_m
-
-    @property
-    def gear_ratio(self) -> float:
-        """Z_2 / Z_1."""
-        return self.n_teeth_gear / self.n_teeth_pinion
 
     #: An external pair: gear 2 is not an internal (ring) gear.
     internal_gear = False
