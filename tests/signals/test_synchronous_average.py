@@ -6,7 +6,7 @@ from scipy.optimize import brentq
 
 from gearfault.core.errors import InputError
 from gearfault.signals.angle import check_pulses, pulse_times_from_tacho
-from gearfault.signals.synchronous_average import synchronous_average
+from gearfault.signals.synchronous_average import resample_at, synchronous_average
 
 FS = 51200.0
 F0, EPS, FM = 25.0, 0.02, 0.5  # a 25 Hz input shaft with 2 % speed fluctuation at 0.5 Hz
@@ -25,7 +25,7 @@ def record():
 
 
 @pytest.mark.analytic
-@pytest.mark.parametrize(("interpolation", "limit"), [("cubic", 0.01), ("linear", 0.1)])
+@pytest.mark.parametrize(("interpolation", "limit"), [("cubic", 0.01), ("linear", 0.1), ("bandlimited", 1e-3)])
 def test_recovers_an_angle_periodic_waveform_at_varying_speed(record, interpolation, limit):
     """Orders up to 400 (10 kHz at 25 Hz) recovered under 1 % RMS error with cubic interpolation."""
     _t, rev, pulses = record
@@ -119,3 +119,31 @@ def test_regular_residual_and_difference_signals():
     np.testing.assert_allclose(
         res, 0.3 * np.cos(2 * np.pi * (zr + 1) * th) + 0.1 * np.cos(2 * np.pi * 40 * th), atol=1e-6
     )
+
+
+@pytest.mark.analytic
+@pytest.mark.parametrize(
+    ("f_hz", "linear", "cubic", "bandlimited"),
+    [(1000.0, 2e-3, 1e-4, 1e-4), (5000.0, 0.05, 1e-3, 1e-4), (10000.0, 0.2, 0.01, 1e-4)],
+)
+def test_interpolation_error_table(f_hz, linear, cubic, bandlimited):
+    """The module docstring's table: RMS error of each method on a tone sampled at 51.2 kHz."""
+    n = 600_000  # over two interpolation blocks, so the block joins are inside the test
+    x = np.cos(2 * np.pi * f_hz * np.arange(n) / FS + 0.3)
+    pos = np.linspace(100.0, n - 101.0, 400_001) + 0.37
+    ref = np.cos(2 * np.pi * f_hz * pos / FS + 0.3)
+    for method, limit in (("linear", linear), ("cubic", cubic), ("bandlimited", bandlimited)):
+        err = np.sqrt(np.mean((resample_at(x, pos, interpolation=method) - ref) ** 2)) / np.sqrt(0.5)
+        assert err < limit, (method, err)
+
+
+@pytest.mark.analytic
+def test_blockwise_cubic_equals_one_global_spline():
+    """Interpolating block by block changes nothing against one spline over the whole record."""
+    import scipy.interpolate
+
+    rng = np.random.default_rng(5)
+    x = rng.standard_normal(700_000)
+    pos = np.sort(rng.uniform(0, x.size - 1, 600_000))
+    whole = scipy.interpolate.CubicSpline(np.arange(x.size), x)(pos)
+    np.testing.assert_allclose(resample_at(x, pos, interpolation="cubic"), whole, atol=1e-12)

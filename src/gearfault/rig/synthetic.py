@@ -230,6 +230,10 @@ def simulate_recording(
         "speed_fluctuation": p.speed_fluctuation,
         "snr_db": p.snr_db,
         "faulty_planet": faulty_planet,
+        # the sun tacho's first pulse (sun angle 1 rev from t = 0) finds the carrier at Z_s/(Z_s+Z_r) rev; planet
+        # separation needs it, since planet 0 passes the sensor at carrier angle sensor_angle_rad
+        "carrier_angle_at_first_pulse_rad": 2 * math.pi * zs / (zs + zr),
+        "sensor_angle_rad": p.sensor_angle_rad,
     }
     return Recording(
         signal=x,

@@ -10,6 +10,12 @@ waveform_statistics
     RMS, peak, crest factor and kurtosis.
 synchronous_average
     Angle-domain time-synchronous average from tacho pulses or a nominal speed.
+order_track
+    The record resampled at equal angle steps (computed order tracking).
+planet_separation
+    McFadden's windowed averages per planet and for the sun.
+sideband_lines, line_amplitudes
+    The sideband family k f_m + l f_c + p f_s and the amplitude at each line.
 pulse_times_from_tacho
     Tacho waveform to pulse times.
 bandpass
@@ -21,19 +27,40 @@ cwt_scalogram
 from gearfault.signals.angle import pulse_times_from_tacho
 from gearfault.signals.cwt import Scalogram, cwt_scalogram
 from gearfault.signals.filtering import bandpass
-from gearfault.signals.spectra import amplitude_spectrum, harmonic_amplitudes
+from gearfault.signals.planet_separation import PlanetSeparatedAverages, planet_separation
+from gearfault.signals.spectra import (
+    SidebandLines,
+    amplitude_spectrum,
+    harmonic_amplitudes,
+    line_amplitudes,
+    sideband_lines,
+)
 from gearfault.signals.statistics import WaveformStatistics, waveform_statistics
-from gearfault.signals.synchronous_average import SynchronousAverage, synchronous_average
+from gearfault.signals.synchronous_average import (
+    OrderTracked,
+    SynchronousAverage,
+    order_track,
+    resample_at,
+    synchronous_average,
+)
 
 __all__ = [
+    "OrderTracked",
+    "PlanetSeparatedAverages",
     "Scalogram",
+    "SidebandLines",
     "SynchronousAverage",
     "WaveformStatistics",
     "amplitude_spectrum",
     "bandpass",
     "cwt_scalogram",
     "harmonic_amplitudes",
+    "line_amplitudes",
+    "order_track",
+    "planet_separation",
     "pulse_times_from_tacho",
+    "resample_at",
+    "sideband_lines",
     "synchronous_average",
     "waveform_statistics",
 ]

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -18,19 +21,26 @@ def _signal(x: FloatArray, name: str = "x") -> FloatArray:
     return a
 
 
+WINDOWS = ("rect", "hann", "flattop")
+
+
 def amplitude_spectrum(x: FloatArray, *, fs_hz: float, window: str = "rect") -> tuple[FloatArray, FloatArray]:
-    """Single-sided amplitude spectrum, rectangular or Hann window (amplitude corrected).
+    """Single-sided amplitude spectrum with a rectangular, Hann or flat-top window (amplitude corrected).
 
     A sine of amplitude A at a bin frequency gives a line of height A. With the
     rectangular window use a record that spans an integer number of periods of
-    the lines of interest; the Hann window tolerates lines between bins.
+    the lines of interest; the Hann window tolerates lines between bins, and the
+    flat-top window (MATLAB ``orderspectrum``'s) reads a line's amplitude within
+    0.02 dB wherever it falls, at the price of a main lobe about 4 bins wide.
+    The windowed spectra remove the mean first.
 
     Parameters
     ----------
     x : ndarray, shape (n,)
         Signal (any unit U).
     fs_hz : float
-        Sampling rate (Hz).
+        Sampling rate (Hz); samples per revolution gives an order spectrum.
+    window : {"rect", "hann", "flattop"}
 
     Returns
     -------
@@ -48,18 +58,88 @@ def amplitude_spectrum(x: FloatArray, *, fs_hz: float, window: str = "rect") -> 
     a = _signal(x)
     fs = require_positive(fs_hz, "fs_hz")
     n = a.size
-    if window == "hann":
-        w = np.hanning(n)
-        amp = np.abs(np.fft.rfft((a - a.mean()) * w)) / w.sum()
-    elif window == "rect":
+    if window not in WINDOWS:
+        raise InputError(f"window = {window!r}: must be one of {', '.join(WINDOWS)}")
+    if window == "rect":
         amp = np.abs(np.fft.rfft(a)) / n
     else:
-        raise InputError(f"window = {window!r}: must be 'rect' or 'hann'")
-    if window == "hann":
-        amp[1 : (n + 1) // 2] *= 2.0
-        return np.fft.rfftfreq(n, d=1.0 / fs), amp
+        w = np.hanning(n) if window == "hann" else scipy.signal.windows.flattop(n, sym=False)
+        amp = np.abs(np.fft.rfft((a - a.mean()) * w)) / w.sum()
     amp[1 : (n + 1) // 2] *= 2.0
     return np.fft.rfftfreq(n, d=1.0 / fs), amp
+
+
+@dataclass(frozen=True)
+class SidebandLines:
+    """Lines ``k f_m + l f_c + p f_s`` around the mesh harmonics, in carrier orders (ring fixed).
+
+    Attributes
+    ----------
+    k, l, p : ndarray of int, shape (n_lines,)
+        Mesh harmonic, carrier-order offset and sun-order offset of each line.
+    order : ndarray, shape (n_lines,)
+        ``k Z_r + l + p (Z_s + Z_r) / Z_s`` carrier orders.
+    """
+
+    k: np.ndarray
+    l: np.ndarray
+    p: np.ndarray
+    order: FloatArray
+
+    def labels(self) -> list[str]:
+        """Each line as text, e.g. ``2fm-3fc+fs``."""
+
+        def term(c: int, name: str, first: bool) -> str:
+            if c == 0:
+                return ""
+            sign = "-" if c < 0 else ("" if first else "+")
+            mag = "" if abs(c) == 1 else str(abs(c))
+            return f"{sign}{mag}{name}"
+
+        return [
+            f"{term(int(k), 'fm', True)}{term(int(l), 'fc', False)}{term(int(p), 'fs', False)}"
+            for k, l, p in zip(self.k, self.l, self.p, strict=True)
+        ]
+
+
+def sideband_lines(
+    *, n_teeth_sun: int, n_teeth_ring: int, n_harmonics: int, carrier_orders: int, sun_orders: int = 1
+) -> SidebandLines:
+    """The sideband family of the thesis (section 3.4, after [63]): ``k f_m + l f_c + p f_s``.
+
+    ``k = 1..n_harmonics``, ``|l| <= carrier_orders``, ``|p| <= sun_orders``; in carrier orders the mesh
+    frequency is Z_r and the sun's speed (Z_s + Z_r) / Z_s. Lines are sorted by order.
+
+    >>> s = sideband_lines(n_teeth_sun=23, n_teeth_ring=73, n_harmonics=1, carrier_orders=1, sun_orders=0)
+    >>> s.order.tolist(), s.labels()
+    ([72.0, 73.0, 74.0], ['fm-fc', 'fm', 'fm+fc'])
+    """
+    zs = require_int(n_teeth_sun, "n_teeth_sun", minimum=1)
+    zr = require_int(n_teeth_ring, "n_teeth_ring", minimum=1)
+    kk = require_int(n_harmonics, "n_harmonics", minimum=1)
+    lmax = require_int(carrier_orders, "carrier_orders", minimum=0)
+    pmax = require_int(sun_orders, "sun_orders", minimum=0)
+    k, l, p = np.meshgrid(np.arange(1, kk + 1), np.arange(-lmax, lmax + 1), np.arange(-pmax, pmax + 1), indexing="ij")
+    k, l, p = k.ravel(), l.ravel(), p.ravel()
+    order = k * zr + l + p * (zs + zr) / zs
+    i = np.argsort(order, kind="stable")
+    return SidebandLines(k=k[i], l=l[i], p=p[i], order=order[i].astype(float))
+
+
+def line_amplitudes(
+    orders: FloatArray, amplitude: FloatArray, line_orders: FloatArray, *, tolerance: float
+) -> FloatArray:
+    """Largest amplitude within ``tolerance`` of each line (NaN for a line outside the spectrum)."""
+    o = np.asarray(orders, dtype=float)
+    amp = np.asarray(amplitude, dtype=float)
+    tol = require_positive(tolerance, "tolerance")
+    out = np.full(np.size(line_orders), np.nan)
+    lo = np.searchsorted(o, np.asarray(line_orders) - tol, side="left")
+    hi = np.searchsorted(o, np.asarray(line_orders) + tol, side="right")
+    for i, (a, b) in enumerate(zip(lo, hi, strict=True)):
+        if b > a:
+            out[i] = amp[a:b].max()
+    return out
 
 
 def harmonic_amplitudes(

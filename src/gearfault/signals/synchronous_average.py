@@ -6,22 +6,76 @@ speed), cut into periods of ``revs_per_average`` revolutions and averaged.
 ``revs_per_average = 1`` is the thesis's one-revolution TSA; for a planet-tooth
 fault use the hunting period (24 carrier revolutions for 23/24/73), which keeps
 the fault energy that a one-revolution average spreads out.
+
+Interpolation between samples (RMS error on a tone at 51.2 kHz, measured in
+``tests/signals/test_synchronous_average.py``):
+
+==============  ==========  ===========  =========================================
+method          1 kHz       10 kHz       how
+==============  ==========  ===========  =========================================
+``linear``      0.1 %       13 %         :func:`numpy.interp`
+``cubic``       ~0          0.6 %        not-a-knot :class:`scipy.interpolate.CubicSpline`
+``bandlimited`` < 0.01 %    < 0.01 %     4x polyphase windowed-sinc oversampling
+                                         (:func:`scipy.signal.resample_poly`, Kaiser
+                                         beta 8, 16 zero crossings), then cubic
+==============  ==========  ===========  =========================================
+
+``bandlimited`` passes content up to about 0.8 x Nyquist unchanged (the
+anti-imaging filter's transition band lies above). Every method works on blocks
+of the record, so memory stays bounded on long recordings.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 import scipy.interpolate
+import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_choice, require_int, require_positive
 from gearfault.signals.angle import check_pulses, revolution_times
 
-Interpolation = Literal["linear", "cubic"]
+Interpolation = Literal["linear", "cubic", "bandlimited"]
+INTERPOLATIONS: tuple[str, ...] = ("linear", "cubic", "bandlimited")
+_BLOCK = 1 << 18  # output samples per interpolation block
+_MARGIN = 64  # input samples either side of a block (spline end effects and the FIR's half length decay well inside)
+_OVERSAMPLE = 4
+_HALF_LOBES = 16
+_FIR = scipy.signal.firwin(2 * _HALF_LOBES * _OVERSAMPLE + 1, 1.0 / _OVERSAMPLE, window=("kaiser", 8.0))
+
+
+def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpolation = "cubic") -> FloatArray:
+    """``x`` evaluated at fractional sample ``positions`` (ascending), block by block.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n,)
+    positions : ndarray, shape (m,)
+        Ascending positions in samples, inside ``[0, n - 1]``.
+    interpolation : {"linear", "cubic", "bandlimited"}
+    """
+    require_choice(interpolation, INTERPOLATIONS, "interpolation")
+    a = np.asarray(x, dtype=float)
+    pos = np.asarray(positions, dtype=float)
+    out = np.empty(pos.size)
+    for b0 in range(0, pos.size, _BLOCK):
+        p = pos[b0 : b0 + _BLOCK]
+        i0 = max(int(np.floor(p[0])) - _MARGIN, 0)
+        i1 = min(int(np.ceil(p[-1])) + _MARGIN + 1, a.size)
+        seg = a[i0:i1]
+        if interpolation == "linear":
+            out[b0 : b0 + p.size] = np.interp(p - i0, np.arange(seg.size), seg)
+        elif interpolation == "cubic":
+            out[b0 : b0 + p.size] = scipy.interpolate.CubicSpline(np.arange(seg.size), seg)(p - i0)
+        else:
+            up = scipy.signal.resample_poly(seg, _OVERSAMPLE, 1, window=_FIR)
+            grid = np.arange(up.size) / _OVERSAMPLE
+            out[b0 : b0 + p.size] = scipy.interpolate.CubicSpline(grid, up)(p - i0)
+    return out
 
 
 @dataclass(frozen=True)
@@ -92,6 +146,87 @@ class SynchronousAverage:
         return np.fft.rfftfreq(n, d=1.0 / self.samples_per_rev), amp
 
 
+@dataclass(frozen=True)
+class OrderTracked:
+    """A record resampled at equal angle steps of the reference shaft (:func:`order_track`).
+
+    Attributes
+    ----------
+    signal : ndarray, shape (n_revs * samples_per_rev,)
+    samples_per_rev : int
+    n_revs : int
+        Whole revolutions resampled, from the first pulse (or t = 0 at a nominal speed).
+    """
+
+    signal: FloatArray
+    samples_per_rev: int
+    n_revs: int
+
+
+def speed_reference(
+    a: FloatArray,
+    fs: float,
+    pulse_times_s: FloatArray | None,
+    pulses_per_rev: float,
+    nominal_speed_hz: float | None,
+    max_speed_jump: float,
+    name: str,
+) -> tuple[Any, float]:
+    """t(r), the time (s) at r revolutions of the reference shaft, and the revolutions the record covers.
+
+    Checks the signal (1-D, finite) and the speed reference (exactly one of pulses or a nominal speed;
+    pulses through :func:`~gearfault.signals.angle.check_pulses`); errors name the recording ``name``.
+    """
+    if a.ndim != 1 or a.size < 4:
+        raise InputError(f"{name}: signal has shape {a.shape}; need a 1-D signal")
+    if not np.all(np.isfinite(a)):
+        raise InputError(f"{name}: the signal contains {int(np.sum(~np.isfinite(a)))} NaN or Inf samples")
+    t_end = (a.size - 1) / fs
+    if (pulse_times_s is None) == (nominal_speed_hz is None):
+        raise InputError(f"{name}: give either pulse_times_s or nominal_speed_hz as the speed reference")
+    if pulse_times_s is not None:
+        p = check_pulses(pulse_times_s, max_speed_jump=max_speed_jump, name=name)
+        t_of_rev = revolution_times(p, pulses_per_rev=pulses_per_rev)
+        total_revs = (np.searchsorted(p, t_end, side="right") - 1) / pulses_per_rev
+        # the spline must not extrapolate past the last pulse
+        return t_of_rev, min(total_revs, (p.size - 1) / pulses_per_rev)
+    f = require_positive(nominal_speed_hz, "nominal_speed_hz")
+
+    def at_nominal(r: FloatArray) -> FloatArray:
+        return np.asarray(r) / f
+
+    return at_nominal, t_end * f
+
+
+def order_track(
+    x: FloatArray,
+    *,
+    fs_hz: float,
+    pulse_times_s: FloatArray | None = None,
+    pulses_per_rev: float = 1,
+    nominal_speed_hz: float | None = None,
+    samples_per_rev: int = 8192,
+    interpolation: Interpolation = "cubic",
+    max_speed_jump: float = 0.2,
+    name: str = "signal",
+) -> OrderTracked:
+    """Resample ``x`` at ``samples_per_rev`` equal angle steps per reference revolution (computed order tracking).
+
+    Takes the same speed reference and interpolation as :func:`synchronous_average`; the result's
+    spectrum is in shaft orders and keeps the non-synchronous content that averaging removes.
+    """
+    a = np.asarray(x, dtype=float)
+    fs = require_positive(fs_hz, "fs_hz")
+    spr = require_int(samples_per_rev, "samples_per_rev", minimum=8)
+    require_choice(interpolation, INTERPOLATIONS, "interpolation")
+    t_of_rev, total_revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
+    n_revs = int(np.floor(total_revs + 1e-9))
+    if n_revs < 1:
+        raise InputError(f"{name}: the record covers {total_revs:.2f} revolutions; order tracking needs at least 1")
+    y = resample_at(a, t_of_rev(np.arange(n_revs * spr) / spr) * fs, interpolation=interpolation)
+    return OrderTracked(signal=y, samples_per_rev=spr, n_revs=n_revs)
+
+
 def synchronous_average(
     x: FloatArray,
     *,
@@ -123,8 +258,9 @@ def synchronous_average(
         Angle-grid points per revolution (a power of two >= fs / f_rot is advisable).
     revs_per_average : int
         Revolutions per averaging period.
-    interpolation : {"linear", "cubic"}
-        How the signal is sampled between its samples; cubic keeps the error below 1 % up to fs/5.
+    interpolation : {"linear", "cubic", "bandlimited"}
+        How the signal is sampled between its samples: cubic keeps the error below 1 % up to fs/5,
+        bandlimited below 0.01 % up to 0.4 fs (see the module's table).
     max_speed_jump : float
         Largest relative change between successive pulse intervals.
     name : str
@@ -134,27 +270,8 @@ def synchronous_average(
     fs = require_positive(fs_hz, "fs_hz")
     spr = require_int(samples_per_rev, "samples_per_rev", minimum=8)
     k = require_int(revs_per_average, "revs_per_average", minimum=1)
-    require_choice(interpolation, ("linear", "cubic"), "interpolation")
-    if a.ndim != 1 or a.size < 4:
-        raise InputError(f"{name}: signal has shape {a.shape}; need a 1-D signal")
-    if not np.all(np.isfinite(a)):
-        raise InputError(f"{name}: the signal contains {int(np.sum(~np.isfinite(a)))} NaN or Inf samples")
-    t_end = (a.size - 1) / fs
-    if (pulse_times_s is None) == (nominal_speed_hz is None):
-        raise InputError(f"{name}: give either pulse_times_s or nominal_speed_hz as the speed reference")
-    if pulse_times_s is not None:
-        p = check_pulses(pulse_times_s, max_speed_jump=max_speed_jump, name=name)
-        t_of_rev = revolution_times(p, pulses_per_rev=pulses_per_rev)
-        total_revs = (np.searchsorted(p, t_end, side="right") - 1) / pulses_per_rev
-        # the spline must not extrapolate past the last pulse
-        total_revs = min(total_revs, (p.size - 1) / pulses_per_rev)
-    else:
-        f = require_positive(nominal_speed_hz, "nominal_speed_hz")
-
-        def t_of_rev(r: FloatArray) -> FloatArray:
-            return np.asarray(r) / f
-
-        total_revs = t_end * f
+    require_choice(interpolation, INTERPOLATIONS, "interpolation")
+    t_of_rev, total_revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
     n_avg = int(np.floor(total_revs / k + 1e-9))
     if n_avg < 2:
         raise InputError(
@@ -162,11 +279,7 @@ def synchronous_average(
             f"least {2 * k} (two periods)"
         )
     times = t_of_rev(np.arange(n_avg * k * spr) / spr)
-    pos = times * fs
-    if interpolation == "linear":
-        y = np.interp(pos, np.arange(a.size), a)
-    else:
-        y = scipy.interpolate.CubicSpline(np.arange(a.size), a, bc_type="not-a-knot")(pos)
+    y = resample_at(a, times * fs, interpolation=interpolation)
     avg = y.reshape(n_avg, k * spr).mean(axis=0)
     return SynchronousAverage(
         average=avg, angle_rev=np.arange(k * spr) / spr, n_averages=n_avg, samples_per_rev=spr, revs_per_average=k

@@ -1,0 +1,212 @@
+"""McFadden planet separation: windowed synchronous averages per planet and for the sun.
+
+A ring-top sensor hears each planet mostly while that planet passes beneath it.
+McFadden (1991, 1994) therefore averages each planet separately: the signal is
+taken only inside a window around the moments planet n passes the sensor,
+mapped to the angle of that planet relative to the carrier (the planet turns
+Z_r / Z_p times per carrier revolution, ring fixed) and accumulated, weighted by
+the window, over many carrier revolutions. The sun average does the same on the
+sun's angle relative to the carrier (Z_r / Z_s turns per carrier revolution),
+shifting each planet's window by that planet's position so that one sun tooth
+lands in one place whichever planet it meets.
+
+The average of planet n at planet angle u is
+
+    sum_j w_n(t_j) x(t_j) / sum_j w_n(t_j)   over all t_j with theta_pc(t_j) = u (mod 1),
+
+and the same with the sun angle for the sun. A Hann (or Tukey) window removes
+the errors that a rectangular window's edges cause (McFadden 1994). The default
+width, 1/N carrier revolution, gives each planet its own sector of the ring and
+covers about Z_r / (N Z_p) planet revolutions per passage (1.01 for 23/24/73),
+so every planet tooth is seen on every carrier revolution.
+
+Angles are in revolutions. The carrier angle starts at the speed reference's
+first pulse, and each planet's angle starts with it: the tooth numbering on a
+planet is arbitrary, only its fault's *location* on the planet angle is
+compared between records.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.signal
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_choice, require_int, require_positive, require_real
+from gearfault.signals.synchronous_average import INTERPOLATIONS, Interpolation, resample_at, speed_reference
+
+Window = Literal["hann", "tukey", "rectangular"]
+WINDOWS: tuple[str, ...] = ("hann", "tukey", "rectangular")
+
+
+@dataclass(frozen=True)
+class PlanetSeparatedAverages:
+    """Result of :func:`planet_separation`.
+
+    Attributes
+    ----------
+    planets : ndarray, shape (n_planets, samples_per_planet_rev)
+        Windowed average of each planet over one revolution relative to the carrier.
+    planet_angle_rev : ndarray, shape (samples_per_planet_rev,)
+        Planet angle relative to the carrier (revolutions).
+    sun : ndarray, shape (samples_per_sun_rev,)
+        Windowed average of the sun over one revolution relative to the carrier.
+    sun_angle_rev : ndarray, shape (samples_per_sun_rev,)
+    planet_weight : ndarray, shape (n_planets, samples_per_planet_rev)
+        Sum of window weights behind each planet-average sample (a coverage map).
+    sun_weight : ndarray, shape (samples_per_sun_rev,)
+    carrier_revs : float
+        Carrier revolutions used.
+    window : str
+    window_width_rev : float
+        Window width (carrier revolutions).
+    """
+
+    planets: FloatArray
+    planet_angle_rev: FloatArray
+    sun: FloatArray
+    sun_angle_rev: FloatArray
+    planet_weight: FloatArray
+    sun_weight: FloatArray
+    carrier_revs: float
+    window: str
+    window_width_rev: float
+
+
+def _weights(distance_rev: FloatArray, width_rev: float, window: str) -> FloatArray:
+    """Window weight of a planet at ``distance_rev`` carrier revolutions from the sensor."""
+    d = np.mod(distance_rev + 0.5, 1.0) - 0.5  # in [-0.5, 0.5)
+    u = d / width_rev + 0.5  # 0..1 inside the window
+    inside = (u >= 0) & (u <= 1)
+    if window == "rectangular":
+        w = np.ones_like(u)
+    elif window == "hann":
+        w = np.sin(np.pi * u) ** 2
+    else:  # Tukey, cosine tapers over a quarter of the width at each end
+        w = scipy.signal.windows.tukey(1025, alpha=0.5)[np.clip(np.round(u * 1024).astype(int), 0, 1024)]
+    return np.where(inside, w, 0.0)
+
+
+def _accumulate(values: FloatArray, weights: FloatArray, index: np.ndarray, n: int) -> tuple[FloatArray, FloatArray]:
+    num = np.bincount(index, weights=weights * values, minlength=n)
+    den = np.bincount(index, weights=weights, minlength=n)
+    return num, den
+
+
+def planet_separation(
+    x: FloatArray,
+    *,
+    fs_hz: float,
+    n_teeth_sun: int,
+    n_teeth_planet: int,
+    n_teeth_ring: int,
+    planet_angles_rad: Sequence[float],
+    pulse_times_s: FloatArray | None = None,
+    pulses_per_rev: float = 1,
+    nominal_speed_hz: float | None = None,
+    sensor_angle_rad: float = 0.0,
+    window: Window = "hann",
+    window_width_rev: float | None = None,
+    samples_per_tooth: int = 128,
+    interpolation: Interpolation = "cubic",
+    max_speed_jump: float = 0.2,
+    name: str = "signal",
+) -> PlanetSeparatedAverages:
+    """Windowed synchronous averages of each planet and of the sun (McFadden 1991, 1994).
+
+    Parameters
+    ----------
+    x : ndarray, shape (n,)
+        Signal of a sensor fixed to the ring, sampled at ``fs_hz``.
+    fs_hz : float
+    n_teeth_sun, n_teeth_planet, n_teeth_ring : int
+        Tooth numbers (ring fixed).
+    planet_angles_rad : sequence of float
+        Planet positions on the carrier (rad, in its sense of rotation).
+    pulse_times_s : ndarray, optional
+        Speed reference pulses, ``pulses_per_rev`` per *carrier* revolution (a sun tacho gives
+        (Z_s + Z_r)/Z_s).
+    pulses_per_rev : float
+    nominal_speed_hz : float, optional
+        Constant carrier speed instead of pulses.
+    sensor_angle_rad : float
+        Carrier angle at which planet 0 is beneath the sensor (rad); unknown on most rigs, found by
+        trying a few and keeping the one with the most mesh energy (D'Elia et al.).
+    window : {"hann", "tukey", "rectangular"}
+    window_width_rev : float, optional
+        Window width in carrier revolutions, in (0, 1]; default 1/N.
+    samples_per_tooth : int
+        Angle-grid points per tooth of the averaged gear.
+    interpolation : {"linear", "cubic", "bandlimited"}
+    max_speed_jump : float
+    name : str
+        Name of the recording in error messages.
+    """
+    a = np.asarray(x, dtype=float)
+    fs = require_positive(fs_hz, "fs_hz")
+    zs = require_int(n_teeth_sun, "n_teeth_sun", minimum=3)
+    zp = require_int(n_teeth_planet, "n_teeth_planet", minimum=3)
+    zr = require_int(n_teeth_ring, "n_teeth_ring", minimum=3)
+    psi = np.asarray(planet_angles_rad, dtype=float)
+    if psi.ndim != 1 or psi.size < 1 or not np.all(np.isfinite(psi)):
+        raise InputError(f"planet_angles_rad = {planet_angles_rad!r}: need one finite angle per planet")
+    n_pl = psi.size
+    require_choice(window, WINDOWS, "window")
+    require_choice(interpolation, INTERPOLATIONS, "interpolation")
+    width = 1.0 / n_pl if window_width_rev is None else require_positive(window_width_rev, "window_width_rev")
+    if width > 1:
+        raise InputError(f"window_width_rev = {width}: must be in (0, 1] carrier revolutions")
+    spt = require_int(samples_per_tooth, "samples_per_tooth", minimum=4)
+    sensor = require_real(sensor_angle_rad, "sensor_angle_rad") / (2 * np.pi)
+    t_of_rev, revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
+    if revs < 2:
+        raise InputError(
+            f"{name}: the record covers {revs:.2f} carrier revolutions; planet separation needs at least 2"
+        )
+
+    # planets: one grid in planet angle, shared by every planet (all turn alike relative to the carrier)
+    spp = zp * spt
+    m = int(np.floor(revs * zr / zp * spp))
+    j = np.arange(m)
+    r_carrier = j / spp * zp / zr
+    y = resample_at(a, t_of_rev(r_carrier) * fs, interpolation=interpolation)
+    planets, pw = np.empty((n_pl, spp)), np.empty((n_pl, spp))
+    for n, ps in enumerate(psi):
+        w = _weights(r_carrier + ps / (2 * np.pi) - sensor, width, window)
+        num, den = _accumulate(y, w, j % spp, spp)
+        planets[n], pw[n] = num / np.where(den > 0, den, 1.0), den
+    # sun: the sun tooth in contact with planet n sits at sun angle theta_sc - psi_n; resample per planet
+    sps = zs * spt
+    msun = int(np.floor((revs - 1.0) * zr / zs * sps))
+    js = np.arange(msun)
+    num_s, den_s = np.zeros(sps), np.zeros(sps)
+    for ps in psi:
+        r_c = (js / sps + ps / (2 * np.pi)) * zs / zr  # carrier revolutions at which sun angle - psi_n = js/sps
+        ok = r_c <= revs
+        ys = resample_at(a, t_of_rev(r_c[ok]) * fs, interpolation=interpolation)
+        w = _weights(r_c[ok] + ps / (2 * np.pi) - sensor, width, window)
+        nu, de = _accumulate(ys, w, js[ok] % sps, sps)
+        num_s += nu
+        den_s += de
+    for what, den in (("planet", pw.min(axis=0)), ("sun", den_s)):
+        if np.any(den <= 0):
+            raise InputError(
+                f"{name}: the {what} average has angles no window covered ({revs:.1f} carrier revolutions, window "
+                f"{width:g} rev); record longer or widen window_width_rev"
+            )
+    return PlanetSeparatedAverages(
+        planets=planets,
+        planet_angle_rev=np.arange(spp) / spp,
+        sun=num_s / den_s,
+        sun_angle_rev=np.arange(sps) / sps,
+        planet_weight=pw,
+        sun_weight=den_s,
+        carrier_revs=float(revs),
+        window=window,
+        window_width_rev=float(width),
+    )
