@@ -194,5 +194,10 @@ measured:                      # chapters 4-7 data: the built-in synthetic rig (
   long_average_revs: null      # null: the planet-fault hunting period (24 for 23/24/73)
   sideband_harmonics: 3
   sideband_orders: 12
+  sideband_sun_orders: 1
+  reference_condition: null     # null: the first condition (healthy)
+  planet_window: hann           # McFadden planet separation
+  planet_window_width_rev: null # null: 1/N carrier revolution
+  samples_per_tooth: 64
   cwt_wavelet: bump            # the thesis used MATLAB's bump wavelet
   cwt_voices_per_octave: 16

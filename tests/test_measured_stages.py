@@ -8,7 +8,7 @@ from gearfault.io.artefacts import read_artefact
 from gearfault.io.config import load_yaml
 from gearfault.io.readers import write_recording
 from gearfault.rig import simulate_recording
-from gearfault.stages.measured import run_cwt, run_recording, run_spectra, run_tsa
+from gearfault.stages.measured import run_cwt, run_recording, run_sidebands, run_spectra, run_tsa
 
 
 @pytest.fixture(scope="module")
@@ -32,12 +32,14 @@ def test_manifest_recordings_run_through_the_same_stages(tmp_path, gearsets):
     }
     r = run_recording(cfg, "run7", tmp_path / "rig.nc")
     t = run_tsa(cfg, r, tmp_path / "tsa.nc")
-    s = run_spectra(cfg, t, tmp_path / "spectra.nc")
+    s = run_spectra(cfg, r, t, tmp_path / "spectra.nc")
     run_cwt(cfg, t, tmp_path / "cwt.nc")
     rig = read_artefact(r)
     assert int(rig.attrs["synthetic"]) == 0 and rig.attrs["source_file"] == str(path)
     spec = read_artefact(s)
     assert float(spec["order_spectrum"].sel(order=72)) > 100 * float(spec["order_spectrum"].sel(order=73))
+    tsa = read_artefact(t)
+    assert tsa.sizes["planet"] == 3 and tsa["planet_average"].shape == (3, 24 * 64)
 
 
 @pytest.mark.badinput
@@ -48,3 +50,28 @@ def test_missing_manifest_entry_and_unknown_condition(tmp_path, gearsets):
     cfg = {"gearsets": gearsets, "measured": {"conditions": ["broken_shaft"]}}
     with pytest.raises(ConfigError, match="the synthetic rig knows healthy, mild_pitting"):
         run_recording(cfg, "broken_shaft", tmp_path / "r.nc")
+
+
+def test_sideband_comparison_against_the_reference(tmp_path, gearsets):
+    """healthy vs a missing tooth on the rig: the sideband lines rise by several dB, many by 6 dB or more."""
+    cfg = {
+        "gearsets": gearsets,
+        "measured": {"conditions": ["healthy", "missing_tooth"], "duration_s": 4.2, "long_average_revs": 2},
+    }
+    spectra = []
+    for c in ("healthy", "missing_tooth"):
+        r = run_recording(cfg, c, tmp_path / f"rig_{c}.nc")
+        t = run_tsa(cfg, r, tmp_path / f"tsa_{c}.nc")
+        spectra.append(run_spectra(cfg, r, t, tmp_path / f"spectra_{c}.nc"))
+    out = run_sidebands(cfg, spectra, tmp_path / "sidebands.nc", tmp_path / "sidebands.md")
+    sb = read_artefact(out)
+    assert sb.attrs["reference_condition"] == "healthy"
+    assert float(sb["median_change"].sel(condition="healthy")) == 0.0
+    assert int(sb["lines_risen"].sel(condition="healthy")) == 0
+    assert float(sb["median_change"].sel(condition="missing_tooth")) > 3.0
+    assert int(sb["lines_risen"].sel(condition="missing_tooth")) > 0.2 * int(sb["resolved"].sum())
+    md = (tmp_path / "sidebands.md").read_text()
+    assert "synthetic rig" in md and "## missing_tooth: the lines that rose most" in md
+    bad = {**cfg, "measured": {**cfg["measured"], "reference_condition": "baseline"}}
+    with pytest.raises(ConfigError, match="'measured.reference_condition' = 'baseline': must be one of"):
+        run_sidebands(bad, spectra, tmp_path / "x.nc", tmp_path / "x.md")

@@ -16,7 +16,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from gearfault import __version__
-from gearfault.core.errors import ConfigError, GearfaultError
+from gearfault.core.errors import ConfigError, GearfaultError, InputError
 
 
 def _json_arg(text: str) -> dict[str, Any]:
@@ -114,7 +114,11 @@ def _cmd_measured(args: argparse.Namespace) -> None:
     elif args.what == "tsa":
         measured.run_tsa(params, args.inputs[0], args.out)
     elif args.what == "spectra":
-        measured.run_spectra(params, args.inputs[0], args.out)
+        measured.run_spectra(params, args.inputs[0], args.inputs[1], args.out)
+    elif args.what == "sidebands":
+        if not args.markdown:
+            raise InputError("gearfault measured sidebands: give --markdown for the table")
+        measured.run_sidebands(params, args.inputs, args.out, args.markdown)
     else:
         measured.run_cwt(params, args.inputs[0], args.out)
 
@@ -206,9 +210,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = _stage_parser(
         sub, "measured", "measured-data path: recording, TSA, spectra, CWT of one condition", _cmd_measured
     )
-    p.add_argument("what", choices=["recording", "tsa", "spectra", "cwt"])
+    p.add_argument("what", choices=["recording", "tsa", "spectra", "cwt", "sidebands"])
     p.add_argument("--condition", help="for 'recording'")
-    p.add_argument("--inputs", nargs="*", default=[], help="the previous artefact")
+    p.add_argument(
+        "--inputs",
+        nargs="*",
+        default=[],
+        help="the previous artefact (spectra: recording and TSA; sidebands: the spectra of every condition)",
+    )
+    p.add_argument("--markdown", help="markdown table, for 'sidebands'")
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "figure-measured", "measured-data figures", _cmd_figure_measured)
     p.add_argument("what", choices=["condition", "comparison"])

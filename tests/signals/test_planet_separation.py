@@ -92,20 +92,13 @@ def test_localises_the_faulty_planet_on_the_rig(faulty):
         pulses_per_rev=(ZS + ZR) / ZS,
         sensor_angle_rad=-r.metadata["carrier_angle_at_first_pulse_rad"],
     )
-    energy = [_residual_energy(p) for p in sep.planets]
+    res = sep.planet_residuals(n_harmonics=3, n_sidebands=2)
+    energy = [float(np.sum(r**2) / np.sum((p - p.mean()) ** 2)) for r, p in zip(res, sep.planets, strict=True)]
+    spec = np.abs(np.fft.rfft(res, axis=1))
+    assert np.max(spec[:, [0, 22, 23, 24, 25, 26, 48, 72]]) < 1e-9 * np.max(spec)  # the mesh orders are gone
     assert int(np.argmax(energy)) == faulty, energy
     others = [e for i, e in enumerate(energy) if i != faulty]
     assert energy[faulty] > 3 * max(others), energy
-
-
-def _residual_energy(avg):
-    """Fraction of a planet average's energy outside its tooth-mesh orders k Z_p +- 2 (k = 1..3) and orders < 3."""
-    c = np.abs(np.fft.rfft(avg - avg.mean())) ** 2
-    o = np.arange(c.size)
-    keep = o >= 3
-    for k in (1, 2, 3):
-        keep &= np.abs(o - k * ZP) > 2
-    return float(np.sum(c[keep]) / np.sum(c))
 
 
 @pytest.mark.badinput

@@ -153,6 +153,7 @@ rule figure_measured_condition:
 
 rule figure_measured_comparison:
     input:
+        "results/spectra/sidebands.nc",
         expand("results/spectra/{condition}.nc", condition=CFG["measured"]["conditions"]),
     output:
         "results/figures/ch4/spectra_comparison.{ext}",

@@ -1,4 +1,10 @@
 # Measured-data path: recordings (synthetic rig by default), TSA, order spectra, CWT, per condition.
+import re
+
+
+wildcard_constraints:
+    # only the configured conditions, so that results/spectra/sidebands.nc is never a "condition"
+    condition="|".join(re.escape(c) for c in CFG["measured"]["conditions"]),
 
 
 rule measured_recording:
@@ -34,6 +40,7 @@ rule measured_tsa:
 
 rule measured_spectra:
     input:
+        "results/rig/{condition}.nc",
         "results/tsa/{condition}.nc",
     output:
         "results/spectra/{condition}.nc",
@@ -41,8 +48,26 @@ rule measured_spectra:
         cfg=measured_params(),
     log:
         "logs/spectra/{condition}.log",
+    resources:
+        mem_mb=2000,
+        runtime=10,
     shell:
         "gearfault -v measured spectra --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule measured_sidebands:
+    input:
+        expand("results/spectra/{condition}.nc", condition=CFG["measured"]["conditions"]),
+    output:
+        nc="results/spectra/sidebands.nc",
+        md="results/spectra/sidebands.md",
+    params:
+        cfg=measured_params(),
+    log:
+        "logs/spectra/sidebands.log",
+    shell:
+        "gearfault -v measured sidebands --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
+        " --markdown {output.md:q} > {log:q} 2>&1"
 
 
 rule measured_cwt:

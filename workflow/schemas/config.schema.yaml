@@ -534,6 +534,7 @@ properties:
             tacho_channel: {type: [string, "null"], unit: "-", default: null, description: Tacho channel; null uses nominal_speed_hz.}
             pulses_per_rev: {type: number, unit: "1", exclusiveMinimum: 0, default: 1, description: Tacho pulses per input-shaft revolution.}
             nominal_speed_hz: {type: [number, "null"], unit: Hz, default: null, description: Carrier speed when there is no tacho.}
+            sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: "Carrier angle, counted from the speed reference's first pulse, at which planet 0 is beneath the sensor (planet separation)."}
       bandpass_low_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10.0, description: Band-pass lower edge (thesis 10 Hz).}
       bandpass_high_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10000.0, description: Band-pass upper edge (thesis 10 kHz).}
       samples_per_rev: {type: integer, unit: "1", minimum: 64, default: 8192, description: TSA angle-grid points per carrier revolution.}
@@ -545,7 +546,12 @@ properties:
         default: null
         description: Revolutions of the second (long) average; null uses the planet-fault hunting period.
       sideband_harmonics: {type: integer, unit: "1", minimum: 1, default: 3, description: Mesh harmonics of the sideband table.}
-      sideband_orders: {type: integer, unit: "1", minimum: 1, default: 12, description: Carrier orders either side of each mesh harmonic.}
+      sideband_orders: {type: integer, unit: "1", minimum: 1, default: 12, description: "Carrier orders l either side of each mesh harmonic (lines k fm + l fc + p fs)."}
+      sideband_sun_orders: {type: integer, unit: "1", minimum: 0, default: 1, description: "Sun-speed orders p of the sideband lines k fm + l fc + p fs."}
+      reference_condition: {type: [string, "null"], unit: "-", default: null, description: "Condition the others are compared with in the sideband comparison (Figs 4.3-4.4); null takes the first of `conditions`."}
+      planet_window: {type: string, unit: "-", enum: [hann, tukey, rectangular], default: hann, description: "Window of McFadden's planet separation (Hann per McFadden 1994)."}
+      planet_window_width_rev: {type: [number, "null"], unit: "1", exclusiveMinimum: 0, maximum: 1, default: null, description: "Planet-separation window width in carrier revolutions; null gives 1/N."}
+      samples_per_tooth: {type: integer, unit: "1", minimum: 8, default: 64, description: Angle-grid points per tooth of the planet and sun averages.}
       cwt_wavelet: {type: string, unit: "-", enum: [bump, morlet, gmw], default: bump, description: CWT wavelet (thesis bump).}
       cwt_voices_per_octave: {type: integer, unit: "1", minimum: 4, default: 16, description: CWT voices per octave.}
   figures:

@@ -16,7 +16,7 @@ def condition_figure(
     """TSA over one and over the hunting period, the order spectrum around the mesh, and the scalogram."""
     cond = str(tsa.attrs["condition"]).replace("_", " ")
     label = "synthetic rig" if int(tsa.attrs["synthetic"]) else "recording"
-    fig, axes = new_figure(2, 2, figsize=(12, 8))
+    fig, axes = new_figure(3, 2, figsize=(12, 11))
     ax = axes[0, 0]
     ax.plot(tsa["angle"].values * 360, tsa["tsa_one_rev"].values, lw=0.5)
     ax.set(
@@ -56,21 +56,78 @@ def condition_figure(
         ylabel="frequency (Hz)",
         title=f"|CWT| ({cwt.attrs['wavelet']} wavelet); dashed: cone of influence (Figs 6.1-6.2)",
     )
+    ax = axes[2, 0]
+    pa = tsa["planet_residual"].values
+    step = 2.2 * max(float(np.max(np.abs(pa))), 1e-30)
+    for n in range(pa.shape[0]):
+        ax.plot(tsa["planet_angle"].values * 360, pa[n] - n * step, lw=0.5, label=f"planet {n}")
+    ax.set_yticks([-n * step for n in range(pa.shape[0])], [f"planet {n}" for n in range(pa.shape[0])])
+    ax.set(
+        xlabel="planet angle relative to the carrier (deg)",
+        title=f"McFadden planet residuals, mesh orders removed (scale {step / 2.2:.2g} {tsa['planet_residual'].attrs['units']})",
+    )
+    ax = axes[2, 1]
+    ax.plot(tsa["sun_angle"].values * 360, tsa["sun_residual"].values, lw=0.5)
+    ax.set(
+        xlabel="sun angle relative to the carrier (deg)",
+        ylabel=tsa["sun_residual"].attrs["units"],
+        title="McFadden sun residual (all planets' windows recombined)",
+    )
     fig.suptitle(f"{cond} ({label})", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def spectra_comparison_figure(spectra: list[xr.Dataset], path: str | Path, *, dpi: int = 120) -> Path:
-    """Order spectra of every condition around the first mesh harmonic (Figs 4.3-4.4)."""
-    fig, axes = new_figure(len(spectra), 1, figsize=(11, 2.2 * len(spectra)), sharex=True)
+def spectra_comparison_figure(
+    sidebands: xr.Dataset, spectra: list[xr.Dataset], path: str | Path, *, dpi: int = 120, n_labels: int = 4
+) -> Path:
+    """Each condition's order spectrum around the first mesh harmonic against the reference (Figs 4.3-4.4).
+
+    The reference condition is drawn in grey under each faulty one; the lines k f_m + l f_c + p f_s that rose
+    most are marked and labelled.
+    """
+    ref = str(sidebands.attrs["reference_condition"])
+    by_cond = {str(d.attrs["condition"]): d for d in spectra}
+    base = by_cond[ref]
+    zr = int(base.attrs["mesh_order"])
+    conds = [str(c) for c in sidebands["condition"].values]
+    fig, axes = new_figure(len(conds), 1, figsize=(11, 2.4 * len(conds)), sharex=True, sharey=True)
     axes = np.atleast_1d(axes)
-    for ax, ds in zip(axes, spectra, strict=True):
-        zr = int(ds.attrs["mesh_order"])
-        o = ds["order"].values
+
+    def band(ds: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
+        o = ds["order_tracked"].values
         sel = (o > zr - 15) & (o < zr + 15)
-        ax.stem(o[sel], ds["order_spectrum"].values[sel], markerfmt=" ", basefmt=" ")
-        ax.set(ylabel=ds["order_spectrum"].attrs["units"], title=str(ds.attrs["condition"]).replace("_", " "))
-    axes[-1].set(xlabel="carrier order (mesh at Z_r)")
+        return o[sel], ds["order_spectrum_tracked"].values[sel]
+
+    ob, ab = band(base)
+    lines_o = sidebands["order"].values
+    near = np.abs(lines_o - zr) < 15
+    for ax, c in zip(axes, conds, strict=True):
+        o, a = band(by_cond[c])
+        if c != ref:
+            ax.plot(ob, ab, color="0.7", lw=0.8, label=ref)
+        ax.plot(o, a, lw=0.8, color="C0" if c == ref else "C3", label=c)
+        if c != ref:
+            ch = np.where(near, np.nan_to_num(sidebands["change"].sel(condition=c).values, nan=-np.inf), -np.inf)
+            amp = sidebands["amplitude"].sel(condition=c).values
+            for j in np.argsort(ch)[::-1][:n_labels]:
+                if not np.isfinite(ch[j]):
+                    continue
+                ax.plot(lines_o[j], amp[j], "v", color="k", ms=4)
+                ax.annotate(
+                    f"{sidebands['label'].values[j]} ({ch[j]:+.0f} dB)",
+                    (lines_o[j], amp[j]),
+                    textcoords="offset points",
+                    xytext=(0, 6),
+                    ha="center",
+                    fontsize=7,
+                )
+        ax.set(yscale="log", ylabel=base["order_spectrum_tracked"].attrs["units"], title=c.replace("_", " "))
+        ax.legend(fontsize=7, loc="upper right")
+    axes[-1].set(
+        xlabel=f"carrier order (first mesh harmonic at Z_r = {zr}); flat-top spectrum of the order-tracked record"
+    )
+    synthetic = "synthetic rig" if int(sidebands.attrs["synthetic"]) else "recordings"
+    fig.suptitle(f"Sidebands k fm + l fc + p fs against {ref} ({synthetic})", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)

@@ -14,6 +14,7 @@ import copy
 import difflib
 import json
 import math
+import re
 from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
@@ -198,6 +199,25 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
         for kind in cfg["planetary"]["models"]:
             for case in cfg["planetary"]["cases"]:
                 planetary_model_from_config(cfg, kind, case, source=source)
+    if "measured" in given:
+        m = cfg["measured"]
+        names = m["conditions"]
+        reserved = {"sidebands"}  # file names of the cross-condition artefacts beside results/spectra/{condition}.nc
+        for c in names:
+            if c in reserved or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_-]*", c):
+                raise ConfigError(
+                    f"{source}: config key 'measured.conditions' has {c!r}: a condition must be letters, digits, '_' "
+                    f"or '-' and not one of {sorted(reserved)}"
+                )
+        if len(set(names)) != len(names):
+            raise ConfigError(f"{source}: config key 'measured.conditions' = {names}: lists a condition twice")
+        if m["reference_condition"] is None:
+            m["reference_condition"] = names[0]
+        if m["reference_condition"] not in names:
+            raise ConfigError(
+                f"{source}: config key 'measured.reference_condition' = {m['reference_condition']!r}: must be one "
+                f"of measured.conditions {names}"
+            )
     if "modal_table" in given:
         for n in cfg["modal_table"]["n_planets"]:
             lin_parker_from_config(cfg["modal_table"]["model"], n_planets=n, source=source)

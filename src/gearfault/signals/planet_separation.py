@@ -65,6 +65,7 @@ class PlanetSeparatedAverages:
     window : str
     window_width_rev : float
         Window width (carrier revolutions).
+    n_teeth_planet, n_teeth_sun : int
     """
 
     planets: FloatArray
@@ -76,6 +77,30 @@ class PlanetSeparatedAverages:
     carrier_revs: float
     window: str
     window_width_rev: float
+    n_teeth_planet: int
+    n_teeth_sun: int
+
+    def planet_residuals(self, *, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+        """Each planet average less its tooth-mesh orders k Z_p +- n_sidebands (k = 1..n_harmonics) and its mean.
+
+        What is left is the planet's local, non-mesh content, where a tooth fault shows.
+        """
+        return np.vstack([_without_mesh(p, self.n_teeth_planet, n_harmonics, n_sidebands) for p in self.planets])
+
+    def sun_residual(self, *, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+        """The sun average less its tooth-mesh orders k Z_s +- n_sidebands and its mean."""
+        return _without_mesh(self.sun, self.n_teeth_sun, n_harmonics, n_sidebands)
+
+
+def _without_mesh(avg: FloatArray, z: int, n_harmonics: int, n_sidebands: int) -> FloatArray:
+    kk = require_int(n_harmonics, "n_harmonics", minimum=1)
+    ns = require_int(n_sidebands, "n_sidebands", minimum=0)
+    c = np.fft.rfft(avg)
+    o = np.arange(c.size)
+    drop = o == 0
+    for k in range(1, kk + 1):
+        drop |= np.abs(o - k * z) <= ns
+    return np.fft.irfft(np.where(drop, 0, c), n=avg.size)
 
 
 def _weights(distance_rev: FloatArray, width_rev: float, window: str) -> FloatArray:
@@ -209,4 +234,6 @@ def planet_separation(
         carrier_revs=float(revs),
         window=window,
         window_width_rev=float(width),
+        n_teeth_planet=zp,
+        n_teeth_sun=zs,
     )

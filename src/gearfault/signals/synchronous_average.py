@@ -156,11 +156,19 @@ class OrderTracked:
     samples_per_rev : int
     n_revs : int
         Whole revolutions resampled, from the first pulse (or t = 0 at a nominal speed).
+    duration_s : float
+        Time those revolutions took.
     """
 
     signal: FloatArray
     samples_per_rev: int
     n_revs: int
+    duration_s: float
+
+    @property
+    def mean_speed_hz(self) -> float:
+        """Mean speed of the reference shaft over the tracked revolutions."""
+        return self.n_revs / self.duration_s
 
 
 def speed_reference(
@@ -224,7 +232,8 @@ def order_track(
     if n_revs < 1:
         raise InputError(f"{name}: the record covers {total_revs:.2f} revolutions; order tracking needs at least 1")
     y = resample_at(a, t_of_rev(np.arange(n_revs * spr) / spr) * fs, interpolation=interpolation)
-    return OrderTracked(signal=y, samples_per_rev=spr, n_revs=n_revs)
+    t0, t1 = t_of_rev(np.array([0.0, float(n_revs)]))
+    return OrderTracked(signal=y, samples_per_rev=spr, n_revs=n_revs, duration_s=float(t1 - t0))
 
 
 def synchronous_average(

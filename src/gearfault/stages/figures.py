@@ -63,7 +63,7 @@ def run_figure_planetary(what: str, artefacts: list[str | Path], out: str | Path
 
 
 def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
-    """``condition`` (tsa, spectra, cwt artefacts of one condition) or ``comparison`` (spectra of all)."""
+    """``condition`` (tsa, spectra, cwt artefacts of one condition) or ``comparison`` (sidebands, then spectra)."""
     from gearfault.figures import measured as fig
     from gearfault.stages.measured import SCHEMA_CWT, SCHEMA_SPECTRA, SCHEMA_TSA
 
@@ -77,4 +77,12 @@ def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path,
             out,
             dpi=dpi,
         )
-    return fig.spectra_comparison_figure([read_artefact(a, schema=SCHEMA_SPECTRA) for a in artefacts], out, dpi=dpi)
+    from gearfault.stages.measured import SCHEMA_SIDEBANDS
+
+    sidebands, *spectra = artefacts
+    return fig.spectra_comparison_figure(
+        read_artefact(sidebands, schema=SCHEMA_SIDEBANDS),
+        [read_artefact(a, schema=SCHEMA_SPECTRA) for a in spectra],
+        out,
+        dpi=dpi,
+    )

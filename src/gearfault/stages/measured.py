@@ -16,7 +16,16 @@ from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import gearset_from_config, validate_config
 from gearfault.io.readers import read_recording
 from gearfault.rig import CONDITIONS, RigParameters, simulate_recording
-from gearfault.signals import bandpass, cwt_scalogram, synchronous_average
+from gearfault.signals import (
+    amplitude_spectrum,
+    bandpass,
+    cwt_scalogram,
+    line_amplitudes,
+    order_track,
+    planet_separation,
+    sideband_lines,
+    synchronous_average,
+)
 
 log = logging.getLogger(__name__)
 SCHEMA_RIG = "gearfault.measured.recording/1"
@@ -57,6 +66,7 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
         )
         pulses, ppr_input = rec.pulse_times_s, 1.0
         nominal = None
+        sensor = rec.metadata["sensor_angle_rad"] - rec.metadata["carrier_angle_at_first_pulse_rad"]
     else:
         if condition not in m["recordings"]:
             raise ConfigError(f"config key 'measured.recordings' has no entry for condition {condition!r}")
@@ -72,6 +82,7 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
         )
         nominal = e["nominal_speed_hz"]
         ppr_input = float(e["pulses_per_rev"])
+        sensor = float(e["sensor_angle_rad"])
         if rec.tacho is not None:
             from gearfault.signals import pulse_times_from_tacho
 
@@ -105,27 +116,26 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             "synthetic": int(rec.metadata.get("synthetic", 0)),
             "pulses_per_input_rev": ppr_input,
             "nominal_speed_hz": float(nominal) if nominal else 0.0,
+            "planet0_sensor_carrier_angle_rad": float(sensor),
         }
     )
     title = f"{'Synthetic' if attrs['synthetic'] else 'Measured'} recording, {condition.replace('_', ' ')}"
     return write_artefact(ds, out, schema=SCHEMA_RIG, config=stage_config, title=title, extra_attrs=attrs)
 
 
-def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | Path) -> Path:
-    """Band-pass, then carrier TSA over one revolution (thesis) and over the hunting period."""
-    m, g = _cfg(stage_config)
-    ds = read_artefact(recording, schema=SCHEMA_RIG)
+def _filtered(m: Mapping[str, Any], g: Any, ds: xr.Dataset, name: str) -> tuple[np.ndarray, dict[str, Any]]:
+    """The band-passed signal of a recording artefact and the carrier speed reference for the averages."""
     fs = float(ds.attrs["sampling_rate_hz"])
     x = bandpass(
         ds["acceleration"].values.astype(float),
         fs_hz=fs,
         low_hz=m["bandpass_low_hz"],
         high_hz=m["bandpass_high_hz"],
-        name=str(recording),
+        name=name,
     )
     zs, zr = g.n_teeth_sun, g.n_teeth_ring
     kw: dict[str, Any] = dict(
-        fs_hz=fs, samples_per_rev=m["samples_per_rev"], interpolation=m["interpolation"], name=str(recording)
+        fs_hz=fs, samples_per_rev=m["samples_per_rev"], interpolation=m["interpolation"], name=name
     )
     if "pulse_time" in ds:
         kw.update(
@@ -134,6 +144,15 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
         )
     else:
         kw.update(nominal_speed_hz=float(ds.attrs["nominal_speed_hz"]))
+    return x, kw
+
+
+def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | Path) -> Path:
+    """Band-pass, then carrier TSA over one revolution (thesis) and over the hunting period."""
+    m, g = _cfg(stage_config)
+    ds = read_artefact(recording, schema=SCHEMA_RIG)
+    x, kw = _filtered(m, g, ds, str(recording))
+    zs, zr = g.n_teeth_sun, g.n_teeth_ring
     hunting = kinematics(g, carrier_speed_hz=1.0).hunting_period_planet_fault_carrier_revs
     long_revs = m["long_average_revs"] or hunting
     one = synchronous_average(x, revs_per_average=1, **kw)
@@ -141,6 +160,20 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
         long = synchronous_average(x, revs_per_average=long_revs, **kw)
     except InputError as exc:
         raise InputError(f"{exc} (set measured.long_average_revs or record longer)") from None
+    sep_kw = {k: v for k, v in kw.items() if k != "samples_per_rev"}
+    sep = planet_separation(
+        x,
+        n_teeth_sun=zs,
+        n_teeth_planet=g.n_teeth_planet,
+        n_teeth_ring=zr,
+        planet_angles_rad=g.planet_angles,
+        sensor_angle_rad=float(ds.attrs.get("planet0_sensor_carrier_angle_rad", 0.0)),
+        window=m["planet_window"],
+        window_width_rev=m["planet_window_width_rev"],
+        samples_per_tooth=m["samples_per_tooth"],
+        **sep_kw,
+    )
+    units = ds["acceleration"].attrs["units"]
     out_ds = xr.Dataset(
         {
             "tsa_one_rev": (
@@ -153,10 +186,46 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
                 long.average,
                 {"units": ds["acceleration"].attrs["units"], "long_name": f"carrier TSA over {long_revs} revolutions"},
             ),
+            "planet_average": (
+                ("planet", "planet_angle"),
+                sep.planets,
+                {"units": units, "long_name": "McFadden windowed average of each planet"},
+            ),
+            "planet_weight": (
+                ("planet", "planet_angle"),
+                sep.planet_weight,
+                {"units": "1", "long_name": "sum of window weights behind each planet-average sample"},
+            ),
+            "sun_average": (
+                "sun_angle",
+                sep.sun,
+                {"units": units, "long_name": "McFadden windowed average of the sun"},
+            ),
+            "planet_residual": (
+                ("planet", "planet_angle"),
+                sep.planet_residuals(),
+                {"units": units, "long_name": "planet average less its tooth-mesh orders k Z_p +- 1, k = 1..3"},
+            ),
+            "sun_residual": (
+                "sun_angle",
+                sep.sun_residual(),
+                {"units": units, "long_name": "sun average less its tooth-mesh orders k Z_s +- 1, k = 1..3"},
+            ),
         },
         coords={
             "angle": ("angle", one.angle_rev, {"units": "1", "long_name": "carrier angle (revolutions)"}),
             "angle_long": ("angle_long", long.angle_rev, {"units": "1", "long_name": "carrier angle (revolutions)"}),
+            "planet": ("planet", np.arange(g.n_planets, dtype=np.int32), {"units": "1", "long_name": "planet index"}),
+            "planet_angle": (
+                "planet_angle",
+                sep.planet_angle_rev,
+                {"units": "1", "long_name": "planet angle relative to the carrier (revolutions)"},
+            ),
+            "sun_angle": (
+                "sun_angle",
+                sep.sun_angle_rev,
+                {"units": "1", "long_name": "sun angle relative to the carrier (revolutions)"},
+            ),
         },
     )
     attrs = {k: ds.attrs[k] for k in ("condition", "synthetic", "sampling_rate_hz")}
@@ -169,6 +238,10 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
             "bandpass_hz": f"{m['bandpass_low_hz']:g}-{m['bandpass_high_hz']:g} (zero-phase Butterworth)",
             "interpolation": m["interpolation"],
             "n_teeth_ring": zr,
+            "n_teeth_planet": g.n_teeth_planet,
+            "n_teeth_sun": zs,
+            "planet_window": f"{sep.window}, {sep.window_width_rev:.4g} carrier revolutions (McFadden 1994)",
+            "planet0_sensor_carrier_angle_rad": float(ds.attrs.get("planet0_sensor_carrier_angle_rad", 0.0)),
         }
     )
     return write_artefact(
@@ -181,53 +254,106 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
     )
 
 
-def run_spectra(stage_config: Mapping[str, Any], tsa: str | Path, out: str | Path) -> Path:
-    """Order spectra of both averages and the sideband table around the mesh harmonics (carrier orders)."""
+def run_spectra(stage_config: Mapping[str, Any], recording: str | Path, tsa: str | Path, out: str | Path) -> Path:
+    """Order spectra (TSA and order-tracked record) and the sideband lines k f_m + l f_c + p f_s (carrier orders)."""
     m, g = _cfg(stage_config)
+    rec = read_artefact(recording, schema=SCHEMA_RIG)
     ds = read_artefact(tsa, schema=SCHEMA_TSA)
-    zr = g.n_teeth_ring
+    units = ds["tsa_one_rev"].attrs["units"]
     spr = m["samples_per_rev"]
-    spectra: dict[str, Any] = {}
-    for name, var in (("one_rev", "tsa_one_rev"), ("long", "tsa_long")):
-        a = ds[var].values
-        amp = np.abs(np.fft.rfft(a)) / a.size
-        amp[1:] *= 2
-        revs = a.size / spr
-        orders = np.fft.rfftfreq(a.size, d=1.0 / spr)
-        spectra[name] = (orders, amp, revs)
-    orders, amp, _ = spectra["one_rev"]
-    rows_k, rows_l, rows_amp = [], [], []
-    for k in range(1, m["sideband_harmonics"] + 1):
-        for lo in range(-m["sideband_orders"], m["sideband_orders"] + 1):
-            o = k * zr + lo
-            if 0 < o < orders[-1]:
-                rows_k.append(k)
-                rows_l.append(lo)
-                rows_amp.append(amp[int(round(o))])
+    x, kw = _filtered(m, g, rec, str(recording))
+    tracked = order_track(x, **kw)
+    orders_tr, amp_tr = amplitude_spectrum(tracked.signal, fs_hz=spr, window="flattop")
+    spectra = {}
+    for var in ("tsa_one_rev", "tsa_long"):
+        spectra[var] = amplitude_spectrum(ds[var].values, fs_hz=spr, window="rect")
+    lines = sideband_lines(
+        n_teeth_sun=g.n_teeth_sun,
+        n_teeth_ring=g.n_teeth_ring,
+        n_harmonics=m["sideband_harmonics"],
+        carrier_orders=m["sideband_orders"],
+        sun_orders=m["sideband_sun_orders"],
+    )
+    inside = lines.order < orders_tr[-1]
+    tol = 2.0 / tracked.n_revs  # the flat-top main lobe is about +-2 bins
+    amp_lines = line_amplitudes(orders_tr, amp_tr, lines.order, tolerance=tol)
+    mean_fc = tracked.mean_speed_hz
+    keep = np.flatnonzero(inside)
+    gaps = np.diff(lines.order)
+    nearest = np.minimum(np.r_[np.inf, gaps], np.r_[gaps, np.inf])  # lines are sorted by order
+    resolved = nearest > 2 * tol
+    pattern = (lines.p == 0) & (np.mod(lines.k * g.n_teeth_ring + lines.l, g.n_planets) == 0)
     res = xr.Dataset(
         {
             "order_spectrum": (
                 "order",
-                amp,
-                {"units": ds["tsa_one_rev"].attrs["units"], "long_name": "amplitude of the one-revolution TSA"},
+                spectra["tsa_one_rev"][1],
+                {"units": units, "long_name": "amplitude of the one-revolution TSA (thesis Figs 4.3-4.4)"},
             ),
-            "order_spectrum_long": ("order_long", spectra["long"][1], {"units": ds["tsa_long"].attrs["units"]}),
-            "sideband_k": ("line", np.array(rows_k, dtype=np.int32), {"units": "1", "long_name": "mesh harmonic"}),
-            "sideband_l": (
+            "order_spectrum_long": (
+                "order_long",
+                spectra["tsa_long"][1],
+                {"units": units, "long_name": "amplitude of the long TSA"},
+            ),
+            "order_spectrum_tracked": (
+                "order_tracked",
+                amp_tr.astype(np.float32),
+                {"units": units, "long_name": "flat-top amplitude spectrum of the order-tracked record"},
+            ),
+            "sideband_k": ("line", lines.k[keep].astype(np.int32), {"units": "1", "long_name": "mesh harmonic k"}),
+            "sideband_l": ("line", lines.l[keep].astype(np.int32), {"units": "1", "long_name": "carrier orders l"}),
+            "sideband_p": ("line", lines.p[keep].astype(np.int32), {"units": "1", "long_name": "sun orders p"}),
+            "sideband_label": ("line", np.array(lines.labels(), dtype=object)[keep].astype(str), {"units": "1"}),
+            "sideband_order": (
                 "line",
-                np.array(rows_l, dtype=np.int32),
-                {"units": "1", "long_name": "carrier-order offset: line at k Z_r + l carrier orders"},
+                lines.order[keep],
+                {"units": "1", "long_name": "k Z_r + l + p (Z_s + Z_r)/Z_s carrier orders"},
             ),
-            "sideband_amplitude": ("line", np.array(rows_amp), {"units": ds["tsa_one_rev"].attrs["units"]}),
+            "sideband_frequency": (
+                "line",
+                lines.order[keep] * mean_fc,
+                {"units": "Hz", "long_name": "line frequency at the mean carrier speed"},
+            ),
+            "sideband_amplitude": (
+                "line",
+                amp_lines[keep],
+                {"units": units, "long_name": "flat-top amplitude at the line (order-tracked record)"},
+            ),
+            "sideband_resolved": (
+                "line",
+                resolved[keep].astype(np.int8),
+                {
+                    "units": "1",
+                    "long_name": "1 if no other line lies within two tolerances (record long enough to separate it)",
+                },
+            ),
+            "sideband_healthy_pattern": (
+                "line",
+                pattern[keep].astype(np.int8),
+                {
+                    "units": "1",
+                    "long_name": "1 for the lines a healthy gearbox shows at a ring sensor: p = 0 and k Z_r + l a "
+                    "multiple of N (McFadden & Smith 1985)",
+                },
+            ),
         },
         coords={
-            "order": ("order", orders, {"units": "1", "long_name": "carrier order"}),
-            "order_long": ("order_long", spectra["long"][0], {"units": "1", "long_name": "carrier order"}),
-            "line": ("line", np.arange(len(rows_k), dtype=np.int32), {"units": "1"}),
+            "order": ("order", spectra["tsa_one_rev"][0], {"units": "1", "long_name": "carrier order"}),
+            "order_long": ("order_long", spectra["tsa_long"][0], {"units": "1", "long_name": "carrier order"}),
+            "order_tracked": ("order_tracked", orders_tr, {"units": "1", "long_name": "carrier order"}),
+            "line": ("line", np.arange(keep.size, dtype=np.int32), {"units": "1"}),
         },
     )
     attrs = {k: ds.attrs[k] for k in ("condition", "synthetic")}
-    attrs["mesh_order"] = zr
+    attrs.update(
+        {
+            "mesh_order": g.n_teeth_ring,
+            "sun_order": (g.n_teeth_sun + g.n_teeth_ring) / g.n_teeth_sun,
+            "mean_carrier_speed_hz": mean_fc,
+            "tracked_revolutions": tracked.n_revs,
+            "line_tolerance_orders": tol,
+        }
+    )
     return write_artefact(
         res,
         out,
@@ -276,3 +402,124 @@ def run_cwt(stage_config: Mapping[str, Any], tsa: str | Path, out: str | Path) -
         title=f"CWT scalogram of the one-revolution TSA, {ds.attrs['condition']}",
         extra_attrs=attrs,
     )
+
+
+SCHEMA_SIDEBANDS = "gearfault.measured.sidebands/1"
+
+
+def run_sidebands(
+    stage_config: Mapping[str, Any], spectra: list[str | Path], out: str | Path, markdown: str | Path
+) -> Path:
+    """Healthy-against-faulty sideband comparison over every condition (thesis Figs 4.3-4.4, as a table)."""
+    m, _ = _cfg(stage_config)
+    sets = [read_artefact(p, schema=SCHEMA_SPECTRA) for p in spectra]
+    conds = [str(d.attrs["condition"]) for d in sets]
+    ref = m["reference_condition"]
+    if ref not in conds:
+        raise ConfigError(
+            f"config key 'measured.reference_condition' = {ref!r}: not among the conditions {conds}; "
+            "set it to the recording the others are compared with"
+        )
+    base = sets[conds.index(ref)]
+    for c, d in zip(conds, sets, strict=True):
+        if d.sizes["line"] != base.sizes["line"] or not np.allclose(d["sideband_order"], base["sideband_order"]):
+            raise InputError(f"{spectra[conds.index(c)]}: its sideband lines differ from those of {ref!r}")
+    amp = np.vstack([d["sideband_amplitude"].values for d in sets])
+    floor = 1e-12 * np.nanmax(amp)
+    change = 20 * np.log10((amp + floor) / (amp[conds.index(ref)] + floor))
+    resolved = base["sideband_resolved"].values == 1
+    units = base["sideband_amplitude"].attrs["units"]
+    res = xr.Dataset(
+        {
+            "amplitude": (("condition", "line"), amp, {"units": units, "long_name": "flat-top amplitude at the line"}),
+            "change": (
+                ("condition", "line"),
+                change,
+                {"units": "dB", "long_name": f"amplitude relative to {ref}"},
+            ),
+            "lines_risen": (
+                "condition",
+                np.sum(change[:, resolved] > 6.0, axis=1).astype(np.int32),
+                {"units": "1", "long_name": f"resolved lines at least 6 dB above {ref}"},
+            ),
+            "median_change": (
+                "condition",
+                np.nanmedian(change[:, resolved], axis=1),
+                {"units": "dB", "long_name": f"median change of the resolved lines relative to {ref}"},
+            ),
+            "resolved": ("line", base["sideband_resolved"].values, base["sideband_resolved"].attrs),
+            "healthy_pattern": (
+                "line",
+                base["sideband_healthy_pattern"].values,
+                base["sideband_healthy_pattern"].attrs,
+            ),
+            "label": ("line", base["sideband_label"].values.astype(str), {"units": "1"}),
+            "order": ("line", base["sideband_order"].values, base["sideband_order"].attrs),
+            "frequency": ("line", base["sideband_frequency"].values, base["sideband_frequency"].attrs),
+        },
+        coords={
+            "condition": ("condition", np.array(conds, dtype=str), {"units": "1"}),
+            "line": ("line", base["line"].values, {"units": "1"}),
+        },
+    )
+    synthetic = int(all(int(d.attrs["synthetic"]) for d in sets))
+    path = write_artefact(
+        res,
+        out,
+        schema=SCHEMA_SIDEBANDS,
+        config=stage_config,
+        title=f"Sidebands k fm + l fc + p fs, each condition against {ref}",
+        extra_attrs={"reference_condition": ref, "synthetic": synthetic},
+    )
+    _write_sideband_markdown(res, ref, synthetic, markdown)
+    return path
+
+
+def _write_sideband_markdown(res: xr.Dataset, ref: str, synthetic: int, path: str | Path) -> None:
+    from gearfault.core.atomic import atomic_path
+
+    conds = [str(c) for c in res["condition"].values]
+    units = res["amplitude"].attrs["units"]
+    lines = [
+        f"# Sidebands k·f_m + l·f_c + p·f_s against `{ref}`",
+        "",
+        f"Data: {'the synthetic rig (not measurements)' if synthetic else 'recordings'}. Amplitudes are flat-top "
+        f"order-spectrum readings of the order-tracked record, in {units}; 'change' is 20 log10(amplitude / {ref}).",
+        "",
+        "The summary counts the lines the record resolves (no other line within two tolerances).",
+        "",
+        f"| condition | median line change vs {ref} (dB) | lines risen by 6 dB or more |",
+        "|---|---|---|",
+    ]
+    n_res = int(np.sum(res["resolved"].values))
+    lines += [
+        f"| {c} | {d:+.1f} | {int(k)} of {n_res} |"
+        for c, d, k in zip(conds, res["median_change"].values, res["lines_risen"].values, strict=True)
+    ]
+    if not np.all(res["resolved"].values):
+        lines += [
+            "",
+            f"Lines marked * are closer than two line tolerances to another line: the record is too short to "
+            f"separate them ({int(np.sum(res['resolved'].values == 0))} of {res.sizes['line']} lines).",
+        ]
+    for i, c in enumerate(conds):
+        if c == ref:
+            continue
+        ch = res["change"].values[i]
+        top = np.argsort(np.nan_to_num(ch, nan=-np.inf))[::-1][:8]
+        lines += [
+            "",
+            f"## {c}: the lines that rose most",
+            "",
+            f"| line | carrier order | frequency (Hz) | {ref} | {c} | change (dB) |",
+            "|---|---|---|---|---|---|",
+        ]
+        for j in top:
+            star = "" if res["resolved"].values[j] else "*"
+            lines.append(
+                f"| {res['label'].values[j]}{star} | {res['order'].values[j]:.3f} | {res['frequency'].values[j]:.2f} | "
+                f"{res['amplitude'].values[conds.index(ref), j]:.3g} | {res['amplitude'].values[i, j]:.3g} | "
+                f"{ch[j]:+.1f} |"
+            )
+    with atomic_path(Path(path)) as tmp:
+        Path(tmp).write_text("\n".join(lines) + "\n", encoding="utf-8")
