@@ -105,3 +105,45 @@ def test_clipped_signal_warns(tmp_path):
         warnings.simplefilter("error")
         np.save(tmp_path / "ok.npy", np.sin(np.linspace(0, 60, 6000)))
         read_recording(tmp_path / "ok.npy", channel="0", fs_hz=1000.0)
+
+
+@pytest.mark.parametrize(("ext", "channel", "fs", "mat"), CASES)
+def test_chunked_reads_equal_the_whole_channel(tmp_path, rec, ext, channel, fs, mat):
+    from gearfault.io.readers import iter_chunks
+
+    path = write_recording(rec, tmp_path / f"rec{ext}", mat_version=mat)
+    chunks = list(iter_chunks(path, channel=channel, chunk_samples=1000))
+    assert [c.size for c in chunks] == [1000] * 4 + [96]
+    whole = read_recording(path, channel=channel, fs_hz=fs, chunk_samples=333)
+    np.testing.assert_array_equal(np.concatenate(chunks), whole.signal)
+
+
+@pytest.mark.parametrize("ext", [".npy", ".h5", ".tdms", ".nc", ".wav"])
+def test_reading_one_channel_of_a_large_file_holds_one_channel_in_memory(tmp_path, ext):
+    """Reading one 2-million-sample channel (beside 1-3 others) peaks at about one channel (float64).
+
+    Reading whole files (the first implementation) peaked at 2.1 channels and more.
+    """
+    import tracemalloc
+
+    n = 2_000_000
+    rng = np.random.default_rng(0)
+    rec = Recording(rng.standard_normal(n).astype(np.float32).astype(float), FS, "a", tacho=np.zeros(n))
+    path = write_recording(rec, tmp_path / f"big{ext}")
+    if ext == ".h5":  # two more channels beside the signal and the tacho
+        import h5py
+
+        with h5py.File(path, "a") as f:
+            f["b"] = rng.standard_normal(n)
+            f["c"] = rng.standard_normal(n)
+    channel = {".npy": "0", ".wav": "0", ".tdms": "data/a"}.get(ext, "a")
+    one_channel = n * 8
+    tracemalloc.start()
+    try:
+        back = read_recording(path, channel=channel, fs_hz=FS if ext == ".npy" else None, chunk_samples=1 << 16)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert back.signal.size == n
+    # the result is one channel; allow one chunk and small buffers
+    assert peak < 1.5 * one_channel, (ext, peak / one_channel)

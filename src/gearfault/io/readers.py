@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import os
 import warnings
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -70,70 +71,207 @@ def _pick(path: Path, channels: dict[str, Any], channel: str, what: str = "chann
     return np.asarray(channels[channel], dtype=float).ravel()
 
 
-def _read_channels(path: Path, fmt: str) -> tuple[dict[str, np.ndarray], float | None]:
-    """All channels of a file and the sampling rate it stores (or None)."""
-    if fmt in ("csv", "tsv"):
-        delim = "\t" if fmt == "tsv" else ","
-        with open(path, encoding="utf-8") as fh:
-            header = fh.readline().strip().split(delim)
-        data = np.loadtxt(path, delimiter=delim, skiprows=1, ndmin=2)
-        if data.shape[1] != len(header):
-            raise InputError(f"{path}: {len(header)} column names but {data.shape[1]} data columns")
-        chans = {h.strip(): data[:, i] for i, h in enumerate(header)}
-        fs = None
-        tcol = next((c for c in chans if c.lower() in ("time", "time_s", "t")), None)
-        if tcol is not None and chans[tcol].size > 1:
-            fs = 1.0 / float(np.median(np.diff(chans.pop(tcol))))
-        return chans, fs
-    if fmt == "npy":
-        arr = np.load(path, allow_pickle=False)
-        arr = np.atleast_2d(arr)
-        return {str(i): arr[i] for i in range(arr.shape[0])}, None
-    if fmt == "npz":
-        with np.load(path, allow_pickle=False) as z:
-            chans = {k: z[k] for k in z.files}
-        fs = float(chans.pop("fs_hz")) if "fs_hz" in chans else None
-        return chans, fs
-    if fmt == "mat":
-        if h5py.is_hdf5(path):  # MAT v7.3
-            chans = {}
-            with h5py.File(path, "r") as f:
-                for k, v in f.items():
-                    if isinstance(v, h5py.Dataset) and not k.startswith("#"):
-                        chans[k] = np.asarray(v[()])
-        else:
-            m = scipy.io.loadmat(path, squeeze_me=True)
-            chans = {k: v for k, v in m.items() if not k.startswith("__")}
-        fs = float(np.asarray(chans.pop("fs_hz")).ravel()[0]) if "fs_hz" in chans else None
-        return chans, fs
-    if fmt == "wav":
-        rate, data = scipy.io.wavfile.read(path)
-        data = np.atleast_2d(data.T)
-        if np.issubdtype(data.dtype, np.integer):
-            data = data / float(np.iinfo(data.dtype).max)
-        return {str(i): data[i] for i in range(data.shape[0])}, float(rate)
-    if fmt == "hdf5":
-        chans, fs = {}, None
-        with h5py.File(path, "r") as f:
+class _Source:
+    """One open recording file: its channels (name -> length), the sampling rate it stores, chunked reads.
 
-            def visit(name: str, obj: Any) -> None:
-                if isinstance(obj, h5py.Dataset):
-                    chans[name] = obj[()]
+    Formats that allow it read a slice of one channel without loading the others (NPY by memory map, HDF5
+    and MAT v7.3 by dataset slicing, WAV by memory map, netCDF by variable slicing, TDMS by streaming
+    ``TdmsFile.open``). CSV/TSV is streamed row block by row block, keeping only the wanted columns. NPZ
+    and MAT v5 load the wanted variables whole (their containers cannot be sliced).
+    """
 
-            f.visititems(visit)
-            fs = float(f.attrs["fs_hz"]) if "fs_hz" in f.attrs else None
-        return chans, fs
-    if fmt == "netcdf":
-        import xarray as xr
+    def __init__(self, path: Path, fmt: str, wanted: list[str]) -> None:
+        self.path, self.fmt = path, fmt
+        self.fs: float | None = None
+        self._arrays: dict[str, Any] = {}  # name -> sliceable (ndarray, memmap, h5py/netCDF4 variable)
+        self._close: list[Any] = []
+        self._tdms: Any = None
+        getattr(self, f"_open_{fmt if fmt != 'tsv' else 'csv'}")(wanted)
 
-        with xr.open_dataset(path) as ds:
-            chans = {str(k): ds[k].values for k in ds.data_vars}
-            fs = float(ds.attrs["fs_hz"]) if "fs_hz" in ds.attrs else None
-        return chans, fs
-    # TDMS: npTDMS reads a truncated file partially and only logs a warning; treat that as corrupt.
+    # ----------------------------------------------------------------- formats
+    def _open_csv(self, wanted: list[str]) -> None:
+        delim = "\t" if self.fmt == "tsv" else ","
+        with open(self.path, encoding="utf-8") as fh:
+            header = [h.strip() for h in fh.readline().strip().split(delim)]
+            tcol = next((i for i, c in enumerate(header) if c.lower() in ("time", "time_s", "t")), None)
+            cols = [header.index(w) for w in wanted if w in header]
+            use = sorted(set(cols + ([tcol] if tcol is not None else [])))
+            self._names = [h for i, h in enumerate(header) if i != tcol]
+            blocks = []
+            while True:
+                blk = np.loadtxt(fh, delimiter=delim, usecols=use or [0], ndmin=2, max_rows=_CSV_ROWS)
+                if blk.size == 0:
+                    break
+                blocks.append(blk)
+                if blk.shape[0] < _CSV_ROWS:
+                    break
+        data = np.vstack(blocks) if blocks else np.empty((0, len(use)))
+        for j, i in enumerate(use):
+            if i == tcol:
+                t = data[:, j]
+                if t.size > 1:
+                    self.fs = 1.0 / float(np.median(np.diff(t[: min(t.size, 10001)])))
+            else:
+                self._arrays[header[i]] = data[:, j]
+        self._lengths = {n: data.shape[0] for n in self._names}
+
+    def _open_npy(self, wanted: list[str]) -> None:
+        arr = np.load(self.path, mmap_mode="r", allow_pickle=False)
+        arr = arr.reshape(1, -1) if arr.ndim == 1 else arr
+        self._names = [str(i) for i in range(arr.shape[0])]
+        self._arrays = {str(i): arr[i] for i in range(arr.shape[0])}
+        self._lengths = {n: arr.shape[1] for n in self._names}
+
+    def _open_npz(self, wanted: list[str]) -> None:
+        z = np.load(self.path, allow_pickle=False)
+        self._close.append(z)
+        self._names = [k for k in z.files if k != "fs_hz"]
+        if "fs_hz" in z.files:
+            self.fs = float(z["fs_hz"])
+        self._arrays = {k: np.ravel(z[k]) for k in wanted if k in z.files}
+        self._lengths = {k: (self._arrays[k].size if k in self._arrays else -1) for k in self._names}
+
+    def _open_mat(self, wanted: list[str]) -> None:
+        if h5py.is_hdf5(self.path):  # MAT v7.3
+            self._open_hdf5(wanted, mat=True)
+            return
+        names = [n for n, _shape, _cls in scipy.io.whosmat(self.path)]
+        m = scipy.io.loadmat(self.path, squeeze_me=True, variable_names=[w for w in [*wanted, "fs_hz"] if w in names])
+        self._names = [n for n in names if n != "fs_hz"]
+        if "fs_hz" in m:
+            self.fs = float(np.asarray(m["fs_hz"]).ravel()[0])
+        self._arrays = {k: np.ravel(m[k]) for k in wanted if k in m}
+        self._lengths = {k: (self._arrays[k].size if k in self._arrays else -1) for k in self._names}
+
+    def _open_hdf5(self, wanted: list[str], mat: bool = False) -> None:
+        f = h5py.File(self.path, "r")
+        self._close.append(f)
+        found: dict[str, Any] = {}
+
+        def visit(name: str, obj: Any) -> None:
+            if isinstance(obj, h5py.Dataset) and not name.startswith("#"):
+                found[name] = obj
+
+        f.visititems(visit)
+        if mat and "fs_hz" in found:
+            self.fs = float(np.asarray(found.pop("fs_hz")[()]).ravel()[0])
+        elif "fs_hz" in f.attrs:
+            self.fs = float(f.attrs["fs_hz"])
+        self._names = list(found)
+        self._arrays = {k: _Flat(v) for k, v in found.items()}
+        self._lengths = {k: int(np.prod(v.shape)) for k, v in found.items()}
+
+    def _open_wav(self, wanted: list[str]) -> None:
+        try:
+            rate, data = scipy.io.wavfile.read(self.path, mmap=True)
+        except ValueError:  # compressed or odd encodings cannot be memory mapped
+            rate, data = scipy.io.wavfile.read(self.path)
+        self.fs = float(rate)
+        data = data.reshape(-1, 1) if data.ndim == 1 else data
+        scale = float(np.iinfo(data.dtype).max) if np.issubdtype(data.dtype, np.integer) else 1.0
+        self._names = [str(i) for i in range(data.shape[1])]
+        self._arrays = {str(i): _Scaled(data[:, i], scale) for i in range(data.shape[1])}
+        self._lengths = {n: data.shape[0] for n in self._names}
+
+    def _open_netcdf(self, wanted: list[str]) -> None:
+        import netCDF4
+
+        ds = netCDF4.Dataset(self.path, "r")
+        self._close.append(ds)
+        ds.set_auto_mask(False)
+        if "fs_hz" in ds.ncattrs():
+            self.fs = float(ds.getncattr("fs_hz"))
+        dims = set(ds.dimensions)
+        vs = {k: v for k, v in ds.variables.items() if k not in dims}
+        self._names = list(vs)
+        self._arrays = {k: _Flat(v) for k, v in vs.items()}
+        self._lengths = {k: int(np.prod(v.shape)) for k, v in vs.items()}
+
+    def _open_tdms(self, wanted: list[str]) -> None:
+        from nptdms import TdmsFile
+
+        td = TdmsFile.open(self.path)
+        self._close.append(td)
+        self._names, self._lengths = [], {}
+        for group in td.groups():
+            for ch in group.channels():
+                name = f"{group.name}/{ch.name}"
+                self._names.append(name)
+                self._lengths[name] = len(ch)
+                self._arrays[name] = _Tdms(ch)
+                inc = ch.properties.get("wf_increment")
+                if inc:
+                    self.fs = 1.0 / float(inc)
+
+    # ------------------------------------------------------------------ access
+    @property
+    def channels(self) -> list[str]:
+        return list(self._names)
+
+    def length(self, name: str) -> int:
+        return int(self._lengths[name])
+
+    def read(self, name: str, start: int, stop: int) -> np.ndarray:
+        return np.asarray(self._arrays[name][start:stop], dtype=float).ravel()
+
+    def close(self) -> None:
+        for c in self._close:
+            c.close()
+
+
+_CSV_ROWS = 200_000
+_TDMS_SEGMENT = 1 << 16
+
+
+class _Flat:
+    """A flattened view of an h5py or netCDF4 variable, sliced without reading the rest.
+
+    1-D variables and row or column vectors (MATLAB stores vectors as 1 x n or n x 1) slice along their
+    long axis; any other shape is read whole once and flattened.
+    """
+
+    def __init__(self, var: Any) -> None:
+        self.var = var
+        shape = tuple(var.shape)
+        self.axis = None
+        if len(shape) <= 1:
+            self.axis = 0
+        elif len(shape) == 2 and 1 in shape:
+            self.axis = 1 if shape[0] == 1 else 0
+        self._whole: np.ndarray | None = None
+
+    def __getitem__(self, sl: slice) -> np.ndarray:
+        if self.axis == 0 and self.var.ndim <= 1:
+            return np.asarray(self.var[sl])
+        if self.axis == 0:
+            return np.asarray(self.var[sl, 0])
+        if self.axis == 1:
+            return np.asarray(self.var[0, sl])
+        if self._whole is None:
+            self._whole = np.asarray(self.var[()]).ravel()
+        return self._whole[sl]
+
+
+class _Scaled:
+    def __init__(self, arr: np.ndarray, scale: float) -> None:
+        self.arr, self.scale = arr, scale
+
+    def __getitem__(self, sl: slice) -> np.ndarray:
+        return np.asarray(self.arr[sl], dtype=float) / self.scale
+
+
+class _Tdms:
+    def __init__(self, ch: Any) -> None:
+        self.ch = ch
+
+    def __getitem__(self, sl: slice) -> np.ndarray:
+        start, stop, _ = sl.indices(len(self.ch))
+        return np.asarray(self.ch.read_data(offset=start, length=max(stop - start, 0)))
+
+
+def _tdms_warnings() -> Any:
+    """Catch npTDMS's warnings: it reads a truncated file partially and only logs, so treat those as corrupt."""
     import logging
-
-    from nptdms import TdmsFile
 
     class _Catch(logging.Handler):
         def __init__(self) -> None:
@@ -143,23 +281,81 @@ def _read_channels(path: Path, fmt: str) -> tuple[dict[str, np.ndarray], float |
         def emit(self, record: logging.LogRecord) -> None:
             self.messages.append(record.getMessage())
 
-    catch = _Catch()
+    return _Catch()
+
+
+def _read_channels_chunked(
+    path: Path, fmt: str, names: list[str], chunk_samples: int
+) -> tuple[dict[str, np.ndarray], float | None, list[str]]:
+    """The named channels (those that exist), the file's sampling rate and every channel name."""
+    import logging
+
+    catch = _tdms_warnings()
     logger = logging.getLogger("nptdms")
     logger.addHandler(catch)
     try:
-        chans, fs = {}, None
-        with TdmsFile.open(path) as td:
-            for group in td.groups():
-                for ch in group.channels():
-                    chans[f"{group.name}/{ch.name}"] = ch[:]
-                    inc = ch.properties.get("wf_increment")
-                    if inc:
-                        fs = 1.0 / float(inc)
+        src = _Source(path, fmt, names)
+        try:
+            out = {}
+            for name in names:
+                if name not in src.channels:
+                    continue
+                n = src.length(name)
+                buf = np.empty(n)
+                for i in range(0, n, chunk_samples):
+                    buf[i : i + chunk_samples] = src.read(name, i, min(i + chunk_samples, n))
+                out[name] = buf
+            return out, src.fs, src.channels
+        finally:
+            src.close()
     finally:
         logger.removeHandler(catch)
-    if any("less data than expected" in m or "not a multiple" in m for m in catch.messages):
-        raise ValueError("truncated TDMS file: " + catch.messages[0])
-    return chans, fs
+        if any("less data than expected" in m or "not a multiple" in m for m in catch.messages):
+            raise ValueError("truncated TDMS file: " + catch.messages[0])
+
+
+def _extremes(x: np.ndarray, block: int = 1 << 18) -> tuple[float, int]:
+    """Largest |x| and how many samples reach it, block by block (no full-size temporary)."""
+    if x.size == 0:
+        return 0.0, 0
+    peak = max(float(np.max(np.abs(x[i : i + block]))) for i in range(0, x.size, block))
+    thr = peak * (1 - 1e-9)
+    return peak, sum(int(np.count_nonzero(np.abs(x[i : i + block]) >= thr)) for i in range(0, x.size, block))
+
+
+def iter_chunks(
+    path: str | os.PathLike[str], *, channel: str, chunk_samples: int = 1 << 20, fmt: str | None = None
+) -> Iterator[np.ndarray]:
+    """The raw samples of one channel, ``chunk_samples`` at a time, without loading the whole file.
+
+    For NPY, HDF5, MAT v7.3, WAV, netCDF and TDMS only one chunk is in memory at a time (see
+    :class:`_Source`); CSV/TSV, NPZ and MAT v5 load the channel first.
+    """
+    path = Path(path)
+    kind = _format(path, fmt)
+    if not path.is_file():
+        raise InputError(f"{path}: recording not found")
+    if not isinstance(chunk_samples, int) or chunk_samples < 1:
+        raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
+    try:
+        src = _Source(path, kind, [channel])
+    except Exception as exc:
+        raise _unreadable(path, kind, exc) from None
+    try:
+        if channel not in src.channels:
+            _pick(path, dict.fromkeys(src.channels), channel)
+        n = src.length(channel)
+        for i in range(0, n, chunk_samples):
+            yield src.read(channel, i, min(i + chunk_samples, n))
+    finally:
+        src.close()
+
+
+def _unreadable(path: Path, kind: str, exc: Exception) -> InputError:
+    msg = str(exc).splitlines()[0][:160] if str(exc) else ""
+    return InputError(
+        f"{path}: cannot read as {kind} ({type(exc).__name__}: {msg}); is the file complete and in this format?"
+    )
 
 
 def read_recording(
@@ -173,6 +369,7 @@ def read_recording(
     pulses_per_rev: int = 1,
     fmt: str | None = None,
     metadata: dict[str, Any] | None = None,
+    chunk_samples: int = 1 << 20,
 ) -> Recording:
     """Read one channel (and optionally a tacho channel) of a recording.
 
@@ -193,21 +390,25 @@ def read_recording(
     fmt : str, optional
         Force a format instead of guessing it from the extension.
     metadata : dict, optional
+    chunk_samples : int
+        Samples read at a time; peak memory is the channels read plus one chunk for the formats that
+        allow slicing (see :func:`iter_chunks`).
     """
     path = Path(path)
     kind = _format(path, fmt)
     if not path.is_file():
         raise InputError(f"{path}: recording not found")
+    wanted = [channel] + ([tacho_channel] if tacho_channel is not None else [])
     try:
-        chans, fs_file = _read_channels(path, kind)
+        chans, fs_file, names = _read_channels_chunked(path, kind, wanted, chunk_samples)
     except InputError:
         raise
     except Exception as exc:  # the readers raise many types on corrupt input
-        raise InputError(
-            f"{path}: cannot read as {kind} ({type(exc).__name__}: {str(exc).splitlines()[0][:160] if str(exc) else ''}); "
-            "is the file complete and in this format?"
-        ) from None
-    x = _pick(path, chans, channel)
+        raise _unreadable(path, kind, exc) from None
+    for w, what in zip(wanted, ("channel", "tacho channel"), strict=False):
+        if w not in chans:
+            _pick(path, dict.fromkeys(names), w, what)
+    x = chans[channel]
     if fs_hz is None and fs_file is None:
         raise InputError(f"{path}: the file stores no sampling rate; give fs_hz in the manifest")
     if fs_hz is not None and (not np.isfinite(fs_hz) or fs_hz <= 0):
@@ -219,12 +420,12 @@ def read_recording(
     fs = float(fs_hz if fs_hz is not None else fs_file)
     if not (isinstance(sensitivity, int | float) and np.isfinite(sensitivity) and sensitivity != 0):
         raise InputError(f"{path}: sensitivity = {sensitivity!r}: must be a finite non-zero number")
-    tacho = _pick(path, chans, tacho_channel, "tacho channel") if tacho_channel is not None else None
-    peak = np.max(np.abs(x)) if x.size else 0.0
-    if peak > 0 and np.mean(np.abs(x) >= peak * (1 - 1e-9)) > 1e-3:
+    tacho = chans[tacho_channel] if tacho_channel is not None else None
+    peak, at_peak = _extremes(x)
+    if peak > 0 and at_peak > 1e-3 * x.size:
         warnings.warn(f"{path}: channel {channel!r} looks clipped at +-{peak:g}", ClippingWarning, stacklevel=2)
     return Recording(
-        signal=x / sensitivity,
+        signal=x if sensitivity == 1 else np.divide(x, sensitivity, out=x),
         fs_hz=fs,
         channel=channel,
         units=units,
@@ -295,11 +496,12 @@ def write_recording(
         else:
             from nptdms import ChannelObject, TdmsWriter
 
+            # one segment per 65536 samples, as a DAQ streams them; readers can then fetch a slice cheaply
+            n = rec.signal.size
             with TdmsWriter(str(tmp)) as w:
-                w.write_segment(
-                    [
-                        ChannelObject("data", k, v, properties={"wf_increment": 1.0 / rec.fs_hz})
-                        for k, v in chans.items()
-                    ]
-                )
+                for i in range(0, max(n, 1), _TDMS_SEGMENT):
+                    props = {"wf_increment": 1.0 / rec.fs_hz} if i == 0 else {}
+                    w.write_segment(
+                        [ChannelObject("data", k, v[i : i + _TDMS_SEGMENT], properties=props) for k, v in chans.items()]
+                    )
     return path
