@@ -221,7 +221,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--markdown", help="markdown table, for 'sidebands'")
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "figure-measured", "measured-data figures", _cmd_figure_measured)
-    p.add_argument("what", choices=["condition", "comparison"])
+    p.add_argument("what", choices=["recording", "condition", "comparison"])
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--out", required=True)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")

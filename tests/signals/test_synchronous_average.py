@@ -47,7 +47,7 @@ def test_noise_is_attenuated_as_one_over_sqrt_n(record):
     rng = np.random.default_rng(1)
     noise = rng.standard_normal(t.size)
     stds = {}
-    for k in (1, 4):
+    for k in (1, 4, 16):
         r = synchronous_average(noise, fs_hz=FS, pulse_times_s=pulses, samples_per_rev=2048, revs_per_average=k)
         stds[k] = (np.std(r.average), r.n_averages)
     for k, (s, n) in stds.items():
@@ -61,6 +61,25 @@ def test_non_synchronous_tone_is_attenuated(record):
     tone = np.cos(2 * np.pi * 1234.567 * t)  # not locked to the shaft
     r = synchronous_average(tone, fs_hz=FS, pulse_times_s=pulses, samples_per_rev=2048)
     assert np.max(np.abs(r.average)) < 3 / np.sqrt(r.n_averages)
+
+
+@pytest.mark.analytic
+@pytest.mark.parametrize("n", [4, 16, 64])
+def test_non_synchronous_tone_follows_the_dirichlet_kernel(n):
+    """At constant speed, N averages keep |sin(N phi/2) / (N sin(phi/2))| of a tone, phi = 2 pi f / f_shaft.
+
+    Its envelope 1/(N sin(phi/2)) falls as 1/N; incoherent content (noise, or tones smeared by speed
+    fluctuation) falls as 1/sqrt(N) (the noise test above).
+    """
+    f_shaft = 25.0
+    t = np.arange(int((n + 0.5) / f_shaft * FS)) / FS
+    for f in (1234.567, 333.3, 2001.0):
+        a = synchronous_average(np.cos(2 * np.pi * f * t), fs_hz=FS, nominal_speed_hz=f_shaft, samples_per_rev=512)
+        assert a.n_averages == n
+        phi = 2 * np.pi * f / f_shaft
+        expected = abs(np.sin(n * phi / 2) / (n * np.sin(phi / 2)))
+        assert np.sqrt(2 * np.mean(a.average**2)) == pytest.approx(expected, abs=2e-3)
+        assert expected <= 1 / (n * abs(np.sin(phi / 2)))
 
 
 @pytest.mark.analytic

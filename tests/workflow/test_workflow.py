@@ -43,6 +43,8 @@ MEASURED_RULES = {
     "measured_tsa",
     "measured_spectra",
     "measured_cwt",
+    "measured_sidebands",
+    "figure_measured_recording",
     "figure_measured_condition",
     "figure_measured_comparison",
 }
@@ -148,6 +150,12 @@ def test_run_writes_checked_artefacts(workdir):
         cwt = read_artefact(workdir / f"results/cwt/{cond}.nc", schema="gearfault.measured.cwt/1")
         assert cwt["magnitude"].shape[1] == cwt["coi"].size
         assert (workdir / f"results/figures/ch4/measured_{cond}.png").exists()
+        assert (workdir / f"results/figures/ch4/recording_{cond}.png").exists()
+        tsa = read_artefact(workdir / f"results/tsa/{cond}.nc", schema="gearfault.measured.tsa/1")
+        assert tsa["planet_average"].shape[0] == 3 and int(tsa.attrs["synthetic"]) == 1
+    sbm = read_artefact(workdir / "results/spectra/sidebands.nc", schema="gearfault.measured.sidebands/1")
+    assert list(sbm["condition"].values) == ["healthy", "severe_pitting"] and int(sbm.attrs["synthetic"]) == 1
+    assert "against `healthy`" in (workdir / "results/spectra/sidebands.md").read_text()
     assert not list((workdir / "results").rglob("*.tmp"))
 
 

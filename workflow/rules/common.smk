@@ -79,6 +79,7 @@ def all_targets():
     for stage in ("rig", "tsa", "spectra", "cwt"):
         targets += expand(f"results/{stage}/{{condition}}.nc", condition=conds)
     targets += expand("results/figures/ch4/measured_{condition}.{ext}", condition=conds, ext=FIG_EXT)
+    targets += expand("results/figures/ch4/recording_{condition}.{ext}", condition=conds, ext=FIG_EXT)
     targets += ["results/spectra/sidebands.nc", "results/spectra/sidebands.md"]
     targets += [f"results/figures/ch4/spectra_comparison.{FIG_EXT}"]
     return targets

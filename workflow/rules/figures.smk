@@ -134,6 +134,23 @@ rule figure_planetary_validation:
         "gearfault figure-planetary validation --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
 
+rule figure_measured_recording:
+    input:
+        "results/rig/{condition}.nc",
+    output:
+        "results/figures/ch4/recording_{condition}.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/recording_{condition}_{ext}.log",
+    resources:
+        mem_mb=1500,
+    shell:
+        "gearfault figure-measured recording --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
 rule figure_measured_condition:
     input:
         "results/tsa/{condition}.nc",

@@ -131,3 +131,42 @@ def spectra_comparison_figure(
     fig.suptitle(f"Sidebands k fm + l fc + p fs against {ref} ({synthetic})", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)
+
+
+def recording_figure(rec: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+    """The raw recording (thesis Fig 4.2): waveform with the tacho, the speed from the pulses, and its spectrum."""
+    from gearfault.signals import amplitude_spectrum
+
+    cond = str(rec.attrs["condition"]).replace("_", " ")
+    label = "synthetic rig" if int(rec.attrs["synthetic"]) else str(rec.attrs.get("source_file", "recording"))
+    fs = float(rec.attrs["sampling_rate_hz"])
+    x = rec["acceleration"].values.astype(float)
+    t = rec["time"].values
+    fig, axes = new_figure(3, 1, figsize=(11, 9))
+    ax = axes[0]
+    n = min(x.size, int(0.5 * fs))
+    ax.plot(t[:n], x[:n], lw=0.4, label="acceleration")
+    ax.set(xlabel="time (s)", ylabel=rec["acceleration"].attrs["units"], title="First 0.5 s (Fig 4.2)")
+    if "pulse_time" in rec:
+        for pt in rec["pulse_time"].values[rec["pulse_time"].values < t[n - 1]]:
+            ax.axvline(pt, color="C3", lw=0.6, alpha=0.6)
+        ax.plot([], [], color="C3", lw=0.6, label="tacho pulses (input shaft)")
+    ax.legend(fontsize=7, loc="upper right")
+    ax = axes[1]
+    if "pulse_time" in rec and rec.sizes["pulse"] > 2:
+        p = rec["pulse_time"].values
+        ppr = float(rec.attrs["pulses_per_input_rev"])
+        ax.plot(0.5 * (p[1:] + p[:-1]), 1.0 / (ppr * np.diff(p)), ".-", ms=3, lw=0.6)
+        ax.set(ylabel="input-shaft speed (Hz)", title="Speed from the tacho pulses")
+    else:
+        ax.axhline(float(rec.attrs["nominal_speed_hz"]), lw=1)
+        ax.set(ylabel="carrier speed (Hz)", title="Nominal speed (no tacho)")
+    ax.set(xlabel="time (s)")
+    ax = axes[2]
+    f, a = amplitude_spectrum(x, fs_hz=fs, window="hann")
+    band = (f > 5) & (f < min(12000.0, fs / 2))
+    ax.semilogy(f[band], a[band], lw=0.4)
+    ax.set(xlabel="frequency (Hz)", ylabel=rec["acceleration"].attrs["units"], title="Amplitude spectrum (Hann)")
+    fig.suptitle(f"{cond} ({label})", fontsize=11)
+    save(fig, path, dpi=dpi)
+    return Path(path)

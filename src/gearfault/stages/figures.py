@@ -63,11 +63,16 @@ def run_figure_planetary(what: str, artefacts: list[str | Path], out: str | Path
 
 
 def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
-    """``condition`` (tsa, spectra, cwt artefacts of one condition) or ``comparison`` (sidebands, then spectra)."""
+    """``recording`` (one rig artefact), ``condition`` (tsa, spectra, cwt of one condition) or ``comparison``
+    (sidebands, then the spectra)."""
     from gearfault.figures import measured as fig
     from gearfault.stages.measured import SCHEMA_CWT, SCHEMA_SPECTRA, SCHEMA_TSA
 
     dpi = int(params.get("dpi", 120))
+    if what == "recording":
+        from gearfault.stages.measured import SCHEMA_RIG
+
+        return fig.recording_figure(read_artefact(artefacts[0], schema=SCHEMA_RIG), out, dpi=dpi)
     if what == "condition":
         tsa, sp, cw = artefacts
         return fig.condition_figure(
