@@ -1,0 +1,173 @@
+"""Shared pieces of the FS-TAR/FS-TARMA estimators: checks, regressors, the variance fit, likelihood."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+
+#: Above this condition number of the (equilibrated) regressor the least-squares problem is refused.
+MAX_CONDITION = 1e13
+
+
+def checked_signal(x: FloatArray, name: str = "signal") -> FloatArray:
+    """A finite, non-constant 1-D float array, or an :class:`InputError` that says what is wrong."""
+    a = np.asarray(x, dtype=float)
+    if a.ndim != 1:
+        raise InputError(f"{name}: shape {a.shape}; need a 1-D signal")
+    if a.size < 8:
+        raise InputError(f"{name}: {a.size} samples; an FS-TAR model needs far more (at least 8, typically thousands)")
+    bad = int(np.sum(~np.isfinite(a)))
+    if bad:
+        raise InputError(f"{name}: {bad} NaN or Inf samples (first at index {int(np.flatnonzero(~np.isfinite(a))[0])})")
+    if np.ptp(a) == 0:
+        raise InputError(f"{name}: the signal is constant ({a[0]:g}); there is nothing to model")
+    return a
+
+
+def require_samples(n_used: int, n_params: int, name: str, what: str) -> None:
+    """At least two samples per parameter in the estimation sample."""
+    if n_used < 2 * n_params:
+        raise InputError(
+            f"{name}: {what} has {n_params} parameters but the estimation sample holds {n_used} samples; "
+            f"need at least {2 * n_params} (two per parameter): use a longer record or a smaller model"
+        )
+
+
+def ar_regressors(x: FloatArray, na: int, g: FloatArray, t0: int, column_major: bool = True) -> FloatArray:
+    """Lag-major FS-TAR regressor: row t (t = t0..N-1) is [-x[t-1] g[:, t], ..., -x[t-na] g[:, t]].
+
+    ``g`` has shape (p, N): the basis at the current time t (not t - i), as in the Fassois-school code.
+    """
+    n = x.size
+    p = g.shape[0]
+    gt = g[:, t0:].T  # (N', p)
+    phi = np.empty((n - t0, na * p), order="F" if column_major else "C")
+    for i in range(1, na + 1):
+        phi[:, (i - 1) * p : i * p] = -x[t0 - i : n - i, None] * gt
+    return phi
+
+
+def solve_ls(phi: FloatArray, y: FloatArray, name: str) -> tuple[FloatArray, float]:
+    """Least squares by column-equilibrated Householder QR; returns (theta, condition number of phi)."""
+    scale = np.sqrt(np.einsum("ij,ij->j", phi, phi))
+    if np.any(scale == 0):
+        raise InputError(
+            f"{name}: the regressor has an all-zero column (a lag or basis function without signal); "
+            "the model is singular: lower na or pa"
+        )
+    q, r = scipy.linalg.qr(phi / scale, mode="economic", check_finite=False)
+    d = np.abs(np.diag(r))
+    cond = float(np.linalg.cond(r)) if d.min() > 0 else np.inf
+    if not np.isfinite(cond) or cond > MAX_CONDITION:
+        raise InputError(
+            f"{name}: the regressor matrix is singular to working precision (condition number {cond:.3g} > "
+            f"{MAX_CONDITION:.0e} after column scaling): lower na or pa, or check the signal"
+        )
+    theta = scipy.linalg.solve_triangular(r, q.T @ y, check_finite=False) / scale
+    return theta, cond
+
+
+@dataclass(frozen=True)
+class VarianceFit:
+    """Innovations-variance coefficients s with sigma2[t] = g_s[t]^T s > 0."""
+
+    s: FloatArray
+    n_iter: int
+    converged: bool
+    method: str
+
+
+def fit_variance(
+    e2: FloatArray, gs: FloatArray, *, method: str = "irls", max_iter: int = 100, tol: float = 1e-9, name: str = "model"
+) -> VarianceFit:
+    """Variance coefficients from squared residuals (REFERENCE-fstar A2).
+
+    ``ols``: s0 = argmin sum (e2 - g^T s)^2 (unbiased, since E e^2 = sigma^2). ``irls``: then maximum
+    likelihood by Fisher scoring, which is weighted least squares of e2 on the basis with weights
+    1/sigma^4 at the current s; each step is halved until sigma^2 stays positive at every sample.
+
+    Parameters
+    ----------
+    e2 : ndarray, shape (N',)
+        Squared residuals over the estimation sample.
+    gs : ndarray, shape (p_s, N')
+        Variance basis over the same sample.
+    """
+    if method not in ("ols", "irls"):
+        raise InputError(f"variance method = {method!r}: must be 'ols' or 'irls'")
+    s, *_ = np.linalg.lstsq(gs.T, e2, rcond=None)
+    sig = gs.T @ s
+    if np.min(sig) <= 0:
+        if method == "ols":
+            raise InputError(
+                f"{name}: the OLS variance fit goes non-positive (min sigma^2 = {np.min(sig):.3g}); use "
+                "variance='irls', fewer variance functions, or a basis with the constant G_0"
+            )
+        const = _constant_start(gs, float(np.mean(e2)))
+        if const is None:
+            raise InputError(
+                f"{name}: the variance fit goes non-positive (min sigma^2 = {np.min(sig):.3g}) and the variance "
+                "basis has no constant function to restart from: include index 0"
+            )
+        s = const
+    if method == "ols":
+        return VarianceFit(s=s, n_iter=0, converged=True, method="ols")
+    floor = 1e-12 * float(np.mean(e2))
+    ll = _loglik(e2, gs.T @ s)
+    for it in range(1, max_iter + 1):
+        sig = gs.T @ s
+        w = 1.0 / sig**2
+        a = (gs * w) @ gs.T
+        b = (gs * w) @ e2
+        try:
+            s_new = np.linalg.solve(a, b)
+        except np.linalg.LinAlgError:
+            s_new = np.linalg.lstsq(a, b, rcond=None)[0]
+        step = s_new - s
+        for _ in range(60):
+            cand = s + step
+            sc = gs.T @ cand
+            if np.min(sc) > floor and _loglik(e2, sc) >= ll - 1e-9 * abs(ll):
+                break
+            step = step / 2
+        else:
+            return VarianceFit(s=s, n_iter=it, converged=False, method="irls")
+        s, ll = cand, _loglik(e2, gs.T @ cand)
+        if np.max(np.abs(step)) <= tol * max(np.max(np.abs(s)), 1e-300):
+            return VarianceFit(s=s, n_iter=it, converged=True, method="irls")
+    return VarianceFit(s=s, n_iter=max_iter, converged=False, method="irls")
+
+
+def _constant_start(gs: FloatArray, level: float) -> FloatArray | None:
+    const = np.flatnonzero(np.all(np.isclose(gs, gs[:, :1]), axis=1) & (np.abs(gs[:, 0]) > 0))
+    if const.size == 0:
+        return None
+    s = np.zeros(gs.shape[0])
+    s[const[0]] = level / gs[const[0], 0]
+    return s
+
+
+def _loglik(e2: FloatArray, sig: FloatArray) -> float:
+    return float(-0.5 * np.sum(np.log(2 * np.pi) + np.log(sig) + e2 / sig))
+
+
+def gaussian_loglik(e: FloatArray, sigma2: FloatArray) -> float:
+    """ln L = -1/2 sum [ln 2 pi + ln sigma^2[t] + e^2[t]/sigma^2[t]] over the estimation sample."""
+    return _loglik(np.asarray(e) ** 2, np.asarray(sigma2))
+
+
+def bic(loglik: float, n_params: int, n_used: int) -> float:
+    """BIC = -2 ln L + dim(theta) ln N' (erratum E-TS-2: dim counts every parameter, N' the used samples)."""
+    return -2.0 * loglik + n_params * float(np.log(n_used))
+
+
+def bic_thesis_printed(e: FloatArray, sigma2: FloatArray, n_ar_params: int, n_used: int) -> float:
+    """Eq 5.19 as printed: sum [ln sigma^2 + e^2/sigma^4] + dim(a) ln N (E-TS-2; not scale invariant)."""
+    e = np.asarray(e)
+    sigma2 = np.asarray(sigma2)
+    return float(np.sum(np.log(sigma2) + e**2 / sigma2**2) + n_ar_params * np.log(n_used))

@@ -1,0 +1,141 @@
+"""Frozen-time analysis of a time-varying AR polynomial: poles, natural frequencies, damping, model PSD.
+
+At every t the polynomial A(z, t) = 1 + a_1[t] z^-1 + ... + a_na[t] z^-na is "frozen" and analysed as if
+it were stationary (thesis eqs 5.10 and 6.5).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.fft
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_positive
+
+_BLOCK = 2048  # time samples per block of the PSD evaluation
+
+
+def _coefficients(a: FloatArray) -> FloatArray:
+    arr = np.asarray(a, dtype=float)
+    if arr.ndim == 1:
+        arr = arr[:, None]
+    if arr.ndim != 2 or arr.shape[0] < 1:
+        raise InputError(f"AR coefficients have shape {arr.shape}; need (na, N)")
+    return arr
+
+
+def frozen_poles(a: FloatArray) -> np.ndarray:
+    """Roots of z^na + a_1[t] z^(na-1) + ... + a_na[t] at every t: complex array (N, na).
+
+    Eigenvalues of the stacked companion matrices (one batched LAPACK call).
+    """
+    arr = _coefficients(a)
+    na, n = arr.shape
+    comp = np.zeros((n, na, na))
+    comp[:, 0, :] = -arr.T
+    if na > 1:
+        comp[:, np.arange(1, na), np.arange(na - 1)] = 1.0
+    return np.linalg.eigvals(comp)
+
+
+def modal_parameters(poles: np.ndarray, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
+    """Natural frequency (Hz) and damping ratio of each frozen pole (thesis eq 5.10).
+
+    omega_n = |ln lambda| / T_s and zeta = -cos(arg ln lambda). Each row is sorted by frequency; a
+    real pole gives the frequency of its continuous-time equivalent |ln lambda| / (2 pi T_s).
+    """
+    fs = require_positive(fs_hz, "fs_hz")
+    lam = np.asarray(poles, dtype=complex)
+    with np.errstate(divide="ignore"):
+        s = np.log(lam) * fs
+    wn = np.abs(s)
+    zeta = np.where(wn > 0, -np.real(s) / np.where(wn > 0, wn, 1), 1.0)
+    f = wn / (2 * np.pi)
+    order = np.argsort(f, axis=-1)
+    return np.take_along_axis(f, order, -1), np.take_along_axis(zeta, order, -1)
+
+
+def model_psd(
+    a: FloatArray,
+    sigma2: FloatArray,
+    *,
+    fs_hz: float,
+    frequencies_hz: FloatArray | None = None,
+    n_frequencies: int = 1025,
+    one_sided: bool = False,
+) -> tuple[FloatArray, FloatArray]:
+    """Frozen-time model PSD S(f, t) = sigma2[t] T_s / |A(e^{j 2 pi f T_s}, t)|^2 (eq 6.5 corrected, E-TS-1).
+
+    Parameters
+    ----------
+    a : ndarray, shape (na, N)
+    sigma2 : ndarray, shape (N,)
+    fs_hz : float
+    frequencies_hz : ndarray, optional
+        Any grid in [0, fs/2]; default ``n_frequencies`` points from 0 to fs/2, evaluated by one FFT per
+        block of times.
+    one_sided : bool
+        Double the density (0 < f < fs/2) for a one-sided PSD.
+
+    Returns
+    -------
+    frequency_hz : ndarray, shape (F,)
+    psd : ndarray, shape (N, F)
+        In (signal unit)^2 / Hz.
+    """
+    arr = _coefficients(a)
+    fs = require_positive(fs_hz, "fs_hz")
+    s2 = np.asarray(sigma2, dtype=float)
+    na, n = arr.shape
+    if s2.shape != (n,):
+        raise InputError(f"sigma2 has shape {s2.shape}; need ({n},) to match the coefficients")
+    poly = np.vstack([np.ones(n), arr]).T  # (N, na + 1)
+    if frequencies_hz is None:
+        if n_frequencies < 2:
+            raise InputError(f"n_frequencies = {n_frequencies}: need at least 2")
+        nfft = 2 * (n_frequencies - 1)
+        freq = np.arange(n_frequencies) * fs / nfft
+        mag2 = np.empty((n, n_frequencies))
+        for b in range(0, n, _BLOCK):
+            spec = scipy.fft.rfft(poly[b : b + _BLOCK], n=nfft, axis=1, workers=-1)
+            mag2[b : b + _BLOCK] = spec.real**2 + spec.imag**2
+    else:
+        freq = np.asarray(frequencies_hz, dtype=float)
+        if freq.ndim != 1 or np.any(freq < 0) or np.any(freq > fs / 2):
+            raise InputError(f"frequencies_hz must be a 1-D grid inside [0, {fs / 2:g}] Hz")
+        e = np.exp(-2j * np.pi * np.outer(np.arange(na + 1), freq) / fs)  # (na + 1, F)
+        mag2 = np.empty((n, freq.size))
+        for b in range(0, n, _BLOCK):
+            spec = poly[b : b + _BLOCK] @ e
+            mag2[b : b + _BLOCK] = spec.real**2 + spec.imag**2
+    psd = s2[:, None] / (fs * mag2)
+    if one_sided:
+        inner = (freq > 0) & (freq < fs / 2)
+        psd[:, inner] *= 2
+    return freq, psd
+
+
+def harmonic_power(
+    frequency_hz: FloatArray, psd: FloatArray, *, mesh_frequency_hz: float, n_harmonics: int
+) -> FloatArray:
+    """PSD at the grid point nearest each mesh harmonic k f_m, k = 1..n_harmonics: shape (N, n_harmonics).
+
+    Harmonics above the grid's last frequency are NaN.
+    """
+    fm = require_positive(mesh_frequency_hz, "mesh_frequency_hz")
+    f = np.asarray(frequency_hz)
+    out = np.full((psd.shape[0], n_harmonics), np.nan)
+    for k in range(1, n_harmonics + 1):
+        if k * fm <= f[-1]:
+            out[:, k - 1] = psd[:, int(np.argmin(np.abs(f - k * fm)))]
+    return out
+
+
+def dominant_harmonics(
+    frequency_hz: FloatArray, psd: FloatArray, *, mesh_frequency_hz: float, n_harmonics: int, n_dominant: int = 5
+) -> np.ndarray:
+    """The ``n_dominant`` mesh-harmonic numbers k with the most power at each t: int array (N, n_dominant)."""
+    p = harmonic_power(frequency_hz, psd, mesh_frequency_hz=mesh_frequency_hz, n_harmonics=n_harmonics)
+    order = np.argsort(np.nan_to_num(p, nan=-np.inf), axis=1)[:, ::-1]
+    return (order[:, :n_dominant] + 1).astype(int)

@@ -1,0 +1,259 @@
+"""FS-TAR estimation: x[t] + sum_i a_i[t] x[t-i] = w[t], w[t] ~ N(0, sigma^2[t]).
+
+Convention (stated once; erratum E-TS-8): the AR polynomial is on the left-hand side, so statsmodels'
+``AutoReg`` parameters are the negatives of ``a``. The coefficients are functional series
+
+    a_i[t] = sum_j theta[i, j] G_{b_a(j)}[t],   sigma^2[t] = sum_j s_j G_{b_s(j)}[t],
+
+over a :class:`~gearfault.tsmodels.basis.Basis` each. ``theta`` is estimated by least squares (QR with
+column scaling; thesis eq 5.18), ``s`` from the squared residuals by OLS and then maximum likelihood
+(IRLS; the thesis's sigma_w^2 = E{e^2} made time-dependent, E-TS-6), optionally alternating with weighted
+least squares for theta (multi-stage WLS, the conditional ML).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_int
+from gearfault.tsmodels._common import (
+    ar_regressors,
+    bic,
+    bic_thesis_printed,
+    checked_signal,
+    fit_variance,
+    gaussian_loglik,
+    require_samples,
+    solve_ls,
+)
+from gearfault.tsmodels.basis import Basis, as_basis
+from gearfault.tsmodels.frozen import frozen_poles, modal_parameters, model_psd
+
+
+@dataclass(frozen=True)
+class FSTARResult:
+    """An estimated FS-TAR(na)[pa, ps] model.
+
+    Attributes
+    ----------
+    na : int
+    ar_basis, var_basis : Basis
+    theta : ndarray, shape (na, pa)
+        AR projection coefficients (lag-major: row i is lag i + 1).
+    s : ndarray, shape (ps,)
+        Variance projection coefficients.
+    a : ndarray, shape (na, N)
+        Coefficient trajectories a_i[t].
+    sigma2 : ndarray, shape (N,)
+        Innovations variance trajectory.
+    residuals : ndarray, shape (N,)
+        One-step prediction errors; NaN before the estimation sample starts (t < t0).
+    t0 : int
+        First sample of the estimation sample (0-based).
+    rss_sss : float
+        Residual over series sum of squares on the estimation sample, as a ratio (E-TS-7: the thesis's
+        "0.1 %" is 1e-3); :attr:`rss_sss_percent` gives the percent form.
+    log_likelihood, bic : float
+        Gaussian log-likelihood and BIC = -2 ln L + n_params ln N' (eq 5.19 corrected, E-TS-2).
+    bic_thesis_printed : float
+        Eq 5.19 as printed (e^2 / sigma^4, dim(a) only); not scale invariant, for comparison only.
+    n_params : int
+        na * pa + ps.
+    condition_number : float
+        Of the column-scaled regressor matrix.
+    variance_method : str
+    variance_converged : bool
+    """
+
+    na: int
+    ar_basis: Basis
+    var_basis: Basis
+    theta: FloatArray
+    s: FloatArray
+    a: FloatArray
+    sigma2: FloatArray
+    residuals: FloatArray
+    t0: int
+    rss_sss: float
+    log_likelihood: float
+    bic: float
+    bic_thesis_printed: float
+    n_params: int
+    condition_number: float
+    variance_method: str
+    variance_converged: bool
+    _signal: FloatArray = field(repr=False)
+
+    @property
+    def pa(self) -> int:
+        return self.ar_basis.size
+
+    @property
+    def ps(self) -> int:
+        return self.var_basis.size
+
+    @property
+    def n_samples(self) -> int:
+        return int(self.sigma2.size)
+
+    @property
+    def n_used(self) -> int:
+        """Samples in the estimation sample, N'."""
+        return self.n_samples - self.t0
+
+    @property
+    def rss_sss_percent(self) -> float:
+        """RSS/SSS in percent (the Fassois school's reporting form)."""
+        return 100.0 * self.rss_sss
+
+    @property
+    def prediction(self) -> FloatArray:
+        """One-step-ahead prediction x[t] - e[t] (NaN before t0)."""
+        return self._signal - self.residuals
+
+    @property
+    def structure(self) -> str:
+        return f"FS-TAR({self.na})[{self.pa},{self.ps}]"
+
+    def poles(self) -> np.ndarray:
+        """Frozen-time poles, (N, na)."""
+        return frozen_poles(self.a)
+
+    def stability(self) -> tuple[bool, float]:
+        """(frozen-stable at every t, fraction of times with a pole on or outside the unit circle)."""
+        bad = np.any(np.abs(self.poles()) >= 1.0, axis=1)
+        return (not bool(np.any(bad))), float(np.mean(bad))
+
+    def modal(self, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
+        """Frozen natural frequencies (Hz) and damping ratios, (N, na) each, sorted by frequency."""
+        return modal_parameters(self.poles(), fs_hz=fs_hz)
+
+    def psd(self, *, fs_hz: float, **kw: object) -> tuple[FloatArray, FloatArray]:
+        """Model PSD S(f, t); see :func:`~gearfault.tsmodels.frozen.model_psd`."""
+        return model_psd(self.a, self.sigma2, fs_hz=fs_hz, **kw)  # type: ignore[arg-type]
+
+
+def fit_fstar(
+    x: FloatArray,
+    *,
+    na: int,
+    pa: int | None = None,
+    ps: int | None = None,
+    basis: Basis | str = "thesis",
+    var_basis: Basis | str | None = None,
+    t0: int | None = None,
+    variance: str = "irls",
+    wls_stages: int = 0,
+    name: str = "signal",
+) -> FSTARResult:
+    """Fit an FS-TAR(na)[pa, ps] model.
+
+    Parameters
+    ----------
+    x : ndarray, shape (N,)
+    na : int
+        AR order.
+    pa : int, optional
+        Size of a complete AR basis (G_0..G_{pa-1}) of family ``basis``; or give ``basis`` as a Basis.
+    ps : int, optional
+        Size of a complete variance basis of the same family; default 1 (constant variance), or give
+        ``var_basis``.
+    basis, var_basis : Basis or family name
+    t0 : int, optional
+        First sample of the estimation sample (default na); a common t0 makes BICs comparable.
+    variance : {"irls", "ols"}
+        IRLS maximum likelihood (default) or the OLS start only.
+    wls_stages : int
+        Extra stages of weighted least squares for theta with weights 1/sigma^2[t], each followed by a
+        new variance fit (block-coordinate ascent of the likelihood; REFERENCE-fstar A3).
+    name : str
+        Name of the signal in error messages.
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> w = rng.standard_normal(4000)
+    >>> x = np.zeros(4000)
+    >>> for t in range(2, 4000):
+    ...     x[t] = 1.5 * x[t - 1] - 0.8 * x[t - 2] + w[t]
+    >>> m = fit_fstar(x, na=2)
+    >>> np.round(m.theta[:, 0], 1).tolist(), m.structure
+    ([-1.5, 0.8], 'FS-TAR(2)[1,1]')
+    """
+    a_sig = checked_signal(x, name)
+    n_a = require_int(na, "na", minimum=1)
+    ar_b = as_basis(basis, pa, "basis")
+    if isinstance(var_basis, Basis):
+        var_b = as_basis(var_basis, ps, "var_basis")
+    else:
+        var_b = Basis.complete(var_basis or ar_b.family, 1 if ps is None else ps)
+    start = n_a if t0 is None else require_int(t0, "t0", minimum=n_a)
+    n = a_sig.size
+    k = n_a * ar_b.size
+    if start >= n:
+        raise InputError(f"{name}: t0 = {start} leaves no samples of the {n}-sample record")
+    require_samples(n - start, k + var_b.size, name, f"FS-TAR({n_a})[{ar_b.size},{var_b.size}]")
+    stages = require_int(wls_stages, "wls_stages", minimum=0)
+    scale = float(np.sqrt(np.mean(a_sig**2)))
+    xs = a_sig / scale  # estimation on a unit-RMS copy; results are mapped back
+    g_a = ar_b.evaluate(n)
+    g_s = var_b.evaluate(n)
+    phi = ar_regressors(xs, n_a, g_a, start)
+    y = xs[start:]
+    theta, cond = solve_ls(phi, y, name)
+    e = y - phi @ theta
+    vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name)
+    for _ in range(stages):
+        w = 1.0 / np.sqrt(g_s[:, start:].T @ vf.s)
+        theta, cond = solve_ls(phi * w[:, None], y * w, name)
+        e = y - phi @ theta
+        vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name)
+    return _result(a_sig, scale, n_a, ar_b, var_b, theta, vf, e, start, cond, g_a, g_s)
+
+
+def _result(
+    x: FloatArray,
+    scale: float,
+    na: int,
+    ar_b: Basis,
+    var_b: Basis,
+    theta: FloatArray,
+    vf: object,
+    e_scaled: FloatArray,
+    t0: int,
+    cond: float,
+    g_a: FloatArray,
+    g_s: FloatArray,
+) -> FSTARResult:
+    th = theta.reshape(na, ar_b.size)
+    s = vf.s * scale**2  # type: ignore[attr-defined]
+    sigma2 = g_s.T @ s
+    e = e_scaled * scale
+    resid = np.full(x.size, np.nan)
+    resid[t0:] = e
+    ll = gaussian_loglik(e, sigma2[t0:])
+    k = na * ar_b.size + var_b.size
+    return FSTARResult(
+        na=na,
+        ar_basis=ar_b,
+        var_basis=var_b,
+        theta=th,
+        s=s,
+        a=th @ g_a,
+        sigma2=sigma2,
+        residuals=resid,
+        t0=t0,
+        rss_sss=float(np.sum(e**2) / np.sum(x[t0:] ** 2)),
+        log_likelihood=ll,
+        bic=bic(ll, k, x.size - t0),
+        bic_thesis_printed=bic_thesis_printed(e, sigma2[t0:], na * ar_b.size, x.size - t0),
+        n_params=k,
+        condition_number=cond,
+        variance_method=vf.method,  # type: ignore[attr-defined]
+        variance_converged=bool(vf.converged),  # type: ignore[attr-defined]
+        _signal=x,
+    )

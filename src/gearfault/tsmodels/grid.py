@@ -1,0 +1,249 @@
+"""The FS-TAR order grid over (na, pa) by BIC, fast (REFERENCE-fstar section 5, Algorithm G).
+
+Every model on the grid uses the same estimation sample t = na_max..N-1. The regressor of the largest
+model, lag-major, holds every other model's regressor as a column subset: for a fixed pa the columns of
+lags 1..na are the *leading* block of the subset I(pa) = {(i, j): j < pa}. So one Gram matrix
+G = Phi^T Phi serves the whole grid, and one Cholesky factorisation of G[I, I] (column-equilibrated)
+serves every na at that pa, with
+
+    RSS(na) = RSS_top + sum_{j > na pa} z_j^2,   z = L^-1 b[I],
+
+where RSS_top is computed explicitly (the tail sum avoids the cancellation of yy - |z|^2). A pa whose
+Cholesky fails or whose factor is ill conditioned falls back to Householder QR (same tail-sum identity).
+With a time-varying variance (ps > 1) each model's residual series is formed from the same factor and
+the variance fitted by IRLS.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+import scipy.linalg.blas
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_choice, require_int
+from gearfault.tsmodels._common import (
+    ar_regressors,
+    bic_thesis_printed,
+    checked_signal,
+    fit_variance,
+    gaussian_loglik,
+    require_samples,
+)
+from gearfault.tsmodels.basis import FAMILIES, Basis
+from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
+
+_COND_FALLBACK = 1e12
+
+
+@dataclass(frozen=True)
+class OrderGrid:
+    """The BIC table of an FS-TAR order grid.
+
+    Attributes
+    ----------
+    na_values, pa_values : ndarray of int
+    bic : ndarray, shape (len(na_values), len(pa_values))
+        BIC = -2 ln L + (na pa + ps) ln N' on the common estimation sample.
+    bic_thesis_printed : ndarray, same shape
+        Eq 5.19 as printed (E-TS-2), for comparison.
+    rss_sss : ndarray, same shape
+        RSS/SSS as a ratio.
+    best_na, best_pa : int
+        The BIC minimum.
+    t0 : int
+        The common estimation sample starts here (na_max).
+    solver : tuple of str
+        "cholesky", "qr" or "lstsq" for each pa.
+    model : FSTARResult
+        The chosen model refitted by QR on the same sample.
+    ps : int
+    family : str
+    """
+
+    na_values: np.ndarray
+    pa_values: np.ndarray
+    bic: FloatArray
+    bic_thesis_printed: FloatArray
+    rss_sss: FloatArray
+    best_na: int
+    best_pa: int
+    t0: int
+    solver: tuple[str, ...]
+    model: FSTARResult
+    ps: int
+    family: str
+
+
+def _range(values: Sequence[int] | range, name: str) -> np.ndarray:
+    v = np.array(sorted({require_int(x, name, minimum=1) for x in values}), dtype=int)
+    if v.size == 0:
+        raise InputError(f"{name}: empty range")
+    return v
+
+
+def select_fstar_order(
+    x: FloatArray,
+    *,
+    na_range: Sequence[int] | range,
+    pa_range: Sequence[int] | range,
+    ps: int = 1,
+    basis: str = "thesis",
+    variance: str = "irls",
+    method: str = "gram",
+    progress: Callable[[int, int], None] | None = None,
+    name: str = "signal",
+) -> OrderGrid:
+    """BIC over the (na, pa) grid with complete bases G_0..G_{pa-1} (thesis section 5.1.2.2, stage I).
+
+    Parameters
+    ----------
+    x : ndarray, shape (N,)
+    na_range, pa_range : sequences of int
+        The thesis's grid is na = 2..40 and pa = 1..15.
+    ps : int
+        Size of the (complete) variance basis of every model; 1 is a constant variance.
+    basis : str
+        Family of the AR and variance bases.
+    variance : {"irls", "ols"}
+        Variance estimation when ps > 1.
+    method : {"gram", "qr", "lstsq"}
+        Gram + Cholesky (fast, QR fallback per pa), Householder QR per pa, or a naive least-squares fit
+        of every model (the reference, a few hundred times slower).
+    progress : callable, optional
+        Called as progress(done, total) after each pa.
+    """
+    a = checked_signal(x, name)
+    nas = _range(na_range, "na_range")
+    pas = _range(pa_range, "pa_range")
+    n_s = require_int(ps, "ps", minimum=1)
+    require_choice(basis, FAMILIES, "basis")
+    require_choice(method, ("gram", "qr", "lstsq"), "method")
+    na_max, pa_max = int(nas[-1]), int(pas[-1])
+    t0 = na_max
+    n = a.size
+    n_used = n - t0
+    require_samples(n_used, na_max * pa_max + n_s, name, f"the largest grid model FS-TAR({na_max})[{pa_max},{n_s}]")
+    scale = float(np.sqrt(np.mean(a**2)))
+    xs = a / scale
+    g_a = Basis.complete(basis, pa_max).evaluate(n)
+    g_s = Basis.complete(basis, n_s).evaluate(n)[:, t0:]
+    phi = ar_regressors(xs, na_max, g_a, t0)  # (N', na_max pa_max), Fortran order
+    y = xs[t0:]
+    sss = float(np.sum(a[t0:] ** 2))
+    gram = b = None
+    if method == "gram":
+        gram = scipy.linalg.blas.dsyrk(1.0, phi, trans=1, lower=0)  # upper triangle of Phi^T Phi
+        gram = np.triu(gram) + np.triu(gram, 1).T
+        b = phi.T @ y
+    bic_t = np.full((nas.size, pas.size), np.nan)
+    bic_p = np.full_like(bic_t, np.nan)
+    rss_t = np.full_like(bic_t, np.nan)
+    solvers = []
+    log_n = float(np.log(n_used))
+    for jp, pa in enumerate(pas):
+        cols = np.array([i * pa_max + j for i in range(na_max) for j in range(pa)])
+        if method == "lstsq":
+            rss, resid_of, solver = _naive(phi, y, cols, nas, pa), None, "lstsq"
+        else:
+            rss, resid_of, solver = _factor(phi, y, cols, nas, pa, gram, b, method)
+        solvers.append(solver)
+        for jn, na in enumerate(nas):
+            k = int(na) * int(pa)
+            c2 = scale**2  # back to the data's units: e scales by scale, sigma^2 by scale^2
+            if n_s == 1:
+                s2 = rss[jn] * c2 / n_used
+                ll = -0.5 * n_used * (np.log(2 * np.pi * s2) + 1.0)
+                printed = n_used * np.log(s2) + n_used / s2 + k * log_n  # sum e^2 / s2^2 = N' / s2
+            else:
+                e = resid_of(jn) if resid_of is not None else _naive_resid(phi, y, cols[:k])
+                vf = fit_variance(e**2, g_s, method=variance, name=name)
+                sig = g_s.T @ vf.s
+                ll = gaussian_loglik(e * scale, sig * c2)
+                printed = bic_thesis_printed(e * scale, sig * c2, k, n_used)
+            bic_t[jn, jp] = -2.0 * ll + (k + n_s) * log_n
+            bic_p[jn, jp] = printed
+            rss_t[jn, jp] = rss[jn] * c2 / sss
+        if progress is not None:
+            progress(jp + 1, pas.size)
+    jn, jp = np.unravel_index(int(np.nanargmin(bic_t)), bic_t.shape)
+    best_na, best_pa = int(nas[jn]), int(pas[jp])
+    model = fit_fstar(a, na=best_na, pa=best_pa, ps=n_s, basis=basis, t0=t0, variance=variance, name=name)
+    return OrderGrid(
+        na_values=nas,
+        pa_values=pas,
+        bic=bic_t,
+        bic_thesis_printed=bic_p,
+        rss_sss=rss_t,
+        best_na=best_na,
+        best_pa=best_pa,
+        t0=t0,
+        solver=tuple(solvers),
+        model=model,
+        ps=n_s,
+        family=basis,
+    )
+
+
+def _factor(
+    phi: FloatArray,
+    y: FloatArray,
+    cols: np.ndarray,
+    nas: np.ndarray,
+    pa: int,
+    gram: FloatArray | None,
+    b: FloatArray | None,
+    method: str,
+) -> tuple[FloatArray, Callable[[int], FloatArray], str]:
+    """RSS for every na at one pa, and a function giving model jn's residual series."""
+    sub = phi[:, cols]
+    if method == "gram":
+        assert gram is not None and b is not None
+        g = gram[np.ix_(cols, cols)]
+        d = 1.0 / np.sqrt(np.diag(g))
+        try:
+            chol = scipy.linalg.cholesky(g * d[:, None] * d[None, :], lower=True, check_finite=False)
+            diag = np.abs(np.diag(chol))
+            if (diag.max() / diag.min()) ** 2 > _COND_FALLBACK:
+                raise np.linalg.LinAlgError("ill conditioned")
+        except np.linalg.LinAlgError:
+            return _factor(phi, y, cols, nas, pa, None, None, "qr")
+        z = scipy.linalg.solve_triangular(chol, d * b[cols], lower=True, check_finite=False)
+
+        def theta_of(k: int) -> FloatArray:
+            return d[:k] * scipy.linalg.solve_triangular(chol[:k, :k].T, z[:k], lower=False, check_finite=False)
+
+        solver = "cholesky"
+    else:
+        scale = np.sqrt(np.einsum("ij,ij->j", sub, sub))
+        q, r = scipy.linalg.qr(sub / scale, mode="economic", check_finite=False)
+        z = q.T @ y
+
+        def theta_of(k: int) -> FloatArray:
+            return scipy.linalg.solve_triangular(r[:k, :k], z[:k], check_finite=False) / scale[:k]
+
+        solver = "qr"
+    k_top = cols.size
+    rss_top = float(np.sum((y - sub @ theta_of(k_top)) ** 2))
+    tail = np.concatenate([np.cumsum((z**2)[::-1])[::-1], [0.0]])  # tail[k] = sum_{j >= k} z_j^2
+    rss = np.array([rss_top + tail[int(na) * pa] for na in nas])
+
+    def resid_of(jn: int) -> FloatArray:
+        k = int(nas[jn]) * pa
+        return y - sub[:, :k] @ theta_of(k)
+
+    return rss, resid_of, solver
+
+
+def _naive(phi: FloatArray, y: FloatArray, cols: np.ndarray, nas: np.ndarray, pa: int) -> FloatArray:
+    return np.array([float(np.sum(_naive_resid(phi, y, cols[: int(na) * pa]) ** 2)) for na in nas])
+
+
+def _naive_resid(phi: FloatArray, y: FloatArray, cols: np.ndarray) -> FloatArray:
+    sub = phi[:, cols]
+    theta, *_ = np.linalg.lstsq(sub, y, rcond=None)
+    return y - sub @ theta

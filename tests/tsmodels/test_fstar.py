@@ -1,0 +1,243 @@
+"""crosscheck + analytic + property + badinput: FS-TAR/FS-TARMA estimation, order grid, APD, frozen analysis."""
+
+import numpy as np
+import pytest
+import scipy.signal
+from statsmodels.tsa.ar_model import AutoReg, ar_select_order
+
+from gearfault.core.errors import InputError
+from gearfault.tsmodels import (
+    Basis,
+    apd,
+    fit_fstar,
+    fit_fstarma,
+    frozen_poles,
+    modal_parameters,
+    model_psd,
+    refine_basis,
+    select_fstar_order,
+    simulate_tarma,
+)
+from gearfault.tsmodels._common import fit_variance
+
+N = 8000
+
+
+@pytest.fixture(scope="module")
+def arma_signal():
+    """A stationary ARMA(2,1)-like signal (the peer tests need no time variation)."""
+    rng = np.random.default_rng(0)
+    w = rng.standard_normal(6000)
+    return scipy.signal.lfilter([1, 0.4], [1, -1.2, 0.6], w)
+
+
+@pytest.fixture(scope="module")
+def tar4():
+    """TAR(4): two resonances whose AR coefficients follow 5 periodic Fourier functions."""
+    g = Basis.complete("fourier", 5).evaluate(N)
+    r = 0.87
+    base = np.convolve([1, -2 * r * np.cos(2 * np.pi * 0.08), r * r], [1, -2 * r * np.cos(2 * np.pi * 0.27), r * r])
+    theta = np.zeros((4, 5))
+    theta[:, 0] = base[1:]
+    theta[0, 1:] = [0.12, -0.10, 0.10, 0.08]
+    theta[1, 1:] = [-0.08, 0.10, 0.08, -0.10]
+    theta[2, 1:] = [0.05, 0.05, -0.06, 0.05]
+    theta[3, 1:] = [0.0, 0.04, 0.0, -0.04]
+    a = theta @ g
+    assert np.max(np.abs(frozen_poles(a))) < 0.98  # frozen-stable everywhere
+    return a, simulate_tarma(a, np.ones(N), rng=np.random.default_rng(3))
+
+
+@pytest.mark.crosscheck
+def test_pa_1_equals_statsmodels_autoreg(arma_signal):
+    x = arma_signal
+    for na in (1, 5, 12):
+        m = fit_fstar(x, na=na)
+        r = AutoReg(x, na, trend="n").fit()
+        np.testing.assert_allclose(m.theta[:, 0], -r.params, atol=1e-8)
+        assert m.sigma2[0] == pytest.approx(r.sigma2, rel=1e-10)
+        assert m.log_likelihood == pytest.approx(r.llf, rel=1e-10)
+
+
+@pytest.mark.crosscheck
+def test_bic_argmin_equals_statsmodels_ar_select_order(arma_signal):
+    x = arma_signal
+    g = select_fstar_order(x, na_range=range(1, 21), pa_range=[1])
+    s = ar_select_order(x, 20, trend="n", ic="bic")
+    assert g.best_na == max(s.ar_lags)
+    # same sample (hold_back = maxlag), same likelihood: the BICs themselves agree (statsmodels counts sigma^2 too)
+    for na in (3, 8, 15):
+        assert g.bic[na - 1, 0] == pytest.approx(s.bic[tuple(range(1, na + 1))], rel=1e-10)
+
+
+@pytest.mark.crosscheck
+@pytest.mark.parametrize("method", ["gram", "qr"])
+def test_fast_grid_rss_equals_naive_lstsq(tar4, method):
+    _a, x = tar4
+    kw = dict(na_range=range(2, 10), pa_range=range(1, 7), basis="thesis")
+    fast = select_fstar_order(x, method=method, **kw)
+    naive = select_fstar_order(x, method="lstsq", **kw)
+    np.testing.assert_allclose(fast.rss_sss, naive.rss_sss, rtol=1e-6)
+    np.testing.assert_allclose(fast.bic, naive.bic, rtol=1e-9)
+    assert set(fast.solver) == {"cholesky" if method == "gram" else "qr"}
+
+
+@pytest.mark.crosscheck
+@pytest.mark.parametrize("ps", [2, 3])
+def test_grid_with_time_varying_variance_equals_individual_fits(tar4, ps):
+    _a, x = tar4
+    g = select_fstar_order(x, na_range=[3, 4, 5], pa_range=[2, 4], ps=ps, basis="fourier")
+    for i, na in enumerate(g.na_values):
+        for j, pa in enumerate(g.pa_values):
+            m = fit_fstar(x, na=int(na), pa=int(pa), ps=ps, basis="fourier", t0=g.t0)
+            assert g.bic[i, j] == pytest.approx(m.bic, rel=1e-7)
+
+
+@pytest.mark.property
+def test_recovers_a_tar4_with_5_fourier_functions(tar4):
+    a, x = tar4
+    g = select_fstar_order(x, na_range=range(2, 9), pa_range=range(1, 9), basis="fourier")
+    assert abs(g.best_na - 4) + abs(g.best_pa - 5) <= 1, (g.best_na, g.best_pa)
+    m = fit_fstar(x, na=4, pa=5, basis="fourier")
+    rel = np.sqrt(np.sum((m.a - a) ** 2, axis=1) / np.sum(a**2, axis=1))
+    assert np.all(rel < 0.06), rel
+    assert m.variance_converged and np.all(m.sigma2 > 0)
+    assert m.sigma2.mean() == pytest.approx(1.0, rel=0.05)
+
+
+@pytest.mark.property
+def test_scaling_the_signal_leaves_the_bic_argmin_unchanged(tar4):
+    """The corrected BIC shifts by N' ln 100 under x -> 10 x; eq 5.19 as printed does not shift uniformly."""
+    _a, x = tar4
+    kw = dict(na_range=range(2, 8), pa_range=range(1, 7), basis="fourier")
+    g1 = select_fstar_order(x, **kw)
+    g10 = select_fstar_order(10 * x, **kw)
+    assert (g1.best_na, g1.best_pa) == (g10.best_na, g10.best_pa)
+    np.testing.assert_allclose(g10.bic - g1.bic, (x.size - g1.t0) * np.log(100.0), rtol=1e-9)
+    shift = g10.bic_thesis_printed - g1.bic_thesis_printed
+    assert np.ptp(shift) > 1.0  # not a constant shift: the printed form's ranking depends on the units
+
+
+@pytest.mark.analytic
+def test_variance_ols_and_irls_recover_a_known_trajectory():
+    rng = np.random.default_rng(5)
+    n = 20000
+    gs = Basis.complete("fourier", 3).evaluate(n)
+    s_true = np.array([2.0, 0.8, -0.5])
+    sig = gs.T @ s_true
+    assert np.all(sig > 0)
+    e2 = (rng.standard_normal(n) * np.sqrt(sig)) ** 2
+    ols = fit_variance(e2, gs, method="ols")
+    ml = fit_variance(e2, gs, method="irls")
+    np.testing.assert_allclose(ols.s, s_true, atol=0.08)
+    np.testing.assert_allclose(ml.s, s_true, atol=0.05)
+    assert ml.converged and np.all(gs.T @ ml.s > 0)
+
+    def ll(s):
+        v = gs.T @ s
+        return -0.5 * np.sum(np.log(v) + e2 / v)
+
+    assert ll(ml.s) >= ll(ols.s)
+
+
+@pytest.mark.crosscheck
+def test_model_psd_equals_freqz_for_frozen_coefficients():
+    fs = 2000.0
+    a = np.array([-1.2, 0.6, 0.1])
+    n = 5
+    coef = np.repeat(a[:, None], n, axis=1)
+    sigma2 = np.linspace(1.0, 2.0, n)
+    f, s = model_psd(coef, sigma2, fs_hz=fs, n_frequencies=513)
+    _w, h = scipy.signal.freqz([1.0], np.r_[1.0, a], worN=f, fs=fs)
+    for t in range(n):
+        np.testing.assert_allclose(s[t], sigma2[t] / fs * np.abs(h) ** 2, rtol=1e-10)
+    f2, s2 = model_psd(coef, sigma2, fs_hz=fs, frequencies_hz=np.array([0.0, 123.4, 1000.0]))
+    _w, h2 = scipy.signal.freqz([1.0], np.r_[1.0, a], worN=f2, fs=fs)
+    np.testing.assert_allclose(s2[2], sigma2[2] / fs * np.abs(h2) ** 2, rtol=1e-10)
+
+
+@pytest.mark.analytic
+def test_exactly_discretised_mode_gives_back_its_frequency_and_damping():
+    fs, fn, zeta = 51200.0, 2000.0, 0.02
+    wn = 2 * np.pi * fn
+    s = -zeta * wn + 1j * wn * np.sqrt(1 - zeta**2)
+    lam = np.exp(s / fs)
+    a = np.array([[-2 * lam.real], [abs(lam) ** 2]])  # z^2 + a1 z + a2 with roots lam, conj(lam)
+    f, z = modal_parameters(frozen_poles(a), fs_hz=fs)
+    np.testing.assert_allclose(f[0], [fn, fn], rtol=1e-10)
+    np.testing.assert_allclose(z[0], [zeta, zeta], rtol=1e-8)
+
+
+@pytest.mark.property
+def test_apd_refinement_removes_the_functions_the_model_lacks(tar4):
+    """Functions 5-7 are not in the true model: they go first, at near-zero APD; G_0 is never removed."""
+    _a, x = tar4
+    r = refine_basis(x, na=4, pa_max=8, ps_max=3, basis="fourier")
+    assert r.extended.structure == "FS-TAR(4)[8,3]"
+    removed = [(s.removed_kind, s.removed_index) for s in r.path[1:]]
+    first_ar = [j for k, j in removed if k == "ar"][:3]
+    assert set(first_ar) == {5, 6, 7}, removed
+    assert 0 in r.ar_indices and 0 in r.var_indices
+    assert set(r.ar_indices) >= {0, 1, 2, 3, 4}  # the true functions survive at the BIC minimum
+    assert r.path[r.chosen_step].bic == min(s.bic for s in r.path)
+    assert all(s.apd < 0.05 for s in r.path[1:4])
+
+
+@pytest.mark.analytic
+def test_apd_uses_absolute_denominators():
+    """A trajectory oscillating about zero: the printed denominator (sum a) is ~0, the corrected one is not."""
+    t = np.linspace(0, 1, 1000)
+    a_in = np.sin(2 * np.pi * t)[None, :]
+    s2 = np.ones(1000)
+    d = apd(a_in, s2, 0.9 * a_in, s2)
+    assert d == pytest.approx(0.1, rel=1e-9)
+
+
+@pytest.mark.property
+def test_fstarma_2sls_recovers_a_tvarma():
+    rng = np.random.default_rng(8)
+    n = 12000
+    g = Basis.complete("fourier", 3).evaluate(n)
+    a = np.vstack([-1.2 + 0.1 * g[1], 0.6 + 0.05 * g[2]])
+    c = (0.5 + 0.1 * g[1])[None, :]
+    x = simulate_tarma(a, np.ones(n), rng=rng, c=c)
+    m = fit_fstarma(x, na=2, nc=1, pa=3, pc=3, basis="fourier", n_refine=2)
+    assert np.sqrt(np.mean((m.a - a) ** 2)) < 0.03
+    assert np.sqrt(np.mean((m.c - c) ** 2)) < 0.05
+    assert m.invertible and m.structure == "FS-TARMA(2,1)[3,3,1]"
+    tar = fit_fstar(x, na=2, pa=3, basis="fourier")
+    assert m.bic < tar.bic  # the MA part is real
+
+
+@pytest.mark.badinput
+def test_bad_inputs_get_clear_errors():
+    rng = np.random.default_rng(1)
+    x = rng.standard_normal(500)
+    with pytest.raises(InputError, match=r"has 963 parameters .* need at least 1926"):
+        fit_fstar(x, na=32, pa=30, ps=3)
+    with pytest.raises(InputError, match="constant"):
+        fit_fstar(np.zeros(500), na=2)
+    with pytest.raises(InputError, match="constant"):
+        fit_fstar(np.full(500, 3.0), na=2)
+    y = x.copy()
+    y[7] = np.nan
+    with pytest.raises(InputError, match="1 NaN or Inf samples"):
+        fit_fstar(y, na=2)
+    with pytest.raises(InputError, match="index 5000 out of range"):
+        Basis("thesis", (0, 5000))
+    with pytest.raises(InputError, match="must be"):
+        Basis("wavelets", (0,))
+    tone = np.cos(0.3 * np.arange(2000))  # exactly AR(2): more lags make the regressor singular
+    with pytest.raises(InputError, match=r"singular to working precision \(condition number"):
+        fit_fstar(tone, na=6)
+    with pytest.raises(InputError, match="OLS variance fit goes non-positive"):
+        fit_fstar(x, na=2, var_basis=Basis("thesis", (1, 2)), variance="ols")
+
+
+@pytest.mark.property
+def test_unstable_frozen_model_is_flagged():
+    n = 3000
+    x = simulate_tarma(np.full((1, n), -1.001), np.ones(n), rng=np.random.default_rng(2))  # explosive AR(1)
+    m = fit_fstar(x, na=1)
+    stable, bad = m.stability()
+    assert not stable and bad == 1.0
