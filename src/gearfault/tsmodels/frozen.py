@@ -7,7 +7,6 @@ it were stationary (thesis eqs 5.10 and 6.5).
 from __future__ import annotations
 
 import numpy as np
-import scipy.fft
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -73,8 +72,8 @@ def model_psd(
     sigma2 : ndarray, shape (N,)
     fs_hz : float
     frequencies_hz : ndarray, optional
-        Any grid in [0, fs/2]; default ``n_frequencies`` points from 0 to fs/2, evaluated by one FFT per
-        block of times.
+        Any grid in [0, fs/2]; default ``n_frequencies`` equally spaced points from 0 to fs/2. Evaluated
+        by two real matrix products per block of times.
     one_sided : bool
         Double the density (0 < f < fs/2) for a one-sided PSD.
 
@@ -94,22 +93,23 @@ def model_psd(
     if frequencies_hz is None:
         if n_frequencies < 2:
             raise InputError(f"n_frequencies = {n_frequencies}: need at least 2")
-        nfft = 2 * (n_frequencies - 1)
-        freq = np.arange(n_frequencies) * fs / nfft
-        mag2 = np.empty((n, n_frequencies))
-        for b in range(0, n, _BLOCK):
-            spec = scipy.fft.rfft(poly[b : b + _BLOCK], n=nfft, axis=1, workers=-1)
-            mag2[b : b + _BLOCK] = spec.real**2 + spec.imag**2
+        freq = np.linspace(0.0, fs / 2, n_frequencies)
     else:
         freq = np.asarray(frequencies_hz, dtype=float)
         if freq.ndim != 1 or np.any(freq < 0) or np.any(freq > fs / 2):
             raise InputError(f"frequencies_hz must be a 1-D grid inside [0, {fs / 2:g}] Hz")
-        e = np.exp(-2j * np.pi * np.outer(np.arange(na + 1), freq) / fs)  # (na + 1, F)
-        mag2 = np.empty((n, freq.size))
-        for b in range(0, n, _BLOCK):
-            spec = poly[b : b + _BLOCK] @ e
-            mag2[b : b + _BLOCK] = spec.real**2 + spec.imag**2
-    psd = s2[:, None] / (fs * mag2)
+    # A(e^{j w}) = sum_r poly_r e^{-j w r}: two real matrix products per block of times (BLAS), no complex temporaries
+    arg = 2 * np.pi * np.outer(np.arange(na + 1), freq) / fs  # (na + 1, F)
+    cos_m, sin_m = np.cos(arg), np.sin(arg)
+    psd = np.empty((n, freq.size))
+    for b in range(0, n, _BLOCK):
+        blk = poly[b : b + _BLOCK]
+        re = blk @ cos_m
+        im = blk @ sin_m
+        re *= re
+        im *= im
+        re += im
+        np.divide((s2[b : b + _BLOCK] / fs)[:, None], re, out=psd[b : b + _BLOCK])
     if one_sided:
         inner = (freq > 0) & (freq < fs / 2)
         psd[:, inner] *= 2
