@@ -201,3 +201,16 @@ measured:                      # chapters 4-7 data: the built-in synthetic rig (
   samples_per_tooth: 64
   cwt_wavelet: bump            # the thesis used MATLAB's bump wavelet
   cwt_voices_per_octave: 16
+
+fstar:                         # chapters 5-7: FS-TAR on each condition's TSA (results/fstar/)
+  na_range: [2, 40]            # BIC grid of the thesis (Fig 7.1)
+  pa_range: [1, 15]
+  ps_grid: 1
+  basis: thesis                # eq 7.1 as printed; 'fourier' is the periodic, orthogonal family
+  extended_basis: 13           # APD starts from FS-TAR(na)[13,13] (thesis)
+  apd_threshold: null          # null: whole path, minimum BIC
+  variance: irls
+  psd_frequencies: 1024
+  psd_time_step: 8
+  n_harmonics: 25
+  long_average: true

@@ -20,3 +20,9 @@ measured:
   duration_s: 1.2
   long_average_revs: 2
   samples_per_rev: 2048
+fstar:
+  na_range: [2, 12]
+  pa_range: [1, 5]
+  extended_basis: 5
+  psd_frequencies: 256
+  n_harmonics: 10

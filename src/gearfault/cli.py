@@ -123,6 +123,27 @@ def _cmd_measured(args: argparse.Namespace) -> None:
         measured.run_cwt(params, args.inputs[0], args.out)
 
 
+def _cmd_fstar(args: argparse.Namespace) -> None:
+    from gearfault.stages import fstar
+
+    params = _params(args)
+    need = {"grid": 1, "model": 2, "psd": 1}[args.what]
+    if len(args.inputs) != need:
+        raise InputError(f"gearfault fstar {args.what}: give {need} input artefact(s) with --inputs")
+    if args.what == "grid":
+        fstar.run_order_grid(params, args.inputs[0], args.out)
+    elif args.what == "model":
+        fstar.run_model(params, args.inputs[0], args.inputs[1], args.out)
+    else:
+        fstar.run_psd(params, args.inputs[0], args.out)
+
+
+def _cmd_figure_fstar(args: argparse.Namespace) -> None:
+    from gearfault.stages import figures
+
+    figures.run_figure_fstar(args.what, args.inputs, args.out, _params(args))
+
+
 def _cmd_figure_measured(args: argparse.Namespace) -> None:
     from gearfault.stages import figures
 
@@ -222,6 +243,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "figure-measured", "measured-data figures", _cmd_figure_measured)
     p.add_argument("what", choices=["recording", "condition", "comparison"])
+    p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "fstar", "FS-TAR of one condition: BIC grid, APD-refined model, model PSD", _cmd_fstar)
+    p.add_argument("what", choices=["grid", "model", "psd"])
+    p.add_argument("--inputs", nargs="+", required=True, help="grid: TSA; model: TSA and grid; psd: model")
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "figure-fstar", "FS-TAR figures (Figs 6.3-6.4, 7.1, 7.2)", _cmd_figure_fstar)
+    p.add_argument("what", choices=["grid", "model", "psd"])
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--out", required=True)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")

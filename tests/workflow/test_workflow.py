@@ -48,6 +48,7 @@ MEASURED_RULES = {
     "figure_measured_condition",
     "figure_measured_comparison",
 }
+FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
 VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
 
 
@@ -94,7 +95,9 @@ def test_lint_only_flags_missing_conda_envs(tmp_path):
 def test_dry_run_plans_every_stage(tmp_path):
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
-    assert planned_rules(r) == VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | {"all"}
+    assert planned_rules(r) == VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | {
+        "all"
+    }
 
 
 def test_run_writes_checked_artefacts(workdir):
@@ -156,6 +159,11 @@ def test_run_writes_checked_artefacts(workdir):
     sbm = read_artefact(workdir / "results/spectra/sidebands.nc", schema="gearfault.measured.sidebands/1")
     assert list(sbm["condition"].values) == ["healthy", "severe_pitting"] and int(sbm.attrs["synthetic"]) == 1
     assert "against `healthy`" in (workdir / "results/spectra/sidebands.md").read_text()
+    for cond in ("healthy", "severe_pitting"):
+        for kind in ("order_grid", "model", "psd"):
+            ds = read_artefact(workdir / f"results/fstar/{cond}_{kind}.nc")
+            assert int(ds.attrs["synthetic"]) == 1
+            assert (workdir / f"results/figures/ch7/fstar_{kind}_{cond}.png").exists()
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -172,10 +180,11 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
         # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
         (
             "gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n",
-            {"kinematics", "mesh_phasing"} | MEASURED_RULES,
+            {"kinematics", "mesh_phasing"} | MEASURED_RULES | FSTAR_RULES,
         ),
         ("planetary:\n  crack_depth_ratio: 0.35\n", PLANETARY_RULES),
-        ("measured:\n  snr_db: 15.0\n", MEASURED_RULES),
+        ("measured:\n  snr_db: 15.0\n", MEASURED_RULES | FSTAR_RULES),
+        ("fstar:\n  psd_frequencies: 200\n", {"fstar_psd", "figure_fstar"}),
         ("spur:\n  crack:\n    depth_ratio: 0.4\n", SPUR_RULES),
     ]
     for text, expected in cases:

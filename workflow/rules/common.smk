@@ -41,6 +41,17 @@ def measured_params():
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
+def fstar_params(*keys):
+    """An FS-TAR stage depends on its own keys of `fstar` and on the gear set (the TSA input carries the rest)."""
+    name = CFG["measured"]["gearset"]
+    part = {
+        "fstar": {k: CFG["fstar"][k] for k in keys},
+        "measured": {"gearset": name},
+        "gearsets": {name: CFG["gearsets"][name]},
+    }
+    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+
+
 def figure_params():
     return json.dumps(CFG["figures"], sort_keys=True, separators=(",", ":"))
 
@@ -82,4 +93,7 @@ def all_targets():
     targets += expand("results/figures/ch4/recording_{condition}.{ext}", condition=conds, ext=FIG_EXT)
     targets += ["results/spectra/sidebands.nc", "results/spectra/sidebands.md"]
     targets += [f"results/figures/ch4/spectra_comparison.{FIG_EXT}"]
+    for kind in ("order_grid", "model", "psd"):
+        targets += expand(f"results/fstar/{{condition}}_{kind}.nc", condition=conds)
+        targets += expand(f"results/figures/ch7/fstar_{kind}_{{condition}}.{{ext}}", condition=conds, ext=FIG_EXT)
     return targets

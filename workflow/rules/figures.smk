@@ -182,3 +182,20 @@ rule figure_measured_comparison:
         "logs/figures/spectra_comparison_{ext}.log",
     shell:
         "gearfault figure-measured comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_fstar:
+    input:
+        "results/fstar/{condition}_{kind}.nc",
+    output:
+        "results/figures/ch7/fstar_{kind}_{condition}.{ext}",
+    wildcard_constraints:
+        kind="order_grid|model|psd",
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+        what=lambda w: {"order_grid": "grid", "model": "model", "psd": "psd"}[w.kind],
+    log:
+        "logs/figures/fstar_{kind}_{condition}_{ext}.log",
+    shell:
+        "gearfault figure-fstar {params.what} --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"

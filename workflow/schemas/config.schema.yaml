@@ -554,6 +554,42 @@ properties:
       samples_per_tooth: {type: integer, unit: "1", minimum: 8, default: 64, description: Angle-grid points per tooth of the planet and sun averages.}
       cwt_wavelet: {type: string, unit: "-", enum: [bump, morlet, gmw], default: bump, description: CWT wavelet (thesis bump).}
       cwt_voices_per_octave: {type: integer, unit: "1", minimum: 4, default: 16, description: CWT voices per octave.}
+  fstar:
+    type: object
+    unit: "-"
+    description: "FS-TAR models of each condition's averages -> results/fstar/{condition}_{order_grid,model,psd}.nc (thesis chapters 5-7)."
+    additionalProperties: false
+    default: {}
+    properties:
+      na_range:
+        type: array
+        unit: "1"
+        items: {type: integer, minimum: 1}
+        minItems: 2
+        maxItems: 2
+        default: [2, 40]
+        description: "AR orders of the BIC grid, [first, last] inclusive (thesis 2-40)."
+      pa_range:
+        type: array
+        unit: "1"
+        items: {type: integer, minimum: 1}
+        minItems: 2
+        maxItems: 2
+        default: [1, 15]
+        description: "AR basis sizes of the BIC grid, [first, last] inclusive (thesis 1-15)."
+      ps_grid: {type: integer, unit: "1", minimum: 1, default: 1, description: Variance basis size of every grid model (1 is a constant variance).}
+      basis: {type: string, unit: "-", enum: [thesis, fourier, legendre, chebyshev], default: thesis, description: "Basis family: thesis eq 7.1 (half-period harmonics), periodic Fourier, Legendre or Chebyshev."}
+      extended_basis: {type: integer, unit: "1", minimum: 2, default: 13, description: "Size of the extended AR and variance bases that APD refinement starts from (thesis 13)."}
+      apd_threshold: {type: [number, "null"], unit: "1", exclusiveMinimum: 0, default: null, description: "Stop APD elimination before a removal above this APD; null walks the whole path and keeps the minimum-BIC structure."}
+      variance: {type: string, unit: "-", enum: [irls, ols], default: irls, description: Innovations-variance estimation (IRLS maximum likelihood after OLS, or OLS only).}
+      psd_frequencies: {type: integer, unit: "1", minimum: 16, default: 1024, description: Frequencies of the model PSD map from 0 to fs/2.}
+      psd_time_step: {type: integer, unit: "1", minimum: 1, default: 8, description: Samples between the stored times of the PSD map and the frozen modes.}
+      n_harmonics: {type: integer, unit: "1", minimum: 1, default: 25, description: Mesh harmonics whose PSD is tracked over time.}
+      long_average:
+        type: boolean
+        unit: "-"
+        default: true
+        description: "Also model the long (hunting-period) average, with the order found on the one-revolution grid and a Fourier basis at the carrier, planet-pass and planet-rotation harmonics of the long record."
   figures:
     type: object
     unit: "-"

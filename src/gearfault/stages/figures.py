@@ -91,3 +91,17 @@ def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path,
         out,
         dpi=dpi,
     )
+
+
+def run_figure_fstar(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
+    """``grid``, ``model`` or ``psd``: the figure of one FS-TAR artefact."""
+    from gearfault.figures import fstar as fig
+    from gearfault.stages.fstar import SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD
+
+    dpi = int(params.get("dpi", 120))
+    schema, draw = {
+        "grid": (SCHEMA_GRID, fig.grid_figure),
+        "model": (SCHEMA_MODEL, fig.model_figure),
+        "psd": (SCHEMA_PSD, fig.psd_figure),
+    }[what]
+    return draw(read_artefact(artefacts[0], schema=schema), out, dpi=dpi)

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.gears.kinematics import kinematics
 from gearfault.io.artefacts import read_artefact, write_artefact
@@ -147,6 +148,14 @@ def _filtered(m: Mapping[str, Any], g: Any, ds: xr.Dataset, name: str) -> tuple[
     return x, kw
 
 
+def _mean_speed(kw: Mapping[str, Any]) -> float:
+    """Mean carrier speed over the record (Hz): from the pulses, or the nominal speed."""
+    if "pulse_times_s" in kw:
+        p = np.asarray(kw["pulse_times_s"])
+        return float((p.size - 1) / float(kw["pulses_per_rev"]) / (p[-1] - p[0]))
+    return float(kw["nominal_speed_hz"])
+
+
 def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | Path) -> Path:
     """Band-pass, then carrier TSA over one revolution (thesis) and over the hunting period."""
     m, g = _cfg(stage_config)
@@ -242,6 +251,9 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
             "n_teeth_sun": zs,
             "planet_window": f"{sep.window}, {sep.window_width_rev:.4g} carrier revolutions (McFadden 1994)",
             "planet0_sensor_carrier_angle_rad": float(ds.attrs.get("planet0_sensor_carrier_angle_rad", 0.0)),
+            "mean_carrier_speed_hz": _mean_speed(kw),
+            "samples_per_rev": int(m["samples_per_rev"]),
+            "errata": errata_attr("E-SG-1"),
         }
     )
     return write_artefact(

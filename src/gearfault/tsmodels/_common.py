@@ -10,8 +10,9 @@ import scipy.linalg
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 
-#: Above this condition number of the (equilibrated) regressor the least-squares problem is refused.
-MAX_CONDITION = 1e13
+#: Above this condition number of the column-scaled regressor the least-squares problem is refused: QR keeps
+#: the residuals accurate, but theta's forward error, up to cond x eps, would pass 2 %.
+MAX_CONDITION = 1e14
 
 
 def checked_signal(x: FloatArray, name: str = "signal") -> FloatArray:

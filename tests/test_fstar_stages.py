@@ -1,0 +1,68 @@
+"""workflow-level (no Snakemake) + badinput: the FS-TAR stages on the synthetic rig's averages."""
+
+import numpy as np
+import pytest
+
+from gearfault.core.errors import ConfigError
+from gearfault.io.artefacts import read_artefact
+from gearfault.io.config import load_yaml
+from gearfault.stages.fstar import long_basis_indices, run_model, run_order_grid, run_psd
+from gearfault.stages.measured import run_recording, run_tsa
+
+
+@pytest.fixture(scope="module")
+def tsa(repo, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("fstar")
+    cfg = {
+        "gearsets": load_yaml(repo / "config/config.yaml")["gearsets"],
+        "measured": {
+            "conditions": ["severe_pitting"],
+            "duration_s": 1.2,
+            "long_average_revs": 2,
+            "samples_per_rev": 2048,
+        },
+        "fstar": {"na_range": [2, 10], "pa_range": [1, 4], "extended_basis": 4, "psd_frequencies": 128},
+    }
+    r = run_recording(cfg, "severe_pitting", tmp / "rig.nc")
+    return cfg, run_tsa(cfg, r, tmp / "tsa.nc"), tmp
+
+
+def test_grid_model_and_psd_artefacts(tsa):
+    cfg, t, tmp = tsa
+    g = run_order_grid(cfg, t, tmp / "grid.nc")
+    m = run_model(cfg, t, g, tmp / "model.nc")
+    p = run_psd(cfg, m, tmp / "psd.nc")
+    grid = read_artefact(g)
+    assert grid["bic"].shape == (9, 4)
+    bn, bp = int(grid.attrs["best_na"]), int(grid.attrs["best_pa"])
+    assert float(grid["bic"].sel(na=bn, pa=bp)) == pytest.approx(float(np.nanmin(grid["bic"].values)))
+    assert int(grid.attrs["synthetic"]) == 1 and "E-TS-2" in grid.attrs["errata"]
+    model = read_artefact(m)
+    assert model.attrs["structure"].startswith(f"FS-TAR({bn})[")
+    assert model["a"].shape == (bn, model.sizes["time"])
+    kept = [int(i) for i in model.attrs["ar_indices"].split()]
+    assert 0 in kept and list(model["ar_index"].values) == kept
+    res = model["residual"].values[bn:]
+    sig = model["signal"].values[bn:]
+    assert np.sum(res**2) / np.sum(sig**2) == pytest.approx(float(model.attrs["rss_sss"]), rel=1e-6)
+    assert float(model.attrs["baseline_bic"]) > -np.inf and "E-TS-3" in model.attrs["errata"]
+    assert model.attrs["long_structure"].startswith(f"FS-TAR({bn})[")
+    psd = read_artefact(p)
+    assert psd["psd_db"].shape[1] == 128 and "E-TS-1" in psd.attrs["errata"]
+    assert float(psd.attrs["mesh_frequency_hz"]) == pytest.approx(73 * 6.0, rel=0.01)
+
+
+def test_long_basis_follows_the_kinematics():
+    # 24 revolutions of 23/24/73: carrier 24 and 48, planet passes 72, planet rotation 73 cycles per record
+    assert long_basis_indices(24, 3, 73, 24) == (0, 47, 48, 95, 96, 143, 144, 145, 146)
+
+
+@pytest.mark.badinput
+def test_bad_fstar_config(tsa):
+    cfg, t, tmp = tsa
+    bad = {**cfg, "fstar": {**cfg["fstar"], "na_range": [10, 2]}}
+    with pytest.raises(ConfigError, match=r"'fstar.na_range' = \[10, 2\]: the first value must not exceed"):
+        run_order_grid(bad, t, tmp / "x.nc")
+    bad = {**cfg, "fstar": {**cfg["fstar"], "basis": "wavelet"}}
+    with pytest.raises(ConfigError, match="fstar.basis"):
+        run_order_grid(bad, t, tmp / "x.nc")

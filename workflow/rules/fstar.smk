@@ -1,0 +1,54 @@
+# FS-TAR models of each condition's averages (thesis chapters 5-7): BIC grid, APD-refined model, model PSD.
+
+GRID_KEYS = ("na_range", "pa_range", "ps_grid", "basis", "variance")
+MODEL_KEYS = ("basis", "extended_basis", "apd_threshold", "variance", "psd_time_step", "long_average")
+PSD_KEYS = ("psd_frequencies", "psd_time_step", "n_harmonics")
+
+
+rule fstar_order_grid:
+    input:
+        "results/tsa/{condition}.nc",
+    output:
+        "results/fstar/{condition}_order_grid.nc",
+    params:
+        cfg=fstar_params(*GRID_KEYS),
+    log:
+        "logs/fstar/{condition}_order_grid.log",
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    shell:
+        "gearfault -v fstar grid --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule fstar_model:
+    input:
+        "results/tsa/{condition}.nc",
+        "results/fstar/{condition}_order_grid.nc",
+    output:
+        "results/fstar/{condition}_model.nc",
+    params:
+        cfg=fstar_params(*MODEL_KEYS),
+    log:
+        "logs/fstar/{condition}_model.log",
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    shell:
+        "gearfault -v fstar model --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule fstar_psd:
+    input:
+        "results/fstar/{condition}_model.nc",
+    output:
+        "results/fstar/{condition}_psd.nc",
+    params:
+        cfg=fstar_params(*PSD_KEYS),
+    log:
+        "logs/fstar/{condition}_psd.log",
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    shell:
+        "gearfault -v fstar psd --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
