@@ -205,6 +205,9 @@ def test_fstarma_2sls_recovers_a_tvarma():
     assert np.sqrt(np.mean((m.a - a) ** 2)) < 0.03
     assert np.sqrt(np.mean((m.c - c) ** 2)) < 0.05
     assert m.invertible and m.structure == "FS-TARMA(2,1)[3,3,1]"
+    assert m.stability() == (True, 0.0)
+    f, _z = m.modal(fs_hz=1000.0)
+    assert f.shape == (n, 2)
     tar = fit_fstar(x, na=2, pa=3, basis="fourier")
     assert m.bic < tar.bic  # the MA part is real
 
@@ -241,3 +244,20 @@ def test_unstable_frozen_model_is_flagged():
     m = fit_fstar(x, na=1)
     stable, bad = m.stability()
     assert not stable and bad == 1.0
+
+
+@pytest.mark.property
+def test_multistage_wls_never_lowers_the_likelihood():
+    """Strongly time-varying variance: WLS for theta, then the variance again, is block-coordinate ascent."""
+    n = 8000
+    g = Basis.complete("fourier", 3).evaluate(n)
+    sigma2 = 1.0 + 0.9 * g[1]  # between 0.1 and 1.9
+    a = np.vstack([np.full(n, -1.5), np.full(n, 0.8)])
+    x = simulate_tarma(a, sigma2, rng=np.random.default_rng(11))
+    ols = fit_fstar(x, na=2, ps=3, basis="fourier")
+    wls = fit_fstar(x, na=2, ps=3, basis="fourier", wls_stages=3)
+    assert wls.log_likelihood >= ols.log_likelihood - 1e-6
+    np.testing.assert_allclose(wls.sigma2, sigma2, atol=0.15)
+    err_ols = np.abs(ols.theta[:, 0] - [-1.5, 0.8]).max()
+    err_wls = np.abs(wls.theta[:, 0] - [-1.5, 0.8]).max()
+    assert err_wls < 0.03 and err_ols < 0.05

@@ -144,9 +144,9 @@ def test_run_writes_checked_artefacts(workdir):
     assert set(sb["case"].values) <= {"sun_crack", "planet_crack"}
     assert "k·f_m + l·f_c + p·f_s" in (workdir / "results/planetary/sidebands.md").read_text()
     for cond in ("healthy", "severe_pitting"):
-        rig = read_artefact(workdir / f"results/rig/{cond}.nc", schema="gearfault.measured.recording/1")
+        rig = read_artefact(workdir / f"results/rig/{cond}.nc", schema="gearfault.measured.recording/2")
         assert int(rig.attrs["synthetic"]) == 1
-        sp = read_artefact(workdir / f"results/spectra/{cond}.nc", schema="gearfault.measured.spectra/1")
+        sp = read_artefact(workdir / f"results/spectra/{cond}.nc", schema="gearfault.measured.spectra/2")
         assert int(sp.attrs["synthetic"]) == 1
         a = sp["order_spectrum"]
         assert float(a.sel(order=73)) < 1e-2 * float(a.sel(order=72))  # McFadden: 73 vanishes at the ring sensor
@@ -154,7 +154,7 @@ def test_run_writes_checked_artefacts(workdir):
         assert cwt["magnitude"].shape[1] == cwt["coi"].size
         assert (workdir / f"results/figures/ch4/measured_{cond}.png").exists()
         assert (workdir / f"results/figures/ch4/recording_{cond}.png").exists()
-        tsa = read_artefact(workdir / f"results/tsa/{cond}.nc", schema="gearfault.measured.tsa/1")
+        tsa = read_artefact(workdir / f"results/tsa/{cond}.nc", schema="gearfault.measured.tsa/2")
         assert tsa["planet_average"].shape[0] == 3 and int(tsa.attrs["synthetic"]) == 1
     sbm = read_artefact(workdir / "results/spectra/sidebands.nc", schema="gearfault.measured.sidebands/1")
     assert list(sbm["condition"].values) == ["healthy", "severe_pitting"] and int(sbm.attrs["synthetic"]) == 1

@@ -52,6 +52,22 @@ def fstar_params(*keys):
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
+from gearfault.stages import fstar as _fstar_stage, measured as _measured_stage  # noqa: E402
+
+# Each rule also takes its artefact's schema version as a parameter: bumping the version when an artefact's
+# content changes makes Snakemake rerun that rule (the params rerun trigger), not only new checkouts.
+SCHEMA = {
+    "rig": _measured_stage.SCHEMA_RIG,
+    "tsa": _measured_stage.SCHEMA_TSA,
+    "spectra": _measured_stage.SCHEMA_SPECTRA,
+    "cwt": _measured_stage.SCHEMA_CWT,
+    "sidebands": _measured_stage.SCHEMA_SIDEBANDS,
+    "fstar_grid": _fstar_stage.SCHEMA_GRID,
+    "fstar_model": _fstar_stage.SCHEMA_MODEL,
+    "fstar_psd": _fstar_stage.SCHEMA_PSD,
+}
+
+
 def figure_params():
     return json.dumps(CFG["figures"], sort_keys=True, separators=(",", ":"))
 

@@ -12,6 +12,7 @@ rule fstar_order_grid:
         "results/fstar/{condition}_order_grid.nc",
     params:
         cfg=fstar_params(*GRID_KEYS),
+        schema=SCHEMA["fstar_grid"],
     log:
         "logs/fstar/{condition}_order_grid.log",
     resources:
@@ -29,6 +30,7 @@ rule fstar_model:
         "results/fstar/{condition}_model.nc",
     params:
         cfg=fstar_params(*MODEL_KEYS),
+        schema=SCHEMA["fstar_model"],
     log:
         "logs/fstar/{condition}_model.log",
     resources:
@@ -45,6 +47,7 @@ rule fstar_psd:
         "results/fstar/{condition}_psd.nc",
     params:
         cfg=fstar_params(*PSD_KEYS),
+        schema=SCHEMA["fstar_psd"],
     log:
         "logs/fstar/{condition}_psd.log",
     resources:

@@ -12,6 +12,7 @@ rule measured_recording:
         "results/rig/{condition}.nc",
     params:
         cfg=measured_params(),
+        schema=SCHEMA["rig"],
     log:
         "logs/rig/{condition}.log",
     resources:
@@ -29,6 +30,7 @@ rule measured_tsa:
         "results/tsa/{condition}.nc",
     params:
         cfg=measured_params(),
+        schema=SCHEMA["tsa"],
     log:
         "logs/tsa/{condition}.log",
     resources:
@@ -46,6 +48,7 @@ rule measured_spectra:
         "results/spectra/{condition}.nc",
     params:
         cfg=measured_params(),
+        schema=SCHEMA["spectra"],
     log:
         "logs/spectra/{condition}.log",
     resources:
@@ -63,6 +66,7 @@ rule measured_sidebands:
         md="results/spectra/sidebands.md",
     params:
         cfg=measured_params(),
+        schema=SCHEMA["sidebands"],
     log:
         "logs/spectra/sidebands.log",
     shell:
@@ -77,6 +81,7 @@ rule measured_cwt:
         "results/cwt/{condition}.nc",
     params:
         cfg=measured_params(),
+        schema=SCHEMA["cwt"],
     log:
         "logs/cwt/{condition}.log",
     resources:

@@ -25,6 +25,7 @@ from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.stages.measured import SCHEMA_TSA
 from gearfault.tsmodels import (
     Basis,
     fit_fstar,
@@ -39,7 +40,6 @@ log = logging.getLogger(__name__)
 SCHEMA_GRID = "gearfault.fstar.order_grid/1"
 SCHEMA_MODEL = "gearfault.fstar.model/1"
 SCHEMA_PSD = "gearfault.fstar.psd/1"
-SCHEMA_TSA = "gearfault.measured.tsa/1"
 GRID_ERRATA = ("E-TS-2", "E-TS-4", "E-TS-7", "E-TS-8")
 MODEL_ERRATA = ("E-TS-2", "E-TS-3", "E-TS-4", "E-TS-5", "E-TS-6", "E-TS-7", "E-TS-8")
 

@@ -29,9 +29,9 @@ from gearfault.signals import (
 )
 
 log = logging.getLogger(__name__)
-SCHEMA_RIG = "gearfault.measured.recording/1"
-SCHEMA_TSA = "gearfault.measured.tsa/1"
-SCHEMA_SPECTRA = "gearfault.measured.spectra/1"
+SCHEMA_RIG = "gearfault.measured.recording/2"
+SCHEMA_TSA = "gearfault.measured.tsa/2"
+SCHEMA_SPECTRA = "gearfault.measured.spectra/2"
 SCHEMA_CWT = "gearfault.measured.cwt/1"
 
 
