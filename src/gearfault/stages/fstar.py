@@ -38,7 +38,7 @@ from gearfault.tsmodels import (
 
 log = logging.getLogger(__name__)
 SCHEMA_GRID = "gearfault.fstar.order_grid/1"
-SCHEMA_MODEL = "gearfault.fstar.model/1"
+SCHEMA_MODEL = "gearfault.fstar.model/2"
 SCHEMA_PSD = "gearfault.fstar.psd/1"
 GRID_ERRATA = ("E-TS-2", "E-TS-4", "E-TS-7", "E-TS-8")
 MODEL_ERRATA = ("E-TS-2", "E-TS-3", "E-TS-4", "E-TS-5", "E-TS-6", "E-TS-7", "E-TS-8")

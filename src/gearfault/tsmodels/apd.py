@@ -11,8 +11,10 @@ function (G_0 is kept) is removed in turn and the model refitted; the averaged p
 changes the model least. The path records the structure, APD, BIC and RSS/SSS after each removal; the
 result is the structure of minimum BIC along it (or the last one before the APD threshold is crossed).
 
-AR removals reuse one Gram matrix of the extended regressor: each candidate is a principal submatrix,
-factorised by Cholesky (column-equilibrated). A variance removal leaves theta unchanged.
+AR removals reuse one QR factorisation of the extended regressor: a candidate's least-squares problem
+reduces to the K x k system R[:, kept] theta = Q^T y (K = na pa_max), solved by a small QR, which keeps
+QR accuracy on ill-conditioned regressors (a Gram/Cholesky shortcut would square the condition number).
+A variance removal leaves theta unchanged.
 """
 
 from __future__ import annotations
@@ -127,21 +129,20 @@ def refine_basis(
     g_s_full = ext.var_basis.evaluate(n)
     phi = ar_regressors(xs, n_a, g_a, t0)
     y = xs[t0:]
-    gram = phi.T @ phi
-    b = phi.T @ y
+    # one QR of the column-scaled extended regressor; a candidate's least squares is then the small problem
+    # min |z - R[:, cols] theta| (R is K x K), as accurate as a fresh QR and without squaring the condition
+    col_scale = np.sqrt(np.einsum("ij,ij->j", phi, phi))
+    q, r_ext = scipy.linalg.qr(phi / col_scale, mode="economic", check_finite=False)
+    z = q.T @ y
+    del q
     sss = float(np.sum(a[t0:] ** 2))
     a_ref, s2_ref = ext.a, ext.sigma2
 
     def fit(ar_idx: tuple[int, ...], var_idx: tuple[int, ...]) -> tuple[FloatArray, FloatArray, float, float]:
         pos = [ext.ar_basis.indices.index(j) for j in ar_idx]
         cols = np.array([i * pa_max + p for i in range(n_a) for p in pos])
-        g = gram[np.ix_(cols, cols)]
-        d = 1.0 / np.sqrt(np.diag(g))
-        try:
-            c = scipy.linalg.cho_factor(g * d[:, None] * d[None, :], lower=True, check_finite=False)
-            theta = d * scipy.linalg.cho_solve(c, d * b[cols], check_finite=False)
-        except np.linalg.LinAlgError:
-            theta = np.linalg.lstsq(phi[:, cols], y, rcond=None)[0]
+        qs, rs = scipy.linalg.qr(r_ext[:, cols], mode="economic", check_finite=False)
+        theta = scipy.linalg.solve_triangular(rs, qs.T @ z, check_finite=False) / col_scale[cols]
         full = np.zeros(phi.shape[1])
         full[cols] = theta
         e = y - phi @ full  # a matrix-vector product; no copy of the column subset

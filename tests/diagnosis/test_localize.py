@@ -1,0 +1,65 @@
+"""analytic + badinput: localisation from the rate of the distance peaks and the long record."""
+
+import numpy as np
+import pytest
+
+from gearfault.core.errors import InputError
+from gearfault.diagnosis import contact_rates, localize
+
+GEAR = dict(n_teeth_sun=23, n_teeth_planet=24, n_teeth_ring=73, n_planets=3)
+
+
+def _peaks(times_rev, revs, n=4096, width=0.004, heights=None):
+    tau = np.linspace(0, revs, n * int(np.ceil(revs)), endpoint=False)
+    d = np.full(tau.size, 0.1)
+    for i, t in enumerate(times_rev):
+        h = 1.0 if heights is None else heights[i]
+        d += h * np.exp(-0.5 * ((tau - t) / width) ** 2)
+    return d
+
+
+def _train(rate, revs, phase=0.1):
+    return np.arange(phase, revs, 1 / rate)
+
+
+def test_contact_rates_of_the_thesis_rig():
+    r = contact_rates(**GEAR)
+    assert r["planet"] == pytest.approx((73 / 24, 73 / 12))
+    assert r["sun"] == pytest.approx((3 * 73 / 23,))
+    assert r["ring"] == (3.0,)
+
+
+def test_sun_fault_is_told_by_its_rate_alone():
+    loc = localize(_peaks(_train(3 * 73 / 23, 1), 1), **GEAR)
+    assert loc.component == "sun" and loc.confidence > 0.5
+    assert loc.peak_rate_per_rev == pytest.approx(9.52, abs=0.3)
+
+
+def test_planet_and_ring_need_the_long_record():
+    zr_zp = 73 / 24
+    ring_side = _train(zr_zp, 24)
+    sun_side = ring_side + 0.5 / zr_zp  # half a planet revolution later, weaker
+    times = np.sort(np.r_[ring_side, sun_side])
+    heights = np.where(np.isin(times, ring_side), 1.0, 0.3)
+    planet_long = _peaks(times, 24, n=1024, heights=heights)
+    ring_long = _peaks(_train(3.0, 24), 24, n=1024)
+    one_rev = planet_long[:1024]
+    alone = localize(one_rev, **GEAR)
+    assert alone.component in ("planet", "ring") and "not separable" in alone.decided_by
+    p = localize(one_rev, long_distance=planet_long, long_revolutions=24, **GEAR)
+    r = localize(ring_long[:1024], long_distance=ring_long, long_revolutions=24, **GEAR)
+    assert p.component == "planet" and "24-revolution distance" in p.decided_by
+    assert r.component == "ring"
+    assert p.evidence["planet"]["long_record_share"] > p.evidence["planet"].get("long_record_share", 0) * 0.99
+
+
+def test_flat_distance_is_no_fault():
+    rng = np.random.default_rng(0)
+    loc = localize(1.0 + 0.01 * rng.standard_normal(2048), **GEAR)
+    assert loc.component == "none"
+
+
+@pytest.mark.badinput
+def test_too_short_distance():
+    with pytest.raises(InputError, match="need 16"):
+        localize(np.ones(5), **GEAR)
