@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from statsmodels.tsa.arima_process import arma2ar
 
@@ -54,6 +54,8 @@ def test_metric_properties(x, y, z):
         a, c = m
         return (_const(a, 3), _const(c, 3) if c else None)
 
+    for _a, c in (x, y, z):  # Piccolo's metric is defined on invertible models
+        assume(not c or np.max(np.abs(np.roots(np.r_[1.0, c]))) < 0.95)
     mx, my, mz = model(x), model(y), model(z)
     dxy = ar_distance(mx, my).distance
     dyx = ar_distance(my, mx).distance

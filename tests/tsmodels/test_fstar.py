@@ -261,3 +261,40 @@ def test_multistage_wls_never_lowers_the_likelihood():
     err_ols = np.abs(ols.theta[:, 0] - [-1.5, 0.8]).max()
     err_wls = np.abs(wls.theta[:, 0] - [-1.5, 0.8]).max()
     assert err_wls < 0.03 and err_ols < 0.05
+
+
+@pytest.mark.crosscheck
+def test_gram_path_falls_back_on_a_nearly_deterministic_signal():
+    """Five tones and 1e-5 noise (RSS/SSS ~ 1e-10): the normal equations lose the RSS; the grid must notice."""
+    rng = np.random.default_rng(2)
+    t = np.arange(6000)
+    x = sum(np.cos(0.05 * k * t + k) for k in range(1, 6)) + 1e-5 * rng.standard_normal(t.size)
+    kw = dict(na_range=range(8, 25, 4), pa_range=range(1, 4), basis="thesis")
+    fast = select_fstar_order(x, **kw)
+    qr = select_fstar_order(x, method="qr", **kw)
+    np.testing.assert_allclose(fast.bic, qr.bic, rtol=1e-6)
+    assert (fast.best_na, fast.best_pa) == (qr.best_na, qr.best_pa)
+    assert "qr" in fast.solver
+
+
+@pytest.mark.crosscheck
+def test_rss_agreement_check_catches_what_the_condition_estimate_lets_through(monkeypatch):
+    """The rig's band-passed one-revolution TSA (RSS/SSS ~ 3e-8): with the condition guard off, the Gram
+    path misplaces the pa = 1 BICs by ~1e3 unless the explicit-RSS check sends it to QR."""
+    import gearfault.tsmodels.grid as grid
+    from gearfault.rig import simulate_recording
+    from gearfault.signals import bandpass, synchronous_average
+
+    rec = simulate_recording(condition="healthy", duration_s=1.2, rng=np.random.default_rng(1))
+    xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0)
+    x = synchronous_average(
+        xb, fs_hz=rec.fs_hz, pulse_times_s=rec.pulse_times_s, pulses_per_rev=96 / 23, samples_per_rev=8192
+    ).average
+    monkeypatch.setattr(grid, "_COND_FALLBACK", np.inf)
+    kw = dict(na_range=range(30, 41, 2), pa_range=range(1, 3))
+    qr = select_fstar_order(x, method="qr", **kw)
+    fast = select_fstar_order(x, **kw)
+    np.testing.assert_allclose(fast.bic, qr.bic, rtol=1e-6)
+    monkeypatch.setattr(grid, "_RSS_AGREEMENT", np.inf)  # both guards off: the failure this test is about
+    unguarded = select_fstar_order(x, **kw)
+    assert np.nanmax(np.abs(unguarded.bic - qr.bic)) > 10.0

@@ -37,7 +37,7 @@ from gearfault.tsmodels import (
 )
 
 log = logging.getLogger(__name__)
-SCHEMA_GRID = "gearfault.fstar.order_grid/1"
+SCHEMA_GRID = "gearfault.fstar.order_grid/2"
 SCHEMA_MODEL = "gearfault.fstar.model/2"
 SCHEMA_PSD = "gearfault.fstar.psd/1"
 GRID_ERRATA = ("E-TS-2", "E-TS-4", "E-TS-7", "E-TS-8")

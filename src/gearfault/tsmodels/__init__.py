@@ -19,10 +19,13 @@ frozen_poles, modal_parameters, model_psd, dominant_harmonics
     Frozen-time analysis.
 simulate_tarma
     A TAR/TARMA process with given coefficient trajectories.
+ar_distance, pi_weights
+    Piccolo's AR(infinity) distance d(tau), frozen in time.
 """
 
 from gearfault.tsmodels.apd import APDRefinement, APDStep, apd, refine_basis
 from gearfault.tsmodels.basis import Basis
+from gearfault.tsmodels.distance import ARDistance, ar_distance, pi_weights
 from gearfault.tsmodels.frozen import dominant_harmonics, frozen_poles, harmonic_power, modal_parameters, model_psd
 from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
 from gearfault.tsmodels.fstarma import FSTARMAResult, fit_fstarma, simulate_tarma
@@ -31,11 +34,13 @@ from gearfault.tsmodels.grid import OrderGrid, select_fstar_order
 __all__ = [
     "APDRefinement",
     "APDStep",
+    "ARDistance",
     "Basis",
     "FSTARMAResult",
     "FSTARResult",
     "OrderGrid",
     "apd",
+    "ar_distance",
     "dominant_harmonics",
     "fit_fstar",
     "fit_fstarma",
@@ -43,6 +48,7 @@ __all__ = [
     "harmonic_power",
     "modal_parameters",
     "model_psd",
+    "pi_weights",
     "refine_basis",
     "select_fstar_order",
     "simulate_tarma",

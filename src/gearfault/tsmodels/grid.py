@@ -9,7 +9,10 @@ serves every na at that pa, with
     RSS(na) = RSS_top + sum_{j > na pa} z_j^2,   z = L^-1 b[I],
 
 where RSS_top is computed explicitly (the tail sum avoids the cancellation of yy - |z|^2). A pa whose
-Cholesky fails or whose factor is ill conditioned falls back to Householder QR (same tail-sum identity).
+Cholesky fails, whose Gram block has a condition estimate above 1e15, or whose explicit RSS_top and
+normal-equations yy - |z|^2 disagree by more than 1e-6 (relative) falls back to Householder QR (same
+tail-sum identity). The last check matters for nearly deterministic signals: at RSS/SSS = 3e-8 the
+error of z is amplified 3e7 times, and the Gram path there misplaced BICs by hundreds.
 With a time-varying variance (ps > 1) each model's residual series is formed from the same factor and
 the variance fitted by IRLS.
 """
@@ -22,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 import scipy.linalg.blas
+import scipy.linalg.lapack
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -37,7 +41,8 @@ from gearfault.tsmodels._common import (
 from gearfault.tsmodels.basis import FAMILIES, Basis
 from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
 
-_COND_FALLBACK = 1e12
+_COND_FALLBACK = 1e15  # reciprocal-condition limit of the equilibrated Gram block
+_RSS_AGREEMENT = 1e-6  # relative agreement of the explicit and the normal-equations RSS
 
 
 @dataclass(frozen=True)
@@ -205,14 +210,23 @@ def _factor(
         assert gram is not None and b is not None
         g = gram[np.ix_(cols, cols)]
         d = 1.0 / np.sqrt(np.diag(g))
+        ge = g * d[:, None] * d[None, :]
         try:
-            chol = scipy.linalg.cholesky(g * d[:, None] * d[None, :], lower=True, check_finite=False)
-            diag = np.abs(np.diag(chol))
-            if (diag.max() / diag.min()) ** 2 > _COND_FALLBACK:
+            chol = scipy.linalg.cholesky(ge, lower=True, check_finite=False)
+            # LAPACK's reciprocal condition estimate of the equilibrated Gram matrix (O(k^2) from the factor)
+            rcond, info = scipy.linalg.lapack.dpocon(chol, np.linalg.norm(ge, 1), uplo="L")
+            if info != 0 or rcond < 1.0 / _COND_FALLBACK:
                 raise np.linalg.LinAlgError("ill conditioned")
         except np.linalg.LinAlgError:
             return _factor(phi, y, cols, nas, pa, None, None, "qr")
         z = scipy.linalg.solve_triangular(chol, d * b[cols], lower=True, check_finite=False)
+        # a posteriori check: the explicit RSS of the largest model against the normal-equations value
+        # yy - |z|^2; they part when the squared condition number has eaten the digits the RSS needs
+        # (a small RSS/SSS amplifies the error in z by SSS/RSS)
+        th = d * scipy.linalg.solve_triangular(chol.T, z, lower=False, check_finite=False)
+        rss_x = float(np.sum((y - sub @ th) ** 2))
+        if abs(rss_x - (float(y @ y) - float(z @ z))) > _RSS_AGREEMENT * rss_x:
+            return _factor(phi, y, cols, nas, pa, None, None, "qr")
 
         def theta_of(k: int) -> FloatArray:
             return d[:k] * scipy.linalg.solve_triangular(chol[:k, :k].T, z[:k], lower=False, check_finite=False)
