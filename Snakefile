@@ -17,6 +17,7 @@ include: "workflow/rules/spur.smk"
 include: "workflow/rules/planetary.smk"
 include: "workflow/rules/measured.smk"
 include: "workflow/rules/fstar.smk"
+include: "workflow/rules/diagnosis.smk"
 include: "workflow/rules/figures.smk"
 
 

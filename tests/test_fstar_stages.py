@@ -66,3 +66,30 @@ def test_bad_fstar_config(tsa):
     bad = {**cfg, "fstar": {**cfg["fstar"], "basis": "wavelet"}}
     with pytest.raises(ConfigError, match="fstar.basis"):
         run_order_grid(bad, t, tmp / "x.nc")
+
+
+def test_distance_and_localisation_stages(tsa, repo):
+    import xarray as xr
+
+    from gearfault.stages.diagnosis import _check_comparable, run_distance, run_localization
+    from gearfault.stages.measured import run_sidebands, run_spectra
+
+    cfg, t, tmp = tsa
+    m = tmp / "model.nc"
+    if not m.exists():
+        run_model(cfg, t, run_order_grid(cfg, t, tmp / "grid.nc"), m)
+    sp = run_spectra(cfg, tmp / "rig.nc", t, tmp / "spectra.nc")
+    sb = run_sidebands(cfg, [sp], tmp / "sb.nc", tmp / "sb.md")
+    d = run_distance(cfg, m, m, t, sb, tmp / "dist.nc")
+    ds = read_artefact(d)
+    assert np.nanmax(ds["distance"].values) == 0.0  # a model against itself
+    assert ds.attrs["component"] == "none" and ds.attrs["true_fault_location"] == "planet"
+    loc = run_localization(cfg, [d], tmp / "loc.nc", tmp / "loc.md")
+    assert read_artefact(loc)["component"].values[0] == "none"
+    assert "| severe_pitting | planet | none |" in (tmp / "loc.md").read_text()
+    a = xr.Dataset(attrs={"sampling_rate_hz": 49152.0, "planet0_sensor_carrier_angle_rad": -1.5})
+    b = xr.Dataset(attrs={"sampling_rate_hz": 49200.0, "planet0_sensor_carrier_angle_rad": -1.2})
+    from gearfault.core.errors import InputError
+
+    with pytest.raises(InputError, match="planet0_sensor_carrier_angle_rad = -1.2 but the reference"):
+        _check_comparable(a, b, "healthy_model.nc", "run2_model.nc")

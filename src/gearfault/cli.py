@@ -144,6 +144,20 @@ def _cmd_figure_fstar(args: argparse.Namespace) -> None:
     figures.run_figure_fstar(args.what, args.inputs, args.out, _params(args))
 
 
+def _cmd_diagnosis(args: argparse.Namespace) -> None:
+    from gearfault.stages import diagnosis
+
+    params = _params(args)
+    if args.what == "distance":
+        if len(args.inputs) != 4:
+            raise InputError("gearfault diagnosis distance: --inputs REFERENCE_MODEL MODEL TSA SIDEBANDS")
+        diagnosis.run_distance(params, *args.inputs, args.out)
+    else:
+        if not args.markdown:
+            raise InputError("gearfault diagnosis localization: give --markdown for the table")
+        diagnosis.run_localization(params, args.inputs, args.out, args.markdown)
+
+
 def _cmd_figure_measured(args: argparse.Namespace) -> None:
     from gearfault.stages import figures
 
@@ -249,9 +263,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("what", choices=["grid", "model", "psd"])
     p.add_argument("--inputs", nargs="+", required=True, help="grid: TSA; model: TSA and grid; psd: model")
     p.add_argument("--out", required=True)
-    p = _stage_parser(sub, "figure-fstar", "FS-TAR figures (Figs 6.3-6.4, 7.1, 7.2)", _cmd_figure_fstar)
-    p.add_argument("what", choices=["grid", "model", "psd"])
+    p = _stage_parser(sub, "figure-fstar", "FS-TAR figures (Figs 6.3-6.4, 7.1, 7.2, 7.3)", _cmd_figure_fstar)
+    p.add_argument("what", choices=["grid", "model", "psd", "distance"])
     p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "diagnosis", "AR(inf) distance and fault localisation", _cmd_diagnosis)
+    p.add_argument("what", choices=["distance", "localization"])
+    p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--markdown", help="markdown table, for 'localization'")
     p.add_argument("--out", required=True)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")
     p.set_defaults(func=_cmd_config_reference)

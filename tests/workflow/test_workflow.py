@@ -49,6 +49,7 @@ MEASURED_RULES = {
     "figure_measured_comparison",
 }
 FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
+DIAGNOSIS_RULES = {"diagnosis_distance", "diagnosis_localization", "figure_distance"}
 VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
 
 
@@ -164,6 +165,9 @@ def test_run_writes_checked_artefacts(workdir):
             ds = read_artefact(workdir / f"results/fstar/{cond}_{kind}.nc")
             assert int(ds.attrs["synthetic"]) == 1
             assert (workdir / f"results/figures/ch7/fstar_{kind}_{cond}.png").exists()
+    loc = read_artefact(workdir / "results/diagnosis/localization.nc")
+    assert list(loc["condition"].values) == ["severe_pitting"] and int(loc.attrs["synthetic"]) == 1
+    assert (workdir / "results/figures/ch7/distance_severe_pitting.png").exists()
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -180,11 +184,12 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
         # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
         (
             "gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n",
-            {"kinematics", "mesh_phasing"} | MEASURED_RULES | FSTAR_RULES,
+            {"kinematics", "mesh_phasing"} | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES,
         ),
         ("planetary:\n  crack_depth_ratio: 0.35\n", PLANETARY_RULES),
-        ("measured:\n  snr_db: 15.0\n", MEASURED_RULES | FSTAR_RULES),
+        ("measured:\n  snr_db: 15.0\n", MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES),
         ("fstar:\n  psd_frequencies: 200\n", {"fstar_psd", "figure_fstar"}),
+        ("fstar:\n  extended_basis: 4\n", {"fstar_model", "fstar_psd", "figure_fstar"} | DIAGNOSIS_RULES),
         ("spur:\n  crack:\n    depth_ratio: 0.4\n", SPUR_RULES),
     ]
     for text, expected in cases:

@@ -52,7 +52,7 @@ def fstar_params(*keys):
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
-from gearfault.stages import fstar as _fstar_stage, measured as _measured_stage  # noqa: E402
+from gearfault.stages import diagnosis as _diagnosis_stage, fstar as _fstar_stage, measured as _measured_stage  # noqa: E402
 
 # Each rule also takes its artefact's schema version as a parameter: bumping the version when an artefact's
 # content changes makes Snakemake rerun that rule (the params rerun trigger), not only new checkouts.
@@ -65,6 +65,8 @@ SCHEMA = {
     "fstar_grid": _fstar_stage.SCHEMA_GRID,
     "fstar_model": _fstar_stage.SCHEMA_MODEL,
     "fstar_psd": _fstar_stage.SCHEMA_PSD,
+    "distance": _diagnosis_stage.SCHEMA_DISTANCE,
+    "localization": _diagnosis_stage.SCHEMA_LOCALIZATION,
 }
 
 
@@ -109,6 +111,12 @@ def all_targets():
     targets += expand("results/figures/ch4/recording_{condition}.{ext}", condition=conds, ext=FIG_EXT)
     targets += ["results/spectra/sidebands.nc", "results/spectra/sidebands.md"]
     targets += [f"results/figures/ch4/spectra_comparison.{FIG_EXT}"]
+    ref = CFG["measured"]["reference_condition"] or conds[0]
+    faulty = [c for c in conds if c != ref]
+    if faulty:
+        targets += expand("results/diagnosis/{condition}_distance.nc", condition=faulty)
+        targets += expand("results/figures/ch7/distance_{condition}.{ext}", condition=faulty, ext=FIG_EXT)
+        targets += ["results/diagnosis/localization.nc", "results/diagnosis/localization.md"]
     for kind in ("order_grid", "model", "psd"):
         targets += expand(f"results/fstar/{{condition}}_{kind}.nc", condition=conds)
         targets += expand(f"results/figures/ch7/fstar_{kind}_{{condition}}.{{ext}}", condition=conds, ext=FIG_EXT)

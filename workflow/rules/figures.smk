@@ -199,3 +199,18 @@ rule figure_fstar:
         "logs/figures/fstar_{kind}_{condition}_{ext}.log",
     shell:
         "gearfault figure-fstar {params.what} --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_distance:
+    input:
+        "results/diagnosis/{condition}_distance.nc",
+    output:
+        "results/figures/ch7/distance_{condition}.{ext}",
+    wildcard_constraints:
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/distance_{condition}_{ext}.log",
+    shell:
+        "gearfault figure-fstar distance --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"

@@ -107,7 +107,7 @@ def localize(
     long_distance: FloatArray | None = None,
     long_revolutions: float | None = None,
     planet_contrast: float | None = None,
-    detection_threshold: float = 1.0,
+    detection_threshold: float = 0.5,
 ) -> Localization:
     """Which component a distance d(tau) points at.
 
@@ -122,7 +122,9 @@ def localize(
         Largest planet-separated residual energy over the median of the planets' (> 2: one planet stands
         out); a second witness for planet against ring.
     detection_threshold : float
-        Peak-to-median ratio less 1 below which the answer is "none".
+        Peak-to-median ratio less 1 (of the stronger of the two distances) below which the answer is "none".
+        The default 0.5 is not calibrated against a healthy population; a detection threshold at a set
+        false-alarm probability needs the healthy-population study (issue 7).
     """
     d = np.asarray(distance, dtype=float)
     if d.ndim != 1 or np.sum(np.isfinite(d)) < 16:
@@ -130,11 +132,27 @@ def localize(
     rates = contact_rates(
         n_teeth_sun=n_teeth_sun, n_teeth_planet=n_teeth_planet, n_teeth_ring=n_teeth_ring, n_planets=n_planets
     )
-    med = float(np.nanmedian(d))
-    detection = float(np.nanmax(d) / med - 1.0) if med > 0 else 0.0
-    share, peak = _band_share(d, revolutions, rates, half_width=0.6 / revolutions)
-    evidence = {k: {"one_revolution_share": v} for k, v in share.items()}
+
+    def strength(x: FloatArray) -> float:
+        med = float(np.nanmedian(x))
+        return float(np.nanmax(x) / med - 1.0) if med > 0 else 0.0
+
+    share1, peak = _band_share(d, revolutions, rates, half_width=0.6 / revolutions)
+    evidence: dict[str, dict[str, float]] = {k: {"one_revolution_share": v} for k, v in share1.items()}
+    detection = strength(d)
+    long_share = None
+    if long_distance is not None and long_revolutions:
+        dl = np.asarray(long_distance, dtype=float)
+        k = float(long_revolutions)
+        long_share, peak_long = _band_share(dl, k, rates, half_width=0.4 / k)
+        for name, v in long_share.items():
+            evidence[name]["long_record_share"] = v
+        detection = max(detection, strength(dl))
+        if strength(dl) > strength(d):
+            peak = peak_long
     evidence["none"] = {"detection": detection}
+    if planet_contrast is not None:
+        evidence["planet"]["planet_separation_contrast"] = float(planet_contrast)
     if detection < detection_threshold:
         return Localization(
             "none",
@@ -144,43 +162,28 @@ def localize(
             peak,
             detection,
         )
-    ranked = sorted(share, key=share.get, reverse=True)
-    decided = "the rate of the distance peaks within one revolution"
-    # planet and ring share the ~3 per revolution rate: resolve with the long record and planet separation
-    pr = {"planet", "ring"}
-    if set(ranked[:2]) == pr or ranked[0] in pr:
-        votes = {"planet": 0.0, "ring": 0.0}
-        reasons = []
-        if long_distance is not None and long_revolutions:
-            ls, _ = _band_share(
-                np.asarray(long_distance, dtype=float),
-                float(long_revolutions),
-                {"planet": (n_teeth_ring / n_teeth_planet,), "ring": (float(n_planets),)},
-                half_width=0.4 / float(long_revolutions),
-            )
-            for k in ("planet", "ring"):
-                evidence[k]["long_record_share"] = ls[k]
-            votes["planet" if ls["planet"] > ls["ring"] else "ring"] += abs(ls["planet"] - ls["ring"]) + 1e-12
-            reasons.append(
-                f"the {long_revolutions:g}-revolution distance ({ls['planet']:.2f} planet against {ls['ring']:.2f} ring)"
-            )
-        if planet_contrast is not None:
-            evidence["planet"]["planet_separation_contrast"] = float(planet_contrast)
-            if planet_contrast > 2.0:
-                votes["planet"] += 0.5
-                reasons.append(f"planet separation (one planet {planet_contrast:.1f}x the others)")
-            else:
-                votes["ring"] += 0.25
-                reasons.append(f"planet separation (no planet stands out, {planet_contrast:.1f}x)")
-        if reasons:
-            winner = max(votes, key=votes.get)
-            ranked = [winner] + [k for k in ranked if k != winner]
-            decided = "; ".join(reasons)
+    score = dict(long_share if long_share is not None else share1)
+    reasons = []
+    if long_share is not None:
+        reasons.append(
+            f"the {long_revolutions:g}-revolution distance's periodicity (planet {long_share['planet']:.2f}, "
+            f"ring {long_share['ring']:.2f}, sun {long_share['sun']:.2f})"
+        )
+    else:
+        reasons.append("the rate of the distance peaks within one revolution")
+    if planet_contrast is not None and np.isfinite(planet_contrast):
+        if planet_contrast > 2.0:
+            score["planet"] += 0.25
+            reasons.append(f"planet separation (one planet {planet_contrast:.1f}x the median)")
         else:
-            decided = "the one-revolution rate only: planet and ring are not separable without a long record"
+            reasons.append(f"planet separation (no planet stands out, {planet_contrast:.1f}x)")
+    ranked = sorted(score, key=score.get, reverse=True)
     top = ranked[0]
-    tot = sum(share.values()) or 1.0
-    confidence = float(np.clip(share[top] / tot * min(detection / detection_threshold, 1.0), 0, 1))
-    if top in pr and decided.startswith("the one-revolution rate only"):
+    ambiguous = long_share is None and set(ranked[:2]) == {"planet", "ring"} and planet_contrast is None
+    if ambiguous:
+        reasons = ["the one-revolution rate only: planet and ring are not separable without a long record"]
+    total = sum(score.values()) or 1.0
+    confidence = float(np.clip(score[top] / total * min(detection / detection_threshold, 1.0), 0, 1))
+    if ambiguous:
         confidence *= 0.5
-    return Localization(top, confidence, evidence, decided, peak, detection)
+    return Localization(top, confidence, evidence, "; ".join(reasons), peak, detection)

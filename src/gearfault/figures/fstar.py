@@ -118,3 +118,24 @@ def psd_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
     fig.suptitle(f"FS-TAR model PSD, {_label(ds)} ({ds.attrs['structure']})", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)
+
+
+def distance_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+    """AR(inf) distance over one revolution and over two (thesis Fig 7.3-a, b) with the localisation."""
+    fig, axes = new_figure(2, 1, figsize=(11, 6.5))
+    ax = axes[0]
+    ax.plot(ds["tau"].values * 360, ds["distance"].values, lw=0.8)
+    ax.set(xlabel="carrier angle (deg)", ylabel="d", title="AR(inf) distance over one carrier revolution (Fig 7.3-a)")
+    ax = axes[1]
+    if "distance_two_revolutions" in ds:
+        ax.plot(ds["tau_two"].values, ds["distance_two_revolutions"].values, lw=0.6)
+        ax.set(xlabel="carrier revolutions (long-average models)", ylabel="d", title="over two revolutions (Fig 7.3-b)")
+    else:
+        ax.text(0.5, 0.5, "no long-average models", ha="center", transform=ax.transAxes)
+    fig.suptitle(
+        f"{_label(ds)} against {ds.attrs['reference_condition']}: localised {ds.attrs['component']} "
+        f"(confidence {float(ds.attrs['confidence']):.2f}; true: {ds.attrs['true_fault_location']})",
+        fontsize=10,
+    )
+    save(fig, path, dpi=dpi)
+    return Path(path)

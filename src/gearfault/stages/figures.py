@@ -96,6 +96,7 @@ def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path,
 def run_figure_fstar(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
     """``grid``, ``model`` or ``psd``: the figure of one FS-TAR artefact."""
     from gearfault.figures import fstar as fig
+    from gearfault.stages.diagnosis import SCHEMA_DISTANCE
     from gearfault.stages.fstar import SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD
 
     dpi = int(params.get("dpi", 120))
@@ -103,5 +104,6 @@ def run_figure_fstar(what: str, artefacts: list[str | Path], out: str | Path, pa
         "grid": (SCHEMA_GRID, fig.grid_figure),
         "model": (SCHEMA_MODEL, fig.model_figure),
         "psd": (SCHEMA_PSD, fig.psd_figure),
+        "distance": (SCHEMA_DISTANCE, fig.distance_figure),
     }[what]
     return draw(read_artefact(artefacts[0], schema=schema), out, dpi=dpi)

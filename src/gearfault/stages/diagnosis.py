@@ -1,0 +1,202 @@
+"""Diagnosis stages (thesis section 7.2): the AR(infinity) distance of each condition from the reference
+(healthy) model, and the localisation table over all conditions."""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from gearfault.core.atomic import atomic_path
+from gearfault.core.errors import ConfigError, InputError
+from gearfault.diagnosis import localize
+from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.stages.fstar import SCHEMA_MODEL
+from gearfault.stages.measured import SCHEMA_SIDEBANDS, SCHEMA_TSA
+from gearfault.tsmodels import ar_distance
+
+log = logging.getLogger(__name__)
+SCHEMA_DISTANCE = "gearfault.diagnosis.distance/1"
+SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/1"
+
+
+def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_path: Any) -> None:
+    """Same sampling rate, same gear set, same angular origin and grid: else the distance means nothing."""
+    for key, what, rtol in (
+        # angle-domain averages: the grid must match exactly; the time-equivalent rate follows the mean speed
+        ("sampling_rate_hz", "sampling rates (more than 1 % apart)", 0.01),
+        ("n_teeth_ring", "gear sets (ring teeth)", 0.0),
+        ("n_teeth_planet", "gear sets (planet teeth)", 0.0),
+        ("planet0_sensor_carrier_angle_rad", "angular origins (carrier angle of the first pulse)", 1e-9),
+        ("samples_per_rev", "angle grids (samples per revolution)", 0.0),
+    ):
+        a, b = ref.attrs.get(key), other.attrs.get(key)
+        if a is None or b is None:
+            continue
+        if not np.isclose(float(a), float(b), rtol=rtol, atol=1e-12):
+            raise InputError(
+                f"{other_path}: {key} = {b} but the reference {ref_path} has {a}; models on different {what} "
+                "cannot be compared: average both records the same way"
+            )
+
+
+def run_distance(
+    stage_config: Mapping[str, Any],
+    ref_model: str | Path,
+    model: str | Path,
+    tsa: str | Path,
+    sidebands: str | Path,
+    out: str | Path,
+) -> Path:
+    """d(tau) of one condition's FS-TAR models from the reference's, one revolution and the long record,
+    with the localisation it implies (thesis Fig 7.3)."""
+    cfg = validate_config(stage_config, source="stage parameters")
+    m = cfg["measured"]
+    g = gearset_from_config(m["gearset"], cfg["gearsets"][m["gearset"]])
+    ref = read_artefact(ref_model, schema=SCHEMA_MODEL)
+    cur = read_artefact(model, schema=SCHEMA_MODEL)
+    t = read_artefact(tsa, schema=SCHEMA_TSA)
+    sb = read_artefact(sidebands, schema=SCHEMA_SIDEBANDS)
+    _check_comparable(ref, cur, ref_model, model)
+    d1 = ar_distance((ref["a"].values, None), (cur["a"].values, None))
+    revs_long = int(cur.attrs["long_average_revs"]) if "a_long" in cur else 0
+    d_long = None
+    if "a_long" in cur and "a_long" in ref:
+        d_long = ar_distance((ref["a_long"].values, None), (cur["a_long"].values, None))
+    res = t["planet_residual"].values
+    energy = np.sum(res**2, axis=1)
+    contrast = float(np.max(energy) / np.median(energy)) if np.median(energy) > 0 else float("nan")
+    loc = localize(
+        d1.distance,
+        n_teeth_sun=g.n_teeth_sun,
+        n_teeth_planet=g.n_teeth_planet,
+        n_teeth_ring=g.n_teeth_ring,
+        n_planets=g.n_planets,
+        long_distance=None if d_long is None else d_long.distance,
+        long_revolutions=revs_long or None,
+        planet_contrast=contrast,
+    )
+    cond = str(cur.attrs["condition"])
+    conds = [str(c) for c in sb["condition"].values]
+    sideband_change = float(sb["median_change"].values[conds.index(cond)]) if cond in conds else float("nan")
+    data: dict[str, Any] = {
+        "distance": ("tau", d1.distance, {"units": "1", "long_name": "AR(inf) distance over one carrier revolution"}),
+    }
+    coords: dict[str, Any] = {"tau": ("tau", d1.tau, {"units": "1", "long_name": "normalised time in the revolution"})}
+    if d_long is not None:
+        n2 = int(round(d_long.tau.size * 2 / revs_long))
+        data["distance_long"] = (
+            "tau_long",
+            d_long.distance,
+            {"units": "1", "long_name": f"over {revs_long} revolutions"},
+        )
+        data["distance_two_revolutions"] = (
+            "tau_two",
+            d_long.distance[:n2],
+            {"units": "1", "long_name": "the first two revolutions of the long-record distance (Fig 7.3-b)"},
+        )
+        coords["tau_long"] = ("tau_long", d_long.tau * revs_long, {"units": "1", "long_name": "carrier revolutions"})
+        coords["tau_two"] = ("tau_two", d_long.tau[:n2] * revs_long, {"units": "1", "long_name": "carrier revolutions"})
+    attrs = {
+        "condition": cond,
+        "reference_condition": str(ref.attrs["condition"]),
+        "synthetic": int(cur.attrs["synthetic"]),
+        "component": loc.component,
+        "confidence": loc.confidence,
+        "decided_by": loc.decided_by,
+        "detection": loc.detection,
+        "peak_rate_per_rev": loc.peak_rate_per_rev,
+        "evidence_json": json.dumps(loc.evidence, sort_keys=True),
+        "planet_separation_contrast": contrast,
+        "sideband_median_change_db": sideband_change,
+        "distance_mean": float(np.nanmean(d1.distance)),
+        "distance_peak": float(np.nanmax(d1.distance)),
+        "true_fault_location": _true_location(cond, int(cur.attrs["synthetic"])),
+    }
+    return write_artefact(
+        xr.Dataset(data, coords=coords),
+        out,
+        schema=SCHEMA_DISTANCE,
+        config=stage_config,
+        title=f"AR(inf) distance, {cond} against {ref.attrs['condition']}",
+        extra_attrs=attrs,
+    )
+
+
+def _true_location(condition: str, synthetic: int) -> str:
+    """The rig's fault location for a synthetic condition; "unknown" for recordings."""
+    from gearfault.rig import CONDITIONS
+
+    if synthetic and condition in CONDITIONS:
+        return CONDITIONS[condition][0]
+    return "unknown"
+
+
+def run_localization(
+    stage_config: Mapping[str, Any], distances: list[str | Path], out: str | Path, markdown: str | Path
+) -> Path:
+    """The localisation of every condition in one table."""
+    validate_config(stage_config, source="stage parameters")
+    if not distances:
+        raise ConfigError("config key 'measured.conditions': no condition besides the reference to localise")
+    rows = [read_artefact(p, schema=SCHEMA_DISTANCE) for p in distances]
+    conds = [str(r.attrs["condition"]) for r in rows]
+    ds = xr.Dataset(
+        {
+            "component": ("condition", np.array([r.attrs["component"] for r in rows], dtype=str), {"units": "1"}),
+            "confidence": ("condition", np.array([float(r.attrs["confidence"]) for r in rows]), {"units": "1"}),
+            "detection": ("condition", np.array([float(r.attrs["detection"]) for r in rows]), {"units": "1"}),
+            "distance_peak": ("condition", np.array([float(r.attrs["distance_peak"]) for r in rows]), {"units": "1"}),
+            "distance_mean": ("condition", np.array([float(r.attrs["distance_mean"]) for r in rows]), {"units": "1"}),
+            "planet_separation_contrast": (
+                "condition",
+                np.array([float(r.attrs["planet_separation_contrast"]) for r in rows]),
+                {"units": "1"},
+            ),
+            "sideband_median_change": (
+                "condition",
+                np.array([float(r.attrs["sideband_median_change_db"]) for r in rows]),
+                {"units": "dB"},
+            ),
+            "decided_by": ("condition", np.array([r.attrs["decided_by"] for r in rows], dtype=str), {"units": "1"}),
+            "true_location": (
+                "condition",
+                np.array([r.attrs["true_fault_location"] for r in rows], dtype=str),
+                {"units": "1"},
+            ),
+        },
+        coords={"condition": ("condition", np.array(conds, dtype=str), {"units": "1"})},
+    )
+    synthetic = int(all(int(r.attrs["synthetic"]) for r in rows))
+    path = write_artefact(
+        ds,
+        out,
+        schema=SCHEMA_LOCALIZATION,
+        config=stage_config,
+        title="Fault localisation over the conditions",
+        extra_attrs={"synthetic": synthetic, "reference_condition": str(rows[0].attrs["reference_condition"])},
+    )
+    lines = [
+        f"# Fault localisation against `{rows[0].attrs['reference_condition']}`",
+        "",
+        f"Data: {'the synthetic rig (not measurements)' if synthetic else 'recordings'}.",
+        "",
+        "| condition | true location | localised | confidence | AR(inf) peak / mean | planet contrast | sideband change (dB) | decided by |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for i, c in enumerate(conds):
+        lines.append(
+            f"| {c} | {ds['true_location'].values[i]} | {ds['component'].values[i]} | {ds['confidence'].values[i]:.2f} | "
+            f"{ds['distance_peak'].values[i]:.3g} / {ds['distance_mean'].values[i]:.3g} | "
+            f"{ds['planet_separation_contrast'].values[i]:.2f} | {ds['sideband_median_change'].values[i]:+.1f} | "
+            f"{ds['decided_by'].values[i]} |"
+        )
+    with atomic_path(Path(markdown)) as tmp:
+        Path(tmp).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
