@@ -96,9 +96,8 @@ def test_lint_only_flags_missing_conda_envs(tmp_path):
 def test_dry_run_plans_every_stage(tmp_path):
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
-    assert planned_rules(r) == VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | {
-        "all"
-    }
+    every = VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES
+    assert planned_rules(r) == every | {"all"}
 
 
 def test_run_writes_checked_artefacts(workdir):

@@ -54,7 +54,7 @@ def fstar_params(*keys):
 
 from gearfault.stages import diagnosis as _diagnosis_stage, fstar as _fstar_stage, measured as _measured_stage  # noqa: E402
 
-# Each rule also takes its artefact's schema version as a parameter: bumping the version when an artefact's
+# Each rule also takes its artefact's schema version as a parameter, so that bumping the version when an artefact's
 # content changes makes Snakemake rerun that rule (the params rerun trigger), not only new checkouts.
 SCHEMA = {
     "rig": _measured_stage.SCHEMA_RIG,
@@ -68,6 +68,15 @@ SCHEMA = {
     "distance": _diagnosis_stage.SCHEMA_DISTANCE,
     "localization": _diagnosis_stage.SCHEMA_LOCALIZATION,
 }
+
+
+def reference_condition():
+    ref = CFG["measured"]["reference_condition"]
+    return ref if ref is not None else CFG["measured"]["conditions"][0]
+
+
+def faulty_conditions():
+    return [c for c in CFG["measured"]["conditions"] if c != reference_condition()]
 
 
 def figure_params():

@@ -1,15 +1,6 @@
 # Fault detection and localisation (thesis section 7.2): AR(inf) distance of each condition from the reference.
 
 
-def reference_condition():
-    ref = CFG["measured"]["reference_condition"]
-    return ref if ref is not None else CFG["measured"]["conditions"][0]
-
-
-def faulty_conditions():
-    return [c for c in CFG["measured"]["conditions"] if c != reference_condition()]
-
-
 rule diagnosis_distance:
     input:
         ref=lambda w: f"results/fstar/{reference_condition()}_model.nc",
