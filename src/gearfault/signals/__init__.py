@@ -16,6 +16,8 @@ planet_separation
     McFadden's windowed averages per planet and for the sun.
 sideband_lines, line_amplitudes
     The sideband family k f_m + l f_c + p f_s and the amplitude at each line.
+gear_indicators
+    RMS, kurtosis, crest factor, FM0, FM4, M6A, M8A, NA4 and ER of a synchronous average.
 pulse_times_from_tacho
     Tacho waveform to pulse times.
 bandpass
@@ -27,6 +29,7 @@ cwt_scalogram
 from gearfault.signals.angle import pulse_times_from_tacho
 from gearfault.signals.cwt import Scalogram, cwt_scalogram
 from gearfault.signals.filtering import bandpass
+from gearfault.signals.indicators import GearIndicators, gear_indicators
 from gearfault.signals.planet_separation import PlanetSeparatedAverages, planet_separation
 from gearfault.signals.spectra import (
     SidebandLines,
@@ -45,6 +48,7 @@ from gearfault.signals.synchronous_average import (
 )
 
 __all__ = [
+    "GearIndicators",
     "OrderTracked",
     "PlanetSeparatedAverages",
     "Scalogram",
@@ -54,6 +58,7 @@ __all__ = [
     "amplitude_spectrum",
     "bandpass",
     "cwt_scalogram",
+    "gear_indicators",
     "harmonic_amplitudes",
     "line_amplitudes",
     "order_track",
