@@ -38,7 +38,7 @@ def signal():
 
 def test_order_grid_full(benchmark, signal):
     g = benchmark.pedantic(
-        select_fstar_order, args=(signal,), kwargs=dict(na_range=range(2, 41), pa_range=range(1, 16)), rounds=3
+        select_fstar_order, args=(signal,), kwargs=dict(na_range=range(2, 41), pa_range=range(1, 16)), rounds=5
     )
     assert g.bic.shape == (39, 15) and set(g.solver) <= {"cholesky", "qr"}
     benchmark.extra_info.update(best=(g.best_na, g.best_pa), goal_s=0.5)

@@ -205,7 +205,6 @@ def _factor(
     method: str,
 ) -> tuple[FloatArray, Callable[[int], FloatArray], str]:
     """RSS for every na at one pa, and a function giving model jn's residual series."""
-    sub = phi[:, cols]
     if method == "gram":
         assert gram is not None and b is not None
         g = gram[np.ix_(cols, cols)]
@@ -220,35 +219,42 @@ def _factor(
         except np.linalg.LinAlgError:
             return _factor(phi, y, cols, nas, pa, None, None, "qr")
         z = scipy.linalg.solve_triangular(chol, d * b[cols], lower=True, check_finite=False)
-        # a posteriori check: the explicit RSS of the largest model against the normal-equations value
-        # yy - |z|^2; they part when the squared condition number has eaten the digits the RSS needs
-        # (a small RSS/SSS amplifies the error in z by SSS/RSS)
-        th = d * scipy.linalg.solve_triangular(chol.T, z, lower=False, check_finite=False)
-        rss_x = float(np.sum((y - sub @ th) ** 2))
-        if abs(rss_x - (float(y @ y) - float(z @ z))) > _RSS_AGREEMENT * rss_x:
-            return _factor(phi, y, cols, nas, pa, None, None, "qr")
 
         def theta_of(k: int) -> FloatArray:
             return d[:k] * scipy.linalg.solve_triangular(chol[:k, :k].T, z[:k], lower=False, check_finite=False)
 
+        def resid(k: int) -> FloatArray:
+            full = np.zeros(phi.shape[1])  # scatter into the full regressor: a matrix-vector product, no copy
+            full[cols[:k]] = theta_of(k)
+            return y - phi @ full
+
+        rss_top = float(np.sum(resid(cols.size) ** 2))
+        # a posteriori check: the explicit RSS of the largest model against the normal-equations value
+        # yy - |z|^2; they part when the squared condition number has eaten the digits the RSS needs
+        # (a small RSS/SSS amplifies the error in z by SSS/RSS)
+        if abs(rss_top - (float(y @ y) - float(z @ z))) > _RSS_AGREEMENT * rss_top:
+            return _factor(phi, y, cols, nas, pa, None, None, "qr")
         solver = "cholesky"
     else:
+        sub = phi[:, cols]
         scale = np.sqrt(np.einsum("ij,ij->j", sub, sub))
         q, r = scipy.linalg.qr(sub / scale, mode="economic", check_finite=False)
         z = q.T @ y
+        del q
 
         def theta_of(k: int) -> FloatArray:
             return scipy.linalg.solve_triangular(r[:k, :k], z[:k], check_finite=False) / scale[:k]
 
+        def resid(k: int) -> FloatArray:
+            return y - sub[:, :k] @ theta_of(k)
+
+        rss_top = float(np.sum(resid(cols.size) ** 2))
         solver = "qr"
-    k_top = cols.size
-    rss_top = float(np.sum((y - sub @ theta_of(k_top)) ** 2))
     tail = np.concatenate([np.cumsum((z**2)[::-1])[::-1], [0.0]])  # tail[k] = sum_{j >= k} z_j^2
     rss = np.array([rss_top + tail[int(na) * pa] for na in nas])
 
     def resid_of(jn: int) -> FloatArray:
-        k = int(nas[jn]) * pa
-        return y - sub[:, :k] @ theta_of(k)
+        return resid(int(nas[jn]) * pa)
 
     return rss, resid_of, solver
 
