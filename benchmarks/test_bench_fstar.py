@@ -74,7 +74,7 @@ def test_order_grid_subgrid_naive(benchmark, signal):
 def test_psd_map(benchmark, signal):
     m = fit_fstar(signal, na=32, pa=3)
     _f, s = benchmark.pedantic(
-        model_psd, args=(m.a, m.sigma2), kwargs=dict(fs_hz=51200.0, n_frequencies=2048), rounds=5
+        model_psd, args=(m.a, m.sigma2), kwargs=dict(fs_hz=51200.0, n_frequencies=2048), rounds=10
     )
     assert s.shape == (N, 2048) and np.all(s > 0)
     benchmark.extra_info.update(goal_s=0.2)

@@ -12,7 +12,7 @@ from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_positive
 
-_BLOCK = 2048  # time samples per block of the PSD evaluation
+_BLOCK = 512  # time samples per block of the PSD evaluation
 
 
 def _coefficients(a: FloatArray) -> FloatArray:
