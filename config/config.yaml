@@ -190,6 +190,7 @@ measured:                      # chapters 4-7 data: the built-in synthetic rig (
   bandpass_low_hz: 10.0        # thesis section 4.2.1
   bandpass_high_hz: 10000.0
   samples_per_rev: 8192
+  max_speed_jump: 0.2          # relative change between pulse intervals above which the tacho is refused
   interpolation: cubic
   long_average_revs: null      # null: the planet-fault hunting period (24 for 23/24/73)
   sideband_harmonics: 3

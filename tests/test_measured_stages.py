@@ -75,3 +75,31 @@ def test_sideband_comparison_against_the_reference(tmp_path, gearsets):
     bad = {**cfg, "measured": {**cfg["measured"], "reference_condition": "baseline"}}
     with pytest.raises(ConfigError, match="'measured.reference_condition' = 'baseline': must be one of"):
         run_sidebands(bad, spectra, tmp_path / "x.nc", tmp_path / "x.md")
+
+
+@pytest.mark.badinput
+def test_a_missed_tacho_pulse_names_the_recording_and_the_limit(tmp_path, gearsets):
+    from gearfault.core.errors import InputError
+
+    rec = simulate_recording(condition="healthy", duration_s=1.2, rng=np.random.default_rng(2))
+    tacho = rec.tacho.copy()
+    i = int(rec.pulse_times_s[10] * rec.fs_hz)
+    tacho[i - 50 : i + 3000] = 0.0  # one pulse lost
+    import dataclasses
+
+    path = write_recording(dataclasses.replace(rec, tacho=tacho), tmp_path / "run9.h5")
+    cfg = {
+        "gearsets": gearsets,
+        "measured": {
+            "source": "recordings",
+            "conditions": ["run9"],
+            "long_average_revs": 2,
+            "samples_per_rev": 2048,
+            "recordings": {"run9": {"path": str(path), "channel": "ring_top", "tacho_channel": "tacho"}},
+        },
+    }
+    r = run_recording(cfg, "run9", tmp_path / "rig.nc")
+    with pytest.raises(
+        InputError, match=r"rig\.nc: the speed changes by .* missed or extra pulse\? Raise max_speed_jump"
+    ):
+        run_tsa(cfg, r, tmp_path / "tsa.nc")

@@ -538,6 +538,7 @@ properties:
       bandpass_low_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10.0, description: Band-pass lower edge (thesis 10 Hz).}
       bandpass_high_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10000.0, description: Band-pass upper edge (thesis 10 kHz).}
       samples_per_rev: {type: integer, unit: "1", minimum: 64, default: 8192, description: TSA angle-grid points per carrier revolution.}
+      max_speed_jump: {type: number, unit: "1", exclusiveMinimum: 0, default: 0.2, description: "Largest relative change between successive tacho pulse intervals; a larger jump is an error (a missed or extra pulse?)."}
       interpolation: {type: string, unit: "-", enum: [cubic, linear, bandlimited], default: cubic, description: "TSA interpolation between samples: cubic spline (under 1 % error to fs/5), linear, or bandlimited (4x windowed-sinc oversampling, then cubic: under 0.01 % to 0.4 fs)."}
       long_average_revs:
         type: [integer, "null"]

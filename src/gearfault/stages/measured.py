@@ -136,7 +136,11 @@ def _filtered(m: Mapping[str, Any], g: Any, ds: xr.Dataset, name: str) -> tuple[
     )
     zs, zr = g.n_teeth_sun, g.n_teeth_ring
     kw: dict[str, Any] = dict(
-        fs_hz=fs, samples_per_rev=m["samples_per_rev"], interpolation=m["interpolation"], name=name
+        fs_hz=fs,
+        samples_per_rev=m["samples_per_rev"],
+        interpolation=m["interpolation"],
+        max_speed_jump=m["max_speed_jump"],
+        name=name,
     )
     if "pulse_time" in ds:
         kw.update(
