@@ -33,14 +33,9 @@ def test_user_guide_example_runs(repo, index, tmp_path, monkeypatch):
 
 
 def test_readme_example_runs_and_prints_what_it_says(repo):
-    import numpy as np
-
     code = re.findall(r"```python\n(.*?)```", (repo / "README.md").read_text(), re.S)[0]
     ns: dict = {}
     exec(compile(code, "README.md", "exec"), ns)
     k = ns["k"]
     assert (round(k.mesh_frequency_hz, 1), round(k.planet_fault_one_side_hz, 2)) == (438.0, 18.25)
-    assert (
-        ns["mesh_phasing"](ns["thesis_simulation_gearset"]()).gamma_rs == np.float64(0.3264)
-        or round(float(ns["mesh_phasing"](ns["thesis_simulation_gearset"]()).gamma_rs), 4) == 0.3264
-    )
+    assert round(float(ns["mesh_phasing"](ns["thesis_simulation_gearset"]()).gamma_rs), 4) == 0.3264
