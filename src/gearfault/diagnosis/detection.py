@@ -1,0 +1,114 @@
+"""Detection-quality measures: ROC and AUC with bootstrap intervals, detection rate at a false-alarm
+probability set on a healthy population, monotonicity against severity, and the confusion matrix.
+
+Scores are "larger means more faulty". The AUC is the Mann-Whitney probability P(faulty > healthy) + 1/2
+P(tie); its interval is the percentile bootstrap over both samples with an explicit Generator. The
+threshold for a false-alarm probability p is the healthy population's (1 - p) empirical quantile
+("higher" rule: an observed healthy value), so with n healthy records a p below 1/n cannot be set and
+is refused with the number of records it needs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.stats
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_int
+
+
+def _scores(x: FloatArray, name: str) -> FloatArray:
+    a = np.asarray(x, dtype=float).ravel()
+    if a.size < 2 or not np.all(np.isfinite(a)):
+        raise InputError(
+            f"{name}: need at least 2 finite scores, got {a.size} ({int(np.sum(~np.isfinite(a)))} non-finite)"
+        )
+    return a
+
+
+def auc(healthy: FloatArray, faulty: FloatArray) -> float:
+    """Area under the ROC curve, P(faulty > healthy) + P(tie)/2."""
+    h, f = _scores(healthy, "healthy"), _scores(faulty, "faulty")
+    u = scipy.stats.mannwhitneyu(f, h, alternative="two-sided").statistic
+    return float(u / (h.size * f.size))
+
+
+@dataclass(frozen=True)
+class AUCInterval:
+    auc: float
+    low: float
+    high: float
+    n_boot: int
+
+
+def auc_interval(
+    healthy: FloatArray, faulty: FloatArray, *, rng: np.random.Generator, n_boot: int = 1000, level: float = 0.95
+) -> AUCInterval:
+    """AUC with a percentile-bootstrap interval (both samples resampled with replacement)."""
+    if not isinstance(rng, np.random.Generator):
+        raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator")
+    h, f = _scores(healthy, "healthy"), _scores(faulty, "faulty")
+    b = require_int(n_boot, "n_boot", minimum=10)
+    # vectorised: the AUC of each resample from its ranks
+    hi = rng.integers(0, h.size, size=(b, h.size))
+    fi = rng.integers(0, f.size, size=(b, f.size))
+    hs, fs = h[hi], f[fi]
+    both = np.concatenate([fs, hs], axis=1)
+    ranks = scipy.stats.rankdata(both, axis=1)
+    u = ranks[:, : f.size].sum(axis=1) - f.size * (f.size + 1) / 2
+    boot = u / (h.size * f.size)
+    alpha = (1 - level) / 2
+    return AUCInterval(auc(h, f), float(np.quantile(boot, alpha)), float(np.quantile(boot, 1 - alpha)), b)
+
+
+def roc_curve(healthy: FloatArray, faulty: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """(false-alarm rate, detection rate, threshold) at every distinct score, from strict to lenient."""
+    h, f = _scores(healthy, "healthy"), _scores(faulty, "faulty")
+    thr = np.unique(np.concatenate([h, f]))[::-1]
+    pfa = np.array([np.mean(h >= t) for t in thr])
+    pd = np.array([np.mean(f >= t) for t in thr])
+    return np.r_[0.0, pfa], np.r_[0.0, pd], np.r_[np.inf, thr]
+
+
+def threshold_at_pfa(healthy: FloatArray, pfa: float) -> float:
+    """The healthy population's (1 - pfa) quantile (an observed value)."""
+    h = _scores(healthy, "healthy")
+    if not 0 < pfa < 1:
+        raise InputError(f"pfa = {pfa}: must be in (0, 1)")
+    if pfa < 1.0 / h.size:
+        raise InputError(
+            f"pfa = {pfa:g} needs at least {int(np.ceil(1 / pfa))} healthy records; the population has {h.size}"
+        )
+    return float(np.quantile(h, 1 - pfa, method="higher"))
+
+
+def detection_rate(healthy: FloatArray, faulty: FloatArray, *, pfa: float = 0.01) -> tuple[float, float]:
+    """(detection rate, threshold) with the threshold set at ``pfa`` on the healthy population."""
+    t = threshold_at_pfa(healthy, pfa)
+    return float(np.mean(_scores(faulty, "faulty") > t)), t
+
+
+def monotonicity(severity: FloatArray, score: FloatArray) -> float:
+    """Spearman rank correlation of a statistic with severity (1: strictly increasing)."""
+    s, v = np.asarray(severity, dtype=float), np.asarray(score, dtype=float)
+    if s.shape != v.shape or s.size < 3:
+        raise InputError(f"severity and score need the same shape with 3+ values, got {s.shape} and {v.shape}")
+    return float(scipy.stats.spearmanr(s, v).statistic)
+
+
+def confusion_matrix(truth: Sequence[str], predicted: Sequence[str], labels: Sequence[str]) -> np.ndarray:
+    """Counts, rows = true label, columns = predicted label, in the order of ``labels``."""
+    if len(truth) != len(predicted):
+        raise InputError(f"{len(truth)} true labels but {len(predicted)} predictions")
+    idx = {lab: i for i, lab in enumerate(labels)}
+    bad = sorted({x for x in (*truth, *predicted) if x not in idx})
+    if bad:
+        raise InputError(f"labels {bad} are not among {list(labels)}")
+    m = np.zeros((len(labels), len(labels)), dtype=int)
+    for t, p in zip(truth, predicted, strict=True):
+        m[idx[t], idx[p]] += 1
+    return m

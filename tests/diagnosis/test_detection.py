@@ -1,0 +1,63 @@
+"""crosscheck + analytic + badinput: AUC, bootstrap interval, threshold at a PFA, monotonicity, confusion."""
+
+import numpy as np
+import pytest
+from scipy.stats import norm
+
+from gearfault.core.errors import InputError
+from gearfault.diagnosis.detection import (
+    auc,
+    auc_interval,
+    confusion_matrix,
+    detection_rate,
+    monotonicity,
+    roc_curve,
+    threshold_at_pfa,
+)
+
+
+@pytest.mark.analytic
+def test_auc_of_two_gaussians_is_phi_of_d_over_sqrt2():
+    rng = np.random.default_rng(0)
+    d = 1.0
+    h, f = rng.standard_normal(4000), d + rng.standard_normal(4000)
+    assert auc(h, f) == pytest.approx(norm.cdf(d / np.sqrt(2)), abs=0.01)  # 0.760
+    assert auc(h, h) == pytest.approx(0.5)
+    assert auc([0, 1], [2, 3]) == 1.0 and auc([2, 3], [0, 1]) == 0.0
+
+
+@pytest.mark.crosscheck
+def test_auc_equals_the_area_under_the_roc_curve():
+    rng = np.random.default_rng(1)
+    h, f = rng.standard_normal(300), 0.7 + rng.standard_normal(200)
+    pfa, pd, _thr = roc_curve(h, f)
+    assert np.trapezoid(pd, pfa) == pytest.approx(auc(h, f), abs=1e-12)
+
+
+@pytest.mark.property
+def test_bootstrap_interval_covers_and_is_reproducible():
+    rng = np.random.default_rng(2)
+    h, f = rng.standard_normal(40), 1.0 + rng.standard_normal(40)
+    a = auc_interval(h, f, rng=np.random.default_rng(7), n_boot=2000)
+    b = auc_interval(h, f, rng=np.random.default_rng(7), n_boot=2000)
+    assert a == b
+    assert a.low < a.auc < a.high and 0.05 < a.high - a.low < 0.4
+
+
+@pytest.mark.analytic
+def test_threshold_and_detection_rate():
+    h = np.arange(100.0)  # 0..99
+    assert threshold_at_pfa(h, 0.01) == 99.0
+    rate, thr = detection_rate(h, [98.5, 99.5, 150.0, 10.0], pfa=0.01)
+    assert thr == 99.0 and rate == 0.5
+    with pytest.raises(InputError, match="pfa = 0.001 needs at least 1000 healthy records; the population has 100"):
+        threshold_at_pfa(h, 0.001)
+
+
+def test_monotonicity_and_confusion():
+    assert monotonicity([0.1, 0.2, 0.5, 1.0], [1, 2, 3, 10]) == pytest.approx(1.0)
+    assert monotonicity([0.1, 0.2, 0.5, 1.0], [4, 3, 2, 1]) == pytest.approx(-1.0)
+    m = confusion_matrix(["planet", "sun", "planet"], ["planet", "ring", "none"], ["planet", "sun", "ring", "none"])
+    assert m.tolist() == [[1, 0, 0, 1], [0, 0, 1, 0], [0, 0, 0, 0], [0, 0, 0, 0]]
+    with pytest.raises(InputError, match="labels \\['gear'\\] are not among"):
+        confusion_matrix(["gear"], ["planet"], ["planet"])
