@@ -35,3 +35,10 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
         with contextlib.suppress(FileNotFoundError):
             tmp.unlink()
         raise
+
+
+def write_text_atomic(target: str | os.PathLike[str], lines: list[str]) -> Path:
+    """Write ``lines`` (joined by newlines, with a final newline) to ``target`` as UTF-8, atomically."""
+    with atomic_path(target) as tmp:
+        tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return Path(target)

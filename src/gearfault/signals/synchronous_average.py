@@ -206,6 +206,26 @@ def speed_reference(
     return at_nominal, t_end * f
 
 
+def _prepared(
+    x: FloatArray,
+    fs_hz: float,
+    samples_per_rev: int,
+    interpolation: str,
+    pulse_times_s: FloatArray | None,
+    pulses_per_rev: float,
+    nominal_speed_hz: float | None,
+    max_speed_jump: float,
+    name: str,
+) -> tuple[FloatArray, float, int, Any, float]:
+    """The checked inputs of an angle-domain resampling: (signal, fs, samples per rev, t(r), revolutions)."""
+    a = np.asarray(x, dtype=float)
+    fs = require_positive(fs_hz, "fs_hz")
+    spr = require_int(samples_per_rev, "samples_per_rev", minimum=8)
+    require_choice(interpolation, INTERPOLATIONS, "interpolation")
+    t_of_rev, total_revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
+    return a, fs, spr, t_of_rev, total_revs
+
+
 def order_track(
     x: FloatArray,
     *,
@@ -223,11 +243,9 @@ def order_track(
     Takes the same speed reference and interpolation as :func:`synchronous_average`; the result's
     spectrum is in shaft orders and keeps the non-synchronous content that averaging removes.
     """
-    a = np.asarray(x, dtype=float)
-    fs = require_positive(fs_hz, "fs_hz")
-    spr = require_int(samples_per_rev, "samples_per_rev", minimum=8)
-    require_choice(interpolation, INTERPOLATIONS, "interpolation")
-    t_of_rev, total_revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
+    a, fs, spr, t_of_rev, total_revs = _prepared(
+        x, fs_hz, samples_per_rev, interpolation, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name
+    )
     n_revs = int(np.floor(total_revs + 1e-9))
     if n_revs < 1:
         raise InputError(f"{name}: the record covers {total_revs:.2f} revolutions; order tracking needs at least 1")
@@ -275,12 +293,10 @@ def synchronous_average(
     name : str
         Name of the recording in error messages.
     """
-    a = np.asarray(x, dtype=float)
-    fs = require_positive(fs_hz, "fs_hz")
-    spr = require_int(samples_per_rev, "samples_per_rev", minimum=8)
     k = require_int(revs_per_average, "revs_per_average", minimum=1)
-    require_choice(interpolation, INTERPOLATIONS, "interpolation")
-    t_of_rev, total_revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
+    a, fs, spr, t_of_rev, total_revs = _prepared(
+        x, fs_hz, samples_per_rev, interpolation, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name
+    )
     n_avg = int(np.floor(total_revs / k + 1e-9))
     if n_avg < 2:
         raise InputError(

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from gearfault.core.atomic import atomic_path
+from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.diagnosis import localize
 from gearfault.io.artefacts import read_artefact, write_artefact
@@ -197,6 +197,5 @@ def run_localization(
             f"{ds['planet_separation_contrast'].values[i]:.2f} | {ds['sideband_median_change'].values[i]:+.1f} | "
             f"{ds['decided_by'].values[i]} |"
         )
-    with atomic_path(Path(markdown)) as tmp:
-        Path(tmp).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text_atomic(markdown, lines)
     return path

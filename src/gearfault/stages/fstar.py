@@ -29,7 +29,7 @@ from gearfault.stages.measured import SCHEMA_TSA
 from gearfault.tsmodels import (
     Basis,
     fit_fstar,
-    frozen_poles,
+    frozen_unstable,
     harmonic_power,
     model_psd,
     refine_basis,
@@ -291,7 +291,7 @@ def run_psd(stage_config: Mapping[str, Any], model_path: str | Path, out: str | 
     a = md["a"].values[:, ::step]
     s2 = md["sigma2"].values[::step]
     freq, psd = model_psd(a, s2, fs_hz=fs, n_frequencies=f["psd_frequencies"], one_sided=True)
-    stable_t = ~np.any(np.abs(frozen_poles(a)) >= 1.0, axis=1)
+    stable_t = ~frozen_unstable(a)
     psd[~stable_t] = np.nan  # an unstable frozen model has no PSD: never used silently
     fm = g.n_teeth_ring * float(md.attrs["mean_carrier_speed_hz"])
     hp = harmonic_power(freq, psd, mesh_frequency_hz=fm, n_harmonics=f["n_harmonics"])

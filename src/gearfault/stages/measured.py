@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.gears.kinematics import kinematics
@@ -492,8 +493,6 @@ def run_sidebands(
 
 
 def _write_sideband_markdown(res: xr.Dataset, ref: str, synthetic: int, path: str | Path) -> None:
-    from gearfault.core.atomic import atomic_path
-
     conds = [str(c) for c in res["condition"].values]
     units = res["amplitude"].attrs["units"]
     lines = [
@@ -537,5 +536,4 @@ def _write_sideband_markdown(res: xr.Dataset, ref: str, synthetic: int, path: st
                 f"{res['amplitude'].values[conds.index(ref), j]:.3g} | {res['amplitude'].values[i, j]:.3g} | "
                 f"{ch[j]:+.1f} |"
             )
-    with atomic_path(Path(path)) as tmp:
-        Path(tmp).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text_atomic(path, lines)

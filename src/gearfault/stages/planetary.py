@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from gearfault.core.atomic import atomic_path
+from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import InputError
 from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
@@ -276,8 +276,7 @@ def run_planetary_sidebands(
         lines.append("")
     if not rows:
         lines.append("No line rose by the factor above.")
-    with atomic_path(markdown) as tmp:
-        Path(tmp).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text_atomic(markdown, lines)
     return path
 
 

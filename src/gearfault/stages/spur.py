@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from gearfault.core.atomic import atomic_path
+from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import InputError
 from gearfault.gears.mesh_stiffness import ToothCrack, chondros_j, mesh_stiffness_curve
@@ -360,6 +360,5 @@ def run_spur_comparison(
         "load inertias, the mesh damping ratio, the backlash, the gear error or the pit dimensions, and Parey's "
         "figures are not available here as numbers. The values used are in the artefacts' `config_json`.",
     ]
-    with atomic_path(markdown) as tmp:
-        Path(tmp).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text_atomic(markdown, lines)
     return path

@@ -26,7 +26,14 @@ ar_distance, pi_weights
 from gearfault.tsmodels.apd import APDRefinement, APDStep, apd, refine_basis
 from gearfault.tsmodels.basis import Basis
 from gearfault.tsmodels.distance import ARDistance, ar_distance, pi_weights
-from gearfault.tsmodels.frozen import dominant_harmonics, frozen_poles, harmonic_power, modal_parameters, model_psd
+from gearfault.tsmodels.frozen import (
+    dominant_harmonics,
+    frozen_poles,
+    frozen_unstable,
+    harmonic_power,
+    modal_parameters,
+    model_psd,
+)
 from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
 from gearfault.tsmodels.fstarma import FSTARMAResult, fit_fstarma, simulate_tarma
 from gearfault.tsmodels.grid import OrderGrid, select_fstar_order
@@ -45,6 +52,7 @@ __all__ = [
     "fit_fstar",
     "fit_fstarma",
     "frozen_poles",
+    "frozen_unstable",
     "harmonic_power",
     "modal_parameters",
     "model_psd",

@@ -38,6 +38,14 @@ def frozen_poles(a: FloatArray) -> np.ndarray:
     return np.linalg.eigvals(comp)
 
 
+def frozen_unstable(a: FloatArray) -> np.ndarray:
+    """Times at which the frozen polynomial has a root on or outside the unit circle: bool (N,).
+
+    For AR coefficients this is frozen-time instability; for MA coefficients, non-invertibility.
+    """
+    return np.any(np.abs(frozen_poles(a)) >= 1.0, axis=1)
+
+
 def modal_parameters(poles: np.ndarray, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
     """Natural frequency (Hz) and damping ratio of each frozen pole (thesis eq 5.10).
 

@@ -31,7 +31,7 @@ from gearfault.tsmodels._common import (
     solve_ls,
 )
 from gearfault.tsmodels.basis import Basis, as_basis
-from gearfault.tsmodels.frozen import frozen_poles, modal_parameters, model_psd
+from gearfault.tsmodels.frozen import frozen_poles, frozen_unstable, modal_parameters, model_psd
 
 
 @dataclass(frozen=True)
@@ -125,7 +125,7 @@ class FSTARResult:
 
     def stability(self) -> tuple[bool, float]:
         """(frozen-stable at every t, fraction of times with a pole on or outside the unit circle)."""
-        bad = np.any(np.abs(self.poles()) >= 1.0, axis=1)
+        bad = frozen_unstable(self.a)
         return (not bool(np.any(bad))), float(np.mean(bad))
 
     def modal(self, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:

@@ -29,7 +29,7 @@ from gearfault.tsmodels._common import (
     solve_ls,
 )
 from gearfault.tsmodels.basis import Basis
-from gearfault.tsmodels.frozen import frozen_poles, modal_parameters
+from gearfault.tsmodels.frozen import frozen_poles, frozen_unstable, modal_parameters
 from gearfault.tsmodels.fstar import fit_fstar
 
 
@@ -85,7 +85,7 @@ class FSTARMAResult:
 
     def stability(self) -> tuple[bool, float]:
         """(frozen AR part stable at every t, fraction of times with a pole on or outside the unit circle)."""
-        bad = np.any(np.abs(self.poles()) >= 1.0, axis=1)
+        bad = frozen_unstable(self.a)
         return (not bool(np.any(bad))), float(np.mean(bad))
 
     def modal(self, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
@@ -157,7 +157,7 @@ def fit_fstarma(
     vf = fit_variance(e**2, g_s[:, t0:], method=variance, name=name)
     sigma2 = g_s.T @ vf.s * scale**2
     ll = gaussian_loglik(e * scale, sigma2[t0:])
-    bad = np.any(np.abs(frozen_poles(c_tr)) >= 1.0, axis=1)
+    bad = frozen_unstable(c_tr)
     resid = np.full(n, np.nan)
     resid[t0:] = e * scale
     return FSTARMAResult(
