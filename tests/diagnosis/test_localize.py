@@ -63,3 +63,44 @@ def test_flat_distance_is_no_fault():
 def test_too_short_distance():
     with pytest.raises(InputError, match="need 16"):
         localize(np.ones(5), **GEAR)
+
+
+def test_witnesses_decide_where_the_rate_cannot():
+    """Within one revolution planet and ring share a rate; the separated average that stands out decides,
+    and the decision names it (the study's values: planet contrast 12x, sun 53x, synchronous 24x)."""
+    zr_zp = 73 / 24
+    one_rev = _peaks(_train(zr_zp, 1), 1)
+    p = localize(one_rev, planet_contrast=11.7, sun_contrast=1.5, synchronous_contrast=1.7, **GEAR)
+    assert p.component == "planet" and p.decided_by.startswith("planet separation")
+    r = localize(one_rev, planet_contrast=1.1, sun_contrast=11.8, synchronous_contrast=23.7, **GEAR)
+    assert r.component == "ring" and r.decided_by.startswith("one-revolution TSA")
+    assert "points at" in r.decided_by or "agrees" in r.decided_by
+    s = localize(one_rev, planet_contrast=1.3, sun_contrast=53.0, synchronous_contrast=1.8, **GEAR)
+    assert s.component == "sun" and "points at planet" in s.decided_by
+    # confidence grows with the witness's margin over the runner-up
+    assert s.confidence > r.confidence
+    weak = localize(one_rev, planet_contrast=1.2, sun_contrast=1.3, synchronous_contrast=1.1, **GEAR)
+    assert "no separated average stands out" in weak.decided_by
+
+
+def test_sideband_vote_for_the_sun_without_witnesses():
+    one_rev = _peaks(_train(73 / 24, 1), 1)
+    loc = localize(one_rev, sideband_sun_excess_db=6.0, **GEAR)
+    assert loc.component == "sun" and "sun-order sidebands rose" in loc.decided_by
+    assert loc.evidence["sun"]["sideband_sun_excess_db"] == 6.0
+    assert localize(one_rev, sideband_sun_excess_db=0.5, **GEAR).component != "sun"
+
+
+def test_calibrated_detection_overrides_the_peak_rule():
+    one_rev = _peaks(_train(3 * 73 / 23, 1), 1)
+    assert localize(one_rev, detected=False, **GEAR).component == "none"
+    rng = np.random.default_rng(1)
+    flat = 1.0 + 0.01 * rng.standard_normal(2048)
+    assert localize(flat, detected=True, **GEAR).component != "none"
+
+
+def test_a_long_distance_alone_is_read_at_its_own_length():
+    ring_long = _peaks(_train(3.0, 24), 24, n=1024)
+    planet_long = _peaks(_train(73 / 24, 24), 24, n=1024)
+    assert localize(ring_long, revolutions=24, **GEAR).component == "ring"
+    assert localize(planet_long, revolutions=24, **GEAR).component == "planet"

@@ -14,6 +14,7 @@ from gearfault.tsmodels import (
     frozen_poles,
     modal_parameters,
     model_psd,
+    prediction_errors,
     refine_basis,
     select_fstar_order,
     simulate_tarma,
@@ -298,3 +299,20 @@ def test_rss_agreement_check_catches_what_the_condition_estimate_lets_through(mo
     monkeypatch.setattr(grid, "_RSS_AGREEMENT", np.inf)  # both guards off: the failure this test is about
     unguarded = select_fstar_order(x, **kw)
     assert np.nanmax(np.abs(unguarded.bic - qr.bic)) > 10.0
+
+
+def test_prediction_errors_reproduce_the_fit_and_follow_scipy(tar4):
+    """analytic: on its own record the model's prediction errors are its residuals; with frozen
+    coefficients they are scipy.signal.lfilter(A, 1, x); a changed record raises them."""
+    _, x = tar4
+    m = fit_fstar(x, na=4, pa=5, basis="fourier")
+    e = prediction_errors(m.a, x)
+    np.testing.assert_allclose(e[4:], m.residuals[4:], rtol=1e-9, atol=1e-12)
+    a_frozen = np.tile(np.array([[-1.2], [0.6]]), (1, 500))
+    y = np.random.default_rng(5).standard_normal(500)
+    np.testing.assert_allclose(prediction_errors(a_frozen, y)[2:], scipy.signal.lfilter([1, -1.2, 0.6], [1], y)[2:])
+    bumped = x.copy()
+    bumped[4000:4010] += 5 * np.std(x)
+    assert np.nanmean(prediction_errors(m.a, bumped) ** 2) > 1.05 * np.nanmean(e**2)
+    with pytest.raises(InputError, match="same angle grid"):
+        prediction_errors(m.a, x[:-1])

@@ -96,6 +96,12 @@ def _band_share(
     return share, peak
 
 
+#: A separated average "stands out" when its residual energy is this many times the healthy reference's.
+WITNESS_RATIO = 2.0
+#: Sun-order sideband lines risen this many dB more than the carrier-only lines count for the sun.
+SIDEBAND_SUN_EXCESS_DB = 3.0
+
+
 def localize(
     distance: FloatArray,
     *,
@@ -107,28 +113,53 @@ def localize(
     long_distance: FloatArray | None = None,
     long_revolutions: float | None = None,
     planet_contrast: float | None = None,
+    sun_contrast: float | None = None,
+    synchronous_contrast: float | None = None,
+    sideband_sun_excess_db: float | None = None,
     detection_threshold: float = 0.5,
+    detected: bool | None = None,
 ) -> Localization:
     """Which component a distance d(tau) points at.
+
+    The kinematic evidence is the share of d's periodic energy at each candidate's contact rate (one
+    revolution, and the hunting-period record if given). Three witnesses from the separated averages can
+    decide where the rates cannot (planet against ring within one revolution): the fault's component is
+    the one whose own average stands out most against the healthy reference, if any stands out by
+    :data:`WITNESS_RATIO`. The sideband table adds a vote for the sun when the sun-order lines rose more
+    than the carrier-only lines (the thesis's conclusion: combine the spectra with the models).
 
     Parameters
     ----------
     distance : ndarray
         d(tau) over ``revolutions`` carrier revolutions (the thesis: one).
     n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets : int
+    revolutions : float
+        Carrier revolutions ``distance`` spans.
     long_distance, long_revolutions : optional
-        d(tau) over a K-revolution (hunting-period) record; separates planet from ring.
+        d(tau) over a K-revolution (hunting-period) record; separates planet from ring by rate.
     planet_contrast : float, optional
-        Largest planet-separated residual energy over the median of the planets' (> 2: one planet stands
-        out); a second witness for planet against ring.
+        Largest planet-separated residual energy over the median of the planets' (McFadden); 1-2 healthy.
+    sun_contrast : float, optional
+        Sun-separated residual energy over the healthy reference's.
+    synchronous_contrast : float, optional
+        Energy of the one-revolution carrier TSA's difference signal (mesh lines removed) over the healthy
+        reference's: a ring fault is carrier-synchronous and survives it in full, a planet or sun fault
+        mostly averages out.
+    sideband_sun_excess_db : float, optional
+        Median change of the sun-order sideband lines less that of the carrier-only lines (dB).
     detection_threshold : float
-        Peak-to-median ratio less 1 (of the stronger of the two distances) below which the answer is "none".
-        The default 0.5 is not calibrated against a healthy population; a detection threshold at a set
-        false-alarm probability needs the healthy-population study (issue 7).
+        Peak-to-median ratio less 1 of d below which the answer is "none", when ``detected`` is not given.
+        The default 0.5 is not calibrated; pass ``detected`` from a threshold set on a healthy population at a
+        chosen false-alarm probability (:func:`gearfault.diagnosis.threshold_at_pfa`, the detection study).
+    detected : bool, optional
+        The detection decision made elsewhere (calibrated); overrides ``detection_threshold``.
     """
     d = np.asarray(distance, dtype=float)
     if d.ndim != 1 or np.sum(np.isfinite(d)) < 16:
         raise InputError(f"distance has shape {d.shape} with {int(np.sum(np.isfinite(d)))} finite values; need 16+")
+    revs = float(revolutions)
+    if not revs > 0:
+        raise InputError(f"revolutions = {revolutions}: must be positive")
     rates = contact_rates(
         n_teeth_sun=n_teeth_sun, n_teeth_planet=n_teeth_planet, n_teeth_ring=n_teeth_ring, n_planets=n_planets
     )
@@ -137,8 +168,9 @@ def localize(
         med = float(np.nanmedian(x))
         return float(np.nanmax(x) / med - 1.0) if med > 0 else 0.0
 
-    share1, peak = _band_share(d, revolutions, rates, half_width=0.6 / revolutions)
-    evidence: dict[str, dict[str, float]] = {k: {"one_revolution_share": v} for k, v in share1.items()}
+    share1, peak = _band_share(d, revs, rates, half_width=0.6 / revs)
+    key1 = "one_revolution_share" if revs == 1 else f"{revs:g}_revolution_share"
+    evidence: dict[str, dict[str, float]] = {k: {key1: v} for k, v in share1.items()}
     detection = strength(d)
     long_share = None
     if long_distance is not None and long_revolutions:
@@ -151,39 +183,82 @@ def localize(
         if strength(dl) > strength(d):
             peak = peak_long
     evidence["none"] = {"detection": detection}
-    if planet_contrast is not None:
-        evidence["planet"]["planet_separation_contrast"] = float(planet_contrast)
-    if detection < detection_threshold:
-        return Localization(
-            "none",
-            float(np.clip(1 - detection / detection_threshold, 0, 1)),
-            evidence,
-            "no distance peak above the detection threshold",
-            peak,
-            detection,
+    witnesses = {
+        "planet": planet_contrast,
+        "sun": sun_contrast,
+        "ring": synchronous_contrast,
+    }
+    labels = {
+        "planet": "planet separation (largest planet over the median planet)",
+        "sun": "sun separation (sun residual over the healthy one)",
+        "ring": "one-revolution TSA (synchronous difference energy over the healthy one)",
+    }
+    for name, v in witnesses.items():
+        if v is not None:
+            evidence[name][f"{name}_witness_ratio"] = float(v)
+    if sideband_sun_excess_db is not None:
+        evidence["sun"]["sideband_sun_excess_db"] = float(sideband_sun_excess_db)
+    is_detected = detection >= detection_threshold if detected is None else bool(detected)
+    if not is_detected:
+        why = (
+            "no distance peak above the detection threshold"
+            if detected is None
+            else "not detected (calibrated threshold)"
         )
+        conf = float(np.clip(1 - detection / detection_threshold, 0, 1)) if detected is None else 1.0
+        return Localization("none", conf, evidence, why, peak, detection)
     score = dict(long_share if long_share is not None else share1)
-    reasons = []
     if long_share is not None:
-        reasons.append(
+        kinematic = (
             f"the {long_revolutions:g}-revolution distance's periodicity (planet {long_share['planet']:.2f}, "
             f"ring {long_share['ring']:.2f}, sun {long_share['sun']:.2f})"
         )
+    elif revs == 1:
+        kinematic = "the rate of the distance peaks within one revolution"
     else:
-        reasons.append("the rate of the distance peaks within one revolution")
-    if planet_contrast is not None and np.isfinite(planet_contrast):
-        if planet_contrast > 2.0:
-            score["planet"] += 0.25
-            reasons.append(f"planet separation (one planet {planet_contrast:.1f}x the median)")
+        kinematic = (
+            f"the {revs:g}-revolution distance's periodicity (planet {share1['planet']:.2f}, "
+            f"ring {share1['ring']:.2f}, sun {share1['sun']:.2f})"
+        )
+    kin_top = max(score, key=score.get)
+    given = {k: float(v) for k, v in witnesses.items() if v is not None and np.isfinite(v)}
+    reasons = []
+    top = kin_top
+    if given:
+        w_top = max(given, key=given.get)
+        if given[w_top] >= WITNESS_RATIO:
+            top = w_top
+            others = ", ".join(f"{k} {v:.1f}x" for k, v in sorted(given.items(), key=lambda kv: -kv[1]) if k != w_top)
+            reasons.append(f"{labels[w_top]} {given[w_top]:.1f}x" + (f" (then {others})" if others else ""))
+            reasons.append(
+                f"{kinematic} {'agrees' if kin_top == top else f'points at {kin_top}'}"
+            )
         else:
-            reasons.append(f"planet separation (no planet stands out, {planet_contrast:.1f}x)")
+            reasons.append(f"{kinematic}; no separated average stands out ({max(given.values()):.1f}x at most)")
+    else:
+        reasons.append(kinematic)
+    if sideband_sun_excess_db is not None and np.isfinite(sideband_sun_excess_db):
+        if sideband_sun_excess_db >= SIDEBAND_SUN_EXCESS_DB and top != "sun" and not given:
+            top = "sun"
+            reasons.append(f"the sun-order sidebands rose {sideband_sun_excess_db:+.1f} dB more than the carrier lines")
+        else:
+            reasons.append(f"sun-order sidebands {sideband_sun_excess_db:+.1f} dB against the carrier lines")
     ranked = sorted(score, key=score.get, reverse=True)
-    top = ranked[0]
-    ambiguous = long_share is None and set(ranked[:2]) == {"planet", "ring"} and planet_contrast is None
+    ambiguous = (
+        long_share is None and revs == 1 and set(ranked[:2]) == {"planet", "ring"} and not given and top != "sun"
+    )
     if ambiguous:
         reasons = ["the one-revolution rate only: planet and ring are not separable without a long record"]
-    total = sum(score.values()) or 1.0
-    confidence = float(np.clip(score[top] / total * min(detection / detection_threshold, 1.0), 0, 1))
+    strength_factor = min(detection / detection_threshold, 1.0) if detected is None else 1.0
+    if given and given.get(top, 0.0) >= WITNESS_RATIO:
+        rest = sorted((v for k, v in given.items() if k != top), reverse=True)
+        runner = rest[0] if rest else 1.0
+        # how far the winner's witness stands above the runner-up's, on a log scale: 10x apart -> 1
+        margin = float(np.clip(np.log10(given[top] / max(runner, 1.0)), 0.0, 1.0))
+        confidence = float(np.clip((0.5 + 0.5 * margin) * strength_factor, 0, 1))
+    else:
+        total = sum(score.values()) or 1.0
+        confidence = float(np.clip(score[top] / total * strength_factor, 0, 1))
     if ambiguous:
         confidence *= 0.5
     return Localization(top, confidence, evidence, "; ".join(reasons), peak, detection)

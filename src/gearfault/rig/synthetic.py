@@ -65,8 +65,16 @@ class RigParameters:
     resonance_gains: tuple[float, ...] = (1.0, 0.8, 0.5)
     sun_side_gain: float = 0.3
     snr_db: float = 30.0
+    #: Phases of the mesh harmonics (rad); None draws them from the generator (a different gearbox per record).
+    #: Fixed phases model one gearbox recorded again and again, as a monitoring study needs.
+    mesh_phases_rad: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
+        if self.mesh_phases_rad is not None and len(self.mesh_phases_rad) != len(self.mesh_amplitudes_m_s2):
+            raise InputError(
+                f"mesh_phases_rad has {len(self.mesh_phases_rad)} values for {len(self.mesh_amplitudes_m_s2)} "
+                "mesh harmonics: give one phase per harmonic, or None to draw them"
+            )
         for key in ("carrier_speed_hz", "fs_hz", "fluctuation_hz"):
             require_positive(getattr(self, key), key)
         for key in ("speed_fluctuation", "gear_error_modulation", "window_floor", "sun_side_gain"):
@@ -166,7 +174,10 @@ def simulate_recording(
     theta_pc = theta_c * zr / zp  # planet relative to carrier
     psi = np.asarray(g.planet_angles)
     # 2.-3. mesh vibration per planet through the window
-    mesh_phases = rng.uniform(0, 2 * np.pi, size=len(p.mesh_amplitudes_m_s2))
+    if p.mesh_phases_rad is None:
+        mesh_phases = rng.uniform(0, 2 * np.pi, size=len(p.mesh_amplitudes_m_s2))
+    else:
+        mesh_phases = np.asarray(p.mesh_phases_rad, dtype=float)
     am = 1 + p.gear_error_modulation * (np.cos(2 * np.pi * (theta_s - theta_c)) + np.cos(2 * np.pi * theta_pc))
     x_mesh = np.zeros(n)
     windows = []

@@ -9,6 +9,8 @@ Basis
     A family (thesis eq 7.1, periodic Fourier, Legendre, Chebyshev) and a tuple of indices.
 fit_fstar, FSTARResult
     FS-TAR by least squares (QR) with the variance by OLS then IRLS maximum likelihood.
+prediction_errors
+    A fitted model's one-step errors on another record (model-based detection).
 select_fstar_order, OrderGrid
     The BIC order grid over (na, pa): one Gram matrix, one Cholesky per pa.
 refine_basis, APDRefinement
@@ -34,7 +36,7 @@ from gearfault.tsmodels.frozen import (
     modal_parameters,
     model_psd,
 )
-from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
+from gearfault.tsmodels.fstar import FSTARResult, fit_fstar, prediction_errors
 from gearfault.tsmodels.fstarma import FSTARMAResult, fit_fstarma, simulate_tarma
 from gearfault.tsmodels.grid import OrderGrid, select_fstar_order
 
@@ -57,6 +59,7 @@ __all__ = [
     "modal_parameters",
     "model_psd",
     "pi_weights",
+    "prediction_errors",
     "refine_basis",
     "select_fstar_order",
     "simulate_tarma",

@@ -257,3 +257,25 @@ def _result(
         variance_converged=bool(vf.converged),  # type: ignore[attr-defined]
         _signal=x,
     )
+
+
+def prediction_errors(a: FloatArray, x: FloatArray, *, name: str = "signal") -> FloatArray:
+    """One-step prediction errors of ``x`` under the AR trajectories ``a`` (na, N) of a fitted model:
+    e[t] = x[t] + sum_i a_i[t] x[t-i] for t >= na, NaN before.
+
+    Run a healthy model over a new record of the same length and angle grid to get the residual whose
+    variance, over the model's own, is the classical model-based detection statistic.
+    """
+    aa = np.atleast_2d(np.asarray(a, dtype=float))
+    xs = np.asarray(x, dtype=float)
+    na, n = aa.shape
+    if xs.ndim != 1 or xs.size != n:
+        raise InputError(
+            f"{name}: {xs.size} samples for a model of {n} time points; the record must be averaged on the same "
+            "angle grid (samples_per_rev, revolutions) as the model"
+        )
+    e = xs.copy()
+    for i in range(1, na + 1):
+        e[i:] += aa[i - 1, i:] * xs[:-i]
+    e[:na] = np.nan
+    return e
