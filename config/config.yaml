@@ -215,3 +215,23 @@ fstar:                         # chapters 5-7: FS-TAR on each condition's TSA (r
   psd_time_step: 8
   n_harmonics: 25
   long_average: true
+
+detection_study:               # issue 7: FS-TAR against classical indicators on the synthetic rig (results/diagnosis/)
+  enabled: true
+  locations: [planet, sun, ring]
+  severities: [0.1, 0.25, 0.6, 1.2]   # impact / first mesh harmonic: barely visible .. chipped tooth
+  seeds_per_cell: 16
+  n_healthy: 100               # per (SNR, fluctuation) cell: PFA 1e-2 needs 100
+  snr_db: [20.0, 10.0]
+  speed_fluctuation: [0.01, 0.05]
+  duration_s: 8.2              # two 24-revolution hunting periods
+  fs_hz: 25600.0
+  bandpass_high_hz: 7000.0
+  samples_per_rev: 2560
+  long_average_revs: null
+  na: 24                       # AR order of every record's model
+  n_reference: 4               # healthy records averaged into each cell's reference model
+  pfa: 0.01
+  n_bootstrap: 1000
+  seed: 20261215
+  chunk_records: 64

@@ -80,7 +80,7 @@ def test_distance_and_localisation_stages(tsa, repo):
         run_model(cfg, t, run_order_grid(cfg, t, tmp / "grid.nc"), m)
     sp = run_spectra(cfg, tmp / "rig.nc", t, tmp / "spectra.nc")
     sb = run_sidebands(cfg, [sp], tmp / "sb.nc", tmp / "sb.md")
-    d = run_distance(cfg, m, m, t, sb, tmp / "dist.nc")
+    d = run_distance(cfg, m, m, t, sb, t, tmp / "dist.nc")
     ds = read_artefact(d)
     assert np.nanmax(ds["distance"].values) == 0.0  # a model against itself
     assert ds.attrs["component"] == "none" and ds.attrs["true_fault_location"] == "planet"

@@ -26,3 +26,16 @@ fstar:
   extended_basis: 5
   psd_frequencies: 256
   n_harmonics: 10
+detection_study:              # 1 cell, 10 healthy records (PFA 0.1), 3 seeds x 1 severity x 3 locations
+  severities: [0.6]
+  seeds_per_cell: 3
+  n_healthy: 10
+  pfa: 0.1
+  n_bootstrap: 100
+  snr_db: [20.0]
+  speed_fluctuation: [0.01]
+  duration_s: 1.2
+  long_average_revs: 2
+  chunk_records: 8
+  n_reference: 2
+  na: 12

@@ -149,13 +149,33 @@ def _cmd_diagnosis(args: argparse.Namespace) -> None:
 
     params = _params(args)
     if args.what == "distance":
-        if len(args.inputs) != 4:
-            raise InputError("gearfault diagnosis distance: --inputs REFERENCE_MODEL MODEL TSA SIDEBANDS")
+        if len(args.inputs) != 5:
+            raise InputError("gearfault diagnosis distance: --inputs REFERENCE_MODEL MODEL TSA SIDEBANDS REFERENCE_TSA")
         diagnosis.run_distance(params, *args.inputs, args.out)
     else:
         if not args.markdown:
             raise InputError("gearfault diagnosis localization: give --markdown for the table")
         diagnosis.run_localization(params, args.inputs, args.out, args.markdown)
+
+
+def _cmd_study(args: argparse.Namespace) -> None:
+    from gearfault.stages import study
+
+    params = _params(args)
+    if args.what == "job":
+        if not args.job:
+            raise InputError("gearfault study job: give --job c<cell>-<group>-<piece>")
+        study.run_study_job(params, args.job, args.out)
+    else:
+        if not args.inputs or not args.markdown:
+            raise InputError("gearfault study summary: give --inputs (every job artefact) and --markdown")
+        study.run_study_summary(params, args.inputs, args.out, args.markdown)
+
+
+def _cmd_figure_study(args: argparse.Namespace) -> None:
+    from gearfault.stages import figures
+
+    figures.run_figure_study(args.what, args.inputs, args.out, _params(args))
 
 
 def _cmd_figure_measured(args: argparse.Namespace) -> None:
@@ -271,6 +291,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("what", choices=["distance", "localization"])
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--markdown", help="markdown table, for 'localization'")
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "study", "detection study: one job of records, or the summary of all jobs", _cmd_study)
+    p.add_argument("what", choices=["job", "summary"])
+    p.add_argument("--job", help="for 'job': c<cell>-<group>-<piece>, e.g. c0-healthy-0")
+    p.add_argument("--inputs", nargs="*", default=[], help="for 'summary': every job artefact")
+    p.add_argument("--markdown", help="for 'summary': the summary table")
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "figure-study", "detection-study figures (ROC, AUC against severity)", _cmd_figure_study)
+    p.add_argument("what", choices=["roc", "auc"])
+    p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--out", required=True)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")
     p.set_defaults(func=_cmd_config_reference)

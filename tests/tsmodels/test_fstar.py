@@ -316,3 +316,21 @@ def test_prediction_errors_reproduce_the_fit_and_follow_scipy(tar4):
     assert np.nanmean(prediction_errors(m.a, bumped) ** 2) > 1.05 * np.nanmean(e**2)
     with pytest.raises(InputError, match="same angle grid"):
         prediction_errors(m.a, x[:-1])
+
+
+def test_normal_equations_solver_agrees_with_qr_and_falls_back(tar4):
+    """analytic: while well conditioned, Cholesky on the equilibrated Gram matrix gives QR's theta to
+    1e-9; an ill-conditioned regressor (a near-sinusoid, cond > 1e5) takes the QR path (same answer)."""
+    _, x = tar4
+    q = fit_fstar(x, na=4, pa=5, basis="fourier")
+    n = fit_fstar(x, na=4, pa=5, basis="fourier", solver="normal")
+    np.testing.assert_allclose(n.theta, q.theta, rtol=1e-9, atol=1e-12)
+    assert n.condition_number == pytest.approx(q.condition_number, rel=1e-6)
+    t = np.arange(4000)
+    tone = np.sin(0.05 * t) + 1e-6 * np.random.default_rng(0).standard_normal(t.size)
+    qt = fit_fstar(tone, na=6)
+    nt = fit_fstar(tone, na=6, solver="normal")
+    assert qt.condition_number > 1e5
+    np.testing.assert_array_equal(nt.theta, qt.theta)
+    with pytest.raises(InputError, match="solver"):
+        fit_fstar(x, na=2, solver="svd")

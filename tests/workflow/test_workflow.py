@@ -50,6 +50,7 @@ MEASURED_RULES = {
 }
 FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
 DIAGNOSIS_RULES = {"diagnosis_distance", "diagnosis_localization", "figure_distance"}
+STUDY_RULES = {"study_job", "detection_study", "figure_detection_study"}
 VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
 
 
@@ -97,6 +98,7 @@ def test_dry_run_plans_every_stage(tmp_path):
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
     every = VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES
+    every |= STUDY_RULES
     assert planned_rules(r) == every | {"all"}
 
 
@@ -167,6 +169,13 @@ def test_run_writes_checked_artefacts(workdir):
     loc = read_artefact(workdir / "results/diagnosis/localization.nc")
     assert list(loc["condition"].values) == ["severe_pitting"] and int(loc.attrs["synthetic"]) == 1
     assert (workdir / "results/figures/ch7/distance_severe_pitting.png").exists()
+    study = read_artefact(
+        workdir / "results/diagnosis/detection_study.nc", schema="gearfault.diagnosis.detection_study/1"
+    )
+    assert study.sizes["record"] == 10 + 3 * 3 and int(study.attrs["synthetic"]) == 1  # the CI grid
+    assert "## Goals" in (workdir / "results/diagnosis/detection_study.md").read_text()
+    for what in ("roc", "auc"):
+        assert (workdir / f"results/figures/ch7/detection_study_{what}.png").exists()
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -183,13 +192,16 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
         # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
         (
             "gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n",
-            {"kinematics", "mesh_phasing"} | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES,
+            {"kinematics", "mesh_phasing"} | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES | STUDY_RULES,
         ),
         ("planetary:\n  crack_depth_ratio: 0.35\n", PLANETARY_RULES),
         ("measured:\n  snr_db: 15.0\n", MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES),
         ("fstar:\n  psd_frequencies: 200\n", {"fstar_psd", "figure_fstar"}),
         ("fstar:\n  extended_basis: 4\n", {"fstar_model", "fstar_psd", "figure_fstar"} | DIAGNOSIS_RULES),
         ("spur:\n  crack:\n    depth_ratio: 0.4\n", SPUR_RULES),
+        # the record jobs do not read the bootstrap: only the summary and its figures rerun
+        ("detection_study:\n  n_bootstrap: 200\n", {"detection_study", "figure_detection_study"}),
+        ("detection_study:\n  na: 6\n", STUDY_RULES),
     ]
     for text, expected in cases:
         over.write_text(text)

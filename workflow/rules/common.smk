@@ -53,6 +53,7 @@ def fstar_params(*keys):
 
 
 from gearfault.stages import diagnosis as _diagnosis_stage, fstar as _fstar_stage, measured as _measured_stage  # noqa: E402
+from gearfault.stages import study as _study_stage  # noqa: E402
 
 # Each rule also takes its artefact's schema version as a parameter, so that bumping the version when an artefact's
 # content changes makes Snakemake rerun that rule (the params rerun trigger), not only new checkouts.
@@ -67,7 +68,36 @@ SCHEMA = {
     "fstar_psd": _fstar_stage.SCHEMA_PSD,
     "distance": _diagnosis_stage.SCHEMA_DISTANCE,
     "localization": _diagnosis_stage.SCHEMA_LOCALIZATION,
+    "study_job": _study_stage.SCHEMA_STUDY_JOB,
+    "study": _study_stage.SCHEMA_STUDY,
 }
+
+
+SUMMARY_ONLY_STUDY_KEYS = ("n_bootstrap", "moderate_severity", "severe_severity", "detector", "enabled")
+
+
+def study_params(jobs=False):
+    """The detection study depends on its section, the measured gear set and the carrier speed; the record jobs do
+    not depend on the keys only the summary reads (changing the bootstrap reruns the summary, not the records)."""
+    name = CFG["measured"]["gearset"]
+    section = CFG["detection_study"]
+    if jobs:
+        section = {k: v for k, v in section.items() if k not in SUMMARY_ONLY_STUDY_KEYS}
+    part = {
+        "detection_study": section,
+        "measured": {"gearset": name, "carrier_speed_hz": CFG["measured"]["carrier_speed_hz"]},
+        "gearsets": {name: CFG["gearsets"][name]},
+    }
+    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+
+
+def study_job_names():
+    """The study's jobs for this config (c<cell>-<group>-<piece>); a bad study section fails here, by key."""
+    try:
+        design, _g, chunk = _study_stage.design_from_config(json.loads(study_params()))
+    except ConfigError as exc:
+        raise WorkflowError(f"gearfault: {exc}") from None
+    return _study_stage.study_jobs(design, chunk)
 
 
 def reference_condition():
@@ -126,6 +156,9 @@ def all_targets():
         targets += expand("results/diagnosis/{condition}_distance.nc", condition=faulty)
         targets += expand("results/figures/ch7/distance_{condition}.{ext}", condition=faulty, ext=FIG_EXT)
         targets += ["results/diagnosis/localization.nc", "results/diagnosis/localization.md"]
+    if CFG["detection_study"]["enabled"]:
+        targets += ["results/diagnosis/detection_study.nc", "results/diagnosis/detection_study.md"]
+        targets += expand("results/figures/ch7/detection_study_{what}.{ext}", what=("roc", "auc"), ext=FIG_EXT)
     for kind in ("order_grid", "model", "psd"):
         targets += expand(f"results/fstar/{{condition}}_{kind}.nc", condition=conds)
         targets += expand(f"results/figures/ch7/fstar_{kind}_{{condition}}.{{ext}}", condition=conds, ext=FIG_EXT)

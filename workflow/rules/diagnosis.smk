@@ -7,6 +7,7 @@ rule diagnosis_distance:
         model="results/fstar/{condition}_model.nc",
         tsa="results/tsa/{condition}.nc",
         sidebands="results/spectra/sidebands.nc",
+        ref_tsa=lambda w: f"results/tsa/{reference_condition()}.nc",
     output:
         "results/diagnosis/{condition}_distance.nc",
     params:
@@ -16,6 +17,7 @@ rule diagnosis_distance:
         "logs/diagnosis/{condition}_distance.log",
     shell:
         "gearfault -v diagnosis distance --inputs {input.ref:q} {input.model:q} {input.tsa:q} {input.sidebands:q}"
+        " {input.ref_tsa:q}"
         " --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
@@ -32,4 +34,47 @@ rule diagnosis_localization:
         "logs/diagnosis/localization.log",
     shell:
         "gearfault -v diagnosis localization --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
+        " --markdown {output.md:q} > {log:q} 2>&1"
+
+
+# The detection study (issue 7): jobs of at most detection_study.chunk_records records, run side by side, then the
+# summary. BLAS is pinned to the job's threads so that two jobs do not oversubscribe two cores.
+
+
+rule study_job:
+    output:
+        "results/diagnosis/study/{job}.nc",
+    wildcard_constraints:
+        job=r"c\d+-(healthy|planet|sun|ring)-\d+",
+    params:
+        cfg=study_params(jobs=True),
+        schema=SCHEMA["study_job"],
+    log:
+        "logs/diagnosis/study/{job}.log",
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=30,
+    shell:
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
+        " gearfault -v study job --job {wildcards.job} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule detection_study:
+    input:
+        expand("results/diagnosis/study/{job}.nc", job=study_job_names()),
+    output:
+        nc="results/diagnosis/detection_study.nc",
+        md="results/diagnosis/detection_study.md",
+    params:
+        cfg=study_params(),
+        schema=SCHEMA["study"],
+    log:
+        "logs/diagnosis/detection_study.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    shell:
+        "gearfault -v study summary --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"

@@ -214,3 +214,20 @@ rule figure_distance:
         "logs/figures/distance_{condition}_{ext}.log",
     shell:
         "gearfault figure-fstar distance --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+
+
+rule figure_detection_study:
+    input:
+        "results/diagnosis/detection_study.nc",
+    output:
+        "results/figures/ch7/detection_study_{what}.{ext}",
+    wildcard_constraints:
+        what="roc|auc",
+        ext=r"png|svg|pdf",
+    params:
+        cfg=figure_params(),
+    log:
+        "logs/figures/detection_study_{what}_{ext}.log",
+    shell:
+        "gearfault figure-study {wildcards.what} --inputs {input:q} --out {output:q} --params {params.cfg:q}"
+        " > {log:q} 2>&1"

@@ -591,6 +591,60 @@ properties:
         unit: "-"
         default: true
         description: "Also model the long (hunting-period) average, with the order found on the one-revolution grid and a Fourier basis at the carrier, planet-pass and planet-rotation harmonics of the long record."
+  detection_study:
+    type: object
+    unit: "-"
+    description: "Detection study on the synthetic rig (issue 7): FS-TAR statistics against classical indicators over severities x locations x seeds x SNR x speed fluctuation -> results/diagnosis/detection_study.{nc,md}. The gear set is measured.gearset."
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {type: boolean, unit: "-", default: true, description: Run the study in make reproduce.}
+      locations:
+        type: array
+        unit: "-"
+        items: {type: string, enum: [planet, sun, ring]}
+        minItems: 1
+        uniqueItems: true
+        default: [planet, sun, ring]
+        description: Fault locations (a planet tooth of planet 0, a sun tooth, a ring tooth).
+      severities:
+        type: array
+        unit: "1"
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        default: [0.1, 0.25, 0.6, 1.2]
+        description: "Impact amplitudes relative to the first mesh harmonic, increasing (the rig's mild pitting 0.25, severe pitting 0.6, chipped tooth 1.2)."
+      seeds_per_cell: {type: integer, unit: "1", minimum: 2, default: 16, description: Faulty records per (location, severity, SNR, fluctuation) cell.}
+      n_healthy: {type: integer, unit: "1", minimum: 2, default: 100, description: "Healthy records per (SNR, fluctuation) cell: the null distribution; a false-alarm probability p needs 1/p of them."}
+      snr_db:
+        type: array
+        unit: dB
+        items: {type: number}
+        minItems: 1
+        default: [20.0, 10.0]
+        description: Signal-to-noise ratios (noise against the healthy gear-mesh signal).
+      speed_fluctuation:
+        type: array
+        unit: "1"
+        items: {type: number, minimum: 0, exclusiveMaximum: 0.5}
+        minItems: 1
+        default: [0.01, 0.05]
+        description: Relative carrier-speed fluctuation amplitudes (0.5 Hz sinusoid).
+      duration_s: {type: number, unit: s, exclusiveMinimum: 0, default: 8.2, description: "Record length; two hunting periods (48 carrier revolutions at 6 Hz) or more."}
+      fs_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 25600.0, description: "Sampling rate of the study's records (half the main rig's: the resonances stop at 6.5 kHz)."}
+      bandpass_low_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10.0, description: Band-pass lower edge.}
+      bandpass_high_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 7000.0, description: "Band-pass upper edge; below the angle grid's Nyquist (samples_per_rev x carrier speed / 2)."}
+      samples_per_rev: {type: integer, unit: "1", minimum: 64, default: 2560, description: Angle-grid points per carrier revolution of the averages.}
+      long_average_revs: {type: [integer, "null"], unit: "1", minimum: 1, default: null, description: "Revolutions of the long TSA; null: the planet-fault hunting period (24 for 23/24/73)."}
+      na: {type: integer, unit: "1", minimum: 1, default: 24, description: "AR order of every record's FS-TAR model (8 leaves no poles for the fault's resonances: AUC 0.4-0.6 at 10 dB and severity 0.25; 24 gives 0.94-0.98)."}
+      n_reference: {type: integer, unit: "1", minimum: 1, default: 4, description: "Healthy records whose models are averaged into each cell's reference (its estimation noise falls as 1/sqrt(n))."}
+      pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.01, description: False-alarm probability at which thresholds are set on the healthy population.}
+      n_bootstrap: {type: integer, unit: "1", minimum: 10, default: 1000, description: Bootstrap resamples of each AUC interval.}
+      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er], default: fstar_distance_peak, description: "The statistic whose calibrated threshold decides detection before localisation (the thesis reads the distance's peaks)."}
+      moderate_severity: {type: number, unit: "1", minimum: 0, default: 0.25, description: "Severity from which the AUC goal (>= 0.95 for the FS-TAR distance) is checked."}
+      severe_severity: {type: number, unit: "1", minimum: 0, default: 0.6, description: "Severity from which the localisation goal (>= 95 %) is checked (the rig's severe pitting)."}
+      seed: {type: integer, unit: "1", minimum: 0, default: 20261215, description: Seed of every record (one SeedSequence per record; independent of the job split).}
+      chunk_records: {type: integer, unit: "1", minimum: 1, default: 64, description: "Records per job (one cell and group per job, split further above this); more jobs run in parallel."}
   figures:
     type: object
     unit: "-"

@@ -230,9 +230,7 @@ def localize(
             top = w_top
             others = ", ".join(f"{k} {v:.1f}x" for k, v in sorted(given.items(), key=lambda kv: -kv[1]) if k != w_top)
             reasons.append(f"{labels[w_top]} {given[w_top]:.1f}x" + (f" (then {others})" if others else ""))
-            reasons.append(
-                f"{kinematic} {'agrees' if kin_top == top else f'points at {kin_top}'}"
-            )
+            reasons.append(f"{kinematic} {'agrees' if kin_top == top else f'points at {kin_top}'}")
         else:
             reasons.append(f"{kinematic}; no separated average stands out ({max(given.values()):.1f}x at most)")
     else:

@@ -179,3 +179,11 @@ def planet_rotation_relative_to_carrier(gearset: PlanetaryGearSet) -> str:
     member = "sun" if gearset.fixed_member != "sun" else "carrier"
     k = kinematics(gearset, **{f"{member}_speed_hz": 1.0})
     return "ccw" if k.planet_speed_rel_carrier_hz > 0 else "cw"
+
+
+def long_average_cycles(n_revs: int, n_planets: int, z_ring: int, z_planet: int) -> tuple[int, ...]:
+    """Cycles per K-revolution record at which a planetary TSA's model varies (ring fixed): the carrier
+    revolution (K, 2K), the planet passes (N K) and a planet's rotation relative to the carrier
+    (K Z_r / Z_p, rounded: exact over the hunting period)."""
+    k = int(n_revs)
+    return tuple(sorted({k, 2 * k, int(n_planets) * k, round(k * int(z_ring) / int(z_planet))}))

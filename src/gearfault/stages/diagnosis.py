@@ -22,8 +22,8 @@ from gearfault.stages.measured import SCHEMA_SIDEBANDS, SCHEMA_TSA
 from gearfault.tsmodels import ar_distance
 
 log = logging.getLogger(__name__)
-SCHEMA_DISTANCE = "gearfault.diagnosis.distance/1"
-SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/1"
+SCHEMA_DISTANCE = "gearfault.diagnosis.distance/2"
+SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/2"
 
 
 def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_path: Any) -> None:
@@ -46,32 +46,71 @@ def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_p
             )
 
 
+def _witness_energies(t: xr.Dataset, n_planets: int) -> tuple[float, float, float]:
+    """(planet contrast, sun residual energy, one-revolution difference energy) of a TSA artefact."""
+    from gearfault.signals import SynchronousAverage
+
+    energy = np.sum(t["planet_residual"].values ** 2, axis=1)
+    contrast = float(np.max(energy) / np.median(energy)) if np.median(energy) > 0 else float("nan")
+    sun = float(np.mean(t["sun_residual"].values ** 2))
+    x = t["tsa_one_rev"].values
+    one = SynchronousAverage(
+        average=x,
+        angle_rev=t["angle"].values,
+        n_averages=int(t.attrs["n_averages_one_rev"]),
+        samples_per_rev=x.size,
+        revs_per_average=1,
+    )
+    sync = float(np.mean(one.difference(mesh_order=float(t.attrs["n_teeth_ring"]), n_sidebands=n_planets) ** 2))
+    return contrast, sun, sync
+
+
+def _sideband_sun_excess(sb: xr.Dataset, condition: str) -> float:
+    """Median change (dB) of the resolved sun-order lines less that of the resolved carrier-only lines."""
+    conds = [str(c) for c in sb["condition"].values]
+    if condition not in conds:
+        return float("nan")
+    change = sb["change"].values[conds.index(condition)]
+    resolved = sb["resolved"].values.astype(bool) & np.isfinite(change)
+    sun = np.array(["fs" in str(lab) for lab in sb["label"].values])
+    if not np.any(resolved & sun) or not np.any(resolved & ~sun):
+        return float("nan")
+    return float(np.median(change[resolved & sun]) - np.median(change[resolved & ~sun]))
+
+
 def run_distance(
     stage_config: Mapping[str, Any],
     ref_model: str | Path,
     model: str | Path,
     tsa: str | Path,
     sidebands: str | Path,
+    ref_tsa: str | Path,
     out: str | Path,
 ) -> Path:
     """d(tau) of one condition's FS-TAR models from the reference's, one revolution and the long record,
-    with the localisation it implies (thesis Fig 7.3)."""
+    with the localisation it implies (thesis Fig 7.3): the distance's contact rates, the separated averages
+    against the reference's (planet, sun, one-revolution synchronous) and the sideband table's sun lines."""
     cfg = validate_config(stage_config, source="stage parameters")
     m = cfg["measured"]
     g = gearset_from_config(m["gearset"], cfg["gearsets"][m["gearset"]])
     ref = read_artefact(ref_model, schema=SCHEMA_MODEL)
     cur = read_artefact(model, schema=SCHEMA_MODEL)
     t = read_artefact(tsa, schema=SCHEMA_TSA)
+    rt = read_artefact(ref_tsa, schema=SCHEMA_TSA)
     sb = read_artefact(sidebands, schema=SCHEMA_SIDEBANDS)
     _check_comparable(ref, cur, ref_model, model)
+    _check_comparable(rt, t, ref_tsa, tsa)
     d1 = ar_distance((ref["a"].values, None), (cur["a"].values, None))
     revs_long = int(cur.attrs["long_average_revs"]) if "a_long" in cur else 0
     d_long = None
     if "a_long" in cur and "a_long" in ref:
         d_long = ar_distance((ref["a_long"].values, None), (cur["a_long"].values, None))
-    res = t["planet_residual"].values
-    energy = np.sum(res**2, axis=1)
-    contrast = float(np.max(energy) / np.median(energy)) if np.median(energy) > 0 else float("nan")
+    contrast, sun_e, sync_e = _witness_energies(t, g.n_planets)
+    _c, sun_ref, sync_ref = _witness_energies(rt, g.n_planets)
+    sun_ratio = sun_e / sun_ref if sun_ref > 0 else float("nan")
+    sync_ratio = sync_e / sync_ref if sync_ref > 0 else float("nan")
+    cond = str(cur.attrs["condition"])
+    sb_excess = _sideband_sun_excess(sb, cond)
     loc = localize(
         d1.distance,
         n_teeth_sun=g.n_teeth_sun,
@@ -81,8 +120,10 @@ def run_distance(
         long_distance=None if d_long is None else d_long.distance,
         long_revolutions=revs_long or None,
         planet_contrast=contrast,
+        sun_contrast=sun_ratio,
+        synchronous_contrast=sync_ratio,
+        sideband_sun_excess_db=sb_excess,
     )
-    cond = str(cur.attrs["condition"])
     conds = [str(c) for c in sb["condition"].values]
     sideband_change = float(sb["median_change"].values[conds.index(cond)]) if cond in conds else float("nan")
     data: dict[str, Any] = {
@@ -114,6 +155,11 @@ def run_distance(
         "peak_rate_per_rev": loc.peak_rate_per_rev,
         "evidence_json": json.dumps(loc.evidence, sort_keys=True),
         "planet_separation_contrast": contrast,
+        "sun_separation_ratio": sun_ratio,
+        "synchronous_difference_ratio": sync_ratio,
+        "sideband_sun_excess_db": sb_excess,
+        "detection_threshold": "uncalibrated peak-to-median rule (0.5); the calibrated thresholds are the "
+        "detection study's (results/diagnosis/detection_study.nc), on its own averaging",
         "sideband_median_change_db": sideband_change,
         "distance_mean": float(np.nanmean(d1.distance)),
         "distance_peak": float(np.nanmax(d1.distance)),
@@ -159,6 +205,21 @@ def run_localization(
                 np.array([float(r.attrs["planet_separation_contrast"]) for r in rows]),
                 {"units": "1"},
             ),
+            "sun_separation_ratio": (
+                "condition",
+                np.array([float(r.attrs["sun_separation_ratio"]) for r in rows]),
+                {"units": "1", "long_name": "sun residual energy over the reference's"},
+            ),
+            "synchronous_difference_ratio": (
+                "condition",
+                np.array([float(r.attrs["synchronous_difference_ratio"]) for r in rows]),
+                {"units": "1", "long_name": "one-revolution TSA difference energy over the reference's"},
+            ),
+            "sideband_sun_excess": (
+                "condition",
+                np.array([float(r.attrs["sideband_sun_excess_db"]) for r in rows]),
+                {"units": "dB", "long_name": "sun-order lines' median change less the carrier lines'"},
+            ),
             "sideband_median_change": (
                 "condition",
                 np.array([float(r.attrs["sideband_median_change_db"]) for r in rows]),
@@ -187,14 +248,16 @@ def run_localization(
         "",
         f"Data: {'the synthetic rig (not measurements)' if synthetic else 'recordings'}.",
         "",
-        "| condition | true location | localised | confidence | AR(inf) peak / mean | planet contrast | sideband change (dB) | decided by |",
-        "|---|---|---|---|---|---|---|---|",
+        "| condition | true location | localised | confidence | AR(inf) peak / mean | planet contrast | sun ratio |"
+        " synchronous ratio | sideband change (dB) | decided by |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for i, c in enumerate(conds):
         lines.append(
             f"| {c} | {ds['true_location'].values[i]} | {ds['component'].values[i]} | {ds['confidence'].values[i]:.2f} | "
             f"{ds['distance_peak'].values[i]:.3g} / {ds['distance_mean'].values[i]:.3g} | "
-            f"{ds['planet_separation_contrast'].values[i]:.2f} | {ds['sideband_median_change'].values[i]:+.1f} | "
+            f"{ds['planet_separation_contrast'].values[i]:.2f} | {ds['sun_separation_ratio'].values[i]:.2f} | "
+            f"{ds['synchronous_difference_ratio'].values[i]:.2f} | {ds['sideband_median_change'].values[i]:+.1f} | "
             f"{ds['decided_by'].values[i]} |"
         )
     write_text_atomic(markdown, lines)

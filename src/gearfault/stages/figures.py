@@ -107,3 +107,12 @@ def run_figure_fstar(what: str, artefacts: list[str | Path], out: str | Path, pa
         "distance": (SCHEMA_DISTANCE, fig.distance_figure),
     }[what]
     return draw(read_artefact(artefacts[0], schema=schema), out, dpi=dpi)
+
+
+def run_figure_study(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
+    """``roc`` or ``auc``: a figure of the detection study."""
+    from gearfault.figures import study as fig
+    from gearfault.stages.study import SCHEMA_STUDY
+
+    draw = {"roc": fig.roc_figure, "auc": fig.auc_figure}[what]
+    return draw(read_artefact(artefacts[0], schema=SCHEMA_STUDY), out, dpi=int(params.get("dpi", 120)))

@@ -23,6 +23,7 @@ from tqdm import tqdm
 
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError
+from gearfault.gears.kinematics import long_average_cycles
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import gearset_from_config, validate_config
 from gearfault.stages.measured import SCHEMA_TSA
@@ -147,11 +148,7 @@ def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: s
 
 def long_basis_indices(n_revs: int, n_planets: int, z_ring: int, z_planet: int) -> tuple[int, ...]:
     """Fourier-family indices for a K-revolution average: G_0 and sin/cos of K, 2K, N K and K Z_r / Z_p cycles."""
-    harmonics = sorted({n_revs, 2 * n_revs, n_planets * n_revs, round(n_revs * z_ring / z_planet)})
-    idx = [0]
-    for j in harmonics:
-        idx += [2 * j - 1, 2 * j]
-    return tuple(idx)
+    return Basis.fourier_at(long_average_cycles(n_revs, n_planets, z_ring, z_planet)).indices
 
 
 def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: str | Path, out: str | Path) -> Path:

@@ -6,9 +6,11 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
+import scipy.linalg.blas
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_choice
 
 #: Above this condition number of the column-scaled regressor the least-squares problem is refused: QR keeps
 #: the residuals accurate, but theta's forward error, up to cond x eps, would pass 2 %.
@@ -53,14 +55,40 @@ def ar_regressors(x: FloatArray, na: int, g: FloatArray, t0: int, column_major: 
     return phi
 
 
-def solve_ls(phi: FloatArray, y: FloatArray, name: str) -> tuple[FloatArray, float]:
-    """Least squares by column-equilibrated Householder QR; returns (theta, condition number of phi)."""
+#: Above this condition number of the equilibrated regressor the normal equations lose more than ~6
+#: digits (the Gram matrix squares it); solver="normal" then falls back to QR.
+NORMAL_MAX_CONDITION = 1e5
+SOLVERS = ("qr", "normal")
+
+
+def solve_ls(phi: FloatArray, y: FloatArray, name: str, solver: str = "qr") -> tuple[FloatArray, float]:
+    """Least squares on the column-equilibrated regressor; returns (theta, condition number of phi).
+
+    ``solver="qr"`` is Householder QR (the reference). ``"normal"`` forms the Gram matrix once (BLAS
+    ``syrk``, about a quarter of QR's work for N >> columns) and solves it by Cholesky; it is used only
+    while the regressor's condition number (from the Cholesky factor) is below
+    :data:`NORMAL_MAX_CONDITION`, else QR runs, so the answer keeps at least ~6 correct digits.
+    """
+    require_choice(solver, SOLVERS, "solver")
     scale = np.sqrt(np.einsum("ij,ij->j", phi, phi))
     if np.any(scale == 0):
         raise InputError(
             f"{name}: the regressor has an all-zero column (a lag or basis function without signal); "
             "the model is singular: lower na or pa"
         )
+    if solver == "normal":
+        ps = phi / scale
+        gram = scipy.linalg.blas.dsyrk(1.0, ps, trans=1, lower=0)
+        try:
+            c = scipy.linalg.cholesky(gram, lower=False, check_finite=False)
+        except np.linalg.LinAlgError:
+            c = None
+        if c is not None:
+            dc = np.abs(np.diag(c))
+            cond = float(np.linalg.cond(c)) if dc.min() > 0 else np.inf
+            if np.isfinite(cond) and cond <= NORMAL_MAX_CONDITION:
+                theta = scipy.linalg.cho_solve((c, False), ps.T @ y, check_finite=False) / scale
+                return theta, cond
     q, r = scipy.linalg.qr(phi / scale, mode="economic", check_finite=False)
     d = np.abs(np.diag(r))
     cond = float(np.linalg.cond(r)) if d.min() > 0 else np.inf

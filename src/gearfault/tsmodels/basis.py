@@ -22,6 +22,7 @@ Families
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,6 +61,17 @@ class Basis:
         if len(set(idx)) != len(idx):
             raise InputError(f"{self.family} basis: indices {idx} repeat a function")
         object.__setattr__(self, "indices", idx)
+
+    @classmethod
+    def fourier_at(cls, cycles: Sequence[int]) -> Basis:
+        """Periodic Fourier basis of G_0 and the sine/cosine pairs at the given cycles per record."""
+        js = sorted({int(c) for c in cycles})
+        if not js or js[0] < 1:
+            raise InputError(f"cycles = {list(cycles)}: need whole, positive cycles per record")
+        idx = [0]
+        for j in js:
+            idx += [2 * j - 1, 2 * j]
+        return cls("fourier", tuple(idx))
 
     @classmethod
     def complete(cls, family: str, size: int) -> Basis:

@@ -1,0 +1,478 @@
+"""The detection study: FS-TAR statistics against classical condition indicators on the same averages.
+
+Every record (healthy or with a fault of one location and severity) goes through one chain:
+
+1. band-pass, then the carrier TSA over the planet-fault hunting period (K = 24 revolutions for
+   23/24/73: a one-revolution TSA keeps 9 % of a planet fault's energy, erratum E-SG-1), the
+   one-revolution TSA, and McFadden's planet and sun separation;
+2. an FS-TAR(na) model of the K-revolution TSA on the periodic Fourier basis at the kinematic cycles
+   (K, 2K, N K, K Z_r / Z_p; :func:`gearfault.gears.kinematics.long_average_cycles`), fitted by OLS;
+3. against the healthy reference of its (SNR, speed fluctuation) cell, fitted once on its own healthy
+   record: the AR(infinity) distance d(tau) (peak and mean), the variance ratio of the reference
+   model's prediction errors on this record over its own, and the classical indicators of the same
+   K-revolution TSA (:func:`gearfault.signals.gear_indicators`; NA4 normalised by the reference);
+4. the localisation (:func:`gearfault.diagnosis.localize`) from d(tau) and the three separated-average
+   witnesses, as if detected; the calibrated detection decision is made later, on the healthy
+   population (:func:`summarize_study`).
+
+Pure functions over arrays and :class:`~gearfault.core.recording.Recording`; the stage draws the
+records from the synthetic rig and writes the artefacts.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.core.recording import Recording
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_int, require_non_negative, require_positive
+from gearfault.diagnosis.detection import auc_interval, confusion_matrix, monotonicity, threshold_at_pfa
+from gearfault.diagnosis.localize import CANDIDATES, localize
+from gearfault.gears.kinematics import long_average_cycles
+from gearfault.gears.planetary import PlanetaryGearSet
+from gearfault.signals import (
+    SynchronousAverage,
+    bandpass,
+    gear_indicators,
+    planet_separation,
+    synchronous_average,
+)
+from gearfault.tsmodels import Basis, ar_distance, fit_fstar, prediction_errors
+
+#: The FS-TAR statistics (the thesis's method and its model-based companion).
+FSTAR_STATISTICS = ("fstar_distance_peak", "fstar_distance_mean", "fstar_variance_ratio")
+#: Classical statistics of the same average (Lebold et al. 2000; see docs/indicators.md).
+CLASSICAL_STATISTICS = ("rms", "kurtosis", "crest_factor", "fm0", "fm4", "na4", "m6a", "m8a", "er")
+STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS
+LOCATIONS = ("planet", "sun", "ring")
+
+
+@dataclass(frozen=True)
+class StudyDesign:
+    """The grid of a detection study and the processing every record shares (SI units).
+
+    Severity is the impact amplitude relative to the first mesh harmonic (the rig's mild pitting is 0.25,
+    severe pitting 0.6, a chipped tooth 1.2). ``n_healthy`` healthy records per (SNR, fluctuation) cell
+    set the null distribution: a false-alarm probability p needs at least 1/p of them.
+    """
+
+    locations: tuple[str, ...] = LOCATIONS
+    severities: tuple[float, ...] = (0.1, 0.25, 0.6, 1.2)
+    seeds_per_cell: int = 16
+    n_healthy: int = 100
+    snr_db: tuple[float, ...] = (20.0, 10.0)
+    speed_fluctuation: tuple[float, ...] = (0.01, 0.05)
+    duration_s: float = 8.2
+    carrier_speed_hz: float = 6.0
+    fs_hz: float = 25600.0
+    bandpass_low_hz: float = 10.0
+    bandpass_high_hz: float = 7000.0
+    samples_per_rev: int = 2560
+    long_average_revs: int | None = None
+    na: int = 24
+    n_reference: int = 4
+    pfa: float = 0.01
+    n_bootstrap: int = 1000
+    detector: str = "fstar_distance_peak"
+    moderate_severity: float = 0.25
+    severe_severity: float = 0.6
+    seed: int = 20261215
+
+    def __post_init__(self) -> None:
+        bad = [loc for loc in self.locations if loc not in LOCATIONS]
+        if bad or not self.locations or len(set(self.locations)) != len(self.locations):
+            raise InputError(f"locations = {list(self.locations)}: give distinct values among {list(LOCATIONS)}")
+        if not self.severities or any(not (s > 0) for s in self.severities):
+            raise InputError(f"severities = {list(self.severities)}: give one or more positive severities")
+        if list(self.severities) != sorted(set(self.severities)):
+            raise InputError(f"severities = {list(self.severities)}: give them increasing and distinct")
+        require_int(self.seeds_per_cell, "seeds_per_cell", minimum=2)
+        require_int(self.n_healthy, "n_healthy", minimum=2)
+        if not 0 < self.pfa < 1:
+            raise InputError(f"pfa = {self.pfa}: must be in (0, 1)")
+        if self.n_healthy < int(np.ceil(1 / self.pfa - 1e-9)):
+            raise InputError(
+                f"n_healthy = {self.n_healthy}: a false-alarm probability of {self.pfa:g} needs at least "
+                f"{int(np.ceil(1 / self.pfa - 1e-9))} healthy records per cell; raise n_healthy or pfa"
+            )
+        if not self.snr_db or not self.speed_fluctuation:
+            raise InputError("snr_db and speed_fluctuation need one or more values each")
+        for f in self.speed_fluctuation:
+            if not 0 <= f < 0.5:
+                raise InputError(f"speed_fluctuation = {f}: must be in [0, 0.5) (a fraction of the speed)")
+        for key in ("duration_s", "carrier_speed_hz", "fs_hz", "bandpass_low_hz", "bandpass_high_hz"):
+            require_positive(getattr(self, key), key)
+        if self.bandpass_high_hz >= min(self.fs_hz / 2, self.samples_per_rev * self.carrier_speed_hz / 2):
+            raise InputError(
+                f"bandpass_high_hz = {self.bandpass_high_hz:g} Hz: must be below both the record's Nyquist "
+                f"({self.fs_hz / 2:g} Hz) and the angle grid's ({self.samples_per_rev * self.carrier_speed_hz / 2:g}"
+                " Hz at the carrier speed), or the TSA aliases; lower it or raise samples_per_rev"
+            )
+        require_int(self.samples_per_rev, "samples_per_rev", minimum=64)
+        require_int(self.na, "na", minimum=1)
+        require_int(self.n_reference, "n_reference", minimum=1)
+        require_int(self.n_bootstrap, "n_bootstrap", minimum=10)
+        if self.detector not in STATISTICS:
+            raise InputError(f"detector = {self.detector!r}: must be one of {list(STATISTICS)}")
+        require_non_negative(self.moderate_severity, "moderate_severity")
+        require_non_negative(self.severe_severity, "severe_severity")
+
+    @property
+    def cells(self) -> list[tuple[float, float]]:
+        """(SNR dB, speed fluctuation) of each cell, SNR-major."""
+        return [(s, f) for s in self.snr_db for f in self.speed_fluctuation]
+
+    @property
+    def n_records(self) -> int:
+        """Records the study simulates, the references included."""
+        per_cell = self.n_reference + self.n_healthy + len(self.locations) * len(self.severities) * self.seeds_per_cell
+        return len(self.cells) * per_cell
+
+    def record_seed(self, cell: int, group: str, severity_index: int, replicate: int) -> np.random.SeedSequence:
+        """The seed of one record: independent of how the study is split into jobs."""
+        g = ("reference", "healthy", *LOCATIONS).index(group)
+        return np.random.SeedSequence([int(self.seed), int(cell), g, int(severity_index), int(replicate)])
+
+
+@dataclass(frozen=True)
+class AveragedRecord:
+    """The averages of one record that every statistic reads (:func:`average_record`)."""
+
+    long: SynchronousAverage
+    one_rev_difference_energy: float
+    sun_residual_energy: float
+    planet_residual_energy: FloatArray
+    mesh_order: float
+
+    @property
+    def planet_contrast(self) -> float:
+        """Largest planet residual energy over the median planet's."""
+        med = float(np.median(self.planet_residual_energy))
+        return float(np.max(self.planet_residual_energy) / med) if med > 0 else float("nan")
+
+
+def average_record(
+    recording: Recording,
+    *,
+    gearset: PlanetaryGearSet,
+    design: StudyDesign,
+    sensor_angle_rad: float,
+    name: str = "record",
+) -> AveragedRecord:
+    """Band-pass, the K-revolution and one-revolution carrier TSAs, and planet/sun separation.
+
+    ``sensor_angle_rad`` is the carrier angle (from the first tacho pulse) at which planet 0 passes the
+    sensor. The tacho is on the sun (input) shaft, as on the thesis's rig.
+    """
+    if recording.pulse_times_s is None:
+        raise InputError(f"{name}: the study needs tacho pulses (a sun-shaft tacho)")
+    zs, zp, zr = gearset.n_teeth_sun, gearset.n_teeth_planet, gearset.n_teeth_ring
+    k = design.long_average_revs or zp // int(np.gcd(zp, zr))
+    x = bandpass(
+        recording.signal,
+        fs_hz=recording.fs_hz,
+        low_hz=design.bandpass_low_hz,
+        high_hz=design.bandpass_high_hz,
+        name=name,
+    )
+    kw = dict(
+        fs_hz=recording.fs_hz,
+        pulse_times_s=recording.pulse_times_s,
+        pulses_per_rev=recording.pulses_per_rev * (zs + zr) / zs,
+        name=name,
+    )
+    long = synchronous_average(x, samples_per_rev=design.samples_per_rev, revs_per_average=k, **kw)
+    spr = design.samples_per_rev
+    # the one-revolution TSA of the same 2K... revolutions: the mean of the long average's K revolutions
+    one = SynchronousAverage(
+        average=long.average.reshape(k, spr).mean(axis=0),
+        angle_rev=np.arange(spr) / spr,
+        n_averages=long.n_averages * k,
+        samples_per_rev=spr,
+        revs_per_average=1,
+    )
+    n_pl = gearset.n_planets
+    sep = planet_separation(
+        x,
+        n_teeth_sun=zs,
+        n_teeth_planet=zp,
+        n_teeth_ring=zr,
+        planet_angles_rad=gearset.planet_angles,
+        sensor_angle_rad=sensor_angle_rad,
+        samples_per_tooth=16,
+        **kw,
+    )
+    return AveragedRecord(
+        long=long,
+        one_rev_difference_energy=float(np.mean(one.difference(mesh_order=zr, n_sidebands=n_pl) ** 2)),
+        sun_residual_energy=float(np.mean(sep.sun_residual() ** 2)),
+        planet_residual_energy=np.sum(sep.planet_residuals() ** 2, axis=1),
+        mesh_order=float(zr),
+    )
+
+
+def _model_basis(gearset: PlanetaryGearSet, revs: int) -> Basis:
+    return Basis.fourier_at(long_average_cycles(revs, gearset.n_planets, gearset.n_teeth_ring, gearset.n_teeth_planet))
+
+
+@dataclass(frozen=True)
+class HealthyReference:
+    """What a cell's healthy reference record gives every other record of the cell."""
+
+    a: FloatArray
+    residual_variance: float
+    sun_residual_energy: float
+    one_rev_difference_energy: float
+    residual: FloatArray
+    structure: str
+
+
+def healthy_reference(
+    averaged: AveragedRecord | Sequence[AveragedRecord], *, gearset: PlanetaryGearSet, design: StudyDesign
+) -> HealthyReference:
+    """The FS-TAR model of one or more healthy records and their residual energies.
+
+    With several records the AR trajectories are the mean of their models' (each fitted alone), which
+    divides the reference's estimation noise in d(tau) by the square root of their number; the energies
+    are means and the residual variance is the models' mean on their own records.
+    """
+    recs = [averaged] if isinstance(averaged, AveragedRecord) else list(averaged)
+    if not recs:
+        raise InputError("healthy_reference: give one or more healthy averaged records")
+    sizes = {r.long.average.size for r in recs}
+    if len(sizes) != 1:
+        raise InputError(f"healthy reference records have different lengths {sorted(sizes)}: average them alike")
+    basis = _model_basis(gearset, recs[0].long.revs_per_average)
+    models = [
+        fit_fstar(r.long.average, na=design.na, basis=basis, variance="ols", solver="normal", name="reference")
+        for r in recs
+    ]
+    a = np.mean([m.a for m in models], axis=0)
+    var = float(np.mean([np.nanmean(prediction_errors(a, r.long.average) ** 2) for r in recs]))
+    return HealthyReference(
+        a=a,
+        residual_variance=var,
+        sun_residual_energy=float(np.mean([r.sun_residual_energy for r in recs])),
+        one_rev_difference_energy=float(np.mean([r.one_rev_difference_energy for r in recs])),
+        residual=recs[0].long.residual(mesh_order=recs[0].mesh_order, n_sidebands=gearset.n_planets),
+        structure=f"{models[0].structure}, mean of {len(models)} healthy record(s)",
+    )
+
+
+@dataclass(frozen=True)
+class RecordResult:
+    """The statistics of one record and where it would be localised if detected."""
+
+    statistics: dict[str, float]
+    localized: str
+    confidence: float
+    decided_by: str
+    witnesses: dict[str, float] = field(default_factory=dict)
+
+
+def record_statistics(
+    averaged: AveragedRecord, reference: HealthyReference, *, gearset: PlanetaryGearSet, design: StudyDesign
+) -> RecordResult:
+    """Every statistic of :data:`STATISTICS` for one record against its cell's healthy reference."""
+    x = averaged.long.average
+    revs = averaged.long.revs_per_average
+    model = fit_fstar(
+        x, na=design.na, basis=_model_basis(gearset, revs), variance="ols", solver="normal", name="record"
+    )
+    d = ar_distance((reference.a, None), model)
+    e = prediction_errors(reference.a, x, name="record")
+    ind = gear_indicators(
+        averaged.long, mesh_order=averaged.mesh_order, n_sidebands=gearset.n_planets, history=(reference.residual,)
+    )
+    stats = {
+        "fstar_distance_peak": float(np.nanmax(d.distance)),
+        "fstar_distance_mean": float(np.nanmean(d.distance)),
+        "fstar_variance_ratio": float(np.nanmean(e**2) / reference.residual_variance),
+        **{k: float(getattr(ind, k)) for k in CLASSICAL_STATISTICS},
+    }
+    witnesses = {
+        "planet": averaged.planet_contrast,
+        "sun": averaged.sun_residual_energy / reference.sun_residual_energy,
+        "ring": averaged.one_rev_difference_energy / reference.one_rev_difference_energy,
+    }
+    loc = localize(
+        d.distance,
+        n_teeth_sun=gearset.n_teeth_sun,
+        n_teeth_planet=gearset.n_teeth_planet,
+        n_teeth_ring=gearset.n_teeth_ring,
+        n_planets=gearset.n_planets,
+        revolutions=revs,
+        planet_contrast=witnesses["planet"],
+        sun_contrast=witnesses["sun"],
+        synchronous_contrast=witnesses["ring"],
+        detected=True,
+    )
+    return RecordResult(stats, loc.component, loc.confidence, loc.decided_by, witnesses)
+
+
+@dataclass(frozen=True)
+class StudySummary:
+    """Detection quality over the study (:func:`summarize_study`).
+
+    Arrays are indexed (statistic, cell, location, severity) for ``auc*`` and ``detection_rate``,
+    (statistic, cell) for ``threshold``, (statistic, cell, location) for ``monotonicity``, and
+    (severity, truth, predicted) over :data:`~gearfault.diagnosis.localize.CANDIDATES` for ``confusion``
+    (the healthy population is in every severity's "none" row). ``accuracy`` is (severity, location): the
+    share of faulty records localised to their true component (not detected counts as wrong).
+    """
+
+    statistics: tuple[str, ...]
+    cells: tuple[tuple[float, float], ...]
+    locations: tuple[str, ...]
+    severities: tuple[float, ...]
+    auc: FloatArray
+    auc_low: FloatArray
+    auc_high: FloatArray
+    detection_rate: FloatArray
+    threshold: FloatArray
+    monotonicity: FloatArray
+    confusion: np.ndarray
+    accuracy: FloatArray
+    false_alarm_rate: FloatArray
+    detector: str
+    goals: dict[str, object] = field(default_factory=dict)
+
+
+def summarize_study(
+    statistics: Mapping[str, FloatArray],
+    *,
+    group: Sequence[str],
+    severity: FloatArray,
+    cell: Sequence[int],
+    localized: Sequence[str],
+    design: StudyDesign,
+    detector: str | None = None,
+    rng: np.random.Generator,
+) -> StudySummary:
+    """AUC with bootstrap intervals, detection rate at ``design.pfa``, monotonicity, and the localisation
+    confusion matrix with the detection decision of ``detector`` at its calibrated threshold.
+
+    ``group`` is "healthy" or the fault location of each record; ``severity`` 0 for healthy records.
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator")
+    grp = np.asarray(group, dtype=str)
+    sev = np.asarray(severity, dtype=float)
+    cel = np.asarray(cell, dtype=int)
+    loc_pred = np.asarray(localized, dtype=str)
+    n = grp.size
+    for name, arr in (("severity", sev), ("cell", cel), ("localized", loc_pred)):
+        if arr.shape != (n,):
+            raise InputError(f"{name} has shape {arr.shape}; expected ({n},) like group")
+    names = tuple(statistics)
+    detector = design.detector if detector is None else detector
+    if detector not in names:
+        raise InputError(f"detector = {detector!r}: not among the statistics {list(names)}")
+    cells = tuple(design.cells)
+    locs, sevs = tuple(design.locations), tuple(design.severities)
+    shape = (len(names), len(cells), len(locs), len(sevs))
+    a, lo, hi, dr = (np.full(shape, np.nan) for _ in range(4))
+    thr = np.full((len(names), len(cells)), np.nan)
+    far = np.full((len(names), len(cells)), np.nan)
+    mono = np.full((len(names), len(cells), len(locs)), np.nan)
+    for si, name in enumerate(names):
+        v = np.asarray(statistics[name], dtype=float)
+        if v.shape != (n,):
+            raise InputError(f"statistic {name!r} has shape {v.shape}; expected ({n},)")
+        for ci in range(len(cells)):
+            healthy = v[(grp == "healthy") & (cel == ci)]
+            healthy = healthy[np.isfinite(healthy)]
+            if healthy.size < 2:
+                raise InputError(
+                    f"cell {ci} {cells[ci]}: {healthy.size} healthy records; the study needs its population"
+                )
+            thr[si, ci] = threshold_at_pfa(healthy, design.pfa)
+            far[si, ci] = float(np.mean(healthy > thr[si, ci]))
+            for li, loc in enumerate(locs):
+                sel_loc = (grp == loc) & (cel == ci)
+                for ki, s in enumerate(sevs):
+                    f = v[sel_loc & np.isclose(sev, s)]
+                    f = f[np.isfinite(f)]
+                    if f.size < 2:
+                        continue
+                    iv = auc_interval(healthy, f, rng=rng, n_boot=design.n_bootstrap)
+                    a[si, ci, li, ki], lo[si, ci, li, ki], hi[si, ci, li, ki] = iv.auc, iv.low, iv.high
+                    dr[si, ci, li, ki] = float(np.mean(f > thr[si, ci]))
+                both = ((grp == "healthy") | (grp == loc)) & (cel == ci) & np.isfinite(v)
+                mono[si, ci, li] = monotonicity(sev[both], v[both])
+    # localisation: detected records take their localisation, the rest "none"
+    di = names.index(detector)
+    det = np.zeros(n, dtype=bool)
+    v = np.asarray(statistics[detector], dtype=float)
+    for ci in range(len(cells)):
+        sel = cel == ci
+        det[sel] = v[sel] > thr[di, ci]
+    predicted = np.where(det, loc_pred, "none")
+    truth = np.where(grp == "healthy", "none", grp)
+    conf = np.zeros((len(sevs), len(CANDIDATES), len(CANDIDATES)), dtype=int)
+    acc = np.full((len(sevs), len(locs)), np.nan)
+    for ki, s in enumerate(sevs):
+        sel = (grp == "healthy") | np.isclose(sev, s)
+        conf[ki] = confusion_matrix(list(truth[sel]), list(predicted[sel]), CANDIDATES)
+        for li, loc in enumerate(locs):
+            f = (grp == loc) & np.isclose(sev, s)
+            if np.any(f):
+                acc[ki, li] = float(np.mean(predicted[f] == loc))
+    return StudySummary(
+        statistics=names,
+        cells=cells,
+        locations=locs,
+        severities=sevs,
+        auc=a,
+        auc_low=lo,
+        auc_high=hi,
+        detection_rate=dr,
+        threshold=thr,
+        monotonicity=mono,
+        confusion=conf,
+        accuracy=acc,
+        false_alarm_rate=far,
+        detector=detector,
+        goals=_goals(names, a, acc, sevs, design),
+    )
+
+
+def _goals(
+    names: tuple[str, ...], a: FloatArray, acc: FloatArray, sevs: tuple[float, ...], design: StudyDesign
+) -> dict[str, object]:
+    """The issue's three goals, measured: met or not, with the numbers behind the answer.
+
+    AUCs are the worst (SNR, fluctuation) cell's. The distance goal is given for the peak and the mean of
+    d(tau); "FS-TAR beats every classical indicator at the lowest severity" compares, per location, the
+    best FS-TAR statistic with the best classical one.
+    """
+    sv = np.asarray(sevs)
+    moderate = sv >= design.moderate_severity - 1e-12
+    severe = sv >= design.severe_severity - 1e-12
+    worst = np.nanmin(a, axis=1)  # (statistic, location, severity)
+    out: dict[str, object] = {}
+    for stat in ("fstar_distance_peak", "fstar_distance_mean"):
+        if stat in names and np.any(moderate):
+            v = float(np.nanmin(worst[names.index(stat)][:, moderate]))
+            out[f"auc_{stat}_from_moderate_min"] = v
+            out[f"auc_{stat}_from_moderate_met"] = int(v >= 0.95)
+    min_acc = float(np.nanmin(acc[severe])) if np.any(severe) else float("nan")
+    out["accuracy_from_severe_min"] = min_acc
+    out["accuracy_from_severe_met"] = int(min_acc >= 0.95)
+    fstar = [i for i, n in enumerate(names) if n in FSTAR_STATISTICS]
+    classical = [i for i, n in enumerate(names) if n in CLASSICAL_STATISTICS]
+    beats = []
+    for li, loc in enumerate(design.locations):
+        if not fstar or not classical:
+            continue
+        bf = int(fstar[int(np.nanargmax(worst[fstar, li, 0]))])
+        bc = int(classical[int(np.nanargmax(worst[classical, li, 0]))])
+        out[f"lowest_severity_{loc}_best_fstar"] = f"{names[bf]} {worst[bf, li, 0]:.3f}"
+        out[f"lowest_severity_{loc}_best_classical"] = f"{names[bc]} {worst[bc, li, 0]:.3f}"
+        beats.append(bool(worst[bf, li, 0] > worst[bc, li, 0]))
+    out["fstar_beats_classical_at_lowest_met"] = int(bool(beats) and all(beats))
+    return out

@@ -1,0 +1,99 @@
+"""Detection-study figures: ROC curves and AUC against severity (results/diagnosis/detection_study.nc)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from gearfault.diagnosis import roc_curve
+from gearfault.figures.style import new_figure, save
+
+_FSTAR_STYLE = {"lw": 2.0}
+_CLASSICAL_STYLE = {"lw": 0.9, "alpha": 0.8}
+
+
+def _is_fstar(name: str) -> bool:
+    return name.startswith("fstar")
+
+
+def roc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+    """ROC of every statistic, one panel per (location, severity), all cells pooled against the pooled
+    healthy population of the same cells."""
+    locs = [str(v) for v in ds["location"].values]
+    sevs = [float(v) for v in ds["severity_level"].values]
+    stats = [str(v) for v in ds["statistic"].values]
+    fig, axes = new_figure(len(locs), len(sevs), figsize=(2.6 * len(sevs) + 1.5, 2.4 * len(locs) + 0.6), squeeze=False)
+    group = ds["group"].values.astype(str)
+    sev = ds["severity"].values
+    cmap = __import__("matplotlib").colormaps["tab20"]
+    for li, loc in enumerate(locs):
+        for ki, s in enumerate(sevs):
+            ax = axes[li][ki]
+            healthy_sel = group == "healthy"
+            fault_sel = (group == loc) & np.isclose(sev, s)
+            for si, name in enumerate(stats):
+                v = ds[name].values
+                h, f = v[healthy_sel], v[fault_sel]
+                h, f = h[np.isfinite(h)], f[np.isfinite(f)]
+                if h.size < 2 or f.size < 2:
+                    continue
+                pfa, pd, _ = roc_curve(h, f)
+                style = _FSTAR_STYLE if _is_fstar(name) else _CLASSICAL_STYLE
+                ax.step(pfa, pd, where="post", color=cmap(si % 20), label=name, **style)
+            ax.plot([0, 1], [0, 1], color="0.7", lw=0.6, ls=":")
+            ax.axvline(float(ds.attrs["pfa"]), color="0.5", lw=0.6, ls="--")
+            ax.set(xlim=(0, 1), ylim=(0, 1.02), title=f"{loc}, severity {s:g}")
+            if ki == 0:
+                ax.set_ylabel("detection rate")
+            if li == len(locs) - 1:
+                ax.set_xlabel("false-alarm rate")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
+    fig.suptitle(
+        f"Detection study (synthetic rig): ROC of FS-TAR statistics (thick) and classical indicators, "
+        f"{int(ds.attrs['n_records'])} records; dashed: PFA {float(ds.attrs['pfa']):g}",
+        fontsize=10,
+    )
+    save(fig, path, dpi=dpi)
+    return Path(path)
+
+
+def auc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+    """AUC against severity, the worst cell of each statistic, with the bootstrap interval of the FS-TAR
+    statistics; and the localisation accuracy."""
+    locs = [str(v) for v in ds["location"].values]
+    sevs = ds["severity_level"].values
+    stats = [str(v) for v in ds["statistic"].values]
+    fig, axes = new_figure(1, len(locs) + 1, figsize=(3.3 * (len(locs) + 1) + 1.5, 3.4), squeeze=False)
+    cmap = __import__("matplotlib").colormaps["tab20"]
+    auc = ds["auc"].values  # statistic, cell, location, severity
+    for li, loc in enumerate(locs):
+        ax = axes[0][li]
+        for si, name in enumerate(stats):
+            col = auc[si, :, li, :]
+            worst_cell = np.nanargmin(np.where(np.isnan(col), np.inf, col), axis=0)
+            y = col[worst_cell, np.arange(sevs.size)]
+            style = _FSTAR_STYLE if _is_fstar(name) else _CLASSICAL_STYLE
+            ax.plot(sevs, y, marker="o", ms=3, color=cmap(si % 20), label=name, **style)
+            if _is_fstar(name):
+                lo = ds["auc_low"].values[si, worst_cell, li, np.arange(sevs.size)]
+                hi = ds["auc_high"].values[si, worst_cell, li, np.arange(sevs.size)]
+                ax.fill_between(sevs, lo, hi, color=cmap(si % 20), alpha=0.15, lw=0)
+        ax.axhline(0.95, color="0.5", lw=0.6, ls="--")
+        ax.set(xscale="log", ylim=(0.3, 1.02), xlabel="severity (impact / first mesh harmonic)", title=f"{loc} faults")
+        if li == 0:
+            ax.set_ylabel("AUC, worst (SNR, fluctuation) cell")
+    ax = axes[0][-1]
+    acc = ds["accuracy"].values
+    for li, loc in enumerate(locs):
+        ax.plot(sevs, 100 * acc[:, li], marker="s", label=loc)
+    ax.axhline(95, color="0.5", lw=0.6, ls="--")
+    ax.set(xscale="log", ylim=(0, 102), xlabel="severity", ylabel="%", title="localisation accuracy")
+    ax.legend(fontsize=7, frameon=False)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
+    fig.suptitle("Detection study (synthetic rig): AUC against severity; dashed: the issue's goals", fontsize=10)
+    save(fig, path, dpi=dpi)
+    return Path(path)

@@ -1,0 +1,151 @@
+"""The detection study's pieces: design checks, the summary's measures against hand counts, and the chain
+on single rig records (physics of the separated averages and the statistics)."""
+
+import numpy as np
+import pytest
+import scipy.stats
+
+from gearfault.core.errors import InputError
+from gearfault.diagnosis.study import (
+    STATISTICS,
+    StudyDesign,
+    average_record,
+    healthy_reference,
+    record_statistics,
+    summarize_study,
+)
+from gearfault.gears.examples import thesis_rig_gearset
+from gearfault.rig import RigParameters, simulate_recording
+
+SMALL = dict(severities=(0.6,), seeds_per_cell=3, n_healthy=10, pfa=0.1, snr_db=(20.0,), speed_fluctuation=(0.01,))
+
+
+@pytest.mark.badinput
+@pytest.mark.parametrize(
+    ("kw", "match"),
+    [
+        ({"pfa": 0.01, "n_healthy": 50}, "needs at least 100 healthy records"),
+        ({"severities": (0.6, 0.25)}, "increasing"),
+        ({"locations": ("planet", "gear")}, "distinct values among"),
+        ({"bandpass_high_hz": 9000.0}, "angle grid's"),
+        ({"speed_fluctuation": (0.6,)}, r"\[0, 0.5\)"),
+    ],
+)
+def test_bad_designs_are_refused(kw, match):
+    with pytest.raises(InputError, match=match):
+        StudyDesign(**{**SMALL, **kw})
+
+
+def test_record_seeds_are_distinct_and_independent_of_the_split():
+    d = StudyDesign(**SMALL)
+    a = np.random.default_rng(d.record_seed(0, "planet", 0, 2)).standard_normal(3)
+    b = np.random.default_rng(d.record_seed(0, "planet", 0, 2)).standard_normal(3)
+    c = np.random.default_rng(d.record_seed(0, "sun", 0, 2)).standard_normal(3)
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a, c)
+    assert d.n_records == 4 + 10 + 3 * 1 * 3  # four reference records per cell
+
+
+def _table(rng, shift):
+    """10 healthy N(0,1) records and 3 x 3 faulty N(shift,1) records per location, one cell."""
+    group = ["healthy"] * 10 + ["planet"] * 3 + ["sun"] * 3 + ["ring"] * 3
+    sev = [0.0] * 10 + [0.6] * 9
+    x = np.r_[rng.standard_normal(10), shift + rng.standard_normal(9)]
+    return group, np.array(sev), x
+
+
+def test_summary_measures_against_hand_counts():
+    """analytic: the AUC is the Mann-Whitney U share, the detection rate counts records above the healthy
+    0.9 quantile (higher rule), undetected records are localised to none, and accuracy counts them wrong."""
+    rng = np.random.default_rng(3)
+    group, sev, x = _table(rng, 1.5)
+    localized = ["planet"] * 10 + ["planet", "planet", "ring"] + ["sun"] * 3 + ["ring"] * 3
+    stats = {name: x for name in STATISTICS}
+    stats["rms"] = -x  # an indicator that falls with the fault
+    d = StudyDesign(**SMALL, n_bootstrap=200)
+    s = summarize_study(
+        stats, group=group, severity=sev, cell=[0] * 19, localized=localized, design=d, rng=np.random.default_rng(0)
+    )
+    h = x[:10]
+    thr = np.quantile(h, 0.9, method="higher")
+    for li, loc in enumerate(("planet", "sun", "ring")):
+        f = x[10 + 3 * li : 13 + 3 * li]
+        u = scipy.stats.mannwhitneyu(f, h).statistic / 30
+        assert s.auc[0, 0, li, 0] == pytest.approx(u)
+        assert s.auc_low[0, 0, li, 0] <= s.auc[0, 0, li, 0] <= s.auc_high[0, 0, li, 0]
+        assert s.detection_rate[0, 0, li, 0] == pytest.approx(np.mean(f > thr))
+        det = f > thr
+        right = np.array(localized[10 + 3 * li : 13 + 3 * li]) == loc
+        assert s.accuracy[0, li] == pytest.approx(np.mean(det & right))
+    ri = STATISTICS.index("rms")
+    assert s.auc[ri, 0, 0, 0] == pytest.approx(1 - s.auc[0, 0, 0, 0])
+    assert s.threshold[0, 0] == thr and s.false_alarm_rate[0, 0] == pytest.approx(0.0)
+    # the healthy population sits in the none row; rows add up to the records
+    assert s.confusion[0].sum() == 19 and s.confusion[0][3].sum() == 10
+    assert set(s.goals) >= {"auc_fstar_distance_peak_from_moderate_met", "accuracy_from_severe_met"}
+
+
+@pytest.mark.badinput
+def test_summary_refuses_mismatched_tables():
+    group, sev, x = _table(np.random.default_rng(0), 1.0)
+    d = StudyDesign(**SMALL)
+    with pytest.raises(InputError, match="detector"):
+        summarize_study(
+            {"rms": x},
+            group=group,
+            severity=sev,
+            cell=[0] * 19,
+            localized=["none"] * 19,
+            design=d,
+            rng=np.random.default_rng(0),
+        )
+    with pytest.raises(InputError, match="shape"):
+        summarize_study(
+            {"fstar_distance_peak": x},
+            group=group,
+            severity=sev[:-1],
+            cell=[0] * 19,
+            localized=["none"] * 19,
+            design=d,
+            rng=np.random.default_rng(0),
+        )
+
+
+@pytest.fixture(scope="module")
+def chain():
+    g = thesis_rig_gearset()
+    d = StudyDesign(**SMALL)
+    params = RigParameters(fs_hz=d.fs_hz, snr_db=20.0, mesh_phases_rad=(0.3, 1.1, 2.0))
+
+    def averaged(condition, severity, seed):
+        rec = simulate_recording(
+            condition=condition,
+            severity=severity,
+            duration_s=d.duration_s,
+            rng=np.random.default_rng(seed),
+            gearset=g,
+            params=params,
+        )
+        sensor = rec.metadata["sensor_angle_rad"] - rec.metadata["carrier_angle_at_first_pulse_rad"]
+        return average_record(rec, gearset=g, design=d, sensor_angle_rad=sensor)
+
+    ref = healthy_reference(averaged("healthy", 0.0, 1), gearset=g, design=d)
+    return g, d, ref, averaged
+
+
+@pytest.mark.parametrize(
+    ("condition", "location"), [("severe_pitting", "planet"), ("sun_fault", "sun"), ("ring_fault", "ring")]
+)
+def test_each_location_stands_out_in_its_own_average(chain, condition, location):
+    """Physics of the separated averages: at severity 0.6 the faulty component's witness is the largest,
+    by more than 1.5x (a ring fault also lifts the sun average: 132x against 62x), and the FS-TAR statistics are far above a healthy record's."""
+    g, d, ref, averaged = chain
+    healthy = record_statistics(averaged("healthy", 0.0, 2), ref, gearset=g, design=d)
+    faulty = record_statistics(averaged(condition, 0.6, 3), ref, gearset=g, design=d)
+    assert faulty.localized == location
+    w = faulty.witnesses
+    assert w[location] > 1.5 * max(v for k, v in w.items() if k != location)
+    assert healthy.statistics["fstar_variance_ratio"] == pytest.approx(1.0, abs=0.03)
+    assert faulty.statistics["fstar_variance_ratio"] > 1.1
+    assert faulty.statistics["fstar_distance_peak"] > 3 * healthy.statistics["fstar_distance_peak"]
+    assert max(healthy.witnesses.values()) < 2.5

@@ -1,0 +1,80 @@
+"""workflow-level (no Snakemake) + badinput: the detection-study stages on a CI-sized grid."""
+
+import numpy as np
+import pytest
+
+from gearfault.core.errors import ConfigError, InputError
+from gearfault.io.artefacts import read_artefact
+from gearfault.io.config import load_yaml
+from gearfault.stages.figures import run_figure_study
+from gearfault.stages.study import design_from_config, run_study_job, run_study_summary, study_jobs
+
+STUDY = {
+    "severities": [0.6],
+    "seeds_per_cell": 2,
+    "n_healthy": 10,
+    "pfa": 0.1,
+    "n_bootstrap": 50,
+    "snr_db": [20.0],
+    "speed_fluctuation": [0.01],
+    "duration_s": 1.2,
+    "long_average_revs": 2,
+    "locations": ["planet", "ring"],
+    "n_reference": 2,
+}
+
+
+def _cfg(repo, **kw):
+    return {
+        "gearsets": load_yaml(repo / "config/config.yaml")["gearsets"],
+        "detection_study": {**STUDY, **kw},
+    }
+
+
+@pytest.fixture(scope="module")
+def study(repo, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("study")
+    cfg = _cfg(repo, chunk_records=6)
+    design, _g, chunk = design_from_config(cfg)
+    jobs = study_jobs(design, chunk)
+    paths = [run_study_job(cfg, j, tmp / f"{j}.nc") for j in jobs]
+    return cfg, jobs, paths, tmp
+
+
+def test_jobs_cover_every_record_and_the_split_does_not_change_values(repo, study, tmp_path):
+    _c, jobs, paths, _ = study
+    assert jobs == ["c0-healthy-0", "c0-healthy-1", "c0-planet-0", "c0-ring-0"]
+    parts = [read_artefact(p) for p in paths]
+    assert sum(p.sizes["record"] for p in parts) == 10 + 2 * 2
+    # the same healthy records in one job of 10: identical values (each record has its own SeedSequence)
+    one = read_artefact(run_study_job(_cfg(repo, chunk_records=10), "c0-healthy-0", tmp_path / "h.nc"))
+    both = np.r_[parts[0]["fstar_distance_peak"].values, parts[1]["fstar_distance_peak"].values]
+    np.testing.assert_array_equal(one["fstar_distance_peak"].values, both)
+
+
+def test_summary_artefact_table_and_figures(study):
+    cfg, _jobs, paths, tmp = study
+    out = run_study_summary(cfg, paths, tmp / "detection_study.nc", tmp / "detection_study.md")
+    ds = read_artefact(out)
+    assert ds.sizes["record"] == 14 and int(ds.attrs["synthetic"]) == 1
+    assert ds["auc"].dims == ("statistic", "cell_index", "location", "severity_level")
+    assert ds["confusion"].values.sum() == 14
+    fd = list(ds["statistic"].values).index("fstar_distance_peak")
+    assert np.all(ds["auc"].values[fd] > 0.9)  # severity 0.6 against 10 healthy records
+    md = (tmp / "detection_study.md").read_text()
+    assert "synthetic rig, not measurements" in md and "Confusion matrices" in md and "## Goals" in md
+    for what in ("roc", "auc"):
+        p = run_figure_study(what, [out], tmp / f"{what}.png", {"dpi": 50})
+        assert p.stat().st_size > 5000
+
+
+@pytest.mark.badinput
+def test_bad_jobs_and_missing_pieces(repo, study, tmp_path):
+    cfg, _jobs, paths, _tmp = study
+    with pytest.raises(ConfigError, match="not one of this config's 4 jobs"):
+        run_study_job(cfg, "c1-healthy-0", tmp_path / "x.nc")
+    with pytest.raises(InputError, match=r"missing \['c0-ring-0'\]"):
+        run_study_summary(cfg, paths[:-1], tmp_path / "s.nc", tmp_path / "s.md")
+    with pytest.raises(ConfigError, match="detection_study.*needs at least 100 healthy"):
+        design_from_config(_cfg(repo, pfa=0.01))
+    assert not (tmp_path / "s.nc").exists() and not (tmp_path / "x.nc").exists()
