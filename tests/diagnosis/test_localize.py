@@ -79,6 +79,10 @@ def test_witnesses_decide_where_the_rate_cannot():
     assert s.component == "sun" and "points at planet" in s.decided_by
     # confidence grows with the witness's margin over the runner-up
     assert s.confidence > r.confidence
+    # a missing planet tooth lifts the sun and synchronous averages more than the planet contrast (the DAG's
+    # values); one planet standing out still decides
+    m = localize(one_rev, planet_contrast=40.5, sun_contrast=64.8, synchronous_contrast=106.6, **GEAR)
+    assert m.component == "planet" and m.decided_by.startswith("planet separation")
     weak = localize(one_rev, planet_contrast=1.2, sun_contrast=1.3, synchronous_contrast=1.1, **GEAR)
     assert "no separated average stands out" in weak.decided_by
 

@@ -124,8 +124,9 @@ def localize(
     The kinematic evidence is the share of d's periodic energy at each candidate's contact rate (one
     revolution, and the hunting-period record if given). Three witnesses from the separated averages can
     decide where the rates cannot (planet against ring within one revolution): the fault's component is
-    the one whose own average stands out most against the healthy reference, if any stands out by
-    :data:`WITNESS_RATIO`. The sideband table adds a vote for the sun when the sun-order lines rose more
+    the planet if one planet's separated average stands out from the others by :data:`WITNESS_RATIO`
+    (a sun or ring fault reaches every planet alike), else the sun or the ring, whichever average stands
+    out more against the healthy reference, if it does by :data:`WITNESS_RATIO`. The sideband table adds a vote for the sun when the sun-order lines rose more
     than the carrier-only lines (the thesis's conclusion: combine the spectra with the models).
 
     Parameters
@@ -225,8 +226,16 @@ def localize(
     reasons = []
     top = kin_top
     if given:
-        w_top = max(given, key=given.get)
-        if given[w_top] >= WITNESS_RATIO:
+        # One planet standing out is a planet fault's alone: a sun or ring fault reaches every planet alike
+        # (planet contrast 1.0-1.3 in the detection study at any severity), while any strong fault lifts the
+        # sun and synchronous averages over the healthy ones (a missing planet tooth: 65x and 107x). So the
+        # planet witness decides first; the sun and ring witnesses then compare with each other.
+        if given.get("planet", 0.0) >= WITNESS_RATIO:
+            w_top = "planet"
+        else:
+            rest = {k: v for k, v in given.items() if k != "planet"}
+            w_top = max(rest, key=rest.get) if rest else "planet"
+        if given.get(w_top, 0.0) >= WITNESS_RATIO:
             top = w_top
             others = ", ".join(f"{k} {v:.1f}x" for k, v in sorted(given.items(), key=lambda kv: -kv[1]) if k != w_top)
             reasons.append(f"{labels[w_top]} {given[w_top]:.1f}x" + (f" (then {others})" if others else ""))
@@ -249,8 +258,10 @@ def localize(
         reasons = ["the one-revolution rate only: planet and ring are not separable without a long record"]
     strength_factor = min(detection / detection_threshold, 1.0) if detected is None else 1.0
     if given and given.get(top, 0.0) >= WITNESS_RATIO:
-        rest = sorted((v for k, v in given.items() if k != top), reverse=True)
-        runner = rest[0] if rest else 1.0
+        # the margin over the runner-up of the same kind: planet against 1 (no planet stands out), sun
+        # against ring and ring against sun
+        rest = sorted((v for k, v in given.items() if k not in (top, "planet")), reverse=True)
+        runner = 1.0 if top == "planet" or not rest else rest[0]
         # how far the winner's witness stands above the runner-up's, on a log scale: 10x apart -> 1
         margin = float(np.clip(np.log10(given[top] / max(runner, 1.0)), 0.0, 1.0))
         confidence = float(np.clip((0.5 + 0.5 * margin) * strength_factor, 0, 1))
