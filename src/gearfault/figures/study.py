@@ -18,14 +18,23 @@ def _is_fstar(name: str) -> bool:
     return name.startswith("fstar")
 
 
+def _hardest_cell(ds: xr.Dataset) -> int:
+    """The cell of lowest SNR and, among those, the largest speed fluctuation."""
+    snr = ds["cell_snr_db"].values
+    fl = ds["cell_speed_fluctuation"].values
+    return int(np.lexsort((-fl, snr))[0])
+
+
 def roc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
-    """ROC of every statistic, one panel per (location, severity), all cells pooled against the pooled
-    healthy population of the same cells."""
+    """ROC of every statistic in the hardest (SNR, fluctuation) cell, one panel per (location, severity),
+    against that cell's healthy population (pooling cells would mix populations whose levels differ)."""
     locs = [str(v) for v in ds["location"].values]
     sevs = [float(v) for v in ds["severity_level"].values]
     stats = [str(v) for v in ds["statistic"].values]
     fig, axes = new_figure(len(locs), len(sevs), figsize=(2.6 * len(sevs) + 1.5, 2.4 * len(locs) + 0.6), squeeze=False)
-    group = ds["group"].values.astype(str)
+    cell = _hardest_cell(ds)
+    in_cell = ds["cell"].values == cell
+    group = np.where(in_cell, ds["group"].values.astype(str), "")
     sev = ds["severity"].values
     cmap = __import__("matplotlib").colormaps["tab20"]
     for li, loc in enumerate(locs):
@@ -52,8 +61,9 @@ def roc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
     fig.suptitle(
-        f"Detection study (synthetic rig): ROC of FS-TAR statistics (thick) and classical indicators, "
-        f"{int(ds.attrs['n_records'])} records; dashed: PFA {float(ds.attrs['pfa']):g}",
+        f"Detection study (synthetic rig): ROC of FS-TAR statistics (thick) and classical indicators in the "
+        f"hardest cell ({float(ds['cell_snr_db'].values[cell]):g} dB SNR, "
+        f"±{100 * float(ds['cell_speed_fluctuation'].values[cell]):g} % speed); dashed: PFA {float(ds.attrs['pfa']):g}",
         fontsize=10,
     )
     save(fig, path, dpi=dpi)
