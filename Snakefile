@@ -19,6 +19,7 @@ include: "workflow/rules/measured.smk"
 include: "workflow/rules/fstar.smk"
 include: "workflow/rules/diagnosis.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/recordings.smk"
 
 
 rule all:

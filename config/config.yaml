@@ -80,6 +80,10 @@ figures:
   dpi: 120
   format: png
 
+recordings:                    # Rerun .rrd per case (results/recordings/): view with `rerun results/recordings/X.rrd`
+  enabled: true
+  max_raw_samples: 1048576
+
 spur:                          # 6-DOF spur pair of Parey et al. (2006), thesis section 3.2.1 / Table 3.3
   cases: [healthy, pitted, cracked]
   duration_s: 0.42             # 7 pinion revolutions at 1000 rpm

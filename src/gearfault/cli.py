@@ -172,6 +172,13 @@ def _cmd_study(args: argparse.Namespace) -> None:
         study.run_study_summary(params, args.inputs, args.out, args.markdown)
 
 
+def _cmd_record(args: argparse.Namespace) -> None:
+    from gearfault.stages.recordings import run_record
+
+    counts = run_record(_params(args), args.what, args.case, args.inputs, args.out)
+    logging.getLogger("gearfault.record").info("%s: %s", args.out, counts)
+
+
 def _cmd_figure_study(args: argparse.Namespace) -> None:
     from gearfault.stages import figures
 
@@ -301,6 +308,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = _stage_parser(sub, "figure-study", "detection-study figures (ROC, AUC against severity)", _cmd_figure_study)
     p.add_argument("what", choices=["roc", "auc"])
     p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "record", "a Rerun recording (.rrd) of one case from its artefacts", _cmd_record)
+    p.add_argument("what", choices=["spur", "planetary", "measured"])
+    p.add_argument("--case", required=True, help="the recording's name, e.g. spur_pitted")
+    p.add_argument("--inputs", nargs="+", required=True, help="measured: RIG TSA CWT ORDER_GRID MODEL PSD [DISTANCE]")
     p.add_argument("--out", required=True)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")
     p.set_defaults(func=_cmd_config_reference)

@@ -51,6 +51,7 @@ MEASURED_RULES = {
 FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
 DIAGNOSIS_RULES = {"diagnosis_distance", "diagnosis_localization", "figure_distance"}
 STUDY_RULES = {"study_job", "detection_study", "figure_detection_study"}
+RECORDING_RULES = {"recording_spur", "recording_planetary", "recording_measured"}
 VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
 
 
@@ -98,7 +99,7 @@ def test_dry_run_plans_every_stage(tmp_path):
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
     every = VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES
-    every |= STUDY_RULES
+    every |= STUDY_RULES | RECORDING_RULES
     assert planned_rules(r) == every | {"all"}
 
 
@@ -176,6 +177,15 @@ def test_run_writes_checked_artefacts(workdir):
     assert "## Goals" in (workdir / "results/diagnosis/detection_study.md").read_text()
     for what in ("roc", "auc"):
         assert (workdir / f"results/figures/ch7/detection_study_{what}.png").exists()
+    rrds = sorted((workdir / "results/recordings").glob("*.rrd"))
+    assert {p.stem for p in rrds} == (
+        {f"spur_{c}" for c in ("healthy", "pitted", "cracked")}
+        | {f"planetary_{m}_{c}" for m in ("rotational", "nonlinear") for c in ("healthy", "sun_crack", "planet_crack")}
+        | {"measured_healthy", "measured_severe_pitting"}
+    )
+    rerun = str(Path(sys.executable).parent / "rerun")
+    v = subprocess.run([rerun, "rrd", "verify", *map(str, rrds)], capture_output=True, text=True)
+    assert v.returncode == 0 and f"{len(rrds)} files verified" in v.stdout + v.stderr
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -192,13 +202,21 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
         # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
         (
             "gearsets:\n  thesis_rig:\n    module:\n      pressure_angle_deg: 22.5\n",
-            {"kinematics", "mesh_phasing"} | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES | STUDY_RULES,
+            {"kinematics", "mesh_phasing", "recording_measured"}
+            | MEASURED_RULES
+            | FSTAR_RULES
+            | DIAGNOSIS_RULES
+            | STUDY_RULES,
         ),
-        ("planetary:\n  crack_depth_ratio: 0.35\n", PLANETARY_RULES),
-        ("measured:\n  snr_db: 15.0\n", MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES),
-        ("fstar:\n  psd_frequencies: 200\n", {"fstar_psd", "figure_fstar"}),
-        ("fstar:\n  extended_basis: 4\n", {"fstar_model", "fstar_psd", "figure_fstar"} | DIAGNOSIS_RULES),
-        ("spur:\n  crack:\n    depth_ratio: 0.4\n", SPUR_RULES),
+        ("planetary:\n  crack_depth_ratio: 0.35\n", PLANETARY_RULES | {"recording_planetary"}),
+        ("measured:\n  snr_db: 15.0\n", MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES | {"recording_measured"}),
+        ("fstar:\n  psd_frequencies: 200\n", {"fstar_psd", "figure_fstar", "recording_measured"}),
+        (
+            "fstar:\n  extended_basis: 4\n",
+            {"fstar_model", "fstar_psd", "figure_fstar", "recording_measured"} | DIAGNOSIS_RULES,
+        ),
+        ("spur:\n  crack:\n    depth_ratio: 0.4\n", SPUR_RULES | {"recording_spur"}),
+        ("recordings:\n  max_raw_samples: 4096\n", RECORDING_RULES),
         # the record jobs do not read the bootstrap: only the summary and its figures rerun
         ("detection_study:\n  n_bootstrap: 200\n", {"detection_study", "figure_detection_study"}),
         ("detection_study:\n  na: 6\n", STUDY_RULES),

@@ -91,6 +91,20 @@ def study_params(jobs=False):
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
+def recording_params():
+    return json.dumps({"recordings": CFG["recordings"]}, sort_keys=True, separators=(",", ":"))
+
+
+def measured_recording_inputs(wildcards):
+    """A condition's artefacts in the order `gearfault record measured` takes them; the distance if it has one."""
+    c = wildcards.condition
+    files = [f"results/rig/{c}.nc", f"results/tsa/{c}.nc", f"results/cwt/{c}.nc", f"results/fstar/{c}_order_grid.nc",
+             f"results/fstar/{c}_model.nc", f"results/fstar/{c}_psd.nc"]
+    if c in faulty_conditions():
+        files.append(f"results/diagnosis/{c}_distance.nc")
+    return files
+
+
 def study_job_names():
     """The study's jobs for this config (c<cell>-<group>-<piece>); a bad study section fails here, by key."""
     try:
@@ -159,6 +173,10 @@ def all_targets():
     if CFG["detection_study"]["enabled"]:
         targets += ["results/diagnosis/detection_study.nc", "results/diagnosis/detection_study.md"]
         targets += expand("results/figures/ch7/detection_study_{what}.{ext}", what=("roc", "auc"), ext=FIG_EXT)
+    if CFG["recordings"]["enabled"]:
+        targets += expand("results/recordings/spur_{case}.rrd", case=spur_cases)
+        targets += expand("results/recordings/planetary_{model}_{case}.rrd", model=pl["models"], case=pl["cases"])
+        targets += expand("results/recordings/measured_{condition}.rrd", condition=conds)
     for kind in ("order_grid", "model", "psd"):
         targets += expand(f"results/fstar/{{condition}}_{kind}.nc", condition=conds)
         targets += expand(f"results/figures/ch7/fstar_{kind}_{{condition}}.{{ext}}", condition=conds, ext=FIG_EXT)

@@ -645,6 +645,15 @@ properties:
       severe_severity: {type: number, unit: "1", minimum: 0, default: 0.6, description: "Severity from which the localisation goal (>= 95 %) is checked (the rig's severe pitting)."}
       seed: {type: integer, unit: "1", minimum: 0, default: 20261215, description: Seed of every record (one SeedSequence per record; independent of the job split).}
       chunk_records: {type: integer, unit: "1", minimum: 1, default: 64, description: "Records per job (one cell and group per job, split further above this); more jobs run in parallel."}
+  recordings:
+    type: object
+    unit: "-"
+    description: "Rerun recordings (results/recordings/{case}.rrd) of every simulation and recording condition: a side channel that reads the artefacts and never feeds them."
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {type: boolean, unit: "-", default: true, description: Write the recordings in make reproduce.}
+      max_raw_samples: {type: integer, unit: "1", minimum: 1024, default: 1048576, description: "Raw records longer than this are decimated (every k-th sample) in the recording only; the artefacts keep every sample."}
   figures:
     type: object
     unit: "-"
