@@ -28,7 +28,9 @@ venv: $(STAMP)
 
 reproduce: venv
 	$(BIN)/snakemake --cores $(CORES)
-	@echo "Artefacts under results/: verification/*.nc, figures/"
+	$(BIN)/snakemake --report results/report.html 2>&1 | grep -v "RuntimeWarning\|tracemalloc\|never awaited" || true
+	@test -s results/report.html
+	@echo "Done: results/reproduction.md, results/report.html, results/figures/gallery.md, results/recordings/*.rrd"
 
 lint: venv
 	$(BIN)/ruff check src tests benchmarks

@@ -11,6 +11,9 @@ min_version("9.0")
 configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/verification.smk"
 include: "workflow/rules/spur.smk"
@@ -20,6 +23,7 @@ include: "workflow/rules/fstar.smk"
 include: "workflow/rules/diagnosis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/recordings.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:

@@ -172,6 +172,25 @@ def _cmd_study(args: argparse.Namespace) -> None:
         study.run_study_summary(params, args.inputs, args.out, args.markdown)
 
 
+def _cmd_figure_gallery(args: argparse.Namespace) -> None:
+    from gearfault.stages import figures
+
+    figures.run_figure_gallery(args.inputs, args.out, _params(args))
+
+
+def _cmd_report_captions(args: argparse.Namespace) -> None:
+    from gearfault.stages import figures
+
+    for p in figures.write_report_captions(args.out_dir):
+        print(p)
+
+
+def _cmd_reproduction(args: argparse.Namespace) -> None:
+    from gearfault.stages.reproduction import run_reproduction
+
+    run_reproduction(args.inputs, args.out, args.html)
+
+
 def _cmd_record(args: argparse.Namespace) -> None:
     from gearfault.stages.recordings import run_record
 
@@ -314,6 +333,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--case", required=True, help="the recording's name, e.g. spur_pitted")
     p.add_argument("--inputs", nargs="+", required=True, help="measured: RIG TSA CWT ORDER_GRID MODEL PSD [DISTANCE]")
     p.add_argument("--out", required=True)
+    p = _stage_parser(sub, "figure-gallery", "results/figures/gallery.md from the figures", _cmd_figure_gallery)
+    p.add_argument("--inputs", nargs="+", required=True)
+    p.add_argument("--out", required=True)
+    p = sub.add_parser("reproduction", help="results/reproduction.{md,html}: thesis, reference and gearfault values")
+    p.set_defaults(func=_cmd_reproduction)
+    p.add_argument("--inputs", nargs="+", required=True, help="the artefacts, in any order")
+    p.add_argument("--out", required=True, help="markdown table")
+    p.add_argument("--html", required=True, help="its HTML rendering")
+    p = sub.add_parser("report-captions", help="write the Snakemake report's captions (workflow/report/*.rst)")
+    p.add_argument("--out-dir", default="workflow/report")
+    p.set_defaults(func=_cmd_report_captions)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")
     p.set_defaults(func=_cmd_config_reference)
     p = sub.add_parser("validate-config", help="check config files (merged left to right) against the schema")

@@ -52,6 +52,7 @@ FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
 DIAGNOSIS_RULES = {"diagnosis_distance", "diagnosis_localization", "figure_distance"}
 STUDY_RULES = {"study_job", "detection_study", "figure_detection_study"}
 RECORDING_RULES = {"recording_spur", "recording_planetary", "recording_measured"}
+REPORT_RULES = {"figure_gallery", "reproduction"}
 VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
 
 
@@ -99,7 +100,7 @@ def test_dry_run_plans_every_stage(tmp_path):
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
     every = VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES
-    every |= STUDY_RULES | RECORDING_RULES
+    every |= STUDY_RULES | RECORDING_RULES | REPORT_RULES
     assert planned_rules(r) == every | {"all"}
 
 
@@ -186,6 +187,36 @@ def test_run_writes_checked_artefacts(workdir):
     rerun = str(Path(sys.executable).parent / "rerun")
     v = subprocess.run([rerun, "rrd", "verify", *map(str, rrds)], capture_output=True, text=True)
     assert v.returncode == 0 and f"{len(rrds)} files verified" in v.stdout + v.stderr
+    # the gallery lists every figure of the DAG, each exists, each names its thesis figure
+    gallery = (workdir / "results/figures/gallery.md").read_text()
+    listed = re.findall(r"^### (.+?): `(.+?)`$", gallery, flags=re.M)
+    figures = sorted(
+        str(p.relative_to(workdir / "results/figures")) for p in (workdir / "results/figures").rglob("*.png")
+    )
+    assert sorted(f for _, f in listed) == figures and len(figures) > 30
+    assert all(t.startswith("Fig") or t.startswith("—") for t, _ in listed)
+    rep = (workdir / "results/reproduction.md").read_text()
+    for section in (
+        "Modal table",
+        "Mesh phasing",
+        "Kinematics",
+        "Spur pair against Parey",
+        "Planetary sidebands",
+        "FS-TAR models",
+        "Fault detection and localisation",
+        "Detection study",
+    ):
+        assert f"## {section}" in rep, section
+    assert "+0.3264" in rep and "(../docs/ERRATA.md#e-mp-2)" in rep
+    assert "<table>" in (workdir / "results/reproduction.html").read_text()
+
+
+def test_report_is_offline_html_with_captions(workdir):
+    r = snakemake(workdir, "--report", "results/report.html")
+    assert r.returncode == 0, r.stderr[-2000:]
+    html = (workdir / "results/report.html").read_text()
+    assert "Thesis Fig 7.1" in html and "Chapter 3" in html
+    assert not re.search(r"<script[^>]+src=\"https?://", html)  # no external scripts
     assert not list((workdir / "results").rglob("*.tmp"))
 
 
@@ -197,6 +228,8 @@ def test_second_run_is_a_no_op(workdir):
 
 def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
     over = tmp_path / "over.yaml"
+    # every case but the recordings' redraws a figure (the gallery follows) and rewrites an artefact that the
+    # reproduction table reads
     cases = [
         ("modal_table:\n  model:\n    mesh_stiffness_sun_n_m: 4.0e+8\n", {"modal_table", "figure_modes"}),
         # the rig's geometry feeds the kinematics, the phasing and the measured-data path, not the 28/36/100 stages
@@ -224,7 +257,8 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
     for text, expected in cases:
         over.write_text(text)
         r = snakemake(workdir, "-n", configfiles=(over,))
-        assert planned_rules(r) == expected | {"all"}, text
+        extra = set() if expected == RECORDING_RULES else REPORT_RULES
+        assert planned_rules(r) == expected | extra | {"all"}, text
 
 
 def test_bad_config_is_one_clear_error(tmp_path):

@@ -127,7 +127,26 @@ def figure_params():
     return json.dumps(CFG["figures"], sort_keys=True, separators=(",", ":"))
 
 
-def all_targets():
+def figure_targets():
+    """Every figure of the DAG (the gallery's inputs)."""
+    return [t for t in all_targets(gallery=False) if t.startswith("results/figures/") and not t.endswith(".md")]
+
+
+def gallery_params():
+    """Only the config keys the gallery's captions quote (gearfault.figures.gallery)."""
+    from gearfault.figures.gallery import ENTRIES
+
+    part = {}
+    for e in ENTRIES:
+        for keys in e.config_keys:
+            v = CFG
+            for k in keys:
+                v = v.get(k) if isinstance(v, dict) else None
+            part[".".join(keys)] = v
+    return json.dumps(part, sort_keys=True, separators=(",", ":"), default=str)
+
+
+def all_targets(gallery=True):
     targets = [
         "results/verification/kinematics.nc",
         "results/verification/modal_table.nc",
@@ -180,4 +199,11 @@ def all_targets():
     for kind in ("order_grid", "model", "psd"):
         targets += expand(f"results/fstar/{{condition}}_{kind}.nc", condition=conds)
         targets += expand(f"results/figures/ch7/fstar_{kind}_{{condition}}.{{ext}}", condition=conds, ext=FIG_EXT)
+    if gallery:
+        targets += ["results/figures/gallery.md", "results/reproduction.md", "results/reproduction.html"]
     return targets
+
+
+def reproduction_inputs():
+    """Every artefact the side-by-side table reads (the .nc targets of the DAG)."""
+    return [t for t in all_targets(gallery=False) if t.endswith(".nc") and "/study/" not in t]

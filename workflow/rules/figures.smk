@@ -5,7 +5,11 @@ rule figure_modes:
     input:
         "results/verification/modal_table.nc",
     output:
-        "results/figures/ch3/modes_N{n}.{ext}",
+        report(
+            "results/figures/ch3/modes_N{n}.{ext}",
+            caption="../report/figure_modes.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         n=r"\d+",
         ext=r"png|svg|pdf",
@@ -25,7 +29,11 @@ rule figure_spur_stiffness:
     input:
         "results/spur/mesh_stiffness.nc",
     output:
-        "results/figures/ch3/spur_mesh_stiffness.{ext}",
+        report(
+            "results/figures/ch3/spur_mesh_stiffness.{ext}",
+            caption="../report/figure_spur_stiffness.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -40,7 +48,11 @@ rule figure_spur_case:
     input:
         "results/spur/{case}.nc",
     output:
-        "results/figures/ch3/spur_{case}.{ext}",
+        report(
+            "results/figures/ch3/spur_{case}.{ext}",
+            caption="../report/figure_spur_case.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         case="healthy|pitted|cracked",
         ext=r"png|svg|pdf",
@@ -56,7 +68,11 @@ rule figure_spur_comparison:
     input:
         expand("results/spur/{case}.nc", case=CFG["spur"]["cases"]),
     output:
-        "results/figures/ch3/spur_comparison.{ext}",
+        report(
+            "results/figures/ch3/spur_comparison.{ext}",
+            caption="../report/figure_spur_comparison.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -71,7 +87,11 @@ rule figure_planetary_stiffness:
     input:
         "results/planetary/rotational_{case}.nc",
     output:
-        "results/figures/ch3/planetary_mesh_stiffness_{case}.{ext}",
+        report(
+            "results/figures/ch3/planetary_mesh_stiffness_{case}.{ext}",
+            caption="../report/figure_planetary_stiffness.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         case="healthy|sun_crack|planet_crack",
         ext=r"png|svg|pdf",
@@ -87,7 +107,11 @@ rule figure_planetary_case:
     input:
         "results/planetary/{model}_{case}.nc",
     output:
-        "results/figures/ch3/planetary_{model}_{case}.{ext}",
+        report(
+            "results/figures/ch3/planetary_{model}_{case}.{ext}",
+            caption="../report/figure_planetary_case.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         model="rotational|nonlinear",
         case="healthy|sun_crack|planet_crack",
@@ -108,7 +132,11 @@ rule figure_planetary_comparison:
             case=CFG["planetary"]["cases"],
         ),
     output:
-        "results/figures/ch3/planetary_comparison.{ext}",
+        report(
+            "results/figures/ch3/planetary_comparison.{ext}",
+            caption="../report/figure_planetary_comparison.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -123,7 +151,11 @@ rule figure_planetary_validation:
     input:
         "results/planetary/validation.nc",
     output:
-        "results/figures/ch3/planetary_validation.{ext}",
+        report(
+            "results/figures/ch3/planetary_validation.{ext}",
+            caption="../report/figure_planetary_validation.rst",
+            category="Chapter 3 — dynamic models",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -138,7 +170,11 @@ rule figure_measured_recording:
     input:
         "results/rig/{condition}.nc",
     output:
-        "results/figures/ch4/recording_{condition}.{ext}",
+        report(
+            "results/figures/ch4/recording_{condition}.{ext}",
+            caption="../report/figure_measured_recording.rst",
+            category="Chapter 4 — measured data and spectra",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -157,7 +193,11 @@ rule figure_measured_condition:
         "results/spectra/{condition}.nc",
         "results/cwt/{condition}.nc",
     output:
-        "results/figures/ch4/measured_{condition}.{ext}",
+        report(
+            "results/figures/ch4/measured_{condition}.{ext}",
+            caption="../report/figure_measured_condition.rst",
+            category="Chapter 6 — time-frequency analysis",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -173,7 +213,11 @@ rule figure_measured_comparison:
         "results/spectra/sidebands.nc",
         expand("results/spectra/{condition}.nc", condition=CFG["measured"]["conditions"]),
     output:
-        "results/figures/ch4/spectra_comparison.{ext}",
+        report(
+            "results/figures/ch4/spectra_comparison.{ext}",
+            caption="../report/figure_measured_comparison.rst",
+            category="Chapter 4 — measured data and spectra",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -188,7 +232,11 @@ rule figure_fstar:
     input:
         "results/fstar/{condition}_{kind}.nc",
     output:
-        "results/figures/ch7/fstar_{kind}_{condition}.{ext}",
+        report(
+            "results/figures/ch7/fstar_{kind}_{condition}.{ext}",
+            caption="../report/figure_fstar.rst",
+            category="Chapter 7 — FS-TAR models and fault detection",
+        ),
     wildcard_constraints:
         kind="order_grid|model|psd",
         ext=r"png|svg|pdf",
@@ -205,7 +253,11 @@ rule figure_distance:
     input:
         "results/diagnosis/{condition}_distance.nc",
     output:
-        "results/figures/ch7/distance_{condition}.{ext}",
+        report(
+            "results/figures/ch7/distance_{condition}.{ext}",
+            caption="../report/figure_distance.rst",
+            category="Chapter 7 — FS-TAR models and fault detection",
+        ),
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
@@ -220,7 +272,11 @@ rule figure_detection_study:
     input:
         "results/diagnosis/detection_study.nc",
     output:
-        "results/figures/ch7/detection_study_{what}.{ext}",
+        report(
+            "results/figures/ch7/detection_study_{what}.{ext}",
+            caption="../report/figure_detection_study.rst",
+            category="Chapter 7 — FS-TAR models and fault detection",
+        ),
     wildcard_constraints:
         what="roc|auc",
         ext=r"png|svg|pdf",
@@ -231,3 +287,16 @@ rule figure_detection_study:
     shell:
         "gearfault figure-study {wildcards.what} --inputs {input:q} --out {output:q} --params {params.cfg:q}"
         " > {log:q} 2>&1"
+
+
+rule figure_gallery:
+    input:
+        figure_targets(),
+    output:
+        "results/figures/gallery.md",
+    params:
+        cfg=gallery_params(),
+    log:
+        "logs/figures/gallery.log",
+    shell:
+        "gearfault figure-gallery --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"

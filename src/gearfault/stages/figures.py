@@ -116,3 +116,61 @@ def run_figure_study(what: str, artefacts: list[str | Path], out: str | Path, pa
 
     draw = {"roc": fig.roc_figure, "auc": fig.auc_figure}[what]
     return draw(read_artefact(artefacts[0], schema=SCHEMA_STUDY), out, dpi=int(params.get("dpi", 120)))
+
+
+def run_figure_gallery(figures: list[str | Path], out: str | Path, config: Mapping[str, Any]) -> Path:
+    """``results/figures/gallery.md``: every figure with its thesis numbers, caption and config keys.
+
+    ``config`` maps dotted keys ("measured.snr_db") or nests sections; either way the captions quote it."""
+    from gearfault.core.atomic import write_text_atomic
+    from gearfault.figures.gallery import gallery_markdown
+
+    out = Path(out)
+    rel = []
+    for f in figures:
+        p = Path(f)
+        if not p.exists():
+            raise InputError(f"figure {p} listed for the gallery does not exist")
+        rel.append(str(p.resolve().relative_to(out.resolve().parent)))
+    nested: dict[str, Any] = {}
+    for key, value in config.items():
+        if "." in key:
+            d = nested
+            *head, last = key.split(".")
+            for h in head:
+                d = d.setdefault(h, {})
+            d[last] = value
+        else:
+            nested[key] = value
+    write_text_atomic(out, gallery_markdown(rel, config=nested))
+    return out
+
+
+def write_report_captions(out_dir: str | Path) -> list[Path]:
+    """The Snakemake report's captions (workflow/report/*.rst) from the gallery registry."""
+    from gearfault.core.atomic import write_text_atomic
+    from gearfault.figures.gallery import CHAPTERS, caption_rst, report_rules
+
+    d = Path(out_dir)
+    d.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for rule in report_rules():
+        p = d / f"{rule}.rst"
+        write_text_atomic(p, caption_rst(rule).splitlines())
+        paths.append(p)
+    intro = [
+        "gearfault reproduces the thesis *Fault detection of a planetary gear system based on non-linear dynamic "
+        "modeling and vibration signals via non-stationary time series models* as a Snakemake DAG.",
+        "",
+        "The figures are grouped by thesis chapter: " + "; ".join(CHAPTERS.values()) + ". Each caption names the "
+        "thesis figure it reproduces and the config keys behind it. The data of chapters 4-7 are **the "
+        "synthetic rig, not measurements**, unless ``measured.source`` is ``recordings``. The side-by-side "
+        "table of thesis, reference and gearfault values is ``results/reproduction.md``; the misprints the "
+        "project corrects are in ``docs/ERRATA.md``.",
+        "",
+        "Config: ``measured.source`` = {{ snakemake.config['measured']['source'] }}, ``measured.seed`` = "
+        "{{ snakemake.config['measured']['seed'] }}.",
+    ]
+    p = d / "workflow.rst"
+    write_text_atomic(p, intro)
+    return [*paths, p]

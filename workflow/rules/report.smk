@@ -1,0 +1,13 @@
+# The side-by-side reproduction table: thesis, reference and gearfault values (results/reproduction.{md,html}).
+
+
+rule reproduction:
+    input:
+        reproduction_inputs(),
+    output:
+        md="results/reproduction.md",
+        html="results/reproduction.html",
+    log:
+        "logs/reproduction.log",
+    shell:
+        "gearfault -v reproduction --inputs {input:q} --out {output.md:q} --html {output.html:q} > {log:q} 2>&1"
