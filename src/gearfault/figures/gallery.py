@@ -152,8 +152,8 @@ ENTRIES: tuple[GalleryEntry, ...] = (
         "ch7/fstar_model_{condition}",
         "7",
         "Fig 7.2",
-        "{condition}: the APD-refined FS-TAR model — signal, one-step prediction and residuals, AR coefficient "
-        "trajectories and the innovations variance.",
+        "{condition}: the APD-refined FS-TAR model — the TSA and its one-step prediction, the AR coefficient "
+        "trajectories, the innovations variance, the frozen natural frequencies and the APD path.",
         (("fstar", "extended_basis"), ("fstar", "variance")),
     ),
     GalleryEntry(
