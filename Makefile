@@ -28,7 +28,7 @@ venv: $(STAMP)
 
 reproduce: venv
 	$(BIN)/snakemake --cores $(CORES)
-	$(BIN)/snakemake --report results/report.html 2>&1 | grep -v "RuntimeWarning\|tracemalloc\|never awaited" || true
+	$(BIN)/snakemake --report results/report.html 2>&1 | grep -v "RuntimeWarning\|tracemalloc\|never awaited\|TBDString" || true
 	@test -s results/report.html
 	@echo "Done: results/reproduction.md, results/report.html, results/figures/gallery.md, results/recordings/*.rrd"
 
