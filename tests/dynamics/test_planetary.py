@@ -106,6 +106,21 @@ def test_rotational_numba_equals_numpy(rot):
     np.testing.assert_allclose(a.acceleration, b.acceleration, rtol=1e-9, atol=1e-6)
 
 
+@pytest.mark.parametrize("engine", ["numba", "numpy"])
+def test_progress_hook_reports_the_steps_and_changes_nothing(rot, engine):
+    """The integrators report progress about a hundred times through the hook; the results are
+    bit-identical with and without it."""
+    from gearfault.dynamics._progress import progress_hook
+
+    calls = []
+    with progress_hook(lambda done, total: calls.append((done, total))):
+        a = rot.simulate(duration_s=0.01, step_s=1e-5, engine=engine)
+    b = rot.simulate(duration_s=0.01, step_s=1e-5, engine=engine)
+    np.testing.assert_array_equal(a.acceleration, b.acceleration)
+    assert calls and calls[-1] == (1000, 1000) and all(t == 1000 for _, t in calls)
+    assert 10 <= len(calls) <= 1000 and [d for d, _ in calls] == sorted(d for d, _ in calls)
+
+
 # ----------------------------------------------------------------------------- 15-DOF model
 @pytest.fixture(scope="module")
 def non():

@@ -37,6 +37,7 @@ from gearfault.core.errors import GearfaultError, InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_positive, require_real
 from gearfault.dynamics._linalg import lu_factor, lu_solve
+from gearfault.dynamics._progress import tick as _progress_tick
 
 
 class ConvergenceError(GearfaultError, RuntimeError):
@@ -198,6 +199,7 @@ def _linear_numpy(sys: LinearTimeVaryingSystem, d0, v0, h, n_steps, every, ga: G
             j += 1
         if step == n_steps:
             break
+        _progress_tick(step + 1, n_steps)
         t_af = (step + 1 - af) * h
         c, k = sys.matrices(t_af)
         d_pred = d + h * v + h * h * (0.5 - b) * a
@@ -263,6 +265,7 @@ def _linear_kernel(
     dp = np.empty(n)
     vp = np.empty(n)
     j = 0
+    pstep = max(n_steps // 100, 1)
     for step in range(n_steps + 1):
         if step % every == 0:
             for r in range(n):
@@ -272,6 +275,9 @@ def _linear_kernel(
             j += 1
         if step == n_steps:
             break
+        if (step + 1) % pstep == 0:
+            with numba.objmode():
+                _progress_tick(step + 1, n_steps)
         build((step + 1 - af) * h, cmat, kmat)
         for r in range(n):
             dp[r] = d[r] + h * v[r] + h * h * (0.5 - b) * a[r]

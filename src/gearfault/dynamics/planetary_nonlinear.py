@@ -54,6 +54,7 @@ from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_non_negative, require_positive
 from gearfault.dynamics._linalg import lu_factor as _lu
 from gearfault.dynamics._linalg import lu_solve as _lu_solve
+from gearfault.dynamics._progress import tick as _progress_tick
 from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha, TimeIntegration
 from gearfault.dynamics.lin_parker import LinParkerModel
 from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
@@ -297,6 +298,7 @@ def _genalpha_kernel(
     j = 0
     fail_t = -1.0
     fail_res = 0.0
+    pstep = max(n_steps // 100, 1)
     for step in range(n_steps + 1):
         if step % every == 0:
             for k in range(n):
@@ -306,6 +308,9 @@ def _genalpha_kernel(
             j += 1
         if step == n_steps:
             break
+        if (step + 1) % pstep == 0:
+            with numba.objmode():
+                _progress_tick(step + 1, n_steps)
         t1 = (step + 1) * h
         for k in range(n):
             # Predictor: x''_{n+1} = x''_n (closer than Arnold & Bruels's 0; same fixed point, fewer iterations).

@@ -47,6 +47,7 @@ from gearfault.core.validation import (
     require_non_negative,
     require_positive,
 )
+from gearfault.dynamics._progress import tick as _progress_tick
 from gearfault.gears.faults import ToothPitting
 from gearfault.gears.mesh_stiffness import MeshStiffnessCurve, ToothCrack, mesh_stiffness_curve
 from gearfault.gears.spur_pair import SpurPair, parey_2006_pair
@@ -265,6 +266,7 @@ def _rk4_kernel(q0, v0, h, n_steps, every, minv, ks, cs, fext, p_geo, ktab, dthe
     vt = np.empty(6)
     a = np.empty(6)
     j = 0
+    pstep = max(n_steps // 100, 1)
     for step in range(n_steps + 1):
         t = step * h
         if step % every == 0:
@@ -280,6 +282,9 @@ def _rk4_kernel(q0, v0, h, n_steps, every, minv, ks, cs, fext, p_geo, ktab, dthe
             j += 1
         if step == n_steps:
             break
+        if (step + 1) % pstep == 0:
+            with numba.objmode():
+                _progress_tick(step + 1, n_steps)
         _accel(t, q, v, minv, ks, cs, fext, p_geo, ktab, dtheta, pit, k1v)
         for i in range(6):
             k1q[i] = v[i]

@@ -19,13 +19,13 @@ from typing import Any
 
 import numpy as np
 import xarray as xr
-from tqdm import tqdm
 
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError
 from gearfault.gears.kinematics import long_average_cycles
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.stages._progress import progress_bar
 from gearfault.stages.measured import SCHEMA_TSA
 from gearfault.tsmodels import (
     Basis,
@@ -75,23 +75,12 @@ def _common_attrs(tsa: xr.Dataset, fs: float) -> dict[str, Any]:
     }
 
 
-def _bar(desc: str) -> Any:
-    bar = tqdm(total=1, desc=desc, unit="step", leave=False, mininterval=1.0)
-
-    def update(done: int, total: int) -> None:
-        bar.total = total
-        bar.n = done
-        bar.refresh()
-
-    return bar, update
-
-
 def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: str | Path) -> Path:
     """BIC over (na, pa) for the one-revolution TSA (thesis Fig 7.1)."""
     f, _m, _g = _cfg(stage_config)
     tsa = read_artefact(tsa_path, schema=SCHEMA_TSA)
     x, fs = _signal(tsa, "tsa_one_rev")
-    bar, update = _bar(f"BIC grid {tsa.attrs['condition']}")
+    bar, update = progress_bar(f"BIC grid {tsa.attrs['condition']}")
     with bar:
         grid = select_fstar_order(
             x,
@@ -158,7 +147,7 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
     grid = read_artefact(grid_path, schema=SCHEMA_GRID)
     x, fs = _signal(tsa, "tsa_one_rev")
     na = int(grid.attrs["best_na"])
-    bar, update = _bar(f"APD {tsa.attrs['condition']}")
+    bar, update = progress_bar(f"APD {tsa.attrs['condition']}")
     with bar:
         ref = refine_basis(
             x,

@@ -19,6 +19,7 @@ from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import planetary_model_from_config, validate_config
 from gearfault.signals import amplitude_spectrum
+from gearfault.stages._progress import integration_progress
 
 log = logging.getLogger(__name__)
 
@@ -54,15 +55,17 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
     duration = p["transient_s"] + p["carrier_revolutions"] * t_rev
     stats: dict[str, float] = {}
     if kind == "rotational":
-        sol = model.simulate(duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every)
+        with integration_progress(f"{kind} model"):
+            sol = model.simulate(duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every)
         radii = model.radii_m
         acc = sol.acceleration / radii[:, None]
         labels = [lab.replace(".u", ".theta") for lab in model.dof_labels]
         units = ["rad s-2"] * len(labels)
     else:
-        sol, stats = model.simulate(
-            duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every, tol=p["newton_tol"]
-        )
+        with integration_progress(f"{kind} model"):
+            sol, stats = model.simulate(
+                duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every, tol=p["newton_tol"]
+            )
         acc = sol.acceleration
         labels = list(model.dof_labels)
         units = ["rad s-2" if lab.endswith("theta") else "m s-2" for lab in labels]

@@ -18,6 +18,7 @@ from gearfault.gears.mesh_stiffness import ToothCrack, chondros_j, mesh_stiffnes
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import spur_model_from_config, spur_pair_from_config, validate_config
 from gearfault.signals import amplitude_spectrum, harmonic_amplitudes, waveform_statistics
+from gearfault.stages._progress import integration_progress
 
 log = logging.getLogger(__name__)
 
@@ -166,7 +167,8 @@ def run_spur_case(stage_config: Mapping[str, Any], case: str, out: str | Path) -
     if case not in ("healthy", "pitted", "cracked"):
         raise InputError(f"case = {case!r}: must be one of 'healthy', 'pitted', 'cracked'")
     model = spur_model_from_config(s, case)
-    resp = model.simulate(duration_s=s["duration_s"], time_step_s=s["time_step_s"], output_every=s["output_every"])
+    with integration_progress(f"spur {case}"):
+        resp = model.simulate(duration_s=s["duration_s"], time_step_s=s["time_step_s"], output_every=s["output_every"])
     w = _analysis_window(resp, s["discard_s"], model.params.pinion_speed_hz)
     t = resp.time_s[w]
     ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "standard_name": "time", "axis": "T"})})
