@@ -208,6 +208,9 @@ def test_run_writes_checked_artefacts(workdir):
     ):
         assert f"## {section}" in rep, section
     assert "+0.3264" in rep and "(../docs/ERRATA.md#e-mp-2)" in rep
+    errata = rep.split("## Errata that changed a number")[1]
+    for eid in ("E-LP-1", "E-MP-2", "E-DY-9", "E-K-1", "E-SG-1", "E-TS-2"):
+        assert f"[{eid}](../docs/ERRATA.md#{eid.lower()})" in errata, eid
     assert "<table>" in (workdir / "results/reproduction.html").read_text()
 
 

@@ -44,12 +44,14 @@ def grid_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
 
 
 def model_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
-    """Signal and prediction, AR trajectories, the variance, frozen natural frequencies, the APD path."""
+    """Signal, prediction and residuals (Fig 7.2), AR trajectories, the variance, frozen natural frequencies,
+    the APD path."""
     fig, axes = new_figure(3, 2, figsize=(12, 10))
     t = ds["time"].values * 1e3
     ax = axes[0, 0]
     ax.plot(t, ds["signal"].values, lw=0.5, label="TSA")
     ax.plot(t, ds["prediction"].values, lw=0.5, alpha=0.8, label="one-step prediction")
+    ax.plot(t, ds["residual"].values, lw=0.5, color="k", label="residual (prediction error)")
     ax.set(
         xlabel="time (ms)",
         ylabel=ds["signal"].attrs["units"],

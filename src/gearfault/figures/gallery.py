@@ -152,7 +152,7 @@ ENTRIES: tuple[GalleryEntry, ...] = (
         "ch7/fstar_model_{condition}",
         "7",
         "Fig 7.2",
-        "{condition}: the APD-refined FS-TAR model — the TSA and its one-step prediction, the AR coefficient "
+        "{condition}: the APD-refined FS-TAR model — the TSA, its one-step prediction and the residuals, the AR coefficient "
         "trajectories, the innovations variance, the frozen natural frequencies and the APD path.",
         (("fstar", "extended_basis"), ("fstar", "variance")),
     ),

@@ -311,6 +311,21 @@ def reproduction_rows(artefacts: Sequence[xr.Dataset], thesis_phasing: dict[str,
     return sections
 
 
+def errata_rows(artefacts: Sequence[xr.Dataset]) -> list[tuple[str, str, str]]:
+    """Every erratum named in an artefact's ``errata`` attribute: (linked id, what it corrects, artefacts)."""
+    import re
+
+    from gearfault.core.errata import ERRATA as REGISTRY
+
+    where: dict[str, set[str]] = defaultdict(set)
+    for ds in artefacts:
+        for eid in re.findall(r"\b(E-[A-Z]+-\d+)\b", str(ds.attrs.get("errata", ""))):
+            where[eid].add(str(ds.attrs.get("gearfault_schema", "?")).split("/")[0].removeprefix("gearfault."))
+    order = list(REGISTRY)
+    ids = sorted(where, key=lambda e: order.index(e) if e in order else len(order))
+    return [(_e(e), REGISTRY.get(e, ""), ", ".join(sorted(where[e]))) for e in ids]
+
+
 def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html: str | Path) -> Path:
     """Write the side-by-side table as markdown and as a self-contained HTML page."""
     if not inputs:
@@ -335,6 +350,16 @@ def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html:
         lines += [f"## {title}", "", "| quantity | thesis | reference | gearfault | agreement / explanation |"]
         lines.append("|---|---|---|---|---|")
         lines += [f"| {' | '.join(r)} |" for r in rows]
+        lines.append("")
+    err = errata_rows(arts)
+    if err:
+        lines += [
+            "## Errata that changed a number in these artefacts",
+            "",
+            "| erratum | what gearfault implements instead of the printed text | artefacts it changed |",
+            "|---|---|---|",
+        ]
+        lines += [f"| {a} | {b.replace('|', '/')} | {c} |" for a, b, c in err]
         lines.append("")
     write_text_atomic(out_md, lines)
     body = MarkdownIt("commonmark").enable("table").render("\n".join(lines))
