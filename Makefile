@@ -12,6 +12,10 @@ CORES ?= 2
 # The venv is rebuilt when the pins change.
 STAMP := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | sha256sum | cut -c1-16)
 
+# Benchmarks run with BLAS on one thread, as every DAG job does: on 2 cores, threaded LAPACK calls on small
+# matrices take one of two times (2x apart) from run to run, which no tolerance can absorb.
+BENCH_ENV = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+
 .PHONY: all venv reproduce test lint bench clean distclean
 
 all: test
@@ -42,7 +46,9 @@ test: lint
 
 bench: venv
 	@mkdir -p results/bench
-	$(BIN)/python -m pytest benchmarks --benchmark-enable --benchmark-json=results/bench/latest.json -q
+	$(BENCH_ENV) $(BIN)/python -m pytest benchmarks --benchmark-enable --benchmark-json=results/bench/latest.json -q
+	$(BENCH_ENV) $(BIN)/python benchmarks/gate.py results/bench/latest.json --baseline benchmarks/baseline.json \
+		--summary results/bench/summary.md --confirm
 
 clean:
 	rm -rf results/verification results/figures results/bench logs .snakemake .test/results .test/logs

@@ -56,7 +56,7 @@ def test_order_grid_subgrid_naive(benchmark, signal):
     t = time.perf_counter()
     select_fstar_order(signal, na_range=range(2, 41), pa_range=range(1, 16))
     t_fast_full = time.perf_counter() - t
-    g = benchmark.pedantic(select_fstar_order, args=(signal,), kwargs=dict(SUB, method="lstsq"), rounds=1)
+    g = benchmark.pedantic(select_fstar_order, args=(signal,), kwargs=dict(SUB, method="lstsq"), rounds=3)
     np.testing.assert_allclose(g.rss_sss, fast.rss_sss, rtol=1e-6)
     t_naive = benchmark.stats.stats.mean if benchmark.stats else float("nan")
     k2_sub = sum((na * pa) ** 2 for na in SUB["na_range"] for pa in SUB["pa_range"])

@@ -70,7 +70,7 @@ def test_genalpha_us_per_step(benchmark):
 def test_genalpha_one_carrier_revolution(benchmark):
     t_rev = 1 / abs(MODEL._rot.kin.carrier_speed_hz)
     sol, stats = benchmark.pedantic(
-        MODEL.simulate, kwargs=dict(duration_s=t_rev, step_s=H, output_every=10), rounds=1, iterations=1
+        MODEL.simulate, kwargs=dict(duration_s=t_rev, step_s=H, output_every=10), rounds=3, iterations=1
     )
     benchmark.extra_info["carrier_revolution_s"] = t_rev
     benchmark.extra_info.update(stats)
@@ -88,7 +88,7 @@ def test_solve_ivp_one_mesh_period(benchmark, window, method):
         solve_ivp,
         args=(window["rhs"], (0, window["t_end"]), window["y0"]),
         kwargs=dict(method=method, rtol=1e-3, atol=1e-12),
-        rounds=1,
+        rounds=3,
         iterations=1,
     )
     benchmark.extra_info.update(

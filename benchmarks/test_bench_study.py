@@ -50,7 +50,7 @@ def healthy():
 def test_fit_study_model(benchmark, healthy, solver):
     x = healthy.long.average
     kw = dict(na=DESIGN.na, basis=BASIS, variance="ols")
-    m = benchmark.pedantic(fit_fstar, args=(x,), kwargs=dict(kw, solver=solver), rounds=3)
+    m = benchmark.pedantic(fit_fstar, args=(x,), kwargs=dict(kw, solver=solver), rounds=7)
     assert m.condition_number < 1e5
     if solver == "normal":
         t = time.perf_counter()
@@ -71,5 +71,5 @@ def test_study_record(benchmark, healthy):
     def one():
         return record_statistics(_averaged("severe_pitting", 0.6, 7), ref, gearset=GEARSET, design=DESIGN)
 
-    res = benchmark.pedantic(one, rounds=3)
+    res = benchmark.pedantic(one, rounds=5)
     assert res.localized == "planet"

@@ -1,0 +1,183 @@
+"""Benchmark summary and regression gate over pytest-benchmark JSON.
+
+A baseline is the per-benchmark median over several runs (three or more: one run's medians move 20–40 %
+on this machine between runs).
+
+    python benchmarks/gate.py results/bench/latest.json --baseline benchmarks/baseline.json \
+        --summary results/bench/summary.md            # exit 1 if a median regressed past the tolerance
+    python benchmarks/gate.py run1.json run2.json run3.json --write-baseline benchmarks/baseline.json
+
+The gate compares **medians** (robust to the one slow round a 2-core machine throws in) with a relative
+tolerance, 30 % by default: µs-scale benchmarks move 20–30 % from run to run here, so a tighter gate would
+fail on noise. A benchmark missing from the baseline is reported as new, not failed; one missing from the
+run is reported as missing. The in-run ratios the benchmarks store in ``extra_info`` (naive over fast,
+QR over normal equations, ...) go into the summary beside the medians.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+DEFAULT_TOLERANCE = 0.30
+
+
+@dataclass(frozen=True)
+class Row:
+    name: str
+    median_s: float
+    baseline_s: float | None
+    status: str  # "ok", "regressed", "faster", "new", "missing"
+
+    @property
+    def ratio(self) -> float | None:
+        return None if self.baseline_s in (None, 0) else self.median_s / self.baseline_s
+
+
+def load_medians(path: str | Path) -> tuple[dict[str, float], dict[str, dict], dict]:
+    """(name -> median seconds, name -> extra_info, machine_info) of a pytest-benchmark JSON file."""
+    data = json.loads(Path(path).read_text())
+    med, extra = {}, {}
+    for b in data.get("benchmarks", []):
+        med[b["fullname"].split("::", 1)[-1]] = float(b["stats"]["median"])
+        extra[b["fullname"].split("::", 1)[-1]] = b.get("extra_info", {})
+    return med, extra, data.get("machine_info", {})
+
+
+def compare(latest: dict[str, float], baseline: dict[str, float], tolerance: float = DEFAULT_TOLERANCE) -> list[Row]:
+    """One row per benchmark of either run."""
+    if not 0 < tolerance < 10:
+        raise ValueError(f"tolerance = {tolerance}: give a fraction such as 0.3")
+    rows = []
+    for name in sorted(set(latest) | set(baseline)):
+        if name not in latest:
+            rows.append(Row(name, float("nan"), baseline[name], "missing"))
+            continue
+        base = baseline.get(name)
+        if base is None:
+            rows.append(Row(name, latest[name], None, "new"))
+            continue
+        r = latest[name] / base
+        status = "regressed" if r > 1 + tolerance else ("faster" if r < 1 / (1 + tolerance) else "ok")
+        rows.append(Row(name, latest[name], base, status))
+    return rows
+
+
+def _fmt(s: float | None) -> str:
+    if s is None or s != s:
+        return "—"
+    for unit, f in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6)):
+        if s >= f:
+            return f"{s / f:.3g} {unit}"
+    return f"{s / 1e-9:.3g} ns"
+
+
+def summary_markdown(rows: list[Row], extra: dict[str, dict], machine: dict, tolerance: float) -> list[str]:
+    lines = [
+        "# Benchmarks",
+        "",
+        f"Machine: {machine.get('node', '?')}, {machine.get('machine', '?')}, "
+        f"{machine.get('cpu', {}).get('brand_raw', machine.get('processor', '?'))}, "
+        f"Python {machine.get('python_version', '?')}. Gate: median within +{100 * tolerance:.0f} % of "
+        "`benchmarks/baseline.json`.",
+        "",
+        "| benchmark | median | baseline median | ratio | status |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        ratio = "—" if r.ratio is None or r.ratio != r.ratio else f"{r.ratio:.2f}"
+        lines.append(f"| `{r.name}` | {_fmt(r.median_s)} | {_fmt(r.baseline_s)} | {ratio} | {r.status} |")
+    ratios = [
+        (name, k, v)
+        for name, info in sorted(extra.items())
+        for k, v in sorted(info.items())
+        if isinstance(v, int | float) and ("_over_" in k or k.endswith("ratio"))
+    ]
+    if ratios:
+        lines += ["", "## Ratios against a baseline measured in the same run", "", "| benchmark | ratio | value |"]
+        lines.append("|---|---|---|")
+        lines += [f"| `{n}` | {k} | {v:.3g} |" for n, k, v in ratios]
+    return [*lines, ""]
+
+
+def _rerun(rows: list[Row], latest_path: Path) -> dict[str, float]:
+    """Medians of a second pytest-benchmark run of the given benchmarks (their node ids from the JSON)."""
+    import subprocess
+    import tempfile
+
+    data = json.loads(latest_path.read_text())
+    ids = [b["fullname"] for b in data["benchmarks"] if b["fullname"].split("::", 1)[-1] in {r.name for r in rows}]
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "rerun.json"
+        cmd = [
+            sys.executable,
+            "-m",
+            "pytest",
+            *ids,
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "--benchmark-enable",
+            f"--benchmark-json={out}",
+        ]
+        subprocess.run(cmd, cwd=Path(__file__).resolve().parents[1], capture_output=True, text=True, check=False)
+        return load_medians(out)[0] if out.exists() else {}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("latest", nargs="+", help="pytest-benchmark JSON of this run (several with --write-baseline)")
+    p.add_argument("--baseline", help="committed baseline (name -> median seconds)")
+    p.add_argument("--summary", help="write the markdown summary here")
+    p.add_argument("--tolerance", type=float, default=DEFAULT_TOLERANCE)
+    p.add_argument("--write-baseline", help="write this run's medians as a new baseline and stop")
+    p.add_argument(
+        "--confirm",
+        action="store_true",
+        help="rerun the benchmarks that regressed once (pytest, same machine) and fail only if they regress again",
+    )
+    a = p.parse_args(argv)
+    runs = [load_medians(p) for p in a.latest]
+    for path, (med, _e, _m) in zip(a.latest, runs, strict=True):
+        if not med:
+            print(f"gate: {path} holds no benchmarks (was --benchmark-enable given?)", file=sys.stderr)
+            return 2
+    if a.write_baseline:
+        names = sorted(set().union(*(r[0] for r in runs)))
+        medians = {n: statistics.median(r[0][n] for r in runs if n in r[0]) for n in names}
+        out = {"machine": runs[0][2].get("node", "?"), "runs": len(runs), "medians_s": medians}
+        Path(a.write_baseline).write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+        print(f"gate: wrote {len(medians)} medians (median of {len(runs)} runs) to {a.write_baseline}")
+        return 0
+    if len(runs) > 1:
+        print("gate: compare one run at a time (several files only with --write-baseline)", file=sys.stderr)
+        return 2
+    latest, extra, machine = runs[0]
+    baseline = json.loads(Path(a.baseline).read_text())["medians_s"] if a.baseline else {}
+    rows = compare(latest, baseline, a.tolerance)
+    if a.confirm and any(r.status == "regressed" for r in rows):
+        again = _rerun([r for r in rows if r.status == "regressed"], Path(a.latest[0]))
+        for name, med in again.items():
+            print(f"gate: {name} rerun: median {_fmt(med)} (first run {_fmt(latest[name])})")
+            latest[name] = min(latest[name], med)  # a regression must reproduce
+        rows = compare(latest, baseline, a.tolerance)
+    if a.summary:
+        Path(a.summary).parent.mkdir(parents=True, exist_ok=True)
+        Path(a.summary).write_text("\n".join(summary_markdown(rows, extra, machine, a.tolerance)))
+    bad = [r for r in rows if r.status == "regressed"]
+    for r in bad:
+        print(
+            f"gate: {r.name} regressed: median {_fmt(r.median_s)} is {r.ratio:.2f}x the baseline "
+            f"{_fmt(r.baseline_s)} (tolerance +{100 * a.tolerance:.0f} %)",
+            file=sys.stderr,
+        )
+    print(f"gate: {len(rows)} benchmarks, {len(bad)} regressed" + (f"; summary in {a.summary}" if a.summary else ""))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

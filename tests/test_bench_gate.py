@@ -1,0 +1,102 @@
+"""The benchmark regression gate (benchmarks/gate.py): medians against a committed baseline with a
+noise-aware tolerance, and a deliberately slowed function fails it."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "benchmarks"))
+import gate  # noqa: E402
+
+
+def _json(path, medians, extra=None):
+    path.write_text(
+        json.dumps(
+            {
+                "machine_info": {"node": "test", "machine": "x86_64", "python_version": "3.11"},
+                "benchmarks": [
+                    {
+                        "fullname": f"benchmarks/x.py::{k}",
+                        "stats": {"median": v},
+                        "extra_info": (extra or {}).get(k, {}),
+                    }
+                    for k, v in medians.items()
+                ],
+            }
+        )
+    )
+    return path
+
+
+def test_compare_is_noise_aware():
+    rows = {
+        r.name: r
+        for r in gate.compare({"a": 1.25, "b": 1.35, "c": 0.5, "new": 1.0}, {"a": 1.0, "b": 1.0, "c": 1.0, "gone": 1.0})
+    }
+    assert rows["a"].status == "ok"  # +25 %: inside the 30 % a 2-core machine needs
+    assert rows["b"].status == "regressed" and rows["b"].ratio == pytest.approx(1.35)
+    assert rows["c"].status == "faster" and rows["new"].status == "new" and rows["gone"].status == "missing"
+    with pytest.raises(ValueError, match="fraction"):
+        gate.compare({}, {}, tolerance=30)
+
+
+def test_cli_writes_the_summary_and_the_baseline(tmp_path):
+    latest = _json(tmp_path / "l.json", {"t_fast": 0.01, "t_naive": 1.0}, {"t_naive": {"naive_over_fast": 100.0}})
+    assert gate.main([str(latest), "--write-baseline", str(tmp_path / "base.json")]) == 0
+    slow = _json(tmp_path / "s.json", {"t_fast": 0.02, "t_naive": 1.0})
+    rc = gate.main([str(slow), "--baseline", str(tmp_path / "base.json"), "--summary", str(tmp_path / "s.md")])
+    assert rc == 1
+    assert gate.main([str(latest), "--baseline", str(tmp_path / "base.json"), "--summary", str(tmp_path / "l.md")]) == 0
+    md = (tmp_path / "l.md").read_text()
+    assert "| `t_naive` | 1 s | 1 s | 1.00 | ok |" in md and "naive_over_fast | 100" in md
+
+
+@pytest.mark.workflow
+def test_a_deliberately_slowed_function_fails_the_gate(tmp_path):
+    """Run one benchmark twice in child processes, the second with resample_at slowed by 50 ms per call
+    (benchmarks/conftest.py; the slowdown exists only in that child), and gate the second against the
+    first: it fails and names the benchmark; the unslowed run passes against itself."""
+    bench = "benchmarks/test_bench_signals.py::test_tsa[linear]"
+
+    def run(out, slow=None):
+        env = {**os.environ, "OMP_NUM_THREADS": "1"}
+        env.pop("GEARFAULT_BENCH_SLOWDOWN", None)
+        if slow:
+            env["GEARFAULT_BENCH_SLOWDOWN"] = slow
+        r = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "pytest",
+                bench,
+                "-q",
+                "-p",
+                "no:cacheprovider",
+                "--benchmark-enable",
+                f"--benchmark-json={out}",
+                "--benchmark-min-rounds=3",
+            ],
+            cwd=REPO,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+        return out
+
+    base = run(tmp_path / "base.json")
+    assert gate.main([str(base), "--write-baseline", str(tmp_path / "baseline.json")]) == 0
+    assert gate.main([str(base), "--baseline", str(tmp_path / "baseline.json")]) == 0
+    slowed = run(tmp_path / "slow.json", slow="gearfault.signals.synchronous_average:resample_at:0.05")
+    r = subprocess.run(
+        [sys.executable, str(REPO / "benchmarks/gate.py"), str(slowed), "--baseline", str(tmp_path / "baseline.json")],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 1 and "test_tsa[linear] regressed" in r.stderr
