@@ -95,7 +95,7 @@ def summary_markdown(rows: list[Row], extra: dict[str, dict], machine: dict, tol
         (name, k, v)
         for name, info in sorted(extra.items())
         for k, v in sorted(info.items())
-        if isinstance(v, int | float) and ("_over_" in k or "ratio" in k)
+        if isinstance(v, int | float) and ("_over_" in k or k.startswith("ratio_") or k.endswith("_ratio"))
     ]
     if ratios:
         lines += ["", "## Ratios against a baseline measured in the same run", "", "| benchmark | ratio | value |"]
