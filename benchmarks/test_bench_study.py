@@ -37,8 +37,9 @@ def _averaged(condition, severity, seed):
         gearset=GEARSET,
         params=RigParameters(fs_hz=DESIGN.fs_hz, snr_db=10.0, mesh_phases_rad=(0.3, 1.1, 2.0)),
     )
-    sensor = rec.metadata["sensor_angle_rad"] - rec.metadata["carrier_angle_at_first_pulse_rad"]
-    return average_record(rec, gearset=GEARSET, design=DESIGN, sensor_angle_rad=sensor)
+    return average_record(
+        rec, gearset=GEARSET, design=DESIGN, sensor_angle_rad=rec.metadata["planet0_sensor_carrier_angle_rad"]
+    )
 
 
 @pytest.fixture(scope="module")

@@ -126,8 +126,9 @@ def chain():
             gearset=g,
             params=params,
         )
-        sensor = rec.metadata["sensor_angle_rad"] - rec.metadata["carrier_angle_at_first_pulse_rad"]
-        return average_record(rec, gearset=g, design=d, sensor_angle_rad=sensor)
+        return average_record(
+            rec, gearset=g, design=d, sensor_angle_rad=rec.metadata["planet0_sensor_carrier_angle_rad"]
+        )
 
     ref = healthy_reference(averaged("healthy", 0.0, 1), gearset=g, design=d)
     return g, d, ref, averaged

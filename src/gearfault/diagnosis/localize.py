@@ -29,6 +29,7 @@ import numpy as np
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int
+from gearfault.signals import SynchronousAverage
 
 CANDIDATES = ("planet", "sun", "ring", "none")
 
@@ -94,6 +95,52 @@ def _band_share(
         share[name] = float(np.sum(spec[mask]) / total)
     peak = float(cyc[np.argmax(np.where(cyc > 0.5, spec, 0))])
     return share, peak
+
+
+@dataclass(frozen=True)
+class WitnessEnergies:
+    """Residual energies of the separated averages that :func:`localize` reads as witnesses."""
+
+    planet_residual_energy: FloatArray
+    sun_residual_energy: float
+    one_rev_difference_energy: float
+
+    @property
+    def planet_contrast(self) -> float:
+        """Largest planet residual energy over the median planet's (1-2 healthy)."""
+        med = float(np.median(self.planet_residual_energy))
+        return float(np.max(self.planet_residual_energy) / med) if med > 0 else float("nan")
+
+    def ratios(self, reference: WitnessEnergies) -> dict[str, float]:
+        """The witnesses against a healthy reference: planet contrast, sun and synchronous energy ratios."""
+
+        def ratio(a: float, b: float) -> float:
+            return a / b if b > 0 else float("nan")
+
+        return {
+            "planet": self.planet_contrast,
+            "sun": ratio(self.sun_residual_energy, reference.sun_residual_energy),
+            "ring": ratio(self.one_rev_difference_energy, reference.one_rev_difference_energy),
+        }
+
+
+def witness_energies(
+    planet_residuals: FloatArray,
+    sun_residual: FloatArray,
+    one_rev: SynchronousAverage,
+    *,
+    n_teeth_ring: int,
+    n_planets: int,
+) -> WitnessEnergies:
+    """Energies of the planet residuals (one per planet), the sun residual, and the one-revolution TSA's
+    difference signal (mesh harmonics k Z_r with +-N carrier orders removed)."""
+    return WitnessEnergies(
+        planet_residual_energy=np.sum(np.asarray(planet_residuals, dtype=float) ** 2, axis=1),
+        sun_residual_energy=float(np.mean(np.asarray(sun_residual, dtype=float) ** 2)),
+        one_rev_difference_energy=float(
+            np.mean(one_rev.difference(mesh_order=float(n_teeth_ring), n_sidebands=n_planets) ** 2)
+        ),
+    )
 
 
 #: A separated average "stands out" when its residual energy is this many times the healthy reference's.

@@ -31,7 +31,7 @@ from gearfault.core.recording import Recording
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_non_negative, require_positive
 from gearfault.diagnosis.detection import auc_interval, confusion_matrix, monotonicity, threshold_at_pfa
-from gearfault.diagnosis.localize import CANDIDATES, localize
+from gearfault.diagnosis.localize import CANDIDATES, WitnessEnergies, localize, witness_energies
 from gearfault.gears.kinematics import long_average_cycles
 from gearfault.gears.planetary import PlanetaryGearSet
 from gearfault.signals import (
@@ -143,16 +143,8 @@ class AveragedRecord:
     """The averages of one record that every statistic reads (:func:`average_record`)."""
 
     long: SynchronousAverage
-    one_rev_difference_energy: float
-    sun_residual_energy: float
-    planet_residual_energy: FloatArray
+    witnesses: WitnessEnergies
     mesh_order: float
-
-    @property
-    def planet_contrast(self) -> float:
-        """Largest planet residual energy over the median planet's."""
-        med = float(np.median(self.planet_residual_energy))
-        return float(np.max(self.planet_residual_energy) / med) if med > 0 else float("nan")
 
 
 def average_record(
@@ -208,9 +200,7 @@ def average_record(
     )
     return AveragedRecord(
         long=long,
-        one_rev_difference_energy=float(np.mean(one.difference(mesh_order=zr, n_sidebands=n_pl) ** 2)),
-        sun_residual_energy=float(np.mean(sep.sun_residual() ** 2)),
-        planet_residual_energy=np.sum(sep.planet_residuals() ** 2, axis=1),
+        witnesses=witness_energies(sep.planet_residuals(), sep.sun_residual(), one, n_teeth_ring=zr, n_planets=n_pl),
         mesh_order=float(zr),
     )
 
@@ -225,8 +215,7 @@ class HealthyReference:
 
     a: FloatArray
     residual_variance: float
-    sun_residual_energy: float
-    one_rev_difference_energy: float
+    witnesses: WitnessEnergies
     residual: FloatArray
     structure: str
 
@@ -256,8 +245,11 @@ def healthy_reference(
     return HealthyReference(
         a=a,
         residual_variance=var,
-        sun_residual_energy=float(np.mean([r.sun_residual_energy for r in recs])),
-        one_rev_difference_energy=float(np.mean([r.one_rev_difference_energy for r in recs])),
+        witnesses=WitnessEnergies(
+            planet_residual_energy=np.mean([r.witnesses.planet_residual_energy for r in recs], axis=0),
+            sun_residual_energy=float(np.mean([r.witnesses.sun_residual_energy for r in recs])),
+            one_rev_difference_energy=float(np.mean([r.witnesses.one_rev_difference_energy for r in recs])),
+        ),
         residual=recs[0].long.residual(mesh_order=recs[0].mesh_order, n_sidebands=gearset.n_planets),
         structure=f"{models[0].structure}, mean of {len(models)} healthy record(s)",
     )
@@ -294,11 +286,7 @@ def record_statistics(
         "fstar_variance_ratio": float(np.nanmean(e**2) / reference.residual_variance),
         **{k: float(getattr(ind, k)) for k in CLASSICAL_STATISTICS},
     }
-    witnesses = {
-        "planet": averaged.planet_contrast,
-        "sun": averaged.sun_residual_energy / reference.sun_residual_energy,
-        "ring": averaged.one_rev_difference_energy / reference.one_rev_difference_energy,
-    }
+    witnesses = averaged.witnesses.ratios(reference.witnesses)
     loc = localize(
         d.distance,
         n_teeth_sun=gearset.n_teeth_sun,

@@ -23,7 +23,8 @@ CHAPTERS = {
 @dataclass(frozen=True)
 class GalleryEntry:
     """One kind of figure: its rule, file pattern (under results/figures/, without extension), chapter,
-    thesis figure numbers, caption (``{wildcard}`` placeholders) and the config keys its caption quotes."""
+    thesis figure numbers, caption (``{wildcard}`` fields filled from the file name) and the config keys its
+    caption quotes."""
 
     rule: str
     pattern: str

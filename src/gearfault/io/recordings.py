@@ -16,7 +16,7 @@ time-based); compare them with ``rerun rrd compare``.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -138,23 +138,20 @@ class Recorder:
         self.text("provenance", "\n".join(lines))
 
 
-def _tab(name: str, views: Iterable[Any]) -> rrb.Container:
-    return rrb.Vertical(*views, name=name)
-
-
-def spur_blueprint() -> rrb.Blueprint:
+def _responses_blueprint(*views: tuple[str, str]) -> rrb.Blueprint:
+    """A simulation's blueprint: its time-series views (origin, name) in one tab, and the provenance."""
     return rrb.Blueprint(
         rrb.Tabs(
-            _tab(
-                "responses",
-                [
-                    rrb.TimeSeriesView(origin="/spur/acceleration", name="bearing and pitch accelerations"),
-                    rrb.TimeSeriesView(origin="/spur/mesh", name="mesh force, deflection, stiffness"),
-                ],
-            ),
+            rrb.Vertical(*(rrb.TimeSeriesView(origin=o, name=n) for o, n in views), name="responses"),
             rrb.TextDocumentView(origin="/provenance", name="provenance"),
         ),
         collapse_panels=True,
+    )
+
+
+def spur_blueprint() -> rrb.Blueprint:
+    return _responses_blueprint(
+        ("/spur/acceleration", "bearing and pitch accelerations"), ("/spur/mesh", "mesh force, deflection, stiffness")
     )
 
 
@@ -172,18 +169,8 @@ def record_spur(ds: xr.Dataset, path: str | Path, case: str) -> dict[str, int]:
 
 
 def planetary_blueprint() -> rrb.Blueprint:
-    return rrb.Blueprint(
-        rrb.Tabs(
-            _tab(
-                "responses",
-                [
-                    rrb.TimeSeriesView(origin="/planetary/acceleration", name="accelerations of every DOF"),
-                    rrb.TimeSeriesView(origin="/planetary/mesh_stiffness", name="mesh stiffnesses"),
-                ],
-            ),
-            rrb.TextDocumentView(origin="/provenance", name="provenance"),
-        ),
-        collapse_panels=True,
+    return _responses_blueprint(
+        ("/planetary/acceleration", "accelerations of every DOF"), ("/planetary/mesh_stiffness", "mesh stiffnesses")
     )
 
 

@@ -245,6 +245,9 @@ def simulate_recording(
         # separation needs it, since planet 0 passes the sensor at carrier angle sensor_angle_rad
         "carrier_angle_at_first_pulse_rad": 2 * math.pi * zs / (zs + zr),
         "sensor_angle_rad": p.sensor_angle_rad,
+        # what planet separation takes: the carrier angle, counted from the first pulse, at which planet 0
+        # passes the sensor
+        "planet0_sensor_carrier_angle_rad": p.sensor_angle_rad - 2 * math.pi * zs / (zs + zr),
     }
     return Recording(
         signal=x,

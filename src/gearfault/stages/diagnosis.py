@@ -14,9 +14,10 @@ import xarray as xr
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
-from gearfault.diagnosis import localize
+from gearfault.diagnosis import WitnessEnergies, localize, witness_energies
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.signals import SynchronousAverage
 from gearfault.stages.fstar import SCHEMA_MODEL
 from gearfault.stages.measured import SCHEMA_SIDEBANDS, SCHEMA_TSA
 from gearfault.tsmodels import ar_distance
@@ -46,13 +47,8 @@ def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_p
             )
 
 
-def _witness_energies(t: xr.Dataset, n_planets: int) -> tuple[float, float, float]:
-    """(planet contrast, sun residual energy, one-revolution difference energy) of a TSA artefact."""
-    from gearfault.signals import SynchronousAverage
-
-    energy = np.sum(t["planet_residual"].values ** 2, axis=1)
-    contrast = float(np.max(energy) / np.median(energy)) if np.median(energy) > 0 else float("nan")
-    sun = float(np.mean(t["sun_residual"].values ** 2))
+def _witness_energies(t: xr.Dataset, n_planets: int) -> WitnessEnergies:
+    """The witness energies of a TSA artefact (its planet and sun residuals, its one-revolution TSA)."""
     x = t["tsa_one_rev"].values
     one = SynchronousAverage(
         average=x,
@@ -61,8 +57,13 @@ def _witness_energies(t: xr.Dataset, n_planets: int) -> tuple[float, float, floa
         samples_per_rev=x.size,
         revs_per_average=1,
     )
-    sync = float(np.mean(one.difference(mesh_order=float(t.attrs["n_teeth_ring"]), n_sidebands=n_planets) ** 2))
-    return contrast, sun, sync
+    return witness_energies(
+        t["planet_residual"].values,
+        t["sun_residual"].values,
+        one,
+        n_teeth_ring=int(t.attrs["n_teeth_ring"]),
+        n_planets=n_planets,
+    )
 
 
 def _sideband_sun_excess(sb: xr.Dataset, condition: str) -> float:
@@ -105,10 +106,8 @@ def run_distance(
     d_long = None
     if "a_long" in cur and "a_long" in ref:
         d_long = ar_distance((ref["a_long"].values, None), (cur["a_long"].values, None))
-    contrast, sun_e, sync_e = _witness_energies(t, g.n_planets)
-    _c, sun_ref, sync_ref = _witness_energies(rt, g.n_planets)
-    sun_ratio = sun_e / sun_ref if sun_ref > 0 else float("nan")
-    sync_ratio = sync_e / sync_ref if sync_ref > 0 else float("nan")
+    w = _witness_energies(t, g.n_planets).ratios(_witness_energies(rt, g.n_planets))
+    contrast, sun_ratio, sync_ratio = w["planet"], w["sun"], w["ring"]
     cond = str(cur.attrs["condition"])
     sb_excess = _sideband_sun_excess(sb, cond)
     loc = localize(

@@ -68,7 +68,7 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
         )
         pulses, ppr_input = rec.pulse_times_s, 1.0
         nominal = None
-        sensor = rec.metadata["sensor_angle_rad"] - rec.metadata["carrier_angle_at_first_pulse_rad"]
+        sensor = rec.metadata["planet0_sensor_carrier_angle_rad"]
     else:
         if condition not in m["recordings"]:
             raise ConfigError(f"config key 'measured.recordings' has no entry for condition {condition!r}")

@@ -99,7 +99,7 @@ def _averaged(design: StudyDesign, g: Any, cell: int, group: str, severity_index
         gearset=g,
         params=_rig_params(design, cell),
     )
-    sensor = rec.metadata["sensor_angle_rad"] - rec.metadata["carrier_angle_at_first_pulse_rad"]
+    sensor = rec.metadata["planet0_sensor_carrier_angle_rad"]
     return average_record(rec, gearset=g, design=design, sensor_angle_rad=sensor, name=f"{group} record")
 
 
