@@ -352,6 +352,18 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+log = logging.getLogger("gearfault.cli")
+
+
+def _log_threads() -> None:
+    """One log line with the BLAS/OpenMP thread pools this process ran with (Snakemake sets OMP_NUM_THREADS and
+    friends to the rule's ``threads``; the workflow test reads this line from every job's log)."""
+    from threadpoolctl import threadpool_info
+
+    pools = sorted({(p.get("user_api", "?"), int(p.get("num_threads", 0))) for p in threadpool_info()})
+    log.info("threads: %s", ", ".join(f"{api}={n}" for api, n in pools) or "no native thread pools")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = build_parser()
@@ -363,6 +375,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     try:
         args.func(args)
+        _log_threads()
     except GearfaultError as exc:
         if args.debug:
             raise

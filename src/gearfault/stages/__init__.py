@@ -3,17 +3,31 @@
 The CLI (and so every Snakemake rule) calls these; a notebook user can too.
 """
 
-from gearfault.stages.figures import run_figure_modes
-from gearfault.stages.spur import run_spur_case, run_spur_comparison, run_spur_convergence, run_spur_stiffness
-from gearfault.stages.verification import run_kinematics, run_mesh_phasing, run_modal_table
+from __future__ import annotations
 
-__all__ = [
-    "run_figure_modes",
-    "run_kinematics",
-    "run_mesh_phasing",
-    "run_modal_table",
-    "run_spur_case",
-    "run_spur_comparison",
-    "run_spur_convergence",
-    "run_spur_stiffness",
-]
+import importlib
+from typing import Any
+
+# Lazy (PEP 562): a workflow job imports the one stage module it runs, not every stage and matplotlib with it
+# (that cost 2.7 s per job).
+_EXPORTS = {
+    "run_figure_modes": "gearfault.stages.figures",
+    "run_kinematics": "gearfault.stages.verification",
+    "run_mesh_phasing": "gearfault.stages.verification",
+    "run_modal_table": "gearfault.stages.verification",
+    "run_spur_case": "gearfault.stages.spur",
+    "run_spur_comparison": "gearfault.stages.spur",
+    "run_spur_convergence": "gearfault.stages.spur",
+    "run_spur_stiffness": "gearfault.stages.spur",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(_EXPORTS[name]), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return __all__
