@@ -15,10 +15,9 @@ import numpy as np
 import pytest
 
 from gearfault.io.artefacts import read_artefact
+from tests.workflow.conftest import planned_rules, snakemake
 
 pytestmark = pytest.mark.workflow
-REPO = Path(__file__).resolve().parents[2]
-CI_CONFIG = REPO / ".test" / "config" / "config.yaml"
 
 SPUR_RULES = {
     "spur_stiffness",
@@ -54,37 +53,6 @@ STUDY_RULES = {"study_job", "detection_study", "figure_detection_study"}
 RECORDING_RULES = {"recording_spur", "recording_planetary", "recording_measured"}
 REPORT_RULES = {"figure_gallery", "reproduction"}
 VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
-
-
-def snakemake(workdir: Path, *args: str, configfiles: tuple[Path, ...] = ()) -> subprocess.CompletedProcess:
-    cmd = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "-s",
-        str(REPO / "Snakefile"),
-        "--directory",
-        str(workdir),
-        "--cores",
-        "2",
-        "--configfile",
-        str(CI_CONFIG),
-        *map(str, configfiles),
-        *args,
-    ]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-
-
-def planned_rules(result: subprocess.CompletedProcess) -> set[str]:
-    return set(re.findall(r"^(?:local)?rule (\w+):", result.stdout + result.stderr, flags=re.M))
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory) -> Path:
-    wd = tmp_path_factory.mktemp("dag")
-    r = snakemake(wd)
-    assert r.returncode == 0, r.stderr[-3000:]
-    return wd
 
 
 def test_lint_only_flags_missing_conda_envs(tmp_path):
