@@ -162,10 +162,14 @@ def _cmd_study(args: argparse.Namespace) -> None:
     from gearfault.stages import study
 
     params = _params(args)
-    if args.what == "job":
+    if args.what == "reference":
         if not args.job:
-            raise InputError("gearfault study job: give --job c<cell>-<group>-<piece>")
-        study.run_study_job(params, args.job, args.out)
+            raise InputError("gearfault study reference: give --job c<cell>-reference")
+        study.run_study_reference(params, args.job, args.out)
+    elif args.what == "job":
+        if not args.job or not args.reference:
+            raise InputError("gearfault study job: give --job c<cell>-<group>-<piece> and --reference (its cell's)")
+        study.run_study_job(params, args.job, args.reference, args.out)
     else:
         if not args.inputs or not args.markdown:
             raise InputError("gearfault study summary: give --inputs (every job artefact) and --markdown")
@@ -318,9 +322,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--markdown", help="markdown table, for 'localization'")
     p.add_argument("--out", required=True)
-    p = _stage_parser(sub, "study", "detection study: one job of records, or the summary of all jobs", _cmd_study)
-    p.add_argument("what", choices=["job", "summary"])
-    p.add_argument("--job", help="for 'job': c<cell>-<group>-<piece>, e.g. c0-healthy-0")
+    p = _stage_parser(sub, "study", "detection study: a cell's reference, a job of records, or the summary", _cmd_study)
+    p.add_argument("what", choices=["reference", "job", "summary"])
+    p.add_argument("--job", help="c<cell>-reference for 'reference', c<cell>-<group>-<piece> for 'job' (c0-healthy-0)")
+    p.add_argument("--reference", help="for 'job': the cell's reference artefact (c<cell>-reference.nc)")
     p.add_argument("--inputs", nargs="*", default=[], help="for 'summary': every job artefact")
     p.add_argument("--markdown", help="for 'summary': the summary table")
     p.add_argument("--out", required=True)

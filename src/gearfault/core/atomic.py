@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
+import socket
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -17,12 +19,13 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
     removed and ``target`` is left untouched, so a failed or killed job never
     leaves a partial file under the final name. The file gets the usual
     permissions (0666 minus the umask), not mkstemp's 0600.
+
+    A process killed with SIGKILL cannot clean up: its temporary file is named after the host and the
+    process id (``.{stem}.{host}.{pid}.*{suffix}.tmp``), and the next write of the same target removes the
+    temporary files of processes of this host that no longer exist.
     """
     target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, name = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=f"{target.suffix}.tmp", dir=target.parent)
-    os.close(fd)
-    tmp = Path(name)
+    tmp = temporary_path(target)
     try:
         yield tmp
         with open(tmp, "rb+") as fh:
@@ -35,6 +38,50 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
         with contextlib.suppress(FileNotFoundError):
             tmp.unlink()
         raise
+
+
+def temporary_path(target: str | os.PathLike[str]) -> Path:
+    """A new empty temporary file beside ``target`` (its folder is created), after removing stale ones."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    remove_stale_temporaries(target)
+    fd, name = tempfile.mkstemp(
+        prefix=f".{target.stem}.{_host()}.{os.getpid()}.", suffix=f"{target.suffix}.tmp", dir=target.parent
+    )
+    os.close(fd)
+    return Path(name)
+
+
+def _host() -> str:
+    return re.sub(r"[^A-Za-z0-9_-]", "_", socket.gethostname()) or "host"
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's live process
+        return True
+    return True
+
+
+def remove_stale_temporaries(target: str | os.PathLike[str]) -> list[Path]:
+    """Remove the temporary files that dead processes of this host left for ``target``; returns them."""
+    target = Path(target)
+    pattern = re.compile(
+        rf"^\.{re.escape(target.stem)}\.{re.escape(_host())}\.(\d+)\..*{re.escape(target.suffix)}\.tmp$"
+    )
+    removed = []
+    if not target.parent.is_dir():
+        return removed
+    for p in target.parent.iterdir():
+        m = pattern.match(p.name)
+        if m and int(m.group(1)) != os.getpid() and not _alive(int(m.group(1))):
+            with contextlib.suppress(FileNotFoundError):
+                p.unlink()
+                removed.append(p)
+    return removed
 
 
 def write_text_atomic(target: str | os.PathLike[str], lines: list[str]) -> Path:

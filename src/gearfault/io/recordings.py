@@ -25,6 +25,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 import xarray as xr
 
+from gearfault.core.atomic import temporary_path
 from gearfault.core.errors import ArtefactError
 
 APPLICATION_ID = "gearfault"
@@ -44,8 +45,7 @@ class Recorder:
     def __init__(self, case: str, path: str | Path, blueprint: rrb.Blueprint | None = None) -> None:
         self.case = case
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
+        self._tmp = temporary_path(self.path)
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=f"gearfault-{case}", send_properties=False)
         self.rec.set_log_time_enabled(False)
         self.rec.set_log_tick_enabled(False)

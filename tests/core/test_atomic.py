@@ -1,0 +1,62 @@
+"""Atomic writes: a SIGKILLed writer leaves only a temporary file, which the next write of the target removes."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from gearfault.core.atomic import atomic_path, remove_stale_temporaries, temporary_path
+
+WRITER = """
+import sys, time
+from gearfault.core.atomic import atomic_path
+with atomic_path(sys.argv[1]) as tmp:
+    tmp.write_bytes(b"partial")
+    print(tmp, flush=True)
+    time.sleep(60)
+"""
+
+
+def test_killed_writer_leaves_no_target_and_its_temporary_is_cleaned(tmp_path):
+    target = tmp_path / "out" / "artefact.nc"
+    proc = subprocess.Popen([sys.executable, "-c", WRITER, str(target)], stdout=subprocess.PIPE, text=True)
+    tmp = proc.stdout.readline().strip()
+    assert tmp and os.path.exists(tmp)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=30)
+    assert not target.exists()  # nothing under the final name
+    assert os.path.exists(tmp)  # SIGKILL: no cleanup possible
+    with atomic_path(target) as new:
+        new.write_bytes(b"complete")
+    assert target.read_bytes() == b"complete"
+    assert sorted(p.name for p in target.parent.iterdir()) == ["artefact.nc"]
+
+
+def test_live_writers_temporaries_are_kept(tmp_path):
+    target = tmp_path / "a.rrd"
+    mine = temporary_path(target)  # this process is alive: its file stays
+    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(30)"])
+    try:
+        other = mine.with_name(mine.name.replace(f".{os.getpid()}.", f".{sleeper.pid}."))
+        other.write_bytes(b"x")
+        assert remove_stale_temporaries(target) == []
+        assert mine.exists() and other.exists()
+    finally:
+        sleeper.kill()
+        sleeper.wait()
+    time.sleep(0.05)
+    assert remove_stale_temporaries(target) == [other]
+    assert mine.exists()
+
+
+def test_failure_inside_removes_the_temporary(tmp_path):
+    target = tmp_path / "b.nc"
+    with pytest.raises(RuntimeError), atomic_path(target) as tmp:
+        tmp.write_bytes(b"half")
+        raise RuntimeError("boom")
+    assert list(tmp_path.iterdir()) == []
