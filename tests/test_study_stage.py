@@ -7,7 +7,16 @@ from gearfault.core.errors import ConfigError, InputError
 from gearfault.io.artefacts import read_artefact
 from gearfault.io.config import load_yaml
 from gearfault.stages.figures import run_figure_study
-from gearfault.stages.study import design_from_config, run_study_job, run_study_summary, study_jobs
+from gearfault.stages.study import (
+    cell_reference,
+    design_from_config,
+    read_study_reference,
+    run_study_job,
+    run_study_reference,
+    run_study_summary,
+    study_jobs,
+    study_references,
+)
 
 STUDY = {
     "severities": [0.6],
@@ -37,7 +46,9 @@ def study(repo, tmp_path_factory):
     cfg = _cfg(repo, chunk_records=6)
     design, _g, chunk = design_from_config(cfg)
     jobs = study_jobs(design, chunk)
-    paths = [run_study_job(cfg, j, tmp / f"{j}.nc") for j in jobs]
+    assert study_references(design) == ["c0-reference"]
+    ref = run_study_reference(cfg, "c0-reference", tmp / "c0-reference.nc")
+    paths = [run_study_job(cfg, j, ref, tmp / f"{j}.nc") for j in jobs]
     return cfg, jobs, paths, tmp
 
 
@@ -47,9 +58,22 @@ def test_jobs_cover_every_record_and_the_split_does_not_change_values(repo, stud
     parts = [read_artefact(p) for p in paths]
     assert sum(p.sizes["record"] for p in parts) == 10 + 2 * 2
     # the same healthy records in one job of 10: identical values (each record has its own SeedSequence)
-    one = read_artefact(run_study_job(_cfg(repo, chunk_records=10), "c0-healthy-0", tmp_path / "h.nc"))
+    cfg10 = _cfg(repo, chunk_records=10)
+    ref10 = run_study_reference(cfg10, "c0-reference", tmp_path / "r.nc")
+    one = read_artefact(run_study_job(cfg10, "c0-healthy-0", ref10, tmp_path / "h.nc"))
     both = np.r_[parts[0]["fstar_distance_peak"].values, parts[1]["fstar_distance_peak"].values]
     np.testing.assert_array_equal(one["fstar_distance_peak"].values, both)
+
+
+def test_reference_artefact_round_trips_exactly(repo, study):
+    cfg, _jobs, _paths, tmp = study
+    design, g, _chunk = design_from_config(cfg)
+    direct = cell_reference(design, g, 0)
+    back = read_study_reference(tmp / "c0-reference.nc", cfg, "c0-planet-0")
+    np.testing.assert_array_equal(back.a, direct.a)
+    np.testing.assert_array_equal(back.residual, direct.residual)
+    np.testing.assert_array_equal(back.witnesses.planet_residual_energy, direct.witnesses.planet_residual_energy)
+    assert back.residual_variance == direct.residual_variance and back.structure == direct.structure
 
 
 def test_summary_artefact_table_and_figures(study):
@@ -70,9 +94,17 @@ def test_summary_artefact_table_and_figures(study):
 
 @pytest.mark.badinput
 def test_bad_jobs_and_missing_pieces(repo, study, tmp_path):
-    cfg, _jobs, paths, _tmp = study
+    cfg, _jobs, paths, tmp = study
+    ref = tmp / "c0-reference.nc"
     with pytest.raises(ConfigError, match="not one of this config's 4 jobs"):
-        run_study_job(cfg, "c1-healthy-0", tmp_path / "x.nc")
+        run_study_job(cfg, "c1-healthy-0", ref, tmp_path / "x.nc")
+    with pytest.raises(
+        ConfigError, match=r"study reference 'c2-reference' is not one of this config's 1 \(c0-reference\)"
+    ):
+        run_study_reference(cfg, "c2-reference", tmp_path / "x.nc")
+    # a reference of another config (here: another na) is refused, by file and reason
+    with pytest.raises(InputError, match=r"c0-reference.nc: written for another detection_study config"):
+        run_study_job(_cfg(repo, chunk_records=6, na=8), "c0-healthy-0", ref, tmp_path / "x.nc")
     with pytest.raises(InputError, match=r"missing \['c0-ring-0'\]"):
         run_study_summary(cfg, paths[:-1], tmp_path / "s.nc", tmp_path / "s.md")
     with pytest.raises(ConfigError, match="detection_study.*needs at least 100 healthy"):

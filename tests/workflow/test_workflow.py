@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from gearfault.io.artefacts import read_artefact
-from tests.workflow.conftest import planned_rules, snakemake
+from tests.workflow.conftest import REPO, planned_rules, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -49,7 +49,7 @@ MEASURED_RULES = {
 }
 FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
 DIAGNOSIS_RULES = {"diagnosis_distance", "diagnosis_localization", "figure_distance"}
-STUDY_RULES = {"study_job", "detection_study", "figure_detection_study"}
+STUDY_RULES = {"study_reference", "study_job", "detection_study", "figure_detection_study"}
 RECORDING_RULES = {"recording_spur", "recording_planetary", "recording_measured"}
 REPORT_RULES = {"figure_gallery", "reproduction"}
 VERIFICATION_RULES = {"kinematics", "modal_table", "mesh_phasing", "figure_modes"}
@@ -215,6 +215,8 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
         ("planetary:\n  crack_depth_ratio: 0.35\n", PLANETARY_RULES | {"recording_planetary"}),
         ("measured:\n  snr_db: 15.0\n", MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES | {"recording_measured"}),
         ("fstar:\n  psd_frequencies: 200\n", {"fstar_psd", "figure_fstar", "recording_measured"}),
+        # the FS-TAR grid range: the grid, the model, its PSD, the distance and the report, not the rig or the TSA
+        ("fstar:\n  na_range: [2, 10]\n", FSTAR_RULES | DIAGNOSIS_RULES | {"recording_measured"}),
         (
             "fstar:\n  extended_basis: 4\n",
             {"fstar_model", "fstar_psd", "figure_fstar", "recording_measured"} | DIAGNOSIS_RULES,
@@ -239,3 +241,66 @@ def test_bad_config_is_one_clear_error(tmp_path):
     assert r.returncode != 0
     assert "config key 'gearsets.thesis_rig.n_planets' = 2: must be >= 3" in r.stdout + r.stderr
     assert "Traceback" not in r.stdout + r.stderr
+
+
+def _rule_blocks() -> dict[str, str]:
+    """Each rule's text in workflow/rules/*.smk and the Snakefile."""
+    blocks = {}
+    for f in [*sorted((REPO / "workflow" / "rules").glob("*.smk")), REPO / "Snakefile"]:
+        for m in re.finditer(r"^(?:local)?rule (\w+):\n((?:(?:[ \t].*)?\n)*)", f.read_text(), flags=re.M):
+            blocks[m.group(1)] = m.group(2)
+    return blocks
+
+
+def test_every_job_rule_declares_threads_and_resources():
+    """A scheduler places a job by its threads, mem_mb and runtime: every rule that runs something states them
+    (the aggregate targets `all` and `study` run nothing)."""
+    blocks = _rule_blocks()
+    every = VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES
+    every |= STUDY_RULES | RECORDING_RULES | REPORT_RULES | {"all", "study"}
+    assert set(blocks) == every
+    missing = {}
+    for name, body in blocks.items():
+        if not re.search(r"^\s+(shell|run|script):", body, flags=re.M):
+            assert name in {"all", "study"}, name
+            continue
+        need = [k for k in ("threads:", "mem_mb=", "runtime=") if k not in body]
+        if need:
+            missing[name] = need
+    assert not missing, missing
+
+
+def test_jobs_ran_with_blas_pinned_to_their_threads(workdir):
+    """Snakemake sets OMP/OPENBLAS/MKL_NUM_THREADS to a job's threads; each gearfault job logs the thread pools
+    it ran with (threadpoolctl). Every rule has threads: 1, so two jobs on two cores never oversubscribe them;
+    unpinned, OpenBLAS would start one thread per core."""
+    pools = {}
+    for log in (workdir / "logs").rglob("*.log"):
+        m = re.search(r"gearfault\.cli: threads: (.+)$", log.read_text(errors="replace"), flags=re.M)
+        if m:
+            pools[log.relative_to(workdir).as_posix()] = m.group(1)
+    # every job that runs gearfault with -v (all but the figure jobs) logs the line
+    assert len(pools) >= 50, sorted(pools)
+    assert any("blas=" in v for v in pools.values())
+    wrong = {k: v for k, v in pools.items() if set(re.findall(r"=(\d+)", v)) != {"1"}}
+    assert not wrong, wrong
+
+
+def test_sweep_config_expands_into_hundreds_of_jobs(tmp_path):
+    """config/sweep.yaml over the default config: 4 cells x (100 healthy + 3 x 4 x 8 faulty) records in jobs of 4,
+    one reference per cell, gathered into the detection study (a dry run; `-- study` builds only the study)."""
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory", str(tmp_path)]
+    cmd += ["--configfile", str(REPO / "config" / "sweep.yaml"), "-n", "--", "study"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    stats = r.stdout + r.stderr
+    table = stats[stats.index("Job stats:") :].split("\n\n")[0]
+    counts = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, flags=re.M)}
+    assert counts == {
+        "study_reference": 4,
+        "study_job": 196,
+        "detection_study": 1,
+        "figure_detection_study": 2,
+        "study": 1,
+        "total": 204,
+    }

@@ -68,6 +68,7 @@ SCHEMA = {
     "fstar_psd": _fstar_stage.SCHEMA_PSD,
     "distance": _diagnosis_stage.SCHEMA_DISTANCE,
     "localization": _diagnosis_stage.SCHEMA_LOCALIZATION,
+    "study_reference": _study_stage.SCHEMA_STUDY_REFERENCE,
     "study_job": _study_stage.SCHEMA_STUDY_JOB,
     "study": _study_stage.SCHEMA_STUDY,
 }
@@ -190,8 +191,7 @@ def all_targets(gallery=True):
         targets += expand("results/figures/ch7/distance_{condition}.{ext}", condition=faulty, ext=FIG_EXT)
         targets += ["results/diagnosis/localization.nc", "results/diagnosis/localization.md"]
     if CFG["detection_study"]["enabled"]:
-        targets += ["results/diagnosis/detection_study.nc", "results/diagnosis/detection_study.md"]
-        targets += expand("results/figures/ch7/detection_study_{what}.{ext}", what=("roc", "auc"), ext=FIG_EXT)
+        targets += study_targets()
     if CFG["recordings"]["enabled"]:
         targets += expand("results/recordings/spur_{case}.rrd", case=spur_cases)
         targets += expand("results/recordings/planetary_{model}_{case}.rrd", model=pl["models"], case=pl["cases"])
@@ -202,6 +202,13 @@ def all_targets(gallery=True):
     if gallery:
         targets += ["results/figures/gallery.md", "results/reproduction.md", "results/reproduction.html"]
     return targets
+
+
+def study_targets():
+    """The detection study's (or a sweep's) artefacts and figures: `snakemake ... -- study` builds only these."""
+    return ["results/diagnosis/detection_study.nc", "results/diagnosis/detection_study.md"] + expand(
+        "results/figures/ch7/detection_study_{what}.{ext}", what=("roc", "auc"), ext=FIG_EXT
+    )
 
 
 def reproduction_inputs():

@@ -15,6 +15,10 @@ rule diagnosis_distance:
         schema=SCHEMA["distance"],
     log:
         "logs/diagnosis/{condition}_distance.log",
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
     shell:
         "gearfault -v diagnosis distance --inputs {input.ref:q} {input.model:q} {input.tsa:q} {input.sidebands:q}"
         " {input.ref_tsa:q}"
@@ -32,16 +36,43 @@ rule diagnosis_localization:
         schema=SCHEMA["localization"],
     log:
         "logs/diagnosis/localization.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=5,
     shell:
         "gearfault -v diagnosis localization --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"
 
 
-# The detection study (issue 7): jobs of at most detection_study.chunk_records records, run side by side, then the
-# summary. BLAS is pinned to the job's threads so that two jobs do not oversubscribe two cores.
+# The detection study (issue 7) and sweeps (config/sweep.yaml): one healthy-reference job per (SNR, fluctuation)
+# cell, record jobs of at most detection_study.chunk_records records that read their cell's reference, run side by
+# side, then the summary. BLAS is pinned to the job's threads so that two jobs do not oversubscribe two cores.
+
+
+rule study_reference:
+    output:
+        "results/diagnosis/study/{cell}-reference.nc",
+    wildcard_constraints:
+        cell=r"c\d+",
+    params:
+        cfg=study_params(jobs=True),
+        schema=SCHEMA["study_reference"],
+    log:
+        "logs/diagnosis/study/{cell}-reference.log",
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    shell:
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
+        " gearfault -v study reference --job {wildcards.cell}-reference --params {params.cfg:q} --out {output:q}"
+        " > {log:q} 2>&1"
 
 
 rule study_job:
+    input:
+        reference=lambda w: f"results/diagnosis/study/{w.job.split('-', 1)[0]}-reference.nc",
     output:
         "results/diagnosis/study/{job}.nc",
     wildcard_constraints:
@@ -57,7 +88,8 @@ rule study_job:
         runtime=30,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
-        " gearfault -v study job --job {wildcards.job} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        " gearfault -v study job --job {wildcards.job} --reference {input.reference:q} --params {params.cfg:q}"
+        " --out {output:q} > {log:q} 2>&1"
 
 
 rule detection_study:
@@ -78,3 +110,9 @@ rule detection_study:
     shell:
         "gearfault -v study summary --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"
+
+
+# `snakemake -c2 --configfile config/sweep.yaml --directory runs/sweep -- study`: the study (or a sweep) alone.
+rule study:
+    input:
+        study_targets(),

@@ -17,6 +17,7 @@ rule figure_modes:
         cfg=figure_params(),
     log:
         "logs/figures/modes_N{n}_{ext}.log",
+    threads: 1
     resources:
         mem_mb=800,
         runtime=5,
@@ -40,6 +41,10 @@ rule figure_spur_stiffness:
         cfg=figure_params(),
     log:
         "logs/figures/spur_mesh_stiffness_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-spur stiffness --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -60,6 +65,10 @@ rule figure_spur_case:
         cfg=figure_params(),
     log:
         "logs/figures/spur_{case}_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-spur case --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -79,6 +88,10 @@ rule figure_spur_comparison:
         cfg=figure_params(),
     log:
         "logs/figures/spur_comparison_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-spur comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -99,6 +112,10 @@ rule figure_planetary_stiffness:
         cfg=figure_params(),
     log:
         "logs/figures/planetary_mesh_stiffness_{case}_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-planetary stiffness --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -120,6 +137,10 @@ rule figure_planetary_case:
         cfg=figure_params(),
     log:
         "logs/figures/planetary_{model}_{case}_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-planetary case --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -143,6 +164,10 @@ rule figure_planetary_comparison:
         cfg=figure_params(),
     log:
         "logs/figures/planetary_comparison_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-planetary comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -162,6 +187,10 @@ rule figure_planetary_validation:
         cfg=figure_params(),
     log:
         "logs/figures/planetary_validation_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-planetary validation --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -181,8 +210,10 @@ rule figure_measured_recording:
         cfg=figure_params(),
     log:
         "logs/figures/recording_{condition}_{ext}.log",
+    threads: 1
     resources:
         mem_mb=1500,
+        runtime=5,
     shell:
         "gearfault figure-measured recording --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -204,6 +235,10 @@ rule figure_measured_condition:
         cfg=figure_params(),
     log:
         "logs/figures/measured_{condition}_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-measured condition --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -224,6 +259,10 @@ rule figure_measured_comparison:
         cfg=figure_params(),
     log:
         "logs/figures/spectra_comparison_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-measured comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -245,6 +284,10 @@ rule figure_fstar:
         what=lambda w: {"order_grid": "grid", "model": "model", "psd": "psd"}[w.kind],
     log:
         "logs/figures/fstar_{kind}_{condition}_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-fstar {params.what} --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -264,6 +307,10 @@ rule figure_distance:
         cfg=figure_params(),
     log:
         "logs/figures/distance_{condition}_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-fstar distance --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
 
@@ -284,6 +331,10 @@ rule figure_detection_study:
         cfg=figure_params(),
     log:
         "logs/figures/detection_study_{what}_{ext}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault figure-study {wildcards.what} --inputs {input:q} --out {output:q} --params {params.cfg:q}"
         " > {log:q} 2>&1"
@@ -298,5 +349,9 @@ rule figure_gallery:
         cfg=gallery_params(),
     log:
         "logs/figures/gallery.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     shell:
         "gearfault figure-gallery --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"

@@ -15,6 +15,7 @@ rule fstar_order_grid:
         schema=SCHEMA["fstar_grid"],
     log:
         "logs/fstar/{condition}_order_grid.log",
+    threads: 1
     resources:
         mem_mb=1500,
         runtime=10,
@@ -33,6 +34,7 @@ rule fstar_model:
         schema=SCHEMA["fstar_model"],
     log:
         "logs/fstar/{condition}_model.log",
+    threads: 1
     resources:
         mem_mb=4000,
         runtime=30,
@@ -50,6 +52,7 @@ rule fstar_psd:
         schema=SCHEMA["fstar_psd"],
     log:
         "logs/fstar/{condition}_psd.log",
+    threads: 1
     resources:
         mem_mb=1500,
         runtime=10,

@@ -15,6 +15,7 @@ rule measured_recording:
         schema=SCHEMA["rig"],
     log:
         "logs/rig/{condition}.log",
+    threads: 1
     resources:
         mem_mb=1500,
         runtime=10,
@@ -33,6 +34,7 @@ rule measured_tsa:
         schema=SCHEMA["tsa"],
     log:
         "logs/tsa/{condition}.log",
+    threads: 1
     resources:
         mem_mb=2000,
         runtime=10,
@@ -51,6 +53,7 @@ rule measured_spectra:
         schema=SCHEMA["spectra"],
     log:
         "logs/spectra/{condition}.log",
+    threads: 1
     resources:
         mem_mb=2000,
         runtime=10,
@@ -69,6 +72,10 @@ rule measured_sidebands:
         schema=SCHEMA["sidebands"],
     log:
         "logs/spectra/sidebands.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     shell:
         "gearfault -v measured sidebands --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"
@@ -84,6 +91,7 @@ rule measured_cwt:
         schema=SCHEMA["cwt"],
     log:
         "logs/cwt/{condition}.log",
+    threads: 1
     resources:
         mem_mb=2000,
         runtime=10,

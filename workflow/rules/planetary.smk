@@ -34,6 +34,10 @@ rule planetary_sidebands:
         cfg=planetary_params(),
     log:
         "logs/planetary/sidebands.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     shell:
         "gearfault -v planetary sidebands --params {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"
@@ -46,6 +50,7 @@ rule planetary_validation:
         cfg=planetary_params(),
     log:
         "logs/planetary/validation.log",
+    threads: 1
     resources:
         mem_mb=2000,
         runtime=20,

@@ -12,6 +12,7 @@ rule recording_spur:
         cfg=recording_params(),
     log:
         "logs/recordings/spur_{case}.log",
+    threads: 1
     resources:
         mem_mb=1500,
         runtime=5,
@@ -32,6 +33,7 @@ rule recording_planetary:
         cfg=recording_params(),
     log:
         "logs/recordings/planetary_{model}_{case}.log",
+    threads: 1
     resources:
         mem_mb=1500,
         runtime=5,
@@ -49,6 +51,7 @@ rule recording_measured:
         cfg=recording_params(),
     log:
         "logs/recordings/measured_{condition}.log",
+    threads: 1
     resources:
         mem_mb=3000,
         runtime=10,

@@ -9,5 +9,9 @@ rule reproduction:
         html="results/reproduction.html",
     log:
         "logs/reproduction.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=5,
     shell:
         "gearfault -v reproduction --inputs {input:q} --out {output.md:q} --html {output.html:q} > {log:q} 2>&1"

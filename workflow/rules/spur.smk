@@ -8,6 +8,7 @@ rule spur_stiffness:
         cfg=stage_params("spur", gearsets=False),
     log:
         "logs/spur/mesh_stiffness.log",
+    threads: 1
     resources:
         mem_mb=800,
         runtime=5,
@@ -24,6 +25,7 @@ rule spur_case:
         cfg=stage_params("spur", gearsets=False),
     log:
         "logs/spur/{case}.log",
+    threads: 1
     resources:
         mem_mb=1500,
         runtime=10,
@@ -38,6 +40,7 @@ rule spur_convergence:
         cfg=stage_params("spur", gearsets=False),
     log:
         "logs/spur/convergence.log",
+    threads: 1
     resources:
         mem_mb=800,
         runtime=10,
@@ -55,6 +58,10 @@ rule spur_comparison:
         cfg=stage_params("spur", gearsets=False),
     log:
         "logs/spur/comparison.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
     shell:
         "gearfault -v spur comparison --params {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"

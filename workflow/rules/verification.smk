@@ -9,6 +9,7 @@ rule kinematics:
         cfg=stage_params("kinematics"),
     log:
         "logs/verification/kinematics.log",
+    threads: 1
     resources:
         mem_mb=500,
         runtime=5,
@@ -23,6 +24,7 @@ rule modal_table:
         cfg=stage_params("modal_table", gearsets=False),
     log:
         "logs/verification/modal_table.log",
+    threads: 1
     resources:
         mem_mb=500,
         runtime=5,
@@ -37,6 +39,7 @@ rule mesh_phasing:
         cfg=stage_params("mesh_phasing"),
     log:
         "logs/verification/mesh_phasing.log",
+    threads: 1
     resources:
         mem_mb=500,
         runtime=5,

@@ -1,8 +1,10 @@
 """The detection-study stages: records of the synthetic rig in jobs, then the summary.
 
-A job is one (SNR, speed fluctuation) cell and one group (healthy, or a fault location), split into
-pieces of at most ``chunk_records`` records, so that ``snakemake -c2`` (or a cluster) runs them side by
-side. Each record's seed is its own SeedSequence (:meth:`StudyDesign.record_seed`): the values do not
+Each (SNR, speed fluctuation) cell has one reference job, ``c{cell}-reference``: the FS-TAR models of
+``n_reference`` healthy records and their witness energies. A record job is one cell and one group
+(healthy, or a fault location), split into pieces of at most ``chunk_records`` records, each reading its
+cell's reference, so that ``snakemake -c2`` (or a cluster) runs them side by side; a sweep
+(``config/sweep.yaml``) is the same DAG with a larger grid and smaller pieces. Each record's seed is its own SeedSequence (:meth:`StudyDesign.record_seed`): the values do not
 depend on the split. The summary gathers every job into ``results/diagnosis/detection_study.nc``.
 
 A notebook needs no Snakemake: :func:`run_study_in_memory` returns the same per-record table and summary.
@@ -23,11 +25,12 @@ from tqdm import tqdm
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
-from gearfault.diagnosis import CANDIDATES
+from gearfault.diagnosis import CANDIDATES, WitnessEnergies
 from gearfault.diagnosis.study import (
     CLASSICAL_STATISTICS,
     FSTAR_STATISTICS,
     STATISTICS,
+    HealthyReference,
     StudyDesign,
     StudySummary,
     average_record,
@@ -35,16 +38,18 @@ from gearfault.diagnosis.study import (
     record_statistics,
     summarize_study,
 )
-from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.artefacts import config_sha256, read_artefact, write_artefact
 from gearfault.io.config import gearset_from_config, validate_config
 from gearfault.rig import RigParameters, simulate_recording
 
 log = logging.getLogger(__name__)
 SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/1"
 SCHEMA_STUDY = "gearfault.diagnosis.detection_study/1"
+SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
 GROUPS = ("healthy", "planet", "sun", "ring")
 _RIG_CONDITION = {"healthy": "healthy", "planet": "severe_pitting", "sun": "sun_fault", "ring": "ring_fault"}
 _JOB = re.compile(r"^c(\d+)-(healthy|planet|sun|ring)-(\d+)$")
+_REFERENCE = re.compile(r"^c(\d+)-reference$")
 
 
 def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, Any, int]:
@@ -74,6 +79,16 @@ def study_jobs(design: StudyDesign, chunk_records: int) -> list[str]:
             n = _group_size(design, group)
             jobs += [f"c{ci}-{group}-{p}" for p in range(int(np.ceil(n / chunk_records)))]
     return jobs
+
+
+def study_references(design: StudyDesign) -> list[str]:
+    """Reference job names ``c{cell}-reference``, one per (SNR, fluctuation) cell."""
+    return [f"c{ci}-reference" for ci in range(len(design.cells))]
+
+
+def reference_of(job: str) -> str:
+    """The reference job a record job reads (``c3-sun-1`` -> ``c3-reference``)."""
+    return f"{job.split('-', 1)[0]}-reference"
 
 
 def _rig_params(design: StudyDesign, cell: int) -> RigParameters:
@@ -128,11 +143,10 @@ def _run_records(
     indices: Iterable[int],
     desc: str,
     rows: _Rows,
+    ref: HealthyReference,
     progress: bool | None = None,
-) -> str:
-    """Append the records ``indices`` of one cell and group; returns the reference model's structure."""
-    refs = [_averaged(design, g, cell, "reference", 0, r) for r in range(design.n_reference)]
-    ref = healthy_reference(refs, gearset=g, design=design)
+) -> None:
+    """Append the records ``indices`` of one cell and group, against the cell's reference."""
     idx = list(indices)
     # progress=None: a bar on a terminal, quiet in CI logs (tqdm's disable=None)
     for i in tqdm(idx, desc=desc, unit="record", leave=False, disable=True if progress is False else None):
@@ -152,7 +166,86 @@ def _run_records(
         rows.decided_by.append(res.decided_by)
         for k in rows.witnesses:
             rows.witnesses[k].append(res.witnesses[k])
-    return ref.structure
+
+
+def cell_reference(design: StudyDesign, g: Any, cell: int) -> HealthyReference:
+    """The healthy reference of one cell: the mean model of ``n_reference`` healthy records."""
+    refs = [_averaged(design, g, cell, "reference", 0, r) for r in range(design.n_reference)]
+    return healthy_reference(refs, gearset=g, design=design)
+
+
+def _reference_dataset(ref: HealthyReference) -> xr.Dataset:
+    na, n = ref.a.shape
+    w = ref.witnesses
+    return xr.Dataset(
+        {
+            "a": (("lag", "tau"), ref.a, {"units": "1", "long_name": "mean AR coefficient trajectories a_i[tau]"}),
+            "residual": ("tau", ref.residual, {"units": "1", "long_name": "residual signal of the first record"}),
+            "planet_residual_energy": ("planet", np.asarray(w.planet_residual_energy, dtype=float), {"units": "1"}),
+            "sun_residual_energy": ((), float(w.sun_residual_energy), {"units": "1"}),
+            "one_rev_difference_energy": ((), float(w.one_rev_difference_energy), {"units": "1"}),
+            "residual_variance": ((), float(ref.residual_variance), {"units": "1"}),
+        },
+        coords={
+            "lag": ("lag", np.arange(1, na + 1, dtype=np.int32), {"units": "1"}),
+            "tau": ("tau", np.arange(n, dtype=np.int32), {"units": "1", "long_name": "sample of the average"}),
+            "planet": ("planet", np.arange(len(w.planet_residual_energy), dtype=np.int32), {"units": "1"}),
+        },
+    )
+
+
+def _reference_from_dataset(ds: xr.Dataset) -> HealthyReference:
+    return HealthyReference(
+        a=np.asarray(ds["a"].values, dtype=float),
+        residual_variance=float(ds["residual_variance"].values),
+        witnesses=WitnessEnergies(
+            planet_residual_energy=np.asarray(ds["planet_residual_energy"].values, dtype=float),
+            sun_residual_energy=float(ds["sun_residual_energy"].values),
+            one_rev_difference_energy=float(ds["one_rev_difference_energy"].values),
+        ),
+        residual=np.asarray(ds["residual"].values, dtype=float),
+        structure=str(ds.attrs["reference_model"]),
+    )
+
+
+def run_study_reference(stage_config: Mapping[str, Any], job: str, out: str | Path) -> Path:
+    """The healthy reference of one cell (``c{cell}-reference``)."""
+    design, g, _chunk = design_from_config(stage_config)
+    mt = _REFERENCE.match(job)
+    names = study_references(design)
+    if not mt or job not in names:
+        raise ConfigError(f"study reference {job!r} is not one of this config's {len(names)} ({', '.join(names)})")
+    cell = int(mt.group(1))
+    ref = cell_reference(design, g, cell)
+    snr, fluct = design.cells[cell]
+    return write_artefact(
+        _reference_dataset(ref),
+        out,
+        schema=SCHEMA_STUDY_REFERENCE,
+        config=stage_config,
+        title=f"Detection-study healthy reference, cell {cell}",
+        extra_attrs={
+            "synthetic": 1,
+            "job": job,
+            "snr_db": float(snr),
+            "speed_fluctuation": float(fluct),
+            "n_reference": design.n_reference,
+            "reference_model": ref.structure,
+        },
+    )
+
+
+def read_study_reference(path: str | Path, stage_config: Mapping[str, Any], job: str) -> HealthyReference:
+    """A cell's reference artefact, checked to belong to this config and to the record job's cell."""
+    ds = read_artefact(path, schema=SCHEMA_STUDY_REFERENCE)
+    want = reference_of(job)
+    if ds.attrs.get("job") != want:
+        raise InputError(f"{path}: the reference of {ds.attrs.get('job')!r}, but job {job!r} needs {want!r}")
+    if ds.attrs.get("config_sha256") != config_sha256(stage_config):
+        raise InputError(
+            f"{path}: written for another detection_study config (config_sha256 differs); rerun its reference job"
+        )
+    return _reference_from_dataset(ds)
 
 
 def _rows_dataset(rows: _Rows) -> xr.Dataset:
@@ -177,8 +270,8 @@ def _rows_dataset(rows: _Rows) -> xr.Dataset:
     return xr.Dataset(data, coords={"record": ("record", np.arange(n, dtype=np.int32), {"units": "1"})})
 
 
-def run_study_job(stage_config: Mapping[str, Any], job: str, out: str | Path) -> Path:
-    """The records of one job (``c{cell}-{group}-{piece}``)."""
+def run_study_job(stage_config: Mapping[str, Any], job: str, reference: str | Path, out: str | Path) -> Path:
+    """The records of one job (``c{cell}-{group}-{piece}``) against the cell's reference artefact."""
     design, g, chunk = design_from_config(stage_config)
     mt = _JOB.match(job)
     if not mt or job not in study_jobs(design, chunk):
@@ -188,10 +281,9 @@ def run_study_job(stage_config: Mapping[str, Any], job: str, out: str | Path) ->
         )
     cell, group, piece = int(mt.group(1)), mt.group(2), int(mt.group(3))
     n = _group_size(design, group)
+    ref = read_study_reference(reference, stage_config, job)
     rows = _empty_rows()
-    structure = _run_records(
-        design, g, cell, group, range(piece * chunk, min(n, (piece + 1) * chunk)), f"study {job}", rows
-    )
+    _run_records(design, g, cell, group, range(piece * chunk, min(n, (piece + 1) * chunk)), f"study {job}", rows, ref)
     snr, fluct = design.cells[cell]
     return write_artefact(
         _rows_dataset(rows),
@@ -204,7 +296,7 @@ def run_study_job(stage_config: Mapping[str, Any], job: str, out: str | Path) ->
             "job": job,
             "snr_db": float(snr),
             "speed_fluctuation": float(fluct),
-            "reference_model": structure,
+            "reference_model": ref.structure,
         },
     )
 
@@ -213,10 +305,10 @@ def run_study_in_memory(design: StudyDesign, gearset: Any, *, progress: bool = T
     """The whole study in one process (a notebook's entry point): the per-record table and its summary."""
     rows = _empty_rows()
     for ci in range(len(design.cells)):
+        ref = cell_reference(design, gearset, ci)
         for group in ("healthy", *design.locations):
-            _run_records(
-                design, gearset, ci, group, range(_group_size(design, group)), f"cell {ci} {group}", rows, progress
-            )
+            n = _group_size(design, group)
+            _run_records(design, gearset, ci, group, range(n), f"cell {ci} {group}", rows, ref, progress)
     ds = _rows_dataset(rows)
     return ds, _summary(ds, design)
 
