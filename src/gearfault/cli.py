@@ -12,6 +12,7 @@ import argparse
 import json
 import logging
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -369,6 +370,13 @@ def _log_threads() -> None:
     log.info("threads: %s", ", ".join(f"{api}={n}" for api, n in pools) or "no native thread pools")
 
 
+def _one_line_warning(
+    message: Warning | str, category: type[Warning], filename: str, lineno: int, file: Any = None, line: Any = None
+) -> None:
+    """Show a Python warning (a ClippingWarning, numpy's RuntimeWarning) as one log line, not two with source code."""
+    logging.getLogger("gearfault.warnings").warning("%s: %s", category.__name__, " ".join(str(message).split()))
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     parser = build_parser()
@@ -379,8 +387,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         stream=sys.stderr,
     )
     try:
-        args.func(args)
-        _log_threads()
+        with warnings.catch_warnings():
+            warnings.showwarning = _one_line_warning
+            args.func(args)
+            _log_threads()
     except GearfaultError as exc:
         if args.debug:
             raise

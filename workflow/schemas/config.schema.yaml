@@ -77,7 +77,7 @@ $defs:
       allow_unassemblable:
         type: boolean
         unit: "-"
-        description: Accept planet angles that violate the assembly condition (needed by the thesis's 28/36/100 set).
+        description: Accept planet angles that violate the assembly condition, and neighbouring planets whose tip circles overlap (needed by the thesis's 28/36/100 set).
         default: false
       radii:
         type: object
@@ -528,13 +528,19 @@ properties:
           properties:
             path: {type: string, unit: "-", description: "File (CSV/TSV, NPY/NPZ, MAT, WAV, HDF5, netCDF, TDMS)."}
             channel: {type: string, unit: "-", description: Accelerometer channel.}
-            fs_hz: {type: [number, "null"], unit: Hz, default: null, description: Sampling rate when the file stores none.}
+            fs_hz: {type: [number, "null"], unit: Hz, exclusiveMinimum: 0, default: null, description: Sampling rate when the file stores none (checked against the file's otherwise).}
             units: {type: string, unit: "-", default: "m s-2", description: Units after the sensitivity.}
             sensitivity: {type: number, unit: raw per SI unit, default: 1.0, description: "Sensor sensitivity (e.g. V per m/s^2)."}
             tacho_channel: {type: [string, "null"], unit: "-", default: null, description: Tacho channel; null uses nominal_speed_hz.}
             pulses_per_rev: {type: number, unit: "1", exclusiveMinimum: 0, default: 1, description: Tacho pulses per input-shaft revolution.}
-            nominal_speed_hz: {type: [number, "null"], unit: Hz, default: null, description: Carrier speed when there is no tacho.}
+            nominal_speed_hz: {type: [number, "null"], unit: Hz, exclusiveMinimum: 0, default: null, description: Carrier speed when there is no tacho.}
             sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: "Carrier angle, counted from the speed reference's first pulse, at which planet 0 is beneath the sensor (planet separation)."}
+      data_folders:
+        type: array
+        unit: "-"
+        items: {type: string, minLength: 1}
+        minItems: 1
+        description: "Folders the manifest's recordings may lie in (relative ones from the working directory, as the recordings' paths). Not set: the working directory the stages run in (the project folder under Snakemake), where relative paths start. Each recording's path is resolved, following symlinks and '..', and logged; one that lies outside every data folder gives a warning naming the entry: add its folder here to silence it."
       bandpass_low_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10.0, description: Band-pass lower edge (thesis 10 Hz).}
       bandpass_high_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10000.0, description: Band-pass upper edge (thesis 10 kHz).}
       samples_per_rev: {type: integer, unit: "1", minimum: 64, default: 8192, description: TSA angle-grid points per carrier revolution.}

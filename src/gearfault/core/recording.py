@@ -49,8 +49,10 @@ class Recording:
 
     def __post_init__(self) -> None:
         x = np.asarray(self.signal, dtype=float)
-        if x.ndim != 1 or x.size < 2:
+        if x.ndim != 1:
             raise InputError(f"{self.source}: channel {self.channel!r} has shape {x.shape}; need a 1-D signal")
+        if x.size < 2:
+            raise InputError(f"{self.source}: channel {self.channel!r} has {x.size} sample(s); need at least 2")
         bad = int(np.sum(~np.isfinite(x)))
         if bad:
             first = int(np.flatnonzero(~np.isfinite(x))[0])
@@ -58,7 +60,9 @@ class Recording:
                 f"{self.source}: channel {self.channel!r} has {bad} NaN/Inf samples (first at sample {first}); "
                 "clean or cut the recording"
             )
-        if not (isinstance(self.fs_hz, int | float) and np.isfinite(self.fs_hz) and self.fs_hz > 0):
+        if isinstance(self.fs_hz, bool) or not (
+            isinstance(self.fs_hz, int | float) and np.isfinite(self.fs_hz) and self.fs_hz > 0
+        ):
             raise InputError(f"{self.source}: fs_hz = {self.fs_hz!r}: must be a positive sampling rate in Hz")
         object.__setattr__(self, "signal", x)
         if self.tacho is not None:

@@ -20,8 +20,8 @@ def _fmt(value: Any) -> str:
     return repr(value)
 
 
-def require_int(value: Any, name: str, *, minimum: int | None = None) -> int:
-    """Return ``value`` as ``int`` if it is an integer (not bool) of at least ``minimum``."""
+def require_int(value: Any, name: str, *, minimum: int | None = None, maximum: int | None = None) -> int:
+    """Return ``value`` as ``int`` if it is an integer (not bool) of at least ``minimum`` and at most ``maximum``."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         if isinstance(value, numbers.Real) and not isinstance(value, bool) and float(value).is_integer():
             value = int(value)
@@ -34,6 +34,9 @@ def require_int(value: Any, name: str, *, minimum: int | None = None) -> int:
     value = int(value)
     if minimum is not None and value < minimum:
         raise InputError(f"{name} = {value}: must be an integer >= {minimum}")
+    if maximum is not None and value > maximum:
+        text = str(value) if len(str(value)) <= 20 else f"{str(value)[:6]}... ({len(str(value))} digits)"
+        raise InputError(f"{name} = {text}: must be an integer <= {maximum}")
     return value
 
 

@@ -73,8 +73,9 @@ class PlanetaryGearSet:
     allow_nonconcentric : bool
         Accept a set whose sun-planet and ring-planet centre distances differ.
     allow_unassemblable : bool
-        Accept planets at angles the assembly condition does not allow. The
-        thesis's 28/36/100 set with three equally spaced planets needs this.
+        Accept planets at angles the assembly condition does not allow, and
+        neighbouring planets whose tip circles overlap. The thesis's 28/36/100
+        set with three equally spaced planets needs this.
     name : str
         A label used in artefacts.
     """
@@ -143,6 +144,7 @@ class PlanetaryGearSet:
         if not self.allow_nonconcentric:
             self._check_concentric()
         if not self.allow_unassemblable:
+            self._check_planet_clearance()
             self._check_assembly()
 
     # ------------------------------------------------------------------ checks
@@ -179,6 +181,23 @@ class PlanetaryGearSet:
                     f"{ref * 1e3:.4f} mm by {abs(p / ref - 1) * 100:.2f} %: meshing gears need equal base "
                     f"pitches (2 pi r_b / Z); check base_radius_{member}_m and n_teeth_{member}"
                 )
+
+    def _check_planet_clearance(self) -> None:
+        """Neighbouring planets must not overlap (an assembly condition): centres 2 a sin(gap / 2) apart > 2 r_a."""
+        angles = self._angles
+        gaps = [b - a for a, b in itertools.pairwise((*angles, angles[0] + 2 * math.pi))]
+        i = next(k for k, g in enumerate(gaps) if g <= min(gaps) + 1e-9)
+        a = self.centre_distance_sun_planet_m
+        apart = 2 * a * math.sin(gaps[i] / 2)
+        tip = 2 * self.tip_radius_planet_m
+        if apart <= tip:
+            fit = math.floor(math.pi / math.asin(min(1.0, self.tip_radius_planet_m / a))) if tip < 2 * a else 0
+            raise GeometryError(
+                f"gear set {self.name!r}: planets {i + 1} and {(i + 1) % len(angles) + 1} overlap: their centres are "
+                f"{apart * 1e3:.4f} mm apart but a planet's tip circle is {tip * 1e3:.4f} mm across; use fewer "
+                f"planets (at most {fit} fit, equally spaced), smaller planets or a larger sun "
+                "(allow_unassemblable: true skips this check, for kinematics only)"
+            )
 
     def _check_concentric(self) -> None:
         a_sp, a_rp = self.centre_distance_sun_planet_m, self.centre_distance_ring_planet_m
@@ -354,9 +373,16 @@ class PlanetaryGearSet:
         rbs, rbp, rbr = (m * z * math.cos(alpha) / 2 for z in (zs, zp, zr))
         cos_sp, cos_rp = (rbs + rbp) / a_w, (rbr - rbp) / a_w
         if not (0.0 < cos_sp < 1.0 and 0.0 < cos_rp < 1.0):
+            fit = (
+                f"; Z_s + 2 Z_p = {zs + 2 * zp} against Z_r = {zr}: the sun and the planets cannot both mesh in "
+                "this ring (a concentric set has Z_r = Z_s + 2 Z_p, or close to it with profile shift)"
+                if abs(zr - zs - 2 * zp) > max(4, 0.1 * zr)
+                else ""
+            )
             raise GeometryError(
                 f"centre_distance_m = {a_w * 1e3:.4f} mm: no involute mesh reaches it (needs a' > "
-                f"{max(rbs + rbp, rbr - rbp) * 1e3:.4f} mm, the base-circle distance)"
+                f"{max(rbs + rbp, rbr - rbp) * 1e3:.4f} mm, the base-circle distance){fit}; give the centre "
+                "distance of profile-shifted gears (centre_distance_m) or check the tooth counts"
             )
         alpha_sp, alpha_rp = math.acos(cos_sp), math.acos(cos_rp)
         sum_sp = (involute(alpha_sp) - involute(alpha)) * (zs + zp) / (2 * math.tan(alpha))

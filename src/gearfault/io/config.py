@@ -5,15 +5,19 @@ as ``gearfault/io/config.schema.yaml``). :func:`validate_config` checks a config
 against it, fills the schema's defaults, and turns every violation into a
 one-line :class:`~gearfault.core.errors.ConfigError` that names the key, the
 value and what would be valid. Unit conversions from the config's degrees to
-radians happen here and nowhere else.
+radians happen here and nowhere else. The recordings of a manifest are resolved
+and checked against the config's data folders (:func:`check_recording_paths`).
 """
 
 from __future__ import annotations
 
 import copy
 import difflib
+import itertools
 import json
+import logging
 import math
+import os
 import re
 from collections.abc import Mapping
 from functools import cache
@@ -28,6 +32,7 @@ from gearfault.dynamics.lin_parker import LinParkerModel
 from gearfault.gears.planetary import PlanetaryGearSet
 
 SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
+log = logging.getLogger(__name__)
 
 
 @cache
@@ -38,22 +43,66 @@ def config_schema() -> dict[str, Any]:
 
 
 def load_yaml(path: str | Path) -> dict[str, Any]:
-    """Read a YAML mapping with ``yaml.safe_load``; errors name the file."""
+    """Read a YAML mapping with ``yaml.safe_load``; errors name the file.
+
+    Besides YAML syntax, refuses what PyYAML accepts silently or reports as a Python error: a file that is
+    not UTF-8 text, a folder, and a key given twice in one mapping (YAML keeps only the last one).
+    """
     path = Path(path)
     try:
-        with open(path, encoding="utf-8") as fh:
-            data = yaml.safe_load(fh)
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise ConfigError(f"{path}: config file not found") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{path}: is a folder, not a config file; give the path of a .yaml file") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read the config file ({exc.strerror or exc})") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise ConfigError(
+            f"{path}: line {line}: not UTF-8 text (byte 0x{raw[exc.start]:02x}); save the file as UTF-8"
+        ) from None
+    try:
+        _refuse_duplicate_keys(text, path)
+        data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise ConfigError(f"{path}:{where} not valid YAML ({getattr(exc, 'problem', exc)})") from None
+        raise ConfigError(f"{path}:{where} not valid YAML ({getattr(exc, 'problem', None) or exc})") from None
     if data is None:
         data = {}
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: the top level must be a mapping of keys, got {type(data).__name__}")
     return data
+
+
+def _refuse_duplicate_keys(text: str, path: Path) -> None:
+    """A :class:`ConfigError` if a mapping of the YAML document repeats a key (composing only, no objects built)."""
+    loader = yaml.SafeLoader(text)
+    try:
+        root = loader.get_single_node()
+    finally:
+        loader.dispose()
+    stack: list[tuple[Any, str]] = [(root, "")]
+    while stack:
+        node, where = stack.pop()
+        if isinstance(node, yaml.MappingNode):
+            seen: dict[str, int] = {}
+            for k, v in node.value:
+                key = str(k.value) if isinstance(k, yaml.ScalarNode) else None
+                if key is not None and key != "<<":
+                    full = f"{where}.{key}" if where else key
+                    if key in seen:
+                        raise ConfigError(
+                            f"{path}: line {k.start_mark.line + 1}: config key {full!r} is given twice (first on "
+                            f"line {seen[key]}); YAML would keep only the last value: delete one"
+                        )
+                    seen[key] = k.start_mark.line + 1
+                    stack.append((v, full))
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((v, f"{where}.{i}" if where else str(i)) for i, v in enumerate(node.value))
 
 
 def _key(path: Any) -> str:
@@ -112,7 +161,7 @@ def _format_error(err: jsonschema.ValidationError) -> str:
     }
     if v in bounds:
         unit = s.get("unit", "")
-        unit = "" if unit in ("1", "-") else f" {unit}"
+        unit = "" if unit in ("", "1", "-") else f" {unit}"
         rng = []
         for b, op in bounds.items():
             if b in s:
@@ -122,6 +171,10 @@ def _format_error(err: jsonschema.ValidationError) -> str:
         return f"config key {key!r}: {err.message}"
     if v in ("minProperties", "maxProperties") and "operating_points" in key:
         return f"config key {key!r} = {inst!r}: give exactly one of sun_speed_hz, carrier_speed_hz, ring_speed_hz"
+    if v == "minItems" and s["minItems"] > 1:
+        return f"config key {key!r} = {inst!r}: must have at least {s['minItems']} items"
+    if v == "maxItems":
+        return f"config key {key!r} = {inst!r}: must have at most {s['maxItems']} items"
     if v in ("minItems", "minProperties"):
         return f"config key {key!r} = {inst!r}: must not be empty"
     return f"config key {key!r}: {err.message}"
@@ -164,6 +217,7 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
     """
     schema = config_schema()
     cfg = copy.deepcopy(dict(config))
+    _refuse_non_finite(cfg, source)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(cfg), key=lambda e: (list(map(str, e.absolute_path)), e.validator))
     if errors:
@@ -211,6 +265,14 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
                 )
         if len(set(names)) != len(names):
             raise ConfigError(f"{source}: config key 'measured.conditions' = {names}: lists a condition twice")
+        if m["source"] == "recordings":
+            for c in names:
+                if c not in m["recordings"]:
+                    raise ConfigError(
+                        f"{source}: config key 'measured.recordings' has no entry for condition {c!r} (listed in "
+                        f"measured.conditions); add one with its path and channel, or drop the condition"
+                    )
+            check_recording_paths(m, source=source)
         if m["reference_condition"] is None:
             m["reference_condition"] = names[0]
         if m["reference_condition"] not in names:
@@ -222,6 +284,70 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
         for n in cfg["modal_table"]["n_planets"]:
             lin_parker_from_config(cfg["modal_table"]["model"], n_planets=n, source=source)
     return cfg
+
+
+def _refuse_non_finite(node: Any, source: str, path: tuple[str, ...] = ()) -> None:
+    """NaN and infinity pass every range check of the schema (NaN compares false): refuse them by key."""
+    if isinstance(node, float) and not math.isfinite(node):
+        raise ConfigError(f"{source}: config key {_key(path)!r} = {node!r}: must be a finite number")
+    if isinstance(node, dict):
+        for k, v in node.items():
+            _refuse_non_finite(v, source, (*path, str(k)))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            _refuse_non_finite(v, source, (*path, str(i)))
+
+
+def check_recording_paths(
+    measured: Mapping[str, Any], *, source: str = "config", cwd: str | os.PathLike[str] | None = None
+) -> dict[str, Path]:
+    """Resolve every recording of the manifest ``measured.recordings`` and check it lies in a data folder.
+
+    Each ``path`` is resolved as the readers will open it (relative to the working directory ``cwd``), with
+    symlinks and ``..`` followed (:meth:`pathlib.Path.resolve`), and logged at INFO. A recording that resolves
+    outside every folder of ``measured.data_folders`` (default: the working directory, the folder relative
+    paths start from) is logged as a WARNING that names the entry, the resolved file and the folders, so a
+    manifest cannot silently read data from elsewhere. Nothing is refused: add the folder to
+    ``measured.data_folders`` to silence the warning.
+
+    Parameters
+    ----------
+    measured : mapping
+        The ``measured`` section (with ``recordings`` and optionally ``data_folders``).
+    source : str
+        Where the config came from, for messages.
+    cwd : path-like, optional
+        The folder relative paths are resolved from; the current working directory by default.
+
+    Returns
+    -------
+    dict
+        Condition -> resolved path.
+    """
+    base = Path.cwd() if cwd is None else Path(cwd)
+    given = measured.get("data_folders")
+    folders = [(base / str(f)).resolve() for f in (given if given is not None else ["."])]
+    shown = ", ".join(str(f) for f in folders)
+    log.info("%s: data folders of the manifest: %s", source, shown)
+    out: dict[str, Path] = {}
+    for name, entry in measured.get("recordings", {}).items():
+        raw = str(entry["path"])
+        resolved = (base / raw).resolve()
+        out[name] = resolved
+        exists = "" if resolved.is_file() else " (no such file yet)"
+        log.info("%s: measured.recordings.%s.path = %r -> %s%s", source, name, raw, resolved, exists)
+        if not any(resolved.is_relative_to(f) for f in folders):
+            log.warning(
+                "%s: measured.recordings.%s.path = %r resolves to %s, outside the data folders (%s)%s; if it "
+                "is meant, add its folder to measured.data_folders in the config to silence this warning",
+                source,
+                name,
+                raw,
+                resolved,
+                shown,
+                "" if given is not None else " [default: the working directory]",
+            )
+    return out
 
 
 def gearset_from_config(name: str, spec: Mapping[str, Any], *, source: str = "config") -> PlanetaryGearSet:
@@ -247,6 +373,7 @@ def gearset_from_config(name: str, spec: Mapping[str, Any], *, source: str = "co
     )
     angles = spec.get("planet_angles_deg")
     if angles is not None:
+        _check_planet_angles(angles, spec["n_planets"], f"{source}: config key '{key}.planet_angles_deg'")
         common["planet_angles_rad"] = tuple(math.radians(a) for a in angles)
     try:
         if has_r:
@@ -274,6 +401,16 @@ def gearset_from_config(name: str, spec: Mapping[str, Any], *, source: str = "co
         )
     except GearfaultError as exc:
         raise ConfigError(f"{source}: config key {key!r}: {exc}") from None
+
+
+def _check_planet_angles(angles: list[float], n_planets: int, where: str) -> None:
+    """The planet angles in degrees, as the config gives them: one per planet, 0 first, increasing below 360."""
+    if not angles or len(angles) != n_planets:
+        raise ConfigError(f"{where} = {angles}: give one angle per planet (n_planets = {n_planets}), or null")
+    if angles[0] != 0:
+        raise ConfigError(f"{where} = {angles}: the first planet is the reference, at 0 deg")
+    if any(b <= a for a, b in itertools.pairwise(angles)) or angles[-1] >= 360:
+        raise ConfigError(f"{where} = {angles}: angles must increase strictly, counter-clockwise, below 360 deg")
 
 
 def lin_parker_from_config(model: Mapping[str, Any], *, n_planets: int, source: str = "config") -> LinParkerModel:

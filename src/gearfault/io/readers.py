@@ -2,9 +2,12 @@
 
 :func:`read_recording` returns a :class:`~gearfault.core.recording.Recording` in
 SI units (``raw / sensitivity``). Every problem names the file and what to fix:
-an unknown format, a corrupt file, a missing channel (with the channels that
-exist), a sampling rate that disagrees with the one stored in the file, NaN or
-Inf samples. A signal that sits at its extreme value for more than 0.1 % of the
+an unknown format, a corrupt or truncated file, a folder or a missing file, a
+missing channel (with the channels that exist), complex or non-numeric samples,
+a sampling rate that is missing, not a positive number or disagrees with the one
+stored in the file, a CSV time column that does not increase, NaN or Inf
+samples, values beyond the float32 range the artefacts store. Nothing is ever
+unpickled. A signal that sits at its extreme value for more than 0.1 % of the
 samples raises a :class:`ClippingWarning`.
 
 :func:`write_recording` writes the same formats (for tests, examples and the
@@ -92,31 +95,53 @@ class _Source:
     def _open_csv(self, wanted: list[str]) -> None:
         delim = "\t" if self.fmt == "tsv" else ","
         with open(self.path, encoding="utf-8") as fh:
-            header = [h.strip() for h in fh.readline().strip().split(delim)]
+            first = fh.readline()
+            if not first.strip():
+                raise InputError(
+                    f"{self.path}: the first line is empty; a {self.fmt.upper()} recording starts with a header row "
+                    f"naming its columns (e.g. time{delim}accel)"
+                )
+            header = [h.strip() for h in first.strip().split(delim)]
             tcol = next((i for i, c in enumerate(header) if c.lower() in ("time", "time_s", "t")), None)
             cols = [header.index(w) for w in wanted if w in header]
             use = sorted(set(cols + ([tcol] if tcol is not None else [])))
             self._names = [h for i, h in enumerate(header) if i != tcol]
             blocks = []
             while True:
-                blk = np.loadtxt(fh, delimiter=delim, usecols=use or [0], ndmin=2, max_rows=_CSV_ROWS)
+                with warnings.catch_warnings():  # "input contained no data": reported below, by file
+                    warnings.simplefilter("ignore", UserWarning)
+                    blk = np.loadtxt(fh, delimiter=delim, usecols=use or [0], ndmin=2, max_rows=_CSV_ROWS)
                 if blk.size == 0:
                     break
                 blocks.append(blk)
                 if blk.shape[0] < _CSV_ROWS:
                     break
         data = np.vstack(blocks) if blocks else np.empty((0, len(use)))
+        if data.shape[0] == 0 and use:
+            raise InputError(f"{self.path}: a header row ({', '.join(header)}) but no data rows; is the file complete?")
         for j, i in enumerate(use):
             if i == tcol:
                 t = data[:, j]
                 if t.size > 1:
-                    self.fs = 1.0 / float(np.median(np.diff(t[: min(t.size, 10001)])))
+                    d = np.diff(t)
+                    if not np.all(d > 0):
+                        k = int(np.flatnonzero(~(d > 0))[0])
+                        raise InputError(
+                            f"{self.path}: column {header[i]!r} must increase from row to row (it gives the sampling "
+                            f"rate); data row {k + 2} has {t[k + 1]:.9g} after {t[k]:.9g}"
+                        )
+                    self.fs = 1.0 / float(np.median(d[:10000]))
             else:
                 self._arrays[header[i]] = data[:, j]
         self._lengths = {n: data.shape[0] for n in self._names}
 
     def _open_npy(self, wanted: list[str]) -> None:
         arr = np.load(self.path, mmap_mode="r", allow_pickle=False)
+        if arr.ndim not in (1, 2):
+            raise InputError(
+                f"{self.path}: an array of shape {arr.shape}; an NPY recording is 1-D (one channel) or 2-D "
+                "(channels x samples)"
+            )
         arr = arr.reshape(1, -1) if arr.ndim == 1 else arr
         self._names = [str(i) for i in range(arr.shape[0])]
         self._arrays = {str(i): arr[i] for i in range(arr.shape[0])}
@@ -127,7 +152,7 @@ class _Source:
         self._close.append(z)
         self._names = [k for k in z.files if k != "fs_hz"]
         if "fs_hz" in z.files:
-            self.fs = float(z["fs_hz"])
+            self.fs = _stored_fs(self.path, z["fs_hz"])
         self._arrays = {k: np.ravel(z[k]) for k in wanted if k in z.files}
         self._lengths = {k: (self._arrays[k].size if k in self._arrays else -1) for k in self._names}
 
@@ -139,7 +164,7 @@ class _Source:
         m = scipy.io.loadmat(self.path, squeeze_me=True, variable_names=[w for w in [*wanted, "fs_hz"] if w in names])
         self._names = [n for n in names if n != "fs_hz"]
         if "fs_hz" in m:
-            self.fs = float(np.asarray(m["fs_hz"]).ravel()[0])
+            self.fs = _stored_fs(self.path, m["fs_hz"])
         self._arrays = {k: np.ravel(m[k]) for k in wanted if k in m}
         self._lengths = {k: (self._arrays[k].size if k in self._arrays else -1) for k in self._names}
 
@@ -154,9 +179,9 @@ class _Source:
 
         f.visititems(visit)
         if mat and "fs_hz" in found:
-            self.fs = float(np.asarray(found.pop("fs_hz")[()]).ravel()[0])
+            self.fs = _stored_fs(self.path, found.pop("fs_hz")[()])
         elif "fs_hz" in f.attrs:
-            self.fs = float(f.attrs["fs_hz"])
+            self.fs = _stored_fs(self.path, f.attrs["fs_hz"])
         self._names = list(found)
         self._arrays = {k: _Flat(v) for k, v in found.items()}
         self._lengths = {k: int(np.prod(v.shape)) for k, v in found.items()}
@@ -180,7 +205,7 @@ class _Source:
         self._close.append(ds)
         ds.set_auto_mask(False)
         if "fs_hz" in ds.ncattrs():
-            self.fs = float(ds.getncattr("fs_hz"))
+            self.fs = _stored_fs(self.path, ds.getncattr("fs_hz"))
         dims = set(ds.dimensions)
         vs = {k: v for k, v in ds.variables.items() if k not in dims}
         self._names = list(vs)
@@ -201,7 +226,7 @@ class _Source:
                 self._arrays[name] = _Tdms(ch)
                 inc = ch.properties.get("wf_increment")
                 if inc:
-                    self.fs = 1.0 / float(inc)
+                    self.fs = _stored_fs(self.path, 1.0 / float(inc), "1 / wf_increment")
 
     # ------------------------------------------------------------------ access
     @property
@@ -212,7 +237,13 @@ class _Source:
         return int(self._lengths[name])
 
     def read(self, name: str, start: int, stop: int) -> np.ndarray:
-        return np.asarray(self._arrays[name][start:stop], dtype=float).ravel()
+        raw = np.asarray(self._arrays[name][start:stop])
+        if raw.dtype.kind not in "biuf":
+            what = "complex numbers" if raw.dtype.kind == "c" else f"of type {raw.dtype}, not numbers"
+            raise InputError(
+                f"{self.path}: channel {name!r} holds samples {what}; a recording channel holds real samples"
+            )
+        return raw.astype(float, copy=False).ravel()
 
     def close(self) -> None:
         for c in self._close:
@@ -221,6 +252,29 @@ class _Source:
 
 _CSV_ROWS = 200_000
 _TDMS_SEGMENT = 1 << 16
+_FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def _stored_fs(path: Path, value: Any, key: str = "fs_hz") -> float:
+    """The sampling rate a file stores, as a positive finite float, or an error that names the file and key."""
+    arr = np.asarray(value)
+    if arr.size != 1 or arr.dtype.kind not in "biuf":
+        raise InputError(
+            f"{path}: the sampling rate stored in the file ({key}) is {_short(value)}, not a single number; fix "
+            "the file or remove it and give fs_hz in the manifest"
+        )
+    fs = float(arr.ravel()[0])
+    if not (np.isfinite(fs) and fs > 0):
+        raise InputError(
+            f"{path}: the sampling rate stored in the file ({key}) is {fs!r} Hz; it must be a positive number: fix "
+            "the file"
+        )
+    return fs
+
+
+def _short(value: Any) -> str:
+    text = " ".join(repr(value).split())
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 class _Flat:
@@ -241,6 +295,8 @@ class _Flat:
         self._whole: np.ndarray | None = None
 
     def __getitem__(self, sl: slice) -> np.ndarray:
+        if self.var.ndim == 0:  # a scalar variable: one sample
+            return np.atleast_1d(np.asarray(self.var[()]))[sl]
         if self.axis == 0 and self.var.ndim <= 1:
             return np.asarray(self.var[sl])
         if self.axis == 0:
@@ -333,12 +389,13 @@ def iter_chunks(
     """
     path = Path(path)
     kind = _format(path, fmt)
-    if not path.is_file():
-        raise InputError(f"{path}: recording not found")
-    if not isinstance(chunk_samples, int) or chunk_samples < 1:
+    _require_file(path)
+    if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
         raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
     try:
         src = _Source(path, kind, [channel])
+    except InputError:
+        raise
     except Exception as exc:
         raise _unreadable(path, kind, exc) from None
     try:
@@ -346,13 +403,32 @@ def iter_chunks(
             _pick(path, dict.fromkeys(src.channels), channel)
         n = src.length(channel)
         for i in range(0, n, chunk_samples):
-            yield src.read(channel, i, min(i + chunk_samples, n))
+            try:
+                chunk = src.read(channel, i, min(i + chunk_samples, n))
+            except InputError:
+                raise
+            except Exception as exc:  # a corrupt block in the middle of the file
+                raise _unreadable(path, kind, exc) from None
+            yield chunk
     finally:
         src.close()
 
 
+def _require_file(path: Path) -> None:
+    if path.is_dir():
+        raise InputError(f"{path}: is a folder, not a recording file; give the path of the file")
+    if not path.is_file():
+        where = "" if path.is_absolute() else f", relative to the working directory {Path.cwd()}"
+        raise InputError(f"{path}: recording not found (looked for {path.resolve()}{where}); check the path")
+
+
 def _unreadable(path: Path, kind: str, exc: Exception) -> InputError:
     msg = str(exc).splitlines()[0][:160] if str(exc) else ""
+    if "pickled" in msg or "allow_pickle" in msg:  # numpy suggests unsafe loading: we never load pickles
+        msg = (
+            "not a plain numpy array or archive: numpy could only unpickle it, and gearfault never unpickles files "
+            "(that can run code)"
+        )
     return InputError(
         f"{path}: cannot read as {kind} ({type(exc).__name__}: {msg}); is the file complete and in this format?"
     )
@@ -396,8 +472,9 @@ def read_recording(
     """
     path = Path(path)
     kind = _format(path, fmt)
-    if not path.is_file():
-        raise InputError(f"{path}: recording not found")
+    _require_file(path)
+    if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
+        raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
     wanted = [channel] + ([tacho_channel] if tacho_channel is not None else [])
     try:
         chans, fs_file, names = _read_channels_chunked(path, kind, wanted, chunk_samples)
@@ -418,11 +495,21 @@ def read_recording(
             f"{path}: fs_hz = {fs_hz:g} Hz in the manifest, but the file says {fs_file:.10g} Hz; fix the manifest"
         )
     fs = float(fs_hz if fs_hz is not None else fs_file)
-    if not (isinstance(sensitivity, int | float) and np.isfinite(sensitivity) and sensitivity != 0):
+    if isinstance(sensitivity, bool) or not (
+        isinstance(sensitivity, int | float) and np.isfinite(sensitivity) and sensitivity != 0
+    ):
         raise InputError(f"{path}: sensitivity = {sensitivity!r}: must be a finite non-zero number")
+    if x.size < 2:
+        raise InputError(f"{path}: channel {channel!r} has {x.size} sample(s); a recording needs at least 2")
     tacho = chans[tacho_channel] if tacho_channel is not None else None
     peak, at_peak = _extremes(x)
-    if peak > 0 and at_peak > 1e-3 * x.size:
+    if np.isfinite(peak) and peak / abs(sensitivity) > _FLOAT32_MAX:
+        raise InputError(
+            f"{path}: channel {channel!r} reaches {peak / abs(sensitivity):.3g} {units} (raw {peak:.3g}, "
+            f"sensitivity = {sensitivity!r}), beyond the float32 range (3.4e38) the artefacts store; check the "
+            "channel, its units and the sensitivity"
+        )
+    if np.isfinite(peak) and peak > 0 and at_peak > 1e-3 * x.size:
         warnings.warn(f"{path}: channel {channel!r} looks clipped at +-{peak:g}", ClippingWarning, stacklevel=2)
     return Recording(
         signal=x if sensitivity == 1 else np.divide(x, sensitivity, out=x),

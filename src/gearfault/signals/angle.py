@@ -15,7 +15,7 @@ import scipy.interpolate
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
-from gearfault.core.validation import require_positive
+from gearfault.core.validation import require_positive, require_real
 
 
 def pulse_times_from_tacho(
@@ -34,22 +34,39 @@ def pulse_times_from_tacho(
     name : str
         Name used in error messages (e.g. the recording's file).
     """
-    x = np.asarray(tacho, dtype=float)
+    x = _float_array(tacho, "tacho samples", name)
     fs = require_positive(fs_hz, "fs_hz")
     if x.ndim != 1 or x.size < 3:
         raise InputError(f"{name}: tacho has shape {x.shape}; need a 1-D signal of at least 3 samples")
     if not np.all(np.isfinite(x)):
         raise InputError(f"{name}: tacho contains NaN or Inf samples")
-    level = 0.5 * (x.max() + x.min()) if threshold is None else float(threshold)
+    if np.ptp(x) == 0:
+        raise InputError(
+            f"{name}: tacho is constant ({x[0]:g} throughout), so it has no pulses; check the tacho channel, or "
+            "give nominal_speed_hz instead"
+        )
+    level = 0.5 * (x.max() + x.min()) if threshold is None else require_real(threshold, "threshold")
     above = x >= level
     idx = np.flatnonzero(~above[:-1] & above[1:])
+    if idx.size < 2:
+        raise InputError(
+            f"{name}: tacho has {idx.size} rising edge(s) through {level:g} in {x.size / fs:.4g} s; a speed needs "
+            "at least 2 pulses: check the tacho channel, record longer, or give nominal_speed_hz instead"
+        )
     frac = (level - x[idx]) / (x[idx + 1] - x[idx])
     return (idx + frac) / fs
 
 
+def _float_array(value: object, what: str, name: str) -> np.ndarray:
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name}: {what} are not numbers ({exc})") from None
+
+
 def check_pulses(pulse_times_s: FloatArray, *, max_speed_jump: float = 0.2, name: str = "tacho") -> FloatArray:
     """Validate pulse times: at least 2, strictly increasing, no interval changing by more than ``max_speed_jump``."""
-    p = np.asarray(pulse_times_s, dtype=float)
+    p = _float_array(pulse_times_s, "tacho pulse times", name)
     if p.ndim != 1 or p.size < 2:
         raise InputError(f"{name}: {p.size} tacho pulse(s); need at least 2 to define a speed")
     if not np.all(np.isfinite(p)):
@@ -79,4 +96,19 @@ def revolution_times(pulse_times_s: FloatArray, *, pulses_per_rev: float = 1) ->
     """
     ppr = require_positive(pulses_per_rev, "pulses_per_rev")
     p = np.asarray(pulse_times_s, dtype=float)
-    return scipy.interpolate.CubicSpline(np.arange(p.size) / ppr, p, bc_type="not-a-knot", extrapolate=True)
+    r = np.arange(p.size) / ppr
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        slope = np.diff(p) / np.diff(r)
+    if not (np.all(np.diff(r) > 0) and np.all(np.isfinite(slope)) and np.all(slope > 0)):
+        raise InputError(
+            f"pulses_per_rev = {ppr:g} with pulses {float(np.min(np.diff(p))):.3g} s to "
+            f"{float(np.max(np.diff(p))):.3g} s apart gives no finite shaft speed: check pulses_per_rev (tacho "
+            "pulses per revolution) and the pulse times"
+        )
+    try:
+        return scipy.interpolate.CubicSpline(r, p, bc_type="not-a-knot", extrapolate=True)
+    except ValueError as exc:  # overflow in the spline's slopes: absurd pulses_per_rev against the pulse spacing
+        raise InputError(
+            f"pulses_per_rev = {ppr:g} against pulses {float(np.min(np.diff(p))):.3g} s apart: no usable speed "
+            f"({exc}); check pulses_per_rev and the pulse times"
+        ) from None

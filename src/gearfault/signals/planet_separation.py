@@ -38,7 +38,14 @@ import scipy.signal
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_choice, require_int, require_positive, require_real
-from gearfault.signals.synchronous_average import INTERPOLATIONS, Interpolation, resample_at, speed_reference
+from gearfault.signals.synchronous_average import (
+    INTERPOLATIONS,
+    Interpolation,
+    check_grid,
+    reference_text,
+    resample_at,
+    speed_reference,
+)
 
 Window = Literal["hann", "tukey", "rectangular"]
 WINDOWS: tuple[str, ...] = ("hann", "tukey", "rectangular")
@@ -186,13 +193,16 @@ def planet_separation(
     width = 1.0 / n_pl if window_width_rev is None else require_positive(window_width_rev, "window_width_rev")
     if width > 1:
         raise InputError(f"window_width_rev = {width}: must be in (0, 1] carrier revolutions")
-    spt = require_int(samples_per_tooth, "samples_per_tooth", minimum=4)
+    spt = require_int(samples_per_tooth, "samples_per_tooth", minimum=4, maximum=1 << 16)
     sensor = require_real(sensor_angle_rad, "sensor_angle_rad") / (2 * np.pi)
     t_of_rev, revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
+    ref = reference_text(pulse_times_s, pulses_per_rev, nominal_speed_hz, a.size / fs)
     if revs < 2:
         raise InputError(
-            f"{name}: the record covers {revs:.2f} carrier revolutions; planet separation needs at least 2"
+            f"{name}: the record covers {revs:.2f} carrier revolutions; planet separation needs at least 2 "
+            f"(revolutions counted from {ref}): record longer, or check the speed reference"
         )
+    check_grid(revs * zr * spt * (1 + n_pl), a.size, name, what="planet separation", reference=ref)
 
     # planets: one grid in planet angle, shared by every planet (all turn alike relative to the carrier)
     spp = zp * spt

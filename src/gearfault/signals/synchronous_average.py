@@ -46,6 +46,33 @@ _MARGIN = 64  # input samples either side of a block (spline end effects and the
 _OVERSAMPLE = 4
 _HALF_LOBES = 16
 _FIR = scipy.signal.firwin(2 * _HALF_LOBES * _OVERSAMPLE + 1, 1.0 / _OVERSAMPLE, window=("kaiser", 8.0))
+#: Most angle-grid points an average may interpolate per sample of the record. Far more only interpolates
+#: between the same samples; it comes from a wrong speed reference or angle grid, and would run out of memory.
+MAX_GRID_PER_SAMPLE = 64
+MAX_SAMPLES_PER_REV = 1 << 24
+
+
+def reference_text(
+    pulse_times_s: FloatArray | None, pulses_per_rev: float, nominal_speed_hz: float | None, duration_s: float
+) -> str:
+    """How the revolutions were counted, for error messages: the pulses and pulses_per_rev, or the nominal speed."""
+    if pulse_times_s is not None:
+        return (
+            f"{np.size(pulse_times_s)} tacho pulses, {pulses_per_rev:g} per revolution of the averaged shaft "
+            "(pulses_per_rev)"
+        )
+    return f"{duration_s:.4g} s at nominal_speed_hz = {nominal_speed_hz:g}"
+
+
+def check_grid(points: float, n_samples: int, name: str, *, what: str, reference: str) -> None:
+    """Refuse an angle grid of more than :data:`MAX_GRID_PER_SAMPLE` points per sample of the record."""
+    if points > MAX_GRID_PER_SAMPLE * max(n_samples, 1):
+        raise InputError(
+            f"{name}: {what} would interpolate {points:.3g} angle-grid points from {n_samples} samples "
+            f"({points / max(n_samples, 1):.3g} per sample, limit {MAX_GRID_PER_SAMPLE}; the speed reference is "
+            f"{reference}): check the speed reference (pulses_per_rev, nominal_speed_hz) or lower the angle grid "
+            "(samples_per_rev, samples_per_tooth)"
+        )
 
 
 def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpolation = "cubic") -> FloatArray:
@@ -61,6 +88,12 @@ def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpol
     require_choice(interpolation, INTERPOLATIONS, "interpolation")
     a = np.asarray(x, dtype=float)
     pos = np.asarray(positions, dtype=float)
+    if pos.size and not (np.all(np.isfinite(pos)) and pos.min() >= -1e-6 and pos.max() <= a.size - 1 + 1e-6):
+        bad = pos[~(np.isfinite(pos) & (pos >= -1e-6) & (pos <= a.size - 1 + 1e-6))][0]
+        raise InputError(
+            f"resampling position {bad:.6g} lies outside the {a.size}-sample record (0 to {a.size - 1}): the speed "
+            "reference does not match the record (pulse times beyond its end, or a wrong pulses_per_rev?)"
+        )
     out = np.empty(pos.size)
     for b0 in range(0, pos.size, _BLOCK):
         p = pos[b0 : b0 + _BLOCK]
@@ -185,15 +218,23 @@ def speed_reference(
     Checks the signal (1-D, finite) and the speed reference (exactly one of pulses or a nominal speed;
     pulses through :func:`~gearfault.signals.angle.check_pulses`); errors name the recording ``name``.
     """
-    if a.ndim != 1 or a.size < 4:
+    if a.ndim != 1:
         raise InputError(f"{name}: signal has shape {a.shape}; need a 1-D signal")
+    if a.size < 4:
+        raise InputError(f"{name}: signal has {a.size} sample(s); an angle-domain average needs far more")
     if not np.all(np.isfinite(a)):
         raise InputError(f"{name}: the signal contains {int(np.sum(~np.isfinite(a)))} NaN or Inf samples")
     t_end = (a.size - 1) / fs
     if (pulse_times_s is None) == (nominal_speed_hz is None):
         raise InputError(f"{name}: give either pulse_times_s or nominal_speed_hz as the speed reference")
     if pulse_times_s is not None:
-        p = check_pulses(pulse_times_s, max_speed_jump=max_speed_jump, name=name)
+        jump = require_positive(max_speed_jump, "max_speed_jump")
+        p = check_pulses(pulse_times_s, max_speed_jump=jump, name=name)
+        if p[0] < 0 or p[0] > t_end:
+            raise InputError(
+                f"{name}: the first tacho pulse at {p[0]:.6g} s lies outside the record (0 to {t_end:.6g} s); pulse "
+                "times are seconds from the record's first sample"
+            )
         t_of_rev = revolution_times(p, pulses_per_rev=pulses_per_rev)
         total_revs = (np.searchsorted(p, t_end, side="right") - 1) / pulses_per_rev
         # the spline must not extrapolate past the last pulse
@@ -220,7 +261,7 @@ def _prepared(
     """The checked inputs of an angle-domain resampling: (signal, fs, samples per rev, t(r), revolutions)."""
     a = np.asarray(x, dtype=float)
     fs = require_positive(fs_hz, "fs_hz")
-    spr = require_int(samples_per_rev, "samples_per_rev", minimum=8)
+    spr = require_int(samples_per_rev, "samples_per_rev", minimum=8, maximum=MAX_SAMPLES_PER_REV)
     require_choice(interpolation, INTERPOLATIONS, "interpolation")
     t_of_rev, total_revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
     return a, fs, spr, t_of_rev, total_revs
@@ -247,8 +288,13 @@ def order_track(
         x, fs_hz, samples_per_rev, interpolation, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name
     )
     n_revs = int(np.floor(total_revs + 1e-9))
+    ref = reference_text(pulse_times_s, pulses_per_rev, nominal_speed_hz, a.size / fs)
     if n_revs < 1:
-        raise InputError(f"{name}: the record covers {total_revs:.2f} revolutions; order tracking needs at least 1")
+        raise InputError(
+            f"{name}: the record covers {total_revs:.2f} revolutions; order tracking needs at least 1 (revolutions "
+            f"counted from {ref}): record longer, or check the speed reference"
+        )
+    check_grid(n_revs * spr, a.size, name, what="order tracking", reference=ref)
     y = resample_at(a, t_of_rev(np.arange(n_revs * spr) / spr) * fs, interpolation=interpolation)
     t0, t1 = t_of_rev(np.array([0.0, float(n_revs)]))
     return OrderTracked(signal=y, samples_per_rev=spr, n_revs=n_revs, duration_s=float(t1 - t0))
@@ -293,16 +339,19 @@ def synchronous_average(
     name : str
         Name of the recording in error messages.
     """
-    k = require_int(revs_per_average, "revs_per_average", minimum=1)
+    k = require_int(revs_per_average, "revs_per_average", minimum=1, maximum=1 << 30)
     a, fs, spr, t_of_rev, total_revs = _prepared(
         x, fs_hz, samples_per_rev, interpolation, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name
     )
     n_avg = int(np.floor(total_revs / k + 1e-9))
+    ref = reference_text(pulse_times_s, pulses_per_rev, nominal_speed_hz, a.size / fs)
     if n_avg < 2:
         raise InputError(
             f"{name}: the record covers {total_revs:.2f} revolutions; averaging over {k} revolution(s) needs at "
-            f"least {2 * k} (two periods)"
+            f"least {2 * k} (two periods; revolutions counted from {ref}): record longer, or check the speed "
+            "reference"
         )
+    check_grid(n_avg * k * spr, a.size, name, what="the synchronous average", reference=ref)
     times = t_of_rev(np.arange(n_avg * k * spr) / spr)
     y = resample_at(a, times * fs, interpolation=interpolation)
     avg = y.reshape(n_avg, k * spr).mean(axis=0)

@@ -15,6 +15,8 @@ from gearfault.core.validation import require_choice
 #: Above this condition number of the column-scaled regressor the least-squares problem is refused: QR keeps
 #: the residuals accurate, but theta's forward error, up to cond x eps, would pass 2 %.
 MAX_CONDITION = 1e14
+#: RMS range of a signal the estimators accept: squares, variances and Gram matrices stay normal floats.
+MIN_RMS, MAX_RMS = 1e-150, 1e150
 
 
 def checked_signal(x: FloatArray, name: str = "signal") -> FloatArray:
@@ -29,6 +31,13 @@ def checked_signal(x: FloatArray, name: str = "signal") -> FloatArray:
         raise InputError(f"{name}: {bad} NaN or Inf samples (first at index {int(np.flatnonzero(~np.isfinite(a))[0])})")
     if np.ptp(a) == 0:
         raise InputError(f"{name}: the signal is constant ({a[0]:g}); there is nothing to model")
+    peak = float(np.max(np.abs(a)))
+    rms = peak * float(np.sqrt(np.mean((a / peak) ** 2)))  # no under- or overflow in the squares
+    if not (MIN_RMS <= rms <= MAX_RMS):
+        raise InputError(
+            f"{name}: the signal's RMS is {rms:.3g}; its power (RMS^2) under- or overflows in the least squares: "
+            f"rescale it into [{MIN_RMS:.0e}, {MAX_RMS:.0e}] (e.g. express it in SI units)"
+        )
     return a
 
 
@@ -112,7 +121,14 @@ class VarianceFit:
 
 
 def fit_variance(
-    e2: FloatArray, gs: FloatArray, *, method: str = "irls", max_iter: int = 100, tol: float = 1e-9, name: str = "model"
+    e2: FloatArray,
+    gs: FloatArray,
+    *,
+    method: str = "irls",
+    max_iter: int = 100,
+    tol: float = 1e-9,
+    name: str = "model",
+    positive_on: FloatArray | None = None,
 ) -> VarianceFit:
     """Variance coefficients from squared residuals (REFERENCE-fstar A2).
 
@@ -126,11 +142,15 @@ def fit_variance(
         Squared residuals over the estimation sample.
     gs : ndarray, shape (p_s, N')
         Variance basis over the same sample.
+    positive_on : ndarray, shape (p_s, N), optional
+        The variance basis over the whole record, where sigma^2 must stay positive too (the model's
+        trajectory covers the samples before the estimation sample); default ``gs``.
     """
     if method not in ("ols", "irls"):
         raise InputError(f"variance method = {method!r}: must be 'ols' or 'irls'")
+    chk = gs if positive_on is None else positive_on
     s, *_ = np.linalg.lstsq(gs.T, e2, rcond=None)
-    sig = gs.T @ s
+    sig = chk.T @ s
     if np.min(sig) <= 0:
         if method == "ols":
             raise InputError(
@@ -161,7 +181,7 @@ def fit_variance(
         for _ in range(60):
             cand = s + step
             sc = gs.T @ cand
-            if np.min(sc) > floor and _loglik(e2, sc) >= ll - 1e-9 * abs(ll):
+            if np.min(chk.T @ cand) > floor and np.min(sc) > floor and _loglik(e2, sc) >= ll - 1e-9 * abs(ll):
                 break
             step = step / 2
         else:

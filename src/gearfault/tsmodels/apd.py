@@ -148,7 +148,7 @@ def refine_basis(
         e = y - phi @ full  # a matrix-vector product; no copy of the column subset
         vpos = [ext.var_basis.indices.index(j) for j in var_idx]
         gs = g_s_full[vpos]
-        vf = fit_variance(e**2, gs[:, t0:], method=variance, name=name)
+        vf = fit_variance(e**2, gs[:, t0:], method=variance, name=name, positive_on=gs)
         s2 = gs.T @ vf.s * scale**2
         traj = theta.reshape(n_a, len(pos)) @ g_a[pos]
         ll = gaussian_loglik(e * scale, s2[t0:])

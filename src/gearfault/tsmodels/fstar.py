@@ -199,7 +199,8 @@ def fit_fstar(
     n = a_sig.size
     k = n_a * ar_b.size
     if start >= n:
-        raise InputError(f"{name}: t0 = {start} leaves no samples of the {n}-sample record")
+        what = f"na = {n_a}" if t0 is None else f"t0 = {start}"
+        raise InputError(f"{name}: {what} leaves no samples of the {n}-sample record to estimate the model on")
     require_samples(n - start, k + var_b.size, name, f"FS-TAR({n_a})[{ar_b.size},{var_b.size}]")
     stages = require_int(wls_stages, "wls_stages", minimum=0)
     scale = float(np.sqrt(np.mean(a_sig**2)))
@@ -210,12 +211,12 @@ def fit_fstar(
     y = xs[start:]
     theta, cond = solve_ls(phi, y, name, solver)
     e = y - phi @ theta
-    vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name)
+    vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name, positive_on=g_s)
     for _ in range(stages):
         w = 1.0 / np.sqrt(g_s[:, start:].T @ vf.s)
         theta, cond = solve_ls(phi * w[:, None], y * w, name, solver)
         e = y - phi @ theta
-        vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name)
+        vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name, positive_on=g_s)
     return _result(a_sig, scale, n_a, ar_b, var_b, theta, vf, e, start, cond, g_a, g_s)
 
 

@@ -154,7 +154,7 @@ def fit_fstarma(
         a_tr, c_tr = th_a @ g_a, th_c @ g_c
         e_hat = _recursive_errors(xs, a_tr, c_tr, t0)
     e = e_hat[t0:]
-    vf = fit_variance(e**2, g_s[:, t0:], method=variance, name=name)
+    vf = fit_variance(e**2, g_s[:, t0:], method=variance, name=name, positive_on=g_s)
     sigma2 = g_s.T @ vf.s * scale**2
     ll = gaussian_loglik(e * scale, sigma2[t0:])
     bad = frozen_unstable(c_tr)

@@ -36,7 +36,6 @@ from gearfault.tsmodels._common import (
     checked_signal,
     fit_variance,
     gaussian_loglik,
-    require_samples,
 )
 from gearfault.tsmodels.basis import FAMILIES, Basis
 from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
@@ -132,7 +131,17 @@ def select_fstar_order(
     t0 = na_max
     n = a.size
     n_used = n - t0
-    require_samples(n_used, na_max * pa_max + n_s, name, f"the largest grid model FS-TAR({na_max})[{pa_max},{n_s}]")
+    if n_used < 2 * (na_max * pa_max + n_s):
+        fit_na = (n - 2 * n_s) // (2 * pa_max + 1)  # largest na with n - na >= 2 (na pa_max + ps)
+        fit_pa = ((n - na_max) // 2 - n_s) // na_max  # largest pa at na_max
+        hints = [f"lower na_range to at most {fit_na} at this pa_range"] if fit_na >= 1 else []
+        hints += [f"pa_range to at most {fit_pa} at this na_range"] if fit_pa >= 1 else []
+        raise InputError(
+            f"{name}: the largest grid model FS-TAR({na_max})[{pa_max},{n_s}] (na_range up to {na_max}, pa_range up "
+            f"to {pa_max}) has {na_max * pa_max + n_s} parameters, but the {n}-sample record leaves "
+            f"{max(n_used, 0)} samples to estimate them; need two per parameter: "
+            + ", or ".join([*hints, "use a longer record"])
+        )
     scale = float(np.sqrt(np.mean(a**2)))
     xs = a / scale
     g_a = Basis.complete(basis, pa_max).evaluate(n)

@@ -1,0 +1,691 @@
+"""badinput: a matrix of bad inputs through the real command line, each a one-line error that says what to fix.
+
+Every case runs ``gearfault <stage> ...`` (in-process through :func:`gearfault.cli.main`, a few of them
+again as a real ``.venv/bin/gearfault`` process) and must
+
+- exit with status 2 (a user error; 3 would be an internal error, a bug),
+- print exactly one line to stderr, ``gearfault <stage>: error: <message>``, and log no warning,
+- name the key or the file and the value in that line, and what would be valid or what to do,
+- show no ``Traceback`` (``--debug`` shows it: :func:`test_debug_shows_the_traceback`).
+
+Categories: config files and values, gear-set geometry, recordings (files, formats, channels, samples,
+sampling rate), the tacho (pulses, pulses per revolution), FS-TAR model orders, and artefacts. The unit
+tests of the same checks (tests/io, tests/signals, tests/tsmodels) call the library; these prove that
+the message reaches the user of the command line intact.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import subprocess
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.io
+import scipy.io.wavfile
+
+from gearfault.cli import main
+from gearfault.core.recording import Recording
+from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.config import load_yaml
+from gearfault.io.readers import write_recording
+
+pytestmark = pytest.mark.badinput
+
+REPO = Path(__file__).resolve().parents[1]
+GEARFAULT = Path(sys.executable).with_name("gearfault")
+FS = 51200.0
+CARRIER_HZ = 6.0
+SUN_HZ = CARRIER_HZ * (23 + 73) / 23  # the thesis rig's input shaft, where the tacho is
+
+
+@dataclass
+class Env:
+    """A folder of inputs shared by the cases: good recordings and artefacts to spoil."""
+
+    d: Path
+    gearsets: dict
+    good_h5: Path
+    rig: Path
+    tsa: Path
+
+    def file(self, name: str) -> Path:
+        return self.d / name
+
+
+def _signal(duration_s: float = 1.2) -> tuple[np.ndarray, np.ndarray]:
+    t = np.arange(int(FS * duration_s)) / FS
+    x = np.sin(2 * np.pi * 73 * CARRIER_HZ * t) + 0.1 * np.random.default_rng(5).standard_normal(t.size)
+    tacho = ((t * SUN_HZ) % 1.0 < 0.05).astype(float)
+    return x, tacho
+
+
+def _measured(env: Env, entry: dict | None = None, **over) -> dict:
+    m = {"source": "recordings", "conditions": ["run1"], "samples_per_rev": 1024, "long_average_revs": 2}
+    m["data_folders"] = [str(env.d)]
+    if entry is not None:
+        m["recordings"] = {"run1": entry}
+    m.update(over)
+    return {"measured": m, "gearsets": {"thesis_rig": env.gearsets["thesis_rig"]}}
+
+
+@pytest.fixture(scope="module")
+def env(tmp_path_factory) -> Env:
+    from gearfault.stages.measured import run_recording, run_tsa
+
+    d = tmp_path_factory.mktemp("badinput")
+    gearsets = load_yaml(REPO / "config/config.yaml")["gearsets"]
+    x, tacho = _signal()
+    good = write_recording(Recording(x, FS, "accel", tacho=tacho), d / "good.h5")
+    e = Env(d=d, gearsets=gearsets, good_h5=good, rig=d / "rig.nc", tsa=d / "tsa.nc")
+    cfg = _measured(e, {"path": str(good), "channel": "accel", "tacho_channel": "tacho"})
+    run_recording(cfg, "run1", e.rig)
+    run_tsa(cfg, e.rig, e.tsa)
+    return e
+
+
+# ------------------------------------------------------------------------------------- argument builders
+Case = tuple[list[str], list[str]]  # (argv, substrings the error line must contain)
+
+
+def _validate(env: Env, name: str, text: str | bytes) -> tuple[list[str], Path]:
+    p = env.file(f"{name}.yaml")
+    if isinstance(text, bytes):
+        p.write_bytes(text)
+    else:
+        p.write_text(text)
+    return ["validate-config", str(p)], p
+
+
+def _gearset_yaml(**over: object) -> str:
+    g = {"n_teeth_sun": 24, "n_teeth_planet": 24, "n_teeth_ring": 72, "n_planets": 3}
+    g |= {"module": {"module_m": 0.002, "pressure_angle_deg": 20.0}}
+    g.update(over)
+    return json.dumps({"gearsets": {"g": g}})  # JSON is YAML
+
+
+def _record(env: Env, entry: dict, **over) -> list[str]:
+    params = json.dumps(_measured(env, entry, **over))
+    return ["measured", "recording", "--condition", "run1", "--params", params, "--out", str(env.file("out.nc"))]
+
+
+def _tsa(env: Env, rig: Path, **over) -> list[str]:
+    params = json.dumps(_measured(env, {"path": str(env.good_h5), "channel": "accel"}, **over))
+    return ["measured", "tsa", "--inputs", str(rig), "--params", params, "--out", str(env.file("out_tsa.nc"))]
+
+
+def _grid(env: Env, tsa: Path, **fstar) -> list[str]:
+    params = {"fstar": {"na_range": [2, 6], "pa_range": [1, 3], **fstar}, "measured": {"gearset": "thesis_rig"}}
+    params["gearsets"] = {"thesis_rig": env.gearsets["thesis_rig"]}
+    return ["fstar", "grid", "--inputs", str(tsa), "--params", json.dumps(params), "--out", str(env.file("g.nc"))]
+
+
+def _rig_with_pulses(env: Env, name: str, change: Callable[[np.ndarray], np.ndarray]) -> Path:
+    """The good recording artefact with its pulse times changed (a tampered or foreign tacho)."""
+    ds = read_artefact(env.rig)
+    ds["pulse_time"].values[:] = change(ds["pulse_time"].values.copy())
+    return write_artefact(ds, env.file(f"{name}.nc"), schema=ds.attrs["gearfault_schema"], config={}, title="x")
+
+
+def _rig_from(env: Env, name: str, entry: dict) -> Path:
+    """A recording artefact made by the recording stage from a manifest entry that it accepts."""
+    from gearfault.stages.measured import run_recording
+
+    return run_recording(_measured(env, entry), "run1", env.file(f"{name}.nc"))
+
+
+def _npz(env: Env, name: str, **arrays) -> Path:
+    p = env.file(f"{name}.npz")
+    with open(p, "wb") as fh:
+        np.savez(fh, **arrays)
+    return p
+
+
+def _truncated(env: Env, name: str, src: Path, fraction: float = 0.4) -> Path:
+    p = env.file(name)
+    data = src.read_bytes()
+    p.write_bytes(data[: int(len(data) * fraction)])
+    return p
+
+
+# ------------------------------------------------------------------------------------------------ config
+def c_yaml_syntax(env):
+    argv, p = _validate(env, "syntax", "measured:\n  conditions: [healthy\n")
+    return argv, [str(p), "line 3", "not valid YAML", "expected ','"]
+
+
+def c_yaml_tab_indent(env):
+    argv, p = _validate(env, "tab", "measured:\n\tsource: synthetic\n")
+    return argv, [str(p), "line 2, column 1", "'\\t'"]
+
+
+def c_yaml_duplicate_key(env):
+    argv, p = _validate(env, "dup", "measured:\n  seed: 1\n  seed: 2\n")
+    return argv, [str(p), "line 3", "'measured.seed' is given twice", "first on line 2", "delete one"]
+
+
+def c_yaml_not_utf8(env):
+    argv, p = _validate(env, "latin1", "measured:\n  source: synth\xe9tic\n".encode("latin-1"))
+    return argv, [str(p), "line 2", "not UTF-8", "0xe9", "save the file as UTF-8"]
+
+
+def c_config_top_level_list(env):
+    argv, p = _validate(env, "toplist", "- measured\n- fstar\n")
+    return argv, [str(p), "top level must be a mapping", "got list"]
+
+
+def c_config_file_missing(env):
+    p = env.file("no_such_config.yaml")
+    return ["validate-config", str(p)], [str(p), "config file not found"]
+
+
+def c_config_path_is_a_folder(env):
+    p = env.file("a_folder.yaml")
+    p.mkdir(exist_ok=True)
+    return ["validate-config", str(p)], [str(p), "is a folder, not a config file"]
+
+
+def c_config_unknown_key(env):
+    argv, p = _validate(env, "typo", "measured:\n  sampels_per_rev: 1024\n")
+    return argv, [str(p), "unknown config key 'measured.sampels_per_rev'", "did you mean 'samples_per_rev'?"]
+
+
+def c_config_wrong_type(env):
+    argv, p = _validate(env, "type", "measured:\n  samples_per_rev: lots\n")
+    return argv, [str(p), "'measured.samples_per_rev' = 'lots' (str)", "must be of type integer"]
+
+
+def c_config_out_of_range(env):
+    argv, p = _validate(env, "range", "measured:\n  speed_fluctuation: 0.7\n")
+    return argv, [str(p), "'measured.speed_fluctuation' = 0.7", "must be >= 0 and < 0.5"]
+
+
+def c_config_wrong_enum(env):
+    argv, p = _validate(env, "enum", "measured:\n  interpolation: quadratic\n")
+    return argv, [str(p), "'measured.interpolation' = 'quadratic'", "must be one of 'cubic', 'linear', 'bandlimited'"]
+
+
+def c_config_nan(env):
+    argv, p = _validate(env, "nan", "measured:\n  duration_s: .nan\n")
+    return argv, [str(p), "'measured.duration_s' = nan", "must be a finite number"]
+
+
+def c_config_infinity(env):
+    argv, p = _validate(env, "inf", "fstar:\n  apd_threshold: .inf\n")
+    return argv, [str(p), "'fstar.apd_threshold' = inf", "must be a finite number"]
+
+
+def c_config_list_too_short(env):
+    argv, p = _validate(env, "short_list", "fstar:\n  pa_range: [3]\n")
+    return argv, [str(p), "'fstar.pa_range' = [3]", "must have at least 2 items"]
+
+
+def c_params_not_an_object(env):
+    argv = ["modal-table", "--params", "[1, 2]", "--out", str(env.file("m.nc"))]
+    return argv, ["--params must be a JSON object", "got list"]
+
+
+def c_manifest_entry_missing(env):
+    argv, p = _validate(
+        env,
+        "manifest",
+        "measured:\n  source: recordings\n  conditions: [baseline, week12]\n"
+        "  recordings:\n    baseline: {path: b.tdms, channel: accel}\n",
+    )
+    return argv, [str(p), "'measured.recordings' has no entry for condition 'week12'", "add one with its path"]
+
+
+def c_manifest_entry_without_path(env):
+    argv, p = _validate(
+        env, "nopath", "measured:\n  source: recordings\n  conditions: [a]\n  recordings:\n    a: {channel: accel}\n"
+    )
+    return argv, [str(p), "'measured.recordings.a'", "'path' is a required property"]
+
+
+def c_reference_condition_not_listed(env):
+    argv, p = _validate(env, "ref", "measured:\n  conditions: [healthy, mild_pitting]\n  reference_condition: base\n")
+    return argv, [str(p), "'measured.reference_condition' = 'base'", "must be one of measured.conditions"]
+
+
+def c_condition_name_not_a_file_name(env):
+    argv, p = _validate(env, "cname", "measured:\n  conditions: [healthy, run/2]\n")
+    return argv, [str(p), "'measured.conditions' has 'run/2'", "letters, digits, '_' or '-'"]
+
+
+# ---------------------------------------------------------------------------------------------- geometry
+def g_not_concentric(env):
+    argv, p = _validate(env, "nonconc", _gearset_yaml(n_teeth_sun=20, n_teeth_planet=30, n_teeth_ring=72))
+    return argv, [str(p), "'gearsets.g'", "centre_distance_m = 42.0000 mm", "no involute mesh", "check the tooth"]
+
+
+def g_cannot_be_assembled(env):
+    argv, p = _validate(env, "assembly", _gearset_yaml(n_planets=5))
+    return argv, [str(p), "'gearsets.g'", "cannot be assembled", "(Z_s + Z_r)/N = 96/5", "allow_unassemblable"]
+
+
+def g_planets_overlap(env):
+    argv, p = _validate(env, "overlap", _gearset_yaml(n_teeth_sun=10, n_teeth_planet=40, n_teeth_ring=90, n_planets=5))
+    return argv, [str(p), "'gearsets.g'", "planets 1 and 2 overlap", "84.0000 mm across", "at most 3 fit"]
+
+
+def g_ring_too_small(env):
+    argv, p = _validate(env, "ring", _gearset_yaml(n_teeth_sun=50, n_teeth_planet=30, n_teeth_ring=40))
+    return argv, [str(p), "'gearsets.g'", "Z_s + 2 Z_p = 110 against Z_r = 40", "cannot both mesh"]
+
+
+def g_ring_not_larger_than_planet(env):
+    argv, p = _validate(env, "ringplanet", _gearset_yaml(n_teeth_ring=24))
+    return argv, [str(p), "'gearsets.g'", "n_teeth_ring = 24: must exceed n_teeth_planet = 24"]
+
+
+def g_module_not_positive(env):
+    argv, p = _validate(env, "module", _gearset_yaml(module={"module_m": 0.0, "pressure_angle_deg": 20.0}))
+    return argv, [str(p), "'gearsets.g.module.module_m' = 0.0 m", "must be > 0 m"]
+
+
+def g_planet_angles_count(env):
+    argv, p = _validate(env, "angles", _gearset_yaml(planet_angles_deg=[0, 120]))
+    return argv, [str(p), "'gearsets.g.planet_angles_deg' = [0, 120]", "one angle per planet (n_planets = 3)"]
+
+
+def g_planet_angles_not_increasing(env):
+    argv, p = _validate(env, "angles2", _gearset_yaml(planet_angles_deg=[0, 240, 120]))
+    return argv, [str(p), "'gearsets.g.planet_angles_deg' = [0, 240, 120]", "must increase strictly"]
+
+
+def g_input_is_the_fixed_member(env):
+    argv, p = _validate(env, "members", _gearset_yaml(fixed_member="sun", input_member="sun"))
+    return argv, [str(p), "'gearsets.g'", "input_member = 'sun': must differ from fixed_member = 'sun'"]
+
+
+def g_neither_radii_nor_module(env):
+    argv, p = _validate(env, "neither", _gearset_yaml(module=None).replace(', "module": null', ""))
+    return argv, [str(p), "'gearsets.g'", "give exactly one of 'radii'", "got neither"]
+
+
+def g_tip_inside_base_circle(env):
+    radii = dict(load_yaml(REPO / "config/config.yaml")["gearsets"]["thesis_simulation"]["radii"])
+    radii["tip_radius_sun_m"] = 0.02
+    g = {"n_teeth_sun": 28, "n_teeth_planet": 36, "n_teeth_ring": 100, "n_planets": 3, "radii": radii}
+    argv, p = _validate(env, "tip", json.dumps({"gearsets": {"g": g | {"allow_unassemblable": True}}}))
+    return argv, [str(p), "'gearsets.g'", "tip_radius_sun_m = 20.0000 mm: must exceed base_radius_sun_m"]
+
+
+# -------------------------------------------------------------------------------------------- recordings
+def r_file_missing(env):
+    p = env.file("nope.h5")
+    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "recording not found", "check the path"]
+
+
+def r_unknown_extension(env):
+    p = env.file("run1.xyz")
+    p.write_text("1,2,3\n")
+    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "unknown recording format '.xyz'", ".tdms"]
+
+
+def r_wrong_format_for_extension(env):
+    p = env.file("text.npz")
+    p.write_text("time,accel\n0,1\n")
+    return _record(env, {"path": str(p), "channel": "accel"}), [
+        str(p),
+        "cannot read as npz",
+        "gearfault never unpickles",
+        "is the file complete and in this format?",
+    ]
+
+
+def r_truncated_hdf5(env):
+    p = _truncated(env, "trunc.h5", env.good_h5)
+    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "cannot read as hdf5", "is the file complete"]
+
+
+def r_truncated_mat(env):
+    x, _ = _signal()
+    src = env.file("full.mat")
+    scipy.io.savemat(src, {"accel": x, "fs_hz": FS})
+    p = _truncated(env, "trunc.mat", src)
+    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "cannot read as mat", "is the file complete"]
+
+
+def r_pickled_npy(env):
+    p = env.file("objects.npy")
+    np.save(p, np.array([{"accel": 1.0}], dtype=object))
+    entry = {"path": str(p), "channel": "0", "fs_hz": FS, "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "cannot read as npy", "Python objects"]
+
+
+def r_missing_channel(env):
+    entry = {"path": str(env.good_h5), "channel": "vib", "tacho_channel": "tacho"}
+    return _record(env, entry), [str(env.good_h5), "channel 'vib' not found", "the file has 'accel', 'tacho'"]
+
+
+def r_missing_tacho_channel(env):
+    entry = {"path": str(env.good_h5), "channel": "accel", "tacho_channel": "rpm"}
+    return _record(env, entry), [str(env.good_h5), "tacho channel 'rpm' not found", "the file has 'accel', 'tacho'"]
+
+
+def r_nan_samples(env):
+    x, _ = _signal()
+    x[37] = np.nan
+    p = _npz(env, "nan", accel=x, fs_hz=FS)
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "'accel' has 1 NaN/Inf samples (first at sample 37)", "clean or cut"]
+
+
+def r_no_sampling_rate(env):
+    x, _ = _signal()
+    p = env.file("nofs.npy")
+    np.save(p, x)
+    entry = {"path": str(p), "channel": "0", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "stores no sampling rate", "give fs_hz in the manifest"]
+
+
+def r_sampling_rate_disagrees(env):
+    entry = {"path": str(env.good_h5), "channel": "accel", "tacho_channel": "tacho", "fs_hz": 48000}
+    return _record(env, entry), [str(env.good_h5), "fs_hz = 48000 Hz in the manifest", "says 51200 Hz", "fix"]
+
+
+def r_sampling_rate_not_positive(env):
+    entry = {"path": str(env.good_h5), "channel": "accel", "fs_hz": 0}
+    return _record(env, entry), ["'measured.recordings.run1.fs_hz' = 0 Hz", "must be > 0 Hz"]
+
+
+def r_stored_sampling_rate_invalid(env):
+    x, _ = _signal()
+    p = _npz(env, "fsneg", accel=x, fs_hz=-51200.0)
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "sampling rate stored in the file (fs_hz) is -51200.0 Hz", "fix the file"]
+
+
+def r_too_short(env):
+    p = _npz(env, "short", accel=np.array([0.5]), fs_hz=FS)
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "channel 'accel' has 1 sample(s)", "needs at least 2"]
+
+
+def r_csv_header_only(env):
+    p = env.file("header.csv")
+    p.write_text("time,accel\n")
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "a header row (time, accel) but no data rows", "is the file complete?"]
+
+
+def r_csv_time_not_increasing(env):
+    p = env.file("time.csv")
+    p.write_text("time,accel\n0.0,1\n0.5,2\n0.5,3\n1.0,4\n")
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "column 'time' must increase", "data row 3 has 0.5 after 0.5"]
+
+
+def r_complex_samples(env):
+    x, _ = _signal()
+    p = env.file("complex.npy")
+    np.save(p, x.astype(complex))
+    entry = {"path": str(p), "channel": "0", "fs_hz": FS, "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "channel '0' holds samples complex numbers", "real samples"]
+
+
+def r_path_is_a_folder(env):
+    p = env.file("folder.h5")
+    p.mkdir(exist_ok=True)
+    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "is a folder, not a recording file"]
+
+
+def r_values_beyond_float32(env):
+    x, _ = _signal()
+    p = _npz(env, "huge", accel=x * 1e300, fs_hz=FS)
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "channel 'accel' reaches", "beyond the float32 range", "sensitivity"]
+
+
+def r_too_short_for_the_average(env):
+    x, tacho = _signal(0.2)
+    rig = _rig_from(
+        env,
+        "short_rig",
+        {
+            "path": str(_npz(env, "short_run", accel=x, tacho=tacho, fs_hz=FS)),
+            "channel": "accel",
+            "tacho_channel": "tacho",
+        },
+    )
+    return _tsa(env, rig), [str(rig), "covers 0.96 revolutions", "needs at least 2", "record longer"]
+
+
+def r_sensitivity_zero(env):
+    entry = {"path": str(env.good_h5), "channel": "accel", "tacho_channel": "tacho", "sensitivity": 0}
+    return _record(env, entry), [str(env.good_h5), "sensitivity = 0", "must be a finite non-zero number"]
+
+
+# ------------------------------------------------------------------------------------------------- tacho
+def t_no_pulses(env):
+    x, _ = _signal()
+    p = _npz(env, "flat_tacho", accel=x, tacho=np.zeros(x.size), fs_hz=FS)
+    entry = {"path": str(p), "channel": "accel", "tacho_channel": "tacho"}
+    return _record(env, entry), [str(p), "tacho is constant (0 throughout)", "give nominal_speed_hz instead"]
+
+
+def t_one_pulse(env):
+    x, _ = _signal()
+    tacho = np.zeros(x.size)
+    tacho[1000:1100] = 5.0
+    p = _npz(env, "one_pulse", accel=x, tacho=tacho, fs_hz=FS)
+    entry = {"path": str(p), "channel": "accel", "tacho_channel": "tacho"}
+    return _record(env, entry), [str(p), "tacho has 1 rising edge(s) through 2.5 in 1.2 s", "at least 2 pulses"]
+
+
+def t_nan_in_tacho(env):
+    x, tacho = _signal()
+    tacho[99] = np.nan
+    p = _npz(env, "nan_tacho", accel=x, tacho=tacho, fs_hz=FS)
+    entry = {"path": str(p), "channel": "accel", "tacho_channel": "tacho"}
+    return _record(env, entry), [str(p), "tacho contains NaN or Inf samples"]
+
+
+def t_tacho_length(env):
+    x, tacho = _signal()
+    p = _npz(env, "tacho_len", accel=x, tacho=tacho[:1000], fs_hz=FS)
+    entry = {"path": str(p), "channel": "accel", "tacho_channel": "tacho"}
+    return _record(env, entry), [str(p), "tacho has 1000 samples, the signal 61440"]
+
+
+def t_non_monotonic_pulses(env):
+    def swap(p):
+        p[4], p[5] = p[5], p[4]
+        return p
+
+    rig = _rig_with_pulses(env, "swapped", swap)
+    return _tsa(env, rig), [str(rig), "tacho pulse times must increase strictly", "pulse 5 at"]
+
+
+def t_pulses_after_the_record(env):
+    rig = _rig_with_pulses(env, "late", lambda p: p + 100.0)
+    return _tsa(env, rig), [str(rig), "first tacho pulse at 100", "outside the record (0 to 1.19998 s)", "seconds"]
+
+
+def t_pulses_per_rev_inconsistent(env):
+    rig = _rig_from(
+        env, "ppr50", {"path": str(env.good_h5), "channel": "accel", "tacho_channel": "tacho"} | {"pulses_per_rev": 50}
+    )
+    return _tsa(env, rig), [str(rig), "covers 0.14 revolutions", "208.696 per revolution", "(pulses_per_rev)"]
+
+
+def t_pulses_per_rev_zero(env):
+    entry = {"path": str(env.good_h5), "channel": "accel", "tacho_channel": "tacho", "pulses_per_rev": 0}
+    return _record(env, entry), ["'measured.recordings.run1.pulses_per_rev' = 0", "must be > 0"]
+
+
+def t_no_speed_reference(env):
+    return _record(env, {"path": str(env.good_h5), "channel": "accel"}), [
+        "'measured.recordings.run1'",
+        "give tacho_channel or nominal_speed_hz",
+    ]
+
+
+def t_nominal_speed_absurd(env):
+    rig = _rig_from(env, "fast", {"path": str(env.good_h5), "channel": "accel", "nominal_speed_hz": 1e6})
+    return _tsa(env, rig), [str(rig), "1.23e+09 angle-grid points", "nominal_speed_hz = 1e+06", "check the speed"]
+
+
+# ------------------------------------------------------------------------------------------ model orders
+def m_na_range_empty(env):
+    return _grid(env, env.tsa, na_range=[6, 2]), ["'fstar.na_range' = [6, 2]", "first value must not exceed"]
+
+
+def m_na_range_negative(env):
+    return _grid(env, env.tsa, na_range=[-3, 2]), ["'fstar.na_range.0' = -3", "must be >= 1"]
+
+
+def m_pa_range_zero(env):
+    return _grid(env, env.tsa, pa_range=[0, 3]), ["'fstar.pa_range.0' = 0", "must be >= 1"]
+
+
+def m_na_range_not_integer(env):
+    return _grid(env, env.tsa, na_range=[2.5, 4]), ["'fstar.na_range.0' = 2.5 (float)", "must be of type integer"]
+
+
+def m_na_larger_than_the_data(env):
+    return _grid(env, env.tsa, na_range=[2, 2000]), [
+        str(env.tsa),
+        "FS-TAR(2000)[3,1] (na_range up to 2000",
+        "1024-sample record",
+        "lower na_range to at most 146",
+    ]
+
+
+def m_pa_larger_than_the_data(env):
+    return _grid(env, env.tsa, pa_range=[1, 600]), [
+        str(env.tsa),
+        "pa_range up to 600",
+        "pa_range to at most 84",
+    ]
+
+
+def m_variance_basis_zero(env):
+    return _grid(env, env.tsa, ps_grid=0), ["'fstar.ps_grid' = 0", "must be >= 1"]
+
+
+def m_extended_basis_below_the_grid(env):
+    argv = _grid(env, env.tsa, pa_range=[3, 5], extended_basis=2)
+    argv[1:3] = ["model", "--inputs"]
+    argv.insert(4, str(env.file("grid_not_needed.nc")))
+    return argv, ["'fstar.extended_basis' = 2", "must be at least fstar.pa_range[0]"]
+
+
+# --------------------------------------------------------------------------------------------- artefacts
+def a_missing(env):
+    p = env.file("no_tsa.nc")
+    return _grid(env, p), [str(p), "artefact not found", "run the stage that writes it"]
+
+
+def a_not_netcdf(env):
+    p = env.file("notes.nc")
+    p.write_text("not a netCDF file\n")
+    return _grid(env, p), [str(p), "not a readable netCDF file", "rerun the stage that writes it"]
+
+
+def a_empty_file(env):
+    p = env.file("empty.nc")
+    p.write_bytes(b"")
+    return _grid(env, p), [str(p), "not a readable netCDF file", "delete it"]
+
+
+def a_truncated(env):
+    p = _truncated(env, "trunc_tsa.nc", env.tsa, 0.5)
+    return _grid(env, p), [str(p), "not a readable netCDF file", "delete it and rerun"]
+
+
+def a_wrong_schema(env):
+    return _grid(env, env.rig), [
+        str(env.rig),
+        "artefact schema 'gearfault.measured.recording/2'",
+        "expected 'gearfault.measured.tsa/2'",
+    ]
+
+
+def a_foreign_netcdf(env):
+    import xarray as xr
+
+    p = env.file("foreign.nc")
+    xr.Dataset({"x": ("t", np.arange(3.0))}).to_netcdf(p)
+    return _grid(env, p), [str(p), "a netCDF file, but not a gearfault artefact"]
+
+
+def a_wrong_number_of_inputs(env):
+    argv = _grid(env, env.tsa)
+    argv.insert(argv.index("--params"), str(env.tsa))
+    return argv, ["gearfault fstar grid: give 1 input artefact(s) with --inputs"]
+
+
+CASES: dict[str, Callable[[Env], Case]] = {
+    f.__name__[2:].replace("_", "-"): f
+    for f in [v for k, v in dict(globals()).items() if k[:2] in ("c_", "g_", "r_", "t_", "m_", "a_") and callable(v)]
+}
+CATEGORY = {"c": "config", "g": "geometry", "r": "recording", "t": "tacho", "m": "model-orders", "a": "artefact"}
+IDS = [f"{CATEGORY[f.__name__[0]]}:{name}" for name, f in CASES.items()]
+
+
+def test_the_matrix_covers_every_category_with_forty_cases():
+    counts = {c: sum(i.startswith(c + ":") for i in IDS) for c in CATEGORY.values()}
+    assert len(set(IDS)) >= 40 and min(counts.values()) >= 5, counts
+
+
+def _check(rc: int, err: str, command: str, expect: list[str]) -> None:
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert rc == 2, err
+    assert len(lines) == 1, err
+    assert lines[0].startswith(f"gearfault {command}: error: "), lines[0]
+    assert "Traceback" not in err
+    missing = [s for s in expect if s not in lines[0]]
+    assert not missing, f"{missing} not in: {lines[0]}"
+
+
+@pytest.mark.parametrize("case", list(CASES.values()), ids=IDS)
+def test_bad_input_is_one_clear_line(env, case, capsys, caplog):
+    argv, expect = case(env)
+    capsys.readouterr()
+    with caplog.at_level(logging.WARNING):
+        rc = main(argv)
+    _check(rc, capsys.readouterr().err, argv[0], expect)
+    assert not [r for r in caplog.records if r.levelno >= logging.WARNING], caplog.text  # would be more lines
+
+
+PROCESS = ["config:yaml-syntax", "recording:file-missing", "tacho:no-pulses", "model-orders:na-larger-than-the-data"]
+PROCESS += ["artefact:truncated", "geometry:planets-overlap"]
+
+
+@pytest.mark.parametrize("case_id", PROCESS)
+def test_bad_input_in_a_real_process(env, case_id):
+    """The installed command prints the same single line, with exit status 2, from a real process."""
+    argv, expect = CASES[case_id.split(":", 1)[1]](env)
+    r = subprocess.run([str(GEARFAULT), *argv], capture_output=True, text=True, timeout=300, cwd=env.d)
+    _check(r.returncode, r.stderr, argv[0], expect)
+    assert r.stdout == ""
+
+
+def test_debug_shows_the_traceback(env):
+    """--debug re-raises: the traceback ends in the project's error type with the same message."""
+    argv, expect = CASES["file-missing"](env)
+    r = subprocess.run([str(GEARFAULT), "--debug", *argv], capture_output=True, text=True, timeout=300, cwd=env.d)
+    assert r.returncode not in (0, 2)
+    assert "Traceback (most recent call last)" in r.stderr
+    assert "gearfault.core.errors.InputError: " in r.stderr and expect[0] in r.stderr.splitlines()[-1]
+    assert "gearfault measured: error:" not in r.stderr
+
+
+def test_a_python_warning_is_one_log_line(env, capsys, caplog):
+    """A warning on the way (here a clipped channel) is one log line naming its category, not two with source."""
+    x, tacho = _signal()
+    p = _npz(env, "clipped", accel=np.clip(x, -0.5, 0.5), tacho=tacho, fs_hz=FS)
+    argv = _record(env, {"path": str(p), "channel": "accel", "tacho_channel": "tacho"})
+    with caplog.at_level(logging.WARNING):
+        assert main(argv) == 0
+    (rec,) = [r for r in caplog.records if r.levelno >= logging.WARNING]
+    assert rec.name == "gearfault.warnings"
+    assert rec.getMessage() == f"ClippingWarning: {p}: channel 'accel' looks clipped at +-0.5"
+    assert capsys.readouterr().err == ""
