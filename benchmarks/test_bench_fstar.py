@@ -6,6 +6,12 @@
   pa = 7..9, 15 models) by the fast path and by one numpy lstsq per model, in the same run; the naive test
   stores the time ratio and an extrapolation of the naive loop to the full grid (cost ~ N' k^2 per model).
 - ``test_psd_map``: the model PSD of an FS-TAR(32) at 8 533 times x 2 048 frequencies; goal <= 0.2 s.
+- ``test_psd_map_direct``: the same map by direct evaluation, one ``scipy.signal.freqz`` per time, on 512 of the
+  times (checked equal to the fast map there); stores the direct/fast ratio extrapolated to all times, both
+  timed in the same run.
+- ``test_ar_distance``: d(tau) between two FS-TARMA(8, 2) models at 8 533 times (pi-weights to 1e-10);
+  ``test_ar_distance_direct`` computes the pi-weights of 256 times by ``scipy.signal.lfilter`` of an impulse
+  through A/C, one time at a time (checked equal), and stores the ratio extrapolated to all times.
 
 `make test` runs each body once without timing, as a correctness check.
 """
@@ -16,8 +22,18 @@ import time
 
 import numpy as np
 import pytest
+import scipy.signal
 
-from gearfault.tsmodels import Basis, fit_fstar, model_psd, select_fstar_order, simulate_tarma
+from gearfault.tsmodels import (
+    Basis,
+    ar_distance,
+    fit_fstar,
+    fit_fstarma,
+    model_psd,
+    pi_weights,
+    select_fstar_order,
+    simulate_tarma,
+)
 
 N = 8533
 SUB = dict(na_range=range(30, 35), pa_range=range(7, 10))
@@ -78,3 +94,62 @@ def test_psd_map(benchmark, signal):
     )
     assert s.shape == (N, 2048) and np.all(s > 0)
     benchmark.extra_info.update(goal_s=0.2)
+
+
+def _psd_direct(a, sigma2, fs_hz, freq, times):
+    """S(f, t) = sigma2 Ts / |A(e^{jw}, t)|^2 by one freqz per time: the textbook loop the fast map replaces."""
+    out = np.empty((len(times), freq.size))
+    for k, t in enumerate(times):
+        _w, h = scipy.signal.freqz([1.0], np.r_[1.0, a[:, t]], worN=freq, fs=fs_hz)
+        out[k] = sigma2[t] / fs_hz * np.abs(h) ** 2
+    return out
+
+
+def test_psd_map_direct(benchmark, signal):
+    m = fit_fstar(signal, na=32, pa=3)
+    fs = 51200.0
+    t = time.perf_counter()
+    freq, fast = model_psd(m.a, m.sigma2, fs_hz=fs, n_frequencies=2048)
+    t_fast = time.perf_counter() - t
+    times = np.linspace(0, N - 1, 512).astype(int)
+    direct = benchmark.pedantic(_psd_direct, args=(m.a, m.sigma2, fs, freq, times), rounds=3)
+    np.testing.assert_allclose(direct, fast[times], rtol=1e-8)
+    if benchmark.stats:
+        full = benchmark.stats.stats.median * N / times.size
+        benchmark.extra_info.update(direct_full_map_estimate_s=full, direct_over_fast=full / t_fast)
+
+
+@pytest.fixture(scope="module")
+def tarma_pair(signal):
+    kw = dict(na=8, nc=2, pa=3, pc=2)
+    return fit_fstarma(signal, **kw), fit_fstarma(signal[::-1].copy(), **kw)
+
+
+def test_ar_distance(benchmark, tarma_pair):
+    m1, m2 = tarma_pair
+    d = benchmark.pedantic(ar_distance, args=(m1, m2), rounds=5)
+    ok = ~d.non_invertible
+    assert d.distance.shape == (N,) and ok.mean() > 0.9 and np.all(d.distance[ok] >= 0)
+
+
+def _pi_direct(a, c, n_weights, times):
+    impulse = np.zeros(n_weights + 1)
+    impulse[0] = 1.0
+    return np.stack(
+        [scipy.signal.lfilter(np.r_[1.0, a[:, t]], np.r_[1.0, c[:, t]], impulse)[1:] for t in times], axis=1
+    )
+
+
+def test_ar_distance_direct(benchmark, tarma_pair):
+    m1, _m2 = tarma_pair
+    t = time.perf_counter()
+    d = ar_distance(*tarma_pair)
+    t_fast = time.perf_counter() - t
+    j = int(d.n_weights)
+    times = np.linspace(0, N - 1, 256).astype(int)
+    direct = benchmark.pedantic(_pi_direct, args=(m1.a, m1.c, j, times), rounds=3)
+    np.testing.assert_allclose(direct, pi_weights(m1.a, m1.c, j)[:, times], rtol=1e-9, atol=1e-12)
+    if benchmark.stats:
+        # both models' weights, as the distance needs
+        full = 2 * benchmark.stats.stats.median * N / times.size
+        benchmark.extra_info.update(direct_pi_weights_estimate_s=full, direct_over_fast=full / t_fast)
