@@ -179,6 +179,15 @@ def c_config_top_level_list(env):
     return argv, [str(p), "top level must be a mapping", "got list"]
 
 
+def c_params_without_the_gear_sets(env):
+    out = str(env.file("kin.nc"))
+    return ["kinematics", "--params", "{}", "--out", out], [
+        "config key 'kinematics.gearsets' = 'thesis_simulation'",
+        "not under 'gearsets' (defined: none)",
+        "define it there",
+    ]
+
+
 def c_config_file_missing(env):
     p = env.file("no_such_config.yaml")
     return ["validate-config", str(p)], [str(p), "config file not found"]
@@ -614,6 +623,36 @@ def a_foreign_netcdf(env):
     p = env.file("foreign.nc")
     xr.Dataset({"x": ("t", np.arange(3.0))}).to_netcdf(p)
     return _grid(env, p), [str(p), "a netCDF file, but not a gearfault artefact"]
+
+
+def a_path_is_a_folder(env):
+    p = env.file("a_folder.nc")
+    p.mkdir(exist_ok=True)
+    return _grid(env, p), [str(p), "a folder, not an artefact file"]
+
+
+def _altered(env, name, drop_var=None, drop_attr=None):
+    import netCDF4
+
+    p = env.file(name)
+    p.write_bytes(env.tsa.read_bytes())
+    with netCDF4.Dataset(p, "a") as nc:
+        if drop_attr:
+            nc.delncattr(drop_attr)
+        if drop_var:
+            nc.renameVariable(drop_var, "something_else")
+    return p
+
+
+def a_variable_removed(env):
+    var = next(v for v in read_artefact(env.tsa).data_vars)
+    p = _altered(env, "altered_var.nc", drop_var=var)
+    return _grid(env, p), [str(p), f"lacks {var}", "altered after it was written", "rerun the stage"]
+
+
+def a_attribute_removed(env):
+    p = _altered(env, "altered_attr.nc", drop_attr="samples_per_rev")
+    return _grid(env, p), [str(p), "lacks attribute samples_per_rev", "delete it and rerun"]
 
 
 def a_wrong_number_of_inputs(env):

@@ -184,6 +184,10 @@ def write_artefact(
     for key, value in attrs.items():
         if isinstance(value, bool):
             attrs[key] = int(value)
+    # what the writer stored, so that a reader can tell an altered or cut file from a stage bug
+    attrs["gearfault_contents"] = canonical_json(
+        {"variables": sorted(map(str, ds.variables)), "attributes": sorted(attrs)}
+    )
     ds.attrs = attrs
     with atomic_path(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=_encoding(ds))
@@ -211,6 +215,8 @@ def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) ->
         or of another schema.
     """
     path = Path(path)
+    if path.is_dir():
+        raise ArtefactError(f"{path}: a folder, not an artefact file; give the .nc file the stage wrote")
     if not path.is_file():
         raise ArtefactError(f"{path}: artefact not found (run the stage that writes it, e.g. via snakemake)")
     try:
@@ -233,7 +239,29 @@ def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) ->
         )
     if schema is not None and found != schema:
         raise ArtefactError(f"{path}: artefact schema {found!r}, expected {schema!r}")
+    _check_contents(ds, path)
     return ds
+
+
+def _check_contents(ds: xr.Dataset, path: Path) -> None:
+    """Every variable and attribute the writer listed in ``gearfault_contents`` is still there."""
+    listed = ds.attrs.get("gearfault_contents")
+    if listed is None:
+        return
+    try:
+        want = json.loads(listed)
+        variables, attributes = list(want["variables"]), list(want["attributes"])
+    except (ValueError, KeyError, TypeError):
+        raise ArtefactError(
+            f"{path}: its gearfault_contents attribute is not the JSON gearfault writes; the file was altered: "
+            "delete it and rerun the stage that writes it"
+        ) from None
+    lost = [v for v in variables if v not in ds.variables] + [f"attribute {a}" for a in attributes if a not in ds.attrs]
+    if lost:
+        raise ArtefactError(
+            f"{path}: lacks {', '.join(lost[:6])}{' ...' if len(lost) > 6 else ''}, which its writer stored: the "
+            "file was altered after it was written; delete it and rerun the stage that writes it"
+        )
 
 
 def artefact_config(ds: xr.Dataset) -> dict[str, Any]:

@@ -350,6 +350,20 @@ def check_recording_paths(
     return out
 
 
+def named_gearset(cfg: Mapping[str, Any], key: str, name: str, *, source: str = "config") -> PlanetaryGearSet:
+    """The gear set ``name`` that config key ``key`` refers to, built from ``cfg["gearsets"][name]``.
+
+    A name the ``gearsets`` section does not define is a :class:`ConfigError` naming the key, the value and
+    the names that are defined (not a ``KeyError`` from deep inside a stage)."""
+    sets = cfg.get("gearsets") or {}
+    if name not in sets:
+        raise ConfigError(
+            f"{source}: config key {key!r} = {name!r}: not under 'gearsets' (defined: "
+            f"{', '.join(sorted(sets)) or 'none'}); define it there or name one of those"
+        )
+    return gearset_from_config(name, sets[name], source=source)
+
+
 def gearset_from_config(name: str, spec: Mapping[str, Any], *, source: str = "config") -> PlanetaryGearSet:
     """Build a :class:`PlanetaryGearSet` from the config entry ``gearsets.<name>``."""
     key = f"gearsets.{name}"
@@ -478,12 +492,7 @@ def planetary_model_from_config(cfg: Mapping[str, Any], kind: str, case: str, *,
 
     p = cfg["planetary"]
     name = p["gearset"]
-    if name not in cfg["gearsets"]:
-        raise ConfigError(
-            f"{source}: config key 'planetary.gearset' = {name!r}: not under 'gearsets' "
-            f"(defined: {', '.join(sorted(cfg['gearsets'])) or 'none'})"
-        )
-    gearset = gearset_from_config(name, cfg["gearsets"][name], source=source)
+    gearset = named_gearset(cfg, "planetary.gearset", name, source=source)
     params = lin_parker_from_config(p["model"], n_planets=gearset.n_planets, source=source)
     try:
         sun_crack = ToothCrack(p["crack_depth_ratio"], tooth=p["faulty_sun_tooth"]) if case == "sun_crack" else None

@@ -16,7 +16,7 @@ from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.diagnosis import WitnessEnergies, localize, witness_energies
 from gearfault.io.artefacts import read_artefact, write_artefact
-from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.io.config import named_gearset, validate_config
 from gearfault.signals import SynchronousAverage
 from gearfault.stages.fstar import SCHEMA_MODEL
 from gearfault.stages.measured import SCHEMA_SIDEBANDS, SCHEMA_TSA
@@ -93,7 +93,7 @@ def run_distance(
     against the reference's (planet, sun, one-revolution synchronous) and the sideband table's sun lines."""
     cfg = validate_config(stage_config, source="stage parameters")
     m = cfg["measured"]
-    g = gearset_from_config(m["gearset"], cfg["gearsets"][m["gearset"]])
+    g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
     ref = read_artefact(ref_model, schema=SCHEMA_MODEL)
     cur = read_artefact(model, schema=SCHEMA_MODEL)
     t = read_artefact(tsa, schema=SCHEMA_TSA)

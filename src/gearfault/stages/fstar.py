@@ -24,7 +24,7 @@ from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError
 from gearfault.gears.kinematics import long_average_cycles
 from gearfault.io.artefacts import read_artefact, write_artefact
-from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.io.config import named_gearset, validate_config
 from gearfault.stages._progress import progress_bar
 from gearfault.stages.measured import SCHEMA_TSA
 from gearfault.tsmodels import (
@@ -56,7 +56,7 @@ def _cfg(stage_config: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any
         raise ConfigError(
             f"config key 'fstar.extended_basis' = {f['extended_basis']}: must be at least fstar.pa_range[0]"
         )
-    return f, m, gearset_from_config(m["gearset"], cfg["gearsets"][m["gearset"]])
+    return f, m, named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
 
 
 def _signal(tsa: xr.Dataset, var: str) -> tuple[np.ndarray, float]:

@@ -15,7 +15,7 @@ from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.gears.kinematics import kinematics
 from gearfault.io.artefacts import read_artefact, write_artefact
-from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.io.config import named_gearset, validate_config
 from gearfault.io.readers import read_recording
 from gearfault.rig import CONDITIONS, RigParameters, simulate_recording
 from gearfault.signals import (
@@ -41,7 +41,7 @@ def _cfg(stage_config: Mapping[str, Any]) -> tuple[dict[str, Any], Any]:
     m = cfg["measured"]
     if m["gearset"] not in cfg["gearsets"]:
         raise ConfigError(f"config key 'measured.gearset' = {m['gearset']!r}: not under 'gearsets'")
-    return m, gearset_from_config(m["gearset"], cfg["gearsets"][m["gearset"]])
+    return m, named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
 
 
 def _condition_seed(seed: int, condition: str) -> np.random.Generator:

@@ -39,7 +39,7 @@ from gearfault.diagnosis.study import (
     summarize_study,
 )
 from gearfault.io.artefacts import config_sha256, read_artefact, write_artefact
-from gearfault.io.config import gearset_from_config, validate_config
+from gearfault.io.config import named_gearset, validate_config
 from gearfault.rig import RigParameters, simulate_recording
 
 log = logging.getLogger(__name__)
@@ -56,7 +56,7 @@ def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, An
     """The study design, the gear set and the records per job, from a validated config."""
     cfg = validate_config(stage_config, source="stage parameters")
     s, m = cfg["detection_study"], cfg["measured"]
-    g = gearset_from_config(m["gearset"], cfg["gearsets"][m["gearset"]])
+    g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
     keys = {k: v for k, v in s.items() if k not in ("enabled", "chunk_records")}
     for key in ("locations", "severities", "snr_db", "speed_fluctuation"):
         keys[key] = tuple(keys[key])

@@ -25,7 +25,7 @@ from gearfault.gears.geometry import base_thickness_from_pitch
 from gearfault.gears.kinematics import kinematics
 from gearfault.gears.phasing import TABLE_3_4_PLANET_ROTATION, all_configurations, mesh_phasing
 from gearfault.io.artefacts import write_artefact
-from gearfault.io.config import gearset_from_config, lin_parker_from_config, validate_config
+from gearfault.io.config import lin_parker_from_config, named_gearset, validate_config
 
 log = logging.getLogger(__name__)
 
@@ -90,7 +90,7 @@ def run_kinematics(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     cfg = _validated(stage_config)
     kcfg = cfg["kinematics"]
     names = list(kcfg["gearsets"])
-    sets = {n: gearset_from_config(n, cfg["gearsets"][n]) for n in names}
+    sets = {n: named_gearset(cfg, "kinematics.gearsets", n, source="stage parameters") for n in names}
     results = []
     for n in names:
         ((member, speed),) = kcfg["operating_points"][n].items()
@@ -277,7 +277,7 @@ def run_mesh_phasing(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     cfg = _validated(stage_config)
     pcfg = cfg["mesh_phasing"]
     names = list(pcfg["gearsets"])
-    sets = [gearset_from_config(n, cfg["gearsets"][n]) for n in names]
+    sets = [named_gearset(cfg, "mesh_phasing.gearsets", n, source="stage parameters") for n in names]
     bp = pcfg["base_pitch"]
     res = [mesh_phasing(g, base_pitch=bp) for g in sets]
     thesis = [mesh_phasing(g, variant="thesis") for g in sets]
