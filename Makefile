@@ -16,7 +16,7 @@ STAMP := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | sha256s
 # matrices take one of two times (2x apart) from run to run, which no tolerance can absorb.
 BENCH_ENV = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 
-.PHONY: all venv reproduce test lint bench clean distclean
+.PHONY: all venv reproduce test lint bench clean distclean slurm-up slurm-down reproduce-slurm
 
 all: test
 
@@ -55,3 +55,18 @@ clean:
 
 distclean: clean
 	rm -rf $(VENV)
+
+# A real single-node SLURM cluster on this machine (root, Debian packages; state in .slurm/): docs/cluster.md.
+#   make slurm-up          start it (idempotent)     make slurm-down   stop what slurm-up started
+#   make reproduce-slurm   the whole DAG through Snakemake's SLURM executor on it
+SLURM_PROFILES := --profile profiles/slurm --profile profiles/slurm-local --workflow-profile none
+
+slurm-up:
+	bash scripts/slurm/start_local_slurm.sh
+
+slurm-down:
+	bash scripts/slurm/stop_local_slurm.sh
+
+reproduce-slurm: venv slurm-up
+	$(BIN)/snakemake $(SLURM_PROFILES)
+	@echo "Done through SLURM: results/ as with make reproduce (make slurm-down stops the cluster)"

@@ -30,3 +30,27 @@ rule all:
     default_target: True
     input:
         all_targets(),
+
+
+# Under a cluster executor (profiles/slurm), these cheap jobs run on the submitting host: as SLURM jobs, each would
+# spend longer starting Snakemake twice (the batch step and the job step) than drawing its figure. `all` and
+# `study` only collect targets.
+localrules:
+    all,
+    study,
+    reproduction,
+    figure_gallery,
+    figure_modes,
+    figure_spur_stiffness,
+    figure_spur_case,
+    figure_spur_comparison,
+    figure_planetary_stiffness,
+    figure_planetary_case,
+    figure_planetary_comparison,
+    figure_planetary_validation,
+    figure_measured_recording,
+    figure_measured_condition,
+    figure_measured_comparison,
+    figure_fstar,
+    figure_distance,
+    figure_detection_study,

@@ -3,7 +3,7 @@
 # config/config.yaml, so every key not set here keeps its default:
 #
 #   snakemake -c2 --configfile config/sweep.yaml --directory runs/sweep -- study          # this machine
-#   snakemake --profile profiles/slurm --configfile config/sweep.yaml --directory runs/sweep -- study   # a cluster
+#   snakemake --profile profiles/slurm --workflow-profile none --configfile config/sweep.yaml --directory runs/sweep -- study
 #
 # `--directory runs/sweep` keeps the sweep's results (runs/sweep/results/diagnosis/detection_study.{nc,md}, the
 # ROC/AUC figures under runs/sweep/results/figures/ch7/) apart from the thesis reproduction in results/; the
