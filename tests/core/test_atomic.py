@@ -60,3 +60,15 @@ def test_failure_inside_removes_the_temporary(tmp_path):
         tmp.write_bytes(b"half")
         raise RuntimeError("boom")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_files_get_the_usual_permissions_not_mkstemps(tmp_path):
+    umask = os.umask(0o022)
+    try:
+        with atomic_path(tmp_path / "c.nc") as tmp:
+            tmp.write_bytes(b"x")
+        bare = temporary_path(tmp_path / "d.rrd")  # what the Rerun recorder writes to, then renames
+    finally:
+        os.umask(umask)
+    assert (tmp_path / "c.nc").stat().st_mode & 0o777 == 0o644
+    assert bare.stat().st_mode & 0o777 == 0o644

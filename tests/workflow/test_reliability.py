@@ -54,7 +54,7 @@ def test_two_cold_runs_give_byte_identical_artefacts(workdir, second_cold_run):
     n = assert_same_bytes(workdir, second_cold_run)
     assert n >= 40
     rrds = sorted((workdir / "results").rglob("*.rrd"))
-    assert len(rrds) == 14
+    assert len(rrds) == 11  # CI config: 3 spur cases, 6 planetary simulations, 2 measured conditions
     rerun = str(Path(sys.executable).parent / "rerun")
     for a in rrds:
         b = second_cold_run / a.relative_to(workdir)

@@ -30,9 +30,6 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
         yield tmp
         with open(tmp, "rb+") as fh:
             os.fsync(fh.fileno())
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, target)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
@@ -49,6 +46,10 @@ def temporary_path(target: str | os.PathLike[str]) -> Path:
         prefix=f".{target.stem}.{_host()}.{os.getpid()}.", suffix=f"{target.suffix}.tmp", dir=target.parent
     )
     os.close(fd)
+    # the usual permissions (0666 minus the umask), not mkstemp's 0600, whoever renames the file
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(name, 0o666 & ~umask)
     return Path(name)
 
 
