@@ -2,13 +2,15 @@
 
 import hashlib
 import json
+import shutil
+import subprocess
 
 import numpy as np
 import pytest
 import xarray as xr
 
 from gearfault.core.errors import ArtefactError
-from gearfault.io.artefacts import config_sha256, read_artefact, write_artefact
+from gearfault.io.artefacts import config_sha256, read_artefact, source_commit, write_artefact
 
 
 def _ds():
@@ -32,6 +34,31 @@ def test_roundtrip_and_attributes(tmp_path):
     assert ds.attrs["git_commit"]
     assert ds["x"].attrs["units"] == "m s-2"
     xr.testing.assert_identical(ds[["x"]].drop_attrs(), _ds()[["x"]].drop_attrs())
+
+
+@pytest.mark.skipif(shutil.which("git") is None, reason="needs git")
+def test_git_commit_says_dirty_when_src_is_modified_from_any_subfolder(tmp_path):
+    """Provenance names the commit, and "-dirty" once a tracked file under src/ changes, asked from deep inside
+    src/ as the installed package does (a bare "src" pathspec is relative to the asking folder and never matched)."""
+    repo, pkg = tmp_path / "repo", tmp_path / "repo" / "src" / "pkg" / "io"
+    pkg.mkdir(parents=True)
+    (pkg / "m.py").write_text("x = 1\n")
+    (repo / "README").write_text("r\n")
+    env = {"GIT_AUTHOR_NAME": "t", "GIT_AUTHOR_EMAIL": "t@t", "GIT_COMMITTER_NAME": "t", "GIT_COMMITTER_EMAIL": "t@t"}
+
+    def git(*args):
+        return subprocess.run(["git", *args], cwd=repo, check=True, capture_output=True, text=True, env=env).stdout
+
+    git("init", "-q")
+    git("add", ".")
+    git("commit", "-q", "-m", "c")
+    sha = git("rev-parse", "HEAD").strip()
+    assert source_commit(pkg) == sha
+    (repo / "README").write_text("changed outside src\n")
+    assert source_commit(pkg) == sha
+    (pkg / "m.py").write_text("x = 20\n")  # another size: git cannot take it for racily clean
+    assert source_commit(pkg) == sha + "-dirty"
+    assert source_commit(tmp_path) == "unknown"
 
 
 @pytest.mark.golden

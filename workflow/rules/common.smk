@@ -52,25 +52,26 @@ def fstar_params(*keys):
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
-from gearfault.stages import diagnosis as _diagnosis_stage, fstar as _fstar_stage, measured as _measured_stage  # noqa: E402
-from gearfault.stages import study as _study_stage  # noqa: E402
+# gearfault.stages.plan, not the stages: parsing this file (every run, and twice per cluster job) then costs numpy and
+# the config schema, not xarray and scipy (~1.5 s less per parse).
+from gearfault.stages import plan as _plan  # noqa: E402
 
 # Each rule also takes its artefact's schema version as a parameter, so that bumping the version when an artefact's
 # content changes makes Snakemake rerun that rule (the params rerun trigger), not only new checkouts.
 SCHEMA = {
-    "rig": _measured_stage.SCHEMA_RIG,
-    "tsa": _measured_stage.SCHEMA_TSA,
-    "spectra": _measured_stage.SCHEMA_SPECTRA,
-    "cwt": _measured_stage.SCHEMA_CWT,
-    "sidebands": _measured_stage.SCHEMA_SIDEBANDS,
-    "fstar_grid": _fstar_stage.SCHEMA_GRID,
-    "fstar_model": _fstar_stage.SCHEMA_MODEL,
-    "fstar_psd": _fstar_stage.SCHEMA_PSD,
-    "distance": _diagnosis_stage.SCHEMA_DISTANCE,
-    "localization": _diagnosis_stage.SCHEMA_LOCALIZATION,
-    "study_reference": _study_stage.SCHEMA_STUDY_REFERENCE,
-    "study_job": _study_stage.SCHEMA_STUDY_JOB,
-    "study": _study_stage.SCHEMA_STUDY,
+    "rig": _plan.SCHEMA_RIG,
+    "tsa": _plan.SCHEMA_TSA,
+    "spectra": _plan.SCHEMA_SPECTRA,
+    "cwt": _plan.SCHEMA_CWT,
+    "sidebands": _plan.SCHEMA_SIDEBANDS,
+    "fstar_grid": _plan.SCHEMA_GRID,
+    "fstar_model": _plan.SCHEMA_MODEL,
+    "fstar_psd": _plan.SCHEMA_PSD,
+    "distance": _plan.SCHEMA_DISTANCE,
+    "localization": _plan.SCHEMA_LOCALIZATION,
+    "study_reference": _plan.SCHEMA_STUDY_REFERENCE,
+    "study_job": _plan.SCHEMA_STUDY_JOB,
+    "study": _plan.SCHEMA_STUDY,
 }
 
 
@@ -109,10 +110,10 @@ def measured_recording_inputs(wildcards):
 def study_job_names():
     """The study's jobs for this config (c<cell>-<group>-<piece>); a bad study section fails here, by key."""
     try:
-        design, _g, chunk = _study_stage.design_from_config(json.loads(study_params()))
+        design, _g, chunk = _plan.design_from_config(json.loads(study_params()))
     except ConfigError as exc:
         raise WorkflowError(f"gearfault: {exc}") from None
-    return _study_stage.study_jobs(design, chunk)
+    return _plan.study_jobs(design, chunk)
 
 
 def reference_condition():

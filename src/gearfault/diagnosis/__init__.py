@@ -8,40 +8,33 @@ witness_energies, WitnessEnergies
     The separated averages' residual energies and their ratios to a healthy reference.
 auc, auc_interval, roc_curve, detection_rate, threshold_at_pfa, monotonicity, confusion_matrix
     Detection-quality measures against a healthy population.
+StudyDesign
+    The grid of a detection study (gearfault.diagnosis.design; the study itself is gearfault.diagnosis.study).
 """
 
-from gearfault.diagnosis.detection import (
-    AUCInterval,
-    auc,
-    auc_interval,
-    confusion_matrix,
-    detection_rate,
-    monotonicity,
-    roc_curve,
-    threshold_at_pfa,
-)
-from gearfault.diagnosis.localize import (
-    CANDIDATES,
-    Localization,
-    WitnessEnergies,
-    contact_rates,
-    localize,
-    witness_energies,
-)
+from __future__ import annotations
 
-__all__ = [
-    "CANDIDATES",
-    "AUCInterval",
-    "Localization",
-    "WitnessEnergies",
-    "auc",
-    "auc_interval",
-    "confusion_matrix",
-    "contact_rates",
-    "detection_rate",
-    "localize",
-    "monotonicity",
-    "roc_curve",
-    "threshold_at_pfa",
-    "witness_energies",
-]
+from gearfault.core.lazy import lazy_exports
+
+# Lazy (PEP 562): the workflow plans a detection study from gearfault.diagnosis.design without scipy.stats.
+_EXPORTS = {
+    **{
+        name: "gearfault.diagnosis.detection"
+        for name in (
+            "AUCInterval",
+            "auc",
+            "auc_interval",
+            "confusion_matrix",
+            "detection_rate",
+            "monotonicity",
+            "roc_curve",
+            "threshold_at_pfa",
+        )
+    },
+    **{
+        name: "gearfault.diagnosis.localization"
+        for name in ("CANDIDATES", "Localization", "WitnessEnergies", "contact_rates", "localize", "witness_energies")
+    },
+    "StudyDesign": "gearfault.diagnosis.design",
+}
+__all__, __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -86,14 +86,20 @@ def package_versions() -> dict[str, str]:
 
 @cache
 def git_commit() -> str:
-    """Commit of the source tree gearfault runs from, with ``-dirty`` if modified, or ``"unknown"``."""
-    here = Path(__file__).resolve().parent
+    """Commit of the source tree gearfault runs from, with ``-dirty`` if modified, or ``"unknown"`` (once a process)."""
+    return source_commit(Path(__file__).resolve().parent)
+
+
+def source_commit(here: str | Path) -> str:
+    """Commit of the repository holding folder `here`, with ``-dirty`` if a tracked file under its top-level
+    ``src/`` is modified, or ``"unknown"`` outside a repository."""
     try:
         sha = subprocess.run(
             ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10, check=True
         ).stdout.strip()
         dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no", "--", "src"],
+            # ":/src" is the top-level src/, wherever `here` is (a bare "src" would be relative to `here`)
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ":/src"],
             cwd=here,
             capture_output=True,
             text=True,

@@ -5,8 +5,7 @@ The CLI (and so every Snakemake rule) calls these; a notebook user can too.
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from gearfault.core.lazy import lazy_exports
 
 # Lazy (PEP 562): a workflow job imports the one stage module it runs, not every stage and matplotlib with it
 # (that cost 2.7 s per job).
@@ -20,14 +19,4 @@ _EXPORTS = {
     "run_spur_convergence": "gearfault.stages.spur",
     "run_spur_stiffness": "gearfault.stages.spur",
 }
-__all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str) -> Any:
-    if name in _EXPORTS:
-        return getattr(importlib.import_module(_EXPORTS[name]), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return __all__
+__all__, __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -18,13 +18,10 @@ from gearfault.diagnosis import WitnessEnergies, localize, witness_energies
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import named_gearset, validate_config
 from gearfault.signals import SynchronousAverage
-from gearfault.stages.fstar import SCHEMA_MODEL
-from gearfault.stages.measured import SCHEMA_SIDEBANDS, SCHEMA_TSA
+from gearfault.stages.plan import SCHEMA_DISTANCE, SCHEMA_LOCALIZATION, SCHEMA_MODEL, SCHEMA_SIDEBANDS, SCHEMA_TSA
 from gearfault.tsmodels import ar_distance
 
 log = logging.getLogger(__name__)
-SCHEMA_DISTANCE = "gearfault.diagnosis.distance/2"
-SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/2"
 
 
 def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_path: Any) -> None:

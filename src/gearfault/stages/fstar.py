@@ -26,7 +26,7 @@ from gearfault.gears.kinematics import long_average_cycles
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import named_gearset, validate_config
 from gearfault.stages._progress import progress_bar
-from gearfault.stages.measured import SCHEMA_TSA
+from gearfault.stages.plan import SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD, SCHEMA_TSA
 from gearfault.tsmodels import (
     Basis,
     fit_fstar,
@@ -38,9 +38,6 @@ from gearfault.tsmodels import (
 )
 
 log = logging.getLogger(__name__)
-SCHEMA_GRID = "gearfault.fstar.order_grid/2"
-SCHEMA_MODEL = "gearfault.fstar.model/2"
-SCHEMA_PSD = "gearfault.fstar.psd/1"
 GRID_ERRATA = ("E-TS-2", "E-TS-4", "E-TS-7", "E-TS-8")
 MODEL_ERRATA = ("E-TS-2", "E-TS-3", "E-TS-4", "E-TS-5", "E-TS-6", "E-TS-7", "E-TS-8")
 

@@ -28,12 +28,9 @@ from gearfault.signals import (
     sideband_lines,
     synchronous_average,
 )
+from gearfault.stages.plan import SCHEMA_CWT, SCHEMA_RIG, SCHEMA_SIDEBANDS, SCHEMA_SPECTRA, SCHEMA_TSA
 
 log = logging.getLogger(__name__)
-SCHEMA_RIG = "gearfault.measured.recording/2"
-SCHEMA_TSA = "gearfault.measured.tsa/2"
-SCHEMA_SPECTRA = "gearfault.measured.spectra/2"
-SCHEMA_CWT = "gearfault.measured.cwt/1"
 
 
 def _cfg(stage_config: Mapping[str, Any]) -> tuple[dict[str, Any], Any]:
@@ -419,9 +416,6 @@ def run_cwt(stage_config: Mapping[str, Any], tsa: str | Path, out: str | Path) -
         title=f"CWT scalogram of the one-revolution TSA, {ds.attrs['condition']}",
         extra_attrs=attrs,
     )
-
-
-SCHEMA_SIDEBANDS = "gearfault.measured.sidebands/1"
 
 
 def run_sidebands(

@@ -19,13 +19,10 @@ from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import spur_model_from_config, spur_pair_from_config, validate_config
 from gearfault.signals import amplitude_spectrum, harmonic_amplitudes, waveform_statistics
 from gearfault.stages._progress import integration_progress
+from gearfault.stages.plan import SCHEMA_CASE, SCHEMA_COMPARISON, SCHEMA_CONVERGENCE, SCHEMA_STIFFNESS
 
 log = logging.getLogger(__name__)
 
-SCHEMA_STIFFNESS = "gearfault.spur.mesh_stiffness/1"
-SCHEMA_CASE = "gearfault.spur.case/1"
-SCHEMA_CONVERGENCE = "gearfault.spur.convergence/1"
-SCHEMA_COMPARISON = "gearfault.spur.comparison/1"
 SPUR_ERRATA = ("E-DY-5", "E-DY-6", "E-DY-7", "E-DY-8", "E-DY-9", "E-DY-10", "E-DY-12")
 
 RESPONSES = {

@@ -39,56 +39,23 @@ from gearfault.diagnosis.study import (
     summarize_study,
 )
 from gearfault.io.artefacts import config_sha256, read_artefact, write_artefact
-from gearfault.io.config import named_gearset, validate_config
 from gearfault.rig import RigParameters, simulate_recording
+from gearfault.stages.plan import (  # noqa: F401 (the planning functions are part of this stage's API)
+    GROUPS,
+    SCHEMA_STUDY,
+    SCHEMA_STUDY_JOB,
+    SCHEMA_STUDY_REFERENCE,
+    _group_size,
+    design_from_config,
+    reference_of,
+    study_jobs,
+    study_references,
+)
 
 log = logging.getLogger(__name__)
-SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/1"
-SCHEMA_STUDY = "gearfault.diagnosis.detection_study/1"
-SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
-GROUPS = ("healthy", "planet", "sun", "ring")
 _RIG_CONDITION = {"healthy": "healthy", "planet": "severe_pitting", "sun": "sun_fault", "ring": "ring_fault"}
 _JOB = re.compile(r"^c(\d+)-(healthy|planet|sun|ring)-(\d+)$")
 _REFERENCE = re.compile(r"^c(\d+)-reference$")
-
-
-def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, Any, int]:
-    """The study design, the gear set and the records per job, from a validated config."""
-    cfg = validate_config(stage_config, source="stage parameters")
-    s, m = cfg["detection_study"], cfg["measured"]
-    g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
-    keys = {k: v for k, v in s.items() if k not in ("enabled", "chunk_records")}
-    for key in ("locations", "severities", "snr_db", "speed_fluctuation"):
-        keys[key] = tuple(keys[key])
-    try:
-        design = StudyDesign(carrier_speed_hz=float(m["carrier_speed_hz"]), **keys)
-    except InputError as exc:
-        raise ConfigError(f"config section 'detection_study': {exc}") from None
-    return design, g, int(s["chunk_records"])
-
-
-def _group_size(design: StudyDesign, group: str) -> int:
-    return design.n_healthy if group == "healthy" else len(design.severities) * design.seeds_per_cell
-
-
-def study_jobs(design: StudyDesign, chunk_records: int) -> list[str]:
-    """Job names ``c{cell}-{group}-{piece}`` covering every record once."""
-    jobs = []
-    for ci in range(len(design.cells)):
-        for group in ("healthy", *design.locations):
-            n = _group_size(design, group)
-            jobs += [f"c{ci}-{group}-{p}" for p in range(int(np.ceil(n / chunk_records)))]
-    return jobs
-
-
-def study_references(design: StudyDesign) -> list[str]:
-    """Reference job names ``c{cell}-reference``, one per (SNR, fluctuation) cell."""
-    return [f"c{ci}-reference" for ci in range(len(design.cells))]
-
-
-def reference_of(job: str) -> str:
-    """The reference job a record job reads (``c3-sun-1`` -> ``c3-reference``)."""
-    return f"{job.split('-', 1)[0]}-reference"
 
 
 def _rig_params(design: StudyDesign, cell: int) -> RigParameters:

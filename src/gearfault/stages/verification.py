@@ -26,12 +26,10 @@ from gearfault.gears.kinematics import kinematics
 from gearfault.gears.phasing import TABLE_3_4_PLANET_ROTATION, all_configurations, mesh_phasing
 from gearfault.io.artefacts import write_artefact
 from gearfault.io.config import lin_parker_from_config, named_gearset, validate_config
+from gearfault.stages.plan import SCHEMA_KINEMATICS, SCHEMA_MODAL, SCHEMA_PHASING
 
 log = logging.getLogger(__name__)
 
-SCHEMA_KINEMATICS = "gearfault.verification.kinematics/1"
-SCHEMA_MODAL = "gearfault.verification.modal_table/1"
-SCHEMA_PHASING = "gearfault.verification.mesh_phasing/1"
 
 FLAG = {"flag_values": np.array([0, 1], dtype=np.int8), "flag_meanings": "false true", "units": "1"}
 

@@ -1,0 +1,108 @@
+"""The grid of a detection study: locations, severities, seeds, SNRs and speed fluctuations, validated.
+
+Kept apart from :mod:`gearfault.diagnosis.study` (which runs it) so that planning a study's jobs, as the workflow
+does when it parses the Snakefile, needs numpy only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.core.validation import require_int, require_non_negative, require_positive
+
+#: The FS-TAR statistics (the thesis's method and its model-based companion).
+FSTAR_STATISTICS = ("fstar_distance_peak", "fstar_distance_mean", "fstar_variance_ratio")
+#: Classical statistics of the same average (Lebold et al. 2000; see docs/indicators.md).
+CLASSICAL_STATISTICS = ("rms", "kurtosis", "crest_factor", "fm0", "fm4", "na4", "m6a", "m8a", "er")
+STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS
+LOCATIONS = ("planet", "sun", "ring")
+
+
+@dataclass(frozen=True)
+class StudyDesign:
+    """The grid of a detection study and the processing every record shares (SI units).
+
+    Severity is the impact amplitude relative to the first mesh harmonic (the rig's mild pitting is 0.25,
+    severe pitting 0.6, a chipped tooth 1.2). ``n_healthy`` healthy records per (SNR, fluctuation) cell
+    set the null distribution: a false-alarm probability p needs at least 1/p of them.
+    """
+
+    locations: tuple[str, ...] = LOCATIONS
+    severities: tuple[float, ...] = (0.1, 0.25, 0.6, 1.2)
+    seeds_per_cell: int = 16
+    n_healthy: int = 100
+    snr_db: tuple[float, ...] = (20.0, 10.0)
+    speed_fluctuation: tuple[float, ...] = (0.01, 0.05)
+    duration_s: float = 8.2
+    carrier_speed_hz: float = 6.0
+    fs_hz: float = 25600.0
+    bandpass_low_hz: float = 10.0
+    bandpass_high_hz: float = 7000.0
+    samples_per_rev: int = 2560
+    long_average_revs: int | None = None
+    na: int = 24
+    n_reference: int = 4
+    pfa: float = 0.01
+    n_bootstrap: int = 1000
+    detector: str = "fstar_distance_peak"
+    moderate_severity: float = 0.25
+    severe_severity: float = 0.6
+    seed: int = 20261215
+
+    def __post_init__(self) -> None:
+        bad = [loc for loc in self.locations if loc not in LOCATIONS]
+        if bad or not self.locations or len(set(self.locations)) != len(self.locations):
+            raise InputError(f"locations = {list(self.locations)}: give distinct values among {list(LOCATIONS)}")
+        if not self.severities or any(not (s > 0) for s in self.severities):
+            raise InputError(f"severities = {list(self.severities)}: give one or more positive severities")
+        if list(self.severities) != sorted(set(self.severities)):
+            raise InputError(f"severities = {list(self.severities)}: give them increasing and distinct")
+        require_int(self.seeds_per_cell, "seeds_per_cell", minimum=2)
+        require_int(self.n_healthy, "n_healthy", minimum=2)
+        if not 0 < self.pfa < 1:
+            raise InputError(f"pfa = {self.pfa}: must be in (0, 1)")
+        if self.n_healthy < int(np.ceil(1 / self.pfa - 1e-9)):
+            raise InputError(
+                f"n_healthy = {self.n_healthy}: a false-alarm probability of {self.pfa:g} needs at least "
+                f"{int(np.ceil(1 / self.pfa - 1e-9))} healthy records per cell; raise n_healthy or pfa"
+            )
+        if not self.snr_db or not self.speed_fluctuation:
+            raise InputError("snr_db and speed_fluctuation need one or more values each")
+        for f in self.speed_fluctuation:
+            if not 0 <= f < 0.5:
+                raise InputError(f"speed_fluctuation = {f}: must be in [0, 0.5) (a fraction of the speed)")
+        for key in ("duration_s", "carrier_speed_hz", "fs_hz", "bandpass_low_hz", "bandpass_high_hz"):
+            require_positive(getattr(self, key), key)
+        if self.bandpass_high_hz >= min(self.fs_hz / 2, self.samples_per_rev * self.carrier_speed_hz / 2):
+            raise InputError(
+                f"bandpass_high_hz = {self.bandpass_high_hz:g} Hz: must be below both the record's Nyquist "
+                f"({self.fs_hz / 2:g} Hz) and the angle grid's ({self.samples_per_rev * self.carrier_speed_hz / 2:g}"
+                " Hz at the carrier speed), or the TSA aliases; lower it or raise samples_per_rev"
+            )
+        require_int(self.samples_per_rev, "samples_per_rev", minimum=64)
+        require_int(self.na, "na", minimum=1)
+        require_int(self.n_reference, "n_reference", minimum=1)
+        require_int(self.n_bootstrap, "n_bootstrap", minimum=10)
+        if self.detector not in STATISTICS:
+            raise InputError(f"detector = {self.detector!r}: must be one of {list(STATISTICS)}")
+        require_non_negative(self.moderate_severity, "moderate_severity")
+        require_non_negative(self.severe_severity, "severe_severity")
+
+    @property
+    def cells(self) -> list[tuple[float, float]]:
+        """(SNR dB, speed fluctuation) of each cell, SNR-major."""
+        return [(s, f) for s in self.snr_db for f in self.speed_fluctuation]
+
+    @property
+    def n_records(self) -> int:
+        """Records the study simulates, the references included."""
+        per_cell = self.n_reference + self.n_healthy + len(self.locations) * len(self.severities) * self.seeds_per_cell
+        return len(self.cells) * per_cell
+
+    def record_seed(self, cell: int, group: str, severity_index: int, replicate: int) -> np.random.SeedSequence:
+        """The seed of one record: independent of how the study is split into jobs."""
+        g = ("reference", "healthy", *LOCATIONS).index(group)
+        return np.random.SeedSequence([int(self.seed), int(cell), g, int(severity_index), int(replicate)])

@@ -1,0 +1,84 @@
+"""What the workflow needs to plan the DAG without importing a stage's science.
+
+Snakemake parses the Snakefile for every run and, on a cluster, twice more for every job; this module gives it the
+artefact schema versions (a rule's params, so that a bumped version reruns the rule) and a detection study's job
+names with numpy and the config schema only (measured: ~1.5 s less per parse than importing the stages).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from gearfault.core.errors import ConfigError, InputError
+from gearfault.diagnosis.design import StudyDesign
+from gearfault.io.config import named_gearset, validate_config
+
+#: The study's record groups (a job is ``c{cell}-{group}-{piece}``).
+GROUPS = ("healthy", "planet", "sun", "ring")
+
+# gearfault.stages.verification
+SCHEMA_KINEMATICS = "gearfault.verification.kinematics/1"
+SCHEMA_MODAL = "gearfault.verification.modal_table/1"
+SCHEMA_PHASING = "gearfault.verification.mesh_phasing/1"
+# gearfault.stages.spur
+SCHEMA_STIFFNESS = "gearfault.spur.mesh_stiffness/1"
+SCHEMA_CASE = "gearfault.spur.case/1"
+SCHEMA_CONVERGENCE = "gearfault.spur.convergence/1"
+SCHEMA_COMPARISON = "gearfault.spur.comparison/1"
+# gearfault.stages.measured
+SCHEMA_RIG = "gearfault.measured.recording/2"
+SCHEMA_TSA = "gearfault.measured.tsa/2"
+SCHEMA_SPECTRA = "gearfault.measured.spectra/2"
+SCHEMA_CWT = "gearfault.measured.cwt/1"
+SCHEMA_SIDEBANDS = "gearfault.measured.sidebands/1"
+# gearfault.stages.fstar
+SCHEMA_GRID = "gearfault.fstar.order_grid/2"
+SCHEMA_MODEL = "gearfault.fstar.model/2"
+SCHEMA_PSD = "gearfault.fstar.psd/1"
+# gearfault.stages.diagnosis
+SCHEMA_DISTANCE = "gearfault.diagnosis.distance/2"
+SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/2"
+# gearfault.stages.study
+SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/1"
+SCHEMA_STUDY = "gearfault.diagnosis.detection_study/1"
+SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
+
+
+def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, Any, int]:
+    """The study design, the gear set and the records per job, from a validated config."""
+    cfg = validate_config(stage_config, source="stage parameters")
+    s, m = cfg["detection_study"], cfg["measured"]
+    g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
+    keys = {k: v for k, v in s.items() if k not in ("enabled", "chunk_records")}
+    for key in ("locations", "severities", "snr_db", "speed_fluctuation"):
+        keys[key] = tuple(keys[key])
+    try:
+        design = StudyDesign(carrier_speed_hz=float(m["carrier_speed_hz"]), **keys)
+    except InputError as exc:
+        raise ConfigError(f"config section 'detection_study': {exc}") from None
+    return design, g, int(s["chunk_records"])
+
+
+def _group_size(design: StudyDesign, group: str) -> int:
+    return design.n_healthy if group == "healthy" else len(design.severities) * design.seeds_per_cell
+
+
+def study_jobs(design: StudyDesign, chunk_records: int) -> list[str]:
+    """Job names ``c{cell}-{group}-{piece}`` covering every record once."""
+    jobs = []
+    for ci in range(len(design.cells)):
+        for group in ("healthy", *design.locations):
+            n = _group_size(design, group)
+            jobs += [f"c{ci}-{group}-{p}" for p in range(-(-n // chunk_records))]
+    return jobs
+
+
+def study_references(design: StudyDesign) -> list[str]:
+    """Reference job names ``c{cell}-reference``, one per (SNR, fluctuation) cell."""
+    return [f"c{ci}-reference" for ci in range(len(design.cells))]
+
+
+def reference_of(job: str) -> str:
+    """The reference job a record job reads (``c3-sun-1`` -> ``c3-reference``)."""
+    return f"{job.split('-', 1)[0]}-reference"
