@@ -12,8 +12,10 @@
 # $GEARFAULT_SLURM_DIR (default: <repo>/.slurm, which git ignores). Outside that folder the script writes only
 # the Debian packages (with a temporary /usr/sbin/policy-rc.d during the install if the machine has none) and
 # the symlink /etc/slurm/slurm.conf -> <state>/etc/slurm.conf, which must exist: the SLURM executor plugin's job
-# step strips SLURM_CONF from the environment before its inner `srun`, which then reads the default path. The PIDs of the daemons this script starts are in <state>/pids/; stop_local_slurm.sh
-# stops exactly those.
+# step strips SLURM_CONF from the environment before its inner `srun`, which then reads the default path. The
+# PIDs of the daemons this script starts are in <state>/pids/; stop_local_slurm.sh stops exactly those. One
+# machine holds one such cluster (the SLURM ports and that link are per machine): while the cluster of another
+# state folder runs, the script refuses to start and says how to stop it.
 #
 # Environment:
 #   GEARFAULT_SLURM_DIR         state folder (default <repo>/.slurm); an absolute path without spaces
@@ -170,7 +172,37 @@ stop_ours() {
   rm -f "$PIDS/$name.pid"
   say "stopped $name (pid $pid): the configuration changed"
 }
+# port_user PORT: the program listening on TCP PORT, if any (empty when free, or without ss from iproute2).
+port_user() {
+  local out
+  command -v ss >/dev/null || return 0
+  out=$(ss -Hltnp "sport = :$1" 2>/dev/null || true)
+  if [[ $out =~ users:\(\(\"([^\"]+)\",pid=([0-9]+) ]]; then
+    echo "${BASH_REMATCH[1]} (pid ${BASH_REMATCH[2]})"
+  fi
+}
+# need_port PORT DAEMON: die if PORT is taken (DAEMON would not start, or clients would reach another cluster).
+need_port() {
+  local user
+  user=$(port_user "$1")
+  [[ -z $user ]] || die "TCP port $1, which $2 needs, is in use by $user: another SLURM cluster runs on this" \
+    "machine; stop it first (for another state folder of this script: GEARFAULT_SLURM_DIR=<that folder>" \
+    "scripts/slurm/stop_local_slurm.sh)"
+}
 started=0
+
+# ---------------------------------------------------------------- one cluster per machine
+# The SLURM ports and /etc/slurm/slurm.conf belong to one cluster: while the cluster of another state folder
+# (another checkout, or GEARFAULT_SLURM_DIR) runs, relinking the config would cut its jobs off.
+if [[ -L $SYSTEM_CONF ]]; then
+  target=$(readlink "$SYSTEM_CONF")
+  other=${target%/etc/slurm.conf}
+  if [[ $target != "$CONF" ]] && alive slurmctld "$other/run/slurmctld.pid"; then
+    die "the local SLURM cluster of $other is running (slurmctld pid $(cat "$other/run/slurmctld.pid")), and one" \
+      "machine holds one such cluster: use it (GEARFAULT_SLURM_DIR=$other), or stop it first with" \
+      "GEARFAULT_SLURM_DIR=$other scripts/slurm/stop_local_slurm.sh"
+  fi
+fi
 
 # ---------------------------------------------------------------- munge
 # A munged of our own, with its key and socket in the state folder: a system munged (for example of a real
@@ -276,7 +308,7 @@ mkdir -p "$(dirname "$SYSTEM_CONF")"
 if [[ -L $SYSTEM_CONF ]]; then
   target=$(readlink "$SYSTEM_CONF")
   if [[ $target != "$CONF" ]]; then
-    # relink only from a vanished config or another state folder of this script (another checkout)
+    # relink only from a vanished config or a stopped cluster of another state folder (checked above)
     if [[ -e $target && $(head -n1 "$target") != '# Written by gearfault'* ]]; then
       die "$SYSTEM_CONF links to $target, which is not a config of this script: this machine seems to belong" \
         "to another SLURM cluster; remove the link by hand if it does not"
@@ -307,6 +339,8 @@ if ((ACCOUNTING)); then
   if alive mariadbd "$DB/mariadbd.pid" && db_ok >/dev/null 2>&1; then
     running mariadbd "$DB/mariadbd.pid"
   else
+    [[ -z $(port_user "$DB_PORT") ]] || die "TCP port $DB_PORT, which MariaDB would listen on, is in use by" \
+      "$(port_user "$DB_PORT"); set GEARFAULT_SLURM_DB_PORT to a free port"
     rm -f "$DB_SOCKET"
     # innodb sizes as slurmdbd recommends (it warns below half of 1 GiB / 900 s)
     setsid /usr/sbin/mariadbd --no-defaults --user=mysql --datadir="$DB/data" --socket="$DB_SOCKET" \
@@ -349,6 +383,7 @@ StorageLoc=slurm_acct_db"
   fi
   chmod 600 "$ETC/slurmdbd.conf"
   if ! running slurmdbd "$RUN/slurmdbd.pid"; then
+    need_port 6819 slurmdbd
     # slurmdbd reads slurmdbd.conf from the folder of SLURM_CONF
     /usr/sbin/slurmdbd 9>&- </dev/null >>"$LOG/slurmdbd.out" 2>&1 \
       || die "slurmdbd did not start; see $LOG/slurmdbd.log"
@@ -377,6 +412,7 @@ if ((conf_changed)); then
   stop_ours slurmctld
 fi
 if ! running slurmctld "$RUN/slurmctld.pid"; then
+  need_port 6817 slurmctld
   /usr/sbin/slurmctld 9>&- </dev/null >>"$LOG/slurmctld.out" 2>&1 \
     || die "slurmctld did not start; see $LOG/slurmctld.log"
   wait_until 30 "slurmctld to answer (see $LOG/slurmctld.log)" scontrol ping
@@ -386,6 +422,7 @@ if ! running slurmctld "$RUN/slurmctld.pid"; then
   say "slurmctld started (pid $(cat "$PIDS/slurmctld.pid"))"
 fi
 if ! running slurmd "$RUN/slurmd.pid"; then
+  need_port 6818 slurmd
   /usr/sbin/slurmd 9>&- </dev/null >>"$LOG/slurmd.out" 2>&1 || die "slurmd did not start; see $LOG/slurmd.log"
   wait_until 10 "the slurmd PID file (see $LOG/slurmd.log)" test -s "$RUN/slurmd.pid"
   record slurmd "$RUN/slurmd.pid"
