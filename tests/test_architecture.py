@@ -40,3 +40,35 @@ def test_import_linter_contract_lists_every_science_package(repo):
     listed = set(forbidden["source_modules"])
     present = {f"gearfault.{p}" for p in SCIENCE if (PKG / p).is_dir()}
     assert present <= listed
+
+
+def test_planning_the_dag_imports_neither_xarray_nor_scipy_stats():
+    """Snakemake parses the Snakefile for every run and twice per cluster job; what common.smk imports
+    (gearfault.io.config, gearfault.stages.plan) stays light: the lazy package exports must not pull in the stages."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, gearfault.io.config, gearfault.stages.plan, gearfault.diagnosis, gearfault.io, gearfault.stages;"
+        "print(sorted(m for m in ('xarray', 'scipy.stats', 'matplotlib', 'netCDF4', 'gearfault.stages.measured')"
+        " if m in sys.modules))"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
+    assert r.stdout.strip() == "[]"
+
+
+def test_lazy_exports_resolve_to_the_named_objects():
+    import gearfault.diagnosis as diagnosis
+    import gearfault.io as io
+    from gearfault.diagnosis.localization import localize
+    from gearfault.io.artefacts import read_artefact
+
+    assert diagnosis.localize is localize and callable(diagnosis.localize)
+    assert io.read_artefact is read_artefact
+    assert set(dir(diagnosis)) == set(diagnosis.__all__) >= {"auc", "StudyDesign", "witness_energies"}
+    try:
+        diagnosis.no_such_name  # noqa: B018
+    except AttributeError as exc:
+        assert "gearfault.diagnosis" in str(exc)
+    else:
+        raise AssertionError("an unknown name resolved")

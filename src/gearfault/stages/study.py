@@ -184,22 +184,21 @@ def run_study_reference(stage_config: Mapping[str, Any], job: str, out: str | Pa
         raise ConfigError(f"study reference {job!r} is not one of this config's {len(names)} ({', '.join(names)})")
     cell = int(mt.group(1))
     ref = cell_reference(design, g, cell)
-    snr, fluct = design.cells[cell]
     return write_artefact(
         _reference_dataset(ref),
         out,
         schema=SCHEMA_STUDY_REFERENCE,
         config=stage_config,
         title=f"Detection-study healthy reference, cell {cell}",
-        extra_attrs={
-            "synthetic": 1,
-            "job": job,
-            "snr_db": float(snr),
-            "speed_fluctuation": float(fluct),
-            "n_reference": design.n_reference,
-            "reference_model": ref.structure,
-        },
+        extra_attrs=_job_attrs(design, cell, job, ref, n_reference=design.n_reference),
     )
+
+
+def _job_attrs(design: StudyDesign, cell: int, job: str, ref: HealthyReference, **more: Any) -> dict[str, Any]:
+    """The attributes a reference or record-job artefact shares: synthetic, its job and cell, the reference model."""
+    snr, fluct = design.cells[cell]
+    attrs = {"synthetic": 1, "job": job, "snr_db": float(snr), "speed_fluctuation": float(fluct), **more}
+    return {**attrs, "reference_model": ref.structure}
 
 
 def read_study_reference(path: str | Path, stage_config: Mapping[str, Any], job: str) -> HealthyReference:
@@ -251,20 +250,13 @@ def run_study_job(stage_config: Mapping[str, Any], job: str, reference: str | Pa
     ref = read_study_reference(reference, stage_config, job)
     rows = _empty_rows()
     _run_records(design, g, cell, group, range(piece * chunk, min(n, (piece + 1) * chunk)), f"study {job}", rows, ref)
-    snr, fluct = design.cells[cell]
     return write_artefact(
         _rows_dataset(rows),
         out,
         schema=SCHEMA_STUDY_JOB,
         config=stage_config,
         title=f"Detection-study records, {job}",
-        extra_attrs={
-            "synthetic": 1,
-            "job": job,
-            "snr_db": float(snr),
-            "speed_fluctuation": float(fluct),
-            "reference_model": ref.structure,
-        },
+        extra_attrs=_job_attrs(design, cell, job, ref),
     )
 
 
