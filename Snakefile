@@ -33,12 +33,23 @@ rule all:
 
 
 # Under a cluster executor (profiles/slurm), these cheap jobs run on the submitting host: as SLURM jobs, each would
-# spend longer starting Snakemake twice (the batch step and the job step) than drawing its figure. `all` and
-# `study` only collect targets.
+# spend longer starting Snakemake twice (the batch step and the job step, ~3 s of CPU each) than its own work:
+# the figures, the tables that gather artefacts (sidebands, comparison, localisation, reproduction), the two
+# closed-form verification stages and the Rerun recordings (written from artefacts). `all` and `study` only
+# collect targets.
 localrules:
     all,
     study,
     reproduction,
+    kinematics,
+    mesh_phasing,
+    spur_comparison,
+    planetary_sidebands,
+    measured_sidebands,
+    diagnosis_localization,
+    recording_spur,
+    recording_planetary,
+    recording_measured,
     figure_gallery,
     figure_modes,
     figure_spur_stiffness,

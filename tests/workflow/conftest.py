@@ -1,14 +1,23 @@
-"""Shared by the workflow tests: one cold run of the CI-sized DAG per session, and a snakemake runner.
+"""Shared by the workflow tests: two cold runs of the CI-sized DAG per session, and a snakemake runner.
 
 The DAG runs in a temporary working directory with the repository's Snakefile and
-`.test/config/config.yaml` merged over the default config.
+`.test/config/config.yaml` merged over the default config. `workdir` is a local run; `second_cold_run` is a second
+cold run in another folder, through Snakemake's SLURM executor on the local test cluster where this machine can
+host one (root, apt-get or SLURM installed) and locally otherwise. The determinism test compares the two (two cold
+runs, byte for byte) and the SLURM test checks that the second went through SLURM: one DAG run serves both, which
+keeps `make test` within its budget (the SLURM run alone takes 5 to 7 minutes on 2 cores).
 """
 
 from __future__ import annotations
 
+import os
 import re
+import shutil
+import signal
 import subprocess
 import sys
+import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -53,3 +62,102 @@ def workdir(tmp_path_factory) -> Path:
     r = snakemake(wd)
     assert r.returncode == 0, r.stderr[-3000:]
     return wd
+
+
+# ---------------------------------------------------------------- the local SLURM test cluster
+START = REPO / "scripts" / "slurm" / "start_local_slurm.sh"
+STOP = REPO / "scripts" / "slurm" / "stop_local_slurm.sh"
+STATE = Path(os.environ.get("GEARFAULT_SLURM_DIR", REPO / ".slurm"))
+PROFILE_ARGS = (
+    "--profile",
+    str(REPO / "profiles" / "slurm"),
+    "--profile",
+    str(REPO / "profiles" / "slurm-local"),
+    # profiles/default would otherwise override the SLURM profile's cores and default-resources (docs/cluster.md)
+    "--workflow-profile",
+    "none",
+)
+#: exit status of start_local_slurm.sh when the machine cannot host the cluster (not root, packages unavailable)
+CANNOT_HOST = 2
+#: seconds before the SLURM run counts as hung (it takes 5 to 7 minutes on the 2-core CI machine)
+RUN_TIMEOUT = 1800
+DAEMONS = ("munged", "slurmctld", "slurmd")
+
+
+def _cluster_up() -> bool:
+    """Whether the daemons that start_local_slurm.sh recorded in the state folder all still run."""
+    for name in DAEMONS:
+        try:
+            pid = (STATE / "pids" / f"{name}.pid").read_text().strip()
+            if Path(f"/proc/{pid}/comm").read_text().strip() != name:
+                return False
+        except (OSError, ValueError):
+            return False
+    return True
+
+
+@pytest.fixture(scope="session")
+def slurm_cluster():
+    """The local SLURM cluster, up; stopped at teardown only if it was not up before. Skips (once per session)
+    where the machine cannot host it; fails if it could but the start script failed."""
+    if os.geteuid() != 0:
+        pytest.skip("the local SLURM cluster needs root (start_local_slurm.sh installs packages and runs daemons)")
+    if shutil.which("apt-get") is None and shutil.which("slurmctld") is None:
+        pytest.skip("no apt-get to install SLURM from Debian packages, and no SLURM installed")
+    was_up = _cluster_up()
+    r = subprocess.run(["bash", str(START)], capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL)
+    if r.returncode == CANNOT_HOST:
+        pytest.skip(f"this machine cannot host the local SLURM cluster: {r.stderr.strip()}")
+    assert r.returncode == 0, f"start_local_slurm.sh failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
+    yield STATE
+    if not was_up:
+        s = subprocess.run(["bash", str(STOP)], capture_output=True, text=True, timeout=300)
+        assert s.returncode == 0, f"stop_local_slurm.sh failed:\n{s.stdout}\n{s.stderr}"
+
+
+def _run(cmd: list[str], timeout: float) -> tuple[int, str, float]:
+    """Run ``cmd`` with stdout and stderr merged; on timeout, interrupt it so snakemake cancels its SLURM jobs."""
+    t0 = time.monotonic()
+    with subprocess.Popen(
+        cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, stdin=subprocess.DEVNULL
+    ) as proc:
+        try:
+            out, _ = proc.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            proc.send_signal(signal.SIGINT)
+            try:
+                out, _ = proc.communicate(timeout=60)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                out, _ = proc.communicate()
+            pytest.fail(f"the run did not finish within {timeout} s:\n{out[-4000:]}")
+    return proc.returncode, out, time.monotonic() - t0
+
+
+@dataclass(frozen=True)
+class ColdRun:
+    """A finished cold run of the CI DAG: its folder, how it ran, its merged output and wall time."""
+
+    path: Path
+    executor: str  # "slurm" or "local"
+    cluster: Path | None  # the SLURM state folder (logs) when executor == "slurm"
+    output: str
+    seconds: float
+
+
+@pytest.fixture(scope="session")
+def second_cold_run(request, workdir, tmp_path_factory) -> ColdRun:
+    """A second cold run of the CI DAG in its own folder, after `workdir`: through SLURM where possible."""
+    try:
+        cluster = request.getfixturevalue("slurm_cluster")
+    except pytest.skip.Exception:
+        cluster = None
+    wd = tmp_path_factory.mktemp("dag2")
+    # --cores 2, as in the local run: under the SLURM executor it caps each job's threads (and so its BLAS threads)
+    # as locally, and at the node's two CPUs, not the number of jobs at once.
+    args = PROFILE_ARGS if cluster is not None else ()
+    rc, out, seconds = _run(snakemake_cmd(wd, *args, cores=2), timeout=RUN_TIMEOUT)
+    executor = "slurm" if cluster is not None else "local"
+    print(f"second cold run of the CI DAG ({executor}): {seconds:.0f} s")
+    assert rc == 0, out[-5000:]
+    return ColdRun(wd, executor, cluster, out, seconds)

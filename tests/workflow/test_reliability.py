@@ -1,7 +1,8 @@
 """reliability: nothing is lost when a run is killed, and two cold runs give the same bytes.
 
-- Determinism: a second cold run of the CI DAG (in another folder) gives byte-identical ``.nc`` artefacts, and
-  its Rerun recordings compare equal with ``rerun rrd compare``.
+- Determinism: a second cold run of the CI DAG (in another folder; through the local SLURM cluster where the
+  machine can host one, see tests/workflow/conftest.py) gives byte-identical ``.nc`` artefacts, and its Rerun
+  recordings compare equal with ``rerun rrd compare``.
 - Fault injection: ``kill -9`` a run during long rules, three times at different points (twice the whole process
   group, as when a node dies; once only Snakemake, so that its job runs on as an orphan and still writes its
   output), then run again. The killed run builds the targets that hold the long rules (a nonlinear planetary
@@ -42,22 +43,15 @@ def assert_same_bytes(a: Path, b: Path) -> int:
     return len(da)
 
 
-@pytest.fixture(scope="module")
-def second_cold_run(tmp_path_factory) -> Path:
-    wd = tmp_path_factory.mktemp("dag2")
-    r = snakemake(wd)
-    assert r.returncode == 0, r.stderr[-3000:]
-    return wd
-
-
 def test_two_cold_runs_give_byte_identical_artefacts(workdir, second_cold_run):
-    n = assert_same_bytes(workdir, second_cold_run)
+    other = second_cold_run.path
+    n = assert_same_bytes(workdir, other)
     assert n >= 40
     rrds = sorted((workdir / "results").rglob("*.rrd"))
     assert len(rrds) == 11  # CI config: 3 spur cases, 6 planetary simulations, 2 measured conditions
     rerun = str(Path(sys.executable).parent / "rerun")
     for a in rrds:
-        b = second_cold_run / a.relative_to(workdir)
+        b = other / a.relative_to(workdir)
         r = subprocess.run([rerun, "rrd", "compare", str(a), str(b)], capture_output=True, text=True, timeout=120)
         assert r.returncode == 0, f"{a.name}: {r.stdout[-500:]} {r.stderr[-500:]}"
 
