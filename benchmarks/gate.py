@@ -12,6 +12,11 @@ tolerance, 30 % by default: µs-scale benchmarks move 20–30 % from run to run 
 fail on noise. A benchmark missing from the baseline is reported as new, not failed; one missing from the
 run is reported as missing. The in-run ratios the benchmarks store in ``extra_info`` (naive over fast,
 QR over normal equations, ...) go into the summary beside the medians.
+
+On a virtual machine the hypervisor may give this guest's CPU to others ("steal"): each benchmark records the
+fraction of CPU time stolen while it ran (benchmarks/conftest.py, from /proc/stat). The summary shows it, a
+regression measured under more than 5 % steal says so (the code may not be slower: rerun on a quiet host), and
+a baseline records the largest steal of the runs it was written from.
 """
 
 from __future__ import annotations
@@ -24,6 +29,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 DEFAULT_TOLERANCE = 0.30
+#: CPU steal above which a median is not comparable to one measured on a quiet host
+STEAL_WARN = 0.05
 
 
 @dataclass(frozen=True)
@@ -85,12 +92,25 @@ def summary_markdown(rows: list[Row], extra: dict[str, dict], machine: dict, tol
         f"Python {machine.get('python_version', '?')}. Gate: median within +{100 * tolerance:.0f} % of "
         "`benchmarks/baseline.json`.",
         "",
-        "| benchmark | median | baseline median | ratio | status |",
-        "|---|---|---|---|---|",
     ]
+    run_steal = machine.get("cpu_steal_fraction")
+    if isinstance(run_steal, int | float):
+        lines += [
+            f"CPU steal during the run: {100 * run_steal:.1f} % of CPU time"
+            + (
+                f" (above {100 * STEAL_WARN:.0f} %: the hypervisor ran other guests on these CPUs, so medians are "
+                "not comparable to a quiet host's; rerun before reading a regression into them)."
+                if run_steal > STEAL_WARN
+                else "."
+            ),
+            "",
+        ]
+    lines += ["| benchmark | median | baseline median | ratio | status | CPU steal |", "|---|---|---|---|---|---|"]
     for r in rows:
         ratio = "—" if r.ratio is None or r.ratio != r.ratio else f"{r.ratio:.2f}"
-        lines.append(f"| `{r.name}` | {_fmt(r.median_s)} | {_fmt(r.baseline_s)} | {ratio} | {r.status} |")
+        st = extra.get(r.name, {}).get("cpu_steal_fraction")
+        steal = f"{100 * st:.0f} %" if isinstance(st, int | float) else "—"
+        lines.append(f"| `{r.name}` | {_fmt(r.median_s)} | {_fmt(r.baseline_s)} | {ratio} | {r.status} | {steal} |")
     ratios = [
         (name, k, v)
         for name, info in sorted(extra.items())
@@ -149,7 +169,16 @@ def main(argv: list[str] | None = None) -> int:
     if a.write_baseline:
         names = sorted(set().union(*(r[0] for r in runs)))
         medians = {n: statistics.median(r[0][n] for r in runs if n in r[0]) for n in names}
+        steals = [r[2]["cpu_steal_fraction"] for r in runs if isinstance(r[2].get("cpu_steal_fraction"), int | float)]
         out = {"machine": runs[0][2].get("node", "?"), "runs": len(runs), "medians_s": medians}
+        if steals:
+            out["cpu_steal_max"] = max(steals)
+            if max(steals) > STEAL_WARN:
+                print(
+                    f"gate: warning: up to {100 * max(steals):.0f} % CPU steal in these runs; the baseline is slow "
+                    "by about that much (write it on a quiet host)",
+                    file=sys.stderr,
+                )
         Path(a.write_baseline).write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
         print(f"gate: wrote {len(medians)} medians (median of {len(runs)} runs) to {a.write_baseline}")
         return 0
@@ -170,9 +199,15 @@ def main(argv: list[str] | None = None) -> int:
         Path(a.summary).write_text("\n".join(summary_markdown(rows, extra, machine, a.tolerance)))
     bad = [r for r in rows if r.status == "regressed"]
     for r in bad:
+        st = extra.get(r.name, {}).get("cpu_steal_fraction")
+        why = (
+            f"; {100 * st:.0f} % of CPU time was stolen by the hypervisor meanwhile: rerun on a quiet host"
+            if isinstance(st, int | float) and st > STEAL_WARN
+            else ""
+        )
         print(
             f"gate: {r.name} regressed: median {_fmt(r.median_s)} is {r.ratio:.2f}x the baseline "
-            f"{_fmt(r.baseline_s)} (tolerance +{100 * a.tolerance:.0f} %)",
+            f"{_fmt(r.baseline_s)} (tolerance +{100 * a.tolerance:.0f} %){why}",
             file=sys.stderr,
         )
     print(f"gate: {len(rows)} benchmarks, {len(bad)} regressed" + (f"; summary in {a.summary}" if a.summary else ""))

@@ -53,7 +53,34 @@ def test_cli_writes_the_summary_and_the_baseline(tmp_path):
     assert rc == 1
     assert gate.main([str(latest), "--baseline", str(tmp_path / "base.json"), "--summary", str(tmp_path / "l.md")]) == 0
     md = (tmp_path / "l.md").read_text()
-    assert "| `t_naive` | 1 s | 1 s | 1.00 | ok |" in md and "naive_over_fast | 100" in md
+    assert "| `t_naive` | 1 s | 1 s | 1.00 | ok | — |" in md and "naive_over_fast | 100" in md
+
+
+def test_regressions_under_cpu_steal_say_so(tmp_path, capsys):
+    """A benchmark slowed while the hypervisor stole the CPU still fails the gate, but the message says why it
+    may not be the code; the summary shows each benchmark's steal and warns about the run's."""
+    base = _json(tmp_path / "b.json", {"t_a": 1.0, "t_b": 1.0})
+    assert gate.main([str(base), "--write-baseline", str(tmp_path / "base.json")]) == 0
+    slow = _json(
+        tmp_path / "s.json",
+        {"t_a": 1.6, "t_b": 1.6},
+        {"t_a": {"cpu_steal_fraction": 0.31}, "t_b": {"cpu_steal_fraction": 0.01}},
+    )
+    data = json.loads(slow.read_text())
+    data["machine_info"]["cpu_steal_fraction"] = 0.2
+    slow.write_text(json.dumps(data))
+    capsys.readouterr()
+    rc = gate.main([str(slow), "--baseline", str(tmp_path / "base.json"), "--summary", str(tmp_path / "s.md")])
+    err = capsys.readouterr().err
+    assert rc == 1
+    (line_a,) = [ln for ln in err.splitlines() if "t_a regressed" in ln]
+    (line_b,) = [ln for ln in err.splitlines() if "t_b regressed" in ln]
+    assert "31 % of CPU time was stolen" in line_a and "stolen" not in line_b
+    md = (tmp_path / "s.md").read_text()
+    assert "CPU steal during the run: 20.0 %" in md and "not comparable" in md
+    assert "| `t_a` | 1.6 s | 1 s | 1.60 | regressed | 31 % |" in md
+    assert gate.main([str(slow), "--write-baseline", str(tmp_path / "b2.json")]) == 0
+    assert json.loads((tmp_path / "b2.json").read_text())["cpu_steal_max"] == 0.2
 
 
 @pytest.mark.workflow
@@ -91,6 +118,8 @@ def test_a_deliberately_slowed_function_fails_the_gate(tmp_path):
         return out
 
     base = run(tmp_path / "base.json")
+    (record,) = json.loads(base.read_text())["benchmarks"]
+    assert 0 <= record["extra_info"]["cpu_steal_fraction"] <= 1  # benchmarks/conftest.py, from /proc/stat
     assert gate.main([str(base), "--write-baseline", str(tmp_path / "baseline.json")]) == 0
     assert gate.main([str(base), "--baseline", str(tmp_path / "baseline.json")]) == 0
     slowed = run(tmp_path / "slow.json", slow="gearfault.signals.synchronous_average:resample_at:0.05")
