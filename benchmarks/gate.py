@@ -6,6 +6,8 @@ on this machine between runs).
     python benchmarks/gate.py results/bench/latest.json --baseline benchmarks/baseline.json \
         --summary results/bench/summary.md            # exit 1 if a median regressed past the tolerance
     python benchmarks/gate.py run1.json run2.json run3.json --write-baseline benchmarks/baseline.json
+    python benchmarks/gate.py run1.json run2.json --baseline benchmarks/baseline.json \
+        --write-baseline benchmarks/baseline.json --only-new      # add new benchmarks, keep the others' medians
 
 The gate compares **medians** (robust to the one slow round a 2-core machine throws in) with a relative
 tolerance, 30 % by default: µs-scale benchmarks move 20–30 % from run to run here, so a tighter gate would
@@ -156,6 +158,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--tolerance", type=float, default=DEFAULT_TOLERANCE)
     p.add_argument("--write-baseline", help="write this run's medians as a new baseline and stop")
     p.add_argument(
+        "--only-new",
+        action="store_true",
+        help="with --write-baseline and --baseline: add only the benchmarks the baseline lacks, keep its medians",
+    )
+    p.add_argument(
         "--confirm",
         action="store_true",
         help="rerun the benchmarks that regressed once (pytest, same machine) and fail only if they regress again",
@@ -166,9 +173,20 @@ def main(argv: list[str] | None = None) -> int:
         if not med:
             print(f"gate: {path} holds no benchmarks (was --benchmark-enable given?)", file=sys.stderr)
             return 2
+    if a.only_new and not (a.write_baseline and a.baseline):
+        print("gate: --only-new needs --write-baseline and --baseline", file=sys.stderr)
+        return 2
     if a.write_baseline:
         names = sorted(set().union(*(r[0] for r in runs)))
         medians = {n: statistics.median(r[0][n] for r in runs if n in r[0]) for n in names}
+        if a.only_new:
+            kept = json.loads(Path(a.baseline).read_text())
+            added = sorted(set(medians) - set(kept["medians_s"]))
+            kept["medians_s"].update({n: medians[n] for n in added})
+            kept.setdefault("added", {}).update({n: f"median of {len(runs)} runs" for n in added})
+            Path(a.write_baseline).write_text(json.dumps(kept, indent=1, sort_keys=True) + "\n")
+            print(f"gate: added {len(added)} benchmarks to {a.write_baseline}: {', '.join(added) or 'none'}")
+            return 0
         steals = [r[2]["cpu_steal_fraction"] for r in runs if isinstance(r[2].get("cpu_steal_fraction"), int | float)]
         out = {"machine": runs[0][2].get("node", "?"), "runs": len(runs), "medians_s": medians}
         if steals:

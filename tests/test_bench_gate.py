@@ -56,6 +56,17 @@ def test_cli_writes_the_summary_and_the_baseline(tmp_path):
     assert "| `t_naive` | 1 s | 1 s | 1.00 | ok | — |" in md and "naive_over_fast | 100" in md
 
 
+def test_only_new_adds_benchmarks_and_keeps_the_baseline_medians(tmp_path):
+    old = _json(tmp_path / "o.json", {"t_a": 1.0})
+    assert gate.main([str(old), "--write-baseline", str(tmp_path / "base.json")]) == 0
+    r1, r2 = (_json(tmp_path / f"r{i}.json", {"t_a": 9.0, "t_new": v}) for i, v in ((1, 2.0), (2, 4.0)))
+    base = str(tmp_path / "base.json")
+    assert gate.main([str(r1), str(r2), "--baseline", base, "--write-baseline", base, "--only-new"]) == 0
+    medians = json.loads((tmp_path / "base.json").read_text())["medians_s"]
+    assert medians == {"t_a": 1.0, "t_new": 3.0}
+    assert gate.main([str(r1), "--write-baseline", base, "--only-new"]) == 2
+
+
 def test_regressions_under_cpu_steal_say_so(tmp_path, capsys):
     """A benchmark slowed while the hypervisor stole the CPU still fails the gate, but the message says why it
     may not be the code; the summary shows each benchmark's steal and warns about the run's."""
