@@ -2,7 +2,7 @@
 
 - Determinism: a second cold run of the CI DAG (in another folder; through the local SLURM cluster where the
   machine can host one, see tests/workflow/conftest.py) gives byte-identical ``.nc`` artefacts, and its Rerun
-  recordings compare equal with ``rerun rrd compare``.
+  recordings compare equal with ``rerun rrd compare --unordered`` (the same data; chunk order may differ).
 - Fault injection: ``kill -9`` a run during long rules, three times at different points (twice the whole process
   group, as when a node dies; once only Snakemake, so that its job runs on as an orphan and still writes its
   output), then run again. The killed run builds the targets that hold the long rules (a nonlinear planetary
@@ -52,7 +52,12 @@ def test_two_cold_runs_give_byte_identical_artefacts(workdir, second_cold_run):
     rerun = str(Path(sys.executable).parent / "rerun")
     for a in rrds:
         b = other / a.relative_to(workdir)
-        r = subprocess.run([rerun, "rrd", "compare", str(a), str(b)], capture_output=True, text=True, timeout=120)
+        # --unordered: Rerun's pipelines are asynchronous, so the order of chunks in the file can differ between
+        # runs with the data the same (seen once, under 50 % CPU steal: one chunk of /planetary/acceleration
+        # written before /planetary/mesh_stiffness); the comparison is of the data, as Rerun's docs advise.
+        r = subprocess.run(
+            [rerun, "rrd", "compare", "--unordered", str(a), str(b)], capture_output=True, text=True, timeout=120
+        )
         assert r.returncode == 0, f"{a.name}: {r.stdout[-500:]} {r.stderr[-500:]}"
 
 

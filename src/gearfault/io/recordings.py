@@ -10,7 +10,8 @@ blueprint with one tab per stage.
 
 The file is written to a temporary name beside the target and renamed when complete, so a failed or
 killed job leaves no partial ``.rrd``. Recordings are not byte-reproducible (Rerun's chunk ids are
-time-based); compare them with ``rerun rrd compare``.
+time-based, and chunks from its asynchronous pipelines may land in another order); compare them with
+``rerun rrd compare --unordered``.
 """
 
 from __future__ import annotations
