@@ -33,11 +33,12 @@ if os.environ.get("GEARFAULT_BENCH_SLOWDOWN"):
 # ---------------------------------------------------------------- CPU steal
 # On a virtual machine the hypervisor can give this guest's CPU time to other guests ("steal", the `st` column
 # of vmstat): a benchmark then runs slower with no change in the code. Each benchmark records the fraction of
-# CPU time stolen while it ran, and the gate shows it beside a regression (benchmarks/gate.py).
+# the CPU time it wanted that was stolen while it ran, and the gate shows it beside a regression (benchmarks/gate.py).
 
 
 def cpu_times() -> tuple[int, int] | None:
-    """(steal, total) jiffies of all CPUs since boot, from /proc/stat; None where there is none (not Linux)."""
+    """(steal, busy) jiffies of all CPUs since boot, from /proc/stat (busy: every state but idle and iowait, so
+    that an idle second CPU does not dilute the steal a single-threaded benchmark suffers); None off Linux."""
     try:
         with open("/proc/stat", encoding="ascii") as f:
             fields = f.readline().split()
@@ -46,7 +47,7 @@ def cpu_times() -> tuple[int, int] | None:
     if fields[:1] != ["cpu"] or len(fields) < 9:
         return None
     values = [int(v) for v in fields[1:9]]  # user nice system idle iowait irq softirq steal (guest is in user)
-    return values[7], sum(values)
+    return values[7], sum(values) - values[3] - values[4]
 
 
 def steal_fraction(before: tuple[int, int] | None, after: tuple[int, int] | None) -> float | None:

@@ -183,7 +183,10 @@ def main(argv: list[str] | None = None) -> int:
             kept = json.loads(Path(a.baseline).read_text())
             added = sorted(set(medians) - set(kept["medians_s"]))
             kept["medians_s"].update({n: medians[n] for n in added})
-            kept.setdefault("added", {}).update({n: f"median of {len(runs)} runs" for n in added})
+            for n in added:
+                st = [r[1][n]["cpu_steal_fraction"] for r in runs if "cpu_steal_fraction" in r[1].get(n, {})]
+                steal = f", CPU steal up to {100 * max(st):.0f} %" if st else ", CPU steal not recorded"
+                kept.setdefault("added", {})[n] = f"median of {len(runs)} runs{steal}"
             Path(a.write_baseline).write_text(json.dumps(kept, indent=1, sort_keys=True) + "\n")
             print(f"gate: added {len(added)} benchmarks to {a.write_baseline}: {', '.join(added) or 'none'}")
             return 0
