@@ -64,6 +64,9 @@ def test_only_new_adds_benchmarks_and_keeps_the_baseline_medians(tmp_path):
     assert gate.main([str(r1), str(r2), "--baseline", base, "--write-baseline", base, "--only-new"]) == 0
     medians = json.loads((tmp_path / "base.json").read_text())["medians_s"]
     assert medians == {"t_a": 1.0, "t_new": 3.0}
+    assert json.loads((tmp_path / "base.json").read_text())["added"] == {
+        "t_new": "median of 2 runs, CPU steal not recorded"
+    }
     assert gate.main([str(r1), "--write-baseline", base, "--only-new"]) == 2
 
 
