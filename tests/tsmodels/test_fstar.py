@@ -279,10 +279,49 @@ def test_gram_path_falls_back_on_a_nearly_deterministic_signal():
 
 
 @pytest.mark.crosscheck
+def _known_condition_regression(
+    n_rows: int, singular_values: np.ndarray, rss_sss: float, seed: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """A regressor Phi = U diag(s) V^T with exactly these singular values, and y = Phi theta + r with r
+    orthogonal to the range of Phi and |r|^2 / |y|^2 = rss_sss (equal energy along every singular direction)."""
+    rng = np.random.default_rng(seed)
+    k = singular_values.size
+    q, _ = np.linalg.qr(rng.standard_normal((n_rows, k + 1)))
+    v, _ = np.linalg.qr(rng.standard_normal((k, k)))
+    phi = np.asfortranarray((q[:, :k] * singular_values) @ v.T)
+    y = q[:, :k].sum(axis=1) + q[:, k] * np.sqrt(rss_sss * k / (1 - rss_sss))
+    return phi, y
+
+
 def test_rss_agreement_check_catches_what_the_condition_estimate_lets_through(monkeypatch):
-    """The rig's band-passed one-revolution TSA (RSS/SSS ~ 3e-8): with the condition guard off, the Gram
-    path misplaces the pa = 1 BICs by ~1e3 unless the explicit-RSS check sends it to QR."""
+    """analytic: a regressor of condition number 1e6 (Gram 1e12, inside the condition guard's 1e15) whose best fit
+    leaves RSS/SSS = 1e-13, as a nearly deterministic average does. The normal equations then lose every digit the
+    RSS needs (the error in theta is amplified by cond(G) and the RSS is 1e13 times smaller than SSS), on any BLAS
+    kernel: the condition estimate lets the Cholesky path through, the explicit-RSS check sends it to QR, and the
+    guarded result matches an SVD least-squares fit. Built from known singular values, so every margin is orders of
+    magnitude on every machine (measured: unguarded RSS 5.5x to 250x too large, guarded within 1.1e-6)."""
+    import scipy.linalg.blas
+
     import gearfault.tsmodels.grid as grid
+
+    phi, y = _known_condition_regression(6000, np.logspace(0, -6, 24), 1e-13, seed=0)
+    gram = scipy.linalg.blas.dsyrk(1.0, phi, trans=1, lower=0)
+    gram = np.triu(gram) + np.triu(gram, 1).T
+    b = phi.T @ y
+    cols, nas = np.arange(24), np.array([6, 12, 24])
+    lstsq = np.array([np.sum((y - phi[:, :k] @ np.linalg.lstsq(phi[:, :k], y, rcond=None)[0]) ** 2) for k in nas])
+    rss, _, solver = grid._factor(phi, y, cols, nas, 1, gram, b, "gram")
+    assert solver == "qr"
+    np.testing.assert_allclose(rss, lstsq, rtol=1e-5)
+    monkeypatch.setattr(grid, "_RSS_AGREEMENT", np.inf)  # the condition estimate alone
+    rss_unguarded, _, solver_unguarded = grid._factor(phi, y, cols, nas, 1, gram, b, "gram")
+    assert solver_unguarded == "cholesky"
+    assert rss_unguarded[-1] > 1.001 * lstsq[-1]
+
+
+def test_guarded_gram_grid_matches_qr_on_the_rigs_average():
+    """crosscheck: on the analytic rig's band-passed one-revolution TSA (RSS/SSS ~ 3e-8) the guarded Gram grid gives
+    the QR grid's BICs to 1e-6, whichever path each pa takes on this machine's BLAS."""
     from gearfault.rig import simulate_recording
     from gearfault.signals import bandpass, synchronous_average
 
@@ -291,14 +330,8 @@ def test_rss_agreement_check_catches_what_the_condition_estimate_lets_through(mo
     x = synchronous_average(
         xb, fs_hz=rec.fs_hz, pulse_times_s=rec.pulse_times_s, pulses_per_rev=96 / 23, samples_per_rev=8192
     ).average
-    monkeypatch.setattr(grid, "_COND_FALLBACK", np.inf)
     kw = dict(na_range=range(30, 41, 2), pa_range=range(1, 3))
-    qr = select_fstar_order(x, method="qr", **kw)
-    fast = select_fstar_order(x, **kw)
-    np.testing.assert_allclose(fast.bic, qr.bic, rtol=1e-6)
-    monkeypatch.setattr(grid, "_RSS_AGREEMENT", np.inf)  # both guards off: the failure this test is about
-    unguarded = select_fstar_order(x, **kw)
-    assert np.nanmax(np.abs(unguarded.bic - qr.bic)) > 10.0
+    np.testing.assert_allclose(select_fstar_order(x, **kw).bic, select_fstar_order(x, method="qr", **kw).bic, rtol=1e-6)
 
 
 def test_prediction_errors_reproduce_the_fit_and_follow_scipy(tar4):
