@@ -9,6 +9,7 @@ import tomllib
 from pathlib import Path
 
 import gearfault
+from tests.limits import HUNG_S
 
 PKG = Path(gearfault.__file__).parent
 SCIENCE = ("core", "gears", "dynamics", "signals", "tsmodels", "diagnosis", "rig")
@@ -53,7 +54,7 @@ def test_planning_the_dag_imports_neither_xarray_nor_scipy_stats():
         "print(sorted(m for m in ('xarray', 'scipy.stats', 'matplotlib', 'netCDF4', 'gearfault.stages.measured')"
         " if m in sys.modules))"
     )
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=HUNG_S, check=True)
     assert r.stdout.strip() == "[]"
 
 

@@ -34,6 +34,7 @@ from gearfault.core.recording import Recording
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import load_yaml
 from gearfault.io.readers import write_recording
+from tests.limits import HUNG_S
 
 pytestmark = pytest.mark.badinput
 
@@ -702,7 +703,7 @@ PROCESS += ["artefact:truncated", "geometry:planets-overlap"]
 def test_bad_input_in_a_real_process(env, case_id):
     """The installed command prints the same single line, with exit status 2, from a real process."""
     argv, expect = CASES[case_id.split(":", 1)[1]](env)
-    r = subprocess.run([str(GEARFAULT), *argv], capture_output=True, text=True, timeout=300, cwd=env.d)
+    r = subprocess.run([str(GEARFAULT), *argv], capture_output=True, text=True, timeout=HUNG_S, cwd=env.d)
     _check(r.returncode, r.stderr, argv[0], expect)
     assert r.stdout == ""
 
@@ -710,7 +711,7 @@ def test_bad_input_in_a_real_process(env, case_id):
 def test_debug_shows_the_traceback(env):
     """--debug re-raises: the traceback ends in the project's error type with the same message."""
     argv, expect = CASES["file-missing"](env)
-    r = subprocess.run([str(GEARFAULT), "--debug", *argv], capture_output=True, text=True, timeout=300, cwd=env.d)
+    r = subprocess.run([str(GEARFAULT), "--debug", *argv], capture_output=True, text=True, timeout=HUNG_S, cwd=env.d)
     assert r.returncode not in (0, 2)
     assert "Traceback (most recent call last)" in r.stderr
     assert "gearfault.core.errors.InputError: " in r.stderr and expect[0] in r.stderr.splitlines()[-1]

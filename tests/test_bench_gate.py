@@ -9,6 +9,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.limits import HUNG_S
+
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "benchmarks"))
 import gate  # noqa: E402
@@ -126,7 +128,7 @@ def test_a_deliberately_slowed_function_fails_the_gate(tmp_path):
             env=env,
             capture_output=True,
             text=True,
-            timeout=300,
+            timeout=HUNG_S,
         )
         assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
         return out

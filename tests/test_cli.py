@@ -7,12 +7,13 @@ import sys
 import pytest
 
 from gearfault.cli import main
+from tests.limits import HUNG_S
 
 pytestmark = pytest.mark.badinput
 
 
 def _run(*args):
-    return subprocess.run([sys.executable, "-m", "gearfault", *args], capture_output=True, text=True, timeout=120)
+    return subprocess.run([sys.executable, "-m", "gearfault", *args], capture_output=True, text=True, timeout=HUNG_S)
 
 
 def test_bad_params_one_line(tmp_path):

@@ -26,6 +26,7 @@ from pathlib import Path
 import pytest
 
 from gearfault.io.config import check_recording_paths, load_yaml, validate_config
+from tests.limits import HUNG_S
 
 REPO = Path(__file__).resolve().parents[1]
 PY_ROOTS = ("src", "workflow", "benchmarks", "tests")
@@ -291,7 +292,7 @@ def test_the_warning_is_one_line_of_the_command(project, repo):
         [str(gearfault), "validate-config", str(repo / "config/config.yaml"), str(cfg)],
         capture_output=True,
         text=True,
-        timeout=300,
+        timeout=HUNG_S,
         cwd=work,
     )
     assert r.returncode == 0, r.stderr

@@ -11,6 +11,7 @@ import time
 import pytest
 
 from gearfault.core.atomic import atomic_path, remove_stale_temporaries, temporary_path
+from tests.limits import HUNG_S
 
 WRITER = """
 import sys, time
@@ -28,7 +29,7 @@ def test_killed_writer_leaves_no_target_and_its_temporary_is_cleaned(tmp_path):
     tmp = proc.stdout.readline().strip()
     assert tmp and os.path.exists(tmp)
     os.kill(proc.pid, signal.SIGKILL)
-    proc.wait(timeout=30)
+    proc.wait(timeout=HUNG_S)
     assert not target.exists()  # nothing under the final name
     assert os.path.exists(tmp)  # SIGKILL: no cleanup possible
     with atomic_path(target) as new:

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.limits import HUNG_S
+
 REPO = Path(__file__).resolve().parents[2]
 CI_CONFIG = REPO / ".test" / "config" / "config.yaml"
 
@@ -46,7 +48,7 @@ def snakemake_cmd(workdir: Path, *args: str, configfiles: tuple[Path, ...] = (),
 
 
 def snakemake(
-    workdir: Path, *args: str, configfiles: tuple[Path, ...] = (), cores: int = 2, timeout: float = 600
+    workdir: Path, *args: str, configfiles: tuple[Path, ...] = (), cores: int = 2, timeout: float = HUNG_S
 ) -> subprocess.CompletedProcess:
     cmd = snakemake_cmd(workdir, *args, configfiles=configfiles, cores=cores)
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
@@ -79,8 +81,6 @@ PROFILE_ARGS = (
 )
 #: exit status of start_local_slurm.sh when the machine cannot host the cluster (not root, packages unavailable)
 CANNOT_HOST = 2
-#: seconds before the SLURM run counts as hung (it takes 5 to 7 minutes on the 2-core CI machine)
-RUN_TIMEOUT = 1800
 DAEMONS = ("munged", "slurmctld", "slurmd")
 
 
@@ -105,13 +105,13 @@ def slurm_cluster():
     if shutil.which("apt-get") is None and shutil.which("slurmctld") is None:
         pytest.skip("no apt-get to install SLURM from Debian packages, and no SLURM installed")
     was_up = _cluster_up()
-    r = subprocess.run(["bash", str(START)], capture_output=True, text=True, timeout=900, stdin=subprocess.DEVNULL)
+    r = subprocess.run(["bash", str(START)], capture_output=True, text=True, timeout=HUNG_S, stdin=subprocess.DEVNULL)
     if r.returncode == CANNOT_HOST:
         pytest.skip(f"this machine cannot host the local SLURM cluster: {r.stderr.strip()}")
     assert r.returncode == 0, f"start_local_slurm.sh failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
     yield STATE
     if not was_up:
-        s = subprocess.run(["bash", str(STOP)], capture_output=True, text=True, timeout=300)
+        s = subprocess.run(["bash", str(STOP)], capture_output=True, text=True, timeout=HUNG_S)
         assert s.returncode == 0, f"stop_local_slurm.sh failed:\n{s.stdout}\n{s.stderr}"
 
 
@@ -126,7 +126,7 @@ def _run(cmd: list[str], timeout: float) -> tuple[int, str, float]:
         except subprocess.TimeoutExpired:
             proc.send_signal(signal.SIGINT)
             try:
-                out, _ = proc.communicate(timeout=60)
+                out, _ = proc.communicate(timeout=HUNG_S)
             except subprocess.TimeoutExpired:
                 proc.kill()
                 out, _ = proc.communicate()
@@ -156,7 +156,7 @@ def second_cold_run(request, workdir, tmp_path_factory) -> ColdRun:
     # --cores 2, as in the local run: under the SLURM executor it caps each job's threads (and so its BLAS threads)
     # as locally, and at the node's two CPUs, not the number of jobs at once.
     args = PROFILE_ARGS if cluster is not None else ()
-    rc, out, seconds = _run(snakemake_cmd(wd, *args, cores=2), timeout=RUN_TIMEOUT)
+    rc, out, seconds = _run(snakemake_cmd(wd, *args, cores=2), timeout=HUNG_S)
     executor = "slurm" if cluster is not None else "local"
     print(f"second cold run of the CI DAG ({executor}): {seconds:.0f} s")
     assert rc == 0, out[-5000:]

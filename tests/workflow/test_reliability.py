@@ -23,6 +23,7 @@ from pathlib import Path
 import pytest
 
 from gearfault.io.artefacts import read_artefact
+from tests.limits import HUNG_S
 from tests.workflow.conftest import snakemake, snakemake_cmd
 
 pytestmark = [pytest.mark.workflow, pytest.mark.reliability]
@@ -56,7 +57,7 @@ def test_two_cold_runs_give_byte_identical_artefacts(workdir, second_cold_run):
         # runs with the data the same (seen once, under 50 % CPU steal: one chunk of /planetary/acceleration
         # written before /planetary/mesh_stiffness); the comparison is of the data, as Rerun's docs advise.
         r = subprocess.run(
-            [rerun, "rrd", "compare", "--unordered", str(a), str(b)], capture_output=True, text=True, timeout=120
+            [rerun, "rrd", "compare", "--unordered", str(a), str(b)], capture_output=True, text=True, timeout=HUNG_S
         )
         assert r.returncode == 0, f"{a.name}: {r.stdout[-500:]} {r.stderr[-500:]}"
 
@@ -99,14 +100,14 @@ def test_kill_9_during_long_rules_then_resume_is_byte_identical(workdir, tmp_pat
     for log, after_s, what in KILL_POINTS:
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
         try:
-            _wait_for(wd / log, proc, timeout=400)
+            _wait_for(wd / log, proc, timeout=HUNG_S)
             time.sleep(after_s)
         finally:
             if what == "group":
                 os.killpg(proc.pid, signal.SIGKILL)  # the node died: Snakemake and its jobs
             else:
                 os.kill(proc.pid, signal.SIGKILL)  # Snakemake died; its job runs on as an orphan
-            proc.wait(timeout=60)
+            proc.wait(timeout=HUNG_S)
         assert proc.returncode == -signal.SIGKILL
         _no_truncated_artefacts(wd)
         # Snakemake's lock survives SIGKILL: `--unlock` is the documented first step after a crash

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from gearfault.io.artefacts import read_artefact
+from tests.limits import HUNG_S
 from tests.workflow.conftest import REPO, planned_rules, snakemake
 
 pytestmark = pytest.mark.workflow
@@ -291,7 +292,7 @@ def test_sweep_config_expands_into_hundreds_of_jobs(tmp_path):
     one reference per cell, gathered into the detection study (a dry run; `-- study` builds only the study)."""
     cmd = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory", str(tmp_path)]
     cmd += ["--configfile", str(REPO / "config" / "sweep.yaml"), "-n", "--", "study"]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=HUNG_S)
     assert r.returncode == 0, r.stderr[-2000:]
     stats = r.stdout + r.stderr
     table = stats[stats.index("Job stats:") :].split("\n\n")[0]
