@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 import scipy.io
 import scipy.io.wavfile
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, assume, example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -331,6 +331,7 @@ def test_planet_separation(n, pulses, ppr, angles, width, spt, sensor):
     threshold=st.one_of(st.none(), st.floats(allow_nan=True, allow_infinity=True)),
 )
 @settings(max_examples=80, deadline=None)
+@example(tacho=np.array([0.0, 2.2250738585072014e-309] * 2), fs=2.225073858507203e-309, threshold=None)  # 1/fs = inf
 def test_pulse_detection(tacho, fs, threshold):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -54,7 +54,14 @@ def pulse_times_from_tacho(
             "at least 2 pulses: check the tacho channel, record longer, or give nominal_speed_hz instead"
         )
     frac = (level - x[idx]) / (x[idx + 1] - x[idx])
-    return (idx + frac) / fs
+    with np.errstate(over="ignore"):
+        times = (idx + frac) / fs
+    if not np.all(np.isfinite(times)):
+        raise InputError(
+            f"{name}: fs_hz = {fs!r} puts the tacho pulses beyond the floating-point range ({times[-1]!r} s); give "
+            "the sampling rate in Hz"
+        )
+    return times
 
 
 def _float_array(value: object, what: str, name: str) -> np.ndarray:
