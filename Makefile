@@ -2,6 +2,10 @@
 #   make reproduce   whole DAG on config/config.yaml (results/)
 #   make test        ruff + import contracts + every test (pytest)
 #   make bench       timed benchmarks (results/bench/)
+#   make fuzz        the property-based tests with fresh random examples, FUZZ_ROUNDS times (failures kept in
+#                    .hypothesis/ and replayed first; `make test` always draws the same, seeded examples)
+#   make test-portability  the numerical tests under each OpenBLAS kernel (Haswell, SkylakeX, Zen), 1 and 2 BLAS
+#                    threads and numpy's native and AVX2 SIMD paths (results/portability/matrix.md)
 #   make lint        ruff + import-linter only
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
@@ -16,7 +20,7 @@ STAMP := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | sha256s
 # matrices take one of two times (2x apart) from run to run, which no tolerance can absorb.
 BENCH_ENV = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 
-.PHONY: all venv reproduce test lint bench clean distclean slurm-up slurm-down reproduce-slurm
+.PHONY: all venv reproduce test test-portability fuzz lint bench clean distclean slurm-up slurm-down reproduce-slurm
 
 all: test
 
@@ -43,6 +47,15 @@ lint: venv
 
 test: lint
 	$(BIN)/python -m pytest
+
+FUZZ_ROUNDS ?= 10
+fuzz: venv
+	for i in $$(seq $(FUZZ_ROUNDS)); do HYPOTHESIS_PROFILE=explore $(BIN)/python -m pytest -q \
+		-m property tests || exit 1; done
+
+# Every combination the CPU can execute; a kernel it cannot (SkylakeX without AVX-512) is listed as skipped.
+test-portability: venv
+	$(BIN)/python scripts/portability_matrix.py --out results/portability
 
 bench: venv
 	@mkdir -p results/bench
