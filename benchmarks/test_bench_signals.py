@@ -36,8 +36,7 @@ def _tsa(rec, method):
     return synchronous_average(
         rec.signal,
         fs_hz=rec.fs_hz,
-        pulse_times_s=rec.pulse_times_s,
-        pulses_per_rev=PPR,
+        speed=rec.speed.on_shaft("carrier", ratio=PPR),
         samples_per_rev=8192,
         revs_per_average=24,
         interpolation=method,
@@ -68,8 +67,7 @@ def test_planet_separation(benchmark, rec):
             n_teeth_planet=24,
             n_teeth_ring=73,
             planet_angles_rad=[0.0, 2 * np.pi / 3, 4 * np.pi / 3],
-            pulse_times_s=rec.pulse_times_s,
-            pulses_per_rev=PPR,
+            speed=rec.speed.on_shaft("carrier", ratio=PPR),
             samples_per_tooth=64,
         ),
         rounds=3,
@@ -79,10 +77,11 @@ def test_planet_separation(benchmark, rec):
 
 def _tsa_spline_loop(rec, spr=8192, k=24, margin=64):
     """Cubic TSA by one spline per revolution (the loop the block-wise resampler replaces)."""
-    t_of_rev = revolution_times(rec.pulse_times_s, pulses_per_rev=PPR)
+    pulses = rec.speed.pulse_times_s
+    t_of_rev = revolution_times(pulses, pulses_per_rev=PPR)
     t_end = (rec.signal.size - 1) / rec.fs_hz
-    total = (np.searchsorted(rec.pulse_times_s, t_end, side="right") - 1) / PPR
-    total = min(total, (rec.pulse_times_s.size - 1) / PPR)
+    total = (np.searchsorted(pulses, t_end, side="right") - 1) / PPR
+    total = min(total, (pulses.size - 1) / PPR)
     n_avg = int(np.floor(total / k + 1e-9))
     y = np.empty(n_avg * k * spr)
     for r in range(n_avg * k):

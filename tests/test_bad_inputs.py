@@ -30,10 +30,10 @@ import scipy.io
 import scipy.io.wavfile
 
 from gearfault.cli import main
-from gearfault.core.recording import Recording
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import load_yaml
 from gearfault.io.readers import write_recording
+from gearfault.signals.recording import Recording
 from tests.limits import HUNG_S
 
 pytestmark = pytest.mark.badinput

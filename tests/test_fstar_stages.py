@@ -69,7 +69,6 @@ def test_bad_fstar_config(tsa):
 
 
 def test_distance_and_localisation_stages(tsa, repo):
-    import xarray as xr
 
     from gearfault.stages.diagnosis import _check_comparable, run_distance, run_localization
     from gearfault.stages.measured import run_sidebands, run_spectra
@@ -87,8 +86,8 @@ def test_distance_and_localisation_stages(tsa, repo):
     loc = run_localization(cfg, [d], tmp / "loc.nc", tmp / "loc.md")
     assert read_artefact(loc)["component"].values[0] == "none"
     assert "| severe_pitting | planet | none |" in (tmp / "loc.md").read_text()
-    a = xr.Dataset(attrs={"sampling_rate_hz": 49152.0, "planet0_sensor_carrier_angle_rad": -1.5})
-    b = xr.Dataset(attrs={"sampling_rate_hz": 49200.0, "planet0_sensor_carrier_angle_rad": -1.2})
+    a = {"sampling_rate_hz": 49152.0, "planet0_sensor_carrier_angle_rad": -1.5}
+    b = {"sampling_rate_hz": 49200.0, "planet0_sensor_carrier_angle_rad": -1.2}
     from gearfault.core.errors import InputError
 
     with pytest.raises(InputError, match="planet0_sensor_carrier_angle_rad = -1.2 but the reference"):

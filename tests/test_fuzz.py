@@ -28,9 +28,10 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from gearfault.core.errors import GearfaultError
-from gearfault.core.recording import Recording
 from gearfault.io.readers import FORMATS, iter_chunks, read_recording, write_recording
 from gearfault.signals import order_track, planet_separation, pulse_times_from_tacho, synchronous_average
+from gearfault.signals.recording import Recording
+from gearfault.signals.speed import SpeedReference
 from gearfault.tsmodels import Basis, fit_fstar, select_fstar_order
 
 pytestmark = pytest.mark.property
@@ -279,16 +280,23 @@ def test_synchronous_average_and_order_tracking(
     n, pulses, ppr, spr, revs_per_average, interpolation, jump, nominal, use_nominal
 ):
     x = np.sin(np.arange(n) * 0.3)
-    ref = {"nominal_speed_hz": nominal} if use_nominal else {"pulse_times_s": pulses, "pulses_per_rev": ppr}
-    kw = dict(fs_hz=FS, samples_per_rev=spr, interpolation=interpolation, max_speed_jump=jump, **ref)
+    kw = dict(fs_hz=FS, samples_per_rev=spr, interpolation=interpolation, max_speed_jump=jump)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            synchronous_average(x, revs_per_average=revs_per_average, **kw)
+            speed = (
+                SpeedReference.from_nominal_speed(nominal)
+                if use_nominal
+                else SpeedReference.from_pulses(pulses, pulses_per_rev=ppr)
+            )
+        except GearfaultError:
+            return
+        try:
+            synchronous_average(x, revs_per_average=revs_per_average, speed=speed, **kw)
         except GearfaultError:
             pass
         try:
-            order_track(x, **kw)
+            order_track(x, speed=speed, **kw)
         except GearfaultError:
             pass
 
@@ -315,8 +323,7 @@ def test_planet_separation(n, pulses, ppr, angles, width, spt, sensor):
                 n_teeth_planet=24,
                 n_teeth_ring=73,
                 planet_angles_rad=angles,
-                pulse_times_s=pulses,
-                pulses_per_rev=ppr,
+                speed=SpeedReference.from_pulses(pulses, pulses_per_rev=ppr, shaft="carrier"),
                 sensor_angle_rad=sensor,
                 window_width_rev=width,
                 samples_per_tooth=spt,

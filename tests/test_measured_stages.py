@@ -83,7 +83,7 @@ def test_a_missed_tacho_pulse_names_the_recording_and_the_limit(tmp_path, gearse
 
     rec = simulate_recording(condition="healthy", duration_s=1.2, rng=np.random.default_rng(2))
     tacho = rec.tacho.copy()
-    i = int(rec.pulse_times_s[10] * rec.fs_hz)
+    i = int(rec.speed.pulse_times_s[10] * rec.fs_hz)
     tacho[i - 50 : i + 3000] = 0.0  # one pulse lost
     import dataclasses
 

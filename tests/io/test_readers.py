@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from gearfault.core.errors import InputError
-from gearfault.core.recording import Recording
 from gearfault.io.readers import ClippingWarning, read_recording, write_recording
+from gearfault.signals.recording import Recording
 
 FS = 51200.0
 CASES = [

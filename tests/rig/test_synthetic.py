@@ -11,6 +11,7 @@ from gearfault.io.readers import read_recording, write_recording
 from gearfault.rig import CONDITIONS, simulate_recording
 from gearfault.rig.synthetic import RigParameters, without_noise
 from gearfault.signals import synchronous_average
+from gearfault.signals.speed import SpeedReference
 
 QUIET = dataclasses.replace(without_noise(), speed_fluctuation=0.0)  # carrier exactly 6 Hz
 FS = QUIET.fs_hz
@@ -20,7 +21,7 @@ FS = QUIET.fs_hz
 def test_only_multiples_of_n_survive_at_the_ring_sensor():
     """McFadden & Smith: orders 72 and 75 dominate around the 73-tooth mesh, 73 itself vanishes."""
     r = simulate_recording(condition="healthy", duration_s=4.0, rng=np.random.default_rng(1), params=QUIET)
-    avg = synchronous_average(r.signal, fs_hz=FS, nominal_speed_hz=6.0, samples_per_rev=16384)
+    avg = synchronous_average(r.signal, fs_hz=FS, speed=SpeedReference.from_nominal_speed(6.0), samples_per_rev=16384)
     _orders, amp = avg.order_spectrum()
     band = amp[60:91]
     top = np.argsort(band)[::-1][:2] + 60
@@ -55,7 +56,9 @@ def test_one_revolution_tsa_loses_most_of_a_planet_fault():
     )
     kept = {}
     for k in (1, 24):
-        a = synchronous_average(d, fs_hz=FS, nominal_speed_hz=6.0, samples_per_rev=8192, revs_per_average=k)
+        a = synchronous_average(
+            d, fs_hz=FS, speed=SpeedReference.from_nominal_speed(6.0), samples_per_rev=8192, revs_per_average=k
+        )
         kept[k] = np.mean(a.average**2) / np.mean(d[: int(a.n_averages * k * FS / 6.0)] ** 2)
     assert kept[1] < 0.2
     assert kept[24] > 0.9
@@ -72,7 +75,9 @@ def test_severity_raises_the_fault_energy_monotonically():
             rng=np.random.default_rng(11),
             params=RigParameters(speed_fluctuation=0.0),
         )
-        a = synchronous_average(r.signal, fs_hz=FS, nominal_speed_hz=6.0, samples_per_rev=8192, revs_per_average=24)
+        a = synchronous_average(
+            r.signal, fs_hz=FS, speed=SpeedReference.from_nominal_speed(6.0), samples_per_rev=8192, revs_per_average=24
+        )
         f, amp = np.fft.rfftfreq(a.average.size, 1 / (8192 * 6.0 / 24)), np.abs(np.fft.rfft(a.average))
         energies.append(np.sum(amp[(f > 1000) & (f < 8000)] ** 2))  # the resonance band the impacts ring
     assert all(b > a for a, b in itertools.pairwise(energies)), energies
@@ -84,7 +89,7 @@ def test_labelled_synthetic_and_reproducible(tmp_path):
     b = simulate_recording(condition="chipped_tooth", duration_s=0.5, rng=np.random.default_rng(5))
     np.testing.assert_array_equal(a.signal, b.signal)
     assert a.metadata["synthetic"] == 1 and a.source == "synthetic"
-    assert np.diff(a.pulse_times_s) == pytest.approx(1 / (6.0 * 96 / 23), rel=0.05)
+    assert np.diff(a.speed.pulse_times_s) == pytest.approx(1 / (6.0 * 96 / 23), rel=0.05)
     path = write_recording(a, tmp_path / "rig.h5")
     back = read_recording(path, channel="ring_top", tacho_channel="tacho")
     np.testing.assert_array_equal(back.signal, a.signal)

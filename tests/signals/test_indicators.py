@@ -1,5 +1,7 @@
 """analytic + property: the classical gear condition indicators on known signals."""
 
+from fractions import Fraction
+
 import numpy as np
 import pytest
 
@@ -53,8 +55,7 @@ def test_fm4_rises_with_a_localised_fault_on_the_rig():
         a = synchronous_average(
             x,
             fs_hz=r.fs_hz,
-            pulse_times_s=r.pulse_times_s,
-            pulses_per_rev=96 / 23,
+            speed=r.speed.on_shaft("carrier", ratio=Fraction(96, 23)),
             samples_per_rev=8192,
             revs_per_average=24,
         )

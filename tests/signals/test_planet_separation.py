@@ -9,11 +9,14 @@ from gearfault.core.errors import InputError
 from gearfault.rig import simulate_recording
 from gearfault.rig.synthetic import without_noise
 from gearfault.signals.planet_separation import planet_separation
+from gearfault.signals.speed import SpeedReference
 
 FS = 51200.0
 ZS, ZP, ZR = 23, 24, 73
 PSI = 2 * np.pi * np.arange(3) / 3
 FC = 6.0
+
+CARRIER = SpeedReference.from_nominal_speed(FC)
 
 
 def _planet_wave(n, u):
@@ -38,7 +41,7 @@ def test_separates_planets_that_own_their_sectors(window):
         n_teeth_planet=ZP,
         n_teeth_ring=ZR,
         planet_angles_rad=PSI,
-        nominal_speed_hz=FC,
+        speed=SpeedReference.from_nominal_speed(FC),
         window=window,
         window_width_rev=0.3 if window == "rectangular" else 1 / 3,
     )
@@ -62,7 +65,7 @@ def test_sun_average_recombines_every_planets_view_of_one_sun_tooth():
     owner = (-np.floor(np.mod(rc + 1 / 6, 1.0) * 3).astype(int)) % 3
     x = np.choose(owner, [g(theta_sc - n / 3) for n in range(3)])
     sep = planet_separation(
-        x, fs_hz=FS, n_teeth_sun=ZS, n_teeth_planet=ZP, n_teeth_ring=ZR, planet_angles_rad=PSI, nominal_speed_hz=FC
+        x, fs_hz=FS, n_teeth_sun=ZS, n_teeth_planet=ZP, n_teeth_ring=ZR, planet_angles_rad=PSI, speed=CARRIER
     )
     ref = g(sep.sun_angle_rev)
     # Z_s / 3 is not a whole number of teeth: without the per-planet shift the three views would cancel
@@ -88,8 +91,7 @@ def test_localises_the_faulty_planet_on_the_rig(faulty):
         n_teeth_planet=ZP,
         n_teeth_ring=ZR,
         planet_angles_rad=PSI,
-        pulse_times_s=r.pulse_times_s,
-        pulses_per_rev=(ZS + ZR) / ZS,
+        speed=r.speed.on_shaft("carrier", ratio=(ZS + ZR) / ZS),
         sensor_angle_rad=-r.metadata["carrier_angle_at_first_pulse_rad"],
     )
     res = sep.planet_residuals(n_harmonics=3, n_sidebands=2)
@@ -106,10 +108,12 @@ def test_bad_inputs_name_the_recording():
     x = np.zeros(int(FS))
     kw = dict(fs_hz=FS, n_teeth_sun=ZS, n_teeth_planet=ZP, n_teeth_ring=ZR, planet_angles_rad=PSI, name="run7.tdms")
     with pytest.raises(InputError, match=r"run7\.tdms: the record covers 6\.00 carrier revolutions|at least 2"):
-        planet_separation(x[:5000], nominal_speed_hz=FC, **kw)
+        planet_separation(x[:5000], speed=CARRIER, **kw)
     with pytest.raises(InputError, match="window_width_rev = 1.5"):
-        planet_separation(x, nominal_speed_hz=FC, window_width_rev=1.5, **kw)
+        planet_separation(x, speed=CARRIER, window_width_rev=1.5, **kw)
     with pytest.raises(InputError, match="window"):
-        planet_separation(x, nominal_speed_hz=FC, window="gauss", **kw)
+        planet_separation(x, speed=CARRIER, window="gauss", **kw)
+    with pytest.raises(InputError, match="counts carrier revolutions, but the speed reference is of the 'sun'"):
+        planet_separation(x, speed=SpeedReference.from_nominal_speed(25.0, shaft="sun"), **kw)
     with pytest.raises(InputError, match="angles no window covered"):
-        planet_separation(x, nominal_speed_hz=FC, window_width_rev=0.01, **kw)
+        planet_separation(x, speed=CARRIER, window_width_rev=0.01, **kw)

@@ -6,6 +6,7 @@ from scipy.optimize import brentq
 
 from gearfault.core.errors import InputError
 from gearfault.signals.angle import check_pulses, pulse_times_from_tacho
+from gearfault.signals.speed import SpeedReference
 from gearfault.signals.synchronous_average import resample_at, synchronous_average
 
 FS = 51200.0
@@ -31,7 +32,9 @@ def test_recovers_an_angle_periodic_waveform_at_varying_speed(record, interpolat
     _t, rev, pulses = record
     orders = (3, 10, 150, 399, 400)
     x = sum(np.cos(2 * np.pi * o * rev + 0.3 * o) for o in orders)
-    r = synchronous_average(x, fs_hz=FS, pulse_times_s=pulses, samples_per_rev=4096, interpolation=interpolation)
+    r = synchronous_average(
+        x, fs_hz=FS, speed=SpeedReference.from_pulses(pulses), samples_per_rev=4096, interpolation=interpolation
+    )
     ref = sum(np.cos(2 * np.pi * o * r.angle_rev + 0.3 * o) for o in orders)
     err = np.sqrt(np.mean((r.average - ref) ** 2)) / np.sqrt(np.mean(ref**2))
     assert err < limit
@@ -48,7 +51,9 @@ def test_noise_is_attenuated_as_one_over_sqrt_n(record):
     noise = rng.standard_normal(t.size)
     stds = {}
     for k in (1, 4, 16):
-        r = synchronous_average(noise, fs_hz=FS, pulse_times_s=pulses, samples_per_rev=2048, revs_per_average=k)
+        r = synchronous_average(
+            noise, fs_hz=FS, speed=SpeedReference.from_pulses(pulses), samples_per_rev=2048, revs_per_average=k
+        )
         stds[k] = (np.std(r.average), r.n_averages)
     for k, (s, n) in stds.items():
         # resampling 51.2 kHz onto 2048/rev (51.2 kHz at 25 Hz) keeps the noise variance
@@ -59,7 +64,7 @@ def test_noise_is_attenuated_as_one_over_sqrt_n(record):
 def test_non_synchronous_tone_is_attenuated(record):
     t, _rev, pulses = record
     tone = np.cos(2 * np.pi * 1234.567 * t)  # not locked to the shaft
-    r = synchronous_average(tone, fs_hz=FS, pulse_times_s=pulses, samples_per_rev=2048)
+    r = synchronous_average(tone, fs_hz=FS, speed=SpeedReference.from_pulses(pulses), samples_per_rev=2048)
     assert np.max(np.abs(r.average)) < 3 / np.sqrt(r.n_averages)
 
 
@@ -74,7 +79,9 @@ def test_non_synchronous_tone_follows_the_dirichlet_kernel(n):
     f_shaft = 25.0
     t = np.arange(int((n + 0.5) / f_shaft * FS)) / FS
     for f in (1234.567, 333.3, 2001.0):
-        a = synchronous_average(np.cos(2 * np.pi * f * t), fs_hz=FS, nominal_speed_hz=f_shaft, samples_per_rev=512)
+        a = synchronous_average(
+            np.cos(2 * np.pi * f * t), fs_hz=FS, speed=SpeedReference.from_nominal_speed(f_shaft), samples_per_rev=512
+        )
         assert a.n_averages == n
         phi = 2 * np.pi * f / f_shaft
         expected = abs(np.sin(n * phi / 2) / (n * np.sin(phi / 2)))
@@ -86,8 +93,10 @@ def test_non_synchronous_tone_follows_the_dirichlet_kernel(n):
 def test_nominal_speed_equals_exact_pulses_at_constant_speed():
     t = np.arange(int(2.0 * FS)) / FS
     x = np.cos(2 * np.pi * 7 * 25.0 * t)
-    a = synchronous_average(x, fs_hz=FS, nominal_speed_hz=25.0, samples_per_rev=1024)
-    b = synchronous_average(x, fs_hz=FS, pulse_times_s=np.arange(0, 2.0, 1 / 25.0), samples_per_rev=1024)
+    a = synchronous_average(x, fs_hz=FS, speed=SpeedReference.from_nominal_speed(25.0), samples_per_rev=1024)
+    b = synchronous_average(
+        x, fs_hz=FS, speed=SpeedReference.from_pulses(np.arange(0, 2.0, 1 / 25.0)), samples_per_rev=1024
+    )
     np.testing.assert_allclose(a.average[: b.average.size], b.average, atol=1e-6)
 
 
@@ -109,12 +118,12 @@ def test_bad_speed_references():
         check_pulses([0.0, 0.04, 0.08, 0.16, 0.20], name="run1.tdms")
     x = np.zeros(int(FS))
     with pytest.raises(InputError, match=r"covers .* revolutions; averaging over 24 revolution\(s\) needs at least 48"):
-        synchronous_average(x, fs_hz=FS, nominal_speed_hz=25.0, revs_per_average=24)
+        synchronous_average(x, fs_hz=FS, speed=SpeedReference.from_nominal_speed(25.0), revs_per_average=24)
     x[10] = np.nan
     with pytest.raises(InputError, match="1 NaN or Inf samples"):
-        synchronous_average(x, fs_hz=FS, nominal_speed_hz=25.0)
-    with pytest.raises(InputError, match="either pulse_times_s or nominal_speed_hz"):
-        synchronous_average(np.zeros(100), fs_hz=FS)
+        synchronous_average(x, fs_hz=FS, speed=SpeedReference.from_nominal_speed(25.0))
+    with pytest.raises(InputError, match="pass a gearfault.signals.SpeedReference"):
+        synchronous_average(np.zeros(100), fs_hz=FS, speed=25.0)
 
 
 @pytest.mark.analytic
@@ -128,7 +137,7 @@ def test_regular_residual_and_difference_signals():
         + 0.3 * np.cos(2 * np.pi * (zr + 1) * f_shaft * t)
         + 0.1 * np.cos(2 * np.pi * 40 * f_shaft * t)
     )
-    a = synchronous_average(x, fs_hz=FS, nominal_speed_hz=f_shaft, samples_per_rev=4096)
+    a = synchronous_average(x, fs_hz=FS, speed=SpeedReference.from_nominal_speed(f_shaft), samples_per_rev=4096)
     th = a.angle_rev
     reg = a.regular(mesh_order=zr, n_harmonics=2, n_sidebands=1)
     dif = a.difference(mesh_order=zr, n_harmonics=2, n_sidebands=1)

@@ -1,5 +1,7 @@
 """crosscheck + analytic + property + badinput: FS-TAR/FS-TARMA estimation, order grid, APD, frozen analysis."""
 
+from fractions import Fraction
+
 import numpy as np
 import pytest
 import scipy.signal
@@ -328,7 +330,7 @@ def test_guarded_gram_grid_matches_qr_on_the_rigs_average():
     rec = simulate_recording(condition="healthy", duration_s=1.2, rng=np.random.default_rng(1))
     xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0)
     x = synchronous_average(
-        xb, fs_hz=rec.fs_hz, pulse_times_s=rec.pulse_times_s, pulses_per_rev=96 / 23, samples_per_rev=8192
+        xb, fs_hz=rec.fs_hz, speed=rec.speed.on_shaft("carrier", ratio=Fraction(96, 23)), samples_per_rev=8192
     ).average
     kw = dict(na_range=range(30, 41, 2), pa_range=range(1, 3))
     np.testing.assert_allclose(select_fstar_order(x, **kw).bic, select_fstar_order(x, method="qr", **kw).bic, rtol=1e-6)

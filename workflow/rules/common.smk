@@ -52,26 +52,27 @@ def fstar_params(*keys):
     return json.dumps(part, sort_keys=True, separators=(",", ":"))
 
 
-# gearfault.stages.plan, not the stages: parsing this file (every run, and twice per cluster job) then costs numpy and
-# the config schema, not xarray and scipy (~1.5 s less per parse).
+# gearfault.stages.plan and gearfault.io.schemas, not the stages: parsing this file (every run, and twice per cluster
+# job) then costs numpy and the config schema, not xarray and scipy (~1.5 s less per parse).
+from gearfault.io import schemas as _schemas  # noqa: E402
 from gearfault.stages import plan as _plan  # noqa: E402
 
 # Each rule also takes its artefact's schema version as a parameter, so that bumping the version when an artefact's
 # content changes makes Snakemake rerun that rule (the params rerun trigger), not only new checkouts.
 SCHEMA = {
-    "rig": _plan.SCHEMA_RIG,
-    "tsa": _plan.SCHEMA_TSA,
-    "spectra": _plan.SCHEMA_SPECTRA,
-    "cwt": _plan.SCHEMA_CWT,
-    "sidebands": _plan.SCHEMA_SIDEBANDS,
-    "fstar_grid": _plan.SCHEMA_GRID,
-    "fstar_model": _plan.SCHEMA_MODEL,
-    "fstar_psd": _plan.SCHEMA_PSD,
-    "distance": _plan.SCHEMA_DISTANCE,
-    "localization": _plan.SCHEMA_LOCALIZATION,
-    "study_reference": _plan.SCHEMA_STUDY_REFERENCE,
-    "study_job": _plan.SCHEMA_STUDY_JOB,
-    "study": _plan.SCHEMA_STUDY,
+    "rig": _schemas.SCHEMA_RIG,
+    "tsa": _schemas.SCHEMA_TSA,
+    "spectra": _schemas.SCHEMA_SPECTRA,
+    "cwt": _schemas.SCHEMA_CWT,
+    "sidebands": _schemas.SCHEMA_SIDEBANDS,
+    "fstar_grid": _schemas.SCHEMA_GRID,
+    "fstar_model": _schemas.SCHEMA_MODEL,
+    "fstar_psd": _schemas.SCHEMA_PSD,
+    "distance": _schemas.SCHEMA_DISTANCE,
+    "localization": _schemas.SCHEMA_LOCALIZATION,
+    "study_reference": _schemas.SCHEMA_STUDY_REFERENCE,
+    "study_job": _schemas.SCHEMA_STUDY_JOB,
+    "study": _schemas.SCHEMA_STUDY,
 }
 
 

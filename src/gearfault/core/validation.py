@@ -13,6 +13,8 @@ import numbers
 from collections.abc import Iterable
 from typing import Any
 
+import numpy as np
+
 from gearfault.core.errors import InputError
 
 
@@ -89,3 +91,11 @@ def require_bool(value: Any, name: str) -> bool:
     if not isinstance(value, bool):
         raise InputError(f"{name} = {_fmt(value)}: must be true or false")
     return value
+
+
+def float_array(value: object, what: str, name: str) -> np.ndarray:
+    """``value`` as a float array, or an :class:`InputError` saying that ``what`` of ``name`` are not numbers."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name}: {what} are not numbers ({exc})") from None

@@ -15,7 +15,7 @@ Every record (healthy or with a fault of one location and severity) goes through
    witnesses, as if detected; the calibrated detection decision is made later, on the healthy
    population (:func:`summarize_study`).
 
-Pure functions over arrays and :class:`~gearfault.core.recording.Recording`; the stage draws the
+Pure functions over arrays and :class:`~gearfault.signals.recording.Recording`; the stage draws the
 records from the synthetic rig and writes the artefacts.
 """
 
@@ -27,7 +27,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from gearfault.core.errors import InputError
-from gearfault.core.recording import Recording
 from gearfault.core.typing import FloatArray
 from gearfault.diagnosis.design import (  # noqa: F401 (part of this API; kept apart to stay light)
     CLASSICAL_STATISTICS,
@@ -38,9 +37,10 @@ from gearfault.diagnosis.design import (  # noqa: F401 (part of this API; kept a
 )
 from gearfault.diagnosis.detection import auc_interval, confusion_matrix, monotonicity, threshold_at_pfa
 from gearfault.diagnosis.localization import CANDIDATES, WitnessEnergies, localize, witness_energies
-from gearfault.gears.kinematics import long_average_cycles
+from gearfault.gears.kinematics import long_average_cycles, speed_ratio
 from gearfault.gears.planetary import PlanetaryGearSet
 from gearfault.signals import (
+    Recording,
     SynchronousAverage,
     bandpass,
     gear_indicators,
@@ -72,7 +72,7 @@ def average_record(
     ``sensor_angle_rad`` is the carrier angle (from the first tacho pulse) at which planet 0 passes the
     sensor. The tacho is on the sun (input) shaft, as on the thesis's rig.
     """
-    if recording.pulse_times_s is None:
+    if recording.speed is None or recording.speed.kind != "pulses":
         raise InputError(f"{name}: the study needs tacho pulses (a sun-shaft tacho)")
     zs, zp, zr = gearset.n_teeth_sun, gearset.n_teeth_planet, gearset.n_teeth_ring
     k = design.long_average_revs or zp // int(np.gcd(zp, zr))
@@ -83,12 +83,8 @@ def average_record(
         high_hz=design.bandpass_high_hz,
         name=name,
     )
-    kw = dict(
-        fs_hz=recording.fs_hz,
-        pulse_times_s=recording.pulse_times_s,
-        pulses_per_rev=recording.pulses_per_rev * (zs + zr) / zs,
-        name=name,
-    )
+    carrier = recording.speed.on_shaft("carrier", ratio=speed_ratio(gearset, recording.speed.shaft, "carrier"))
+    kw = dict(fs_hz=recording.fs_hz, speed=carrier, name=name)
     long = synchronous_average(x, samples_per_rev=design.samples_per_rev, revs_per_average=k, **kw)
     spr = design.samples_per_rev
     # the one-revolution TSA of the same 2K... revolutions: the mean of the long average's K revolutions

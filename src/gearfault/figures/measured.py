@@ -5,72 +5,70 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from gearfault.figures.style import new_figure, save
+from gearfault.io.codecs.measured import CwtArtefact, RecordingArtefact, SidebandsArtefact, SpectraArtefact, TsaArtefact
 
 
 def condition_figure(
-    tsa: xr.Dataset, spectra: xr.Dataset, cwt: xr.Dataset, path: str | Path, *, dpi: int = 120
+    tsa: TsaArtefact, spectra: SpectraArtefact, cwt: CwtArtefact, path: str | Path, *, dpi: int = 120
 ) -> Path:
     """TSA over one and over the hunting period, the order spectrum around the mesh, and the scalogram."""
-    cond = str(tsa.attrs["condition"]).replace("_", " ")
-    label = "synthetic rig" if int(tsa.attrs["synthetic"]) else "recording"
+    cond = tsa.condition.replace("_", " ")
+    label = "synthetic rig" if tsa.synthetic else "recording"
     fig, axes = new_figure(3, 2, figsize=(12, 11))
     ax = axes[0, 0]
-    ax.plot(tsa["angle"].values * 360, tsa["tsa_one_rev"].values, lw=0.5)
+    ax.plot(tsa.one_rev.angle_rev * 360, tsa.one_rev.average, lw=0.5)
     ax.set(
         xlabel="carrier angle (deg)",
-        ylabel=tsa["tsa_one_rev"].attrs["units"],
-        title=f"TSA over one carrier revolution ({int(tsa.attrs['n_averages_one_rev'])} averages)",
+        ylabel=tsa.units,
+        title=f"TSA over one carrier revolution ({tsa.one_rev.n_averages} averages)",
     )
     ax = axes[0, 1]
-    ax.plot(tsa["angle_long"].values, tsa["tsa_long"].values, lw=0.3)
+    ax.plot(tsa.long.angle_rev, tsa.long.average, lw=0.3)
     ax.set(
         xlabel="carrier revolutions",
-        ylabel=tsa["tsa_long"].attrs["units"],
-        title=f"TSA over {int(tsa.attrs['long_average_revs'])} revolutions (hunting period)",
+        ylabel=tsa.units,
+        title=f"TSA over {tsa.long.revs_per_average} revolutions (hunting period)",
     )
     ax = axes[1, 0]
-    zr = int(spectra.attrs["mesh_order"])
-    o = spectra["order"].values
+    zr = spectra.mesh_order
+    o = spectra.order
     band = o <= 3.5 * zr
-    ax.plot(o[band], spectra["order_spectrum"].values[band], lw=0.7)
+    ax.plot(o[band], spectra.amplitude[band], lw=0.7)
     for k in (1, 2, 3):
         ax.axvline(k * zr, color="0.8", lw=0.8, zorder=0)
     ax.set(
         xlabel="carrier order (grey: mesh harmonics k Z_r)",
-        ylabel=spectra["order_spectrum"].attrs["units"],
+        ylabel=spectra.units,
         title="Order spectrum of the one-revolution TSA (Figs 4.3-4.4)",
     )
     ax = axes[1, 1]
-    mag = cwt["magnitude"].values
-    t = cwt["time"].values
-    f = cwt["frequency"].values
-    ax.pcolormesh(t, f, mag, shading="auto", cmap="viridis")
-    ax.plot(t, np.clip(cwt["coi"].values, f.min(), f.max()), "w--", lw=1)
+    t, f = cwt.time_s, cwt.frequency_hz
+    ax.pcolormesh(t, f, cwt.magnitude, shading="auto", cmap="viridis")
+    ax.plot(t, np.clip(cwt.coi_hz, f.min(), f.max()), "w--", lw=1)
     ax.set(
         yscale="log",
         ylim=(max(f.min(), 50), f.max()),
         xlabel="time in the averaged revolution (s)",
         ylabel="frequency (Hz)",
-        title=f"|CWT| ({cwt.attrs['wavelet']} wavelet); dashed: cone of influence (Figs 6.1-6.2)",
+        title=f"|CWT| ({cwt.wavelet} wavelet); dashed: cone of influence (Figs 6.1-6.2)",
     )
     ax = axes[2, 0]
-    pa = tsa["planet_residual"].values
+    pa = tsa.planet_residual
     step = 2.2 * max(float(np.max(np.abs(pa))), 1e-30)
     for n in range(pa.shape[0]):
-        ax.plot(tsa["planet_angle"].values * 360, pa[n] - n * step, lw=0.5, label=f"planet {n}")
+        ax.plot(tsa.planet_angle_rev * 360, pa[n] - n * step, lw=0.5, label=f"planet {n}")
     ax.set_yticks([-n * step for n in range(pa.shape[0])], [f"planet {n}" for n in range(pa.shape[0])])
     ax.set(
         xlabel="planet angle relative to the carrier (deg)",
-        title=f"McFadden planet residuals, mesh orders removed (scale {step / 2.2:.2g} {tsa['planet_residual'].attrs['units']})",
+        title=f"McFadden planet residuals, mesh orders removed (scale {step / 2.2:.2g} {tsa.units})",
     )
     ax = axes[2, 1]
-    ax.plot(tsa["sun_angle"].values * 360, tsa["sun_residual"].values, lw=0.5)
+    ax.plot(tsa.sun_angle_rev * 360, tsa.sun_residual, lw=0.5)
     ax.set(
         xlabel="sun angle relative to the carrier (deg)",
-        ylabel=tsa["sun_residual"].attrs["units"],
+        ylabel=tsa.units,
         title="McFadden sun residual (all planets' windows recombined)",
     )
     fig.suptitle(f"{cond} ({label})", fontsize=11)
@@ -79,28 +77,28 @@ def condition_figure(
 
 
 def spectra_comparison_figure(
-    sidebands: xr.Dataset, spectra: list[xr.Dataset], path: str | Path, *, dpi: int = 120, n_labels: int = 4
+    sidebands: SidebandsArtefact, spectra: list[SpectraArtefact], path: str | Path, *, dpi: int = 120, n_labels: int = 4
 ) -> Path:
     """Each condition's order spectrum around the first mesh harmonic against the reference (Figs 4.3-4.4).
 
     The reference condition is drawn in grey under each faulty one; the lines k f_m + l f_c + p f_s that rose
     most are marked and labelled.
     """
-    ref = str(sidebands.attrs["reference_condition"])
-    by_cond = {str(d.attrs["condition"]): d for d in spectra}
+    ref = sidebands.reference_condition
+    by_cond = {d.condition: d for d in spectra}
     base = by_cond[ref]
-    zr = int(base.attrs["mesh_order"])
-    conds = [str(c) for c in sidebands["condition"].values]
+    zr = base.mesh_order
+    conds = sidebands.conditions
     fig, axes = new_figure(len(conds), 1, figsize=(11, 2.4 * len(conds)), sharex=True, sharey=True)
     axes = np.atleast_1d(axes)
 
-    def band(ds: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
-        o = ds["order_tracked"].values
+    def band(s: SpectraArtefact) -> tuple[np.ndarray, np.ndarray]:
+        o = s.order_tracked
         sel = (o > zr - 15) & (o < zr + 15)
-        return o[sel], ds["order_spectrum_tracked"].values[sel]
+        return o[sel], s.amplitude_tracked[sel]
 
     ob, ab = band(base)
-    lines_o = sidebands["order"].values
+    lines_o = sidebands.order
     near = np.abs(lines_o - zr) < 15
     for ax, c in zip(axes, conds, strict=True):
         o, a = band(by_cond[c])
@@ -108,65 +106,66 @@ def spectra_comparison_figure(
             ax.plot(ob, ab, color="0.7", lw=0.8, label=ref)
         ax.plot(o, a, lw=0.8, color="C0" if c == ref else "C3", label=c)
         if c != ref:
-            ch = np.where(near, np.nan_to_num(sidebands["change"].sel(condition=c).values, nan=-np.inf), -np.inf)
-            amp = sidebands["amplitude"].sel(condition=c).values
+            row = sidebands.row(c)
+            ch = np.where(near, np.nan_to_num(sidebands.change_db[row], nan=-np.inf), -np.inf)
+            amp = sidebands.amplitude[row]
             for j in np.argsort(ch)[::-1][:n_labels]:
                 if not np.isfinite(ch[j]):
                     continue
                 ax.plot(lines_o[j], amp[j], "v", color="k", ms=4)
                 ax.annotate(
-                    f"{sidebands['label'].values[j]} ({ch[j]:+.0f} dB)",
+                    f"{sidebands.label[j]} ({ch[j]:+.0f} dB)",
                     (lines_o[j], amp[j]),
                     textcoords="offset points",
                     xytext=(0, 6),
                     ha="center",
                     fontsize=7,
                 )
-        ax.set(yscale="log", ylabel=base["order_spectrum_tracked"].attrs["units"], title=c.replace("_", " "))
+        ax.set(yscale="log", ylabel=base.units, title=c.replace("_", " "))
         ax.legend(fontsize=7, loc="upper right")
     axes[-1].set(
         xlabel=f"carrier order (first mesh harmonic at Z_r = {zr}); flat-top spectrum of the order-tracked record"
     )
-    synthetic = "synthetic rig" if int(sidebands.attrs["synthetic"]) else "recordings"
+    synthetic = "synthetic rig" if sidebands.synthetic else "recordings"
     fig.suptitle(f"Sidebands k fm + l fc + p fs against {ref} ({synthetic})", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def recording_figure(rec: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def recording_figure(rec: RecordingArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """The raw recording (thesis Fig 4.2): waveform with the tacho, the speed from the pulses, and its spectrum."""
     from gearfault.signals import amplitude_spectrum
 
-    cond = str(rec.attrs["condition"]).replace("_", " ")
-    label = "synthetic rig" if int(rec.attrs["synthetic"]) else str(rec.attrs.get("source_file", "recording"))
-    fs = float(rec.attrs["sampling_rate_hz"])
-    x = rec["acceleration"].values.astype(float)
-    t = rec["time"].values
+    cond = rec.condition.replace("_", " ")
+    label = "synthetic rig" if rec.synthetic else rec.source_file
+    fs = rec.fs_hz
+    x = rec.signal
+    t = rec.time_s
+    speed = rec.speed
     fig, axes = new_figure(3, 1, figsize=(11, 9))
     ax = axes[0]
     n = min(x.size, int(0.5 * fs))
     ax.plot(t[:n], x[:n], lw=0.4, label="acceleration")
-    ax.set(xlabel="time (s)", ylabel=rec["acceleration"].attrs["units"], title="First 0.5 s (Fig 4.2)")
-    if "pulse_time" in rec:
-        for pt in rec["pulse_time"].values[rec["pulse_time"].values < t[n - 1]]:
+    ax.set(xlabel="time (s)", ylabel=rec.units, title="First 0.5 s (Fig 4.2)")
+    if speed.kind == "pulses":
+        for pt in speed.pulse_times_s[speed.pulse_times_s < t[n - 1]]:
             ax.axvline(pt, color="C3", lw=0.6, alpha=0.6)
         ax.plot([], [], color="C3", lw=0.6, label="tacho pulses (input shaft)")
     ax.legend(fontsize=7, loc="upper right")
     ax = axes[1]
-    if "pulse_time" in rec and rec.sizes["pulse"] > 2:
-        p = rec["pulse_time"].values
-        ppr = float(rec.attrs["pulses_per_input_rev"])
-        ax.plot(0.5 * (p[1:] + p[:-1]), 1.0 / (ppr * np.diff(p)), ".-", ms=3, lw=0.6)
+    if speed.kind == "pulses" and speed.pulse_times_s.size > 2:
+        p = speed.pulse_times_s
+        ax.plot(0.5 * (p[1:] + p[:-1]), 1.0 / (speed.pulses_per_rev * np.diff(p)), ".-", ms=3, lw=0.6)
         ax.set(ylabel="input-shaft speed (Hz)", title="Speed from the tacho pulses")
     else:
-        ax.axhline(float(rec.attrs["nominal_speed_hz"]), lw=1)
+        ax.axhline(speed.mean_speed_hz(), lw=1)
         ax.set(ylabel="carrier speed (Hz)", title="Nominal speed (no tacho)")
     ax.set(xlabel="time (s)")
     ax = axes[2]
     f, a = amplitude_spectrum(x, fs_hz=fs, window="hann")
     band = (f > 5) & (f < min(12000.0, fs / 2))
     ax.semilogy(f[band], a[band], lw=0.4)
-    ax.set(xlabel="frequency (Hz)", ylabel=rec["acceleration"].attrs["units"], title="Amplitude spectrum (Hann)")
+    ax.set(xlabel="frequency (Hz)", ylabel=rec.units, title="Amplitude spectrum (Hann)")
     fig.suptitle(f"{cond} ({label})", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)

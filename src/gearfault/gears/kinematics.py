@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from fractions import Fraction
 
 from gearfault.core.errors import InputError
 from gearfault.core.validation import require_positive
@@ -172,6 +173,54 @@ def kinematics(
         assemblable=not gearset.assembly_violations(),
         concentric=abs(gearset.concentricity_error_m) <= 1e-3 * gearset.centre_distance_sun_planet_m,
     )
+
+
+#: The shafts whose speed ratios :func:`speed_ratio` gives; "planet" is a planet's absolute spin, "planet_relative"
+#: its spin relative to the carrier, "input" the gear set's input member and "output" the member that is neither
+#: input nor fixed.
+SHAFTS = ("sun", "carrier", "ring", "planet", "planet_relative", "input", "output")
+
+
+def speed_ratio(gearset: PlanetaryGearSet, shaft: str, reference: str) -> Fraction:
+    """|speed of ``shaft`` / speed of ``reference``|, exactly, from the tooth numbers (Willis, fixed member at rest).
+
+    It is also the number of revolutions ``shaft`` makes per revolution of ``reference``: a once-per-revolution
+    tacho on the sun of a ring-fixed set gives ``speed_ratio(g, "sun", "carrier") = (Z_s + Z_r)/Z_s`` pulses per
+    carrier revolution (96/23 for 23/24/73).
+
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+    shaft, reference : {"sun", "carrier", "ring", "planet", "planet_relative", "input", "output"}
+        The two shafts; the reference must turn.
+
+    Returns
+    -------
+    fractions.Fraction
+        The exact ratio (1 = same speed).
+
+    Examples
+    --------
+    >>> from gearfault.gears.examples import thesis_rig_gearset
+    >>> speed_ratio(thesis_rig_gearset(), "sun", "carrier")
+    Fraction(96, 23)
+    """
+    for name, value in (("shaft", shaft), ("reference", reference)):
+        if value not in SHAFTS:
+            raise InputError(f"{name} = {value!r}: must be one of {', '.join(SHAFTS)}")
+    zs, zp, zr = gearset.n_teeth_sun, gearset.n_teeth_planet, gearset.n_teeth_ring
+    member = "sun" if gearset.fixed_member != "sun" else "carrier"
+    fs, fc, fr = _willis(zs, zr, gearset.fixed_member, member, Fraction(1))
+    rel = Fraction(zr) * (fr - fc) / zp
+    speeds = {"sun": fs, "carrier": fc, "ring": fr, "planet": rel + fc, "planet_relative": rel}
+    output = next(m for m in ("sun", "carrier", "ring") if m not in (gearset.fixed_member, gearset.input_member))
+    speeds |= {"input": speeds[gearset.input_member], "output": speeds[output]}
+    if speeds[reference] == 0:
+        raise InputError(
+            f"reference = {reference!r}: it does not turn in gear set {gearset.name!r} (the fixed member); count "
+            "revolutions of a turning shaft"
+        )
+    return abs(Fraction(speeds[shaft]) / speeds[reference])
 
 
 def planet_rotation_relative_to_carrier(gearset: PlanetaryGearSet) -> str:

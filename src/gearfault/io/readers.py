@@ -1,6 +1,6 @@
 """Readers and writers of vibration recordings: CSV/TSV, NPY/NPZ, MAT v5 and v7.3, WAV, HDF5, netCDF, TDMS.
 
-:func:`read_recording` returns a :class:`~gearfault.core.recording.Recording` in
+:func:`read_recording` returns a :class:`~gearfault.signals.recording.Recording` in
 SI units (``raw / sensitivity``). Every problem names the file and what to fix:
 an unknown format, a corrupt or truncated file, a folder or a missing file, a
 missing channel (with the channels that exist), complex or non-numeric samples,
@@ -30,7 +30,7 @@ import scipy.io.wavfile
 
 from gearfault.core.atomic import atomic_path
 from gearfault.core.errors import InputError
-from gearfault.core.recording import Recording
+from gearfault.signals.recording import Recording
 
 FORMATS = {
     ".csv": "csv",
@@ -442,7 +442,6 @@ def read_recording(
     units: str = "m s-2",
     sensitivity: float = 1.0,
     tacho_channel: str | None = None,
-    pulses_per_rev: int = 1,
     fmt: str | None = None,
     metadata: dict[str, Any] | None = None,
     chunk_samples: int = 1 << 20,
@@ -462,7 +461,8 @@ def read_recording(
     sensitivity : float
         Raw units per SI unit (e.g. V per m/s**2).
     tacho_channel : str, optional
-    pulses_per_rev : int
+        The tacho waveform's channel; the record's speed reference is made from it by the caller, who knows the
+        shaft and the pulses per revolution.
     fmt : str, optional
         Force a format instead of guessing it from the extension.
     metadata : dict, optional
@@ -518,7 +518,6 @@ def read_recording(
         units=units,
         source=str(path),
         tacho=tacho,
-        pulses_per_rev=pulses_per_rev,
         metadata=dict(metadata or {}),
     )
 

@@ -30,10 +30,11 @@ import numpy as np
 import scipy.signal
 
 from gearfault.core.errors import InputError
-from gearfault.core.recording import Recording
 from gearfault.core.validation import require_choice, require_non_negative, require_positive
 from gearfault.gears.examples import thesis_rig_gearset
+from gearfault.gears.kinematics import speed_ratio
 from gearfault.gears.planetary import PlanetaryGearSet
+from gearfault.signals import Recording, SpeedReference
 
 #: Conditions and the default severity of each (impact amplitude relative to the first mesh harmonic).
 CONDITIONS: dict[str, tuple[str, float]] = {
@@ -165,12 +166,13 @@ def simulate_recording(
     fs = p.fs_hz
     n = int(round(dur * fs))
     t = np.arange(n) / fs
-    zs, zp, zr, nplan = g.n_teeth_sun, g.n_teeth_planet, g.n_teeth_ring, g.n_planets
+    zp, zr, nplan = g.n_teeth_planet, g.n_teeth_ring, g.n_planets
     # 1. angles (cycles)
     phase0 = rng.uniform(0, 2 * np.pi)
     w_fl = 2 * np.pi * p.fluctuation_hz
     theta_c = p.carrier_speed_hz * (t + p.speed_fluctuation * (np.cos(phase0) - np.cos(w_fl * t + phase0)) / w_fl)
-    theta_s = theta_c * (zs + zr) / zs
+    sun_per_carrier = speed_ratio(g, "sun", "carrier")  # (Z_s + Z_r)/Z_s, ring fixed
+    theta_s = theta_c * sun_per_carrier.numerator / sun_per_carrier.denominator
     theta_pc = theta_c * zr / zp  # planet relative to carrier
     psi = np.asarray(g.planet_angles)
     # 2.-3. mesh vibration per planet through the window
@@ -230,6 +232,7 @@ def simulate_recording(
     # tacho on the sun (input) shaft: a 5 V pulse of 10 % duty per revolution
     pulses = _crossings(theta_s, t)
     tacho = np.where(np.mod(theta_s, 1.0) < 0.1, 5.0, 0.0)
+    first_pulse_carrier_rad = 2 * math.pi * sun_per_carrier.denominator / sun_per_carrier.numerator
     meta = {
         "synthetic": 1,
         "condition": condition,
@@ -237,17 +240,17 @@ def simulate_recording(
         "fault_location": kind,
         "gearset": g.name,
         "carrier_speed_hz": p.carrier_speed_hz,
-        "sun_speed_hz": p.carrier_speed_hz * (zs + zr) / zs,
+        "sun_speed_hz": p.carrier_speed_hz * sun_per_carrier.numerator / sun_per_carrier.denominator,
         "speed_fluctuation": p.speed_fluctuation,
         "snr_db": p.snr_db,
         "faulty_planet": faulty_planet,
         # the sun tacho's first pulse (sun angle 1 rev from t = 0) finds the carrier at Z_s/(Z_s+Z_r) rev; planet
         # separation needs it, since planet 0 passes the sensor at carrier angle sensor_angle_rad
-        "carrier_angle_at_first_pulse_rad": 2 * math.pi * zs / (zs + zr),
+        "carrier_angle_at_first_pulse_rad": first_pulse_carrier_rad,
         "sensor_angle_rad": p.sensor_angle_rad,
         # what planet separation takes: the carrier angle, counted from the first pulse, at which planet 0
         # passes the sensor
-        "planet0_sensor_carrier_angle_rad": p.sensor_angle_rad - 2 * math.pi * zs / (zs + zr),
+        "planet0_sensor_carrier_angle_rad": p.sensor_angle_rad - first_pulse_carrier_rad,
     }
     return Recording(
         signal=x,
@@ -256,8 +259,7 @@ def simulate_recording(
         units="m s-2",
         source="synthetic",
         tacho=tacho,
-        pulse_times_s=pulses,
-        pulses_per_rev=1,
+        speed=SpeedReference.from_pulses(pulses, pulses_per_rev=1, shaft="sun"),
         metadata=meta,
     )
 

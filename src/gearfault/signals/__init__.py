@@ -31,13 +31,17 @@ from gearfault.signals.cwt import Scalogram, cwt_scalogram
 from gearfault.signals.filtering import bandpass
 from gearfault.signals.indicators import GearIndicators, gear_indicators
 from gearfault.signals.planet_separation import PlanetSeparatedAverages, planet_separation
+from gearfault.signals.recording import Recording
 from gearfault.signals.spectra import (
+    SidebandComparison,
     SidebandLines,
     amplitude_spectrum,
     harmonic_amplitudes,
     line_amplitudes,
+    sideband_comparison,
     sideband_lines,
 )
+from gearfault.signals.speed import SpeedReference
 from gearfault.signals.statistics import WaveformStatistics, waveform_statistics
 from gearfault.signals.synchronous_average import (
     OrderTracked,
@@ -51,8 +55,11 @@ __all__ = [
     "GearIndicators",
     "OrderTracked",
     "PlanetSeparatedAverages",
+    "Recording",
     "Scalogram",
+    "SidebandComparison",
     "SidebandLines",
+    "SpeedReference",
     "SynchronousAverage",
     "WaveformStatistics",
     "amplitude_spectrum",
@@ -65,6 +72,7 @@ __all__ = [
     "planet_separation",
     "pulse_times_from_tacho",
     "resample_at",
+    "sideband_comparison",
     "sideband_lines",
     "synchronous_average",
     "waveform_statistics",

@@ -15,7 +15,7 @@ import scipy.interpolate
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
-from gearfault.core.validation import require_positive, require_real
+from gearfault.core.validation import float_array, require_positive, require_real
 
 
 def pulse_times_from_tacho(
@@ -34,7 +34,7 @@ def pulse_times_from_tacho(
     name : str
         Name used in error messages (e.g. the recording's file).
     """
-    x = _float_array(tacho, "tacho samples", name)
+    x = float_array(tacho, "tacho samples", name)
     fs = require_positive(fs_hz, "fs_hz")
     if x.ndim != 1 or x.size < 3:
         raise InputError(f"{name}: tacho has shape {x.shape}; need a 1-D signal of at least 3 samples")
@@ -64,16 +64,9 @@ def pulse_times_from_tacho(
     return times
 
 
-def _float_array(value: object, what: str, name: str) -> np.ndarray:
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"{name}: {what} are not numbers ({exc})") from None
-
-
 def check_pulses(pulse_times_s: FloatArray, *, max_speed_jump: float = 0.2, name: str = "tacho") -> FloatArray:
     """Validate pulse times: at least 2, strictly increasing, no interval changing by more than ``max_speed_jump``."""
-    p = _float_array(pulse_times_s, "tacho pulse times", name)
+    p = float_array(pulse_times_s, "tacho pulse times", name)
     if p.ndim != 1 or p.size < 2:
         raise InputError(f"{name}: {p.size} tacho pulse(s); need at least 2 to define a speed")
     if not np.all(np.isfinite(p)):

@@ -38,13 +38,13 @@ import scipy.signal
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_choice, require_int, require_positive, require_real
+from gearfault.signals.speed import SpeedReference
 from gearfault.signals.synchronous_average import (
     INTERPOLATIONS,
     Interpolation,
     check_grid,
-    reference_text,
+    checked_signal,
     resample_at,
-    speed_reference,
 )
 
 Window = Literal["hann", "tukey", "rectangular"]
@@ -138,9 +138,7 @@ def planet_separation(
     n_teeth_planet: int,
     n_teeth_ring: int,
     planet_angles_rad: Sequence[float],
-    pulse_times_s: FloatArray | None = None,
-    pulses_per_rev: float = 1,
-    nominal_speed_hz: float | None = None,
+    speed: SpeedReference,
     sensor_angle_rad: float = 0.0,
     window: Window = "hann",
     window_width_rev: float | None = None,
@@ -160,12 +158,9 @@ def planet_separation(
         Tooth numbers (ring fixed).
     planet_angles_rad : sequence of float
         Planet positions on the carrier (rad, in its sense of rotation).
-    pulse_times_s : ndarray, optional
-        Speed reference pulses, ``pulses_per_rev`` per *carrier* revolution (a sun tacho gives
-        (Z_s + Z_r)/Z_s).
-    pulses_per_rev : float
-    nominal_speed_hz : float, optional
-        Constant carrier speed instead of pulses.
+    speed : SpeedReference
+        Revolutions of the *carrier* (a sun tacho carried over with ``speed.on_shaft("carrier", ratio=(Z_s +
+        Z_r)/Z_s)``).
     sensor_angle_rad : float
         Carrier angle at which planet 0 is beneath the sensor (rad); unknown on most rigs, found by
         trying a few and keeping the one with the most mesh energy (D'Elia et al.).
@@ -178,6 +173,10 @@ def planet_separation(
     max_speed_jump : float
     name : str
         Name of the recording in error messages.
+
+    Returns
+    -------
+    PlanetSeparatedAverages
     """
     a = np.asarray(x, dtype=float)
     fs = require_positive(fs_hz, "fs_hz")
@@ -195,8 +194,16 @@ def planet_separation(
         raise InputError(f"window_width_rev = {width}: must be in (0, 1] carrier revolutions")
     spt = require_int(samples_per_tooth, "samples_per_tooth", minimum=4, maximum=1 << 16)
     sensor = require_real(sensor_angle_rad, "sensor_angle_rad") / (2 * np.pi)
-    t_of_rev, revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
-    ref = reference_text(pulse_times_s, pulses_per_rev, nominal_speed_hz, a.size / fs)
+    if not isinstance(speed, SpeedReference):
+        raise InputError(f"{name}: speed = {speed!r}: pass a gearfault.signals.SpeedReference of the carrier")
+    if speed.shaft != "carrier":
+        raise InputError(
+            f"{name}: planet separation counts carrier revolutions, but the speed reference is of the {speed.shaft!r}; "
+            "carry it over with speed.on_shaft('carrier', ratio=speed_ratio(gearset, shaft, 'carrier'))"
+        )
+    a = checked_signal(a, name)
+    t_of_rev, revs = speed.revolutions(duration_s=(a.size - 1) / fs, max_speed_jump=max_speed_jump, name=name)
+    ref = speed.describe(a.size / fs)
     if revs < 2:
         raise InputError(
             f"{name}: the record covers {revs:.2f} carrier revolutions; planet separation needs at least 2 "

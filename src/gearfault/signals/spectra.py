@@ -1,4 +1,4 @@
-"""Amplitude spectra."""
+"""Amplitude spectra, the planetary sideband family k f_m + l f_c + p f_s, and the comparison of its lines."""
 
 from __future__ import annotations
 
@@ -101,6 +101,39 @@ class SidebandLines:
             for k, l, p in zip(self.k, self.l, self.p, strict=True)
         ]
 
+    def resolved(self, tolerance: float) -> np.ndarray:
+        """True for the lines with no other line within two ``tolerance`` (carrier orders): a record long
+        enough to read them apart.
+
+        Parameters
+        ----------
+        tolerance : float
+            Half-width (carrier orders) within which a line's amplitude is read.
+
+        Returns
+        -------
+        ndarray of bool, shape (n_lines,)
+        """
+        gaps = np.diff(self.order)
+        nearest = np.minimum(np.r_[np.inf, gaps], np.r_[gaps, np.inf])  # lines are sorted by order
+        return nearest > 2 * require_positive(tolerance, "tolerance")
+
+    def healthy_pattern(self, *, n_teeth_ring: int, n_planets: int) -> np.ndarray:
+        """True for the lines a healthy gearbox shows at a ring-mounted sensor: no sun order (p = 0) and
+        k Z_r + l a multiple of N (McFadden & Smith 1985).
+
+        Parameters
+        ----------
+        n_teeth_ring, n_planets : int
+
+        Returns
+        -------
+        ndarray of bool, shape (n_lines,)
+        """
+        zr = require_int(n_teeth_ring, "n_teeth_ring", minimum=1)
+        n = require_int(n_planets, "n_planets", minimum=1)
+        return (self.p == 0) & (np.mod(self.k * zr + self.l, n) == 0)
+
 
 def sideband_lines(
     *, n_teeth_sun: int, n_teeth_ring: int, n_harmonics: int, carrier_orders: int, sun_orders: int = 1
@@ -155,3 +188,56 @@ def harmonic_amplitudes(
         )
     idx = [int(np.argmin(np.abs(f - k * f0))) for k in range(1, n + 1)]
     return np.asarray(amplitude, dtype=float)[idx]
+
+
+@dataclass(frozen=True)
+class SidebandComparison:
+    """Each record's sideband lines against a reference record's (:func:`sideband_comparison`).
+
+    Attributes
+    ----------
+    change_db : ndarray, shape (n_records, n_lines)
+        20 log10 of each line's amplitude over the reference's (dB).
+    lines_risen : ndarray of int, shape (n_records,)
+        Resolved lines at least ``rise_db`` above the reference.
+    median_change_db : ndarray, shape (n_records,)
+        Median change of the resolved lines (dB).
+    """
+
+    change_db: FloatArray
+    lines_risen: np.ndarray
+    median_change_db: FloatArray
+
+
+def sideband_comparison(
+    amplitude: FloatArray, *, reference: int, resolved: np.ndarray, rise_db: float = 6.0
+) -> SidebandComparison:
+    """How each record's sideband lines changed against the reference record's (thesis Figs 4.3-4.4).
+
+    Parameters
+    ----------
+    amplitude : ndarray, shape (n_records, n_lines)
+        Line amplitudes (any unit), NaN where a record's spectrum does not reach a line.
+    reference : int
+        Row of the reference (healthy) record.
+    resolved : ndarray of bool, shape (n_lines,)
+        The lines the records resolve (:meth:`SidebandLines.resolved`); only they are counted.
+    rise_db : float
+        A line has risen when it is this many dB above the reference.
+
+    Returns
+    -------
+    SidebandComparison
+        Changes in dB, with a floor of 1e-12 of the largest amplitude so that an absent line gives a finite value.
+    """
+    amp = np.asarray(amplitude, dtype=float)
+    if amp.ndim != 2 or not 0 <= int(reference) < amp.shape[0]:
+        raise InputError(f"amplitude has shape {amp.shape} and reference = {reference}: need a row per record")
+    res = np.asarray(resolved, dtype=bool)
+    floor = 1e-12 * np.nanmax(amp)
+    change = 20 * np.log10((amp + floor) / (amp[int(reference)] + floor))
+    return SidebandComparison(
+        change_db=change,
+        lines_risen=np.sum(change[:, res] > rise_db, axis=1).astype(np.int32),
+        median_change_db=np.nanmedian(change[:, res], axis=1),
+    )

@@ -37,7 +37,7 @@ import scipy.signal
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_choice, require_int, require_positive
-from gearfault.signals.angle import check_pulses, revolution_times
+from gearfault.signals.speed import SpeedReference
 
 Interpolation = Literal["linear", "cubic", "bandlimited"]
 INTERPOLATIONS: tuple[str, ...] = ("linear", "cubic", "bandlimited")
@@ -50,18 +50,6 @@ _FIR = scipy.signal.firwin(2 * _HALF_LOBES * _OVERSAMPLE + 1, 1.0 / _OVERSAMPLE,
 #: between the same samples; it comes from a wrong speed reference or angle grid, and would run out of memory.
 MAX_GRID_PER_SAMPLE = 64
 MAX_SAMPLES_PER_REV = 1 << 24
-
-
-def reference_text(
-    pulse_times_s: FloatArray | None, pulses_per_rev: float, nominal_speed_hz: float | None, duration_s: float
-) -> str:
-    """How the revolutions were counted, for error messages: the pulses and pulses_per_rev, or the nominal speed."""
-    if pulse_times_s is not None:
-        return (
-            f"{np.size(pulse_times_s)} tacho pulses, {pulses_per_rev:g} per revolution of the averaged shaft "
-            "(pulses_per_rev)"
-        )
-    return f"{duration_s:.4g} s at nominal_speed_hz = {nominal_speed_hz:g}"
 
 
 def check_grid(points: float, n_samples: int, name: str, *, what: str, reference: str) -> None:
@@ -204,47 +192,25 @@ class OrderTracked:
         return self.n_revs / self.duration_s
 
 
-def speed_reference(
-    a: FloatArray,
-    fs: float,
-    pulse_times_s: FloatArray | None,
-    pulses_per_rev: float,
-    nominal_speed_hz: float | None,
-    max_speed_jump: float,
-    name: str,
-) -> tuple[Any, float]:
-    """t(r), the time (s) at r revolutions of the reference shaft, and the revolutions the record covers.
-
-    Checks the signal (1-D, finite) and the speed reference (exactly one of pulses or a nominal speed;
-    pulses through :func:`~gearfault.signals.angle.check_pulses`); errors name the recording ``name``.
-    """
+def checked_signal(x: FloatArray, name: str) -> FloatArray:
+    """The signal as a 1-D float array of finite samples, or an error naming the recording."""
+    a = np.asarray(x, dtype=float)
     if a.ndim != 1:
         raise InputError(f"{name}: signal has shape {a.shape}; need a 1-D signal")
     if a.size < 4:
         raise InputError(f"{name}: signal has {a.size} sample(s); an angle-domain average needs far more")
     if not np.all(np.isfinite(a)):
         raise InputError(f"{name}: the signal contains {int(np.sum(~np.isfinite(a)))} NaN or Inf samples")
-    t_end = (a.size - 1) / fs
-    if (pulse_times_s is None) == (nominal_speed_hz is None):
-        raise InputError(f"{name}: give either pulse_times_s or nominal_speed_hz as the speed reference")
-    if pulse_times_s is not None:
-        jump = require_positive(max_speed_jump, "max_speed_jump")
-        p = check_pulses(pulse_times_s, max_speed_jump=jump, name=name)
-        if p[0] < 0 or p[0] > t_end:
-            raise InputError(
-                f"{name}: the first tacho pulse at {p[0]:.6g} s lies outside the record (0 to {t_end:.6g} s); pulse "
-                "times are seconds from the record's first sample"
-            )
-        t_of_rev = revolution_times(p, pulses_per_rev=pulses_per_rev)
-        total_revs = (np.searchsorted(p, t_end, side="right") - 1) / pulses_per_rev
-        # the spline must not extrapolate past the last pulse
-        return t_of_rev, min(total_revs, (p.size - 1) / pulses_per_rev)
-    f = require_positive(nominal_speed_hz, "nominal_speed_hz")
+    return a
 
-    def at_nominal(r: FloatArray) -> FloatArray:
-        return np.asarray(r) / f
 
-    return at_nominal, t_end * f
+def _checked_speed(speed: SpeedReference, name: str) -> SpeedReference:
+    if not isinstance(speed, SpeedReference):
+        raise InputError(
+            f"{name}: speed = {speed!r}: pass a gearfault.signals.SpeedReference (SpeedReference.from_pulses, "
+            ".from_nominal_speed or .from_angle)"
+        )
+    return speed
 
 
 def _prepared(
@@ -252,18 +218,17 @@ def _prepared(
     fs_hz: float,
     samples_per_rev: int,
     interpolation: str,
-    pulse_times_s: FloatArray | None,
-    pulses_per_rev: float,
-    nominal_speed_hz: float | None,
+    speed: SpeedReference,
     max_speed_jump: float,
     name: str,
 ) -> tuple[FloatArray, float, int, Any, float]:
     """The checked inputs of an angle-domain resampling: (signal, fs, samples per rev, t(r), revolutions)."""
-    a = np.asarray(x, dtype=float)
     fs = require_positive(fs_hz, "fs_hz")
     spr = require_int(samples_per_rev, "samples_per_rev", minimum=8, maximum=MAX_SAMPLES_PER_REV)
     require_choice(interpolation, INTERPOLATIONS, "interpolation")
-    t_of_rev, total_revs = speed_reference(a, fs, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name)
+    ref = _checked_speed(speed, name)
+    a = checked_signal(x, name)
+    t_of_rev, total_revs = ref.revolutions(duration_s=(a.size - 1) / fs, max_speed_jump=max_speed_jump, name=name)
     return a, fs, spr, t_of_rev, total_revs
 
 
@@ -271,9 +236,7 @@ def order_track(
     x: FloatArray,
     *,
     fs_hz: float,
-    pulse_times_s: FloatArray | None = None,
-    pulses_per_rev: float = 1,
-    nominal_speed_hz: float | None = None,
+    speed: SpeedReference,
     samples_per_rev: int = 8192,
     interpolation: Interpolation = "cubic",
     max_speed_jump: float = 0.2,
@@ -283,12 +246,30 @@ def order_track(
 
     Takes the same speed reference and interpolation as :func:`synchronous_average`; the result's
     spectrum is in shaft orders and keeps the non-synchronous content that averaging removes.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n,)
+        Signal sampled at ``fs_hz``.
+    fs_hz : float
+        Sampling rate (Hz).
+    speed : SpeedReference
+        Revolutions of the shaft whose orders the result is in.
+    samples_per_rev : int
+        Angle-grid points per revolution.
+    interpolation : {"linear", "cubic", "bandlimited"}
+    max_speed_jump : float
+        Largest relative change between successive pulse intervals.
+    name : str
+        Name of the recording in error messages.
+
+    Returns
+    -------
+    OrderTracked
     """
-    a, fs, spr, t_of_rev, total_revs = _prepared(
-        x, fs_hz, samples_per_rev, interpolation, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name
-    )
+    a, fs, spr, t_of_rev, total_revs = _prepared(x, fs_hz, samples_per_rev, interpolation, speed, max_speed_jump, name)
     n_revs = int(np.floor(total_revs + 1e-9))
-    ref = reference_text(pulse_times_s, pulses_per_rev, nominal_speed_hz, a.size / fs)
+    ref = speed.describe(a.size / fs)
     if n_revs < 1:
         raise InputError(
             f"{name}: the record covers {total_revs:.2f} revolutions; order tracking needs at least 1 (revolutions "
@@ -304,9 +285,7 @@ def synchronous_average(
     x: FloatArray,
     *,
     fs_hz: float,
-    pulse_times_s: FloatArray | None = None,
-    pulses_per_rev: float = 1,
-    nominal_speed_hz: float | None = None,
+    speed: SpeedReference,
     samples_per_rev: int = 8192,
     revs_per_average: int = 1,
     interpolation: Interpolation = "cubic",
@@ -321,12 +300,9 @@ def synchronous_average(
         Signal sampled at ``fs_hz``.
     fs_hz : float
         Sampling rate (Hz).
-    pulse_times_s : ndarray, optional
-        Tacho pulse times (s), ``pulses_per_rev`` per revolution of the reference shaft.
-    pulses_per_rev : float
-        Pulses per reference revolution; fractional for a tacho on another shaft.
-    nominal_speed_hz : float, optional
-        Constant reference speed instead of pulses (revolution 0 at t = 0).
+    speed : SpeedReference
+        Revolutions of the averaged shaft: tacho pulses (carried over with :meth:`SpeedReference.on_shaft` when the
+        tacho is on another shaft), a nominal speed (revolution 0 at t = 0) or a sampled angle.
     samples_per_rev : int
         Angle-grid points per revolution (a power of two >= fs / f_rot is advisable).
     revs_per_average : int
@@ -338,13 +314,15 @@ def synchronous_average(
         Largest relative change between successive pulse intervals.
     name : str
         Name of the recording in error messages.
+
+    Returns
+    -------
+    SynchronousAverage
     """
     k = require_int(revs_per_average, "revs_per_average", minimum=1, maximum=1 << 30)
-    a, fs, spr, t_of_rev, total_revs = _prepared(
-        x, fs_hz, samples_per_rev, interpolation, pulse_times_s, pulses_per_rev, nominal_speed_hz, max_speed_jump, name
-    )
+    a, fs, spr, t_of_rev, total_revs = _prepared(x, fs_hz, samples_per_rev, interpolation, speed, max_speed_jump, name)
     n_avg = int(np.floor(total_revs / k + 1e-9))
-    ref = reference_text(pulse_times_s, pulses_per_rev, nominal_speed_hz, a.size / fs)
+    ref = speed.describe(a.size / fs)
     if n_avg < 2:
         raise InputError(
             f"{name}: the record covers {total_revs:.2f} revolutions; averaging over {k} revolution(s) needs at "

@@ -16,15 +16,26 @@ from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.diagnosis import WitnessEnergies, localize, witness_energies
 from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.codecs.measured import SIDEBANDS, TSA, SidebandsArtefact, TsaArtefact
 from gearfault.io.config import named_gearset, validate_config
-from gearfault.signals import SynchronousAverage
-from gearfault.stages.plan import SCHEMA_DISTANCE, SCHEMA_LOCALIZATION, SCHEMA_MODEL, SCHEMA_SIDEBANDS, SCHEMA_TSA
+from gearfault.io.schemas import SCHEMA_DISTANCE, SCHEMA_LOCALIZATION, SCHEMA_MODEL
 from gearfault.tsmodels import ar_distance
 
 log = logging.getLogger(__name__)
 
 
-def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_path: Any) -> None:
+def _comparable(t: TsaArtefact) -> dict[str, Any]:
+    """What two averages must share to be compared."""
+    return {
+        "sampling_rate_hz": t.sampling_rate_hz,
+        "n_teeth_ring": t.n_teeth_ring,
+        "n_teeth_planet": t.n_teeth_planet,
+        "planet0_sensor_carrier_angle_rad": t.planet0_sensor_carrier_angle_rad,
+        "samples_per_rev": t.one_rev.samples_per_rev,
+    }
+
+
+def _check_comparable(ref: Mapping[str, Any], other: Mapping[str, Any], ref_path: Any, other_path: Any) -> None:
     """Same sampling rate, same gear set, same angular origin and grid: else the distance means nothing."""
     for key, what, rtol in (
         # angle-domain averages: the grid must match exactly; the time-equivalent rate follows the mean speed
@@ -34,7 +45,7 @@ def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_p
         ("planet0_sensor_carrier_angle_rad", "angular origins (carrier angle of the first pulse)", 1e-9),
         ("samples_per_rev", "angle grids (samples per revolution)", 0.0),
     ):
-        a, b = ref.attrs.get(key), other.attrs.get(key)
+        a, b = ref.get(key), other.get(key)
         if a is None or b is None:
             continue
         if not np.isclose(float(a), float(b), rtol=rtol, atol=1e-12):
@@ -44,33 +55,21 @@ def _check_comparable(ref: xr.Dataset, other: xr.Dataset, ref_path: Any, other_p
             )
 
 
-def _witness_energies(t: xr.Dataset, n_planets: int) -> WitnessEnergies:
+def _witness_energies(t: TsaArtefact, n_planets: int) -> WitnessEnergies:
     """The witness energies of a TSA artefact (its planet and sun residuals, its one-revolution TSA)."""
-    x = t["tsa_one_rev"].values
-    one = SynchronousAverage(
-        average=x,
-        angle_rev=t["angle"].values,
-        n_averages=int(t.attrs["n_averages_one_rev"]),
-        samples_per_rev=x.size,
-        revs_per_average=1,
-    )
     return witness_energies(
-        t["planet_residual"].values,
-        t["sun_residual"].values,
-        one,
-        n_teeth_ring=int(t.attrs["n_teeth_ring"]),
-        n_planets=n_planets,
+        t.planet_residual, t.sun_residual, t.one_rev, n_teeth_ring=t.n_teeth_ring, n_planets=n_planets
     )
 
 
-def _sideband_sun_excess(sb: xr.Dataset, condition: str) -> float:
+def _sideband_sun_excess(sb: SidebandsArtefact, condition: str) -> float:
     """Median change (dB) of the resolved sun-order lines less that of the resolved carrier-only lines."""
-    conds = [str(c) for c in sb["condition"].values]
-    if condition not in conds:
+    row = sb.row(condition)
+    if row is None:
         return float("nan")
-    change = sb["change"].values[conds.index(condition)]
-    resolved = sb["resolved"].values.astype(bool) & np.isfinite(change)
-    sun = np.array(["fs" in str(lab) for lab in sb["label"].values])
+    change = sb.change_db[row]
+    resolved = sb.resolved & np.isfinite(change)
+    sun = np.array(["fs" in str(lab) for lab in sb.label])
     if not np.any(resolved & sun) or not np.any(resolved & ~sun):
         return float("nan")
     return float(np.median(change[resolved & sun]) - np.median(change[resolved & ~sun]))
@@ -93,11 +92,11 @@ def run_distance(
     g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
     ref = read_artefact(ref_model, schema=SCHEMA_MODEL)
     cur = read_artefact(model, schema=SCHEMA_MODEL)
-    t = read_artefact(tsa, schema=SCHEMA_TSA)
-    rt = read_artefact(ref_tsa, schema=SCHEMA_TSA)
-    sb = read_artefact(sidebands, schema=SCHEMA_SIDEBANDS)
-    _check_comparable(ref, cur, ref_model, model)
-    _check_comparable(rt, t, ref_tsa, tsa)
+    t = TSA.read(tsa)
+    rt = TSA.read(ref_tsa)
+    sb = SIDEBANDS.read(sidebands)
+    _check_comparable(ref.attrs, cur.attrs, ref_model, model)
+    _check_comparable(_comparable(rt), _comparable(t), ref_tsa, tsa)
     d1 = ar_distance((ref["a"].values, None), (cur["a"].values, None))
     revs_long = int(cur.attrs["long_average_revs"]) if "a_long" in cur else 0
     d_long = None
@@ -120,8 +119,8 @@ def run_distance(
         synchronous_contrast=sync_ratio,
         sideband_sun_excess_db=sb_excess,
     )
-    conds = [str(c) for c in sb["condition"].values]
-    sideband_change = float(sb["median_change"].values[conds.index(cond)]) if cond in conds else float("nan")
+    row = sb.row(cond)
+    sideband_change = float(sb.median_change_db[row]) if row is not None else float("nan")
     data: dict[str, Any] = {
         "distance": ("tau", d1.distance, {"units": "1", "long_name": "AR(inf) distance over one carrier revolution"}),
     }

@@ -66,31 +66,16 @@ def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path,
     """``recording`` (one rig artefact), ``condition`` (tsa, spectra, cwt of one condition) or ``comparison``
     (sidebands, then the spectra)."""
     from gearfault.figures import measured as fig
-    from gearfault.stages.measured import SCHEMA_CWT, SCHEMA_SPECTRA, SCHEMA_TSA
+    from gearfault.io.codecs.measured import CWT, RECORDING, SIDEBANDS, SPECTRA, TSA
 
     dpi = int(params.get("dpi", 120))
     if what == "recording":
-        from gearfault.stages.measured import SCHEMA_RIG
-
-        return fig.recording_figure(read_artefact(artefacts[0], schema=SCHEMA_RIG), out, dpi=dpi)
+        return fig.recording_figure(RECORDING.read(artefacts[0]), out, dpi=dpi)
     if what == "condition":
         tsa, sp, cw = artefacts
-        return fig.condition_figure(
-            read_artefact(tsa, schema=SCHEMA_TSA),
-            read_artefact(sp, schema=SCHEMA_SPECTRA),
-            read_artefact(cw, schema=SCHEMA_CWT),
-            out,
-            dpi=dpi,
-        )
-    from gearfault.stages.measured import SCHEMA_SIDEBANDS
-
+        return fig.condition_figure(TSA.read(tsa), SPECTRA.read(sp), CWT.read(cw), out, dpi=dpi)
     sidebands, *spectra = artefacts
-    return fig.spectra_comparison_figure(
-        read_artefact(sidebands, schema=SCHEMA_SIDEBANDS),
-        [read_artefact(a, schema=SCHEMA_SPECTRA) for a in spectra],
-        out,
-        dpi=dpi,
-    )
+    return fig.spectra_comparison_figure(SIDEBANDS.read(sidebands), [SPECTRA.read(a) for a in spectra], out, dpi=dpi)
 
 
 def run_figure_fstar(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:

@@ -24,9 +24,10 @@ from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError
 from gearfault.gears.kinematics import long_average_cycles
 from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.codecs.measured import TSA, TsaArtefact
 from gearfault.io.config import named_gearset, validate_config
+from gearfault.io.schemas import SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD
 from gearfault.stages._progress import progress_bar
-from gearfault.stages.plan import SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD, SCHEMA_TSA
 from gearfault.tsmodels import (
     Basis,
     fit_fstar,
@@ -56,18 +57,17 @@ def _cfg(stage_config: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any
     return f, m, named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
 
 
-def _signal(tsa: xr.Dataset, var: str) -> tuple[np.ndarray, float]:
-    """The average and its sampling rate on the angle grid (samples per revolution x mean carrier speed)."""
-    fs = float(tsa.attrs["samples_per_rev"]) * float(tsa.attrs["mean_carrier_speed_hz"])
-    return tsa[var].values.astype(float), fs
+def _rate(tsa: TsaArtefact) -> float:
+    """The averages' sampling rate on the angle grid: samples per revolution x mean carrier speed (Hz)."""
+    return float(tsa.one_rev.samples_per_rev) * float(tsa.mean_carrier_speed_hz)
 
 
-def _common_attrs(tsa: xr.Dataset, fs: float) -> dict[str, Any]:
+def _common_attrs(tsa: TsaArtefact, fs: float) -> dict[str, Any]:
     return {
-        "condition": tsa.attrs["condition"],
-        "synthetic": int(tsa.attrs["synthetic"]),
+        "condition": tsa.condition,
+        "synthetic": int(tsa.synthetic),
         "sampling_rate_hz": fs,
-        "mean_carrier_speed_hz": float(tsa.attrs["mean_carrier_speed_hz"]),
+        "mean_carrier_speed_hz": float(tsa.mean_carrier_speed_hz),
         "sign_convention": "x[t] + sum_i a_i[t] x[t-i] = w[t], w[t] ~ N(0, sigma2[t])",
     }
 
@@ -75,9 +75,9 @@ def _common_attrs(tsa: xr.Dataset, fs: float) -> dict[str, Any]:
 def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: str | Path) -> Path:
     """BIC over (na, pa) for the one-revolution TSA (thesis Fig 7.1)."""
     f, _m, _g = _cfg(stage_config)
-    tsa = read_artefact(tsa_path, schema=SCHEMA_TSA)
-    x, fs = _signal(tsa, "tsa_one_rev")
-    bar, update = progress_bar(f"BIC grid {tsa.attrs['condition']}")
+    tsa = TSA.read(tsa_path)
+    x, fs = tsa.one_rev.average, _rate(tsa)
+    bar, update = progress_bar(f"BIC grid {tsa.condition}")
     with bar:
         grid = select_fstar_order(
             x,
@@ -127,7 +127,7 @@ def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: s
         out,
         schema=SCHEMA_GRID,
         config=stage_config,
-        title=f"FS-TAR BIC order grid, {tsa.attrs['condition']}",
+        title=f"FS-TAR BIC order grid, {tsa.condition}",
         extra_attrs=attrs,
     )
 
@@ -140,11 +140,11 @@ def long_basis_indices(n_revs: int, n_planets: int, z_ring: int, z_planet: int) 
 def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: str | Path, out: str | Path) -> Path:
     """APD-refined FS-TAR of the one-revolution TSA, its stationary AR baseline, and the long-average model."""
     f, _m, g = _cfg(stage_config)
-    tsa = read_artefact(tsa_path, schema=SCHEMA_TSA)
+    tsa = TSA.read(tsa_path)
     grid = read_artefact(grid_path, schema=SCHEMA_GRID)
-    x, fs = _signal(tsa, "tsa_one_rev")
+    x, fs = tsa.one_rev.average, _rate(tsa)
     na = int(grid.attrs["best_na"])
-    bar, update = progress_bar(f"APD {tsa.attrs['condition']}")
+    bar, update = progress_bar(f"APD {tsa.condition}")
     with bar:
         ref = refine_basis(
             x,
@@ -163,7 +163,7 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
     step = f["psd_time_step"]
     freq, zeta = model.modal(fs_hz=fs)
     t = np.arange(x.size) / fs
-    units = tsa["tsa_one_rev"].attrs["units"]
+    units = tsa.units
     path = ref.path
     data: dict[str, Any] = {
         "signal": ("time", x, {"units": units, "long_name": "one-revolution carrier TSA"}),
@@ -227,8 +227,8 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
         }
     )
     if f["long_average"]:
-        xl, _ = _signal(tsa, "tsa_long")
-        revs = int(tsa.attrs["long_average_revs"])
+        xl = tsa.long.average
+        revs = tsa.long.revs_per_average
         idx = long_basis_indices(revs, g.n_planets, g.n_teeth_ring, g.n_teeth_planet)
         lb = Basis("fourier", idx)
         long = fit_fstar(xl, na=na, basis=lb, var_basis=lb, variance=f["variance"], name=f"{tsa_path} (long)")
@@ -260,7 +260,7 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
         out,
         schema=SCHEMA_MODEL,
         config=stage_config,
-        title=f"FS-TAR model, {tsa.attrs['condition']}",
+        title=f"FS-TAR model, {tsa.condition}",
         extra_attrs=attrs,
     )
 

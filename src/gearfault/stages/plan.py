@@ -1,8 +1,8 @@
 """What the workflow needs to plan the DAG without importing a stage's science.
 
-Snakemake parses the Snakefile for every run and, on a cluster, twice more for every job; this module gives it the
-artefact schema versions (a rule's params, so that a bumped version reruns the rule) and a detection study's job
-names with numpy and the config schema only (measured: ~1.5 s less per parse than importing the stages).
+Snakemake parses the Snakefile for every run and, on a cluster, twice more for every job; this module gives it a
+detection study's job names with numpy and the config schema only (measured: ~1.5 s less per parse than importing the
+stages). The artefact schema versions come from :mod:`gearfault.io.schemas`, which holds strings only.
 """
 
 from __future__ import annotations
@@ -16,33 +16,6 @@ from gearfault.io.config import named_gearset, validate_config
 
 #: The study's record groups (a job is ``c{cell}-{group}-{piece}``).
 GROUPS = ("healthy", "planet", "sun", "ring")
-
-# gearfault.stages.verification
-SCHEMA_KINEMATICS = "gearfault.verification.kinematics/1"
-SCHEMA_MODAL = "gearfault.verification.modal_table/1"
-SCHEMA_PHASING = "gearfault.verification.mesh_phasing/1"
-# gearfault.stages.spur
-SCHEMA_STIFFNESS = "gearfault.spur.mesh_stiffness/1"
-SCHEMA_CASE = "gearfault.spur.case/1"
-SCHEMA_CONVERGENCE = "gearfault.spur.convergence/1"
-SCHEMA_COMPARISON = "gearfault.spur.comparison/1"
-# gearfault.stages.measured
-SCHEMA_RIG = "gearfault.measured.recording/2"
-SCHEMA_TSA = "gearfault.measured.tsa/2"
-SCHEMA_SPECTRA = "gearfault.measured.spectra/2"
-SCHEMA_CWT = "gearfault.measured.cwt/1"
-SCHEMA_SIDEBANDS = "gearfault.measured.sidebands/1"
-# gearfault.stages.fstar
-SCHEMA_GRID = "gearfault.fstar.order_grid/2"
-SCHEMA_MODEL = "gearfault.fstar.model/2"
-SCHEMA_PSD = "gearfault.fstar.psd/1"
-# gearfault.stages.diagnosis
-SCHEMA_DISTANCE = "gearfault.diagnosis.distance/2"
-SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/2"
-# gearfault.stages.study
-SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/1"
-SCHEMA_STUDY = "gearfault.diagnosis.detection_study/1"
-SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
 
 
 def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, Any, int]:

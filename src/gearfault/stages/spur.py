@@ -17,9 +17,12 @@ from gearfault.core.errors import InputError
 from gearfault.gears.mesh_stiffness import ToothCrack, chondros_j, mesh_stiffness_curve
 from gearfault.io.artefacts import read_artefact, write_artefact
 from gearfault.io.config import spur_model_from_config, spur_pair_from_config, validate_config
+from gearfault.io.schemas import SCHEMA_SPUR_CASE as SCHEMA_CASE
+from gearfault.io.schemas import SCHEMA_SPUR_COMPARISON as SCHEMA_COMPARISON
+from gearfault.io.schemas import SCHEMA_SPUR_CONVERGENCE as SCHEMA_CONVERGENCE
+from gearfault.io.schemas import SCHEMA_SPUR_STIFFNESS as SCHEMA_STIFFNESS
 from gearfault.signals import amplitude_spectrum, harmonic_amplitudes, waveform_statistics
 from gearfault.stages._progress import integration_progress
-from gearfault.stages.plan import SCHEMA_CASE, SCHEMA_COMPARISON, SCHEMA_CONVERGENCE, SCHEMA_STIFFNESS
 
 log = logging.getLogger(__name__)
 

@@ -39,12 +39,10 @@ from gearfault.diagnosis.study import (
     summarize_study,
 )
 from gearfault.io.artefacts import config_sha256, read_artefact, write_artefact
+from gearfault.io.schemas import SCHEMA_STUDY, SCHEMA_STUDY_JOB, SCHEMA_STUDY_REFERENCE
 from gearfault.rig import RigParameters, simulate_recording
 from gearfault.stages.plan import (  # noqa: F401 (the planning functions are part of this stage's API)
     GROUPS,
-    SCHEMA_STUDY,
-    SCHEMA_STUDY_JOB,
-    SCHEMA_STUDY_REFERENCE,
     _group_size,
     design_from_config,
     reference_of,

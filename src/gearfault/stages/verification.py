@@ -26,7 +26,7 @@ from gearfault.gears.kinematics import kinematics
 from gearfault.gears.phasing import TABLE_3_4_PLANET_ROTATION, all_configurations, mesh_phasing
 from gearfault.io.artefacts import write_artefact
 from gearfault.io.config import lin_parker_from_config, named_gearset, validate_config
-from gearfault.stages.plan import SCHEMA_KINEMATICS, SCHEMA_MODAL, SCHEMA_PHASING
+from gearfault.io.schemas import SCHEMA_KINEMATICS, SCHEMA_MODAL, SCHEMA_PHASING
 
 log = logging.getLogger(__name__)
 

@@ -9,6 +9,7 @@ import numpy as np
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
+from gearfault.signals.speed import SpeedReference
 
 
 @dataclass(frozen=True)
@@ -29,10 +30,9 @@ class Recording:
         File the data came from, or "synthetic".
     tacho : ndarray, shape (n,), optional
         Tacho waveform sampled with the signal.
-    pulse_times_s : ndarray, optional
-        Tacho pulse times (s).
-    pulses_per_rev : int
-        Tacho pulses per revolution of the reference shaft.
+    speed : SpeedReference, optional
+        How the revolutions of a shaft are counted over the record (tacho pulses, a nominal speed or a
+        sampled angle); None when the record has none yet.
     metadata : mapping
         Free-form labels (gear set, condition, "synthetic": 1, ...).
     """
@@ -43,8 +43,7 @@ class Recording:
     units: str = "m s-2"
     source: str = "unknown"
     tacho: FloatArray | None = None
-    pulse_times_s: FloatArray | None = None
-    pulses_per_rev: int = 1
+    speed: SpeedReference | None = None
     metadata: Mapping[str, str | float | int] = field(default_factory=dict)
 
     def __post_init__(self) -> None:

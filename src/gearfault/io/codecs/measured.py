@@ -1,0 +1,640 @@
+"""Codecs of the measured-data path: recording, synchronous averages, order spectra, CWT and the sideband table.
+
+Each artefact has a record (what the stage computed and what its readers use), a ``*_to_dataset`` /
+``*_from_dataset`` pair that alone knows its variable and attribute names, and a :class:`Codec` bundling them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from gearfault.core.typing import FloatArray
+from gearfault.io.codecs._codec import Codec, Provenance, strings, var
+from gearfault.io.schemas import SCHEMA_CWT, SCHEMA_RIG, SCHEMA_SIDEBANDS, SCHEMA_SPECTRA, SCHEMA_TSA
+from gearfault.signals import SpeedReference, SynchronousAverage
+
+__all__ = [
+    "CWT",
+    "RECORDING",
+    "SCHEMA_CWT",
+    "SCHEMA_RIG",
+    "SCHEMA_SIDEBANDS",
+    "SCHEMA_SPECTRA",
+    "SCHEMA_TSA",
+    "SIDEBANDS",
+    "SPECTRA",
+    "TSA",
+    "CwtArtefact",
+    "RecordingArtefact",
+    "SidebandsArtefact",
+    "SpectraArtefact",
+    "TsaArtefact",
+]
+
+
+def _label(condition: str) -> str:
+    return condition.replace("_", " ")
+
+
+# ------------------------------------------------------------------------------------------------ recording
+@dataclass(frozen=True)
+class RecordingArtefact:
+    """One condition's record: the synthetic rig's or a file's, one channel in SI units.
+
+    Attributes
+    ----------
+    condition : str
+    signal : ndarray, shape (n,)
+        Acceleration in ``units`` (stored as float32).
+    fs_hz : float
+        Sampling rate (Hz).
+    units : str
+    speed : SpeedReference
+        Tacho pulses of the input shaft (shaft ``"input"``), or the carrier's nominal speed.
+    planet0_sensor_carrier_angle_rad : float
+        Carrier angle, from the speed reference's revolution 0, at which planet 0 passes the sensor.
+    source_file : str
+        The recording's file, or "synthetic".
+    synthetic : bool
+    labels : mapping
+        Further attributes: the rig's parameters (severity, fault location, SNR, ...) or the manifest's.
+    """
+
+    condition: str
+    signal: FloatArray
+    fs_hz: float
+    units: str
+    speed: SpeedReference
+    planet0_sensor_carrier_angle_rad: float
+    source_file: str
+    synthetic: bool
+    labels: Mapping[str, Any] = field(default_factory=dict)
+    provenance: Provenance | None = field(default=None, compare=False)
+
+    @property
+    def time_s(self) -> FloatArray:
+        """Sample times (s)."""
+        return np.arange(self.signal.size) / self.fs_hz
+
+    @property
+    def carrier_speed_hz(self) -> float | None:
+        """The rig's nominal carrier speed (Hz), where the labels give one."""
+        v = self.labels.get("carrier_speed_hz")
+        return None if v is None else float(v)
+
+
+def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
+    ds = xr.Dataset(
+        {"acceleration": var(r.signal.astype(np.float32), "time", r.units, "ring-top acceleration")},
+        coords={"time": var(r.time_s, "time", "s", standard_name="time")},
+    )
+    if r.speed.kind == "pulses":
+        pulses = r.speed.pulse_times_s
+        ds = ds.assign_coords(pulse=var(np.arange(pulses.size, dtype=np.int32), "pulse", "1"))
+        ds["pulse_time"] = var(pulses, "pulse", "s", "input-shaft tacho pulses")
+    attrs = {k: (int(v) if isinstance(v, bool) else v) for k, v in r.labels.items()}
+    attrs.update(
+        {
+            "condition": r.condition,
+            "sampling_rate_hz": r.fs_hz,
+            "source_file": r.source_file,
+            "synthetic": int(r.synthetic),
+            # the layout of this schema: pulses per input-shaft revolution, and nominal_speed_hz = 0 for none
+            "pulses_per_input_rev": float(r.speed.pulses_per_rev),
+            "nominal_speed_hz": float(r.speed.nominal_speed_hz) if r.speed.kind == "nominal" else 0.0,
+            "planet0_sensor_carrier_angle_rad": float(r.planet0_sensor_carrier_angle_rad),
+        }
+    )
+    ds.attrs = attrs
+    return ds
+
+
+_RECORDING_ATTRS = (
+    "condition",
+    "sampling_rate_hz",
+    "source_file",
+    "synthetic",
+    "pulses_per_input_rev",
+    "nominal_speed_hz",
+    "planet0_sensor_carrier_angle_rad",
+)
+
+
+def recording_from_dataset(ds: xr.Dataset, provenance: Provenance) -> RecordingArtefact:
+    a = ds.attrs
+    if "pulse_time" in ds:
+        speed = SpeedReference.from_pulses(
+            ds["pulse_time"].values, pulses_per_rev=float(a["pulses_per_input_rev"]), shaft="input"
+        )
+    else:
+        speed = SpeedReference.from_nominal_speed(float(a["nominal_speed_hz"]), shaft="carrier")
+    return RecordingArtefact(
+        condition=str(a["condition"]),
+        signal=ds["acceleration"].values.astype(float),
+        fs_hz=float(a["sampling_rate_hz"]),
+        units=str(ds["acceleration"].attrs["units"]),
+        speed=speed,
+        planet0_sensor_carrier_angle_rad=float(a.get("planet0_sensor_carrier_angle_rad", 0.0)),
+        source_file=str(a["source_file"]),
+        synthetic=bool(int(a["synthetic"])),
+        labels={k: v for k, v in a.items() if k not in _RECORDING_ATTRS and not _is_provenance(k)},
+        provenance=provenance,
+    )
+
+
+def _is_provenance(key: str) -> bool:
+    return key in (
+        "Conventions",
+        "title",
+        "institution",
+        "source",
+        "gearfault_schema",
+        "gearfault_artefact_format",
+        "config_json",
+        "config_sha256",
+        "software_versions",
+        "python_version",
+        "git_commit",
+        "gearfault_contents",
+    )
+
+
+RECORDING = Codec(
+    SCHEMA_RIG,
+    recording_to_dataset,
+    recording_from_dataset,
+    lambda r: f"{'Synthetic' if r.synthetic else 'Measured'} recording, {_label(r.condition)}",
+)
+
+
+# ------------------------------------------------------------------------------------------------ averages
+@dataclass(frozen=True)
+class TsaArtefact:
+    """One condition's synchronous averages: carrier TSA over one revolution and over the long period, and
+    McFadden's planet and sun averages with their residuals.
+
+    Attributes
+    ----------
+    condition : str
+    synthetic : bool
+    sampling_rate_hz : float
+        The recording's sampling rate (Hz).
+    units : str
+    one_rev, long : SynchronousAverage
+        Carrier TSA over one revolution (the thesis's) and over ``long.revs_per_average`` revolutions.
+    planets, planet_weight : ndarray, shape (n_planets, n_planet_angle)
+        Each planet's windowed average and the window weight behind each sample.
+    planet_angle_rev : ndarray
+        Planet angle relative to the carrier (revolutions).
+    sun : ndarray
+    sun_angle_rev : ndarray
+        Sun angle relative to the carrier (revolutions).
+    planet_residual : ndarray, shape (n_planets, n_planet_angle)
+    sun_residual : ndarray
+        The averages less their tooth-mesh orders.
+    hunting_period_revs : int
+    bandpass : str
+    interpolation : str
+    n_teeth_ring, n_teeth_planet, n_teeth_sun : int
+    planet_window : str
+    planet0_sensor_carrier_angle_rad : float
+    mean_carrier_speed_hz : float
+    errata : str
+    """
+
+    condition: str
+    synthetic: bool
+    sampling_rate_hz: float
+    units: str
+    one_rev: SynchronousAverage
+    long: SynchronousAverage
+    planets: FloatArray
+    planet_weight: FloatArray
+    planet_angle_rev: FloatArray
+    sun: FloatArray
+    sun_angle_rev: FloatArray
+    planet_residual: FloatArray
+    sun_residual: FloatArray
+    hunting_period_revs: int
+    bandpass: str
+    interpolation: str
+    n_teeth_ring: int
+    n_teeth_planet: int
+    n_teeth_sun: int
+    planet_window: str
+    planet0_sensor_carrier_angle_rad: float
+    mean_carrier_speed_hz: float
+    errata: str
+    residual_description: str = "k = 1..3"
+    provenance: Provenance | None = field(default=None, compare=False)
+
+    @property
+    def angle_rate_hz(self) -> float:
+        """Samples per second of the averages at the mean carrier speed (the rate their models see)."""
+        return float(self.one_rev.samples_per_rev * self.mean_carrier_speed_hz)
+
+
+def tsa_to_dataset(t: TsaArtefact) -> xr.Dataset:
+    u, k = t.units, t.long.revs_per_average
+    res = t.residual_description
+    ds = xr.Dataset(
+        {
+            "tsa_one_rev": var(t.one_rev.average, "angle", u, "carrier TSA over one revolution (thesis)"),
+            "tsa_long": var(t.long.average, "angle_long", u, f"carrier TSA over {k} revolutions"),
+            "planet_average": var(t.planets, ("planet", "planet_angle"), u, "McFadden windowed average of each planet"),
+            "planet_weight": var(
+                t.planet_weight,
+                ("planet", "planet_angle"),
+                "1",
+                "sum of window weights behind each planet-average sample",
+            ),
+            "sun_average": var(t.sun, "sun_angle", u, "McFadden windowed average of the sun"),
+            "planet_residual": var(
+                t.planet_residual,
+                ("planet", "planet_angle"),
+                u,
+                f"planet average less its tooth-mesh orders k Z_p +- 1, {res}",
+            ),
+            "sun_residual": var(
+                t.sun_residual, "sun_angle", u, f"sun average less its tooth-mesh orders k Z_s +- 1, {res}"
+            ),
+        },
+        coords={
+            "angle": var(t.one_rev.angle_rev, "angle", "1", "carrier angle (revolutions)"),
+            "angle_long": var(t.long.angle_rev, "angle_long", "1", "carrier angle (revolutions)"),
+            "planet": var(np.arange(t.planets.shape[0], dtype=np.int32), "planet", "1", "planet index"),
+            "planet_angle": var(
+                t.planet_angle_rev, "planet_angle", "1", "planet angle relative to the carrier (revolutions)"
+            ),
+            "sun_angle": var(t.sun_angle_rev, "sun_angle", "1", "sun angle relative to the carrier (revolutions)"),
+        },
+    )
+    ds.attrs = {
+        "condition": t.condition,
+        "synthetic": int(t.synthetic),
+        "sampling_rate_hz": t.sampling_rate_hz,
+        "n_averages_one_rev": t.one_rev.n_averages,
+        "n_averages_long": t.long.n_averages,
+        "long_average_revs": k,
+        "hunting_period_revs": t.hunting_period_revs,
+        "bandpass_hz": t.bandpass,
+        "interpolation": t.interpolation,
+        "n_teeth_ring": t.n_teeth_ring,
+        "n_teeth_planet": t.n_teeth_planet,
+        "n_teeth_sun": t.n_teeth_sun,
+        "planet_window": t.planet_window,
+        "planet0_sensor_carrier_angle_rad": float(t.planet0_sensor_carrier_angle_rad),
+        "mean_carrier_speed_hz": t.mean_carrier_speed_hz,
+        "samples_per_rev": int(t.one_rev.samples_per_rev),
+        "errata": t.errata,
+    }
+    return ds
+
+
+def tsa_from_dataset(ds: xr.Dataset, provenance: Provenance) -> TsaArtefact:
+    a = ds.attrs
+    spr = int(a["samples_per_rev"])
+    res = str(ds["sun_residual"].attrs.get("long_name", "")).rpartition("+- 1, ")[2] or "k = 1..3"
+    return TsaArtefact(
+        condition=str(a["condition"]),
+        synthetic=bool(int(a["synthetic"])),
+        sampling_rate_hz=float(a["sampling_rate_hz"]),
+        units=str(ds["tsa_one_rev"].attrs["units"]),
+        one_rev=SynchronousAverage(ds["tsa_one_rev"].values, ds["angle"].values, int(a["n_averages_one_rev"]), spr, 1),
+        long=SynchronousAverage(
+            ds["tsa_long"].values, ds["angle_long"].values, int(a["n_averages_long"]), spr, int(a["long_average_revs"])
+        ),
+        planets=ds["planet_average"].values,
+        planet_weight=ds["planet_weight"].values,
+        planet_angle_rev=ds["planet_angle"].values,
+        sun=ds["sun_average"].values,
+        sun_angle_rev=ds["sun_angle"].values,
+        planet_residual=ds["planet_residual"].values,
+        sun_residual=ds["sun_residual"].values,
+        hunting_period_revs=int(a["hunting_period_revs"]),
+        bandpass=str(a["bandpass_hz"]),
+        interpolation=str(a["interpolation"]),
+        n_teeth_ring=int(a["n_teeth_ring"]),
+        n_teeth_planet=int(a["n_teeth_planet"]),
+        n_teeth_sun=int(a["n_teeth_sun"]),
+        planet_window=str(a["planet_window"]),
+        planet0_sensor_carrier_angle_rad=float(a["planet0_sensor_carrier_angle_rad"]),
+        mean_carrier_speed_hz=float(a["mean_carrier_speed_hz"]),
+        errata=str(a.get("errata", "")),
+        residual_description=res,
+        provenance=provenance,
+    )
+
+
+TSA = Codec(SCHEMA_TSA, tsa_to_dataset, tsa_from_dataset, lambda t: f"Time-synchronous averages, {t.condition}")
+
+
+# ------------------------------------------------------------------------------------------------ spectra
+@dataclass(frozen=True)
+class SpectraArtefact:
+    """One condition's order spectra and its sideband lines k f_m + l f_c + p f_s (carrier orders).
+
+    Attributes
+    ----------
+    condition : str
+    synthetic : bool
+    units : str
+    order, amplitude : ndarray
+        Amplitude spectrum of the one-revolution TSA against carrier order.
+    order_long, amplitude_long : ndarray
+        The same of the long TSA.
+    order_tracked, amplitude_tracked : ndarray
+        Flat-top spectrum of the order-tracked record (amplitude stored as float32).
+    line_k, line_l, line_p : ndarray of int
+        The lines' mesh harmonic, carrier and sun orders.
+    line_label : ndarray of str
+    line_order, line_frequency_hz, line_amplitude : ndarray
+    line_resolved, line_healthy_pattern : ndarray of bool
+    mesh_order : int
+        Z_r.
+    sun_order : float
+        (Z_s + Z_r)/Z_s.
+    mean_carrier_speed_hz : float
+    tracked_revolutions : int
+    line_tolerance_orders : float
+    """
+
+    condition: str
+    synthetic: bool
+    units: str
+    order: FloatArray
+    amplitude: FloatArray
+    order_long: FloatArray
+    amplitude_long: FloatArray
+    order_tracked: FloatArray
+    amplitude_tracked: FloatArray
+    line_k: np.ndarray
+    line_l: np.ndarray
+    line_p: np.ndarray
+    line_label: np.ndarray
+    line_order: FloatArray
+    line_frequency_hz: FloatArray
+    line_amplitude: FloatArray
+    line_resolved: np.ndarray
+    line_healthy_pattern: np.ndarray
+    mesh_order: int
+    sun_order: float
+    mean_carrier_speed_hz: float
+    tracked_revolutions: int
+    line_tolerance_orders: float
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_RESOLVED = "1 if no other line lies within two tolerances (record long enough to separate it)"
+_PATTERN = (
+    "1 for the lines a healthy gearbox shows at a ring sensor: p = 0 and k Z_r + l a multiple of N "
+    "(McFadden & Smith 1985)"
+)
+
+
+def spectra_to_dataset(s: SpectraArtefact) -> xr.Dataset:
+    u = s.units
+    ds = xr.Dataset(
+        {
+            "order_spectrum": var(s.amplitude, "order", u, "amplitude of the one-revolution TSA (thesis Figs 4.3-4.4)"),
+            "order_spectrum_long": var(s.amplitude_long, "order_long", u, "amplitude of the long TSA"),
+            "order_spectrum_tracked": var(
+                s.amplitude_tracked.astype(np.float32),
+                "order_tracked",
+                u,
+                "flat-top amplitude spectrum of the order-tracked record",
+            ),
+            "sideband_k": var(s.line_k.astype(np.int32), "line", "1", "mesh harmonic k"),
+            "sideband_l": var(s.line_l.astype(np.int32), "line", "1", "carrier orders l"),
+            "sideband_p": var(s.line_p.astype(np.int32), "line", "1", "sun orders p"),
+            "sideband_label": var(strings(s.line_label), "line", "1"),
+            "sideband_order": var(s.line_order, "line", "1", "k Z_r + l + p (Z_s + Z_r)/Z_s carrier orders"),
+            "sideband_frequency": var(s.line_frequency_hz, "line", "Hz", "line frequency at the mean carrier speed"),
+            "sideband_amplitude": var(
+                s.line_amplitude, "line", u, "flat-top amplitude at the line (order-tracked record)"
+            ),
+            "sideband_resolved": var(s.line_resolved.astype(np.int8), "line", "1", _RESOLVED),
+            "sideband_healthy_pattern": var(s.line_healthy_pattern.astype(np.int8), "line", "1", _PATTERN),
+        },
+        coords={
+            "order": var(s.order, "order", "1", "carrier order"),
+            "order_long": var(s.order_long, "order_long", "1", "carrier order"),
+            "order_tracked": var(s.order_tracked, "order_tracked", "1", "carrier order"),
+            "line": var(np.arange(s.line_order.size, dtype=np.int32), "line", "1"),
+        },
+    )
+    ds.attrs = {
+        "condition": s.condition,
+        "synthetic": int(s.synthetic),
+        "mesh_order": s.mesh_order,
+        "sun_order": s.sun_order,
+        "mean_carrier_speed_hz": s.mean_carrier_speed_hz,
+        "tracked_revolutions": s.tracked_revolutions,
+        "line_tolerance_orders": s.line_tolerance_orders,
+    }
+    return ds
+
+
+def spectra_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpectraArtefact:
+    a = ds.attrs
+    return SpectraArtefact(
+        condition=str(a["condition"]),
+        synthetic=bool(int(a["synthetic"])),
+        units=str(ds["order_spectrum"].attrs["units"]),
+        order=ds["order"].values,
+        amplitude=ds["order_spectrum"].values,
+        order_long=ds["order_long"].values,
+        amplitude_long=ds["order_spectrum_long"].values,
+        order_tracked=ds["order_tracked"].values,
+        amplitude_tracked=ds["order_spectrum_tracked"].values,
+        line_k=ds["sideband_k"].values,
+        line_l=ds["sideband_l"].values,
+        line_p=ds["sideband_p"].values,
+        line_label=ds["sideband_label"].values.astype(str),
+        line_order=ds["sideband_order"].values,
+        line_frequency_hz=ds["sideband_frequency"].values,
+        line_amplitude=ds["sideband_amplitude"].values,
+        line_resolved=ds["sideband_resolved"].values == 1,
+        line_healthy_pattern=ds["sideband_healthy_pattern"].values == 1,
+        mesh_order=int(a["mesh_order"]),
+        sun_order=float(a["sun_order"]),
+        mean_carrier_speed_hz=float(a["mean_carrier_speed_hz"]),
+        tracked_revolutions=int(a["tracked_revolutions"]),
+        line_tolerance_orders=float(a["line_tolerance_orders"]),
+        provenance=provenance,
+    )
+
+
+SPECTRA = Codec(
+    SCHEMA_SPECTRA, spectra_to_dataset, spectra_from_dataset, lambda s: f"Order spectra and sidebands, {s.condition}"
+)
+
+
+# ------------------------------------------------------------------------------------------------ CWT
+@dataclass(frozen=True)
+class CwtArtefact:
+    """The CWT scalogram of one condition's one-revolution TSA, with its cone of influence.
+
+    Attributes
+    ----------
+    condition : str
+    synthetic : bool
+    units : str
+    magnitude : ndarray, shape (n_frequencies, n_times)
+        |CWT| (stored as float32).
+    coi_hz : ndarray, shape (n_times,)
+    frequency_hz : ndarray
+    time_s : ndarray
+        Time in the averaged revolution at the nominal speed (s).
+    wavelet : str
+    time_axis : str
+    """
+
+    condition: str
+    synthetic: bool
+    units: str
+    magnitude: FloatArray
+    coi_hz: FloatArray
+    frequency_hz: FloatArray
+    time_s: FloatArray
+    wavelet: str
+    time_axis: str
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+def cwt_to_dataset(c: CwtArtefact) -> xr.Dataset:
+    ds = xr.Dataset(
+        {
+            "magnitude": var(
+                c.magnitude.astype(np.float32), ("frequency", "time"), c.units, f"|CWT|, {c.wavelet} wavelet"
+            ),
+            "coi": var(c.coi_hz, "time", "Hz", "cone of influence"),
+        },
+        coords={
+            "frequency": var(c.frequency_hz, "frequency", "Hz"),
+            "time": var(c.time_s, "time", "s", "time in the averaged revolution"),
+        },
+    )
+    ds.attrs = {"condition": c.condition, "synthetic": int(c.synthetic), "wavelet": c.wavelet, "time_axis": c.time_axis}
+    return ds
+
+
+def cwt_from_dataset(ds: xr.Dataset, provenance: Provenance) -> CwtArtefact:
+    a = ds.attrs
+    return CwtArtefact(
+        condition=str(a["condition"]),
+        synthetic=bool(int(a["synthetic"])),
+        units=str(ds["magnitude"].attrs["units"]),
+        magnitude=ds["magnitude"].values,
+        coi_hz=ds["coi"].values,
+        frequency_hz=ds["frequency"].values,
+        time_s=ds["time"].values,
+        wavelet=str(a["wavelet"]),
+        time_axis=str(a["time_axis"]),
+        provenance=provenance,
+    )
+
+
+CWT = Codec(
+    SCHEMA_CWT, cwt_to_dataset, cwt_from_dataset, lambda c: f"CWT scalogram of the one-revolution TSA, {c.condition}"
+)
+
+
+# ------------------------------------------------------------------------------------------------ sideband table
+@dataclass(frozen=True)
+class SidebandsArtefact:
+    """Every condition's sideband lines against the reference condition (thesis Figs 4.3-4.4 as a table).
+
+    Attributes
+    ----------
+    conditions : list of str
+    reference_condition : str
+    synthetic : bool
+    units : str
+    amplitude : ndarray, shape (n_conditions, n_lines)
+    change_db : ndarray, shape (n_conditions, n_lines)
+        20 log10 of the amplitude over the reference's.
+    lines_risen : ndarray of int, shape (n_conditions,)
+    median_change_db : ndarray, shape (n_conditions,)
+    resolved, healthy_pattern : ndarray of bool, shape (n_lines,)
+    label : ndarray of str
+    order, frequency_hz : ndarray
+    """
+
+    conditions: list[str]
+    reference_condition: str
+    synthetic: bool
+    units: str
+    amplitude: FloatArray
+    change_db: FloatArray
+    lines_risen: np.ndarray
+    median_change_db: FloatArray
+    resolved: np.ndarray
+    healthy_pattern: np.ndarray
+    label: np.ndarray
+    order: FloatArray
+    frequency_hz: FloatArray
+    provenance: Provenance | None = field(default=None, compare=False)
+
+    def row(self, condition: str) -> int | None:
+        """Index of ``condition``, or None if the table lacks it."""
+        return self.conditions.index(condition) if condition in self.conditions else None
+
+
+def sidebands_to_dataset(s: SidebandsArtefact) -> xr.Dataset:
+    ref = s.reference_condition
+    ds = xr.Dataset(
+        {
+            "amplitude": var(s.amplitude, ("condition", "line"), s.units, "flat-top amplitude at the line"),
+            "change": var(s.change_db, ("condition", "line"), "dB", f"amplitude relative to {ref}"),
+            "lines_risen": var(
+                s.lines_risen.astype(np.int32), "condition", "1", f"resolved lines at least 6 dB above {ref}"
+            ),
+            "median_change": var(
+                s.median_change_db, "condition", "dB", f"median change of the resolved lines relative to {ref}"
+            ),
+            "resolved": var(s.resolved.astype(np.int8), "line", "1", _RESOLVED),
+            "healthy_pattern": var(s.healthy_pattern.astype(np.int8), "line", "1", _PATTERN),
+            "label": var(strings(s.label), "line", "1"),
+            "order": var(s.order, "line", "1", "k Z_r + l + p (Z_s + Z_r)/Z_s carrier orders"),
+            "frequency": var(s.frequency_hz, "line", "Hz", "line frequency at the mean carrier speed"),
+        },
+        coords={
+            "condition": var(strings(s.conditions), "condition", "1"),
+            "line": var(np.arange(s.order.size, dtype=np.int32), "line", "1"),
+        },
+    )
+    ds.attrs = {"reference_condition": ref, "synthetic": int(s.synthetic)}
+    return ds
+
+
+def sidebands_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SidebandsArtefact:
+    return SidebandsArtefact(
+        conditions=[str(c) for c in ds["condition"].values],
+        reference_condition=str(ds.attrs["reference_condition"]),
+        synthetic=bool(int(ds.attrs["synthetic"])),
+        units=str(ds["amplitude"].attrs["units"]),
+        amplitude=ds["amplitude"].values,
+        change_db=ds["change"].values,
+        lines_risen=ds["lines_risen"].values,
+        median_change_db=ds["median_change"].values,
+        resolved=ds["resolved"].values == 1,
+        healthy_pattern=ds["healthy_pattern"].values == 1,
+        label=ds["label"].values.astype(str),
+        order=ds["order"].values,
+        frequency_hz=ds["frequency"].values,
+        provenance=provenance,
+    )
+
+
+SIDEBANDS = Codec(
+    SCHEMA_SIDEBANDS,
+    sidebands_to_dataset,
+    sidebands_from_dataset,
+    lambda s: f"Sidebands k fm + l fc + p fs, each condition against {s.reference_condition}",
+)
