@@ -82,7 +82,8 @@ def test_distance_and_localisation_stages(tsa, repo):
     d = run_distance(cfg, m, m, t, sb, t, tmp / "dist.nc")
     ds = read_artefact(d)
     assert np.nanmax(ds["distance"].values) == 0.0  # a model against itself
-    assert ds.attrs["component"] == "none" and ds.attrs["true_fault_location"] == "planet"
+    assert ds.attrs["detection"] == 0.0 and ds.attrs["true_fault_location"] == "planet"
+    assert "component" not in ds.attrs  # the decision is the localisation stage's
     loc = run_localization(cfg, [d], tmp / "loc.nc", tmp / "loc.md")
     assert read_artefact(loc)["component"].values[0] == "none"
     assert "| severe_pitting | planet | none |" in (tmp / "loc.md").read_text()

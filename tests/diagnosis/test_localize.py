@@ -70,20 +70,20 @@ def test_witnesses_decide_where_the_rate_cannot():
     and the decision names it (the study's values: planet contrast 12x, sun 53x, synchronous 24x)."""
     zr_zp = 73 / 24
     one_rev = _peaks(_train(zr_zp, 1), 1)
-    p = localize(one_rev, planet_contrast=11.7, sun_contrast=1.5, synchronous_contrast=1.7, **GEAR)
+    p = localize(one_rev, witnesses={"planet": 11.7, "sun": 1.5, "ring": 1.7}, **GEAR)
     assert p.component == "planet" and p.decided_by.startswith("planet separation")
-    r = localize(one_rev, planet_contrast=1.1, sun_contrast=11.8, synchronous_contrast=23.7, **GEAR)
+    r = localize(one_rev, witnesses={"planet": 1.1, "sun": 11.8, "ring": 23.7}, **GEAR)
     assert r.component == "ring" and r.decided_by.startswith("one-revolution TSA")
     assert "points at" in r.decided_by or "agrees" in r.decided_by
-    s = localize(one_rev, planet_contrast=1.3, sun_contrast=53.0, synchronous_contrast=1.8, **GEAR)
+    s = localize(one_rev, witnesses={"planet": 1.3, "sun": 53.0, "ring": 1.8}, **GEAR)
     assert s.component == "sun" and "points at planet" in s.decided_by
     # confidence grows with the witness's margin over the runner-up
     assert s.confidence > r.confidence
     # a missing planet tooth lifts the sun and synchronous averages more than the planet contrast (the DAG's
     # values); one planet standing out still decides
-    m = localize(one_rev, planet_contrast=40.5, sun_contrast=64.8, synchronous_contrast=106.6, **GEAR)
+    m = localize(one_rev, witnesses={"planet": 40.5, "sun": 64.8, "ring": 106.6}, **GEAR)
     assert m.component == "planet" and m.decided_by.startswith("planet separation")
-    weak = localize(one_rev, planet_contrast=1.2, sun_contrast=1.3, synchronous_contrast=1.1, **GEAR)
+    weak = localize(one_rev, witnesses={"planet": 1.2, "sun": 1.3, "ring": 1.1}, **GEAR)
     assert "no separated average stands out" in weak.decided_by
 
 

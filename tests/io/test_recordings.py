@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import xarray as xr
 from rerun.chunk import RrdReader
 
 from gearfault.io.artefacts import read_artefact
@@ -77,27 +76,52 @@ def test_measured_recording_verifies_and_reads_back(condition):
 
 
 def test_spur_and_planetary_recordings(tmp_path):
-    t = np.arange(200) / 1e4
-    spur = xr.Dataset(
-        {
-            k: ("time", np.sin(t * i), {"units": "1"})
-            for i, k in enumerate(
-                ["pinion_bearing_acceleration", "gear_bearing_acceleration", "mesh_force", "mesh_stiffness"], start=1
-            )
-        },
-        coords={"time": ("time", t)},
-        attrs={"gearfault_schema": "gearfault.spur.case/1", "config_sha256": "abc"},
-    )
+    from gearfault.io.codecs.dynamics import SPUR_RESPONSES, SPUR_SPECTRA, PlanetaryCaseArtefact, SpurCaseArtefact
     from gearfault.io.recordings import record_planetary, record_spur
 
+    t = np.arange(200) / 1e4
+    spur = SpurCaseArtefact(
+        case="x",
+        time_s=t,
+        frequency_hz=np.arange(101.0),
+        responses={k: np.sin(t * i) for i, k in enumerate(SPUR_RESPONSES, start=1)},
+        spectra={k: np.ones(101) for k in SPUR_SPECTRA},
+        contact_state=np.ones(200, dtype=np.int8),
+        natural_frequency_hz=np.ones(6),
+        mesh_frequency_hz=333.3,
+        sampling_rate_hz=1e4,
+        errata="",
+        integrator="",
+        analysis_window="",
+        assumptions="",
+    )
     c = record_spur(spur, tmp_path / "s.rrd", "spur_x")
     assert c["spur/acceleration/pinion_bearing_acceleration"] == 200 and "spur/mesh/mesh_force" in c
-    pl = xr.Dataset(
-        {
-            "acceleration": (("dof", "time"), np.ones((3, 200))),
-            "mesh_stiffness": (("mesh", "time"), np.ones((2, 200))),
-        },
-        coords={"time": ("time", t), "dof": ["x_s", "y_s", "u_s"], "mesh": ["sun-p0", "ring-p0"]},
+    pl = PlanetaryCaseArtefact(
+        model="rotational",
+        case="healthy",
+        gearset="g",
+        dof=np.array(["x_s", "y_s", "u_s"]),
+        dof_units=np.array(["m s-2"] * 3),
+        mesh=np.array(["sun-p0", "ring-p0"]),
+        time_s=t,
+        frequency_hz=np.arange(101.0),
+        acceleration=np.ones((3, 200)),
+        acceleration_spectrum=np.ones((3, 101)),
+        mesh_stiffness_n_m=np.ones((2, 200)),
+        natural_frequency_hz=np.ones(6),
+        **dict.fromkeys(
+            (
+                "mesh_frequency_hz",
+                "carrier_frequency_hz",
+                "sun_frequency_hz",
+                "sun_fault_frequency_hz",
+                "planet_fault_frequency_hz",
+                "sampling_rate_hz",
+            ),
+            1.0,
+        ),
+        **dict.fromkeys(("damping", "integrator", "analysis_window", "mesh_stiffness", "errata"), ""),
     )
     record_planetary(pl, tmp_path / "p.rrd", "planetary_x")
     rows, _cols = _rows(tmp_path / "p.rrd")

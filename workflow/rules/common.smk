@@ -104,7 +104,7 @@ def measured_recording_inputs(wildcards):
     files = [f"results/rig/{c}.nc", f"results/tsa/{c}.nc", f"results/cwt/{c}.nc", f"results/fstar/{c}_order_grid.nc",
              f"results/fstar/{c}_model.nc", f"results/fstar/{c}_psd.nc"]
     if c in faulty_conditions():
-        files.append(f"results/diagnosis/{c}_distance.nc")
+        files += [f"results/diagnosis/{c}_distance.nc", "results/diagnosis/localization.nc"]
     return files
 
 

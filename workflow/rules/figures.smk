@@ -295,6 +295,7 @@ rule figure_fstar:
 rule figure_distance:
     input:
         "results/diagnosis/{condition}_distance.nc",
+        "results/diagnosis/localization.nc",
     output:
         report(
             "results/figures/ch7/distance_{condition}.{ext}",

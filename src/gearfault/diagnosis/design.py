@@ -102,6 +102,20 @@ class StudyDesign:
         per_cell = self.n_reference + self.n_healthy + len(self.locations) * len(self.severities) * self.seeds_per_cell
         return len(self.cells) * per_cell
 
+    def group_size(self, group: str) -> int:
+        """Records of one group in each cell: ``n_healthy`` healthy ones, or every severity x seed of a location.
+
+        Parameters
+        ----------
+        group : str
+            "healthy" or a fault location.
+
+        Returns
+        -------
+        int
+        """
+        return self.n_healthy if group == "healthy" else len(self.severities) * self.seeds_per_cell
+
     def record_seed(self, cell: int, group: str, severity_index: int, replicate: int) -> np.random.SeedSequence:
         """The seed of one record: independent of how the study is split into jobs."""
         g = ("reference", "healthy", *LOCATIONS).index(group)

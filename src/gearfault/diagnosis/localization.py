@@ -22,6 +22,7 @@ distance's periodic energy at its rate and says which evidence decided.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -147,9 +148,69 @@ def witness_energies(
 WITNESS_RATIO = 2.0
 #: Sun-order sideband lines risen this many dB more than the carrier-only lines count for the sun.
 SIDEBAND_SUN_EXCESS_DB = 3.0
+#: The witnesses, each named after the component it testifies for: "planet" is the largest planet-separated residual
+#: energy over the median planet's, "sun" the sun-separated residual energy over the healthy reference's, and "ring"
+#: the energy of the one-revolution TSA's difference signal (carrier-synchronous: a ring fault survives it in full)
+#: over the healthy reference's.
+WITNESSES = ("planet", "sun", "ring")
+_WITNESS_LABELS = {
+    "planet": "planet separation (largest planet over the median planet)",
+    "sun": "sun separation (sun residual over the healthy one)",
+    "ring": "one-revolution TSA (synchronous difference energy over the healthy one)",
+}
 
 
-def localize(
+@dataclass(frozen=True)
+class LocalizationEvidence:
+    """What a distance d(tau) and the separated averages say about each candidate (:func:`localization_evidence`).
+
+    Attributes
+    ----------
+    shares : dict
+        Per candidate, the share of d's periodic energy near its contact rates over ``revolutions``.
+    revolutions : float
+        Carrier revolutions the distance spans.
+    long_shares : dict, optional
+        The same over the K-revolution (hunting-period) distance.
+    long_revolutions : float, optional
+    witnesses : dict
+        The witness ratios given (see :data:`WITNESSES`), NaN where undefined.
+    sideband_sun_excess_db : float, optional
+        Median change of the sun-order sideband lines less that of the carrier-only lines (dB).
+    detection : float
+        Peak-to-median ratio of d less 1 (the larger of the two records').
+    peak_rate_per_rev : float
+        The dominant periodicity of d (cycles per carrier revolution).
+    """
+
+    shares: dict[str, float]
+    revolutions: float
+    long_shares: dict[str, float] | None
+    long_revolutions: float | None
+    witnesses: dict[str, float]
+    sideband_sun_excess_db: float | None
+    detection: float
+    peak_rate_per_rev: float
+
+    @property
+    def share_key(self) -> str:
+        return "one_revolution_share" if self.revolutions == 1 else f"{self.revolutions:g}_revolution_share"
+
+    def as_dict(self) -> dict[str, dict[str, float]]:
+        """Per candidate (and "none"), every number the decision reads."""
+        out: dict[str, dict[str, float]] = {k: {self.share_key: v} for k, v in self.shares.items()}
+        if self.long_shares is not None:
+            for name, v in self.long_shares.items():
+                out[name]["long_record_share"] = v
+        out["none"] = {"detection": self.detection}
+        for name, v in self.witnesses.items():
+            out[name][f"{name}_witness_ratio"] = float(v)
+        if self.sideband_sun_excess_db is not None:
+            out["sun"]["sideband_sun_excess_db"] = float(self.sideband_sun_excess_db)
+        return out
+
+
+def localization_evidence(
     distance: FloatArray,
     *,
     n_teeth_sun: int,
@@ -159,22 +220,13 @@ def localize(
     revolutions: float = 1.0,
     long_distance: FloatArray | None = None,
     long_revolutions: float | None = None,
-    planet_contrast: float | None = None,
-    sun_contrast: float | None = None,
-    synchronous_contrast: float | None = None,
+    witnesses: Mapping[str, float] | None = None,
     sideband_sun_excess_db: float | None = None,
-    detection_threshold: float = 0.5,
-    detected: bool | None = None,
-) -> Localization:
-    """Which component a distance d(tau) points at.
+) -> LocalizationEvidence:
+    """The evidence for each candidate component in a distance d(tau) and the witnesses.
 
     The kinematic evidence is the share of d's periodic energy at each candidate's contact rate (one
-    revolution, and the hunting-period record if given). Three witnesses from the separated averages can
-    decide where the rates cannot (planet against ring within one revolution): the fault's component is
-    the planet if one planet's separated average stands out from the others by :data:`WITNESS_RATIO`
-    (a sun or ring fault reaches every planet alike), else the sun or the ring, whichever average stands
-    out more against the healthy reference, if it does by :data:`WITNESS_RATIO`. The sideband table adds a vote for the sun when the sun-order lines rose more
-    than the carrier-only lines (the thesis's conclusion: combine the spectra with the models).
+    revolution, and the hunting-period record if given).
 
     Parameters
     ----------
@@ -185,22 +237,14 @@ def localize(
         Carrier revolutions ``distance`` spans.
     long_distance, long_revolutions : optional
         d(tau) over a K-revolution (hunting-period) record; separates planet from ring by rate.
-    planet_contrast : float, optional
-        Largest planet-separated residual energy over the median of the planets' (McFadden); 1-2 healthy.
-    sun_contrast : float, optional
-        Sun-separated residual energy over the healthy reference's.
-    synchronous_contrast : float, optional
-        Energy of the one-revolution carrier TSA's difference signal (mesh lines removed) over the healthy
-        reference's: a ring fault is carrier-synchronous and survives it in full, a planet or sun fault
-        mostly averages out.
+    witnesses : mapping, optional
+        Ratios of the separated averages, keyed by :data:`WITNESSES`.
     sideband_sun_excess_db : float, optional
         Median change of the sun-order sideband lines less that of the carrier-only lines (dB).
-    detection_threshold : float
-        Peak-to-median ratio less 1 of d below which the answer is "none", when ``detected`` is not given.
-        The default 0.5 is not calibrated; pass ``detected`` from a threshold set on a healthy population at a
-        chosen false-alarm probability (:func:`gearfault.diagnosis.threshold_at_pfa`, the detection study).
-    detected : bool, optional
-        The detection decision made elsewhere (calibrated); overrides ``detection_threshold``.
+
+    Returns
+    -------
+    LocalizationEvidence
     """
     d = np.asarray(distance, dtype=float)
     if d.ndim != 1 or np.sum(np.isfinite(d)) < 16:
@@ -208,6 +252,10 @@ def localize(
     revs = float(revolutions)
     if not revs > 0:
         raise InputError(f"revolutions = {revolutions}: must be positive")
+    given = dict(witnesses or {})
+    unknown = sorted(set(given) - set(WITNESSES))
+    if unknown:
+        raise InputError(f"witnesses {unknown}: the witnesses are {', '.join(WITNESSES)}")
     rates = contact_rates(
         n_teeth_sun=n_teeth_sun, n_teeth_planet=n_teeth_planet, n_teeth_ring=n_teeth_ring, n_planets=n_planets
     )
@@ -217,93 +265,105 @@ def localize(
         return float(np.nanmax(x) / med - 1.0) if med > 0 else 0.0
 
     share1, peak = _band_share(d, revs, rates, half_width=0.6 / revs)
-    key1 = "one_revolution_share" if revs == 1 else f"{revs:g}_revolution_share"
-    evidence: dict[str, dict[str, float]] = {k: {key1: v} for k, v in share1.items()}
     detection = strength(d)
     long_share = None
     if long_distance is not None and long_revolutions:
         dl = np.asarray(long_distance, dtype=float)
         k = float(long_revolutions)
         long_share, peak_long = _band_share(dl, k, rates, half_width=0.4 / k)
-        for name, v in long_share.items():
-            evidence[name]["long_record_share"] = v
         detection = max(detection, strength(dl))
         if strength(dl) > strength(d):
             peak = peak_long
-    evidence["none"] = {"detection": detection}
-    witnesses = {
-        "planet": planet_contrast,
-        "sun": sun_contrast,
-        "ring": synchronous_contrast,
-    }
-    labels = {
-        "planet": "planet separation (largest planet over the median planet)",
-        "sun": "sun separation (sun residual over the healthy one)",
-        "ring": "one-revolution TSA (synchronous difference energy over the healthy one)",
-    }
-    for name, v in witnesses.items():
-        if v is not None:
-            evidence[name][f"{name}_witness_ratio"] = float(v)
-    if sideband_sun_excess_db is not None:
-        evidence["sun"]["sideband_sun_excess_db"] = float(sideband_sun_excess_db)
-    is_detected = detection >= detection_threshold if detected is None else bool(detected)
-    if not is_detected:
-        why = (
-            "no distance peak above the detection threshold"
-            if detected is None
-            else "not detected (calibrated threshold)"
-        )
-        conf = float(np.clip(1 - detection / detection_threshold, 0, 1)) if detected is None else 1.0
-        return Localization("none", conf, evidence, why, peak, detection)
-    score = dict(long_share if long_share is not None else share1)
-    if long_share is not None:
-        kinematic = (
-            f"the {long_revolutions:g}-revolution distance's periodicity (planet {long_share['planet']:.2f}, "
-            f"ring {long_share['ring']:.2f}, sun {long_share['sun']:.2f})"
-        )
-    elif revs == 1:
-        kinematic = "the rate of the distance peaks within one revolution"
-    else:
-        kinematic = (
-            f"the {revs:g}-revolution distance's periodicity (planet {share1['planet']:.2f}, "
-            f"ring {share1['ring']:.2f}, sun {share1['sun']:.2f})"
-        )
+    return LocalizationEvidence(
+        shares=share1,
+        revolutions=revs,
+        long_shares=long_share,
+        long_revolutions=float(long_revolutions) if long_share is not None else None,
+        witnesses={k: float(v) for k, v in given.items() if v is not None},
+        sideband_sun_excess_db=None if sideband_sun_excess_db is None else float(sideband_sun_excess_db),
+        detection=detection,
+        peak_rate_per_rev=peak,
+    )
+
+
+@dataclass(frozen=True)
+class LocalizationDecision:
+    """Which component the evidence points at, how sure, and which rule decided (:func:`decide_location`).
+
+    Attributes
+    ----------
+    component : str
+        "planet", "sun", "ring" or "none".
+    confidence : float
+        In [0, 1].
+    rule : str
+        "not detected", "witness" (a separated average stood out), "kinematics" (the distance's contact rates),
+        "sidebands" (the sun-order lines) or "ambiguous" (planet and ring not separable by rate).
+    kinematic_component : str
+        Where the contact rates alone point.
+    calibrated : bool
+        Whether detection came from a calibrated decision made elsewhere rather than the peak-to-median rule.
+    """
+
+    component: str
+    confidence: float
+    rule: str
+    kinematic_component: str
+    calibrated: bool
+
+
+def decide_location(
+    evidence: LocalizationEvidence, *, detection_threshold: float = 0.5, detected: bool | None = None
+) -> LocalizationDecision:
+    """The component the evidence points at.
+
+    Three witnesses from the separated averages decide where the rates cannot (planet against ring within one
+    revolution): the planet if one planet's separated average stands out from the others by :data:`WITNESS_RATIO`
+    (a sun or ring fault reaches every planet alike), else the sun or the ring, whichever average stands out more
+    against the healthy reference, if it does by :data:`WITNESS_RATIO`. The sideband table adds a vote for the sun
+    when the sun-order lines rose more than the carrier-only lines (the thesis's conclusion: combine the spectra with
+    the models).
+
+    Parameters
+    ----------
+    evidence : LocalizationEvidence
+    detection_threshold : float
+        Peak-to-median ratio less 1 of d below which the answer is "none", when ``detected`` is not given.
+        The default 0.5 is not calibrated; pass ``detected`` from a threshold set on a healthy population at a
+        chosen false-alarm probability (:func:`gearfault.diagnosis.threshold_at_pfa`, the detection study).
+    detected : bool, optional
+        The detection decision made elsewhere (calibrated); overrides ``detection_threshold``.
+
+    Returns
+    -------
+    LocalizationDecision
+    """
+    ev = evidence
+    calibrated = detected is not None
+    is_detected = ev.detection >= detection_threshold if detected is None else bool(detected)
+    score = dict(ev.long_shares if ev.long_shares is not None else ev.shares)
     kin_top = max(score, key=score.get)
-    given = {k: float(v) for k, v in witnesses.items() if v is not None and np.isfinite(v)}
-    reasons = []
-    top = kin_top
+    if not is_detected:
+        conf = 1.0 if calibrated else float(np.clip(1 - ev.detection / detection_threshold, 0, 1))
+        return LocalizationDecision("none", conf, "not detected", kin_top, calibrated)
+    given = _finite_witnesses(ev)
+    top, rule = kin_top, "kinematics"
     if given:
-        # One planet standing out is a planet fault's alone: a sun or ring fault reaches every planet alike
-        # (planet contrast 1.0-1.3 in the detection study at any severity), while any strong fault lifts the
-        # sun and synchronous averages over the healthy ones (a missing planet tooth: 65x and 107x). So the
-        # planet witness decides first; the sun and ring witnesses then compare with each other.
-        if given.get("planet", 0.0) >= WITNESS_RATIO:
-            w_top = "planet"
-        else:
-            rest = {k: v for k, v in given.items() if k != "planet"}
-            w_top = max(rest, key=rest.get) if rest else "planet"
+        w_top = _witness_top(given)
         if given.get(w_top, 0.0) >= WITNESS_RATIO:
-            top = w_top
-            others = ", ".join(f"{k} {v:.1f}x" for k, v in sorted(given.items(), key=lambda kv: -kv[1]) if k != w_top)
-            reasons.append(f"{labels[w_top]} {given[w_top]:.1f}x" + (f" (then {others})" if others else ""))
-            reasons.append(f"{kinematic} {'agrees' if kin_top == top else f'points at {kin_top}'}")
-        else:
-            reasons.append(f"{kinematic}; no separated average stands out ({max(given.values()):.1f}x at most)")
-    else:
-        reasons.append(kinematic)
-    if sideband_sun_excess_db is not None and np.isfinite(sideband_sun_excess_db):
-        if sideband_sun_excess_db >= SIDEBAND_SUN_EXCESS_DB and top != "sun" and not given:
-            top = "sun"
-            reasons.append(f"the sun-order sidebands rose {sideband_sun_excess_db:+.1f} dB more than the carrier lines")
-        else:
-            reasons.append(f"sun-order sidebands {sideband_sun_excess_db:+.1f} dB against the carrier lines")
+            top, rule = w_top, "witness"
+    sb = ev.sideband_sun_excess_db
+    if sb is not None and np.isfinite(sb) and sb >= SIDEBAND_SUN_EXCESS_DB and top != "sun" and not given:
+        top, rule = "sun", "sidebands"
     ranked = sorted(score, key=score.get, reverse=True)
     ambiguous = (
-        long_share is None and revs == 1 and set(ranked[:2]) == {"planet", "ring"} and not given and top != "sun"
+        ev.long_shares is None
+        and ev.revolutions == 1
+        and set(ranked[:2]) == {"planet", "ring"}
+        and not given
+        and top != "sun"
     )
-    if ambiguous:
-        reasons = ["the one-revolution rate only: planet and ring are not separable without a long record"]
-    strength_factor = min(detection / detection_threshold, 1.0) if detected is None else 1.0
+    strength_factor = 1.0 if calibrated else min(ev.detection / detection_threshold, 1.0)
     if given and given.get(top, 0.0) >= WITNESS_RATIO:
         # the margin over the runner-up of the same kind: planet against 1 (no planet stands out), sun
         # against ring and ring against sun
@@ -317,4 +377,131 @@ def localize(
         confidence = float(np.clip(score[top] / total * strength_factor, 0, 1))
     if ambiguous:
         confidence *= 0.5
-    return Localization(top, confidence, evidence, "; ".join(reasons), peak, detection)
+        rule = "ambiguous"
+    return LocalizationDecision(top, confidence, rule, kin_top, calibrated)
+
+
+def _finite_witnesses(ev: LocalizationEvidence) -> dict[str, float]:
+    return {k: float(v) for k, v in ev.witnesses.items() if np.isfinite(v)}
+
+
+def _witness_top(given: Mapping[str, float]) -> str:
+    """The witness that speaks first: one planet standing out is a planet fault's alone (a sun or ring fault reaches
+    every planet alike: planet contrast 1.0-1.3 in the detection study at any severity), while any strong fault
+    lifts the sun and synchronous averages over the healthy ones (a missing planet tooth: 65x and 107x). So the
+    planet witness decides first; the sun and ring witnesses then compare with each other."""
+    if given.get("planet", 0.0) >= WITNESS_RATIO:
+        return "planet"
+    rest = {k: v for k, v in given.items() if k != "planet"}
+    return max(rest, key=rest.get) if rest else "planet"
+
+
+def explain_location(evidence: LocalizationEvidence, decision: LocalizationDecision) -> str:
+    """What decided, in one sentence (clauses separated by semicolons).
+
+    Parameters
+    ----------
+    evidence : LocalizationEvidence
+    decision : LocalizationDecision
+
+    Returns
+    -------
+    str
+    """
+    ev, dec = evidence, decision
+    if dec.rule == "not detected":
+        return (
+            "not detected (calibrated threshold)"
+            if dec.calibrated
+            else "no distance peak above the detection threshold"
+        )
+    if dec.rule == "ambiguous":
+        return "the one-revolution rate only: planet and ring are not separable without a long record"
+    if ev.long_shares is not None:
+        ls = ev.long_shares
+        kinematic = (
+            f"the {ev.long_revolutions:g}-revolution distance's periodicity (planet {ls['planet']:.2f}, "
+            f"ring {ls['ring']:.2f}, sun {ls['sun']:.2f})"
+        )
+    elif ev.revolutions == 1:
+        kinematic = "the rate of the distance peaks within one revolution"
+    else:
+        s1 = ev.shares
+        kinematic = (
+            f"the {ev.revolutions:g}-revolution distance's periodicity (planet {s1['planet']:.2f}, "
+            f"ring {s1['ring']:.2f}, sun {s1['sun']:.2f})"
+        )
+    given = _finite_witnesses(ev)
+    reasons = []
+    if given:
+        w_top = _witness_top(given)
+        if given.get(w_top, 0.0) >= WITNESS_RATIO:
+            others = ", ".join(f"{k} {v:.1f}x" for k, v in sorted(given.items(), key=lambda kv: -kv[1]) if k != w_top)
+            reasons.append(f"{_WITNESS_LABELS[w_top]} {given[w_top]:.1f}x" + (f" (then {others})" if others else ""))
+            kin = dec.kinematic_component
+            reasons.append(f"{kinematic} {'agrees' if kin == dec.component else f'points at {kin}'}")
+        else:
+            reasons.append(f"{kinematic}; no separated average stands out ({max(given.values()):.1f}x at most)")
+    else:
+        reasons.append(kinematic)
+    sb = ev.sideband_sun_excess_db
+    if sb is not None and np.isfinite(sb):
+        if dec.rule == "sidebands":
+            reasons.append(f"the sun-order sidebands rose {sb:+.1f} dB more than the carrier lines")
+        else:
+            reasons.append(f"sun-order sidebands {sb:+.1f} dB against the carrier lines")
+    return "; ".join(reasons)
+
+
+def localize(
+    distance: FloatArray,
+    *,
+    n_teeth_sun: int,
+    n_teeth_planet: int,
+    n_teeth_ring: int,
+    n_planets: int,
+    revolutions: float = 1.0,
+    long_distance: FloatArray | None = None,
+    long_revolutions: float | None = None,
+    witnesses: Mapping[str, float] | None = None,
+    sideband_sun_excess_db: float | None = None,
+    detection_threshold: float = 0.5,
+    detected: bool | None = None,
+) -> Localization:
+    """Which component a distance d(tau) points at: :func:`localization_evidence`, then :func:`decide_location`,
+    then :func:`explain_location`.
+
+    Parameters
+    ----------
+    distance : ndarray
+        d(tau) over ``revolutions`` carrier revolutions.
+    n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets : int
+    revolutions : float
+    long_distance, long_revolutions : optional
+    witnesses : mapping, optional
+        Ratios keyed by :data:`WITNESSES`.
+    sideband_sun_excess_db : float, optional
+    detection_threshold : float
+    detected : bool, optional
+        See :func:`decide_location`.
+
+    Returns
+    -------
+    Localization
+    """
+    ev = localization_evidence(
+        distance,
+        n_teeth_sun=n_teeth_sun,
+        n_teeth_planet=n_teeth_planet,
+        n_teeth_ring=n_teeth_ring,
+        n_planets=n_planets,
+        revolutions=revolutions,
+        long_distance=long_distance,
+        long_revolutions=long_revolutions,
+        witnesses=witnesses,
+        sideband_sun_excess_db=sideband_sun_excess_db,
+    )
+    dec = decide_location(ev, detection_threshold=detection_threshold, detected=detected)
+    return Localization(
+        dec.component, dec.confidence, ev.as_dict(), explain_location(ev, dec), ev.peak_rate_per_rev, ev.detection
+    )

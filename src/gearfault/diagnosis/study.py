@@ -21,7 +21,7 @@ records from the synthetic rig and writes the artefacts.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,7 +36,7 @@ from gearfault.diagnosis.design import (  # noqa: F401 (part of this API; kept a
     StudyDesign,
 )
 from gearfault.diagnosis.detection import auc_interval, confusion_matrix, monotonicity, threshold_at_pfa
-from gearfault.diagnosis.localization import CANDIDATES, WitnessEnergies, localize, witness_energies
+from gearfault.diagnosis.localization import CANDIDATES, WITNESSES, WitnessEnergies, localize, witness_energies
 from gearfault.gears.kinematics import long_average_cycles, speed_ratio
 from gearfault.gears.planetary import PlanetaryGearSet
 from gearfault.signals import (
@@ -202,12 +202,86 @@ def record_statistics(
         n_teeth_ring=gearset.n_teeth_ring,
         n_planets=gearset.n_planets,
         revolutions=revs,
-        planet_contrast=witnesses["planet"],
-        sun_contrast=witnesses["sun"],
-        synchronous_contrast=witnesses["ring"],
+        witnesses=witnesses,
         detected=True,
     )
     return RecordResult(stats, loc.component, loc.confidence, loc.decided_by, witnesses)
+
+
+@dataclass(frozen=True)
+class StudyRecords:
+    """The per-record table of a detection study (or of one of its jobs): one entry per record.
+
+    Attributes
+    ----------
+    group : ndarray of str
+        "healthy" or the fault location.
+    severity : ndarray
+        0 for healthy records.
+    replicate, cell : ndarray of int
+    statistics : dict of str to ndarray
+        Every statistic of :data:`STATISTICS`.
+    localized : ndarray of str
+        The component each record would be localised to if detected.
+    confidence : ndarray
+    decided_by : ndarray of str
+    witnesses : dict of str to ndarray
+        The witness ratios (:data:`gearfault.diagnosis.localization.WITNESSES`).
+    """
+
+    group: np.ndarray
+    severity: FloatArray
+    replicate: np.ndarray
+    cell: np.ndarray
+    statistics: dict[str, FloatArray]
+    localized: np.ndarray
+    confidence: FloatArray
+    decided_by: np.ndarray
+    witnesses: dict[str, FloatArray]
+
+    @classmethod
+    def of(
+        cls,
+        results: Sequence[RecordResult],
+        *,
+        group: Sequence[str],
+        severity: Sequence[float],
+        replicate: Sequence[int],
+        cell: Sequence[int],
+    ) -> StudyRecords:
+        """The table of ``results`` and each record's group, severity, replicate and cell."""
+        return cls(
+            group=np.array(list(group), dtype=str),
+            severity=np.array(list(severity), dtype=float),
+            replicate=np.array(list(replicate), dtype=np.int32),
+            cell=np.array(list(cell), dtype=np.int32),
+            statistics={k: np.array([r.statistics[k] for r in results], dtype=float) for k in STATISTICS},
+            localized=np.array([r.localized for r in results], dtype=str),
+            confidence=np.array([r.confidence for r in results], dtype=float),
+            decided_by=np.array([r.decided_by for r in results], dtype=str),
+            witnesses={k: np.array([r.witnesses[k] for r in results], dtype=float) for k in WITNESSES},
+        )
+
+    @classmethod
+    def concatenate(cls, parts: Sequence[StudyRecords]) -> StudyRecords:
+        """The records of several jobs, in order."""
+        if not parts:
+            raise InputError("StudyRecords.concatenate: no parts")
+
+        def cat(get: Callable[[StudyRecords], np.ndarray]) -> np.ndarray:
+            return np.concatenate([get(p) for p in parts])
+
+        return cls(
+            group=cat(lambda p: p.group),
+            severity=cat(lambda p: p.severity),
+            replicate=cat(lambda p: p.replicate),
+            cell=cat(lambda p: p.cell),
+            statistics={k: cat(lambda p, k=k: p.statistics[k]) for k in parts[0].statistics},
+            localized=cat(lambda p: p.localized),
+            confidence=cat(lambda p: p.confidence),
+            decided_by=cat(lambda p: p.decided_by),
+            witnesses={k: cat(lambda p, k=k: p.witnesses[k]) for k in parts[0].witnesses},
+        )
 
 
 @dataclass(frozen=True)

@@ -5,22 +5,22 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from gearfault.figures.style import new_figure, save
+from gearfault.io.codecs.diagnosis import DistanceArtefact, LocalizationArtefact
+from gearfault.io.codecs.fstar import FstarModelArtefact, OrderGridArtefact, PsdArtefact
 
 
-def _label(ds: xr.Dataset) -> str:
-    cond = str(ds.attrs["condition"]).replace("_", " ")
-    return f"{cond} ({'synthetic rig' if int(ds.attrs['synthetic']) else 'recording'})"
+def _label(condition: str, synthetic: bool) -> str:
+    return f"{condition.replace('_', ' ')} ({'synthetic rig' if synthetic else 'recording'})"
 
 
-def grid_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def grid_figure(g: OrderGridArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """BIC over (na, pa) as a 3-D surface and as a map with the minimum marked."""
     import matplotlib.pyplot as plt
 
-    na, pa = ds["na"].values, ds["pa"].values
-    bic = ds["bic"].values
+    na, pa = g.na, g.pa
+    bic = g.bic
     fig = plt.figure(figsize=(12, 5), layout="constrained")
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     pp, nn = np.meshgrid(pa, na)
@@ -29,115 +29,112 @@ def grid_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
     ax2 = fig.add_subplot(1, 2, 2)
     im = ax2.pcolormesh(pa, na, bic, shading="nearest", cmap="viridis")
     fig.colorbar(im, ax=ax2, label="BIC")
-    bn, bp = int(ds.attrs["best_na"]), int(ds.attrs["best_pa"])
+    bn, bp = g.best_na, g.best_pa
     ax2.plot(bp, bn, "r*", ms=14, label=f"minimum ({bn}, {bp})")
     ax2.plot(9, 32, "wx", ms=10, mew=2, label="thesis (32, 9)")
     ax2.legend(fontsize=8, loc="upper right")
     ax2.set(
         xlabel="p_a (basis size)",
         ylabel="n_a (AR order)",
-        title=f"RSS/SSS at the minimum {ds.attrs['best_rss_sss_percent']:.3g} %",
+        title=f"RSS/SSS at the minimum {g.best_rss_sss_percent:.3g} %",
     )
-    fig.suptitle(f"FS-TAR order selection, {_label(ds)}", fontsize=11)
+    fig.suptitle(f"FS-TAR order selection, {_label(g.context.condition, g.context.synthetic)}", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def model_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def model_figure(m: FstarModelArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """Signal, prediction and residuals (Fig 7.2), AR trajectories, the variance, frozen natural frequencies,
     the APD path."""
     fig, axes = new_figure(3, 2, figsize=(12, 10))
-    t = ds["time"].values * 1e3
+    t = m.time_s * 1e3
     ax = axes[0, 0]
-    ax.plot(t, ds["signal"].values, lw=0.5, label="TSA")
-    ax.plot(t, ds["prediction"].values, lw=0.5, alpha=0.8, label="one-step prediction")
-    ax.plot(t, ds["residual"].values, lw=0.5, color="k", label="residual (prediction error)")
-    ax.set(
-        xlabel="time (ms)",
-        ylabel=ds["signal"].attrs["units"],
-        title=f"{ds.attrs['structure']}: RSS/SSS {ds.attrs['rss_sss_percent']:.3g} %",
-    )
+    ax.plot(t, m.signal, lw=0.5, label="TSA")
+    ax.plot(t, m.prediction, lw=0.5, alpha=0.8, label="one-step prediction")
+    ax.plot(t, m.residual, lw=0.5, color="k", label="residual (prediction error)")
+    ax.set(xlabel="time (ms)", ylabel=m.units, title=f"{m.structure}: RSS/SSS {m.rss_sss_percent:.3g} %")
     ax.legend(fontsize=7)
     ax = axes[0, 1]
-    a = ds["a"].values
+    a = m.a
     for i in range(min(a.shape[0], 6)):
         ax.plot(t, a[i], lw=0.7, label=f"a_{i + 1}")
     ax.set(xlabel="time (ms)", ylabel="1", title="AR coefficient trajectories (first six; Fig 7.2)")
     ax.legend(fontsize=7, ncol=3)
     ax = axes[1, 0]
-    ax.plot(t, ds["sigma2"].values, lw=0.8)
-    ax.set(xlabel="time (ms)", ylabel=ds["sigma2"].attrs["units"], title="innovations variance sigma^2[t]")
+    ax.plot(t, m.sigma2, lw=0.8)
+    ax.set(xlabel="time (ms)", ylabel=f"({m.units})2", title="innovations variance sigma^2[t]")
     ax = axes[1, 1]
-    fr = ds["frozen_frequency"].values
-    damp = ds["frozen_damping"].values
-    tm = np.repeat(ds["time_mode"].values[:, None] * 1e3, fr.shape[1], axis=1)
+    fr = m.frozen_frequency_hz
+    damp = m.frozen_damping
+    tm = np.repeat(m.time_mode_s[:, None] * 1e3, fr.shape[1], axis=1)
     keep = (damp > 0) & (damp < 0.2)
     sc = ax.scatter(tm[keep], fr[keep], c=damp[keep], s=1, cmap="plasma")
     fig.colorbar(sc, ax=ax, label="damping ratio")
     ax.set(xlabel="time (ms)", ylabel="Hz", title="frozen natural frequencies (damping < 0.2)")
     ax = axes[2, 0]
-    steps = ds["step"].values
-    ax.plot(steps, ds["apd_bic"].values, "o-", ms=3)
-    ax.axvline(int(ds.attrs["apd_chosen_step"]), color="C3", lw=1, label="chosen")
-    ax.set(xlabel="APD removal step", ylabel="BIC", title=f"APD path from {ds.attrs['extended_structure']}")
+    steps = np.arange(m.apd.size)
+    ax.plot(steps, m.apd_bic, "o-", ms=3)
+    ax.axvline(m.apd_chosen_step, color="C3", lw=1, label="chosen")
+    ax.set(xlabel="APD removal step", ylabel="BIC", title=f"APD path from {m.extended_structure}")
     ax.legend(fontsize=7)
     ax = axes[2, 1]
-    ax.semilogy(steps[1:], ds["apd"].values[1:], "o-", ms=3)
-    ax.set(
-        xlabel="APD removal step",
-        ylabel="APD",
-        title=f"kept AR {ds.attrs['ar_indices']}; var {ds.attrs['var_indices']}",
-    )
+    ax.semilogy(steps[1:], m.apd[1:], "o-", ms=3)
+    ax.set(xlabel="APD removal step", ylabel="APD", title=f"kept AR {m.ar_indices}; var {m.var_indices}")
     fig.suptitle(
-        f"FS-TAR model, {_label(ds)}; baseline {ds.attrs['baseline_structure']} RSS/SSS "
-        f"{100 * float(ds.attrs['baseline_rss_sss']):.3g} %",
+        f"FS-TAR model, {_label(m.context.condition, m.context.synthetic)}; baseline {m.baseline_structure} "
+        f"RSS/SSS {100 * m.baseline_rss_sss:.3g} %",
         fontsize=11,
     )
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def psd_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def psd_figure(p: PsdArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """The frozen-time PSD map with the mesh harmonics, and the harmonics' power over time."""
     fig, axes = new_figure(1, 2, figsize=(13, 5))
-    t = ds["time"].values * 1e3
-    f = ds["frequency"].values
+    t = p.time_s * 1e3
+    f = p.frequency_hz
     ax = axes[0]
-    z = ds["psd_db"].values.T
+    z = p.psd_db.T
     top = float(np.nanmax(z)) if np.isfinite(z).any() else 0.0
     im = ax.pcolormesh(t, f / 1e3, z, shading="auto", cmap="magma", vmin=top - 80, vmax=top)
     fig.colorbar(im, ax=ax, label="dB (80 dB range)")
-    fm = float(ds.attrs["mesh_frequency_hz"])
+    fm = p.mesh_frequency_hz
     for k in range(1, int(f[-1] // fm) + 1):
         ax.axhline(k * fm / 1e3, color="w", lw=0.3, alpha=0.4)
     ax.set(xlabel="time (ms)", ylabel="kHz", title="model PSD S(f, t) (Figs 6.3-6.4; faint lines: k f_m)")
     ax = axes[1]
-    hp = ds["harmonic_power_db"].values
-    for k in [int(k) for k in str(ds.attrs["dominant_harmonics"]).split()]:
+    hp = p.harmonic_power_db
+    for k in [int(k) for k in p.dominant_harmonics.split()]:
         ax.plot(t, hp[:, k - 1], lw=0.8, label=f"k = {k}")
     ax.set(xlabel="time (ms)", ylabel="dB", title="PSD at the five strongest mesh harmonics")
     ax.legend(fontsize=7)
-    fig.suptitle(f"FS-TAR model PSD, {_label(ds)} ({ds.attrs['structure']})", fontsize=11)
+    fig.suptitle(f"FS-TAR model PSD, {_label(p.condition, p.synthetic)} ({p.structure})", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def distance_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def distance_figure(
+    d: DistanceArtefact, localization: LocalizationArtefact, path: str | Path, *, dpi: int = 120
+) -> Path:
     """AR(inf) distance over one revolution and over two (thesis Fig 7.3-a, b) with the localisation."""
     fig, axes = new_figure(2, 1, figsize=(11, 6.5))
     ax = axes[0]
-    ax.plot(ds["tau"].values * 360, ds["distance"].values, lw=0.8)
+    ax.plot(d.tau * 360, d.distance, lw=0.8)
     ax.set(xlabel="carrier angle (deg)", ylabel="d", title="AR(inf) distance over one carrier revolution (Fig 7.3-a)")
     ax = axes[1]
-    if "distance_two_revolutions" in ds:
-        ax.plot(ds["tau_two"].values, ds["distance_two_revolutions"].values, lw=0.6)
+    if d.distance_two_revolutions is not None:
+        ax.plot(d.tau_two, d.distance_two_revolutions, lw=0.6)
         ax.set(xlabel="carrier revolutions (long-average models)", ylabel="d", title="over two revolutions (Fig 7.3-b)")
     else:
         ax.text(0.5, 0.5, "no long-average models", ha="center", transform=ax.transAxes)
-    fig.suptitle(
-        f"{_label(ds)} against {ds.attrs['reference_condition']}: localised {ds.attrs['component']} "
-        f"(confidence {float(ds.attrs['confidence']):.2f}; true: {ds.attrs['true_fault_location']})",
-        fontsize=10,
+    row = localization.row(d.condition)
+    verdict = (
+        f"localised {localization.component[row]} (confidence {float(localization.confidence[row]):.2f}; "
+        f"true: {d.true_fault_location})"
+        if row is not None
+        else f"not in {localization.provenance.path if localization.provenance else 'the localisation table'}"
     )
+    fig.suptitle(f"{_label(d.condition, d.synthetic)} against {d.reference_condition}: {verdict}", fontsize=10)
     save(fig, path, dpi=dpi)
     return Path(path)

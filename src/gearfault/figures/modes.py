@@ -6,10 +6,10 @@ import math
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 from matplotlib.patches import Circle
 
 from gearfault.figures.style import new_figure, save
+from gearfault.io.codecs.verification import ModalTableArtefact
 
 # Drawing radii (arbitrary units): ring, carrier (planet-centre circle), sun, planet.
 _R = {"ring": 1.0, "carrier": 0.62, "sun": 0.30, "planet": 0.26}
@@ -75,13 +75,13 @@ def draw_mode(ax, shape: np.ndarray, labels: list[str], n_planets: int, *, ampli
         sp.set_visible(False)
 
 
-def mode_shape_gallery(modal: xr.Dataset, n_planets: int, path: str | Path, *, dpi: int = 120) -> Path:
+def mode_shape_gallery(modal: ModalTableArtefact, n_planets: int, path: str | Path, *, dpi: int = 120) -> Path:
     """One panel per distinct non-zero frequency of the ``n_planets`` model (thesis Figs 3.6-3.11).
 
     Parameters
     ----------
-    modal : xarray.Dataset
-        A ``modal_table`` artefact.
+    modal : ModalTableArtefact
+        A ``modal_table`` artefact's record.
     n_planets : int
         Which model of the artefact to draw.
     path : path-like
@@ -89,10 +89,10 @@ def mode_shape_gallery(modal: xr.Dataset, n_planets: int, path: str | Path, *, d
     dpi : int
         Raster resolution.
     """
-    sel = modal.sel(n_planets=n_planets)
-    freqs = sel["frequency_hz"].values
+    row = modal.model(n_planets)
+    freqs = modal.frequency_hz[row]
     valid = ~np.isnan(freqs)
-    labels = [str(x) for x in sel["dof_label"].values[valid]]
+    labels = [str(x) for x in modal.dof_label[row][valid]]
     picks: list[int] = []
     for j in np.flatnonzero(valid):
         if freqs[j] <= 1e-6:
@@ -107,10 +107,10 @@ def mode_shape_gallery(modal: xr.Dataset, n_planets: int, path: str | Path, *, d
         ax.set_axis_off()
     for ax, j in zip(np.ravel(axes), picks, strict=False):
         ax.set_axis_on()
-        shape = sel["mode_shape"].values[valid][:, j]
+        shape = modal.mode_shape[row][valid][:, j]
         draw_mode(ax, shape, labels, n_planets)
-        kind = str(sel["mode_type"].values[j])
-        ax.set_title(f"{freqs[j]:.1f} Hz\n{kind} (m = {int(sel['multiplicity'].values[j])})", fontsize=8)
+        kind = str(modal.mode_type[row][j])
+        ax.set_title(f"{freqs[j]:.1f} Hz\n{kind} (m = {int(modal.multiplicity[row][j])})", fontsize=8)
     fig.suptitle(
         f"Mode shapes, Lin & Parker (1999) example, N = {n_planets} (thesis Figs 3.6-3.11)\n"
         "dashed: undeformed; solid: deformed; radius markers show rotation",

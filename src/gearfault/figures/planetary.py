@@ -5,31 +5,29 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from gearfault.figures.style import new_figure, save
+from gearfault.io.codecs.dynamics import PlanetaryCaseArtefact, PlanetaryValidationArtefact
 
 
-def stiffness_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def stiffness_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """Sun-planet and ring-planet mesh stiffness of every planet over a few mesh periods (Figs 3.43-3.44)."""
-    t = ds["time"].values
-    fm = float(ds.attrs["mesh_frequency_hz"])
-    tau = (t - t[0]) * fm
+    t = c.time_s
+    tau = (t - t[0]) * c.mesh_frequency_hz
     fig, axes = new_figure(2, 1, figsize=(11, 6.5))
-    k = ds["mesh_stiffness"]
-    sun = [m for m in k["mesh"].values if str(m).startswith("sun")]
-    ring = [m for m in k["mesh"].values if str(m).startswith("ring")]
+    k = c.mesh_stiffness_n_m
+    sun = [i for i, m in enumerate(c.mesh) if str(m).startswith("sun")]
+    ring = [i for i, m in enumerate(c.mesh) if str(m).startswith("ring")]
     # the window with the lowest sun-mesh stiffness (the cracked tooth), +- 4 mesh periods
-    kk = k.sel(mesh=sun).values
-    i0 = int(np.argmin(kk.min(axis=0)))
+    i0 = int(np.argmin(k[sun].min(axis=0)))
     sel = (tau > tau[i0] - 4) & (tau < tau[i0] + 4)
-    for m in sun:
-        axes[0].plot(tau[sel], k.sel(mesh=m).values[sel] / 1e8, label=str(m))
-    for m in ring:
-        axes[1].plot(tau[sel], k.sel(mesh=m).values[sel] / 1e8, label=str(m))
+    for i in sun:
+        axes[0].plot(tau[sel], k[i][sel] / 1e8, label=str(c.mesh[i]))
+    for i in ring:
+        axes[1].plot(tau[sel], k[i][sel] / 1e8, label=str(c.mesh[i]))
     axes[0].set(
         ylabel="1e8 N/m",
-        title=f"Sun-planet mesh stiffness with mesh phasing, {ds.attrs['case']} (thesis Figs 3.43-3.44)",
+        title=f"Sun-planet mesh stiffness with mesh phasing, {c.case} (thesis Figs 3.43-3.44)",
     )
     axes[1].set(xlabel="time (mesh periods)", ylabel="1e8 N/m", title="Ring-planet mesh stiffness")
     for ax in axes:
@@ -38,38 +36,36 @@ def stiffness_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Pat
     return Path(path)
 
 
-def case_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def case_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """Sun, carrier and planet accelerations and spectra of one case (Figs 3.45-3.54, 3.63-3.72)."""
-    t = ds["time"].values
-    fm = float(ds.attrs["mesh_frequency_hz"])
+    t = c.time_s
+    fm = c.mesh_frequency_hz
     dofs = ["sun.theta", "carrier.theta", "planet1.theta"]
-    if "sun.x" in list(ds["dof"].values):
+    if "sun.x" in list(c.dof):
         dofs += ["sun.x", "planet1.xi"]
     fig, axes = new_figure(len(dofs), 2, figsize=(12, 2.4 * len(dofs)))
     for row, dof in zip(axes, dofs, strict=False):
-        a = ds["acceleration"].sel(dof=dof).values
-        unit = str(ds["dof_units"].sel(dof=dof).values)
-        row[0].plot(t - t[0], a, lw=0.5)
+        i = c.dof_index(dof)
+        unit = str(c.dof_units[i])
+        row[0].plot(t - t[0], c.acceleration[i], lw=0.5)
         row[0].set(xlabel="time (s)", ylabel=unit, title=f"{dof} acceleration")
-        f = ds["frequency"].values
+        f = c.frequency_hz
         band = f < 25 * fm
-        row[1].plot(f[band], ds["acceleration_spectrum"].sel(dof=dof).values[band], lw=0.6)
+        row[1].plot(f[band], c.acceleration_spectrum[i][band], lw=0.6)
         row[1].set(xlabel="frequency (Hz)", ylabel=unit, title=f"{dof} spectrum (f_m = {fm:.2f} Hz)")
-    fig.suptitle(
-        f"Planetary gearbox, {ds.attrs['model']} model, {str(ds.attrs['case']).replace('_', ' ')}", fontsize=11
-    )
+    fig.suptitle(f"Planetary gearbox, {c.model} model, {c.case.replace('_', ' ')}", fontsize=11)
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def comparison_figure(cases: list[xr.Dataset], path: str | Path, *, dpi: int = 120) -> Path:
+def comparison_figure(cases: list[PlanetaryCaseArtefact], path: str | Path, *, dpi: int = 120) -> Path:
     """Sun acceleration spectrum, healthy against faulty, overall and around mesh harmonic 15 (Fig 3.55)."""
-    fm = float(cases[0].attrs["mesh_frequency_hz"])
+    fm = cases[0].mesh_frequency_hz
     fig, axes = new_figure(2, 1, figsize=(11, 7))
-    for ds in cases:
-        f = ds["frequency"].values
-        a = ds["acceleration_spectrum"].sel(dof="sun.theta").values
-        lab = f"{ds.attrs['model']}, {str(ds.attrs['case']).replace('_', ' ')}"
+    for c in cases:
+        f = c.frequency_hz
+        a = c.acceleration_spectrum[c.dof_index("sun.theta")]
+        lab = f"{c.model}, {c.case.replace('_', ' ')}"
         band = f < 25 * fm
         axes[0].semilogy(f[band], a[band] + 1e-9, lw=0.6, label=lab)
         zoom = (f > 14.5 * fm) & (f < 15.5 * fm)
@@ -84,19 +80,19 @@ def comparison_figure(cases: list[xr.Dataset], path: str | Path, *, dpi: int = 1
     return Path(path)
 
 
-def validation_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def validation_figure(v: PlanetaryValidationArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """Stiff-bearing 15-DOF model against the rotational model (Fig 3.62), and the linearised frequencies."""
     fig, axes = new_figure(1, 2, figsize=(12, 4.5))
-    f = ds["stiff_frequency"].values
+    f = v.stiff_frequency_hz
     band = f < 3000
-    axes[0].semilogy(f[band], ds["stiff_rotational_spectrum"].values[band] + 1e-9, lw=0.7, label="rotational model")
+    axes[0].semilogy(f[band], v.stiff_rotational_spectrum[band] + 1e-9, lw=0.7, label="rotational model")
     axes[0].semilogy(
-        f[band], ds["stiff_nonlinear_spectrum"].values[band] + 1e-9, lw=0.7, ls="--", label="15-DOF, bearings 1e11 N/m"
+        f[band], v.stiff_nonlinear_spectrum[band] + 1e-9, lw=0.7, ls="--", label="15-DOF, bearings 1e11 N/m"
     )
     axes[0].set(xlabel="frequency (Hz)", ylabel="rad s-2", title="Sun acceleration spectra (thesis Fig 3.62)")
     axes[0].legend(fontsize=8)
-    axes[1].plot(ds["lin_parker_frequency"].values, ds["linearised_frequency"].values, "o")
-    lim = float(ds["lin_parker_frequency"].max()) * 1.05
+    axes[1].plot(v.lin_parker_frequency_hz, v.linearised_frequency_hz, "o")
+    lim = float(np.max(v.lin_parker_frequency_hz)) * 1.05
     axes[1].plot([0, lim], [0, lim], "k:", lw=0.8)
     axes[1].set(
         xlabel="Lin & Parker, fixed ring (Hz)", ylabel="15-DOF linearised at rest (Hz)", title="Natural frequencies"

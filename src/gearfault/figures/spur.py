@@ -5,26 +5,26 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from gearfault.figures.style import new_figure, save
+from gearfault.io.codecs.dynamics import SPUR_RESPONSES, SpurCaseArtefact, SpurStiffnessArtefact
 
 
-def stiffness_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def stiffness_figure(st: SpurStiffnessArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """Mesh stiffness against pinion angle for each profile shift, the cracked tooth, and stiffness vs depth."""
-    period = float(ds.attrs["mesh_period_rad"])
-    ang = ds["angle"].values
+    period = st.mesh_period_rad
+    ang = st.angle_rad
     two = ang < 2.5 * period
-    shifts = ds["profile_shift"].values
+    shifts = st.profile_shift
     fig, axes = new_figure(2, 2, figsize=(11, 7.5))
     ax = axes[0, 0]
-    for x in shifts:
+    for i, x in enumerate(shifts):
         ax.plot(
             ang[two] / period,
-            ds["stiffness_vs_shift"].sel(profile_shift=x).values[two] / 1e8,
-            label=f"X = {x:+.2f} (CR {float(ds['contact_ratio'].sel(profile_shift=x)):.3f})",
+            st.stiffness_vs_shift[i][two] / 1e8,
+            label=f"X = {x:+.2f} (CR {float(st.contact_ratio[i]):.3f})",
         )
-    ax.plot(ang[two] / period, ds["stiffness_fourier15"].values[two] / 1e8, "k:", lw=1, label="X = 0, 15 harmonics")
+    ax.plot(ang[two] / period, st.stiffness_fourier15[two] / 1e8, "k:", lw=1, label="X = 0, 15 harmonics")
     ax.set(
         xlabel="pinion angle (mesh periods)",
         ylabel="mesh stiffness (1e8 N/m)",
@@ -32,13 +32,13 @@ def stiffness_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Pat
     )
     ax.legend(fontsize=7)
     ax = axes[0, 1]
-    depths = ds["crack_depth_ratio"].values
+    depths = st.crack_depth_ratio
     cracked_window = ang < 2.2 * period
-    for d in depths[:: max(1, len(depths) // 4)]:
+    for i in range(0, len(depths), max(1, len(depths) // 4)):
         ax.plot(
             ang[cracked_window] / period,
-            ds["stiffness_vs_crack"].sel(crack_depth_ratio=d).values[cracked_window] / 1e8,
-            label=f"a/h = {d:.2f}",
+            st.stiffness_vs_crack[i][cracked_window] / 1e8,
+            label=f"a/h = {depths[i]:.2f}",
         )
     ax.set(
         xlabel="pinion angle (mesh periods); cracked tooth enters at 0",
@@ -47,9 +47,9 @@ def stiffness_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Pat
     )
     ax.legend(fontsize=7)
     ax = axes[1, 0]
-    ax.plot(depths, ds["single_contact_ratio"].values, "o-", label="single-contact zone (mean)")
-    ax.plot(depths, ds["double_contact_ratio"].values, "s-", label="double-contact zone (mean)")
-    ax.plot(depths, ds["min_stiffness_ratio"].values, "^-", label="minimum")
+    ax.plot(depths, st.single_contact_ratio, "o-", label="single-contact zone (mean)")
+    ax.plot(depths, st.double_contact_ratio, "s-", label="double-contact zone (mean)")
+    ax.plot(depths, st.min_stiffness_ratio, "^-", label="minimum")
     ax.set(
         xlabel="crack depth ratio a/h",
         ylabel="cracked / healthy stiffness",
@@ -57,18 +57,18 @@ def stiffness_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Pat
     )
     ax.legend(fontsize=7)
     ax = axes[1, 1]
-    h = ds["harmonic"].values
-    ax.bar(h, np.hypot(ds["fourier_cos"].values, ds["fourier_sin"].values) / 1e6)
+    h = np.arange(1, st.fourier_cos.size + 1)
+    ax.bar(h, np.hypot(st.fourier_cos, st.fourier_sin) / 1e6)
     ax.set(xlabel="harmonic of the mesh frequency", ylabel="amplitude (1e6 N/m)", title="Fourier series of k_m (X = 0)")
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def response_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def response_figure(c: SpurCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """Pitch-point and bearing accelerations, tooth load and spectrum of one case (Figs 3.24-3.38)."""
-    case = str(ds.attrs["case"])
-    t = ds["time"].values
-    fm = float(ds.attrs["mesh_frequency_hz"])
+    case = c.case
+    t = c.time_s
+    fm = c.mesh_frequency_hz
     rev = t < t[0] + 20 / fm  # one pinion revolution (20 mesh periods)
     fig, axes = new_figure(3, 2, figsize=(12, 9))
     panels = [
@@ -79,12 +79,12 @@ def response_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path
         ("mesh_force", "dynamic tooth load (Fig 3.33)"),
     ]
     for ax, (name, title) in zip(axes.ravel(), panels, strict=False):
-        ax.plot((t[rev] - t[0]) * 1e3, ds[name].values[rev], lw=0.7)
-        ax.set(xlabel="time (ms)", ylabel=f"{ds[name].attrs['units']}", title=title)
+        ax.plot((t[rev] - t[0]) * 1e3, c.responses[name][rev], lw=0.7)
+        ax.set(xlabel="time (ms)", ylabel=SPUR_RESPONSES[name][0], title=title)
     ax = axes[2, 1]
-    f = ds["frequency"].values
+    f = c.frequency_hz
     band = f < 6000
-    ax.plot(f[band], ds["pinion_bearing_acceleration_spectrum"].values[band], lw=0.7)
+    ax.plot(f[band], c.spectra["pinion_bearing_acceleration"][band], lw=0.7)
     for k in range(1, 18):
         ax.axvline(k * fm, color="0.85", lw=0.6, zorder=0)
     ax.set(
@@ -97,21 +97,16 @@ def response_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path
     return Path(path)
 
 
-def comparison_figure(cases: list[xr.Dataset], path: str | Path, *, dpi: int = 120) -> Path:
+def comparison_figure(cases: list[SpurCaseArtefact], path: str | Path, *, dpi: int = 120) -> Path:
     """Pinion bearing acceleration of every case over one pinion revolution, and their spectra."""
     fig, axes = new_figure(2, 1, figsize=(11, 7))
-    for ds in cases:
-        t = ds["time"].values
-        fm = float(ds.attrs["mesh_frequency_hz"])
-        rev = t < t[0] + 20 / fm
-        axes[0].plot(
-            (t[rev] - t[0]) * 1e3, ds["pinion_bearing_acceleration"].values[rev], lw=0.7, label=str(ds.attrs["case"])
-        )
-        f = ds["frequency"].values
+    for c in cases:
+        t = c.time_s
+        rev = t < t[0] + 20 / c.mesh_frequency_hz
+        axes[0].plot((t[rev] - t[0]) * 1e3, c.responses["pinion_bearing_acceleration"][rev], lw=0.7, label=c.case)
+        f = c.frequency_hz
         band = f < 6000
-        axes[1].semilogy(
-            f[band], ds["pinion_bearing_acceleration_spectrum"].values[band] + 1e-6, lw=0.7, label=str(ds.attrs["case"])
-        )
+        axes[1].semilogy(f[band], c.spectra["pinion_bearing_acceleration"][band] + 1e-6, lw=0.7, label=c.case)
     axes[0].set(xlabel="time (ms)", ylabel="m s-2", title="Pinion bearing acceleration, healthy vs faulty")
     axes[1].set(xlabel="frequency (Hz)", ylabel="m s-2", title="Amplitude spectra")
     axes[0].legend()

@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
 
 from gearfault.diagnosis import roc_curve
 from gearfault.figures.style import new_figure, save
+from gearfault.io.codecs.diagnosis import StudyArtefact
 
 _FSTAR_STYLE = {"lw": 2.0}
 _CLASSICAL_STYLE = {"lw": 0.9, "alpha": 0.8}
@@ -18,24 +18,23 @@ def _is_fstar(name: str) -> bool:
     return name.startswith("fstar")
 
 
-def _hardest_cell(ds: xr.Dataset) -> int:
+def _hardest_cell(st: StudyArtefact) -> int:
     """The cell of lowest SNR and, among those, the largest speed fluctuation."""
-    snr = ds["cell_snr_db"].values
-    fl = ds["cell_speed_fluctuation"].values
+    snr = np.array([c[0] for c in st.summary.cells])
+    fl = np.array([c[1] for c in st.summary.cells])
     return int(np.lexsort((-fl, snr))[0])
 
 
-def roc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def roc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """ROC of every statistic in the hardest (SNR, fluctuation) cell, one panel per (location, severity),
     against that cell's healthy population (pooling cells would mix populations whose levels differ)."""
-    locs = [str(v) for v in ds["location"].values]
-    sevs = [float(v) for v in ds["severity_level"].values]
-    stats = [str(v) for v in ds["statistic"].values]
+    sm, rec = st.summary, st.records
+    locs, sevs, stats = list(sm.locations), list(sm.severities), list(sm.statistics)
     fig, axes = new_figure(len(locs), len(sevs), figsize=(2.6 * len(sevs) + 1.5, 2.4 * len(locs) + 0.6), squeeze=False)
-    cell = _hardest_cell(ds)
-    in_cell = ds["cell"].values == cell
-    group = np.where(in_cell, ds["group"].values.astype(str), "")
-    sev = ds["severity"].values
+    cell = _hardest_cell(st)
+    in_cell = rec.cell == cell
+    group = np.where(in_cell, rec.group, "")
+    sev = rec.severity
     cmap = __import__("matplotlib").colormaps["tab20"]
     for li, loc in enumerate(locs):
         for ki, s in enumerate(sevs):
@@ -43,7 +42,7 @@ def roc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
             healthy_sel = group == "healthy"
             fault_sel = (group == loc) & np.isclose(sev, s)
             for si, name in enumerate(stats):
-                v = ds[name].values
+                v = rec.statistics[name]
                 h, f = v[healthy_sel], v[fault_sel]
                 h, f = h[np.isfinite(h)], f[np.isfinite(f)]
                 if h.size < 2 or f.size < 2:
@@ -52,7 +51,7 @@ def roc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
                 style = _FSTAR_STYLE if _is_fstar(name) else _CLASSICAL_STYLE
                 ax.step(pfa, pd, where="post", color=cmap(si % 20), label=name, **style)
             ax.plot([0, 1], [0, 1], color="0.7", lw=0.6, ls=":")
-            ax.axvline(float(ds.attrs["pfa"]), color="0.5", lw=0.6, ls="--")
+            ax.axvline(st.pfa, color="0.5", lw=0.6, ls="--")
             ax.set(xlim=(0, 1), ylim=(0, 1.02), title=f"{loc}, severity {s:g}")
             if ki == 0:
                 ax.set_ylabel("detection rate")
@@ -62,23 +61,21 @@ def roc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
     fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
     fig.suptitle(
         f"Detection study (synthetic rig): ROC of FS-TAR statistics (thick) and classical indicators in the "
-        f"hardest cell ({float(ds['cell_snr_db'].values[cell]):g} dB SNR, "
-        f"±{100 * float(ds['cell_speed_fluctuation'].values[cell]):g} % speed); dashed: PFA {float(ds.attrs['pfa']):g}",
+        f"hardest cell ({sm.cells[cell][0]:g} dB SNR, ±{100 * sm.cells[cell][1]:g} % speed); dashed: PFA {st.pfa:g}",
         fontsize=10,
     )
     save(fig, path, dpi=dpi)
     return Path(path)
 
 
-def auc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
+def auc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """AUC against severity, the worst cell of each statistic, with the bootstrap interval of the FS-TAR
     statistics; and the localisation accuracy."""
-    locs = [str(v) for v in ds["location"].values]
-    sevs = ds["severity_level"].values
-    stats = [str(v) for v in ds["statistic"].values]
+    s = st.summary
+    locs, sevs, stats = list(s.locations), np.array(s.severities), list(s.statistics)
     fig, axes = new_figure(1, len(locs) + 1, figsize=(3.3 * (len(locs) + 1) + 1.5, 3.4), squeeze=False)
     cmap = __import__("matplotlib").colormaps["tab20"]
-    auc = ds["auc"].values  # statistic, cell, location, severity
+    auc = s.auc  # statistic, cell, location, severity
     for li, loc in enumerate(locs):
         ax = axes[0][li]
         for si, name in enumerate(stats):
@@ -88,15 +85,15 @@ def auc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
             style = _FSTAR_STYLE if _is_fstar(name) else _CLASSICAL_STYLE
             ax.plot(sevs, y, marker="o", ms=3, color=cmap(si % 20), label=name, **style)
             if _is_fstar(name):
-                lo = ds["auc_low"].values[si, worst_cell, li, np.arange(sevs.size)]
-                hi = ds["auc_high"].values[si, worst_cell, li, np.arange(sevs.size)]
+                lo = s.auc_low[si, worst_cell, li, np.arange(sevs.size)]
+                hi = s.auc_high[si, worst_cell, li, np.arange(sevs.size)]
                 ax.fill_between(sevs, lo, hi, color=cmap(si % 20), alpha=0.15, lw=0)
         ax.axhline(0.95, color="0.5", lw=0.6, ls="--")
         ax.set(xscale="log", ylim=(0.3, 1.02), xlabel="severity (impact / first mesh harmonic)", title=f"{loc} faults")
         if li == 0:
             ax.set_ylabel("AUC, worst (SNR, fluctuation) cell")
     ax = axes[0][-1]
-    acc = ds["accuracy"].values
+    acc = s.accuracy
     for li, loc in enumerate(locs):
         ax.plot(sevs, 100 * acc[:, li], marker="s", label=loc)
     ax.axhline(95, color="0.5", lw=0.6, ls="--")
@@ -104,6 +101,8 @@ def auc_figure(ds: xr.Dataset, path: str | Path, *, dpi: int = 120) -> Path:
     ax.legend(fontsize=7, frameon=False)
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
-    fig.suptitle("Detection study (synthetic rig): AUC against severity; dashed: the issue's goals", fontsize=10)
+    fig.suptitle(
+        "Detection study (synthetic rig): AUC against severity; dashed: AUC 0.95 and 95 % accuracy", fontsize=10
+    )
     save(fig, path, dpi=dpi)
     return Path(path)

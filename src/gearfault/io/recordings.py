@@ -24,14 +24,15 @@ from typing import Any
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
-import xarray as xr
 
 from gearfault.core.atomic import temporary_path
 from gearfault.core.errors import ArtefactError
+from gearfault.io.codecs.diagnosis import DistanceArtefact, LocalizationArtefact
+from gearfault.io.codecs.dynamics import SPUR_RESPONSES, PlanetaryCaseArtefact, SpurCaseArtefact
+from gearfault.io.codecs.fstar import FstarModelArtefact, OrderGridArtefact, PsdArtefact
+from gearfault.io.codecs.measured import CwtArtefact, RecordingArtefact, TsaArtefact
 
 APPLICATION_ID = "gearfault"
-#: Attributes of each artefact that go into the recording's properties.
-PROVENANCE_KEYS = ("gearfault_schema", "config_sha256", "git_commit", "source", "title", "synthetic", "errata")
 _MDEG = 360_000
 
 
@@ -122,18 +123,27 @@ class Recorder:
         self.rec.log(entity, rr.TextDocument(markdown, media_type=rr.MediaType.MARKDOWN), static=True)
         self.counts[entity] = 1
 
-    def provenance(self, artefacts: Mapping[str, xr.Dataset]) -> None:
-        """Each artefact's provenance attributes as a recording property, and one markdown summary."""
+    def provenance(self, artefacts: Mapping[str, Any]) -> None:
+        """Each artefact record's provenance as a recording property (with its errata and whether it is synthetic),
+        and one markdown summary."""
         lines = [f"# {self.case}", "", "| artefact | schema | config sha256 | git commit |", "|---|---|---|---|"]
-        for name, ds in artefacts.items():
-            vals = {k: str(ds.attrs[k]) for k in PROVENANCE_KEYS if k in ds.attrs}
+        for name, record in artefacts.items():
+            vals = record.provenance.as_dict() if record.provenance is not None else {}
+            synthetic = getattr(record, "synthetic", getattr(getattr(record, "context", None), "synthetic", None))
+            if synthetic is not None:
+                vals["synthetic"] = str(int(synthetic))
+            if getattr(record, "errata", ""):
+                vals["errata"] = str(record.errata)
             if vals:
                 self.rec.send_property(name, rr.AnyValues(**vals))
             lines.append(
                 f"| {name} | {vals.get('gearfault_schema', '')} | {vals.get('config_sha256', '')[:12]} | "
                 f"{vals.get('git_commit', '')} |"
             )
-        synthetic = any(int(ds.attrs.get("synthetic", 0)) for ds in artefacts.values())
+        synthetic = any(
+            bool(getattr(r, "synthetic", getattr(getattr(r, "context", None), "synthetic", False)))
+            for r in artefacts.values()
+        )
         if synthetic:
             lines += ["", "Data: **the synthetic rig (not measurements)**."]
         self.text("provenance", "\n".join(lines))
@@ -156,16 +166,17 @@ def spur_blueprint() -> rrb.Blueprint:
     )
 
 
-def record_spur(ds: xr.Dataset, path: str | Path, case: str) -> dict[str, int]:
+def record_spur(c: SpurCaseArtefact, path: str | Path, case: str) -> dict[str, int]:
     """Responses of one spur-pair case (thesis Figs 3.24-3.38)."""
-    t = ds["time"].values
+    t = c.time_s
     with Recorder(case, path, spur_blueprint()) as r:
-        for var in ("pinion_bearing_acceleration", "gear_bearing_acceleration"):
-            r.series(f"spur/acceleration/{var}", ds[var].values, time_s=t)
-        for var in ("mesh_force", "mesh_deflection", "mesh_stiffness", "transmission_error", "contact_state"):
-            if var in ds:
-                r.series(f"spur/mesh/{var}", ds[var].values, time_s=t)
-        r.provenance({"spur_case": ds})
+        for name in ("pinion_bearing_acceleration", "gear_bearing_acceleration"):
+            r.series(f"spur/acceleration/{name}", c.responses[name], time_s=t)
+        for name in ("mesh_force", "mesh_deflection", "mesh_stiffness", "transmission_error"):
+            if name in SPUR_RESPONSES:
+                r.series(f"spur/mesh/{name}", c.responses[name], time_s=t)
+        r.series("spur/mesh/contact_state", c.contact_state, time_s=t)
+        r.provenance({"spur_case": c})
         return dict(r.counts)
 
 
@@ -175,15 +186,13 @@ def planetary_blueprint() -> rrb.Blueprint:
     )
 
 
-def record_planetary(ds: xr.Dataset, path: str | Path, case: str) -> dict[str, int]:
+def record_planetary(c: PlanetaryCaseArtefact, path: str | Path, case: str) -> dict[str, int]:
     """Responses of one planetary simulation (thesis Figs 3.43-3.72)."""
-    t = ds["time"].values
-    dofs = [str(d) for d in ds["dof"].values]
-    meshes = [str(m) for m in ds["mesh"].values]
+    t = c.time_s
     with Recorder(case, path, planetary_blueprint()) as r:
-        r.series("planetary/acceleration", ds["acceleration"].values.T, time_s=t, names=dofs)
-        r.series("planetary/mesh_stiffness", ds["mesh_stiffness"].values.T, time_s=t, names=meshes)
-        r.provenance({"planetary_case": ds})
+        r.series("planetary/acceleration", c.acceleration.T, time_s=t, names=[str(d) for d in c.dof])
+        r.series("planetary/mesh_stiffness", c.mesh_stiffness_n_m.T, time_s=t, names=[str(m) for m in c.mesh])
+        r.provenance({"planetary_case": c})
         return dict(r.counts)
 
 
@@ -239,60 +248,58 @@ def record_measured(
     case: str,
     path: str | Path,
     *,
-    rig: xr.Dataset,
-    tsa: xr.Dataset,
-    cwt: xr.Dataset,
-    grid: xr.Dataset,
-    model: xr.Dataset,
-    psd: xr.Dataset,
-    distance: xr.Dataset | None = None,
+    rig: RecordingArtefact,
+    tsa: TsaArtefact,
+    cwt: CwtArtefact,
+    grid: OrderGridArtefact,
+    model: FstarModelArtefact,
+    psd: PsdArtefact,
+    distance: DistanceArtefact | None = None,
+    localization: LocalizationArtefact | None = None,
     max_raw_samples: int = 1 << 20,
 ) -> dict[str, int]:
     """One condition of the measured-data path, from its artefacts (thesis chapters 4-7)."""
     from scipy.signal import find_peaks
 
     with Recorder(case, path, measured_blueprint(distance is not None)) as r:
-        x = rig["acceleration"].values
-        t = rig["time"].values
+        x = rig.signal.astype(np.float32)
+        t = rig.time_s
         step = max(1, int(np.ceil(x.size / max_raw_samples)))
         r.series("rig/acceleration", x[::step], time_s=t[::step])
         # angle-domain averages on both timelines: the carrier angle, and the nominal time at the mean speed
-        fc = float(tsa.attrs.get("mean_carrier_speed_hz", 0.0)) or float(rig.attrs.get("carrier_speed_hz", 1.0))
-        a1, al = tsa["angle"].values, tsa["angle_long"].values
-        r.series("tsa/one_revolution", tsa["tsa_one_rev"].values, angle_rev=a1, time_s=a1 / fc)
-        r.series("tsa/hunting_period", tsa["tsa_long"].values, angle_rev=al, time_s=al / fc)
-        f = cwt["frequency"].values
-        order = np.argsort(f)[::-1]  # high frequencies first, so that the flip puts low ones at the bottom
-        r.map("cwt/scalogram", cwt["magnitude"].values[order][::-1], dim_names=["frequency", "time"])
-        r.map(
-            "fstar/bic",
-            grid["bic"].values.T,
-            dim_names=["basis size pa (1 at the bottom)", "AR order na"],
-        )
-        r.map("fstar/psd", psd["psd_db"].values.T, dim_names=["frequency", "time"])
-        tm = model["time"].values
-        a = model["a"].values
-        r.series("fstar/a", a.T, time_s=tm, names=[f"a{i}" for i in model["lag"].values])
-        r.series("fstar/sigma2", model["sigma2"].values, time_s=tm)
-        ff = model["frozen_frequency"].values
-        r.series("fstar/frozen_frequency", ff, time_s=model["time_mode"].values)
-        arts = {"rig": rig, "tsa": tsa, "cwt": cwt, "order_grid": grid, "model": model, "psd": psd}
+        fc = tsa.mean_carrier_speed_hz or rig.carrier_speed_hz or 1.0
+        a1, al = tsa.one_rev.angle_rev, tsa.long.angle_rev
+        r.series("tsa/one_revolution", tsa.one_rev.average, angle_rev=a1, time_s=a1 / fc)
+        r.series("tsa/hunting_period", tsa.long.average, angle_rev=al, time_s=al / fc)
+        order = np.argsort(cwt.frequency_hz)[
+            ::-1
+        ]  # high frequencies first, so that the flip puts low ones at the bottom
+        r.map("cwt/scalogram", cwt.magnitude[order][::-1], dim_names=["frequency", "time"])
+        r.map("fstar/bic", grid.bic.T, dim_names=["basis size pa (1 at the bottom)", "AR order na"])
+        r.map("fstar/psd", psd.psd_db.T, dim_names=["frequency", "time"])
+        tm = model.time_s
+        r.series("fstar/a", model.a.T, time_s=tm, names=[f"a{i}" for i in range(1, model.na + 1)])
+        r.series("fstar/sigma2", model.sigma2, time_s=tm)
+        r.series("fstar/frozen_frequency", model.frozen_frequency_hz, time_s=model.time_mode_s)
+        arts: dict[str, Any] = {"rig": rig, "tsa": tsa, "cwt": cwt, "order_grid": grid, "model": model, "psd": psd}
         if distance is not None:
-            tau = distance["tau"].values
-            d = distance["distance"].values
-            r.series("diagnosis/distance_one_revolution", d, angle_rev=tau, time_s=tau / fc)
-            if "distance_long" in distance:
-                tl = distance["tau_long"].values
-                dl = distance["distance_long"].values
+            tau = distance.tau
+            r.series("diagnosis/distance_one_revolution", distance.distance, angle_rev=tau, time_s=tau / fc)
+            if distance.distance_long is not None:
+                tl, dl = distance.tau_long, distance.distance_long
                 r.series("diagnosis/distance_hunting_period", dl, angle_rev=tl, time_s=tl / fc)
                 finite = np.nan_to_num(dl, nan=float(np.nanmin(dl)))
                 peaks, _ = find_peaks(finite, prominence=0.5 * (np.nanmax(dl) - np.nanmedian(dl)))
                 r.points("diagnosis/peaks", dl[peaks], angle_rev=tl[peaks], time_s=tl[peaks] / fc, name="peaks")
             arts["distance"] = distance
-            r.text(
-                "diagnosis/localization",
-                f"localised **{distance.attrs['component']}** (confidence {float(distance.attrs['confidence']):.2f}; "
-                f"true: {distance.attrs['true_fault_location']})\n\n{distance.attrs['decided_by']}",
-            )
+            row = localization.row(distance.condition) if localization is not None else None
+            if localization is not None and row is not None:
+                arts["localization"] = localization
+                r.text(
+                    "diagnosis/localization",
+                    f"localised **{localization.component[row]}** (confidence "
+                    f"{float(localization.confidence[row]):.2f}; true: {distance.true_fault_location})\n\n"
+                    f"{localization.decided_by[row]}",
+                )
         r.provenance(arts)
         return dict(r.counts)

@@ -3,22 +3,26 @@
 
 from __future__ import annotations
 
-import json
 import logging
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import xarray as xr
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
-from gearfault.diagnosis import WitnessEnergies, localize, witness_energies
-from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.diagnosis.localization import (
+    WitnessEnergies,
+    decide_location,
+    explain_location,
+    localization_evidence,
+    witness_energies,
+)
+from gearfault.io.codecs.diagnosis import DISTANCE, LOCALIZATION, DistanceArtefact, LocalizationArtefact
+from gearfault.io.codecs.fstar import FSTAR_MODEL
 from gearfault.io.codecs.measured import SIDEBANDS, TSA, SidebandsArtefact, TsaArtefact
 from gearfault.io.config import named_gearset, validate_config
-from gearfault.io.schemas import SCHEMA_DISTANCE, SCHEMA_LOCALIZATION, SCHEMA_MODEL
 from gearfault.tsmodels import ar_distance
 
 log = logging.getLogger(__name__)
@@ -84,29 +88,31 @@ def run_distance(
     ref_tsa: str | Path,
     out: str | Path,
 ) -> Path:
-    """d(tau) of one condition's FS-TAR models from the reference's, one revolution and the long record,
-    with the localisation it implies (thesis Fig 7.3): the distance's contact rates, the separated averages
-    against the reference's (planet, sun, one-revolution synchronous) and the sideband table's sun lines."""
+    """d(tau) of one condition's FS-TAR models from the reference's, one revolution and the long record, with the
+    evidence the localisation reads (thesis Fig 7.3): the distance's contact rates, the separated averages against
+    the reference's (planet, sun, one-revolution synchronous) and the sideband table's sun lines."""
     cfg = validate_config(stage_config, source="stage parameters")
     m = cfg["measured"]
     g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
-    ref = read_artefact(ref_model, schema=SCHEMA_MODEL)
-    cur = read_artefact(model, schema=SCHEMA_MODEL)
+    ref = FSTAR_MODEL.read(ref_model)
+    cur = FSTAR_MODEL.read(model)
     t = TSA.read(tsa)
     rt = TSA.read(ref_tsa)
     sb = SIDEBANDS.read(sidebands)
-    _check_comparable(ref.attrs, cur.attrs, ref_model, model)
+    _check_comparable(
+        {"sampling_rate_hz": ref.context.sampling_rate_hz},
+        {"sampling_rate_hz": cur.context.sampling_rate_hz},
+        ref_model,
+        model,
+    )
     _check_comparable(_comparable(rt), _comparable(t), ref_tsa, tsa)
-    d1 = ar_distance((ref["a"].values, None), (cur["a"].values, None))
-    revs_long = int(cur.attrs["long_average_revs"]) if "a_long" in cur else 0
+    d1 = ar_distance((ref.a, None), (cur.a, None))
     d_long = None
-    if "a_long" in cur and "a_long" in ref:
-        d_long = ar_distance((ref["a_long"].values, None), (cur["a_long"].values, None))
-    w = _witness_energies(t, g.n_planets).ratios(_witness_energies(rt, g.n_planets))
-    contrast, sun_ratio, sync_ratio = w["planet"], w["sun"], w["ring"]
-    cond = str(cur.attrs["condition"])
-    sb_excess = _sideband_sun_excess(sb, cond)
-    loc = localize(
+    revs_long = cur.long.revs if cur.long is not None else 0
+    if cur.long is not None and ref.long is not None:
+        d_long = ar_distance((ref.long.a, None), (cur.long.a, None))
+    cond = cur.context.condition
+    evidence = localization_evidence(
         d1.distance,
         n_teeth_sun=g.n_teeth_sun,
         n_teeth_planet=g.n_teeth_planet,
@@ -114,60 +120,34 @@ def run_distance(
         n_planets=g.n_planets,
         long_distance=None if d_long is None else d_long.distance,
         long_revolutions=revs_long or None,
-        planet_contrast=contrast,
-        sun_contrast=sun_ratio,
-        synchronous_contrast=sync_ratio,
-        sideband_sun_excess_db=sb_excess,
+        witnesses=_witness_energies(t, g.n_planets).ratios(_witness_energies(rt, g.n_planets)),
+        sideband_sun_excess_db=_sideband_sun_excess(sb, cond),
     )
     row = sb.row(cond)
-    sideband_change = float(sb.median_change_db[row]) if row is not None else float("nan")
-    data: dict[str, Any] = {
-        "distance": ("tau", d1.distance, {"units": "1", "long_name": "AR(inf) distance over one carrier revolution"}),
-    }
-    coords: dict[str, Any] = {"tau": ("tau", d1.tau, {"units": "1", "long_name": "normalised time in the revolution"})}
+    long_parts: dict[str, Any] = dict.fromkeys(("tau_long", "distance_long", "tau_two", "distance_two_revolutions"))
     if d_long is not None:
         n2 = int(round(d_long.tau.size * 2 / revs_long))
-        data["distance_long"] = (
-            "tau_long",
-            d_long.distance,
-            {"units": "1", "long_name": f"over {revs_long} revolutions"},
-        )
-        data["distance_two_revolutions"] = (
-            "tau_two",
-            d_long.distance[:n2],
-            {"units": "1", "long_name": "the first two revolutions of the long-record distance (Fig 7.3-b)"},
-        )
-        coords["tau_long"] = ("tau_long", d_long.tau * revs_long, {"units": "1", "long_name": "carrier revolutions"})
-        coords["tau_two"] = ("tau_two", d_long.tau[:n2] * revs_long, {"units": "1", "long_name": "carrier revolutions"})
-    attrs = {
-        "condition": cond,
-        "reference_condition": str(ref.attrs["condition"]),
-        "synthetic": int(cur.attrs["synthetic"]),
-        "component": loc.component,
-        "confidence": loc.confidence,
-        "decided_by": loc.decided_by,
-        "detection": loc.detection,
-        "peak_rate_per_rev": loc.peak_rate_per_rev,
-        "evidence_json": json.dumps(loc.evidence, sort_keys=True),
-        "planet_separation_contrast": contrast,
-        "sun_separation_ratio": sun_ratio,
-        "synchronous_difference_ratio": sync_ratio,
-        "sideband_sun_excess_db": sb_excess,
-        "detection_threshold": "uncalibrated peak-to-median rule (0.5); the calibrated thresholds are the "
+        long_parts = {
+            "tau_long": d_long.tau * revs_long,
+            "distance_long": d_long.distance,
+            "tau_two": d_long.tau[:n2] * revs_long,
+            "distance_two_revolutions": d_long.distance[:n2],
+        }
+    record = DistanceArtefact(
+        condition=cond,
+        reference_condition=ref.context.condition,
+        synthetic=cur.context.synthetic,
+        tau=d1.tau,
+        distance=d1.distance,
+        long_revolutions=revs_long if d_long is not None else 0,
+        **long_parts,
+        evidence=evidence,
+        detection_threshold="uncalibrated peak-to-median rule (0.5); the calibrated thresholds are the "
         "detection study's (results/diagnosis/detection_study.nc), on its own averaging",
-        "sideband_median_change_db": sideband_change,
-        "distance_mean": float(np.nanmean(d1.distance)),
-        "distance_peak": float(np.nanmax(d1.distance)),
-        "true_fault_location": _true_location(cond, int(cur.attrs["synthetic"])),
-    }
-    return write_artefact(
-        xr.Dataset(data, coords=coords),
-        out,
-        schema=SCHEMA_DISTANCE,
-        config=stage_config,
-        title=f"AR(inf) distance, {cond} against {ref.attrs['condition']}",
-        extra_attrs=attrs,
+        sideband_median_change_db=float(sb.median_change_db[row]) if row is not None else float("nan"),
+        true_fault_location=_true_location(cond, int(cur.context.synthetic)),
     )
+    return DISTANCE.write(record, out, config=stage_config)
 
 
 def _true_location(condition: str, synthetic: int) -> str:
@@ -182,78 +162,51 @@ def _true_location(condition: str, synthetic: int) -> str:
 def run_localization(
     stage_config: Mapping[str, Any], distances: list[str | Path], out: str | Path, markdown: str | Path
 ) -> Path:
-    """The localisation of every condition in one table."""
+    """The localisation of every condition: the decision from each distance artefact's evidence, in one table."""
     validate_config(stage_config, source="stage parameters")
     if not distances:
         raise ConfigError("config key 'measured.conditions': no condition besides the reference to localise")
-    rows = [read_artefact(p, schema=SCHEMA_DISTANCE) for p in distances]
-    conds = [str(r.attrs["condition"]) for r in rows]
-    ds = xr.Dataset(
-        {
-            "component": ("condition", np.array([r.attrs["component"] for r in rows], dtype=str), {"units": "1"}),
-            "confidence": ("condition", np.array([float(r.attrs["confidence"]) for r in rows]), {"units": "1"}),
-            "detection": ("condition", np.array([float(r.attrs["detection"]) for r in rows]), {"units": "1"}),
-            "distance_peak": ("condition", np.array([float(r.attrs["distance_peak"]) for r in rows]), {"units": "1"}),
-            "distance_mean": ("condition", np.array([float(r.attrs["distance_mean"]) for r in rows]), {"units": "1"}),
-            "planet_separation_contrast": (
-                "condition",
-                np.array([float(r.attrs["planet_separation_contrast"]) for r in rows]),
-                {"units": "1"},
-            ),
-            "sun_separation_ratio": (
-                "condition",
-                np.array([float(r.attrs["sun_separation_ratio"]) for r in rows]),
-                {"units": "1", "long_name": "sun residual energy over the reference's"},
-            ),
-            "synchronous_difference_ratio": (
-                "condition",
-                np.array([float(r.attrs["synchronous_difference_ratio"]) for r in rows]),
-                {"units": "1", "long_name": "one-revolution TSA difference energy over the reference's"},
-            ),
-            "sideband_sun_excess": (
-                "condition",
-                np.array([float(r.attrs["sideband_sun_excess_db"]) for r in rows]),
-                {"units": "dB", "long_name": "sun-order lines' median change less the carrier lines'"},
-            ),
-            "sideband_median_change": (
-                "condition",
-                np.array([float(r.attrs["sideband_median_change_db"]) for r in rows]),
-                {"units": "dB"},
-            ),
-            "decided_by": ("condition", np.array([r.attrs["decided_by"] for r in rows], dtype=str), {"units": "1"}),
-            "true_location": (
-                "condition",
-                np.array([r.attrs["true_fault_location"] for r in rows], dtype=str),
-                {"units": "1"},
-            ),
-        },
-        coords={"condition": ("condition", np.array(conds, dtype=str), {"units": "1"})},
+    rows = [DISTANCE.read(p) for p in distances]
+    decisions = [decide_location(r.evidence) for r in rows]
+    table = LocalizationArtefact(
+        conditions=[r.condition for r in rows],
+        reference_condition=rows[0].reference_condition,
+        synthetic=all(r.synthetic for r in rows),
+        component=np.array([d.component for d in decisions], dtype=str),
+        confidence=np.array([d.confidence for d in decisions]),
+        detection=np.array([r.evidence.detection for r in rows]),
+        distance_peak=np.array([r.distance_peak for r in rows]),
+        distance_mean=np.array([r.distance_mean for r in rows]),
+        planet_separation_contrast=np.array([r.evidence.witnesses["planet"] for r in rows]),
+        sun_separation_ratio=np.array([r.evidence.witnesses["sun"] for r in rows]),
+        synchronous_difference_ratio=np.array([r.evidence.witnesses["ring"] for r in rows]),
+        sideband_sun_excess_db=np.array([r.evidence.sideband_sun_excess_db for r in rows], dtype=float),
+        sideband_median_change_db=np.array([r.sideband_median_change_db for r in rows]),
+        decided_by=np.array([explain_location(r.evidence, d) for r, d in zip(rows, decisions, strict=True)], dtype=str),
+        true_location=np.array([r.true_fault_location for r in rows], dtype=str),
     )
-    synthetic = int(all(int(r.attrs["synthetic"]) for r in rows))
-    path = write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_LOCALIZATION,
-        config=stage_config,
-        title="Fault localisation over the conditions",
-        extra_attrs={"synthetic": synthetic, "reference_condition": str(rows[0].attrs["reference_condition"])},
-    )
+    path = LOCALIZATION.write(table, out, config=stage_config)
+    write_text_atomic(markdown, localization_markdown(table))
+    return path
+
+
+def localization_markdown(t: LocalizationArtefact) -> list[str]:
+    """The localisation table as markdown."""
     lines = [
-        f"# Fault localisation against `{rows[0].attrs['reference_condition']}`",
+        f"# Fault localisation against `{t.reference_condition}`",
         "",
-        f"Data: {'the synthetic rig (not measurements)' if synthetic else 'recordings'}.",
+        f"Data: {'the synthetic rig (not measurements)' if t.synthetic else 'recordings'}.",
         "",
         "| condition | true location | localised | confidence | AR(inf) peak / mean | planet contrast | sun ratio |"
         " synchronous ratio | sideband change (dB) | decided by |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for i, c in enumerate(conds):
+    for i, c in enumerate(t.conditions):
         lines.append(
-            f"| {c} | {ds['true_location'].values[i]} | {ds['component'].values[i]} | {ds['confidence'].values[i]:.2f} | "
-            f"{ds['distance_peak'].values[i]:.3g} / {ds['distance_mean'].values[i]:.3g} | "
-            f"{ds['planet_separation_contrast'].values[i]:.2f} | {ds['sun_separation_ratio'].values[i]:.2f} | "
-            f"{ds['synchronous_difference_ratio'].values[i]:.2f} | {ds['sideband_median_change'].values[i]:+.1f} | "
-            f"{ds['decided_by'].values[i]} |"
+            f"| {c} | {t.true_location[i]} | {t.component[i]} | {t.confidence[i]:.2f} | "
+            f"{t.distance_peak[i]:.3g} / {t.distance_mean[i]:.3g} | "
+            f"{t.planet_separation_contrast[i]:.2f} | {t.sun_separation_ratio[i]:.2f} | "
+            f"{t.synchronous_difference_ratio[i]:.2f} | {t.sideband_median_change_db[i]:+.1f} | "
+            f"{t.decided_by[i]} |"
         )
-    write_text_atomic(markdown, lines)
-    return path
+    return lines

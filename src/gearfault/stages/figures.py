@@ -9,14 +9,14 @@ from typing import Any
 from gearfault.core.errors import InputError
 from gearfault.figures.modes import mode_shape_gallery
 from gearfault.figures.spur import comparison_figure, response_figure, stiffness_figure
-from gearfault.io.artefacts import read_artefact
-from gearfault.stages.verification import SCHEMA_MODAL
 
 
 def run_figure_modes(modal_artefact: str | Path, n_planets: int, out: str | Path, params: Mapping[str, Any]) -> Path:
     """Mode-shape gallery of the ``n_planets`` model from a modal-table artefact."""
-    ds = read_artefact(modal_artefact, schema=SCHEMA_MODAL)
-    available = [int(n) for n in ds["n_planets"].values]
+    from gearfault.io.codecs.verification import MODAL_TABLE
+
+    ds = MODAL_TABLE.read(modal_artefact)
+    available = [int(n) for n in ds.n_planets]
     if n_planets not in available:
         raise InputError(f"n_planets = {n_planets}: {modal_artefact} holds models for N = {available}")
     return mode_shape_gallery(ds, n_planets, out, dpi=int(params.get("dpi", 120)))
@@ -24,35 +24,34 @@ def run_figure_modes(modal_artefact: str | Path, n_planets: int, out: str | Path
 
 def run_figure_spur_stiffness(artefact: str | Path, out: str | Path, params: Mapping[str, Any]) -> Path:
     """Mesh-stiffness figures (thesis Figs 3.15-3.17 and 3.23)."""
-    from gearfault.stages.spur import SCHEMA_STIFFNESS
+    from gearfault.io.codecs.dynamics import SPUR_STIFFNESS
 
-    return stiffness_figure(read_artefact(artefact, schema=SCHEMA_STIFFNESS), out, dpi=int(params.get("dpi", 120)))
+    return stiffness_figure(SPUR_STIFFNESS.read(artefact), out, dpi=int(params.get("dpi", 120)))
 
 
 def run_figure_spur_case(artefact: str | Path, out: str | Path, params: Mapping[str, Any]) -> Path:
     """Response figure of one spur case (thesis Figs 3.24-3.38)."""
-    from gearfault.stages.spur import SCHEMA_CASE
+    from gearfault.io.codecs.dynamics import SPUR_CASE
 
-    return response_figure(read_artefact(artefact, schema=SCHEMA_CASE), out, dpi=int(params.get("dpi", 120)))
+    return response_figure(SPUR_CASE.read(artefact), out, dpi=int(params.get("dpi", 120)))
 
 
 def run_figure_spur_comparison(artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
     """Healthy-against-faulty figure of the spur cases."""
-    from gearfault.stages.spur import SCHEMA_CASE
+    from gearfault.io.codecs.dynamics import SPUR_CASE
 
-    cases = [read_artefact(a, schema=SCHEMA_CASE) for a in artefacts]
-    return comparison_figure(cases, out, dpi=int(params.get("dpi", 120)))
+    return comparison_figure([SPUR_CASE.read(a) for a in artefacts], out, dpi=int(params.get("dpi", 120)))
 
 
 def run_figure_planetary(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
     """Planetary figures: ``stiffness`` (one case), ``case`` (one case), ``comparison`` (cases), ``validation``."""
     from gearfault.figures import planetary as fig
-    from gearfault.stages.planetary import SCHEMA_CASE, SCHEMA_VALIDATION
+    from gearfault.io.codecs.dynamics import PLANETARY_CASE, PLANETARY_VALIDATION
 
     dpi = int(params.get("dpi", 120))
     if what == "validation":
-        return fig.validation_figure(read_artefact(artefacts[0], schema=SCHEMA_VALIDATION), out, dpi=dpi)
-    data = [read_artefact(a, schema=SCHEMA_CASE) for a in artefacts]
+        return fig.validation_figure(PLANETARY_VALIDATION.read(artefacts[0]), out, dpi=dpi)
+    data = [PLANETARY_CASE.read(a) for a in artefacts]
     if what == "stiffness":
         return fig.stiffness_figure(data[0], out, dpi=dpi)
     if what == "case":
@@ -79,28 +78,32 @@ def run_figure_measured(what: str, artefacts: list[str | Path], out: str | Path,
 
 
 def run_figure_fstar(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
-    """``grid``, ``model`` or ``psd``: the figure of one FS-TAR artefact."""
+    """``grid``, ``model`` or ``psd``: the figure of one FS-TAR artefact; ``distance``: a distance artefact and the
+    localisation table."""
     from gearfault.figures import fstar as fig
-    from gearfault.stages.diagnosis import SCHEMA_DISTANCE
-    from gearfault.stages.fstar import SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD
+    from gearfault.io.codecs.diagnosis import DISTANCE, LOCALIZATION
+    from gearfault.io.codecs.fstar import FSTAR_MODEL, ORDER_GRID, PSD
 
     dpi = int(params.get("dpi", 120))
-    schema, draw = {
-        "grid": (SCHEMA_GRID, fig.grid_figure),
-        "model": (SCHEMA_MODEL, fig.model_figure),
-        "psd": (SCHEMA_PSD, fig.psd_figure),
-        "distance": (SCHEMA_DISTANCE, fig.distance_figure),
+    if what == "distance":
+        if len(artefacts) != 2:
+            raise InputError("gearfault figure-fstar distance: --inputs DISTANCE LOCALIZATION")
+        return fig.distance_figure(DISTANCE.read(artefacts[0]), LOCALIZATION.read(artefacts[1]), out, dpi=dpi)
+    codec, draw = {
+        "grid": (ORDER_GRID, fig.grid_figure),
+        "model": (FSTAR_MODEL, fig.model_figure),
+        "psd": (PSD, fig.psd_figure),
     }[what]
-    return draw(read_artefact(artefacts[0], schema=schema), out, dpi=dpi)
+    return draw(codec.read(artefacts[0]), out, dpi=dpi)
 
 
 def run_figure_study(what: str, artefacts: list[str | Path], out: str | Path, params: Mapping[str, Any]) -> Path:
     """``roc`` or ``auc``: a figure of the detection study."""
     from gearfault.figures import study as fig
-    from gearfault.stages.study import SCHEMA_STUDY
+    from gearfault.io.codecs.diagnosis import STUDY
 
     draw = {"roc": fig.roc_figure, "auc": fig.auc_figure}[what]
-    return draw(read_artefact(artefacts[0], schema=SCHEMA_STUDY), out, dpi=int(params.get("dpi", 120)))
+    return draw(STUDY.read(artefacts[0]), out, dpi=int(params.get("dpi", 120)))
 
 
 def run_figure_gallery(figures: list[str | Path], out: str | Path, config: Mapping[str, Any]) -> Path:

@@ -33,16 +33,12 @@ def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, An
     return design, g, int(s["chunk_records"])
 
 
-def _group_size(design: StudyDesign, group: str) -> int:
-    return design.n_healthy if group == "healthy" else len(design.severities) * design.seeds_per_cell
-
-
 def study_jobs(design: StudyDesign, chunk_records: int) -> list[str]:
     """Job names ``c{cell}-{group}-{piece}`` covering every record once."""
     jobs = []
     for ci in range(len(design.cells)):
         for group in ("healthy", *design.locations):
-            n = _group_size(design, group)
+            n = design.group_size(group)
             jobs += [f"c{ci}-{group}-{p}" for p in range(-(-n // chunk_records))]
     return jobs
 

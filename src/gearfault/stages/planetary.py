@@ -10,21 +10,25 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import xarray as xr
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import InputError
 from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
-from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.codecs.dynamics import (
+    PLANETARY_CASE,
+    PLANETARY_SIDEBANDS,
+    PLANETARY_VALIDATION,
+    PlanetaryCaseArtefact,
+    PlanetarySidebandsArtefact,
+    PlanetaryValidationArtefact,
+)
 from gearfault.io.config import planetary_model_from_config, validate_config
 from gearfault.signals import amplitude_spectrum
 from gearfault.stages._progress import integration_progress
 
 log = logging.getLogger(__name__)
 
-SCHEMA_CASE = "gearfault.planetary.case/1"
-SCHEMA_SIDEBANDS = "gearfault.planetary.sidebands/1"
 PLANETARY_ERRATA = ("E-K-1", "E-MP-2", "E-MP-5", "E-DY-11", "E-DY-13", "E-DY-14", "E-DY-15")
 NONLINEAR_ERRATA = ("E-DY-1", "E-DY-2", "E-DY-3", "E-DY-4")
 
@@ -85,31 +89,7 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
     mesh_labels = [f"sun_planet{i + 1}" for i in range(n_pl)] + [f"ring_planet{i + 1}" for i in range(n_pl)]
     f, _ = amplitude_spectrum(a[0], fs_hz=fs, window="hann")
     spec = np.array([amplitude_spectrum(x, fs_hz=fs, window="hann")[1] for x in a])
-    ds = xr.Dataset(
-        {
-            "acceleration": (
-                ("dof", "time"),
-                a,
-                {"units": "mixed: see dof_units", "long_name": "acceleration of every DOF (rotations: rad s-2)"},
-            ),
-            "dof_units": ("dof", np.array(units, dtype=object), {"units": "1"}),
-            "acceleration_spectrum": (
-                ("dof", "frequency"),
-                spec,
-                {"units": "mixed: see dof_units", "long_name": "Hann-window amplitude spectrum"},
-            ),
-            "mesh_stiffness": (("mesh", "time"), kt, {"units": "N m-1"}),
-        },
-        coords={
-            "dof": ("dof", np.array(labels, dtype=object), {"units": "1"}),
-            "time": ("time", t, {"units": "s", "standard_name": "time"}),
-            "frequency": ("frequency", f, {"units": "Hz"}),
-            "mesh": ("mesh", np.array(mesh_labels, dtype=object), {"units": "1"}),
-        },
-    )
     fn = rot.natural_frequencies_hz() if kind == "rotational" else model.natural_frequencies_hz()
-    ds = ds.assign_coords(mode=("mode", np.arange(fn.size, dtype=np.int32), {"units": "1"}))
-    ds["natural_frequency"] = ("mode", fn, {"units": "Hz", "long_name": "at mean mesh stiffness, at rest"})
     damping = (
         rot.damping.describe()
         if kind == "rotational"
@@ -118,37 +98,37 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
             f"{p['damping_reference_hz']:g} Hz"
         )
     )
-    attrs: dict[str, Any] = {
-        "model": kind,
-        "case": case,
-        "gearset": rot.gearset.name,
-        "mesh_frequency_hz": kin.mesh_frequency_hz,
-        "carrier_frequency_hz": abs(kin.carrier_speed_hz),
-        "sun_frequency_hz": abs(kin.sun_speed_hz),
-        "sun_fault_frequency_hz": kin.sun_fault_hz,
-        "planet_fault_frequency_hz": kin.planet_fault_one_side_hz,
-        "sampling_rate_hz": fs,
-        "damping": damping,
-        "integrator": f"generalized-alpha (Chung & Hulbert), rho_inf = {p['rho_inf']:g}, step {h:g} s"
-        + (", Newton (Arnold & Bruels form)" if kind == "nonlinear" else ""),
-        "analysis_window": f"{p['carrier_revolutions']} carrier revolutions after {p['transient_s']:g} s",
-        "mesh_stiffness": f"{p['stiffness_form']} (Kuang & Yang teeth + Hertz, scaled to the mean stiffness; "
-        "ring teeth approximated with the external-tooth fit)",
-        "errata": errata_attr(*PLANETARY_ERRATA, *(NONLINEAR_ERRATA if kind == "nonlinear" else ())),
-    }
-    if stats:
-        attrs.update({k: float(v) for k, v in stats.items()})
-    if case != "healthy":
-        attrs["crack_depth_ratio"] = p["crack_depth_ratio"]
     log.info("planetary %s %s: %d samples at %g Hz %s", kind, case, t.size, fs, stats)
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_CASE,
-        config=stage_config,
-        title=f"Planetary gearbox, {kind} model, {case.replace('_', ' ')}",
-        extra_attrs=attrs,
+    record = PlanetaryCaseArtefact(
+        model=kind,
+        case=case,
+        gearset=rot.gearset.name,
+        dof=np.array(labels),
+        dof_units=np.array(units),
+        mesh=np.array(mesh_labels),
+        time_s=t,
+        frequency_hz=f,
+        acceleration=a,
+        acceleration_spectrum=spec,
+        mesh_stiffness_n_m=kt,
+        natural_frequency_hz=fn,
+        mesh_frequency_hz=kin.mesh_frequency_hz,
+        carrier_frequency_hz=abs(kin.carrier_speed_hz),
+        sun_frequency_hz=abs(kin.sun_speed_hz),
+        sun_fault_frequency_hz=kin.sun_fault_hz,
+        planet_fault_frequency_hz=kin.planet_fault_one_side_hz,
+        sampling_rate_hz=fs,
+        damping=damping,
+        integrator=f"generalized-alpha (Chung & Hulbert), rho_inf = {p['rho_inf']:g}, step {h:g} s"
+        + (", Newton (Arnold & Bruels form)" if kind == "nonlinear" else ""),
+        analysis_window=f"{p['carrier_revolutions']} carrier revolutions after {p['transient_s']:g} s",
+        mesh_stiffness=f"{p['stiffness_form']} (Kuang & Yang teeth + Hertz, scaled to the mean stiffness; "
+        "ring teeth approximated with the external-tooth fit)",
+        errata=errata_attr(*PLANETARY_ERRATA, *(NONLINEAR_ERRATA if kind == "nonlinear" else ())),
+        statistics={k: float(v) for k, v in stats.items()},
+        crack_depth_ratio=p["crack_depth_ratio"] if case != "healthy" else None,
     )
+    return PLANETARY_CASE.write(record, out, config=stage_config)
 
 
 def _line_amplitude(f: np.ndarray, a: np.ndarray, freq: float) -> float:
@@ -163,19 +143,19 @@ def run_planetary_sidebands(
     p = _cfg(stage_config)["planetary"]
     by_key = {}
     for path in inputs:
-        ds = read_artefact(path, schema=SCHEMA_CASE)
-        by_key[(str(ds.attrs["model"]), str(ds.attrs["case"]))] = ds
+        c = PLANETARY_CASE.read(path)
+        by_key[(c.model, c.case)] = c
     rows: list[dict[str, Any]] = []
-    for (kind, case), ds in sorted(by_key.items()):
+    for (kind, case), c in sorted(by_key.items()):
         if case == "healthy" or (kind, "healthy") not in by_key:
             continue
         ref = by_key[(kind, "healthy")]
-        fm, fc, fsun = (float(ds.attrs[k]) for k in ("mesh_frequency_hz", "carrier_frequency_hz", "sun_frequency_hz"))
-        fpl = float(ds.attrs["planet_fault_frequency_hz"])
-        f = ds["frequency"].values
+        fm, fc, fsun = c.mesh_frequency_hz, c.carrier_frequency_hz, c.sun_frequency_hz
+        fpl = c.planet_fault_frequency_hz
+        f = c.frequency_hz
         dof = "sun.theta"
-        af = ds["acceleration_spectrum"].sel(dof=dof).values
-        ah = ref["acceleration_spectrum"].sel(dof=dof).values
+        af = c.acceleration_spectrum[c.dof_index(dof)]
+        ah = ref.acceleration_spectrum[ref.dof_index(dof)]
         floor = 1e-3 * af.max()
         seen: set[int] = set()
         combos = sorted(
@@ -213,46 +193,22 @@ def run_planetary_sidebands(
                     }
                 )
     rows.sort(key=lambda r: (r["model"], r["case"], -r["ratio"]))
-    n = len(rows)
-    out_ds = xr.Dataset(
-        {
-            "model": ("line", np.array([r["model"] for r in rows], dtype=object), {"units": "1"}),
-            "case": ("line", np.array([r["case"] for r in rows], dtype=object), {"units": "1"}),
-            "k": (
-                "line",
-                np.array([r["k"] for r in rows], dtype=np.int32),
-                {"units": "1", "long_name": "mesh harmonic"},
-            ),
-            "l": (
-                "line",
-                np.array([r["l"] for r in rows], dtype=np.int32),
-                {"units": "1", "long_name": "carrier order"},
-            ),
-            "p": ("line", np.array([r["p"] for r in rows], dtype=np.int32), {"units": "1", "long_name": "sun order"}),
-            "r": (
-                "line",
-                np.array([r["r"] for r in rows], dtype=np.int32),
-                {"units": "1", "long_name": "order of the planet-fault frequency f_m/Z_p"},
-            ),
-            "line_frequency": ("line", np.array([r["frequency_hz"] for r in rows]), {"units": "Hz"}),
-            "healthy_amplitude": ("line", np.array([r["healthy"] for r in rows]), {"units": "rad s-2"}),
-            "faulty_amplitude": ("line", np.array([r["faulty"] for r in rows]), {"units": "rad s-2"}),
-            "rise_ratio": ("line", np.array([r["ratio"] for r in rows]), {"units": "1"}),
-        },
-        coords={"line": ("line", np.arange(n, dtype=np.int32), {"units": "1"})},
+    record = PlanetarySidebandsArtefact(
+        model=np.array([r["model"] for r in rows]),
+        case=np.array([r["case"] for r in rows]),
+        k=np.array([r["k"] for r in rows], dtype=np.int32),
+        l=np.array([r["l"] for r in rows], dtype=np.int32),
+        p=np.array([r["p"] for r in rows], dtype=np.int32),
+        r=np.array([r["r"] for r in rows], dtype=np.int32),
+        line_frequency_hz=np.array([r["frequency_hz"] for r in rows]),
+        healthy_amplitude=np.array([r["healthy"] for r in rows]),
+        faulty_amplitude=np.array([r["faulty"] for r in rows]),
+        rise_ratio=np.array([r["ratio"] for r in rows]),
+        dof="sun.theta",
+        rise_factor=p["sideband_rise_factor"],
+        reference="thesis section 3.2.2.7 (Figs 3.54-3.55); lines per [63]",
     )
-    path = write_artefact(
-        out_ds,
-        out,
-        schema=SCHEMA_SIDEBANDS,
-        config=stage_config,
-        title="Sideband lines k f_m + l f_c + p f_s of the sun acceleration that rise with a fault",
-        extra_attrs={
-            "dof": "sun.theta",
-            "rise_factor": p["sideband_rise_factor"],
-            "reference": "thesis section 3.2.2.7 (Figs 3.54-3.55); lines per [63]",
-        },
-    )
+    path = PLANETARY_SIDEBANDS.write(record, out, config=stage_config)
     lines = [
         "# Planetary sidebands: lines of the sun's angular acceleration that rise with a fault",
         "",
@@ -284,9 +240,6 @@ def run_planetary_sidebands(
 
 
 __all__ = ["NonlinearPlanetaryModel", "run_planetary_case", "run_planetary_sidebands"]
-
-
-SCHEMA_VALIDATION = "gearfault.planetary.validation/1"
 
 
 def run_planetary_validation(stage_config: Mapping[str, Any], out: str | Path) -> Path:
@@ -353,42 +306,20 @@ def run_planetary_validation(stage_config: Mapping[str, Any], out: str | Path) -
         )
         v = np.array([cons.potential_energy(s.displacement[:, i]) for i in idx])
         drift.append(float((e.max() - e.min()) / v.max()))
-    ds = xr.Dataset(
-        {
-            "linearised_frequency": ("mode", f_nl, {"units": "Hz", "long_name": "15-DOF model linearised at rest"}),
-            "lin_parker_frequency": (
-                "mode",
-                f_lp,
-                {"units": "Hz", "long_name": "Lin & Parker model, ring DOFs removed"},
-            ),
-            "rotational_harmonic_amplitude": ("harmonic", amp_r, {"units": "rad s-2"}),
-            "nonlinear_harmonic_amplitude": ("harmonic", amp_n, {"units": "rad s-2"}),
-            "stiff_frequency": ("frequency", fr, {"units": "Hz"}),
-            "stiff_rotational_spectrum": ("frequency", ar, {"units": "rad s-2"}),
-            "stiff_nonlinear_spectrum": ("frequency", an, {"units": "rad s-2"}),
-            "energy_relative_variation": (
-                "step",
-                np.array(drift),
-                {"units": "1", "long_name": "(max E - min E) / max V over 0.02 s"},
-            ),
-        },
-        coords={
-            "mode": ("mode", np.arange(f_nl.size, dtype=np.int32), {"units": "1"}),
-            "harmonic": ("harmonic", harmonics.astype(np.int32), {"units": "1"}),
-            "step": ("step", np.array(steps), {"units": "s"}),
-        },
-    )
     max_f = float(np.max(np.abs(f_nl[1:] - f_lp[1:]) / f_lp[1:]))
     log.info("validation: (b) max rel %.2e, (a) harmonic ratios %s, (c) %s", max_f, amp_n / amp_r, drift)
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_VALIDATION,
-        config=stage_config,
-        title="Validation of the 15-DOF planetary model",
-        extra_attrs={
-            "max_relative_frequency_difference": max_f,
-            "stiff_bearing_n_m": stiff,
-            "errata": errata_attr(*NONLINEAR_ERRATA, "E-DY-15"),
-        },
+    record = PlanetaryValidationArtefact(
+        linearised_frequency_hz=f_nl,
+        lin_parker_frequency_hz=f_lp,
+        rotational_harmonic_amplitude=amp_r,
+        nonlinear_harmonic_amplitude=amp_n,
+        stiff_frequency_hz=fr,
+        stiff_rotational_spectrum=ar,
+        stiff_nonlinear_spectrum=an,
+        energy_steps_s=np.array(steps),
+        energy_relative_variation=np.array(drift),
+        max_relative_frequency_difference=max_f,
+        stiff_bearing_n_m=stiff,
+        errata=errata_attr(*NONLINEAR_ERRATA, "E-DY-15"),
     )
+    return PLANETARY_VALIDATION.write(record, out, config=stage_config)

@@ -8,7 +8,10 @@ from pathlib import Path
 from typing import Any
 
 from gearfault.core.errors import InputError
-from gearfault.io.artefacts import read_artefact
+from gearfault.io.codecs.diagnosis import DISTANCE, LOCALIZATION
+from gearfault.io.codecs.dynamics import PLANETARY_CASE, SPUR_CASE
+from gearfault.io.codecs.fstar import FSTAR_MODEL, ORDER_GRID, PSD
+from gearfault.io.codecs.measured import CWT, RECORDING, TSA
 from gearfault.io.config import validate_config
 from gearfault.io.recordings import record_measured, record_planetary, record_spur
 
@@ -21,18 +24,20 @@ def run_record(
     stage_config: Mapping[str, Any], what: str, case: str, inputs: Sequence[str | Path], out: str | Path
 ) -> dict[str, int]:
     """``spur`` (one case artefact), ``planetary`` (one case artefact) or ``measured`` (rig, TSA, CWT, order
-    grid, model, PSD and optionally the distance, in that order)."""
+    grid, model, PSD and optionally the distance and the localisation table, in that order)."""
     max_raw = _max_raw(stage_config)
     if what == "spur":
-        return record_spur(read_artefact(inputs[0], schema="gearfault.spur.case/1"), out, case)
+        return record_spur(SPUR_CASE.read(inputs[0]), out, case)
     if what == "planetary":
-        return record_planetary(read_artefact(inputs[0], schema="gearfault.planetary.case/1"), out, case)
+        return record_planetary(PLANETARY_CASE.read(inputs[0]), out, case)
     if what != "measured":
         raise InputError(f"gearfault record {what!r}: choose spur, planetary or measured")
-    if len(inputs) not in (6, 7):
+    if len(inputs) not in (6, 8):
         raise InputError(
-            f"gearfault record measured: {len(inputs)} inputs; give RIG TSA CWT ORDER_GRID MODEL PSD [DISTANCE]"
+            f"gearfault record measured: {len(inputs)} inputs; give RIG TSA CWT ORDER_GRID MODEL PSD "
+            "[DISTANCE LOCALIZATION]"
         )
-    names = ("rig", "tsa", "cwt", "grid", "model", "psd", "distance")
-    arts = {n: read_artefact(p) for n, p in zip(names, inputs, strict=False)}
+    codecs = (RECORDING, TSA, CWT, ORDER_GRID, FSTAR_MODEL, PSD, DISTANCE, LOCALIZATION)
+    names = ("rig", "tsa", "cwt", "grid", "model", "psd", "distance", "localization")
+    arts = {n: c.read(p) for n, c, p in zip(names, codecs, inputs, strict=False)}
     return record_measured(case, out, max_raw_samples=max_raw, **arts)

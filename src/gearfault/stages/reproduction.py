@@ -14,12 +14,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import xarray as xr
 from markdown_it import MarkdownIt
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import InputError
-from gearfault.io.artefacts import read_artefact
+from gearfault.io.codecs import read_any
+from gearfault.io.codecs.diagnosis import DistanceArtefact, LocalizationArtefact, StudyArtefact
+from gearfault.io.codecs.dynamics import PlanetarySidebandsArtefact, SpurComparisonArtefact
+from gearfault.io.codecs.fstar import FstarModelArtefact, OrderGridArtefact, PsdArtefact
+from gearfault.io.codecs.verification import KinematicsArtefact, MeshPhasingArtefact, ModalTableArtefact
 
 ERRATA = "../docs/ERRATA.md"
 #: Thesis Table 3.6 (28/36/100): the printed mesh phases.
@@ -39,17 +42,16 @@ def _f(x: Any, nd: int = 4) -> str:
     return f"{v:.{nd}g}"
 
 
-def _modal(ds: xr.Dataset) -> list[Row]:
+def _modal(m: ModalTableArtefact) -> list[Row]:
     rows: list[Row] = []
-    n = ds["table_n_planets"].values
-    for i in np.flatnonzero(n == 3):
-        ref, got, th = ds["reference_hz"].values[i], ds["gearfault_hz"].values[i], ds["thesis_computed_hz"].values[i]
+    for i in np.flatnonzero(m.table_n_planets == 3):
+        ref, got, th = m.reference_hz[i], m.gearfault_hz[i], m.thesis_computed_hz[i]
         if ref == 0:
             continue
         err = abs(got - ref) / ref
         rows.append(
             (
-                f"N = 3, {ds['table_mode_type'].values[i]} mode (×{int(ds['table_multiplicity'].values[i])})",
+                f"N = 3, {m.table_mode_type[i]} mode (×{int(m.table_multiplicity[i])})",
                 f"{th:.1f} Hz",
                 f"{ref:.1f} Hz (Lin & Parker 1999, Table 2)",
                 f"{got:.2f} Hz",
@@ -62,18 +64,18 @@ def _modal(ds: xr.Dataset) -> list[Row]:
             "all N = 3, 4, 5 rows",
             "Table 3.2",
             "Lin & Parker 1999",
-            f"max {100 * float(ds.attrs['max_relative_error']):.3f} %",
+            f"max {100 * m.max_relative_error:.3f} %",
             "within the 0.1 % the paper's 5-digit values support",
         )
     )
     return rows
 
 
-def _phasing(ds: xr.Dataset, thesis: dict[str, Any]) -> list[Row]:
-    sim = ds.sel(gearset="thesis_simulation")
+def _phasing(m: MeshPhasingArtefact, thesis: dict[str, Any]) -> list[Row]:
+    sim = m.row("thesis_simulation")
     rows: list[Row] = []
     for key in ("gamma_sn", "gamma_rn"):
-        got = np.round(sim[key].values.astype(float), 4)
+        got = np.round(m.phases[key][sim].astype(float), 4)
         rows.append(
             (
                 f"{key} (28/36/100)",
@@ -88,7 +90,7 @@ def _phasing(ds: xr.Dataset, thesis: dict[str, Any]) -> list[Row]:
             "γ_rs (28/36/100)",
             f"{thesis['gamma_rs_printed']:.4f}",
             "Parker & Lin 2004 with the planet base pitch",
-            f"{float(sim['gamma_rs']):+.4f}; thesis variant {float(sim['gamma_rs_thesis_variant']):+.4f}",
+            f"{float(m.gamma_rs[sim]):+.4f}; thesis variant {float(m.gamma_rs_thesis_variant[sim]):+.4f}",
             f"the printed value needs a base thickness in place of the base pitch ({_e('E-MP-2')}); the `thesis` "
             "variant reproduces it",
         )
@@ -96,14 +98,14 @@ def _phasing(ds: xr.Dataset, thesis: dict[str, Any]) -> list[Row]:
     return rows
 
 
-def _kinematics(ds: xr.Dataset) -> list[Row]:
+def _kinematics(k: KinematicsArtefact) -> list[Row]:
     rows: list[Row] = []
-    fm = dict(zip(ds["gearset"].values, ds["mesh_frequency_hz"].values, strict=True))
-    fc = dict(zip(ds["gearset"].values, ds["carrier_speed_hz"].values, strict=True))
-    for i in range(ds.sizes["printed"]):
-        g = str(ds["printed_gearset"].values[i])
-        q = str(ds["printed_quantity"].values[i])
-        v = float(ds["printed_value"].values[i])
+    fm = dict(zip(k.gearset, k.quantities["mesh_frequency_hz"], strict=True))
+    fc = dict(zip(k.gearset, k.quantities["carrier_speed_hz"], strict=True))
+    for i in range(k.printed.size):
+        g = str(k.printed_gearset[i])
+        q = str(k.printed_quantity[i])
+        v = float(k.printed_value[i])
         computed = {"mesh frequency": fm.get(g), "carrier speed": fc.get(g)}.get(q)
         if computed is None:
             continue
@@ -113,8 +115,8 @@ def _kinematics(ds: xr.Dataset) -> list[Row]:
         erratum = "E-K-1" if g == "thesis_simulation" else "E-K-2"
         rows.append(
             (
-                f"{q}, {g} ({ds['printed_where'].values[i]})",
-                f"{_f(v)} {ds['printed_unit'].values[i]}",
+                f"{q}, {g} ({k.printed_where[i]})",
+                f"{_f(v)} {k.printed_unit[i]}",
                 ref,
                 f"{_f(computed, 6)} Hz",
                 "agrees"
@@ -125,9 +127,9 @@ def _kinematics(ds: xr.Dataset) -> list[Row]:
     rows.append(
         (
             "printed kinematic constants",
-            f"{ds.sizes['printed']}",
+            f"{k.printed.size}",
             "the tooth numbers and the speeds",
-            f"{int(ds.attrs['n_inconsistent_printed'])} inconsistent",
+            f"{k.n_inconsistent_printed} inconsistent",
             f"each listed in `verification/kinematics.nc` ({_e('E-K-1', 'E-K-2', 'E-K-3', 'E-K-4', 'E-K-5')})",
         )
     )
@@ -136,16 +138,15 @@ def _kinematics(ds: xr.Dataset) -> list[Row]:
             "hunting period of a planet fault, 23/24/73",
             "—",
             "Z_p / gcd(Z_p, Z_r)",
-            f"{int(ds['hunting_period_planet_fault_carrier_revs'].values[list(ds['gearset'].values).index('thesis_rig')])}"
-            " carrier revolutions",
+            f"{int(k.of('thesis_rig', 'hunting_period_planet_fault_carrier_revs'))} carrier revolutions",
             f"the thesis averages one revolution, which keeps 9 % of a planet fault's energy ({_e('E-SG-1')})",
         )
     )
     return rows
 
 
-def _spur(ds: xr.Dataset) -> list[Row]:
-    k = dict(zip(ds["case"].values, ds["kurtosis"].values, strict=True))
+def _spur(c: SpurComparisonArtefact) -> list[Row]:
+    k = dict(zip(c.case, c.kurtosis, strict=True))
     return [
         (
             "pinion bearing acceleration kurtosis, healthy / pitted / cracked",
@@ -158,33 +159,35 @@ def _spur(ds: xr.Dataset) -> list[Row]:
             "mesh frequency of the 20/21 pair at 1000 rpm",
             "333.3 Hz",
             "Z_p n_p / 60",
-            f"{float(ds.attrs['mesh_frequency_hz']):.2f} Hz",
+            f"{c.mesh_frequency_hz:.2f} Hz",
             "agrees",
         ),
     ]
 
 
-def _sidebands(ds: xr.Dataset) -> list[Row]:
+def _sidebands(s: PlanetarySidebandsArtefact) -> list[Row]:
     rows: list[Row] = []
     for case in ("sun_crack", "planet_crack"):
-        sel = [i for i, c in enumerate(ds["case"].values) if str(c) == case]
+        sel = [i for i, c in enumerate(s.case) if str(c) == case]
         if not sel:
             continue
-        i = max(sel, key=lambda j: float(ds["rise_ratio"].values[j]))
-        lab = f"{int(ds['k'].values[i])}f_m{int(ds['l'].values[i]):+d}f_c{int(ds['p'].values[i]):+d}f_s"
+        i = max(sel, key=lambda j: float(s.rise_ratio[j]))
+        lab = f"{int(s.k[i])}f_m{int(s.l[i]):+d}f_c{int(s.p[i]):+d}f_s"
         rows.append(
             (
                 f"sun-acceleration lines that rise, {case.replace('_', ' ')}",
                 "Fig 3.55: sidebands around the mesh harmonics rise",
                 "McFadden & Smith 1985: k f_m + l f_c + p f_s",
-                f"{len(sel)} lines; strongest {lab} ×{float(ds['rise_ratio'].values[i]):.2f}",
+                f"{len(sel)} lines; strongest {lab} ×{float(s.rise_ratio[i]):.2f}",
                 "the same pattern (sidebands at sun and carrier orders)",
             )
         )
     return rows
 
 
-def _fstar(grids: dict[str, xr.Dataset], models: dict[str, xr.Dataset], psds: dict[str, xr.Dataset]) -> list[Row]:
+def _fstar(
+    grids: dict[str, OrderGridArtefact], models: dict[str, FstarModelArtefact], psds: dict[str, PsdArtefact]
+) -> list[Row]:
     rows: list[Row] = []
     for c, g in grids.items():
         m = models.get(c)
@@ -193,8 +196,7 @@ def _fstar(grids: dict[str, xr.Dataset], models: dict[str, xr.Dataset], psds: di
                 f"BIC minimum, {c.replace('_', ' ')}",
                 "(n_a, p_a) = (32, 9) (Fig 7.1)",
                 "—",
-                f"({int(g.attrs['best_na'])}, {int(g.attrs['best_pa'])})"
-                + (f"; refined {m.attrs['structure']}" if m is not None else ""),
+                f"({g.best_na}, {g.best_pa})" + (f"; refined {m.structure}" if m is not None else ""),
                 "the synthetic rig's averages are near-deterministic, so BIC takes the grid's largest order and a "
                 f"constant basis; not measurements ({_e('E-TS-2', 'E-TS-5')})",
             )
@@ -205,7 +207,7 @@ def _fstar(grids: dict[str, xr.Dataset], models: dict[str, xr.Dataset], psds: di
                     f"RSS/SSS, {c.replace('_', ' ')}",
                     "0.1 % (section 7.1.1)",
                     "—",
-                    f"{float(m.attrs['rss_sss_percent']):.2g} %",
+                    f"{m.rss_sss_percent:.2g} %",
                     f"near-deterministic synthetic averages ({_e('E-TS-7')})",
                 )
             )
@@ -213,9 +215,9 @@ def _fstar(grids: dict[str, xr.Dataset], models: dict[str, xr.Dataset], psds: di
         rows.append(
             (
                 f"dominant mesh harmonics of the model PSD, {c.replace('_', ' ')}",
-                str(p.attrs.get("thesis_dominant_harmonics", "healthy 7, 12, 15, 18, 22; pitted 3-4")),
+                p.thesis_dominant_harmonics,
                 "—",
-                str(p.attrs.get("dominant_harmonics", "")),
+                p.dominant_harmonics,
                 "the synthetic rig's mesh amplitudes fall with harmonic order (5, 2, 1 m/s²), so the low "
                 f"harmonics lead; not measurements ({_e('E-TS-1')}: the PSD formula)",
             )
@@ -223,26 +225,30 @@ def _fstar(grids: dict[str, xr.Dataset], models: dict[str, xr.Dataset], psds: di
     return rows
 
 
-def _diagnosis(loc: xr.Dataset | None, distances: dict[str, xr.Dataset]) -> list[Row]:
+def _diagnosis(loc: LocalizationArtefact | None, distances: dict[str, DistanceArtefact]) -> list[Row]:
     rows: list[Row] = []
     for c, d in distances.items():
+        row = loc.row(c) if loc is not None else None
+        verdict = (
+            f"localised **{loc.component[row]}** (confidence {float(loc.confidence[row]):.2f})"
+            if loc is not None and row is not None
+            else "not localised (no localisation table)"
+        )
         rows.append(
             (
                 f"AR(∞) distance and localisation, {c.replace('_', ' ')}",
                 "peaks every 1/3.04 revolution: a planet fault (section 7.2)",
                 "kinematics: planet 3.042, ring 3, sun 9.522 contacts per carrier revolution",
-                f"dominant rate {_f(d.attrs['peak_rate_per_rev'], 3)} per revolution; localised "
-                f"**{d.attrs['component']}** (confidence {float(d.attrs['confidence']):.2f}); true "
-                f"{d.attrs['true_fault_location']}",
-                str(d.attrs["decided_by"]).split(";")[0],
+                f"dominant rate {_f(d.evidence.peak_rate_per_rev, 3)} per revolution; {verdict}; true "
+                f"{d.true_fault_location}",
+                str(loc.decided_by[row]).split(";")[0] if loc is not None and row is not None else "—",
             )
         )
-    del loc
     return rows
 
 
-def _study(ds: xr.Dataset) -> list[Row]:
-    g = {k[len("goal_") :]: v for k, v in ds.attrs.items() if k.startswith("goal_")}
+def _study(st: StudyArtefact) -> list[Row]:
+    g = st.goals
     rows: list[Row] = []
     for stat in ("fstar_distance_peak", "fstar_distance_mean"):
         key = f"auc_{stat}_from_moderate"
@@ -268,59 +274,65 @@ def _study(ds: xr.Dataset) -> list[Row]:
     return rows
 
 
-def reproduction_rows(artefacts: Sequence[xr.Dataset], thesis_phasing: dict[str, Any]) -> dict[str, list[Row]]:
-    by: dict[str, list[xr.Dataset]] = defaultdict(list)
-    for ds in artefacts:
-        by[str(ds.attrs.get("gearfault_schema", "")).split("/")[0]].append(ds)
+def reproduction_rows(artefacts: Sequence[Any], thesis_phasing: dict[str, Any]) -> dict[str, list[Row]]:
+    """The table's sections from the artefact records (any order, any kinds)."""
+    by: dict[type, list[Any]] = defaultdict(list)
+    for rec in artefacts:
+        by[type(rec)].append(rec)
 
-    def one(name: str) -> xr.Dataset | None:
-        return by[name][0] if by.get(name) else None
+    def one(kind: type) -> Any:
+        return by[kind][0] if by.get(kind) else None
 
     sections: dict[str, list[Row]] = {}
-    for title, name, fn in (
-        ("Modal table (thesis Table 3.2)", "gearfault.verification.modal_table", _modal),
-        ("Kinematics", "gearfault.verification.kinematics", _kinematics),
-        ("Spur pair against Parey et al. (2006)", "gearfault.spur.comparison", _spur),
-        ("Planetary sidebands", "gearfault.planetary.sidebands", _sidebands),
+    for title, kind, fn in (
+        ("Modal table (thesis Table 3.2)", ModalTableArtefact, _modal),
+        ("Kinematics", KinematicsArtefact, _kinematics),
+        ("Spur pair against Parey et al. (2006)", SpurComparisonArtefact, _spur),
+        ("Planetary sidebands", PlanetarySidebandsArtefact, _sidebands),
     ):
-        ds = one(name)
-        if ds is not None:
-            sections[title] = fn(ds)
-    ph = one("gearfault.verification.mesh_phasing")
+        rec = one(kind)
+        if rec is not None:
+            sections[title] = fn(rec)
+    ph = one(MeshPhasingArtefact)
     if ph is not None:
         sections["Mesh phasing (thesis Table 3.6)"] = _phasing(ph, thesis_phasing)
 
-    def keyed(name: str) -> dict[str, xr.Dataset]:
-        return {str(d.attrs["condition"]): d for d in by.get(name, [])}
+    def condition(rec: Any) -> str:
+        return rec.context.condition if hasattr(rec, "context") else rec.condition
 
-    grids, models, psds = (
-        keyed("gearfault.fstar.order_grid"),
-        keyed("gearfault.fstar.model"),
-        keyed("gearfault.fstar.psd"),
-    )
+    def keyed(kind: type) -> dict[str, Any]:
+        return {condition(r): r for r in by.get(kind, [])}
+
+    grids, models, psds = keyed(OrderGridArtefact), keyed(FstarModelArtefact), keyed(PsdArtefact)
     if grids or psds:
         sections["FS-TAR models (chapters 6-7)"] = _fstar(grids, models, psds)
-    dist = keyed("gearfault.diagnosis.distance")
+    dist = keyed(DistanceArtefact)
     if dist:
-        sections["Fault detection and localisation (section 7.2)"] = _diagnosis(
-            one("gearfault.diagnosis.localization"), dist
-        )
-    st = one("gearfault.diagnosis.detection_study")
+        sections["Fault detection and localisation (section 7.2)"] = _diagnosis(one(LocalizationArtefact), dist)
+    st = one(StudyArtefact)
     if st is not None:
         sections["Detection study (beyond the thesis)"] = _study(st)
     return sections
 
 
-def errata_rows(artefacts: Sequence[xr.Dataset]) -> list[tuple[str, str, str]]:
+def _synthetic(rec: Any) -> bool:
+    """Whether a record was computed from the synthetic rig (records of chapter 3 and the tables say nothing)."""
+    if hasattr(rec, "context"):
+        return bool(rec.context.synthetic)
+    return bool(getattr(rec, "synthetic", False)) or isinstance(rec, StudyArtefact)
+
+
+def errata_rows(artefacts: Sequence[Any]) -> list[tuple[str, str, str]]:
     """Every erratum named in an artefact's ``errata`` attribute: (linked id, what it corrects, artefacts)."""
     import re
 
     from gearfault.core.errata import ERRATA as REGISTRY
 
     where: dict[str, set[str]] = defaultdict(set)
-    for ds in artefacts:
-        for eid in re.findall(r"\b(E-[A-Z]+-\d+)\b", str(ds.attrs.get("errata", ""))):
-            where[eid].add(str(ds.attrs.get("gearfault_schema", "?")).split("/")[0].removeprefix("gearfault."))
+    for rec in artefacts:
+        schema = rec.provenance.schema if rec.provenance is not None else "?"
+        for eid in re.findall(r"\b(E-[A-Z]+-\d+)\b", str(getattr(rec, "errata", ""))):
+            where[eid].add(schema.split("/")[0].removeprefix("gearfault."))
     order = list(REGISTRY)
     ids = sorted(where, key=lambda e: order.index(e) if e in order else len(order))
     return [(_e(e), REGISTRY.get(e, ""), ", ".join(sorted(where[e]))) for e in ids]
@@ -330,9 +342,9 @@ def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html:
     """Write the side-by-side table as markdown and as a self-contained HTML page."""
     if not inputs:
         raise InputError("gearfault reproduction: give the artefacts with --inputs")
-    arts = [read_artefact(p) for p in inputs]
+    arts = [read_any(p) for p in inputs]
     sections = reproduction_rows(arts, THESIS_TABLE_3_6)
-    synthetic = any(int(a.attrs.get("synthetic", 0)) for a in arts)
+    synthetic = any(_synthetic(a) for a in arts)
     lines = [
         "# Reproduction: the thesis beside the references and gearfault",
         "",

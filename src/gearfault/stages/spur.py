@@ -9,18 +9,23 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import xarray as xr
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import InputError
 from gearfault.gears.mesh_stiffness import ToothCrack, chondros_j, mesh_stiffness_curve
-from gearfault.io.artefacts import read_artefact, write_artefact
+from gearfault.io.codecs.dynamics import (
+    SPUR_CASE,
+    SPUR_COMPARISON,
+    SPUR_CONVERGENCE,
+    SPUR_SPECTRA,
+    SPUR_STIFFNESS,
+    SpurCaseArtefact,
+    SpurComparisonArtefact,
+    SpurConvergenceArtefact,
+    SpurStiffnessArtefact,
+)
 from gearfault.io.config import spur_model_from_config, spur_pair_from_config, validate_config
-from gearfault.io.schemas import SCHEMA_SPUR_CASE as SCHEMA_CASE
-from gearfault.io.schemas import SCHEMA_SPUR_COMPARISON as SCHEMA_COMPARISON
-from gearfault.io.schemas import SCHEMA_SPUR_CONVERGENCE as SCHEMA_CONVERGENCE
-from gearfault.io.schemas import SCHEMA_SPUR_STIFFNESS as SCHEMA_STIFFNESS
 from gearfault.signals import amplitude_spectrum, harmonic_amplitudes, waveform_statistics
 from gearfault.stages._progress import integration_progress
 
@@ -28,19 +33,16 @@ log = logging.getLogger(__name__)
 
 SPUR_ERRATA = ("E-DY-5", "E-DY-6", "E-DY-7", "E-DY-8", "E-DY-9", "E-DY-10", "E-DY-12")
 
+#: Each stored response and the attribute of the model's response that holds it.
 RESPONSES = {
-    "pinion_bearing_acceleration": ("m s-2", "pinion bearing (lateral) acceleration", "bearing_acceleration_pinion"),
-    "gear_bearing_acceleration": ("m s-2", "gear bearing (lateral) acceleration", "bearing_acceleration_gear"),
-    "pinion_pitch_acceleration": (
-        "m s-2",
-        "pinion tangential acceleration at the pitch point",
-        "pitch_acceleration_pinion",
-    ),
-    "gear_pitch_acceleration": ("m s-2", "gear tangential acceleration at the pitch point", "pitch_acceleration_gear"),
-    "mesh_force": ("N", "dynamic tooth load", "mesh_force_n"),
-    "transmission_error": ("m", "dynamic transmission error r_b1 phi_1 - r_b2 phi_2", "transmission_error_m"),
-    "mesh_deflection": ("m", "mesh deflection along the line of action", "mesh_deflection_m"),
-    "mesh_stiffness": ("N m-1", "mesh stiffness", "mesh_stiffness_n_m"),
+    "pinion_bearing_acceleration": "bearing_acceleration_pinion",
+    "gear_bearing_acceleration": "bearing_acceleration_gear",
+    "pinion_pitch_acceleration": "pitch_acceleration_pinion",
+    "gear_pitch_acceleration": "pitch_acceleration_gear",
+    "mesh_force": "mesh_force_n",
+    "transmission_error": "transmission_error_m",
+    "mesh_deflection": "mesh_deflection_m",
+    "mesh_stiffness": "mesh_stiffness_n_m",
 }
 
 
@@ -78,76 +80,31 @@ def run_spur_stiffness(stage_config: Mapping[str, Any], out: str | Path) -> Path
         single_ratio.append(float(ratio[n_c == 1].mean()))
         double_ratio.append(float(ratio[n_c == 2].mean()))
         spring.append(ToothCrack(d).rotational_spring_n_m_rad(pair) if d > 0 else np.inf)
-    ds = xr.Dataset(
-        {
-            "stiffness_vs_shift": (
-                ("profile_shift", "angle"),
-                np.array([c.stiffness_n_m for c in curves]),
-                {"units": "N m-1", "long_name": "mesh stiffness, X_1 = -X_2 = profile_shift"},
-            ),
-            "pairs_in_contact_vs_shift": (
-                ("profile_shift", "angle"),
-                np.array([c.n_in_contact for c in curves]),
-                {"units": "1"},
-            ),
-            "contact_ratio": (
-                "profile_shift",
-                np.array([spur_pair_from_config(s["pair"], profile_shift=x).contact_ratio for x in shifts]),
-                {"units": "1"},
-            ),
-            "stiffness_fourier15": (
-                "angle",
-                fourier(healthy.angle_rad),
-                {"units": "N m-1", "long_name": "15-harmonic Fourier series of the healthy stiffness"},
-            ),
-            "fourier_cos": ("harmonic", fourier.cos_n_m, {"units": "N m-1"}),
-            "fourier_sin": ("harmonic", fourier.sin_n_m, {"units": "N m-1"}),
-            "stiffness_vs_crack": (("crack_depth_ratio", "angle"), np.array(cracked_curves), {"units": "N m-1"}),
-            "min_stiffness_ratio": (
-                "crack_depth_ratio",
-                np.array(min_ratio),
-                {"units": "1", "long_name": "min stiffness while the cracked tooth is in mesh / healthy min"},
-            ),
-            "mean_stiffness_ratio": ("crack_depth_ratio", np.array(mean_ratio), {"units": "1"}),
-            "single_contact_ratio": (
-                "crack_depth_ratio",
-                np.array(single_ratio),
-                {"units": "1", "long_name": "mean cracked/healthy ratio in the single-contact zone"},
-            ),
-            "double_contact_ratio": (
-                "crack_depth_ratio",
-                np.array(double_ratio),
-                {"units": "1", "long_name": "mean cracked/healthy ratio in the double-contact zone"},
-            ),
-            "crack_spring": (
-                "crack_depth_ratio",
-                np.array(spring),
-                {"units": "N m rad-1", "long_name": "K_theta, eq 3.46"},
-            ),
-            "chondros_j": ("crack_depth_ratio", chondros_j(np.array(depths)), {"units": "1"}),
-            "pairs_in_contact": ("angle", healthy.n_in_contact, {"units": "1"}),
-        },
-        coords={
-            "profile_shift": ("profile_shift", np.array(shifts), {"units": "1"}),
-            "angle": ("angle", healthy.angle_rad, {"units": "rad", "long_name": "pinion angle"}),
-            "crack_depth_ratio": ("crack_depth_ratio", np.array(depths), {"units": "1"}),
-            "harmonic": ("harmonic", np.arange(1, 16, dtype=np.int32), {"units": "1"}),
-        },
+    record = SpurStiffnessArtefact(
+        profile_shift=np.array(shifts),
+        angle_rad=healthy.angle_rad,
+        crack_depth_ratio=np.array(depths),
+        stiffness_vs_shift=np.array([c.stiffness_n_m for c in curves]),
+        pairs_in_contact_vs_shift=np.array([c.n_in_contact for c in curves]),
+        contact_ratio=np.array([spur_pair_from_config(s["pair"], profile_shift=x).contact_ratio for x in shifts]),
+        stiffness_fourier15=fourier(healthy.angle_rad),
+        fourier_cos=fourier.cos_n_m,
+        fourier_sin=fourier.sin_n_m,
+        stiffness_vs_crack=np.array(cracked_curves),
+        min_stiffness_ratio=np.array(min_ratio),
+        mean_stiffness_ratio=np.array(mean_ratio),
+        single_contact_ratio=np.array(single_ratio),
+        double_contact_ratio=np.array(double_ratio),
+        crack_spring=np.array(spring),
+        chondros_j=chondros_j(np.array(depths)),
+        pairs_in_contact=healthy.n_in_contact,
+        errata=errata_attr("E-DY-10", "E-DY-12"),
+        pair_contact_ratio=pair.contact_ratio,
+        mesh_period_rad=healthy.mesh_period_rad,
+        method="Kuang & Yang (1992) tooth stiffness, Hertz, pairs in series; Chondros crack spring",
     )
     log.info("mesh stiffness: %d points per revolution, CR = %.4f", n_rev, pair.contact_ratio)
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_STIFFNESS,
-        config=stage_config,
-        title="Mesh stiffness of the Parey et al. (2006) spur pair: profile shift, Fourier form, tooth crack",
-        extra_attrs={
-            "errata": errata_attr("E-DY-10", "E-DY-12"),
-            "contact_ratio": pair.contact_ratio,
-            "mesh_period_rad": healthy.mesh_period_rad,
-            "method": "Kuang & Yang (1992) tooth stiffness, Hertz, pairs in series; Chondros crack spring",
-        },
-    )
+    return SPUR_STIFFNESS.write(record, out, config=stage_config)
 
 
 def _analysis_window(resp: Any, discard_s: float, pinion_hz: float) -> slice:
@@ -171,65 +128,37 @@ def run_spur_case(stage_config: Mapping[str, Any], case: str, out: str | Path) -
         resp = model.simulate(duration_s=s["duration_s"], time_step_s=s["time_step_s"], output_every=s["output_every"])
     w = _analysis_window(resp, s["discard_s"], model.params.pinion_speed_hz)
     t = resp.time_s[w]
-    ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "standard_name": "time", "axis": "T"})})
-    for name, (unit, long_name, attr) in RESPONSES.items():
-        ds[name] = ("time", np.asarray(getattr(resp, attr))[w], {"units": unit, "long_name": long_name})
-    ds["contact_state"] = (
-        "time",
-        resp.contact_state[w],
-        {
-            "units": "1",
-            "flag_values": np.array([-1, 0, 1], dtype=np.int8),
-            "flag_meanings": "back_flank_contact separated drive_flank_contact",
-        },
-    )
+    responses = {name: np.asarray(getattr(resp, attr))[w] for name, attr in RESPONSES.items()}
     f, _ = amplitude_spectrum(t, fs_hz=resp.fs_hz)
-    ds = ds.assign_coords(frequency=("frequency", f, {"units": "Hz"}))
-    for name in (
-        "pinion_bearing_acceleration",
-        "gear_bearing_acceleration",
-        "pinion_pitch_acceleration",
-        "gear_pitch_acceleration",
-        "mesh_force",
-    ):
-        _, a = amplitude_spectrum(ds[name].values, fs_hz=resp.fs_hz)
-        ds[f"{name}_spectrum"] = (
-            "frequency",
-            a,
-            {"units": ds[name].attrs["units"], "long_name": f"amplitude spectrum of {ds[name].attrs['long_name']}"},
-        )
     fn = model.natural_frequencies_hz()
-    ds = ds.assign_coords(mode=("mode", np.arange(fn.size, dtype=np.int32), {"units": "1"}))
-    ds["natural_frequency"] = (
-        "mode",
-        fn,
-        {"units": "Hz", "long_name": "natural frequencies at maximum mesh stiffness"},
-    )
     log.info("spur %s: %d samples, separation %.4f", case, t.size, resp.separation_share)
-    attrs: dict[str, Any] = {
-        "case": case,
-        "errata": errata_attr(*SPUR_ERRATA),
-        "mesh_frequency_hz": model.mesh_frequency_hz,
-        "sampling_rate_hz": resp.fs_hz,
-        "integrator": f"explicit RK4, fixed step {s['time_step_s']:g} s (shortest natural period {1 / fn[-1]:.4g} s)",
-        "analysis_window": f"{t.size} samples = {t.size / resp.fs_hz * model.params.pinion_speed_hz:.0f} pinion "
-        f"revolutions after {s['discard_s']:g} s",
-        "assumptions": "prime-mover/load inertias, mesh damping ratio, backlash, gear error and pit dimensions are not "
-        "given in the thesis; see the config for the values used",
-    }
+    pitting: dict[str, float] = {}
     if case == "pitted":
         pt = model.pitting
-        attrs["pitting_pulse_width_s"] = pt.pulse_width_s(model.pair, model.pinion_speed_rad_s)
-        attrs["pitting_force_amplitude_n"] = pt.force_amplitude_n(model.pair)
-        attrs["pitting_sliding_velocity_m_s"] = pt.sliding_velocity_m_s(model.pair, model.pinion_speed_rad_s)
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_CASE,
-        config=stage_config,
-        title=f"6-DOF spur pair, {case} pinion (Parey et al. 2006 model)",
-        extra_attrs=attrs,
+        pitting = {
+            "pitting_pulse_width_s": pt.pulse_width_s(model.pair, model.pinion_speed_rad_s),
+            "pitting_force_amplitude_n": pt.force_amplitude_n(model.pair),
+            "pitting_sliding_velocity_m_s": pt.sliding_velocity_m_s(model.pair, model.pinion_speed_rad_s),
+        }
+    record = SpurCaseArtefact(
+        case=case,
+        time_s=t,
+        frequency_hz=f,
+        responses=responses,
+        spectra={name: amplitude_spectrum(responses[name], fs_hz=resp.fs_hz)[1] for name in SPUR_SPECTRA},
+        contact_state=resp.contact_state[w],
+        natural_frequency_hz=fn,
+        mesh_frequency_hz=model.mesh_frequency_hz,
+        sampling_rate_hz=resp.fs_hz,
+        errata=errata_attr(*SPUR_ERRATA),
+        integrator=f"explicit RK4, fixed step {s['time_step_s']:g} s (shortest natural period {1 / fn[-1]:.4g} s)",
+        analysis_window=f"{t.size} samples = {t.size / resp.fs_hz * model.params.pinion_speed_hz:.0f} pinion "
+        f"revolutions after {s['discard_s']:g} s",
+        assumptions="prime-mover/load inertias, mesh damping ratio, backlash, gear error and pit dimensions are not "
+        "given in the thesis; see the config for the values used",
+        pitting=pitting,
     )
+    return SPUR_CASE.write(record, out, config=stage_config)
 
 
 def run_spur_convergence(stage_config: Mapping[str, Any], out: str | Path) -> Path:
@@ -256,30 +185,16 @@ def run_spur_convergence(stage_config: Mapping[str, Any], out: str | Path) -> Pa
         ]
     )
     order = np.log2(err[:-1] / err[1:])
-    ds = xr.Dataset(
-        {
-            "relative_rms_error": (("step", "quantity"), err, {"units": "1", "long_name": "against the finest step"}),
-            "observed_order": (("refinement", "quantity"), order, {"units": "1"}),
-        },
-        coords={
-            "step": ("step", np.array(steps[:-1]), {"units": "s"}),
-            "refinement": ("refinement", np.arange(order.shape[0], dtype=np.int32), {"units": "1"}),
-            "quantity": (
-                "quantity",
-                np.array(["pinion_bearing_acceleration", "mesh_force"], dtype=object),
-                {"units": "1"},
-            ),
-        },
-    )
     log.info("convergence: errors %s, orders %s", err[:, 0], order[:, 0])
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_CONVERGENCE,
-        config=stage_config,
-        title="Step-refinement convergence of the 6-DOF spur model (RK4)",
-        extra_attrs={"reference_step_s": steps[-1], "window_s": 0.03},
+    record = SpurConvergenceArtefact(
+        step_s=np.array(steps[:-1]),
+        quantity=np.array(["pinion_bearing_acceleration", "mesh_force"]),
+        relative_rms_error=err,
+        observed_order=order,
+        reference_step_s=steps[-1],
+        window_s=0.03,
     )
+    return SPUR_CONVERGENCE.write(record, out, config=stage_config)
 
 
 def run_spur_comparison(
@@ -290,50 +205,28 @@ def run_spur_comparison(
     nh = int(s["n_harmonics_table"])
     names, stats, harm, sep, fm = [], [], [], [], None
     for p in cases:
-        ds = read_artefact(p, schema=SCHEMA_CASE)
-        names.append(str(ds.attrs["case"]))
-        x = ds["pinion_bearing_acceleration"].values
-        stats.append(waveform_statistics(x))
-        fm = float(ds.attrs["mesh_frequency_hz"])
+        c = SPUR_CASE.read(p)
+        names.append(c.case)
+        stats.append(waveform_statistics(c.responses["pinion_bearing_acceleration"]))
+        fm = c.mesh_frequency_hz
         harm.append(
             harmonic_amplitudes(
-                ds["frequency"].values,
-                ds["pinion_bearing_acceleration_spectrum"].values,
-                fundamental_hz=fm,
-                n_harmonics=nh,
+                c.frequency_hz, c.spectra["pinion_bearing_acceleration"], fundamental_hz=fm, n_harmonics=nh
             )
         )
-        sep.append(float(np.mean(ds["contact_state"].values != 1)))
-    out_ds = xr.Dataset(
-        {
-            "rms": ("case", np.array([st.rms for st in stats]), {"units": "m s-2"}),
-            "peak": ("case", np.array([st.peak for st in stats]), {"units": "m s-2"}),
-            "crest_factor": ("case", np.array([st.crest_factor for st in stats]), {"units": "1"}),
-            "kurtosis": ("case", np.array([st.kurtosis for st in stats]), {"units": "1"}),
-            "harmonic_amplitude": (
-                ("case", "harmonic"),
-                np.array(harm),
-                {"units": "m s-2", "long_name": "pinion bearing acceleration at k f_m"},
-            ),
-            "separation_share": (
-                "case",
-                np.array(sep),
-                {"units": "1", "long_name": "time share without drive-flank contact"},
-            ),
-        },
-        coords={
-            "case": ("case", np.array(names, dtype=object), {"units": "1"}),
-            "harmonic": ("harmonic", np.arange(1, nh + 1, dtype=np.int32), {"units": "1"}),
-        },
+        sep.append(float(np.mean(c.contact_state != 1)))
+    record = SpurComparisonArtefact(
+        case=np.array(names),
+        rms=np.array([st.rms for st in stats]),
+        peak=np.array([st.peak for st in stats]),
+        crest_factor=np.array([st.crest_factor for st in stats]),
+        kurtosis=np.array([st.kurtosis for st in stats]),
+        harmonic_amplitude=np.array(harm),
+        separation_share=np.array(sep),
+        mesh_frequency_hz=fm,
+        errata=errata_attr(*SPUR_ERRATA),
     )
-    path = write_artefact(
-        out_ds,
-        out,
-        schema=SCHEMA_COMPARISON,
-        config=stage_config,
-        title="Parey et al. (2006) comparison: pinion bearing acceleration statistics",
-        extra_attrs={"mesh_frequency_hz": fm, "errata": errata_attr(*SPUR_ERRATA)},
-    )
+    path = SPUR_COMPARISON.write(record, out, config=stage_config)
     lines = [
         "# Spur pair (Parey et al. 2006): healthy, pitted and cracked pinion",
         "",

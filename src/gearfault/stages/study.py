@@ -15,35 +15,40 @@ from __future__ import annotations
 import logging
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import xarray as xr
 from tqdm import tqdm
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
-from gearfault.diagnosis import CANDIDATES, WitnessEnergies
+from gearfault.diagnosis import CANDIDATES
 from gearfault.diagnosis.study import (
     CLASSICAL_STATISTICS,
     FSTAR_STATISTICS,
-    STATISTICS,
     HealthyReference,
     StudyDesign,
+    StudyRecords,
     StudySummary,
     average_record,
     healthy_reference,
     record_statistics,
     summarize_study,
 )
-from gearfault.io.artefacts import config_sha256, read_artefact, write_artefact
-from gearfault.io.schemas import SCHEMA_STUDY, SCHEMA_STUDY_JOB, SCHEMA_STUDY_REFERENCE
+from gearfault.io.artefacts import config_sha256
+from gearfault.io.codecs.diagnosis import (
+    STUDY,
+    STUDY_JOB,
+    STUDY_REFERENCE,
+    StudyArtefact,
+    StudyCell,
+    StudyJobArtefact,
+    StudyReferenceArtefact,
+)
 from gearfault.rig import RigParameters, simulate_recording
 from gearfault.stages.plan import (  # noqa: F401 (the planning functions are part of this stage's API)
     GROUPS,
-    _group_size,
     design_from_config,
     reference_of,
     study_jobs,
@@ -83,23 +88,6 @@ def _averaged(design: StudyDesign, g: Any, cell: int, group: str, severity_index
     return average_record(rec, gearset=g, design=design, sensor_angle_rad=sensor, name=f"{group} record")
 
 
-@dataclass(frozen=True)
-class _Rows:
-    group: list[str]
-    severity: list[float]
-    replicate: list[int]
-    cell: list[int]
-    stats: dict[str, list[float]]
-    localized: list[str]
-    confidence: list[float]
-    decided_by: list[str]
-    witnesses: dict[str, list[float]]
-
-
-def _empty_rows() -> _Rows:
-    return _Rows([], [], [], [], {k: [] for k in STATISTICS}, [], [], [], {k: [] for k in ("planet", "sun", "ring")})
-
-
 def _run_records(
     design: StudyDesign,
     g: Any,
@@ -107,30 +95,21 @@ def _run_records(
     group: str,
     indices: Iterable[int],
     desc: str,
-    rows: _Rows,
     ref: HealthyReference,
     progress: bool | None = None,
-) -> None:
-    """Append the records ``indices`` of one cell and group, against the cell's reference."""
+) -> StudyRecords:
+    """The records ``indices`` of one cell and group, against the cell's reference."""
     idx = list(indices)
+    results, severity, replicate = [], [], []
     # progress=None: a bar on a terminal, quiet in CI logs (tqdm's disable=None)
     for i in tqdm(idx, desc=desc, unit="record", leave=False, disable=True if progress is False else None):
-        if group == "healthy":
-            si, rep = 0, i
-        else:
-            si, rep = divmod(i, design.seeds_per_cell)
-        res = record_statistics(_averaged(design, g, cell, group, si, rep), ref, gearset=g, design=design)
-        rows.group.append(group)
-        rows.severity.append(0.0 if group == "healthy" else float(design.severities[si]))
-        rows.replicate.append(rep)
-        rows.cell.append(cell)
-        for k in STATISTICS:
-            rows.stats[k].append(res.statistics[k])
-        rows.localized.append(res.localized)
-        rows.confidence.append(res.confidence)
-        rows.decided_by.append(res.decided_by)
-        for k in rows.witnesses:
-            rows.witnesses[k].append(res.witnesses[k])
+        si, rep = (0, i) if group == "healthy" else divmod(i, design.seeds_per_cell)
+        results.append(record_statistics(_averaged(design, g, cell, group, si, rep), ref, gearset=g, design=design))
+        severity.append(0.0 if group == "healthy" else float(design.severities[si]))
+        replicate.append(rep)
+    return StudyRecords.of(
+        results, group=[group] * len(idx), severity=severity, replicate=replicate, cell=[cell] * len(idx)
+    )
 
 
 def cell_reference(design: StudyDesign, g: Any, cell: int) -> HealthyReference:
@@ -139,38 +118,9 @@ def cell_reference(design: StudyDesign, g: Any, cell: int) -> HealthyReference:
     return healthy_reference(refs, gearset=g, design=design)
 
 
-def _reference_dataset(ref: HealthyReference) -> xr.Dataset:
-    na, n = ref.a.shape
-    w = ref.witnesses
-    return xr.Dataset(
-        {
-            "a": (("lag", "tau"), ref.a, {"units": "1", "long_name": "mean AR coefficient trajectories a_i[tau]"}),
-            "residual": ("tau", ref.residual, {"units": "1", "long_name": "residual signal of the first record"}),
-            "planet_residual_energy": ("planet", np.asarray(w.planet_residual_energy, dtype=float), {"units": "1"}),
-            "sun_residual_energy": ((), float(w.sun_residual_energy), {"units": "1"}),
-            "one_rev_difference_energy": ((), float(w.one_rev_difference_energy), {"units": "1"}),
-            "residual_variance": ((), float(ref.residual_variance), {"units": "1"}),
-        },
-        coords={
-            "lag": ("lag", np.arange(1, na + 1, dtype=np.int32), {"units": "1"}),
-            "tau": ("tau", np.arange(n, dtype=np.int32), {"units": "1", "long_name": "sample of the average"}),
-            "planet": ("planet", np.arange(len(w.planet_residual_energy), dtype=np.int32), {"units": "1"}),
-        },
-    )
-
-
-def _reference_from_dataset(ds: xr.Dataset) -> HealthyReference:
-    return HealthyReference(
-        a=np.asarray(ds["a"].values, dtype=float),
-        residual_variance=float(ds["residual_variance"].values),
-        witnesses=WitnessEnergies(
-            planet_residual_energy=np.asarray(ds["planet_residual_energy"].values, dtype=float),
-            sun_residual_energy=float(ds["sun_residual_energy"].values),
-            one_rev_difference_energy=float(ds["one_rev_difference_energy"].values),
-        ),
-        residual=np.asarray(ds["residual"].values, dtype=float),
-        structure=str(ds.attrs["reference_model"]),
-    )
+def _cell(design: StudyDesign, cell: int, job: str, ref: HealthyReference) -> StudyCell:
+    snr, fluct = design.cells[cell]
+    return StudyCell(job, float(snr), float(fluct), ref.structure)
 
 
 def run_study_reference(stage_config: Mapping[str, Any], job: str, out: str | Path) -> Path:
@@ -182,56 +132,21 @@ def run_study_reference(stage_config: Mapping[str, Any], job: str, out: str | Pa
         raise ConfigError(f"study reference {job!r} is not one of this config's {len(names)} ({', '.join(names)})")
     cell = int(mt.group(1))
     ref = cell_reference(design, g, cell)
-    return write_artefact(
-        _reference_dataset(ref),
-        out,
-        schema=SCHEMA_STUDY_REFERENCE,
-        config=stage_config,
-        title=f"Detection-study healthy reference, cell {cell}",
-        extra_attrs=_job_attrs(design, cell, job, ref, n_reference=design.n_reference),
-    )
-
-
-def _job_attrs(design: StudyDesign, cell: int, job: str, ref: HealthyReference, **more: Any) -> dict[str, Any]:
-    """The attributes a reference or record-job artefact shares: synthetic, its job and cell, the reference model."""
-    snr, fluct = design.cells[cell]
-    attrs = {"synthetic": 1, "job": job, "snr_db": float(snr), "speed_fluctuation": float(fluct), **more}
-    return {**attrs, "reference_model": ref.structure}
+    record = StudyReferenceArtefact(_cell(design, cell, job, ref), ref, design.n_reference)
+    return STUDY_REFERENCE.write(record, out, config=stage_config)
 
 
 def read_study_reference(path: str | Path, stage_config: Mapping[str, Any], job: str) -> HealthyReference:
     """A cell's reference artefact, checked to belong to this config and to the record job's cell."""
-    ds = read_artefact(path, schema=SCHEMA_STUDY_REFERENCE)
+    r = STUDY_REFERENCE.read(path)
     want = reference_of(job)
-    if ds.attrs.get("job") != want:
-        raise InputError(f"{path}: the reference of {ds.attrs.get('job')!r}, but job {job!r} needs {want!r}")
-    if ds.attrs.get("config_sha256") != config_sha256(stage_config):
+    if r.cell.job != want:
+        raise InputError(f"{path}: the reference of {r.cell.job!r}, but job {job!r} needs {want!r}")
+    if r.config_sha256 != config_sha256(stage_config):
         raise InputError(
             f"{path}: written for another detection_study config (config_sha256 differs); rerun its reference job"
         )
-    return _reference_from_dataset(ds)
-
-
-def _rows_dataset(rows: _Rows) -> xr.Dataset:
-    n = len(rows.group)
-    data: dict[str, Any] = {
-        "group": ("record", np.array(rows.group, dtype=str), {"units": "1", "long_name": "healthy or fault location"}),
-        "severity": ("record", np.array(rows.severity), {"units": "1", "long_name": "impact / first mesh harmonic"}),
-        "replicate": ("record", np.array(rows.replicate, dtype=np.int32), {"units": "1"}),
-        "cell": ("record", np.array(rows.cell, dtype=np.int32), {"units": "1", "long_name": "(SNR, fluctuation) cell"}),
-        "localized": (
-            "record",
-            np.array(rows.localized, dtype=str),
-            {"units": "1", "long_name": "component localised if detected"},
-        ),
-        "confidence": ("record", np.array(rows.confidence), {"units": "1"}),
-        "decided_by": ("record", np.array(rows.decided_by, dtype=str), {"units": "1"}),
-    }
-    for k in STATISTICS:
-        data[k] = ("record", np.array(rows.stats[k]), {"units": "1", "long_name": k.replace("_", " ")})
-    for k, v in rows.witnesses.items():
-        data[f"witness_{k}"] = ("record", np.array(v), {"units": "1", "long_name": f"{k} witness ratio"})
-    return xr.Dataset(data, coords={"record": ("record", np.arange(n, dtype=np.int32), {"units": "1"})})
+    return r.reference
 
 
 def run_study_job(stage_config: Mapping[str, Any], job: str, reference: str | Path, out: str | Path) -> Path:
@@ -244,85 +159,36 @@ def run_study_job(stage_config: Mapping[str, Any], job: str, reference: str | Pa
             f"(c<cell>-<group>-<piece>, e.g. {study_jobs(design, chunk)[0]})"
         )
     cell, group, piece = int(mt.group(1)), mt.group(2), int(mt.group(3))
-    n = _group_size(design, group)
+    n = design.group_size(group)
     ref = read_study_reference(reference, stage_config, job)
-    rows = _empty_rows()
-    _run_records(design, g, cell, group, range(piece * chunk, min(n, (piece + 1) * chunk)), f"study {job}", rows, ref)
-    return write_artefact(
-        _rows_dataset(rows),
-        out,
-        schema=SCHEMA_STUDY_JOB,
-        config=stage_config,
-        title=f"Detection-study records, {job}",
-        extra_attrs=_job_attrs(design, cell, job, ref),
-    )
+    rows = _run_records(design, g, cell, group, range(piece * chunk, min(n, (piece + 1) * chunk)), f"study {job}", ref)
+    return STUDY_JOB.write(StudyJobArtefact(_cell(design, cell, job, ref), rows), out, config=stage_config)
 
 
-def run_study_in_memory(design: StudyDesign, gearset: Any, *, progress: bool = True) -> tuple[xr.Dataset, StudySummary]:
+def run_study_in_memory(
+    design: StudyDesign, gearset: Any, *, progress: bool = True
+) -> tuple[StudyRecords, StudySummary]:
     """The whole study in one process (a notebook's entry point): the per-record table and its summary."""
-    rows = _empty_rows()
+    parts = []
     for ci in range(len(design.cells)):
         ref = cell_reference(design, gearset, ci)
         for group in ("healthy", *design.locations):
-            n = _group_size(design, group)
-            _run_records(design, gearset, ci, group, range(n), f"cell {ci} {group}", rows, ref, progress)
-    ds = _rows_dataset(rows)
-    return ds, _summary(ds, design)
+            n = design.group_size(group)
+            parts.append(_run_records(design, gearset, ci, group, range(n), f"cell {ci} {group}", ref, progress))
+    records = StudyRecords.concatenate(parts)
+    return records, _summary(records, design)
 
 
-def _summary(ds: xr.Dataset, design: StudyDesign) -> StudySummary:
+def _summary(records: StudyRecords, design: StudyDesign) -> StudySummary:
     return summarize_study(
-        {k: ds[k].values for k in STATISTICS},
-        group=list(ds["group"].values),
-        severity=ds["severity"].values,
-        cell=ds["cell"].values,
-        localized=list(ds["localized"].values),
+        records.statistics,
+        group=list(records.group),
+        severity=records.severity,
+        cell=records.cell,
+        localized=list(records.localized),
         design=design,
         rng=np.random.default_rng(np.random.SeedSequence([int(design.seed), 2_000_003])),
     )
-
-
-def _summary_dataset(records: xr.Dataset, s: StudySummary) -> xr.Dataset:
-    cells = np.arange(len(s.cells), dtype=np.int32)
-    out = records.copy()
-    out = out.assign_coords(
-        statistic=("statistic", np.array(s.statistics, dtype=str), {"units": "1"}),
-        cell_index=("cell_index", cells, {"units": "1"}),
-        location=("location", np.array(s.locations, dtype=str), {"units": "1"}),
-        severity_level=("severity_level", np.array(s.severities), {"units": "1", "long_name": "severity"}),
-        truth=("truth", np.array(CANDIDATES, dtype=str), {"units": "1"}),
-        predicted=("predicted", np.array(CANDIDATES, dtype=str), {"units": "1"}),
-    )
-    dims4c = ("statistic", "cell_index", "location", "severity_level")
-    out["auc"] = (dims4c, s.auc, {"units": "1", "long_name": "area under the ROC curve (Mann-Whitney)"})
-    out["auc_low"] = (dims4c, s.auc_low, {"units": "1", "long_name": "95 % percentile-bootstrap lower bound"})
-    out["auc_high"] = (dims4c, s.auc_high, {"units": "1", "long_name": "95 % percentile-bootstrap upper bound"})
-    out["detection_rate"] = (dims4c, s.detection_rate, {"units": "1", "long_name": "detection rate at the PFA"})
-    out["threshold"] = (("statistic", "cell_index"), s.threshold, {"units": "1", "long_name": "threshold at the PFA"})
-    out["false_alarm_rate"] = (
-        ("statistic", "cell_index"),
-        s.false_alarm_rate,
-        {"units": "1", "long_name": "healthy records above the threshold"},
-    )
-    out["monotonicity"] = (
-        ("statistic", "cell_index", "location"),
-        s.monotonicity,
-        {"units": "1", "long_name": "Spearman correlation with severity (healthy = 0)"},
-    )
-    out["confusion"] = (
-        ("severity_level", "truth", "predicted"),
-        s.confusion.astype(np.int32),
-        {"units": "1", "long_name": "localisation counts (healthy population in the none row)"},
-    )
-    out["accuracy"] = (
-        ("severity_level", "location"),
-        s.accuracy,
-        {"units": "1", "long_name": "share of faulty records localised to their component"},
-    )
-    out["record"].attrs.update(units="1", long_name="record of the study")
-    out["cell_snr_db"] = ("cell_index", np.array([c[0] for c in s.cells]), {"units": "dB"})
-    out["cell_speed_fluctuation"] = ("cell_index", np.array([c[1] for c in s.cells]), {"units": "1"})
-    return out
 
 
 def run_study_summary(
@@ -331,39 +197,27 @@ def run_study_summary(
     """Gather the jobs, compute the detection quality, write the artefact and the markdown summary."""
     design, _g, chunk = design_from_config(stage_config)
     expected = set(study_jobs(design, chunk))
-    parts = [read_artefact(p, schema=SCHEMA_STUDY_JOB) for p in jobs]
-    got = [str(p.attrs["job"]) for p in parts]
+    parts = [STUDY_JOB.read(p) for p in jobs]
+    got = [p.cell.job for p in parts]
     if sorted(got) != sorted(expected):
         missing = sorted(expected - set(got))[:5]
         raise InputError(
             f"the study's job artefacts do not match the config: missing {missing}, extra "
             f"{sorted(set(got) - expected)[:5]}; rerun the study jobs for this config"
         )
-    records = xr.concat(parts, dim="record", data_vars="all", coords="minimal", compat="override", join="override")
-    records = records.assign_coords(record=("record", np.arange(records.sizes["record"], dtype=np.int32)))
-    records.attrs = {}
+    records = StudyRecords.concatenate([p.records for p in parts])
     summary = _summary(records, design)
-    ds = _summary_dataset(records, summary)
-    attrs: dict[str, Any] = {
-        "synthetic": 1,
-        "n_records": int(records.sizes["record"]),
-        "pfa": design.pfa,
-        "detector": summary.detector,
-        "fstar_statistics": " ".join(FSTAR_STATISTICS),
-        "classical_statistics": " ".join(CLASSICAL_STATISTICS),
-        "averaged_signal": "carrier TSA over the planet-fault hunting period (see gearfault.diagnosis.study)",
-        "reference_models": "; ".join(sorted({str(p.attrs["reference_model"]) for p in parts})),
-        **{f"goal_{k}": v for k, v in summary.goals.items()},
-    }
-    path = write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_STUDY,
-        config=stage_config,
-        title="Detection study on the synthetic rig",
-        extra_attrs=attrs,
+    study = StudyArtefact(
+        records=records,
+        summary=summary,
+        pfa=design.pfa,
+        fstar_statistics=FSTAR_STATISTICS,
+        classical_statistics=CLASSICAL_STATISTICS,
+        averaged_signal="carrier TSA over the planet-fault hunting period (see gearfault.diagnosis.study)",
+        reference_models="; ".join(sorted({p.cell.reference_model for p in parts})),
     )
-    write_text_atomic(markdown, summary_markdown(summary, design, int(records.sizes["record"])))
+    path = STUDY.write(study, out, config=stage_config)
+    write_text_atomic(markdown, summary_markdown(summary, design, int(records.group.size)))
     return path
 
 

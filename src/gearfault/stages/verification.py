@@ -14,7 +14,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import xarray as xr
 
 from gearfault.core.errata import errata_attr
 from gearfault.dynamics.lin_parker import lin_parker_1999_example
@@ -24,22 +23,19 @@ from gearfault.gears.examples import compare_printed_constants
 from gearfault.gears.geometry import base_thickness_from_pitch
 from gearfault.gears.kinematics import kinematics
 from gearfault.gears.phasing import TABLE_3_4_PLANET_ROTATION, all_configurations, mesh_phasing
-from gearfault.io.artefacts import write_artefact
+from gearfault.io.codecs.verification import (
+    KINEMATIC_QUANTITIES,
+    KINEMATICS,
+    MESH_PHASING,
+    MODAL_TABLE,
+    PLANET_PHASES,
+    KinematicsArtefact,
+    MeshPhasingArtefact,
+    ModalTableArtefact,
+)
 from gearfault.io.config import lin_parker_from_config, named_gearset, validate_config
-from gearfault.io.schemas import SCHEMA_KINEMATICS, SCHEMA_MODAL, SCHEMA_PHASING
 
 log = logging.getLogger(__name__)
-
-
-FLAG = {"flag_values": np.array([0, 1], dtype=np.int8), "flag_meanings": "false true", "units": "1"}
-
-
-def _flag(values: Any) -> np.ndarray:
-    return np.asarray(values, dtype=np.int8)
-
-
-def _str(values: Any) -> np.ndarray:
-    return np.asarray(values, dtype=object)
 
 
 def _validated(stage_config: Mapping[str, Any]) -> dict[str, Any]:
@@ -47,34 +43,6 @@ def _validated(stage_config: Mapping[str, Any]) -> dict[str, Any]:
 
 
 # --------------------------------------------------------------------------- kinematics
-_KIN_VARS: dict[str, tuple[str, str]] = {
-    "sun_speed_hz": ("Hz", "sun speed (signed, counter-clockwise positive)"),
-    "carrier_speed_hz": ("Hz", "carrier speed (signed)"),
-    "ring_speed_hz": ("Hz", "ring speed (signed)"),
-    "planet_speed_rel_carrier_hz": ("Hz", "planet speed relative to the carrier (signed)"),
-    "planet_speed_abs_hz": ("Hz", "absolute planet speed (signed)"),
-    "mesh_frequency_hz": ("Hz", "mesh frequency Z_r |f_r - f_c|"),
-    "sun_fault_hz": ("Hz", "sun local-fault frequency N |f_s - f_c|"),
-    "planet_fault_one_side_hz": ("Hz", "planet local-fault frequency, one flank side, f_m / Z_p"),
-    "planet_fault_both_sides_hz": ("Hz", "planet local-fault frequency, sun and ring sides, 2 f_m / Z_p"),
-    "ring_fault_hz": ("Hz", "ring local-fault frequency N |f_r - f_c|"),
-    "planet_pass_hz": ("Hz", "planet-pass frequency past a housing-fixed sensor, N |f_c|"),
-    "mesh_period_s": ("s", "mesh period"),
-    "carrier_period_s": ("s", "carrier revolution period"),
-    "mesh_order_carrier": ("1", "mesh frequency in carrier orders"),
-    "hunting_period_planet_fault_carrier_revs": (
-        "1",
-        "hunting period of a planet fault, Z_p/gcd(Z_p, Z_r), carrier revolutions",
-    ),
-    "hunting_period_sun_fault_carrier_revs": (
-        "1",
-        "hunting period of a sun fault, Z_s/gcd(Z_s, Z_r), carrier revolutions",
-    ),
-    "concentricity_error_m": ("m", "sun-planet minus ring-planet operating centre distance"),
-    "assembly_ratio": ("1", "(Z_s + Z_r)/N; an integer when equally spaced planets can be assembled"),
-}
-
-
 def run_kinematics(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     """Stage ``kinematics``: frequencies of each gear set and the thesis's printed constants.
 
@@ -94,59 +62,35 @@ def run_kinematics(stage_config: Mapping[str, Any], out: str | Path) -> Path:
         ((member, speed),) = kcfg["operating_points"][n].items()
         results.append(kinematics(sets[n], **{member: speed}))
         log.info("kinematics %s: f_m = %.4f Hz", n, results[-1].mesh_frequency_hz)
-    ds = xr.Dataset(coords={"gearset": ("gearset", _str(names), {"units": "1", "long_name": "gear set name"})})
-    for key, (unit, long_name) in _KIN_VARS.items():
-        ds[key] = (
-            "gearset",
-            np.array([getattr(r, key) for r in results], dtype=float),
-            {"units": unit, "long_name": long_name},
-        )
-    for key in ("n_teeth_sun", "n_teeth_planet", "n_teeth_ring", "n_planets"):
-        ds[key] = ("gearset", np.array([getattr(sets[n], key) for n in names], dtype=np.int32), {"units": "1"})
-    ds["assemblable"] = ("gearset", _flag([r.assemblable for r in results]), dict(FLAG))
-    ds["concentric"] = ("gearset", _flag([r.concentric for r in results]), dict(FLAG))
-    ds["contact_ratio_sun_planet"] = (
-        "gearset",
-        np.array([sets[n].contact_ratio_sun_planet for n in names]),
-        {"units": "1"},
-    )
-    ds["contact_ratio_ring_planet"] = (
-        "gearset",
-        np.array([sets[n].contact_ratio_ring_planet for n in names]),
-        {"units": "1"},
-    )
     rows = compare_printed_constants(sets, rtol=kcfg["consistency_rtol"])
-    ds = ds.assign_coords(
-        printed=("printed", _str([r.key for r in rows]), {"units": "1", "long_name": "constant printed in the thesis"})
-    )
-    ds["printed_gearset"] = ("printed", _str([r.gearset for r in rows]), {"units": "1"})
-    ds["printed_quantity"] = ("printed", _str([r.quantity for r in rows]), {"units": "1"})
-    ds["printed_where"] = ("printed", _str([r.where for r in rows]), {"units": "1"})
-    ds["printed_unit"] = ("printed", _str([r.unit for r in rows]), {"units": "1"})
-    ds["printed_value"] = (
-        "printed",
-        np.array([r.printed for r in rows]),
-        {"units": "mixed: see printed_unit", "long_name": "value printed in the thesis"},
-    )
-    ds["computed_value"] = (
-        "printed",
-        np.array([r.computed for r in rows]),
-        {"units": "mixed: see printed_unit", "long_name": "value computed by gearfault"},
-    )
-    ds["relative_difference"] = ("printed", np.array([r.relative_difference for r in rows]), {"units": "1"})
-    ds["consistent"] = ("printed", _flag([r.consistent for r in rows]), dict(FLAG))
-    ds["is_reference"] = ("printed", _flag([r.is_reference for r in rows]), dict(FLAG))
-    ds["errata_id"] = ("printed", _str([r.errata for r in rows]), {"units": "1"})
-    ds["explanation"] = ("printed", _str([r.explanation for r in rows]), {"units": "1"})
     ids = sorted({r.errata for r in rows if r.errata.startswith("E-")})
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_KINEMATICS,
-        config=stage_config,
-        title="Kinematics of the thesis gear sets and the constants the thesis prints",
-        extra_attrs={"errata": errata_attr(*ids), "n_inconsistent_printed": int(sum(not r.consistent for r in rows))},
+    record = KinematicsArtefact(
+        gearset=np.array(names),
+        quantities={key: np.array([getattr(r, key) for r in results], dtype=float) for key in KINEMATIC_QUANTITIES},
+        **{
+            key: np.array([getattr(sets[n], key) for n in names])
+            for key in ("n_teeth_sun", "n_teeth_planet", "n_teeth_ring", "n_planets")
+        },
+        assemblable=np.array([r.assemblable for r in results]),
+        concentric=np.array([r.concentric for r in results]),
+        contact_ratio_sun_planet=np.array([sets[n].contact_ratio_sun_planet for n in names]),
+        contact_ratio_ring_planet=np.array([sets[n].contact_ratio_ring_planet for n in names]),
+        printed=np.array([r.key for r in rows]),
+        printed_gearset=np.array([r.gearset for r in rows]),
+        printed_quantity=np.array([r.quantity for r in rows]),
+        printed_where=np.array([r.where for r in rows]),
+        printed_unit=np.array([r.unit for r in rows]),
+        printed_value=np.array([r.printed for r in rows]),
+        computed_value=np.array([r.computed for r in rows]),
+        relative_difference=np.array([r.relative_difference for r in rows]),
+        consistent=np.array([r.consistent for r in rows]),
+        is_reference=np.array([r.is_reference for r in rows]),
+        errata_id=np.array([r.errata for r in rows]),
+        explanation=np.array([r.explanation for r in rows]),
+        errata=errata_attr(*ids),
+        n_inconsistent_printed=int(sum(not r.consistent for r in rows)),
     )
+    return KINEMATICS.write(record, out, config=stage_config)
 
 
 # --------------------------------------------------------------------------- modal table
@@ -203,51 +147,28 @@ def run_modal_table(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     max_rel = float(np.max(rel[checked])) if checked.any() else math.nan
     passes = bool(checked.any() and max_rel <= mcfg["reference_rtol"])
     log.info("modal table: max relative error against Lin & Parker = %.3e (%s)", max_rel, "pass" if passes else "FAIL")
-    ds = xr.Dataset(
-        {
-            "frequency_hz": (("n_planets", "mode"), freq, {"units": "Hz", "long_name": "undamped natural frequency"}),
-            "mode_type": (("n_planets", "mode"), kind, {"units": "1", "long_name": "rotational/translational/planet"}),
-            "multiplicity": (("n_planets", "mode"), mult, {"units": "1"}),
-            "mode_shape": (
-                ("n_planets", "dof", "mode"),
-                shape,
-                {"units": "kg-1/2", "long_name": "mass-normalised mode shape"},
-            ),
-            "dof_label": (("n_planets", "dof"), labels, {"units": "1"}),
-            "table_n_planets": ("row", np.array(t_n, dtype=np.int32), {"units": "1"}),
-            "table_mode_type": ("row", _str(t_type), {"units": "1"}),
-            "table_multiplicity": ("row", np.array(t_mult, dtype=np.int32), {"units": "1"}),
-            "reference_hz": ("row", t_ref_a, {"units": "Hz", "long_name": "Lin & Parker (1999) Table 2"}),
-            "thesis_computed_hz": (
-                "row",
-                np.array(t_thesis),
-                {"units": "Hz", "long_name": "thesis Table 3.2 'Computed' column (not reproducible, E-LP-2)"},
-            ),
-            "gearfault_hz": ("row", t_ours_a, {"units": "Hz"}),
-            "relative_error": ("row", rel, {"units": "1", "long_name": "|gearfault - reference| / reference"}),
-        },
-        coords={
-            "n_planets": ("n_planets", np.array(ns, dtype=np.int32), {"units": "1"}),
-            "mode": ("mode", np.arange(n_modes, dtype=np.int32), {"units": "1"}),
-            "dof": ("dof", np.arange(n_modes, dtype=np.int32), {"units": "1"}),
-            "row": ("row", np.arange(len(t_n), dtype=np.int32), {"units": "1"}),
-        },
+    record = ModalTableArtefact(
+        n_planets=np.array(ns),
+        frequency_hz=freq,
+        mode_type=kind,
+        multiplicity=mult,
+        mode_shape=shape,
+        dof_label=labels,
+        table_n_planets=np.array(t_n),
+        table_mode_type=np.array(t_type, dtype=object),
+        table_multiplicity=np.array(t_mult),
+        reference_hz=t_ref_a,
+        thesis_computed_hz=np.array(t_thesis),
+        gearfault_hz=t_ours_a,
+        relative_error=rel,
+        errata=errata_attr("E-LP-1", "E-LP-2"),
+        reference="Lin & Parker (1999), J. Vib. Acoust. 121:316-321, Table 2",
+        max_relative_error=max_rel,
+        reference_rtol=float(mcfg["reference_rtol"]),
+        reference_check_passed=passes,
+        model_is_lin_parker_example=is_default_model,
     )
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_MODAL,
-        config=stage_config,
-        title="Natural frequencies of the Lin & Parker (1999) planetary model",
-        extra_attrs={
-            "errata": errata_attr("E-LP-1", "E-LP-2"),
-            "reference": "Lin & Parker (1999), J. Vib. Acoust. 121:316-321, Table 2",
-            "max_relative_error": max_rel,
-            "reference_rtol": float(mcfg["reference_rtol"]),
-            "reference_check_passed": int(passes),
-            "model_is_lin_parker_example": int(is_default_model),
-        },
-    )
+    return MODAL_TABLE.write(record, out, config=stage_config)
 
 
 # --------------------------------------------------------------------------- mesh phasing
@@ -291,107 +212,18 @@ def run_mesh_phasing(stage_config: Mapping[str, Any], out: str | Path) -> Path:
         return a
 
     geo_fields = [f.name for f in dataclasses.fields(res[0].geometry)]
-    ds = xr.Dataset(
-        coords={
-            "gearset": ("gearset", _str(names), {"units": "1"}),
-            "planet": ("planet", np.arange(1, n_pl + 1, dtype=np.int32), {"units": "1"}),
-        }
-    )
     angles = np.full((len(sets), n_pl), np.nan)
     for i, g in enumerate(sets):
         angles[i, : g.n_planets] = np.degrees(g.planet_angles)
-    ds["planet_angle_deg"] = (("gearset", "planet"), angles, {"units": "degree"})
-    for attr, long in (
-        ("gamma_sn", "sun-planet mesh phase of planet n relative to planet 1 (eqs 3.54/3.55)"),
-        ("gamma_rn", "ring-planet mesh phase of planet n relative to planet 1"),
-        ("gamma_rs_per_planet", "ring-planet relative to sun-planet mesh phase of planet n (eq 3.56)"),
-        ("gamma_rn_hat", "ring-planet mesh of planet n relative to the sun-planet mesh of planet 1 (eq 3.58)"),
-    ):
-        ds[attr] = (
-            ("gearset", "planet"),
-            per_planet(attr, res),
-            {"units": "1", "long_name": long + ", fraction of T_m"},
-        )
-    ds["gamma_rs"] = (
-        "gearset",
-        np.array([r.gamma_rs for r in res]),
-        {"units": "1", "long_name": "gamma_rs of planet 1 from the contact geometry (eqs 3.62-3.70, corrected)"},
-    )
-    ds["gamma_rs_tooth_angle"] = (
-        "gearset",
-        np.array([r.gamma_rs_tooth_angle for r in res]),
-        {"units": "1", "long_name": "gamma_rs from the planet flank angles (independent route), mod 1"},
-    )
-    ds["routes_agree"] = ("gearset", _flag([r.routes_agree for r in res]), dict(FLAG))
-    ds["gamma_rs_thesis_variant"] = (
-        "gearset",
-        np.array([r.gamma_rs for r in thesis]),
-        {"units": "1", "long_name": "thesis variant: sun base pitch, printed sign (E-MP-2)"},
-    )
-    ds["gamma_rs_standard_planet"] = (
-        "gearset",
-        np.array([r.gamma_rs for r in std_res]),
-        {"units": "1", "long_name": "gamma_rs with a standard planet tooth thickness (E-MP-4)"},
-    )
-    ds["planet_base_thickness_m"] = (
-        "gearset",
-        np.array([g.planet_base_thickness_m or np.nan for g in sets]),
-        {"units": "m"},
-    )
-    ds["standard_planet_base_thickness_m"] = ("gearset", np.array([tb for _, tb in std]), {"units": "m"})
-    ds["q3_before_p2"] = ("gearset", _flag([r.q3_before_p2 for r in res]), dict(FLAG))
-    ds["assemblable"] = ("gearset", _flag([not g.assembly_violations() for g in sets]), dict(FLAG))
-    ds["contact_ratio_sun_planet"] = ("gearset", np.array([r.contact_ratio_sun_planet for r in res]), {"units": "1"})
-    ds["contact_ratio_ring_planet"] = ("gearset", np.array([r.contact_ratio_ring_planet for r in res]), {"units": "1"})
-    for f in geo_fields:
-        ds[f"geometry_{f}"] = (
-            "gearset",
-            np.array([getattr(r.geometry, f) for r in res]),
-            {"units": "m", "long_name": f"{f.removesuffix('_m').upper()} (eqs 3.62-3.69)"},
-        )
-    ds["planet_rotation"] = ("gearset", _str([r.planet_rotation for r in res]), {"units": "1"})
-    ds["progression"] = ("gearset", _str([r.progression for r in res]), {"units": "1"})
     # Every arrangement of thesis Table 3.4.
     confs = list(TABLE_3_4_PLANET_ROTATION)
-    ds = ds.assign_coords(configuration=("configuration", np.arange(len(confs), dtype=np.int32), {"units": "1"}))
-    ds["config_fixed"] = ("configuration", _str([c[0] for c in confs]), {"units": "1"})
-    ds["config_input"] = ("configuration", _str([c[1] for c in confs]), {"units": "1"})
-    ds["config_input_direction"] = ("configuration", _str([c[2] for c in confs]), {"units": "1"})
-    ds["config_planet_rotation_table_3_4"] = (
-        "configuration",
-        _str([TABLE_3_4_PLANET_ROTATION[c] for c in confs]),
-        {"units": "1"},
-    )
     allc = [all_configurations(g, base_pitch=bp) for g in sets]
-    ds["config_planet_rotation"] = (
-        ("gearset", "configuration"),
-        _str([[r.planet_rotation for r in rs] for rs in allc]),
-        {"units": "1", "long_name": "planet sense of rotation from the kinematics"},
-    )
-    ds["config_progression"] = (
-        ("gearset", "configuration"),
-        _str([[r.progression for r in rs] for rs in allc]),
-        {"units": "1"},
-    )
     gsn = np.full((len(sets), len(confs), n_pl), np.nan)
     grs = np.full((len(sets), len(confs), n_pl), np.nan)
     for i, rs in enumerate(allc):
         for j, r in enumerate(rs):
             gsn[i, j, : len(r.gamma_sn)] = r.gamma_sn
             grs[i, j, : len(r.gamma_rs_per_planet)] = r.gamma_rs_per_planet
-    ds["config_gamma_sn"] = (("gearset", "configuration", "planet"), gsn, {"units": "1"})
-    ds["config_gamma_rs_per_planet"] = (("gearset", "configuration", "planet"), grs, {"units": "1"})
-    # The thesis's Table 3.6, for the set it was printed for.
-    ds["thesis_table_3_6_gamma_sn"] = (
-        "planet",
-        np.resize(np.array(THESIS_TABLE_3_6["gamma_sn"]), n_pl),
-        {"units": "1", "long_name": "Table 3.6 (28/36/100)"},
-    )
-    ds["thesis_table_3_6_gamma_rn"] = (
-        "planet",
-        np.resize(np.array(THESIS_TABLE_3_6["gamma_rn"]), n_pl),
-        {"units": "1", "long_name": "Table 3.6 (28/36/100)"},
-    )
     explanation = (
         "Thesis Table 3.6 prints gamma_rs = -0.2811. Eqs 3.68-3.70 give |gamma_rs| = 0.2811 only with the SUN's "
         "base pitch (5.7222 mm); the construction wraps lengths on the PLANET base circle, whose pitch (5.7072 mm) "
@@ -400,17 +232,39 @@ def run_mesh_phasing(stage_config: Mapping[str, Any], out: str | Path) -> Path:
         "(mod 1), gives the same 0.3264. The printed base thickness 5.7072 mm equals the planet base pitch; a "
         "standard planet tooth gives gamma_rs = 0.5. (Z_s + Z_r)/N = 128/3, so gamma_rs differs per planet."
     )
-    return write_artefact(
-        ds,
-        out,
-        schema=SCHEMA_PHASING,
-        config=stage_config,
-        title="Mesh phasing of the thesis gear sets (Parker & Lin 2004)",
-        extra_attrs={
-            "errata": errata_attr("E-MP-1", "E-MP-2", "E-MP-3", "E-MP-4", "E-MP-5", "E-MP-6"),
-            "thesis_printed_gamma_rs": THESIS_TABLE_3_6["gamma_rs"],
-            "gamma_rs_explanation": explanation,
-            "base_pitch": bp,
-            "reference": "Parker & Lin (2004), J. Mech. Des. 126:365-370; thesis eqs 3.54-3.70, Tables 3.4-3.6",
-        },
+    record = MeshPhasingArtefact(
+        gearset=np.array(names),
+        planet=np.arange(1, n_pl + 1),
+        planet_angle_deg=angles,
+        phases={attr: per_planet(attr, res) for attr in PLANET_PHASES},
+        gamma_rs=np.array([r.gamma_rs for r in res]),
+        gamma_rs_tooth_angle=np.array([r.gamma_rs_tooth_angle for r in res]),
+        routes_agree=np.array([r.routes_agree for r in res]),
+        gamma_rs_thesis_variant=np.array([r.gamma_rs for r in thesis]),
+        gamma_rs_standard_planet=np.array([r.gamma_rs for r in std_res]),
+        planet_base_thickness_m=np.array([g.planet_base_thickness_m or np.nan for g in sets]),
+        standard_planet_base_thickness_m=np.array([tb for _, tb in std]),
+        q3_before_p2=np.array([r.q3_before_p2 for r in res]),
+        assemblable=np.array([not g.assembly_violations() for g in sets]),
+        contact_ratio_sun_planet=np.array([r.contact_ratio_sun_planet for r in res]),
+        contact_ratio_ring_planet=np.array([r.contact_ratio_ring_planet for r in res]),
+        geometry={f: np.array([getattr(r.geometry, f) for r in res]) for f in geo_fields},
+        planet_rotation=np.array([r.planet_rotation for r in res]),
+        progression=np.array([r.progression for r in res]),
+        config_fixed=np.array([c[0] for c in confs]),
+        config_input=np.array([c[1] for c in confs]),
+        config_input_direction=np.array([c[2] for c in confs]),
+        config_planet_rotation_table_3_4=np.array([TABLE_3_4_PLANET_ROTATION[c] for c in confs]),
+        config_planet_rotation=np.array([[r.planet_rotation for r in rs] for rs in allc]),
+        config_progression=np.array([[r.progression for r in rs] for rs in allc]),
+        config_gamma_sn=gsn,
+        config_gamma_rs_per_planet=grs,
+        thesis_table_3_6_gamma_sn=np.resize(np.array(THESIS_TABLE_3_6["gamma_sn"]), n_pl),
+        thesis_table_3_6_gamma_rn=np.resize(np.array(THESIS_TABLE_3_6["gamma_rn"]), n_pl),
+        errata=errata_attr("E-MP-1", "E-MP-2", "E-MP-3", "E-MP-4", "E-MP-5", "E-MP-6"),
+        thesis_printed_gamma_rs=THESIS_TABLE_3_6["gamma_rs"],
+        gamma_rs_explanation=explanation,
+        base_pitch=bp,
+        reference="Parker & Lin (2004), J. Mech. Des. 126:365-370; thesis eqs 3.54-3.70, Tables 3.4-3.6",
     )
+    return MESH_PHASING.write(record, out, config=stage_config)

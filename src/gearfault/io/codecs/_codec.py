@@ -1,10 +1,18 @@
-"""What every codec shares: the :class:`Codec` bundle, the provenance a read record carries, and two helpers."""
+"""What every codec shares: the :class:`Codec` bundle, the provenance a read record carries, and the declarative
+:class:`Layout` that maps a record's fields to an artefact's variables and attributes.
+
+Each artefact's layout is a table: one :class:`Var` per variable or coordinate (the record field, the variable name,
+dimensions, units, long name, stored dtype) and one :class:`Attr` per global attribute. :meth:`Layout.encode` writes a
+record's fields into a dataset and :meth:`Layout.decode` reads them back, so that a variable's name and metadata
+stand in one place. What a table cannot say (a field made of several variables, a variable only some records have)
+the codec's own ``to_dataset``/``from_dataset`` adds around it.
+"""
 
 from __future__ import annotations
 
 import os
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
@@ -108,3 +116,121 @@ def var(values: Any, dims: str | tuple[str, ...], units: str, long_name: str | N
 def strings(values: Any) -> np.ndarray:
     """A string array as xarray writes it (``str``)."""
     return np.array([str(v) for v in values], dtype=str)
+
+
+Text = str | Callable[[Any], str]
+
+
+@dataclass(frozen=True)
+class Var:
+    """One variable (or coordinate) of an artefact, filled from a record field.
+
+    Attributes
+    ----------
+    field : str
+        The record's field (also the variable's name unless ``name`` is given).
+    dims : str or tuple of str
+    units : str or callable
+        A udunits string, or a function of the record giving one.
+    long_name : str or callable, optional
+    name : str, optional
+        The variable's name in the file.
+    dtype : numpy dtype, optional
+        The dtype stored (float32, int8, int32, str); the field's own otherwise.
+    flag : bool
+        A 0/1 flag stored as int8 and read back as bool.
+    extra : dict
+        Further attributes (standard_name, flag_values, ...).
+    """
+
+    field: str
+    dims: str | tuple[str, ...]
+    units: Text
+    long_name: Text | None = None
+    name: str | None = None
+    dtype: Any = None
+    flag: bool = False
+    extra: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def var_name(self) -> str:
+        return self.name or self.field
+
+    def encode(self, record: Any) -> tuple:
+        values = getattr(record, self.field)
+        if self.flag:
+            values = np.asarray(values).astype(np.int8)
+        elif self.dtype is str:
+            values = strings(values)
+        elif self.dtype is not None:
+            values = np.asarray(values).astype(self.dtype)
+        units = self.units(record) if callable(self.units) else self.units
+        long_name = self.long_name(record) if callable(self.long_name) else self.long_name
+        return var(values, self.dims, units, long_name, **self.extra)
+
+    def decode(self, ds: xr.Dataset) -> Any:
+        values = ds[self.var_name].values
+        if self.flag:
+            return values == 1
+        if self.dtype is str:
+            return values.astype(str)
+        return values
+
+
+@dataclass(frozen=True)
+class Attr:
+    """One global attribute of an artefact, filled from a record field.
+
+    Attributes
+    ----------
+    field : str
+    kind : callable
+        The Python type it is written and read as (str, int, float, bool: bools are written as 0/1).
+    name : str, optional
+        The attribute's name in the file, if not ``field``.
+    """
+
+    field: str
+    kind: Callable[[Any], Any] = str
+    name: str | None = None
+
+    @property
+    def attr_name(self) -> str:
+        return self.name or self.field
+
+    def encode(self, record: Any) -> Any:
+        v = getattr(record, self.field)
+        return int(bool(v)) if self.kind is bool else self.kind(v)
+
+    def decode(self, ds: xr.Dataset) -> Any:
+        v = ds.attrs[self.attr_name]
+        return bool(int(v)) if self.kind is bool else self.kind(v)
+
+
+def attrs(*specs: str | tuple[Any, ...]) -> tuple[Attr, ...]:
+    """Attribute specs from field names (str attributes), (field, kind) or (field, kind, attribute name)."""
+    return tuple(Attr(s) if isinstance(s, str) else Attr(*s) for s in specs)
+
+
+@dataclass(frozen=True)
+class Layout:
+    """The variables, coordinates and attributes of one artefact kind, as tables (see the module docstring)."""
+
+    variables: tuple[Var, ...] = ()
+    coords: tuple[Var, ...] = ()
+    attributes: tuple[Attr, ...] = ()
+
+    def encode(self, record: Any, **extra_attrs: Any) -> xr.Dataset:
+        """The dataset of ``record``: every table entry, and ``extra_attrs`` after the table's attributes."""
+        ds = xr.Dataset(
+            {v.var_name: v.encode(record) for v in self.variables},
+            coords={c.var_name: c.encode(record) for c in self.coords},
+        )
+        ds.attrs = {a.attr_name: a.encode(record) for a in self.attributes} | extra_attrs
+        return ds
+
+    def decode(self, ds: xr.Dataset) -> dict[str, Any]:
+        """The record fields the tables hold, by field name."""
+        out = {v.field: v.decode(ds) for v in (*self.variables, *self.coords)}
+        out.update({a.field: a.decode(ds) for a in self.attributes})
+        return out

@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from gearfault.core.typing import FloatArray
-from gearfault.io.codecs._codec import Codec, Provenance, strings, var
+from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, var
 from gearfault.io.schemas import SCHEMA_CWT, SCHEMA_RIG, SCHEMA_SIDEBANDS, SCHEMA_SPECTRA, SCHEMA_TSA
 from gearfault.signals import SpeedReference, SynchronousAverage
 
@@ -239,60 +239,80 @@ class TsaArtefact:
         return float(self.one_rev.samples_per_rev * self.mean_carrier_speed_hz)
 
 
+def _res(t: TsaArtefact) -> str:
+    return t.residual_description
+
+
+_TSA = Layout(
+    variables=(
+        Var(
+            "planets",
+            ("planet", "planet_angle"),
+            lambda t: t.units,
+            "McFadden windowed average of each planet",
+            name="planet_average",
+        ),
+        Var(
+            "planet_weight", ("planet", "planet_angle"), "1", "sum of window weights behind each planet-average sample"
+        ),
+        Var("sun", "sun_angle", lambda t: t.units, "McFadden windowed average of the sun", name="sun_average"),
+        Var(
+            "planet_residual",
+            ("planet", "planet_angle"),
+            lambda t: t.units,
+            lambda t: f"planet average less its tooth-mesh orders k Z_p +- 1, {_res(t)}",
+        ),
+        Var(
+            "sun_residual",
+            "sun_angle",
+            lambda t: t.units,
+            lambda t: f"sun average less its tooth-mesh orders k Z_s +- 1, {_res(t)}",
+        ),
+    ),
+    coords=(
+        Var(
+            "planet_angle_rev",
+            "planet_angle",
+            "1",
+            "planet angle relative to the carrier (revolutions)",
+            name="planet_angle",
+        ),
+        Var("sun_angle_rev", "sun_angle", "1", "sun angle relative to the carrier (revolutions)", name="sun_angle"),
+    ),
+    attributes=attrs(
+        "condition",
+        ("synthetic", bool),
+        ("sampling_rate_hz", float),
+        ("hunting_period_revs", int),
+        "interpolation",
+        ("n_teeth_ring", int),
+        ("n_teeth_planet", int),
+        ("n_teeth_sun", int),
+        "planet_window",
+        ("planet0_sensor_carrier_angle_rad", float),
+        ("mean_carrier_speed_hz", float),
+        "errata",
+        ("bandpass", str, "bandpass_hz"),
+    ),
+)
+
+
 def tsa_to_dataset(t: TsaArtefact) -> xr.Dataset:
     u, k = t.units, t.long.revs_per_average
-    res = t.residual_description
-    ds = xr.Dataset(
-        {
-            "tsa_one_rev": var(t.one_rev.average, "angle", u, "carrier TSA over one revolution (thesis)"),
-            "tsa_long": var(t.long.average, "angle_long", u, f"carrier TSA over {k} revolutions"),
-            "planet_average": var(t.planets, ("planet", "planet_angle"), u, "McFadden windowed average of each planet"),
-            "planet_weight": var(
-                t.planet_weight,
-                ("planet", "planet_angle"),
-                "1",
-                "sum of window weights behind each planet-average sample",
-            ),
-            "sun_average": var(t.sun, "sun_angle", u, "McFadden windowed average of the sun"),
-            "planet_residual": var(
-                t.planet_residual,
-                ("planet", "planet_angle"),
-                u,
-                f"planet average less its tooth-mesh orders k Z_p +- 1, {res}",
-            ),
-            "sun_residual": var(
-                t.sun_residual, "sun_angle", u, f"sun average less its tooth-mesh orders k Z_s +- 1, {res}"
-            ),
-        },
-        coords={
-            "angle": var(t.one_rev.angle_rev, "angle", "1", "carrier angle (revolutions)"),
-            "angle_long": var(t.long.angle_rev, "angle_long", "1", "carrier angle (revolutions)"),
-            "planet": var(np.arange(t.planets.shape[0], dtype=np.int32), "planet", "1", "planet index"),
-            "planet_angle": var(
-                t.planet_angle_rev, "planet_angle", "1", "planet angle relative to the carrier (revolutions)"
-            ),
-            "sun_angle": var(t.sun_angle_rev, "sun_angle", "1", "sun angle relative to the carrier (revolutions)"),
-        },
+    ds = _TSA.encode(
+        t,
+        n_averages_one_rev=t.one_rev.n_averages,
+        n_averages_long=t.long.n_averages,
+        long_average_revs=k,
+        samples_per_rev=int(t.one_rev.samples_per_rev),
     )
-    ds.attrs = {
-        "condition": t.condition,
-        "synthetic": int(t.synthetic),
-        "sampling_rate_hz": t.sampling_rate_hz,
-        "n_averages_one_rev": t.one_rev.n_averages,
-        "n_averages_long": t.long.n_averages,
-        "long_average_revs": k,
-        "hunting_period_revs": t.hunting_period_revs,
-        "bandpass_hz": t.bandpass,
-        "interpolation": t.interpolation,
-        "n_teeth_ring": t.n_teeth_ring,
-        "n_teeth_planet": t.n_teeth_planet,
-        "n_teeth_sun": t.n_teeth_sun,
-        "planet_window": t.planet_window,
-        "planet0_sensor_carrier_angle_rad": float(t.planet0_sensor_carrier_angle_rad),
-        "mean_carrier_speed_hz": t.mean_carrier_speed_hz,
-        "samples_per_rev": int(t.one_rev.samples_per_rev),
-        "errata": t.errata,
-    }
+    ds["tsa_one_rev"] = var(t.one_rev.average, "angle", u, "carrier TSA over one revolution (thesis)")
+    ds["tsa_long"] = var(t.long.average, "angle_long", u, f"carrier TSA over {k} revolutions")
+    ds = ds.assign_coords(
+        angle=var(t.one_rev.angle_rev, "angle", "1", "carrier angle (revolutions)"),
+        angle_long=var(t.long.angle_rev, "angle_long", "1", "carrier angle (revolutions)"),
+        planet=var(np.arange(t.planets.shape[0], dtype=np.int32), "planet", "1", "planet index"),
+    )
     return ds
 
 
@@ -301,31 +321,12 @@ def tsa_from_dataset(ds: xr.Dataset, provenance: Provenance) -> TsaArtefact:
     spr = int(a["samples_per_rev"])
     res = str(ds["sun_residual"].attrs.get("long_name", "")).rpartition("+- 1, ")[2] or "k = 1..3"
     return TsaArtefact(
-        condition=str(a["condition"]),
-        synthetic=bool(int(a["synthetic"])),
-        sampling_rate_hz=float(a["sampling_rate_hz"]),
+        **_TSA.decode(ds),
         units=str(ds["tsa_one_rev"].attrs["units"]),
         one_rev=SynchronousAverage(ds["tsa_one_rev"].values, ds["angle"].values, int(a["n_averages_one_rev"]), spr, 1),
         long=SynchronousAverage(
             ds["tsa_long"].values, ds["angle_long"].values, int(a["n_averages_long"]), spr, int(a["long_average_revs"])
         ),
-        planets=ds["planet_average"].values,
-        planet_weight=ds["planet_weight"].values,
-        planet_angle_rev=ds["planet_angle"].values,
-        sun=ds["sun_average"].values,
-        sun_angle_rev=ds["sun_angle"].values,
-        planet_residual=ds["planet_residual"].values,
-        sun_residual=ds["sun_residual"].values,
-        hunting_period_revs=int(a["hunting_period_revs"]),
-        bandpass=str(a["bandpass_hz"]),
-        interpolation=str(a["interpolation"]),
-        n_teeth_ring=int(a["n_teeth_ring"]),
-        n_teeth_planet=int(a["n_teeth_planet"]),
-        n_teeth_sun=int(a["n_teeth_sun"]),
-        planet_window=str(a["planet_window"]),
-        planet0_sensor_carrier_angle_rad=float(a["planet0_sensor_carrier_angle_rad"]),
-        mean_carrier_speed_hz=float(a["mean_carrier_speed_hz"]),
-        errata=str(a.get("errata", "")),
         residual_description=res,
         provenance=provenance,
     )
@@ -391,83 +392,79 @@ class SpectraArtefact:
 
 
 _RESOLVED = "1 if no other line lies within two tolerances (record long enough to separate it)"
+_ORDERS = "k Z_r + l + p (Z_s + Z_r)/Z_s carrier orders"
+_FREQUENCY = "line frequency at the mean carrier speed"
 _PATTERN = (
     "1 for the lines a healthy gearbox shows at a ring sensor: p = 0 and k Z_r + l a multiple of N "
     "(McFadden & Smith 1985)"
 )
 
 
+def _units(r: Any) -> str:
+    return r.units
+
+
+_LINE_VARS = (
+    Var("line_resolved", "line", "1", _RESOLVED, name="sideband_resolved", flag=True),
+    Var("line_healthy_pattern", "line", "1", _PATTERN, name="sideband_healthy_pattern", flag=True),
+)
+_SPECTRA = Layout(
+    variables=(
+        Var(
+            "amplitude",
+            "order",
+            _units,
+            "amplitude of the one-revolution TSA (thesis Figs 4.3-4.4)",
+            name="order_spectrum",
+        ),
+        Var("amplitude_long", "order_long", _units, "amplitude of the long TSA", name="order_spectrum_long"),
+        Var(
+            "amplitude_tracked",
+            "order_tracked",
+            _units,
+            "flat-top amplitude spectrum of the order-tracked record",
+            name="order_spectrum_tracked",
+            dtype=np.float32,
+        ),
+        Var("line_k", "line", "1", "mesh harmonic k", name="sideband_k", dtype=np.int32),
+        Var("line_l", "line", "1", "carrier orders l", name="sideband_l", dtype=np.int32),
+        Var("line_p", "line", "1", "sun orders p", name="sideband_p", dtype=np.int32),
+        Var("line_label", "line", "1", name="sideband_label", dtype=str),
+        Var("line_order", "line", "1", _ORDERS, name="sideband_order"),
+        Var("line_frequency_hz", "line", "Hz", _FREQUENCY, name="sideband_frequency"),
+        Var(
+            "line_amplitude",
+            "line",
+            _units,
+            "flat-top amplitude at the line (order-tracked record)",
+            name="sideband_amplitude",
+        ),
+        *_LINE_VARS,
+    ),
+    coords=(
+        Var("order", "order", "1", "carrier order"),
+        Var("order_long", "order_long", "1", "carrier order"),
+        Var("order_tracked", "order_tracked", "1", "carrier order"),
+    ),
+    attributes=attrs(
+        "condition",
+        ("synthetic", bool),
+        ("mesh_order", int),
+        ("sun_order", float),
+        ("mean_carrier_speed_hz", float),
+        ("tracked_revolutions", int),
+        ("line_tolerance_orders", float),
+    ),
+)
+
+
 def spectra_to_dataset(s: SpectraArtefact) -> xr.Dataset:
-    u = s.units
-    ds = xr.Dataset(
-        {
-            "order_spectrum": var(s.amplitude, "order", u, "amplitude of the one-revolution TSA (thesis Figs 4.3-4.4)"),
-            "order_spectrum_long": var(s.amplitude_long, "order_long", u, "amplitude of the long TSA"),
-            "order_spectrum_tracked": var(
-                s.amplitude_tracked.astype(np.float32),
-                "order_tracked",
-                u,
-                "flat-top amplitude spectrum of the order-tracked record",
-            ),
-            "sideband_k": var(s.line_k.astype(np.int32), "line", "1", "mesh harmonic k"),
-            "sideband_l": var(s.line_l.astype(np.int32), "line", "1", "carrier orders l"),
-            "sideband_p": var(s.line_p.astype(np.int32), "line", "1", "sun orders p"),
-            "sideband_label": var(strings(s.line_label), "line", "1"),
-            "sideband_order": var(s.line_order, "line", "1", "k Z_r + l + p (Z_s + Z_r)/Z_s carrier orders"),
-            "sideband_frequency": var(s.line_frequency_hz, "line", "Hz", "line frequency at the mean carrier speed"),
-            "sideband_amplitude": var(
-                s.line_amplitude, "line", u, "flat-top amplitude at the line (order-tracked record)"
-            ),
-            "sideband_resolved": var(s.line_resolved.astype(np.int8), "line", "1", _RESOLVED),
-            "sideband_healthy_pattern": var(s.line_healthy_pattern.astype(np.int8), "line", "1", _PATTERN),
-        },
-        coords={
-            "order": var(s.order, "order", "1", "carrier order"),
-            "order_long": var(s.order_long, "order_long", "1", "carrier order"),
-            "order_tracked": var(s.order_tracked, "order_tracked", "1", "carrier order"),
-            "line": var(np.arange(s.line_order.size, dtype=np.int32), "line", "1"),
-        },
-    )
-    ds.attrs = {
-        "condition": s.condition,
-        "synthetic": int(s.synthetic),
-        "mesh_order": s.mesh_order,
-        "sun_order": s.sun_order,
-        "mean_carrier_speed_hz": s.mean_carrier_speed_hz,
-        "tracked_revolutions": s.tracked_revolutions,
-        "line_tolerance_orders": s.line_tolerance_orders,
-    }
-    return ds
+    ds = _SPECTRA.encode(s)
+    return ds.assign_coords(line=var(np.arange(s.line_order.size, dtype=np.int32), "line", "1"))
 
 
 def spectra_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpectraArtefact:
-    a = ds.attrs
-    return SpectraArtefact(
-        condition=str(a["condition"]),
-        synthetic=bool(int(a["synthetic"])),
-        units=str(ds["order_spectrum"].attrs["units"]),
-        order=ds["order"].values,
-        amplitude=ds["order_spectrum"].values,
-        order_long=ds["order_long"].values,
-        amplitude_long=ds["order_spectrum_long"].values,
-        order_tracked=ds["order_tracked"].values,
-        amplitude_tracked=ds["order_spectrum_tracked"].values,
-        line_k=ds["sideband_k"].values,
-        line_l=ds["sideband_l"].values,
-        line_p=ds["sideband_p"].values,
-        line_label=ds["sideband_label"].values.astype(str),
-        line_order=ds["sideband_order"].values,
-        line_frequency_hz=ds["sideband_frequency"].values,
-        line_amplitude=ds["sideband_amplitude"].values,
-        line_resolved=ds["sideband_resolved"].values == 1,
-        line_healthy_pattern=ds["sideband_healthy_pattern"].values == 1,
-        mesh_order=int(a["mesh_order"]),
-        sun_order=float(a["sun_order"]),
-        mean_carrier_speed_hz=float(a["mean_carrier_speed_hz"]),
-        tracked_revolutions=int(a["tracked_revolutions"]),
-        line_tolerance_orders=float(a["line_tolerance_orders"]),
-        provenance=provenance,
-    )
+    return SpectraArtefact(**_SPECTRA.decode(ds), units=str(ds["order_spectrum"].attrs["units"]), provenance=provenance)
 
 
 SPECTRA = Codec(
@@ -507,37 +504,25 @@ class CwtArtefact:
     provenance: Provenance | None = field(default=None, compare=False)
 
 
+_CWT = Layout(
+    variables=(
+        Var("magnitude", ("frequency", "time"), _units, lambda c: f"|CWT|, {c.wavelet} wavelet", dtype=np.float32),
+        Var("coi_hz", "time", "Hz", "cone of influence", name="coi"),
+    ),
+    coords=(
+        Var("frequency_hz", "frequency", "Hz", name="frequency"),
+        Var("time_s", "time", "s", "time in the averaged revolution", name="time"),
+    ),
+    attributes=attrs("condition", ("synthetic", bool), "wavelet", "time_axis"),
+)
+
+
 def cwt_to_dataset(c: CwtArtefact) -> xr.Dataset:
-    ds = xr.Dataset(
-        {
-            "magnitude": var(
-                c.magnitude.astype(np.float32), ("frequency", "time"), c.units, f"|CWT|, {c.wavelet} wavelet"
-            ),
-            "coi": var(c.coi_hz, "time", "Hz", "cone of influence"),
-        },
-        coords={
-            "frequency": var(c.frequency_hz, "frequency", "Hz"),
-            "time": var(c.time_s, "time", "s", "time in the averaged revolution"),
-        },
-    )
-    ds.attrs = {"condition": c.condition, "synthetic": int(c.synthetic), "wavelet": c.wavelet, "time_axis": c.time_axis}
-    return ds
+    return _CWT.encode(c)
 
 
 def cwt_from_dataset(ds: xr.Dataset, provenance: Provenance) -> CwtArtefact:
-    a = ds.attrs
-    return CwtArtefact(
-        condition=str(a["condition"]),
-        synthetic=bool(int(a["synthetic"])),
-        units=str(ds["magnitude"].attrs["units"]),
-        magnitude=ds["magnitude"].values,
-        coi_hz=ds["coi"].values,
-        frequency_hz=ds["frequency"].values,
-        time_s=ds["time"].values,
-        wavelet=str(a["wavelet"]),
-        time_axis=str(a["time_axis"]),
-        provenance=provenance,
-    )
+    return CwtArtefact(**_CWT.decode(ds), units=str(ds["magnitude"].attrs["units"]), provenance=provenance)
 
 
 CWT = Codec(
@@ -586,50 +571,49 @@ class SidebandsArtefact:
         return self.conditions.index(condition) if condition in self.conditions else None
 
 
+_SIDEBANDS = Layout(
+    variables=(
+        Var("amplitude", ("condition", "line"), _units, "flat-top amplitude at the line"),
+        Var(
+            "change_db",
+            ("condition", "line"),
+            "dB",
+            lambda s: f"amplitude relative to {s.reference_condition}",
+            name="change",
+        ),
+        Var(
+            "lines_risen",
+            "condition",
+            "1",
+            lambda s: f"resolved lines at least 6 dB above {s.reference_condition}",
+            dtype=np.int32,
+        ),
+        Var(
+            "median_change_db",
+            "condition",
+            "dB",
+            lambda s: f"median change of the resolved lines relative to {s.reference_condition}",
+            name="median_change",
+        ),
+        Var("resolved", "line", "1", _RESOLVED, flag=True),
+        Var("healthy_pattern", "line", "1", _PATTERN, flag=True),
+        Var("label", "line", "1", dtype=str),
+        Var("order", "line", "1", _ORDERS),
+        Var("frequency_hz", "line", "Hz", _FREQUENCY, name="frequency"),
+    ),
+    coords=(Var("conditions", "condition", "1", name="condition", dtype=str),),
+    attributes=attrs("reference_condition", ("synthetic", bool)),
+)
+
+
 def sidebands_to_dataset(s: SidebandsArtefact) -> xr.Dataset:
-    ref = s.reference_condition
-    ds = xr.Dataset(
-        {
-            "amplitude": var(s.amplitude, ("condition", "line"), s.units, "flat-top amplitude at the line"),
-            "change": var(s.change_db, ("condition", "line"), "dB", f"amplitude relative to {ref}"),
-            "lines_risen": var(
-                s.lines_risen.astype(np.int32), "condition", "1", f"resolved lines at least 6 dB above {ref}"
-            ),
-            "median_change": var(
-                s.median_change_db, "condition", "dB", f"median change of the resolved lines relative to {ref}"
-            ),
-            "resolved": var(s.resolved.astype(np.int8), "line", "1", _RESOLVED),
-            "healthy_pattern": var(s.healthy_pattern.astype(np.int8), "line", "1", _PATTERN),
-            "label": var(strings(s.label), "line", "1"),
-            "order": var(s.order, "line", "1", "k Z_r + l + p (Z_s + Z_r)/Z_s carrier orders"),
-            "frequency": var(s.frequency_hz, "line", "Hz", "line frequency at the mean carrier speed"),
-        },
-        coords={
-            "condition": var(strings(s.conditions), "condition", "1"),
-            "line": var(np.arange(s.order.size, dtype=np.int32), "line", "1"),
-        },
-    )
-    ds.attrs = {"reference_condition": ref, "synthetic": int(s.synthetic)}
-    return ds
+    return _SIDEBANDS.encode(s).assign_coords(line=var(np.arange(s.order.size, dtype=np.int32), "line", "1"))
 
 
 def sidebands_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SidebandsArtefact:
-    return SidebandsArtefact(
-        conditions=[str(c) for c in ds["condition"].values],
-        reference_condition=str(ds.attrs["reference_condition"]),
-        synthetic=bool(int(ds.attrs["synthetic"])),
-        units=str(ds["amplitude"].attrs["units"]),
-        amplitude=ds["amplitude"].values,
-        change_db=ds["change"].values,
-        lines_risen=ds["lines_risen"].values,
-        median_change_db=ds["median_change"].values,
-        resolved=ds["resolved"].values == 1,
-        healthy_pattern=ds["healthy_pattern"].values == 1,
-        label=ds["label"].values.astype(str),
-        order=ds["order"].values,
-        frequency_hz=ds["frequency"].values,
-        provenance=provenance,
-    )
+    fields = _SIDEBANDS.decode(ds)
+    fields["conditions"] = list(fields["conditions"])
+    return SidebandsArtefact(**fields, units=str(ds["amplitude"].attrs["units"]), provenance=provenance)
 
 
 SIDEBANDS = Codec(

@@ -1,0 +1,631 @@
+"""Codecs of the dynamics artefacts: the spur pair (mesh stiffness study, fault cases, step convergence, comparison)
+and the planetary simulations (cases, the sideband lines that rise with a fault, the 15-DOF model's validation)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import xarray as xr
+
+from gearfault.core.typing import FloatArray
+from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, var
+from gearfault.io.schemas import (
+    SCHEMA_PLANETARY_CASE,
+    SCHEMA_PLANETARY_SIDEBANDS,
+    SCHEMA_PLANETARY_VALIDATION,
+    SCHEMA_SPUR_CASE,
+    SCHEMA_SPUR_COMPARISON,
+    SCHEMA_SPUR_CONVERGENCE,
+    SCHEMA_SPUR_STIFFNESS,
+)
+
+__all__ = [
+    "PLANETARY_CASE",
+    "PLANETARY_SIDEBANDS",
+    "PLANETARY_VALIDATION",
+    "SPUR_CASE",
+    "SPUR_COMPARISON",
+    "SPUR_CONVERGENCE",
+    "SPUR_STIFFNESS",
+    "PlanetaryCaseArtefact",
+    "PlanetarySidebandsArtefact",
+    "PlanetaryValidationArtefact",
+    "SpurCaseArtefact",
+    "SpurComparisonArtefact",
+    "SpurConvergenceArtefact",
+    "SpurStiffnessArtefact",
+]
+
+_FLAG3 = {
+    "flag_values": np.array([-1, 0, 1], dtype=np.int8),
+    "flag_meanings": "back_flank_contact separated drive_flank_contact",
+}
+
+
+# ------------------------------------------------------------------------------------------------ spur stiffness
+@dataclass(frozen=True)
+class SpurStiffnessArtefact:
+    """Mesh stiffness of the spur pair: against profile shift (Figs 3.15-3.17), its 15-harmonic Fourier form and
+    the cracked tooth (Fig 3.23).
+
+    Attributes
+    ----------
+    profile_shift, angle_rad, crack_depth_ratio : ndarray
+        The coordinates (profile shift X_1 = -X_2, pinion angle in rad, crack depth ratio).
+    stiffness_vs_shift, pairs_in_contact_vs_shift : ndarray, shape (n_shift, n_angle)
+    contact_ratio : ndarray, shape (n_shift,)
+    stiffness_fourier15 : ndarray, shape (n_angle,)
+    fourier_cos, fourier_sin : ndarray, shape (15,)
+    stiffness_vs_crack : ndarray, shape (n_depth, n_angle)
+    min_stiffness_ratio, mean_stiffness_ratio, single_contact_ratio, double_contact_ratio, crack_spring,
+    chondros_j : ndarray, shape (n_depth,)
+    pairs_in_contact : ndarray, shape (n_angle,)
+    errata, method : str
+    pair_contact_ratio, mesh_period_rad : float
+    """
+
+    profile_shift: FloatArray
+    angle_rad: FloatArray
+    crack_depth_ratio: FloatArray
+    stiffness_vs_shift: FloatArray
+    pairs_in_contact_vs_shift: np.ndarray
+    contact_ratio: FloatArray
+    stiffness_fourier15: FloatArray
+    fourier_cos: FloatArray
+    fourier_sin: FloatArray
+    stiffness_vs_crack: FloatArray
+    min_stiffness_ratio: FloatArray
+    mean_stiffness_ratio: FloatArray
+    single_contact_ratio: FloatArray
+    double_contact_ratio: FloatArray
+    crack_spring: FloatArray
+    chondros_j: FloatArray
+    pairs_in_contact: np.ndarray
+    errata: str
+    pair_contact_ratio: float
+    mesh_period_rad: float
+    method: str
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_SPUR_STIFFNESS = Layout(
+    variables=(
+        Var(
+            "stiffness_vs_shift",
+            ("profile_shift", "angle"),
+            "N m-1",
+            "mesh stiffness, X_1 = -X_2 = profile_shift",
+        ),
+        Var("pairs_in_contact_vs_shift", ("profile_shift", "angle"), "1"),
+        Var("contact_ratio", "profile_shift", "1"),
+        Var("stiffness_fourier15", "angle", "N m-1", "15-harmonic Fourier series of the healthy stiffness"),
+        Var("fourier_cos", "harmonic", "N m-1"),
+        Var("fourier_sin", "harmonic", "N m-1"),
+        Var("stiffness_vs_crack", ("crack_depth_ratio", "angle"), "N m-1"),
+        Var(
+            "min_stiffness_ratio",
+            "crack_depth_ratio",
+            "1",
+            "min stiffness while the cracked tooth is in mesh / healthy min",
+        ),
+        Var("mean_stiffness_ratio", "crack_depth_ratio", "1"),
+        Var("single_contact_ratio", "crack_depth_ratio", "1", "mean cracked/healthy ratio in the single-contact zone"),
+        Var("double_contact_ratio", "crack_depth_ratio", "1", "mean cracked/healthy ratio in the double-contact zone"),
+        Var("crack_spring", "crack_depth_ratio", "N m rad-1", "K_theta, eq 3.46"),
+        Var("chondros_j", "crack_depth_ratio", "1"),
+        Var("pairs_in_contact", "angle", "1"),
+    ),
+    coords=(
+        Var("profile_shift", "profile_shift", "1"),
+        Var("angle_rad", "angle", "rad", "pinion angle", name="angle"),
+        Var("crack_depth_ratio", "crack_depth_ratio", "1"),
+    ),
+    attributes=attrs("errata", ("pair_contact_ratio", float, "contact_ratio"), ("mesh_period_rad", float), "method"),
+)
+
+
+def spur_stiffness_to_dataset(s: SpurStiffnessArtefact) -> xr.Dataset:
+    return _SPUR_STIFFNESS.encode(s).assign_coords(
+        harmonic=var(np.arange(1, s.fourier_cos.size + 1, dtype=np.int32), "harmonic", "1")
+    )
+
+
+def spur_stiffness_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurStiffnessArtefact:
+    return SpurStiffnessArtefact(**_SPUR_STIFFNESS.decode(ds), provenance=provenance)
+
+
+SPUR_STIFFNESS = Codec(
+    SCHEMA_SPUR_STIFFNESS,
+    spur_stiffness_to_dataset,
+    spur_stiffness_from_dataset,
+    lambda s: "Mesh stiffness of the Parey et al. (2006) spur pair: profile shift, Fourier form, tooth crack",
+)
+
+
+# ------------------------------------------------------------------------------------------------ spur case
+#: The time responses of a spur case: record field, then (units, long name).
+SPUR_RESPONSES = {
+    "pinion_bearing_acceleration": ("m s-2", "pinion bearing (lateral) acceleration"),
+    "gear_bearing_acceleration": ("m s-2", "gear bearing (lateral) acceleration"),
+    "pinion_pitch_acceleration": ("m s-2", "pinion tangential acceleration at the pitch point"),
+    "gear_pitch_acceleration": ("m s-2", "gear tangential acceleration at the pitch point"),
+    "mesh_force": ("N", "dynamic tooth load"),
+    "transmission_error": ("m", "dynamic transmission error r_b1 phi_1 - r_b2 phi_2"),
+    "mesh_deflection": ("m", "mesh deflection along the line of action"),
+    "mesh_stiffness": ("N m-1", "mesh stiffness"),
+}
+#: The responses whose amplitude spectra a spur case stores.
+SPUR_SPECTRA = (
+    "pinion_bearing_acceleration",
+    "gear_bearing_acceleration",
+    "pinion_pitch_acceleration",
+    "gear_pitch_acceleration",
+    "mesh_force",
+)
+
+
+@dataclass(frozen=True)
+class SpurCaseArtefact:
+    """One spur-pair case (healthy, pitted, cracked pinion) over its analysis window (thesis Figs 3.24-3.38).
+
+    Attributes
+    ----------
+    case : str
+    time_s, frequency_hz : ndarray
+    responses : dict of str to ndarray
+        The time responses of :data:`SPUR_RESPONSES`.
+    spectra : dict of str to ndarray
+        Amplitude spectra of :data:`SPUR_SPECTRA`.
+    contact_state : ndarray of int8
+        -1 back-flank contact, 0 separated, 1 drive-flank contact.
+    natural_frequency_hz : ndarray
+    mesh_frequency_hz, sampling_rate_hz : float
+    errata, integrator, analysis_window, assumptions : str
+    pitting : dict of str to float
+        Pulse width (s), force amplitude (N) and sliding velocity (m/s) of the pitting model (pitted case only).
+    """
+
+    case: str
+    time_s: FloatArray
+    frequency_hz: FloatArray
+    responses: dict[str, FloatArray]
+    spectra: dict[str, FloatArray]
+    contact_state: np.ndarray
+    natural_frequency_hz: FloatArray
+    mesh_frequency_hz: float
+    sampling_rate_hz: float
+    errata: str
+    integrator: str
+    analysis_window: str
+    assumptions: str
+    pitting: dict[str, float] = field(default_factory=dict)
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_SPUR_CASE = Layout(
+    coords=(
+        Var("time_s", "time", "s", name="time", extra={"standard_name": "time", "axis": "T"}),
+        Var("frequency_hz", "frequency", "Hz", name="frequency"),
+    ),
+    attributes=attrs(
+        "case",
+        "errata",
+        ("mesh_frequency_hz", float),
+        ("sampling_rate_hz", float),
+        "integrator",
+        "analysis_window",
+        "assumptions",
+    ),
+)
+_PITTING = ("pitting_pulse_width_s", "pitting_force_amplitude_n", "pitting_sliding_velocity_m_s")
+
+
+def spur_case_to_dataset(c: SpurCaseArtefact) -> xr.Dataset:
+    ds = _SPUR_CASE.encode(c, **{k: float(c.pitting[k]) for k in _PITTING if k in c.pitting})
+    for name, (unit, long_name) in SPUR_RESPONSES.items():
+        ds[name] = var(np.asarray(c.responses[name]), "time", unit, long_name)
+    ds["contact_state"] = var(c.contact_state, "time", "1", **_FLAG3)
+    for name in SPUR_SPECTRA:
+        unit, long_name = SPUR_RESPONSES[name]
+        ds[f"{name}_spectrum"] = var(c.spectra[name], "frequency", unit, f"amplitude spectrum of {long_name}")
+    ds = ds.assign_coords(mode=var(np.arange(c.natural_frequency_hz.size, dtype=np.int32), "mode", "1"))
+    ds["natural_frequency"] = var(c.natural_frequency_hz, "mode", "Hz", "natural frequencies at maximum mesh stiffness")
+    return ds
+
+
+def spur_case_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurCaseArtefact:
+    return SpurCaseArtefact(
+        **_SPUR_CASE.decode(ds),
+        responses={k: ds[k].values for k in SPUR_RESPONSES},
+        spectra={k: ds[f"{k}_spectrum"].values for k in SPUR_SPECTRA},
+        contact_state=ds["contact_state"].values,
+        natural_frequency_hz=ds["natural_frequency"].values,
+        pitting={k: float(ds.attrs[k]) for k in _PITTING if k in ds.attrs},
+        provenance=provenance,
+    )
+
+
+SPUR_CASE = Codec(
+    SCHEMA_SPUR_CASE,
+    spur_case_to_dataset,
+    spur_case_from_dataset,
+    lambda c: f"6-DOF spur pair, {c.case} pinion (Parey et al. 2006 model)",
+)
+
+
+# ------------------------------------------------------------------------------------------------ spur convergence
+@dataclass(frozen=True)
+class SpurConvergenceArtefact:
+    """The step-refinement study of the healthy spur case: relative RMS error against the finest step.
+
+    Attributes
+    ----------
+    step_s : ndarray
+        The steps compared with the finest (s).
+    quantity : ndarray of str
+    relative_rms_error : ndarray, shape (n_step, n_quantity)
+    observed_order : ndarray, shape (n_refinement, n_quantity)
+    reference_step_s, window_s : float
+    """
+
+    step_s: FloatArray
+    quantity: np.ndarray
+    relative_rms_error: FloatArray
+    observed_order: FloatArray
+    reference_step_s: float
+    window_s: float
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_SPUR_CONVERGENCE = Layout(
+    variables=(
+        Var("relative_rms_error", ("step", "quantity"), "1", "against the finest step"),
+        Var("observed_order", ("refinement", "quantity"), "1"),
+    ),
+    coords=(Var("step_s", "step", "s", name="step"), Var("quantity", "quantity", "1", dtype=object)),
+    attributes=attrs(("reference_step_s", float), ("window_s", float)),
+)
+
+
+def spur_convergence_to_dataset(c: SpurConvergenceArtefact) -> xr.Dataset:
+    n = c.observed_order.shape[0]
+    return _SPUR_CONVERGENCE.encode(c).assign_coords(refinement=var(np.arange(n, dtype=np.int32), "refinement", "1"))
+
+
+def spur_convergence_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurConvergenceArtefact:
+    return SpurConvergenceArtefact(**_SPUR_CONVERGENCE.decode(ds), provenance=provenance)
+
+
+SPUR_CONVERGENCE = Codec(
+    SCHEMA_SPUR_CONVERGENCE,
+    spur_convergence_to_dataset,
+    spur_convergence_from_dataset,
+    lambda c: "Step-refinement convergence of the 6-DOF spur model (RK4)",
+)
+
+
+# ------------------------------------------------------------------------------------------------ spur comparison
+@dataclass(frozen=True)
+class SpurComparisonArtefact:
+    """Pinion bearing acceleration statistics of every spur case (against Parey et al. 2006).
+
+    Attributes
+    ----------
+    case : ndarray of str
+    rms, peak, crest_factor, kurtosis, separation_share : ndarray, shape (n_case,)
+    harmonic_amplitude : ndarray, shape (n_case, n_harmonic)
+        At k f_m, k = 1..n_harmonic.
+    mesh_frequency_hz : float
+    errata : str
+    """
+
+    case: np.ndarray
+    rms: FloatArray
+    peak: FloatArray
+    crest_factor: FloatArray
+    kurtosis: FloatArray
+    harmonic_amplitude: FloatArray
+    separation_share: FloatArray
+    mesh_frequency_hz: float
+    errata: str
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_SPUR_COMPARISON = Layout(
+    variables=(
+        Var("rms", "case", "m s-2"),
+        Var("peak", "case", "m s-2"),
+        Var("crest_factor", "case", "1"),
+        Var("kurtosis", "case", "1"),
+        Var("harmonic_amplitude", ("case", "harmonic"), "m s-2", "pinion bearing acceleration at k f_m"),
+        Var("separation_share", "case", "1", "time share without drive-flank contact"),
+    ),
+    coords=(Var("case", "case", "1", dtype=object),),
+    attributes=attrs(("mesh_frequency_hz", float), "errata"),
+)
+
+
+def spur_comparison_to_dataset(c: SpurComparisonArtefact) -> xr.Dataset:
+    nh = c.harmonic_amplitude.shape[1]
+    return _SPUR_COMPARISON.encode(c).assign_coords(harmonic=var(np.arange(1, nh + 1, dtype=np.int32), "harmonic", "1"))
+
+
+def spur_comparison_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurComparisonArtefact:
+    fields = _SPUR_COMPARISON.decode(ds)
+    fields["case"] = fields["case"].astype(str)
+    return SpurComparisonArtefact(**fields, provenance=provenance)
+
+
+SPUR_COMPARISON = Codec(
+    SCHEMA_SPUR_COMPARISON,
+    spur_comparison_to_dataset,
+    spur_comparison_from_dataset,
+    lambda c: "Parey et al. (2006) comparison: pinion bearing acceleration statistics",
+)
+
+
+# ------------------------------------------------------------------------------------------------ planetary case
+@dataclass(frozen=True)
+class PlanetaryCaseArtefact:
+    """One planetary simulation (rotational or 15-DOF model; healthy, sun crack or planet crack) over its analysis
+    window (thesis Figs 3.43-3.72).
+
+    Attributes
+    ----------
+    model, case, gearset : str
+    dof : ndarray of str
+        DOF labels ("sun.theta", "carrier.theta", "planet1.theta", ..., "sun.x", "planet1.xi", ...).
+    dof_units : ndarray of str
+        "rad s-2" for rotations, "m s-2" for translations.
+    mesh : ndarray of str
+        Mesh labels ("sun_planet1", ..., "ring_planet1", ...).
+    time_s, frequency_hz : ndarray
+    acceleration : ndarray, shape (n_dof, n_time)
+    acceleration_spectrum : ndarray, shape (n_dof, n_frequency)
+    mesh_stiffness_n_m : ndarray, shape (n_mesh, n_time)
+    natural_frequency_hz : ndarray
+    mesh_frequency_hz, carrier_frequency_hz, sun_frequency_hz, sun_fault_frequency_hz,
+    planet_fault_frequency_hz, sampling_rate_hz : float
+    damping, integrator, analysis_window, mesh_stiffness, errata : str
+    statistics : dict of str to float
+        Integrator statistics (Newton iterations per step, matrix refreshes), where the model reports them.
+    crack_depth_ratio : float, optional
+    """
+
+    model: str
+    case: str
+    gearset: str
+    dof: np.ndarray
+    dof_units: np.ndarray
+    mesh: np.ndarray
+    time_s: FloatArray
+    frequency_hz: FloatArray
+    acceleration: FloatArray
+    acceleration_spectrum: FloatArray
+    mesh_stiffness_n_m: FloatArray
+    natural_frequency_hz: FloatArray
+    mesh_frequency_hz: float
+    carrier_frequency_hz: float
+    sun_frequency_hz: float
+    sun_fault_frequency_hz: float
+    planet_fault_frequency_hz: float
+    sampling_rate_hz: float
+    damping: str
+    integrator: str
+    analysis_window: str
+    mesh_stiffness: str
+    errata: str
+    statistics: dict[str, float] = field(default_factory=dict)
+    crack_depth_ratio: float | None = None
+    provenance: Provenance | None = field(default=None, compare=False)
+
+    def dof_index(self, label: str) -> int:
+        """Row of a DOF's acceleration and spectrum."""
+        return [str(d) for d in self.dof].index(label)
+
+
+_MIXED = "mixed: see dof_units"
+_PLANETARY_CASE = Layout(
+    variables=(
+        Var("acceleration", ("dof", "time"), _MIXED, "acceleration of every DOF (rotations: rad s-2)"),
+        Var("dof_units", "dof", "1", dtype=object),
+        Var("acceleration_spectrum", ("dof", "frequency"), _MIXED, "Hann-window amplitude spectrum"),
+        Var("mesh_stiffness_n_m", ("mesh", "time"), "N m-1", name="mesh_stiffness"),
+    ),
+    coords=(
+        Var("dof", "dof", "1", dtype=object),
+        Var("time_s", "time", "s", name="time", extra={"standard_name": "time"}),
+        Var("frequency_hz", "frequency", "Hz", name="frequency"),
+        Var("mesh", "mesh", "1", dtype=object),
+    ),
+    attributes=attrs(
+        "model",
+        "case",
+        "gearset",
+        ("mesh_frequency_hz", float),
+        ("carrier_frequency_hz", float),
+        ("sun_frequency_hz", float),
+        ("sun_fault_frequency_hz", float),
+        ("planet_fault_frequency_hz", float),
+        ("sampling_rate_hz", float),
+        "damping",
+        "integrator",
+        "analysis_window",
+        ("mesh_stiffness", str, "mesh_stiffness"),
+        "errata",
+    ),
+)
+_STATISTICS = ("newton_iterations_per_step", "matrix_refreshes")
+
+
+def planetary_case_to_dataset(c: PlanetaryCaseArtefact) -> xr.Dataset:
+    extra = {k: float(v) for k, v in c.statistics.items()}
+    if c.crack_depth_ratio is not None:
+        extra["crack_depth_ratio"] = c.crack_depth_ratio
+    ds = _PLANETARY_CASE.encode(c, **extra)
+    ds = ds.assign_coords(mode=var(np.arange(c.natural_frequency_hz.size, dtype=np.int32), "mode", "1"))
+    ds["natural_frequency"] = var(c.natural_frequency_hz, "mode", "Hz", "at mean mesh stiffness, at rest")
+    return ds
+
+
+def planetary_case_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PlanetaryCaseArtefact:
+    fields = _PLANETARY_CASE.decode(ds)
+    for k in ("dof", "dof_units", "mesh"):
+        fields[k] = fields[k].astype(str)
+    crack = ds.attrs.get("crack_depth_ratio")
+    return PlanetaryCaseArtefact(
+        **fields,
+        natural_frequency_hz=ds["natural_frequency"].values,
+        statistics={k: float(ds.attrs[k]) for k in _STATISTICS if k in ds.attrs},
+        crack_depth_ratio=None if crack is None else float(crack),
+        provenance=provenance,
+    )
+
+
+PLANETARY_CASE = Codec(
+    SCHEMA_PLANETARY_CASE,
+    planetary_case_to_dataset,
+    planetary_case_from_dataset,
+    lambda c: f"Planetary gearbox, {c.model} model, {c.case.replace('_', ' ')}",
+)
+
+
+# ------------------------------------------------------------------------------------------------ planetary sidebands
+@dataclass(frozen=True)
+class PlanetarySidebandsArtefact:
+    """The lines k f_m + l f_c + p f_s + r f_m/Z_p of the sun's acceleration that rise with each fault.
+
+    Attributes
+    ----------
+    model, case : ndarray of str
+    k, l, p, r : ndarray of int
+    line_frequency_hz, healthy_amplitude, faulty_amplitude, rise_ratio : ndarray
+    dof : str
+    rise_factor : float
+    reference : str
+    """
+
+    model: np.ndarray
+    case: np.ndarray
+    k: np.ndarray
+    l: np.ndarray
+    p: np.ndarray
+    r: np.ndarray
+    line_frequency_hz: FloatArray
+    healthy_amplitude: FloatArray
+    faulty_amplitude: FloatArray
+    rise_ratio: FloatArray
+    dof: str
+    rise_factor: float
+    reference: str
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_PLANETARY_SIDEBANDS = Layout(
+    variables=(
+        Var("model", "line", "1", dtype=object),
+        Var("case", "line", "1", dtype=object),
+        Var("k", "line", "1", "mesh harmonic", dtype=np.int32),
+        Var("l", "line", "1", "carrier order", dtype=np.int32),
+        Var("p", "line", "1", "sun order", dtype=np.int32),
+        Var("r", "line", "1", "order of the planet-fault frequency f_m/Z_p", dtype=np.int32),
+        Var("line_frequency_hz", "line", "Hz", name="line_frequency"),
+        Var("healthy_amplitude", "line", "rad s-2"),
+        Var("faulty_amplitude", "line", "rad s-2"),
+        Var("rise_ratio", "line", "1"),
+    ),
+    attributes=attrs("dof", ("rise_factor", float), "reference"),
+)
+
+
+def planetary_sidebands_to_dataset(s: PlanetarySidebandsArtefact) -> xr.Dataset:
+    return _PLANETARY_SIDEBANDS.encode(s).assign_coords(line=var(np.arange(s.k.size, dtype=np.int32), "line", "1"))
+
+
+def planetary_sidebands_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PlanetarySidebandsArtefact:
+    fields = _PLANETARY_SIDEBANDS.decode(ds)
+    for k in ("model", "case"):
+        fields[k] = fields[k].astype(str)
+    return PlanetarySidebandsArtefact(**fields, provenance=provenance)
+
+
+PLANETARY_SIDEBANDS = Codec(
+    SCHEMA_PLANETARY_SIDEBANDS,
+    planetary_sidebands_to_dataset,
+    planetary_sidebands_from_dataset,
+    lambda s: "Sideband lines k f_m + l f_c + p f_s of the sun acceleration that rise with a fault",
+)
+
+
+# ------------------------------------------------------------------------------------------------ validation
+@dataclass(frozen=True)
+class PlanetaryValidationArtefact:
+    """The 15-DOF model against the rotational model (stiff bearings), Lin & Parker (linearisation) and energy.
+
+    Attributes
+    ----------
+    linearised_frequency_hz, lin_parker_frequency_hz : ndarray, shape (n_mode,)
+    rotational_harmonic_amplitude, nonlinear_harmonic_amplitude : ndarray, shape (n_harmonic,)
+    stiff_frequency_hz, stiff_rotational_spectrum, stiff_nonlinear_spectrum : ndarray
+    energy_steps_s, energy_relative_variation : ndarray
+    max_relative_frequency_difference, stiff_bearing_n_m : float
+    errata : str
+    """
+
+    linearised_frequency_hz: FloatArray
+    lin_parker_frequency_hz: FloatArray
+    rotational_harmonic_amplitude: FloatArray
+    nonlinear_harmonic_amplitude: FloatArray
+    stiff_frequency_hz: FloatArray
+    stiff_rotational_spectrum: FloatArray
+    stiff_nonlinear_spectrum: FloatArray
+    energy_steps_s: FloatArray
+    energy_relative_variation: FloatArray
+    max_relative_frequency_difference: float
+    stiff_bearing_n_m: float
+    errata: str
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_PLANETARY_VALIDATION = Layout(
+    variables=(
+        Var("linearised_frequency_hz", "mode", "Hz", "15-DOF model linearised at rest", name="linearised_frequency"),
+        Var(
+            "lin_parker_frequency_hz",
+            "mode",
+            "Hz",
+            "Lin & Parker model, ring DOFs removed",
+            name="lin_parker_frequency",
+        ),
+        Var("rotational_harmonic_amplitude", "harmonic", "rad s-2"),
+        Var("nonlinear_harmonic_amplitude", "harmonic", "rad s-2"),
+        Var("stiff_frequency_hz", "frequency", "Hz", name="stiff_frequency"),
+        Var("stiff_rotational_spectrum", "frequency", "rad s-2"),
+        Var("stiff_nonlinear_spectrum", "frequency", "rad s-2"),
+        Var("energy_relative_variation", "step", "1", "(max E - min E) / max V over 0.02 s"),
+    ),
+    coords=(Var("energy_steps_s", "step", "s", name="step"),),
+    attributes=attrs(("max_relative_frequency_difference", float), ("stiff_bearing_n_m", float), "errata"),
+)
+
+
+def planetary_validation_to_dataset(v: PlanetaryValidationArtefact) -> xr.Dataset:
+    n_mode, n_h = v.linearised_frequency_hz.size, v.rotational_harmonic_amplitude.size
+    ds = _PLANETARY_VALIDATION.encode(v).assign_coords(
+        mode=var(np.arange(n_mode, dtype=np.int32), "mode", "1"),
+        harmonic=var(np.arange(1, n_h + 1, dtype=np.int32), "harmonic", "1"),
+    )
+    return ds
+
+
+def planetary_validation_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PlanetaryValidationArtefact:
+    return PlanetaryValidationArtefact(**_PLANETARY_VALIDATION.decode(ds), provenance=provenance)
+
+
+PLANETARY_VALIDATION = Codec(
+    SCHEMA_PLANETARY_VALIDATION,
+    planetary_validation_to_dataset,
+    planetary_validation_from_dataset,
+    lambda v: "Validation of the 15-DOF planetary model",
+)
