@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from gearfault.dynamics.integrators import GeneralizedAlpha
 from gearfault.dynamics.lin_parker import lin_parker_1999_example
 from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
 from gearfault.gears.examples import thesis_simulation_gearset
@@ -30,7 +31,7 @@ H = 5e-6
 def window():
     """One mesh period: a DOP853 rtol 1e-11 reference, solve_ivp errors at rtol 1e-3 and the largest gen-alpha
     step whose error is no worse (matched accuracy). Computed once, untimed."""
-    t_end = MODEL._rot.kin.mesh_period_s
+    t_end = MODEL.kin.mesh_period_s
     rhs, y0 = MODEL.first_order_rhs()
     ref = solve_ivp(rhs, (0, t_end), y0, method="DOP853", rtol=1e-11, atol=1e-14, dense_output=True)
     n = MODEL.n_dof
@@ -42,7 +43,7 @@ def window():
 
     ga = {}
     for h in (5e-6, 2.5e-6, 1.25e-6, 6.25e-7, 3.125e-7):
-        sol, _ = MODEL.simulate(duration_s=t_end, step_s=h)
+        sol = MODEL.simulate(duration_s=t_end, method=GeneralizedAlpha(step_s=h))
         ga[h] = err(sol.time_s, sol.displacement)
     matched = {}
     for method in ("Radau", "LSODA"):
@@ -55,34 +56,42 @@ def window():
 
 
 def test_genalpha_us_per_step(benchmark):
-    MODEL.simulate(duration_s=0.008, step_s=H)  # compile and fill the model's setup cache outside the timing
+    MODEL.simulate(
+        duration_s=0.008, method=GeneralizedAlpha(step_s=H)
+    )  # compile and fill the model's setup cache outside the timing
     n_steps = 20000
     res = benchmark.pedantic(
-        MODEL.simulate, kwargs=dict(duration_s=n_steps * H, step_s=H, output_every=20), rounds=3, iterations=1
+        MODEL.simulate,
+        kwargs=dict(duration_s=n_steps * H, method=GeneralizedAlpha(step_s=H), output_every=20),
+        rounds=3,
+        iterations=1,
     )
-    sol, stats = res
-    benchmark.extra_info.update(stats)
+    sol = res
+    benchmark.extra_info.update(sol.statistics)
     if benchmark.stats is not None:
         benchmark.extra_info["us_per_step"] = benchmark.stats.stats.median / n_steps * 1e6
     assert np.all(np.isfinite(sol.acceleration))
 
 
 def test_genalpha_one_carrier_revolution(benchmark):
-    t_rev = 1 / abs(MODEL._rot.kin.carrier_speed_hz)
-    sol, stats = benchmark.pedantic(
-        MODEL.simulate, kwargs=dict(duration_s=t_rev, step_s=H, output_every=10), rounds=3, iterations=1
+    t_rev = 1 / abs(MODEL.kin.carrier_speed_hz)
+    sol = benchmark.pedantic(
+        MODEL.simulate,
+        kwargs=dict(duration_s=t_rev, method=GeneralizedAlpha(step_s=H), output_every=10),
+        rounds=3,
+        iterations=1,
     )
     benchmark.extra_info["carrier_revolution_s"] = t_rev
-    benchmark.extra_info.update(stats)
+    benchmark.extra_info.update(sol.statistics)
     assert sol.time_s[-1] == pytest.approx(t_rev, abs=2 * H * 10)
 
 
 @pytest.mark.parametrize("method", ["Radau", "LSODA"])
 def test_solve_ivp_one_mesh_period(benchmark, window, method):
     e, h = window["matched"][method]
-    MODEL.simulate(duration_s=window["t_end"], step_s=h)  # setup cached, as solve_ivp's rhs was built untimed
+    MODEL.simulate(duration_s=window["t_end"], method=GeneralizedAlpha(step_s=h))  # setup cached, as solve_ivp's
     t0 = time.perf_counter()
-    MODEL.simulate(duration_s=window["t_end"], step_s=h)
+    MODEL.simulate(duration_s=window["t_end"], method=GeneralizedAlpha(step_s=h))
     ga_time = time.perf_counter() - t0
     out = benchmark.pedantic(
         solve_ivp,

@@ -1,4 +1,5 @@
-"""analytic + crosscheck + badinput: generalized-alpha (Chung & Hulbert 1993) in linear and nonlinear form."""
+"""analytic + crosscheck + badinput: generalized-alpha (Chung & Hulbert 1993; Arnold & Bruels 2007 form): the compiled
+step loop against the numpy reference, convergence orders, energy, and the acceleration output."""
 
 import numpy as np
 import pytest
@@ -10,8 +11,13 @@ from gearfault.dynamics.integrators import (
     GeneralizedAlpha,
     LinearTimeVaryingSystem,
     integrate_linear,
-    integrate_nonlinear,
+    integrate_reference,
 )
+
+
+def GA(step_s, rho_inf=0.8, **kw):
+    return GeneralizedAlpha(rho_inf=rho_inf, step_s=step_s, **kw)
+
 
 W = 2 * np.pi * 10.0
 
@@ -46,11 +52,18 @@ def test_second_order_convergence(zeta):
     errs = []
     for h in (2e-3, 1e-3, 5e-4):
         n = round(0.5 / h)
-        r = integrate_linear(_sdof(zeta), np.array([1.0]), np.array([0.0]), step_s=h, n_steps=n)
-        exact = np.exp(-zeta * W * r.time_s) * (np.cos(wd * r.time_s) + zeta * W / wd * np.sin(wd * r.time_s))
-        errs.append(np.max(np.abs(r.displacement[0] - exact)))
-    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
-    assert orders == pytest.approx([2.0, 2.0], abs=0.15)
+        r = integrate_linear(_sdof(zeta), np.array([1.0]), np.array([0.0]), method=GA(h, tol=1e-12), n_steps=n)
+        t = r.time_s
+        exact = np.exp(-zeta * W * t) * (np.cos(wd * t) + zeta * W / wd * np.sin(wd * t))
+        # the acceleration of the exact solution, from the equation of motion: -2 zeta W x' - W^2 x
+        dexact = np.exp(-zeta * W * t) * (-W * W / wd) * np.sin(wd * t)
+        acc_exact = -2 * zeta * W * dexact - W * W * exact
+        errs.append((np.max(np.abs(r.displacement[0] - exact)), np.max(np.abs(r.acceleration[0] - acc_exact))))
+    e = np.array(errs)
+    orders = np.log2(e[:-1] / e[1:])
+    # second order in displacement and in acceleration: the output acceleration is q''(t_n), not Chung & Hulbert's
+    # auxiliary one (which lags by (alpha_f - alpha_m) h and converges at first order)
+    assert orders.ravel() == pytest.approx([2.0] * 4, abs=0.15)
 
 
 @pytest.mark.analytic
@@ -60,12 +73,14 @@ def test_rho_one_conserves_energy_of_undamped_system():
     k = a @ a.T + 4 * np.eye(4)
     m = np.diag([1.0, 2.0, 0.5, 1.5])
     sys = LinearTimeVaryingSystem(m, np.zeros((4, 4)), k, np.zeros((1, 4)), np.zeros((1, 3)), 1.0, 0.0, np.zeros(4))
-    r = integrate_linear(sys, rng.standard_normal(4), rng.standard_normal(4), step_s=0.05, n_steps=4000, rho_inf=1.0)
+    r = integrate_linear(
+        sys, rng.standard_normal(4), rng.standard_normal(4), method=GA(0.05, 1.0, tol=1e-13), n_steps=4000
+    )
     e = 0.5 * np.einsum("in,ij,jn->n", r.velocity, m, r.velocity) + 0.5 * np.einsum(
         "in,ij,jn->n", r.displacement, k, r.displacement
     )
     assert np.max(np.abs(e / e[0] - 1)) < 1e-10
-    r8 = integrate_linear(sys, r.displacement[:, 0], r.velocity[:, 0], step_s=0.05, n_steps=4000, rho_inf=0.8)
+    r8 = integrate_linear(sys, r.displacement[:, 0], r.velocity[:, 0], method=GA(0.05, 0.8), n_steps=4000)
     e8 = 0.5 * np.einsum("in,ij,jn->n", r8.velocity, m, r8.velocity) + 0.5 * np.einsum(
         "in,ij,jn->n", r8.displacement, k, r8.displacement
     )
@@ -83,11 +98,13 @@ def test_numba_kernel_equals_numpy_reference():
     sys = LinearTimeVaryingSystem(
         np.diag(1 + rng.random(n)), 0.01 * k0, k0, b, tables, 1e-3, 1e-3, rng.standard_normal(n)
     )
-    kw = dict(step_s=2e-4, n_steps=3000, output_every=7, rho_inf=0.7)
+    kw = dict(method=GA(2e-4, 0.7, tol=1e-13), n_steps=3000, output_every=7)
     x = integrate_linear(sys, np.zeros(n), np.ones(n), engine="numba", **kw)
     y = integrate_linear(sys, np.zeros(n), np.ones(n), engine="numpy", **kw)
-    np.testing.assert_allclose(x.displacement, y.displacement, rtol=1e-11, atol=1e-13)
-    np.testing.assert_allclose(x.acceleration, y.acceleration, rtol=1e-10, atol=1e-10)
+    # one algorithm, two implementations: they part only by the Newton tolerance (the compiled loop reuses its
+    # iteration matrix while the numpy one refactors it every iteration)
+    np.testing.assert_allclose(x.displacement, y.displacement, rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(x.acceleration, y.acceleration, rtol=1e-9, atol=1e-9)
 
 
 @pytest.mark.crosscheck
@@ -118,8 +135,15 @@ def test_nonlinear_form_against_solve_ivp():
     )
     errs = []
     for h in (1e-3, 5e-4, 2.5e-4):
-        r = integrate_nonlinear(
-            mass, internal, tangent, force, np.array([0.1]), np.array([0.0]), step_s=h, n_steps=round(0.5 / h)
+        r = integrate_reference(
+            mass,
+            internal,
+            tangent,
+            force,
+            np.array([0.1]),
+            np.array([0.0]),
+            method=GA(h, tol=1e-12),
+            n_steps=round(0.5 / h),
         )
         errs.append(np.max(np.abs(r.displacement[0] - ref.sol(r.time_s)[0])))
     assert np.log2(errs[0] / errs[1]) == pytest.approx(2.0, abs=0.2)
@@ -127,21 +151,23 @@ def test_nonlinear_form_against_solve_ivp():
 
 
 @pytest.mark.crosscheck
-def test_nonlinear_form_equals_linear_form_on_a_linear_system():
+def test_linear_system_through_the_reference_equals_its_compiled_kernel():
+    """The same SDOF, once as a LinearTimeVaryingSystem through the compiled loop and once as Python callables
+    through the numpy reference: one algorithm, equal to the Newton tolerance."""
     sys = _sdof(0.02)
-    lin = integrate_linear(sys, np.array([1.0]), np.array([0.0]), step_s=1e-3, n_steps=300)
-    non = integrate_nonlinear(
+    lin = integrate_linear(sys, np.array([1.0]), np.array([0.0]), method=GA(1e-3, tol=1e-12), n_steps=300)
+    non = integrate_reference(
         lambda x: np.eye(1),
         lambda x, v, t: sys.stiffness @ x + sys.damping @ v,
         lambda x, v, a, t: (sys.stiffness, sys.damping),
         lambda t: np.zeros(1),
         np.array([1.0]),
         np.array([0.0]),
-        step_s=1e-3,
+        method=GA(1e-3, tol=1e-12),
         n_steps=300,
     )
-    # Both are second order; they differ by O(h^2) in how the forces are averaged.
-    assert np.max(np.abs(lin.displacement - non.displacement)) < 5e-3
+    np.testing.assert_allclose(lin.displacement, non.displacement, rtol=0, atol=1e-10)
+    assert lin.statistics["newton_iterations_per_step"] <= 2.0
 
 
 @pytest.mark.badinput
@@ -155,7 +181,7 @@ def test_rho_outside_range(rho):
 @pytest.mark.parametrize("h", [0.0, -1e-3])
 def test_non_positive_step(h):
     with pytest.raises(InputError, match=r"step_s = .*must be > 0"):
-        integrate_linear(_sdof(), np.array([1.0]), np.array([0.0]), step_s=h, n_steps=10)
+        integrate_linear(_sdof(), np.array([1.0]), np.array([0.0]), method=GA(h), n_steps=10)
 
 
 @pytest.mark.badinput
@@ -164,14 +190,13 @@ def test_newton_failure_names_time_and_residual():
         return np.array([np.sign(x[0]) * 1e6 + x[0]])  # discontinuous: Newton cannot converge
 
     with pytest.raises(ConvergenceError, match=r"did not converge at t = .* s after 5 iterations \(residual"):
-        integrate_nonlinear(
+        integrate_reference(
             lambda x: np.eye(1),
             internal,
             lambda x, v, a, t: (np.eye(1), np.zeros((1, 1))),
             lambda t: np.zeros(1),
             np.array([0.5]),
             np.array([0.0]),
-            step_s=1e-3,
+            method=GA(1e-3, max_iter=5),
             n_steps=10,
-            max_iter=5,
         )

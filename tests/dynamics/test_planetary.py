@@ -8,7 +8,7 @@ import pytest
 import scipy.linalg
 
 from gearfault.core.errors import InputError
-from gearfault.dynamics.integrators import ConvergenceError
+from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha
 from gearfault.dynamics.lin_parker import lin_parker_1999_example
 from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel, lin_parker_clamped_ring
 from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
@@ -101,9 +101,10 @@ def test_damping_choices_are_stated_and_dissipative(model):
 
 @pytest.mark.crosscheck
 def test_rotational_numba_equals_numpy(rot):
-    a = rot.simulate(duration_s=0.01, step_s=1e-5, engine="numba")
-    b = rot.simulate(duration_s=0.01, step_s=1e-5, engine="numpy")
-    np.testing.assert_allclose(a.acceleration, b.acceleration, rtol=1e-9, atol=1e-6)
+    """One algorithm, two implementations: equal to what the Newton tolerance (1e-10 of the largest force) leaves."""
+    a = rot.simulate(duration_s=0.01, method=GeneralizedAlpha(step_s=1e-5, tol=1e-10), engine="numba")
+    b = rot.simulate(duration_s=0.01, method=GeneralizedAlpha(step_s=1e-5, tol=1e-10), engine="numpy")
+    np.testing.assert_allclose(a.acceleration, b.acceleration, rtol=0, atol=1e-6 * np.abs(b.acceleration).max())
 
 
 @pytest.mark.parametrize("engine", ["numba", "numpy"])
@@ -114,8 +115,8 @@ def test_progress_hook_reports_the_steps_and_changes_nothing(rot, engine):
 
     calls = []
     with progress_hook(lambda done, total: calls.append((done, total))):
-        a = rot.simulate(duration_s=0.01, step_s=1e-5, engine=engine)
-    b = rot.simulate(duration_s=0.01, step_s=1e-5, engine=engine)
+        a = rot.simulate(duration_s=0.01, method=GeneralizedAlpha(step_s=1e-5), engine=engine)
+    b = rot.simulate(duration_s=0.01, method=GeneralizedAlpha(step_s=1e-5), engine=engine)
     np.testing.assert_array_equal(a.acceleration, b.acceleration)
     assert calls and calls[-1] == (1000, 1000) and all(t == 1000 for _, t in calls)
     assert 10 <= len(calls) <= 1000 and [d for d, _ in calls] == sorted(d for d, _ in calls)
@@ -175,8 +176,11 @@ def test_energy_is_conserved_without_damping_and_forcing(non):
     pert = (1e-6 * rng.standard_normal(15), 1e-3 * rng.standard_normal(15))
     var = []
     for h in (1e-5, 5e-6):
-        s, _ = cons.simulate(
-            duration_s=0.01, step_s=h, rho_inf=1.0, static_start=False, tol=1e-9, max_iter=50, perturbation=pert
+        s = cons.simulate(
+            duration_s=0.01,
+            method=GeneralizedAlpha(rho_inf=1.0, step_s=h, tol=1e-9, max_iter=50),
+            static_start=False,
+            perturbation=pert,
         )
         idx = range(0, s.time_s.size, 20)
         e = np.array(
@@ -205,8 +209,8 @@ def test_stiff_bearings_reproduce_the_rotational_model():
     damping = Damping("stiffness", 0.02, 3000.0)
     r = RotationalPlanetaryModel(G, stiff, damping=damping, points_per_mesh=32)
     n = NonlinearPlanetaryModel(G, stiff, damping_ratio=0.02, damping_reference_hz=3000.0, points_per_mesh=32)
-    sr = r.simulate(duration_s=0.25, step_s=5e-6, output_every=10)
-    sn, _ = n.simulate(duration_s=0.25, step_s=5e-6, output_every=10)
+    sr = r.simulate(duration_s=0.25, method=GeneralizedAlpha(step_s=5e-6, tol=1e-10), output_every=10)
+    sn = n.simulate(duration_s=0.25, method=GeneralizedAlpha(step_s=5e-6), output_every=10)
     w = sr.time_s > 0.05
     f, ar = amplitude_spectrum(sr.acceleration[2, w] / r.radii_m[2], fs_hz=2e4, window="hann")
     _, an = amplitude_spectrum(sn.acceleration[2, w], fs_hz=2e4, window="hann")
@@ -219,9 +223,9 @@ def test_stiff_bearings_reproduce_the_rotational_model():
 @pytest.mark.badinput
 def test_bad_inputs():
     with pytest.raises(InputError, match=r"duration_s = 0.001 s: shorter than one mesh period"):
-        RotationalPlanetaryModel(G, P).simulate(duration_s=1e-3, step_s=1e-5)
+        RotationalPlanetaryModel(G, P).simulate(duration_s=1e-3, method=GeneralizedAlpha(step_s=1e-5))
     with pytest.raises(InputError, match=r"duration_s = 0.001 s: shorter than one mesh period"):
-        NonlinearPlanetaryModel(G, P).simulate(duration_s=1e-3, step_s=1e-5)
+        NonlinearPlanetaryModel(G, P).simulate(duration_s=1e-3, method=GeneralizedAlpha(step_s=1e-5))
     with pytest.raises(InputError, match=r"faulty tooth = 28: must be below the sun's tooth count 28"):
         RotationalPlanetaryModel(G, P, sun_crack=ToothCrack(0.3, tooth=28))
     with pytest.raises(InputError, match=r"faulty tooth = 40: must be below the planet's tooth count 36"):
@@ -229,9 +233,9 @@ def test_bad_inputs():
     with pytest.raises(InputError, match=r"crack depth_ratio = 0\.9"):
         ToothCrack(0.9)
     with pytest.raises(InputError, match=r"rho_inf = 1\.2"):
-        NonlinearPlanetaryModel(G, P).simulate(duration_s=0.01, step_s=1e-5, rho_inf=1.2)
+        GeneralizedAlpha(rho_inf=1.2, step_s=1e-5)
     with pytest.raises(InputError, match=r"step_s = -1e-05"):
-        NonlinearPlanetaryModel(G, P).simulate(duration_s=0.01, step_s=-1e-5)
+        GeneralizedAlpha(step_s=-1e-5)
     with pytest.raises(InputError, match="ring fixed and the sun as input"):
         RotationalPlanetaryModel(dataclasses.replace(G, input_member="carrier"), P)
 
@@ -239,14 +243,14 @@ def test_bad_inputs():
 @pytest.mark.badinput
 def test_newton_failure_is_an_error_not_nan(non):
     with pytest.raises(ConvergenceError, match=r"did not converge at t = .* s \(residual"):
-        non.simulate(duration_s=0.01, step_s=5e-6, max_iter=1)
+        non.simulate(duration_s=0.01, method=GeneralizedAlpha(step_s=5e-6, max_iter=1))
 
 
 @pytest.mark.crosscheck
 def test_compiled_15dof_kernel_equals_the_numpy_integrator(non):
-    """The numba kernel and gearfault.dynamics.integrators.integrate_nonlinear (numpy, exact-derivative-free
-    Newton with finite-difference tangents) follow the same Arnold & Bruels algorithm: equal trajectories."""
-    from gearfault.dynamics.integrators import integrate_nonlinear
+    """The compiled step loop over the model's residual kernel and gearfault.dynamics.integrators.integrate_reference
+    (numpy, Newton with finite-difference tangents) follow the same Arnold & Bruels algorithm: equal trajectories."""
+    from gearfault.dynamics.integrators import integrate_reference
 
     n = non.n_dof
     h, steps = 5e-6, 1560  # just over one mesh period (7.6 ms)
@@ -267,10 +271,17 @@ def test_compiled_15dof_kernel_equals_the_numpy_integrator(non):
             ct[:, c] = (non.residual(x, v + e, a, t, include_force=False) - r0) / eps[c]
         return kt, ct
 
-    ref = integrate_nonlinear(
-        non.mass_matrix, internal, tangent, lambda t: f, q0, v0, step_s=h, n_steps=steps, tol=1e-11, max_iter=30
+    ref = integrate_reference(
+        non.mass_matrix,
+        internal,
+        tangent,
+        lambda t: f,
+        q0,
+        v0,
+        method=GeneralizedAlpha(step_s=h, tol=1e-11, max_iter=30),
+        n_steps=steps,
     )
-    ours, _ = non.simulate(duration_s=steps * h, step_s=h, tol=1e-9, max_iter=40)
+    ours = non.simulate(duration_s=steps * h, method=GeneralizedAlpha(step_s=h, tol=1e-9, max_iter=40))
     scale = np.abs(ref.acceleration).max(axis=1, keepdims=True)
     assert np.max(np.abs(ours.acceleration - ref.acceleration) / scale) < 1e-4
     dscale = np.abs(ref.displacement).max(axis=1, keepdims=True)

@@ -22,6 +22,11 @@ UNDAMPED = dict(
 )
 
 
+def _run(model, **kw):
+    """The named channels of one simulation (SpurModel.response of SpurModel.simulate)."""
+    return model.response(model.simulate(**kw))
+
+
 def test_mesh_frequency():
     assert SpurModel().mesh_frequency_hz == pytest.approx(1000 / 60 * 20)
 
@@ -39,7 +44,7 @@ def test_matrices_symmetric_and_one_rigid_mode():
 @pytest.mark.analytic
 def test_mean_mesh_force_balances_the_drive_torque():
     m = SpurModel()
-    r = m.simulate(duration_s=0.12, time_step_s=2e-6, output_every=5)
+    r = _run(m, duration_s=0.12, time_step_s=2e-6, output_every=5)
     assert r.mesh_force_n[r.time_s > 0.06].mean() == pytest.approx(200.0 / m.pair.base_radius(1), rel=2e-3)
 
 
@@ -52,7 +57,7 @@ def test_undamped_constant_stiffness_conserves_energy():
         model = SpurModel(params=params, constant_mesh_stiffness=True)
         q0 = model.static_deflection(float(model.stiffness_curve().stiffness_n_m.mean()))
         v0 = np.array([0.0, 0.5, -0.3, 0.0, 0.01, -0.02])
-        resp = model.simulate(duration_s=0.02, time_step_s=h, output_every=int(round(4e-6 / h)), initial_velocity=v0)
+        resp = _run(model, duration_s=0.02, time_step_s=h, output_every=int(round(4e-6 / h)), initial_velocity=v0)
         assert np.all(resp.contact_state == 1)
         e = model.energy(resp) - model.external_forces() @ resp.displacement
         scale = np.max(np.abs(0.5 * np.einsum("in,ij,jn->n", resp.velocity, model.mass_matrix(), resp.velocity)))
@@ -67,8 +72,8 @@ def test_undamped_constant_stiffness_conserves_energy():
 def test_compiled_kernel_equals_python_reference():
     pit = ToothPitting(radius_m=0.104, length_m=1e-3, width_m=5e-3, height_m=5e-6)
     m = SpurModel(pitting=pit, crack=ToothCrack(0.3, tooth=3))
-    a = m.simulate(duration_s=0.004, time_step_s=2e-6, output_every=5, engine="numba")
-    b = m.simulate(duration_s=0.004, time_step_s=2e-6, output_every=5, engine="python")
+    a = _run(m, duration_s=0.004, time_step_s=2e-6, output_every=5, engine="numba")
+    b = _run(m, duration_s=0.004, time_step_s=2e-6, output_every=5, engine="python")
     np.testing.assert_allclose(a.acceleration, b.acceleration, rtol=1e-10, atol=1e-9)
     np.testing.assert_array_equal(a.contact_state, b.contact_state)
 
@@ -76,10 +81,10 @@ def test_compiled_kernel_equals_python_reference():
 @pytest.mark.analytic
 def test_time_step_convergence():
     m = SpurModel()
-    ref = m.simulate(duration_s=0.02, time_step_s=5e-7, output_every=40).bearing_acceleration_pinion
+    ref = _run(m, duration_s=0.02, time_step_s=5e-7, output_every=40).bearing_acceleration_pinion
     errs = []
     for h, every in ((4e-6, 5), (2e-6, 10), (1e-6, 20)):
-        x = m.simulate(duration_s=0.02, time_step_s=h, output_every=every).bearing_acceleration_pinion
+        x = _run(m, duration_s=0.02, time_step_s=h, output_every=every).bearing_acceleration_pinion
         errs.append(np.sqrt(np.mean((x - ref) ** 2)) / np.std(ref))
     assert errs[0] > errs[1] > errs[2]
     assert errs[0] < 1e-2
@@ -88,18 +93,18 @@ def test_time_step_convergence():
 
 @pytest.mark.analytic
 def test_separation_under_light_load_only():
-    light = SpurModel(params=SpurModelParams(drive_torque_n_m=1.0)).simulate(duration_s=0.1, time_step_s=2e-6)
-    design = SpurModel().simulate(duration_s=0.1, time_step_s=2e-6)
+    light = _run(SpurModel(params=SpurModelParams(drive_torque_n_m=1.0)), duration_s=0.1, time_step_s=2e-6)
+    design = _run(SpurModel(), duration_s=0.1, time_step_s=2e-6)
     assert light.separation_share > 0.05
     assert design.separation_share == 0.0
 
 
 @pytest.mark.analytic
 def test_faults_raise_impulsiveness():
-    healthy = SpurModel().simulate(duration_s=0.12, time_step_s=2e-6, output_every=5)
+    healthy = _run(SpurModel(), duration_s=0.12, time_step_s=2e-6, output_every=5)
     pit = ToothPitting(radius_m=0.104, length_m=1e-3, width_m=5e-3, height_m=5e-6)
-    pitted = SpurModel(pitting=pit).simulate(duration_s=0.12, time_step_s=2e-6, output_every=5)
-    cracked = SpurModel(crack=ToothCrack(0.3)).simulate(duration_s=0.12, time_step_s=2e-6, output_every=5)
+    pitted = _run(SpurModel(pitting=pit), duration_s=0.12, time_step_s=2e-6, output_every=5)
+    cracked = _run(SpurModel(crack=ToothCrack(0.3)), duration_s=0.12, time_step_s=2e-6, output_every=5)
     w = healthy.time_s >= 0.06
     sh, sp, sc = (waveform_statistics(r.bearing_acceleration_pinion[w]) for r in (healthy, pitted, cracked))
     assert sp.kurtosis > 1.5 * sh.kurtosis and sp.crest_factor > 1.3 * sh.crest_factor

@@ -36,6 +36,8 @@ ERRATA: dict[str, str] = {
     "E-DY-13": "Three damping descriptions (stiffness, mass, constant modal ratio); one model is chosen, stated and configurable.",
     "E-DY-14": "Eq 3.137 a0 = -M^-1 N omits f(0); a0 = M^-1 (f(0) - N).",
     "E-DY-15": "Eqs 3.93/3.94 alpha_m = alpha_f = 1/2 is rho_inf = 1 (no numerical dissipation); rho_inf = 0.8 by default.",
+    "E-DY-16": "Eqs 3.83-3.92: Chung & Hulbert's acceleration variable is q'' at t + (alpha_m - alpha_f) h (a "
+    "first-order error in an acceleration output); the Arnold & Bruels form gives q''(t) itself.",
     "E-K-1": "Section 3.2.2.7: mesh frequency 600 Hz at a 360 rpm sun; 28/36/100 with a fixed ring gives "
     "131.25 Hz (600 = Z_r f_sun).",
     "E-K-2": "Table 4.2: sun 23.33 Hz and planet 17 Hz are inconsistent with carrier 6 Hz / mesh 438.09 Hz "

@@ -38,8 +38,16 @@ def lu_factor(a):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def lu_solve(lu, piv, b):  # pragma: no cover - compiled
+    """Solve with the factors of :func:`lu_factor`; returns x."""
+    x = np.empty(b.shape[0])
+    lu_solve_into(lu, piv, b, x)
+    return x
+
+
+@numba.njit(cache=True)
+def lu_solve_into(lu, piv, b, x):  # pragma: no cover - compiled
+    """Solve with the factors of :func:`lu_factor` into ``x`` (no allocation)."""
     n = b.shape[0]
-    x = np.empty(n)
     for i in range(n):
         x[i] = b[piv[i]]
     for i in range(n):
@@ -52,4 +60,3 @@ def lu_solve(lu, piv, b):  # pragma: no cover - compiled
         for k in range(i + 1, n):
             s -= lu[i, k] * x[k]
         x[i] = s / lu[i, i]
-    return x

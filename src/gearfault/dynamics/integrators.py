@@ -5,38 +5,48 @@ Chung & Hulbert's convention (the thesis's eqs 3.81-3.92)::
     alpha_m = (2 rho - 1)/(rho + 1),  alpha_f = rho/(rho + 1),
     gamma = 1/2 - alpha_m + alpha_f,  beta = (1 - alpha_m + alpha_f)**2 / 4.
 
-``rho_inf`` is the spectral radius of the amplification matrix as omega h -> inf:
-1 means no numerical dissipation at all (the thesis's alpha_m = alpha_f = 1/2 is
-exactly this case, the trapezoidal rule; docs/ERRATA.md E-DY-15), smaller values
-damp spurious high-frequency modes while keeping second-order accuracy. The
-default is 0.8.
+``rho_inf`` is the spectral radius of the amplification matrix as omega h -> inf: 1 means no numerical
+dissipation at all (the thesis's alpha_m = alpha_f = 1/2 is exactly this case, the trapezoidal rule;
+docs/ERRATA.md E-DY-15); smaller values damp spurious high-frequency modes while keeping second-order
+accuracy. The default is 0.8.
 
-Two forms are provided:
+Every model integrates with one algorithm: the form of Arnold & Bruels (2007), which enforces equilibrium
+``r(q, q', q'', t) = M(q) q'' + N(q, q', t) - f(t) = 0`` at t_{n+1} and carries a pseudo-acceleration ``a``
+with ``(1 - alpha_m) a_{n+1} + alpha_m a_n = (1 - alpha_f) q''_{n+1} + alpha_f q''_n``; each step is a Newton
+iteration on the displacement with the iteration matrix ``S = beta' M + gamma' C_t + K_t``. Its acceleration
+output is q''(t_n) itself, second-order accurate. (In Chung & Hulbert's original form the acceleration variable
+is the pseudo-acceleration, which approximates q'' at t_n + (alpha_m - alpha_f) h, h/9 early at rho_inf = 0.8:
+a first-order error in an acceleration output, measured at 1.0 % against 0.39 % on the rotational planetary model
+at h = 1.25 us.)
 
-- :func:`integrate_linear` for ``M a + C(t) v + K(t) d = f`` with
-  ``K(t) = K_0 + sum_j k_j(t) b_j b_j^T`` and ``C(t) = C_0 + beta_k sum_j k_j(t) b_j b_j^T``,
-  the stiffnesses k_j(t) given as periodic tables. One compiled (numba, cached)
-  kernel and one plain numpy implementation sit behind the same interface.
-- :func:`integrate_nonlinear` for ``M(x) x'' + N(x, x', t) = f(t)`` by Newton
-  iteration in the form of Arnold & Bruels (2007), which enforces equilibrium at
-  t_{n+1}; a step whose Newton iteration does not converge raises an error
-  naming the time and the residual.
+Two implementations of the same algorithm:
+
+- :func:`integrate`, one compiled (numba, cached) step loop over a model's residual kernel, a compiled
+  function of the fixed signature :data:`RESIDUAL_SIGNATURE` into which the model packs its data
+  (:class:`ResidualKernel`); the iteration matrix is the model's analytic one or finite differences of the
+  residual, reused (modified Newton) until convergence slows;
+- :func:`integrate_reference`, the plain numpy loop over Python callables, the reference the tests compare with.
+
+:func:`integrate_linear` integrates ``M a + C(t) v + K(t) d = f`` with time-varying spring stiffnesses given as
+periodic tables (:class:`LinearTimeVaryingSystem`) with either. A step whose Newton iteration does not converge
+raises :class:`ConvergenceError` naming the time and the residual.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numba
 import numpy as np
+from numba import types
 
 from gearfault.core.errors import GearfaultError, InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_positive, require_real
-from gearfault.dynamics._linalg import lu_factor, lu_solve
+from gearfault.dynamics._linalg import lu_factor, lu_solve_into
 from gearfault.dynamics._progress import tick as _progress_tick
 
 
@@ -46,14 +56,32 @@ class ConvergenceError(GearfaultError, RuntimeError):
 
 @dataclass(frozen=True, slots=True)
 class GeneralizedAlpha:
-    """Algorithmic parameters of the generalized-alpha method for a spectral radius ``rho_inf`` in [0, 1]."""
+    """The generalized-alpha method: spectral radius, step and Newton iteration.
+
+    Parameters
+    ----------
+    rho_inf : float
+        Spectral radius at infinite frequency, in [0, 1].
+    step_s : float
+        Time step h (s).
+    tol : float
+        Newton tolerance on the residual, relative to the largest generalised force (at least 1).
+    max_iter : int
+        Newton iterations per step before :class:`ConvergenceError`.
+    """
 
     rho_inf: float = 0.8
+    step_s: float = 5e-6
+    tol: float = 1e-7
+    max_iter: int = 25
 
     def __post_init__(self) -> None:
         r = require_real(self.rho_inf, "rho_inf")
         if not 0.0 <= r <= 1.0:
             raise InputError(f"rho_inf = {r:g}: must lie in [0, 1] (1: no numerical dissipation)")
+        require_positive(self.step_s, "step_s")
+        require_positive(self.tol, "tol")
+        require_int(self.max_iter, "max_iter", minimum=1)
 
     @property
     def alpha_m(self) -> float:
@@ -75,8 +103,24 @@ class GeneralizedAlpha:
         """(1 - alpha_m + alpha_f)**2 / 4."""
         return 0.25 * (1 - self.alpha_m + self.alpha_f) ** 2
 
+    def describe(self) -> str:
+        """One line for artefacts."""
+        return f"generalized-alpha (Arnold & Bruels form), rho_inf = {self.rho_inf:g}, step {self.step_s:g} s"
+
     def amplification_matrix(self, omega_h: float, zeta: float = 0.0) -> FloatArray:
-        """Amplification matrix of one step for the SDOF ``a + 2 zeta w v + w**2 d = 0`` (state d, h v, h**2 a)."""
+        """Amplification matrix of one step for the SDOF ``a + 2 zeta w v + w**2 d = 0`` (state d, h v, h**2 a).
+
+        Parameters
+        ----------
+        omega_h : float
+            Natural frequency times step (rad).
+        zeta : float
+            Damping ratio.
+
+        Returns
+        -------
+        ndarray, shape (3, 3)
+        """
         am, af, g, b = self.alpha_m, self.alpha_f, self.gamma, self.beta
         w2 = omega_h**2
         c = 2 * zeta * omega_h
@@ -98,10 +142,453 @@ class GeneralizedAlpha:
         return np.linalg.solve(a1, a0)
 
     def spectral_radius(self, omega_h: float, zeta: float = 0.0) -> float:
-        """Largest eigenvalue modulus of :meth:`amplification_matrix`."""
+        """Largest eigenvalue modulus of :meth:`amplification_matrix`.
+
+        Parameters
+        ----------
+        omega_h : float
+            Natural frequency times step (rad).
+        zeta : float
+            Damping ratio.
+
+        Returns
+        -------
+        float
+        """
         return float(np.max(np.abs(np.linalg.eigvals(self.amplification_matrix(omega_h, zeta)))))
 
 
+@dataclass(frozen=True)
+class TimeIntegration:
+    """A sampled solution and how it was obtained.
+
+    Attributes
+    ----------
+    time_s : ndarray, shape (n_out,)
+    displacement, velocity, acceleration : ndarray, shape (n_dof, n_out)
+        In the model's coordinates (m or rad, and their rates).
+    method : str
+        The integrator and its parameters.
+    step_s : float
+        Integration step (s).
+    statistics : mapping
+        What the integrator reports: Newton iterations per step, iteration-matrix refreshes.
+    outputs : mapping of str to ndarray, shape (n_out,)
+        Further sampled quantities of the model (mesh forces, contact states, ...).
+    """
+
+    time_s: FloatArray
+    displacement: FloatArray
+    velocity: FloatArray
+    acceleration: FloatArray
+    method: str
+    step_s: float
+    statistics: Mapping[str, float] = field(default_factory=dict)
+    outputs: Mapping[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def fs_hz(self) -> float:
+        """Output rate (Hz)."""
+        return 1.0 / float(self.time_s[1] - self.time_s[0]) if self.time_s.size > 1 else float("nan")
+
+
+# ------------------------------------------------------------------------------------------------ compiled loop
+_F1 = types.float64[::1]
+_F2 = types.float64[:, ::1]
+#: ``residual(q, v, a, t, params, arrays, tables, work, out)``: out = M(q) a + N(q, v, t) - f(t). A model packs its
+#: data into a vector of parameters, a stack of matrices (rows) and its periodic tables; ``work`` is scratch space of
+#: the kernel's ``work_size`` (nothing is allocated inside the step loop).
+RESIDUAL_SIGNATURE = types.void(_F1, _F1, _F1, types.float64, _F1, _F2, _F2, _F1, _F1)
+#: ``iteration_matrix(q, v, a, t, params, arrays, tables, work, bp, gp, S)``: S = bp M + gp C_t + K_t.
+ITERATION_MATRIX_SIGNATURE = types.void(
+    _F1, _F1, _F1, types.float64, _F1, _F2, _F2, _F1, types.float64, types.float64, _F2
+)
+
+
+@numba.njit(ITERATION_MATRIX_SIGNATURE, cache=True)
+def no_iteration_matrix(q, v, a, t, params, arrays, tables, work, bp, gp, s):  # pragma: no cover - compiled
+    """The placeholder of a model without an analytic iteration matrix (finite differences are used)."""
+    s[0, 0] = np.nan
+
+
+@dataclass(frozen=True)
+class ResidualKernel:
+    """A model's compiled residual and the data it reads (see :data:`RESIDUAL_SIGNATURE`).
+
+    Attributes
+    ----------
+    residual : numba function of :data:`RESIDUAL_SIGNATURE`
+    params : ndarray, shape (p,)
+    arrays : ndarray, shape (r, c)
+    tables : ndarray, shape (m, k)
+    eps : ndarray, shape (n,)
+        Finite-difference step of each DOF for the iteration matrix.
+    eps_weight : ndarray, shape (n,)
+        Lengths that convert a correction of each DOF to a displacement (m per unit), for the step test.
+    force_scale : float
+        The largest generalised force (at least 1): the Newton tolerance is relative to it.
+    iteration_matrix : numba function of :data:`ITERATION_MATRIX_SIGNATURE`, optional
+        Analytic S; finite differences of the residual otherwise.
+    work_size : int
+        Scratch space the kernels need (floats).
+    refresh_each_step : bool
+        Form the iteration matrix anew at every step (exact Newton: one iteration for a linear residual) instead
+        of reusing it until convergence slows (modified Newton).
+    """
+
+    residual: object
+    params: FloatArray
+    arrays: FloatArray
+    tables: FloatArray
+    eps: FloatArray
+    eps_weight: FloatArray
+    force_scale: float
+    iteration_matrix: object = None
+    work_size: int = 1
+    refresh_each_step: bool = False
+
+
+@numba.njit(
+    types.Tuple((types.float64[:, :, ::1], types.int64, types.int64, types.float64, types.float64))(
+        types.FunctionType(RESIDUAL_SIGNATURE),
+        types.FunctionType(ITERATION_MATRIX_SIGNATURE),
+        types.boolean,
+        types.boolean,
+        _F1,
+        _F2,
+        _F2,
+        _F1,
+        _F1,
+        _F1,
+        _F1,
+        types.float64,
+        types.int64,
+        types.int64,
+        types.float64,
+        types.float64,
+        types.float64,
+        types.float64,
+        types.float64,
+        types.int64,
+        _F1,
+        _F1,
+        types.float64,
+    ),
+    cache=True,
+)
+def _step_loop(
+    residual,
+    iteration_matrix,
+    analytic,
+    each_step,
+    params,
+    arrays,
+    tables,
+    work,
+    q0,
+    v0,
+    a0,
+    h,
+    n_steps,
+    every,
+    am,
+    af,
+    g,
+    bt,
+    tol,
+    max_iter,
+    eps,
+    eps_w,
+    scale,
+):  # pragma: no cover - compiled
+    n = q0.shape[0]
+    n_out = n_steps // every + 1
+    out = np.empty((3, n, n_out))
+    q = q0.copy()
+    v = v0.copy()
+    acc = a0.copy()
+    pseudo = a0.copy()
+    bp = (1.0 - am) / (h * h * bt * (1.0 - af))
+    gp = g / (h * bt)
+    r = np.empty(n)
+    r2 = np.empty(n)
+    s_mat = np.empty((n, n))
+    piv = np.arange(n)
+    have_s = False
+    x_acc = np.zeros(n)
+    qt = np.empty(n)
+    vt = np.empty(n)
+    at = np.empty(n)
+    rhs = np.empty(n)
+    dx = np.empty(n)
+    total_iter = 0
+    n_refresh = 0
+    j = 0
+    fail_t = -1.0
+    fail_res = 0.0
+    pstep = max(n_steps // 100, 1)
+    for step in range(n_steps + 1):
+        if step % every == 0:
+            for k in range(n):
+                out[0, k, j] = q[k]
+                out[1, k, j] = v[k]
+                out[2, k, j] = acc[k]
+            j += 1
+        if step == n_steps:
+            break
+        if (step + 1) % pstep == 0:
+            with numba.objmode():
+                _progress_tick(step + 1, n_steps)
+        t1 = (step + 1) * h
+        for k in range(n):
+            # Predictor: x''_{n+1} = x''_n (closer than Arnold & Bruels's 0; same fixed point, fewer iterations).
+            anew = (acc[k] - am * pseudo[k]) / (1.0 - am)
+            q[k] = q[k] + h * v[k] + h * h * (0.5 - bt) * pseudo[k] + h * h * bt * anew
+            v[k] = v[k] + h * (1.0 - g) * pseudo[k] + h * g * anew
+            pseudo[k] = anew  # holds the predicted pseudo-acceleration for now
+            x_acc[k] = acc[k]
+        converged = False
+        prev = 1e300
+        res = 0.0
+        for it in range(max_iter):
+            residual(q, v, x_acc, t1, params, arrays, tables, work, r)
+            res = 0.0
+            for k in range(n):
+                if abs(r[k]) > res:
+                    res = abs(r[k])
+            if res != res:  # NaN
+                break
+            if res <= tol * scale:
+                converged = True
+                break
+            if (not have_s) or (each_step and it == 0) or (it > 0 and res > 0.25 * prev):
+                if analytic:
+                    iteration_matrix(q, v, x_acc, t1, params, arrays, tables, work, bp, gp, s_mat)
+                else:
+                    # Iteration matrix by finite differences along (dq, gp dq, bp dq).
+                    for c in range(n):
+                        for k in range(n):
+                            qt[k] = q[k]
+                            vt[k] = v[k]
+                            at[k] = x_acc[k]
+                        e = eps[c]
+                        qt[c] += e
+                        vt[c] += gp * e
+                        at[c] += bp * e
+                        residual(qt, vt, at, t1, params, arrays, tables, work, r2)
+                        for k in range(n):
+                            s_mat[k, c] = (r2[k] - r[k]) / e
+                piv = lu_factor(s_mat)
+                have_s = True
+                n_refresh += 1
+            prev = res
+            for k in range(n):
+                rhs[k] = -r[k]
+            lu_solve_into(s_mat, piv, rhs, dx)
+            step_norm = 0.0
+            for k in range(n):
+                q[k] += dx[k]
+                v[k] += gp * dx[k]
+                x_acc[k] += bp * dx[k]
+                if abs(dx[k]) * eps_w[k] > step_norm:
+                    step_norm = abs(dx[k]) * eps_w[k]
+            total_iter += 1
+            # The residual has a round-off floor (total angles are large): also accept a correction that
+            # moves no contact point by more than 1e-14 m.
+            if step_norm < 1e-14 and it > 0:
+                converged = True
+                break
+        if not converged:
+            fail_t = t1
+            fail_res = res
+            break
+        for k in range(n):
+            pseudo[k] += (1.0 - af) / (1.0 - am) * (x_acc[k] - acc[k])
+            acc[k] = x_acc[k]
+    return out, total_iter, n_refresh, fail_t, fail_res
+
+
+def _c_array(x: FloatArray, ndim: int) -> FloatArray:
+    """A C-contiguous, writeable float array of ``ndim`` dimensions (the compiled loop's argument types)."""
+    a = np.atleast_2d(x) if ndim == 2 else np.ravel(x)
+    return np.require(a, dtype=float, requirements=("C", "W"))
+
+
+def _checked_start(d0: FloatArray, v0: FloatArray, n: int) -> tuple[FloatArray, FloatArray]:
+    out = []
+    for name, x in (("d0", d0), ("v0", v0)):
+        a = np.ascontiguousarray(x, dtype=float)
+        if a.shape != (n,) or not np.all(np.isfinite(a)):
+            raise InputError(f"{name} has shape {a.shape}: need {n} finite values")
+        out.append(a.copy())
+    return out[0], out[1]
+
+
+def integrate(
+    kernel: ResidualKernel,
+    d0: FloatArray,
+    v0: FloatArray,
+    a0: FloatArray,
+    *,
+    method: GeneralizedAlpha,
+    n_steps: int,
+    output_every: int = 1,
+) -> TimeIntegration:
+    """Integrate a model's residual kernel with generalized-alpha (the compiled loop).
+
+    Parameters
+    ----------
+    kernel : ResidualKernel
+    d0, v0, a0 : ndarray, shape (n,)
+        Initial displacement, velocity and acceleration (a0 in equilibrium with d0, v0 at t = 0).
+    method : GeneralizedAlpha
+    n_steps : int
+    output_every : int
+        Keep every n-th step.
+
+    Returns
+    -------
+    TimeIntegration
+        With the Newton iterations per step and the iteration-matrix refreshes as statistics.
+    """
+    steps = require_int(n_steps, "n_steps", minimum=1)
+    every = require_int(output_every, "output_every", minimum=1)
+    n = int(np.size(d0))
+    q0, v0_ = _checked_start(d0, v0, n)
+    a0_, _ = _checked_start(a0, v0, n)
+    analytic = kernel.iteration_matrix is not None
+    out, iters, refresh, fail_t, fail_res = _step_loop(
+        kernel.residual,
+        kernel.iteration_matrix if analytic else no_iteration_matrix,
+        analytic,
+        bool(kernel.refresh_each_step),
+        _c_array(kernel.params, 1),
+        _c_array(kernel.arrays, 2),
+        _c_array(kernel.tables, 2),
+        np.zeros(max(int(kernel.work_size), 1)),
+        q0,
+        v0_,
+        a0_,
+        float(method.step_s),
+        steps,
+        every,
+        method.alpha_m,
+        method.alpha_f,
+        method.gamma,
+        method.beta,
+        float(method.tol),
+        int(method.max_iter),
+        _c_array(kernel.eps, 1),
+        _c_array(kernel.eps_weight, 1),
+        float(kernel.force_scale),
+    )
+    if fail_t >= 0:
+        raise ConvergenceError(
+            f"Newton iteration did not converge at t = {fail_t:.6g} s (residual {fail_res:.3e}); "
+            "reduce step_s or rho_inf"
+        )
+    if not np.all(np.isfinite(out)):
+        raise ConvergenceError("generalized-alpha produced non-finite values: check the system matrices and the step")
+    t = np.arange(out.shape[2]) * method.step_s * every
+    stats = {"newton_iterations_per_step": iters / steps, "matrix_refreshes": float(refresh)}
+    return TimeIntegration(t, out[0], out[1], out[2], method.describe(), method.step_s, stats)
+
+
+def integrate_reference(
+    mass: Callable[[FloatArray], FloatArray],
+    internal: Callable[[FloatArray, FloatArray, float], FloatArray],
+    tangent: Callable[[FloatArray, FloatArray, FloatArray, float], tuple[FloatArray, FloatArray]],
+    force: Callable[[float], FloatArray],
+    d0: FloatArray,
+    v0: FloatArray,
+    *,
+    method: GeneralizedAlpha,
+    n_steps: int,
+    output_every: int = 1,
+) -> TimeIntegration:
+    """The same algorithm as :func:`integrate` in plain numpy over Python callables (the tests' reference).
+
+    Parameters
+    ----------
+    mass : callable ``mass(x) -> (n, n)``
+    internal : callable ``internal(x, v, t) -> (n,)``
+        N(x, x', t): velocity-dependent and elastic forces.
+    tangent : callable ``tangent(x, v, a, t) -> (K_t, C_t)``
+        ``K_t = d(M(x) a + N)/dx`` and ``C_t = dN/dv``.
+    force : callable ``force(t) -> (n,)``
+    d0, v0 : ndarray, shape (n,)
+    method : GeneralizedAlpha
+    n_steps : int
+    output_every : int
+
+    Returns
+    -------
+    TimeIntegration
+
+    Notes
+    -----
+    The initial acceleration solves ``M(x_0) a_0 = f(0) - N(x_0, v_0, 0)``; the thesis's eq 3.137 omits f(0)
+    (docs/ERRATA.md E-DY-14). The Newton tolerance is ``method.tol`` relative to the largest force (at least 1),
+    and a step is also accepted once the residual stopped falling after an iteration (its round-off floor).
+    """
+    d = np.asarray(d0, dtype=float).copy()
+    v = np.asarray(v0, dtype=float).copy()
+    d, v = _checked_start(d, v, d.size)
+    steps = require_int(n_steps, "n_steps", minimum=1)
+    every = require_int(output_every, "output_every", minimum=1)
+    h, tol, max_iter = method.step_s, method.tol, method.max_iter
+    am, af, g, b = method.alpha_m, method.alpha_f, method.gamma, method.beta
+    acc = np.linalg.solve(mass(d), force(0.0) - internal(d, v, 0.0))
+    pseudo = acc.copy()
+    bp = (1 - am) / (h * h * b * (1 - af))
+    gp = g / (h * b)
+    out = np.empty((3, d.size, steps // every + 1))
+    j = 0
+    total_iter = 0
+    for step in range(steps + 1):
+        if step % every == 0:
+            out[0, :, j], out[1, :, j], out[2, :, j] = d, v, acc
+            j += 1
+        if step == steps:
+            break
+        _progress_tick(step + 1, steps)
+        t1 = (step + 1) * h
+        a_new = (acc - am * pseudo) / (1 - am)
+        d = d + h * v + h * h * (0.5 - b) * pseudo + h * h * b * a_new
+        v = v + h * (1 - g) * pseudo + h * g * a_new
+        x_acc = acc.copy()
+        f1 = force(t1)
+        scale = max(1.0, float(np.max(np.abs(f1))))
+        prev = np.inf
+        for _it in range(max_iter):
+            r = mass(d) @ x_acc + internal(d, v, t1) - f1
+            if not np.all(np.isfinite(r)):
+                raise ConvergenceError(f"generalized-alpha: non-finite residual at t = {t1:.6g} s; reduce the step")
+            res = float(np.max(np.abs(r)))
+            # converged, or at the residual's round-off floor just above the tolerance (it no longer falls)
+            if res <= tol * scale or (res <= 1e3 * tol * scale and res > 0.5 * prev):
+                break
+            prev = res
+            kt, ct = tangent(d, v, x_acc, t1)
+            dx = np.linalg.solve(bp * mass(d) + gp * ct + kt, -r)
+            d += dx
+            v += gp * dx
+            x_acc += bp * dx
+            total_iter += 1
+        else:
+            r = mass(d) @ x_acc + internal(d, v, t1) - f1
+            raise ConvergenceError(
+                f"Newton iteration did not converge at t = {t1:.6g} s after {max_iter} iterations "
+                f"(residual {np.max(np.abs(r)):.3e}, tolerance {tol * scale:.3e}); reduce the step or rho_inf"
+            )
+        pseudo = a_new + (1 - af) / (1 - am) * (x_acc - acc)
+        acc = x_acc
+    t = np.arange(out.shape[2]) * h * every
+    stats = {"newton_iterations_per_step": total_iter / steps}
+    return TimeIntegration(t, out[0], out[1], out[2], method.describe() + " (numpy reference)", h, stats)
+
+
+# ------------------------------------------------------------------------------------------------ linear systems
 @dataclass(frozen=True)
 class LinearTimeVaryingSystem:
     """``M a + C(t) v + K(t) d = f`` with time-varying spring stiffnesses given as periodic tables.
@@ -148,7 +635,17 @@ class LinearTimeVaryingSystem:
         require_positive(self.table_dt, "table_dt")
 
     def spring_stiffness(self, t: float) -> FloatArray:
-        """k_j(t) by linear interpolation in the periodic tables (N/m)."""
+        """k_j(t) by linear interpolation in the periodic tables (N/m).
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+
+        Returns
+        -------
+        ndarray, shape (m,)
+        """
         p = self.stiffness_tables.shape[1]
         x = t / self.table_dt
         i0 = math.floor(x)
@@ -157,147 +654,94 @@ class LinearTimeVaryingSystem:
         return self.stiffness_tables[:, i0] * (1 - fr) + self.stiffness_tables[:, (i0 + 1) % p] * fr
 
     def matrices(self, t: float) -> tuple[FloatArray, FloatArray]:
-        """C(t) and K(t)."""
+        """C(t) and K(t).
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+
+        Returns
+        -------
+        C, K : ndarray, shape (n, n)
+        """
         k = self.spring_stiffness(t)
         km = np.einsum("j,ji,jk->ik", k, self.springs, self.springs)
         return self.damping + self.stiffness_damping * km, self.stiffness + km
 
-
-@dataclass(frozen=True)
-class TimeIntegration:
-    """Sampled solution: time (n_out,), displacement/velocity/acceleration (n_dof, n_out)."""
-
-    time_s: FloatArray
-    displacement: FloatArray
-    velocity: FloatArray
-    acceleration: FloatArray
-    rho_inf: float
-    step_s: float
-
-
-def _check_common(h: float, n_steps: int, every: int, d0: FloatArray, v0: FloatArray, n: int) -> None:
-    require_positive(h, "step_s")
-    require_int(n_steps, "n_steps", minimum=1)
-    require_int(every, "output_every", minimum=1)
-    for name, x in (("d0", d0), ("v0", v0)):
-        if x.shape != (n,) or not np.all(np.isfinite(x)):
-            raise InputError(f"{name} has shape {x.shape}: need {n} finite values")
-
-
-def _linear_numpy(sys: LinearTimeVaryingSystem, d0, v0, h, n_steps, every, ga: GeneralizedAlpha):  # type: ignore[no-untyped-def]
-    am, af, g, b = ga.alpha_m, ga.alpha_f, ga.gamma, ga.beta
-    m = sys.mass
-    c0, k0 = sys.matrices(0.0)
-    d, v = d0.copy(), v0.copy()
-    a = np.linalg.solve(m, sys.force - c0 @ v - k0 @ d)  # eq 3.86
-    n_out = n_steps // every + 1
-    out = np.empty((3, d.size, n_out))
-    j = 0
-    for step in range(n_steps + 1):
-        if step % every == 0:
-            out[0, :, j], out[1, :, j], out[2, :, j] = d, v, a
-            j += 1
-        if step == n_steps:
-            break
-        _progress_tick(step + 1, n_steps)
-        t_af = (step + 1 - af) * h
-        c, k = sys.matrices(t_af)
-        d_pred = d + h * v + h * h * (0.5 - b) * a
-        v_pred = v + h * (1 - g) * a
-        lhs = (1 - am) * m + (1 - af) * h * g * c + (1 - af) * h * h * b * k
-        rhs = sys.force - am * (m @ a) - c @ ((1 - af) * v_pred + af * v) - k @ ((1 - af) * d_pred + af * d)
-        a_new = np.linalg.solve(lhs, rhs)
-        d = d_pred + h * h * b * a_new
-        v = v_pred + h * g * a_new
-        a = a_new
-    return out
+    def kernel(self) -> ResidualKernel:
+        """The system as a compiled residual kernel with its analytic iteration matrix."""
+        n, m = self.mass.shape[0], self.springs.shape[0]
+        arrays = np.vstack([self.mass, self.damping, self.stiffness, self.springs])
+        params = np.concatenate([[float(n), float(m), float(self.table_dt), float(self.stiffness_damping)], self.force])
+        return ResidualKernel(
+            _linear_residual,
+            params,
+            arrays,
+            np.ascontiguousarray(self.stiffness_tables, dtype=float),
+            eps=np.full(n, 1e-9),
+            eps_weight=np.ones(n),
+            force_scale=max(1.0, float(np.max(np.abs(self.force)))),
+            iteration_matrix=_linear_iteration_matrix,
+            work_size=m,
+            refresh_each_step=True,
+        )
 
 
 @numba.njit(cache=True)
-def _solve_inplace(a, b):  # pragma: no cover - compiled
-    """Solve a x = b with partial pivoting; overwrites a."""
-    piv = lu_factor(a)
-    return lu_solve(a, piv, b)
-
-
-@numba.njit(cache=True)
-def _linear_kernel(
-    m, c0, k0, springs, tables, tab_dt, beta_k, force, d0, v0, h, n_steps, every, am, af, g, b
-):  # pragma: no cover
-    n = d0.shape[0]
-    ns = springs.shape[0]
+def _springs_at(t, params, tables, kk):  # pragma: no cover - compiled
+    """k_j(t) of the periodic tables (linear interpolation) into kk."""
+    tab_dt = params[2]
     p = tables.shape[1]
-    kk = np.empty(ns)
+    x = t / tab_dt
+    i0 = int(math.floor(x))
+    fr = x - i0
+    i0 = i0 % p
+    i1 = (i0 + 1) % p
+    for j in range(kk.shape[0]):
+        kk[j] = tables[j, i0] * (1.0 - fr) + tables[j, i1] * fr
 
-    def build(t, cmat, kmat):
-        x = t / tab_dt
-        i0 = int(math.floor(x))
-        fr = x - i0
-        i0 = i0 % p
-        i1 = (i0 + 1) % p
-        for j in range(ns):
-            kk[j] = tables[j, i0] * (1.0 - fr) + tables[j, i1] * fr
-        for r in range(n):
-            for cc in range(n):
-                s = 0.0
-                for j in range(ns):
-                    s += kk[j] * springs[j, r] * springs[j, cc]
-                kmat[r, cc] = k0[r, cc] + s
-                cmat[r, cc] = c0[r, cc] + beta_k * s
 
-    cmat = np.empty((n, n))
-    kmat = np.empty((n, n))
-    lhs = np.empty((n, n))
-    rhs = np.empty(n)
-    build(0.0, cmat, kmat)
-    d = d0.copy()
-    v = v0.copy()
+@numba.njit(RESIDUAL_SIGNATURE, cache=True)
+def _linear_residual(q, v, a, t, params, arrays, tables, work, out):  # pragma: no cover - compiled
+    n = int(params[0])
+    m = int(params[1])
+    beta_k = params[3]
+    kk = work[:m]
+    _springs_at(t, params, tables, kk)
     for r in range(n):
-        s = force[r]
-        for cc in range(n):
-            s -= cmat[r, cc] * v[cc] + kmat[r, cc] * d[cc]
-        rhs[r] = s
-        for cc in range(n):
-            lhs[r, cc] = m[r, cc]
-    a = _solve_inplace(lhs, rhs)
-    n_out = n_steps // every + 1
-    out = np.empty((3, n, n_out))
-    dp = np.empty(n)
-    vp = np.empty(n)
-    j = 0
-    pstep = max(n_steps // 100, 1)
-    for step in range(n_steps + 1):
-        if step % every == 0:
-            for r in range(n):
-                out[0, r, j] = d[r]
-                out[1, r, j] = v[r]
-                out[2, r, j] = a[r]
-            j += 1
-        if step == n_steps:
-            break
-        if (step + 1) % pstep == 0:
-            with numba.objmode():
-                _progress_tick(step + 1, n_steps)
-        build((step + 1 - af) * h, cmat, kmat)
+        s = -params[4 + r]
+        for c in range(n):
+            s += arrays[r, c] * a[c] + arrays[n + r, c] * v[c] + arrays[2 * n + r, c] * q[c]
+        out[r] = s
+    for j in range(m):
+        b = 3 * n + j
+        dq = 0.0
+        dv = 0.0
+        for c in range(n):
+            dq += arrays[b, c] * q[c]
+            dv += arrays[b, c] * v[c]
+        fj = kk[j] * (dq + beta_k * dv)
         for r in range(n):
-            dp[r] = d[r] + h * v[r] + h * h * (0.5 - b) * a[r]
-            vp[r] = v[r] + h * (1.0 - g) * a[r]
+            out[r] += fj * arrays[b, r]
+
+
+@numba.njit(ITERATION_MATRIX_SIGNATURE, cache=True)
+def _linear_iteration_matrix(q, v, a, t, params, arrays, tables, work, bp, gp, s):  # pragma: no cover - compiled
+    n = int(params[0])
+    m = int(params[1])
+    beta_k = params[3]
+    kk = work[:m]
+    _springs_at(t, params, tables, kk)
+    for r in range(n):
+        for c in range(n):
+            s[r, c] = bp * arrays[r, c] + gp * arrays[n + r, c] + arrays[2 * n + r, c]
+    for j in range(m):
+        b = 3 * n + j
+        w = kk[j] * (1.0 + gp * beta_k)
         for r in range(n):
-            s = force[r]
-            for cc in range(n):
-                s -= am * m[r, cc] * a[cc]
-                s -= cmat[r, cc] * ((1.0 - af) * vp[cc] + af * v[cc])
-                s -= kmat[r, cc] * ((1.0 - af) * dp[cc] + af * d[cc])
-                lhs[r, cc] = (
-                    (1.0 - am) * m[r, cc] + (1.0 - af) * h * g * cmat[r, cc] + (1.0 - af) * h * h * b * kmat[r, cc]
-                )
-            rhs[r] = s
-        a_new = _solve_inplace(lhs, rhs)
-        for r in range(n):
-            d[r] = dp[r] + h * h * b * a_new[r]
-            v[r] = vp[r] + h * g * a_new[r]
-            a[r] = a_new[r]
-    return out
+            for c in range(n):
+                s[r, c] += w * arrays[b, r] * arrays[b, c]
 
 
 Engine = Literal["numba", "numpy"]
@@ -308,13 +752,12 @@ def integrate_linear(
     d0: FloatArray,
     v0: FloatArray,
     *,
-    step_s: float,
+    method: GeneralizedAlpha,
     n_steps: int,
-    rho_inf: float = 0.8,
     output_every: int = 1,
     engine: Engine = "numba",
 ) -> TimeIntegration:
-    """Integrate a linear time-varying system with generalized-alpha (CH93 form, eq 3.83).
+    """Integrate a linear time-varying system with generalized-alpha.
 
     The initial acceleration is ``M^-1 (f - C v_0 - K d_0)`` (eq 3.86).
 
@@ -323,135 +766,34 @@ def integrate_linear(
     system : LinearTimeVaryingSystem
     d0, v0 : ndarray, shape (n,)
         Initial displacement and velocity.
-    step_s : float
-        Time step h (s, > 0).
+    method : GeneralizedAlpha
     n_steps : int
         Number of steps.
-    rho_inf : float
-        Spectral radius at infinite frequency, in [0, 1].
     output_every : int
         Keep every n-th step.
     engine : {"numba", "numpy"}
-        Compiled kernel or the numpy reference implementation (same algorithm).
+        The compiled loop (:func:`integrate`) or the numpy reference (:func:`integrate_reference`).
+
+    Returns
+    -------
+    TimeIntegration
     """
-    ga = GeneralizedAlpha(rho_inf)
-    d0 = np.asarray(d0, dtype=float)
-    v0 = np.asarray(v0, dtype=float)
-    _check_common(step_s, n_steps, output_every, d0, v0, system.mass.shape[0])
+    n = system.mass.shape[0]
+    d, v = _checked_start(d0, v0, n)
+    c0, k0 = system.matrices(0.0)
     if engine == "numpy":
-        out = _linear_numpy(system, d0, v0, step_s, n_steps, output_every, ga)
-    elif engine == "numba":
-        out = _linear_kernel(
-            np.ascontiguousarray(system.mass, dtype=float),
-            np.ascontiguousarray(system.damping, dtype=float),
-            np.ascontiguousarray(system.stiffness, dtype=float),
-            np.ascontiguousarray(system.springs, dtype=float),
-            np.ascontiguousarray(system.stiffness_tables, dtype=float),
-            float(system.table_dt),
-            float(system.stiffness_damping),
-            np.ascontiguousarray(system.force, dtype=float),
-            d0,
-            v0,
-            float(step_s),
-            int(n_steps),
-            int(output_every),
-            ga.alpha_m,
-            ga.alpha_f,
-            ga.gamma,
-            ga.beta,
+        return integrate_reference(
+            lambda x: system.mass,
+            lambda x, xd, t: (lambda ck: ck[0] @ xd + ck[1] @ x)(system.matrices(t)),
+            lambda x, xd, a, t: system.matrices(t)[::-1],
+            lambda t: system.force,
+            d,
+            v,
+            method=method,
+            n_steps=n_steps,
+            output_every=output_every,
         )
-    else:
+    if engine != "numba":
         raise InputError(f"engine = {engine!r}: must be 'numba' or 'numpy'")
-    if not np.all(np.isfinite(out)):
-        raise ConvergenceError("generalized-alpha produced non-finite values: check the system matrices and the step")
-    t = np.arange(out.shape[2]) * step_s * output_every
-    return TimeIntegration(t, out[0], out[1], out[2], rho_inf, step_s)
-
-
-def integrate_nonlinear(
-    mass: Callable[[FloatArray], FloatArray],
-    internal: Callable[[FloatArray, FloatArray, float], FloatArray],
-    tangent: Callable[[FloatArray, FloatArray, FloatArray, float], tuple[FloatArray, FloatArray]],
-    force: Callable[[float], FloatArray],
-    d0: FloatArray,
-    v0: FloatArray,
-    *,
-    step_s: float,
-    n_steps: int,
-    rho_inf: float = 0.8,
-    output_every: int = 1,
-    tol: float = 1e-10,
-    max_iter: int = 20,
-) -> TimeIntegration:
-    """Integrate ``M(x) x'' + N(x, x', t) = f(t)`` (Arnold & Bruels 2007 generalized-alpha, Newton).
-
-    Parameters
-    ----------
-    mass : callable ``mass(x) -> (n, n)``
-    internal : callable ``internal(x, v, t) -> (n,)``
-        N(x, x', t): velocity-dependent and elastic forces.
-    tangent : callable ``tangent(x, v, a, t) -> (K_t, C_t)``
-        ``K_t = d(M(x) a + N)/dx`` and ``C_t = dN/dv``.
-    force : callable ``force(t) -> (n,)``
-    d0, v0 : ndarray, shape (n,)
-    step_s, n_steps, rho_inf, output_every
-        As in :func:`integrate_linear`.
-    tol : float
-        Newton tolerance on the residual, relative to the force scale.
-    max_iter : int
-        Newton iterations per step before :class:`ConvergenceError`.
-
-    Notes
-    -----
-    The initial acceleration solves ``M(x_0) a_0 = f(0) - N(x_0, v_0, 0)``; the
-    thesis's eq 3.137 omits f(0) (docs/ERRATA.md E-DY-14).
-    """
-    ga = GeneralizedAlpha(rho_inf)
-    d = np.asarray(d0, dtype=float).copy()
-    v = np.asarray(v0, dtype=float).copy()
-    _check_common(step_s, n_steps, output_every, d, v, d.size)
-    h = step_s
-    am, af, g, b = ga.alpha_m, ga.alpha_f, ga.gamma, ga.beta
-    acc = np.linalg.solve(mass(d), force(0.0) - internal(d, v, 0.0))
-    pseudo = acc.copy()
-    bp = (1 - am) / (h * h * b * (1 - af))
-    gp = g / (h * b)
-    n_out = n_steps // output_every + 1
-    out = np.empty((3, d.size, n_out))
-    j = 0
-    for step in range(n_steps + 1):
-        if step % output_every == 0:
-            out[0, :, j], out[1, :, j], out[2, :, j] = d, v, acc
-            j += 1
-        if step == n_steps:
-            break
-        t1 = (step + 1) * h
-        a_new = (af * acc - am * pseudo) / (1 - am)
-        d = d + h * v + h * h * (0.5 - b) * pseudo + h * h * b * a_new
-        v = v + h * (1 - g) * pseudo + h * g * a_new
-        x_acc = np.zeros_like(d)
-        f1 = force(t1)
-        scale = max(1.0, float(np.max(np.abs(f1))))
-        for it in range(max_iter):
-            r = mass(d) @ x_acc + internal(d, v, t1) - f1
-            if not np.all(np.isfinite(r)):
-                raise ConvergenceError(f"generalized-alpha: non-finite residual at t = {t1:.6g} s; reduce the step")
-            kt, ct = tangent(d, v, x_acc, t1)
-            s = bp * mass(d) + gp * ct + kt
-            dx = np.linalg.solve(s, -r)
-            d += dx
-            v += gp * dx
-            x_acc += bp * dx
-            if np.max(np.abs(r)) <= tol * scale and it > 0:
-                break
-        else:
-            r = mass(d) @ x_acc + internal(d, v, t1) - f1
-            raise ConvergenceError(
-                f"Newton iteration did not converge at t = {t1:.6g} s after {max_iter} iterations "
-                f"(residual {np.max(np.abs(r)):.3e}, tolerance {tol * scale:.3e}); reduce the step or rho_inf"
-            )
-        a_new = a_new + (1 - af) / (1 - am) * x_acc
-        pseudo = a_new
-        acc = x_acc
-    t = np.arange(out.shape[2]) * h * output_every
-    return TimeIntegration(t, out[0], out[1], out[2], rho_inf, h)
+    a0 = np.linalg.solve(system.mass, system.force - c0 @ v - k0 @ d)  # eq 3.86
+    return integrate(system.kernel(), d, v, a0, method=method, n_steps=n_steps, output_every=output_every)

@@ -34,16 +34,18 @@ planet angles by atan2 (E-DY-4)::
 Damping is stiffness proportional on the deformations only (mesh deflections and
 bearing deflections), so it never damps the rigid rotation: ``c = beta k``.
 
-Time integration is generalized-alpha in the Arnold & Bruels form with Newton
-iterations; the iteration matrix ``S = beta' M + gamma' C_t + K_t`` is formed by
-finite differences of the residual inside the compiled kernel and reused (modified
-Newton) until convergence slows.
+Time integration is the shared generalized-alpha loop (:func:`gearfault.dynamics.integrators.integrate`) over
+this model's compiled residual kernel (:meth:`NonlinearPlanetaryModel.kernel`); the iteration matrix
+``S = beta' M + gamma' C_t + K_t`` is formed there by finite differences of the residual and reused (modified
+Newton) until convergence slows. The mesh stiffness is the rotational model's
+(:class:`~gearfault.dynamics.planetary_rotational.PlanetaryMeshExcitation`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 
 import numba
 import numpy as np
@@ -52,12 +54,16 @@ import scipy.linalg
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_non_negative, require_positive
-from gearfault.dynamics._linalg import lu_factor as _lu
-from gearfault.dynamics._linalg import lu_solve as _lu_solve
-from gearfault.dynamics._progress import tick as _progress_tick
-from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha, TimeIntegration
+from gearfault.dynamics.integrators import (
+    RESIDUAL_SIGNATURE,
+    GeneralizedAlpha,
+    ResidualKernel,
+    TimeIntegration,
+    integrate,
+)
 from gearfault.dynamics.lin_parker import LinParkerModel
-from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
+from gearfault.dynamics.planetary_rotational import Damping, PlanetaryMeshExcitation, RotationalPlanetaryModel
+from gearfault.gears.kinematics import KinematicsResult
 from gearfault.gears.mesh_stiffness import ToothCrack
 from gearfault.gears.planetary import PlanetaryGearSet
 
@@ -143,8 +149,8 @@ def _table(tables, j, t, dt):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
-def _residual(q, v, a, t, pr, phis, tables, force, out):  # pragma: no cover - compiled
-    """out = M(q) a + h(q, v) + dV/dq + D v - force."""
+def _residual_into(q, v, a, t, pr, phis, tables, force, out, gs, gr):  # pragma: no cover - compiled
+    """out = M(q) a + h(q, v) + dV/dq + D v - force, with gs and gr as scratch (n each)."""
     n = q.shape[0]
     npl = phis.shape[0]
     ms, i_s, mc, i_c, mp, i_p = pr[0], pr[1], pr[2], pr[3], pr[4], pr[5]
@@ -159,8 +165,6 @@ def _residual(q, v, a, t, pr, phis, tables, force, out):  # pragma: no cover - c
     out[3] += mc * a[3] + kc * q[3] + beta * kc * v[3]
     out[4] += mc * a[4] + kc * q[4] + beta * kc * v[4]
     out[5] += i_c * a[5]
-    gs = np.empty(n)
-    gr = np.empty(n)
     thd = v[5]
     thdd = a[5]
     for i in range(npl):
@@ -200,6 +204,33 @@ def _residual(q, v, a, t, pr, phis, tables, force, out):  # pragma: no cover - c
         fr2 = k_r * d_r + beta * k_r * vr
         for k in range(n):
             out[k] += fs * gs[k] + fr2 * gr[k]
+
+
+@numba.njit(cache=True)
+def _residual(q, v, a, t, pr, phis, tables, force, out):  # pragma: no cover - compiled
+    """out = M(q) a + h(q, v) + dV/dq + D v - force."""
+    n = q.shape[0]
+    _residual_into(q, v, a, t, pr, phis, tables, force, out, np.empty(n), np.empty(n))
+
+
+@numba.njit(RESIDUAL_SIGNATURE, cache=True)
+def _residual_kernel(q, v, a, t, params, arrays, tables, work, out):  # pragma: no cover - compiled
+    """:func:`_residual` in the step loop's signature: params = [parameter vector, planet angles, forces]."""
+    n = q.shape[0]
+    npl = int(params[17])
+    _residual_into(
+        q,
+        v,
+        a,
+        t,
+        params[:_P_LEN],
+        params[_P_LEN : _P_LEN + npl],
+        tables,
+        params[_P_LEN + npl : _P_LEN + npl + n],
+        out,
+        work[:n],
+        work[n : 2 * n],
+    )
 
 
 @numba.njit(cache=True)
@@ -271,116 +302,6 @@ def _first_order_rhs(t, y, pr, phis, tables, force):  # pragma: no cover - compi
     return out
 
 
-@numba.njit(cache=True)
-def _genalpha_kernel(
-    q0, v0, a0, h, n_steps, every, pr, phis, tables, force, am, af, g, bt, tol, max_iter, eps, eps_w
-):  # pragma: no cover
-    n = q0.shape[0]
-    n_out = n_steps // every + 1
-    out = np.empty((3, n, n_out))
-    q = q0.copy()
-    v = v0.copy()
-    acc = a0.copy()
-    pseudo = a0.copy()
-    bp = (1.0 - am) / (h * h * bt * (1.0 - af))
-    gp = g / (h * bt)
-    r = np.empty(n)
-    r2 = np.empty(n)
-    s_mat = np.empty((n, n))
-    piv = np.arange(n)
-    have_s = False
-    x_acc = np.zeros(n)
-    qt = np.empty(n)
-    vt = np.empty(n)
-    at = np.empty(n)
-    total_iter = 0
-    n_refresh = 0
-    j = 0
-    fail_t = -1.0
-    fail_res = 0.0
-    pstep = max(n_steps // 100, 1)
-    for step in range(n_steps + 1):
-        if step % every == 0:
-            for k in range(n):
-                out[0, k, j] = q[k]
-                out[1, k, j] = v[k]
-                out[2, k, j] = acc[k]
-            j += 1
-        if step == n_steps:
-            break
-        if (step + 1) % pstep == 0:
-            with numba.objmode():
-                _progress_tick(step + 1, n_steps)
-        t1 = (step + 1) * h
-        for k in range(n):
-            # Predictor: x''_{n+1} = x''_n (closer than Arnold & Bruels's 0; same fixed point, fewer iterations).
-            anew = (acc[k] - am * pseudo[k]) / (1.0 - am)
-            q[k] = q[k] + h * v[k] + h * h * (0.5 - bt) * pseudo[k] + h * h * bt * anew
-            v[k] = v[k] + h * (1.0 - g) * pseudo[k] + h * g * anew
-            pseudo[k] = anew  # holds the predicted pseudo-acceleration for now
-            x_acc[k] = acc[k]
-        scale = 1.0
-        for k in range(n):
-            if abs(force[k]) > scale:
-                scale = abs(force[k])
-        converged = False
-        prev = 1e300
-        for it in range(max_iter):
-            _residual(q, v, x_acc, t1, pr, phis, tables, force, r)
-            res = 0.0
-            for k in range(n):
-                if abs(r[k]) > res:
-                    res = abs(r[k])
-            if res != res:  # NaN
-                break
-            if res <= tol * scale:
-                converged = True
-                break
-            if (not have_s) or (it > 0 and res > 0.25 * prev):
-                # Iteration matrix by finite differences along (dq, gp dq, bp dq).
-                for c in range(n):
-                    for k in range(n):
-                        qt[k] = q[k]
-                        vt[k] = v[k]
-                        at[k] = x_acc[k]
-                    e = eps[c]
-                    qt[c] += e
-                    vt[c] += gp * e
-                    at[c] += bp * e
-                    _residual(qt, vt, at, t1, pr, phis, tables, force, r2)
-                    for k in range(n):
-                        s_mat[k, c] = (r2[k] - r[k]) / e
-                piv = _lu(s_mat)
-                have_s = True
-                n_refresh += 1
-            prev = res
-            rhs = np.empty(n)
-            for k in range(n):
-                rhs[k] = -r[k]
-            dx = _lu_solve(s_mat, piv, rhs)
-            step_norm = 0.0
-            for k in range(n):
-                q[k] += dx[k]
-                v[k] += gp * dx[k]
-                x_acc[k] += bp * dx[k]
-                if abs(dx[k]) * eps_w[k] > step_norm:
-                    step_norm = abs(dx[k]) * eps_w[k]
-            total_iter += 1
-            # The residual has a round-off floor (total angles are large): also accept a correction that
-            # moves no contact point by more than 1e-14 m.
-            if step_norm < 1e-14 and it > 0:
-                converged = True
-                break
-        if not converged:
-            fail_t = t1
-            fail_res = res
-            break
-        for k in range(n):
-            pseudo[k] += (1.0 - af) / (1.0 - am) * (x_acc[k] - acc[k])
-            acc[k] = x_acc[k]
-    return out, total_iter, n_refresh, fail_t, fail_res
-
-
 @dataclass(frozen=True)
 class NonlinearPlanetaryModel:
     """The 15-DOF model (see the module docstring).
@@ -413,15 +334,14 @@ class NonlinearPlanetaryModel:
     points_per_mesh: int = 64
     face_width_m: float = 0.02
     constant_mesh_stiffness: bool = False
-    _rot: RotationalPlanetaryModel = field(init=False, repr=False, compare=False)
-    _cache: dict = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         require_positive(self.sun_speed_hz, "sun_speed_hz")
         require_non_negative(self.input_torque_n_m, "input_torque_n_m")
         require_non_negative(self.damping_ratio, "damping_ratio")
         require_positive(self.damping_reference_hz, "damping_reference_hz")
-        rot = RotationalPlanetaryModel(
+        # the same checks of the gear set, the cracks and the planet index as the rotational model
+        RotationalPlanetaryModel(
             self.gearset,
             self.params,
             sun_speed_hz=self.sun_speed_hz,
@@ -433,7 +353,27 @@ class NonlinearPlanetaryModel:
             points_per_mesh=self.points_per_mesh,
             face_width_m=self.face_width_m,
         )
-        object.__setattr__(self, "_rot", rot)
+
+    @cached_property
+    def excitation(self) -> PlanetaryMeshExcitation:
+        """The phased mesh-stiffness excitation (the rotational model's), constant if ``constant_mesh_stiffness``."""
+        return PlanetaryMeshExcitation(
+            self.gearset,
+            self.params.mesh_stiffness_sun_n_m,
+            self.params.mesh_stiffness_ring_n_m,
+            sun_speed_hz=self.sun_speed_hz,
+            sun_crack=self.sun_crack,
+            planet_crack=self.planet_crack,
+            faulty_planet=self.faulty_planet,
+            points_per_mesh=self.points_per_mesh,
+            face_width_m=self.face_width_m,
+            constant=self.constant_mesh_stiffness,
+        )
+
+    @property
+    def kin(self) -> KinematicsResult:
+        """Kinematics at the model's sun speed."""
+        return self.excitation.kin
 
     # ------------------------------------------------------------------ geometry
     @property
@@ -457,7 +397,7 @@ class NonlinearPlanetaryModel:
     def nominal_speeds_rad_s(self) -> tuple[float, float, float]:
         """Rigid-body speeds (sun, carrier, planet relative to carrier) consistent with the radii (rad/s)."""
         rs, rp, rr, _ = self.radii()
-        k = self._rot.kin
+        k = self.kin
         ws = 2 * math.pi * k.sun_speed_hz
         wc = ws * rs / (rs + rr)
         wp = -rr * wc / rp
@@ -503,14 +443,8 @@ class NonlinearPlanetaryModel:
         return f
 
     def tables(self) -> tuple[FloatArray, float]:
-        """Mesh-stiffness tables (same as the rotational model's), computed once per model."""
-        if "tables" not in self._cache:
-            tab, dt = self._rot.stiffness_tables()
-            if self.constant_mesh_stiffness:
-                tab = np.repeat(tab.mean(axis=1, keepdims=True), tab.shape[1], axis=1)
-            tab.setflags(write=False)
-            self._cache["tables"] = (tab, dt)
-        return self._cache["tables"]
+        """Mesh-stiffness tables (the excitation's, read-only) and their time step (s)."""
+        return self.excitation.tables
 
     def residual(
         self,
@@ -617,101 +551,123 @@ class NonlinearPlanetaryModel:
         }
 
     def initial_state(self, *, static: bool = True) -> tuple[FloatArray, FloatArray]:
-        """Nominal rigid rotation plus (optionally) the static deflection under the torques, carrier angle held."""
-        key = ("initial", static)
-        if key in self._cache:
-            q, v = self._cache[key]
-            return q.copy(), v.copy()
+        """Nominal rigid rotation plus (optionally) the static deflection under the torques, carrier angle held.
+
+        Parameters
+        ----------
+        static : bool
+            Add the static deflection (Newton on the residual at rest in the rotating frame).
+
+        Returns
+        -------
+        q, v : ndarray, shape (n_dof,)
+            Copies (the model keeps its own).
+        """
+        q, v = self._static_state if static else self._rigid_state
+        return q.copy(), v.copy()
+
+    @cached_property
+    def _rigid_state(self) -> tuple[FloatArray, FloatArray]:
         n = self.n_dof
         ws, wc, wp = self.nominal_speeds_rad_s()
         v = np.zeros(n)
         v[2], v[5] = ws, wc
         for i in range(self.gearset.n_planets):
             v[8 + 3 * i] = wp
-        q = np.zeros(n)
-        if static:
-            free = [k for k in range(n) if k != 5]
-            for _ in range(30):
-                r = self.residual(q, v, np.zeros(n), 0.0, beta=0.0)
-                if np.max(np.abs(r[free])) < 1e-9 * max(1.0, np.max(np.abs(self.forces()))):
-                    break
-                jac = np.empty((n, n))
-                for c in range(n):
-                    e = np.zeros(n)
-                    h = 1e-9 if c not in (2, 5) and (c - 8) % 3 != 0 else 1e-8
-                    e[c] = h
-                    jac[:, c] = (self.residual(q + e, v, np.zeros(n), 0.0, beta=0.0) - r) / h
-                q[free] -= np.linalg.solve(jac[np.ix_(free, free)], r[free])
-        self._cache[key] = (q.copy(), v.copy())
+        return np.zeros(n), v
+
+    @cached_property
+    def _static_state(self) -> tuple[FloatArray, FloatArray]:
+        n = self.n_dof
+        q, v = (x.copy() for x in self._rigid_state)
+        free = [k for k in range(n) if k != 5]
+        for _ in range(30):
+            r = self.residual(q, v, np.zeros(n), 0.0, beta=0.0)
+            if np.max(np.abs(r[free])) < 1e-9 * max(1.0, np.max(np.abs(self.forces()))):
+                break
+            jac = np.empty((n, n))
+            for c in range(n):
+                e = np.zeros(n)
+                h = 1e-9 if c not in (2, 5) and (c - 8) % 3 != 0 else 1e-8
+                e[c] = h
+                jac[:, c] = (self.residual(q + e, v, np.zeros(n), 0.0, beta=0.0) - r) / h
+            q[free] -= np.linalg.solve(jac[np.ix_(free, free)], r[free])
         return q, v
+
+    def kernel(self) -> ResidualKernel:
+        """The model's compiled residual and its data for :func:`~gearfault.dynamics.integrators.integrate`."""
+        tab, dt = self.tables()
+        labels = self.dof_labels
+        params = np.concatenate(
+            [self.parameter_vector(dt=dt), np.asarray(self.gearset.planet_angles, float), self.forces()]
+        )
+        return ResidualKernel(
+            _residual_kernel,
+            params,
+            np.zeros((1, 1)),
+            np.array(tab),
+            eps=np.array([1e-8 if lab.endswith("theta") else 1e-10 for lab in labels]),
+            eps_weight=np.array([self.radii()[3] if lab.endswith("theta") else 1.0 for lab in labels]),
+            force_scale=max(1.0, float(np.max(np.abs(self.forces())))),
+            work_size=2 * self.n_dof,
+        )
 
     def simulate(
         self,
         *,
         duration_s: float,
-        step_s: float,
-        rho_inf: float = 0.8,
+        method: GeneralizedAlpha | None = None,
         output_every: int = 1,
-        tol: float = 1e-7,
-        max_iter: int = 25,
         static_start: bool = True,
         perturbation: tuple[FloatArray, FloatArray] | None = None,
-    ) -> tuple[TimeIntegration, dict[str, float]]:
+    ) -> TimeIntegration:
         """Integrate with generalized-alpha (Arnold & Bruels) and Newton iterations.
 
-        ``perturbation = (dq, dv)`` is added to the initial state. The Newton
-        tolerance ``tol`` is relative to the largest generalised force (at least 1).
-        Returns the solution and statistics (Newton iterations per step, matrix refreshes).
+        Parameters
+        ----------
+        duration_s : float
+            Simulated time (s); at least one mesh period.
+        method : GeneralizedAlpha, optional
+            Spectral radius, step, Newton tolerance (relative to the largest generalised force, at least 1) and
+            iterations per step; the default is rho_inf = 0.8, a 5 us step and a tolerance of 1e-7.
+        output_every : int
+            Keep every n-th step.
+        static_start : bool
+            Start from the static deflection under the torques (else from the rigid rotation).
+        perturbation : (dq, dv), optional
+            Added to the initial state.
+
+        Returns
+        -------
+        TimeIntegration
+            With the Newton iterations per step and the iteration-matrix refreshes as statistics.
         """
-        ga = GeneralizedAlpha(rho_inf)
-        h = require_positive(step_s, "step_s")
-        mesh_period = self._rot.kin.mesh_period_s
+        ga = method if method is not None else GeneralizedAlpha()
+        mesh_period = self.kin.mesh_period_s
         if require_positive(duration_s, "duration_s") < mesh_period:
             raise InputError(f"duration_s = {duration_s:g} s: shorter than one mesh period ({mesh_period:.4g} s)")
         require_int(output_every, "output_every", minimum=1)
-        tab, dt = self.tables()
-        pr = self.parameter_vector(dt=dt)
+        kernel = self.kernel()
         q0, v0 = self.initial_state(static=static_start)
         if perturbation is not None:
             q0 = q0 + np.asarray(perturbation[0], float)
             v0 = v0 + np.asarray(perturbation[1], float)
-        phis = np.asarray(self.gearset.planet_angles, float)
-        f = self.forces()
-        m0 = self.mass_matrix(q0)
         r0 = np.empty(self.n_dof)
-        _residual(q0, v0, np.zeros(self.n_dof), 0.0, pr, phis, tab, f, r0)
-        a0 = np.linalg.solve(m0, -r0)  # M a0 = f - N(q0, v0): eq 3.137 corrected (E-DY-14)
-        eps = np.array([1e-8 if lab.endswith("theta") else 1e-10 for lab in self.dof_labels])
-        eps_w = np.array([self.radii()[3] if lab.endswith("theta") else 1.0 for lab in self.dof_labels])
-        n_steps = round(duration_s / h)
-        out, iters, refresh, fail_t, fail_res = _genalpha_kernel(
+        _residual_kernel(
             q0,
             v0,
-            a0,
-            h,
-            n_steps,
-            output_every,
-            pr,
-            phis,
-            tab,
-            f,
-            ga.alpha_m,
-            ga.alpha_f,
-            ga.gamma,
-            ga.beta,
-            tol,
-            max_iter,
-            eps,
-            eps_w,
+            np.zeros(self.n_dof),
+            0.0,
+            kernel.params,
+            kernel.arrays,
+            kernel.tables,
+            np.zeros(kernel.work_size),
+            r0,
         )
-        if fail_t >= 0:
-            raise ConvergenceError(
-                f"Newton iteration did not converge at t = {fail_t:.6g} s (residual {fail_res:.3e}); "
-                "reduce step_s or rho_inf"
-            )
-        t = np.arange(out.shape[2]) * h * output_every
-        sol = TimeIntegration(t, out[0], out[1], out[2], rho_inf, h)
-        return sol, {"newton_iterations_per_step": iters / n_steps, "matrix_refreshes": float(refresh)}
+        a0 = np.linalg.solve(self.mass_matrix(q0), -r0)  # M a0 = f - N(q0, v0): eq 3.137 corrected (E-DY-14)
+        return integrate(
+            kernel, q0, v0, a0, method=ga, n_steps=round(duration_s / ga.step_s), output_every=output_every
+        )
 
 
 def lin_parker_clamped_ring(params: LinParkerModel) -> tuple[FloatArray, FloatArray]:

@@ -48,6 +48,7 @@ from gearfault.core.validation import (
     require_positive,
 )
 from gearfault.dynamics._progress import tick as _progress_tick
+from gearfault.dynamics.integrators import TimeIntegration
 from gearfault.gears.faults import ToothPitting
 from gearfault.gears.mesh_stiffness import MeshStiffnessCurve, ToothCrack, mesh_stiffness_curve
 from gearfault.gears.spur_pair import SpurPair, parey_2006_pair
@@ -118,7 +119,8 @@ class SpurModelParams:
 
 @dataclass(frozen=True)
 class SpurResponse:
-    """Time response of the 6-DOF model, sampled at ``fs_hz``.
+    """Time response of the 6-DOF model, sampled at ``fs_hz``: the named channels of a spur model's
+    :class:`~gearfault.dynamics.integrators.TimeIntegration` (:meth:`SpurModel.response`).
 
     Attributes
     ----------
@@ -445,7 +447,7 @@ class SpurModel:
         engine: Engine = "numba",
         initial: Literal["static", "rest"] = "static",
         initial_velocity: FloatArray | None = None,
-    ) -> SpurResponse:
+    ) -> TimeIntegration:
         """Integrate the equations of motion with fixed-step RK4.
 
         Parameters
@@ -465,6 +467,12 @@ class SpurModel:
             Start from the static deflection under the drive torque (thesis), or from rest.
         initial_velocity : ndarray, shape (6,), optional
             Initial DOF velocities (rad/s, m/s); zero by default.
+
+        Returns
+        -------
+        TimeIntegration
+            The DOFs of :data:`DOF_LABELS`, and as outputs the mesh force (N), the mesh deflection (m), the mesh
+            stiffness (N/m) and the contact state; :meth:`response` names them.
         """
         require_choice(engine, ("numba", "python"), "engine")
         require_choice(initial, ("static", "rest"), "initial")
@@ -544,24 +552,49 @@ class SpurModel:
         t = np.arange(oq.shape[1]) * h * every
         if not np.all(np.isfinite(oq)):
             raise InputError("the simulation diverged (non-finite state): reduce time_step_s")
+        outputs = {"mesh_force_n": of, "mesh_deflection_m": od, "mesh_stiffness_n_m": ok, "contact_state": os_}
+        return TimeIntegration(t, oq, ov, oa, f"explicit RK4, fixed step {h:g} s", h, outputs=outputs)
+
+    def response(self, integration: TimeIntegration) -> SpurResponse:
+        """The named channels of a :meth:`simulate` result.
+
+        Parameters
+        ----------
+        integration : TimeIntegration
+
+        Returns
+        -------
+        SpurResponse
+        """
+        o, q = integration.outputs, integration.displacement
+        r1, r2 = self.pair.base_radius(1), self.pair.base_radius(2)
         return SpurResponse(
-            time_s=t,
-            displacement=oq,
-            velocity=ov,
-            acceleration=oa,
-            mesh_force_n=of,
-            mesh_deflection_m=od,
-            transmission_error_m=r1 * oq[1] - r2 * oq[2],
-            mesh_stiffness_n_m=ok,
-            contact_state=os_,
-            fs_hz=1.0 / (h * every),
+            time_s=integration.time_s,
+            displacement=q,
+            velocity=integration.velocity,
+            acceleration=integration.acceleration,
+            mesh_force_n=o["mesh_force_n"],
+            mesh_deflection_m=o["mesh_deflection_m"],
+            transmission_error_m=r1 * q[1] - r2 * q[2],
+            mesh_stiffness_n_m=o["mesh_stiffness_n_m"],
+            contact_state=o["contact_state"],
+            fs_hz=integration.fs_hz,
             mesh_frequency_hz=self.mesh_frequency_hz,
             pitch_radius_pinion_m=self.pair.pitch_radius(1),
             pitch_radius_gear_m=self.pair.pitch_radius(2),
         )
 
-    def energy(self, response: SpurResponse) -> FloatArray:
-        """Kinetic plus potential energy (J) for a constant-stiffness model in contact (analytic tests)."""
+    def energy(self, response: SpurResponse | TimeIntegration) -> FloatArray:
+        """Kinetic plus potential energy (J) for a constant-stiffness model in contact (analytic tests).
+
+        Parameters
+        ----------
+        response : SpurResponse or TimeIntegration
+
+        Returns
+        -------
+        ndarray, shape (n_out,)
+        """
         m = self.mass_matrix()
         ks, _ = self.structural_matrices()
         b = self.mesh_vector()

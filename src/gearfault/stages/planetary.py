@@ -14,6 +14,7 @@ import numpy as np
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import InputError
+from gearfault.dynamics.integrators import GeneralizedAlpha
 from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
 from gearfault.io.codecs.dynamics import (
     PLANETARY_CASE,
@@ -29,7 +30,10 @@ from gearfault.stages._progress import integration_progress
 
 log = logging.getLogger(__name__)
 
-PLANETARY_ERRATA = ("E-K-1", "E-MP-2", "E-MP-5", "E-DY-11", "E-DY-13", "E-DY-14", "E-DY-15")
+#: Newton tolerance of the linear (rotational) model, relative to its largest force: its residual is linear in the
+#: unknowns, so one or two iterations reach it.
+LINEAR_NEWTON_TOL = 1e-10
+PLANETARY_ERRATA = ("E-K-1", "E-MP-2", "E-MP-5", "E-DY-11", "E-DY-13", "E-DY-14", "E-DY-15", "E-DY-16")
 NONLINEAR_ERRATA = ("E-DY-1", "E-DY-2", "E-DY-3", "E-DY-4")
 
 
@@ -46,8 +50,8 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
     cfg = _cfg(stage_config)
     p = cfg["planetary"]
     model = planetary_model_from_config(cfg, kind, case)
-    rot = model if kind == "rotational" else model._rot
-    kin = rot.kin
+    excitation = model.excitation
+    kin = excitation.kin
     h = p["rotational_step_s"] if kind == "rotational" else p["nonlinear_step_s"]
     every = round(1.0 / (h * p["output_rate_hz"]))
     if every < 1 or abs(every * h * p["output_rate_hz"] - 1) > 1e-9:
@@ -57,19 +61,16 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
     fs = 1.0 / (h * every)
     t_rev = 1.0 / abs(kin.carrier_speed_hz)
     duration = p["transient_s"] + p["carrier_revolutions"] * t_rev
-    stats: dict[str, float] = {}
+    tol = LINEAR_NEWTON_TOL if kind == "rotational" else p["newton_tol"]
+    method = GeneralizedAlpha(rho_inf=p["rho_inf"], step_s=h, tol=tol)
+    with integration_progress(f"{kind} model"):
+        sol = model.simulate(duration_s=duration, method=method, output_every=every)
+    stats = dict(sol.statistics)
     if kind == "rotational":
-        with integration_progress(f"{kind} model"):
-            sol = model.simulate(duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every)
-        radii = model.radii_m
-        acc = sol.acceleration / radii[:, None]
+        acc = sol.acceleration / model.radii_m[:, None]
         labels = [lab.replace(".u", ".theta") for lab in model.dof_labels]
         units = ["rad s-2"] * len(labels)
     else:
-        with integration_progress(f"{kind} model"):
-            sol, stats = model.simulate(
-                duration_s=duration, step_s=h, rho_inf=p["rho_inf"], output_every=every, tol=p["newton_tol"]
-            )
         acc = sol.acceleration
         labels = list(model.dof_labels)
         units = ["rad s-2" if lab.endswith("theta") else "m s-2" for lab in labels]
@@ -78,20 +79,13 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
     w = slice(start, min(start + n_win, acc.shape[1]))
     t = sol.time_s[w]
     a = acc[:, w]
-    tables, dt = rot.stiffness_tables()
-    kt = np.array(
-        [
-            np.interp((t / dt) % tables.shape[1], np.arange(tables.shape[1] + 1), np.append(tab, tab[0]))
-            for tab in tables
-        ]
-    )
-    n_pl = rot.gearset.n_planets
-    mesh_labels = [f"sun_planet{i + 1}" for i in range(n_pl)] + [f"ring_planet{i + 1}" for i in range(n_pl)]
+    kt = excitation.at(t)
+    mesh_labels = list(excitation.mesh_labels)
     f, _ = amplitude_spectrum(a[0], fs_hz=fs, window="hann")
     spec = np.array([amplitude_spectrum(x, fs_hz=fs, window="hann")[1] for x in a])
-    fn = rot.natural_frequencies_hz() if kind == "rotational" else model.natural_frequencies_hz()
+    fn = model.natural_frequencies_hz()
     damping = (
-        rot.damping.describe()
+        model.damping.describe()
         if kind == "rotational"
         else (
             f"stiffness-proportional on mesh and bearing deformations, ratio {p['damping_ratio']:g} at "
@@ -102,7 +96,7 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
     record = PlanetaryCaseArtefact(
         model=kind,
         case=case,
-        gearset=rot.gearset.name,
+        gearset=model.gearset.name,
         dof=np.array(labels),
         dof_units=np.array(units),
         mesh=np.array(mesh_labels),
@@ -119,8 +113,7 @@ def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, ou
         planet_fault_frequency_hz=kin.planet_fault_one_side_hz,
         sampling_rate_hz=fs,
         damping=damping,
-        integrator=f"generalized-alpha (Chung & Hulbert), rho_inf = {p['rho_inf']:g}, step {h:g} s"
-        + (", Newton (Arnold & Bruels form)" if kind == "nonlinear" else ""),
+        integrator=method.describe() + f", Newton tolerance {tol:g}",
         analysis_window=f"{p['carrier_revolutions']} carrier revolutions after {p['transient_s']:g} s",
         mesh_stiffness=f"{p['stiffness_form']} (Kuang & Yang teeth + Hertz, scaled to the mean stiffness; "
         "ring teeth approximated with the external-tooth fit)",
@@ -274,8 +267,10 @@ def run_planetary_validation(stage_config: Mapping[str, Any], out: str | Path) -
     h = 5e-6
     n_rev = 0.25
     t_end = p["transient_s"] + n_rev / abs(kin.carrier_speed_hz)
-    sol_r = rot_s.simulate(duration_s=t_end, step_s=h, rho_inf=p["rho_inf"], output_every=10)
-    sol_n, _ = non_s.simulate(duration_s=t_end, step_s=h, rho_inf=p["rho_inf"], output_every=10, tol=p["newton_tol"])
+    sol_r = rot_s.simulate(
+        duration_s=t_end, method=GeneralizedAlpha(p["rho_inf"], h, LINEAR_NEWTON_TOL), output_every=10
+    )
+    sol_n = non_s.simulate(duration_s=t_end, method=GeneralizedAlpha(p["rho_inf"], h, p["newton_tol"]), output_every=10)
     fs = 1.0 / (10 * h)
     win = sol_r.time_s >= p["transient_s"]
     a_r = sol_r.acceleration[2, win] / rot_s.radii_m[2]
@@ -293,8 +288,11 @@ def run_planetary_validation(stage_config: Mapping[str, Any], out: str | Path) -
     drift = []
     steps = (1e-5, 5e-6)
     for hh in steps:
-        s, _ = cons.simulate(
-            duration_s=0.02, step_s=hh, rho_inf=1.0, static_start=False, tol=1e-9, max_iter=50, perturbation=pert
+        s = cons.simulate(
+            duration_s=0.02,
+            method=GeneralizedAlpha(rho_inf=1.0, step_s=hh, tol=1e-9, max_iter=50),
+            static_start=False,
+            perturbation=pert,
         )
         idx = range(0, s.time_s.size, max(1, s.time_s.size // 200))
         e = np.array(
@@ -320,6 +318,6 @@ def run_planetary_validation(stage_config: Mapping[str, Any], out: str | Path) -
         energy_relative_variation=np.array(drift),
         max_relative_frequency_difference=max_f,
         stiff_bearing_n_m=stiff,
-        errata=errata_attr(*NONLINEAR_ERRATA, "E-DY-15"),
+        errata=errata_attr(*NONLINEAR_ERRATA, "E-DY-15", "E-DY-16"),
     )
     return PLANETARY_VALIDATION.write(record, out, config=stage_config)

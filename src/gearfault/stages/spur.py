@@ -125,7 +125,8 @@ def run_spur_case(stage_config: Mapping[str, Any], case: str, out: str | Path) -
         raise InputError(f"case = {case!r}: must be one of 'healthy', 'pitted', 'cracked'")
     model = spur_model_from_config(s, case)
     with integration_progress(f"spur {case}"):
-        resp = model.simulate(duration_s=s["duration_s"], time_step_s=s["time_step_s"], output_every=s["output_every"])
+        sol = model.simulate(duration_s=s["duration_s"], time_step_s=s["time_step_s"], output_every=s["output_every"])
+    resp = model.response(sol)
     w = _analysis_window(resp, s["discard_s"], model.params.pinion_speed_hz)
     t = resp.time_s[w]
     responses = {name: np.asarray(getattr(resp, attr))[w] for name, attr in RESPONSES.items()}
@@ -172,7 +173,7 @@ def run_spur_convergence(stage_config: Mapping[str, Any], out: str | Path) -> Pa
         every = int(round(dt_out / h))
         if abs(every * h - dt_out) > 1e-12 * dt_out:
             raise InputError(f"spur.convergence_steps_s = {steps}: each step must divide {dt_out:g} s")
-        r = model.simulate(duration_s=0.03, time_step_s=h, output_every=every)
+        r = model.response(model.simulate(duration_s=0.03, time_step_s=h, output_every=every))
         traces.append(np.vstack([r.bearing_acceleration_pinion, r.mesh_force_n]))
     ref = traces[-1]
     err = np.array(
