@@ -1,19 +1,18 @@
-"""Configuration: YAML in, validated plain dicts and typed parameter objects out.
+"""Configuration: YAML in, validated plain dicts out.
 
 The schema is ``workflow/schemas/config.schema.yaml`` (shipped in the package
 as ``gearfault/io/config.schema.yaml``). :func:`validate_config` checks a config
 against it, fills the schema's defaults, and turns every violation into a
 one-line :class:`~gearfault.core.errors.ConfigError` that names the key, the
-value and what would be valid. Unit conversions from the config's degrees to
-radians happen here and nowhere else. The recordings of a manifest are resolved
-and checked against the config's data folders (:func:`check_recording_paths`).
+value and what would be valid. The recordings of a manifest are resolved and
+checked against the config's data folders (:func:`check_recording_paths`).
+Building the models a validated config describes is :mod:`gearfault.io.models`'s.
 """
 
 from __future__ import annotations
 
 import copy
 import difflib
-import itertools
 import json
 import logging
 import math
@@ -27,9 +26,14 @@ from typing import Any
 import jsonschema
 import yaml
 
-from gearfault.core.errors import ConfigError, GearfaultError
-from gearfault.dynamics.lin_parker import LinParkerModel
-from gearfault.gears.planetary import PlanetaryGearSet
+from gearfault.core.errors import ConfigError
+from gearfault.io.models import (
+    gearset_from_config,
+    lin_parker_from_config,
+    planetary_model_from_config,
+    spur_model_from_config,
+    spur_pair_from_config,
+)
 
 SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
 log = logging.getLogger(__name__)
@@ -348,183 +352,6 @@ def check_recording_paths(
                 "" if given is not None else " [default: the working directory]",
             )
     return out
-
-
-def named_gearset(cfg: Mapping[str, Any], key: str, name: str, *, source: str = "config") -> PlanetaryGearSet:
-    """The gear set ``name`` that config key ``key`` refers to, built from ``cfg["gearsets"][name]``.
-
-    A name the ``gearsets`` section does not define is a :class:`ConfigError` naming the key, the value and
-    the names that are defined (not a ``KeyError`` from deep inside a stage)."""
-    sets = cfg.get("gearsets") or {}
-    if name not in sets:
-        raise ConfigError(
-            f"{source}: config key {key!r} = {name!r}: not under 'gearsets' (defined: "
-            f"{', '.join(sorted(sets)) or 'none'}); define it there or name one of those"
-        )
-    return gearset_from_config(name, sets[name], source=source)
-
-
-def gearset_from_config(name: str, spec: Mapping[str, Any], *, source: str = "config") -> PlanetaryGearSet:
-    """Build a :class:`PlanetaryGearSet` from the config entry ``gearsets.<name>``."""
-    key = f"gearsets.{name}"
-    has_r, has_m = "radii" in spec, "module" in spec
-    if has_r == has_m:
-        raise ConfigError(
-            f"{source}: config key {key!r}: give exactly one of 'radii' (tabulated base/tip radii) or "
-            f"'module' (module and profile shift); got {'both' if has_r else 'neither'}"
-        )
-    common: dict[str, Any] = dict(
-        n_teeth_sun=spec["n_teeth_sun"],
-        n_teeth_planet=spec["n_teeth_planet"],
-        n_teeth_ring=spec["n_teeth_ring"],
-        n_planets=spec["n_planets"],
-        fixed_member=spec.get("fixed_member", "ring"),
-        input_member=spec.get("input_member", "sun"),
-        input_direction=spec.get("input_direction", "cw"),
-        allow_nonconcentric=spec.get("allow_nonconcentric", False),
-        allow_unassemblable=spec.get("allow_unassemblable", False),
-        name=name,
-    )
-    angles = spec.get("planet_angles_deg")
-    if angles is not None:
-        _check_planet_angles(angles, spec["n_planets"], f"{source}: config key '{key}.planet_angles_deg'")
-        common["planet_angles_rad"] = tuple(math.radians(a) for a in angles)
-    try:
-        if has_r:
-            r = spec["radii"]
-            return PlanetaryGearSet(
-                base_radius_sun_m=r["base_radius_sun_m"],
-                base_radius_planet_m=r["base_radius_planet_m"],
-                base_radius_ring_m=r["base_radius_ring_m"],
-                tip_radius_sun_m=r["tip_radius_sun_m"],
-                tip_radius_planet_m=r["tip_radius_planet_m"],
-                tip_radius_ring_m=r["tip_radius_ring_m"],
-                pressure_angle_sun_rad=math.radians(r["pressure_angle_sun_deg"]),
-                pressure_angle_ring_rad=math.radians(r["pressure_angle_ring_deg"]),
-                planet_base_thickness_m=r.get("planet_base_thickness_m"),
-                **common,
-            )
-        m = spec["module"]
-        return PlanetaryGearSet.from_module(
-            module_m=m["module_m"],
-            pressure_angle_rad=math.radians(m["pressure_angle_deg"]),
-            centre_distance_m=m.get("centre_distance_m"),
-            profile_shift_planet=m.get("profile_shift_planet"),
-            addendum_coefficient=m.get("addendum_coefficient", 1.0),
-            **common,
-        )
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key {key!r}: {exc}") from None
-
-
-def _check_planet_angles(angles: list[float], n_planets: int, where: str) -> None:
-    """The planet angles in degrees, as the config gives them: one per planet, 0 first, increasing below 360."""
-    if not angles or len(angles) != n_planets:
-        raise ConfigError(f"{where} = {angles}: give one angle per planet (n_planets = {n_planets}), or null")
-    if angles[0] != 0:
-        raise ConfigError(f"{where} = {angles}: the first planet is the reference, at 0 deg")
-    if any(b <= a for a, b in itertools.pairwise(angles)) or angles[-1] >= 360:
-        raise ConfigError(f"{where} = {angles}: angles must increase strictly, counter-clockwise, below 360 deg")
-
-
-def lin_parker_from_config(model: Mapping[str, Any], *, n_planets: int, source: str = "config") -> LinParkerModel:
-    """Build a :class:`LinParkerModel` from ``modal_table.model`` (degrees converted to radians)."""
-    params = {k: v for k, v in model.items() if not k.endswith("_deg")}
-    try:
-        return LinParkerModel(
-            n_planets=n_planets,
-            pressure_angle_sun_rad=math.radians(model["pressure_angle_sun_deg"]),
-            pressure_angle_ring_rad=math.radians(model["pressure_angle_ring_deg"]),
-            **params,
-        )
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key 'modal_table.model': {exc}") from None
-    except TypeError as exc:
-        raise ConfigError(f"{source}: config key 'modal_table.model': {exc}") from None
-
-
-def spur_pair_from_config(pair: Mapping[str, Any], *, profile_shift: float = 0.0, source: str = "config") -> Any:
-    """Build a :class:`~gearfault.gears.spur_pair.SpurPair` from ``spur.pair`` (X_1 = -X_2 = profile_shift)."""
-    from gearfault.gears.spur_pair import SpurPair
-
-    params = {k: v for k, v in pair.items() if k != "pressure_angle_deg"}
-    try:
-        return SpurPair(
-            pressure_angle_rad=math.radians(pair["pressure_angle_deg"]),
-            profile_shift_pinion=profile_shift,
-            profile_shift_gear=-profile_shift,
-            **params,
-        )
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key 'spur.pair': {exc}") from None
-
-
-def spur_model_from_config(spur: Mapping[str, Any], case: str, *, source: str = "config") -> Any:
-    """Build the :class:`~gearfault.dynamics.spur.SpurModel` of one case (healthy, pitted, cracked)."""
-    from gearfault.dynamics.spur import SpurModel, SpurModelParams
-    from gearfault.gears.faults import ToothPitting
-    from gearfault.gears.mesh_stiffness import ToothCrack
-
-    pair = spur_pair_from_config(spur["pair"], source=source)
-    try:
-        params = SpurModelParams(**spur["model"])
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key 'spur.model': {exc}") from None
-    crack = pitting = None
-    try:
-        if case == "cracked":
-            crack = ToothCrack(depth_ratio=spur["crack"]["depth_ratio"])
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key 'spur.crack.depth_ratio': {exc}") from None
-    try:
-        if case == "pitted":
-            pitting = ToothPitting(**spur["pitting"])
-        return SpurModel(pair=pair, params=params, crack=crack, pitting=pitting)
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key 'spur.pitting': {exc}") from None
-
-
-def planetary_model_from_config(cfg: Mapping[str, Any], kind: str, case: str, *, source: str = "config") -> Any:
-    """Build the rotational or 15-DOF planetary model of one case from a validated config."""
-    from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
-    from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
-    from gearfault.gears.mesh_stiffness import ToothCrack
-
-    p = cfg["planetary"]
-    name = p["gearset"]
-    gearset = named_gearset(cfg, "planetary.gearset", name, source=source)
-    params = lin_parker_from_config(p["model"], n_planets=gearset.n_planets, source=source)
-    try:
-        sun_crack = ToothCrack(p["crack_depth_ratio"], tooth=p["faulty_sun_tooth"]) if case == "sun_crack" else None
-        planet_crack = (
-            ToothCrack(p["crack_depth_ratio"], tooth=p["faulty_planet_tooth"]) if case == "planet_crack" else None
-        )
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key 'planetary.crack_depth_ratio': {exc}") from None
-    common = dict(
-        sun_speed_hz=p["sun_speed_hz"],
-        input_torque_n_m=p["input_torque_n_m"],
-        sun_crack=sun_crack,
-        planet_crack=planet_crack,
-        faulty_planet=p["faulty_planet"],
-        points_per_mesh=p["points_per_mesh"],
-        face_width_m=p["face_width_m"],
-    )
-    try:
-        if kind == "rotational":
-            return RotationalPlanetaryModel(
-                gearset,
-                params,
-                damping=Damping(p["damping_model"], p["damping_ratio"], p["damping_reference_hz"]),
-                stiffness_form=p["stiffness_form"],
-                n_harmonics=p["n_harmonics"],
-                **common,
-            )
-        return NonlinearPlanetaryModel(
-            gearset, params, damping_ratio=p["damping_ratio"], damping_reference_hz=p["damping_reference_hz"], **common
-        )
-    except GearfaultError as exc:
-        raise ConfigError(f"{source}: config key 'planetary': {exc}") from None
 
 
 def config_reference_markdown() -> str:

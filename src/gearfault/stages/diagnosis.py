@@ -22,7 +22,8 @@ from gearfault.diagnosis.localization import (
 from gearfault.io.codecs.diagnosis import DISTANCE, LOCALIZATION, DistanceArtefact, LocalizationArtefact
 from gearfault.io.codecs.fstar import FSTAR_MODEL
 from gearfault.io.codecs.measured import SIDEBANDS, TSA, SidebandsArtefact, TsaArtefact
-from gearfault.io.config import named_gearset, validate_config
+from gearfault.io.config import validate_config
+from gearfault.io.models import named_gearset
 from gearfault.tsmodels import ar_distance
 
 log = logging.getLogger(__name__)

@@ -33,7 +33,8 @@ from gearfault.io.codecs.fstar import (
     PsdArtefact,
 )
 from gearfault.io.codecs.measured import TSA, TsaArtefact
-from gearfault.io.config import named_gearset, validate_config
+from gearfault.io.config import validate_config
+from gearfault.io.models import named_gearset
 from gearfault.stages._progress import progress_bar
 from gearfault.tsmodels import (
     Basis,

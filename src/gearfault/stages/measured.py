@@ -25,7 +25,8 @@ from gearfault.io.codecs.measured import (
     SpectraArtefact,
     TsaArtefact,
 )
-from gearfault.io.config import named_gearset, validate_config
+from gearfault.io.config import validate_config
+from gearfault.io.models import named_gearset
 from gearfault.io.readers import read_recording
 from gearfault.rig import CONDITIONS, RigParameters, simulate_recording
 from gearfault.signals import (

@@ -12,7 +12,8 @@ from typing import Any
 
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.diagnosis.design import StudyDesign
-from gearfault.io.config import named_gearset, validate_config
+from gearfault.io.config import validate_config
+from gearfault.io.models import named_gearset
 
 #: The study's record groups (a job is ``c{cell}-{group}-{piece}``).
 GROUPS = ("healthy", "planet", "sun", "ring")

@@ -24,7 +24,8 @@ from gearfault.io.codecs.dynamics import (
     PlanetarySidebandsArtefact,
     PlanetaryValidationArtefact,
 )
-from gearfault.io.config import planetary_model_from_config, validate_config
+from gearfault.io.config import validate_config
+from gearfault.io.models import planetary_model_from_config
 from gearfault.signals import amplitude_spectrum
 from gearfault.stages._progress import integration_progress
 

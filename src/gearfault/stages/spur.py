@@ -25,7 +25,8 @@ from gearfault.io.codecs.dynamics import (
     SpurConvergenceArtefact,
     SpurStiffnessArtefact,
 )
-from gearfault.io.config import spur_model_from_config, spur_pair_from_config, validate_config
+from gearfault.io.config import validate_config
+from gearfault.io.models import spur_model_from_config, spur_pair_from_config
 from gearfault.signals import amplitude_spectrum, harmonic_amplitudes, waveform_statistics
 from gearfault.stages._progress import integration_progress
 

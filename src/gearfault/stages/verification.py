@@ -33,7 +33,8 @@ from gearfault.io.codecs.verification import (
     MeshPhasingArtefact,
     ModalTableArtefact,
 )
-from gearfault.io.config import lin_parker_from_config, named_gearset, validate_config
+from gearfault.io.config import validate_config
+from gearfault.io.models import lin_parker_from_config, named_gearset
 
 log = logging.getLogger(__name__)
 

@@ -1,0 +1,297 @@
+"""Readers and writers of vibration recordings: CSV/TSV, NPY/NPZ, MAT v5 and v7.3, WAV, HDF5, netCDF, TDMS.
+
+One module per format (:mod:`~gearfault.io.readers.csv`, ``npy``, ``npz``, ``mat``, ``wav``, ``hdf5``, ``netcdf``,
+``tdms``) holds its reader (``open_source``: the file's channels as a :class:`~gearfault.io.readers._source.Source`)
+and its writer (``write``); :data:`REGISTRY` maps each format name to its module and :data:`FORMATS` each file
+extension to its format.
+
+:func:`read_recording` returns a :class:`~gearfault.signals.recording.Recording` in
+SI units (``raw / sensitivity``). Every problem names the file and what to fix:
+an unknown format, a corrupt or truncated file, a folder or a missing file, a
+missing channel (with the channels that exist), complex or non-numeric samples,
+a sampling rate that is missing, not a positive number or disagrees with the one
+stored in the file, a CSV time column that does not increase, NaN or Inf
+samples, values beyond the float32 range the artefacts store. Nothing is ever
+unpickled. A signal that sits at its extreme value for more than 0.1 % of the
+samples raises a :class:`ClippingWarning`.
+
+:func:`write_recording` writes the same formats (for tests, examples and the
+synthetic rig).
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from collections.abc import Iterator
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+from gearfault.core.atomic import atomic_path
+from gearfault.core.errors import InputError
+from gearfault.io.readers import csv, hdf5, mat, netcdf, npy, npz, tdms, wav
+from gearfault.signals.recording import Recording
+
+_FLOAT32_MAX = float(np.finfo(np.float32).max)
+#: Format name -> the module that reads and writes it.
+REGISTRY: dict[str, ModuleType] = {
+    "csv": csv,
+    "tsv": csv,
+    "npy": npy,
+    "npz": npz,
+    "mat": mat,
+    "wav": wav,
+    "hdf5": hdf5,
+    "netcdf": netcdf,
+    "tdms": tdms,
+}
+#: File extension -> format name.
+FORMATS = {ext: ("tsv" if ext == ".tsv" else m.NAME) for m in dict.fromkeys(REGISTRY.values()) for ext in m.EXTENSIONS}
+
+
+class ClippingWarning(UserWarning):
+    """The signal looks clipped (it sits at its extreme value for many samples)."""
+
+
+def _format(path: Path, fmt: str | None) -> str:
+    if fmt is not None:
+        if fmt not in set(FORMATS.values()):
+            raise InputError(f"{path}: format {fmt!r} is not supported; use one of {sorted(set(FORMATS.values()))}")
+        return fmt
+    ext = path.suffix.lower()
+    if ext not in FORMATS:
+        raise InputError(
+            f"{path}: unknown recording format {ext or '(no extension)'!r}; supported extensions: "
+            f"{', '.join(sorted(FORMATS))} (or pass format=)"
+        )
+    return FORMATS[ext]
+
+
+def _pick(path: Path, channels: dict[str, Any], channel: str, what: str = "channel") -> np.ndarray:
+    if channel not in channels:
+        raise InputError(
+            f"{path}: {what} {channel!r} not found; the file has {', '.join(map(repr, sorted(channels))) or 'none'}"
+        )
+    return np.asarray(channels[channel], dtype=float).ravel()
+
+
+def _tdms_warnings() -> Any:
+    """Catch npTDMS's warnings: it reads a truncated file partially and only logs, so treat those as corrupt."""
+    import logging
+
+    class _Catch(logging.Handler):
+        def __init__(self) -> None:
+            super().__init__(logging.WARNING)
+            self.messages: list[str] = []
+
+        def emit(self, record: logging.LogRecord) -> None:
+            self.messages.append(record.getMessage())
+
+    return _Catch()
+
+
+def _read_channels_chunked(
+    path: Path, fmt: str, names: list[str], chunk_samples: int
+) -> tuple[dict[str, np.ndarray], float | None, list[str]]:
+    """The named channels (those that exist), the file's sampling rate and every channel name."""
+    import logging
+
+    catch = _tdms_warnings()
+    logger = logging.getLogger("nptdms")
+    logger.addHandler(catch)
+    try:
+        src = REGISTRY[fmt].open_source(path, fmt, names)
+        try:
+            out = {}
+            for name in names:
+                if name not in src.channels:
+                    continue
+                n = src.length(name)
+                buf = np.empty(n)
+                for i in range(0, n, chunk_samples):
+                    buf[i : i + chunk_samples] = src.read(name, i, min(i + chunk_samples, n))
+                out[name] = buf
+            return out, src.fs, src.channels
+        finally:
+            src.close()
+    finally:
+        logger.removeHandler(catch)
+        if any("less data than expected" in m or "not a multiple" in m for m in catch.messages):
+            raise ValueError("truncated TDMS file: " + catch.messages[0])
+
+
+def _extremes(x: np.ndarray, block: int = 1 << 18) -> tuple[float, int]:
+    """Largest |x| and how many samples reach it, block by block (no full-size temporary)."""
+    if x.size == 0:
+        return 0.0, 0
+    peak = max(float(np.max(np.abs(x[i : i + block]))) for i in range(0, x.size, block))
+    thr = peak * (1 - 1e-9)
+    return peak, sum(int(np.count_nonzero(np.abs(x[i : i + block]) >= thr)) for i in range(0, x.size, block))
+
+
+def iter_chunks(
+    path: str | os.PathLike[str], *, channel: str, chunk_samples: int = 1 << 20, fmt: str | None = None
+) -> Iterator[np.ndarray]:
+    """The raw samples of one channel, ``chunk_samples`` at a time, without loading the whole file.
+
+    For NPY, HDF5, MAT v7.3, WAV, netCDF and TDMS only one chunk is in memory at a time (see
+    :class:`_Source`); CSV/TSV, NPZ and MAT v5 load the channel first.
+    """
+    path = Path(path)
+    kind = _format(path, fmt)
+    _require_file(path)
+    if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
+        raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
+    try:
+        src = REGISTRY[kind].open_source(path, kind, [channel])
+    except InputError:
+        raise
+    except Exception as exc:
+        raise _unreadable(path, kind, exc) from None
+    try:
+        if channel not in src.channels:
+            _pick(path, dict.fromkeys(src.channels), channel)
+        n = src.length(channel)
+        for i in range(0, n, chunk_samples):
+            try:
+                chunk = src.read(channel, i, min(i + chunk_samples, n))
+            except InputError:
+                raise
+            except Exception as exc:  # a corrupt block in the middle of the file
+                raise _unreadable(path, kind, exc) from None
+            yield chunk
+    finally:
+        src.close()
+
+
+def _require_file(path: Path) -> None:
+    if path.is_dir():
+        raise InputError(f"{path}: is a folder, not a recording file; give the path of the file")
+    if not path.is_file():
+        where = "" if path.is_absolute() else f", relative to the working directory {Path.cwd()}"
+        raise InputError(f"{path}: recording not found (looked for {path.resolve()}{where}); check the path")
+
+
+def _unreadable(path: Path, kind: str, exc: Exception) -> InputError:
+    msg = str(exc).splitlines()[0][:160] if str(exc) else ""
+    if "pickled" in msg or "allow_pickle" in msg:  # numpy suggests unsafe loading: we never load pickles
+        msg = (
+            "not a plain numpy array or archive: numpy could only unpickle it, and gearfault never unpickles files "
+            "(that can run code)"
+        )
+    return InputError(
+        f"{path}: cannot read as {kind} ({type(exc).__name__}: {msg}); is the file complete and in this format?"
+    )
+
+
+def read_recording(
+    path: str | os.PathLike[str],
+    *,
+    channel: str,
+    fs_hz: float | None = None,
+    units: str = "m s-2",
+    sensitivity: float = 1.0,
+    tacho_channel: str | None = None,
+    fmt: str | None = None,
+    metadata: dict[str, Any] | None = None,
+    chunk_samples: int = 1 << 20,
+) -> Recording:
+    """Read one channel (and optionally a tacho channel) of a recording.
+
+    Parameters
+    ----------
+    path : path-like
+    channel : str
+        Channel name (CSV column, NPZ/MAT/HDF5/netCDF variable, TDMS ``group/channel``, or the index
+        as a string for NPY and WAV).
+    fs_hz : float, optional
+        Sampling rate (Hz); required when the file stores none, checked against the file's otherwise.
+    units : str
+        Units after dividing by ``sensitivity``.
+    sensitivity : float
+        Raw units per SI unit (e.g. V per m/s**2).
+    tacho_channel : str, optional
+        The tacho waveform's channel; the record's speed reference is made from it by the caller, who knows the
+        shaft and the pulses per revolution.
+    fmt : str, optional
+        Force a format instead of guessing it from the extension.
+    metadata : dict, optional
+    chunk_samples : int
+        Samples read at a time; peak memory is the channels read plus one chunk for the formats that
+        allow slicing (see :func:`iter_chunks`).
+    """
+    path = Path(path)
+    kind = _format(path, fmt)
+    _require_file(path)
+    if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
+        raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
+    wanted = [channel] + ([tacho_channel] if tacho_channel is not None else [])
+    try:
+        chans, fs_file, names = _read_channels_chunked(path, kind, wanted, chunk_samples)
+    except InputError:
+        raise
+    except Exception as exc:  # the readers raise many types on corrupt input
+        raise _unreadable(path, kind, exc) from None
+    for w, what in zip(wanted, ("channel", "tacho channel"), strict=False):
+        if w not in chans:
+            _pick(path, dict.fromkeys(names), w, what)
+    x = chans[channel]
+    if fs_hz is None and fs_file is None:
+        raise InputError(f"{path}: the file stores no sampling rate; give fs_hz in the manifest")
+    if fs_hz is not None and (not np.isfinite(fs_hz) or fs_hz <= 0):
+        raise InputError(f"{path}: fs_hz = {fs_hz!r}: must be > 0 Hz")
+    if fs_hz is not None and fs_file is not None and abs(fs_hz / fs_file - 1) > 1e-6:
+        raise InputError(
+            f"{path}: fs_hz = {fs_hz:g} Hz in the manifest, but the file says {fs_file:.10g} Hz; fix the manifest"
+        )
+    fs = float(fs_hz if fs_hz is not None else fs_file)
+    if isinstance(sensitivity, bool) or not (
+        isinstance(sensitivity, int | float) and np.isfinite(sensitivity) and sensitivity != 0
+    ):
+        raise InputError(f"{path}: sensitivity = {sensitivity!r}: must be a finite non-zero number")
+    if x.size < 2:
+        raise InputError(f"{path}: channel {channel!r} has {x.size} sample(s); a recording needs at least 2")
+    tacho = chans[tacho_channel] if tacho_channel is not None else None
+    peak, at_peak = _extremes(x)
+    if np.isfinite(peak) and peak / abs(sensitivity) > _FLOAT32_MAX:
+        raise InputError(
+            f"{path}: channel {channel!r} reaches {peak / abs(sensitivity):.3g} {units} (raw {peak:.3g}, "
+            f"sensitivity = {sensitivity!r}), beyond the float32 range (3.4e38) the artefacts store; check the "
+            "channel, its units and the sensitivity"
+        )
+    if np.isfinite(peak) and peak > 0 and at_peak > 1e-3 * x.size:
+        warnings.warn(f"{path}: channel {channel!r} looks clipped at +-{peak:g}", ClippingWarning, stacklevel=2)
+    return Recording(
+        signal=x if sensitivity == 1 else np.divide(x, sensitivity, out=x),
+        fs_hz=fs,
+        channel=channel,
+        units=units,
+        source=str(path),
+        tacho=tacho,
+        metadata=dict(metadata or {}),
+    )
+
+
+def write_recording(
+    rec: Recording, path: str | os.PathLike[str], *, fmt: str | None = None, mat_version: str = "5"
+) -> Path:
+    """Write a recording (signal under its channel name, the tacho as ``tacho``) atomically.
+
+    ``mat_version`` is "5" (scipy.io.savemat) or "7.3" (HDF5 with the MATLAB header) for ``.mat`` files.
+    """
+    if mat_version not in ("5", "7.3"):
+        raise InputError(f"mat_version = {mat_version!r}: must be '5' or '7.3'")
+    path = Path(path)
+    kind = _format(path, fmt)
+    chans: dict[str, np.ndarray] = {rec.channel: rec.signal}
+    if rec.tacho is not None:
+        chans["tacho"] = rec.tacho
+    with atomic_path(path) as tmp:
+        if kind == "mat":
+            mat.write(tmp, rec, chans, kind, version=mat_version)
+        else:
+            REGISTRY[kind].write(tmp, rec, chans, kind)
+    return path

@@ -1,0 +1,123 @@
+"""What every format module hands back: an open recording file as a :class:`Source` of named channels."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+
+
+@dataclass
+class Source:
+    """One open recording file: its channels (name -> length), the sampling rate it stores, chunked reads.
+
+    Formats that allow it read a slice of one channel without loading the others (NPY by memory map, HDF5 and
+    MAT v7.3 by dataset slicing, WAV by memory map, netCDF by variable slicing, TDMS by streaming
+    ``TdmsFile.open``). CSV/TSV is streamed row block by row block, keeping only the wanted columns. NPZ and MAT v5
+    load the wanted variables whole (their containers cannot be sliced).
+
+    Attributes
+    ----------
+    path : Path
+    fmt : str
+        The format's name in the registry.
+    names : list of str
+        Every channel of the file, in its order.
+    arrays : dict
+        Channel name -> a sliceable object (ndarray, memory map, dataset view) for the channels that can be read.
+    lengths : dict
+        Channel name -> samples (-1 where the container does not say without loading).
+    fs : float, optional
+        The sampling rate the file stores (Hz).
+    closers : list
+        Handles to close.
+    """
+
+    path: Path
+    fmt: str
+    names: list[str]
+    arrays: dict[str, Any]
+    lengths: dict[str, int]
+    fs: float | None = None
+    closers: list[Any] = field(default_factory=list)
+
+    @property
+    def channels(self) -> list[str]:
+        """Every channel name."""
+        return list(self.names)
+
+    def length(self, name: str) -> int:
+        """Samples of one channel."""
+        return int(self.lengths[name])
+
+    def read(self, name: str, start: int, stop: int) -> np.ndarray:
+        """Samples ``start:stop`` of one channel as float; non-numeric samples are refused by file and channel."""
+        raw = np.asarray(self.arrays[name][start:stop])
+        if raw.dtype.kind not in "biuf":
+            what = "complex numbers" if raw.dtype.kind == "c" else f"of type {raw.dtype}, not numbers"
+            raise InputError(
+                f"{self.path}: channel {name!r} holds samples {what}; a recording channel holds real samples"
+            )
+        return raw.astype(float, copy=False).ravel()
+
+    def close(self) -> None:
+        """Close every handle the format opened."""
+        for c in self.closers:
+            c.close()
+
+
+def stored_fs(path: Path, value: Any, key: str = "fs_hz") -> float:
+    """The sampling rate a file stores, as a positive finite float, or an error that names the file and key."""
+    arr = np.asarray(value)
+    if arr.size != 1 or arr.dtype.kind not in "biuf":
+        raise InputError(
+            f"{path}: the sampling rate stored in the file ({key}) is {_short(value)}, not a single number; fix "
+            "the file or remove it and give fs_hz in the manifest"
+        )
+    fs = float(arr.ravel()[0])
+    if not (np.isfinite(fs) and fs > 0):
+        raise InputError(
+            f"{path}: the sampling rate stored in the file ({key}) is {fs!r} Hz; it must be a positive number: fix "
+            "the file"
+        )
+    return fs
+
+
+def _short(value: Any) -> str:
+    text = " ".join(repr(value).split())
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+class Flat:
+    """A flattened view of an h5py or netCDF4 variable, sliced without reading the rest.
+
+    1-D variables and row or column vectors (MATLAB stores vectors as 1 x n or n x 1) slice along their
+    long axis; any other shape is read whole once and flattened.
+    """
+
+    def __init__(self, var: Any) -> None:
+        self.var = var
+        shape = tuple(var.shape)
+        self.axis = None
+        if len(shape) <= 1:
+            self.axis = 0
+        elif len(shape) == 2 and 1 in shape:
+            self.axis = 1 if shape[0] == 1 else 0
+        self._whole: np.ndarray | None = None
+
+    def __getitem__(self, sl: slice) -> np.ndarray:
+        if self.var.ndim == 0:  # a scalar variable: one sample
+            return np.atleast_1d(np.asarray(self.var[()]))[sl]
+        if self.axis == 0 and self.var.ndim <= 1:
+            return np.asarray(self.var[sl])
+        if self.axis == 0:
+            return np.asarray(self.var[sl, 0])
+        if self.axis == 1:
+            return np.asarray(self.var[0, sl])
+        if self._whole is None:
+            self._whole = np.asarray(self.var[()]).ravel()
+        return self._whole[sl]

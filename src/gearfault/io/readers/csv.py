@@ -1,0 +1,83 @@
+"""CSV and TSV recordings: a header row naming the columns, an optional time column (``time``, ``time_s`` or ``t``)
+that gives the sampling rate, one column per channel. Read block by block, keeping only the wanted columns."""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.io.readers._source import Source
+from gearfault.signals import Recording
+
+NAME = "csv"
+EXTENSIONS = (".csv", ".txt", ".tsv")
+#: Rows read at a time.
+ROWS = 200_000
+
+
+def _delimiter(fmt: str) -> str:
+    return "\t" if fmt == "tsv" else ","
+
+
+def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
+    """The channels of a CSV/TSV file (those in ``wanted`` loaded), its time column's rate."""
+    delim = _delimiter(fmt)
+    fs = None
+    arrays = {}
+    with open(path, encoding="utf-8") as fh:
+        first = fh.readline()
+        if not first.strip():
+            raise InputError(
+                f"{path}: the first line is empty; a {fmt.upper()} recording starts with a header row "
+                f"naming its columns (e.g. time{delim}accel)"
+            )
+        header = [h.strip() for h in first.strip().split(delim)]
+        tcol = next((i for i, c in enumerate(header) if c.lower() in ("time", "time_s", "t")), None)
+        cols = [header.index(w) for w in wanted if w in header]
+        use = sorted(set(cols + ([tcol] if tcol is not None else [])))
+        names = [h for i, h in enumerate(header) if i != tcol]
+        blocks = []
+        while True:
+            with warnings.catch_warnings():  # "input contained no data": reported below, by file
+                warnings.simplefilter("ignore", UserWarning)
+                blk = np.loadtxt(fh, delimiter=delim, usecols=use or [0], ndmin=2, max_rows=ROWS)
+            if blk.size == 0:
+                break
+            blocks.append(blk)
+            if blk.shape[0] < ROWS:
+                break
+    data = np.vstack(blocks) if blocks else np.empty((0, len(use)))
+    if data.shape[0] == 0 and use:
+        raise InputError(f"{path}: a header row ({', '.join(header)}) but no data rows; is the file complete?")
+    for j, i in enumerate(use):
+        if i == tcol:
+            t = data[:, j]
+            if t.size > 1:
+                d = np.diff(t)
+                if not np.all(d > 0):
+                    k = int(np.flatnonzero(~(d > 0))[0])
+                    raise InputError(
+                        f"{path}: column {header[i]!r} must increase from row to row (it gives the sampling "
+                        f"rate); data row {k + 2} has {t[k + 1]:.9g} after {t[k]:.9g}"
+                    )
+                fs = 1.0 / float(np.median(d[:10000]))
+        else:
+            arrays[header[i]] = data[:, j]
+    return Source(path, fmt, names, arrays, {n: data.shape[0] for n in names}, fs)
+
+
+def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
+    """A time column and one column per channel, full precision."""
+    delim = _delimiter(fmt)
+    t = np.arange(rec.signal.size) / rec.fs_hz
+    np.savetxt(
+        tmp,
+        np.column_stack([t, *channels.values()]),
+        delimiter=delim,
+        header=delim.join(["time", *channels]),
+        comments="",
+        fmt="%.17g",
+    )

@@ -1,0 +1,44 @@
+"""MATLAB recordings: MAT v5 (``scipy.io.loadmat``, the wanted variables only) and MAT v7.3 (HDF5 with MATLAB's
+header, sliced); one variable per channel and, optionally, ``fs_hz``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import h5py
+import numpy as np
+import scipy.io
+
+from gearfault.io.readers import hdf5
+from gearfault.io.readers._source import Source, stored_fs
+from gearfault.signals import Recording
+
+NAME = "mat"
+EXTENSIONS = (".mat",)
+_MAT73_HEADER = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created by: gearfault. HDF5 schema 1.00 ."
+
+
+def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
+    """The file's variables (those in ``wanted`` loaded for v5) and its ``fs_hz``."""
+    if h5py.is_hdf5(path):  # MAT v7.3
+        return hdf5.open_source(path, fmt, wanted, mat=True)
+    names = [n for n, _shape, _cls in scipy.io.whosmat(path)]
+    m = scipy.io.loadmat(path, squeeze_me=True, variable_names=[w for w in [*wanted, "fs_hz"] if w in names])
+    fs = stored_fs(path, m["fs_hz"]) if "fs_hz" in m else None
+    channels = [n for n in names if n != "fs_hz"]
+    arrays = {k: np.ravel(m[k]) for k in wanted if k in m}
+    lengths = {k: (arrays[k].size if k in arrays else -1) for k in channels}
+    return Source(path, fmt, channels, arrays, lengths, fs)
+
+
+def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str, *, version: str = "5") -> None:
+    """MAT v5 by ``scipy.io.savemat``, or v7.3 as HDF5 behind MATLAB's 512-byte header."""
+    if version == "7.3":
+        with h5py.File(tmp, "w", userblock_size=512) as f:
+            for k, v in channels.items():
+                f[k] = v
+            f["fs_hz"] = rec.fs_hz
+        with open(tmp, "r+b") as fh:
+            fh.write(_MAT73_HEADER.ljust(116, b" ") + b"\x00" * 8 + b"\x00\x02IM")
+    else:
+        scipy.io.savemat(tmp, {**channels, "fs_hz": rec.fs_hz})

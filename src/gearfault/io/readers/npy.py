@@ -1,0 +1,33 @@
+"""NPY recordings: a 1-D array (one channel, named ``0``) or a 2-D array of channels x samples (``0``, ``1``, ...),
+memory mapped. The file stores no sampling rate."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.io.readers._source import Source
+from gearfault.signals import Recording
+
+NAME = "npy"
+EXTENSIONS = (".npy",)
+
+
+def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
+    """Every row of the array as a channel, by index."""
+    arr = np.load(path, mmap_mode="r", allow_pickle=False)
+    if arr.ndim not in (1, 2):
+        raise InputError(
+            f"{path}: an array of shape {arr.shape}; an NPY recording is 1-D (one channel) or 2-D (channels x samples)"
+        )
+    arr = arr.reshape(1, -1) if arr.ndim == 1 else arr
+    names = [str(i) for i in range(arr.shape[0])]
+    return Source(path, fmt, names, {str(i): arr[i] for i in range(arr.shape[0])}, {n: arr.shape[1] for n in names})
+
+
+def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
+    """The channels stacked as rows (the signal first)."""
+    with open(tmp, "wb") as fh:
+        np.save(fh, np.vstack(list(channels.values())))

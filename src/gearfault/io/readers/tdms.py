@@ -1,0 +1,60 @@
+"""TDMS recordings (NI / LabVIEW): channels ``group/channel``, streamed with ``TdmsFile.open``; the rate from a
+channel's ``wf_increment`` property."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gearfault.io.readers._source import Source, stored_fs
+from gearfault.signals import Recording
+
+NAME = "tdms"
+EXTENSIONS = (".tdms",)
+#: Samples per segment when writing, as a DAQ streams them; readers can then fetch a slice cheaply.
+SEGMENT = 1 << 16
+
+
+class _Channel:
+    def __init__(self, ch: Any) -> None:
+        self.ch = ch
+
+    def __getitem__(self, sl: slice) -> np.ndarray:
+        start, stop, _ = sl.indices(len(self.ch))
+        return np.asarray(self.ch.read_data(offset=start, length=max(stop - start, 0)))
+
+
+def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
+    """Every channel of every group."""
+    from nptdms import TdmsFile
+
+    td = TdmsFile.open(path)
+    names: list[str] = []
+    lengths: dict[str, int] = {}
+    arrays: dict[str, Any] = {}
+    fs = None
+    for group in td.groups():
+        for ch in group.channels():
+            name = f"{group.name}/{ch.name}"
+            names.append(name)
+            lengths[name] = len(ch)
+            arrays[name] = _Channel(ch)
+            inc = ch.properties.get("wf_increment")
+            if inc:
+                fs = stored_fs(path, 1.0 / float(inc), "1 / wf_increment")
+    return Source(path, fmt, names, arrays, lengths, fs, [td])
+
+
+def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
+    """Group ``data``, one channel per array, in segments of :data:`SEGMENT` samples."""
+    from nptdms import ChannelObject, TdmsWriter
+
+    n = rec.signal.size
+    with TdmsWriter(str(tmp)) as w:
+        for i in range(0, max(n, 1), SEGMENT):
+            props = {"wf_increment": 1.0 / rec.fs_hz} if i == 0 else {}
+            w.write_segment(
+                [ChannelObject("data", k, v[i : i + SEGMENT], properties=props) for k, v in channels.items()]
+            )
