@@ -1,4 +1,4 @@
-"""Foundation layer: errors, validation helpers, unit conversions and typing aliases.
+"""Foundation layer: errors, validation helpers, errata, canonical JSON and typing aliases.
 
 Nothing here imports any other gearfault layer.
 """

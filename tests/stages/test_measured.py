@@ -5,31 +5,24 @@ import pytest
 
 from gearfault.core.errors import ConfigError
 from gearfault.io.artefacts import read_artefact
-from gearfault.io.config import load_yaml
 from gearfault.io.readers import write_recording
 from gearfault.rig import simulate_recording
 from gearfault.stages.measured import run_cwt, run_recording, run_sidebands, run_spectra, run_tsa
 
 
-@pytest.fixture(scope="module")
-def gearsets(repo):
-    return load_yaml(repo / "config/config.yaml")["gearsets"]
-
-
-def test_manifest_recordings_run_through_the_same_stages(tmp_path, gearsets):
+def test_manifest_recordings_run_through_the_same_stages(tmp_path, stage_config):
     """A recording file named in the manifest replaces the synthetic rig with nothing else changed."""
     rec = simulate_recording(condition="severe_pitting", duration_s=1.2, rng=np.random.default_rng(2))
     path = write_recording(rec, tmp_path / "run7.h5")
-    cfg = {
-        "gearsets": gearsets,
-        "measured": {
+    cfg = stage_config(
+        measured={
             "source": "recordings",
             "conditions": ["run7"],
             "long_average_revs": 2,
             "samples_per_rev": 2048,
             "recordings": {"run7": {"path": str(path), "channel": "ring_top", "tacho_channel": "tacho"}},
         },
-    }
+    )
     r = run_recording(cfg, "run7", tmp_path / "rig.nc")
     t = run_tsa(cfg, r, tmp_path / "tsa.nc")
     s = run_spectra(cfg, r, t, tmp_path / "spectra.nc")
@@ -43,21 +36,20 @@ def test_manifest_recordings_run_through_the_same_stages(tmp_path, gearsets):
 
 
 @pytest.mark.badinput
-def test_missing_manifest_entry_and_unknown_condition(tmp_path, gearsets):
-    cfg = {"gearsets": gearsets, "measured": {"source": "recordings", "conditions": ["run1"]}}
+def test_missing_manifest_entry_and_unknown_condition(tmp_path, stage_config):
+    cfg = stage_config(measured={"source": "recordings", "conditions": ["run1"]})
     with pytest.raises(ConfigError, match="'measured.recordings' has no entry for condition 'run1'"):
         run_recording(cfg, "run1", tmp_path / "r.nc")
-    cfg = {"gearsets": gearsets, "measured": {"conditions": ["broken_shaft"]}}
+    cfg = stage_config(measured={"conditions": ["broken_shaft"]})
     with pytest.raises(ConfigError, match="the synthetic rig knows healthy, mild_pitting"):
         run_recording(cfg, "broken_shaft", tmp_path / "r.nc")
 
 
-def test_sideband_comparison_against_the_reference(tmp_path, gearsets):
+def test_sideband_comparison_against_the_reference(tmp_path, stage_config):
     """healthy vs a missing tooth on the rig: the sideband lines rise by several dB, many by 6 dB or more."""
-    cfg = {
-        "gearsets": gearsets,
-        "measured": {"conditions": ["healthy", "missing_tooth"], "duration_s": 4.2, "long_average_revs": 2},
-    }
+    cfg = stage_config(
+        measured={"conditions": ["healthy", "missing_tooth"], "duration_s": 4.2, "long_average_revs": 2},
+    )
     spectra = []
     for c in ("healthy", "missing_tooth"):
         r = run_recording(cfg, c, tmp_path / f"rig_{c}.nc")
@@ -78,7 +70,7 @@ def test_sideband_comparison_against_the_reference(tmp_path, gearsets):
 
 
 @pytest.mark.badinput
-def test_a_missed_tacho_pulse_names_the_recording_and_the_limit(tmp_path, gearsets):
+def test_a_missed_tacho_pulse_names_the_recording_and_the_limit(tmp_path, stage_config):
     from gearfault.core.errors import InputError
 
     rec = simulate_recording(condition="healthy", duration_s=1.2, rng=np.random.default_rng(2))
@@ -88,16 +80,15 @@ def test_a_missed_tacho_pulse_names_the_recording_and_the_limit(tmp_path, gearse
     import dataclasses
 
     path = write_recording(dataclasses.replace(rec, tacho=tacho), tmp_path / "run9.h5")
-    cfg = {
-        "gearsets": gearsets,
-        "measured": {
+    cfg = stage_config(
+        measured={
             "source": "recordings",
             "conditions": ["run9"],
             "long_average_revs": 2,
             "samples_per_rev": 2048,
             "recordings": {"run9": {"path": str(path), "channel": "ring_top", "tacho_channel": "tacho"}},
         },
-    }
+    )
     r = run_recording(cfg, "run9", tmp_path / "rig.nc")
     with pytest.raises(
         InputError, match=r"rig\.nc: the speed changes by .* missed or extra pulse\? Raise max_speed_jump"

@@ -5,24 +5,17 @@ import pytest
 
 from gearfault.core.errors import ConfigError
 from gearfault.io.artefacts import read_artefact
-from gearfault.io.config import load_yaml
 from gearfault.stages.fstar import long_basis_indices, run_model, run_order_grid, run_psd
 from gearfault.stages.measured import run_recording, run_tsa
 
 
 @pytest.fixture(scope="module")
-def tsa(repo, tmp_path_factory):
+def tsa(stage_config, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("fstar")
-    cfg = {
-        "gearsets": load_yaml(repo / "config/config.yaml")["gearsets"],
-        "measured": {
-            "conditions": ["severe_pitting"],
-            "duration_s": 1.2,
-            "long_average_revs": 2,
-            "samples_per_rev": 2048,
-        },
-        "fstar": {"na_range": [2, 10], "pa_range": [1, 4], "extended_basis": 4, "psd_frequencies": 128},
-    }
+    cfg = stage_config(
+        measured={"conditions": ["severe_pitting"], "duration_s": 1.2, "long_average_revs": 2, "samples_per_rev": 2048},
+        fstar={"na_range": [2, 10], "pa_range": [1, 4], "extended_basis": 4, "psd_frequencies": 128},
+    )
     r = run_recording(cfg, "severe_pitting", tmp / "rig.nc")
     return cfg, run_tsa(cfg, r, tmp / "tsa.nc"), tmp
 

@@ -5,7 +5,6 @@ import pytest
 
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.io.artefacts import read_artefact
-from gearfault.io.config import load_yaml
 from gearfault.stages.figures import run_figure_study
 from gearfault.stages.study import (
     cell_reference,
@@ -33,17 +32,20 @@ STUDY = {
 }
 
 
-def _cfg(repo, **kw):
-    return {
-        "gearsets": load_yaml(repo / "config/config.yaml")["gearsets"],
-        "detection_study": {**STUDY, **kw},
-    }
+@pytest.fixture(scope="module")
+def study_config(stage_config):
+    """``study_config(**keys)``: the study section of these tests over the tiny stage config."""
+
+    def build(**kw):
+        return stage_config(detection_study={**STUDY, **kw})
+
+    return build
 
 
 @pytest.fixture(scope="module")
-def study(repo, tmp_path_factory):
+def study(study_config, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("study")
-    cfg = _cfg(repo, chunk_records=6)
+    cfg = study_config(chunk_records=6)
     design, _g, chunk = design_from_config(cfg)
     jobs = study_jobs(design, chunk)
     assert study_references(design) == ["c0-reference"]
@@ -52,20 +54,20 @@ def study(repo, tmp_path_factory):
     return cfg, jobs, paths, tmp
 
 
-def test_jobs_cover_every_record_and_the_split_does_not_change_values(repo, study, tmp_path):
+def test_jobs_cover_every_record_and_the_split_does_not_change_values(study_config, study, tmp_path):
     _c, jobs, paths, _ = study
     assert jobs == ["c0-healthy-0", "c0-healthy-1", "c0-planet-0", "c0-ring-0"]
     parts = [read_artefact(p) for p in paths]
     assert sum(p.sizes["record"] for p in parts) == 10 + 2 * 2
     # the same healthy records in one job of 10: identical values (each record has its own SeedSequence)
-    cfg10 = _cfg(repo, chunk_records=10)
+    cfg10 = study_config(chunk_records=10)
     ref10 = run_study_reference(cfg10, "c0-reference", tmp_path / "r.nc")
     one = read_artefact(run_study_job(cfg10, "c0-healthy-0", ref10, tmp_path / "h.nc"))
     both = np.r_[parts[0]["fstar_distance_peak"].values, parts[1]["fstar_distance_peak"].values]
     np.testing.assert_array_equal(one["fstar_distance_peak"].values, both)
 
 
-def test_reference_artefact_round_trips_exactly(repo, study):
+def test_reference_artefact_round_trips_exactly(study_config, study):
     cfg, _jobs, _paths, tmp = study
     design, g, _chunk = design_from_config(cfg)
     direct = cell_reference(design, g, 0)
@@ -93,7 +95,7 @@ def test_summary_artefact_table_and_figures(study):
 
 
 @pytest.mark.badinput
-def test_bad_jobs_and_missing_pieces(repo, study, tmp_path):
+def test_bad_jobs_and_missing_pieces(study_config, study, tmp_path):
     cfg, _jobs, paths, tmp = study
     ref = tmp / "c0-reference.nc"
     with pytest.raises(ConfigError, match="not one of this config's 4 jobs"):
@@ -104,9 +106,9 @@ def test_bad_jobs_and_missing_pieces(repo, study, tmp_path):
         run_study_reference(cfg, "c2-reference", tmp_path / "x.nc")
     # a reference of another config (here: another na) is refused, by file and reason
     with pytest.raises(InputError, match=r"c0-reference.nc: written for another detection_study config"):
-        run_study_job(_cfg(repo, chunk_records=6, na=8), "c0-healthy-0", ref, tmp_path / "x.nc")
+        run_study_job(study_config(chunk_records=6, na=8), "c0-healthy-0", ref, tmp_path / "x.nc")
     with pytest.raises(InputError, match=r"missing \['c0-ring-0'\]"):
         run_study_summary(cfg, paths[:-1], tmp_path / "s.nc", tmp_path / "s.md")
     with pytest.raises(ConfigError, match="detection_study.*needs at least 100 healthy"):
-        design_from_config(_cfg(repo, pfa=0.01))
+        design_from_config(study_config(pfa=0.01))
     assert not (tmp_path / "s.nc").exists() and not (tmp_path / "x.nc").exists()
