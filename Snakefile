@@ -14,6 +14,11 @@ configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
 report: "workflow/report/workflow.rst"
 
 
+# Cheap jobs (figures, the tables that gather artefacts, the closed-form verification stages, the Rerun recordings)
+# carry `localrule: True`: under a cluster executor (profiles/slurm) they run on the submitting host, since as cluster
+# jobs each would spend longer starting Snakemake twice (batch step and job step, ~3 s of CPU each) than its work.
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/verification.smk"
 include: "workflow/rules/spur.smk"
@@ -27,41 +32,9 @@ include: "workflow/rules/report.smk"
 
 
 rule all:
+    localrule: True
     default_target: True
     input:
         all_targets(),
 
 
-# Under a cluster executor (profiles/slurm), these cheap jobs run on the submitting host: as SLURM jobs, each would
-# spend longer starting Snakemake twice (the batch step and the job step, ~3 s of CPU each) than its own work:
-# the figures, the tables that gather artefacts (sidebands, comparison, localisation, reproduction), the two
-# closed-form verification stages and the Rerun recordings (written from artefacts). `all` and `study` only
-# collect targets.
-localrules:
-    all,
-    study,
-    reproduction,
-    kinematics,
-    mesh_phasing,
-    spur_comparison,
-    planetary_sidebands,
-    measured_sidebands,
-    diagnosis_localization,
-    recording_spur,
-    recording_planetary,
-    recording_measured,
-    figure_gallery,
-    figure_modes,
-    figure_spur_stiffness,
-    figure_spur_case,
-    figure_spur_comparison,
-    figure_planetary_stiffness,
-    figure_planetary_case,
-    figure_planetary_comparison,
-    figure_planetary_validation,
-    figure_measured_recording,
-    figure_measured_condition,
-    figure_measured_comparison,
-    figure_fstar,
-    figure_distance,
-    figure_detection_study,

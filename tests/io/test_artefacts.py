@@ -61,7 +61,6 @@ def test_git_commit_says_dirty_when_src_is_modified_from_any_subfolder(tmp_path)
     assert source_commit(tmp_path) == "unknown"
 
 
-@pytest.mark.golden
 def test_byte_identical(tmp_path):
     """No wall-clock timestamps: equal inputs give byte-identical files."""
     a = write_artefact(_ds(), tmp_path / "a.nc", schema="test/1", config={"k": 1}, title="t")

@@ -3,6 +3,7 @@ import json
 import sys
 from pathlib import Path
 
+from gearfault.core.canonical import canonical_json
 from gearfault.core.errors import ConfigError
 from gearfault.io.config import validate_config
 
@@ -24,21 +25,21 @@ def stage_params(stage, *, gearsets=True):
         part["gearsets"] = {}
     if gearsets:
         part["gearsets"] = {name: CFG["gearsets"][name] for name in CFG[stage]["gearsets"]}
-    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+    return canonical_json(part)
 
 
 def planetary_params():
     """The planetary stage depends on its own section and on the gear set it simulates."""
     name = CFG["planetary"]["gearset"]
     part = {"planetary": CFG["planetary"], "gearsets": {name: CFG["gearsets"][name]}}
-    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+    return canonical_json(part)
 
 
 def measured_params():
     """The measured-data stages depend on their section and on the gear set."""
     name = CFG["measured"]["gearset"]
     part = {"measured": CFG["measured"], "gearsets": {name: CFG["gearsets"][name]}}
-    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+    return canonical_json(part)
 
 
 def fstar_params(*keys):
@@ -49,7 +50,7 @@ def fstar_params(*keys):
         "measured": {"gearset": name},
         "gearsets": {name: CFG["gearsets"][name]},
     }
-    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+    return canonical_json(part)
 
 
 # gearfault.stages.plan and gearfault.io.schemas, not the stages: parsing this file (every run, and twice per cluster
@@ -91,11 +92,11 @@ def study_params(jobs=False):
         "measured": {"gearset": name, "carrier_speed_hz": CFG["measured"]["carrier_speed_hz"]},
         "gearsets": {name: CFG["gearsets"][name]},
     }
-    return json.dumps(part, sort_keys=True, separators=(",", ":"))
+    return canonical_json(part)
 
 
 def recording_params():
-    return json.dumps({"recordings": CFG["recordings"]}, sort_keys=True, separators=(",", ":"))
+    return canonical_json({"recordings": CFG["recordings"]})
 
 
 def measured_recording_inputs(wildcards):
@@ -127,7 +128,7 @@ def faulty_conditions():
 
 
 def figure_params():
-    return json.dumps(CFG["figures"], sort_keys=True, separators=(",", ":"))
+    return canonical_json(CFG["figures"])
 
 
 def figure_targets():
@@ -146,7 +147,7 @@ def gallery_params():
             for k in keys:
                 v = v.get(k) if isinstance(v, dict) else None
             part[".".join(keys)] = v
-    return json.dumps(part, sort_keys=True, separators=(",", ":"), default=str)
+    return canonical_json(part)
 
 
 def all_targets(gallery=True):

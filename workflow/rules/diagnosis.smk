@@ -26,6 +26,7 @@ rule diagnosis_distance:
 
 
 rule diagnosis_localization:
+    localrule: True
     input:
         expand("results/diagnosis/{condition}_distance.nc", condition=faulty_conditions()),
     output:
@@ -45,7 +46,7 @@ rule diagnosis_localization:
         " --markdown {output.md:q} > {log:q} 2>&1"
 
 
-# The detection study (issue 7) and sweeps (config/sweep.yaml): one healthy-reference job per (SNR, fluctuation)
+# The detection study and sweeps (config/sweep.yaml): one healthy-reference job per (SNR, fluctuation)
 # cell, record jobs of at most detection_study.chunk_records records that read their cell's reference, run side by
 # side, then the summary. BLAS is pinned to the job's threads so that two jobs do not oversubscribe two cores.
 
@@ -114,5 +115,6 @@ rule detection_study:
 
 # `snakemake -c2 --configfile config/sweep.yaml --directory runs/sweep -- study`: the study (or a sweep) alone.
 rule study:
+    localrule: True
     input:
         study_targets(),

@@ -2,6 +2,7 @@
 
 
 rule figure_modes:
+    localrule: True
     input:
         "results/verification/modal_table.nc",
     output:
@@ -27,6 +28,7 @@ rule figure_modes:
 
 
 rule figure_spur_stiffness:
+    localrule: True
     input:
         "results/spur/mesh_stiffness.nc",
     output:
@@ -50,6 +52,7 @@ rule figure_spur_stiffness:
 
 
 rule figure_spur_case:
+    localrule: True
     input:
         "results/spur/{case}.nc",
     output:
@@ -74,6 +77,7 @@ rule figure_spur_case:
 
 
 rule figure_spur_comparison:
+    localrule: True
     input:
         expand("results/spur/{case}.nc", case=CFG["spur"]["cases"]),
     output:
@@ -97,6 +101,7 @@ rule figure_spur_comparison:
 
 
 rule figure_planetary_stiffness:
+    localrule: True
     input:
         "results/planetary/rotational_{case}.nc",
     output:
@@ -121,6 +126,7 @@ rule figure_planetary_stiffness:
 
 
 rule figure_planetary_case:
+    localrule: True
     input:
         "results/planetary/{model}_{case}.nc",
     output:
@@ -146,6 +152,7 @@ rule figure_planetary_case:
 
 
 rule figure_planetary_comparison:
+    localrule: True
     input:
         expand(
             "results/planetary/{model}_{case}.nc",
@@ -173,6 +180,7 @@ rule figure_planetary_comparison:
 
 
 rule figure_planetary_validation:
+    localrule: True
     input:
         "results/planetary/validation.nc",
     output:
@@ -196,6 +204,7 @@ rule figure_planetary_validation:
 
 
 rule figure_measured_recording:
+    localrule: True
     input:
         "results/rig/{condition}.nc",
     output:
@@ -219,6 +228,7 @@ rule figure_measured_recording:
 
 
 rule figure_measured_condition:
+    localrule: True
     input:
         "results/tsa/{condition}.nc",
         "results/spectra/{condition}.nc",
@@ -244,6 +254,7 @@ rule figure_measured_condition:
 
 
 rule figure_measured_comparison:
+    localrule: True
     input:
         "results/spectra/sidebands.nc",
         expand("results/spectra/{condition}.nc", condition=CFG["measured"]["conditions"]),
@@ -268,6 +279,7 @@ rule figure_measured_comparison:
 
 
 rule figure_fstar:
+    localrule: True
     input:
         "results/fstar/{condition}_{kind}.nc",
     output:
@@ -293,6 +305,7 @@ rule figure_fstar:
 
 
 rule figure_distance:
+    localrule: True
     input:
         "results/diagnosis/{condition}_distance.nc",
         "results/diagnosis/localization.nc",
@@ -317,6 +330,7 @@ rule figure_distance:
 
 
 rule figure_detection_study:
+    localrule: True
     input:
         "results/diagnosis/detection_study.nc",
     output:
@@ -342,6 +356,7 @@ rule figure_detection_study:
 
 
 rule figure_gallery:
+    localrule: True
     input:
         figure_targets(),
     output:

@@ -62,6 +62,7 @@ rule measured_spectra:
 
 
 rule measured_sidebands:
+    localrule: True
     input:
         expand("results/spectra/{condition}.nc", condition=CFG["measured"]["conditions"]),
     output:

@@ -21,6 +21,7 @@ rule planetary_case:
 
 
 rule planetary_sidebands:
+    localrule: True
     input:
         expand(
             "results/planetary/{model}_{case}.nc",

@@ -2,6 +2,7 @@
 
 
 rule recording_spur:
+    localrule: True
     input:
         "results/spur/{case}.nc",
     output:
@@ -22,6 +23,7 @@ rule recording_spur:
 
 
 rule recording_planetary:
+    localrule: True
     input:
         "results/planetary/{model}_{case}.nc",
     output:
@@ -43,6 +45,7 @@ rule recording_planetary:
 
 
 rule recording_measured:
+    localrule: True
     input:
         measured_recording_inputs,
     output:

@@ -2,6 +2,7 @@
 
 
 rule reproduction:
+    localrule: True
     input:
         reproduction_inputs(),
     output:

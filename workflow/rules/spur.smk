@@ -49,6 +49,7 @@ rule spur_convergence:
 
 
 rule spur_comparison:
+    localrule: True
     input:
         expand("results/spur/{case}.nc", case=CFG["spur"]["cases"]),
     output:

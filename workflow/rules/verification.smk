@@ -3,6 +3,7 @@
 
 
 rule kinematics:
+    localrule: True
     output:
         "results/verification/kinematics.nc",
     params:
@@ -33,6 +34,7 @@ rule modal_table:
 
 
 rule mesh_phasing:
+    localrule: True
     output:
         "results/verification/mesh_phasing.nc",
     params:

@@ -600,7 +600,7 @@ properties:
   detection_study:
     type: object
     unit: "-"
-    description: "Detection study on the synthetic rig (issue 7): FS-TAR statistics against classical indicators over severities x locations x seeds x SNR x speed fluctuation -> results/diagnosis/detection_study.{nc,md}. The gear set is measured.gearset."
+    description: "Detection study on the synthetic rig: FS-TAR statistics against classical indicators over severities x locations x seeds x SNR x speed fluctuation -> results/diagnosis/detection_study.{nc,md}. The gear set is measured.gearset."
     additionalProperties: false
     default: {}
     properties:

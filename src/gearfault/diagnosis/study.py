@@ -414,7 +414,7 @@ def summarize_study(
 def _goals(
     names: tuple[str, ...], a: FloatArray, acc: FloatArray, sevs: tuple[float, ...], design: StudyDesign
 ) -> dict[str, object]:
-    """The issue's three goals, measured: met or not, with the numbers behind the answer.
+    """The study's three goals, measured: met or not, with the numbers behind the answer.
 
     AUCs are the worst (SNR, fluctuation) cell's. The distance goal is given for the peak and the mean of
     d(tau); "FS-TAR beats every classical indicator at the lowest severity" compares, per location, the

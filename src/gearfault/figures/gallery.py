@@ -252,11 +252,6 @@ def caption_rst(rule: str) -> str:
     return text + "\n"
 
 
-def report_category(rule: str) -> str:
-    """The report category of a figure rule: the chapter of its first entry."""
-    return CHAPTERS[next(e.chapter for e in ENTRIES if e.rule == rule)]
-
-
 def report_rules() -> Sequence[str]:
     """The figure rules whose outputs go into the Snakemake report."""
     seen: list[str] = []

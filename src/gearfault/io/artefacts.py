@@ -33,6 +33,7 @@ import numpy as np
 import xarray as xr
 
 from gearfault.core.atomic import atomic_path
+from gearfault.core.canonical import canonical_json
 from gearfault.core.errors import ArtefactError
 
 CONVENTIONS = "CF-1.11"
@@ -50,21 +51,6 @@ PROVENANCE_PACKAGES = (
     "rerun-sdk",
 )
 _INSTITUTION = "gearfault (open planetary-gearbox fault detection)"
-
-
-def canonical_json(obj: Any) -> str:
-    """JSON with sorted keys and no whitespace: the form that is hashed."""
-    return json.dumps(obj, sort_keys=True, separators=(",", ":"), default=_json_default)
-
-
-def _json_default(o: Any) -> Any:
-    if isinstance(o, np.integer | np.floating):
-        return o.item()
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, tuple):
-        return list(o)
-    raise TypeError(f"cannot serialise {type(o).__name__} to JSON")
 
 
 def config_sha256(config: Mapping[str, Any]) -> str:
@@ -268,8 +254,3 @@ def _check_contents(ds: xr.Dataset, path: Path) -> None:
             f"{path}: lacks {', '.join(lost[:6])}{' ...' if len(lost) > 6 else ''}, which its writer stored: the "
             "file was altered after it was written; delete it and rerun the stage that writes it"
         )
-
-
-def artefact_config(ds: xr.Dataset) -> dict[str, Any]:
-    """The configuration stored in an artefact's ``config_json`` attribute."""
-    return json.loads(ds.attrs["config_json"])

@@ -257,7 +257,7 @@ def _study(st: StudyArtefact) -> list[Row]:
                 (
                     f"detection study: worst AUC of `{stat}` from severity 0.25",
                     "—",
-                    "goal ≥ 0.95 (issue 7)",
+                    "goal ≥ 0.95",
                     f"{float(g[f'{key}_min']):.3f}",
                     "met" if int(g[f"{key}_met"]) else "missed: see results/diagnosis/detection_study.md",
                 )
