@@ -6,13 +6,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from gearfault.core.errors import InputError
-from gearfault.dynamics.integrators import (
-    ConvergenceError,
-    GeneralizedAlpha,
-    LinearTimeVaryingSystem,
-    integrate_linear,
-    integrate_reference,
-)
+from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha, integrate_reference
+from gearfault.dynamics.linear_systems import LinearTimeVaryingSystem, integrate_linear
 
 
 def GA(step_s, rho_inf=0.8, **kw):

@@ -456,17 +456,9 @@ def explain_location(evidence: LocalizationEvidence, decision: LocalizationDecis
 def localize(
     distance: FloatArray,
     *,
-    n_teeth_sun: int,
-    n_teeth_planet: int,
-    n_teeth_ring: int,
-    n_planets: int,
-    revolutions: float = 1.0,
-    long_distance: FloatArray | None = None,
-    long_revolutions: float | None = None,
-    witnesses: Mapping[str, float] | None = None,
-    sideband_sun_excess_db: float | None = None,
     detection_threshold: float = 0.5,
     detected: bool | None = None,
+    **evidence: object,
 ) -> Localization:
     """Which component a distance d(tau) points at: :func:`localization_evidence`, then :func:`decide_location`,
     then :func:`explain_location`.
@@ -475,32 +467,20 @@ def localize(
     ----------
     distance : ndarray
         d(tau) over ``revolutions`` carrier revolutions.
-    n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets : int
-    revolutions : float
-    long_distance, long_revolutions : optional
-    witnesses : mapping, optional
-        Ratios keyed by :data:`WITNESSES`.
-    sideband_sun_excess_db : float, optional
     detection_threshold : float
+        See :func:`decide_location`.
     detected : bool, optional
         See :func:`decide_location`.
+    **evidence
+        The keyword arguments of :func:`localization_evidence`: the tooth and planet counts (required),
+        ``revolutions``, the long record, the witnesses and the sideband excess.
 
     Returns
     -------
     Localization
+        The decided component, its confidence, the evidence and the reasons in words.
     """
-    ev = localization_evidence(
-        distance,
-        n_teeth_sun=n_teeth_sun,
-        n_teeth_planet=n_teeth_planet,
-        n_teeth_ring=n_teeth_ring,
-        n_planets=n_planets,
-        revolutions=revolutions,
-        long_distance=long_distance,
-        long_revolutions=long_revolutions,
-        witnesses=witnesses,
-        sideband_sun_excess_db=sideband_sun_excess_db,
-    )
+    ev = localization_evidence(distance, **evidence)
     dec = decide_location(ev, detection_threshold=detection_threshold, detected=detected)
     return Localization(
         dec.component, dec.confidence, ev.as_dict(), explain_location(ev, dec), ev.peak_rate_per_rev, ev.detection

@@ -27,17 +27,14 @@ Two implementations of the same algorithm:
   residual, reused (modified Newton) until convergence slows;
 - :func:`integrate_reference`, the plain numpy loop over Python callables, the reference the tests compare with.
 
-:func:`integrate_linear` integrates ``M a + C(t) v + K(t) d = f`` with time-varying spring stiffnesses given as
-periodic tables (:class:`LinearTimeVaryingSystem`) with either. A step whose Newton iteration does not converge
-raises :class:`ConvergenceError` naming the time and the residual.
+:func:`gearfault.dynamics.linear_systems.integrate_linear` integrates a linear time-varying system with either.
+A step whose Newton iteration does not converge raises :class:`ConvergenceError` naming the time and the residual.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numba
 import numpy as np
@@ -142,18 +139,12 @@ class GeneralizedAlpha:
         return np.linalg.solve(a1, a0)
 
     def spectral_radius(self, omega_h: float, zeta: float = 0.0) -> float:
-        """Largest eigenvalue modulus of :meth:`amplification_matrix`.
-
-        Parameters
-        ----------
-        omega_h : float
-            Natural frequency times step (rad).
-        zeta : float
-            Damping ratio.
+        """Largest eigenvalue modulus of :meth:`amplification_matrix` (same parameters).
 
         Returns
         -------
         float
+            The spectral radius of one step; :attr:`rho_inf` as omega_h grows without bound.
         """
         return float(np.max(np.abs(np.linalg.eigvals(self.amplification_matrix(omega_h, zeta)))))
 
@@ -414,7 +405,7 @@ def _c_array(x: FloatArray, ndim: int) -> FloatArray:
     return np.require(a, dtype=float, requirements=("C", "W"))
 
 
-def _checked_start(d0: FloatArray, v0: FloatArray, n: int) -> tuple[FloatArray, FloatArray]:
+def checked_initial_state(d0: FloatArray, v0: FloatArray, n: int) -> tuple[FloatArray, FloatArray]:
     out = []
     for name, x in (("d0", d0), ("v0", v0)):
         a = np.ascontiguousarray(x, dtype=float)
@@ -454,8 +445,8 @@ def integrate(
     steps = require_int(n_steps, "n_steps", minimum=1)
     every = require_int(output_every, "output_every", minimum=1)
     n = int(np.size(d0))
-    q0, v0_ = _checked_start(d0, v0, n)
-    a0_, _ = _checked_start(a0, v0, n)
+    q0, v0_ = checked_initial_state(d0, v0, n)
+    a0_, _ = checked_initial_state(a0, v0, n)
     analytic = kernel.iteration_matrix is not None
     out, iters, refresh, fail_t, fail_res = _step_loop(
         kernel.residual,
@@ -533,7 +524,7 @@ def integrate_reference(
     """
     d = np.asarray(d0, dtype=float).copy()
     v = np.asarray(v0, dtype=float).copy()
-    d, v = _checked_start(d, v, d.size)
+    d, v = checked_initial_state(d, v, d.size)
     steps = require_int(n_steps, "n_steps", minimum=1)
     every = require_int(output_every, "output_every", minimum=1)
     h, tol, max_iter = method.step_s, method.tol, method.max_iter
@@ -586,214 +577,3 @@ def integrate_reference(
     t = np.arange(out.shape[2]) * h * every
     stats = {"newton_iterations_per_step": total_iter / steps}
     return TimeIntegration(t, out[0], out[1], out[2], method.describe() + " (numpy reference)", h, stats)
-
-
-# ------------------------------------------------------------------------------------------------ linear systems
-@dataclass(frozen=True)
-class LinearTimeVaryingSystem:
-    """``M a + C(t) v + K(t) d = f`` with time-varying spring stiffnesses given as periodic tables.
-
-    Parameters
-    ----------
-    mass : ndarray, shape (n, n)
-    damping : ndarray, shape (n, n)
-        Constant part C_0 of the damping.
-    stiffness : ndarray, shape (n, n)
-        Constant part K_0 of the stiffness.
-    springs : ndarray, shape (m, n)
-        Deflection vectors b_j of the time-varying springs (delta_j = b_j . d).
-    stiffness_tables : ndarray, shape (m, p)
-        k_j sampled at t = i * table_dt, periodic with period p * table_dt (N/m).
-    table_dt : float
-        Sampling interval of the tables (s).
-    stiffness_damping : float
-        beta_k: the springs contribute beta_k k_j(t) b_j b_j^T to C (s).
-    force : ndarray, shape (n,)
-        Constant external force f.
-    """
-
-    mass: FloatArray
-    damping: FloatArray
-    stiffness: FloatArray
-    springs: FloatArray
-    stiffness_tables: FloatArray
-    table_dt: float
-    stiffness_damping: float
-    force: FloatArray
-
-    def __post_init__(self) -> None:
-        n = self.mass.shape[0]
-        for name in ("mass", "damping", "stiffness"):
-            if getattr(self, name).shape != (n, n):
-                raise InputError(f"{name} has shape {getattr(self, name).shape}: must be ({n}, {n})")
-        if self.springs.ndim != 2 or self.springs.shape[1] != n:
-            raise InputError(f"springs has shape {self.springs.shape}: must be (m, {n})")
-        if self.stiffness_tables.shape[0] != self.springs.shape[0]:
-            raise InputError("stiffness_tables needs one row per spring")
-        if self.force.shape != (n,):
-            raise InputError(f"force has shape {self.force.shape}: must be ({n},)")
-        require_positive(self.table_dt, "table_dt")
-
-    def spring_stiffness(self, t: float) -> FloatArray:
-        """k_j(t) by linear interpolation in the periodic tables (N/m).
-
-        Parameters
-        ----------
-        t : float
-            Time (s).
-
-        Returns
-        -------
-        ndarray, shape (m,)
-        """
-        p = self.stiffness_tables.shape[1]
-        x = t / self.table_dt
-        i0 = math.floor(x)
-        fr = x - i0
-        i0 %= p
-        return self.stiffness_tables[:, i0] * (1 - fr) + self.stiffness_tables[:, (i0 + 1) % p] * fr
-
-    def matrices(self, t: float) -> tuple[FloatArray, FloatArray]:
-        """C(t) and K(t).
-
-        Parameters
-        ----------
-        t : float
-            Time (s).
-
-        Returns
-        -------
-        C, K : ndarray, shape (n, n)
-        """
-        k = self.spring_stiffness(t)
-        km = np.einsum("j,ji,jk->ik", k, self.springs, self.springs)
-        return self.damping + self.stiffness_damping * km, self.stiffness + km
-
-    def kernel(self) -> ResidualKernel:
-        """The system as a compiled residual kernel with its analytic iteration matrix."""
-        n, m = self.mass.shape[0], self.springs.shape[0]
-        arrays = np.vstack([self.mass, self.damping, self.stiffness, self.springs])
-        params = np.concatenate([[float(n), float(m), float(self.table_dt), float(self.stiffness_damping)], self.force])
-        return ResidualKernel(
-            _linear_residual,
-            params,
-            arrays,
-            np.ascontiguousarray(self.stiffness_tables, dtype=float),
-            eps=np.full(n, 1e-9),
-            eps_weight=np.ones(n),
-            force_scale=max(1.0, float(np.max(np.abs(self.force)))),
-            iteration_matrix=_linear_iteration_matrix,
-            work_size=m,
-            refresh_each_step=True,
-        )
-
-
-@numba.njit(cache=True)
-def _springs_at(t, params, tables, kk):  # pragma: no cover - compiled
-    """k_j(t) of the periodic tables (linear interpolation) into kk."""
-    tab_dt = params[2]
-    p = tables.shape[1]
-    x = t / tab_dt
-    i0 = int(math.floor(x))
-    fr = x - i0
-    i0 = i0 % p
-    i1 = (i0 + 1) % p
-    for j in range(kk.shape[0]):
-        kk[j] = tables[j, i0] * (1.0 - fr) + tables[j, i1] * fr
-
-
-@numba.njit(RESIDUAL_SIGNATURE, cache=True)
-def _linear_residual(q, v, a, t, params, arrays, tables, work, out):  # pragma: no cover - compiled
-    n = int(params[0])
-    m = int(params[1])
-    beta_k = params[3]
-    kk = work[:m]
-    _springs_at(t, params, tables, kk)
-    for r in range(n):
-        s = -params[4 + r]
-        for c in range(n):
-            s += arrays[r, c] * a[c] + arrays[n + r, c] * v[c] + arrays[2 * n + r, c] * q[c]
-        out[r] = s
-    for j in range(m):
-        b = 3 * n + j
-        dq = 0.0
-        dv = 0.0
-        for c in range(n):
-            dq += arrays[b, c] * q[c]
-            dv += arrays[b, c] * v[c]
-        fj = kk[j] * (dq + beta_k * dv)
-        for r in range(n):
-            out[r] += fj * arrays[b, r]
-
-
-@numba.njit(ITERATION_MATRIX_SIGNATURE, cache=True)
-def _linear_iteration_matrix(q, v, a, t, params, arrays, tables, work, bp, gp, s):  # pragma: no cover - compiled
-    n = int(params[0])
-    m = int(params[1])
-    beta_k = params[3]
-    kk = work[:m]
-    _springs_at(t, params, tables, kk)
-    for r in range(n):
-        for c in range(n):
-            s[r, c] = bp * arrays[r, c] + gp * arrays[n + r, c] + arrays[2 * n + r, c]
-    for j in range(m):
-        b = 3 * n + j
-        w = kk[j] * (1.0 + gp * beta_k)
-        for r in range(n):
-            for c in range(n):
-                s[r, c] += w * arrays[b, r] * arrays[b, c]
-
-
-Engine = Literal["numba", "numpy"]
-
-
-def integrate_linear(
-    system: LinearTimeVaryingSystem,
-    d0: FloatArray,
-    v0: FloatArray,
-    *,
-    method: GeneralizedAlpha,
-    n_steps: int,
-    output_every: int = 1,
-    engine: Engine = "numba",
-) -> TimeIntegration:
-    """Integrate a linear time-varying system with generalized-alpha.
-
-    The initial acceleration is ``M^-1 (f - C v_0 - K d_0)`` (eq 3.86).
-
-    Parameters
-    ----------
-    system : LinearTimeVaryingSystem
-    d0, v0 : ndarray, shape (n,)
-        Initial displacement and velocity.
-    method : GeneralizedAlpha
-    n_steps : int
-        Number of steps.
-    output_every : int
-        Keep every n-th step.
-    engine : {"numba", "numpy"}
-        The compiled loop (:func:`integrate`) or the numpy reference (:func:`integrate_reference`).
-
-    Returns
-    -------
-    TimeIntegration
-    """
-    n = system.mass.shape[0]
-    d, v = _checked_start(d0, v0, n)
-    c0, k0 = system.matrices(0.0)
-    if engine == "numpy":
-        return integrate_reference(
-            lambda x: system.mass,
-            lambda x, xd, t: (lambda ck: ck[0] @ xd + ck[1] @ x)(system.matrices(t)),
-            lambda x, xd, a, t: system.matrices(t)[::-1],
-            lambda t: system.force,
-            d,
-            v,
-            method=method,
-            n_steps=n_steps,
-            output_every=output_every,
-        )
-    if engine != "numba":
-        raise InputError(f"engine = {engine!r}: must be 'numba' or 'numpy'")
-    a0 = np.linalg.solve(system.mass, system.force - c0 @ v - k0 @ d)  # eq 3.86
-    return integrate(system.kernel(), d, v, a0, method=method, n_steps=n_steps, output_every=output_every)

@@ -161,38 +161,17 @@ class LinParkerModel:
         for n, psi in enumerate(self.planet_angles):
             p = 9 + 3 * n
             psi_s, psi_r = psi - a_s, psi + a_r
-            out.append(
-                (
-                    f"planet{n + 1}.sun_mesh",
-                    self.mesh_stiffness_sun_n_m,
-                    vec(
-                        {
-                            s: -math.sin(psi_s),
-                            s + 1: math.cos(psi_s),
-                            s + 2: 1.0,
-                            p: -math.sin(a_s),
-                            p + 1: -math.cos(a_s),
-                            p + 2: 1.0,
-                        }
-                    ),
-                )
+            # mesh deflection: the member's (x, y, u) along the line of action psi_m, then the planet's
+            sun_mesh = vec(
+                {s: -math.sin(psi_s), s + 1: math.cos(psi_s), s + 2: 1.0}
+                | {p: -math.sin(a_s), p + 1: -math.cos(a_s), p + 2: 1.0}
             )
-            out.append(
-                (
-                    f"planet{n + 1}.ring_mesh",
-                    self.mesh_stiffness_ring_n_m,
-                    vec(
-                        {
-                            r: -math.sin(psi_r),
-                            r + 1: math.cos(psi_r),
-                            r + 2: 1.0,
-                            p: math.sin(a_r),
-                            p + 1: -math.cos(a_r),
-                            p + 2: -1.0,
-                        }
-                    ),
-                )
+            ring_mesh = vec(
+                {r: -math.sin(psi_r), r + 1: math.cos(psi_r), r + 2: 1.0}
+                | {p: math.sin(a_r), p + 1: -math.cos(a_r), p + 2: -1.0}
             )
+            out.append((f"planet{n + 1}.sun_mesh", self.mesh_stiffness_sun_n_m, sun_mesh))
+            out.append((f"planet{n + 1}.ring_mesh", self.mesh_stiffness_ring_n_m, ring_mesh))
             out.append(
                 (
                     f"planet{n + 1}.bearing.radial",

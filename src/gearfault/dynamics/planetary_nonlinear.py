@@ -38,7 +38,7 @@ Time integration is the shared generalized-alpha loop (:func:`gearfault.dynamics
 this model's compiled residual kernel (:meth:`NonlinearPlanetaryModel.kernel`); the iteration matrix
 ``S = beta' M + gamma' C_t + K_t`` is formed there by finite differences of the residual and reused (modified
 Newton) until convergence slows. The mesh stiffness is the rotational model's
-(:class:`~gearfault.dynamics.planetary_rotational.PlanetaryMeshExcitation`).
+(:class:`~gearfault.dynamics.mesh_excitation.PlanetaryMeshExcitation`).
 """
 
 from __future__ import annotations
@@ -62,7 +62,7 @@ from gearfault.dynamics.integrators import (
     integrate,
 )
 from gearfault.dynamics.lin_parker import LinParkerModel
-from gearfault.dynamics.planetary_rotational import Damping, PlanetaryMeshExcitation, RotationalPlanetaryModel
+from gearfault.dynamics.mesh_excitation import PlanetaryMeshExcitation, validate_planetary_model
 from gearfault.gears.kinematics import KinematicsResult
 from gearfault.gears.mesh_stiffness import ToothCrack
 from gearfault.gears.planetary import PlanetaryGearSet
@@ -340,35 +340,12 @@ class NonlinearPlanetaryModel:
         require_non_negative(self.input_torque_n_m, "input_torque_n_m")
         require_non_negative(self.damping_ratio, "damping_ratio")
         require_positive(self.damping_reference_hz, "damping_reference_hz")
-        # the same checks of the gear set, the cracks and the planet index as the rotational model
-        RotationalPlanetaryModel(
-            self.gearset,
-            self.params,
-            sun_speed_hz=self.sun_speed_hz,
-            input_torque_n_m=self.input_torque_n_m,
-            damping=Damping("stiffness", self.damping_ratio, self.damping_reference_hz),
-            sun_crack=self.sun_crack,
-            planet_crack=self.planet_crack,
-            faulty_planet=self.faulty_planet,
-            points_per_mesh=self.points_per_mesh,
-            face_width_m=self.face_width_m,
-        )
+        validate_planetary_model(self)
 
     @cached_property
     def excitation(self) -> PlanetaryMeshExcitation:
         """The phased mesh-stiffness excitation (the rotational model's), constant if ``constant_mesh_stiffness``."""
-        return PlanetaryMeshExcitation(
-            self.gearset,
-            self.params.mesh_stiffness_sun_n_m,
-            self.params.mesh_stiffness_ring_n_m,
-            sun_speed_hz=self.sun_speed_hz,
-            sun_crack=self.sun_crack,
-            planet_crack=self.planet_crack,
-            faulty_planet=self.faulty_planet,
-            points_per_mesh=self.points_per_mesh,
-            face_width_m=self.face_width_m,
-            constant=self.constant_mesh_stiffness,
-        )
+        return PlanetaryMeshExcitation.of_model(self, constant=self.constant_mesh_stiffness)
 
     @property
     def kin(self) -> KinematicsResult:

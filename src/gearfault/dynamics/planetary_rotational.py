@@ -13,21 +13,15 @@ the thesis). The carrier's mass includes the planets' translation, I_c/r_c**2 + 
 The ring is held by its torsional support k_ru (fixed ring); the sun is driven
 by a torque and the carrier carries the balancing load torque.
 
-Mesh stiffness comes from the gear geometry (:mod:`gearfault.gears.mesh_line`,
-Kuang & Yang teeth in series with Hertz contact), scaled to the model's mean mesh
-stiffness, with the phases of Parker & Lin (2004): planet n's sun mesh is the sun
-curve delayed by its angle in the sun's sense of rotation (so gamma_sn follows),
-and its ring mesh is the ring curve delayed by gamma_rn + gamma_rs. A root crack
-on a sun tooth reduces the sun-mesh stiffness of whichever planet that tooth
-meets; the contacts follow from the relative rotation of sun and carrier, one
-every 1/(N |f_s - f_c|) (eqs 3.73-3.77 corrected, docs/ERRATA.md E-DY-11).
+Its mesh stiffnesses are the phased, time-varying tables of
+:class:`~gearfault.dynamics.mesh_excitation.PlanetaryMeshExcitation`, with an optional root crack on a sun or
+a planet tooth.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property
 from typing import Literal
 
 import numpy as np
@@ -36,21 +30,15 @@ import scipy.linalg
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_choice, require_int, require_non_negative, require_positive
-from gearfault.dynamics.integrators import (
-    GeneralizedAlpha,
-    LinearTimeVaryingSystem,
-    TimeIntegration,
-    integrate_linear,
-)
+from gearfault.dynamics.integrators import GeneralizedAlpha, TimeIntegration
 from gearfault.dynamics.lin_parker import LinParkerModel
+from gearfault.dynamics.linear_systems import LinearTimeVaryingSystem, integrate_linear
+from gearfault.dynamics.mesh_excitation import PlanetaryMeshExcitation, StiffnessForm, validate_planetary_model
 from gearfault.gears.kinematics import KinematicsResult, kinematics
-from gearfault.gears.mesh_line import planetary_mesh_line
-from gearfault.gears.mesh_stiffness import FourierStiffness, ToothCrack, mesh_stiffness_curve
-from gearfault.gears.phasing import mesh_phasing
+from gearfault.gears.mesh_stiffness import ToothCrack
 from gearfault.gears.planetary import PlanetaryGearSet
 
 DampingModel = Literal["modal", "stiffness", "mass"]
-StiffnessForm = Literal["geometry", "fourier"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -80,150 +68,6 @@ class Damping:
         return f"mass-proportional C = alpha M, ratio {self.ratio:g} at {self.reference_hz:g} Hz"
 
 
-def pitch_referenced_curve(line, *, points_per_mesh: int, crack: ToothCrack | None = None) -> tuple[FloatArray, int]:  # type: ignore[no-untyped-def]
-    """Mesh stiffness over one revolution of gear 1 with angle 0 at tooth 0's pitch-point contact.
-
-    Returns the table and the number of mesh periods it spans (Z_1).
-    """
-    curve = mesh_stiffness_curve(line, points_per_mesh=points_per_mesh, crack=crack)
-    shift = (line.pitch_point_m - line.contact_start_m) / line.base_radius(1)  # rad of gear 1
-    n = curve.stiffness_n_m.size
-    k = np.roll(curve.stiffness_n_m, -round(shift / (2 * math.pi) * n))
-    return k, line.n_teeth_pinion
-
-
-@dataclass(frozen=True)
-class PlanetaryMeshExcitation:
-    """The time-varying mesh stiffness of every sun-planet and ring-planet mesh, phased as Parker & Lin (2004)
-    prescribe, with an optional root crack on a sun or a planet tooth: what drives both planetary models.
-
-    Mesh stiffness comes from the gear geometry (:mod:`gearfault.gears.mesh_line`, Kuang & Yang teeth in series
-    with Hertz contact), scaled to the mean mesh stiffnesses. Planet n's sun mesh is the sun curve delayed by its
-    angle in the sun's sense of rotation (so gamma_sn follows), and its ring mesh is the ring curve delayed by
-    gamma_rn + gamma_rs. A root crack on a sun tooth lowers the sun-mesh stiffness of whichever planet that tooth
-    meets; one on a planet tooth opens on the sun side and lowers that planet's sun-mesh stiffness.
-
-    Parameters
-    ----------
-    gearset : PlanetaryGearSet
-        Ring fixed, sun input.
-    mean_stiffness_sun_n_m, mean_stiffness_ring_n_m : float
-        Mean mesh stiffnesses the curves are scaled to (N/m).
-    sun_speed_hz : float
-        Sun speed (Hz).
-    sun_crack, planet_crack : ToothCrack, optional
-    faulty_planet : int
-        Zero-based index of the cracked planet.
-    stiffness_form : {"geometry", "fourier"}
-        The geometric stiffness, or its Fourier series with ``n_harmonics`` terms (thesis's 15).
-    n_harmonics : int
-    points_per_mesh : int
-        Table resolution per mesh period.
-    face_width_m : float
-        Face width for the tooth-stiffness shape (m).
-    constant : bool
-        Every mesh at its mean stiffness (for validations).
-    """
-
-    gearset: PlanetaryGearSet
-    mean_stiffness_sun_n_m: float
-    mean_stiffness_ring_n_m: float
-    sun_speed_hz: float = 6.0
-    sun_crack: ToothCrack | None = None
-    planet_crack: ToothCrack | None = None
-    faulty_planet: int = 0
-    stiffness_form: StiffnessForm = "geometry"
-    n_harmonics: int = 15
-    points_per_mesh: int = 64
-    face_width_m: float = 0.02
-    constant: bool = False
-
-    @property
-    def kin(self) -> KinematicsResult:
-        """Kinematics at the sun speed."""
-        return kinematics(self.gearset, sun_speed_hz=self.sun_speed_hz)
-
-    @property
-    def mesh_labels(self) -> tuple[str, ...]:
-        """``sun_planet1`` .. ``sun_planetN``, ``ring_planet1`` .. ``ring_planetN`` (the tables' rows)."""
-        n = self.gearset.n_planets
-        return (*(f"sun_planet{i + 1}" for i in range(n)), *(f"ring_planet{i + 1}" for i in range(n)))
-
-    @cached_property
-    def tables(self) -> tuple[FloatArray, float]:
-        """Tables k_j(t) of every mesh over lcm(Z_s, Z_p) mesh periods, and their time step (s).
-
-        Rows 0..N-1 are the sun meshes, N..2N-1 the ring meshes; t = 0 is a pitch-point contact of planet 1's
-        sun mesh. Computed once per excitation; the arrays are read-only.
-        """
-        tab, dt = self._tables()
-        if self.constant:
-            tab = np.repeat(tab.mean(axis=1, keepdims=True), tab.shape[1], axis=1)
-        tab.setflags(write=False)
-        return tab, dt
-
-    def at(self, time_s: FloatArray) -> FloatArray:
-        """Every mesh's stiffness at ``time_s`` (linear interpolation in the periodic tables; N/m).
-
-        Parameters
-        ----------
-        time_s : ndarray, shape (n,)
-            Times (s).
-
-        Returns
-        -------
-        ndarray, shape (2 N, n)
-        """
-        tables, dt = self.tables
-        t = np.asarray(time_s, dtype=float)
-        p = tables.shape[1]
-        return np.array([np.interp((t / dt) % p, np.arange(p + 1), np.append(tab, tab[0])) for tab in tables])
-
-    def _tables(self) -> tuple[FloatArray, float]:
-        g, k = self.gearset, self.kin
-        ppm = self.points_per_mesh
-        n, zs, zp = g.n_planets, g.n_teeth_sun, g.n_teeth_planet
-        period = math.lcm(zs, zp)
-        p_len = period * ppm
-        sun_line = planetary_mesh_line(g, "sun_planet", face_width_m=self.face_width_m)
-        ring_line = planetary_mesh_line(g, "planet_ring", face_width_m=self.face_width_m)
-        healthy_sun, _ = pitch_referenced_curve(sun_line, points_per_mesh=ppm)
-        scale_sun = self.mean_stiffness_sun_n_m / healthy_sun.mean()
-        sun_curve = pitch_referenced_curve(sun_line, points_per_mesh=ppm, crack=self.sun_crack)[0] * scale_sun
-        ring_curve, _ = pitch_referenced_curve(ring_line, points_per_mesh=ppm)
-        ring_period = ring_curve[:ppm] * (self.mean_stiffness_ring_n_m / ring_curve[:ppm].mean())
-        planet_ratio = None
-        if self.planet_crack is not None:
-            pl_line = planetary_mesh_line(g, "planet_sun", face_width_m=self.face_width_m)
-            healthy_pl, _ = pitch_referenced_curve(pl_line, points_per_mesh=ppm)
-            cracked_pl, _ = pitch_referenced_curve(pl_line, points_per_mesh=ppm, crack=self.planet_crack)
-            # Contact runs from the planet tip to its root while the sun drives: reverse the planet's angle.
-            # The crack enters as the cracked/healthy ratio of the planet-referenced curve, applied to the
-            # sun-referenced curve, so that nothing but the crack differs from the healthy mesh.
-            planet_ratio = np.roll(cracked_pl[::-1], 1) / np.roll(healthy_pl[::-1], 1)
-        if self.stiffness_form == "fourier":
-            sun_curve = _fourier_resample(sun_curve, self.n_harmonics, zs)
-            ring_period = _fourier_resample(ring_period, self.n_harmonics, 1)
-        phases = mesh_phasing(g)
-        s_dir = 1.0 if k.sun_speed_hz - k.carrier_speed_hz > 0 else -1.0
-        tables = np.empty((2 * n, p_len))
-        idx = np.arange(p_len, dtype=float)
-
-        def sample(curve: FloatArray, shift_pts: float) -> FloatArray:
-            c = np.append(curve, curve[0])
-            return np.interp((idx - shift_pts) % curve.size, np.arange(curve.size + 1), c)
-
-        for i, psi in enumerate(g.planet_angles):
-            # Sun mesh of planet i: the sun curve at the sun angle |w_rel| t - s_dir psi_i (gamma_sn follows).
-            shift_i = s_dir * psi / (2 * math.pi) * zs * ppm
-            tables[i] = sample(sun_curve, shift_i)
-            if planet_ratio is not None and i == self.faulty_planet:
-                tables[i] = tables[i] * sample(planet_ratio, 0.0)
-            # Ring mesh of planet i: delayed by gamma_rn_hat = gamma_rn + gamma_rs^(1) mesh periods.
-            tables[n + i] = sample(ring_period, phases.gamma_rn_hat[i] * ppm)
-        return tables, k.mesh_period_s / ppm
-
-
 @dataclass(frozen=True)
 class RotationalPlanetaryModel:
     """The purely rotational planetary model (see the module docstring).
@@ -240,20 +84,16 @@ class RotationalPlanetaryModel:
     input_torque_n_m : float
         Torque on the sun (N m).
     damping : Damping
+        Modal, stiffness- or mass-proportional damping.
     sun_crack : ToothCrack, optional
         Root crack on a sun tooth.
     planet_crack : ToothCrack, optional
         Root crack on a tooth of planet ``faulty_planet``; it opens on the sun side,
         so it reduces that planet's sun-mesh stiffness (thesis section 3.2.3).
-    faulty_planet : int
-        Zero-based index of the cracked planet.
-    stiffness_form : {"geometry", "fourier"}
-        The geometric stiffness, or its Fourier series with ``n_harmonics`` terms (thesis's 15).
-    n_harmonics : int
-    points_per_mesh : int
-        Table resolution per mesh period.
-    face_width_m : float
-        Face width for the tooth-stiffness shape (the curve is scaled to the mean stiffness).
+    faulty_planet, stiffness_form, n_harmonics, points_per_mesh, face_width_m
+        The mesh excitation's (:class:`PlanetaryMeshExcitation`): the cracked planet's index, the stiffness as
+        computed from the geometry or as its Fourier series (the thesis's 15 terms), the table's points per mesh
+        period and the face width [m] of the tooth-stiffness shape (the curve is scaled to the mean stiffness).
     """
 
     gearset: PlanetaryGearSet
@@ -270,30 +110,9 @@ class RotationalPlanetaryModel:
     face_width_m: float = 0.02
 
     def __post_init__(self) -> None:
-        g = self.gearset
-        if g.fixed_member != "ring" or g.input_member != "sun":
-            raise InputError(
-                f"gear set {g.name!r}: the rotational model needs the ring fixed and the sun as input "
-                f"(got fixed {g.fixed_member!r}, input {g.input_member!r})"
-            )
-        if self.params.n_planets != g.n_planets:
-            raise InputError(f"params.n_planets = {self.params.n_planets}: the gear set has {g.n_planets} planets")
-        require_positive(self.sun_speed_hz, "sun_speed_hz")
-        require_non_negative(self.input_torque_n_m, "input_torque_n_m")
+        validate_planetary_model(self)
         require_choice(self.stiffness_form, ("geometry", "fourier"), "stiffness_form")
         require_int(self.n_harmonics, "n_harmonics", minimum=1)
-        require_int(self.points_per_mesh, "points_per_mesh", minimum=16)
-        if self.sun_crack is not None and self.sun_crack.tooth >= g.n_teeth_sun:
-            raise InputError(
-                f"faulty tooth = {self.sun_crack.tooth}: must be below the sun's tooth count {g.n_teeth_sun}"
-            )
-        if self.planet_crack is not None and self.planet_crack.tooth >= g.n_teeth_planet:
-            raise InputError(
-                f"faulty tooth = {self.planet_crack.tooth}: must be below the planet's tooth count {g.n_teeth_planet}"
-            )
-        require_int(self.faulty_planet, "faulty_planet", minimum=0)
-        if self.faulty_planet >= g.n_planets:
-            raise InputError(f"faulty_planet = {self.faulty_planet}: must be below n_planets = {g.n_planets}")
 
     @property
     def kin(self) -> KinematicsResult:
@@ -374,19 +193,7 @@ class RotationalPlanetaryModel:
     @property
     def excitation(self) -> PlanetaryMeshExcitation:
         """The phased mesh-stiffness excitation of this model's meshes."""
-        return PlanetaryMeshExcitation(
-            self.gearset,
-            self.params.mesh_stiffness_sun_n_m,
-            self.params.mesh_stiffness_ring_n_m,
-            sun_speed_hz=self.sun_speed_hz,
-            sun_crack=self.sun_crack,
-            planet_crack=self.planet_crack,
-            faulty_planet=self.faulty_planet,
-            stiffness_form=self.stiffness_form,
-            n_harmonics=self.n_harmonics,
-            points_per_mesh=self.points_per_mesh,
-            face_width_m=self.face_width_m,
-        )
+        return PlanetaryMeshExcitation.of_model(self, stiffness_form=self.stiffness_form, n_harmonics=self.n_harmonics)
 
     def stiffness_tables(self) -> tuple[FloatArray, float]:
         """Tables k_j(t) of every mesh and their time step (s): :attr:`PlanetaryMeshExcitation.tables`."""
@@ -485,20 +292,4 @@ class RotationalPlanetaryModel:
         )
 
 
-def _fourier_resample(table: FloatArray, n_harmonics: int, n_periods: int) -> FloatArray:
-    """Keep the mean and the first n_harmonics mesh harmonics of a table spanning n_periods mesh periods
-    (for a cracked table, the lines in between too: its fault repeats once per table)."""
-    c = np.fft.rfft(table)
-    keep = np.zeros_like(c)
-    limit = n_harmonics * n_periods
-    keep[: limit + 1] = c[: limit + 1]
-    return np.fft.irfft(keep, n=table.size)
-
-
-__all__ = [
-    "Damping",
-    "FourierStiffness",
-    "PlanetaryMeshExcitation",
-    "RotationalPlanetaryModel",
-    "pitch_referenced_curve",
-]
+__all__ = ["Damping", "RotationalPlanetaryModel"]

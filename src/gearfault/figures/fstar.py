@@ -38,9 +38,13 @@ def grid_figure(g: OrderGridArtefact, path: str | Path, *, dpi: int = 120) -> Pa
         ylabel="n_a (AR order)",
         title=f"RSS/SSS at the minimum {g.best_rss_sss_percent:.3g} %",
     )
-    fig.suptitle(f"FS-TAR order selection, {_label(g.context.condition, g.context.synthetic)}", fontsize=11)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(
+        fig,
+        path,
+        dpi=dpi,
+        title=f"FS-TAR order selection, {_label(g.context.condition, g.context.synthetic)}",
+        title_size=11,
+    )
 
 
 def model_figure(m: FstarModelArtefact, path: str | Path, *, dpi: int = 120) -> Path:
@@ -80,13 +84,14 @@ def model_figure(m: FstarModelArtefact, path: str | Path, *, dpi: int = 120) -> 
     ax = axes[2, 1]
     ax.semilogy(steps[1:], m.apd[1:], "o-", ms=3)
     ax.set(xlabel="APD removal step", ylabel="APD", title=f"kept AR {m.ar_indices}; var {m.var_indices}")
-    fig.suptitle(
-        f"FS-TAR model, {_label(m.context.condition, m.context.synthetic)}; baseline {m.baseline_structure} "
+    return save(
+        fig,
+        path,
+        dpi=dpi,
+        title=f"FS-TAR model, {_label(m.context.condition, m.context.synthetic)}; baseline {m.baseline_structure} "
         f"RSS/SSS {100 * m.baseline_rss_sss:.3g} %",
-        fontsize=11,
+        title_size=11,
     )
-    save(fig, path, dpi=dpi)
-    return Path(path)
 
 
 def psd_figure(p: PsdArtefact, path: str | Path, *, dpi: int = 120) -> Path:
@@ -109,9 +114,9 @@ def psd_figure(p: PsdArtefact, path: str | Path, *, dpi: int = 120) -> Path:
         ax.plot(t, hp[:, k - 1], lw=0.8, label=f"k = {k}")
     ax.set(xlabel="time (ms)", ylabel="dB", title="PSD at the five strongest mesh harmonics")
     ax.legend(fontsize=7)
-    fig.suptitle(f"FS-TAR model PSD, {_label(p.condition, p.synthetic)} ({p.structure})", fontsize=11)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(
+        fig, path, dpi=dpi, title=f"FS-TAR model PSD, {_label(p.condition, p.synthetic)} ({p.structure})", title_size=11
+    )
 
 
 def distance_figure(
@@ -135,6 +140,10 @@ def distance_figure(
         if row is not None
         else f"not in {localization.provenance.path if localization.provenance else 'the localisation table'}"
     )
-    fig.suptitle(f"{_label(d.condition, d.synthetic)} against {d.reference_condition}: {verdict}", fontsize=10)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(
+        fig,
+        path,
+        dpi=dpi,
+        title=f"{_label(d.condition, d.synthetic)} against {d.reference_condition}: {verdict}",
+        title_size=10,
+    )

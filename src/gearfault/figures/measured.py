@@ -71,9 +71,7 @@ def condition_figure(
         ylabel=tsa.units,
         title="McFadden sun residual (all planets' windows recombined)",
     )
-    fig.suptitle(f"{cond} ({label})", fontsize=11)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi, title=f"{cond} ({label})", title_size=11)
 
 
 def spectra_comparison_figure(
@@ -127,9 +125,7 @@ def spectra_comparison_figure(
         xlabel=f"carrier order (first mesh harmonic at Z_r = {zr}); flat-top spectrum of the order-tracked record"
     )
     synthetic = "synthetic rig" if sidebands.synthetic else "recordings"
-    fig.suptitle(f"Sidebands k fm + l fc + p fs against {ref} ({synthetic})", fontsize=11)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi, title=f"Sidebands k fm + l fc + p fs against {ref} ({synthetic})", title_size=11)
 
 
 def recording_figure(rec: RecordingArtefact, path: str | Path, *, dpi: int = 120) -> Path:
@@ -166,6 +162,4 @@ def recording_figure(rec: RecordingArtefact, path: str | Path, *, dpi: int = 120
     band = (f > 5) & (f < min(12000.0, fs / 2))
     ax.semilogy(f[band], a[band], lw=0.4)
     ax.set(xlabel="frequency (Hz)", ylabel=rec.units, title="Amplitude spectrum (Hann)")
-    fig.suptitle(f"{cond} ({label})", fontsize=11)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi, title=f"{cond} ({label})", title_size=11)

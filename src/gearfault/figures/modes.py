@@ -118,5 +118,4 @@ def mode_shape_gallery(modal: ModalTableArtefact, n_planets: int, path: str | Pa
     )
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    save(fig, path, dpi=dpi)
-    return path
+    return save(fig, path, dpi=dpi)

@@ -32,8 +32,7 @@ def stiffness_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 1
     axes[1].set(xlabel="time (mesh periods)", ylabel="1e8 N/m", title="Ring-planet mesh stiffness")
     for ax in axes:
         ax.legend(fontsize=7, ncol=3)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi)
 
 
 def case_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
@@ -53,9 +52,9 @@ def case_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 120) -
         band = f < 25 * fm
         row[1].plot(f[band], c.acceleration_spectrum[i][band], lw=0.6)
         row[1].set(xlabel="frequency (Hz)", ylabel=unit, title=f"{dof} spectrum (f_m = {fm:.2f} Hz)")
-    fig.suptitle(f"Planetary gearbox, {c.model} model, {c.case.replace('_', ' ')}", fontsize=11)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(
+        fig, path, dpi=dpi, title=f"Planetary gearbox, {c.model} model, {c.case.replace('_', ' ')}", title_size=11
+    )
 
 
 def comparison_figure(cases: list[PlanetaryCaseArtefact], path: str | Path, *, dpi: int = 120) -> Path:
@@ -76,8 +75,7 @@ def comparison_figure(cases: list[PlanetaryCaseArtefact], path: str | Path, *, d
     axes[1].set(xlabel="frequency (Hz)", ylabel="rad s-2", title="Around the 15th mesh harmonic (Fig 3.55b)")
     axes[0].legend(fontsize=7)
     axes[1].legend(fontsize=7)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi)
 
 
 def validation_figure(v: PlanetaryValidationArtefact, path: str | Path, *, dpi: int = 120) -> Path:
@@ -97,5 +95,4 @@ def validation_figure(v: PlanetaryValidationArtefact, path: str | Path, *, dpi: 
     axes[1].set(
         xlabel="Lin & Parker, fixed ring (Hz)", ylabel="15-DOF linearised at rest (Hz)", title="Natural frequencies"
     )
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi)

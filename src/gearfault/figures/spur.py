@@ -60,8 +60,7 @@ def stiffness_figure(st: SpurStiffnessArtefact, path: str | Path, *, dpi: int = 
     h = np.arange(1, st.fourier_cos.size + 1)
     ax.bar(h, np.hypot(st.fourier_cos, st.fourier_sin) / 1e6)
     ax.set(xlabel="harmonic of the mesh frequency", ylabel="amplitude (1e6 N/m)", title="Fourier series of k_m (X = 0)")
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi)
 
 
 def response_figure(c: SpurCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
@@ -92,9 +91,7 @@ def response_figure(c: SpurCaseArtefact, path: str | Path, *, dpi: int = 120) ->
         ylabel="m s-2",
         title="FFT of the pinion bearing acceleration (Fig 3.38)",
     )
-    fig.suptitle(f"6-DOF spur pair, {case} pinion, one pinion revolution", fontsize=11)
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi, title=f"6-DOF spur pair, {case} pinion, one pinion revolution", title_size=11)
 
 
 def comparison_figure(cases: list[SpurCaseArtefact], path: str | Path, *, dpi: int = 120) -> Path:
@@ -110,5 +107,4 @@ def comparison_figure(cases: list[SpurCaseArtefact], path: str | Path, *, dpi: i
     axes[0].set(xlabel="time (ms)", ylabel="m s-2", title="Pinion bearing acceleration, healthy vs faulty")
     axes[1].set(xlabel="frequency (Hz)", ylabel="m s-2", title="Amplitude spectra")
     axes[0].legend()
-    save(fig, path, dpi=dpi)
-    return Path(path)
+    return save(fig, path, dpi=dpi)

@@ -59,13 +59,14 @@ def roc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
                 ax.set_xlabel("false-alarm rate")
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
-    fig.suptitle(
-        f"Detection study (synthetic rig): ROC of FS-TAR statistics (thick) and classical indicators in the "
+    return save(
+        fig,
+        path,
+        dpi=dpi,
+        title=f"Detection study (synthetic rig): ROC of FS-TAR statistics (thick) and classical indicators in the "
         f"hardest cell ({sm.cells[cell][0]:g} dB SNR, ±{100 * sm.cells[cell][1]:g} % speed); dashed: PFA {st.pfa:g}",
-        fontsize=10,
+        title_size=10,
     )
-    save(fig, path, dpi=dpi)
-    return Path(path)
 
 
 def auc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
@@ -101,8 +102,10 @@ def auc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     ax.legend(fontsize=7, frameon=False)
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
-    fig.suptitle(
-        "Detection study (synthetic rig): AUC against severity; dashed: AUC 0.95 and 95 % accuracy", fontsize=10
+    return save(
+        fig,
+        path,
+        dpi=dpi,
+        title="Detection study (synthetic rig): AUC against severity; dashed: AUC 0.95 and 95 % accuracy",
+        title_size=10,
     )
-    save(fig, path, dpi=dpi)
-    return Path(path)

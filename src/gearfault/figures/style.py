@@ -31,8 +31,29 @@ def new_figure(*args, **kwargs):  # type: ignore[no-untyped-def]
         return plt.subplots(*args, **kwargs)
 
 
-def save(fig, path, *, dpi: int) -> None:  # type: ignore[no-untyped-def]
-    """Save a figure without timestamps in the metadata, so equal figures give equal files."""
+def save(fig, path, *, dpi: int, title: str | None = None, title_size: float = 11) -> Path:  # type: ignore[no-untyped-def]
+    """Save a figure without timestamps in the metadata, so equal figures give equal files, and close it.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or Path
+        Where to write it; the suffix (png, svg, pdf) picks the format. Written atomically.
+    dpi : int
+        Resolution of raster formats [1/inch].
+    title : str, optional
+        The figure's title (``suptitle``).
+    title_size : float
+        Its font size [pt].
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    if title is not None:
+        fig.suptitle(title, fontsize=title_size)
     meta = {"Software": "gearfault", "CreationDate": None} if str(path).endswith(".pdf") else {"Software": "gearfault"}
     if str(path).endswith(".svg"):
         meta = {"Date": None, "Creator": "gearfault"}
@@ -41,3 +62,4 @@ def save(fig, path, *, dpi: int) -> None:  # type: ignore[no-untyped-def]
             fig.savefig(tmp, dpi=dpi, metadata=meta, format=Path(path).suffix.lstrip("."))
     finally:
         plt.close(fig)
+    return Path(path)

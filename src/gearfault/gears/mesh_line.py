@@ -130,35 +130,20 @@ def planetary_mesh_line(gearset: PlanetaryGearSet, mesh: Mesh, *, face_width_m: 
     tb_sun = g.base_radius_sun_m * (
         s_sun / r_w_sun + 2 * (math.tan(g.pressure_angle_sun_rad) - g.pressure_angle_sun_rad)
     )
-    if mesh == "sun_planet":
-        return MeshLine(
-            zs,
-            zp,
-            (g.base_radius_sun_m, g.base_radius_planet_m),
-            (g.tip_radius_sun_m, g.tip_radius_planet_m),
-            g.pressure_angle_sun_rad,
-            False,
-            face_width_m,
-            tb_sun,
-        )
-    if mesh == "planet_sun":
-        return MeshLine(
-            zp,
-            zs,
-            (g.base_radius_planet_m, g.base_radius_sun_m),
-            (g.tip_radius_planet_m, g.tip_radius_sun_m),
-            g.pressure_angle_sun_rad,
-            False,
-            face_width_m,
-            tb_planet,
-        )
+    # (gear 1, gear 2, pressure angle of the mesh, internal gear 2, base thickness of gear 1's tooth)
+    pinion, gear, alpha, internal, tb = {
+        "sun_planet": ("sun", "planet", g.pressure_angle_sun_rad, False, tb_sun),
+        "planet_sun": ("planet", "sun", g.pressure_angle_sun_rad, False, tb_planet),
+        "planet_ring": ("planet", "ring", g.pressure_angle_ring_rad, True, tb_planet),
+    }[mesh]
+    teeth = {"sun": zs, "planet": zp, "ring": zr}
     return MeshLine(
-        zp,
-        zr,
-        (g.base_radius_planet_m, g.base_radius_ring_m),
-        (g.tip_radius_planet_m, g.tip_radius_ring_m),
-        g.pressure_angle_ring_rad,
-        True,
+        teeth[pinion],
+        teeth[gear],
+        (getattr(g, f"base_radius_{pinion}_m"), getattr(g, f"base_radius_{gear}_m")),
+        (getattr(g, f"tip_radius_{pinion}_m"), getattr(g, f"tip_radius_{gear}_m")),
+        alpha,
+        internal,
         face_width_m,
-        tb_planet,
+        tb,
     )

@@ -250,22 +250,22 @@ def order_track(
     Parameters
     ----------
     x : ndarray, shape (n,)
-        Signal sampled at ``fs_hz``.
+        The record.
     fs_hz : float
-        Sampling rate (Hz).
+        Its sampling rate [Hz].
     speed : SpeedReference
         Revolutions of the shaft whose orders the result is in.
     samples_per_rev : int
         Angle-grid points per revolution.
     interpolation : {"linear", "cubic", "bandlimited"}
-    max_speed_jump : float
-        Largest relative change between successive pulse intervals.
-    name : str
-        Name of the recording in error messages.
+        As for :func:`synchronous_average`.
+    max_speed_jump, name
+        As for :func:`synchronous_average`.
 
     Returns
     -------
     OrderTracked
+        The resampled record, its samples per revolution, whole revolutions and their duration.
     """
     a, fs, spr, t_of_rev, total_revs = _prepared(x, fs_hz, samples_per_rev, interpolation, speed, max_speed_jump, name)
     n_revs = int(np.floor(total_revs + 1e-9))

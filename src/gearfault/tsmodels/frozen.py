@@ -147,3 +147,49 @@ def dominant_harmonics(
     p = harmonic_power(frequency_hz, psd, mesh_frequency_hz=mesh_frequency_hz, n_harmonics=n_harmonics)
     order = np.argsort(np.nan_to_num(p, nan=-np.inf), axis=1)[:, ::-1]
     return (order[:, :n_dominant] + 1).astype(int)
+
+
+class FrozenTimeAnalysis:
+    """Frozen-time analysis of a fitted model's AR part, for any result with AR coefficients ``a`` (na, N)."""
+
+    a: FloatArray
+
+    def poles(self) -> np.ndarray:
+        """Frozen-time AR poles.
+
+        Returns
+        -------
+        ndarray of complex, shape (N, na)
+            The roots of A(z, t) at every t (:func:`frozen_poles`).
+        """
+        return frozen_poles(self.a)
+
+    def stability(self) -> tuple[bool, float]:
+        """Whether the frozen AR part is stable at every t.
+
+        Returns
+        -------
+        stable : bool
+            True if every frozen pole lies inside the unit circle.
+        unstable_fraction : float
+            Fraction of times with a pole on or outside the unit circle.
+        """
+        bad = frozen_unstable(self.a)
+        return (not bool(np.any(bad))), float(np.mean(bad))
+
+    def modal(self, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
+        """Frozen natural frequencies and damping ratios of the AR part.
+
+        Parameters
+        ----------
+        fs_hz : float
+            Sampling rate of the modelled signal [Hz].
+
+        Returns
+        -------
+        frequency_hz : ndarray, shape (N, na)
+            Natural frequencies, sorted at each t [Hz].
+        damping : ndarray, shape (N, na)
+            Damping ratios [-].
+        """
+        return modal_parameters(self.poles(), fs_hz=fs_hz)

@@ -31,11 +31,11 @@ from gearfault.tsmodels._common import (
     solve_ls,
 )
 from gearfault.tsmodels.basis import Basis, as_basis
-from gearfault.tsmodels.frozen import frozen_poles, frozen_unstable, modal_parameters, model_psd
+from gearfault.tsmodels.frozen import FrozenTimeAnalysis, model_psd
 
 
 @dataclass(frozen=True)
-class FSTARResult:
+class FSTARResult(FrozenTimeAnalysis):
     """An estimated FS-TAR(na)[pa, ps] model.
 
     Attributes
@@ -118,19 +118,6 @@ class FSTARResult:
     @property
     def structure(self) -> str:
         return f"FS-TAR({self.na})[{self.pa},{self.ps}]"
-
-    def poles(self) -> np.ndarray:
-        """Frozen-time poles, (N, na)."""
-        return frozen_poles(self.a)
-
-    def stability(self) -> tuple[bool, float]:
-        """(frozen-stable at every t, fraction of times with a pole on or outside the unit circle)."""
-        bad = frozen_unstable(self.a)
-        return (not bool(np.any(bad))), float(np.mean(bad))
-
-    def modal(self, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
-        """Frozen natural frequencies (Hz) and damping ratios, (N, na) each, sorted by frequency."""
-        return modal_parameters(self.poles(), fs_hz=fs_hz)
 
     def psd(self, *, fs_hz: float, **kw: object) -> tuple[FloatArray, FloatArray]:
         """Model PSD S(f, t); see :func:`~gearfault.tsmodels.frozen.model_psd`."""

@@ -29,12 +29,12 @@ from gearfault.tsmodels._common import (
     solve_ls,
 )
 from gearfault.tsmodels.basis import Basis
-from gearfault.tsmodels.frozen import frozen_poles, frozen_unstable, modal_parameters
+from gearfault.tsmodels.frozen import FrozenTimeAnalysis, frozen_unstable
 from gearfault.tsmodels.fstar import fit_fstar
 
 
 @dataclass(frozen=True)
-class FSTARMAResult:
+class FSTARMAResult(FrozenTimeAnalysis):
     """An FS-TARMA(na, nc)[pa, pc, ps] model.
 
     Attributes
@@ -78,19 +78,6 @@ class FSTARMAResult:
     ma_basis: Basis
     var_basis: Basis
     condition_number: float
-
-    def poles(self) -> np.ndarray:
-        """Frozen-time AR poles, (N, na)."""
-        return frozen_poles(self.a)
-
-    def stability(self) -> tuple[bool, float]:
-        """(frozen AR part stable at every t, fraction of times with a pole on or outside the unit circle)."""
-        bad = frozen_unstable(self.a)
-        return (not bool(np.any(bad))), float(np.mean(bad))
-
-    def modal(self, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
-        """Frozen natural frequencies (Hz) and damping ratios of the AR part, (N, na) each."""
-        return modal_parameters(self.poles(), fs_hz=fs_hz)
 
     @property
     def structure(self) -> str:
