@@ -220,7 +220,7 @@ fstar:                         # chapters 5-7: FS-TAR on each condition's TSA (r
   n_harmonics: 25
   long_average: true
 
-detection_study:               # issue 7: FS-TAR against classical indicators on the synthetic rig (results/diagnosis/)
+detection_study:               # FS-TAR statistics against classical indicators on the synthetic rig (results/diagnosis/)
   enabled: true
   locations: [planet, sun, ring]
   severities: [0.1, 0.25, 0.6, 1.2]   # impact / first mesh harmonic: barely visible .. chipped tooth

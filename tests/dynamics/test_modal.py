@@ -14,7 +14,7 @@ from gearfault.dynamics.reference import LIN_PARKER_1999_TABLE_2
 @pytest.mark.literature
 @pytest.mark.parametrize("n", [3, 4, 5])
 def test_lin_parker_table_2(literature, n):
-    """Every published frequency within 0.1 % (the issue's tolerance; N = 3 actually agrees to 0.005 %)."""
+    """Every published frequency within 0.1 % (the required tolerance; N = 3 actually agrees to 0.005 %)."""
     ref = literature("lin_parker_1999_table2")["frequencies"][str(n)]
     res = modal_analysis(lin_parker_1999_example(n))
     for kind in ("rotational", "translational", "planet"):
