@@ -73,3 +73,27 @@ def test_lazy_exports_resolve_to_the_named_objects():
         assert "gearfault.diagnosis" in str(exc)
     else:
         raise AssertionError("an unknown name resolved")
+
+
+def _layering_from_contract(repo) -> str:
+    cfg = tomllib.loads((repo / "pyproject.toml").read_text())
+    layers = next(c for c in cfg["tool"]["importlinter"]["contracts"] if c["type"] == "layers")["layers"]
+    parts = []
+    for layer in layers:
+        names = [n.strip().removeprefix("gearfault.") for n in layer.split("|")]
+        parts.append(names[0] if len(names) == 1 else "{" + ", ".join(names) + "}")
+    return " -> ".join(parts)
+
+
+def test_one_description_of_the_layers(repo):
+    """README, docs/CONVENTIONS.md and the package docstring give the import-linter contract's layer order."""
+    expected = _layering_from_contract(repo)
+    assert expected.startswith("cli -> stages -> ") and expected.endswith(" -> core")
+    texts = {
+        "README.md": (repo / "README.md").read_text(),
+        "docs/CONVENTIONS.md": (repo / "docs" / "CONVENTIONS.md").read_text(),
+        "gearfault.__doc__": gearfault.__doc__ or "",
+    }
+    for name, text in texts.items():
+        flat = " ".join(text.replace("→", "->").split())
+        assert expected in flat, f"{name} does not state the layers as {expected!r}"

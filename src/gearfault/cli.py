@@ -3,7 +3,12 @@
 Every Snakemake rule calls one sub-command. Errors the user can fix (bad
 config, bad input, unreadable files) are printed as one line,
 ``gearfault <stage>: error: <message>``, with exit status 2; ``--debug`` shows
-the traceback instead. An unexpected internal error exits with 3.
+the traceback instead. An unexpected internal error exits with 3, an interrupt
+(Ctrl-C) with 130.
+
+A stage sub-command's ``--params`` (JSON) or ``--params-file`` (YAML or JSON) is
+the configuration its stage function receives (``stage_config``, or a figure's
+``params``; see :mod:`gearfault.stages`).
 """
 
 from __future__ import annotations
@@ -249,7 +254,15 @@ def _stage_parser(sub: Any, name: str, help_text: str, func: Callable[[argparse.
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of the ``gearfault`` command."""
+    """The argument parser of the ``gearfault`` command.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser: global options ``--version``, ``--debug`` and ``-v``/``--verbose``, and one sub-parser per
+        sub-command (a workflow stage, or a helper: ``reproduction``, ``report-captions``, ``config-reference``,
+        ``validate-config``), each of which sets ``func`` to the function that runs it.
+    """
     parser = argparse.ArgumentParser(
         prog="gearfault",
         description="Planetary-gearbox fault detection: one sub-command per workflow stage.",
@@ -378,7 +391,23 @@ def _one_line_warning(
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line and return its exit status.
+
+    Logging goes to stderr (INFO with ``--verbose``, else WARNING); Python warnings become one log line each.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program name; None reads ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        0 on success; 2 for an error the user can fix (a :class:`~gearfault.core.errors.GearfaultError`, printed
+        as one line ``gearfault <stage>: error: <message>``); 3 for an unexpected internal error; 130 when
+        interrupted. With ``--debug`` the two errors propagate with their traceback instead. Argument errors exit
+        through argparse (``SystemExit`` with status 2).
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     logging.basicConfig(

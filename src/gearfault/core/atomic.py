@@ -23,6 +23,22 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
     A process killed with SIGKILL cannot clean up: its temporary file is named after the host and the
     process id (``.{stem}.{host}.{pid}.*{suffix}.tmp``), and the next write of the same target removes the
     temporary files of processes of this host that no longer exist.
+
+    Parameters
+    ----------
+    target : str or os.PathLike
+        The final file; its folder is created if missing.
+
+    Yields
+    ------
+    pathlib.Path
+        An empty temporary file (made by :func:`temporary_path`) to write to; the ``with`` block must leave
+        the complete content in it. If the block writes nothing, ``target`` becomes an empty file.
+
+    Raises
+    ------
+    BaseException
+        Whatever the ``with`` block raised, re-raised after the temporary file is removed.
     """
     target = Path(target)
     tmp = temporary_path(target)
@@ -38,7 +54,21 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
 
 
 def temporary_path(target: str | os.PathLike[str]) -> Path:
-    """A new empty temporary file beside ``target`` (its folder is created), after removing stale ones."""
+    """A new empty temporary file beside ``target`` (its folder is created), after removing stale ones.
+
+    The stale ones are those :func:`remove_stale_temporaries` finds. The file is named
+    ``.{stem}.{host}.{pid}.<random>{suffix}.tmp`` and has the permissions 0666 minus the umask.
+
+    Parameters
+    ----------
+    target : str or os.PathLike
+        The file the temporary one will replace.
+
+    Returns
+    -------
+    pathlib.Path
+        Path of the new, empty temporary file, in ``target``'s folder.
+    """
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(target)
@@ -68,7 +98,21 @@ def _alive(pid: int) -> bool:
 
 
 def remove_stale_temporaries(target: str | os.PathLike[str]) -> list[Path]:
-    """Remove the temporary files that dead processes of this host left for ``target``; returns them."""
+    """Remove the temporary files that dead processes of this host left for ``target``; returns them.
+
+    A temporary file of ``target`` written on this host is removed when the process id in its name is not
+    this process's and no such process exists any more. Files of other hosts are left alone.
+
+    Parameters
+    ----------
+    target : str or os.PathLike
+        The file whose temporaries are looked for in its folder.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files removed; empty when there were none, or when ``target``'s folder does not exist.
+    """
     target = Path(target)
     pattern = re.compile(
         rf"^\.{re.escape(target.stem)}\.{re.escape(_host())}\.(\d+)\..*{re.escape(target.suffix)}\.tmp$"
@@ -86,7 +130,20 @@ def remove_stale_temporaries(target: str | os.PathLike[str]) -> list[Path]:
 
 
 def write_text_atomic(target: str | os.PathLike[str], lines: list[str]) -> Path:
-    """Write ``lines`` (joined by newlines, with a final newline) to ``target`` as UTF-8, atomically."""
+    """Write ``lines`` (joined by newlines, with a final newline) to ``target`` as UTF-8, atomically.
+
+    Parameters
+    ----------
+    target : str or os.PathLike
+        The file to write (replaced if it exists; its folder is created), through :func:`atomic_path`.
+    lines : list of str
+        The lines, without their newlines.
+
+    Returns
+    -------
+    pathlib.Path
+        ``target``.
+    """
     with atomic_path(target) as tmp:
         tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return Path(target)

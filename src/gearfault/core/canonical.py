@@ -23,6 +23,13 @@ def canonical_json(obj: Any) -> str:
     Returns
     -------
     str
+        The JSON text: keys sorted, separators ``,`` and ``:`` without spaces, numpy values as plain numbers
+        and nested lists.
+
+    Raises
+    ------
+    TypeError
+        When ``obj`` holds an object JSON cannot represent (neither a JSON type nor a numpy scalar or array).
 
     Examples
     --------

@@ -63,7 +63,24 @@ ERRATA: dict[str, str] = {
 
 
 def errata_attr(*ids: str) -> str:
-    """Text for an artefact's ``errata`` attribute: one ``ID: summary`` line per entry."""
+    """Text for an artefact's ``errata`` attribute: one ``ID: summary`` line per entry.
+
+    Parameters
+    ----------
+    *ids : str
+        Keys of :data:`ERRATA`, in the order the lines should have.
+
+    Returns
+    -------
+    str
+        One line per id, ``"<id>: <summary> (docs/ERRATA.md#<id in lower case>)"``, joined by newlines; empty
+        for no ids.
+
+    Raises
+    ------
+    KeyError
+        When an id is not in :data:`ERRATA` (the message lists the unknown ones).
+    """
     unknown = [i for i in ids if i not in ERRATA]
     if unknown:
         raise KeyError(f"unknown errata ids {unknown}")

@@ -1,15 +1,69 @@
 """Fault detection and localisation (thesis section 7.2).
 
-Public API
-----------
-localize, Localization, contact_rates
+The AR(infinity) distance d(tau) between a healthy and a record's FS-TAR model (:mod:`gearfault.tsmodels`)
+peaks at the faulty tooth's contacts: :mod:`~gearfault.diagnosis.localization` reads their rate and the
+separated averages' witnesses, :mod:`~gearfault.diagnosis.detection` measures detection quality against a
+healthy population, and the detection study (:mod:`~gearfault.diagnosis.study`, planned by
+:mod:`~gearfault.diagnosis.design`) runs the whole chain on the synthetic rig. The sections marked "exported
+here" list the names importable from gearfault.diagnosis; the others come from their modules. Exports are lazy (PEP 562): the
+workflow plans a detection study from gearfault.diagnosis.design without scipy.stats.
+
+Localisation (gearfault.diagnosis.localization; exported here)
+--------------------------------------------------------------
+localize, Localization
     The component a distance d(tau) points at, with the evidence and what decided.
+contact_rates
+    Contacts per carrier revolution [1/rev] of each candidate fault (ring fixed).
 witness_energies, WitnessEnergies
     The separated averages' residual energies and their ratios to a healthy reference.
-auc, auc_interval, roc_curve, detection_rate, threshold_at_pfa, monotonicity, confusion_matrix
-    Detection-quality measures against a healthy population.
+CANDIDATES
+    The answers: "planet", "sun", "ring" and "none".
+
+Localisation steps (gearfault.diagnosis.localization)
+-----------------------------------------------------
+localization_evidence, LocalizationEvidence
+    The contact-rate shares of d's periodic energy, the witnesses and the detection strength.
+decide_location, LocalizationDecision
+    The component the evidence points at, its confidence and the rule that decided.
+explain_location
+    That decision in one sentence.
+WITNESSES, WITNESS_RATIO
+    The witness names, and the ratio [-] at which a separated average stands out.
+SIDEBAND_SUN_EXCESS_DB
+    The sun-order sideband rise over the carrier lines [dB] that votes for the sun.
+
+Detection quality (gearfault.diagnosis.detection; exported here)
+----------------------------------------------------------------
+auc, auc_interval, AUCInterval
+    The Mann-Whitney AUC, and with a percentile-bootstrap interval.
+roc_curve
+    False-alarm and detection rates at every threshold.
+threshold_at_pfa, detection_rate
+    The threshold at a false-alarm probability on the healthy population, and the detection rate there.
+monotonicity, confusion_matrix
+    Spearman correlation with severity, and the localisation confusion counts.
+
+Study design (gearfault.diagnosis.design; StudyDesign exported here)
+--------------------------------------------------------------------
 StudyDesign
     The grid of a detection study (gearfault.diagnosis.design; the study itself is gearfault.diagnosis.study).
+FSTAR_STATISTICS, CLASSICAL_STATISTICS, STATISTICS
+    The FS-TAR statistics, the classical condition indicators, and both.
+LOCATIONS
+    The fault locations a study may simulate.
+
+The detection study (gearfault.diagnosis.study)
+-----------------------------------------------
+average_record, AveragedRecord
+    A record's band-pass, carrier TSAs and planet/sun separation.
+healthy_reference, HealthyReference
+    A cell's reference: the mean FS-TAR model of its healthy records and their energies.
+record_statistics, RecordResult
+    Every statistic of one record against the reference, and where it would be localised.
+StudyRecords
+    The per-record table of a study or of one of its jobs.
+summarize_study, StudySummary
+    AUCs, detection rates, monotonicity, the confusion matrix and the study's goals.
 """
 
 from __future__ import annotations

@@ -28,6 +28,60 @@ class StudyDesign:
     Severity is the impact amplitude relative to the first mesh harmonic (the rig's mild pitting is 0.25,
     severe pitting 0.6, a chipped tooth 1.2). ``n_healthy`` healthy records per (SNR, fluctuation) cell
     set the null distribution: a false-alarm probability p needs at least 1/p of them.
+
+    Parameters
+    ----------
+    locations : tuple of str
+        Fault locations studied, distinct, among :data:`LOCATIONS` (default all three).
+    severities : tuple of float
+        Fault severities [-], positive and increasing.
+    seeds_per_cell : int
+        Faulty records per (location, severity) in each cell, at least 2.
+    n_healthy : int
+        Healthy records per cell, at least 2 and at least 1/pfa.
+    snr_db : tuple of float
+        Signal-to-noise ratios of the cells [dB].
+    speed_fluctuation : tuple of float
+        Amplitudes of the carrier-speed fluctuation of the cells, as fractions of the speed [-], in [0, 0.5).
+    duration_s : float
+        Length of every simulated record [s].
+    carrier_speed_hz : float
+        Mean carrier speed, revolutions per second [Hz].
+    fs_hz : float
+        Sampling rate of the records [Hz].
+    bandpass_low_hz : float
+        Lower edge of the band-pass applied before averaging [Hz].
+    bandpass_high_hz : float
+        Its upper edge [Hz]: below both fs_hz/2 and the angle grid's Nyquist samples_per_rev *
+        carrier_speed_hz / 2.
+    samples_per_rev : int
+        Samples per carrier revolution of the synchronous averages [1/rev], at least 64.
+    long_average_revs : int, optional
+        Carrier revolutions K of the long average; None: the hunting period Z_p / gcd(Z_p, Z_r) (24 for
+        23/24/73). Not validated here.
+    na : int
+        AR order of every FS-TAR model, at least 1.
+    n_reference : int
+        Healthy records whose models make each cell's reference, at least 1.
+    pfa : float
+        False-alarm probability at which the detection thresholds are set [-], in (0, 1).
+    n_bootstrap : int
+        Bootstrap resamples of every AUC interval, at least 10.
+    detector : str
+        The statistic, one of :data:`STATISTICS`, whose calibrated threshold decides detection before
+        localisation.
+    moderate_severity : float
+        Severity [-] from which the AUC goal (AUC >= 0.95) is measured, >= 0.
+    severe_severity : float
+        Severity [-] from which the localisation-accuracy goal (>= 95 %) is measured, >= 0.
+    seed : int
+        Root of every record's seed (:meth:`record_seed`) and of the study's other random draws.
+
+    Raises
+    ------
+    InputError
+        If a value is out of the ranges above, a location is unknown or repeated, or the severities are not
+        increasing and distinct.
     """
 
     locations: tuple[str, ...] = LOCATIONS
@@ -113,10 +167,33 @@ class StudyDesign:
         Returns
         -------
         int
+            ``n_healthy`` for "healthy"; ``len(severities) * seeds_per_cell`` for any other group.
         """
         return self.n_healthy if group == "healthy" else len(self.severities) * self.seeds_per_cell
 
     def record_seed(self, cell: int, group: str, severity_index: int, replicate: int) -> np.random.SeedSequence:
-        """The seed of one record: independent of how the study is split into jobs."""
+        """The seed of one record: independent of how the study is split into jobs.
+
+        Parameters
+        ----------
+        cell : int
+            Index of the record's cell in :attr:`cells`.
+        group : str
+            "reference", "healthy" or a fault location of :data:`LOCATIONS`.
+        severity_index : int
+            Index of the record's severity in ``severities`` (0 for reference and healthy records).
+        replicate : int
+            Number of the record among those of its cell, group and severity.
+
+        Returns
+        -------
+        numpy.random.SeedSequence
+            ``SeedSequence([seed, cell, group number, severity_index, replicate])``.
+
+        Raises
+        ------
+        ValueError
+            If ``group`` is none of those names (from ``tuple.index``; not an :class:`InputError`).
+        """
         g = ("reference", "healthy", *LOCATIONS).index(group)
         return np.random.SeedSequence([int(self.seed), int(cell), g, int(severity_index), int(replicate)])

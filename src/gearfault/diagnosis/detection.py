@@ -31,7 +31,23 @@ def _scores(x: FloatArray, name: str) -> FloatArray:
 
 
 def auc(healthy: FloatArray, faulty: FloatArray) -> float:
-    """Area under the ROC curve, P(faulty > healthy) + P(tie)/2."""
+    """Area under the ROC curve, P(faulty > healthy) + P(tie)/2.
+
+    Parameters
+    ----------
+    healthy, faulty : array_like
+        Scores of the healthy and of the faulty records, at least 2 finite values each (flattened).
+
+    Returns
+    -------
+    float
+        The AUC, in [0, 1] [-].
+
+    Raises
+    ------
+    InputError
+        If either sample has fewer than 2 values or a non-finite one.
+    """
     h, f = _scores(healthy, "healthy"), _scores(faulty, "faulty")
     u = scipy.stats.mannwhitneyu(f, h, alternative="two-sided").statistic
     return float(u / (h.size * f.size))
@@ -39,6 +55,20 @@ def auc(healthy: FloatArray, faulty: FloatArray) -> float:
 
 @dataclass(frozen=True)
 class AUCInterval:
+    """An AUC and its percentile-bootstrap interval (:func:`auc_interval`).
+
+    Attributes
+    ----------
+    auc : float
+        AUC of the two samples as given (:func:`auc`) [-].
+    low : float
+        Lower end of the interval, the (1 - level)/2 quantile of the resampled AUCs [-].
+    high : float
+        Upper end, their (1 + level)/2 quantile [-].
+    n_boot : int
+        Bootstrap resamples drawn.
+    """
+
     auc: float
     low: float
     high: float
@@ -48,7 +78,31 @@ class AUCInterval:
 def auc_interval(
     healthy: FloatArray, faulty: FloatArray, *, rng: np.random.Generator, n_boot: int = 1000, level: float = 0.95
 ) -> AUCInterval:
-    """AUC with a percentile-bootstrap interval (both samples resampled with replacement)."""
+    """AUC with a percentile-bootstrap interval (both samples resampled with replacement).
+
+    Parameters
+    ----------
+    healthy, faulty : array_like
+        The scores, as for :func:`auc`.
+    rng : numpy.random.Generator
+        Source of the resamples.
+    n_boot : int
+        Resamples, at least 10 (default 1000).
+    level : float
+        Coverage of the interval (default 0.95): its ends are the (1 - level)/2 and (1 + level)/2 quantiles
+        of the resampled AUCs. Not validated.
+
+    Returns
+    -------
+    AUCInterval
+        The AUC and its interval.
+
+    Raises
+    ------
+    InputError
+        If ``rng`` is not a Generator, ``n_boot`` is not an integer >= 10, or the scores are as :func:`auc`
+        refuses them.
+    """
     if not isinstance(rng, np.random.Generator):
         raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator")
     h, f = _scores(healthy, "healthy"), _scores(faulty, "faulty")
@@ -66,7 +120,29 @@ def auc_interval(
 
 
 def roc_curve(healthy: FloatArray, faulty: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """(false-alarm rate, detection rate, threshold) at every distinct score, from strict to lenient."""
+    """(false-alarm rate, detection rate, threshold) at every distinct score, from strict to lenient.
+
+    A score counts as an alarm when it is at or above the threshold.
+
+    Parameters
+    ----------
+    healthy, faulty : array_like
+        The scores, as for :func:`auc`.
+
+    Returns
+    -------
+    false_alarm_rate : ndarray, shape (M + 1,)
+        Share of healthy scores >= each threshold [-], starting at 0.
+    detection_rate : ndarray, shape (M + 1,)
+        Share of faulty scores >= each threshold [-], starting at 0.
+    threshold : ndarray, shape (M + 1,)
+        Inf, then the M distinct scores in decreasing order.
+
+    Raises
+    ------
+    InputError
+        If the scores are as :func:`auc` refuses them.
+    """
     h, f = _scores(healthy, "healthy"), _scores(faulty, "faulty")
     thr = np.unique(np.concatenate([h, f]))[::-1]
     pfa = np.array([np.mean(h >= t) for t in thr])
@@ -75,7 +151,25 @@ def roc_curve(healthy: FloatArray, faulty: FloatArray) -> tuple[FloatArray, Floa
 
 
 def threshold_at_pfa(healthy: FloatArray, pfa: float) -> float:
-    """The healthy population's (1 - pfa) quantile (an observed value)."""
+    """The healthy population's (1 - pfa) quantile (an observed value).
+
+    Parameters
+    ----------
+    healthy : array_like
+        Healthy scores, at least 2 finite values.
+    pfa : float
+        False-alarm probability [-], in (0, 1) and at least 1/len(healthy).
+
+    Returns
+    -------
+    float
+        The threshold, in the unit of the scores: the smallest observed value at or above the quantile.
+
+    Raises
+    ------
+    InputError
+        If ``pfa`` is outside (0, 1) or below 1/len(healthy), or the scores are unusable.
+    """
     h = _scores(healthy, "healthy")
     if not 0 < pfa < 1:
         raise InputError(f"pfa = {pfa}: must be in (0, 1)")
@@ -87,13 +181,51 @@ def threshold_at_pfa(healthy: FloatArray, pfa: float) -> float:
 
 
 def detection_rate(healthy: FloatArray, faulty: FloatArray, *, pfa: float = 0.01) -> tuple[float, float]:
-    """(detection rate, threshold) with the threshold set at ``pfa`` on the healthy population."""
+    """(detection rate, threshold) with the threshold set at ``pfa`` on the healthy population.
+
+    Parameters
+    ----------
+    healthy, faulty : array_like
+        The scores, as for :func:`auc`.
+    pfa : float
+        False-alarm probability [-] (default 0.01), as for :func:`threshold_at_pfa`.
+
+    Returns
+    -------
+    rate : float
+        Share of faulty scores strictly above the threshold [-].
+    threshold : float
+        :func:`threshold_at_pfa` of the healthy scores.
+
+    Raises
+    ------
+    InputError
+        As :func:`threshold_at_pfa`, or if the faulty scores are unusable.
+    """
     t = threshold_at_pfa(healthy, pfa)
     return float(np.mean(_scores(faulty, "faulty") > t)), t
 
 
 def monotonicity(severity: FloatArray, score: FloatArray) -> float:
-    """Spearman rank correlation of a statistic with severity (1: strictly increasing)."""
+    """Spearman rank correlation of a statistic with severity (1: strictly increasing).
+
+    Parameters
+    ----------
+    severity : array_like
+        Severity of each record [-].
+    score : array_like
+        The statistic of each record, same shape, at least 3 values.
+
+    Returns
+    -------
+    float
+        The correlation, in [-1, 1] [-]; NaN if either input is constant.
+
+    Raises
+    ------
+    InputError
+        If the shapes differ or there are fewer than 3 values.
+    """
     s, v = np.asarray(severity, dtype=float), np.asarray(score, dtype=float)
     if s.shape != v.shape or s.size < 3:
         raise InputError(f"severity and score need the same shape with 3+ values, got {s.shape} and {v.shape}")
@@ -101,7 +233,27 @@ def monotonicity(severity: FloatArray, score: FloatArray) -> float:
 
 
 def confusion_matrix(truth: Sequence[str], predicted: Sequence[str], labels: Sequence[str]) -> np.ndarray:
-    """Counts, rows = true label, columns = predicted label, in the order of ``labels``."""
+    """Counts, rows = true label, columns = predicted label, in the order of ``labels``.
+
+    Parameters
+    ----------
+    truth : sequence of str
+        True label of each record.
+    predicted : sequence of str
+        Predicted label of each record, as many.
+    labels : sequence of str
+        Every label that may occur, in the order of the rows and columns.
+
+    Returns
+    -------
+    ndarray of int, shape (len(labels), len(labels))
+        Entry (i, j): records of true label i predicted as j.
+
+    Raises
+    ------
+    InputError
+        If ``truth`` and ``predicted`` differ in length, or hold a label not in ``labels``.
+    """
     if len(truth) != len(predicted):
         raise InputError(f"{len(truth)} true labels but {len(predicted)} predictions")
     idx = {lab: i for i, lab in enumerate(labels)}

@@ -44,14 +44,15 @@ class Localization:
     component : str
         "planet", "sun", "ring" or "none".
     confidence : float
-        In [0, 1]: the winner's share of the candidates' evidence, times the detection strength.
+        In [0, 1] (:attr:`LocalizationDecision.confidence`): by rate, the winner's share of the candidates'
+        evidence times the detection strength; by witness, from its margin over the runner-up.
     evidence : dict
-        Per candidate, the share of the distance's periodic energy near its contact rates (one revolution),
-        and, where given, the long-record share and the planet-separation contrast.
+        :meth:`LocalizationEvidence.as_dict`: per candidate, the share of the distance's periodic energy
+        near its contact rates, and, where given, the long-record share and the witness ratios.
     decided_by : str
-        Which evidence separated the winner from the runner-up.
+        What decided, in words (:func:`explain_location`).
     peak_rate_per_rev : float
-        The dominant periodicity of d(tau), cycles per carrier revolution.
+        The dominant periodicity of d(tau), cycles per carrier revolution [1/rev].
     detection : float
         Peak-to-median ratio of d(tau) less 1 (0 for a flat distance).
     """
@@ -68,7 +69,25 @@ def contact_rates(
     *, n_teeth_sun: int, n_teeth_planet: int, n_teeth_ring: int, n_planets: int
 ) -> dict[str, tuple[float, ...]]:
     """Contacts per carrier revolution of each candidate fault (ring fixed); the planet has its ring-side
-    rate and the combined ring + sun rate."""
+    rate and the combined ring + sun rate.
+
+    Parameters
+    ----------
+    n_teeth_sun, n_teeth_planet, n_teeth_ring : int
+        Tooth counts Z_s, Z_p, Z_r, at least 1.
+    n_planets : int
+        Number of planets N, at least 1.
+
+    Returns
+    -------
+    dict of str to tuple of float
+        Rates [1/rev]: "planet" (Z_r / Z_p, 2 Z_r / Z_p), "sun" (N Z_r / Z_s,) and "ring" (N,).
+
+    Raises
+    ------
+    InputError
+        If a count is not an integer >= 1.
+    """
     zs = require_int(n_teeth_sun, "n_teeth_sun", minimum=1)
     zp = require_int(n_teeth_planet, "n_teeth_planet", minimum=1)
     zr = require_int(n_teeth_ring, "n_teeth_ring", minimum=1)
@@ -100,7 +119,17 @@ def _band_share(
 
 @dataclass(frozen=True)
 class WitnessEnergies:
-    """Residual energies of the separated averages that :func:`localize` reads as witnesses."""
+    """Residual energies of the separated averages that :func:`localize` reads as witnesses.
+
+    Attributes
+    ----------
+    planet_residual_energy : ndarray, shape (n_planets,)
+        Sum of squares of each planet's separated residual [(signal unit)^2].
+    sun_residual_energy : float
+        Mean square of the sun's separated residual [(signal unit)^2].
+    one_rev_difference_energy : float
+        Mean square of the one-revolution TSA's difference signal [(signal unit)^2].
+    """
 
     planet_residual_energy: FloatArray
     sun_residual_energy: float
@@ -113,7 +142,20 @@ class WitnessEnergies:
         return float(np.max(self.planet_residual_energy) / med) if med > 0 else float("nan")
 
     def ratios(self, reference: WitnessEnergies) -> dict[str, float]:
-        """The witnesses against a healthy reference: planet contrast, sun and synchronous energy ratios."""
+        """The witnesses against a healthy reference: planet contrast, sun and synchronous energy ratios.
+
+        Parameters
+        ----------
+        reference : WitnessEnergies
+            The energies of the cell's healthy reference.
+
+        Returns
+        -------
+        dict of str to float
+            Keyed by :data:`WITNESSES` [-]: "planet" is this record's :attr:`planet_contrast` (the reference
+            plays no part in it), "sun" and "ring" the energies over the reference's; NaN where the
+            reference's energy is not positive.
+        """
 
         def ratio(a: float, b: float) -> float:
             return a / b if b > 0 else float("nan")
@@ -134,7 +176,27 @@ def witness_energies(
     n_planets: int,
 ) -> WitnessEnergies:
     """Energies of the planet residuals (one per planet), the sun residual, and the one-revolution TSA's
-    difference signal (mesh harmonics k Z_r with +-N carrier orders removed)."""
+    difference signal (mesh harmonics k Z_r with +-N carrier orders removed).
+
+    Parameters
+    ----------
+    planet_residuals : ndarray, shape (n_planets, M)
+        Each planet's separated residual (:meth:`~gearfault.signals.PlanetSeparatedAverages.planet_residuals`)
+        [signal unit].
+    sun_residual : ndarray
+        The sun's separated residual [signal unit].
+    one_rev : SynchronousAverage
+        The one-revolution carrier TSA.
+    n_teeth_ring : int
+        Z_r, the mesh order of the carrier TSA.
+    n_planets : int
+        N, the carrier sidebands removed with the mesh harmonics.
+
+    Returns
+    -------
+    WitnessEnergies
+        The planets' sums of squares and the two mean squares.
+    """
     return WitnessEnergies(
         planet_residual_energy=np.sum(np.asarray(planet_residuals, dtype=float) ** 2, axis=1),
         sun_residual_energy=float(np.mean(np.asarray(sun_residual, dtype=float) ** 2)),
@@ -173,14 +235,16 @@ class LocalizationEvidence:
     long_shares : dict, optional
         The same over the K-revolution (hunting-period) distance.
     long_revolutions : float, optional
+        Carrier revolutions the long distance spans (K); None without one.
     witnesses : dict
         The witness ratios given (see :data:`WITNESSES`), NaN where undefined.
     sideband_sun_excess_db : float, optional
-        Median change of the sun-order sideband lines less that of the carrier-only lines (dB).
+        Median change of the sun-order sideband lines less that of the carrier-only lines [dB].
     detection : float
         Peak-to-median ratio of d less 1 (the larger of the two records').
     peak_rate_per_rev : float
-        The dominant periodicity of d (cycles per carrier revolution).
+        The dominant periodicity of d, cycles per carrier revolution [1/rev] (of the long record when its
+        peak stands out more).
     """
 
     shares: dict[str, float]
@@ -194,10 +258,19 @@ class LocalizationEvidence:
 
     @property
     def share_key(self) -> str:
+        """Key of the share in :meth:`as_dict`: ``"one_revolution_share"`` or ``"<K>_revolution_share"``."""
         return "one_revolution_share" if self.revolutions == 1 else f"{self.revolutions:g}_revolution_share"
 
     def as_dict(self) -> dict[str, dict[str, float]]:
-        """Per candidate (and "none"), every number the decision reads."""
+        """Per candidate (and "none"), every number the decision reads.
+
+        Returns
+        -------
+        dict of str to dict of str to float
+            For "planet", "sun" and "ring": the share under :attr:`share_key`, ``"long_record_share"``
+            with a long record and ``"<name>_witness_ratio"`` for each witness given; the sun also has
+            ``"sideband_sun_excess_db"`` when given. "none" holds ``"detection"``.
+        """
         out: dict[str, dict[str, float]] = {k: {self.share_key: v} for k, v in self.shares.items()}
         if self.long_shares is not None:
             for name, v in self.long_shares.items():
@@ -231,20 +304,30 @@ def localization_evidence(
     Parameters
     ----------
     distance : ndarray
-        d(tau) over ``revolutions`` carrier revolutions (the thesis: one).
+        d(tau) over ``revolutions`` carrier revolutions (the thesis: one), 1-D with 16 or more finite values.
     n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets : int
+        The gear set, as for :func:`contact_rates`.
     revolutions : float
         Carrier revolutions ``distance`` spans.
     long_distance, long_revolutions : optional
-        d(tau) over a K-revolution (hunting-period) record; separates planet from ring by rate.
+        d(tau) over a K-revolution (hunting-period) record and K; separates planet from ring by rate. Used
+        only when both are given.
     witnesses : mapping, optional
-        Ratios of the separated averages, keyed by :data:`WITNESSES`.
+        Ratios of the separated averages, keyed by :data:`WITNESSES` (:meth:`WitnessEnergies.ratios`);
+        None values are dropped.
     sideband_sun_excess_db : float, optional
-        Median change of the sun-order sideband lines less that of the carrier-only lines (dB).
+        Median change of the sun-order sideband lines less that of the carrier-only lines [dB].
 
     Returns
     -------
     LocalizationEvidence
+        The shares, witnesses, detection strength and dominant rate.
+
+    Raises
+    ------
+    InputError
+        If ``distance`` is not 1-D or has fewer than 16 finite values, ``revolutions`` is not positive, a
+        witness name is unknown, or a tooth or planet count is invalid.
     """
     d = np.asarray(distance, dtype=float)
     if d.ndim != 1 or np.sum(np.isfinite(d)) < 16:
@@ -293,7 +376,7 @@ class LocalizationDecision:
     Attributes
     ----------
     component : str
-        "planet", "sun", "ring" or "none".
+        The decided component, one of :data:`CANDIDATES`.
     confidence : float
         In [0, 1].
     rule : str
@@ -321,12 +404,16 @@ def decide_location(
     revolution): the planet if one planet's separated average stands out from the others by :data:`WITNESS_RATIO`
     (a sun or ring fault reaches every planet alike), else the sun or the ring, whichever average stands out more
     against the healthy reference, if it does by :data:`WITNESS_RATIO`. The sideband table adds a vote for the sun
-    when the sun-order lines rose more than the carrier-only lines (the thesis's conclusion: combine the spectra with
-    the models).
+    when the sun-order lines rose :data:`SIDEBAND_SUN_EXCESS_DB` or more above the carrier-only lines (the thesis's
+    conclusion: combine the spectra with the models); it decides only when no finite witness is given.
+
+    Without a long record, a one-revolution distance whose two strongest candidates are the planet and the
+    ring is "ambiguous" (confidence halved), unless a witness is given or the sun won.
 
     Parameters
     ----------
     evidence : LocalizationEvidence
+        From :func:`localization_evidence`.
     detection_threshold : float
         Peak-to-median ratio less 1 of d below which the answer is "none", when ``detected`` is not given.
         The default 0.5 is not calibrated; pass ``detected`` from a threshold set on a healthy population at a
@@ -337,6 +424,7 @@ def decide_location(
     Returns
     -------
     LocalizationDecision
+        The component, its confidence, the rule that decided and where the rates alone point.
     """
     ev = evidence
     calibrated = detected is not None
@@ -402,11 +490,14 @@ def explain_location(evidence: LocalizationEvidence, decision: LocalizationDecis
     Parameters
     ----------
     evidence : LocalizationEvidence
+        What :func:`decide_location` read.
     decision : LocalizationDecision
+        What it decided.
 
     Returns
     -------
     str
+        The reasons: the witness that decided (if any), the kinematic evidence and the sideband change.
     """
     ev, dec = evidence, decision
     if dec.rule == "not detected":

@@ -52,7 +52,17 @@ from gearfault.tsmodels import Basis, ar_distance, fit_fstar, prediction_errors
 
 @dataclass(frozen=True)
 class AveragedRecord:
-    """The averages of one record that every statistic reads (:func:`average_record`)."""
+    """The averages of one record that every statistic reads (:func:`average_record`).
+
+    Attributes
+    ----------
+    long : SynchronousAverage
+        The K-revolution carrier TSA of the band-passed record.
+    witnesses : WitnessEnergies
+        The residual energies of the planet and sun separation and of the one-revolution TSA.
+    mesh_order : float
+        The mesh order of the carrier TSA, Z_r per carrier revolution [1/rev].
+    """
 
     long: SynchronousAverage
     witnesses: WitnessEnergies
@@ -69,8 +79,33 @@ def average_record(
 ) -> AveragedRecord:
     """Band-pass, the K-revolution and one-revolution carrier TSAs, and planet/sun separation.
 
-    ``sensor_angle_rad`` is the carrier angle (from the first tacho pulse) at which planet 0 passes the
-    sensor. The tacho is on the sun (input) shaft, as on the thesis's rig.
+    K is ``design.long_average_revs``, or the hunting period Z_p / gcd(Z_p, Z_r). The one-revolution TSA is
+    the mean of the long average's K revolutions. The tacho pulses are converted to carrier revolutions from
+    whichever shaft they count (the thesis's rig has the tacho on the sun, input, shaft).
+
+    Parameters
+    ----------
+    recording : Recording
+        The record, with tacho pulses as its speed reference.
+    gearset : PlanetaryGearSet
+        Its gear set (tooth counts, planets and their angles).
+    design : StudyDesign
+        Gives the band-pass edges, ``samples_per_rev`` and ``long_average_revs``.
+    sensor_angle_rad : float
+        The carrier angle (from the first tacho pulse) at which planet 0 passes the sensor [rad].
+    name : str
+        Name of the record in error messages.
+
+    Returns
+    -------
+    AveragedRecord
+        The long TSA and the witness energies.
+
+    Raises
+    ------
+    InputError
+        If the recording's speed reference is not tacho pulses, or the band-pass, the averaging or the
+        separation refuses the record.
     """
     if recording.speed is None or recording.speed.kind != "pulses":
         raise InputError(f"{name}: the study needs tacho pulses (a sun-shaft tacho)")
@@ -119,7 +154,23 @@ def _model_basis(gearset: PlanetaryGearSet, revs: int) -> Basis:
 
 @dataclass(frozen=True)
 class HealthyReference:
-    """What a cell's healthy reference record gives every other record of the cell."""
+    """What a cell's healthy reference records give every other record of the cell (:func:`healthy_reference`).
+
+    Attributes
+    ----------
+    a : ndarray, shape (na, N)
+        The mean AR trajectories of the reference models [-], N the samples of the long TSA.
+    residual_variance : float
+        Mean square of the prediction errors of ``a`` on each reference record, averaged over the records
+        [(signal unit)^2].
+    witnesses : WitnessEnergies
+        The records' witness energies, averaged.
+    residual : ndarray, shape (N,)
+        Residual signal of the first reference record's long TSA [signal unit]: the history that
+        normalises NA4.
+    structure : str
+        The models' structure and their number, e.g. ``"FS-TAR(24)[9,1], mean of 4 healthy record(s)"``.
+    """
 
     a: FloatArray
     residual_variance: float
@@ -133,9 +184,29 @@ def healthy_reference(
 ) -> HealthyReference:
     """The FS-TAR model of one or more healthy records and their residual energies.
 
-    With several records the AR trajectories are the mean of their models' (each fitted alone), which
-    divides the reference's estimation noise in d(tau) by the square root of their number; the energies
-    are means and the residual variance is the models' mean on their own records.
+    With several records the AR trajectories are the mean of their models' (each fitted alone, by OLS on
+    the periodic Fourier basis at the kinematic cycles), which divides the reference's estimation noise in
+    d(tau) by the square root of their number; the energies are means, and the residual variance is the mean
+    square of the mean model's prediction errors on each record, averaged over the records.
+
+    Parameters
+    ----------
+    averaged : AveragedRecord or sequence of AveragedRecord
+        The healthy records, averaged alike.
+    gearset : PlanetaryGearSet
+        The gear set (the model basis and the sidebands of the residual).
+    design : StudyDesign
+        Gives the AR order ``na``.
+
+    Returns
+    -------
+    HealthyReference
+        The reference every record of the cell is compared with.
+
+    Raises
+    ------
+    InputError
+        If no record is given, the records' averages differ in length, or a model cannot be fitted.
     """
     recs = [averaged] if isinstance(averaged, AveragedRecord) else list(averaged)
     if not recs:
@@ -165,7 +236,21 @@ def healthy_reference(
 
 @dataclass(frozen=True)
 class RecordResult:
-    """The statistics of one record and where it would be localised if detected."""
+    """The statistics of one record and where it would be localised if detected (:func:`record_statistics`).
+
+    Attributes
+    ----------
+    statistics : dict of str to float
+        Every statistic of :data:`STATISTICS`.
+    localized : str
+        The component :func:`~gearfault.diagnosis.localize` names, as if detected.
+    confidence : float
+        Its confidence, in [0, 1].
+    decided_by : str
+        What decided, in words.
+    witnesses : dict of str to float
+        The witness ratios against the reference (:meth:`WitnessEnergies.ratios`).
+    """
 
     statistics: dict[str, float]
     localized: str
@@ -177,7 +262,33 @@ class RecordResult:
 def record_statistics(
     averaged: AveragedRecord, reference: HealthyReference, *, gearset: PlanetaryGearSet, design: StudyDesign
 ) -> RecordResult:
-    """Every statistic of :data:`STATISTICS` for one record against its cell's healthy reference."""
+    """Every statistic of :data:`STATISTICS` for one record against its cell's healthy reference.
+
+    The record's FS-TAR model (fitted as the reference's) gives d(tau) from the reference; its peak and mean
+    are two statistics, and the mean square of the reference model's prediction errors on the record, over
+    the reference's own, is the third. The classical indicators are those of the long TSA.
+
+    Parameters
+    ----------
+    averaged : AveragedRecord
+        The record (:func:`average_record`).
+    reference : HealthyReference
+        Its cell's reference (:func:`healthy_reference`).
+    gearset : PlanetaryGearSet
+        The gear set.
+    design : StudyDesign
+        Gives the AR order ``na``.
+
+    Returns
+    -------
+    RecordResult
+        The statistics and the localisation.
+
+    Raises
+    ------
+    InputError
+        If the model cannot be fitted or the record's average does not match the reference's length.
+    """
     x = averaged.long.average
     revs = averaged.long.revs_per_average
     model = fit_fstar(
@@ -218,13 +329,18 @@ class StudyRecords:
         "healthy" or the fault location.
     severity : ndarray
         0 for healthy records.
-    replicate, cell : ndarray of int
+    replicate : ndarray of int
+        Number of each record within its cell, group and severity.
+    cell : ndarray of int
+        Index of each record's cell in :attr:`StudyDesign.cells`.
     statistics : dict of str to ndarray
         Every statistic of :data:`STATISTICS`.
     localized : ndarray of str
         The component each record would be localised to if detected.
     confidence : ndarray
+        The localisation's confidence, in [0, 1].
     decided_by : ndarray of str
+        What decided each localisation, in words.
     witnesses : dict of str to ndarray
         The witness ratios (:data:`gearfault.diagnosis.localization.WITNESSES`).
     """
@@ -249,7 +365,24 @@ class StudyRecords:
         replicate: Sequence[int],
         cell: Sequence[int],
     ) -> StudyRecords:
-        """The table of ``results`` and each record's group, severity, replicate and cell."""
+        """The table of ``results`` and each record's group, severity, replicate and cell.
+
+        Parameters
+        ----------
+        results : sequence of RecordResult
+            One per record.
+        group : sequence of str
+            "healthy" or the fault location of each record.
+        severity : sequence of float
+            Severity of each record [-], 0 for healthy ones.
+        replicate, cell : sequence of int
+            Replicate number and cell index of each record.
+
+        Returns
+        -------
+        StudyRecords
+            The table; the lengths of the sequences are not checked against each other.
+        """
         return cls(
             group=np.array(list(group), dtype=str),
             severity=np.array(list(severity), dtype=float),
@@ -264,7 +397,23 @@ class StudyRecords:
 
     @classmethod
     def concatenate(cls, parts: Sequence[StudyRecords]) -> StudyRecords:
-        """The records of several jobs, in order."""
+        """The records of several jobs, in order.
+
+        Parameters
+        ----------
+        parts : sequence of StudyRecords
+            The jobs' tables.
+
+        Returns
+        -------
+        StudyRecords
+            One table of all their records.
+
+        Raises
+        ------
+        InputError
+            If ``parts`` is empty.
+        """
         if not parts:
             raise InputError("StudyRecords.concatenate: no parts")
 
@@ -289,10 +438,45 @@ class StudySummary:
     """Detection quality over the study (:func:`summarize_study`).
 
     Arrays are indexed (statistic, cell, location, severity) for ``auc*`` and ``detection_rate``,
-    (statistic, cell) for ``threshold``, (statistic, cell, location) for ``monotonicity``, and
-    (severity, truth, predicted) over :data:`~gearfault.diagnosis.localization.CANDIDATES` for ``confusion``
-    (the healthy population is in every severity's "none" row). ``accuracy`` is (severity, location): the
-    share of faulty records localised to their true component (not detected counts as wrong).
+    (statistic, cell) for ``threshold`` and ``false_alarm_rate``, (statistic, cell, location) for
+    ``monotonicity``, and (severity, truth, predicted) over :data:`~gearfault.diagnosis.localization.CANDIDATES`
+    for ``confusion`` (the healthy population is in every severity's "none" row). ``accuracy`` is (severity,
+    location). ``auc*`` and ``detection_rate`` are NaN where a combination has fewer than 2 finite faulty
+    values, ``accuracy`` where it has no record.
+
+    Attributes
+    ----------
+    statistics : tuple of str
+        The statistics, in the order of the first axis.
+    cells : tuple of tuple of float
+        (SNR [dB], speed fluctuation [-]) of each cell.
+    locations : tuple of str
+        The fault locations.
+    severities : tuple of float
+        The fault severities [-].
+    auc : ndarray
+        AUC of the faulty records against the cell's healthy population [-].
+    auc_low : ndarray
+        Lower end of its bootstrap interval [-].
+    auc_high : ndarray
+        Upper end of its bootstrap interval [-].
+    detection_rate : ndarray
+        Share of faulty records above the cell's threshold [-].
+    threshold : ndarray
+        The cell's threshold at ``pfa``, in the statistic's unit.
+    monotonicity : ndarray
+        Spearman correlation of the statistic with severity, the healthy records at severity 0 included.
+    confusion : ndarray of int
+        Localisation counts, all cells pooled, with the detection decision of ``detector``.
+    accuracy : ndarray
+        The share of faulty records localised to their true component, cells pooled (not detected counts as
+        wrong).
+    false_alarm_rate : ndarray
+        Share of the healthy records above the threshold [-].
+    detector : str
+        The statistic that decided detection for the localisation.
+    goals : dict
+        The study's three goals, measured: ``*_met`` flags (0 or 1) with the numbers behind them.
     """
 
     statistics: tuple[str, ...]
@@ -326,7 +510,39 @@ def summarize_study(
     """AUC with bootstrap intervals, detection rate at ``design.pfa``, monotonicity, and the localisation
     confusion matrix with the detection decision of ``detector`` at its calibrated threshold.
 
-    ``group`` is "healthy" or the fault location of each record; ``severity`` 0 for healthy records.
+    A record counts as detected when its ``detector`` value is above its cell's threshold; a record not
+    detected is localised to "none".
+
+    Parameters
+    ----------
+    statistics : mapping of str to ndarray, shape (n,)
+        Each statistic's value for every record.
+    group : sequence of str
+        "healthy" or the fault location of each record.
+    severity : ndarray, shape (n,)
+        Severity of each record [-], 0 for healthy records; matched to ``design.severities``.
+    cell : sequence of int
+        Index of each record's cell in ``design.cells``.
+    localized : sequence of str
+        Where each record would be localised if detected (:attr:`RecordResult.localized`).
+    design : StudyDesign
+        The cells, locations, severities, ``pfa``, ``n_bootstrap`` and the goals' severities.
+    detector : str, optional
+        The statistic that decides detection; default ``design.detector``.
+    rng : numpy.random.Generator
+        Source of the bootstrap resamples.
+
+    Returns
+    -------
+    StudySummary
+        The detection quality and the goals.
+
+    Raises
+    ------
+    InputError
+        If ``rng`` is not a Generator, an array's length differs from ``group``'s, ``detector`` is not among
+        the statistics, a cell has fewer than 2 finite healthy values or too few for ``design.pfa``, or a
+        monotonicity has fewer than 3 values.
     """
     if not isinstance(rng, np.random.Generator):
         raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator")

@@ -58,13 +58,19 @@ class GeneralizedAlpha:
     Parameters
     ----------
     rho_inf : float
-        Spectral radius at infinite frequency, in [0, 1].
+        Spectral radius at infinite frequency, in [0, 1] [-]; default 0.8.
     step_s : float
-        Time step h (s).
+        Time step h [s]; default 5e-6.
     tol : float
-        Newton tolerance on the residual, relative to the largest generalised force (at least 1).
+        Newton tolerance on the residual, relative to the largest generalised force (at least 1) [-].
     max_iter : int
         Newton iterations per step before :class:`ConvergenceError`.
+
+    Raises
+    ------
+    InputError
+        If ``rho_inf`` is not a real number in [0, 1], ``step_s`` or ``tol`` is not positive, or ``max_iter`` is not an
+        integer >= 1.
     """
 
     rho_inf: float = 0.8
@@ -101,7 +107,13 @@ class GeneralizedAlpha:
         return 0.25 * (1 - self.alpha_m + self.alpha_f) ** 2
 
     def describe(self) -> str:
-        """One line for artefacts."""
+        """One line for artefacts.
+
+        Returns
+        -------
+        str
+            The scheme, its form, ``rho_inf`` and the step in seconds.
+        """
         return f"generalized-alpha (Arnold & Bruels form), rho_inf = {self.rho_inf:g}, step {self.step_s:g} s"
 
     def amplification_matrix(self, omega_h: float, zeta: float = 0.0) -> FloatArray:
@@ -110,13 +122,14 @@ class GeneralizedAlpha:
         Parameters
         ----------
         omega_h : float
-            Natural frequency times step (rad).
+            Natural frequency times step, omega h [rad].
         zeta : float
-            Damping ratio.
+            Damping ratio [-].
 
         Returns
         -------
         ndarray, shape (3, 3)
+            The matrix A with ``y_{n+1} = A y_n`` for the state ``y = (d, h v, h**2 a)`` of the step.
         """
         am, af, g, b = self.alpha_m, self.alpha_f, self.gamma, self.beta
         w2 = omega_h**2
@@ -141,6 +154,11 @@ class GeneralizedAlpha:
     def spectral_radius(self, omega_h: float, zeta: float = 0.0) -> float:
         """Largest eigenvalue modulus of :meth:`amplification_matrix` (same parameters).
 
+        Parameters
+        ----------
+        omega_h, zeta : float
+            As for :meth:`amplification_matrix`.
+
         Returns
         -------
         float
@@ -156,16 +174,22 @@ class TimeIntegration:
     Attributes
     ----------
     time_s : ndarray, shape (n_out,)
-    displacement, velocity, acceleration : ndarray, shape (n_dof, n_out)
-        In the model's coordinates (m or rad, and their rates).
+        Output times, from 0 in steps of ``output_every`` integration steps [s].
+    displacement : ndarray, shape (n_dof, n_out)
+        Generalised coordinates q in the model's coordinates [m] or [rad].
+    velocity : ndarray, shape (n_dof, n_out)
+        Their rates q' [m/s] or [rad/s].
+    acceleration : ndarray, shape (n_dof, n_out)
+        Their second derivatives q'' [m/s^2] or [rad/s^2].
     method : str
-        The integrator and its parameters.
+        The integrator and its parameters (:meth:`GeneralizedAlpha.describe` for generalized-alpha).
     step_s : float
-        Integration step (s).
+        Integration step [s].
     statistics : mapping
-        What the integrator reports: Newton iterations per step, iteration-matrix refreshes.
+        What the integrator reports: ``newton_iterations_per_step`` and, from the compiled loop,
+        ``matrix_refreshes``; empty for the spur model's RK4.
     outputs : mapping of str to ndarray, shape (n_out,)
-        Further sampled quantities of the model (mesh forces, contact states, ...).
+        Further sampled quantities of the model (mesh forces, contact states, ...); empty unless the model adds some.
     """
 
     time_s: FloatArray
@@ -198,7 +222,18 @@ ITERATION_MATRIX_SIGNATURE = types.void(
 
 @numba.njit(ITERATION_MATRIX_SIGNATURE, cache=True)
 def no_iteration_matrix(q, v, a, t, params, arrays, tables, work, bp, gp, s):  # pragma: no cover - compiled
-    """The placeholder of a model without an analytic iteration matrix (finite differences are used)."""
+    """The placeholder of a model without an analytic iteration matrix (finite differences are used).
+
+    It has :data:`ITERATION_MATRIX_SIGNATURE`, so that the compiled loop has a function to receive; the loop never
+    calls it, and a call only writes NaN into ``s[0, 0]``.
+
+    Parameters
+    ----------
+    q, v, a, t, params, arrays, tables, work, bp, gp : ndarray or float
+        The arguments of an iteration matrix (see :data:`ITERATION_MATRIX_SIGNATURE`), unused.
+    s : ndarray, shape (n, n)
+        Output matrix; only ``s[0, 0]`` is written (NaN).
+    """
     s[0, 0] = np.nan
 
 
@@ -209,11 +244,15 @@ class ResidualKernel:
     Attributes
     ----------
     residual : numba function of :data:`RESIDUAL_SIGNATURE`
+        Writes ``M(q) a + N(q, v, t) - f(t)`` (generalised forces, [N] or [N m]) into its last argument.
     params : ndarray, shape (p,)
+        The model's packed parameters (the kernel's own layout).
     arrays : ndarray, shape (r, c)
+        The model's stacked matrices (rows), e.g. M, C_0, K_0 and the spring vectors of a linear system.
     tables : ndarray, shape (m, k)
+        Periodic tables the residual interpolates, e.g. mesh stiffness [N/m] sampled in time.
     eps : ndarray, shape (n,)
-        Finite-difference step of each DOF for the iteration matrix.
+        Finite-difference step of each DOF for the iteration matrix, in the DOF's unit ([m] or [rad]).
     eps_weight : ndarray, shape (n,)
         Lengths that convert a correction of each DOF to a displacement (m per unit), for the step test.
     force_scale : float
@@ -406,6 +445,26 @@ def _c_array(x: FloatArray, ndim: int) -> FloatArray:
 
 
 def checked_initial_state(d0: FloatArray, v0: FloatArray, n: int) -> tuple[FloatArray, FloatArray]:
+    """Initial displacement and velocity as fresh, C-contiguous float copies, checked for shape and finiteness.
+
+    Parameters
+    ----------
+    d0, v0 : array_like, shape (n,)
+        Initial displacement and velocity, in the model's coordinates ([m] or [rad], and their rates).
+    n : int
+        Number of degrees of freedom.
+
+    Returns
+    -------
+    d0, v0 : ndarray, shape (n,)
+        Float copies of the inputs (the caller may change them in place).
+
+    Raises
+    ------
+    InputError
+        If either does not have shape ``(n,)`` or holds a non-finite value; the message names it ``d0`` or ``v0``
+        by its position.
+    """
     out = []
     for name, x in (("d0", d0), ("v0", v0)):
         a = np.ascontiguousarray(x, dtype=float)
@@ -430,17 +489,30 @@ def integrate(
     Parameters
     ----------
     kernel : ResidualKernel
+        The model's compiled residual, its data and, optionally, its analytic iteration matrix.
     d0, v0, a0 : ndarray, shape (n,)
-        Initial displacement, velocity and acceleration (a0 in equilibrium with d0, v0 at t = 0).
+        Initial displacement, velocity and acceleration (a0 in equilibrium with d0, v0 at t = 0), in the model's
+        coordinates ([m] or [rad], and their rates).
     method : GeneralizedAlpha
+        Spectral radius, step, Newton tolerance and iteration limit.
     n_steps : int
+        Number of steps of ``method.step_s`` (>= 1); the run spans ``n_steps * step_s`` seconds.
     output_every : int
         Keep every n-th step.
 
     Returns
     -------
     TimeIntegration
-        With the Newton iterations per step and the iteration-matrix refreshes as statistics.
+        ``n_steps // output_every + 1`` samples from t = 0, with the Newton iterations per step and the
+        iteration-matrix refreshes as statistics.
+
+    Raises
+    ------
+    InputError
+        If ``n_steps`` or ``output_every`` is not an integer >= 1, or an initial vector is not ``n`` finite values.
+    ConvergenceError
+        If a step's Newton iteration does not converge within ``method.max_iter`` iterations (or meets a NaN), or
+        the solution is not finite.
     """
     steps = require_int(n_steps, "n_steps", minimum=1)
     every = require_int(output_every, "output_every", minimum=1)
@@ -502,19 +574,31 @@ def integrate_reference(
     Parameters
     ----------
     mass : callable ``mass(x) -> (n, n)``
+        The mass matrix M(x) at the displacement x.
     internal : callable ``internal(x, v, t) -> (n,)``
         N(x, x', t): velocity-dependent and elastic forces.
     tangent : callable ``tangent(x, v, a, t) -> (K_t, C_t)``
         ``K_t = d(M(x) a + N)/dx`` and ``C_t = dN/dv``.
     force : callable ``force(t) -> (n,)``
+        The external generalised force f(t) at the time t [s].
     d0, v0 : ndarray, shape (n,)
+        Initial displacement and velocity ([m] or [rad], and their rates); the initial acceleration follows.
     method : GeneralizedAlpha
-    n_steps : int
-    output_every : int
+        Spectral radius, step, Newton tolerance and iteration limit, as for :func:`integrate`.
+    n_steps, output_every : int
+        Number of steps and the output stride, as for :func:`integrate`.
 
     Returns
     -------
     TimeIntegration
+        The sampled solution, with the Newton iterations per step as its only statistic.
+
+    Raises
+    ------
+    InputError
+        If ``n_steps`` or ``output_every`` is not an integer >= 1, or d0 or v0 is not n finite values.
+    ConvergenceError
+        If a residual is not finite or a step's Newton iteration does not converge within ``method.max_iter``.
 
     Notes
     -----

@@ -41,27 +41,60 @@ CENTRAL_MEMBERS = ("carrier", "ring", "sun")
 class LinParkerModel:
     """Parameters of the Lin & Parker (1999) planetary model, all SI.
 
+    Masses are > 0; so are the ``I / r**2`` terms (polar moment over the squared radius of the member's rotational
+    coordinate u = r theta), the mesh stiffnesses and the planet bearing stiffness. The central members' bearing
+    and torsional stiffnesses are >= 0 (0: no such support). The torsional stiffnesses act on u, hence N/m.
+
     Parameters
     ----------
     n_planets : int
         Number of planets N (>= 3).
-    mass_carrier_kg, mass_ring_kg, mass_sun_kg, mass_planet_kg : float
-        Masses (kg, > 0).
-    inertia_carrier_kg, inertia_ring_kg, inertia_sun_kg, inertia_planet_kg : float
-        Polar moments divided by the squared radius of the rotational
-        coordinate, I / r**2 (kg, > 0).
-    mesh_stiffness_sun_n_m, mesh_stiffness_ring_n_m : float
-        Mean sun-planet and ring-planet mesh stiffnesses (N/m, > 0).
-    bearing_stiffness_carrier_n_m, bearing_stiffness_ring_n_m, bearing_stiffness_sun_n_m : float
-        Translational bearing stiffnesses of the central members (N/m, >= 0).
+    mass_carrier_kg : float
+        Carrier mass [kg].
+    mass_ring_kg : float
+        Ring mass [kg].
+    mass_sun_kg : float
+        Sun mass [kg].
+    mass_planet_kg : float
+        Mass of one planet [kg].
+    inertia_carrier_kg : float
+        Carrier I / r**2, r the planet-centre radius [kg].
+    inertia_ring_kg : float
+        Ring I / r**2, r its base radius [kg].
+    inertia_sun_kg : float
+        Sun I / r**2, r its base radius [kg].
+    inertia_planet_kg : float
+        I / r**2 of one planet, r its base radius [kg].
+    mesh_stiffness_sun_n_m : float
+        Mean sun-planet mesh stiffness [N/m].
+    mesh_stiffness_ring_n_m : float
+        Mean ring-planet mesh stiffness [N/m].
+    bearing_stiffness_carrier_n_m : float
+        Translational bearing stiffness of the carrier, in x and y [N/m].
+    bearing_stiffness_ring_n_m : float
+        Translational support stiffness of the ring [N/m].
+    bearing_stiffness_sun_n_m : float
+        Translational bearing stiffness of the sun [N/m].
     bearing_stiffness_planet_n_m : float
-        Planet bearing stiffness, radial and tangential (N/m, > 0).
-    torsional_stiffness_carrier_n_m, torsional_stiffness_ring_n_m, torsional_stiffness_sun_n_m : float
-        Torsional supports acting on u = r theta (N/m, >= 0).
-    pressure_angle_sun_rad, pressure_angle_ring_rad : float
-        Mesh pressure angles (rad, in (0, 45 deg)).
+        Planet bearing stiffness, radial and tangential [N/m].
+    torsional_stiffness_carrier_n_m : float
+        Carrier torsional support k_cu on u_c [N/m].
+    torsional_stiffness_ring_n_m : float
+        Ring torsional support k_ru on u_r [N/m] (large for a fixed ring).
+    torsional_stiffness_sun_n_m : float
+        Sun torsional support k_su on u_s [N/m].
+    pressure_angle_sun_rad : float
+        Sun-planet pressure angle alpha_s [rad], in (0, 45 deg).
+    pressure_angle_ring_rad : float
+        Ring-planet pressure angle alpha_r [rad], in (0, 45 deg).
     planet_angles_rad : tuple of float or None
-        Planet positions; None for equal spacing 2 pi (n - 1)/N.
+        Planet positions psi_n [rad]; None for equal spacing 2 pi (n - 1)/N.
+
+    Raises
+    ------
+    InputError
+        If ``n_planets`` is not an integer >= 3, a value breaks the bounds above, a pressure angle is not in
+        (0, 45) degrees, or ``planet_angles_rad`` does not have ``n_planets`` entries.
     """
 
     n_planets: int
@@ -127,7 +160,13 @@ class LinParkerModel:
         return tuple(labels)
 
     def mass_matrix(self) -> FloatArray:
-        """Diagonal mass matrix M (kg)."""
+        """Diagonal mass matrix M (kg).
+
+        Returns
+        -------
+        ndarray, shape (n_dof, n_dof)
+            ``diag(m, m, I/r**2)`` of each member in DOF order [kg].
+        """
         diag = []
         for member in CENTRAL_MEMBERS:
             m = getattr(self, f"mass_{member}_kg")
@@ -137,7 +176,16 @@ class LinParkerModel:
         return np.diag(np.asarray(diag, dtype=float))
 
     def springs(self) -> list[tuple[str, float, FloatArray]]:
-        """Every spring as (label, stiffness in N/m, deflection vector b), with delta = b . q."""
+        """Every spring as (label, stiffness in N/m, deflection vector b), with delta = b . q.
+
+        Supports of zero stiffness are left out.
+
+        Returns
+        -------
+        list of (str, float, ndarray of shape (n_dof,))
+            The spring's label (``"sun.bearing.x"``, ``"planet2.ring_mesh"``, ...), its stiffness [N/m] and its
+            deflection vector b [-] (delta [m] = b . q).
+        """
         nd = self.n_dof
         c, r, s = 0, 3, 6
         out: list[tuple[str, float, FloatArray]] = []
@@ -189,7 +237,13 @@ class LinParkerModel:
         return out
 
     def stiffness_matrix(self) -> FloatArray:
-        """Symmetric stiffness matrix K = K_b + K_m at zero carrier speed (N/m)."""
+        """Symmetric stiffness matrix K = K_b + K_m at zero carrier speed (N/m).
+
+        Returns
+        -------
+        ndarray, shape (n_dof, n_dof)
+            ``sum k b b^T`` over :meth:`springs` [N/m].
+        """
         k = np.zeros((self.n_dof, self.n_dof))
         for _, kk, b in self.springs():
             k += kk * np.outer(b, b)
@@ -208,6 +262,16 @@ def lin_parker_1999_example(n_planets: int = 3) -> LinParkerModel:
     ----------
     n_planets : int
         Number of planets (>= 3).
+
+    Returns
+    -------
+    LinParkerModel
+        The example system with ``n_planets`` planets.
+
+    Raises
+    ------
+    InputError
+        If ``n_planets`` is not an integer >= 3.
     """
     return LinParkerModel(
         n_planets=n_planets,

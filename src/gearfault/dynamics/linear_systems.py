@@ -35,23 +35,33 @@ from gearfault.dynamics.integrators import (
 class LinearTimeVaryingSystem:
     """``M a + C(t) v + K(t) d = f`` with time-varying spring stiffnesses given as periodic tables.
 
+    The units are those of the coordinates d; for coordinates in metres (the rotational planetary model's
+    u = r theta) they are the ones given below.
+
     Parameters
     ----------
     mass : ndarray, shape (n, n)
+        Mass matrix M [kg].
     damping : ndarray, shape (n, n)
-        Constant part C_0 of the damping.
+        Constant part C_0 of the damping [N s/m].
     stiffness : ndarray, shape (n, n)
-        Constant part K_0 of the stiffness.
+        Constant part K_0 of the stiffness [N/m].
     springs : ndarray, shape (m, n)
-        Deflection vectors b_j of the time-varying springs (delta_j = b_j . d).
+        Deflection vectors b_j of the time-varying springs (delta_j = b_j . d) [-].
     stiffness_tables : ndarray, shape (m, p)
-        k_j sampled at t = i * table_dt, periodic with period p * table_dt (N/m).
+        k_j sampled at t = i * table_dt, periodic with period p * table_dt [N/m].
     table_dt : float
-        Sampling interval of the tables (s).
+        Sampling interval of the tables [s].
     stiffness_damping : float
-        beta_k: the springs contribute beta_k k_j(t) b_j b_j^T to C (s).
+        beta_k: the springs contribute beta_k k_j(t) b_j b_j^T to C [s].
     force : ndarray, shape (n,)
-        Constant external force f.
+        Constant external force f [N].
+
+    Raises
+    ------
+    InputError
+        If the matrices are not all (n, n), ``springs`` is not (m, n), ``stiffness_tables`` does not have one row
+        per spring, ``force`` is not (n,), or ``table_dt`` is not positive.
     """
 
     mass: FloatArray
@@ -87,6 +97,7 @@ class LinearTimeVaryingSystem:
         Returns
         -------
         ndarray, shape (m,)
+            The stiffness of each spring at ``t`` [N/m].
         """
         p = self.stiffness_tables.shape[1]
         x = t / self.table_dt
@@ -105,14 +116,24 @@ class LinearTimeVaryingSystem:
 
         Returns
         -------
-        C, K : ndarray, shape (n, n)
+        C : ndarray, shape (n, n)
+            Damping ``C_0 + beta_k sum_j k_j(t) b_j b_j^T`` [N s/m].
+        K : ndarray, shape (n, n)
+            Stiffness ``K_0 + sum_j k_j(t) b_j b_j^T`` [N/m].
         """
         k = self.spring_stiffness(t)
         km = np.einsum("j,ji,jk->ik", k, self.springs, self.springs)
         return self.damping + self.stiffness_damping * km, self.stiffness + km
 
     def kernel(self) -> ResidualKernel:
-        """The system as a compiled residual kernel with its analytic iteration matrix."""
+        """The system as a compiled residual kernel with its analytic iteration matrix.
+
+        Returns
+        -------
+        ResidualKernel
+            For :func:`~gearfault.dynamics.integrators.integrate`, with the iteration matrix formed anew at every
+            step (one Newton iteration per step) and the Newton tolerance relative to the largest force.
+        """
         n, m = self.mass.shape[0], self.springs.shape[0]
         arrays = np.vstack([self.mass, self.damping, self.stiffness, self.springs])
         params = np.concatenate([[float(n), float(m), float(self.table_dt), float(self.stiffness_damping)], self.force])
@@ -206,9 +227,11 @@ def integrate_linear(
     Parameters
     ----------
     system : LinearTimeVaryingSystem
+        The matrices, springs, stiffness tables and force.
     d0, v0 : ndarray, shape (n,)
-        Initial displacement and velocity.
+        Initial displacement and velocity, in the system's coordinates ([m] and [m/s] for the planetary model).
     method : GeneralizedAlpha
+        Spectral radius, step and Newton tolerance.
     n_steps : int
         Number of steps.
     output_every : int
@@ -219,6 +242,15 @@ def integrate_linear(
     Returns
     -------
     TimeIntegration
+        The sampled displacement, velocity and acceleration from t = 0, with the integrator's statistics.
+
+    Raises
+    ------
+    InputError
+        If d0 or v0 is not n finite values, ``engine`` is neither "numba" nor "numpy", or ``n_steps`` or
+        ``output_every`` is not an integer >= 1.
+    ConvergenceError
+        If a step does not converge or the solution is not finite (see :func:`integrate`).
     """
     n = system.mass.shape[0]
     d, v = checked_initial_state(d0, v0, n)

@@ -41,6 +41,29 @@ def pitch_referenced_curve(line, *, points_per_mesh: int, crack: ToothCrack | No
     """Mesh stiffness over one revolution of gear 1 with angle 0 at tooth 0's pitch-point contact.
 
     Returns the table and the number of mesh periods it spans (Z_1).
+
+    Parameters
+    ----------
+    line : MeshLine
+        The mesh (:class:`~gearfault.gears.mesh_line.MeshLine`); gear 1 is the one whose revolution the table spans.
+    points_per_mesh : int
+        Table points per mesh period (>= 16).
+    crack : ToothCrack, optional
+        A root crack on one tooth of gear 1.
+
+    Returns
+    -------
+    stiffness : ndarray, shape (Z_1 * points_per_mesh,)
+        :func:`~gearfault.gears.mesh_stiffness.mesh_stiffness_curve` rolled so that index 0 is tooth 0's pitch-point
+        contact, at equal steps of gear 1's angle [N/m].
+    n_periods : int
+        The number of mesh periods the table spans, gear 1's tooth count Z_1.
+
+    Raises
+    ------
+    InputError
+        From :func:`~gearfault.gears.mesh_stiffness.mesh_stiffness_curve`: ``points_per_mesh`` below 16, or a crack
+        on a tooth that gear 1 does not have.
     """
     curve = mesh_stiffness_curve(line, points_per_mesh=points_per_mesh, crack=crack)
     shift = (line.pitch_point_m - line.contact_start_m) / line.base_radius(1)  # rad of gear 1
@@ -64,20 +87,26 @@ class PlanetaryMeshExcitation:
     ----------
     gearset : PlanetaryGearSet
         Ring fixed, sun input.
-    mean_stiffness_sun_n_m, mean_stiffness_ring_n_m : float
-        Mean mesh stiffnesses the curves are scaled to (N/m).
+    mean_stiffness_sun_n_m : float
+        Mean sun-planet mesh stiffness the sun curve is scaled to [N/m].
+    mean_stiffness_ring_n_m : float
+        Mean ring-planet mesh stiffness the ring curve is scaled to [N/m].
     sun_speed_hz : float
-        Sun speed (Hz).
-    sun_crack, planet_crack : ToothCrack, optional
+        Sun speed [Hz].
+    sun_crack : ToothCrack, optional
+        Root crack on a sun tooth (``tooth`` counts the sun's teeth).
+    planet_crack : ToothCrack, optional
+        Root crack on a tooth of planet ``faulty_planet``, on the flank that meshes with the sun.
     faulty_planet : int
         Zero-based index of the cracked planet.
     stiffness_form : {"geometry", "fourier"}
         The geometric stiffness, or its Fourier series with ``n_harmonics`` terms (thesis's 15).
     n_harmonics : int
+        Mesh harmonics kept by the "fourier" form (besides the mean); unused by "geometry".
     points_per_mesh : int
         Table resolution per mesh period.
     face_width_m : float
-        Face width for the tooth-stiffness shape (m).
+        Face width for the tooth-stiffness shape [m].
     constant : bool
         Every mesh at its mean stiffness (for validations).
     """
@@ -154,11 +183,12 @@ class PlanetaryMeshExcitation:
         Parameters
         ----------
         time_s : ndarray, shape (n,)
-            Times (s).
+            Times [s]; the tables repeat, so any time is valid.
 
         Returns
         -------
         ndarray, shape (2 N, n)
+            Stiffness of each mesh (rows as :attr:`mesh_labels`) at each time [N/m].
         """
         tables, dt = self.tables
         t = np.asarray(time_s, dtype=float)
@@ -221,7 +251,10 @@ def validate_planetary_model(model: RotationalPlanetaryModel | NonlinearPlanetar
     Raises
     ------
     InputError
-        Naming the field, its value and what would be valid.
+        Naming the field, its value and what would be valid: unless the ring is fixed and the sun is the input,
+        ``params.n_planets`` matches the gear set, the sun speed is positive, the input torque is >= 0,
+        ``points_per_mesh`` is an integer >= 16, each crack's tooth exists on its gear and ``faulty_planet`` is a
+        planet's index.
     """
     g = model.gearset
     if g.fixed_member != "ring" or g.input_member != "sun":

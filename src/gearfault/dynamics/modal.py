@@ -28,11 +28,29 @@ class LinearModel(Protocol):
     """Anything with mass and stiffness matrices and DOF labels."""
 
     @property
-    def dof_labels(self) -> tuple[str, ...]: ...  # pragma: no cover
+    def dof_labels(self) -> tuple[str, ...]:  # pragma: no cover
+        """Labels ``"<member>.<coordinate>"`` of the DOFs, in the matrices' order."""
+        ...
 
-    def mass_matrix(self) -> FloatArray: ...  # pragma: no cover
+    def mass_matrix(self) -> FloatArray:  # pragma: no cover
+        """Mass matrix M.
 
-    def stiffness_matrix(self) -> FloatArray: ...  # pragma: no cover
+        Returns
+        -------
+        ndarray, shape (n_dof, n_dof)
+            Symmetric positive definite mass matrix (e.g. [kg]).
+        """
+        ...
+
+    def stiffness_matrix(self) -> FloatArray:  # pragma: no cover
+        """Stiffness matrix K.
+
+        Returns
+        -------
+        ndarray, shape (n_dof, n_dof)
+            Symmetric positive semi-definite stiffness matrix (e.g. [N/m]).
+        """
+        ...
 
 
 @dataclass(frozen=True)
@@ -42,11 +60,13 @@ class ModalResult:
     Attributes
     ----------
     frequencies_hz : ndarray of float, shape (n_modes,)
-        Undamped natural frequencies (Hz); rigid-body modes are exactly 0.
+        Undamped natural frequencies [Hz], ascending; rigid-body modes are exactly 0.
     shapes : ndarray of float, shape (n_dof, n_modes)
-        Mass-normalised mode shapes, ``shapes.T @ M @ shapes = I``.
+        Mass-normalised mode shapes, ``shapes.T @ M @ shapes = I`` (1/sqrt(kg) for M in kg), each signed so that
+        its largest entry is positive.
     mode_type : tuple of str, length n_modes
-        "rotational", "translational" or "planet", from the shapes.
+        "rotational", "translational" or "planet", from the shapes (:func:`classify_modes`; "mixed" for a shape
+        that fits none).
     multiplicity : ndarray of int, shape (n_modes,)
         Number of modes sharing each mode's frequency (relative tolerance 1e-6).
     dof_labels : tuple of str
@@ -60,7 +80,18 @@ class ModalResult:
     dof_labels: tuple[str, ...]
 
     def of_type(self, kind: ModeType) -> FloatArray:
-        """Frequencies (Hz) of the modes of one type, each repeated mode listed once."""
+        """Frequencies (Hz) of the modes of one type, each repeated mode listed once.
+
+        Parameters
+        ----------
+        kind : {"rotational", "translational", "planet"}
+            The mode type.
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            The distinct frequencies of that type, ascending (relative tolerance 1e-6) [Hz]; empty if none.
+        """
         freqs = [f for f, t in zip(self.frequencies_hz, self.mode_type, strict=True) if t == kind]
         return _distinct(np.asarray(freqs))
 
@@ -86,6 +117,23 @@ def classify_modes(shapes: FloatArray, dof_labels: tuple[str, ...], *, tol: floa
     The test is on the shape: the largest central-member translation and
     rotation relative to the largest entry of the mode. Planet modes are
     tested first because they satisfy both other criteria.
+
+    Parameters
+    ----------
+    shapes : ndarray, shape (n_dof, n_modes)
+        Mode shapes, one per column.
+    dof_labels : tuple of str
+        Labels of the rows, ``"<member>.<coordinate>"``: members whose name starts with ``planet`` are planets, the
+        others central members, with coordinates ``x``, ``y`` (translations) and ``u`` (rotation). The labels must
+        include at least one central translation and one central rotation.
+    tol : float
+        Relative amplitude [-] below which a central member counts as still.
+
+    Returns
+    -------
+    tuple of str, length n_modes
+        "planet", "rotational", "translational", or "mixed" for a mode in which the central members both translate
+        and rotate.
     """
     central = [i for i, lab in enumerate(dof_labels) if not lab.startswith("planet")]
     trans = [i for i in central if lab_coord(dof_labels[i]) in ("x", "y")]
@@ -108,7 +156,18 @@ def classify_modes(shapes: FloatArray, dof_labels: tuple[str, ...], *, tol: floa
 
 
 def lab_coord(label: str) -> str:
-    """Coordinate part of a DOF label: ``"sun.x" -> "x"``."""
+    """Coordinate part of a DOF label: ``"sun.x" -> "x"``.
+
+    Parameters
+    ----------
+    label : str
+        A DOF label ``"<member>.<coordinate>"``.
+
+    Returns
+    -------
+    str
+        The text after the last dot (the whole label if it has none).
+    """
     return label.rsplit(".", 1)[-1]
 
 
@@ -121,11 +180,18 @@ def modal_analysis(model: LinearModel, *, rtol_multiplicity: float = 1e-6) -> Mo
         A model with ``mass_matrix()``, ``stiffness_matrix()`` and ``dof_labels``,
         for example :func:`~gearfault.dynamics.lin_parker.lin_parker_1999_example`.
     rtol_multiplicity : float
-        Relative tolerance under which two frequencies count as one repeated one.
+        Relative tolerance under which two frequencies count as one repeated one [-].
 
     Returns
     -------
     ModalResult
+        Frequencies, mass-normalised shapes, their types and multiplicities, and the model's DOF labels.
+
+    Raises
+    ------
+    InputError
+        If the mass and stiffness matrices are not square and of one size, the stiffness matrix is not symmetric,
+        or it is indefinite (a negative eigenvalue: an unstable model).
 
     Examples
     --------

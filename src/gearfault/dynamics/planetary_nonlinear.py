@@ -306,6 +306,9 @@ def _first_order_rhs(t, y, pr, phis, tables, force):  # pragma: no cover - compi
 class NonlinearPlanetaryModel:
     """The 15-DOF model (see the module docstring).
 
+    The speed, the cracks and the fields from ``faulty_planet`` on define its mesh excitation
+    (:class:`PlanetaryMeshExcitation`, :attr:`excitation`), in the geometric stiffness form.
+
     Parameters
     ----------
     gearset : PlanetaryGearSet
@@ -313,13 +316,32 @@ class NonlinearPlanetaryModel:
     params : LinParkerModel
         Masses, I/r**2 (converted with the base radii and R_c), mean mesh stiffnesses,
         bearing stiffnesses k_s (sun), k_c (carrier), k_p (planets), pressure angles.
-    sun_speed_hz, input_torque_n_m : float
-    damping_ratio, damping_reference_hz : float
-        Stiffness-proportional damping: beta = 2 zeta / (2 pi f_ref).
-    sun_crack, planet_crack : ToothCrack, optional
+    sun_speed_hz : float
+        Nominal sun speed [Hz] (> 0); the rigid rotation the model starts from.
+    input_torque_n_m : float
+        Driving torque on theta_s [N m] (>= 0), balanced on theta_c.
+    damping_ratio : float
+        zeta [-] (>= 0) of the stiffness-proportional damping beta = 2 zeta / (2 pi f_ref).
+    damping_reference_hz : float
+        f_ref [Hz] (> 0), the frequency at which that damping has the ratio zeta.
+    sun_crack : ToothCrack, optional
+        Sun-tooth root crack of the mesh excitation.
+    planet_crack : ToothCrack, optional
+        Planet-tooth root crack (sun side) of planet ``faulty_planet``.
     faulty_planet : int
+        Index, from 0, of the cracked planet.
     points_per_mesh : int
+        Resolution of the mesh-stiffness tables per mesh period (>= 16).
     face_width_m : float
+        Face width [m] that shapes the tooth stiffness.
+    constant_mesh_stiffness : bool
+        Hold every mesh at its mean stiffness (for validations and :meth:`natural_frequencies_hz`).
+
+    Raises
+    ------
+    InputError
+        If a speed, torque or damping value is out of its range above, or
+        :func:`~gearfault.dynamics.mesh_excitation.validate_planetary_model` refuses the model.
     """
 
     gearset: PlanetaryGearSet
@@ -367,12 +389,25 @@ class NonlinearPlanetaryModel:
         return tuple(lab)
 
     def radii(self) -> tuple[float, float, float, float]:
-        """R_s, R_p, R_r (base radii) and R_c (planet-centre radius) (m)."""
+        """R_s, R_p, R_r (base radii) and R_c (planet-centre radius) (m).
+
+        Returns
+        -------
+        r_sun, r_planet, r_ring, r_centre : float
+            Sun, planet and ring base radii and the planet-centre radius (sun-planet centre distance) [m].
+        """
         g = self.gearset
         return g.base_radius_sun_m, g.base_radius_planet_m, g.base_radius_ring_m, g.centre_distance_sun_planet_m
 
     def nominal_speeds_rad_s(self) -> tuple[float, float, float]:
-        """Rigid-body speeds (sun, carrier, planet relative to carrier) consistent with the radii (rad/s)."""
+        """Rigid-body speeds (sun, carrier, planet relative to carrier) consistent with the radii (rad/s).
+
+        Returns
+        -------
+        w_sun, w_carrier, w_planet : float
+            Sun speed 2 pi f_s, carrier speed ``w_s R_s / (R_s + R_r)`` and planet speed relative to the carrier
+            ``-R_r w_c / R_p`` [rad/s].
+        """
         rs, rp, rr, _ = self.radii()
         k = self.kin
         ws = 2 * math.pi * k.sun_speed_hz
@@ -381,7 +416,22 @@ class NonlinearPlanetaryModel:
         return ws, wc, wp
 
     def parameter_vector(self, *, beta: float | None = None, dt: float = 1.0) -> FloatArray:
-        """Packed parameters for the compiled kernel."""
+        """Packed parameters for the compiled kernel.
+
+        Parameters
+        ----------
+        beta : float, optional
+            Stiffness-proportional damping coefficient [s]; default ``2 zeta / (2 pi f_ref)`` from the model.
+        dt : float
+            Time step of the mesh-stiffness tables the kernel will read [s]; the default 1.0 is a placeholder for
+            uses that read no table (the mass matrix).
+
+        Returns
+        -------
+        ndarray, shape (18,)
+            m_s, I_s, m_c, I_c, m_p, I_p, R_s, R_p, R_r, R_c, a_s, a_r, k_s, k_c, k_p, beta, dt, N (SI: [kg],
+            [kg m^2], [m], [rad], [N/m], [s]; the moments of inertia are the params' I/r**2 times r**2).
+        """
         p = self.params
         rs, rp, rr, rc = self.radii()
         if beta is None:
@@ -410,7 +460,13 @@ class NonlinearPlanetaryModel:
         )
 
     def forces(self) -> FloatArray:
-        """Generalised forces: sun torque on theta_s, balancing carrier torque on theta_c."""
+        """Generalised forces: sun torque on theta_s, balancing carrier torque on theta_c.
+
+        Returns
+        -------
+        ndarray, shape (n_dof,)
+            T on theta_s and ``-T (R_s + R_r) / R_s`` on theta_c [N m], zero elsewhere.
+        """
         rs, _, rr, _ = self.radii()
         ws, _, _ = self.nominal_speeds_rad_s()
         t = self.input_torque_n_m * (1 if ws > 0 else -1)
@@ -420,7 +476,15 @@ class NonlinearPlanetaryModel:
         return f
 
     def tables(self) -> tuple[FloatArray, float]:
-        """Mesh-stiffness tables (the excitation's, read-only) and their time step (s)."""
+        """Mesh-stiffness tables (the excitation's, read-only) and their time step (s).
+
+        Returns
+        -------
+        tables : ndarray, shape (2 N, p)
+            :attr:`PlanetaryMeshExcitation.tables`, sun meshes then ring meshes [N/m].
+        dt : float
+            Their time step [s].
+        """
         return self.excitation.tables
 
     def residual(
@@ -433,7 +497,24 @@ class NonlinearPlanetaryModel:
         beta: float | None = None,
         include_force: bool = True,
     ) -> FloatArray:
-        """M(q) a + h(q, v) + dV/dq + D v - f (numpy-callable wrapper of the compiled residual)."""
+        """M(q) a + h(q, v) + dV/dq + D v - f (numpy-callable wrapper of the compiled residual).
+
+        Parameters
+        ----------
+        q, v, a : ndarray, shape (n_dof,)
+            Coordinates ([m] for translations, [rad] for rotations), their rates and second derivatives.
+        t : float
+            Time [s], for the mesh-stiffness tables.
+        beta : float, optional
+            Stiffness-proportional damping coefficient [s]; the model's by default.
+        include_force : bool
+            Subtract the generalised forces f (else f = 0).
+
+        Returns
+        -------
+        ndarray, shape (n_dof,)
+            The residual, a generalised force per DOF ([N] on translations, [N m] on rotations).
+        """
         tab, dt = self.tables()
         out = np.empty(self.n_dof)
         f = self.forces() if include_force else np.zeros(self.n_dof)
@@ -451,13 +532,32 @@ class NonlinearPlanetaryModel:
         return out
 
     def mass_matrix(self, q: FloatArray) -> FloatArray:
-        """M(q) (kg, kg m, kg m**2 entries)."""
+        """M(q) (kg, kg m, kg m**2 entries).
+
+        Parameters
+        ----------
+        q : ndarray, shape (n_dof,)
+            Coordinates; M depends on the carrier angle and the planets' radial and tangential positions.
+
+        Returns
+        -------
+        ndarray, shape (n_dof, n_dof)
+            The symmetric mass matrix: [kg] between translations, [kg m] across, [kg m^2] between rotations.
+        """
         return _mass_matrix(
             np.asarray(q, float), self.parameter_vector(), np.asarray(self.gearset.planet_angles, float)
         )
 
     def first_order_rhs(self) -> tuple[object, FloatArray]:
-        """``(f, y0)`` with ``f(t, y)`` the compiled first-order right-hand side, for scipy's solve_ivp."""
+        """``(f, y0)`` with ``f(t, y)`` the compiled first-order right-hand side, for scipy's solve_ivp.
+
+        Returns
+        -------
+        rhs : callable ``rhs(t, y) -> ndarray, shape (2 n_dof,)``
+            ``y' = [v, M(q)^-1 (f - N(q, v, t))]`` for ``y = [q, v]`` at the time t [s].
+        y0 : ndarray, shape (2 n_dof,)
+            :meth:`initial_state` (static deflection included) as ``[q0, v0]``.
+        """
         tab, dt = self.tables()
         pr = self.parameter_vector(dt=dt)
         phis = np.asarray(self.gearset.planet_angles, float)
@@ -470,11 +570,35 @@ class NonlinearPlanetaryModel:
         return rhs, np.concatenate([q0, v0])
 
     def kinetic_energy(self, q: FloatArray, v: FloatArray) -> float:
-        """T = 1/2 v^T M(q) v (J)."""
+        """T = 1/2 v^T M(q) v (J).
+
+        Parameters
+        ----------
+        q, v : ndarray, shape (n_dof,)
+            Coordinates ([m], [rad]) and their rates ([m/s], [rad/s]).
+
+        Returns
+        -------
+        float
+            The kinetic energy [J].
+        """
         return 0.5 * float(v @ self.mass_matrix(q) @ v)
 
     def potential_energy(self, q: FloatArray, t: float = 0.0) -> float:
-        """V(q, t) (J)."""
+        """V(q, t) (J).
+
+        Parameters
+        ----------
+        q : ndarray, shape (n_dof,)
+            Coordinates ([m], [rad]).
+        t : float
+            Time [s], for the mesh stiffnesses.
+
+        Returns
+        -------
+        float
+            Strain energy of the meshes and bearings [J].
+        """
         tab, dt = self.tables()
         return float(
             _potential(
@@ -487,7 +611,21 @@ class NonlinearPlanetaryModel:
         )
 
     def linearised_stiffness(self, *, t: float = 0.0, eps: float = 1e-9) -> FloatArray:
-        """dN/dq at rest (q = 0, no speed, no load), by central differences."""
+        """dN/dq at rest (q = 0, no speed, no load), by central differences.
+
+        Parameters
+        ----------
+        t : float
+            Time [s] at which the mesh stiffnesses are read.
+        eps : float
+            Difference step of every coordinate (in [m] or [rad]).
+
+        Returns
+        -------
+        ndarray, shape (n_dof, n_dof)
+            The tangent stiffness, without damping: [N/m] between translations, [N m/rad] between rotations,
+            [N/rad] across.
+        """
         n = self.n_dof
         z = np.zeros(n)
         k = np.empty((n, n))
@@ -501,7 +639,13 @@ class NonlinearPlanetaryModel:
         return k
 
     def natural_frequencies_hz(self) -> FloatArray:
-        """Frequencies of the linearisation at rest with mean mesh stiffness (Hz)."""
+        """Frequencies of the linearisation at rest with mean mesh stiffness (Hz).
+
+        Returns
+        -------
+        ndarray, shape (n_dof,)
+            Undamped natural frequencies of :meth:`linearised_stiffness` (symmetrised) and M(0), ascending [Hz].
+        """
         mean = NonlinearPlanetaryModel(**{**self._init_kwargs(), "constant_mesh_stiffness": True})
         k = mean.linearised_stiffness()
         m = mean.mass_matrix(np.zeros(self.n_dof))
@@ -572,7 +716,14 @@ class NonlinearPlanetaryModel:
         return q, v
 
     def kernel(self) -> ResidualKernel:
-        """The model's compiled residual and its data for :func:`~gearfault.dynamics.integrators.integrate`."""
+        """The model's compiled residual and its data for :func:`~gearfault.dynamics.integrators.integrate`.
+
+        Returns
+        -------
+        ResidualKernel
+            Without an analytic iteration matrix (finite differences, steps of 1e-8 rad and 1e-10 m), the Newton
+            step test weighting rotations by R_c.
+        """
         tab, dt = self.tables()
         labels = self.dof_labels
         params = np.concatenate(
@@ -603,7 +754,7 @@ class NonlinearPlanetaryModel:
         Parameters
         ----------
         duration_s : float
-            Simulated time (s); at least one mesh period.
+            Simulated time [s]; at least one mesh period.
         method : GeneralizedAlpha, optional
             Spectral radius, step, Newton tolerance (relative to the largest generalised force, at least 1) and
             iterations per step; the default is rho_inf = 0.8, a 5 us step and a tolerance of 1e-7.
@@ -618,6 +769,14 @@ class NonlinearPlanetaryModel:
         -------
         TimeIntegration
             With the Newton iterations per step and the iteration-matrix refreshes as statistics.
+
+        Raises
+        ------
+        InputError
+            If ``duration_s`` is not positive or is shorter than one mesh period, or ``output_every`` is not an
+            integer >= 1.
+        ConvergenceError
+            If a step's Newton iteration does not converge (:func:`~gearfault.dynamics.integrators.integrate`).
         """
         ga = method if method is not None else GeneralizedAlpha()
         mesh_period = self.kin.mesh_period_s
@@ -648,7 +807,20 @@ class NonlinearPlanetaryModel:
 
 
 def lin_parker_clamped_ring(params: LinParkerModel) -> tuple[FloatArray, FloatArray]:
-    """Lin & Parker M and K with the ring's three DOFs removed (a fixed ring), for validation."""
+    """Lin & Parker M and K with the ring's three DOFs removed (a fixed ring), for validation.
+
+    Parameters
+    ----------
+    params : LinParkerModel
+        The Lin & Parker model.
+
+    Returns
+    -------
+    m : ndarray, shape (n_dof - 3, n_dof - 3)
+        Its mass matrix without the ring rows and columns [kg].
+    k : ndarray, shape (n_dof - 3, n_dof - 3)
+        Its stiffness matrix without them [N/m].
+    """
     m, k = params.mass_matrix(), params.stiffness_matrix()
     keep = [i for i in range(params.n_dof) if i not in (3, 4, 5)]
     return m[np.ix_(keep, keep)], k[np.ix_(keep, keep)]

@@ -48,6 +48,20 @@ class Damping:
     ``ratio`` is the modal damping ratio for "modal"; for "stiffness" and "mass"
     the proportionality constant is chosen so that the mode at ``reference_hz``
     has that ratio (beta = 2 zeta / w, alpha = 2 zeta w).
+
+    Parameters
+    ----------
+    model : {"modal", "stiffness", "mass"}
+        The damping model; default "modal".
+    ratio : float
+        Damping ratio zeta [-] (>= 0); default 0.02.
+    reference_hz : float
+        Frequency at which a proportional model has the ratio ``ratio`` [Hz] (> 0); unused by "modal".
+
+    Raises
+    ------
+    InputError
+        If ``model`` is not one of the three, ``ratio`` is negative or ``reference_hz`` is not positive.
     """
 
     model: DampingModel = "modal"
@@ -60,7 +74,13 @@ class Damping:
         require_positive(self.reference_hz, "damping reference_hz")
 
     def describe(self) -> str:
-        """One line for artefacts."""
+        """One line for artefacts.
+
+        Returns
+        -------
+        str
+            The damping model, its ratio and, for a proportional model, the reference frequency in Hz.
+        """
         if self.model == "modal":
             return f"constant modal damping ratio {self.ratio:g} on the mean-stiffness modes"
         if self.model == "stiffness":
@@ -72,6 +92,9 @@ class Damping:
 class RotationalPlanetaryModel:
     """The purely rotational planetary model (see the module docstring).
 
+    The speed, cracks and the last five fields (``faulty_planet`` to ``face_width_m``) define its mesh excitation
+    (:class:`PlanetaryMeshExcitation`, :attr:`excitation`).
+
     Parameters
     ----------
     gearset : PlanetaryGearSet
@@ -80,9 +103,9 @@ class RotationalPlanetaryModel:
         Masses, inertias, mean mesh stiffnesses, ring support and pressure
         angles (the translational stiffnesses are not used).
     sun_speed_hz : float
-        Sun speed (Hz).
+        Sun speed [Hz] (> 0).
     input_torque_n_m : float
-        Torque on the sun (N m).
+        Torque on the sun [N m] (>= 0); the carrier carries the balancing load.
     damping : Damping
         Modal, stiffness- or mass-proportional damping.
     sun_crack : ToothCrack, optional
@@ -90,10 +113,22 @@ class RotationalPlanetaryModel:
     planet_crack : ToothCrack, optional
         Root crack on a tooth of planet ``faulty_planet``; it opens on the sun side,
         so it reduces that planet's sun-mesh stiffness (thesis section 3.2.3).
-    faulty_planet, stiffness_form, n_harmonics, points_per_mesh, face_width_m
-        The mesh excitation's (:class:`PlanetaryMeshExcitation`): the cracked planet's index, the stiffness as
-        computed from the geometry or as its Fourier series (the thesis's 15 terms), the table's points per mesh
-        period and the face width [m] of the tooth-stiffness shape (the curve is scaled to the mean stiffness).
+    faulty_planet : int
+        Zero-based index of the planet that carries ``planet_crack``.
+    stiffness_form : {"geometry", "fourier"}
+        Mesh stiffness as computed from the geometry, or as its Fourier series (the thesis's form).
+    n_harmonics : int
+        Mesh harmonics that series keeps besides the mean (>= 1; the thesis's 15).
+    points_per_mesh : int
+        Points of the stiffness tables per mesh period (>= 16).
+    face_width_m : float
+        Face width of the tooth-stiffness shape [m] (the curve is scaled to the mean stiffness).
+
+    Raises
+    ------
+    InputError
+        If :func:`~gearfault.dynamics.mesh_excitation.validate_planetary_model` refuses the gear set, operating point
+        or cracks, ``stiffness_form`` is neither "geometry" nor "fourier", or ``n_harmonics`` is not an integer >= 1.
     """
 
     gearset: PlanetaryGearSet
@@ -143,7 +178,13 @@ class RotationalPlanetaryModel:
         )
 
     def mass_matrix(self) -> FloatArray:
-        """Diagonal mass matrix in u coordinates (kg)."""
+        """Diagonal mass matrix in u coordinates (kg).
+
+        Returns
+        -------
+        ndarray, shape (N + 3, N + 3)
+            ``diag(I_c/r_c**2 + N m_p, I_r/r_r**2, I_s/r_s**2, I_p/r_p**2, ...)`` [kg].
+        """
         p = self.params
         n = self.gearset.n_planets
         return np.diag(
@@ -156,7 +197,13 @@ class RotationalPlanetaryModel:
         )
 
     def spring_vectors(self) -> FloatArray:
-        """Deflection vectors: rows 0..N-1 sun meshes, N..2N-1 ring meshes."""
+        """Deflection vectors: rows 0..N-1 sun meshes, N..2N-1 ring meshes.
+
+        Returns
+        -------
+        ndarray, shape (2 N, N + 3)
+            Rows b_j with mesh deflection ``delta_j = b_j . u`` [-] (the module docstring's delta_sn, delta_rn).
+        """
         n = self.gearset.n_planets
         cs, cr = math.cos(self.params.pressure_angle_sun_rad), math.cos(self.params.pressure_angle_ring_rad)
         b = np.zeros((2 * n, self.n_dof))
@@ -166,7 +213,13 @@ class RotationalPlanetaryModel:
         return b
 
     def support_stiffness(self) -> FloatArray:
-        """Torsional supports (ring fixed through k_ru; k_su, k_cu if given)."""
+        """Torsional supports (ring fixed through k_ru; k_su, k_cu if given).
+
+        Returns
+        -------
+        ndarray, shape (N + 3, N + 3)
+            Diagonal K_0 with k_cu, k_ru, k_su on the carrier, ring and sun DOFs [N/m].
+        """
         p = self.params
         k = np.zeros((self.n_dof, self.n_dof))
         k[0, 0], k[1, 1], k[2, 2] = (
@@ -181,6 +234,12 @@ class RotationalPlanetaryModel:
 
         Along the rigid-body mode u_s = u_c (cos a_s + cos a_r), so the carrier force is
         -F_s (cos a_s + cos a_r); for consistent radii this is the load torque T_s (r_bs + r_br)/r_bs.
+
+        Returns
+        -------
+        ndarray, shape (N + 3,)
+            Generalised forces on the u coordinates [N]: F_s on the sun, the balancing force on the carrier,
+            zero elsewhere.
         """
         g = self.gearset
         f = np.zeros(self.n_dof)
@@ -196,25 +255,52 @@ class RotationalPlanetaryModel:
         return PlanetaryMeshExcitation.of_model(self, stiffness_form=self.stiffness_form, n_harmonics=self.n_harmonics)
 
     def stiffness_tables(self) -> tuple[FloatArray, float]:
-        """Tables k_j(t) of every mesh and their time step (s): :attr:`PlanetaryMeshExcitation.tables`."""
+        """Tables k_j(t) of every mesh and their time step (s): :attr:`PlanetaryMeshExcitation.tables`.
+
+        Returns
+        -------
+        tables : ndarray, shape (2 N, p)
+            A writeable copy of the excitation's tables, sun meshes then ring meshes [N/m].
+        dt : float
+            Their time step [s].
+        """
         tab, dt = self.excitation.tables
         return np.array(tab), dt
 
     def natural_frequencies_hz(self) -> FloatArray:
-        """Natural frequencies at the mean mesh stiffness (Hz)."""
+        """Natural frequencies at the mean mesh stiffness (Hz).
+
+        Returns
+        -------
+        ndarray, shape (N + 3,)
+            Undamped natural frequencies of :meth:`mean_stiffness` and :meth:`mass_matrix`, ascending [Hz].
+        """
         k = self.mean_stiffness()
         lam = scipy.linalg.eigh(k, self.mass_matrix(), eigvals_only=True)
         return np.sqrt(np.clip(lam, 0, None)) / (2 * math.pi)
 
     def mean_stiffness(self) -> FloatArray:
-        """K at the mean mesh stiffnesses."""
+        """K at the mean mesh stiffnesses.
+
+        Returns
+        -------
+        ndarray, shape (N + 3, N + 3)
+            Supports plus every mesh spring at its mean stiffness [N/m].
+        """
         b = self.spring_vectors()
         n = self.gearset.n_planets
         kk = np.r_[np.full(n, self.params.mesh_stiffness_sun_n_m), np.full(n, self.params.mesh_stiffness_ring_n_m)]
         return self.support_stiffness() + np.einsum("j,ji,jk->ik", kk, b, b)
 
     def system(self) -> LinearTimeVaryingSystem:
-        """The linear time-varying system M a + C(t) v + K(t) d = f."""
+        """The linear time-varying system M a + C(t) v + K(t) d = f.
+
+        Returns
+        -------
+        LinearTimeVaryingSystem
+            The mass matrix, the damping of :attr:`damping` (modal: C_0 from the mean-stiffness modes), the supports
+            as K_0, the mesh springs with their stiffness tables, and :meth:`external_forces`.
+        """
         tables, dt = self.stiffness_tables()
         m = self.mass_matrix()
         k0 = self.support_stiffness()
@@ -234,7 +320,13 @@ class RotationalPlanetaryModel:
         return LinearTimeVaryingSystem(m, c0, k0, self.spring_vectors(), tables, dt, beta_k, self.external_forces())
 
     def static_deflection(self) -> FloatArray:
-        """Static deflection under the torques at mean stiffness, with the carrier held (u_c = 0)."""
+        """Static deflection under the torques at mean stiffness, with the carrier held (u_c = 0).
+
+        Returns
+        -------
+        ndarray, shape (N + 3,)
+            The deflection u of every DOF [m], zero for the carrier.
+        """
         k = self.mean_stiffness()
         f = self.external_forces()
         free = list(range(1, self.n_dof))
@@ -260,9 +352,10 @@ class RotationalPlanetaryModel:
         Parameters
         ----------
         duration_s : float
-            Simulated time (s); at least one mesh period.
+            Simulated time [s]; at least one mesh period.
         method : GeneralizedAlpha, optional
-            Spectral radius, step and Newton tolerance; the default is rho_inf = 0.8 and a 5 us step.
+            Spectral radius, step and Newton tolerance; the default is rho_inf = 0.8, a 5 us step and a tolerance
+            of 1e-10.
         output_every : int
             Keep every n-th step.
         engine : {"numba", "numpy"}
@@ -272,6 +365,14 @@ class RotationalPlanetaryModel:
         -------
         TimeIntegration
             Displacements u = r theta of every DOF (m) and their rates.
+
+        Raises
+        ------
+        InputError
+            If ``duration_s`` is not positive or is shorter than one mesh period, or :func:`integrate_linear`
+            refuses ``engine`` or ``output_every``.
+        ConvergenceError
+            If the integration does not converge (see :func:`~gearfault.dynamics.integrators.integrate`).
         """
         ga = method if method is not None else GeneralizedAlpha(tol=1e-10)
         mesh_period = self.kin.mesh_period_s

@@ -64,6 +64,56 @@ class SpurModelParams:
     pitch radius, ``m r**2 / 2``. The prime-mover and load inertias, the mesh
     damping ratio, the backlash and the gear error are not given in the thesis;
     the defaults are stated assumptions.
+
+    Shaft 1 joins the prime mover to the pinion, shaft 2 the gear to the load; the bearings act on the lateral
+    motions y_1, y_2 along the line of action.
+
+    Parameters
+    ----------
+    mass_pinion_kg : float
+        Pinion mass [kg] (Table 3.3 prints it as a weight; E-DY-9).
+    mass_gear_kg : float
+        Gear mass [kg].
+    inertia_pinion_kg_m2 : float, optional
+        Pinion polar moment of inertia [kg m^2]; None for the solid disc.
+    inertia_gear_kg_m2 : float, optional
+        Gear polar moment of inertia [kg m^2]; None for the solid disc.
+    inertia_motor_kg_m2 : float
+        Prime-mover inertia [kg m^2] (assumed).
+    inertia_load_kg_m2 : float
+        Load inertia [kg m^2] (assumed).
+    shaft_stiffness_pinion_n_m_rad : float
+        Torsional stiffness k_t1 of shaft 1 [N m/rad].
+    shaft_stiffness_gear_n_m_rad : float
+        Torsional stiffness k_t2 of shaft 2 [N m/rad].
+    shaft_damping_pinion_n_m_s_rad : float
+        Torsional damping c_t1 of shaft 1 [N m s/rad].
+    shaft_damping_gear_n_m_s_rad : float
+        Torsional damping c_t2 of shaft 2 [N m s/rad].
+    bearing_stiffness_pinion_n_m : float
+        Pinion bearing stiffness k_1 [N/m].
+    bearing_stiffness_gear_n_m : float
+        Gear bearing stiffness k_2 [N/m].
+    bearing_damping_pinion_n_s_m : float
+        Pinion bearing damping c_1 [N s/m].
+    bearing_damping_gear_n_s_m : float
+        Gear bearing damping c_2 [N s/m].
+    mesh_damping_ratio : float
+        zeta of the mesh damping ``c_m = 2 zeta sqrt(k_m m_e)`` [-] (assumed).
+    drive_torque_n_m : float
+        Prime-mover torque T_D [N m].
+    pinion_speed_hz : float
+        Nominal pinion speed [Hz] (1000 rpm by default).
+    backlash_m : float
+        Backlash along the line of action [m] (assumed).
+    gear_error_m : float
+        Amplitude e_0 of the gear error ``e(t) = e_0 sin(w_m t)`` [m] (assumed).
+
+    Raises
+    ------
+    InputError
+        If a mass, an inertia, a shaft or bearing stiffness or the speed is not positive, or a damping value, the
+        torque, the backlash or the gear error is negative (or not a finite number).
     """
 
     mass_pinion_kg: float = 3.67
@@ -125,19 +175,31 @@ class SpurResponse:
     Attributes
     ----------
     time_s : ndarray, shape (n,)
-    displacement, velocity, acceleration : ndarray, shape (6, n)
-        DOFs in the order of :data:`DOF_LABELS` (rad or m, and their rates).
+        Sample times [s].
+    displacement : ndarray, shape (6, n)
+        DOFs in the order of :data:`DOF_LABELS`: rotations [rad], lateral motions [m].
+    velocity : ndarray, shape (6, n)
+        Their rates, [rad/s] and [m/s].
+    acceleration : ndarray, shape (6, n)
+        Their second derivatives, [rad/s^2] and [m/s^2].
     mesh_force_n : ndarray, shape (n,)
         Dynamic tooth load, including the pitting pulse (N).
     mesh_deflection_m : ndarray, shape (n,)
-        delta along the line of action, lateral motions and gear error included (m).
+        delta along the line of action, lateral motions and gear error included [m].
     transmission_error_m : ndarray, shape (n,)
-        Dynamic transmission error r_b1 phi_1 - r_b2 phi_2 (m).
+        Dynamic transmission error r_b1 phi_1 - r_b2 phi_2 [m].
     mesh_stiffness_n_m : ndarray, shape (n,)
+        Mesh stiffness k_m at each sample [N/m].
     contact_state : ndarray of int8, shape (n,)
         1 drive-flank contact, 0 separated, -1 back-flank contact.
     fs_hz : float
+        Sampling rate of the channels [Hz].
     mesh_frequency_hz : float
+        Mesh frequency Z_1 f_1 [Hz].
+    pitch_radius_pinion_m : float
+        Pinion pitch radius r_p1 [m], for :attr:`pitch_acceleration_pinion`.
+    pitch_radius_gear_m : float
+        Gear pitch radius r_p2 [m], for :attr:`pitch_acceleration_gear`.
     """
 
     time_s: FloatArray
@@ -330,7 +392,13 @@ class SpurModel:
     constant_mesh_stiffness : bool
         Use the mean mesh stiffness (for analytic tests).
     points_per_mesh : int
-        Resolution of the mesh-stiffness table.
+        Resolution of the mesh-stiffness table per mesh period (>= 16, checked when the curve is computed).
+
+    Raises
+    ------
+    InputError
+        If the pit does not fit the pinion (:meth:`ToothPitting.check`, its pulse width) or the crack's tooth is
+        not below the pinion's tooth count.
     """
 
     pair: SpurPair = field(default_factory=parey_2006_pair)
@@ -359,20 +427,40 @@ class SpurModel:
         return self.pair.n_teeth_pinion * self.params.pinion_speed_hz
 
     def inertias(self) -> tuple[float, float]:
-        """Pinion and gear polar inertias (kg m**2)."""
+        """Pinion and gear polar inertias (kg m**2).
+
+        Returns
+        -------
+        i_1, i_2 : float
+            The given inertias, or solid discs of the pitch radius ``m r**2 / 2`` [kg m^2].
+        """
         p = self.params
         i1 = p.inertia_pinion_kg_m2 or p.mass_pinion_kg * self.pair.pitch_radius(1) ** 2 / 2
         i2 = p.inertia_gear_kg_m2 or p.mass_gear_kg * self.pair.pitch_radius(2) ** 2 / 2
         return i1, i2
 
     def mass_matrix(self) -> FloatArray:
-        """Diagonal mass matrix."""
+        """Diagonal mass matrix.
+
+        Returns
+        -------
+        ndarray, shape (6, 6)
+            Inertias [kg m^2] on the four rotations, masses [kg] on the two lateral motions.
+        """
         p = self.params
         i1, i2 = self.inertias()
         return np.diag([p.inertia_motor_kg_m2, i1, i2, p.inertia_load_kg_m2, p.mass_pinion_kg, p.mass_gear_kg])
 
     def structural_matrices(self) -> tuple[FloatArray, FloatArray]:
-        """Shaft and bearing stiffness and damping (K_s, C_s), symmetric (E-DY-6)."""
+        """Shaft and bearing stiffness and damping (K_s, C_s), symmetric (E-DY-6).
+
+        Returns
+        -------
+        stiffness : ndarray, shape (6, 6)
+            Shaft stiffnesses [N m/rad] between the rotations, bearing stiffnesses [N/m] on y_1, y_2.
+        damping : ndarray, shape (6, 6)
+            The same pattern of the shaft [N m s/rad] and bearing [N s/m] damping.
+        """
         p = self.params
 
         def build(kt1: float, kt2: float, k1: float, k2: float) -> FloatArray:
@@ -398,21 +486,51 @@ class SpurModel:
         return ks, cs
 
     def mesh_vector(self) -> FloatArray:
-        """b with delta = b . q (without the gear error)."""
+        """b with delta = b . q (without the gear error).
+
+        Returns
+        -------
+        ndarray, shape (6,)
+            ``[0, r_b1, -r_b2, 0, 1, -1]``: base radii [m] on the pinion and gear rotations, 1 on the lateral
+            motions.
+        """
         return np.array([0.0, self.pair.base_radius(1), -self.pair.base_radius(2), 0.0, 1.0, -1.0])
 
     def equivalent_mass_kg(self) -> float:
-        """m_e = I_1 I_2 / (I_1 r_b2**2 + I_2 r_b1**2), eq 3.37 (base radii: the line of action)."""
+        """m_e = I_1 I_2 / (I_1 r_b2**2 + I_2 r_b1**2), eq 3.37 (base radii: the line of action).
+
+        Returns
+        -------
+        float
+            The equivalent mass of the mesh [kg].
+        """
         i1, i2 = self.inertias()
         r1, r2 = self.pair.base_radius(1), self.pair.base_radius(2)
         return i1 * i2 / (i1 * r2**2 + i2 * r1**2)
 
     def stiffness_curve(self) -> MeshStiffnessCurve:
-        """Mesh stiffness over one pinion revolution (with the crack, if any)."""
+        """Mesh stiffness over one pinion revolution (with the crack, if any).
+
+        Returns
+        -------
+        MeshStiffnessCurve
+            At ``points_per_mesh`` points per mesh period, even when ``constant_mesh_stiffness`` is set.
+        """
         return mesh_stiffness_curve(self.pair, points_per_mesh=self.points_per_mesh, crack=self.crack)
 
     def natural_frequencies_hz(self, mesh_stiffness_n_m: float | None = None) -> FloatArray:
-        """Undamped natural frequencies with the mesh in contact (max stiffness by default) (Hz)."""
+        """Undamped natural frequencies with the mesh in contact (max stiffness by default) (Hz).
+
+        Parameters
+        ----------
+        mesh_stiffness_n_m : float, optional
+            Mesh stiffness [N/m]; by default the maximum of :meth:`stiffness_curve`.
+
+        Returns
+        -------
+        ndarray, shape (6,)
+            Ascending natural frequencies [Hz]; the first is the free rigid-body rotation, 0.
+        """
         if mesh_stiffness_n_m is None:
             mesh_stiffness_n_m = float(self.stiffness_curve().stiffness_n_m.max())
         ks, _ = self.structural_matrices()
@@ -421,7 +539,18 @@ class SpurModel:
         return np.sqrt(np.clip(lam, 0, None)) / (2 * math.pi)
 
     def static_deflection(self, mesh_stiffness_n_m: float) -> FloatArray:
-        """Static deflection under the drive torque with the load held (thesis section 3.2.1.5)."""
+        """Static deflection under the drive torque with the load held (thesis section 3.2.1.5).
+
+        Parameters
+        ----------
+        mesh_stiffness_n_m : float
+            The mesh stiffness of the static contact [N/m].
+
+        Returns
+        -------
+        ndarray, shape (6,)
+            q with phi_L = 0: rotations [rad] and lateral motions [m].
+        """
         ks, _ = self.structural_matrices()
         b = self.mesh_vector()
         k = ks + mesh_stiffness_n_m * np.outer(b, b)
@@ -432,7 +561,13 @@ class SpurModel:
         return q
 
     def external_forces(self) -> FloatArray:
-        """[T_D, 0, 0, -T_L, 0, 0] with the load torque balancing the drive torque."""
+        """[T_D, 0, 0, -T_L, 0, 0] with the load torque balancing the drive torque.
+
+        Returns
+        -------
+        ndarray, shape (6,)
+            Drive torque T_D and load torque ``T_L = T_D r_b2 / r_b1`` [N m] on the motor and load rotations.
+        """
         t = self.params.drive_torque_n_m
         return np.array([t, 0.0, 0.0, -t * self.pair.base_radius(2) / self.pair.base_radius(1), 0.0, 0.0])
 
@@ -453,14 +588,14 @@ class SpurModel:
         Parameters
         ----------
         duration_s : float
-            Simulated time (s); at least one mesh period.
+            Simulated time [s]; at least one mesh period.
         time_step_s : float
-            Integration step h (s); at most ``max_step_fraction`` of the shortest
+            Integration step h [s]; at most ``max_step_fraction`` of the shortest
             natural period.
         output_every : int
             Store every n-th step (output rate 1/(n h)).
         max_step_fraction : float
-            Largest allowed h as a fraction of the shortest natural period.
+            Largest allowed h as a fraction of the shortest natural period, in (0, 0.5) [-].
         engine : {"numba", "python"}
             Compiled kernel, or the same code run by the Python interpreter.
         initial : {"static", "rest"}
@@ -473,6 +608,13 @@ class SpurModel:
         TimeIntegration
             The DOFs of :data:`DOF_LABELS`, and as outputs the mesh force (N), the mesh deflection (m), the mesh
             stiffness (N/m) and the contact state; :meth:`response` names them.
+
+        Raises
+        ------
+        InputError
+            If an option is not one of its choices or out of its range, ``duration_s`` is shorter than one mesh
+            period, ``time_step_s`` exceeds ``max_step_fraction`` of the shortest natural period,
+            ``initial_velocity`` is not six finite values, or the state becomes non-finite (the run diverged).
         """
         require_choice(engine, ("numba", "python"), "engine")
         require_choice(initial, ("static", "rest"), "initial")
@@ -561,10 +703,13 @@ class SpurModel:
         Parameters
         ----------
         integration : TimeIntegration
+            A result of this model's :meth:`simulate` (its outputs carry the mesh channels).
 
         Returns
         -------
         SpurResponse
+            The DOFs, the mesh force, deflection, stiffness and contact state, the transmission error and the
+            pitch radii of this model's pair.
         """
         o, q = integration.outputs, integration.displacement
         r1, r2 = self.pair.base_radius(1), self.pair.base_radius(2)
@@ -590,10 +735,12 @@ class SpurModel:
         Parameters
         ----------
         response : SpurResponse or TimeIntegration
+            A simulated response (its displacement and velocity are read).
 
         Returns
         -------
         ndarray, shape (n_out,)
+            ``1/2 v^T M v + 1/2 q^T K q`` at each sample, K with the mean mesh stiffness [J].
         """
         m = self.mass_matrix()
         ks, _ = self.structural_matrices()

@@ -16,7 +16,22 @@ def _label(condition: str, synthetic: bool) -> str:
 
 
 def grid_figure(g: OrderGridArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """BIC over (na, pa) as a 3-D surface and as a map with the minimum marked."""
+    """BIC over (na, pa) as a 3-D surface and as a map with the minimum marked.
+
+    The map also marks the thesis's minimum (32, 9) and gives the RSS/SSS of the grid's best model.
+
+    Parameters
+    ----------
+    g : OrderGridArtefact
+        One condition's BIC-grid artefact (``results/fstar/{condition}_order_grid.nc``).
+    path, dpi
+        How to save it: see :func:`~gearfault.figures.style.save`.
+
+    Returns
+    -------
+    Path
+        The BIC figure's path.
+    """
     import matplotlib.pyplot as plt
 
     na, pa = g.na, g.pa
@@ -49,7 +64,25 @@ def grid_figure(g: OrderGridArtefact, path: str | Path, *, dpi: int = 120) -> Pa
 
 def model_figure(m: FstarModelArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """Signal, prediction and residuals (Fig 7.2), AR trajectories, the variance, frozen natural frequencies,
-    the APD path."""
+    the APD path.
+
+    Six panels against time in the revolution (ms): the TSA with its one-step prediction and residual, the first
+    six AR coefficient trajectories, the innovations variance, the frozen-time natural frequencies of damping
+    ratio below 0.2 (coloured by damping), and the APD path's BIC and APD per removal step.
+
+    Parameters
+    ----------
+    m : FstarModelArtefact
+        One condition's model artefact (``results/fstar/{condition}_model.nc``).
+    path, dpi
+        Output image and its raster resolution; see :func:`~gearfault.figures.style.save` (``dpi`` 120 unless
+        given).
+
+    Returns
+    -------
+    Path
+        ``path``, holding the six panels.
+    """
     fig, axes = new_figure(3, 2, figsize=(12, 10))
     t = m.time_s * 1e3
     ax = axes[0, 0]
@@ -95,7 +128,23 @@ def model_figure(m: FstarModelArtefact, path: str | Path, *, dpi: int = 120) -> 
 
 
 def psd_figure(p: PsdArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """The frozen-time PSD map with the mesh harmonics, and the harmonics' power over time."""
+    """The frozen-time PSD map with the mesh harmonics, and the harmonics' power over time.
+
+    Left: S(f, t) in dB over an 80 dB range below its maximum, with faint lines at the mesh harmonics k f_m;
+    right: the PSD at the five dominant harmonics against time.
+
+    Parameters
+    ----------
+    p : PsdArtefact
+        One condition's PSD artefact (``results/fstar/{condition}_psd.nc``).
+    path, dpi
+        The file written by :func:`~gearfault.figures.style.save`, and its dpi.
+
+    Returns
+    -------
+    Path
+        Path to the PSD figure.
+    """
     fig, axes = new_figure(1, 2, figsize=(13, 5))
     t = p.time_s * 1e3
     f = p.frequency_hz
@@ -122,7 +171,25 @@ def psd_figure(p: PsdArtefact, path: str | Path, *, dpi: int = 120) -> Path:
 def distance_figure(
     d: DistanceArtefact, localization: LocalizationArtefact, path: str | Path, *, dpi: int = 120
 ) -> Path:
-    """AR(inf) distance over one revolution and over two (thesis Fig 7.3-a, b) with the localisation."""
+    """AR(inf) distance over one revolution and over two (thesis Fig 7.3-a, b) with the localisation.
+
+    The title gives the condition's localised component, its confidence and the true location; the second panel
+    says so when the artefact has no long-average models.
+
+    Parameters
+    ----------
+    d : DistanceArtefact
+        One condition's distance artefact (``results/diagnosis/{condition}_distance.nc``).
+    localization : LocalizationArtefact
+        The localisation table (``results/diagnosis/localization.nc``) holding that condition's decision.
+    path, dpi
+        Passed on to :func:`~gearfault.figures.style.save` (file; dots per inch, 120 unless given).
+
+    Returns
+    -------
+    Path
+        ``path`` (the distance figure).
+    """
     fig, axes = new_figure(2, 1, figsize=(11, 6.5))
     ax = axes[0]
     ax.plot(d.tau * 360, d.distance, lw=0.8)

@@ -13,7 +13,28 @@ from gearfault.io.codecs.measured import CwtArtefact, RecordingArtefact, Sideban
 def condition_figure(
     tsa: TsaArtefact, spectra: SpectraArtefact, cwt: CwtArtefact, path: str | Path, *, dpi: int = 120
 ) -> Path:
-    """TSA over one and over the hunting period, the order spectrum around the mesh, and the scalogram."""
+    """TSA over one and over the hunting period, the order spectrum around the mesh, and the scalogram.
+
+    Six panels: the carrier TSA over one revolution and over the long (hunting-period) average, the order
+    spectrum of the one-revolution TSA up to 3.5 times the mesh order Z_r (Figs 4.3-4.4), the CWT magnitude with its cone of
+    influence (Figs 6.1-6.2), and McFadden's planet residuals and sun residual.
+
+    Parameters
+    ----------
+    tsa : TsaArtefact
+        The condition's averages (``results/tsa/{condition}.nc``; values in its ``units``, e.g. m s-2).
+    spectra : SpectraArtefact
+        Its order spectra (``results/spectra/{condition}.nc``; abscissae in carrier orders).
+    cwt : CwtArtefact
+        Its scalogram (``results/cwt/{condition}.nc``; frequencies in Hz, times in s).
+    path, dpi
+        Destination and resolution; :func:`~gearfault.figures.style.save` writes it.
+
+    Returns
+    -------
+    Path
+        Path of the six-panel figure.
+    """
     cond = tsa.condition.replace("_", " ")
     label = "synthetic rig" if tsa.synthetic else "recording"
     fig, axes = new_figure(3, 2, figsize=(12, 11))
@@ -80,7 +101,31 @@ def spectra_comparison_figure(
     """Each condition's order spectrum around the first mesh harmonic against the reference (Figs 4.3-4.4).
 
     The reference condition is drawn in grey under each faulty one; the lines k f_m + l f_c + p f_s that rose
-    most are marked and labelled.
+    most are marked and labelled. One panel per condition of ``sidebands``, over +-15 carrier orders around the
+    mesh order Z_r, from the flat-top spectrum of the order-tracked record.
+
+    Parameters
+    ----------
+    sidebands : SidebandsArtefact
+        The sideband table (``results/spectra/sidebands.nc``): its conditions, reference, lines and their
+        changes against the reference [dB].
+    spectra : list of SpectraArtefact
+        The spectra artefact of every condition of ``sidebands`` (matched by condition, in any order).
+    path, dpi
+        Where and at what resolution to save, as for :func:`~gearfault.figures.style.save` (default 120 dpi).
+    n_labels : int
+        How many of the lines that rose most within +-15 orders of Z_r are labelled in each faulty panel
+        (default 4).
+
+    Returns
+    -------
+    Path
+        The figure's file, ``path``.
+
+    Raises
+    ------
+    KeyError
+        If ``spectra`` lacks a condition of ``sidebands`` (the reference included).
     """
     ref = sidebands.reference_condition
     by_cond = {d.condition: d for d in spectra}
@@ -129,7 +174,25 @@ def spectra_comparison_figure(
 
 
 def recording_figure(rec: RecordingArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """The raw recording (thesis Fig 4.2): waveform with the tacho, the speed from the pulses, and its spectrum."""
+    """The raw recording (thesis Fig 4.2): waveform with the tacho, the speed from the pulses, and its spectrum.
+
+    Three panels: the first 0.5 s with the tacho pulses (if the speed reference has pulses), the input-shaft speed
+    from the pulse intervals (or the nominal carrier speed without a tacho), and the Hann amplitude spectrum from
+    5 Hz to 12 kHz (or fs/2).
+
+    Parameters
+    ----------
+    rec : RecordingArtefact
+        One condition's recording artefact (``results/rig/{condition}.nc``): the synthetic rig's record or a
+        read recording.
+    path, dpi
+        Image path (png, svg or pdf) and dpi for :func:`~gearfault.figures.style.save`.
+
+    Returns
+    -------
+    Path
+        Where the recording figure went.
+    """
     from gearfault.signals import amplitude_spectrum
 
     cond = rec.condition.replace("_", " ")

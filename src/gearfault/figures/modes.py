@@ -1,4 +1,4 @@
-"""Mode-shape figures of the planetary model (thesis Figs 3.6-3.11)."""
+"""Mode-shape figures of the planetary model (thesis Figs 3.6-3.11), from the modal-table artefact."""
 
 from __future__ import annotations
 
@@ -29,7 +29,26 @@ def _draw_body(ax, centre, radius, angle, colour, *, ghost: bool) -> None:  # ty
 
 
 def draw_mode(ax, shape: np.ndarray, labels: list[str], n_planets: int, *, amplitude: float = 0.12) -> None:  # type: ignore[no-untyped-def]
-    """Draw one mode shape of the Lin & Parker model on ``ax`` (undeformed dashed, deformed solid)."""
+    """Draw one mode shape of the Lin & Parker model on ``ax`` (undeformed dashed, deformed solid).
+
+    Ring, sun, carrier circle and planets are drawn at fixed radii (ring 1); each body moves by its translations
+    and turns by its rotation ``u`` (shown by a radius marker), the shape scaled so that its largest translation,
+    or half its largest rotation, is drawn as ``amplitude``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The panel to draw on; its ticks and spines are removed.
+    shape : ndarray, shape (n_dof,)
+        One mass-normalised mode shape [kg^-1/2], in the order of ``labels``.
+    labels : list of str
+        The DOF labels (``ring.x``, ``sun.u``, ``carrier.y``, ``planet1.zeta`` ...; translations and the
+        rotational coordinates ``u`` of every member and of planets 1 to ``n_planets``).
+    n_planets : int
+        Number of planets of the model.
+    amplitude : float
+        Drawn size of the largest motion, in drawing units (ring radius 1) [-] (default 0.12).
+    """
     values = dict(zip(labels, shape, strict=True))
     trans = [abs(values[k]) for k in labels if k.endswith((".x", ".y", ".zeta", ".eta"))]
     rot = [abs(values[k]) for k in labels if k.endswith(".u")]
@@ -85,9 +104,19 @@ def mode_shape_gallery(modal: ModalTableArtefact, n_planets: int, path: str | Pa
     n_planets : int
         Which model of the artefact to draw.
     path : path-like
-        Output image file.
+        Output image file; its folder is created if needed, its suffix (png, svg, pdf) picks the format.
     dpi : int
-        Raster resolution.
+        Raster resolution [1/inch] (default 120).
+
+    Returns
+    -------
+    Path
+        ``path``, written.
+
+    Raises
+    ------
+    ValueError
+        If the artefact holds no model with ``n_planets`` planets (:meth:`ModalTableArtefact.model`).
     """
     row = modal.model(n_planets)
     freqs = modal.frequency_hz[row]

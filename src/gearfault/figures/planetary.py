@@ -1,4 +1,4 @@
-"""Planetary figures (thesis Figs 3.43-3.72)."""
+"""Planetary figures (thesis Figs 3.43-3.72), from the case artefacts and the validation artefact."""
 
 from __future__ import annotations
 
@@ -11,7 +11,22 @@ from gearfault.io.codecs.dynamics import PlanetaryCaseArtefact, PlanetaryValidat
 
 
 def stiffness_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """Sun-planet and ring-planet mesh stiffness of every planet over a few mesh periods (Figs 3.43-3.44)."""
+    """Sun-planet and ring-planet mesh stiffness of every planet over a few mesh periods (Figs 3.43-3.44).
+
+    The window is 8 mesh periods centred on the lowest sun-planet stiffness (the cracked tooth, in a faulty case).
+
+    Parameters
+    ----------
+    c : PlanetaryCaseArtefact
+        One case of either model; its ``mesh_stiffness_n_m`` [N/m] is drawn.
+    path, dpi
+        Target image and resolution [1/inch], handed to :func:`~gearfault.figures.style.save`.
+
+    Returns
+    -------
+    Path
+        The path of the stiffness figure.
+    """
     t = c.time_s
     tau = (t - t[0]) * c.mesh_frequency_hz
     fig, axes = new_figure(2, 1, figsize=(11, 6.5))
@@ -36,7 +51,23 @@ def stiffness_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 1
 
 
 def case_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """Sun, carrier and planet accelerations and spectra of one case (Figs 3.45-3.54, 3.63-3.72)."""
+    """Sun, carrier and planet accelerations and spectra of one case (Figs 3.45-3.54, 3.63-3.72).
+
+    One row per DOF: the angular accelerations of the sun, the carrier and planet 1, and for the 15-DOF model also
+    the sun's x and planet 1's xi translations; each row's spectrum stops at 25 mesh harmonics.
+
+    Parameters
+    ----------
+    c : PlanetaryCaseArtefact
+        The case to draw (accelerations in rad/s^2 or m/s^2, as its ``dof_units`` say).
+    path, dpi
+        Saved as by :func:`~gearfault.figures.style.save` (``dpi`` 120 by default).
+
+    Returns
+    -------
+    Path
+        ``path``, the case figure.
+    """
     t = c.time_s
     fm = c.mesh_frequency_hz
     dofs = ["sun.theta", "carrier.theta", "planet1.theta"]
@@ -58,7 +89,21 @@ def case_figure(c: PlanetaryCaseArtefact, path: str | Path, *, dpi: int = 120) -
 
 
 def comparison_figure(cases: list[PlanetaryCaseArtefact], path: str | Path, *, dpi: int = 120) -> Path:
-    """Sun acceleration spectrum, healthy against faulty, overall and around mesh harmonic 15 (Fig 3.55)."""
+    """Sun acceleration spectrum, healthy against faulty, overall and around mesh harmonic 15 (Fig 3.55).
+
+    Parameters
+    ----------
+    cases : list of PlanetaryCaseArtefact
+        The cases to overlay, each labelled by its model and case; the first one's mesh frequency sets the bands
+        (25 harmonics overall, 14.5 to 15.5 harmonics in the zoom).
+    path, dpi
+        File to write and raster dpi (:func:`~gearfault.figures.style.save`).
+
+    Returns
+    -------
+    Path
+        The spectra figure's ``path``.
+    """
     fm = cases[0].mesh_frequency_hz
     fig, axes = new_figure(2, 1, figsize=(11, 7))
     for c in cases:
@@ -79,7 +124,23 @@ def comparison_figure(cases: list[PlanetaryCaseArtefact], path: str | Path, *, d
 
 
 def validation_figure(v: PlanetaryValidationArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """Stiff-bearing 15-DOF model against the rotational model (Fig 3.62), and the linearised frequencies."""
+    """Stiff-bearing 15-DOF model against the rotational model (Fig 3.62), and the linearised frequencies.
+
+    Left: both models' sun angular-acceleration spectra below 3 kHz; right: the 15-DOF model's natural frequencies
+    linearised at rest against Lin & Parker's with the ring fixed, with the diagonal.
+
+    Parameters
+    ----------
+    v : PlanetaryValidationArtefact
+        The validation artefact (``results/planetary/validation.nc``).
+    path, dpi
+        The image file and its resolution, passed to :func:`~gearfault.figures.style.save` (``dpi`` default 120).
+
+    Returns
+    -------
+    Path
+        ``path``, now holding the validation figure.
+    """
     fig, axes = new_figure(1, 2, figsize=(12, 4.5))
     f = v.stiff_frequency_hz
     band = f < 3000

@@ -11,7 +11,25 @@ from gearfault.io.codecs.dynamics import SPUR_RESPONSES, SpurCaseArtefact, SpurS
 
 
 def stiffness_figure(st: SpurStiffnessArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """Mesh stiffness against pinion angle for each profile shift, the cracked tooth, and stiffness vs depth."""
+    """Mesh stiffness against pinion angle for each profile shift, the cracked tooth, and stiffness vs depth.
+
+    Four panels: the stiffness of each profile shift over 2.5 mesh periods with the 15-harmonic Fourier form
+    (Figs 3.15-3.17), the stiffness with a cracked pinion tooth for a few crack depths (Fig 3.23), the
+    cracked-to-healthy stiffness ratios against crack depth, and the Fourier amplitudes of the mesh stiffness.
+
+    Parameters
+    ----------
+    st : SpurStiffnessArtefact
+        The mesh-stiffness artefact (``results/spur/mesh_stiffness.nc``; stiffnesses in N/m, angles in rad).
+    path, dpi
+        The image file (its suffix picks png, svg or pdf) and its raster resolution, as for
+        :func:`~gearfault.figures.style.save`.
+
+    Returns
+    -------
+    Path
+        The mesh-stiffness figure, written to ``path``.
+    """
     period = st.mesh_period_rad
     ang = st.angle_rad
     two = ang < 2.5 * period
@@ -64,7 +82,23 @@ def stiffness_figure(st: SpurStiffnessArtefact, path: str | Path, *, dpi: int = 
 
 
 def response_figure(c: SpurCaseArtefact, path: str | Path, *, dpi: int = 120) -> Path:
-    """Pitch-point and bearing accelerations, tooth load and spectrum of one case (Figs 3.24-3.38)."""
+    """Pitch-point and bearing accelerations, tooth load and spectrum of one case (Figs 3.24-3.38).
+
+    The time panels cover the first 20 mesh periods of the analysis window (one revolution of the 20-tooth
+    pinion); the spectrum is the pinion bearing acceleration's below 6 kHz, with the mesh harmonics marked.
+
+    Parameters
+    ----------
+    c : SpurCaseArtefact
+        One case artefact (``results/spur/{case}.nc``: healthy, pitted or cracked pinion).
+    path, dpi
+        As for :func:`~gearfault.figures.style.save`.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     case = c.case
     t = c.time_s
     fm = c.mesh_frequency_hz
@@ -95,7 +129,23 @@ def response_figure(c: SpurCaseArtefact, path: str | Path, *, dpi: int = 120) ->
 
 
 def comparison_figure(cases: list[SpurCaseArtefact], path: str | Path, *, dpi: int = 120) -> Path:
-    """Pinion bearing acceleration of every case over one pinion revolution, and their spectra."""
+    """Pinion bearing acceleration of every case over one pinion revolution, and their spectra.
+
+    Each case is drawn over its first 20 mesh periods (the 20-tooth pinion's revolution), and its amplitude
+    spectrum below 6 kHz on a log scale.
+
+    Parameters
+    ----------
+    cases : list of SpurCaseArtefact
+        The case artefacts to overlay, each labelled by its case.
+    path, dpi
+        Output file and dots per inch, see :func:`~gearfault.figures.style.save`.
+
+    Returns
+    -------
+    Path
+        Where the comparison was saved.
+    """
     fig, axes = new_figure(2, 1, figsize=(11, 7))
     for c in cases:
         t = c.time_s

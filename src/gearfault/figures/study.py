@@ -27,7 +27,23 @@ def _hardest_cell(st: StudyArtefact) -> int:
 
 def roc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """ROC of every statistic in the hardest (SNR, fluctuation) cell, one panel per (location, severity),
-    against that cell's healthy population (pooling cells would mix populations whose levels differ)."""
+    against that cell's healthy population (pooling cells would mix populations whose levels differ).
+
+    The hardest cell is the one of lowest SNR and, among those, largest speed fluctuation. FS-TAR statistics are
+    drawn thick, classical indicators thin; a dashed line marks the study's false-alarm probability.
+
+    Parameters
+    ----------
+    st : StudyArtefact
+        The detection study (``results/diagnosis/detection_study.nc``).
+    path, dpi
+        As in :func:`~gearfault.figures.style.save`: the image file and its resolution.
+
+    Returns
+    -------
+    Path
+        The ROC figure's file.
+    """
     sm, rec = st.summary, st.records
     locs, sevs, stats = list(sm.locations), list(sm.severities), list(sm.statistics)
     fig, axes = new_figure(len(locs), len(sevs), figsize=(2.6 * len(sevs) + 1.5, 2.4 * len(locs) + 0.6), squeeze=False)
@@ -71,7 +87,23 @@ def roc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
 
 def auc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """AUC against severity, the worst cell of each statistic, with the bootstrap interval of the FS-TAR
-    statistics; and the localisation accuracy."""
+    statistics; and the localisation accuracy.
+
+    One panel per fault location (dashed: AUC 0.95), and a last panel with the localisation accuracy of each
+    location against severity (dashed: 95 %).
+
+    Parameters
+    ----------
+    st : StudyArtefact
+        The detection study whose summary is drawn.
+    path, dpi
+        Image destination and dpi, as :func:`~gearfault.figures.style.save` takes them.
+
+    Returns
+    -------
+    Path
+        ``path``, the AUC figure written.
+    """
     s = st.summary
     locs, sevs, stats = list(s.locations), np.array(s.severities), list(s.statistics)
     fig, axes = new_figure(1, len(locs) + 1, figsize=(3.3 * (len(locs) + 1) + 1.5, 3.4), squeeze=False)

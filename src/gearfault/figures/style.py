@@ -1,4 +1,10 @@
-"""Shared matplotlib setup: the Agg backend and a quiet, readable house style."""
+"""Shared matplotlib setup: the Agg backend and a quiet, readable house style.
+
+Importing this module selects matplotlib's non-interactive Agg backend. The figure modules make their figures
+with :func:`new_figure` (the 3-D BIC surface excepted) and write them with :func:`save`, both under ``RC``, the
+house style's rcParams (no top and right spines, 9 pt text, tight bounding box, constrained layout, and a fixed SVG
+hash salt so that equal figures give equal SVG files).
+"""
 
 from __future__ import annotations
 
@@ -26,7 +32,20 @@ RC = {
 
 
 def new_figure(*args, **kwargs):  # type: ignore[no-untyped-def]
-    """``plt.subplots`` under the house style."""
+    """``plt.subplots`` under the house style.
+
+    Parameters
+    ----------
+    *args, **kwargs
+        Passed to :func:`matplotlib.pyplot.subplots` (``nrows, ncols``, ``figsize`` [inch], ``squeeze`` ...).
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The new figure.
+    axes : matplotlib.axes.Axes or ndarray of Axes
+        Its axes, as ``plt.subplots`` returns them.
+    """
     with plt.rc_context(RC):
         return plt.subplots(*args, **kwargs)
 
@@ -45,7 +64,7 @@ def save(fig, path, *, dpi: int, title: str | None = None, title_size: float = 1
     title : str, optional
         The figure's title (``suptitle``).
     title_size : float
-        Its font size [pt].
+        Its font size [pt] (default 11).
 
     Returns
     -------

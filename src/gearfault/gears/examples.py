@@ -39,6 +39,12 @@ def thesis_simulation_gearset(**overrides: Any) -> PlanetaryGearSet:
     ----------
     **overrides
         Any :class:`PlanetaryGearSet` field to change.
+
+    Returns
+    -------
+    PlanetaryGearSet
+        The set named "thesis_simulation", with the printed planet base thickness
+        :data:`THESIS_PLANET_BASE_THICKNESS_M`.
     """
     params: dict[str, Any] = dict(
         n_teeth_sun=28,
@@ -84,7 +90,14 @@ def thesis_rig_gearset(*, allow_nonconcentric: bool = False, **overrides: Any) -
         If True, use standard (unshifted) gears and accept the 2 mm
         centre-distance mismatch instead.
     **overrides
-        Passed to :meth:`PlanetaryGearSet.from_module`.
+        Passed to :meth:`PlanetaryGearSet.from_module`. With ``allow_nonconcentric`` its ``module_m``,
+        ``pressure_angle_rad`` and ``addendum_coefficient`` still apply, ``centre_distance_m`` and
+        ``profile_shift_planet`` are ignored, and the rest go to :class:`PlanetaryGearSet`.
+
+    Returns
+    -------
+    PlanetaryGearSet
+        The set named "thesis_rig", ring fixed and sun input turning clockwise.
     """
     params: dict[str, Any] = dict(
         n_teeth_sun=23,
@@ -133,7 +146,32 @@ def _standard_nonconcentric(**params: Any) -> PlanetaryGearSet:
 # ----------------------------------------------------------------- printed constants
 @dataclass(frozen=True, slots=True)
 class PrintedConstant:
-    """A kinematic constant printed in the thesis, and how to compute it."""
+    """A kinematic constant printed in the thesis, and how to compute it.
+
+    Parameters
+    ----------
+    key : str
+        Identifier of the constant, e.g. "rig_mesh_frequency".
+    gearset : str
+        Name of the gear set it belongs to: "thesis_simulation" or "thesis_rig".
+    quantity : str
+        What the thesis calls it.
+    printed : float
+        The value as printed, in ``unit``.
+    unit : str
+        Unit of ``printed`` and of the computed value: "Hz", "m", or "1" for a pure number.
+    where : str
+        The section or table that prints it.
+    operating_point : tuple of (str, float)
+        A member and its speed [Hz], passed to :func:`~gearfault.gears.kinematics.kinematics`.
+    compute : callable
+        ``compute(kinematics_result, gearset)`` gives the value to compare, in ``unit``.
+    errata : str
+        The docs/ERRATA.md id (E-K-*) of a discrepancy, "reference" for the value the rig's speed is taken
+        from, or "" when consistent.
+    explanation : str
+        One or two sentences on how the printed and computed values relate.
+    """
 
     key: str
     gearset: str
@@ -310,7 +348,35 @@ PRINTED_CONSTANTS: tuple[PrintedConstant, ...] = (
 
 @dataclass(frozen=True, slots=True)
 class PrintedComparison:
-    """One printed constant beside its computed value."""
+    """One printed constant beside its computed value.
+
+    Attributes
+    ----------
+    key : str
+        The :class:`PrintedConstant` identifier.
+    gearset : str
+        Name of its gear set.
+    quantity : str
+        The thesis's name for the constant.
+    unit : str
+        Unit of both values ("Hz", "m" or "1").
+    where : str
+        Where the thesis prints it.
+    printed : float
+        The printed value, in ``unit``.
+    computed : float
+        The value computed from the tooth counts at the constant's operating point, in ``unit``.
+    relative_difference : float
+        ``|computed - printed| / |printed|`` [-].
+    consistent : bool
+        True if ``relative_difference`` is at most the tolerance of :func:`compare_printed_constants`.
+    is_reference : bool
+        True for the constant the rig's operating speed is taken from (errata "reference").
+    errata : str
+        ERRATA id, "reference" or "", as in :class:`PrintedConstant`.
+    explanation : str
+        The constant's explanation.
+    """
 
     key: str
     gearset: str
@@ -334,9 +400,15 @@ def compare_printed_constants(
     Parameters
     ----------
     gearsets : dict of str to PlanetaryGearSet, optional
-        The gear sets by name; defaults to the two thesis sets.
+        The gear sets by name; defaults to the two thesis sets. Constants of a set not given are skipped.
     rtol : float
-        Relative difference under which a constant counts as consistent.
+        Relative difference [-] at or under which a constant counts as consistent; default
+        :data:`CONSISTENCY_RTOL`.
+
+    Returns
+    -------
+    list of PrintedComparison
+        One row per constant of :data:`PRINTED_CONSTANTS` whose gear set is given, in that order.
     """
     if gearsets is None:
         gearsets = {"thesis_simulation": thesis_simulation_gearset(), "thesis_rig": thesis_rig_gearset()}

@@ -29,21 +29,28 @@ from gearfault.gears.spur_pair import SpurPair
 class ToothPitting:
     """A pit on one pinion tooth flank.
 
+    The dimensions are checked against a gear pair by :meth:`check`.
+
     Parameters
     ----------
     radius_m : float
-        Radius on the pinion where the pit sits (m); must lie on the active profile
+        Radius on the pinion where the pit sits [m]; must lie on the active profile
         and off the pitch circle (no sliding there).
     length_m : float
-        Pit length b along the profile (m).
+        Pit length b along the profile [m].
     width_m : float
-        Pit width f along the face (m); at most the face width.
+        Pit width f along the face [m]; at most the face width.
     height_m : float
-        Pulse height k of eq 3.43 (m).
+        Pulse height k of eq 3.43 [m].
     damping_ratio : float
-        Damping ratio of the pulse, in (0, 1).
+        Damping ratio of the pulse [-], in (0, 1).
     tooth : int
-        Pitted pinion tooth.
+        Index of the pitted pinion tooth (0 enters mesh at pinion angle 0).
+
+    Raises
+    ------
+    InputError
+        If a dimension is not > 0, the damping ratio lies outside (0, 1) or ``tooth`` is not an integer >= 0.
     """
 
     radius_m: float
@@ -60,7 +67,21 @@ class ToothPitting:
         require_int(self.tooth, "pitting tooth", minimum=0)
 
     def check(self, pair: SpurPair) -> None:
-        """Check the pit against the gear pair's geometry."""
+        """Check the pit against the gear pair's geometry.
+
+        Parameters
+        ----------
+        pair : SpurPair
+            The gear pair whose pinion carries the pit.
+
+        Raises
+        ------
+        InputError
+            If the pit is wider than the face, its tooth is not below Z_1, or it is not shorter than the path of
+            contact (``contact_length_m``).
+        GeometryError
+            If ``radius_m`` lies outside the active profile, from the start-of-contact radius to the tip radius.
+        """
         if self.width_m > pair.face_width_m:
             raise InputError(
                 f"pitting width_m = {self.width_m * 1e3:.3f} mm is larger than the tooth: the face width is "
@@ -85,17 +106,59 @@ class ToothPitting:
             )
 
     def position_m(self, pair: SpurPair) -> float:
-        """Position of the pit on T1T2, from T1 (m)."""
+        """Position of the pit on T1T2, from T1.
+
+        Parameters
+        ----------
+        pair : SpurPair
+            The pair; its pinion base radius is used.
+
+        Returns
+        -------
+        float
+            ``sqrt(radius**2 - r_b1**2)`` [m].
+        """
         return math.sqrt(self.radius_m**2 - pair.base_radius(1) ** 2)
 
     def sliding_velocity_m_s(self, pair: SpurPair, pinion_speed_rad_s: float) -> float:
-        """Sliding velocity at the pit, (w_1 + w_2) |s - s_P| (m/s)."""
+        """Sliding velocity at the pit, (w_1 + w_2) |s - s_P|.
+
+        Parameters
+        ----------
+        pair : SpurPair
+            The pair, for its gear ratio and pitch point.
+        pinion_speed_rad_s : float
+            Pinion speed w_1 [rad/s]; the gear turns at w_1 / gear ratio.
+
+        Returns
+        -------
+        float
+            v_a [m/s].
+        """
         w1 = pinion_speed_rad_s
         w2 = w1 / pair.gear_ratio
         return (w1 + w2) * abs(self.position_m(pair) - pair.pitch_point_m)
 
     def pulse_width_s(self, pair: SpurPair, pinion_speed_rad_s: float) -> float:
-        """Pulse width dt = b / v_a (s)."""
+        """Pulse width dt = b / v_a.
+
+        Parameters
+        ----------
+        pair : SpurPair
+            The gear pair carrying the pit.
+        pinion_speed_rad_s : float
+            Angular speed of the pinion [rad/s].
+
+        Returns
+        -------
+        float
+            dt [s].
+
+        Raises
+        ------
+        GeometryError
+            If the pulse would last a mesh period or longer (a pit at or near the pitch circle).
+        """
         v = self.sliding_velocity_m_s(pair, pinion_speed_rad_s)
         mesh_period = 2 * math.pi / (pinion_speed_rad_s * pair.n_teeth_pinion)
         if v * mesh_period <= self.length_m:
@@ -107,19 +170,58 @@ class ToothPitting:
         return self.length_m / v
 
     def contact_angle_rad(self, pair: SpurPair) -> float:
-        """Pinion angle at which the pit reaches the contact line (mod 2 pi)."""
+        """Pinion angle at which the pit reaches the contact line (mod 2 pi).
+
+        Parameters
+        ----------
+        pair : SpurPair
+            The pair; the pitted tooth enters contact at 2 pi ``tooth`` / Z_1.
+
+        Returns
+        -------
+        float
+            Pinion angle in [0, 2 pi) [rad].
+        """
         z = pair.n_teeth_pinion
         return (2 * math.pi * self.tooth / z + (self.position_m(pair) - pair.contact_start_m) / pair.base_radius(1)) % (
             2 * math.pi
         )
 
     def force_amplitude_n(self, pair: SpurPair) -> float:
-        """k_h f k: the force scale of eq 3.45 (N)."""
+        """k_h f k: the force scale of eq 3.45 (N).
+
+        Parameters
+        ----------
+        pair : SpurPair
+            The pair, for E and nu in the Hertzian stiffness per width k_h.
+
+        Returns
+        -------
+        float
+            Force amplitude [N].
+        """
         return hertz_stiffness_per_width(pair.youngs_modulus_pa, pair.poisson_ratio) * self.width_m * self.height_m
 
 
 def decaying_pulse(t_s: FloatArray, *, height: float, damping_ratio: float, width_s: float) -> FloatArray:
-    """The decaying sinusoidal pulse x(t) of eq 3.43; zero for t < 0."""
+    """The decaying sinusoidal pulse x(t) of eq 3.43; zero for t < 0.
+
+    Parameters
+    ----------
+    t_s : ndarray
+        Time since the pulse starts [s].
+    height : float
+        Pulse height k, in the unit of the result (a length [m] in eq 3.43).
+    damping_ratio : float
+        z [-], in (0, 1); not checked here.
+    width_s : float
+        Pulse width dt [s], giving w0 = pi / dt.
+
+    Returns
+    -------
+    ndarray
+        x(t) in the unit of ``height``, of the shape of ``t_s``.
+    """
     t = np.asarray(t_s, dtype=float)
     z = damping_ratio
     w0 = math.pi / width_s

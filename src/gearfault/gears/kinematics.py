@@ -35,6 +35,53 @@ class KinematicsResult:
     """Speeds and characteristic frequencies of a gear set at one operating point.
 
     Speeds are signed (counter-clockwise positive, Hz). Frequencies are positive (Hz).
+
+    Attributes
+    ----------
+    gearset_name : str
+        ``name`` of the gear set.
+    sun_speed_hz : float
+        Signed sun speed f_s [Hz]; 0 when the sun is fixed.
+    carrier_speed_hz : float
+        Signed carrier speed f_c [Hz].
+    ring_speed_hz : float
+        Signed ring speed f_r [Hz], 0 for the usual fixed ring.
+    planet_speed_rel_carrier_hz : float
+        A planet's spin relative to the carrier, ``Z_r (f_r - f_c) / Z_p`` [Hz], signed.
+    planet_speed_abs_hz : float
+        The planet's absolute spin, the relative one plus f_c [Hz].
+    mesh_frequency_hz : float
+        ``f_m = Z_r |f_r - f_c|`` [Hz].
+    sun_fault_hz : float
+        Sun local fault frequency ``N |f_s - f_c|`` [Hz].
+    planet_fault_one_side_hz : float
+        Planet local fault, one flank side: ``f_m / Z_p`` [Hz].
+    planet_fault_both_sides_hz : float
+        Planet local fault meeting the sun and the ring: ``2 f_m / Z_p`` [Hz].
+    ring_fault_hz : float
+        Ring local fault frequency ``N |f_r - f_c|`` [Hz].
+    planet_pass_hz : float
+        Planet-pass frequency ``N |f_c|`` past a sensor on the housing [Hz].
+    mesh_period_s : float
+        ``1 / f_m`` [s].
+    carrier_period_s : float
+        One carrier revolution, ``1 / |f_c|`` [s]; inf when the carrier is fixed.
+    mesh_order_carrier : float
+        Meshes per carrier revolution, ``f_m / |f_c|`` [-]; inf when the carrier is fixed.
+    hunting_period_planet_fault_carrier_revs : int
+        Carrier revolutions (relative to the ring) until a planet fault meets the ring at the same place,
+        ``Z_p / gcd(Z_p, Z_r)`` [rev].
+    hunting_period_sun_fault_carrier_revs : int
+        The same count for a sun fault meeting the same planet, ``Z_s / gcd(Z_s, Z_r)`` [rev].
+    concentricity_error_m : float
+        Sun-planet minus ring-planet centre distance [m].
+    assembly_ratio : float
+        ``(Z_s + Z_r) / N`` [-].
+    assemblable : bool
+        True if every planet angle satisfies the assembly condition (no
+        :meth:`~gearfault.gears.planetary.PlanetaryGearSet.assembly_violations`).
+    concentric : bool
+        True if ``|concentricity_error_m|`` is at most 1e-3 of the sun-planet centre distance.
     """
 
     gearset_name: str
@@ -60,7 +107,13 @@ class KinematicsResult:
     concentric: bool
 
     def as_dict(self) -> dict[str, float | int | str | bool]:
-        """All fields as a plain dictionary."""
+        """All fields as a plain dictionary.
+
+        Returns
+        -------
+        dict
+            Field name to value, as :func:`dataclasses.asdict` gives them.
+        """
         return asdict(self)
 
 
@@ -108,13 +161,18 @@ def kinematics(
         The gear set; its ``fixed_member`` is at rest and its input member
         turns in ``input_direction``.
     sun_speed_hz, carrier_speed_hz, ring_speed_hz : float, optional
-        Magnitude of one member's speed (Hz, > 0). Give exactly one, and not
-        that of the fixed member.
+        Magnitude of one member's speed [Hz], > 0. Give exactly one, and not
+        that of the fixed member; the signs follow from ``input_direction``.
 
     Returns
     -------
     KinematicsResult
         Signed speeds, frequencies, hunting periods and geometry flags.
+
+    Raises
+    ------
+    InputError
+        If not exactly one speed is given, the speed given is the fixed member's, or it is not > 0.
 
     Examples
     --------
@@ -191,13 +249,19 @@ def speed_ratio(gearset: PlanetaryGearSet, shaft: str, reference: str) -> Fracti
     Parameters
     ----------
     gearset : PlanetaryGearSet
+        The gear set; only its tooth counts and its fixed and input members matter.
     shaft, reference : {"sun", "carrier", "ring", "planet", "planet_relative", "input", "output"}
-        The two shafts; the reference must turn.
+        The two shafts (see :data:`SHAFTS`); the reference must turn.
 
     Returns
     -------
     fractions.Fraction
         The exact ratio (1 = same speed).
+
+    Raises
+    ------
+    InputError
+        If a shaft name is not in :data:`SHAFTS`, or the reference is the fixed member.
 
     Examples
     --------
@@ -224,7 +288,18 @@ def speed_ratio(gearset: PlanetaryGearSet, shaft: str, reference: str) -> Fracti
 
 
 def planet_rotation_relative_to_carrier(gearset: PlanetaryGearSet) -> str:
-    """Sense ("cw" or "ccw") in which the planets spin relative to the carrier."""
+    """Sense ("cw" or "ccw") in which the planets spin relative to the carrier.
+
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+        The gear set; its arrangement (fixed and input member, input sense) decides the sense.
+
+    Returns
+    -------
+    str
+        "ccw" if the planet's speed relative to the carrier is positive, else "cw".
+    """
     member = "sun" if gearset.fixed_member != "sun" else "carrier"
     k = kinematics(gearset, **{f"{member}_speed_hz": 1.0})
     return "ccw" if k.planet_speed_rel_carrier_hz > 0 else "cw"
@@ -233,6 +308,21 @@ def planet_rotation_relative_to_carrier(gearset: PlanetaryGearSet) -> str:
 def long_average_cycles(n_revs: int, n_planets: int, z_ring: int, z_planet: int) -> tuple[int, ...]:
     """Cycles per K-revolution record at which a planetary TSA's model varies (ring fixed): the carrier
     revolution (K, 2K), the planet passes (N K) and a planet's rotation relative to the carrier
-    (K Z_r / Z_p, rounded: exact over the hunting period)."""
+    (K Z_r / Z_p, rounded: exact over the hunting period).
+
+    Parameters
+    ----------
+    n_revs : int
+        Carrier revolutions K in the record.
+    n_planets : int
+        Number of planets N.
+    z_ring, z_planet : int
+        Tooth counts Z_r and Z_p.
+
+    Returns
+    -------
+    tuple of int
+        The distinct cycle counts per record, in increasing order.
+    """
     k = int(n_revs)
     return tuple(sorted({k, 2 * k, int(n_planets) * k, round(k * int(z_ring) / int(z_planet))}))

@@ -30,7 +30,45 @@ from gearfault.gears.planetary import PlanetaryGearSet
 
 @dataclass(frozen=True, slots=True)
 class MeshLine(LineOfActionMixin):
-    """One mesh (gear 1 external, gear 2 external or internal) given by radii along its line of action."""
+    """One mesh (gear 1 external, gear 2 external or internal) given by radii along its line of action.
+
+    Built by :func:`planetary_mesh_line` from a gear set; positions ``s`` on the line of action are measured from
+    T1, gear 1's base tangent point, and methods taking ``gear`` accept 1 or 2.
+
+    Parameters
+    ----------
+    n_teeth_pinion : int
+        Z_1, teeth of gear 1 (the sun or a planet).
+    n_teeth_gear : int
+        Z_2, teeth of the mating gear 2.
+    base_radii_m : tuple of float
+        Base radii (r_b1, r_b2) of gears 1 and 2 [m].
+    tip_radii_m : tuple of float
+        Tip radii (r_a1, r_a2) [m]; for an internal gear 2 its inner radius.
+    pressure_angle_rad : float
+        Operating pressure angle a' of this mesh [rad].
+    internal_gear : bool
+        True if gear 2 is an internal (ring) gear.
+    face_width_m : float
+        Face width in contact [m], > 0.
+    base_thickness_pinion_m : float
+        Circular tooth thickness of gear 1 on its base circle [m] (for a crack's beam model).
+    youngs_modulus_pa : float
+        Young's modulus E of both gears [Pa]; steel's 206 GPa by default.
+    poisson_ratio : float
+        Their Poisson's ratio nu [-], 0.3 by default.
+    profile_shift_pinion : float
+        Profile-shift coefficient of gear 1 given to the Kuang & Yang fit [-]; 0 for a set given by radii.
+    profile_shift_gear : float
+        Gear 2's coefficient for that fit [-], likewise 0.
+
+    Raises
+    ------
+    InputError
+        If the face width is not > 0.
+    GeometryError
+        If the contact ratio is below 1.
+    """
 
     n_teeth_pinion: int
     n_teeth_gear: int
@@ -56,15 +94,48 @@ class MeshLine(LineOfActionMixin):
         return self.pressure_angle_rad
 
     def base_radius(self, gear: int) -> float:
-        """Base radius of gear 1 or 2 (m)."""
+        """Base radius of gear 1 or 2.
+
+        Parameters
+        ----------
+        gear : int
+            1 or 2, an index into ``base_radii_m``.
+
+        Returns
+        -------
+        float
+            r_b [m].
+        """
         return self.base_radii_m[gear - 1]
 
     def tip_radius(self, gear: int) -> float:
-        """Tip radius (m); for the internal gear its inner radius."""
+        """Tip radius; for the internal gear its inner radius.
+
+        Parameters
+        ----------
+        gear : int
+            Gear 1 or gear 2 of the mesh.
+
+        Returns
+        -------
+        float
+            The entry of ``tip_radii_m`` [m].
+        """
         return self.tip_radii_m[gear - 1]
 
     def pitch_radius(self, gear: int) -> float:
-        """Operating pitch radius r_b / cos a' (m)."""
+        """Operating pitch radius r_b / cos a'.
+
+        Parameters
+        ----------
+        gear : int
+            Which of the two gears (1 or 2).
+
+        Returns
+        -------
+        float
+            Radius of the operating pitch circle [m].
+        """
         return self.base_radius(gear) / math.cos(self.pressure_angle_rad)
 
     @property
@@ -73,11 +144,34 @@ class MeshLine(LineOfActionMixin):
         return 2 * self.pitch_radius(1) / self.n_teeth_pinion
 
     def root_radius(self, gear: int) -> float:
-        """Root radius, taken as the base radius less 0.25 module (m) (for the crack's moment arm)."""
+        """Root radius, taken as the base radius less 0.25 module (for the crack's moment arm).
+
+        Parameters
+        ----------
+        gear : int
+            1 or 2; the same rule is used for an internal gear 2, whose real root lies outside its tip circle.
+
+        Returns
+        -------
+        float
+            ``r_b - 0.25 m`` [m], with m the :attr:`module_m` of gear 1.
+        """
         return self.base_radius(gear) - 0.25 * self.module_m
 
     def base_thickness(self, gear: int) -> float:
-        """Tooth thickness of gear 1 on its base circle (m)."""
+        """Tooth thickness of gear 1 on its base circle.
+
+        Parameters
+        ----------
+        gear : int
+            Accepted for the :class:`~gearfault.gears.spur_pair.SpurPair` interface and not used: the value is
+            always gear 1's.
+
+        Returns
+        -------
+        float
+            ``base_thickness_pinion_m`` [m].
+        """
         return self.base_thickness_pinion_m
 
     @property
@@ -88,7 +182,19 @@ class MeshLine(LineOfActionMixin):
         return (self.base_radius(1) + self.base_radius(2)) * math.tan(self.pressure_angle_rad)
 
     def contact_radii(self, s_m):  # type: ignore[no-untyped-def]
-        """Radii of the contact point on gear 1 and gear 2 at position(s) ``s_m`` from T1 (m)."""
+        """Radii of the contact point on gear 1 and gear 2 at position(s) ``s_m`` from T1.
+
+        Parameters
+        ----------
+        s_m : float or array_like
+            Distance(s) from T1 along this mesh's line of action [m].
+
+        Returns
+        -------
+        r1, r2 : ndarray
+            Radius of the contact point on gear 1 and on gear 2 [m], shaped as ``s_m``; for an internal gear 2,
+            ``hypot(r_b2, s + T1T2)``.
+        """
         s = np.asarray(s_m, dtype=float)
         if self.internal_gear:
             return np.hypot(self.base_radius(1), s), np.hypot(self.base_radius(2), s + self.line_of_action_m)
@@ -110,12 +216,27 @@ def planetary_mesh_line(gearset: PlanetaryGearSet, mesh: Mesh, *, face_width_m: 
     Parameters
     ----------
     gearset : PlanetaryGearSet
+        The gear set: tooth counts, base and tip radii and operating pressure angles. Its planet base thickness
+        is used when known, else half the planet's base pitch; the sun's tooth is given the standard thickness
+        (half the circular pitch on its operating pitch circle).
     mesh : {"sun_planet", "planet_sun", "planet_ring"}
         "sun_planet" has the sun as gear 1 (for a sun-tooth crack), "planet_sun"
         the planet (for a planet-tooth crack on the sun side), "planet_ring" the
         planet meshing with the internal ring.
     face_width_m : float
-        Face width in contact (m).
+        Face width in contact [m].
+
+    Returns
+    -------
+    MeshLine
+        The mesh, with steel's default elastic constants and zero profile shifts.
+
+    Raises
+    ------
+    InputError
+        If ``mesh`` is not one of the three names or the face width is not > 0.
+    GeometryError
+        If the mesh's contact ratio is below 1.
     """
     require_choice(mesh, ("sun_planet", "planet_sun", "planet_ring"), "mesh")
     g = gearset

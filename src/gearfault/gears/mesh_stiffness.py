@@ -30,7 +30,19 @@ KY_UNIT_N_M2 = 1e9
 
 
 def kuang_yang_coefficients(n_teeth: int) -> tuple[float, float, float, float]:
-    """A0..A3 of Kuang & Yang (1992), eqs 3.28-3.31, for a gear with ``n_teeth`` teeth."""
+    """A0..A3 of Kuang & Yang (1992), eqs 3.28-3.31, for a gear with ``n_teeth`` teeth.
+
+    Parameters
+    ----------
+    n_teeth : int
+        Tooth count Z of the gear; each coefficient is a cubic in Z.
+
+    Returns
+    -------
+    a0, a1, a2, a3 : float
+        The coefficients of eq 3.27, in the fit's unit N/(mm um) (multiply by :data:`KY_UNIT_N_M2` for
+        [N/m^2]).
+    """
     n = float(n_teeth)
     a0 = 3.867 + 1.612 * n - 0.02916 * n**2 + 0.0001553 * n**3
     a1 = 17.06 + 0.7289 * n - 0.01728 * n**2 + 0.0000999 * n**3
@@ -42,7 +54,28 @@ def kuang_yang_coefficients(n_teeth: int) -> tuple[float, float, float, float]:
 def tooth_stiffness_per_width(
     r_m: FloatArray | float, *, n_teeth: int, pitch_radius_m: float, module_m: float, profile_shift: float = 0.0
 ) -> FloatArray:
-    """Kuang & Yang tooth bending stiffness per unit face width at contact radius ``r_m`` (N/m**2), eq 3.27."""
+    """Kuang & Yang tooth bending stiffness per unit face width at contact radius ``r_m``, eq 3.27.
+
+    ``k = (A0 + A1 x) + (A2 + A3 x) (r - R) / ((1 + x) m)``, converted from N/(mm um).
+
+    Parameters
+    ----------
+    r_m : float or ndarray
+        Contact radius r [m].
+    n_teeth : int
+        Tooth count Z, for :func:`kuang_yang_coefficients`.
+    pitch_radius_m : float
+        Pitch radius R of the gear [m].
+    module_m : float
+        Module m [m].
+    profile_shift : float
+        Profile-shift coefficient x [-].
+
+    Returns
+    -------
+    ndarray
+        Stiffness per unit face width [N/m^2], of the shape of ``r_m``.
+    """
     a0, a1, a2, a3 = kuang_yang_coefficients(n_teeth)
     x = profile_shift
     ratio = (np.asarray(r_m, dtype=float) - pitch_radius_m) / ((1.0 + x) * module_m)
@@ -50,12 +83,36 @@ def tooth_stiffness_per_width(
 
 
 def hertz_stiffness_per_width(youngs_modulus_pa: float, poisson_ratio: float) -> float:
-    """Hertzian contact stiffness per unit width pi E / (4 (1 - nu**2)) (N/m**2), eq 3.26."""
+    """Hertzian contact stiffness per unit width pi E / (4 (1 - nu**2)), eq 3.26.
+
+    Parameters
+    ----------
+    youngs_modulus_pa : float
+        Young's modulus E [Pa].
+    poisson_ratio : float
+        Poisson's ratio nu [-].
+
+    Returns
+    -------
+    float
+        k_h per unit face width [N/m^2].
+    """
     return math.pi * youngs_modulus_pa / (4.0 * (1.0 - poisson_ratio**2))
 
 
 def chondros_j(depth_ratio: FloatArray | float) -> FloatArray:
-    """Chondros's compliance function J(a/h), eq 3.47."""
+    """Chondros's compliance function J(a/h), eq 3.47: a polynomial of degree 10 from the square upwards.
+
+    Parameters
+    ----------
+    depth_ratio : float or ndarray
+        Crack depth over tooth thickness a/h [-]; the fit holds below 0.8.
+
+    Returns
+    -------
+    ndarray
+        J [-], of the shape of ``depth_ratio`` (0-d for a scalar).
+    """
     a = np.asarray(depth_ratio, dtype=float)
     c = (1.8624, -3.95, 16.375, -37.226, 76.81, -126.9, 172.0, -143.97, 66.56)
     return sum(ci * a ** (i + 2) for i, ci in enumerate(c))  # type: ignore[return-value]
@@ -68,9 +125,14 @@ class ToothCrack:
     Parameters
     ----------
     depth_ratio : float
-        Crack depth over tooth thickness a/h, in [0, 0.8).
+        Crack depth over tooth thickness a/h [-], in [0, 0.8).
     tooth : int
         Index of the cracked pinion tooth (0 enters mesh at pinion angle 0).
+
+    Raises
+    ------
+    InputError
+        If ``depth_ratio`` is negative or >= 0.8, or ``tooth`` is not a non-negative integer.
     """
 
     depth_ratio: float
@@ -89,6 +151,17 @@ class ToothCrack:
 
         The tooth is a rectangular beam (Fig 3.20) of height h = the tooth
         thickness on the base circle and width = the face width; I = b h**3 / 12.
+
+        Parameters
+        ----------
+        pair : SpurPair
+            The gear pair (or a :class:`~gearfault.gears.mesh_line.MeshLine`): the pinion's base thickness, the
+            face width, E and nu.
+
+        Returns
+        -------
+        float
+            K_theta [N m/rad]; inf for an uncracked tooth (``depth_ratio`` 0).
         """
         if self.depth_ratio == 0.0:
             return math.inf
@@ -109,15 +182,15 @@ class MeshStiffnessCurve:
     Attributes
     ----------
     angle_rad : ndarray, shape (n,)
-        Pinion angle on a uniform grid over [0, 2 pi).
+        Pinion angle on a uniform grid over [0, 2 pi) [rad].
     stiffness_n_m : ndarray, shape (n,)
-        Mesh stiffness k_m (N/m).
+        Mesh stiffness k_m [N/m].
     n_in_contact : ndarray of int, shape (n,)
         Number of tooth pairs in contact.
     cracked_in_contact : ndarray of bool, shape (n,)
         Whether the cracked tooth is in contact.
     mesh_period_rad : float
-        Angular pitch of the pinion, 2 pi / Z_1.
+        Angular pitch of the pinion, 2 pi / Z_1 [rad].
     """
 
     angle_rad: FloatArray
@@ -130,6 +203,21 @@ class MeshStiffnessCurve:
         """Fourier series of the stiffness over one *mesh* period (first period of the curve).
 
         Only meaningful for a curve that is periodic with the mesh period (no crack).
+
+        Parameters
+        ----------
+        n_harmonics : int
+            Number of mesh harmonics to keep, from 1 to (points per mesh period) // 2 - 1.
+
+        Returns
+        -------
+        FourierStiffness
+            Mean and cosine and sine amplitudes of the first ``n_harmonics`` harmonics [N/m].
+
+        Raises
+        ------
+        InputError
+            If ``n_harmonics`` is below 1 or above what the grid resolves.
         """
         n_harmonics = require_int(n_harmonics, "n_harmonics", minimum=1)
         per = self.angle_rad.size // int(round(2 * math.pi / self.mesh_period_rad))
@@ -147,7 +235,22 @@ class MeshStiffnessCurve:
 
 @dataclass(frozen=True)
 class FourierStiffness:
-    """``k(theta) = k0 + sum_n a_n cos(n w theta) + b_n sin(n w theta)``, w = 2 pi / mesh period."""
+    """``k(theta) = k0 + sum_n a_n cos(n w theta) + b_n sin(n w theta)``, w = 2 pi / mesh period.
+
+    Returned by :meth:`MeshStiffnessCurve.fourier`; calling it with pinion angles [rad] evaluates the series
+    [N/m].
+
+    Attributes
+    ----------
+    mean_n_m : float
+        Mean stiffness k0 [N/m].
+    cos_n_m : ndarray, shape (n_harmonics,)
+        Cosine amplitudes a_1..a_n [N/m].
+    sin_n_m : ndarray, shape (n_harmonics,)
+        Sine amplitudes b_1..b_n [N/m].
+    mesh_period_rad : float
+        The mesh period in pinion angle, 2 pi / Z_1 [rad].
+    """
 
     mean_n_m: float
     cos_n_m: FloatArray
@@ -155,7 +258,18 @@ class FourierStiffness:
     mesh_period_rad: float
 
     def __call__(self, angle_rad: FloatArray | float) -> FloatArray:
-        """Evaluate at pinion angles (rad)."""
+        """Evaluate at pinion angles (rad).
+
+        Parameters
+        ----------
+        angle_rad : float or ndarray
+            Pinion angle(s) theta [rad].
+
+        Returns
+        -------
+        ndarray
+            k(theta) [N/m], with the shape of ``angle_rad``.
+        """
         th = np.asarray(angle_rad, dtype=float)[..., None]
         n = np.arange(1, self.cos_n_m.size + 1)
         w = 2 * math.pi / self.mesh_period_rad
@@ -166,6 +280,22 @@ def pair_stiffness(pair: SpurPair | Any, s_m: FloatArray, *, crack_spring_n_m_ra
     """Stiffness of one tooth pair in contact at position ``s_m`` on T1T2 (N/m), eqs 3.32-3.35.
 
     ``1/k = 1/(k_1(r_1) f) + 1/(k_2(r_2) f) + 1/(k_h f)`` (+ the crack compliance on the pinion tooth).
+    The contact radii are those of an external pair, ``r_1 = hypot(r_b1, s)`` and ``r_2 = hypot(r_b2, T1T2 - s)``.
+
+    Parameters
+    ----------
+    pair : SpurPair or MeshLine
+        The gear pair, or any object with the same interface.
+    s_m : ndarray
+        Contact position(s) on T1T2, from T1 [m].
+    crack_spring_n_m_rad : float
+        Crack rotational spring K_theta of the pinion tooth [N m/rad] (see
+        :meth:`ToothCrack.rotational_spring_n_m_rad`); inf, the default, for no crack.
+
+    Returns
+    -------
+    ndarray
+        Pair stiffness k [N/m], of the shape of ``s_m``.
     """
     s = np.asarray(s_m, dtype=float)
     f = pair.face_width_m
@@ -199,6 +329,18 @@ def contact_positions(pair: SpurPair | Any, angle_rad: FloatArray) -> FloatArray
 
     Tooth k enters contact at pinion angle 2 pi k / Z_1; a position outside
     [contact_start, contact_end] means the tooth is not in contact.
+
+    Parameters
+    ----------
+    pair : SpurPair or MeshLine
+        The gear pair, pinion driving.
+    angle_rad : ndarray, shape (n,)
+        Pinion angles [rad].
+
+    Returns
+    -------
+    ndarray, shape (Z_1, n)
+        ``contact_start + r_b1 ((theta - 2 pi k / Z_1) mod 2 pi)``: tooth k's position along T1T2 [m].
     """
     z = pair.n_teeth_pinion
     th = np.asarray(angle_rad, dtype=float)
@@ -217,13 +359,20 @@ def mesh_stiffness_curve(
     pair : SpurPair
         The gear pair (pinion driving).
     points_per_mesh : int
-        Grid points per mesh period (angular pitch).
+        Grid points per mesh period (angular pitch), >= 16.
     crack : ToothCrack, optional
         A root crack on one pinion tooth.
 
     Returns
     -------
     MeshStiffnessCurve
+        The stiffness [N/m] on ``Z_1 * points_per_mesh`` pinion angles, with the pairs in contact and where the
+        cracked tooth meshes.
+
+    Raises
+    ------
+    InputError
+        If ``points_per_mesh`` is not an integer >= 16, or the crack's tooth is not below Z_1.
 
     Examples
     --------

@@ -60,21 +60,68 @@ TABLE_3_4_PLANET_ROTATION: dict[tuple[str, str, str], str] = {
 
 
 def dec(x: float) -> float:
-    """Decimal part keeping the sign, ``x - trunc(x)``, in (-1, 1); NaN stays NaN."""
+    """Decimal part keeping the sign, ``x - trunc(x)``, in (-1, 1); NaN stays NaN.
+
+    Parameters
+    ----------
+    x : float
+        A phase in mesh periods [-].
+
+    Returns
+    -------
+    float
+        ``dec(x)``, of the sign of ``x``.
+    """
     if math.isnan(x):
         return x
     return x - math.trunc(x)
 
 
 def wrap01(x: float) -> float:
-    """``x`` modulo 1, in [0, 1)."""
+    """``x`` modulo 1, in [0, 1).
+
+    Parameters
+    ----------
+    x : float
+        Any real number (a phase in mesh periods).
+
+    Returns
+    -------
+    float
+        ``x - floor(x)``, with values within 1e-12 of 1 returned as 0.
+    """
     y = x - math.floor(x)
     return 0.0 if y >= 1.0 - 1e-12 else y
 
 
 @dataclass(frozen=True, slots=True)
 class ContactGeometry:
-    """Lengths along the lines of action used by eqs 3.62-3.70 (m)."""
+    """Lengths along the lines of action used by eqs 3.62-3.70 (m).
+
+    B1E1 lies on the sun-planet line of action and B2E2 on the ring-planet one (B where contact starts, E where
+    it ends, P the pitch point).
+
+    Attributes
+    ----------
+    b1e1_m : float
+        Sun-planet path of contact B1E1, eq 3.62 [m].
+    b1p1_m : float
+        B1P1, start of sun-planet contact to the pitch point, eq 3.63 with its sign corrected [m].
+    o1o2_m : float
+        Sun-planet centre distance O1O2 = (r_bs + r_bp) / cos alpha_s [m].
+    b2e2_m : float
+        Ring-planet path of contact B2E2, eq 3.65 [m].
+    b2p2_m : float
+        B2P2 = r_br tan alpha_r - sqrt(r_ar**2 - r_br**2), eq 3.66 [m].
+    p1p2_m : float
+        P1P2 = r_bp (tan alpha_s + pi - alpha_s - alpha_r + tan alpha_r), the first bracket of eq 3.68 [m].
+    q2b2_m : float
+        Q2B2 = P1P2 - B2P2 - planet base thickness, eq 3.68 [m]; NaN when the thickness is unknown.
+    b2q3_m : float
+        B2Q3 = p - p dec(Q2B2 / p), eq 3.69 [m]; NaN likewise.
+    base_pitch_m : float
+        The base pitch p used [m] (the planet's, sun's or ring's).
+    """
 
     b1e1_m: float
     b1p1_m: float
@@ -89,7 +136,49 @@ class ContactGeometry:
 
 @dataclass(frozen=True, slots=True)
 class MeshPhasingResult:
-    """Mesh phases of one gear set in one arrangement (fractions of the mesh period)."""
+    """Mesh phases of one gear set in one arrangement (fractions of the mesh period).
+
+    Returned by :func:`mesh_phasing`; the phases are dimensionless, in mesh periods T_m.
+
+    Attributes
+    ----------
+    gearset_name : str
+        ``name`` of the gear set.
+    fixed_member : str
+        The member held ("ring", "sun" or "carrier").
+    input_member : str
+        The driven member.
+    input_direction : str
+        Its sense of rotation, "cw" or "ccw".
+    planet_rotation : str
+        Sense of the planets' spin relative to the carrier (:func:`planet_rotation_relative_to_carrier`).
+    progression : str
+        Contact progression on the lines of action, "B->E" or "E->B" (:data:`CONTACT_PROGRESSION`).
+    gamma_sn : tuple of float
+        Sun-planet mesh phase of each planet relative to planet 1 (eqs 3.54/3.55), one per planet [-].
+    gamma_rn : tuple of float
+        Ring-planet mesh phase of each planet relative to planet 1 [-].
+    gamma_rs : float
+        Ring-planet mesh of planet 1 relative to its sun-planet mesh, from the contact geometry (eq 3.70) [-].
+    gamma_rs_tooth_angle : float
+        The same phase from the planet's flank angles (:func:`gamma_rs_tooth_angle`), in [0, 1), or NaN.
+    gamma_rs_per_planet : tuple of float
+        ``gamma_rs^(n)`` of eq 3.56 for each planet [-].
+    gamma_rn_hat : tuple of float
+        ``dec(gamma_rn + gamma_rs)`` for each planet [-].
+    q3_before_p2 : bool
+        True if B2Q3 < B2P2; in the corrected variant it makes gamma_rs positive.
+    contact_ratio_sun_planet : float
+        B1E1 over the base pitch used [-].
+    contact_ratio_ring_planet : float
+        B2E2 over that base pitch [-].
+    base_pitch_member : str
+        Whose base pitch was used: "planet", "sun" or "ring".
+    variant : str
+        "corrected" or "thesis" (see :func:`mesh_phasing`).
+    geometry : ContactGeometry
+        The lengths behind gamma_rs.
+    """
 
     gearset_name: str
     fixed_member: str
@@ -135,6 +224,12 @@ def contact_geometry(gearset: PlanetaryGearSet, *, base_pitch: BasePitchChoice =
     Returns
     -------
     ContactGeometry
+        B1E1, B1P1, O1O2, B2E2, B2P2, P1P2, Q2B2, B2Q3 and the base pitch [m].
+
+    Raises
+    ------
+    InputError
+        If ``base_pitch`` is not "planet", "sun" or "ring".
     """
     require_choice(base_pitch, get_args(BasePitchChoice), "base_pitch")
     g = gearset
@@ -176,7 +271,15 @@ def gamma_rs_tooth_angle(gearset: PlanetaryGearSet) -> float:
     independently. Mirroring the gearbox swaps the flanks and the sense of
     rotation together, so the result does not depend on the sense of rotation.
 
-    Returns NaN when the planet base thickness is unknown.
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+        The gear set: Z_p, the planet base radius and base thickness, and both operating pressure angles.
+
+    Returns
+    -------
+    float
+        gamma_rs in [0, 1) [-]; NaN when the planet base thickness is unknown.
     """
     g = gearset
     if g.planet_base_thickness_m is None:
@@ -212,6 +315,12 @@ def mesh_phasing(
     Returns
     -------
     MeshPhasingResult
+        The phases of every planet, the contact geometry and the arrangement they were computed for.
+
+    Raises
+    ------
+    InputError
+        If ``variant`` or ``base_pitch`` is not one of its choices.
 
     Examples
     --------
@@ -273,6 +382,11 @@ def all_configurations(gearset: PlanetaryGearSet, **options: str) -> list[MeshPh
         Gear set; its own arrangement is ignored.
     **options
         Passed to :func:`mesh_phasing`.
+
+    Returns
+    -------
+    list of MeshPhasingResult
+        One result per (fixed, input, input sense) key of :data:`TABLE_3_4_PLANET_ROTATION`, in its order.
     """
     out = []
     for fixed, inp, direction in TABLE_3_4_PLANET_ROTATION:

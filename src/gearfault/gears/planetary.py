@@ -46,28 +46,42 @@ class PlanetaryGearSet:
 
     Parameters
     ----------
-    n_teeth_sun, n_teeth_planet, n_teeth_ring : int
-        Tooth counts Z_s, Z_p, Z_r (>= 3, Z_r > Z_p).
+    n_teeth_sun : int
+        Tooth count Z_s of the sun (>= 3).
+    n_teeth_planet : int
+        Tooth count Z_p of each planet (>= 3).
+    n_teeth_ring : int
+        Tooth count Z_r of the ring, > Z_p.
     n_planets : int
         Number of planets N (>= 3).
-    base_radius_sun_m, base_radius_planet_m, base_radius_ring_m : float
-        Base-circle radii (m).
-    tip_radius_sun_m, tip_radius_planet_m : float
-        Tip (addendum) radii of the external gears (m).
+    base_radius_sun_m : float
+        Base-circle radius of the sun [m].
+    base_radius_planet_m : float
+        The planets' base-circle radius [m].
+    base_radius_ring_m : float
+        Base radius of the ring gear [m]; the three base pitches 2 pi r_b / Z must agree within
+        :data:`BASE_PITCH_RTOL`.
+    tip_radius_sun_m : float
+        Tip (addendum) radius of the sun [m], > its base radius.
+    tip_radius_planet_m : float
+        A planet's tip radius [m], also used for the clearance between neighbouring planets.
     tip_radius_ring_m : float
-        Tip radius of the internal ring gear, i.e. its *inner* radius (m). The
+        Tip radius of the internal ring gear, i.e. its *inner* radius [m]. The
         thesis's Table 3.5 calls this the "root radius" (see docs/ERRATA.md).
-    pressure_angle_sun_rad, pressure_angle_ring_rad : float
-        Operating pressure angles of the sun-planet and ring-planet meshes, in
-        (0, 45 deg), given in radians.
+    pressure_angle_sun_rad : float
+        Operating pressure angle of the sun-planet mesh [rad], in (0, 45 deg).
+    pressure_angle_ring_rad : float
+        That of the ring-planet mesh [rad], in the same interval.
     planet_base_thickness_m : float or None
-        Planet tooth thickness on its base circle (m), needed for the sun-ring
+        Planet tooth thickness on its base circle [m], needed for the sun-ring
         mesh phase gamma_rs. None if unknown.
     planet_angles_rad : tuple of float or None
-        Angular positions psi_n of the planets, counter-clockwise, first at 0.
-        None means equally spaced, psi_n = 2 pi (n - 1) / N.
-    fixed_member, input_member : {"ring", "sun", "carrier"}
-        Which member is held and which is driven.
+        Angular positions psi_n of the planets [rad], counter-clockwise, first at 0,
+        strictly increasing within [0, 2 pi). None means equally spaced, psi_n = 2 pi (n - 1) / N.
+    fixed_member : {"ring", "sun", "carrier"}
+        The member held at rest.
+    input_member : {"ring", "sun", "carrier"}
+        The driven member; it must differ from ``fixed_member``.
     input_direction : {"cw", "ccw"}
         Sense of rotation of the input member.
     allow_nonconcentric : bool
@@ -77,7 +91,18 @@ class PlanetaryGearSet:
         neighbouring planets whose tip circles overlap. The thesis's 28/36/100
         set with three equally spaced planets needs this.
     name : str
-        A label used in artefacts.
+        A label used in artefacts and error messages; non-empty.
+
+    Raises
+    ------
+    InputError
+        If a tooth count, the number of planets, a radius, a pressure angle, a planet angle, a member, the
+        direction, a flag or the name is invalid, or the fixed and input members are the same.
+    GeometryError
+        If a tip radius does not exceed its base radius or the base pitches differ; unless
+        ``allow_nonconcentric``, if the two centre distances differ by more than :data:`CONCENTRICITY_RTOL`;
+        unless ``allow_unassemblable``, if neighbouring planets overlap or a planet angle breaks the assembly
+        condition.
     """
 
     n_teeth_sun: int
@@ -237,7 +262,23 @@ class PlanetaryGearSet:
         return all(abs(a - 2 * math.pi * k / n) < 1e-12 for k, a in enumerate(self._angles))
 
     def base_pitch_of(self, member: str) -> float:
-        """Base pitch 2 pi r_b / Z of ``member`` in {"sun", "planet", "ring"} (m)."""
+        """Base pitch 2 pi r_b / Z of one of the three gears.
+
+        Parameters
+        ----------
+        member : {"sun", "planet", "ring"}
+            The gear whose base radius and tooth count are used.
+
+        Returns
+        -------
+        float
+            Base pitch [m].
+
+        Raises
+        ------
+        InputError
+            If ``member`` is not one of the three gears.
+        """
         require_choice(member, ("sun", "planet", "ring"), "member")
         return base_pitch(getattr(self, f"base_radius_{member}_m"), getattr(self, f"n_teeth_{member}"))
 
@@ -343,11 +384,11 @@ class PlanetaryGearSet:
         n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets : int
             Tooth counts and number of planets.
         module_m : float
-            Module (m).
+            Module m [m].
         pressure_angle_rad : float
-            Standard (generating) pressure angle (rad).
+            Standard (generating) pressure angle a [rad], in (0, 45 deg).
         centre_distance_m : float or None
-            Operating centre distance a' (m). None gives the standard centre
+            Operating centre distance a' [m]. None gives the standard centre
             distance when the set is concentric with standard gears, and
             otherwise the ring-planet standard distance m (Z_r - Z_p)/2, so that
             the whole correction goes to the external sun-planet mesh.
@@ -357,6 +398,20 @@ class PlanetaryGearSet:
             Addendum coefficient h_a (1 for standard teeth).
         **kwargs
             Further :class:`PlanetaryGearSet` fields (arrangement, name, flags).
+
+        Returns
+        -------
+        PlanetaryGearSet
+            The set, with base radii ``m Z cos a / 2``, the two operating pressure angles and the planet's base
+            thickness from its shifted reference thickness ``m (pi/2 + 2 x_p tan a)``.
+
+        Raises
+        ------
+        InputError
+            If a tooth count, the module, the pressure angle, the addendum coefficient or the centre distance is
+            invalid, or Z_r <= Z_p.
+        GeometryError
+            If no involute mesh reaches the centre distance, or the resulting set fails a check of the class.
         """
         zs = require_int(n_teeth_sun, "n_teeth_sun", minimum=3)
         zp = require_int(n_teeth_planet, "n_teeth_planet", minimum=3)
@@ -412,19 +467,22 @@ class PlanetaryGearSet:
 def profile_shifts(gearset: PlanetaryGearSet, *, module_m: float, pressure_angle_rad: float) -> dict[str, float]:
     """Profile-shift sums implied by a set's operating pressure angles.
 
+    The inverse of the involute equations of :meth:`PlanetaryGearSet.from_module`: for a set given by radii, the
+    shifts its operating pressure angles imply for a module and standard pressure angle.
+
     Parameters
     ----------
     gearset : PlanetaryGearSet
-        The gear set.
+        The gear set; its tooth counts and operating pressure angles are used.
     module_m : float
-        Module (m).
+        Module [m]. It does not enter the formulas, which need only the tooth counts and angles.
     pressure_angle_rad : float
-        Standard pressure angle (rad).
+        Standard pressure angle [rad].
 
     Returns
     -------
-    dict
-        ``sum_sun_planet`` = x_s + x_p and ``diff_ring_planet`` = x_r - x_p.
+    dict of str to float
+        ``sum_sun_planet`` = x_s + x_p and ``diff_ring_planet`` = x_r - x_p [-].
     """
     alpha = pressure_angle_rad
     zs, zp, zr = gearset.n_teeth_sun, gearset.n_teeth_planet, gearset.n_teeth_ring

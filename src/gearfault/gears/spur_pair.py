@@ -27,24 +27,42 @@ from gearfault.gears.geometry import base_thickness_from_pitch, inverse_involute
 class SpurPair(LineOfActionMixin):
     """An external spur-gear pair.
 
+    Methods that take ``gear`` accept 1 for the pinion and 2 for the driven gear. Positions on the line of
+    action (``contact_start_m``, ``contact_end_m``, ``pitch_point_m``, the ``s_m`` of :meth:`contact_radii`) are
+    measured from T1, the pinion's base tangent point.
+
     Parameters
     ----------
-    n_teeth_pinion, n_teeth_gear : int
-        Tooth counts Z_1 (driving) and Z_2 (>= 6).
+    n_teeth_pinion : int
+        Tooth count Z_1 of the driving pinion (>= 6).
+    n_teeth_gear : int
+        Tooth count Z_2 of the driven gear (>= 6).
     module_m : float
-        Module (m).
+        Module m [m].
     pressure_angle_rad : float
-        Standard pressure angle (rad), in (0, 45 deg).
+        Standard pressure angle [rad], in (0, 45 deg).
     face_width_m : float
-        Effective face width in contact (m): the narrower of the two gears.
-    profile_shift_pinion, profile_shift_gear : float
-        Addendum-modification (profile-shift) coefficients X_1, X_2.
-    addendum_coefficient, dedendum_coefficient : float
-        h_a and h_f in modules (Table 3.3: 1.0 and 1.4).
+        Effective face width in contact [m]: the narrower of the two gears.
+    profile_shift_pinion : float
+        Addendum-modification (profile-shift) coefficient X_1 of the pinion [-], in (-1, 1.5).
+    profile_shift_gear : float
+        The same coefficient X_2 for gear 2 [-].
+    addendum_coefficient : float
+        h_a in modules [-]; 1.0 by default and in Table 3.3.
+    dedendum_coefficient : float
+        h_f in modules [-]: 1.25 by default, 1.4 in Table 3.3.
     youngs_modulus_pa : float
-        E (Pa); 206 GPa steel by default.
+        E [Pa]; 206 GPa steel by default.
     poisson_ratio : float
-        nu, in (0, 0.5).
+        nu [-], in (0, 0.5).
+
+    Raises
+    ------
+    InputError
+        If a tooth count is not an integer >= 6, a length, coefficient or E is not > 0, or the pressure angle,
+        Poisson's ratio or a profile shift lies outside its interval.
+    GeometryError
+        If the contact ratio is below 1 or a root radius is not positive.
     """
 
     n_teeth_pinion: int
@@ -88,26 +106,84 @@ class SpurPair(LineOfActionMixin):
         )
 
     def pitch_radius(self, gear: int) -> float:
-        """Reference (generating) pitch radius m Z / 2 (m)."""
+        """Reference (generating) pitch radius ``m Z / 2``.
+
+        Parameters
+        ----------
+        gear : int
+            1 (pinion) or 2.
+
+        Returns
+        -------
+        float
+            Pitch radius [m].
+        """
         z, _ = self._z_x(gear)
         return self.module_m * z / 2
 
     def base_radius(self, gear: int) -> float:
-        """Base radius (m)."""
+        """Base radius, the reference pitch radius times the cosine of the standard pressure angle.
+
+        Parameters
+        ----------
+        gear : int
+            Which gear: 1 is the pinion, 2 the driven gear.
+
+        Returns
+        -------
+        float
+            r_b [m].
+        """
         return self.pitch_radius(gear) * math.cos(self.pressure_angle_rad)
 
     def tip_radius(self, gear: int) -> float:
-        """Tip radius m (Z/2 + h_a + x) (m)."""
+        """Tip radius ``m (Z/2 + h_a + x)``.
+
+        Parameters
+        ----------
+        gear : int
+            The pinion (1) or gear 2.
+
+        Returns
+        -------
+        float
+            Radius of the addendum circle [m].
+        """
         z, x = self._z_x(gear)
         return self.module_m * (z / 2 + self.addendum_coefficient + x)
 
     def root_radius(self, gear: int) -> float:
-        """Root radius m (Z/2 - h_f + x) (m)."""
+        """Root radius ``m (Z/2 - h_f + x)``.
+
+        Parameters
+        ----------
+        gear : int
+            Gear number, 1 or 2.
+
+        Returns
+        -------
+        float
+            Radius of the dedendum (root) circle [m].
+        """
         z, x = self._z_x(gear)
         return self.module_m * (z / 2 - self.dedendum_coefficient + x)
 
     def base_thickness(self, gear: int) -> float:
-        """Tooth thickness on the base circle (m)."""
+        """Tooth thickness on the base circle.
+
+        From the reference thickness ``m (pi/2 + 2 x tan a)`` on the pitch circle, through
+        :func:`~gearfault.gears.geometry.base_thickness_from_pitch`.
+
+        Parameters
+        ----------
+        gear : int
+            1 for the pinion's tooth, 2 for that of the driven gear.
+
+        Returns
+        -------
+        float
+            Circular thickness on the base circle [m].
+        """
         _, x = self._z_x(gear)
         s = self.module_m * (math.pi / 2 + 2 * x * math.tan(self.pressure_angle_rad))
         return base_thickness_from_pitch(s, self.pitch_radius(gear), self.pressure_angle_rad)
@@ -142,7 +218,19 @@ class SpurPair(LineOfActionMixin):
     internal_gear = False
 
     def contact_radii(self, s_m):  # type: ignore[no-untyped-def]
-        """Radii of the contact point on gear 1 and gear 2 at position(s) ``s_m`` on T1T2 (m)."""
+        """Radii of the contact point on gear 1 and gear 2 at position(s) ``s_m`` on T1T2.
+
+        Parameters
+        ----------
+        s_m : float or array_like
+            Position(s) along the line of action, measured from T1 [m].
+
+        Returns
+        -------
+        r1, r2 : ndarray
+            Contact radius on the pinion, ``hypot(r_b1, s)``, and on gear 2, ``hypot(r_b2, T1T2 - s)`` [m], each
+            of the shape of ``s_m``.
+        """
         s = np.asarray(s_m, dtype=float)
         return np.hypot(self.base_radius(1), s), np.hypot(self.base_radius(2), self.line_of_action_m - s)
 
@@ -152,6 +240,16 @@ def parey_2006_pair(**overrides: float) -> SpurPair:
 
     Z = 20/21, module 10 mm, 20 deg, addendum 1.0 and dedendum 1.4 modules,
     face widths 15/30 mm (15 mm in contact), steel.
+
+    Parameters
+    ----------
+    **overrides : float
+        :class:`SpurPair` fields that replace the table's values (lengths [m], angles [rad], E [Pa]).
+
+    Returns
+    -------
+    SpurPair
+        The pair, validated as any :class:`SpurPair`.
     """
     params = dict(
         n_teeth_pinion=20,

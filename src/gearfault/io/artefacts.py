@@ -36,9 +36,11 @@ from gearfault.core.atomic import atomic_path
 from gearfault.core.canonical import canonical_json
 from gearfault.core.errors import ArtefactError
 
+#: The CF version every artefact declares in its ``Conventions`` attribute.
 CONVENTIONS = "CF-1.11"
 #: Version of the artefact layout; bump when the attribute scheme changes.
 ARTEFACT_FORMAT_VERSION = 1
+#: Distributions whose installed versions every artefact records (``software_versions``).
 PROVENANCE_PACKAGES = (
     "gearfault",
     "numpy",
@@ -54,13 +56,30 @@ _INSTITUTION = "gearfault (open planetary-gearbox fault detection)"
 
 
 def config_sha256(config: Mapping[str, Any]) -> str:
-    """sha256 of the canonical JSON of ``config``."""
+    """The sha256 of the canonical JSON of ``config``, as artefacts store it in ``config_sha256``.
+
+    Parameters
+    ----------
+    config : mapping
+        A stage's configuration (JSON-serialisable values).
+
+    Returns
+    -------
+    str
+        The hexadecimal digest (64 characters) of :func:`~gearfault.core.canonical.canonical_json` of ``config``.
+    """
     return hashlib.sha256(canonical_json(config).encode()).hexdigest()
 
 
 @cache
 def package_versions() -> dict[str, str]:
-    """Installed versions of the packages that shape results (from package metadata)."""
+    """Installed versions of the packages that shape results (from package metadata, cached once a process).
+
+    Returns
+    -------
+    dict of str to str
+        Each name of :data:`PROVENANCE_PACKAGES` -> its version, or ``"not installed"``.
+    """
     out = {}
     for name in PROVENANCE_PACKAGES:
         try:
@@ -72,13 +91,31 @@ def package_versions() -> dict[str, str]:
 
 @cache
 def git_commit() -> str:
-    """Commit of the source tree gearfault runs from, with ``-dirty`` if modified, or ``"unknown"`` (once a process)."""
+    """Commit of the source tree gearfault runs from, with ``-dirty`` if modified, or ``"unknown"`` (once a process).
+
+    Returns
+    -------
+    str
+        :func:`source_commit` of the folder of this module, cached.
+    """
     return source_commit(Path(__file__).resolve().parent)
 
 
 def source_commit(here: str | Path) -> str:
-    """Commit of the repository holding folder `here`, with ``-dirty`` if a tracked file under its top-level
-    ``src/`` is modified, or ``"unknown"`` outside a repository."""
+    """Commit of the repository holding folder ``here``, with ``-dirty`` if a tracked file under its top-level
+    ``src/`` is modified, or ``"unknown"`` outside a repository.
+
+    Parameters
+    ----------
+    here : str or pathlib.Path
+        A folder inside the repository (git runs there).
+
+    Returns
+    -------
+    str
+        The full commit hash of ``HEAD``, ``"<hash>-dirty"``, or ``"unknown"`` when git is missing, fails or
+        takes more than 10 s.
+    """
     try:
         sha = subprocess.run(
             ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10, check=True
@@ -146,12 +183,18 @@ def write_artefact(
     title : str
         CF ``title``.
     extra_attrs : mapping, optional
-        More global attributes (str or number).
+        More global attributes (str or number). They and the dataset's own attributes override the provenance
+        attributes of the same name; bools are stored as 0/1.
 
     Returns
     -------
     pathlib.Path
         The written file.
+
+    Raises
+    ------
+    ArtefactError
+        If a variable or coordinate of ``ds`` has no ``units`` attribute.
     """
     path = Path(path)
     _check_units(ds)
@@ -199,12 +242,15 @@ def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) ->
     Returns
     -------
     xarray.Dataset
+        The artefact's data and attributes, loaded (the file is closed).
 
     Raises
     ------
     ArtefactError
-        If the file is missing, not netCDF, corrupt, not written by gearfault,
-        or of another schema.
+        If the path is a folder or is missing, the file is not readable netCDF, was not written by gearfault
+        (no ``gearfault_schema``/``config_sha256``), has another artefact format version or, with ``schema``,
+        another schema, or lacks a variable or attribute its writer listed in ``gearfault_contents`` (altered
+        after writing).
     """
     path = Path(path)
     if path.is_dir():

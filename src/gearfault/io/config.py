@@ -41,7 +41,13 @@ log = logging.getLogger(__name__)
 
 @cache
 def config_schema() -> dict[str, Any]:
-    """The config JSON schema as a dict."""
+    """The config JSON schema as a dict (read from :data:`SCHEMA_PATH` once a process).
+
+    Returns
+    -------
+    dict
+        The parsed schema (JSON Schema draft 2020-12, with the project's ``unit`` keyword).
+    """
     with open(SCHEMA_PATH, encoding="utf-8") as fh:
         return yaml.safe_load(fh)
 
@@ -51,6 +57,22 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
 
     Besides YAML syntax, refuses what PyYAML accepts silently or reports as a Python error: a file that is
     not UTF-8 text, a folder, and a key given twice in one mapping (YAML keeps only the last one).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The YAML file.
+
+    Returns
+    -------
+    dict
+        The top-level mapping; ``{}`` for an empty document.
+
+    Raises
+    ------
+    ConfigError
+        Naming the file (and the line where known): missing, a folder, unreadable, not UTF-8, not valid YAML,
+        a duplicated key, or a top level that is not a mapping.
     """
     path = Path(path)
     try:
@@ -214,10 +236,18 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
     source : str
         Where it came from, for messages (a file name).
 
+    Returns
+    -------
+    dict
+        A deep copy of ``config`` with the schema's defaults filled in (and ``measured.reference_condition``
+        set to the first condition when it is null).
+
     Raises
     ------
     ConfigError
-        For the first problem found, naming the key.
+        For the first problem found, naming the key: a NaN or infinite number, a schema violation, a gear set or
+        model its parameters cannot build, a gear set name that is not under ``gearsets``, and the measured
+        section's conditions, recordings and reference condition.
     """
     schema = config_schema()
     cfg = copy.deepcopy(dict(config))
@@ -355,7 +385,14 @@ def check_recording_paths(
 
 
 def config_reference_markdown() -> str:
-    """The config reference (docs/config-reference.md), generated from the schema."""
+    """The config reference (docs/config-reference.md), generated from the schema.
+
+    Returns
+    -------
+    str
+        A markdown document: one table row per key path with its type, unit, default (or "required"),
+        description and range.
+    """
     schema = config_schema()
     lines = [
         "# Configuration reference",

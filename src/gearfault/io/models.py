@@ -21,7 +21,29 @@ def named_gearset(cfg: Mapping[str, Any], key: str, name: str, *, source: str = 
     """The gear set ``name`` that config key ``key`` refers to, built from ``cfg["gearsets"][name]``.
 
     A name the ``gearsets`` section does not define is a :class:`ConfigError` naming the key, the value and
-    the names that are defined (not a ``KeyError`` from deep inside a stage)."""
+    the names that are defined (not a ``KeyError`` from deep inside a stage).
+
+    Parameters
+    ----------
+    cfg : mapping
+        A validated config (its ``gearsets`` section is read).
+    key : str
+        The config key that names the gear set (``"measured.gearset"``), for messages.
+    name : str
+        The gear set's name under ``gearsets``.
+    source : str
+        Where the config came from (a file name), the first word of every message.
+
+    Returns
+    -------
+    PlanetaryGearSet
+        As :func:`gearset_from_config` builds it.
+
+    Raises
+    ------
+    ConfigError
+        If ``gearsets`` has no entry ``name``, or the entry does not build.
+    """
     sets = cfg.get("gearsets") or {}
     if name not in sets:
         raise ConfigError(
@@ -32,7 +54,32 @@ def named_gearset(cfg: Mapping[str, Any], key: str, name: str, *, source: str = 
 
 
 def gearset_from_config(name: str, spec: Mapping[str, Any], *, source: str = "config") -> PlanetaryGearSet:
-    """Build a :class:`PlanetaryGearSet` from the config entry ``gearsets.<name>``."""
+    """Build a :class:`PlanetaryGearSet` from the config entry ``gearsets.<name>``.
+
+    The entry gives either tabulated ``radii`` (base and tip radii [m], pressure angles [deg]) or a ``module``
+    (module [m], pressure angle [deg], optional centre distance and planet profile shift); the angles, and the
+    optional ``planet_angles_deg``, are converted to radians here.
+
+    Parameters
+    ----------
+    name : str
+        The gear set's name (``gearsets.<name>``), also given to the gear set.
+    spec : mapping
+        The entry: tooth numbers, ``n_planets``, members and direction, and ``radii`` or ``module``.
+    source : str
+        As for :func:`named_gearset`.
+
+    Returns
+    -------
+    PlanetaryGearSet
+        The validated gear set, named ``name``.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``gearsets.<name>``: both or neither of ``radii`` and ``module``, planet angles that are not one
+        per planet, 0 first and strictly increasing below 360 deg, or a gear set the geometry refuses.
+    """
     key = f"gearsets.{name}"
     has_r, has_m = "radii" in spec, "module" in spec
     if has_r == has_m:
@@ -95,7 +142,29 @@ def _check_planet_angles(angles: list[float], n_planets: int, where: str) -> Non
 
 
 def lin_parker_from_config(model: Mapping[str, Any], *, n_planets: int, source: str = "config") -> LinParkerModel:
-    """Build a :class:`LinParkerModel` from ``modal_table.model`` (degrees converted to radians)."""
+    """Build a :class:`LinParkerModel` from ``modal_table.model`` (degrees converted to radians).
+
+    Parameters
+    ----------
+    model : mapping
+        The model's parameters as :class:`LinParkerModel` names them, with ``pressure_angle_sun_deg`` and
+        ``pressure_angle_ring_deg`` [deg] in place of the angles in radians.
+    n_planets : int
+        Number of planets of the model.
+    source : str
+        As for :func:`named_gearset`.
+
+    Returns
+    -------
+    LinParkerModel
+        The model with ``n_planets`` planets.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``modal_table.model`` (also for the planetary section's model, which this builds too), if a
+        parameter is unknown, missing or refused by the model.
+    """
     params = {k: v for k, v in model.items() if not k.endswith("_deg")}
     try:
         return LinParkerModel(
@@ -111,7 +180,28 @@ def lin_parker_from_config(model: Mapping[str, Any], *, n_planets: int, source: 
 
 
 def spur_pair_from_config(pair: Mapping[str, Any], *, profile_shift: float = 0.0, source: str = "config") -> Any:
-    """Build a :class:`~gearfault.gears.spur_pair.SpurPair` from ``spur.pair`` (X_1 = -X_2 = profile_shift)."""
+    """Build a :class:`~gearfault.gears.spur_pair.SpurPair` from ``spur.pair`` (X_1 = -X_2 = profile_shift).
+
+    Parameters
+    ----------
+    pair : mapping
+        The ``spur.pair`` section: the :class:`~gearfault.gears.spur_pair.SpurPair` parameters, with
+        ``pressure_angle_deg`` [deg] for the pressure angle.
+    profile_shift : float
+        Profile shift coefficient X_1 of the pinion [-]; the gear gets -X_1.
+    source : str
+        As for :func:`named_gearset`.
+
+    Returns
+    -------
+    SpurPair
+        The pinion-gear pair, shifted by +-``profile_shift``.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``spur.pair``, if the pair refuses its parameters.
+    """
     from gearfault.gears.spur_pair import SpurPair
 
     params = {k: v for k, v in pair.items() if k != "pressure_angle_deg"}
@@ -127,7 +217,29 @@ def spur_pair_from_config(pair: Mapping[str, Any], *, profile_shift: float = 0.0
 
 
 def spur_model_from_config(spur: Mapping[str, Any], case: str, *, source: str = "config") -> Any:
-    """Build the :class:`~gearfault.dynamics.spur.SpurModel` of one case (healthy, pitted, cracked)."""
+    """Build the :class:`~gearfault.dynamics.spur.SpurModel` of one case (healthy, pitted, cracked).
+
+    Parameters
+    ----------
+    spur : mapping
+        The ``spur`` section: ``pair``, ``model`` and the ``crack`` and ``pitting`` parameters.
+    case : str
+        "cracked" adds the tooth crack of ``spur.crack.depth_ratio``, "pitted" the pitting of ``spur.pitting``;
+        any other value builds the healthy model.
+    source : str
+        As for :func:`named_gearset`.
+
+    Returns
+    -------
+    SpurModel
+        The 6-DOF spur-pair model of the case.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``spur.pair``, ``spur.model``, ``spur.crack.depth_ratio`` or ``spur.pitting`` (the last also for
+        an error of the model itself).
+    """
     from gearfault.dynamics.spur import SpurModel, SpurModelParams
     from gearfault.gears.faults import ToothPitting
     from gearfault.gears.mesh_stiffness import ToothCrack
@@ -152,7 +264,31 @@ def spur_model_from_config(spur: Mapping[str, Any], case: str, *, source: str = 
 
 
 def planetary_model_from_config(cfg: Mapping[str, Any], kind: str, case: str, *, source: str = "config") -> Any:
-    """Build the rotational or 15-DOF planetary model of one case from a validated config."""
+    """Build the rotational or 15-DOF planetary model of one case from a validated config.
+
+    Parameters
+    ----------
+    cfg : mapping
+        A validated config: its ``planetary`` section and the gear set it names under ``gearsets``.
+    kind : str
+        "rotational" for :class:`~gearfault.dynamics.planetary_rotational.RotationalPlanetaryModel`; any other
+        value builds the 15-DOF :class:`~gearfault.dynamics.planetary_nonlinear.NonlinearPlanetaryModel`.
+    case : str
+        "sun_crack" or "planet_crack" cracks the configured sun or planet tooth (depth
+        ``planetary.crack_depth_ratio``); any other value is healthy.
+    source : str
+        As for :func:`named_gearset`.
+
+    Returns
+    -------
+    RotationalPlanetaryModel or NonlinearPlanetaryModel
+        The model of ``planetary.gearset`` at ``planetary.sun_speed_hz`` and ``planetary.input_torque_n_m``.
+
+    Raises
+    ------
+    ConfigError
+        Naming the key, if the gear set, the Lin & Parker parameters, the crack or the model are refused.
+    """
     from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
     from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
     from gearfault.gears.mesh_stiffness import ToothCrack

@@ -32,17 +32,50 @@ from gearfault.io.codecs.dynamics import SPUR_RESPONSES, PlanetaryCaseArtefact, 
 from gearfault.io.codecs.fstar import FstarModelArtefact, OrderGridArtefact, PsdArtefact
 from gearfault.io.codecs.measured import CwtArtefact, RecordingArtefact, TsaArtefact
 
+#: Rerun application id of every recording.
 APPLICATION_ID = "gearfault"
 _MDEG = 360_000
 
 
 def angle_index(angle_rev: np.ndarray) -> np.ndarray:
-    """Carrier angle (revolutions) as the integer millidegrees of the ``carrier_angle`` timeline."""
+    """Carrier angle as the integer millidegrees of the ``carrier_angle`` timeline.
+
+    Parameters
+    ----------
+    angle_rev : ndarray
+        Carrier angle [rev].
+
+    Returns
+    -------
+    ndarray of int64
+        The angle in millidegrees (360 000 per revolution), rounded.
+    """
     return np.round(np.asarray(angle_rev, dtype=float) * _MDEG).astype(np.int64)
 
 
 class Recorder:
-    """One ``.rrd`` file, written atomically: use as a context manager."""
+    """One ``.rrd`` file, written atomically: use as a context manager.
+
+    The stream saves to a temporary file beside ``path``; leaving the ``with`` block flushes it and renames it
+    over ``path``, or deletes it if the block raised. Log time and ticks are disabled, so the only timelines are
+    the ones the data give (``time``, ``carrier_angle``).
+
+    Parameters
+    ----------
+    case : str
+        The recording's name, and the recording id ``gearfault-<case>``.
+    path : str or pathlib.Path
+        The ``.rrd`` file to write.
+    blueprint : rerun.blueprint.Blueprint, optional
+        The default blueprint stored with the recording.
+
+    Attributes
+    ----------
+    rec : rerun.RecordingStream
+        The open stream.
+    counts : dict of str to int
+        Entity path -> how many rows (samples, points or map cells) were sent to it.
+    """
 
     def __init__(self, case: str, path: str | Path, blueprint: rrb.Blueprint | None = None) -> None:
         self.case = case
@@ -75,7 +108,26 @@ class Recorder:
         angle_rev: np.ndarray | None = None,
         names: Sequence[str] | None = None,
     ) -> None:
-        """One or several scalar series (values (n,) or (n, k)) on the time and/or carrier-angle timeline."""
+        """One or several scalar series on the time and/or carrier-angle timeline.
+
+        Parameters
+        ----------
+        entity : str
+            Entity path.
+        values : ndarray, shape (n,) or (n, k)
+            The series (k series side by side), in their own units.
+        time_s : ndarray, shape (n,), optional
+            Time of each row [s] (the ``time`` timeline).
+        angle_rev : ndarray, shape (n,), optional
+            Carrier angle of each row [rev] (the ``carrier_angle`` timeline, see :func:`angle_index`).
+        names : sequence of str, optional
+            A legend name per series, logged as static ``SeriesLines``.
+
+        Raises
+        ------
+        ArtefactError
+            If neither ``time_s`` nor ``angle_rev`` is given.
+        """
         v = np.asarray(values, dtype=float)
         if v.ndim == 1:
             v = v[:, None]
@@ -92,7 +144,21 @@ class Recorder:
         self.counts[entity] = int(v.shape[0])
 
     def points(self, entity: str, values: np.ndarray, *, angle_rev: np.ndarray, time_s: np.ndarray, name: str) -> None:
-        """Marked points (e.g. the distance's peaks) on the carrier-angle and time timelines."""
+        """Marked points (e.g. the distance's peaks) on the carrier-angle and time timelines; none is a no-op.
+
+        Parameters
+        ----------
+        entity : str
+            Entity path.
+        values : ndarray, shape (n,)
+            The points' values.
+        angle_rev : ndarray, shape (n,)
+            Carrier angle of each point [rev].
+        time_s : ndarray, shape (n,)
+            Time of each point [s].
+        name : str
+            Legend name of the points.
+        """
         v = np.asarray(values, dtype=float)
         if v.size == 0:
             return
@@ -108,7 +174,22 @@ class Recorder:
         self.counts[entity] = int(v.size)
 
     def map(self, entity: str, data: np.ndarray, *, dim_names: Sequence[str], flip_first: bool = True) -> None:
-        """A static 2-D map (first axis frequency-like: flipped so that low values sit at the bottom)."""
+        """A static 2-D map as a ``Tensor`` (first axis frequency-like: flipped so that low values sit at the
+        bottom).
+
+        NaN cells are drawn at the map's smallest finite value; the value range is that of the finite cells.
+
+        Parameters
+        ----------
+        entity : str
+            Entity path.
+        data : ndarray, shape (n_rows, n_columns)
+            The map (stored as float32), row 0 the lowest frequency-like value.
+        dim_names : sequence of str
+            The two axes' names.
+        flip_first : bool
+            Reverse the first axis (default True), so that row 0 is drawn at the bottom.
+        """
         d = np.asarray(data, dtype=np.float32)
         if flip_first:
             d = d[::-1]
@@ -120,12 +201,28 @@ class Recorder:
         self.counts[entity] = int(d.size)
 
     def text(self, entity: str, markdown: str) -> None:
+        """A static markdown document.
+
+        Parameters
+        ----------
+        entity : str
+            Entity path.
+        markdown : str
+            The document.
+        """
         self.rec.log(entity, rr.TextDocument(markdown, media_type=rr.MediaType.MARKDOWN), static=True)
         self.counts[entity] = 1
 
     def provenance(self, artefacts: Mapping[str, Any]) -> None:
         """Each artefact record's provenance as a recording property (with its errata and whether it is synthetic),
-        and one markdown summary."""
+        and one markdown summary at ``provenance``.
+
+        Parameters
+        ----------
+        artefacts : mapping of str to record
+            Property name -> a codec record (its ``provenance``, ``synthetic`` or ``context.synthetic``, and
+            ``errata`` are read where present).
+        """
         lines = [f"# {self.case}", "", "| artefact | schema | config sha256 | git commit |", "|---|---|---|---|"]
         for name, record in artefacts.items():
             vals = record.provenance.as_dict() if record.provenance is not None else {}
@@ -161,13 +258,36 @@ def _responses_blueprint(*views: tuple[str, str]) -> rrb.Blueprint:
 
 
 def spur_blueprint() -> rrb.Blueprint:
+    """The default blueprint of a spur-case recording.
+
+    Returns
+    -------
+    rerun.blueprint.Blueprint
+        A responses tab (bearing and pitch accelerations; mesh force, deflection, stiffness) and the provenance.
+    """
     return _responses_blueprint(
         ("/spur/acceleration", "bearing and pitch accelerations"), ("/spur/mesh", "mesh force, deflection, stiffness")
     )
 
 
 def record_spur(c: SpurCaseArtefact, path: str | Path, case: str) -> dict[str, int]:
-    """Responses of one spur-pair case (thesis Figs 3.24-3.38)."""
+    """Record the responses of one spur-pair case (thesis Figs 3.24-3.38).
+
+    Parameters
+    ----------
+    c : SpurCaseArtefact
+        The case: its bearing accelerations, mesh force, deflection, stiffness, transmission error and contact
+        state go on the ``time`` timeline.
+    path : str or pathlib.Path
+        The ``.rrd`` file.
+    case : str
+        The recording's name.
+
+    Returns
+    -------
+    dict of str to int
+        Entity path -> rows sent (:attr:`Recorder.counts`).
+    """
     t = c.time_s
     with Recorder(case, path, spur_blueprint()) as r:
         for name in ("pinion_bearing_acceleration", "gear_bearing_acceleration"):
@@ -181,13 +301,36 @@ def record_spur(c: SpurCaseArtefact, path: str | Path, case: str) -> dict[str, i
 
 
 def planetary_blueprint() -> rrb.Blueprint:
+    """The default blueprint of a planetary-simulation recording.
+
+    Returns
+    -------
+    rerun.blueprint.Blueprint
+        A responses tab (every DOF's acceleration, the mesh stiffnesses) and the provenance.
+    """
     return _responses_blueprint(
         ("/planetary/acceleration", "accelerations of every DOF"), ("/planetary/mesh_stiffness", "mesh stiffnesses")
     )
 
 
 def record_planetary(c: PlanetaryCaseArtefact, path: str | Path, case: str) -> dict[str, int]:
-    """Responses of one planetary simulation (thesis Figs 3.43-3.72)."""
+    """Record the responses of one planetary simulation (thesis Figs 3.43-3.72).
+
+    Parameters
+    ----------
+    c : PlanetaryCaseArtefact
+        The simulation: every DOF's acceleration (named by its DOF label) and every mesh stiffness, on the
+        ``time`` timeline.
+    path : str or pathlib.Path
+        Where the recording is written (an ``.rrd`` file).
+    case : str
+        Its name in Rerun.
+
+    Returns
+    -------
+    dict of str to int
+        Entity path -> rows sent.
+    """
     t = c.time_s
     with Recorder(case, path, planetary_blueprint()) as r:
         r.series("planetary/acceleration", c.acceleration.T, time_s=t, names=[str(d) for d in c.dof])
@@ -197,6 +340,19 @@ def record_planetary(c: PlanetaryCaseArtefact, path: str | Path, case: str) -> d
 
 
 def measured_blueprint(with_distance: bool) -> rrb.Blueprint:
+    """The default blueprint of a measured-condition recording.
+
+    Parameters
+    ----------
+    with_distance : bool
+        Add the tab of the AR(infinity) distance and the localisation.
+
+    Returns
+    -------
+    rerun.blueprint.Blueprint
+        Tabs: overview (record, TSA, CWT and PSD maps), FS-TAR model (BIC surface, a_i, sigma2, frozen
+        frequencies), optionally the distance, and the provenance.
+    """
     tf = rrb.TensorScalarMapping(colormap="turbo")
     tabs = [
         rrb.Vertical(
@@ -258,7 +414,43 @@ def record_measured(
     localization: LocalizationArtefact | None = None,
     max_raw_samples: int = 1 << 20,
 ) -> dict[str, int]:
-    """One condition of the measured-data path, from its artefacts (thesis chapters 4-7)."""
+    """Record one condition of the measured-data path from its artefacts (thesis chapters 4-7).
+
+    The averages and distances go on both timelines: the carrier angle, and the nominal time angle / f_c, with
+    f_c the TSA's mean carrier speed [Hz] (if that is zero, the record's nominal carrier speed from its labels,
+    else 1 Hz).
+
+    Parameters
+    ----------
+    case : str
+        The recording's name.
+    path : str or pathlib.Path
+        The ``.rrd`` file.
+    rig : RecordingArtefact
+        The condition's record (its signal, decimated to at most ``max_raw_samples`` samples).
+    tsa : TsaArtefact
+        Its one-revolution and hunting-period carrier TSA.
+    cwt : CwtArtefact
+        Its scalogram.
+    grid : OrderGridArtefact
+        Its BIC surface.
+    model : FstarModelArtefact
+        Its FS-TAR model: a_i, sigma2 and the frozen natural frequencies.
+    psd : PsdArtefact
+        Its frozen-time PSD map.
+    distance : DistanceArtefact, optional
+        Its AR(infinity) distance from the reference, with the peaks of the long-record distance marked.
+    localization : LocalizationArtefact, optional
+        The localisation table; the condition's row is shown as text when it has one (read only with
+        ``distance``).
+    max_raw_samples : int
+        Most samples of the raw record sent (default 2**20).
+
+    Returns
+    -------
+    dict of str to int
+        Entity path -> rows sent.
+    """
     from scipy.signal import find_peaks
 
     with Recorder(case, path, measured_blueprint(distance is not None)) as r:

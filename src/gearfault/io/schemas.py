@@ -40,5 +40,16 @@ SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
 
 
 def schema_name(schema: str) -> str:
-    """``gearfault.fstar.model/2`` -> ``gearfault.fstar.model``."""
+    """The name of a schema without its version: ``gearfault.fstar.model/2`` -> ``gearfault.fstar.model``.
+
+    Parameters
+    ----------
+    schema : str
+        A ``<name>/<version>`` string such as :data:`SCHEMA_MODEL`; a string without ``/`` is returned unchanged.
+
+    Returns
+    -------
+    str
+        The part before the first ``/``.
+    """
     return schema.split("/")[0]

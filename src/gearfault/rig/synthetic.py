@@ -5,8 +5,8 @@ The model (REFERENCE-signals section 2.3), ring fixed, sun input:
 1. Carrier angle from a fluctuating speed, ``f_c(t) = f_c0 (1 + a sin(2 pi f_fl t + phi))``; the sun
    (input shaft) turns (Z_s + Z_r)/Z_s times faster and carries the once-per-revolution tacho.
 2. Each planet n meshes at ``sum_k A_k cos(2 pi k (Z_r theta_c + Z_r psi_n / 2 pi) + phi_k)`` (theta_c in
-   revolutions), with a small amplitude and phase modulation at the sun and planet rotation rates
-   (gear errors).
+   revolutions), with a small amplitude modulation at the sun and planet rotation rates relative to the
+   carrier (gear errors).
 3. The vibration reaches the sensor through a window ``w`` of the planet's angle from the sensor: a Hann
    lobe over a floor. Summed over equally spaced planets, only carrier orders that are multiples of N survive
    (for 73 teeth: 72 and 75, not 73).
@@ -50,7 +50,51 @@ CONDITIONS: dict[str, tuple[str, float]] = {
 
 @dataclass(frozen=True, slots=True)
 class RigParameters:
-    """Parameters of the synthetic rig (SI units)."""
+    """Parameters of the synthetic rig (SI units).
+
+    Parameters
+    ----------
+    carrier_speed_hz : float
+        Mean carrier speed f_c0 [Hz], > 0 (default 6).
+    fs_hz : float
+        Sampling rate [Hz], > 0 (default 51.2 kHz).
+    speed_fluctuation : float
+        Relative amplitude a of the sinusoidal speed fluctuation [-], in [0, 0.5).
+    fluctuation_hz : float
+        Frequency f_fl of the speed fluctuation [Hz], > 0.
+    mesh_amplitudes_m_s2 : tuple of float
+        Amplitude A_k of mesh harmonic k = 1, 2, ... at the sensor, beneath it [m/s^2]; the first also
+        scales the fault impacts.
+    gear_error_modulation : float
+        Relative depth of the amplitude modulation at the sun's and the planets' rotation rates relative
+        to the carrier [-], >= 0.
+    window_floor : float
+        Transmission weight of a planet far from the sensor [-], >= 0 (1 beneath it).
+    window_power : float
+        Exponent of the Hann lobe of the transmission window [-]; larger is narrower.
+    sensor_angle_rad : float
+        Angular position of the sensor on the ring [rad], in the frame of the planet angles
+        ``2 pi theta_c + psi_n`` (carrier angle 0 at t = 0): planet n is beneath it when they are equal.
+    resonances_hz : tuple of float
+        Structural resonance frequencies the impacts ring [Hz], each below the Nyquist frequency.
+    resonance_damping : tuple of float
+        Damping ratio of each resonance [-].
+    resonance_gains : tuple of float
+        Gain of each resonance in the impact response [-].
+    sun_side_gain : float
+        Gain of a planet-tooth impact on the sun relative to the ring [-], >= 0 (default 0.3).
+    snr_db : float
+        Signal-to-noise ratio of the white noise, against the power of the gear-mesh component [dB].
+    mesh_phases_rad : tuple of float, optional
+        Phase phi_k of each mesh harmonic [rad], one per amplitude; None draws them from the generator.
+
+    Raises
+    ------
+    InputError
+        When ``mesh_phases_rad`` and ``mesh_amplitudes_m_s2`` differ in length, a speed or the sampling rate
+        is not positive, a fluctuation, modulation, floor or gain is negative, ``speed_fluctuation >= 0.5``,
+        the three resonance tuples differ in length, or a resonance is at or above the Nyquist frequency.
+    """
 
     carrier_speed_hz: float = 6.0
     fs_hz: float = 51200.0
@@ -134,22 +178,31 @@ def simulate_recording(
     condition : str
         One of :data:`CONDITIONS`.
     duration_s : float
-        Record length (s).
+        Record length [s].
     rng : numpy.random.Generator
-        The only source of randomness (phases, noise).
+        The only source of randomness (speed-fluctuation phase, mesh phases unless fixed, noise).
     severity : float, optional
-        Impact amplitude relative to the first mesh harmonic; the condition's default if None.
+        Impact amplitude relative to the first mesh harmonic [-], >= 0; the condition's default if None.
     gearset : PlanetaryGearSet, optional
-        Default: the thesis's rig, 23/24/73 with three planets.
+        Default: the thesis's rig, 23/24/73 with three planets. It must have a fixed ring and a sun input.
     params : RigParameters, optional
+        The rig's speeds, transmission path, resonances and noise; ``RigParameters()`` by default.
     faulty_planet : int
-        Which planet carries a planet fault.
+        Which planet carries a planet fault, 0 to N - 1 (checked for every condition).
 
     Returns
     -------
     Recording
-        Acceleration (m/s**2), the sun-shaft tacho waveform and its pulse times, and metadata
-        (``synthetic = 1``, condition, severity, speeds).
+        Acceleration [m/s^2] of channel ``"ring_top"``, the sun-shaft tacho waveform (5 V pulses of 10 %
+        duty, one per sun revolution) and its pulse times as a ``"sun"`` :class:`SpeedReference`, and
+        metadata (``synthetic = 1``, condition, severity, speeds [Hz], SNR [dB], angles [rad]).
+
+    Raises
+    ------
+    InputError
+        When ``condition`` is not in :data:`CONDITIONS`, ``rng`` is not a ``numpy.random.Generator``,
+        ``severity`` is negative, ``duration_s`` is not positive, the gear set's ring is not fixed or its
+        input is not the sun, or ``faulty_planet`` is not a planet's index.
     """
     require_choice(condition, tuple(CONDITIONS), "condition")
     if not isinstance(rng, np.random.Generator):
@@ -265,5 +318,16 @@ def simulate_recording(
 
 
 def without_noise(params: RigParameters | None = None) -> RigParameters:
-    """The same parameters with the noise switched off (for tests and illustrations)."""
+    """The same parameters with the noise switched off (for tests and illustrations).
+
+    Parameters
+    ----------
+    params : RigParameters, optional
+        The parameters to copy; ``RigParameters()`` by default.
+
+    Returns
+    -------
+    RigParameters
+        A copy with ``snr_db = 300`` (noise 300 dB below the mesh signal); everything else unchanged.
+    """
     return replace(params or RigParameters(), snr_db=300.0)

@@ -23,16 +23,31 @@ def pulse_times_from_tacho(
 ) -> FloatArray:
     """Rising-edge crossing times of a tacho waveform, with linear sub-sample interpolation (s).
 
+    A rising edge is a sample below ``threshold`` followed by one at or above it; its time is interpolated
+    linearly between the two.
+
     Parameters
     ----------
     tacho : ndarray, shape (n,)
-        Tacho signal (any unit).
+        Tacho signal (any unit, e.g. [V]), n >= 3.
     fs_hz : float
-        Sampling rate (Hz).
+        Sampling rate [Hz].
     threshold : float, optional
-        Crossing level; the mid-range of the signal by default.
+        Crossing level, in the unit of ``tacho``; the mid-range of the signal by default.
     name : str
         Name used in error messages (e.g. the recording's file).
+
+    Returns
+    -------
+    ndarray, shape (n_pulses,)
+        Pulse times [s] from the first sample, increasing, at least 2 of them.
+
+    Raises
+    ------
+    InputError
+        When ``fs_hz`` is not positive, the tacho is not numeric, not 1-D, shorter than 3 samples, holds NaN
+        or Inf, is constant, or crosses the level upwards fewer than twice; or when ``fs_hz`` is so small
+        that the times overflow.
     """
     x = float_array(tacho, "tacho samples", name)
     fs = require_positive(fs_hz, "fs_hz")
@@ -65,7 +80,29 @@ def pulse_times_from_tacho(
 
 
 def check_pulses(pulse_times_s: FloatArray, *, max_speed_jump: float = 0.2, name: str = "tacho") -> FloatArray:
-    """Validate pulse times: at least 2, strictly increasing, no interval changing by more than ``max_speed_jump``."""
+    """Validate pulse times: at least 2, strictly increasing, no interval changing by more than ``max_speed_jump``.
+
+    Parameters
+    ----------
+    pulse_times_s : ndarray, shape (n_pulses,)
+        Tacho pulse times [s].
+    max_speed_jump : float
+        Largest relative change between successive pulse intervals [-], |d_(i+1) - d_i| / d_i (0.2 is
+        20 %); a larger one suggests a missed or an extra pulse. Not checked itself.
+    name : str
+        Name of the recording in error messages.
+
+    Returns
+    -------
+    ndarray, shape (n_pulses,)
+        The pulse times [s] as a float array.
+
+    Raises
+    ------
+    InputError
+        When the times are not numeric, not 1-D, fewer than 2, not finite, not strictly increasing, or two
+        successive intervals differ by more than ``max_speed_jump``.
+    """
     p = float_array(pulse_times_s, "tacho pulse times", name)
     if p.ndim != 1 or p.size < 2:
         raise InputError(f"{name}: {p.size} tacho pulse(s); need at least 2 to define a speed")
@@ -92,7 +129,26 @@ def revolution_times(pulse_times_s: FloatArray, *, pulses_per_rev: float = 1) ->
     """Cubic spline t(r): time at which the shaft has turned r revolutions since the first pulse.
 
     ``pulses_per_rev`` may be fractional: a once-per-revolution tacho on the sun gives
-    (Z_s + Z_r)/Z_s pulses per carrier revolution.
+    (Z_s + Z_r)/Z_s pulses per carrier revolution. Pulse i is at r = i / ``pulses_per_rev``; the spline is
+    not-a-knot and extrapolates beyond the pulses (its callers stop at the last one).
+
+    Parameters
+    ----------
+    pulse_times_s : ndarray, shape (n_pulses,)
+        Pulse times [s], already checked by :func:`check_pulses`.
+    pulses_per_rev : float
+        Tacho pulses per revolution of the shaft [1/rev].
+
+    Returns
+    -------
+    scipy.interpolate.CubicSpline
+        Maps revolutions r [rev] to times [s].
+
+    Raises
+    ------
+    InputError
+        When ``pulses_per_rev`` is not positive, or together with the pulse spacing gives no finite,
+        positive shaft speed.
     """
     ppr = require_positive(pulses_per_rev, "pulses_per_rev")
     p = np.asarray(pulse_times_s, dtype=float)

@@ -34,12 +34,14 @@ class Scalogram:
     magnitude : ndarray, shape (n_freqs, n_times)
         Modulus of the coefficients (units of the signal).
     frequency_hz : ndarray, shape (n_freqs,)
-        Non-decreasing (ssqueezepy maps scales onto FFT-bin frequencies, so neighbouring
-        low-frequency scales can share one).
+        Frequency of each row [Hz], non-decreasing (ssqueezepy maps scales onto FFT-bin frequencies, so
+        neighbouring low-frequency scales can share one).
     time_s : ndarray, shape (n_times,)
+        Time of each column [s], from 0 at the first sample.
     coi_hz : ndarray, shape (n_times,)
-        Cone of influence: frequencies below it are affected by the record's edges.
+        Cone of influence [Hz]: frequencies below it are affected by the record's edges.
     wavelet : str
+        The wavelet, ``"bump"``, ``"morlet"`` or ``"gmw"``.
     """
 
     magnitude: FloatArray
@@ -49,7 +51,13 @@ class Scalogram:
     wavelet: str
 
     def ridge_hz(self) -> FloatArray:
-        """Frequency of the largest coefficient at every time (Hz)."""
+        """Frequency of the largest coefficient at every time (Hz).
+
+        Returns
+        -------
+        ndarray, shape (n_times,)
+            The ridge frequency [Hz] of each column of :attr:`magnitude`.
+        """
         return self.frequency_hz[np.argmax(self.magnitude, axis=0)]
 
 
@@ -88,15 +96,31 @@ def cwt_scalogram(
 ) -> Scalogram:
     """Scalogram of ``x`` with a cone of influence.
 
+    Rows at or above 0.999 times the Nyquist frequency are always dropped.
+
     Parameters
     ----------
     x : ndarray, shape (n,)
+        The signal (any unit), at least 64 finite samples.
     fs_hz : float
+        Its sampling rate [Hz].
     wavelet : {"bump", "morlet", "gmw"}
         MATLAB-compatible bump (thesis), Morlet, or generalized Morse (MATLAB's default family).
     voices_per_octave : int
+        Scales per octave, >= 4 (default 32).
     f_min_hz, f_max_hz : float, optional
-        Keep only this band.
+        Keep only this band [Hz] (bounds included); ``f_max_hz`` may not exceed the Nyquist frequency.
+
+    Returns
+    -------
+    Scalogram
+        The magnitudes on an ascending frequency axis, the sample times and the cone of influence.
+
+    Raises
+    ------
+    InputError
+        When ``fs_hz`` is not positive, ``wavelet`` is unknown, ``voices_per_octave`` is not an integer >= 4,
+        ``x`` is not 1-D with 64+ samples or holds NaN or Inf, or ``f_max_hz`` is above the Nyquist frequency.
     """
     a = np.asarray(x, dtype=float)
     fs = require_positive(fs_hz, "fs_hz")

@@ -20,13 +20,27 @@ def bandpass(
     Parameters
     ----------
     x : ndarray, shape (n,)
+        The signal (any unit), finite.
     fs_hz : float
+        Its sampling rate [Hz].
     low_hz, high_hz : float
-        Band edges (Hz), 0 < low < high < fs/2.
+        Band edges [Hz], 0 < low < high < fs/2 (default 10 Hz and 10 kHz).
     order : int
-        Butterworth order of each pass.
+        Butterworth order of each pass, >= 1.
     name : str
         Recording name in error messages.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        The filtered signal, in the unit of ``x``.
+
+    Raises
+    ------
+    InputError
+        When ``fs_hz``, ``low_hz`` or ``high_hz`` is not positive, ``order`` is not an integer >= 1,
+        ``high_hz`` is at or above the Nyquist frequency, ``low_hz >= high_hz``, or ``x`` is not 1-D or holds
+        NaN or Inf.
     """
     fs = require_positive(fs_hz, "fs_hz")
     lo = require_positive(low_hz, "low_hz")

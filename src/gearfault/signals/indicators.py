@@ -39,7 +39,32 @@ def _moment(d: FloatArray, k: int) -> float:
 
 @dataclass(frozen=True)
 class GearIndicators:
-    """Condition indicators of one TSA (see the module docstring)."""
+    """Condition indicators of one TSA (see the module docstring).
+
+    Each ratio is NaN where its denominator is zero.
+
+    Attributes
+    ----------
+    rms : float
+        Root mean square of the TSA x (mean included), in the unit of the signal (e.g. [m/s^2]).
+    kurtosis : float
+        Fourth normalised moment of x [-] (3 for Gaussian x).
+    crest_factor : float
+        max |x| / RMS [-].
+    fm0 : float
+        Peak-to-peak over the sum of the mesh-harmonic amplitudes [-].
+    fm4 : float
+        Kurtosis of the difference signal d [-]: 3 for Gaussian d, higher with isolated tooth damage.
+    m6a : float
+        Sixth normalised moment of d [-] (15 for Gaussian d).
+    m8a : float
+        Eighth normalised moment of d [-] (105 for Gaussian d), the most sensitive to peaks.
+    na4 : float
+        Kurtosis of the residual r over the run's mean residual variance [-] (see ``history`` of
+        :func:`gear_indicators`).
+    er : float
+        Energy ratio RMS(d) / RMS(y) [-].
+    """
 
     rms: float
     kurtosis: float
@@ -62,15 +87,31 @@ def gear_indicators(
 ) -> GearIndicators:
     """RMS, kurtosis, crest factor, FM0, FM4, M6A, M8A, NA4 and ER of a synchronous average.
 
+    The mesh-harmonic amplitudes of FM0 are read at the bins of :meth:`SynchronousAverage.order_spectrum`
+    nearest to k ``mesh_order``.
+
     Parameters
     ----------
     tsa : SynchronousAverage
+        The average; at least 8 samples, all finite.
     mesh_order : float
-        Mesh order per reference revolution (Z_r for a carrier TSA).
+        Mesh order per reference revolution [1/rev] (Z_r for a carrier TSA).
     n_harmonics, n_sidebands : int
         Mesh harmonics of the regular signal and the sidebands either side (MATLAB tsaregular's defaults).
     history : sequence of ndarray
-        Residual signals of the earlier records of the run (for NA4), oldest first.
+        Residual signals of the earlier records of the run (for NA4), oldest first, computed with the same
+        settings; empty for the first record.
+
+    Returns
+    -------
+    GearIndicators
+        The nine indicators of ``tsa``.
+
+    Raises
+    ------
+    InputError
+        When the average has fewer than 8 samples or a non-finite one, or ``n_harmonics`` or ``n_sidebands``
+        is out of range (:meth:`SynchronousAverage.regular`).
     """
     x = tsa.average
     if x.size < 8 or not np.all(np.isfinite(x)):

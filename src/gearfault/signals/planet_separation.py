@@ -58,21 +58,29 @@ class PlanetSeparatedAverages:
     Attributes
     ----------
     planets : ndarray, shape (n_planets, samples_per_planet_rev)
-        Windowed average of each planet over one revolution relative to the carrier.
+        Windowed average of each planet over one revolution relative to the carrier, in the unit of the
+        signal; ``samples_per_planet_rev = n_teeth_planet * samples_per_tooth``.
     planet_angle_rev : ndarray, shape (samples_per_planet_rev,)
-        Planet angle relative to the carrier (revolutions).
+        Planet angle relative to the carrier [rev], 0 to 1.
     sun : ndarray, shape (samples_per_sun_rev,)
-        Windowed average of the sun over one revolution relative to the carrier.
+        Windowed average of the sun over one revolution relative to the carrier, in the unit of the signal;
+        ``samples_per_sun_rev = n_teeth_sun * samples_per_tooth``.
     sun_angle_rev : ndarray, shape (samples_per_sun_rev,)
+        Sun angle relative to the carrier [rev], 0 to 1.
     planet_weight : ndarray, shape (n_planets, samples_per_planet_rev)
-        Sum of window weights behind each planet-average sample (a coverage map).
+        Sum of window weights behind each planet-average sample (a coverage map) [-].
     sun_weight : ndarray, shape (samples_per_sun_rev,)
+        Sum of window weights behind each sun-average sample, over all planets [-].
     carrier_revs : float
-        Carrier revolutions used.
+        Carrier revolutions used [rev].
     window : str
+        The window, one of :data:`WINDOWS`.
     window_width_rev : float
-        Window width (carrier revolutions).
-    n_teeth_planet, n_teeth_sun : int
+        Window width [rev] (carrier revolutions).
+    n_teeth_planet : int
+        Planet tooth number Z_p: the planet orders of the tooth mesh.
+    n_teeth_sun : int
+        Sun tooth number Z_s: the sun orders of the tooth mesh.
     """
 
     planets: FloatArray
@@ -90,12 +98,46 @@ class PlanetSeparatedAverages:
     def planet_residuals(self, *, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
         """Each planet average less its tooth-mesh orders k Z_p +- n_sidebands (k = 1..n_harmonics) and its mean.
 
-        What is left is the planet's local, non-mesh content, where a tooth fault shows.
+        What is left is the planet's local, non-mesh content, where a tooth fault shows. The orders are per
+        planet revolution relative to the carrier.
+
+        Parameters
+        ----------
+        n_harmonics : int
+            Tooth-mesh harmonics removed, >= 1.
+        n_sidebands : int
+            Orders removed either side of each harmonic, >= 0.
+
+        Returns
+        -------
+        ndarray, shape (n_planets, samples_per_planet_rev)
+            The residual of each planet, in the unit of the signal.
+
+        Raises
+        ------
+        InputError
+            When ``n_harmonics`` or ``n_sidebands`` is not an integer in its range.
         """
         return np.vstack([_without_mesh(p, self.n_teeth_planet, n_harmonics, n_sidebands) for p in self.planets])
 
     def sun_residual(self, *, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
-        """The sun average less its tooth-mesh orders k Z_s +- n_sidebands and its mean."""
+        """The sun average less its tooth-mesh orders k Z_s +- n_sidebands and its mean.
+
+        Parameters
+        ----------
+        n_harmonics, n_sidebands : int
+            As for :meth:`planet_residuals`, in sun orders relative to the carrier.
+
+        Returns
+        -------
+        ndarray, shape (samples_per_sun_rev,)
+            The sun's residual, in the unit of the signal.
+
+        Raises
+        ------
+        InputError
+            As for :meth:`planet_residuals`.
+        """
         return _without_mesh(self.sun, self.n_teeth_sun, n_harmonics, n_sidebands)
 
 
@@ -154,29 +196,42 @@ def planet_separation(
     x : ndarray, shape (n,)
         Signal of a sensor fixed to the ring, sampled at ``fs_hz``.
     fs_hz : float
+        Sampling rate [Hz].
     n_teeth_sun, n_teeth_planet, n_teeth_ring : int
-        Tooth numbers (ring fixed).
+        Tooth numbers (ring fixed), each >= 3.
     planet_angles_rad : sequence of float
-        Planet positions on the carrier (rad, in its sense of rotation).
+        Planet positions on the carrier [rad], in its sense of rotation; one per planet.
     speed : SpeedReference
         Revolutions of the *carrier* (a sun tacho carried over with ``speed.on_shaft("carrier", ratio=(Z_s +
         Z_r)/Z_s)``).
     sensor_angle_rad : float
-        Carrier angle at which planet 0 is beneath the sensor (rad); unknown on most rigs, found by
-        trying a few and keeping the one with the most mesh energy (D'Elia et al.).
+        Carrier angle [rad], counted from the speed reference's r = 0, at which a planet at position 0 is
+        beneath the sensor (planet n at position psi_n passes at ``sensor_angle_rad - psi_n``); unknown on
+        most rigs, found by trying a few and keeping the one with the most mesh energy (D'Elia et al.).
     window : {"hann", "tukey", "rectangular"}
+        One of :data:`WINDOWS`: the weight of a planet against its distance from the sensor.
     window_width_rev : float, optional
-        Window width in carrier revolutions, in (0, 1]; default 1/N.
+        Window width [rev] (carrier revolutions), in (0, 1]; default 1/N.
     samples_per_tooth : int
-        Angle-grid points per tooth of the averaged gear.
-    interpolation : {"linear", "cubic", "bandlimited"}
-    max_speed_jump : float
+        Angle-grid points per tooth of the averaged gear, 4 to 65536.
+    interpolation, max_speed_jump
+        As for :func:`~gearfault.signals.synchronous_average.synchronous_average`.
     name : str
         Name of the recording in error messages.
 
     Returns
     -------
     PlanetSeparatedAverages
+        The planet and sun averages, their angle grids and window weights, and the settings used.
+
+    Raises
+    ------
+    InputError
+        When a number is out of range, ``planet_angles_rad`` is not a finite 1-D sequence, ``window`` or
+        ``interpolation`` is unknown, ``speed`` is not a :class:`SpeedReference` of the carrier or refuses
+        the record, the signal is not a finite 1-D array of 4+ samples, the record covers fewer than 2 carrier
+        revolutions, the grid has too many points per sample, or some planet or sun angle has no window
+        weight (record too short or window too narrow).
     """
     a = np.asarray(x, dtype=float)
     fs = require_positive(fs_hz, "fs_hz")

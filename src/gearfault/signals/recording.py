@@ -16,25 +16,33 @@ from gearfault.signals.speed import SpeedReference
 class Recording:
     """One measured or synthetic channel.
 
-    Attributes
+    Parameters
     ----------
     signal : ndarray, shape (n,)
-        Samples in ``units`` (SI, e.g. m/s**2).
+        Samples in ``units`` (SI, e.g. acceleration [m/s^2]); at least 2, all finite. Stored as a float
+        array.
     fs_hz : float
-        Sampling rate (Hz).
+        Sampling rate [Hz], a positive Python ``int`` or ``float``.
     channel : str
         Channel name.
     units : str
-        Units of ``signal``.
+        Units of ``signal`` (UDUNITS form, ``"m s-2"`` by default).
     source : str
-        File the data came from, or "synthetic".
+        File the data came from, or "synthetic"; it prefixes the error messages.
     tacho : ndarray, shape (n,), optional
-        Tacho waveform sampled with the signal.
+        Tacho waveform sampled with the signal (any unit, e.g. [V]).
     speed : SpeedReference, optional
         How the revolutions of a shaft are counted over the record (tacho pulses, a nominal speed or a
         sampled angle); None when the record has none yet.
     metadata : mapping
         Free-form labels (gear set, condition, "synthetic": 1, ...).
+
+    Raises
+    ------
+    InputError
+        When ``signal`` is not 1-D, has fewer than 2 samples or a NaN/Inf sample, when ``fs_hz`` is not a
+        positive finite ``int`` or ``float`` (a bool or a numpy scalar other than ``float64`` is refused), or
+        when ``tacho`` does not have the signal's shape.
     """
 
     signal: FloatArray
@@ -72,5 +80,5 @@ class Recording:
 
     @property
     def duration_s(self) -> float:
-        """Record length (s)."""
+        """Record length [s]: the number of samples over the sampling rate."""
         return self.signal.size / self.fs_hz

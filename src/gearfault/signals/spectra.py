@@ -37,16 +37,24 @@ def amplitude_spectrum(x: FloatArray, *, fs_hz: float, window: str = "rect") -> 
     Parameters
     ----------
     x : ndarray, shape (n,)
-        Signal (any unit U).
+        Signal (any unit U), at least 2 finite samples.
     fs_hz : float
-        Sampling rate (Hz); samples per revolution gives an order spectrum.
+        Sampling rate [Hz]; samples per revolution [1/rev] gives an order spectrum.
     window : {"rect", "hann", "flattop"}
+        One of :data:`WINDOWS`: rectangular (no window, mean kept), Hann or flat-top.
 
     Returns
     -------
     frequency_hz : ndarray, shape (n // 2 + 1,)
+        Bin frequencies [Hz], 0 to fs/2 in steps of fs/n (orders [1/rev] for an order spectrum).
     amplitude : ndarray, shape (n // 2 + 1,)
-        In U.
+        Line amplitudes, in U.
+
+    Raises
+    ------
+    InputError
+        When ``x`` is not 1-D, has fewer than 2 samples or holds NaN or Inf, ``fs_hz`` is not positive, or
+        ``window`` is not one of :data:`WINDOWS`.
 
     Examples
     --------
@@ -75,10 +83,14 @@ class SidebandLines:
 
     Attributes
     ----------
-    k, l, p : ndarray of int, shape (n_lines,)
-        Mesh harmonic, carrier-order offset and sun-order offset of each line.
+    k : ndarray of int, shape (n_lines,)
+        Mesh harmonic of each line (1, 2, ...).
+    l : ndarray of int, shape (n_lines,)
+        Carrier-order offset of each line.
+    p : ndarray of int, shape (n_lines,)
+        Sun-order offset of each line.
     order : ndarray, shape (n_lines,)
-        ``k Z_r + l + p (Z_s + Z_r) / Z_s`` carrier orders.
+        ``k Z_r + l + p (Z_s + Z_r) / Z_s`` carrier orders [1/rev], ascending.
     """
 
     k: np.ndarray
@@ -87,7 +99,13 @@ class SidebandLines:
     order: FloatArray
 
     def labels(self) -> list[str]:
-        """Each line as text, e.g. ``2fm-3fc+fs``."""
+        """Each line as text, e.g. ``2fm-3fc+fs``.
+
+        Returns
+        -------
+        list of str
+            One label per line, in the order of :attr:`order`; a zero term is left out.
+        """
 
         def term(c: int, name: str, first: bool) -> str:
             if c == 0:
@@ -108,11 +126,18 @@ class SidebandLines:
         Parameters
         ----------
         tolerance : float
-            Half-width (carrier orders) within which a line's amplitude is read.
+            Half-width (carrier orders) within which a line's amplitude is read (as for
+            :func:`line_amplitudes`).
 
         Returns
         -------
         ndarray of bool, shape (n_lines,)
+            True where the nearest other line is more than ``2 tolerance`` away.
+
+        Raises
+        ------
+        InputError
+            When ``tolerance`` is not positive.
         """
         gaps = np.diff(self.order)
         nearest = np.minimum(np.r_[np.inf, gaps], np.r_[gaps, np.inf])  # lines are sorted by order
@@ -125,10 +150,17 @@ class SidebandLines:
         Parameters
         ----------
         n_teeth_ring, n_planets : int
+            Ring tooth number Z_r and number of planets N (equally spaced), each >= 1.
 
         Returns
         -------
         ndarray of bool, shape (n_lines,)
+            True for the lines of the healthy pattern.
+
+        Raises
+        ------
+        InputError
+            When either number is not an integer >= 1.
         """
         zr = require_int(n_teeth_ring, "n_teeth_ring", minimum=1)
         n = require_int(n_planets, "n_planets", minimum=1)
@@ -143,6 +175,29 @@ def sideband_lines(
     ``k = 1..n_harmonics``, ``|l| <= carrier_orders``, ``|p| <= sun_orders``; in carrier orders the mesh
     frequency is Z_r and the sun's speed (Z_s + Z_r) / Z_s. Lines are sorted by order.
 
+    Parameters
+    ----------
+    n_teeth_sun, n_teeth_ring : int
+        Tooth numbers Z_s and Z_r, each >= 1 (ring fixed).
+    n_harmonics : int
+        Mesh harmonics k = 1..n_harmonics, >= 1.
+    carrier_orders : int
+        Largest carrier-order offset ``|l|``, >= 0.
+    sun_orders : int
+        Largest sun-order offset ``|p|``, >= 0 (default 1).
+
+    Returns
+    -------
+    SidebandLines
+        The ``n_harmonics (2 carrier_orders + 1) (2 sun_orders + 1)`` lines, sorted by carrier order.
+
+    Raises
+    ------
+    InputError
+        When a count is not an integer in its range.
+
+    Examples
+    --------
     >>> s = sideband_lines(n_teeth_sun=23, n_teeth_ring=73, n_harmonics=1, carrier_orders=1, sun_orders=0)
     >>> s.order.tolist(), s.labels()
     ([72.0, 73.0, 74.0], ['fm-fc', 'fm', 'fm+fc'])
@@ -162,7 +217,30 @@ def sideband_lines(
 def line_amplitudes(
     orders: FloatArray, amplitude: FloatArray, line_orders: FloatArray, *, tolerance: float
 ) -> FloatArray:
-    """Largest amplitude within ``tolerance`` of each line (NaN for a line outside the spectrum)."""
+    """Largest amplitude within ``tolerance`` of each line (NaN for a line outside the spectrum).
+
+    Parameters
+    ----------
+    orders : ndarray, shape (n,)
+        The spectrum's axis, ascending (carrier orders [1/rev], or frequencies [Hz]).
+    amplitude : ndarray, shape (n,)
+        The spectrum's amplitudes (any unit).
+    line_orders : ndarray, shape (n_lines,)
+        Positions of the lines, on the axis of ``orders`` (e.g. :attr:`SidebandLines.order`).
+    tolerance : float
+        Half-width of the interval read around each line, on the same axis.
+
+    Returns
+    -------
+    ndarray, shape (n_lines,)
+        The largest amplitude in ``[line - tolerance, line + tolerance]``, in the unit of ``amplitude``; NaN
+        where no bin falls inside.
+
+    Raises
+    ------
+    InputError
+        When ``tolerance`` is not positive.
+    """
     o = np.asarray(orders, dtype=float)
     amp = np.asarray(amplitude, dtype=float)
     tol = require_positive(tolerance, "tolerance")
@@ -178,7 +256,30 @@ def line_amplitudes(
 def harmonic_amplitudes(
     frequency_hz: FloatArray, amplitude: FloatArray, *, fundamental_hz: float, n_harmonics: int
 ) -> FloatArray:
-    """Amplitude of the spectral line nearest to each multiple k f_0, k = 1..n_harmonics."""
+    """Amplitude of the spectral line nearest to each multiple k f_0, k = 1..n_harmonics.
+
+    Parameters
+    ----------
+    frequency_hz : ndarray, shape (n,)
+        Frequency axis [Hz], ascending (as from :func:`amplitude_spectrum`).
+    amplitude : ndarray, shape (n,)
+        Amplitudes on that axis (any unit).
+    fundamental_hz : float
+        The fundamental f_0 [Hz], e.g. a mesh frequency.
+    n_harmonics : int
+        Number of multiples, >= 1.
+
+    Returns
+    -------
+    ndarray, shape (n_harmonics,)
+        The amplitude at the bin nearest to each k f_0, in the unit of ``amplitude``.
+
+    Raises
+    ------
+    InputError
+        When ``fundamental_hz`` is not positive, ``n_harmonics`` is not an integer >= 1, or the last harmonic
+        lies above the axis's last frequency (the Nyquist frequency of a spectrum).
+    """
     f0 = require_positive(fundamental_hz, "fundamental_hz")
     n = require_int(n_harmonics, "n_harmonics", minimum=1)
     f = np.asarray(frequency_hz, dtype=float)
@@ -197,11 +298,11 @@ class SidebandComparison:
     Attributes
     ----------
     change_db : ndarray, shape (n_records, n_lines)
-        20 log10 of each line's amplitude over the reference's (dB).
+        20 log10 of each line's amplitude over the reference's [dB]; NaN where a record has no amplitude.
     lines_risen : ndarray of int, shape (n_records,)
-        Resolved lines at least ``rise_db`` above the reference.
+        Resolved lines more than ``rise_db`` above the reference.
     median_change_db : ndarray, shape (n_records,)
-        Median change of the resolved lines (dB).
+        Median change of the resolved lines [dB], NaN lines left out.
     """
 
     change_db: FloatArray
@@ -223,12 +324,17 @@ def sideband_comparison(
     resolved : ndarray of bool, shape (n_lines,)
         The lines the records resolve (:meth:`SidebandLines.resolved`); only they are counted.
     rise_db : float
-        A line has risen when it is this many dB above the reference.
+        A line has risen when it is more than this above the reference [dB] (default 6).
 
     Returns
     -------
     SidebandComparison
         Changes in dB, with a floor of 1e-12 of the largest amplitude so that an absent line gives a finite value.
+
+    Raises
+    ------
+    InputError
+        When ``amplitude`` is not 2-D or ``reference`` is not one of its rows.
     """
     amp = np.asarray(amplitude, dtype=float)
     if amp.ndim != 2 or not 0 <= int(reference) < amp.shape[0]:

@@ -49,23 +49,32 @@ def _scaled(value: float, ratio: Fraction | float) -> float:
 class SpeedReference:
     """How the revolutions of ``shaft`` are counted over a record (see the module docstring).
 
-    Build one with :meth:`from_pulses`, :meth:`from_nominal_speed` or :meth:`from_angle`.
+    Build one with :meth:`from_pulses`, :meth:`from_nominal_speed` or :meth:`from_angle`, which check their
+    inputs; the constructor itself checks only that ``kind`` is known and its data are given.
 
-    Attributes
+    Parameters
     ----------
     kind : {"pulses", "nominal", "angle"}
+        The source of the revolutions (:data:`SPEED_KINDS`).
     shaft : str
         The shaft whose revolutions are counted ("input", "sun", "carrier", ...).
     pulse_times_s : ndarray, optional
-        Pulse times (s, from the record's first sample) for ``kind = "pulses"``.
+        Pulse times [s], from the record's first sample, for ``kind = "pulses"``.
     pulses_per_rev : float
-        Pulses per revolution of ``shaft``; fractional once carried to another shaft.
+        Pulses per revolution of ``shaft`` [1/rev]; fractional once carried to another shaft.
     nominal_speed_hz : float, optional
-        The constant speed of ``shaft`` (Hz) for ``kind = "nominal"``.
-    angle_time_s, angle_rev : ndarray, optional
-        The shaft angle (revolutions, increasing) at these times (s) for ``kind = "angle"``.
+        The constant speed of ``shaft`` [Hz] for ``kind = "nominal"``.
+    angle_time_s : ndarray, optional
+        Sample times [s] of the shaft angle, increasing, for ``kind = "angle"``.
+    angle_rev : ndarray, optional
+        The shaft angle [rev] at ``angle_time_s``, increasing, for ``kind = "angle"``.
     origin : str
         Where the reference came from ("tacho", "nominal speed", "refined tacho", "vibration", ...).
+
+    Raises
+    ------
+    InputError
+        When ``kind`` is not one of :data:`SPEED_KINDS`, or the data its kind needs are None.
     """
 
     kind: SpeedKind
@@ -97,9 +106,10 @@ class SpeedReference:
         Parameters
         ----------
         pulse_times_s : ndarray, shape (n_pulses,)
-            Pulse times (s), counted from the record's first sample.
+            Pulse times [s], counted from the record's first sample; checked when used
+            (:meth:`revolutions`).
         pulses_per_rev : float
-            Pulses per revolution of ``shaft`` (1/rev).
+            Pulses per revolution of ``shaft`` [1/rev].
         shaft : str
             The shaft carrying the tacho.
         origin : str
@@ -108,6 +118,12 @@ class SpeedReference:
         Returns
         -------
         SpeedReference
+            A ``"pulses"`` reference.
+
+        Raises
+        ------
+        InputError
+            When the pulse times are not numeric or ``pulses_per_rev`` is not a positive number.
         """
         return cls(
             "pulses",
@@ -126,13 +142,22 @@ class SpeedReference:
         Parameters
         ----------
         speed_hz : float
-            Shaft speed (Hz, revolutions per second).
+            Shaft speed [Hz] (revolutions per second). Only its finiteness is checked here; a zero or negative
+            speed is refused by :meth:`revolutions`.
         shaft : str
+            The shaft that turns at this speed.
         origin : str
+            A label for reports.
 
         Returns
         -------
         SpeedReference
+            A ``"nominal"`` reference.
+
+        Raises
+        ------
+        InputError
+            When ``speed_hz`` is not a finite real number.
         """
         return cls("nominal", shaft, nominal_speed_hz=require_real(speed_hz, "nominal_speed_hz"), origin=origin)
 
@@ -145,15 +170,24 @@ class SpeedReference:
         Parameters
         ----------
         time_s : ndarray, shape (n,)
-            Times (s), increasing.
+            Times [s] from the record's first sample, increasing, n >= 2.
         angle_rev : ndarray, shape (n,)
-            Shaft angle (revolutions) at those times, increasing.
+            Shaft angle [rev] at those times, increasing; revolutions are counted from ``angle_rev[0]``.
         shaft : str
+            The shaft whose angle this is.
         origin : str
+            A label for reports (``"vibration"`` for an angle estimated from the signal).
 
         Returns
         -------
         SpeedReference
+            An ``"angle"`` reference.
+
+        Raises
+        ------
+        InputError
+            When the arrays are not numeric, not 1-D of one length >= 2, not finite, or not strictly
+            increasing.
         """
         t = float_array(time_s, "angle reference times", f"{shaft} speed reference")
         a = float_array(angle_rev, "angle reference angles", f"{shaft} speed reference")
@@ -174,12 +208,20 @@ class SpeedReference:
         shaft : str
             The shaft whose revolutions the new reference counts.
         ratio : Fraction or float
-            Revolutions of this reference's shaft per revolution of ``shaft`` (for a sun tacho carried to the
-            carrier, ring fixed: (Z_s + Z_r)/Z_s).
+            Revolutions of this reference's shaft per revolution of ``shaft`` [-] (for a sun tacho carried to
+            the carrier, ring fixed: (Z_s + Z_r)/Z_s). A Fraction scales ``pulses_per_rev`` by its numerator
+            and denominator exactly as the kinematics write it.
 
         Returns
         -------
         SpeedReference
+            The reference of ``shaft``: pulses per revolution times ``ratio``, a nominal speed or an angle
+            divided by it; the pulse times, sample times and origin are kept.
+
+        Raises
+        ------
+        InputError
+            When ``ratio`` is not a finite positive number.
         """
         r = float(ratio)
         if not (np.isfinite(r) and r > 0):
@@ -209,21 +251,33 @@ class SpeedReference:
         Pulses are checked by :func:`~gearfault.signals.angle.check_pulses`; a spline through them never
         extrapolates past the last pulse.
 
+        r = 0 is the first pulse (``"pulses"``), t = 0 (``"nominal"``) or the first angle sample
+        (``"angle"``, whose t(r) interpolates linearly and is held constant outside the samples).
+
         Parameters
         ----------
         duration_s : float
-            Time of the record's last sample (s).
+            Time of the record's last sample [s].
         max_speed_jump : float
-            Largest relative change between successive pulse intervals (pulses only).
+            Largest relative change between successive pulse intervals [-] (pulses only; see
+            :func:`~gearfault.signals.angle.check_pulses`).
         name : str
             The record's name in error messages.
 
         Returns
         -------
         t_of_rev : callable
-            Maps revolutions (array) to times (s).
+            Maps revolutions [rev] (array) to times [s].
         total_revs : float
-            Revolutions from r = 0 to the end of the record.
+            Revolutions from r = 0 to the end of the record [rev]: for pulses up to the last pulse inside the
+            record, for an angle up to the last angle sample inside it.
+
+        Raises
+        ------
+        InputError
+            For pulses: when ``max_speed_jump`` is not positive, :func:`~gearfault.signals.angle.check_pulses`
+            or :func:`~gearfault.signals.angle.revolution_times` refuse the pulses, or the first pulse lies
+            outside ``[0, duration_s]``. For a nominal speed: when it is not positive.
         """
         t_end = float(duration_s)
         if self.kind == "pulses":
@@ -259,11 +313,14 @@ class SpeedReference:
         Parameters
         ----------
         duration_s : float, optional
-            Unused for pulses and nominal speeds; kept for a uniform signature.
+            Record length [s]; unused by every kind (the pulses and the angle samples give their own span),
+            kept for a uniform signature.
 
         Returns
         -------
         float
+            Revolutions per second [Hz] from the first to the last pulse or angle sample, or the nominal speed
+            as given (unchecked, so possibly zero or negative).
         """
         del duration_s
         if self.kind == "pulses":
@@ -280,11 +337,13 @@ class SpeedReference:
         Parameters
         ----------
         duration_s : float
-            Record length (s).
+            Record length [s], quoted for a nominal speed.
 
         Returns
         -------
         str
+            The number of pulses and ``pulses_per_rev``, the nominal speed over the record, or the sampled
+            angle's shaft, origin and size.
         """
         if self.kind == "pulses":
             return (

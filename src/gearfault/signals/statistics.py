@@ -13,7 +13,20 @@ from gearfault.signals.spectra import _signal
 
 @dataclass(frozen=True, slots=True)
 class WaveformStatistics:
-    """RMS, peak (max |x|), crest factor (peak/RMS) and kurtosis (Pearson, 3 for a Gaussian)."""
+    """RMS, peak (max |x|), crest factor (peak/RMS) and kurtosis (Pearson, 3 for a Gaussian).
+
+    Attributes
+    ----------
+    rms : float
+        Root mean square, in the unit of the signal (e.g. [m/s^2]).
+    peak : float
+        Largest absolute sample, in the unit of the signal.
+    crest_factor : float
+        ``peak / rms`` [-]; NaN for a zero signal.
+    kurtosis : float
+        Fourth standardised moment [-] (not the excess: 3 for Gaussian noise, 1.5 for a sine); NaN for a zero
+        signal.
+    """
 
     rms: float
     peak: float
@@ -23,6 +36,23 @@ class WaveformStatistics:
 
 def waveform_statistics(x: FloatArray, *, remove_mean: bool = True) -> WaveformStatistics:
     """Statistics of a signal, optionally after removing its mean.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n,)
+        The signal (any unit), at least 2 finite samples.
+    remove_mean : bool
+        Subtract the mean before computing the statistics (default True).
+
+    Returns
+    -------
+    WaveformStatistics
+        RMS and peak in the unit of ``x``, crest factor and kurtosis [-].
+
+    Raises
+    ------
+    InputError
+        When ``x`` is not 1-D, has fewer than 2 samples, or holds NaN or Inf.
 
     Examples
     --------

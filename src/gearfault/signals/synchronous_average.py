@@ -53,7 +53,26 @@ MAX_SAMPLES_PER_REV = 1 << 24
 
 
 def check_grid(points: float, n_samples: int, name: str, *, what: str, reference: str) -> None:
-    """Refuse an angle grid of more than :data:`MAX_GRID_PER_SAMPLE` points per sample of the record."""
+    """Refuse an angle grid of more than :data:`MAX_GRID_PER_SAMPLE` points per sample of the record.
+
+    Parameters
+    ----------
+    points : float
+        Angle-grid points the computation would interpolate.
+    n_samples : int
+        Samples of the record (0 counts as 1).
+    name : str
+        Name of the recording in the message.
+    what : str
+        The computation, for the message (``"order tracking"``, ``"planet separation"`` ...).
+    reference : str
+        The speed reference as :meth:`SpeedReference.describe` gives it, for the message.
+
+    Raises
+    ------
+    InputError
+        When ``points`` exceeds ``MAX_GRID_PER_SAMPLE * n_samples``.
+    """
     if points > MAX_GRID_PER_SAMPLE * max(n_samples, 1):
         raise InputError(
             f"{name}: {what} would interpolate {points:.3g} angle-grid points from {n_samples} samples "
@@ -69,9 +88,23 @@ def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpol
     Parameters
     ----------
     x : ndarray, shape (n,)
+        Samples of the record (any unit).
     positions : ndarray, shape (m,)
-        Ascending positions in samples, inside ``[0, n - 1]``.
+        Ascending positions in samples, inside ``[0, n - 1]`` (1e-6 of a sample beyond either end is
+        tolerated).
     interpolation : {"linear", "cubic", "bandlimited"}
+        One of :data:`INTERPOLATIONS` (see the module's table).
+
+    Returns
+    -------
+    ndarray, shape (m,)
+        ``x`` interpolated at ``positions``, in the unit of ``x``.
+
+    Raises
+    ------
+    InputError
+        When ``interpolation`` is not one of :data:`INTERPOLATIONS`, or a position is not finite or lies
+        outside the record.
     """
     require_choice(interpolation, INTERPOLATIONS, "interpolation")
     a = np.asarray(x, dtype=float)
@@ -108,11 +141,13 @@ class SynchronousAverage:
     average : ndarray, shape (revs_per_average * samples_per_rev,)
         The average over one averaging period, on the angle grid (units of the signal).
     angle_rev : ndarray, same shape
-        Reference-shaft angle of each sample (revolutions, from the first pulse).
+        Reference-shaft angle of each sample [rev], from the first pulse (0 to ``revs_per_average``).
     n_averages : int
         Number of periods averaged.
     samples_per_rev : int
+        Angle-grid points per reference revolution [1/rev].
     revs_per_average : int
+        Reference revolutions in one averaging period.
     """
 
     average: FloatArray
@@ -138,7 +173,29 @@ class SynchronousAverage:
 
     def regular(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
         """Regular signal: the mesh harmonics k x mesh_order, their +-n_sidebands orders and the first
-        n_sidebands shaft orders (MATLAB ``tsaregular``; orders of the reference shaft)."""
+        n_sidebands shaft orders (MATLAB ``tsaregular``; orders of the reference shaft).
+
+        Each order keeps the spectral bins within half a bin (``0.5 / revs_per_average``) of it.
+
+        Parameters
+        ----------
+        mesh_order : float
+            Mesh order per reference revolution [1/rev] (Z_r for a carrier TSA).
+        n_harmonics : int
+            Mesh harmonics k = 1..n_harmonics, >= 1.
+        n_sidebands : int
+            Sidebands kept either side of each harmonic, and shaft orders 1..n_sidebands kept, >= 0.
+
+        Returns
+        -------
+        ndarray, shape like :attr:`average`
+            The regular signal, in the unit of the average.
+
+        Raises
+        ------
+        InputError
+            When ``n_harmonics`` or ``n_sidebands`` is not an integer in its range.
+        """
         main, side = self._line_orders(
             mesh_order,
             require_int(n_harmonics, "n_harmonics", minimum=1),
@@ -147,7 +204,27 @@ class SynchronousAverage:
         return self._keep(np.array(main + side))
 
     def residual(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
-        """Residual signal: the average less its mesh harmonics and shaft orders (MATLAB ``tsaresidual``)."""
+        """Residual signal: the average less its mesh harmonics and shaft orders (MATLAB ``tsaresidual``).
+
+        Removed are the mesh harmonics k x mesh_order (k = 1..n_harmonics) and the shaft orders
+        1..n_sidebands, not the sidebands of the harmonics; the mean stays.
+
+        Parameters
+        ----------
+        mesh_order, n_harmonics, n_sidebands
+            As for :meth:`regular`.
+
+        Returns
+        -------
+        ndarray
+            The residual signal, of the shape and unit of :attr:`average`: what a tooth fault adds to the
+            gear's regular meshing, with the sidebands and any noise.
+
+        Raises
+        ------
+        InputError
+            As for :meth:`regular`.
+        """
         main, _ = self._line_orders(
             mesh_order,
             require_int(n_harmonics, "n_harmonics", minimum=1),
@@ -156,11 +233,39 @@ class SynchronousAverage:
         return self.average - self._keep(np.array(main))
 
     def difference(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
-        """Difference signal: the average less the regular signal (MATLAB ``tsadifference``)."""
+        """Difference signal: the average less the regular signal (MATLAB ``tsadifference``).
+
+        Parameters
+        ----------
+        mesh_order, n_harmonics, n_sidebands
+            Define the regular signal (:meth:`regular`) that is taken away.
+
+        Returns
+        -------
+        ndarray
+            ``average - regular(...)``, shaped like :attr:`average` and in its unit.
+
+        Raises
+        ------
+        InputError
+            When :meth:`regular` refuses the counts.
+        """
         return self.average - self.regular(mesh_order=mesh_order, n_harmonics=n_harmonics, n_sidebands=n_sidebands)
 
     def order_spectrum(self) -> tuple[FloatArray, FloatArray]:
-        """Amplitude spectrum against the reference shaft's order (cycles per revolution)."""
+        """Amplitude spectrum against the reference shaft's order (cycles per revolution).
+
+        Rectangular window over the averaging period, single-sided (as
+        :func:`~gearfault.signals.spectra.amplitude_spectrum` with ``window="rect"``); the order step is
+        ``1 / revs_per_average``.
+
+        Returns
+        -------
+        order : ndarray, shape (n // 2 + 1,)
+            Orders of the reference shaft [1/rev], n being the length of :attr:`average`.
+        amplitude : ndarray, shape (n // 2 + 1,)
+            Line amplitudes, in the unit of the average.
+        """
         n = self.average.size
         amp = np.abs(np.fft.rfft(self.average)) / n
         amp[1 : (n + 1) // 2] *= 2
@@ -174,11 +279,13 @@ class OrderTracked:
     Attributes
     ----------
     signal : ndarray, shape (n_revs * samples_per_rev,)
+        The record on the angle grid, in the unit of the input signal.
     samples_per_rev : int
+        Angle-grid points per reference revolution [1/rev].
     n_revs : int
         Whole revolutions resampled, from the first pulse (or t = 0 at a nominal speed).
     duration_s : float
-        Time those revolutions took.
+        Time those revolutions took [s].
     """
 
     signal: FloatArray
@@ -188,12 +295,30 @@ class OrderTracked:
 
     @property
     def mean_speed_hz(self) -> float:
-        """Mean speed of the reference shaft over the tracked revolutions."""
+        """Mean speed of the reference shaft over the tracked revolutions [Hz]."""
         return self.n_revs / self.duration_s
 
 
 def checked_signal(x: FloatArray, name: str) -> FloatArray:
-    """The signal as a 1-D float array of finite samples, or an error naming the recording."""
+    """The signal as a 1-D float array of finite samples, or an error naming the recording.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n,)
+        The record (any unit).
+    name : str
+        Name of the recording in error messages.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        ``x`` as a float array.
+
+    Raises
+    ------
+    InputError
+        When ``x`` is not 1-D, has fewer than 4 samples, or holds NaN or Inf.
+    """
     a = np.asarray(x, dtype=float)
     if a.ndim != 1:
         raise InputError(f"{name}: signal has shape {a.shape}; need a 1-D signal")
@@ -256,16 +381,20 @@ def order_track(
     speed : SpeedReference
         Revolutions of the shaft whose orders the result is in.
     samples_per_rev : int
-        Angle-grid points per revolution.
-    interpolation : {"linear", "cubic", "bandlimited"}
-        As for :func:`synchronous_average`.
-    max_speed_jump, name
+        Angle-grid points per revolution [1/rev], 8 to :data:`MAX_SAMPLES_PER_REV`.
+    interpolation, max_speed_jump, name
         As for :func:`synchronous_average`.
 
     Returns
     -------
     OrderTracked
         The resampled record, its samples per revolution, whole revolutions and their duration.
+
+    Raises
+    ------
+    InputError
+        When the signal, the speed reference or a setting is refused (as by :func:`synchronous_average`), the
+        record covers less than one whole revolution, or the grid has too many points per sample.
     """
     a, fs, spr, t_of_rev, total_revs = _prepared(x, fs_hz, samples_per_rev, interpolation, speed, max_speed_jump, name)
     n_revs = int(np.floor(total_revs + 1e-9))
@@ -299,25 +428,34 @@ def synchronous_average(
     x : ndarray, shape (n,)
         Signal sampled at ``fs_hz``.
     fs_hz : float
-        Sampling rate (Hz).
+        Sampling rate [Hz].
     speed : SpeedReference
         Revolutions of the averaged shaft: tacho pulses (carried over with :meth:`SpeedReference.on_shaft` when the
         tacho is on another shaft), a nominal speed (revolution 0 at t = 0) or a sampled angle.
     samples_per_rev : int
-        Angle-grid points per revolution (a power of two >= fs / f_rot is advisable).
+        Angle-grid points per revolution [1/rev], 8 to :data:`MAX_SAMPLES_PER_REV` (a power of two >= fs / f_rot
+        is advisable).
     revs_per_average : int
-        Revolutions per averaging period.
+        Revolutions per averaging period, >= 1.
     interpolation : {"linear", "cubic", "bandlimited"}
         How the signal is sampled between its samples: cubic keeps the error below 1 % up to fs/5,
         bandlimited below 0.01 % up to 0.4 fs (see the module's table).
     max_speed_jump : float
-        Largest relative change between successive pulse intervals.
+        Largest relative change between successive pulse intervals [-] (tacho pulses only).
     name : str
         Name of the recording in error messages.
 
     Returns
     -------
     SynchronousAverage
+        The average over ``n_averages`` whole periods, from r = 0; a trailing partial period is dropped.
+
+    Raises
+    ------
+    InputError
+        When a number is out of range, ``speed`` is not a :class:`SpeedReference` or refuses the record
+        (:meth:`SpeedReference.revolutions`), the signal is not a finite 1-D array of 4+ samples, the record
+        covers fewer than two periods, or the grid exceeds :data:`MAX_GRID_PER_SAMPLE` points per sample.
     """
     k = require_int(revs_per_average, "revs_per_average", minimum=1, maximum=1 << 30)
     a, fs, spr, t_of_rev, total_revs = _prepared(x, fs_hz, samples_per_rev, interpolation, speed, max_speed_jump, name)

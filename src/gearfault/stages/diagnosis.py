@@ -1,5 +1,10 @@
 """Diagnosis stages (thesis section 7.2): the AR(infinity) distance of each condition from the reference
-(healthy) model, and the localisation table over all conditions."""
+(healthy) model, and the localisation table over all conditions.
+
+:func:`run_distance` writes one condition's distance and the evidence the localisation reads;
+:func:`run_localization` decides every condition's location and writes the table, also as markdown
+(:func:`localization_markdown`). ``log`` is the module's logger.
+"""
 
 from __future__ import annotations
 
@@ -91,7 +96,37 @@ def run_distance(
 ) -> Path:
     """d(tau) of one condition's FS-TAR models from the reference's, one revolution and the long record, with the
     evidence the localisation reads (thesis Fig 7.3): the distance's contact rates, the separated averages against
-    the reference's (planet, sun, one-revolution synchronous) and the sideband table's sun lines."""
+    the reference's (planet, sun, one-revolution synchronous) and the sideband table's sun lines.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``measured.gearset`` and that gear set under ``gearsets`` (tooth numbers and planet
+        count for the contact rates and witness energies).
+    ref_model, model : str or Path
+        The reference condition's and this condition's FS-TAR model artefacts (``results/fstar/*_model.nc``).
+    tsa : str or Path
+        This condition's TSA artefact.
+    sidebands : str or Path
+        The sideband table over all conditions (``results/spectra/sidebands.nc``).
+    ref_tsa : str or Path
+        The reference condition's TSA artefact.
+    out : str or Path
+        The distance artefact to write (``results/diagnosis/{condition}_distance.nc``).
+
+    Returns
+    -------
+    Path
+        The distance artefact's path, ``out``.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid or names an undefined gear set.
+    InputError
+        If the two models' sampling rates, or the two averages' sampling rates, gear sets, angular origins or
+        angle grids, differ: their distance would mean nothing.
+    """
     cfg = validate_config(stage_config, source="stage parameters")
     m = cfg["measured"]
     g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
@@ -163,7 +198,30 @@ def _true_location(condition: str, synthetic: int) -> str:
 def run_localization(
     stage_config: Mapping[str, Any], distances: list[str | Path], out: str | Path, markdown: str | Path
 ) -> Path:
-    """The localisation of every condition: the decision from each distance artefact's evidence, in one table."""
+    """The localisation of every condition: the decision from each distance artefact's evidence, in one table.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config, validated and stored as the artefact's provenance; no key of it changes the decisions.
+    distances : list of str or Path
+        The distance artefacts of the conditions to localise (every one but the reference); the first one's
+        reference names the table's.
+    out : str or Path
+        The localisation table to write (``results/diagnosis/localization.nc``).
+    markdown : str or Path
+        The same table as markdown (:func:`localization_markdown`).
+
+    Returns
+    -------
+    Path
+        ``out``, the netCDF table.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid, or ``distances`` is empty (no condition besides the reference).
+    """
     validate_config(stage_config, source="stage parameters")
     if not distances:
         raise ConfigError("config key 'measured.conditions': no condition besides the reference to localise")
@@ -192,7 +250,20 @@ def run_localization(
 
 
 def localization_markdown(t: LocalizationArtefact) -> list[str]:
-    """The localisation table as markdown."""
+    """The localisation table as markdown.
+
+    Parameters
+    ----------
+    t : LocalizationArtefact
+        The table :func:`run_localization` builds.
+
+    Returns
+    -------
+    list of str
+        The markdown lines: a title naming the reference, whether the data are synthetic, and one row per
+        condition (true and localised component, confidence, distance peak and mean, witness ratios, sideband
+        change [dB], what decided).
+    """
     lines = [
         f"# Fault localisation against `{t.reference_condition}`",
         "",

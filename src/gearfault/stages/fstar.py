@@ -8,6 +8,15 @@ regressor of several GB), so the long model takes the AR order of the one-revolu
 periodic Fourier basis at the harmonics that matter: the carrier revolution (K and 2K cycles per
 K-revolution record), the planet passes (N K) and the planet's rotation relative to the carrier
 (K Z_r / Z_p).
+
+:func:`run_order_grid`, :func:`run_model` and :func:`run_psd` are the three stages; :func:`long_basis_indices`
+gives the long model's basis. ``GRID_ERRATA`` and ``MODEL_ERRATA`` are the errata ids the grid and model
+artefacts record; ``log`` is the module's logger.
+
+Every stage validates its ``stage_config`` (defaults fill what is missing) and refuses, with a
+:class:`~gearfault.core.errors.ConfigError`, an ``fstar.na_range`` or ``fstar.pa_range`` whose first value exceeds
+the second and an ``fstar.extended_basis`` below ``fstar.pa_range[0]``; each stage also builds the gear set
+``measured.gearset`` from ``gearsets``.
 """
 
 from __future__ import annotations
@@ -73,7 +82,29 @@ def _context(tsa: TsaArtefact) -> ModelContext:
 
 
 def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: str | Path) -> Path:
-    """BIC over (na, pa) for the one-revolution TSA (thesis Fig 7.1)."""
+    """BIC over (na, pa) for the one-revolution TSA (thesis Fig 7.1).
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``fstar.na_range``, ``fstar.pa_range`` (inclusive ranges), ``fstar.ps_grid``,
+        ``fstar.basis`` and ``fstar.variance`` (see the module docstring for the checks).
+    tsa_path : str or Path
+        The condition's TSA artefact; its one-revolution average is modelled, on the angle grid's time-equivalent
+        sampling rate (samples per revolution x mean carrier speed [Hz]).
+    out : str or Path
+        The order-grid artefact to write (``results/fstar/{condition}_order_grid.nc``).
+
+    Returns
+    -------
+    Path
+        The order-grid artefact, ``out``.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid (see above).
+    """
     f, _m, _g = _cfg(stage_config)
     tsa = TSA.read(tsa_path)
     x = tsa.one_rev.average
@@ -114,7 +145,28 @@ def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: s
 
 
 def long_basis_indices(n_revs: int, n_planets: int, z_ring: int, z_planet: int) -> tuple[int, ...]:
-    """Fourier-family indices for a K-revolution average: G_0 and sin/cos of K, 2K, N K and K Z_r / Z_p cycles."""
+    """Fourier-family indices for a K-revolution average: G_0 and sin/cos of K, 2K, N K and K Z_r / Z_p cycles.
+
+    Parameters
+    ----------
+    n_revs : int
+        Carrier revolutions K of the average.
+    n_planets : int
+        Number of planets N.
+    z_ring, z_planet : int
+        Ring and planet tooth numbers Z_r, Z_p (K Z_r / Z_p is rounded to whole cycles).
+
+    Returns
+    -------
+    tuple of int
+        The indices of :meth:`Basis.fourier_at <gearfault.tsmodels.Basis.fourier_at>`: 0, then 2j - 1 and 2j for
+        each distinct cycle count j per record, increasing.
+
+    Raises
+    ------
+    InputError
+        If ``n_revs`` is not positive (no whole, positive cycles).
+    """
     return Basis.fourier_at(long_average_cycles(n_revs, n_planets, z_ring, z_planet)).indices
 
 
@@ -144,7 +196,34 @@ def _long_model(f: Mapping[str, Any], g: Any, tsa: TsaArtefact, na: int, fs: flo
 
 
 def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: str | Path, out: str | Path) -> Path:
-    """APD-refined FS-TAR of the one-revolution TSA, its stationary AR baseline, and the long-average model."""
+    """APD-refined FS-TAR of the one-revolution TSA, its stationary AR baseline, and the long-average model.
+
+    The AR order is the grid's best ``na``; APD refinement starts from extended AR and variance bases.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``fstar.basis``, ``fstar.extended_basis`` (size of both extended bases),
+        ``fstar.apd_threshold``, ``fstar.variance``, ``fstar.psd_time_step`` (decimation of the stored frozen
+        modes and long model) and ``fstar.long_average`` (whether to model the long average), and the gear set's
+        planet count and tooth numbers for the long model's basis.
+    tsa_path : str or Path
+        The condition's TSA artefact (both averages).
+    grid_path : str or Path
+        Its order-grid artefact (:func:`run_order_grid`).
+    out : str or Path
+        The model artefact to write (``results/fstar/{condition}_model.nc``).
+
+    Returns
+    -------
+    Path
+        Where the model artefact was written.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid (module docstring).
+    """
     f, _m, g = _cfg(stage_config)
     tsa = TSA.read(tsa_path)
     grid = ORDER_GRID.read(grid_path)
@@ -219,7 +298,31 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
 
 
 def run_psd(stage_config: Mapping[str, Any], model_path: str | Path, out: str | Path) -> Path:
-    """Frozen-time model PSD map and the mesh harmonics over time (thesis Figs 6.3-6.4)."""
+    """Frozen-time model PSD map and the mesh harmonics over time (thesis Figs 6.3-6.4).
+
+    The PSD is masked (NaN) at the times whose frozen model is unstable. The mesh frequency is the ring tooth
+    number times the mean carrier speed.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``fstar.psd_time_step`` (samples between the PSD's times), ``fstar.psd_frequencies``
+        and ``fstar.n_harmonics`` (mesh harmonics tracked), and the gear set's ring tooth number.
+    model_path : str or Path
+        The condition's model artefact (:func:`run_model`).
+    out : str or Path
+        The PSD artefact to write (``results/fstar/{condition}_psd.nc``).
+
+    Returns
+    -------
+    Path
+        The PSD artefact's path.
+
+    Raises
+    ------
+    ConfigError
+        When the config is invalid, as for every stage of this module.
+    """
     f, _m, g = _cfg(stage_config)
     md = FSTAR_MODEL.read(model_path)
     fs = md.context.sampling_rate_hz

@@ -1,4 +1,10 @@
-"""Measured-data path: recordings (synthetic rig or files), TSA, spectra and CWT per condition."""
+"""Measured-data path: recordings (synthetic rig or files), TSA, spectra and CWT per condition.
+
+Per condition: :func:`run_recording` -> :func:`run_tsa` -> :func:`run_spectra` and :func:`run_cwt`; over all
+conditions, :func:`run_sidebands`. Each stage's ``stage_config`` is validated and must name, in
+``measured.gearset``, a gear set defined under ``gearsets`` (else a :class:`~gearfault.core.errors.ConfigError`).
+``log`` is the module's logger.
+"""
 
 from __future__ import annotations
 
@@ -60,7 +66,37 @@ def _condition_seed(seed: int, condition: str) -> np.random.Generator:
 
 
 def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Path) -> Path:
-    """Write the recording of one condition: synthetic rig, or the manifest's file."""
+    """Write the recording of one condition: synthetic rig, or the manifest's file.
+
+    A synthetic record draws from its own random stream, seeded by ``measured.seed`` and the condition's name. A
+    file is read with its manifest entry; its speed reference is the tacho's pulses (input shaft) or, without a
+    tacho channel, the nominal carrier speed.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``measured.source`` and ``measured.gearset``, then for the synthetic rig
+        ``measured.seed``, ``duration_s``, ``carrier_speed_hz``, ``speed_fluctuation`` and ``snr_db``, or for
+        recordings the condition's entry of ``measured.recordings``.
+    condition : str
+        The condition to record (a synthetic rig condition, or a key of the manifest).
+    out : str or Path
+        The recording artefact to write (``results/rig/{condition}.nc``).
+
+    Returns
+    -------
+    Path
+        ``out``.
+
+    Raises
+    ------
+    ConfigError
+        If the synthetic rig does not know the condition, the manifest has no entry for it, or its entry gives
+        neither a tacho channel nor a nominal speed.
+    InputError
+        If the recording file cannot be read as its entry says (:func:`~gearfault.io.readers.read_recording`),
+        or its tacho gives no usable pulses.
+    """
     m, g = _cfg(stage_config)
     if m["source"] == "synthetic":
         if condition not in CONDITIONS:
@@ -136,7 +172,33 @@ def _filtered(m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> 
 
 
 def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | Path) -> Path:
-    """Band-pass, then carrier TSA over one revolution (thesis) and over the hunting period."""
+    """Band-pass, then carrier TSA over one revolution (thesis) and over the hunting period.
+
+    Also McFadden's planet separation: the per-planet and sun averages and their residuals.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; from ``measured`` it reads ``bandpass_low_hz``, ``bandpass_high_hz``, ``samples_per_rev``,
+        ``interpolation``, ``max_speed_jump``, ``long_average_revs`` (None: the planet-fault hunting period),
+        ``planet_window``, ``planet_window_width_rev`` and ``samples_per_tooth``, and the gear set's tooth
+        numbers and planet angles.
+    recording : str or Path
+        The condition's recording artefact (:func:`run_recording`).
+    out : str or Path
+        The TSA artefact to write (``results/tsa/{condition}.nc``).
+
+    Returns
+    -------
+    Path
+        Path of the TSA artefact.
+
+    Raises
+    ------
+    InputError
+        If the record is too short for the long average, or the averaging refuses it (a speed jump above
+        ``max_speed_jump``, for instance).
+    """
     m, g = _cfg(stage_config)
     rec = RECORDING.read(recording)
     x, kw = _filtered(m, g, rec, str(recording))
@@ -189,7 +251,29 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
 
 
 def run_spectra(stage_config: Mapping[str, Any], recording: str | Path, tsa: str | Path, out: str | Path) -> Path:
-    """Order spectra (TSA and order-tracked record) and the sideband lines k f_m + l f_c + p f_s (carrier orders)."""
+    """Order spectra (TSA and order-tracked record) and the sideband lines k f_m + l f_c + p f_s (carrier orders).
+
+    The lines' amplitudes are read from the flat-top spectrum of the order-tracked record, within +-2 bins; only
+    the lines below its highest order are kept.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``measured.bandpass_low_hz``, ``bandpass_high_hz``, ``samples_per_rev``,
+        ``interpolation`` and ``max_speed_jump`` (the order tracking), ``sideband_harmonics``,
+        ``sideband_orders`` and ``sideband_sun_orders`` (the lines), and the gear set.
+    recording : str or Path
+        The condition's recording artefact.
+    tsa : str or Path
+        Its TSA artefact (:func:`run_tsa`).
+    out : str or Path
+        The spectra artefact to write (``results/spectra/{condition}.nc``).
+
+    Returns
+    -------
+    Path
+        The spectra artefact written.
+    """
     m, g = _cfg(stage_config)
     rec = RECORDING.read(recording)
     t = TSA.read(tsa)
@@ -238,7 +322,27 @@ def run_spectra(stage_config: Mapping[str, Any], recording: str | Path, tsa: str
 
 
 def run_cwt(stage_config: Mapping[str, Any], tsa: str | Path, out: str | Path) -> Path:
-    """CWT scalogram of the one-revolution TSA with its cone of influence (thesis Figs 6.1-6.2)."""
+    """CWT scalogram of the one-revolution TSA with its cone of influence (thesis Figs 6.1-6.2).
+
+    The TSA's angle grid is read as time at the nominal speed ``measured.carrier_speed_hz``; frequencies stop at
+    ``measured.bandpass_high_hz`` or 0.49 of that time-equivalent sampling rate. The stored scalogram keeps about
+    1024 times.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``measured.samples_per_rev``, ``carrier_speed_hz``, ``bandpass_high_hz``,
+        ``cwt_wavelet`` and ``cwt_voices_per_octave``.
+    tsa : str or Path
+        The condition's TSA artefact.
+    out : str or Path
+        The CWT artefact to write (``results/cwt/{condition}.nc``).
+
+    Returns
+    -------
+    Path
+        The CWT artefact, ``out``.
+    """
     m, _ = _cfg(stage_config)
     t = TSA.read(tsa)
     a = t.one_rev.average
@@ -268,7 +372,32 @@ def run_cwt(stage_config: Mapping[str, Any], tsa: str | Path, out: str | Path) -
 def run_sidebands(
     stage_config: Mapping[str, Any], spectra: list[str | Path], out: str | Path, markdown: str | Path
 ) -> Path:
-    """Healthy-against-faulty sideband comparison over every condition (thesis Figs 4.3-4.4, as a table)."""
+    """Healthy-against-faulty sideband comparison over every condition (thesis Figs 4.3-4.4, as a table).
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``measured.reference_condition`` (the condition the others are compared with).
+    spectra : list of str or Path
+        The spectra artefact of every condition, the reference's among them.
+    out : str or Path
+        The sideband table to write (``results/spectra/sidebands.nc``).
+    markdown : str or Path
+        The table as markdown: each condition's median line change [dB] and lines risen by 6 dB or more, then
+        each faulty condition's eight lines that rose most.
+
+    Returns
+    -------
+    Path
+        The netCDF table's path.
+
+    Raises
+    ------
+    ConfigError
+        If the reference condition is not among the spectra's conditions.
+    InputError
+        If a condition's sideband lines differ from the reference's.
+    """
     m, _ = _cfg(stage_config)
     sets = [SPECTRA.read(p) for p in spectra]
     conds = [d.condition for d in sets]

@@ -1,4 +1,16 @@
-"""Planetary fault simulations: rotational and 15-DOF models, healthy / sun crack / planet crack, sidebands."""
+"""Planetary fault simulations: rotational and 15-DOF models, healthy / sun crack / planet crack, sidebands.
+
+:func:`run_planetary_case` simulates one model and case, :func:`run_planetary_sidebands` tabulates the lines that
+a fault raises, :func:`run_planetary_validation` checks the 15-DOF model. Their ``stage_config`` is validated and
+read in its ``planetary`` section, with the gear set ``planetary.gearset`` under ``gearsets``; a bad value is a
+:class:`~gearfault.core.errors.ConfigError`. "The model-building keys" below are those
+:func:`~gearfault.io.models.planetary_model_from_config` reads: ``gearset``, ``model``, ``sun_speed_hz``,
+``input_torque_n_m``, the damping, crack and faulty-tooth keys, ``stiffness_form``, ``n_harmonics``,
+``points_per_mesh`` and ``face_width_m``. ``LINEAR_NEWTON_TOL`` is the rotational model's Newton tolerance,
+``PLANETARY_ERRATA`` and ``NONLINEAR_ERRATA`` the errata ids the artefacts record (the latter for the 15-DOF model
+only); ``log`` is the module's logger. ``NonlinearPlanetaryModel`` is re-exported from
+:mod:`gearfault.dynamics.planetary_nonlinear`.
+"""
 
 from __future__ import annotations
 
@@ -43,7 +55,40 @@ def _cfg(stage_config: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def run_planetary_case(stage_config: Mapping[str, Any], kind: str, case: str, out: str | Path) -> Path:
-    """Simulate one planetary model and case; write every DOF's acceleration and spectrum."""
+    """Simulate one planetary model and case; write every DOF's acceleration and spectrum.
+
+    The model runs for ``planetary.transient_s`` plus ``planetary.carrier_revolutions`` carrier revolutions with
+    the generalized-alpha scheme; the analysis window is the part after the transient. Rotational accelerations
+    are stored as angular accelerations [rad/s^2] (the rotational model's ``u`` divided by its radius),
+    translations [m/s^2]; each DOF's Hann amplitude spectrum and every mesh's stiffness [N/m] over the window go
+    with them.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``planetary`` (the model-building keys, ``rotational_step_s`` or
+        ``nonlinear_step_s``, ``output_rate_hz``, ``transient_s``, ``carrier_revolutions``, ``rho_inf``,
+        ``newton_tol`` for the 15-DOF model, ``damping_ratio``, ``damping_reference_hz``, ``stiffness_form``,
+        ``crack_depth_ratio``) and the gear set ``planetary.gearset``.
+    kind : str
+        ``"rotational"`` (purely rotational model) or ``"nonlinear"`` (15-DOF model).
+    case : str
+        ``"healthy"``, ``"sun_crack"`` or ``"planet_crack"``.
+    out : str or Path
+        The case artefact to write (``results/planetary/{model}_{case}.nc``).
+
+    Returns
+    -------
+    Path
+        The case artefact written.
+
+    Raises
+    ------
+    InputError
+        If ``kind`` or ``case`` is unknown, or ``planetary.output_rate_hz`` is not 1/(n x step) for a whole n.
+    ConfigError
+        If the config is invalid or the model refuses its parameters.
+    """
     if kind not in ("rotational", "nonlinear"):
         raise InputError(f"model = {kind!r}: must be 'rotational' or 'nonlinear'")
     if case not in ("healthy", "sun_crack", "planet_crack"):
@@ -133,7 +178,30 @@ def _line_amplitude(f: np.ndarray, a: np.ndarray, freq: float) -> float:
 def run_planetary_sidebands(
     stage_config: Mapping[str, Any], inputs: Sequence[str | Path], out: str | Path, markdown: str | Path
 ) -> Path:
-    """Which k f_m + l f_c + p f_s lines of the sun's acceleration rise in each faulty case against healthy."""
+    """Which k f_m + l f_c + p f_s lines of the sun's acceleration rise in each faulty case against healthy.
+
+    Lines k f_m + l f_c + p f_s + r f_m/Z_p of the sun's angular-acceleration spectrum, the simplest label
+    claiming each frequency bin; a line counts as risen when its faulty amplitude is at least
+    ``sideband_rise_factor`` times the healthy one (+-1 bin) and at least 1e-3 of the faulty spectrum's maximum. A
+    faulty case without the same model's healthy case is skipped.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``planetary.sideband_harmonics`` (k from 1), ``sideband_l_max``, ``sideband_p_max``,
+        ``sideband_r_max`` (largest abs(l), abs(p), abs(r)) and ``sideband_rise_factor``.
+    inputs : sequence of str or Path
+        Case artefacts of :func:`run_planetary_case`, healthy ones among them, in any order.
+    out : str or Path
+        The sideband table to write (``results/planetary/sidebands.nc``).
+    markdown : str or Path
+        The table as markdown: the 15 strongest rises per model and case.
+
+    Returns
+    -------
+    Path
+        ``out``, the netCDF table.
+    """
     p = _cfg(stage_config)["planetary"]
     by_key = {}
     for path in inputs:
@@ -238,7 +306,33 @@ __all__ = ["NonlinearPlanetaryModel", "run_planetary_case", "run_planetary_sideb
 
 def run_planetary_validation(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     """Validation of the 15-DOF model: (a) stiff bearings vs the rotational model, (b) linearisation vs
-    Lin & Parker with a fixed ring, (c) energy conservation without damping and forcing."""
+    Lin & Parker with a fixed ring, (c) energy conservation without damping and forcing.
+
+    (a) Both healthy models with bearings of 1e11 N/m (and the ring's torsional stiffness raised to 1e13) run
+    0.25 carrier revolutions after the transient at a 5 us step; the first ten mesh harmonics of the sun's angular
+    acceleration are compared. (b) The natural frequencies at rest against Lin & Parker's with the ring's DOFs
+    removed. (c) The spread of the total energy, relative to the largest potential energy, over 0.02 s of free
+    vibration from a small random perturbation (no damping, load or mesh-stiffness variation, rho_inf = 1) at
+    steps of 10 and 5 us.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``planetary`` (the model-building keys, ``transient_s``, ``rho_inf`` and
+        ``newton_tol``) and the gear set ``planetary.gearset``.
+    out : str or Path
+        The validation artefact to write (``results/planetary/validation.nc``).
+
+    Returns
+    -------
+    Path
+        The validation artefact's path.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid or a model refuses its parameters.
+    """
     import dataclasses
 
     import scipy.linalg

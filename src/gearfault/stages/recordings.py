@@ -23,8 +23,38 @@ def _max_raw(stage_config: Mapping[str, Any]) -> int:
 def run_record(
     stage_config: Mapping[str, Any], what: str, case: str, inputs: Sequence[str | Path], out: str | Path
 ) -> dict[str, int]:
-    """``spur`` (one case artefact), ``planetary`` (one case artefact) or ``measured`` (rig, TSA, CWT, order
-    grid, model, PSD and optionally the distance and the localisation table, in that order)."""
+    """Write one case's Rerun recording (``.rrd``) from its artefacts.
+
+    ``spur`` (one case artefact), ``planetary`` (one case artefact) or ``measured`` (rig, TSA, CWT, order
+    grid, model, PSD and optionally the distance and the localisation table, in that order).
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``recordings.max_raw_samples`` (the longest raw record a ``measured`` recording
+        keeps undecimated; the spur and planetary recordings do not use it).
+    what : str
+        ``"spur"``, ``"planetary"`` or ``"measured"``.
+    case : str
+        The recording's name (``spur_pitted``, ``measured_healthy`` ...).
+    inputs : sequence of str or Path
+        The artefacts: one case artefact for ``spur`` and ``planetary`` (further ones are ignored); for
+        ``measured`` 6 or 8 of them in the order above.
+    out : str or Path
+        The ``.rrd`` file to write.
+
+    Returns
+    -------
+    dict of str to int
+        For each logged entity path, how many values it was given (time samples, or rows of a table).
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid.
+    InputError
+        If ``what`` is none of the three, or ``measured`` is given other than 6 or 8 inputs.
+    """
     max_raw = _max_raw(stage_config)
     if what == "spur":
         return record_spur(SPUR_CASE.read(inputs[0]), out, case)

@@ -4,6 +4,11 @@ Each row is one quantity: the value the thesis prints, the reference value (a pa
 identity), gearfault's value, and the agreement or the reason for a difference, with a link to the
 erratum that changed the number. The artefacts are recognised by their ``gearfault_schema`` attribute, so
 the rule passes them in any order.
+
+:func:`run_reproduction` is the stage; :func:`reproduction_rows` builds the table's sections and
+:func:`errata_rows` the list of errata the artefacts name. A ``Row`` is one table row, five strings (quantity,
+thesis, reference, gearfault, agreement); ``ERRATA`` is the errata file's path relative to the page, the target of
+the erratum links; ``THESIS_TABLE_3_6`` holds the thesis's printed mesh phases (Table 3.6).
 """
 
 from __future__ import annotations
@@ -275,7 +280,27 @@ def _study(st: StudyArtefact) -> list[Row]:
 
 
 def reproduction_rows(artefacts: Sequence[Any], thesis_phasing: dict[str, Any]) -> dict[str, list[Row]]:
-    """The table's sections from the artefact records (any order, any kinds)."""
+    """The table's sections from the artefact records (any order, any kinds).
+
+    A section is made for each kind of artefact present: the modal table, kinematics, the spur comparison, the
+    planetary sidebands, mesh phasing, FS-TAR grids, models and PSDs, the distances (with the localisation table if
+    given) and the detection study. Records of one kind are matched by condition; of a kind read once, the first
+    is used.
+
+    Parameters
+    ----------
+    artefacts : sequence
+        Artefact records, as :func:`gearfault.io.codecs.read_any` returns them; kinds without a section are
+        ignored.
+    thesis_phasing : dict
+        The thesis's printed mesh phases, keyed like :data:`THESIS_TABLE_3_6` (``gamma_sn``, ``gamma_rn`` per
+        planet [-], ``gamma_rs_printed``).
+
+    Returns
+    -------
+    dict of str to list of Row
+        Section title to its rows, in the order of the page.
+    """
     by: dict[type, list[Any]] = defaultdict(list)
     for rec in artefacts:
         by[type(rec)].append(rec)
@@ -323,7 +348,20 @@ def _synthetic(rec: Any) -> bool:
 
 
 def errata_rows(artefacts: Sequence[Any]) -> list[tuple[str, str, str]]:
-    """Every erratum named in an artefact's ``errata`` attribute: (linked id, what it corrects, artefacts)."""
+    """Every erratum named in an artefact's ``errata`` attribute: (linked id, what it corrects, artefacts).
+
+    Parameters
+    ----------
+    artefacts : sequence
+        Artefact records (their ``errata`` strings and ``provenance`` schemas are read).
+
+    Returns
+    -------
+    list of tuple of (str, str, str)
+        One row per erratum id, in the order of the errata registry (unknown ids last): the id as a markdown link
+        into ``docs/ERRATA.md``, the registry's description ("" if unknown) and the artefact kinds that name it
+        (their schema names without ``gearfault.`` and version, ``?`` for a record without provenance).
+    """
     import re
 
     from gearfault.core.errata import ERRATA as REGISTRY
@@ -339,7 +377,27 @@ def errata_rows(artefacts: Sequence[Any]) -> list[tuple[str, str, str]]:
 
 
 def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html: str | Path) -> Path:
-    """Write the side-by-side table as markdown and as a self-contained HTML page."""
+    """Write the side-by-side table as markdown and as a self-contained HTML page.
+
+    Parameters
+    ----------
+    inputs : sequence of str or Path
+        The artefact files, in any order (any kind :func:`gearfault.io.codecs.read_any` reads).
+    out_md : str or Path
+        The markdown page to write (``results/reproduction.md``).
+    out_html : str or Path
+        Its HTML rendering (``results/reproduction.html``).
+
+    Returns
+    -------
+    Path
+        ``out_md``.
+
+    Raises
+    ------
+    InputError
+        If ``inputs`` is empty.
+    """
     if not inputs:
         raise InputError("gearfault reproduction: give the artefacts with --inputs")
     arts = [read_any(p) for p in inputs]

@@ -1,4 +1,10 @@
-"""Spur-pair stages: mesh stiffness study, the three fault cases, step convergence, Parey comparison."""
+"""Spur-pair stages: mesh stiffness study, the three fault cases, step convergence, Parey comparison.
+
+Each stage's ``stage_config`` is validated and read in its ``spur`` section only (a bad value is a
+:class:`~gearfault.core.errors.ConfigError` naming its key). ``RESPONSES`` maps each stored response to the
+attribute of the model's response that holds it; ``SPUR_ERRATA`` lists the errata ids the case and comparison
+artefacts record; ``log`` is the module's logger.
+"""
 
 from __future__ import annotations
 
@@ -52,7 +58,25 @@ def _spur_cfg(stage_config: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def run_spur_stiffness(stage_config: Mapping[str, Any], out: str | Path) -> Path:
-    """Mesh stiffness for several profile shifts (Figs 3.15-3.17), its Fourier form and the cracked tooth (Fig 3.23)."""
+    """Mesh stiffness for several profile shifts (Figs 3.15-3.17), its Fourier form and the cracked tooth (Fig 3.23).
+
+    Every curve has 256 points per mesh period over one pinion revolution; the Fourier form keeps 15 harmonics.
+    For each crack depth, the cracked-to-healthy stiffness ratios (minimum, mean, and the means over the single-
+    and double-contact zones) are taken while the cracked tooth is in contact, with its Chondros crack spring.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``spur.pair``, ``spur.stiffness_profile_shifts`` (X_1 = -X_2) and
+        ``spur.crack_depth_ratios`` (a/h).
+    out : str or Path
+        The mesh-stiffness artefact to write (``results/spur/mesh_stiffness.nc``).
+
+    Returns
+    -------
+    Path
+        The mesh-stiffness artefact, ``out``.
+    """
     s = _spur_cfg(stage_config)
     shifts = [float(x) for x in s["stiffness_profile_shifts"]]
     ppm = 256
@@ -120,7 +144,32 @@ def _analysis_window(resp: Any, discard_s: float, pinion_hz: float) -> slice:
 
 
 def run_spur_case(stage_config: Mapping[str, Any], case: str, out: str | Path) -> Path:
-    """Simulate one case (healthy, pitted, cracked) and write its time responses and spectra."""
+    """Simulate one case (healthy, pitted, cracked) and write its time responses and spectra.
+
+    The 6-DOF model is integrated by RK4 for ``spur.duration_s``; the stored window starts after
+    ``spur.discard_s`` and holds a whole number of pinion revolutions. The responses of :data:`RESPONSES` and the
+    amplitude spectra of the accelerations and the mesh force go with the contact state.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``spur.pair``, ``spur.model``, ``spur.pitting`` or ``spur.crack`` for those cases,
+        ``spur.duration_s``, ``time_step_s``, ``output_every`` and ``discard_s``.
+    case : str
+        ``"healthy"``, ``"pitted"`` or ``"cracked"`` (the pinion's tooth 0).
+    out : str or Path
+        The case artefact to write (``results/spur/{case}.nc``).
+
+    Returns
+    -------
+    Path
+        Path of the case artefact.
+
+    Raises
+    ------
+    InputError
+        If ``case`` is unknown, or the window after ``spur.discard_s`` is shorter than one pinion revolution.
+    """
     s = _spur_cfg(stage_config)
     if case not in ("healthy", "pitted", "cracked"):
         raise InputError(f"case = {case!r}: must be one of 'healthy', 'pitted', 'cracked'")
@@ -164,7 +213,30 @@ def run_spur_case(stage_config: Mapping[str, Any], case: str, out: str | Path) -
 
 
 def run_spur_convergence(stage_config: Mapping[str, Any], out: str | Path) -> Path:
-    """Step-refinement study of the healthy case over 0.03 s: relative RMS error against the finest step."""
+    """Step-refinement study of the healthy case over 0.03 s: relative RMS error against the finest step.
+
+    Every step's run is stored at the same output interval, twice the largest step; the errors of the pinion
+    bearing acceleration and the mesh force are relative to the finest run's RMS about its mean, and the observed
+    order is log2 of the ratio of successive errors.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``spur.convergence_steps_s`` (the steps [s], any order), ``spur.pair`` and
+        ``spur.model``.
+    out : str or Path
+        The convergence artefact to write (``results/spur/convergence.nc``).
+
+    Returns
+    -------
+    Path
+        The convergence artefact written.
+
+    Raises
+    ------
+    InputError
+        If a step does not divide twice the largest step.
+    """
     s = _spur_cfg(stage_config)
     model = spur_model_from_config(s, "healthy")
     steps = sorted(float(h) for h in s["convergence_steps_s"])[::-1]
@@ -202,7 +274,28 @@ def run_spur_convergence(stage_config: Mapping[str, Any], out: str | Path) -> Pa
 def run_spur_comparison(
     stage_config: Mapping[str, Any], cases: Sequence[str | Path], out: str | Path, markdown: str | Path
 ) -> Path:
-    """Comparison table over the case artefacts, as netCDF and as a markdown report section."""
+    """Comparison table over the case artefacts, as netCDF and as a markdown report section.
+
+    For each case, the waveform statistics (RMS, peak, crest factor, kurtosis) and mesh-harmonic amplitudes of
+    the pinion bearing acceleration [m/s^2], and the share of the window without drive-flank contact.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``spur.n_harmonics_table`` (mesh harmonics in the table).
+    cases : sequence of str or Path
+        The case artefacts of :func:`run_spur_case`, in the table's order.
+    out : str or Path
+        The comparison artefact to write (``results/spur/comparison.nc``).
+    markdown : str or Path
+        The markdown section (``results/spur/comparison.md``): the table and what can and cannot be compared
+        with Parey et al. (2006).
+
+    Returns
+    -------
+    Path
+        ``out``, the netCDF comparison.
+    """
     s = _spur_cfg(stage_config)
     nh = int(s["n_harmonics_table"])
     names, stats, harm, sep, fm = [], [], [], [], None

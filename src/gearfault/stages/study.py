@@ -4,10 +4,19 @@ Each (SNR, speed fluctuation) cell has one reference job, ``c{cell}-reference``:
 ``n_reference`` healthy records and their witness energies. A record job is one cell and one group
 (healthy, or a fault location), split into pieces of at most ``chunk_records`` records, each reading its
 cell's reference, so that ``snakemake -c2`` (or a cluster) runs them side by side; a sweep
-(``config/sweep.yaml``) is the same DAG with a larger grid and smaller pieces. Each record's seed is its own SeedSequence (:meth:`StudyDesign.record_seed`): the values do not
-depend on the split. The summary gathers every job into ``results/diagnosis/detection_study.nc``.
+(``config/sweep.yaml``) is the same DAG with a larger grid and smaller pieces. Each record's seed is its own
+SeedSequence (:meth:`StudyDesign.record_seed`): the values do not depend on the split. The summary gathers every
+job into ``results/diagnosis/detection_study.nc``.
 
 A notebook needs no Snakemake: :func:`run_study_in_memory` returns the same per-record table and summary.
+
+The stages are :func:`run_study_reference`, :func:`run_study_job` and :func:`run_study_summary`;
+:func:`cell_reference` and :func:`read_study_reference` make and read a cell's reference, and
+:func:`summary_markdown` writes the summary's tables. Their ``stage_config`` is read through
+:func:`~gearfault.stages.plan.design_from_config`: the ``detection_study`` section, ``measured.gearset`` and
+``measured.carrier_speed_hz``, and that gear set under ``gearsets``. The planning names of
+:mod:`gearfault.stages.plan` (``GROUPS``, ``design_from_config``, ``study_jobs``, ``study_references``,
+``reference_of``) are re-exported here; ``log`` is the module's logger.
 """
 
 from __future__ import annotations
@@ -113,7 +122,22 @@ def _run_records(
 
 
 def cell_reference(design: StudyDesign, g: Any, cell: int) -> HealthyReference:
-    """The healthy reference of one cell: the mean model of ``n_reference`` healthy records."""
+    """The healthy reference of one cell: the mean model of ``n_reference`` healthy records.
+
+    Parameters
+    ----------
+    design : StudyDesign
+        The study (its ``n_reference``, seeds and processing).
+    g : PlanetaryGearSet
+        The gear set the rig simulates.
+    cell : int
+        Index of the cell in ``design.cells``.
+
+    Returns
+    -------
+    HealthyReference
+        The cell's mean FS-TAR model, residual variance and witness energies.
+    """
     refs = [_averaged(design, g, cell, "reference", 0, r) for r in range(design.n_reference)]
     return healthy_reference(refs, gearset=g, design=design)
 
@@ -124,7 +148,28 @@ def _cell(design: StudyDesign, cell: int, job: str, ref: HealthyReference) -> St
 
 
 def run_study_reference(stage_config: Mapping[str, Any], job: str, out: str | Path) -> Path:
-    """The healthy reference of one cell (``c{cell}-reference``)."""
+    """The healthy reference of one cell (``c{cell}-reference``).
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config, as for every study stage (module docstring); the artefact records its sha256, which the record
+        jobs check.
+    job : str
+        The reference job's name, ``c{cell}-reference``.
+    out : str or Path
+        The reference artefact to write (``results/diagnosis/study/{job}.nc``).
+
+    Returns
+    -------
+    Path
+        The reference artefact's path.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid or ``job`` is not one of its reference jobs.
+    """
     design, g, _chunk = design_from_config(stage_config)
     mt = _REFERENCE.match(job)
     names = study_references(design)
@@ -137,7 +182,27 @@ def run_study_reference(stage_config: Mapping[str, Any], job: str, out: str | Pa
 
 
 def read_study_reference(path: str | Path, stage_config: Mapping[str, Any], job: str) -> HealthyReference:
-    """A cell's reference artefact, checked to belong to this config and to the record job's cell."""
+    """A cell's reference artefact, checked to belong to this config and to the record job's cell.
+
+    Parameters
+    ----------
+    path : str or Path
+        The reference artefact (``c{cell}-reference.nc``).
+    stage_config : mapping
+        The record job's config; its canonical sha256 must equal the one the reference was written with.
+    job : str
+        The record job that reads it, ``c{cell}-{group}-{piece}``.
+
+    Returns
+    -------
+    HealthyReference
+        The reference stored in the artefact.
+
+    Raises
+    ------
+    InputError
+        If the artefact is another cell's reference, or was written for another config.
+    """
     r = STUDY_REFERENCE.read(path)
     want = reference_of(job)
     if r.cell.job != want:
@@ -150,7 +215,33 @@ def read_study_reference(path: str | Path, stage_config: Mapping[str, Any], job:
 
 
 def run_study_job(stage_config: Mapping[str, Any], job: str, reference: str | Path, out: str | Path) -> Path:
-    """The records of one job (``c{cell}-{group}-{piece}``) against the cell's reference artefact."""
+    """The records of one job (``c{cell}-{group}-{piece}``) against the cell's reference artefact.
+
+    Piece p of a group holds its records p x ``chunk_records`` up to (p + 1) x ``chunk_records``.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The study config (read as the module docstring says); it must be the reference's.
+    job : str
+        The job's name, one of :func:`~gearfault.stages.plan.study_jobs`.
+    reference : str or Path
+        The artefact of the job's cell reference (:func:`run_study_reference`).
+    out : str or Path
+        The job artefact to write (``results/diagnosis/study/{job}.nc``).
+
+    Returns
+    -------
+    Path
+        The job artefact written.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid or ``job`` is not one of its jobs.
+    InputError
+        If ``reference`` is not this job's cell reference for this config (:func:`read_study_reference`).
+    """
     design, g, chunk = design_from_config(stage_config)
     mt = _JOB.match(job)
     if not mt or job not in study_jobs(design, chunk):
@@ -168,7 +259,24 @@ def run_study_job(stage_config: Mapping[str, Any], job: str, reference: str | Pa
 def run_study_in_memory(
     design: StudyDesign, gearset: Any, *, progress: bool = True
 ) -> tuple[StudyRecords, StudySummary]:
-    """The whole study in one process (a notebook's entry point): the per-record table and its summary."""
+    """The whole study in one process (a notebook's entry point): the per-record table and its summary.
+
+    Parameters
+    ----------
+    design : StudyDesign
+        The study to run.
+    gearset : PlanetaryGearSet
+        The gear set the rig simulates.
+    progress : bool
+        True: a progress bar per cell and group, on a terminal only; False: none.
+
+    Returns
+    -------
+    records : StudyRecords
+        One entry per record, every cell and group.
+    summary : StudySummary
+        The detection quality over the study, as :func:`run_study_summary` computes it.
+    """
     parts = []
     for ci in range(len(design.cells)):
         ref = cell_reference(design, gearset, ci)
@@ -194,7 +302,32 @@ def _summary(records: StudyRecords, design: StudyDesign) -> StudySummary:
 def run_study_summary(
     stage_config: Mapping[str, Any], jobs: list[str | Path], out: str | Path, markdown: str | Path
 ) -> Path:
-    """Gather the jobs, compute the detection quality, write the artefact and the markdown summary."""
+    """Gather the jobs, compute the detection quality, write the artefact and the markdown summary.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The study config (module docstring), with the summary's keys (``n_bootstrap``, ``detector``, the goal
+        severities).
+    jobs : list of str or Path
+        Every job artefact of this config, each exactly once.
+    out : str or Path
+        The study artefact to write (``results/diagnosis/detection_study.nc``).
+    markdown : str or Path
+        The summary as markdown (:func:`summary_markdown`).
+
+    Returns
+    -------
+    Path
+        ``out``, the study artefact.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid.
+    InputError
+        If the jobs given are not exactly the config's jobs (some missing, or extra ones).
+    """
     design, _g, chunk = design_from_config(stage_config)
     expected = set(study_jobs(design, chunk))
     parts = [STUDY_JOB.read(p) for p in jobs]
@@ -226,7 +359,26 @@ def _cell_label(c: tuple[float, float]) -> str:
 
 
 def summary_markdown(s: StudySummary, design: StudyDesign, n_records: int) -> list[str]:
-    """The study's tables: AUC (pooled over cells), detection rate at the PFA, accuracy, confusion, goals."""
+    """The study's tables: AUC, detection rate at the PFA, accuracy, confusion, goals.
+
+    Per fault location, each statistic's AUC at each severity in its worst cell with that cell's 95 % bootstrap
+    interval, and its lowest monotonicity over cells; the detection rate at the PFA as the mean over cells; the
+    localisation accuracy and confusion matrices per severity; and whether the study's goals are met.
+
+    Parameters
+    ----------
+    s : StudySummary
+        The summary to tabulate.
+    design : StudyDesign
+        The study's design (cells, record counts, PFA, goal severities).
+    n_records : int
+        Number of records the summary covers, for the heading.
+
+    Returns
+    -------
+    list of str
+        The markdown lines.
+    """
     sev = [f"{v:g}" for v in s.severities]
     lines = [
         "# Detection study (synthetic rig, not measurements)",

@@ -1,7 +1,9 @@
 """Verification stages: kinematics, the Lin & Parker modal table and mesh phasing.
 
 Each stage function takes the stage's config (a plain dict as the workflow
-passes it), computes, and writes one netCDF artefact.
+passes it), computes, and writes one netCDF artefact. ``THESIS_TABLE_3_6`` holds
+the mesh phases thesis Table 3.6 prints, stored beside gearfault's; ``log`` is the
+module's logger.
 """
 
 from __future__ import annotations
@@ -50,9 +52,21 @@ def run_kinematics(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     Parameters
     ----------
     stage_config : mapping
-        ``{"gearsets": {...}, "kinematics": {...}}`` as in the workflow config.
+        ``{"gearsets": {...}, "kinematics": {...}}`` as in the workflow config: it reads
+        ``kinematics.gearsets`` (names under ``gearsets``), ``kinematics.operating_points`` (one member's speed
+        per gear set) and ``kinematics.consistency_rtol`` (the tolerance of the printed-constant check).
     out : path-like
-        Output netCDF file.
+        Output netCDF file (``results/verification/kinematics.nc``).
+
+    Returns
+    -------
+    Path
+        The kinematics artefact's path.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid, a listed gear set is not defined, or one has no operating point.
     """
     cfg = _validated(stage_config)
     kcfg = cfg["kinematics"]
@@ -98,12 +112,27 @@ def run_kinematics(stage_config: Mapping[str, Any], out: str | Path) -> Path:
 def run_modal_table(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     """Stage ``modal-table``: Lin & Parker (1999) natural frequencies, types and shapes.
 
+    Each model's distinct frequencies are compared with Lin & Parker's Table 2 (and, for N = 3, the thesis's
+    Table 3.2) when the configured model is their example (else the reference columns are NaN).
+
     Parameters
     ----------
     stage_config : mapping
-        ``{"gearsets": {...}, "modal_table": {...}}``.
+        ``{"modal_table": {...}}`` (``gearsets`` may be empty: no gear set is used). It reads
+        ``modal_table.n_planets``, ``modal_table.model`` (the lumped parameters) and ``modal_table.reference_rtol``
+        (the tolerance of the check against the paper).
     out : path-like
-        Output netCDF file.
+        Output netCDF file (``results/verification/modal_table.nc``).
+
+    Returns
+    -------
+    Path
+        Where the modal table was written.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid or the model refuses its parameters.
     """
     cfg = _validated(stage_config)
     mcfg = cfg["modal_table"]
@@ -187,12 +216,26 @@ def _standard_planet(gearset: Any) -> Any:
 def run_mesh_phasing(stage_config: Mapping[str, Any], out: str | Path) -> Path:
     """Stage ``mesh-phasing``: gamma_sn, gamma_rn, gamma_rs for each gear set and arrangement.
 
+    Beside the configured base pitch, each gear set is also phased by the thesis's variant and with a standard
+    planet tooth, and every arrangement of thesis Table 3.4 is computed.
+
     Parameters
     ----------
     stage_config : mapping
-        ``{"gearsets": {...}, "mesh_phasing": {...}}``.
+        ``{"gearsets": {...}, "mesh_phasing": {...}}``: it reads ``mesh_phasing.gearsets`` (names under
+        ``gearsets``) and ``mesh_phasing.base_pitch`` (``planet``, ``sun`` or ``ring``; E-MP-2).
     out : path-like
-        Output netCDF file.
+        Output netCDF file (``results/verification/mesh_phasing.nc``).
+
+    Returns
+    -------
+    Path
+        The mesh-phasing artefact, ``out``.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid or names a gear set that is not defined.
     """
     cfg = _validated(stage_config)
     pcfg = cfg["mesh_phasing"]

@@ -35,7 +35,25 @@ from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
 
 @dataclass(frozen=True)
 class APDStep:
-    """One step of the elimination path (step 0 is the extended model)."""
+    """One step of the elimination path (step 0 is the extended model).
+
+    Attributes
+    ----------
+    removed_kind : str
+        Which basis lost a function at this step: "ar" or "var"; "" at step 0.
+    removed_index : int
+        Basis index of the function removed; -1 at step 0.
+    apd : float
+        APD of this step's model against the extended one (:func:`apd`) [-]; 0 at step 0.
+    bic : float
+        BIC of this step's model on the extended model's estimation sample.
+    rss_sss : float
+        RSS/SSS of this step's model, as a ratio [-].
+    ar_indices : tuple of int
+        AR basis indices left after this step.
+    var_indices : tuple of int
+        Variance basis indices left after this step.
+    """
 
     removed_kind: str  # "", "ar" or "var"
     removed_index: int  # -1 at step 0
@@ -55,6 +73,7 @@ class APDRefinement:
     extended : FSTARResult
         FS-TAR(na)[pa_max, ps_max], the reference.
     path : tuple of APDStep
+        The elimination path, step 0 the extended model.
     chosen_step : int
         Index into ``path`` of the final structure.
     model : FSTARResult
@@ -68,15 +87,33 @@ class APDRefinement:
 
     @property
     def ar_indices(self) -> tuple[int, ...]:
+        """AR basis indices of the final model."""
         return self.model.ar_basis.indices
 
     @property
     def var_indices(self) -> tuple[int, ...]:
+        """Variance basis indices of the final model."""
         return self.model.var_basis.indices
 
 
 def apd(a_ref: FloatArray, s2_ref: FloatArray, a_c: FloatArray, s2_c: FloatArray) -> float:
-    """Eq 5.21 corrected (E-TS-3): AR deviations over sum |a_k^in|, plus the variance deviation."""
+    """Eq 5.21 corrected (E-TS-3): AR deviations over sum |a_k^in|, plus the variance deviation.
+
+    Parameters
+    ----------
+    a_ref : ndarray, shape (na, N)
+        AR coefficient trajectories a_k^in[t] of the reference (extended) model [-].
+    s2_ref : ndarray, shape (N,)
+        Its innovations variance trajectory sigma2^in[t] [(signal unit)^2].
+    a_c, s2_c : ndarray
+        The candidate model's trajectories a_k^c[t] and sigma2^c[t], shaped and in units as the reference's.
+
+    Returns
+    -------
+    float
+        The APD [-], a sum of relative deviations (a fraction, not a percentage). A lag whose reference
+        trajectory is zero throughout adds its absolute deviation sum.
+    """
     num = np.sum(np.abs(a_ref - a_c), axis=1)
     den = np.sum(np.abs(a_ref), axis=1)
     ar = float(np.sum(num / np.where(den > 0, den, 1.0)))
@@ -101,19 +138,37 @@ def refine_basis(
     Parameters
     ----------
     x : ndarray, shape (N,)
+        The signal (any unit), as :func:`~gearfault.tsmodels.fstar.fit_fstar` accepts it.
     na : int
         AR order (from :func:`~gearfault.tsmodels.grid.select_fstar_order`).
     pa_max, ps_max : int
         Sizes of the extended AR and variance bases (the thesis: 13).
     basis : str
-        Family of both bases.
+        Family of both bases, one of :data:`~gearfault.tsmodels.basis.FAMILIES`.
     threshold : float, optional
-        Stop before a removal whose APD exceeds this (then the last structure is chosen). Without it, the
-        whole path is walked and the minimum-BIC structure chosen.
+        Stop before a removal whose APD (on the fraction scale of :func:`apd`) exceeds this; the last
+        structure is then chosen. Without it, the whole path is walked and the minimum-BIC structure chosen.
     max_removals : int, optional
+        At most this many removals; default all of them, until G_0 alone is left in both bases. A
+        removal whose variance fit fails is skipped, and the walk ends when no removal is left.
     variance : {"irls", "ols"}
+        Variance estimation of every model, as in :func:`~gearfault.tsmodels.fstar.fit_fstar`.
     progress : callable, optional
         progress(step, max_steps) after each removal.
+    name : str
+        Name of the signal in error messages.
+
+    Returns
+    -------
+    APDRefinement
+        The extended model, the elimination path, and the chosen structure refitted.
+
+    Raises
+    ------
+    InputError
+        If the signal is unusable, ``na`` or ``max_removals`` is not a valid integer, the family is unknown,
+        ``threshold`` is not positive, or the extended model cannot be fitted (too few samples for its
+        parameters, a singular regressor, a failing variance fit).
     """
     a = checked_signal(x, name)
     n_a = require_int(na, "na", minimum=1)

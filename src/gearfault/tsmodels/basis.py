@@ -40,11 +40,19 @@ MAX_INDEX = 4096
 class Basis:
     """A selection of functions of one family.
 
-    Attributes
+    Parameters
     ----------
     family : {"thesis", "fourier", "legendre", "chebyshev"}
+        The family (:data:`FAMILIES`; see the module docstring).
     indices : tuple of int
-        Function indices, distinct, in [0, 4096).
+        Function indices k of G_k, distinct, in [0, 4096) (:data:`MAX_INDEX`), in the order of the rows of
+        :meth:`evaluate`.
+
+    Raises
+    ------
+    InputError
+        If the family is unknown, or ``indices`` is empty, repeats an index, or holds one that is not a
+        non-negative integer below :data:`MAX_INDEX`.
     """
 
     family: str
@@ -64,7 +72,23 @@ class Basis:
 
     @classmethod
     def fourier_at(cls, cycles: Sequence[int]) -> Basis:
-        """Periodic Fourier basis of G_0 and the sine/cosine pairs at the given cycles per record."""
+        """Periodic Fourier basis of G_0 and the sine/cosine pairs at the given cycles per record.
+
+        Parameters
+        ----------
+        cycles : sequence of int
+            Cycles j per record, whole and positive; repeats are dropped and the order does not matter.
+
+        Returns
+        -------
+        Basis
+            Family ``"fourier"`` with the indices 0 and, for each j in increasing order, 2j - 1 and 2j.
+
+        Raises
+        ------
+        InputError
+            If ``cycles`` is empty or its smallest value is below 1.
+        """
         js = sorted({int(c) for c in cycles})
         if not js or js[0] < 1:
             raise InputError(f"cycles = {list(cycles)}: need whole, positive cycles per record")
@@ -75,26 +99,89 @@ class Basis:
 
     @classmethod
     def complete(cls, family: str, size: int) -> Basis:
-        """The first ``size`` functions G_0..G_{size-1} (the complete subspaces of the order grid)."""
+        """The first ``size`` functions G_0..G_{size-1} (the complete subspaces of the order grid).
+
+        Parameters
+        ----------
+        family : str
+            One of :data:`FAMILIES`.
+        size : int
+            Number of functions, at least 1.
+
+        Returns
+        -------
+        Basis
+            ``Basis(family, (0, 1, ..., size - 1))``.
+
+        Raises
+        ------
+        InputError
+            If ``size`` is not an integer >= 1 or ``family`` is unknown.
+        """
         return cls(family, tuple(range(require_int(size, "basis size", minimum=1))))
 
     @property
     def size(self) -> int:
+        """Number of functions in the basis."""
         return len(self.indices)
 
     def without(self, index: int) -> Basis:
-        """The same basis less one function (an APD removal)."""
+        """The same basis less one function (an APD removal).
+
+        Parameters
+        ----------
+        index : int
+            The function index to drop; one of :attr:`indices`.
+
+        Returns
+        -------
+        Basis
+            The same family with the other indices, in their order.
+
+        Raises
+        ------
+        InputError
+            If ``index`` is not in :attr:`indices`, or is the only one.
+        """
         if index not in self.indices:
             raise InputError(f"{self.family} basis: index {index} is not in {self.indices}")
         return Basis(self.family, tuple(i for i in self.indices if i != index))
 
     def evaluate(self, n_samples: int) -> FloatArray:
-        """The functions on ``n_samples`` samples: an array of shape (size, n_samples)."""
+        """The functions on ``n_samples`` samples t = 1..m (tau = (t - 1)/(m - 1)).
+
+        Parameters
+        ----------
+        n_samples : int
+            Samples m of the record, at least 2.
+
+        Returns
+        -------
+        ndarray, shape (size, n_samples)
+            Row r holds G_{indices[r]}[t] [-].
+
+        Raises
+        ------
+        InputError
+            If ``n_samples`` is not an integer >= 2.
+        """
         m = require_int(n_samples, "n_samples", minimum=2)
         return np.vstack([_function(self.family, k, m) for k in self.indices])
 
     def label(self, index: int) -> str:
-        """Readable name of function ``index``, e.g. ``sin(2 pi tau)``."""
+        """Readable name of function ``index`` of this family, e.g. ``sin(1*pi*tau)`` or ``cos(2*pi*1*t/m)``.
+
+        Parameters
+        ----------
+        index : int
+            Function index k of G_k (not checked against :attr:`indices`).
+
+        Returns
+        -------
+        str
+            ``"1"`` for G_0 of the trigonometric families, else ``sin(j*pi*tau)``/``cos(j*pi*tau)`` (thesis),
+            ``sin(2*pi*j*t/m)``/``cos(2*pi*j*t/m)`` (fourier), ``P_k`` (legendre) or ``T_k`` (chebyshev).
+        """
         if self.family in ("legendre", "chebyshev"):
             return f"{'P' if self.family == 'legendre' else 'T'}_{index}"
         if index == 0:
@@ -119,7 +206,28 @@ def _function(family: str, k: int, m: int) -> FloatArray:
 
 
 def as_basis(basis: Basis | str, size: int | None, name: str) -> Basis:
-    """A :class:`Basis` from a family name and a size, or the basis itself (``size`` must then be None)."""
+    """A :class:`Basis` from a family name and a size, or the basis itself.
+
+    Parameters
+    ----------
+    basis : Basis or str
+        A basis, returned as it is, or a family name (one of :data:`FAMILIES`).
+    size : int or None
+        With a family name, the size of the complete basis (None: 1, the constant G_0 alone); with a
+        :class:`Basis`, None or that basis's own size.
+    name : str
+        Name of the argument in error messages.
+
+    Returns
+    -------
+    Basis
+        ``basis`` itself, or :meth:`Basis.complete` of the family.
+
+    Raises
+    ------
+    InputError
+        If a :class:`Basis` comes with a different ``size``, or the family or size is invalid.
+    """
     if isinstance(basis, Basis):
         if size is not None and size != basis.size:
             raise InputError(f"{name}: size {size} given with a {basis.size}-function basis; give one or the other")

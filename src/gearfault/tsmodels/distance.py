@@ -32,12 +32,14 @@ class ARDistance:
     Attributes
     ----------
     tau : ndarray, shape (M,)
-        Normalised time (t - 1)/(N - 1) in [0, 1].
+        Normalised time (t - 1)/(N - 1) in [0, 1] [-].
     distance : ndarray, shape (M,)
-        NaN where either model is frozen-time non-invertible.
+        d(tau) [-] (the coefficients are dimensionless); NaN where either model is frozen-time
+        non-invertible.
     n_weights : int
         pi-weights summed (J).
     non_invertible : ndarray of bool, shape (M,)
+        True where the MA part of either model has a frozen root on or outside the unit circle.
     regridded : bool
         True if the two models had different lengths and were interpolated onto one grid.
     """
@@ -50,7 +52,27 @@ class ARDistance:
 
 
 def pi_weights(a: FloatArray, c: FloatArray | None, n_weights: int) -> FloatArray:
-    """Frozen pi-weights p_1..p_J of A/C at every time: (J, N). ``a`` (na, N), ``c`` (nc, N) or None."""
+    """Frozen pi-weights p_1..p_J of A/C at every time, by the recursion of the module docstring.
+
+    Parameters
+    ----------
+    a : ndarray, shape (na, N)
+        AR coefficient trajectories [-]; a 1-D array is one lag over N times.
+    c : ndarray, shape (nc, N), or None
+        MA coefficient trajectories [-]; None for a pure AR model.
+    n_weights : int
+        Number J of weights, at least 1.
+
+    Returns
+    -------
+    ndarray, shape (J, N)
+        p_1..p_J at every time [-].
+
+    Raises
+    ------
+    InputError
+        If ``n_weights`` is not an integer >= 1.
+    """
     aa = np.atleast_2d(np.asarray(a, dtype=float))
     na, n = aa.shape
     cc = np.zeros((0, n)) if c is None else np.atleast_2d(np.asarray(c, dtype=float))
@@ -93,12 +115,24 @@ def ar_distance(
     model_a, model_b : FSTARResult, FSTARMAResult or (a, c) tuples
         ``a`` has shape (na, N); ``c`` (nc, N) or None. Orders may differ (zero-padding).
     tol : float
-        Truncation: the weights beyond J contribute below ``tol`` relative to the first.
+        Truncation: the weights beyond J contribute below ``tol`` relative to the first (J - na =
+        ceil(ln tol / ln rho), rho the largest invertible MA root modulus). Pure AR models need J = na.
     max_weights : int
-        Cap on J.
+        Cap on J (a cap below na also cuts the AR coefficients).
     regrid : bool
         Allow models of different lengths N, interpolated linearly onto the shorter one's tau grid; without
         it different lengths are an error (they usually mean different angular grids).
+
+    Returns
+    -------
+    ARDistance
+        d(tau) on the common grid, the number of weights summed and where d is undefined.
+
+    Raises
+    ------
+    InputError
+        If ``tol`` is not positive, ``max_weights`` is not an integer >= 1, or the models have different
+        lengths and ``regrid`` is False.
     """
     tol_ = require_positive(tol, "tol")
     cap = require_int(max_weights, "max_weights", minimum=1)

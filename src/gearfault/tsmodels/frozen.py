@@ -25,9 +25,25 @@ def _coefficients(a: FloatArray) -> FloatArray:
 
 
 def frozen_poles(a: FloatArray) -> np.ndarray:
-    """Roots of z^na + a_1[t] z^(na-1) + ... + a_na[t] at every t: complex array (N, na).
+    """Roots of z^na + a_1[t] z^(na-1) + ... + a_na[t] at every t.
 
     Eigenvalues of the stacked companion matrices (one batched LAPACK call).
+
+    Parameters
+    ----------
+    a : ndarray, shape (na, N)
+        Coefficient trajectories a_i[t] [-] (AR, or MA for the zeros); a 1-D array is the na coefficients
+        of a single time.
+
+    Returns
+    -------
+    ndarray of complex, shape (N, na)
+        The roots at every t, in LAPACK's order [-].
+
+    Raises
+    ------
+    InputError
+        If ``a`` is not 1-D or 2-D, or holds no coefficient.
     """
     arr = _coefficients(a)
     na, n = arr.shape
@@ -39,18 +55,52 @@ def frozen_poles(a: FloatArray) -> np.ndarray:
 
 
 def frozen_unstable(a: FloatArray) -> np.ndarray:
-    """Times at which the frozen polynomial has a root on or outside the unit circle: bool (N,).
+    """Times at which the frozen polynomial has a root on or outside the unit circle.
 
     For AR coefficients this is frozen-time instability; for MA coefficients, non-invertibility.
+
+    Parameters
+    ----------
+    a : ndarray, shape (na, N)
+        Coefficient trajectories, as for :func:`frozen_poles`.
+
+    Returns
+    -------
+    ndarray of bool, shape (N,)
+        True where some root has modulus >= 1.
+
+    Raises
+    ------
+    InputError
+        As :func:`frozen_poles`.
     """
     return np.any(np.abs(frozen_poles(a)) >= 1.0, axis=1)
 
 
 def modal_parameters(poles: np.ndarray, *, fs_hz: float) -> tuple[FloatArray, FloatArray]:
-    """Natural frequency (Hz) and damping ratio of each frozen pole (thesis eq 5.10).
+    """Natural frequency and damping ratio of each frozen pole (thesis eq 5.10).
 
     omega_n = |ln lambda| / T_s and zeta = -cos(arg ln lambda). Each row is sorted by frequency; a
     real pole gives the frequency of its continuous-time equivalent |ln lambda| / (2 pi T_s).
+
+    Parameters
+    ----------
+    poles : ndarray of complex, shape (N, na)
+        Frozen poles lambda (:func:`frozen_poles`); any shape, sorted along the last axis.
+    fs_hz : float
+        Sampling rate 1/T_s of the modelled signal [Hz].
+
+    Returns
+    -------
+    frequency_hz : ndarray, shape (N, na)
+        Natural frequencies omega_n / (2 pi), increasing along each row [Hz].
+    damping : ndarray, shape (N, na)
+        Damping ratios zeta in the same order [-]; 1 for a pole at z = 1.
+
+    Raises
+    ------
+    InputError
+        If ``fs_hz`` is not positive.
     """
     fs = require_positive(fs_hz, "fs_hz")
     lam = np.asarray(poles, dtype=complex)
@@ -77,19 +127,31 @@ def model_psd(
     Parameters
     ----------
     a : ndarray, shape (na, N)
+        AR coefficient trajectories [-] (a 1-D array is a single time, as for :func:`frozen_poles`).
     sigma2 : ndarray, shape (N,)
+        Innovations variance trajectory [(signal unit)^2].
     fs_hz : float
+        Sampling rate 1/T_s [Hz].
     frequencies_hz : ndarray, optional
-        Any grid in [0, fs/2]; default ``n_frequencies`` equally spaced points from 0 to fs/2. Evaluated
-        by two real matrix products per block of times.
+        Frequencies to evaluate [Hz], any 1-D grid in [0, fs/2]; default ``n_frequencies`` equally spaced
+        points from 0 to fs/2. Evaluated by two real matrix products per block of times.
+    n_frequencies : int
+        Points of the default grid, at least 2 (default 1025); unused with ``frequencies_hz``.
     one_sided : bool
         Double the density (0 < f < fs/2) for a one-sided PSD.
 
     Returns
     -------
     frequency_hz : ndarray, shape (F,)
+        The frequency grid [Hz].
     psd : ndarray, shape (N, F)
-        In (signal unit)^2 / Hz.
+        S(f, t) [(signal unit)^2/Hz].
+
+    Raises
+    ------
+    InputError
+        If ``a`` has a bad shape, ``fs_hz`` is not positive, ``sigma2`` is not of shape (N,),
+        ``n_frequencies`` is below 2, or ``frequencies_hz`` is not a 1-D grid inside [0, fs/2].
     """
     arr = _coefficients(a)
     fs = require_positive(fs_hz, "fs_hz")
@@ -127,9 +189,30 @@ def model_psd(
 def harmonic_power(
     frequency_hz: FloatArray, psd: FloatArray, *, mesh_frequency_hz: float, n_harmonics: int
 ) -> FloatArray:
-    """PSD at the grid point nearest each mesh harmonic k f_m, k = 1..n_harmonics: shape (N, n_harmonics).
+    """PSD at the grid point nearest each mesh harmonic k f_m, k = 1..n_harmonics.
 
     Harmonics above the grid's last frequency are NaN.
+
+    Parameters
+    ----------
+    frequency_hz : ndarray, shape (F,)
+        Increasing frequency grid of ``psd`` [Hz], as :func:`model_psd` returns it.
+    psd : ndarray, shape (N, F)
+        PSD at every time [(signal unit)^2/Hz].
+    mesh_frequency_hz : float
+        Mesh frequency f_m [Hz].
+    n_harmonics : int
+        Number of harmonics.
+
+    Returns
+    -------
+    ndarray, shape (N, n_harmonics)
+        Column k - 1 holds the PSD at harmonic k [(signal unit)^2/Hz].
+
+    Raises
+    ------
+    InputError
+        If ``mesh_frequency_hz`` is not positive.
     """
     fm = require_positive(mesh_frequency_hz, "mesh_frequency_hz")
     f = np.asarray(frequency_hz)
@@ -143,14 +226,40 @@ def harmonic_power(
 def dominant_harmonics(
     frequency_hz: FloatArray, psd: FloatArray, *, mesh_frequency_hz: float, n_harmonics: int, n_dominant: int = 5
 ) -> np.ndarray:
-    """The ``n_dominant`` mesh-harmonic numbers k with the most power at each t: int array (N, n_dominant)."""
+    """The ``n_dominant`` mesh-harmonic numbers k with the most power at each t.
+
+    Parameters
+    ----------
+    frequency_hz, psd : ndarray
+        The frequency grid [Hz] and the PSD, as for :func:`harmonic_power`.
+    mesh_frequency_hz : float
+        Mesh frequency f_m [Hz].
+    n_harmonics : int
+        Harmonics k = 1..n_harmonics to rank.
+    n_dominant : int
+        How many to return (default 5).
+
+    Returns
+    -------
+    ndarray of int, shape (N, n_dominant)
+        Harmonic numbers k, strongest first; harmonics above the grid rank last. There are only
+        ``n_harmonics`` columns if that is fewer.
+
+    Raises
+    ------
+    InputError
+        If ``mesh_frequency_hz`` is not positive.
+    """
     p = harmonic_power(frequency_hz, psd, mesh_frequency_hz=mesh_frequency_hz, n_harmonics=n_harmonics)
     order = np.argsort(np.nan_to_num(p, nan=-np.inf), axis=1)[:, ::-1]
     return (order[:, :n_dominant] + 1).astype(int)
 
 
 class FrozenTimeAnalysis:
-    """Frozen-time analysis of a fitted model's AR part, for any result with AR coefficients ``a`` (na, N)."""
+    """Frozen-time analysis of a fitted model's AR part, for any result with AR coefficients ``a`` (na, N).
+
+    A mixin: the class that inherits it provides the attribute ``a``.
+    """
 
     a: FloatArray
 

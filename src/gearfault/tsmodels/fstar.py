@@ -41,32 +41,40 @@ class FSTARResult(FrozenTimeAnalysis):
     Attributes
     ----------
     na : int
-    ar_basis, var_basis : Basis
+        AR order.
+    ar_basis : Basis
+        Basis of the AR trajectories (pa functions).
+    var_basis : Basis
+        Basis of the variance trajectory (ps functions).
     theta : ndarray, shape (na, pa)
-        AR projection coefficients (lag-major: row i is lag i + 1).
+        AR projection coefficients [-] (lag-major: row i is lag i + 1).
     s : ndarray, shape (ps,)
-        Variance projection coefficients.
+        Variance projection coefficients [(signal unit)^2].
     a : ndarray, shape (na, N)
-        Coefficient trajectories a_i[t].
+        Coefficient trajectories a_i[t] [-].
     sigma2 : ndarray, shape (N,)
-        Innovations variance trajectory.
+        Innovations variance trajectory over the whole record [(signal unit)^2].
     residuals : ndarray, shape (N,)
-        One-step prediction errors; NaN before the estimation sample starts (t < t0).
+        One-step prediction errors [signal unit]; NaN before the estimation sample starts (t < t0).
     t0 : int
         First sample of the estimation sample (0-based).
     rss_sss : float
         Residual over series sum of squares on the estimation sample, as a ratio (E-TS-7: the thesis's
         "0.1 %" is 1e-3); :attr:`rss_sss_percent` gives the percent form.
-    log_likelihood, bic : float
-        Gaussian log-likelihood and BIC = -2 ln L + n_params ln N' (eq 5.19 corrected, E-TS-2).
+    log_likelihood : float
+        Gaussian log-likelihood ln L of the residuals on the estimation sample.
+    bic : float
+        BIC = -2 ln L + n_params ln N' (eq 5.19 corrected, E-TS-2).
     bic_thesis_printed : float
         Eq 5.19 as printed (e^2 / sigma^4, dim(a) only); not scale invariant, for comparison only.
     n_params : int
         na * pa + ps.
     condition_number : float
-        Of the column-scaled regressor matrix.
+        Of the column-scaled regressor matrix of the last least-squares stage.
     variance_method : str
+        "irls" or "ols".
     variance_converged : bool
+        Whether the IRLS iteration converged (always True for OLS).
     """
 
     na: int
@@ -90,14 +98,17 @@ class FSTARResult(FrozenTimeAnalysis):
 
     @property
     def pa(self) -> int:
+        """Size of the AR basis."""
         return self.ar_basis.size
 
     @property
     def ps(self) -> int:
+        """Size of the variance basis."""
         return self.var_basis.size
 
     @property
     def n_samples(self) -> int:
+        """Samples N of the record."""
         return int(self.sigma2.size)
 
     @property
@@ -117,10 +128,27 @@ class FSTARResult(FrozenTimeAnalysis):
 
     @property
     def structure(self) -> str:
+        """The structure, e.g. ``"FS-TAR(2)[1,1]"``."""
         return f"FS-TAR({self.na})[{self.pa},{self.ps}]"
 
     def psd(self, *, fs_hz: float, **kw: object) -> tuple[FloatArray, FloatArray]:
-        """Model PSD S(f, t); see :func:`~gearfault.tsmodels.frozen.model_psd`."""
+        """Model PSD S(f, t) of the fitted trajectories (:func:`~gearfault.tsmodels.frozen.model_psd`).
+
+        Parameters
+        ----------
+        fs_hz : float
+            Sampling rate of the modelled signal [Hz].
+        **kw
+            The other keywords of :func:`~gearfault.tsmodels.frozen.model_psd`: ``frequencies_hz``,
+            ``n_frequencies``, ``one_sided``.
+
+        Returns
+        -------
+        frequency_hz : ndarray, shape (F,)
+            Frequencies [Hz].
+        psd : ndarray, shape (N, F)
+            S(f, t) at every sample of the record [(signal unit)^2/Hz].
+        """
         return model_psd(self.a, self.sigma2, fs_hz=fs_hz, **kw)  # type: ignore[arg-type]
 
 
@@ -143,14 +171,19 @@ def fit_fstar(
     Parameters
     ----------
     x : ndarray, shape (N,)
+        The signal, in any unit: finite, not constant, at least 8 samples, RMS within [1e-150, 1e150].
     na : int
         AR order.
     pa : int, optional
-        Size of a complete AR basis (G_0..G_{pa-1}) of family ``basis``; or give ``basis`` as a Basis.
+        Size of a complete AR basis (G_0..G_{pa-1}) of family ``basis`` (default 1); or give ``basis`` as
+        a Basis.
     ps : int, optional
         Size of a complete variance basis of the same family; default 1 (constant variance), or give
         ``var_basis``.
     basis, var_basis : Basis or family name
+        The AR and variance bases, or the families of complete ones of sizes ``pa`` and ``ps``;
+        ``var_basis`` defaults to the AR basis's family. With a Basis, ``pa`` (``ps``) must be None or
+        its size.
     t0 : int, optional
         First sample of the estimation sample (default na); a common t0 makes BICs comparable.
     variance : {"irls", "ols"}
@@ -163,6 +196,18 @@ def fit_fstar(
         condition number stays below 1e5 (about 4x faster for long records; QR beyond).
     name : str
         Name of the signal in error messages.
+
+    Returns
+    -------
+    FSTARResult
+        The fitted model, its trajectories over the whole record.
+
+    Raises
+    ------
+    InputError
+        If the signal is unusable, an order, size, ``t0``, ``wls_stages``, ``variance`` or ``solver`` is
+        invalid, the estimation sample holds fewer than two samples per parameter, the regressor is singular
+        to working precision, or the variance fit turns non-positive.
 
     Examples
     --------
@@ -252,11 +297,30 @@ def _result(
 
 
 def prediction_errors(a: FloatArray, x: FloatArray, *, name: str = "signal") -> FloatArray:
-    """One-step prediction errors of ``x`` under the AR trajectories ``a`` (na, N) of a fitted model:
+    """One-step prediction errors of ``x`` under the AR trajectories ``a`` of a fitted model:
     e[t] = x[t] + sum_i a_i[t] x[t-i] for t >= na, NaN before.
 
     Run a healthy model over a new record of the same length and angle grid to get the residual whose
     variance, over the model's own, is the classical model-based detection statistic.
+
+    Parameters
+    ----------
+    a : ndarray, shape (na, N)
+        AR coefficient trajectories [-] (a 1-D array is one lag).
+    x : ndarray, shape (N,)
+        The record [signal unit].
+    name : str
+        Name of the record in error messages.
+
+    Returns
+    -------
+    ndarray, shape (N,)
+        The prediction errors [signal unit]; NaN for t < na.
+
+    Raises
+    ------
+    InputError
+        If ``x`` is not a 1-D record of N samples.
     """
     aa = np.atleast_2d(np.asarray(a, dtype=float))
     xs = np.asarray(x, dtype=float)

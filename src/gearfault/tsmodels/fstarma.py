@@ -40,23 +40,43 @@ class FSTARMAResult(FrozenTimeAnalysis):
     Attributes
     ----------
     a : ndarray, shape (na, N)
+        AR trajectories a_i[t] [-].
     c : ndarray, shape (nc, N)
+        MA trajectories c_i[t] [-].
     sigma2 : ndarray, shape (N,)
+        Innovations variance trajectory [(signal unit)^2].
     theta_a : ndarray, shape (na, pa)
+        AR projections on ``ar_basis`` [-], lag-major.
     theta_c : ndarray, shape (nc, pc)
+        MA projections on ``ma_basis`` [-], lag-major.
     s : ndarray, shape (ps,)
+        Variance projections on ``var_basis`` [(signal unit)^2].
     residuals : ndarray, shape (N,)
-        Recursive prediction errors (NaN before t0).
+        Recursive prediction errors [signal unit] (NaN before t0).
     t0 : int
-    rss_sss, log_likelihood, bic : float
+        Start of the estimation sample, n_long + nc.
+    rss_sss : float
+        RSS/SSS of the recursive errors from t0 on, a ratio [-].
+    log_likelihood : float
+        Gaussian ln L of those errors under ``sigma2``.
+    bic : float
+        -2 ln L + n_params ln N', N' = N - t0.
     n_params : int
+        na pa + nc pc + ps.
     invertible : bool
         Frozen-time MA invertibility at every t.
     non_invertible_fraction : float
+        Share of the times t at which the frozen MA polynomial is not invertible [-].
     n_long : int
         Order of the stage-1 long FS-TAR.
+    ar_basis : Basis
+        Complete basis of pa functions for ``a``.
+    ma_basis : Basis
+        Complete basis of pc functions for ``c``.
+    var_basis : Basis
+        Complete basis of ps functions for ``sigma2``.
     condition_number : float
-        Of the column-scaled stage-2 regressor.
+        Of the column-scaled stage-2 regressor (of the last pass when refined).
     """
 
     a: FloatArray
@@ -81,6 +101,7 @@ class FSTARMAResult(FrozenTimeAnalysis):
 
     @property
     def structure(self) -> str:
+        """The structure, e.g. ``"FS-TARMA(2,1)[3,2,1]"``."""
         return (
             f"FS-TARMA({self.a.shape[0]},{self.c.shape[0]})"
             f"[{self.ar_basis.size},{self.ma_basis.size},{self.var_basis.size}]"
@@ -114,7 +135,42 @@ def fit_fstarma(
     variance: str = "irls",
     name: str = "signal",
 ) -> FSTARMAResult:
-    """Fit FS-TARMA(na, nc)[pa, pc, ps] by 2SLS (optionally refined pseudo-linearly)."""
+    """Fit FS-TARMA(na, nc)[pa, pc, ps] by 2SLS (optionally refined pseudo-linearly).
+
+    The steps are those of the module docstring; the three bases are complete ones of one family.
+
+    Parameters
+    ----------
+    x : ndarray, shape (N,)
+        The signal, as :func:`~gearfault.tsmodels.fstar.fit_fstar` accepts it (any unit).
+    na, nc : int
+        AR and MA orders, at least 1 each.
+    pa, pc, ps : int
+        Sizes of the AR, MA and variance bases (ps default 1, a constant variance).
+    basis : str
+        Family of the three bases (default "thesis").
+    n_long : int, optional
+        Order of the stage-1 long FS-TAR (on a complete basis of max(pa, pc) functions); at least na + nc,
+        default 2 (na + nc).
+    n_refine : int
+        Pseudo-linear refinement passes (default 0).
+    variance : {"irls", "ols"}
+        Estimation of the final variance trajectory (the stage-1 model uses OLS).
+    name : str
+        Name of the signal in error messages.
+
+    Returns
+    -------
+    FSTARMAResult
+        The fitted model, with its frozen-time invertibility.
+
+    Raises
+    ------
+    InputError
+        If the signal is unusable, an order, size, ``n_long`` or ``n_refine`` is invalid, the sample from
+        t0 = n_long + nc on holds fewer than two samples per parameter, a regressor is singular, or the
+        variance fit fails.
+    """
     xa = checked_signal(x, name)
     n_a = require_int(na, "na", minimum=1)
     n_c = require_int(nc, "nc", minimum=1)
@@ -177,9 +233,30 @@ def simulate_tarma(
     rng: np.random.Generator,
     c: FloatArray | None = None,
 ) -> FloatArray:
-    """A TAR or TARMA realisation with coefficient trajectories a (na, N), c (nc, N) and variance sigma2 (N,).
+    """A TAR or TARMA realisation with given coefficient and variance trajectories.
 
     The process starts from rest (x = w = 0 before t = 0); discard a burn-in if the start matters.
+
+    Parameters
+    ----------
+    a : ndarray, shape (na, N)
+        AR trajectories [-] (a 1-D array is one lag).
+    sigma2 : ndarray, shape (N,)
+        Innovations variance, positive at every sample [(signal unit)^2].
+    rng : numpy.random.Generator
+        Source of the Gaussian innovations.
+    c : ndarray, shape (nc, N), optional
+        MA trajectories [-]; None for a TAR process.
+
+    Returns
+    -------
+    ndarray, shape (N,)
+        The realisation x[t] [signal unit].
+
+    Raises
+    ------
+    InputError
+        If ``rng`` is not a Generator, ``a`` or ``c`` does not have N samples, or ``sigma2`` is not positive.
     """
     if not isinstance(rng, np.random.Generator):
         raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator (numpy.random.default_rng(seed))")

@@ -50,15 +50,20 @@ class OrderGrid:
 
     Attributes
     ----------
-    na_values, pa_values : ndarray of int
+    na_values : ndarray of int
+        The AR orders of the grid, increasing (rows of the tables).
+    pa_values : ndarray of int
+        The AR basis sizes, increasing (columns of the tables).
     bic : ndarray, shape (len(na_values), len(pa_values))
         BIC = -2 ln L + (na pa + ps) ln N' on the common estimation sample.
     bic_thesis_printed : ndarray, same shape
         Eq 5.19 as printed (E-TS-2), for comparison.
     rss_sss : ndarray, same shape
-        RSS/SSS as a ratio.
-    best_na, best_pa : int
-        The BIC minimum.
+        RSS/SSS as a ratio [-].
+    best_na : int
+        AR order at the BIC minimum.
+    best_pa : int
+        AR basis size at the BIC minimum.
     t0 : int
         The common estimation sample starts here (na_max).
     solver : tuple of str
@@ -66,7 +71,9 @@ class OrderGrid:
     model : FSTARResult
         The chosen model refitted by QR on the same sample.
     ps : int
+        Size of every model's variance basis.
     family : str
+        Family of the AR and variance bases.
     """
 
     na_values: np.ndarray
@@ -107,8 +114,10 @@ def select_fstar_order(
     Parameters
     ----------
     x : ndarray, shape (N,)
+        The signal, as :func:`~gearfault.tsmodels.fstar.fit_fstar` accepts it (any unit).
     na_range, pa_range : sequences of int
-        The thesis's grid is na = 2..40 and pa = 1..15.
+        The AR orders and AR basis sizes to try (deduplicated and sorted). The thesis's grid is na = 2..40
+        and pa = 1..15.
     ps : int
         Size of the (complete) variance basis of every model; 1 is a constant variance.
     basis : str
@@ -120,6 +129,20 @@ def select_fstar_order(
         of every model (the reference, a few hundred times slower).
     progress : callable, optional
         Called as progress(done, total) after each pa.
+    name : str
+        Name of the signal in error messages.
+
+    Returns
+    -------
+    OrderGrid
+        The BIC, BIC-as-printed and RSS/SSS tables over the grid, their minimum, and its model refitted.
+
+    Raises
+    ------
+    InputError
+        If the signal is unusable, a range is empty or holds a value that is not an integer >= 1, ``ps``,
+        ``basis`` or ``method`` is invalid, or the largest model has more than half as many parameters as
+        the estimation sample has samples.
     """
     a = checked_signal(x, name)
     nas = _range(na_range, "na_range")

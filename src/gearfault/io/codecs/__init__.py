@@ -3,29 +3,93 @@
 A stage builds a record from what it computed and writes it with its codec; every reader (a later stage, a figure,
 a Rerun recording, the reproduction table) reads the record back through the same codec. Variable and attribute
 names therefore stand in one module per family, next to the layout tables that give their units and meaning.
+Each family module also re-exports the ``SCHEMA_*`` constants of :mod:`gearfault.io.schemas` it writes. Below,
+each entry names an artefact kind's record, its :class:`Codec` and the record <-> dataset pair the codec
+bundles.
 
-Families
---------
-:mod:`gearfault.io.codecs.measured`
-    ``RECORDING`` (a condition's record), ``TSA`` (synchronous averages and planet separation), ``SPECTRA`` (order
-    spectra and sideband lines), ``CWT`` (scalogram), ``SIDEBANDS`` (the sideband table over conditions).
-:mod:`gearfault.io.codecs.fstar`
-    ``ORDER_GRID`` (BIC table), ``FSTAR_MODEL`` (the APD-refined model and the long-average model), ``PSD``.
-:mod:`gearfault.io.codecs.diagnosis`
-    ``DISTANCE`` (AR(infinity) distance and localisation evidence), ``LOCALIZATION`` (the decisions),
-    ``STUDY_REFERENCE``, ``STUDY_JOB``, ``STUDY`` (the detection study).
-:mod:`gearfault.io.codecs.dynamics`
-    ``SPUR_STIFFNESS``, ``SPUR_CASE``, ``SPUR_CONVERGENCE``, ``SPUR_COMPARISON``, ``PLANETARY_CASE``,
-    ``PLANETARY_SIDEBANDS``, ``PLANETARY_VALIDATION``.
-:mod:`gearfault.io.codecs.verification`
-    ``KINEMATICS``, ``MODAL_TABLE``, ``MESH_PHASING``.
-
-Functions
----------
+Any artefact
+------------
 codec_for
     The codec of a schema name (``gearfault.fstar.model`` or ``gearfault.fstar.model/2``).
 read_any
     The record of any gearfault artefact, by its ``gearfault_schema`` attribute.
+Codec
+    One artefact kind: its schema, its record <-> dataset pair and its title; ``write``, ``read``, ``decode``.
+Provenance
+    Where a record read from an artefact came from (file, schema, config hash, commit, version).
+
+Measured-data path (:mod:`~gearfault.io.codecs.measured`)
+---------------------------------------------------------
+RecordingArtefact, RECORDING, recording_to_dataset, recording_from_dataset
+    A condition's record: one channel in SI units and its speed reference.
+TsaArtefact, TSA, tsa_to_dataset, tsa_from_dataset
+    Carrier TSA over one revolution and the long period, planet and sun averages and residuals.
+SpectraArtefact, SPECTRA, spectra_to_dataset, spectra_from_dataset
+    Order spectra and the sideband lines k f_m + l f_c + p f_s.
+CwtArtefact, CWT, cwt_to_dataset, cwt_from_dataset
+    The scalogram of the one-revolution TSA and its cone of influence [Hz].
+SidebandsArtefact, SIDEBANDS, sidebands_to_dataset, sidebands_from_dataset
+    The sideband table over conditions against the reference [dB].
+
+FS-TAR models (:mod:`~gearfault.io.codecs.fstar`)
+-------------------------------------------------
+OrderGridArtefact, ORDER_GRID, grid_to_dataset, grid_from_dataset
+    The BIC table over (n_a, p_a).
+FstarModelArtefact, LongModel, FSTAR_MODEL, model_to_dataset, model_from_dataset
+    The APD-refined model of the one-revolution TSA, and the long-average model.
+PsdArtefact, PSD, psd_to_dataset, psd_from_dataset
+    The frozen-time PSD map [dB] and the mesh harmonics over time.
+ModelContext, SIGN_CONVENTION
+    What every FS-TAR artefact says about the averages (condition, rate [Hz]), and the AR sign convention.
+
+Diagnosis (:mod:`~gearfault.io.codecs.diagnosis`)
+-------------------------------------------------
+DistanceArtefact, DISTANCE, distance_to_dataset, distance_from_dataset
+    AR(infinity) distance from the reference and the localisation evidence.
+LocalizationArtefact, LOCALIZATION, localization_to_dataset, localization_from_dataset
+    The localisation decisions over the conditions.
+StudyReferenceArtefact, STUDY_REFERENCE, study_reference_to_dataset, study_reference_from_dataset
+    A detection-study cell's healthy reference.
+StudyJobArtefact, STUDY_JOB, study_job_to_dataset, study_job_from_dataset
+    The records of one study job.
+StudyArtefact, STUDY, study_to_dataset, study_from_dataset
+    The whole detection study: records and detection quality.
+StudyCell
+    The (SNR [dB], speed fluctuation) cell a study reference or job belongs to.
+WITNESS_ATTRS
+    The artefact attribute name of each localisation witness.
+
+Dynamics (:mod:`~gearfault.io.codecs.dynamics`)
+-----------------------------------------------
+SpurStiffnessArtefact, SPUR_STIFFNESS, spur_stiffness_to_dataset, spur_stiffness_from_dataset
+    Spur mesh stiffness [N/m]: profile shift, Fourier form, tooth crack.
+SpurCaseArtefact, SPUR_CASE, spur_case_to_dataset, spur_case_from_dataset
+    One spur-pair case's responses and spectra.
+SPUR_RESPONSES, SPUR_SPECTRA
+    The time responses a spur case stores (with units and long names) and those whose spectra it stores.
+SpurConvergenceArtefact, SPUR_CONVERGENCE, spur_convergence_to_dataset, spur_convergence_from_dataset
+    Step refinement of the healthy spur case.
+SpurComparisonArtefact, SPUR_COMPARISON, spur_comparison_to_dataset, spur_comparison_from_dataset
+    Pinion bearing acceleration statistics of every spur case.
+PlanetaryCaseArtefact, PLANETARY_CASE, planetary_case_to_dataset, planetary_case_from_dataset
+    One planetary simulation: every DOF's acceleration and spectrum, the mesh stiffnesses.
+PlanetarySidebandsArtefact, PLANETARY_SIDEBANDS, planetary_sidebands_to_dataset, planetary_sidebands_from_dataset
+    The sun-acceleration lines that rise with a fault.
+PlanetaryValidationArtefact, PLANETARY_VALIDATION, planetary_validation_to_dataset, planetary_validation_from_dataset
+    The 15-DOF model against the rotational model, Lin & Parker and energy conservation.
+
+Verification (:mod:`~gearfault.io.codecs.verification`)
+-------------------------------------------------------
+KinematicsArtefact, KINEMATICS, kinematics_to_dataset, kinematics_from_dataset
+    Kinematics of each gear set beside the constants the thesis prints.
+KINEMATIC_QUANTITIES
+    The kinematic quantities stored per gear set, with units and long names.
+ModalTableArtefact, MODAL_TABLE, modal_to_dataset, modal_from_dataset
+    The Lin & Parker (1999) modal table [Hz] and the comparison with the paper.
+MeshPhasingArtefact, MESH_PHASING, phasing_to_dataset, phasing_from_dataset
+    Mesh phases of each gear set and arrangement (Parker & Lin 2004).
+PLANET_PHASES, FLAG
+    The per-planet phases stored, with their long names; the CF flag attributes of the 0/1 columns.
 """
 
 from __future__ import annotations
@@ -50,7 +114,23 @@ def _all() -> dict[str, Codec]:
 
 
 def codec_for(schema: str) -> Codec:
-    """The codec of ``schema`` (with or without its version)."""
+    """The codec of ``schema`` (with or without its version).
+
+    Parameters
+    ----------
+    schema : str
+        A schema name (``gearfault.fstar.model``) or name and version (``gearfault.fstar.model/2``).
+
+    Returns
+    -------
+    Codec
+        The codec this gearfault writes that schema with.
+
+    Raises
+    ------
+    ArtefactError
+        If no codec has that name, or the version given is not the one this gearfault reads.
+    """
     codecs = _all()
     if schema in codecs:
         return codecs[schema]
@@ -65,7 +145,25 @@ def codec_for(schema: str) -> Codec:
 
 
 def read_any(path: str | os.PathLike[str]) -> Any:
-    """The record of the artefact at ``path``, whatever its kind."""
+    """The record of the artefact at ``path``, whatever its kind.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A gearfault artefact (``.nc``).
+
+    Returns
+    -------
+    object
+        The record of its codec (:class:`~gearfault.io.codecs.measured.TsaArtefact`, ...), with its
+        :class:`Provenance`.
+
+    Raises
+    ------
+    ArtefactError
+        If the file is not a readable gearfault artefact, or its schema (name or version) is not one this
+        gearfault reads.
+    """
     from gearfault.io.artefacts import read_artefact
     from gearfault.io.codecs._codec import provenance_of
 

@@ -31,11 +31,13 @@ class Provenance:
     Attributes
     ----------
     path : str
-        The file it was read from.
+        The file it was read from ("" for a dataset decoded without one).
     schema : str
         ``gearfault_schema`` (name/version).
     title : str
+        The artefact's CF ``title``.
     config_sha256 : str
+        sha256 of the config that produced it (:func:`~gearfault.io.artefacts.config_sha256`).
     git_commit : str
         Commit of the source tree that wrote it (``-dirty`` if modified).
     source : str
@@ -50,7 +52,14 @@ class Provenance:
     source: str
 
     def as_dict(self) -> dict[str, str]:
-        """The provenance as recording properties: schema, config hash, commit, gearfault version, title."""
+        """The provenance as recording properties: schema, config hash, commit, gearfault version, title.
+
+        Returns
+        -------
+        dict of str to str
+            Keyed by the artefact attribute names (``gearfault_schema``, ``config_sha256``, ``git_commit``,
+            ``source``, ``title``); ``path`` is left out.
+        """
         return {
             "gearfault_schema": self.schema,
             "config_sha256": self.config_sha256,
@@ -61,7 +70,19 @@ class Provenance:
 
 
 def provenance_of(ds: xr.Dataset, path: str | os.PathLike[str] = "") -> Provenance:
-    """The :class:`Provenance` of an artefact's dataset."""
+    """The :class:`Provenance` of an artefact's dataset.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The artefact's dataset; a missing provenance attribute becomes "".
+    path : str or path-like
+        The file it was read from, if any.
+
+    Returns
+    -------
+    Provenance
+    """
     a = ds.attrs
     return Provenance(
         path=str(path),
@@ -80,6 +101,17 @@ class Codec(Generic[T]):
     ``write`` and ``read`` add what :mod:`gearfault.io.artefacts` adds to every artefact (CF and provenance
     attributes, an atomic write; on reading, the checks that the file is a gearfault artefact of this schema,
     unaltered).
+
+    Parameters
+    ----------
+    schema : str
+        ``<name>/<version>`` (one of :mod:`gearfault.io.schemas`).
+    to_dataset : callable
+        Record -> dataset (variables, coordinates and the record's own attributes).
+    from_dataset : callable
+        (dataset, :class:`Provenance`) -> record.
+    title : callable
+        Record -> the artefact's CF ``title``.
     """
 
     schema: str
@@ -88,24 +120,85 @@ class Codec(Generic[T]):
     title: Callable[[T], str]
 
     def write(self, record: T, path: str | os.PathLike[str], *, config: Mapping[str, Any]) -> Path:
-        """Write ``record`` to ``path`` (netCDF, atomically) with the stage's config as provenance."""
+        """Write ``record`` to ``path`` (netCDF, atomically) with the stage's config as provenance.
+
+        Parameters
+        ----------
+        record : T
+            The record to store.
+        path : str or path-like
+            Target ``.nc`` file.
+        config : mapping
+            The stage's configuration (stored as JSON and hashed).
+
+        Returns
+        -------
+        pathlib.Path
+            The written file (:func:`~gearfault.io.artefacts.write_artefact`).
+        """
         return write_artefact(
             self.to_dataset(record), path, schema=self.schema, config=config, title=self.title(record)
         )
 
     def read(self, path: str | os.PathLike[str]) -> T:
-        """The record stored at ``path``; an :class:`~gearfault.core.errors.ArtefactError` naming the file if
-        it is missing, foreign, of another schema or altered."""
+        """The record stored at ``path``.
+
+        Parameters
+        ----------
+        path : str or path-like
+            An artefact of this codec's schema.
+
+        Returns
+        -------
+        T
+            The record, with its :class:`Provenance`.
+
+        Raises
+        ------
+        ArtefactError
+            Naming the file, if it is missing, foreign, of another schema or altered
+            (:func:`~gearfault.io.artefacts.read_artefact`).
+        """
         ds = read_artefact(path, schema=self.schema)
         return self.from_dataset(ds, provenance_of(ds, path))
 
     def decode(self, ds: xr.Dataset) -> T:
-        """The record of a dataset already read (for instance by :func:`gearfault.io.codecs.read_any`)."""
+        """The record of a dataset already read (for instance by :func:`gearfault.io.codecs.read_any`).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            The artefact's dataset; its schema is not checked here.
+
+        Returns
+        -------
+        T
+            The record, with a :class:`Provenance` without a path.
+        """
         return self.from_dataset(ds, provenance_of(ds))
 
 
 def var(values: Any, dims: str | tuple[str, ...], units: str, long_name: str | None = None, **attrs: Any) -> tuple:
-    """An xarray variable tuple ``(dims, values, attrs)`` with ``units`` and, if given, ``long_name``."""
+    """An xarray variable tuple ``(dims, values, attrs)`` with ``units`` and, if given, ``long_name``.
+
+    Parameters
+    ----------
+    values : array_like or scalar
+        The data.
+    dims : str or tuple of str
+        Its dimensions (a single name for 1-D data, ``()`` for a scalar).
+    units : str
+        udunits string (``"1"`` when dimensionless).
+    long_name : str, optional
+        CF ``long_name``.
+    **attrs
+        Further attributes (``standard_name``, ``flag_values``, ...).
+
+    Returns
+    -------
+    tuple
+        ``(dims, values, attributes)``, as :class:`xarray.Dataset` accepts it.
+    """
     a: dict[str, Any] = {"units": units}
     if long_name is not None:
         a["long_name"] = long_name
@@ -114,7 +207,17 @@ def var(values: Any, dims: str | tuple[str, ...], units: str, long_name: str | N
 
 
 def strings(values: Any) -> np.ndarray:
-    """A string array as xarray writes it (``str``)."""
+    """A string array as xarray writes it (``str``).
+
+    Parameters
+    ----------
+    values : iterable
+        Anything ``str`` accepts, element by element.
+
+    Returns
+    -------
+    ndarray of str
+    """
     return np.array([str(v) for v in values], dtype=str)
 
 
@@ -130,9 +233,11 @@ class Var:
     field : str
         The record's field (also the variable's name unless ``name`` is given).
     dims : str or tuple of str
+        The variable's dimensions.
     units : str or callable
         A udunits string, or a function of the record giving one.
     long_name : str or callable, optional
+        CF ``long_name``, or a function of the record giving one.
     name : str, optional
         The variable's name in the file.
     dtype : numpy dtype, optional
@@ -154,9 +259,22 @@ class Var:
 
     @property
     def var_name(self) -> str:
+        """The variable's name in the file."""
         return self.name or self.field
 
     def encode(self, record: Any) -> tuple:
+        """The variable tuple of ``record``'s field, converted to the stored dtype.
+
+        Parameters
+        ----------
+        record : object
+            A record with the attribute :attr:`field` (and whatever ``units``/``long_name`` callables read).
+
+        Returns
+        -------
+        tuple
+            ``(dims, values, attributes)`` (see :func:`var`).
+        """
         values = getattr(record, self.field)
         if self.flag:
             values = np.asarray(values).astype(np.int8)
@@ -169,6 +287,17 @@ class Var:
         return var(values, self.dims, units, long_name, **self.extra)
 
     def decode(self, ds: xr.Dataset) -> Any:
+        """The field's value read back from ``ds``: bool for a flag, str for a str dtype, the stored array else.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            A dataset holding :attr:`var_name`.
+
+        Returns
+        -------
+        ndarray
+        """
         values = ds[self.var_name].values
         if self.flag:
             return values == 1
@@ -184,6 +313,7 @@ class Attr:
     Attributes
     ----------
     field : str
+        Name of the record field it is filled from.
     kind : callable
         The Python type it is written and read as (str, int, float, bool: bools are written as 0/1).
     name : str, optional
@@ -196,32 +326,88 @@ class Attr:
 
     @property
     def attr_name(self) -> str:
+        """The attribute's name in the file."""
         return self.name or self.field
 
     def encode(self, record: Any) -> Any:
+        """The attribute value of ``record``'s field, converted by :attr:`kind` (bools as 0/1).
+
+        Parameters
+        ----------
+        record : object
+            A record with the attribute :attr:`field`.
+
+        Returns
+        -------
+        str, int or float
+        """
         v = getattr(record, self.field)
         return int(bool(v)) if self.kind is bool else self.kind(v)
 
     def decode(self, ds: xr.Dataset) -> Any:
+        """The field's value read back from the global attribute :attr:`attr_name` of ``ds``.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            A dataset with that attribute.
+
+        Returns
+        -------
+        object
+            The value as :attr:`kind` (a 0/1 read back as bool for ``kind = bool``).
+        """
         v = ds.attrs[self.attr_name]
         return bool(int(v)) if self.kind is bool else self.kind(v)
 
 
 def attrs(*specs: str | tuple[Any, ...]) -> tuple[Attr, ...]:
-    """Attribute specs from field names (str attributes), (field, kind) or (field, kind, attribute name)."""
+    """Attribute specs from field names (str attributes), (field, kind) or (field, kind, attribute name).
+
+    Parameters
+    ----------
+    *specs : str or tuple
+        One per attribute: ``"field"``, ``("field", kind)`` or ``("field", kind, "attribute_name")``.
+
+    Returns
+    -------
+    tuple of Attr
+    """
     return tuple(Attr(s) if isinstance(s, str) else Attr(*s) for s in specs)
 
 
 @dataclass(frozen=True)
 class Layout:
-    """The variables, coordinates and attributes of one artefact kind, as tables (see the module docstring)."""
+    """The variables, coordinates and attributes of one artefact kind, as tables (see the module docstring).
+
+    Parameters
+    ----------
+    variables : tuple of Var
+        The data variables.
+    coords : tuple of Var
+        The coordinates.
+    attributes : tuple of Attr
+        The global attributes.
+    """
 
     variables: tuple[Var, ...] = ()
     coords: tuple[Var, ...] = ()
     attributes: tuple[Attr, ...] = ()
 
     def encode(self, record: Any, **extra_attrs: Any) -> xr.Dataset:
-        """The dataset of ``record``: every table entry, and ``extra_attrs`` after the table's attributes."""
+        """The dataset of ``record``: every table entry, and ``extra_attrs`` after the table's attributes.
+
+        Parameters
+        ----------
+        record : object
+            A record with every field the tables name.
+        **extra_attrs
+            More global attributes, overriding the table's of the same name.
+
+        Returns
+        -------
+        xarray.Dataset
+        """
         ds = xr.Dataset(
             {v.var_name: v.encode(record) for v in self.variables},
             coords={c.var_name: c.encode(record) for c in self.coords},
@@ -230,7 +416,18 @@ class Layout:
         return ds
 
     def decode(self, ds: xr.Dataset) -> dict[str, Any]:
-        """The record fields the tables hold, by field name."""
+        """The record fields the tables hold, by field name.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            A dataset this layout wrote.
+
+        Returns
+        -------
+        dict of str to object
+            Field name -> value (:meth:`Var.decode`, :meth:`Attr.decode`), ready for the record's constructor.
+        """
         out = {v.field: v.decode(ds) for v in (*self.variables, *self.coords)}
         out.update({a.field: a.decode(ds) for a in self.attributes})
         return out

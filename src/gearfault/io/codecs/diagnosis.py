@@ -56,23 +56,38 @@ class DistanceArtefact:
 
     Attributes
     ----------
-    condition, reference_condition : str
+    condition : str
+        The condition compared.
+    reference_condition : str
+        The condition whose models the distance is measured from (the healthy reference).
     synthetic : bool
-    tau : ndarray
-        Normalised time in the revolution.
-    distance : ndarray
-        d(tau) over one carrier revolution.
+        True for the synthetic rig's data (the current model's).
+    tau : ndarray, shape (M,)
+        Normalised time (t - 1)/(N - 1) in [0, 1] over the averaged carrier revolution [-].
+    distance : ndarray, shape (M,)
+        d(tau) over one carrier revolution [-]; NaN where either model is frozen-time non-invertible.
     long_revolutions : int
         Carrier revolutions of the long-average models (0 without them).
-    tau_long, distance_long : ndarray, optional
-        d over the long record, against carrier revolutions.
-    tau_two, distance_two_revolutions : ndarray, optional
-        Its first two revolutions (Fig 7.3-b).
+    tau_long : ndarray, optional
+        Carrier angle of the long-record distance [rev] (coordinate ``tau_long``); None without long models.
+    distance_long : ndarray, optional
+        d over the long record [-], against ``tau_long``.
+    tau_two : ndarray, optional
+        Carrier angle of the first two revolutions of the long record [rev].
+    distance_two_revolutions : ndarray, optional
+        The long-record distance over those two revolutions (Fig 7.3-b).
     evidence : LocalizationEvidence
+        The shares of d near each candidate's contact rates, the witness ratios, the sideband sun excess [dB],
+        the detection and the peak rate: stored as attributes and as ``evidence_json``.
     detection_threshold : str
+        How detection is judged here: the uncalibrated peak-to-median rule; the detection study calibrates it.
     sideband_median_change_db : float
+        Median change of the condition's resolved sideband lines against the reference [dB]; NaN when the
+        sideband table lacks the condition.
     true_fault_location : str
         The rig's fault location, "unknown" for recordings.
+    provenance : Provenance or None
+        Where the record was read from; None for one built in memory.
     """
 
     condition: str
@@ -93,14 +108,30 @@ class DistanceArtefact:
 
     @property
     def distance_mean(self) -> float:
+        """Mean of d(tau) over the revolution [-], NaN ignored."""
         return float(np.nanmean(self.distance))
 
     @property
     def distance_peak(self) -> float:
+        """Largest d(tau) over the revolution [-], NaN ignored."""
         return float(np.nanmax(self.distance))
 
 
 def distance_to_dataset(d: DistanceArtefact) -> xr.Dataset:
+    """The dataset of a :class:`DistanceArtefact`, evidence as attributes (writer of :data:`DISTANCE`).
+
+    Parameters
+    ----------
+    d : DistanceArtefact
+        One condition's d(tau), its long-record parts (if any) and the localisation evidence.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``distance`` on ``tau`` and, with long models, the long-record and two-revolution distances on carrier
+        revolutions; the evidence as attributes (the witnesses under the names of :data:`WITNESS_ATTRS`, every
+        share in ``evidence_json``), with ``distance_mean`` and ``distance_peak``.
+    """
     data: dict[str, Any] = {"distance": var(d.distance, "tau", "1", "AR(inf) distance over one carrier revolution")}
     coords: dict[str, Any] = {"tau": var(d.tau, "tau", "1", "normalised time in the revolution")}
     if d.distance_long is not None:
@@ -135,6 +166,20 @@ def distance_to_dataset(d: DistanceArtefact) -> xr.Dataset:
 
 
 def distance_from_dataset(ds: xr.Dataset, provenance: Provenance) -> DistanceArtefact:
+    """The :class:`DistanceArtefact` of a distance dataset (the reader half of :data:`DISTANCE`).
+
+    Parameters
+    ----------
+    ds, provenance
+        The distance dataset (its ``evidence_json`` holds the shares) and provenance.
+
+    Returns
+    -------
+    DistanceArtefact
+        With the :class:`~gearfault.diagnosis.localization.LocalizationEvidence` rebuilt from ``evidence_json``
+        and the attributes (its revolutions from the name of the share key), and None for the long parts when
+        ``distance_long`` is absent.
+    """
     a = ds.attrs
     raw = json.loads(a["evidence_json"])
     candidates = [c for c in CANDIDATES if c != "none"]
@@ -188,14 +233,38 @@ class LocalizationArtefact:
     Attributes
     ----------
     conditions : list of str
+        The localised conditions, one row each (coordinate ``condition``).
     reference_condition : str
+        The reference their distances are measured from.
     synthetic : bool
+        True when every condition is the synthetic rig's.
     component : ndarray of str
-    confidence, detection, distance_peak, distance_mean : ndarray
-    planet_separation_contrast, sun_separation_ratio, synchronous_difference_ratio : ndarray
-        The witnesses.
-    sideband_sun_excess_db, sideband_median_change_db : ndarray
-    decided_by, true_location : ndarray of str
+        The component each condition is localised to, one of "planet", "sun", "ring", "none".
+    confidence : ndarray
+        Confidence of each decision, in [0, 1].
+    detection : ndarray
+        Peak-to-median ratio of d less 1 [-] (the larger of the one-revolution and long records').
+    distance_peak : ndarray
+        Largest d(tau) over one revolution [-].
+    distance_mean : ndarray
+        Mean d(tau) over one revolution [-].
+    planet_separation_contrast : ndarray
+        Planet witness: the largest planet residual energy over the median planet's [-].
+    sun_separation_ratio : ndarray
+        Sun witness: the sun residual energy over the reference's [-].
+    synchronous_difference_ratio : ndarray
+        Ring witness: the one-revolution TSA difference energy over the reference's [-].
+    sideband_sun_excess_db : ndarray
+        Median change of the sun-order sideband lines less that of the carrier-only lines [dB]
+        (``sideband_sun_excess``).
+    sideband_median_change_db : ndarray
+        Median change of the resolved sideband lines against the reference [dB] (``sideband_median_change``).
+    decided_by : ndarray of str
+        What decided, in one sentence (:func:`~gearfault.diagnosis.localization.explain_location`).
+    true_location : ndarray of str
+        The rig's fault location, "unknown" for recordings.
+    provenance : Provenance or None
+        Where the table was read from; None for one built in memory.
     """
 
     conditions: list[str]
@@ -216,7 +285,18 @@ class LocalizationArtefact:
     provenance: Provenance | None = field(default=None, compare=False)
 
     def row(self, condition: str) -> int | None:
-        """Index of ``condition``, or None."""
+        """Index of ``condition``, or None.
+
+        Parameters
+        ----------
+        condition : str
+            One of :attr:`conditions`.
+
+        Returns
+        -------
+        int or None
+            Its row in every per-condition array, None if the table does not hold it.
+        """
         return self.conditions.index(condition) if condition in self.conditions else None
 
 
@@ -254,10 +334,34 @@ _LOCALIZATION = Layout(
 
 
 def localization_to_dataset(t: LocalizationArtefact) -> xr.Dataset:
+    """The dataset of a :class:`LocalizationArtefact` (the writer half of :data:`LOCALIZATION`): its layout alone.
+
+    Parameters
+    ----------
+    t : LocalizationArtefact
+        The decisions and the numbers behind them, one row per condition.
+
+    Returns
+    -------
+    xarray.Dataset
+        One variable per column on the ``condition`` coordinate.
+    """
     return _LOCALIZATION.encode(t)
 
 
 def localization_from_dataset(ds: xr.Dataset, provenance: Provenance) -> LocalizationArtefact:
+    """The :class:`LocalizationArtefact` of a localisation dataset (the reader half of :data:`LOCALIZATION`).
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`localization_to_dataset` wrote; the record keeps the provenance.
+
+    Returns
+    -------
+    LocalizationArtefact
+        With the conditions as a list.
+    """
     fields = _LOCALIZATION.decode(ds)
     fields["conditions"] = list(fields["conditions"])
     return LocalizationArtefact(**fields, provenance=provenance)
@@ -280,7 +384,10 @@ class StudyCell:
     ----------
     job : str
         ``c{cell}-reference`` or ``c{cell}-{group}-{piece}``.
-    snr_db, speed_fluctuation : float
+    snr_db : float
+        The cell's signal-to-noise ratio [dB].
+    speed_fluctuation : float
+        The cell's speed fluctuation, as a fraction of the carrier speed [-].
     reference_model : str
         The structure of the cell's healthy reference model.
     """
@@ -291,10 +398,28 @@ class StudyCell:
     reference_model: str
 
     def attrs(self) -> dict[str, Any]:
+        """The cell as global attributes, without ``reference_model`` (its writers add it).
+
+        Returns
+        -------
+        dict of str to object
+            ``synthetic`` (always 1), ``job``, ``snr_db`` and ``speed_fluctuation``.
+        """
         return {"synthetic": 1, "job": self.job, "snr_db": self.snr_db, "speed_fluctuation": self.speed_fluctuation}
 
     @classmethod
     def of(cls, ds: xr.Dataset) -> StudyCell:
+        """The cell stored in a study reference's or study job's attributes.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            A dataset with the attributes ``job``, ``snr_db``, ``speed_fluctuation`` and ``reference_model``.
+
+        Returns
+        -------
+        StudyCell
+        """
         a = ds.attrs
         return cls(str(a["job"]), float(a["snr_db"]), float(a["speed_fluctuation"]), str(a["reference_model"]))
 
@@ -306,10 +431,16 @@ class StudyReferenceArtefact:
     Attributes
     ----------
     cell : StudyCell
+        The (SNR, speed fluctuation) cell it belongs to.
     reference : HealthyReference
+        The mean AR trajectories a_i[tau], the residual variance, the witness energies, the first record's
+        residual and the model's structure.
     n_reference : int
+        How many healthy records the reference averages.
     config_sha256 : str, optional
         The config it was written for (set when read back).
+    provenance : Provenance or None
+        Where the reference was read from; None for one built in memory.
     """
 
     cell: StudyCell
@@ -320,6 +451,19 @@ class StudyReferenceArtefact:
 
 
 def study_reference_to_dataset(r: StudyReferenceArtefact) -> xr.Dataset:
+    """A :class:`StudyReferenceArtefact` as the dataset :data:`STUDY_REFERENCE` writes.
+
+    Parameters
+    ----------
+    r : StudyReferenceArtefact
+        A cell's healthy reference.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``a`` on (``lag``, ``tau``), the residual, the witness energies and the residual variance, with the cell,
+        ``n_reference`` and ``reference_model`` as attributes.
+    """
     ref = r.reference
     na, n = ref.a.shape
     w = ref.witnesses
@@ -343,6 +487,19 @@ def study_reference_to_dataset(r: StudyReferenceArtefact) -> xr.Dataset:
 
 
 def study_reference_from_dataset(ds: xr.Dataset, provenance: Provenance) -> StudyReferenceArtefact:
+    """The :class:`StudyReferenceArtefact` of a study-reference dataset (the reader half of :data:`STUDY_REFERENCE`).
+
+    Parameters
+    ----------
+    ds, provenance
+        A reference dataset with its provenance attributes (``config_sha256`` is read from them), and the
+        provenance.
+
+    Returns
+    -------
+    StudyReferenceArtefact
+        With ``config_sha256`` from the artefact's attribute ("" if absent).
+    """
     reference = HealthyReference(
         a=np.asarray(ds["a"].values, dtype=float),
         residual_variance=float(ds["residual_variance"].values),
@@ -411,7 +568,11 @@ class StudyJobArtefact:
     Attributes
     ----------
     cell : StudyCell
+        The job's cell (and its name, ``cell.job``).
     records : StudyRecords
+        One entry per record: group, severity, replicate, cell, statistics, localisation and witnesses.
+    provenance : Provenance or None
+        Where the job was read from; None for one built in memory.
     """
 
     cell: StudyCell
@@ -420,6 +581,19 @@ class StudyJobArtefact:
 
 
 def study_job_to_dataset(j: StudyJobArtefact) -> xr.Dataset:
+    """The dataset of a :class:`StudyJobArtefact` (the writer half of :data:`STUDY_JOB`).
+
+    Parameters
+    ----------
+    j : StudyJobArtefact
+        One job's cell and records.
+
+    Returns
+    -------
+    xarray.Dataset
+        One variable per record column on a ``record`` index (each statistic by name, each witness as
+        ``witness_<name>``), with the cell as attributes.
+    """
     n = j.records.group.size
     ds = xr.Dataset(_records_data(j.records), coords={"record": var(np.arange(n, dtype=np.int32), "record", "1")})
     ds.attrs = j.cell.attrs() | {"reference_model": j.cell.reference_model}
@@ -427,6 +601,18 @@ def study_job_to_dataset(j: StudyJobArtefact) -> xr.Dataset:
 
 
 def study_job_from_dataset(ds: xr.Dataset, provenance: Provenance) -> StudyJobArtefact:
+    """The :class:`StudyJobArtefact` of a study-job dataset (the reader half of :data:`STUDY_JOB`).
+
+    Parameters
+    ----------
+    ds, provenance
+        One variable per record column, the cell as attributes; then provenance.
+
+    Returns
+    -------
+    StudyJobArtefact
+        Its statistics are every other per-record variable than the fixed columns and the witnesses.
+    """
     return StudyJobArtefact(StudyCell.of(ds), _records_of(ds, _statistics_of(ds)), provenance)
 
 
@@ -442,11 +628,22 @@ class StudyArtefact:
     Attributes
     ----------
     records : StudyRecords
+        Every record of every job.
     summary : StudySummary
+        AUC with bootstrap bounds, detection and false-alarm rates at the PFA, thresholds, monotonicity, the
+        localisation confusion matrix and accuracy, and the goals.
     pfa : float
-    fstar_statistics, classical_statistics : tuple of str
+        The false-alarm probability the thresholds are set at [-].
+    fstar_statistics : tuple of str
+        The FS-TAR statistics of the study (written as space-separated text).
+    classical_statistics : tuple of str
+        The classical (waveform and spectral) statistics.
     averaged_signal : str
+        Which average the statistics are computed on.
     reference_models : str
+        The structures of the cells' reference models, "; "-separated.
+    provenance : Provenance or None
+        Where the study was read from; None for one built in memory.
     """
 
     records: StudyRecords
@@ -460,10 +657,25 @@ class StudyArtefact:
 
     @property
     def goals(self) -> dict[str, object]:
+        """The study's three goals, measured: ``*_met`` flags (0 or 1) and the numbers behind them."""
         return self.summary.goals
 
 
 def study_to_dataset(st: StudyArtefact) -> xr.Dataset:
+    """The study's records and summary as one dataset (the writer half of :data:`STUDY`).
+
+    Parameters
+    ----------
+    st : StudyArtefact
+        Every record of the study and its summary.
+
+    Returns
+    -------
+    xarray.Dataset
+        The per-record columns, the summary's arrays on (``statistic``, ``cell_index``, ``location``,
+        ``severity_level``) and (``truth``, ``predicted``), the cells' SNR [dB] and fluctuation, and the goals as
+        ``goal_<name>`` attributes.
+    """
     s = st.summary
     n = st.records.group.size
     data = _records_data(st.records)
@@ -520,6 +732,21 @@ def study_to_dataset(st: StudyArtefact) -> xr.Dataset:
 
 
 def study_from_dataset(ds: xr.Dataset, provenance: Provenance) -> StudyArtefact:
+    """The :class:`StudyArtefact` of a detection-study dataset (the reader half of :data:`STUDY`).
+
+    The summary's statistics, cells, locations and severities come back from the coordinates.
+
+    Parameters
+    ----------
+    ds, provenance
+        The study's dataset and provenance, as :meth:`Codec.read` passes them.
+
+    Returns
+    -------
+    StudyArtefact
+        With the :class:`~gearfault.diagnosis.study.StudySummary` rebuilt from the arrays and ``goal_*``
+        attributes, and the records' statistics named by the ``statistic`` coordinate.
+    """
     a = ds.attrs
     stats = tuple(str(v) for v in ds["statistic"].values)
     summary = StudySummary(

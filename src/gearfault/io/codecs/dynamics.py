@@ -51,18 +51,50 @@ class SpurStiffnessArtefact:
 
     Attributes
     ----------
-    profile_shift, angle_rad, crack_depth_ratio : ndarray
-        The coordinates (profile shift X_1 = -X_2, pinion angle in rad, crack depth ratio).
-    stiffness_vs_shift, pairs_in_contact_vs_shift : ndarray, shape (n_shift, n_angle)
+    profile_shift : ndarray, shape (n_shift,)
+        Profile shift coefficients X_1 = -X_2 of the study [-] (``spur.stiffness_profile_shifts``).
+    angle_rad : ndarray, shape (n_angle,)
+        Pinion angle over one revolution [rad] (coordinate ``angle``).
+    crack_depth_ratio : ndarray, shape (n_depth,)
+        Crack depths over tooth thickness a/h [-] (``spur.crack_depth_ratios``; 0 is the healthy tooth).
+    stiffness_vs_shift : ndarray, shape (n_shift, n_angle)
+        Mesh stiffness for each profile shift [N/m].
+    pairs_in_contact_vs_shift : ndarray of int, shape (n_shift, n_angle)
+        Tooth pairs in contact for each profile shift.
     contact_ratio : ndarray, shape (n_shift,)
+        Contact ratio of each shifted pair [-].
     stiffness_fourier15 : ndarray, shape (n_angle,)
-    fourier_cos, fourier_sin : ndarray, shape (15,)
+        The 15-harmonic Fourier series of the healthy, unshifted stiffness [N/m].
+    fourier_cos : ndarray, shape (15,)
+        Its cosine coefficients [N/m] (coordinate ``harmonic``, 1-based).
+    fourier_sin : ndarray, shape (15,)
+        Its sine coefficients [N/m].
     stiffness_vs_crack : ndarray, shape (n_depth, n_angle)
-    min_stiffness_ratio, mean_stiffness_ratio, single_contact_ratio, double_contact_ratio, crack_spring,
+        Mesh stiffness for each crack depth [N/m].
+    min_stiffness_ratio : ndarray, shape (n_depth,)
+        Smallest stiffness while the cracked tooth is in mesh over the healthy one's there [-].
+    mean_stiffness_ratio : ndarray, shape (n_depth,)
+        Mean cracked/healthy stiffness ratio while the cracked tooth is in mesh [-].
+    single_contact_ratio : ndarray, shape (n_depth,)
+        The same mean in the single-contact zone [-].
+    double_contact_ratio : ndarray, shape (n_depth,)
+        The same mean in the double-contact zone [-].
+    crack_spring : ndarray, shape (n_depth,)
+        Rotational spring K_theta of the crack [N m/rad] (eq 3.46); inf at depth 0.
     chondros_j : ndarray, shape (n_depth,)
-    pairs_in_contact : ndarray, shape (n_angle,)
-    errata, method : str
-    pair_contact_ratio, mesh_period_rad : float
+        Chondros's compliance function J(a/h) [-] (eq 3.47).
+    pairs_in_contact : ndarray of int, shape (n_angle,)
+        Tooth pairs in contact on the healthy, unshifted pair.
+    errata : str
+        The thesis errata on the stiffness (E-DY-10, E-DY-12), one ``ID: summary`` line each.
+    pair_contact_ratio : float
+        Contact ratio of the unshifted pair [-] (the ``contact_ratio`` attribute).
+    mesh_period_rad : float
+        Mesh period in pinion angle [rad].
+    method : str
+        The stiffness model (Kuang & Yang tooth stiffness, Hertz, pairs in series; Chondros crack spring).
+    provenance : Provenance or None
+        Where the record was read from; None for one built in memory.
     """
 
     profile_shift: FloatArray
@@ -126,12 +158,37 @@ _SPUR_STIFFNESS = Layout(
 
 
 def spur_stiffness_to_dataset(s: SpurStiffnessArtefact) -> xr.Dataset:
+    """The dataset of a :class:`SpurStiffnessArtefact` (the writer half of :data:`SPUR_STIFFNESS`).
+
+    Parameters
+    ----------
+    s : SpurStiffnessArtefact
+        The mesh stiffness against profile shift and crack depth, with its Fourier form.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout on ``profile_shift``, ``angle`` [rad] and ``crack_depth_ratio``, with a 1-based ``harmonic``
+        coordinate for the Fourier coefficients.
+    """
     return _SPUR_STIFFNESS.encode(s).assign_coords(
         harmonic=var(np.arange(1, s.fourier_cos.size + 1, dtype=np.int32), "harmonic", "1")
     )
 
 
 def spur_stiffness_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurStiffnessArtefact:
+    """The :class:`SpurStiffnessArtefact` of a mesh-stiffness dataset (the reader half of :data:`SPUR_STIFFNESS`).
+
+    Parameters
+    ----------
+    ds, provenance
+        Dataset; provenance.
+
+    Returns
+    -------
+    SpurStiffnessArtefact
+        Every field from the layout.
+    """
     return SpurStiffnessArtefact(**_SPUR_STIFFNESS.decode(ds), provenance=provenance)
 
 
@@ -172,18 +229,36 @@ class SpurCaseArtefact:
     Attributes
     ----------
     case : str
-    time_s, frequency_hz : ndarray
+        "healthy", "pitted" or "cracked".
+    time_s : ndarray, shape (n,)
+        Time of each sample of the analysis window, from the start of the simulation [s].
+    frequency_hz : ndarray, shape (n_frequency,)
+        Frequencies of the amplitude spectra [Hz].
     responses : dict of str to ndarray
-        The time responses of :data:`SPUR_RESPONSES`.
+        The time responses of :data:`SPUR_RESPONSES`, each of shape (n,) in the units that table gives.
     spectra : dict of str to ndarray
-        Amplitude spectra of :data:`SPUR_SPECTRA`.
-    contact_state : ndarray of int8
+        Amplitude spectra of :data:`SPUR_SPECTRA` (variables ``<name>_spectrum``), in the responses' units.
+    contact_state : ndarray of int8, shape (n,)
         -1 back-flank contact, 0 separated, 1 drive-flank contact.
-    natural_frequency_hz : ndarray
-    mesh_frequency_hz, sampling_rate_hz : float
-    errata, integrator, analysis_window, assumptions : str
+    natural_frequency_hz : ndarray, shape (n_mode,)
+        Undamped natural frequencies at maximum mesh stiffness [Hz] (``natural_frequency``).
+    mesh_frequency_hz : float
+        Mesh frequency [Hz].
+    sampling_rate_hz : float
+        Output rate of the responses [Hz].
+    errata : str
+        The thesis errata on the spur model (E-DY-5 to E-DY-10, E-DY-12), one ``ID: summary`` line each.
+    integrator : str
+        The integrator (explicit RK4, its fixed step) and the shortest natural period.
+    analysis_window : str
+        The window analysed: samples, pinion revolutions, and the transient discarded before it.
+    assumptions : str
+        What the thesis does not give and the config supplies.
     pitting : dict of str to float
-        Pulse width (s), force amplitude (N) and sliding velocity (m/s) of the pitting model (pitted case only).
+        Pulse width [s], force amplitude [N] and sliding velocity [m/s] of the pitting model (pitted case only;
+        the ``pitting_*`` attributes).
+    provenance : Provenance or None
+        Where the case was read from; None for one built in memory.
     """
 
     case: str
@@ -222,6 +297,19 @@ _PITTING = ("pitting_pulse_width_s", "pitting_force_amplitude_n", "pitting_slidi
 
 
 def spur_case_to_dataset(c: SpurCaseArtefact) -> xr.Dataset:
+    """The responses, spectra and settings of a :class:`SpurCaseArtefact` as a dataset (for :data:`SPUR_CASE`).
+
+    Parameters
+    ----------
+    c : SpurCaseArtefact
+        One case's responses, spectra, contact state and settings.
+
+    Returns
+    -------
+    xarray.Dataset
+        Every response of :data:`SPUR_RESPONSES` and ``contact_state`` on ``time`` [s], the spectra on
+        ``frequency`` [Hz], ``natural_frequency`` on ``mode``, and the pitting parameters as attributes.
+    """
     ds = _SPUR_CASE.encode(c, **{k: float(c.pitting[k]) for k in _PITTING if k in c.pitting})
     for name, (unit, long_name) in SPUR_RESPONSES.items():
         ds[name] = var(np.asarray(c.responses[name]), "time", unit, long_name)
@@ -235,6 +323,18 @@ def spur_case_to_dataset(c: SpurCaseArtefact) -> xr.Dataset:
 
 
 def spur_case_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurCaseArtefact:
+    """The :class:`SpurCaseArtefact` of a spur-case dataset (the reader half of :data:`SPUR_CASE`).
+
+    Parameters
+    ----------
+    ds, provenance
+        A case dataset (the ``pitting_*`` attributes only for the pitted case) and where it was read.
+
+    Returns
+    -------
+    SpurCaseArtefact
+        With the pitting parameters that the attributes hold (none for a healthy or cracked case).
+    """
     return SpurCaseArtefact(
         **_SPUR_CASE.decode(ds),
         responses={k: ds[k].values for k in SPUR_RESPONSES},
@@ -261,12 +361,20 @@ class SpurConvergenceArtefact:
 
     Attributes
     ----------
-    step_s : ndarray
-        The steps compared with the finest (s).
-    quantity : ndarray of str
+    step_s : ndarray, shape (n_step,)
+        The steps compared with the finest, largest first [s] (coordinate ``step``).
+    quantity : ndarray of str, shape (n_quantity,)
+        The compared responses ("pinion_bearing_acceleration", "mesh_force").
     relative_rms_error : ndarray, shape (n_step, n_quantity)
+        RMS difference from the finest step's trace over that trace's RMS about its mean [-].
     observed_order : ndarray, shape (n_refinement, n_quantity)
-    reference_step_s, window_s : float
+        log2 of the ratio of successive errors [-] (n_refinement = n_step - 1).
+    reference_step_s : float
+        The finest step, the reference [s].
+    window_s : float
+        Simulated duration of every run [s].
+    provenance : Provenance or None
+        Where the study was read from; None for one built in memory.
     """
 
     step_s: FloatArray
@@ -289,11 +397,35 @@ _SPUR_CONVERGENCE = Layout(
 
 
 def spur_convergence_to_dataset(c: SpurConvergenceArtefact) -> xr.Dataset:
+    """A :class:`SpurConvergenceArtefact` as a dataset (the writer of :data:`SPUR_CONVERGENCE`).
+
+    Parameters
+    ----------
+    c : SpurConvergenceArtefact
+        Errors and observed orders of the step-refinement study.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout, with a ``refinement`` index for the observed orders.
+    """
     n = c.observed_order.shape[0]
     return _SPUR_CONVERGENCE.encode(c).assign_coords(refinement=var(np.arange(n, dtype=np.int32), "refinement", "1"))
 
 
 def spur_convergence_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurConvergenceArtefact:
+    """The :class:`SpurConvergenceArtefact` of a convergence dataset (the reader half of :data:`SPUR_CONVERGENCE`).
+
+    Parameters
+    ----------
+    ds, provenance
+        The convergence dataset, and the provenance kept on the record.
+
+    Returns
+    -------
+    SpurConvergenceArtefact
+        Its fields, decoded by the layout, and ``provenance``.
+    """
     return SpurConvergenceArtefact(**_SPUR_CONVERGENCE.decode(ds), provenance=provenance)
 
 
@@ -312,12 +444,26 @@ class SpurComparisonArtefact:
 
     Attributes
     ----------
-    case : ndarray of str
-    rms, peak, crest_factor, kurtosis, separation_share : ndarray, shape (n_case,)
+    case : ndarray of str, shape (n_case,)
+        The cases, in the order their artefacts were given.
+    rms : ndarray, shape (n_case,)
+        RMS of the pinion bearing acceleration (mean removed) over the analysis window [m/s^2].
+    peak : ndarray, shape (n_case,)
+        Its largest magnitude [m/s^2].
+    crest_factor : ndarray, shape (n_case,)
+        Peak over RMS [-].
+    kurtosis : ndarray, shape (n_case,)
+        Its (Pearson) kurtosis [-], 3 for a Gaussian signal.
     harmonic_amplitude : ndarray, shape (n_case, n_harmonic)
-        At k f_m, k = 1..n_harmonic.
+        Its amplitude spectrum at k f_m, k = 1..n_harmonic [m/s^2].
+    separation_share : ndarray, shape (n_case,)
+        Share of the time without drive-flank contact [-].
     mesh_frequency_hz : float
+        Mesh frequency f_m [Hz] (the last case's; all cases share it).
     errata : str
+        The thesis errata on the spur model, one ``ID: summary`` line each.
+    provenance : Provenance or None
+        Where the table was read from; None for one built in memory.
     """
 
     case: np.ndarray
@@ -347,11 +493,35 @@ _SPUR_COMPARISON = Layout(
 
 
 def spur_comparison_to_dataset(c: SpurComparisonArtefact) -> xr.Dataset:
+    """The dataset of a :class:`SpurComparisonArtefact`, for :data:`SPUR_COMPARISON` to write.
+
+    Parameters
+    ----------
+    c : SpurComparisonArtefact
+        Per-case statistics of the pinion bearing acceleration.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout on ``case``, with a 1-based ``harmonic`` coordinate.
+    """
     nh = c.harmonic_amplitude.shape[1]
     return _SPUR_COMPARISON.encode(c).assign_coords(harmonic=var(np.arange(1, nh + 1, dtype=np.int32), "harmonic", "1"))
 
 
 def spur_comparison_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurComparisonArtefact:
+    """The :class:`SpurComparisonArtefact` of a comparison dataset (the reader half of :data:`SPUR_COMPARISON`).
+
+    Parameters
+    ----------
+    ds, provenance
+        Case names stored as objects; provenance of the file.
+
+    Returns
+    -------
+    SpurComparisonArtefact
+        With the case names as str.
+    """
     fields = _SPUR_COMPARISON.decode(ds)
     fields["case"] = fields["case"].astype(str)
     return SpurComparisonArtefact(**fields, provenance=provenance)
@@ -373,24 +543,62 @@ class PlanetaryCaseArtefact:
 
     Attributes
     ----------
-    model, case, gearset : str
-    dof : ndarray of str
-        DOF labels ("sun.theta", "carrier.theta", "planet1.theta", ..., "sun.x", "planet1.xi", ...).
-    dof_units : ndarray of str
+    model : str
+        "rotational" or "nonlinear" (the 15-DOF model).
+    case : str
+        "healthy", "sun_crack" or "planet_crack".
+    gearset : str
+        The gear set's name (``planetary.gearset``).
+    dof : ndarray of str, shape (n_dof,)
+        DOF labels: "carrier.theta", "ring.theta", "sun.theta", "planet1.theta", ... for the rotational model;
+        "sun.x", "sun.y", "sun.theta", "carrier.x", ..., "planet1.xi", "planet1.eta", "planet1.theta", ... for
+        the 15-DOF model.
+    dof_units : ndarray of str, shape (n_dof,)
         "rad s-2" for rotations, "m s-2" for translations.
-    mesh : ndarray of str
+    mesh : ndarray of str, shape (n_mesh,)
         Mesh labels ("sun_planet1", ..., "ring_planet1", ...).
-    time_s, frequency_hz : ndarray
+    time_s : ndarray, shape (n_time,)
+        Time of each sample of the analysis window, from the start of the simulation [s].
+    frequency_hz : ndarray, shape (n_frequency,)
+        Frequencies of the spectra [Hz].
     acceleration : ndarray, shape (n_dof, n_time)
+        Acceleration of every DOF, in its ``dof_units`` (rotations in rad/s^2).
     acceleration_spectrum : ndarray, shape (n_dof, n_frequency)
+        Hann-window amplitude spectrum of each DOF's acceleration, in its ``dof_units``.
     mesh_stiffness_n_m : ndarray, shape (n_mesh, n_time)
-    natural_frequency_hz : ndarray
-    mesh_frequency_hz, carrier_frequency_hz, sun_frequency_hz, sun_fault_frequency_hz,
-    planet_fault_frequency_hz, sampling_rate_hz : float
-    damping, integrator, analysis_window, mesh_stiffness, errata : str
+        Stiffness of each mesh [N/m] (variable ``mesh_stiffness``).
+    natural_frequency_hz : ndarray, shape (n_mode,)
+        Natural frequencies at mean mesh stiffness, at rest [Hz] (``natural_frequency``).
+    mesh_frequency_hz : float
+        Mesh frequency f_m [Hz].
+    carrier_frequency_hz : float
+        Carrier speed |f_c| [Hz].
+    sun_frequency_hz : float
+        Sun speed |f_s| [Hz].
+    sun_fault_frequency_hz : float
+        Sun local-fault frequency N |f_s - f_c| [Hz].
+    planet_fault_frequency_hz : float
+        Planet local-fault frequency, one flank side, f_m / Z_p [Hz].
+    sampling_rate_hz : float
+        Output rate of the responses [Hz].
+    damping : str
+        The damping model and its ratio.
+    integrator : str
+        The integrator (generalised-alpha), its step and Newton tolerance.
+    analysis_window : str
+        The carrier revolutions analysed and the transient discarded before them.
+    mesh_stiffness : str
+        How the mesh stiffness is modelled (the ``mesh_stiffness`` attribute; the values are
+        ``mesh_stiffness_n_m``).
+    errata : str
+        The thesis errata on the model (with E-DY-1 to E-DY-4 for the 15-DOF model), one ``ID: summary`` line
+        each.
     statistics : dict of str to float
         Integrator statistics (Newton iterations per step, matrix refreshes), where the model reports them.
     crack_depth_ratio : float, optional
+        Crack depth over tooth thickness a/h of the faulty tooth [-]; None for the healthy case.
+    provenance : Provenance or None
+        Where the simulation was read from; None for one built in memory.
     """
 
     model: str
@@ -421,7 +629,23 @@ class PlanetaryCaseArtefact:
     provenance: Provenance | None = field(default=None, compare=False)
 
     def dof_index(self, label: str) -> int:
-        """Row of a DOF's acceleration and spectrum."""
+        """Row of a DOF's acceleration and spectrum.
+
+        Parameters
+        ----------
+        label : str
+            A label of :attr:`dof` (e.g. "sun.theta").
+
+        Returns
+        -------
+        int
+            Its row in ``acceleration`` and ``acceleration_spectrum``.
+
+        Raises
+        ------
+        ValueError
+            If the simulation has no such DOF.
+        """
         return [str(d) for d in self.dof].index(label)
 
 
@@ -460,6 +684,19 @@ _STATISTICS = ("newton_iterations_per_step", "matrix_refreshes")
 
 
 def planetary_case_to_dataset(c: PlanetaryCaseArtefact) -> xr.Dataset:
+    """The dataset of a :class:`PlanetaryCaseArtefact` (the writer half of :data:`PLANETARY_CASE`).
+
+    Parameters
+    ----------
+    c : PlanetaryCaseArtefact
+        A simulation's accelerations, spectra, mesh stiffnesses and characteristic frequencies.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout, ``natural_frequency`` [Hz] on ``mode``, and the integrator statistics and crack depth as
+        attributes.
+    """
     extra = {k: float(v) for k, v in c.statistics.items()}
     if c.crack_depth_ratio is not None:
         extra["crack_depth_ratio"] = c.crack_depth_ratio
@@ -470,6 +707,19 @@ def planetary_case_to_dataset(c: PlanetaryCaseArtefact) -> xr.Dataset:
 
 
 def planetary_case_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PlanetaryCaseArtefact:
+    """The :class:`PlanetaryCaseArtefact` of a planetary-case dataset (the reader half of :data:`PLANETARY_CASE`).
+
+    Parameters
+    ----------
+    ds, provenance
+        A simulation's dataset, where ``crack_depth_ratio`` and the statistics attributes are optional, and
+        the provenance.
+
+    Returns
+    -------
+    PlanetaryCaseArtefact
+        With the labels as str, the known integrator statistics and the crack depth (None if absent).
+    """
     fields = _PLANETARY_CASE.decode(ds)
     for k in ("dof", "dof_units", "mesh"):
         fields[k] = fields[k].astype(str)
@@ -496,14 +746,39 @@ PLANETARY_CASE = Codec(
 class PlanetarySidebandsArtefact:
     """The lines k f_m + l f_c + p f_s + r f_m/Z_p of the sun's acceleration that rise with each fault.
 
+    A line is listed when its faulty amplitude is at least ``rise_factor`` times the healthy one and above 1e-3
+    of the faulty spectrum's largest; sorted by model, case and falling ``rise_ratio``.
+
     Attributes
     ----------
-    model, case : ndarray of str
-    k, l, p, r : ndarray of int
-    line_frequency_hz, healthy_amplitude, faulty_amplitude, rise_ratio : ndarray
+    model : ndarray of str, shape (n_line,)
+        The model of each line ("rotational" or "nonlinear").
+    case : ndarray of str, shape (n_line,)
+        The faulty case it rose in.
+    k : ndarray of int, shape (n_line,)
+        Mesh harmonic.
+    l : ndarray of int, shape (n_line,)
+        Carrier order.
+    p : ndarray of int, shape (n_line,)
+        Sun order.
+    r : ndarray of int, shape (n_line,)
+        Order of the planet-fault frequency f_m/Z_p.
+    line_frequency_hz : ndarray, shape (n_line,)
+        The line's frequency from its indices [Hz] (``line_frequency``).
+    healthy_amplitude : ndarray, shape (n_line,)
+        The healthy case's largest amplitude within one bin of the faulty peak [rad/s^2].
+    faulty_amplitude : ndarray, shape (n_line,)
+        The faulty case's largest amplitude within one bin of the line [rad/s^2].
+    rise_ratio : ndarray, shape (n_line,)
+        Faulty over healthy amplitude [-].
     dof : str
+        The DOF whose spectra are compared ("sun.theta").
     rise_factor : float
+        The least rise a listed line has [-] (``planetary.sideband_rise_factor``).
     reference : str
+        Where the thesis shows these lines.
+    provenance : Provenance or None
+        Where the table was read from; None for one built in memory.
     """
 
     model: np.ndarray
@@ -540,10 +815,36 @@ _PLANETARY_SIDEBANDS = Layout(
 
 
 def planetary_sidebands_to_dataset(s: PlanetarySidebandsArtefact) -> xr.Dataset:
+    """Encode a :class:`PlanetarySidebandsArtefact` (the writer half of :data:`PLANETARY_SIDEBANDS`).
+
+    Parameters
+    ----------
+    s : PlanetarySidebandsArtefact
+        The lines that rose, one row each.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout on a ``line`` index.
+    """
     return _PLANETARY_SIDEBANDS.encode(s).assign_coords(line=var(np.arange(s.k.size, dtype=np.int32), "line", "1"))
 
 
 def planetary_sidebands_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PlanetarySidebandsArtefact:
+    """The :class:`PlanetarySidebandsArtefact` of a planetary-sidebands dataset.
+
+    The reader half of :data:`PLANETARY_SIDEBANDS`.
+
+    Parameters
+    ----------
+    ds, provenance
+        The line table (names stored as objects) with provenance.
+
+    Returns
+    -------
+    PlanetarySidebandsArtefact
+        With the model and case names as str.
+    """
     fields = _PLANETARY_SIDEBANDS.decode(ds)
     for k in ("model", "case"):
         fields[k] = fields[k].astype(str)
@@ -565,12 +866,34 @@ class PlanetaryValidationArtefact:
 
     Attributes
     ----------
-    linearised_frequency_hz, lin_parker_frequency_hz : ndarray, shape (n_mode,)
-    rotational_harmonic_amplitude, nonlinear_harmonic_amplitude : ndarray, shape (n_harmonic,)
-    stiff_frequency_hz, stiff_rotational_spectrum, stiff_nonlinear_spectrum : ndarray
-    energy_steps_s, energy_relative_variation : ndarray
-    max_relative_frequency_difference, stiff_bearing_n_m : float
+    linearised_frequency_hz : ndarray, shape (n_mode,)
+        Natural frequencies of the 15-DOF model linearised at rest [Hz].
+    lin_parker_frequency_hz : ndarray, shape (n_mode,)
+        Natural frequencies of the Lin & Parker model with the ring's DOFs removed [Hz].
+    rotational_harmonic_amplitude : ndarray, shape (n_harmonic,)
+        Sun angular acceleration at the mesh harmonics k f_m, k = 1..n_harmonic, of the rotational model with
+        very stiff bearings [rad/s^2].
+    nonlinear_harmonic_amplitude : ndarray, shape (n_harmonic,)
+        The same of the 15-DOF model [rad/s^2].
+    stiff_frequency_hz : ndarray, shape (n_frequency,)
+        Frequencies of the stiff-bearing spectra [Hz].
+    stiff_rotational_spectrum : ndarray, shape (n_frequency,)
+        Hann amplitude spectrum of the sun's angular acceleration, rotational model, stiff bearings [rad/s^2].
+    stiff_nonlinear_spectrum : ndarray, shape (n_frequency,)
+        The same of the 15-DOF model [rad/s^2].
+    energy_steps_s : ndarray, shape (n_step,)
+        Time steps of the energy test [s] (coordinate ``step``).
+    energy_relative_variation : ndarray, shape (n_step,)
+        (max E - min E) / max V over 0.02 s without damping or forcing [-], E the total and V the potential
+        energy.
+    max_relative_frequency_difference : float
+        Largest |f_15DOF - f_LP| / f_LP over the modes after the first [-].
+    stiff_bearing_n_m : float
+        Bearing stiffness of the stiff-bearing test [N/m].
     errata : str
+        The thesis errata on the 15-DOF model, one ``ID: summary`` line each.
+    provenance : Provenance or None
+        Where the validation was read from; None for one built in memory.
     """
 
     linearised_frequency_hz: FloatArray
@@ -611,6 +934,18 @@ _PLANETARY_VALIDATION = Layout(
 
 
 def planetary_validation_to_dataset(v: PlanetaryValidationArtefact) -> xr.Dataset:
+    """The validation's dataset (the writer half of :data:`PLANETARY_VALIDATION`).
+
+    Parameters
+    ----------
+    v : PlanetaryValidationArtefact
+        The three checks of the 15-DOF model: stiff bearings, linearisation, energy.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout, with ``mode`` and 1-based ``harmonic`` coordinates.
+    """
     n_mode, n_h = v.linearised_frequency_hz.size, v.rotational_harmonic_amplitude.size
     ds = _PLANETARY_VALIDATION.encode(v).assign_coords(
         mode=var(np.arange(n_mode, dtype=np.int32), "mode", "1"),
@@ -620,6 +955,20 @@ def planetary_validation_to_dataset(v: PlanetaryValidationArtefact) -> xr.Datase
 
 
 def planetary_validation_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PlanetaryValidationArtefact:
+    """The :class:`PlanetaryValidationArtefact` of a validation dataset.
+
+    The reader half of :data:`PLANETARY_VALIDATION`.
+
+    Parameters
+    ----------
+    ds, provenance
+        As written by :func:`planetary_validation_to_dataset`, and the provenance.
+
+    Returns
+    -------
+    PlanetaryValidationArtefact
+        Each field as the layout decodes it.
+    """
     return PlanetaryValidationArtefact(**_PLANETARY_VALIDATION.decode(ds), provenance=provenance)
 
 

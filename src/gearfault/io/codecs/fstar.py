@@ -36,10 +36,13 @@ class ModelContext:
     Attributes
     ----------
     condition : str
+        The modelled condition.
     synthetic : bool
+        True for a model of the synthetic rig's data (stored as 0/1).
     sampling_rate_hz : float
-        The averages' rate on the angle grid (samples per revolution x mean carrier speed, Hz).
+        The averages' rate on the angle grid: samples per revolution x mean carrier speed [Hz].
     mean_carrier_speed_hz : float
+        Mean carrier speed of the record the averages come from [Hz].
     """
 
     condition: str
@@ -48,6 +51,14 @@ class ModelContext:
     mean_carrier_speed_hz: float
 
     def attrs(self) -> dict[str, object]:
+        """The context as global attributes, with the AR sign convention (:data:`SIGN_CONVENTION`).
+
+        Returns
+        -------
+        dict of str to object
+            ``condition``, ``synthetic`` (0/1), ``sampling_rate_hz``, ``mean_carrier_speed_hz`` and
+            ``sign_convention``.
+        """
         return {
             "condition": self.condition,
             "synthetic": int(self.synthetic),
@@ -58,6 +69,17 @@ class ModelContext:
 
     @classmethod
     def of(cls, ds: xr.Dataset) -> ModelContext:
+        """The context stored in an FS-TAR artefact's attributes.
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+            A dataset whose attributes :meth:`attrs` wrote.
+
+        Returns
+        -------
+        ModelContext
+        """
         a = ds.attrs
         return cls(
             str(a["condition"]),
@@ -75,16 +97,43 @@ class OrderGridArtefact:
     Attributes
     ----------
     context : ModelContext
-    na, pa : ndarray of int
-    bic, bic_thesis_printed, rss_sss : ndarray, shape (n_na, n_pa)
+        The condition and the averages' rate.
+    na : ndarray of int
+        AR orders n_a of the grid (coordinate ``na``).
+    pa : ndarray of int
+        AR basis sizes p_a (coordinate ``pa``).
+    bic : ndarray, shape (n_na, n_pa)
+        BIC = -2 ln L + (na pa + ps) ln N' on the common estimation sample [-].
+    bic_thesis_printed : ndarray, shape (n_na, n_pa)
+        Eq 5.19 as printed (e^2/sigma^4; not scale invariant, E-TS-2), for comparison only.
+    rss_sss : ndarray, shape (n_na, n_pa)
+        RSS/SSS of each model as a ratio [-] (not percent, E-TS-7).
     solver : ndarray of str, shape (n_pa,)
-        The path each p_a took ("cholesky" or "qr").
-    best_na, best_pa : int
-    best_bic, best_rss_sss, best_rss_sss_percent : float
-    estimation_sample_start, n_samples, ps : int
+        The least-squares path each p_a took ("cholesky", "qr" or "lstsq").
+    best_na : int
+        AR order at the BIC minimum.
+    best_pa : int
+        Basis size at the BIC minimum.
+    best_bic : float
+        The smallest BIC of the table (NaN entries ignored).
+    best_rss_sss : float
+        RSS/SSS of the chosen model, refitted by QR on the same sample, as a ratio.
+    best_rss_sss_percent : float
+        The same in percent.
+    estimation_sample_start : int
+        First sample of the common estimation sample (0-based; the grid's largest n_a).
+    n_samples : int
+        Samples of the modelled one-revolution TSA.
+    ps : int
+        Variance basis size p_s of every model of the grid (``fstar.ps_grid``).
     basis : str
+        The basis family of the grid.
     thesis_minimum : str
+        Where the thesis finds the minimum (na = 32, pa = 9, section 7.1.1, measured data).
     errata : str
+        The thesis errata that concern the grid (E-TS-2, E-TS-4, E-TS-7, E-TS-8), one ``ID: summary`` line each.
+    provenance : Provenance or None
+        Where the grid was read from; None for one built in memory.
     """
 
     context: ModelContext
@@ -141,12 +190,36 @@ _GRID = Layout(
 
 
 def grid_to_dataset(g: OrderGridArtefact) -> xr.Dataset:
+    """The dataset of an :class:`OrderGridArtefact`, context first (the writer half of :data:`ORDER_GRID`).
+
+    Parameters
+    ----------
+    g : OrderGridArtefact
+        BIC, RSS/SSS and solver of every (n_a, p_a), and the minimum.
+
+    Returns
+    -------
+    xarray.Dataset
+        The three (na, pa) tables and ``solver``, with the context's attributes before the grid's own.
+    """
     ds = _GRID.encode(g)
     ds.attrs = g.context.attrs() | ds.attrs
     return ds
 
 
 def grid_from_dataset(ds: xr.Dataset, provenance: Provenance) -> OrderGridArtefact:
+    """The :class:`OrderGridArtefact` of an order-grid dataset (the reader half of :data:`ORDER_GRID`).
+
+    Parameters
+    ----------
+    ds, provenance
+        The grid's dataset, context attributes included, then its provenance.
+
+    Returns
+    -------
+    OrderGridArtefact
+        The grid, its context read back by :meth:`ModelContext.of`.
+    """
     return OrderGridArtefact(**_GRID.decode(ds), context=ModelContext.of(ds), provenance=provenance)
 
 
@@ -160,17 +233,33 @@ ORDER_GRID = Codec(
 class LongModel:
     """The FS-TAR model of the long (hunting-period) average, decimated in time for storage.
 
+    Every ``fstar.psd_time_step``-th sample is kept. In the model artefact its variables and attributes carry a
+    ``_long`` suffix or a ``long_`` prefix.
+
     Attributes
     ----------
     a : ndarray, shape (n_a, n_time_long)
-        AR coefficient trajectories (stored as float32).
-    sigma2, residual : ndarray, shape (n_time_long,)
+        AR coefficient trajectories a_i[t] [-] (stored as float32, ``a_long``).
+    sigma2 : ndarray, shape (n_time_long,)
+        Innovations variance, in the squared units of the signal (``sigma2_long``).
+    residual : ndarray, shape (n_time_long,)
+        One-step prediction errors, in the units of the signal (``residual_long``).
     time_s : ndarray, shape (n_time_long,)
-    structure, basis : str
-    rss_sss, bic, unstable_time_fraction : float
+        Time in the long average at the angle-grid rate [s] (coordinate ``time_long``).
+    structure : str
+        The model's structure, ``FS-TAR(na)[pa,ps]``.
+    basis : str
+        The periodic Fourier basis: its function indices and the cycles per record they stand for.
+    rss_sss : float
+        RSS/SSS as a ratio.
+    bic : float
+        The model's BIC.
     frozen_stable : bool
+        True if every frozen AR pole lies inside the unit circle at every time.
+    unstable_time_fraction : float
+        Fraction of times with a frozen pole on or outside the unit circle [-].
     revs : int
-        Carrier revolutions the average spans.
+        Carrier revolutions the average spans (``long_average_revs``).
     """
 
     a: FloatArray
@@ -194,28 +283,91 @@ class FstarModelArtefact:
     Attributes
     ----------
     context : ModelContext
+        The condition and the averages' rate.
     units : str
-        Units of the modelled signal.
+        Units of the modelled signal (those of ``signal``).
     time_s : ndarray, shape (n,)
-    signal, prediction, residual, sigma2 : ndarray, shape (n,)
+        Time in the averaged revolution at the angle-grid rate [s] (coordinate ``time``).
+    signal : ndarray, shape (n,)
+        The modelled one-revolution carrier TSA, in ``units``.
+    prediction : ndarray, shape (n,)
+        One-step-ahead prediction, in ``units``.
+    residual : ndarray, shape (n,)
+        Prediction error, in ``units``; NaN before the estimation sample starts.
+    sigma2 : ndarray, shape (n,)
+        Innovations variance trajectory, in ``units`` squared.
     a : ndarray, shape (n_a, n)
+        AR coefficient trajectories a_i[t] [-], in the sign convention :data:`SIGN_CONVENTION`.
     theta : ndarray, shape (n_a, p_a)
+        AR projection coefficients [-] (row i is lag i + 1).
     s : ndarray, shape (p_s,)
-    ar_index, var_index : ndarray of int
-    frozen_frequency_hz, frozen_damping : ndarray, shape (n_time_mode, n_a)
-    time_mode_s : ndarray
-    apd_removed_kind : ndarray of str
-    apd_removed_index, apd_n_ar, apd_n_var : ndarray of int
-    apd, apd_bic, apd_rss_sss : ndarray
-    structure, basis, ar_indices, var_indices, extended_structure : str
+        Variance projection coefficients, in ``units`` squared.
+    ar_index : ndarray of int, shape (p_a,)
+        Indices of the AR basis functions kept (coordinate ``ar_function``).
+    var_index : ndarray of int, shape (p_s,)
+        Indices of the variance basis functions kept.
+    frozen_frequency_hz : ndarray, shape (n_time_mode, n_a)
+        Frozen-time natural frequencies [Hz] (eq 5.10; ``frozen_frequency``), sorted at each time.
+    frozen_damping : ndarray, shape (n_time_mode, n_a)
+        Frozen-time damping ratios [-].
+    time_mode_s : ndarray, shape (n_time_mode,)
+        Times of the frozen-time modes [s]: every ``fstar.psd_time_step``-th sample (coordinate ``time_mode``).
+    apd_removed_kind : ndarray of str, shape (n_step,)
+        What each APD step removed: "ar" or "var" ("-" at step 0, the extended model).
+    apd_removed_index : ndarray of int, shape (n_step,)
+        The basis function each step removed (-1 at step 0).
+    apd : ndarray, shape (n_step,)
+        APD of each removal against the extended model (eq 5.21 corrected) [-].
+    apd_bic : ndarray, shape (n_step,)
+        BIC after each removal.
+    apd_rss_sss : ndarray, shape (n_step,)
+        RSS/SSS after each removal, as a ratio.
+    apd_n_ar : ndarray of int, shape (n_step,)
+        AR functions left after each step.
+    apd_n_var : ndarray of int, shape (n_step,)
+        Variance functions left after each step.
+    structure : str
+        The final structure, ``FS-TAR(na)[pa,ps]``.
+    basis : str
+        The basis family (``fstar.basis``).
+    ar_indices : str
+        ``ar_index`` as space-separated text.
+    var_indices : str
+        ``var_index`` as space-separated text.
+    extended_structure : str
+        The extended model the APD starts from, FS-TAR(na)[pa_max,ps_max].
     apd_chosen_step : int
-    rss_sss, rss_sss_percent, bic, condition_number, unstable_time_fraction : float
-    frozen_stable, variance_converged : bool
+        Index of the final structure on the APD path.
+    rss_sss : float
+        RSS/SSS of the final model, as a ratio (E-TS-7).
+    rss_sss_percent : float
+        The same in percent.
+    bic : float
+        BIC of the final model.
+    condition_number : float
+        Condition number of its column-scaled regressor matrix.
+    frozen_stable : bool
+        True if every frozen AR pole lies inside the unit circle at every time.
+    unstable_time_fraction : float
+        Fraction of times with a frozen pole on or outside the unit circle [-].
+    variance_converged : bool
+        Whether the variance estimation converged.
     baseline_structure : str
-    baseline_bic, baseline_rss_sss : float
+        Structure of the stationary AR baseline of the same order, on the same sample.
+    baseline_bic : float
+        BIC of the baseline.
+    baseline_rss_sss : float
+        RSS/SSS of the baseline, as a ratio.
     grid_best_pa : int
-    thesis_model, errata : str
+        The basis size at the order grid's BIC minimum.
+    thesis_model : str
+        The thesis's model (FS-TAR(32)[7,11], RSS/SSS 0.1 %, section 7.1.1, measured data).
+    errata : str
+        The thesis errata that concern the model (E-TS-2 to E-TS-8), one ``ID: summary`` line each.
     long : LongModel, optional
+        The long-average model (``fstar.long_average``), or None.
+    provenance : Provenance or None
+        Where the model was read from; None for one built in memory.
     """
 
     context: ModelContext
@@ -364,6 +516,19 @@ class _WithUnits:
 
 
 def model_to_dataset(m: FstarModelArtefact) -> xr.Dataset:
+    """The dataset of an :class:`FstarModelArtefact` and its long model, if any (writer of :data:`FSTAR_MODEL`).
+
+    Parameters
+    ----------
+    m : FstarModelArtefact
+        The refined model, its APD path and baseline, and the long model if there is one.
+
+    Returns
+    -------
+    xarray.Dataset
+        The layout with ``lag``, ``ar_function``, ``var_function``, ``pole`` and ``step`` indices, the context's
+        attributes, and the long model's ``*_long`` variables and ``long_*`` attributes when it has one.
+    """
     na = m.na
     ds = _MODEL.encode(m).assign_coords(
         lag=var(np.arange(1, na + 1, dtype=np.int32), "lag", "1"),
@@ -382,6 +547,18 @@ def model_to_dataset(m: FstarModelArtefact) -> xr.Dataset:
 
 
 def model_from_dataset(ds: xr.Dataset, provenance: Provenance) -> FstarModelArtefact:
+    """The :class:`FstarModelArtefact` of an FS-TAR model dataset (the reader half of :data:`FSTAR_MODEL`).
+
+    Parameters
+    ----------
+    ds, provenance
+        A model dataset (``a_long`` marks a long model) and the provenance to keep.
+
+    Returns
+    -------
+    FstarModelArtefact
+        With ``units`` from the ``signal`` variable and a :class:`LongModel` when ``a_long`` is present.
+    """
     long = LongModel(**_LONG.decode(ds)) if "a_long" in ds else None
     return FstarModelArtefact(
         **_MODEL.decode(ds),
@@ -405,22 +582,40 @@ class PsdArtefact:
     Attributes
     ----------
     condition : str
+        Which condition was modelled.
     synthetic : bool
+        Whether the model is of synthetic data.
     sampling_rate_hz : float
+        The model's rate on the angle grid [Hz].
     structure : str
+        The model's structure.
     units : str
         Units of the modelled signal (the PSD is in dB re 1 units**2/Hz).
-    time_s, frequency_hz : ndarray
+    time_s : ndarray, shape (n_time,)
+        Times of the map [s]: the model's, every ``fstar.psd_time_step``-th sample.
+    frequency_hz : ndarray, shape (n_frequency,)
+        Frequency grid of the one-sided PSD [Hz].
     psd_db : ndarray, shape (n_time, n_frequency)
-        NaN where the frozen model is unstable (stored as float32).
+        10 log10 of the one-sided PSD re 1 units**2/Hz [dB] (eq 6.5 corrected); NaN where the frozen model is
+        unstable (stored as float32).
     harmonic_power_db : ndarray, shape (n_time, n_harmonics)
+        PSD at the grid point nearest each mesh harmonic k f_m [dB]; NaN above the grid.
     dominant_harmonic : ndarray of int, shape (n_time, 5)
+        The mesh harmonics k with the most power at each time, strongest first.
     frozen_stable : ndarray of bool, shape (n_time,)
+        True where the frozen AR part is stable (stored as 0/1).
     mesh_frequency_hz : float
+        Mesh frequency f_m = Z_r x mean carrier speed [Hz].
     masked_unstable_times : int
+        Times whose PSD is NaN because the frozen model is unstable there.
     dominant_harmonics : str
         The five strongest mesh harmonics on time average, strongest first.
-    thesis_dominant_harmonics, errata : str
+    thesis_dominant_harmonics : str
+        The thesis's (section 7.3): healthy 7, 12, 15, 18, 22; pitted 3-4.
+    errata : str
+        The thesis erratum on the PSD (E-TS-1), as an ``ID: summary`` line.
+    provenance : Provenance or None
+        Where the map was read from; None for one built in memory.
     """
 
     condition: str
@@ -477,6 +672,19 @@ _PSD = Layout(
 
 
 def psd_to_dataset(p: PsdArtefact) -> xr.Dataset:
+    """The dataset :data:`PSD` writes for a :class:`PsdArtefact`.
+
+    Parameters
+    ----------
+    p : PsdArtefact
+        A PSD map [dB] over time and frequency, with the mesh harmonics.
+
+    Returns
+    -------
+    xarray.Dataset
+        The layout with ``harmonic`` (1-based) and ``rank`` coordinates; ``units`` is kept in the long name of
+        ``psd_db``.
+    """
     return _PSD.encode(p).assign_coords(
         harmonic=var(np.arange(1, p.harmonic_power_db.shape[1] + 1, dtype=np.int32), "harmonic", "1"),
         rank=var(np.arange(1, p.dominant_harmonic.shape[1] + 1, dtype=np.int32), "rank", "1"),
@@ -484,6 +692,18 @@ def psd_to_dataset(p: PsdArtefact) -> xr.Dataset:
 
 
 def psd_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PsdArtefact:
+    """The :class:`PsdArtefact` of a model-PSD dataset (the reader half of :data:`PSD`).
+
+    Parameters
+    ----------
+    ds, provenance
+        A PSD dataset, whose ``psd_db`` long name carries the units; provenance.
+
+    Returns
+    -------
+    PsdArtefact
+        With ``units`` parsed from the long name of ``psd_db`` (``re 1 (<units>)2/Hz``).
+    """
     units = str(ds["psd_db"].attrs["long_name"]).partition("re 1 (")[2].partition(")2/Hz")[0]
     return PsdArtefact(**_PSD.decode(ds), units=units, provenance=provenance)
 

@@ -46,23 +46,34 @@ def _label(condition: str) -> str:
 class RecordingArtefact:
     """One condition's record: the synthetic rig's or a file's, one channel in SI units.
 
+    The artefact holds the signal as ``acceleration`` on a ``time`` coordinate [s], the tacho pulses (if any) as
+    ``pulse_time`` [s], and the scalar fields and labels as global attributes.
+
     Attributes
     ----------
     condition : str
+        The condition's name (an entry of ``measured.conditions``).
     signal : ndarray, shape (n,)
         Acceleration in ``units`` (stored as float32).
     fs_hz : float
-        Sampling rate (Hz).
+        Sampling rate [Hz] (the ``sampling_rate_hz`` attribute).
     units : str
+        Units of ``signal`` (udunits, e.g. ``"m s-2"``).
     speed : SpeedReference
-        Tacho pulses of the input shaft (shaft ``"input"``), or the carrier's nominal speed.
+        Tacho pulses of the input shaft (stored as ``pulse_time`` [s] and ``pulses_per_input_rev``, read back on
+        shaft ``"input"``), or the carrier's nominal speed (``nominal_speed_hz`` [Hz], read back on shaft
+        ``"carrier"``; written as 0 for a pulse reference).
     planet0_sensor_carrier_angle_rad : float
-        Carrier angle, from the speed reference's revolution 0, at which planet 0 passes the sensor.
+        Carrier angle [rad], from the speed reference's revolution 0, at which planet 0 passes the sensor.
     source_file : str
         The recording's file, or "synthetic".
     synthetic : bool
+        True for the synthetic rig's record (stored as 0/1).
     labels : mapping
-        Further attributes: the rig's parameters (severity, fault location, SNR, ...) or the manifest's.
+        Further attributes: the rig's parameters (severity, fault location, SNR, ...) or the manifest's. On
+        reading, every attribute that is neither a field nor provenance comes back here.
+    provenance : Provenance or None
+        Where the record was read from; None for a record built in memory.
     """
 
     condition: str
@@ -78,17 +89,31 @@ class RecordingArtefact:
 
     @property
     def time_s(self) -> FloatArray:
-        """Sample times (s)."""
+        """Sample times i / fs_hz [s]."""
         return np.arange(self.signal.size) / self.fs_hz
 
     @property
     def carrier_speed_hz(self) -> float | None:
-        """The rig's nominal carrier speed (Hz), where the labels give one."""
+        """The rig's nominal carrier speed [Hz] from the labels (``carrier_speed_hz``), or None."""
         v = self.labels.get("carrier_speed_hz")
         return None if v is None else float(v)
 
 
 def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
+    """The dataset of a :class:`RecordingArtefact` (the writer half of :data:`RECORDING`).
+
+    Parameters
+    ----------
+    r : RecordingArtefact
+        The record to store; its labels become attributes (bools as 0/1), under the record's own attributes.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``acceleration`` (float32, ``units``) on ``time`` [s]; for a pulse reference, ``pulse_time`` [s] on
+        ``pulse``; the attributes ``condition``, ``sampling_rate_hz``, ``source_file``, ``synthetic``,
+        ``pulses_per_input_rev``, ``nominal_speed_hz`` and ``planet0_sensor_carrier_angle_rad``.
+    """
     ds = xr.Dataset(
         {"acceleration": var(r.signal.astype(np.float32), "time", r.units, "ring-top acceleration")},
         coords={"time": var(r.time_s, "time", "s", standard_name="time")},
@@ -126,6 +151,20 @@ _RECORDING_ATTRS = (
 
 
 def recording_from_dataset(ds: xr.Dataset, provenance: Provenance) -> RecordingArtefact:
+    """The :class:`RecordingArtefact` of a recording dataset (the reader half of :data:`RECORDING`).
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`recording_to_dataset` wrote (a missing ``planet0_sensor_carrier_angle_rad`` reads as 0), and
+        where it was read from.
+
+    Returns
+    -------
+    RecordingArtefact
+        The signal as float64; a pulse reference on the input shaft when ``pulse_time`` is present, the nominal
+        carrier speed otherwise.
+    """
     a = ds.attrs
     if "pulse_time" in ds:
         speed = SpeedReference.from_pulses(
@@ -181,30 +220,62 @@ class TsaArtefact:
     Attributes
     ----------
     condition : str
+        The condition's name.
     synthetic : bool
+        True for an average of the synthetic rig's record (stored as 0/1).
     sampling_rate_hz : float
-        The recording's sampling rate (Hz).
+        The recording's sampling rate [Hz] (not the angle grid's rate: see :attr:`angle_rate_hz`).
     units : str
-    one_rev, long : SynchronousAverage
-        Carrier TSA over one revolution (the thesis's) and over ``long.revs_per_average`` revolutions.
-    planets, planet_weight : ndarray, shape (n_planets, n_planet_angle)
-        Each planet's windowed average and the window weight behind each sample.
-    planet_angle_rev : ndarray
-        Planet angle relative to the carrier (revolutions).
-    sun : ndarray
-    sun_angle_rev : ndarray
-        Sun angle relative to the carrier (revolutions).
+        Units of every average and residual (the recording's, e.g. ``"m s-2"``).
+    one_rev : SynchronousAverage
+        Carrier TSA over one revolution (the thesis's signal): ``tsa_one_rev`` on the ``angle`` coordinate [rev],
+        with the attributes ``n_averages_one_rev`` and ``samples_per_rev``.
+    long : SynchronousAverage
+        Carrier TSA over ``long.revs_per_average`` revolutions (the planet-fault hunting period unless the config
+        sets ``measured.long_average_revs``): ``tsa_long`` on ``angle_long`` [rev], ``n_averages_long``,
+        ``long_average_revs``.
+    planets : ndarray, shape (n_planets, n_planet_angle)
+        McFadden windowed average of each planet over one revolution relative to the carrier, in ``units``
+        (``planet_average``).
+    planet_weight : ndarray, shape (n_planets, n_planet_angle)
+        Sum of window weights behind each planet-average sample [-] (a coverage map).
+    planet_angle_rev : ndarray, shape (n_planet_angle,)
+        Planet angle relative to the carrier [rev] (the ``planet_angle`` coordinate).
+    sun : ndarray, shape (n_sun_angle,)
+        McFadden windowed average of the sun, in ``units`` (``sun_average``).
+    sun_angle_rev : ndarray, shape (n_sun_angle,)
+        Sun angle relative to the carrier [rev] (the ``sun_angle`` coordinate).
     planet_residual : ndarray, shape (n_planets, n_planet_angle)
-    sun_residual : ndarray
-        The averages less their tooth-mesh orders.
+        Each planet average less its mean and its tooth-mesh orders k Z_p +- 1 (k as ``residual_description``
+        says), in ``units``.
+    sun_residual : ndarray, shape (n_sun_angle,)
+        The sun average less its mean and its tooth-mesh orders k Z_s +- 1, in ``units``.
     hunting_period_revs : int
+        Hunting period of a planet fault, Z_p / gcd(Z_p, Z_r), in carrier revolutions.
     bandpass : str
+        The band-pass applied before averaging: its edges in Hz and the filter, e.g. ``"10-5000 (zero-phase
+        Butterworth)"`` (the ``bandpass_hz`` attribute).
     interpolation : str
-    n_teeth_ring, n_teeth_planet, n_teeth_sun : int
+        How the record was resampled onto the angle grid (``measured.interpolation``).
+    n_teeth_ring : int
+        Ring teeth Z_r of the gear set.
+    n_teeth_planet : int
+        Planet teeth Z_p.
+    n_teeth_sun : int
+        Sun teeth Z_s.
     planet_window : str
+        The separation window and its width in carrier revolutions (McFadden 1994).
     planet0_sensor_carrier_angle_rad : float
+        Carrier angle [rad] at which planet 0 passes the sensor (the recording's).
     mean_carrier_speed_hz : float
+        Mean carrier speed over the record [Hz].
     errata : str
+        The thesis erratum behind these averages (E-SG-1), as an ``ID: summary`` line.
+    residual_description : str
+        Which mesh harmonics k the residuals remove (default ``"k = 1..3"``); stored at the end of the
+        residuals' long names.
+    provenance : Provenance or None
+        Where the record was read from; None for one built in memory.
     """
 
     condition: str
@@ -235,7 +306,7 @@ class TsaArtefact:
 
     @property
     def angle_rate_hz(self) -> float:
-        """Samples per second of the averages at the mean carrier speed (the rate their models see)."""
+        """Samples per second of the averages at the mean carrier speed [Hz] (the rate their models see)."""
         return float(self.one_rev.samples_per_rev * self.mean_carrier_speed_hz)
 
 
@@ -298,6 +369,19 @@ _TSA = Layout(
 
 
 def tsa_to_dataset(t: TsaArtefact) -> xr.Dataset:
+    """Encode a :class:`TsaArtefact`: the layout plus both carrier TSA (the writer half of :data:`TSA`).
+
+    Parameters
+    ----------
+    t : TsaArtefact
+        Both carrier TSA, the planet and sun averages, their residuals and the settings behind them.
+
+    Returns
+    -------
+    xarray.Dataset
+        The layout's variables, ``tsa_one_rev`` and ``tsa_long`` on their carrier-angle coordinates [rev], a
+        ``planet`` index, and the averages' counts and lengths as attributes.
+    """
     u, k = t.units, t.long.revs_per_average
     ds = _TSA.encode(
         t,
@@ -317,6 +401,19 @@ def tsa_to_dataset(t: TsaArtefact) -> xr.Dataset:
 
 
 def tsa_from_dataset(ds: xr.Dataset, provenance: Provenance) -> TsaArtefact:
+    """The :class:`TsaArtefact` of a TSA dataset (the reader half of :data:`TSA`).
+
+    Parameters
+    ----------
+    ds, provenance
+        A TSA artefact: the layout, ``tsa_one_rev``/``tsa_long`` and their counts; its provenance.
+
+    Returns
+    -------
+    TsaArtefact
+        With both carrier TSA rebuilt as :class:`~gearfault.signals.SynchronousAverage` and the residual
+        description recovered from the ``sun_residual`` long name.
+    """
     a = ds.attrs
     spr = int(a["samples_per_rev"])
     res = str(ds["sun_residual"].attrs.get("long_name", "")).rpartition("+- 1, ")[2] or "k = 1..3"
@@ -343,26 +440,60 @@ class SpectraArtefact:
     Attributes
     ----------
     condition : str
+        The condition whose spectra these are.
     synthetic : bool
+        True if the spectra are of the synthetic rig's record.
     units : str
-    order, amplitude : ndarray
-        Amplitude spectrum of the one-revolution TSA against carrier order.
-    order_long, amplitude_long : ndarray
-        The same of the long TSA.
-    order_tracked, amplitude_tracked : ndarray
-        Flat-top spectrum of the order-tracked record (amplitude stored as float32).
-    line_k, line_l, line_p : ndarray of int
-        The lines' mesh harmonic, carrier and sun orders.
+        Units of every amplitude (the averages').
+    order : ndarray
+        Carrier orders [1/rev] of the one-revolution TSA's spectrum.
+    amplitude : ndarray
+        Amplitude spectrum of the one-revolution TSA (rectangular window) in ``units`` (``order_spectrum``;
+        thesis Figs 4.3-4.4).
+    order_long : ndarray
+        Carrier orders [1/rev] of the long TSA's spectrum.
+    amplitude_long : ndarray
+        Amplitude spectrum of the long TSA in ``units`` (``order_spectrum_long``).
+    order_tracked : ndarray
+        Carrier orders [1/rev] of the order-tracked record's spectrum.
+    amplitude_tracked : ndarray
+        Flat-top amplitude spectrum of the band-passed, order-tracked record in ``units`` (stored as float32,
+        ``order_spectrum_tracked``).
+    line_k : ndarray of int
+        Mesh harmonic k of each sideband line (``sideband_k``).
+    line_l : ndarray of int
+        Carrier order l of each line.
+    line_p : ndarray of int
+        Sun order p of each line.
     line_label : ndarray of str
-    line_order, line_frequency_hz, line_amplitude : ndarray
-    line_resolved, line_healthy_pattern : ndarray of bool
+        Each line as text, e.g. ``2fm-3fc+fs``.
+    line_order : ndarray
+        Each line's carrier order k Z_r + l + p (Z_s + Z_r)/Z_s [1/rev]; only lines below the tracked spectrum's
+        highest order are kept.
+    line_frequency_hz : ndarray
+        Each line's frequency at the mean carrier speed [Hz] (``sideband_frequency``).
+    line_amplitude : ndarray
+        The largest flat-top amplitude within ``line_tolerance_orders`` of each line, in ``units`` (from the
+        order-tracked spectrum; NaN where no bin falls inside).
+    line_resolved : ndarray of bool
+        True where no other line lies within two tolerances: the record is long enough to separate it (stored
+        as 0/1).
+    line_healthy_pattern : ndarray of bool
+        True for the lines a healthy gearbox shows at a ring sensor: p = 0 and k Z_r + l a multiple of N
+        (McFadden & Smith 1985).
     mesh_order : int
-        Z_r.
+        Mesh frequency in carrier orders [1/rev], Z_r.
     sun_order : float
-        (Z_s + Z_r)/Z_s.
+        Sun speed in carrier orders [1/rev], (Z_s + Z_r)/Z_s (ring fixed).
     mean_carrier_speed_hz : float
+        Mean carrier speed of the order-tracked record [Hz].
     tracked_revolutions : int
+        Carrier revolutions of the order-tracked record.
     line_tolerance_orders : float
+        Half-width [1/rev] of the interval read around each line: 2 / tracked_revolutions, about the flat-top
+        main lobe.
+    provenance : Provenance or None
+        Where the record was read from, if it was.
     """
 
     condition: str
@@ -459,11 +590,35 @@ _SPECTRA = Layout(
 
 
 def spectra_to_dataset(s: SpectraArtefact) -> xr.Dataset:
+    """The dataset of a :class:`SpectraArtefact`, its spectra and lines (the writer of :data:`SPECTRA`).
+
+    Parameters
+    ----------
+    s : SpectraArtefact
+        The three order spectra and the sideband lines of one condition.
+
+    Returns
+    -------
+    xarray.Dataset
+        Three spectra on their own ``order*`` coordinates and the ``sideband_*`` variables on a ``line`` index.
+    """
     ds = _SPECTRA.encode(s)
     return ds.assign_coords(line=var(np.arange(s.line_order.size, dtype=np.int32), "line", "1"))
 
 
 def spectra_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpectraArtefact:
+    """The :class:`SpectraArtefact` of a spectra dataset (the reader half of :data:`SPECTRA`).
+
+    Parameters
+    ----------
+    ds, provenance
+        The spectra artefact and its provenance.
+
+    Returns
+    -------
+    SpectraArtefact
+        With ``units`` taken from the ``order_spectrum`` variable.
+    """
     return SpectraArtefact(**_SPECTRA.decode(ds), units=str(ds["order_spectrum"].attrs["units"]), provenance=provenance)
 
 
@@ -480,16 +635,25 @@ class CwtArtefact:
     Attributes
     ----------
     condition : str
+        The condition whose one-revolution TSA was transformed, by name.
     synthetic : bool
+        True when the TSA is the synthetic rig's.
     units : str
+        Units of the TSA, and so of ``magnitude``.
     magnitude : ndarray, shape (n_frequencies, n_times)
-        |CWT| (stored as float32).
+        |CWT| in ``units`` (stored as float32), decimated in time to at most about 1024 columns.
     coi_hz : ndarray, shape (n_times,)
-    frequency_hz : ndarray
-    time_s : ndarray
-        Time in the averaged revolution at the nominal speed (s).
+        Cone of influence [Hz]: frequencies below it are affected by the average's edges (``coi``).
+    frequency_hz : ndarray, shape (n_frequencies,)
+        Frequency of each row [Hz], ascending.
+    time_s : ndarray, shape (n_times,)
+        Time in the averaged revolution at the nominal speed [s].
     wavelet : str
+        The wavelet (``"bump"``, ``"morlet"`` or ``"gmw"``).
     time_axis : str
+        How time was made from the carrier angle (the angle over the nominal carrier speed in Hz).
+    provenance : Provenance or None
+        Where the record was read from; None for one built in memory.
     """
 
     condition: str
@@ -518,10 +682,34 @@ _CWT = Layout(
 
 
 def cwt_to_dataset(c: CwtArtefact) -> xr.Dataset:
+    """The dataset of a :class:`CwtArtefact` (the writer half of :data:`CWT`): its layout alone.
+
+    Parameters
+    ----------
+    c : CwtArtefact
+        A scalogram, its cone of influence and the wavelet used.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``magnitude`` and ``coi`` [Hz] on ``frequency`` [Hz] and ``time`` [s].
+    """
     return _CWT.encode(c)
 
 
 def cwt_from_dataset(ds: xr.Dataset, provenance: Provenance) -> CwtArtefact:
+    """The :class:`CwtArtefact` of a CWT dataset (the reader half of :data:`CWT`).
+
+    Parameters
+    ----------
+    ds, provenance
+        Scalogram dataset, provenance.
+
+    Returns
+    -------
+    CwtArtefact
+        The magnitude as stored (float32), ``units`` from its ``units`` attribute.
+    """
     return CwtArtefact(**_CWT.decode(ds), units=str(ds["magnitude"].attrs["units"]), provenance=provenance)
 
 
@@ -535,20 +723,38 @@ CWT = Codec(
 class SidebandsArtefact:
     """Every condition's sideband lines against the reference condition (thesis Figs 4.3-4.4 as a table).
 
+    The lines are the reference's (every condition's spectra artefact must have the same ones).
+
     Attributes
     ----------
     conditions : list of str
+        The conditions, one row each (the ``condition`` coordinate).
     reference_condition : str
+        The condition the others are compared with (``measured.reference_condition``).
     synthetic : bool
+        True when every condition is the synthetic rig's.
     units : str
+        Units of ``amplitude``.
     amplitude : ndarray, shape (n_conditions, n_lines)
+        Flat-top amplitude at each line, in ``units``.
     change_db : ndarray, shape (n_conditions, n_lines)
-        20 log10 of the amplitude over the reference's.
+        20 log10 of the amplitude over the reference's [dB] (``change``).
     lines_risen : ndarray of int, shape (n_conditions,)
+        Resolved lines more than 6 dB above the reference.
     median_change_db : ndarray, shape (n_conditions,)
-    resolved, healthy_pattern : ndarray of bool, shape (n_lines,)
-    label : ndarray of str
-    order, frequency_hz : ndarray
+        Median change of the resolved lines [dB] (``median_change``).
+    resolved : ndarray of bool, shape (n_lines,)
+        True where no other line lies within two tolerances (the reference's record).
+    healthy_pattern : ndarray of bool, shape (n_lines,)
+        True for the lines a healthy gearbox shows at a ring sensor.
+    label : ndarray of str, shape (n_lines,)
+        Each line as text (``2fm-3fc+fs``).
+    order : ndarray, shape (n_lines,)
+        Each line's carrier order [1/rev].
+    frequency_hz : ndarray, shape (n_lines,)
+        Each line's frequency at the reference's mean carrier speed [Hz] (``frequency``).
+    provenance : Provenance or None
+        Where the table was read from; None for one built in memory.
     """
 
     conditions: list[str]
@@ -567,7 +773,18 @@ class SidebandsArtefact:
     provenance: Provenance | None = field(default=None, compare=False)
 
     def row(self, condition: str) -> int | None:
-        """Index of ``condition``, or None if the table lacks it."""
+        """Index of ``condition``, or None if the table lacks it.
+
+        Parameters
+        ----------
+        condition : str
+            A condition's name.
+
+        Returns
+        -------
+        int or None
+            Its row in ``amplitude``, ``change_db``, ``lines_risen`` and ``median_change_db``.
+        """
         return self.conditions.index(condition) if condition in self.conditions else None
 
 
@@ -607,10 +824,34 @@ _SIDEBANDS = Layout(
 
 
 def sidebands_to_dataset(s: SidebandsArtefact) -> xr.Dataset:
+    """A :class:`SidebandsArtefact` as a dataset, for :data:`SIDEBANDS` to write.
+
+    Parameters
+    ----------
+    s : SidebandsArtefact
+        The sideband table: every condition against the reference.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout on the ``condition`` coordinate and a ``line`` index.
+    """
     return _SIDEBANDS.encode(s).assign_coords(line=var(np.arange(s.order.size, dtype=np.int32), "line", "1"))
 
 
 def sidebands_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SidebandsArtefact:
+    """The :class:`SidebandsArtefact` of a sideband-table dataset (the reader half of :data:`SIDEBANDS`).
+
+    Parameters
+    ----------
+    ds, provenance
+        The table as :func:`sidebands_to_dataset` wrote it (the conditions a coordinate) and where it came from.
+
+    Returns
+    -------
+    SidebandsArtefact
+        With the conditions as a list and ``units`` from the ``amplitude`` variable.
+    """
     fields = _SIDEBANDS.decode(ds)
     fields["conditions"] = list(fields["conditions"])
     return SidebandsArtefact(**fields, units=str(ds["amplitude"].attrs["units"]), provenance=provenance)

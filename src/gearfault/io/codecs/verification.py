@@ -84,20 +84,57 @@ class KinematicsArtefact:
 
     Attributes
     ----------
-    gearset : ndarray of str
+    gearset : ndarray of str, shape (n_gearset,)
+        The gear sets (``kinematics.gearsets``; coordinate ``gearset``).
     quantities : dict of str to ndarray
-        Each of :data:`KINEMATIC_QUANTITIES` per gear set.
-    n_teeth_sun, n_teeth_planet, n_teeth_ring, n_planets : ndarray of int
-    assemblable, concentric : ndarray of bool
-    contact_ratio_sun_planet, contact_ratio_ring_planet : ndarray
-    printed : ndarray of str
-        The printed constants' keys.
-    printed_gearset, printed_quantity, printed_where, printed_unit : ndarray of str
-    printed_value, computed_value, relative_difference : ndarray
-    consistent, is_reference : ndarray of bool
-    errata_id, explanation : ndarray of str
+        Each of :data:`KINEMATIC_QUANTITIES` per gear set at its operating point, in the units that table gives
+        (Hz, s, m or 1); one variable each.
+    n_teeth_sun : ndarray of int, shape (n_gearset,)
+        Sun teeth Z_s of each gear set.
+    n_teeth_planet : ndarray of int, shape (n_gearset,)
+        Planet teeth Z_p.
+    n_teeth_ring : ndarray of int, shape (n_gearset,)
+        Ring teeth Z_r.
+    n_planets : ndarray of int, shape (n_gearset,)
+        Number of planets N.
+    assemblable : ndarray of bool, shape (n_gearset,)
+        True if every planet angle satisfies the assembly condition (stored as a 0/1 flag).
+    concentric : ndarray of bool, shape (n_gearset,)
+        True if the concentricity error is at most 1e-3 of the sun-planet centre distance.
+    contact_ratio_sun_planet : ndarray, shape (n_gearset,)
+        Contact ratio of the sun-planet mesh [-].
+    contact_ratio_ring_planet : ndarray, shape (n_gearset,)
+        Contact ratio of the ring-planet mesh [-].
+    printed : ndarray of str, shape (n_printed,)
+        The printed constants' keys (coordinate ``printed``).
+    printed_gearset : ndarray of str, shape (n_printed,)
+        The gear set each constant belongs to.
+    printed_quantity : ndarray of str, shape (n_printed,)
+        What the thesis calls it.
+    printed_where : ndarray of str, shape (n_printed,)
+        The section or table that prints it.
+    printed_unit : ndarray of str, shape (n_printed,)
+        Unit of the printed and computed values ("Hz", "m" or "1").
+    printed_value : ndarray, shape (n_printed,)
+        The value printed in the thesis, in ``printed_unit``.
+    computed_value : ndarray, shape (n_printed,)
+        The value computed by gearfault at the constant's operating point, in ``printed_unit``.
+    relative_difference : ndarray, shape (n_printed,)
+        abs(computed - printed) / abs(printed) [-].
+    consistent : ndarray of bool, shape (n_printed,)
+        True if the relative difference is at most ``kinematics.consistency_rtol``.
+    is_reference : ndarray of bool, shape (n_printed,)
+        True for the constant the rig's operating speed is taken from.
+    errata_id : ndarray of str, shape (n_printed,)
+        The ERRATA id of a discrepancy (E-K-*), "reference", or "".
+    explanation : ndarray of str, shape (n_printed,)
+        How the printed and computed values relate.
     errata : str
+        The errata ids found among the constants, one ``ID: summary`` line each.
     n_inconsistent_printed : int
+        How many printed constants are not consistent.
+    provenance : Provenance or None
+        Where the record was read from; None for one built in memory.
     """
 
     gearset: np.ndarray
@@ -127,7 +164,27 @@ class KinematicsArtefact:
     provenance: Provenance | None = field(default=None, compare=False)
 
     def of(self, gearset: str, quantity: str) -> float:
-        """One kinematic quantity of one gear set."""
+        """One kinematic quantity of one gear set.
+
+        Parameters
+        ----------
+        gearset : str
+            A name of :attr:`gearset`.
+        quantity : str
+            A key of :data:`KINEMATIC_QUANTITIES`.
+
+        Returns
+        -------
+        float
+            The value, in the unit :data:`KINEMATIC_QUANTITIES` gives it.
+
+        Raises
+        ------
+        KeyError
+            If ``quantity`` is not a stored quantity.
+        ValueError
+            If the record has no such gear set.
+        """
         return float(self.quantities[quantity][list(self.gearset).index(gearset)])
 
 
@@ -163,6 +220,18 @@ _KINEMATICS = Layout(
 
 
 def kinematics_to_dataset(k: KinematicsArtefact) -> xr.Dataset:
+    """The dataset of a :class:`KinematicsArtefact`, one variable per quantity (writer of :data:`KINEMATICS`).
+
+    Parameters
+    ----------
+    k : KinematicsArtefact
+        Per-gear-set kinematics and the printed-constant table.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout on ``gearset`` and ``printed``, and one variable per :data:`KINEMATIC_QUANTITIES` entry.
+    """
     ds = _KINEMATICS.encode(k)
     for name, (unit, long_name) in KINEMATIC_QUANTITIES.items():
         ds[name] = var(np.asarray(k.quantities[name], dtype=float), "gearset", unit, long_name)
@@ -170,6 +239,18 @@ def kinematics_to_dataset(k: KinematicsArtefact) -> xr.Dataset:
 
 
 def kinematics_from_dataset(ds: xr.Dataset, provenance: Provenance) -> KinematicsArtefact:
+    """The :class:`KinematicsArtefact` of a kinematics dataset (the reader half of :data:`KINEMATICS`).
+
+    Parameters
+    ----------
+    ds, provenance
+        The kinematics dataset (quantities one variable each) and the record's provenance.
+
+    Returns
+    -------
+    KinematicsArtefact
+        With text columns as str.
+    """
     return _record(
         KinematicsArtefact,
         ds,
@@ -193,22 +274,50 @@ class ModalTableArtefact:
     """Natural frequencies, mode types and shapes of the Lin & Parker (1999) model for several planet counts, and
     the comparison table against the paper.
 
+    The per-model arrays are padded to the largest model: NaN, "" or 0 beyond a model's own modes and DOFs.
+
     Attributes
     ----------
-    n_planets : ndarray of int
+    n_planets : ndarray of int, shape (n_models,)
+        Planet count of each model (``modal_table.n_planets``; coordinate ``n_planets``).
     frequency_hz : ndarray, shape (n_models, n_modes)
-        NaN where a model has fewer modes.
+        Undamped natural frequencies [Hz]; NaN where a model has fewer modes.
     mode_type : ndarray of str, shape (n_models, n_modes)
+        "rotational", "translational" or "planet".
     multiplicity : ndarray of int, shape (n_models, n_modes)
+        Multiplicity of each mode.
     mode_shape : ndarray, shape (n_models, n_dof, n_modes)
-        Mass-normalised (kg-1/2).
+        Mass-normalised mode shapes [kg^-1/2].
     dof_label : ndarray of str, shape (n_models, n_dof)
-    table_n_planets, table_multiplicity : ndarray of int
-    table_mode_type : ndarray of str
-    reference_hz, thesis_computed_hz, gearfault_hz, relative_error : ndarray
-    errata, reference : str
-    max_relative_error, reference_rtol : float
-    reference_check_passed, model_is_lin_parker_example : bool
+        The DOF of each row of a mode shape.
+    table_n_planets : ndarray of int, shape (n_row,)
+        Planet count of each comparison row (one row per distinct frequency and mode type).
+    table_mode_type : ndarray of str, shape (n_row,)
+        Mode type of each row.
+    table_multiplicity : ndarray of int, shape (n_row,)
+        1 for rotational, 2 for translational, N - 3 for planet modes.
+    reference_hz : ndarray, shape (n_row,)
+        Lin & Parker (1999) Table 2 [Hz]; NaN where the paper has none or the config's model is not the paper's.
+    thesis_computed_hz : ndarray, shape (n_row,)
+        Thesis Table 3.2 'Computed' column [Hz] (not reproducible, E-LP-2); N = 3 only, NaN elsewhere.
+    gearfault_hz : ndarray, shape (n_row,)
+        gearfault's frequency of the row [Hz].
+    relative_error : ndarray, shape (n_row,)
+        abs(gearfault - reference) / reference [-] (abs(gearfault) where the reference is 0); NaN without one.
+    errata : str
+        The thesis errata on the table (E-LP-1, E-LP-2), one ``ID: summary`` line each.
+    reference : str
+        The paper compared with.
+    max_relative_error : float
+        Largest ``relative_error`` [-]; NaN when no row has a reference.
+    reference_rtol : float
+        Tolerance of the check [-] (``modal_table.reference_rtol``).
+    reference_check_passed : bool
+        True if some row was compared and every compared row is within ``reference_rtol``.
+    model_is_lin_parker_example : bool
+        True if the config's model is Lin & Parker's 1999 example (only then are the reference columns filled).
+    provenance : Provenance or None
+        Where the table was read from; None for one built in memory.
     """
 
     n_planets: np.ndarray
@@ -233,7 +342,23 @@ class ModalTableArtefact:
     provenance: Provenance | None = field(default=None, compare=False)
 
     def model(self, n_planets: int) -> int:
-        """Row of the ``n_planets`` model."""
+        """Row of the ``n_planets`` model.
+
+        Parameters
+        ----------
+        n_planets : int
+            A planet count of :attr:`n_planets`.
+
+        Returns
+        -------
+        int
+            Its row in the per-model arrays.
+
+        Raises
+        ------
+        ValueError
+            If the table has no model with that planet count.
+        """
         return [int(n) for n in self.n_planets].index(int(n_planets))
 
 
@@ -265,6 +390,18 @@ _MODAL = Layout(
 
 
 def modal_to_dataset(m: ModalTableArtefact) -> xr.Dataset:
+    """A :class:`ModalTableArtefact` as a dataset with its index coordinates (for :data:`MODAL_TABLE`).
+
+    Parameters
+    ----------
+    m : ModalTableArtefact
+        Modes of every planet count and the comparison rows.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout, with ``mode``, ``dof`` and ``row`` index coordinates.
+    """
     n_modes, n_rows = m.frequency_hz.shape[1], m.reference_hz.size
     return _MODAL.encode(m).assign_coords(
         mode=var(np.arange(n_modes, dtype=np.int32), "mode", "1"),
@@ -274,6 +411,18 @@ def modal_to_dataset(m: ModalTableArtefact) -> xr.Dataset:
 
 
 def modal_from_dataset(ds: xr.Dataset, provenance: Provenance) -> ModalTableArtefact:
+    """The :class:`ModalTableArtefact` of a modal-table dataset (the reader half of :data:`MODAL_TABLE`).
+
+    Parameters
+    ----------
+    ds, provenance
+        A modal table whose text columns are stored as objects; provenance.
+
+    Returns
+    -------
+    ModalTableArtefact
+        With the text columns as str.
+    """
     return _record(ModalTableArtefact, ds, _MODAL, provenance)
 
 
@@ -300,28 +449,79 @@ class MeshPhasingArtefact:
     """Mesh phases of each gear set (Parker & Lin 2004) with the thesis's printed values, the thesis variant, a
     standard-planet variant, the contact geometry, and every arrangement of thesis Table 3.4.
 
+    Phases are fractions of the mesh period T_m [-]; per-planet arrays are padded with NaN to the largest
+    planet count.
+
     Attributes
     ----------
-    gearset : ndarray of str
-    planet : ndarray of int
-        1..N.
+    gearset : ndarray of str, shape (n_gearsets,)
+        The gear sets (``mesh_phasing.gearsets``).
+    planet : ndarray of int, shape (n_planets,)
+        Planet numbers 1..N.
     planet_angle_deg : ndarray, shape (n_gearsets, n_planets)
+        Planet angles [deg].
     phases : dict of str to ndarray
         :data:`PLANET_PHASES`, each (n_gearsets, n_planets), fractions of the mesh period.
-    gamma_rs, gamma_rs_tooth_angle, gamma_rs_thesis_variant, gamma_rs_standard_planet : ndarray
-    routes_agree, q3_before_p2, assemblable : ndarray of bool
-    planet_base_thickness_m, standard_planet_base_thickness_m : ndarray
-    contact_ratio_sun_planet, contact_ratio_ring_planet : ndarray
+    gamma_rs : ndarray, shape (n_gearsets,)
+        gamma_rs of planet 1 from the contact geometry (eqs 3.62-3.70, corrected).
+    gamma_rs_tooth_angle : ndarray, shape (n_gearsets,)
+        gamma_rs from the planet flank angles (an independent route), mod 1.
+    routes_agree : ndarray of bool, shape (n_gearsets,)
+        True if the two routes agree modulo 1 (to 1e-6).
+    gamma_rs_thesis_variant : ndarray, shape (n_gearsets,)
+        The thesis's variant: sun base pitch, printed sign (E-MP-2).
+    gamma_rs_standard_planet : ndarray, shape (n_gearsets,)
+        gamma_rs with a standard planet tooth thickness (E-MP-4).
+    planet_base_thickness_m : ndarray, shape (n_gearsets,)
+        The planet's base tooth thickness [m]; NaN where the gear set does not give it.
+    standard_planet_base_thickness_m : ndarray, shape (n_gearsets,)
+        Base thickness of a standard planet tooth (half the circular pitch on the operating pitch circle) [m].
+    q3_before_p2 : ndarray of bool, shape (n_gearsets,)
+        True if Q3 lies before P2 (B2Q3 < B2P2), which sets the sign of gamma_rs.
+    assemblable : ndarray of bool, shape (n_gearsets,)
+        True if the gear set has no assembly violation.
+    contact_ratio_sun_planet : ndarray, shape (n_gearsets,)
+        Contact ratio of the sun-planet mesh [-].
+    contact_ratio_ring_planet : ndarray, shape (n_gearsets,)
+        Contact ratio of the ring-planet mesh [-].
     geometry : dict of str to ndarray
-        The contact-geometry lengths of eqs 3.62-3.69 (m), by field name.
-    planet_rotation, progression : ndarray of str
-    config_fixed, config_input, config_input_direction, config_planet_rotation_table_3_4 : ndarray of str
-        The arrangements of Table 3.4.
-    config_planet_rotation, config_progression : ndarray of str, shape (n_gearsets, n_configurations)
-    config_gamma_sn, config_gamma_rs_per_planet : ndarray, shape (n_gearsets, n_configurations, n_planets)
-    thesis_table_3_6_gamma_sn, thesis_table_3_6_gamma_rn : ndarray
-    errata, gamma_rs_explanation, base_pitch, reference : str
+        The contact-geometry lengths of eqs 3.62-3.69 [m], by field name (variables ``geometry_<name>``).
+    planet_rotation : ndarray of str, shape (n_gearsets,)
+        Planet sense of rotation in the gear set's own arrangement.
+    progression : ndarray of str, shape (n_gearsets,)
+        Contact progression on the lines of action in that arrangement (thesis Table 3.4).
+    config_fixed : ndarray of str, shape (n_configurations,)
+        Fixed member of each arrangement of Table 3.4.
+    config_input : ndarray of str, shape (n_configurations,)
+        Its input member.
+    config_input_direction : ndarray of str, shape (n_configurations,)
+        Its input direction ("cw" or "ccw").
+    config_planet_rotation_table_3_4 : ndarray of str, shape (n_configurations,)
+        The planet sense of rotation Table 3.4 prints.
+    config_planet_rotation : ndarray of str, shape (n_gearsets, n_configurations)
+        The planet sense of rotation from the kinematics.
+    config_progression : ndarray of str, shape (n_gearsets, n_configurations)
+        The contact progression of each arrangement.
+    config_gamma_sn : ndarray, shape (n_gearsets, n_configurations, n_planets)
+        gamma_sn of each arrangement.
+    config_gamma_rs_per_planet : ndarray, shape (n_gearsets, n_configurations, n_planets)
+        gamma_rs of each planet in each arrangement.
+    thesis_table_3_6_gamma_sn : ndarray, shape (n_planets,)
+        gamma_sn as Table 3.6 prints it (28/36/100 set).
+    thesis_table_3_6_gamma_rn : ndarray, shape (n_planets,)
+        gamma_rn as Table 3.6 prints it.
+    errata : str
+        The thesis errata on mesh phasing (E-MP-1 to E-MP-6), one ``ID: summary`` line each.
     thesis_printed_gamma_rs : float
+        The gamma_rs Table 3.6 prints (-0.2811).
+    gamma_rs_explanation : str
+        Why the printed gamma_rs differs from the computed one.
+    base_pitch : str
+        Whose base pitch the contact geometry uses ("planet", "sun" or "ring"; ``mesh_phasing.base_pitch``).
+    reference : str
+        The paper and thesis equations followed.
+    provenance : Provenance or None
+        Where the record was read from; None for one built in memory.
     """
 
     gearset: np.ndarray
@@ -360,7 +560,23 @@ class MeshPhasingArtefact:
     provenance: Provenance | None = field(default=None, compare=False)
 
     def row(self, gearset: str) -> int:
-        """Row of a gear set."""
+        """Row of a gear set.
+
+        Parameters
+        ----------
+        gearset : str
+            One of the names in :attr:`gearset`.
+
+        Returns
+        -------
+        int
+            Its row in the per-gear-set arrays.
+
+        Raises
+        ------
+        ValueError
+            If the record has no such gear set.
+        """
         return list(self.gearset).index(gearset)
 
 
@@ -398,6 +614,19 @@ _PHASING = Layout(
 
 
 def phasing_to_dataset(m: MeshPhasingArtefact) -> xr.Dataset:
+    """The dataset of a :class:`MeshPhasingArtefact` (the writer half of :data:`MESH_PHASING`).
+
+    Parameters
+    ----------
+    m : MeshPhasingArtefact
+        Phases, geometry and arrangements of every gear set.
+
+    Returns
+    -------
+    xarray.Dataset
+        Its layout, the :data:`PLANET_PHASES` on (``gearset``, ``planet``), ``geometry_<name>`` [m], and a
+        ``configuration`` index.
+    """
     ds = _PHASING.encode(m)
     for name, long_name in PLANET_PHASES.items():
         ds[name] = var(m.phases[name], ("gearset", "planet"), "1", long_name + ", fraction of T_m")
@@ -408,6 +637,18 @@ def phasing_to_dataset(m: MeshPhasingArtefact) -> xr.Dataset:
 
 
 def phasing_from_dataset(ds: xr.Dataset, provenance: Provenance) -> MeshPhasingArtefact:
+    """The :class:`MeshPhasingArtefact` of a mesh-phasing dataset (the reader half of :data:`MESH_PHASING`).
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`phasing_to_dataset` wrote, with its ``geometry_*`` variables, and the provenance.
+
+    Returns
+    -------
+    MeshPhasingArtefact
+        With text columns as str and the geometry from the ``geometry_*`` variables.
+    """
     geometry = {str(k)[len("geometry_") :]: ds[k].values for k in ds.data_vars if str(k).startswith("geometry_")}
     return _record(
         MeshPhasingArtefact,

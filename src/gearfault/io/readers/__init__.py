@@ -17,6 +17,49 @@ samples raises a :class:`ClippingWarning`.
 
 :func:`write_recording` writes the same formats (for tests, examples and the
 synthetic rig).
+
+Reading and writing
+-------------------
+read_recording
+    One channel (and optionally a tacho channel) of a recording file, in SI units.
+iter_chunks
+    The raw samples of one channel, a chunk at a time, without loading the whole file.
+write_recording
+    A recording in any of the formats, atomically (signal under its channel name, tacho as ``tacho``).
+ClippingWarning
+    Warned when the signal looks clipped.
+REGISTRY, FORMATS
+    Format name -> the module that reads and writes it; file extension -> format name.
+
+Format modules
+--------------
+csv
+    CSV and TSV: a header row, an optional time column that gives the rate, one column per channel.
+npy
+    A 1-D array or a channels x samples array, memory mapped; no stored rate.
+npz
+    One array per channel and, optionally, ``fs_hz``.
+mat
+    MAT v5 (wanted variables loaded) and MAT v7.3 (HDF5, sliced), with an optional ``fs_hz``.
+wav
+    Each channel of a WAV file, integer PCM scaled by its type's maximum.
+hdf5
+    One dataset per channel and an ``fs_hz`` attribute, sliced.
+netcdf
+    One variable per channel and an ``fs_hz`` global attribute, sliced.
+tdms
+    NI / LabVIEW TDMS channels ``group/channel``, streamed; the rate from ``wf_increment``.
+
+What every format module defines
+--------------------------------
+NAME, EXTENSIONS
+    The format's name in :data:`REGISTRY` and the file extensions read as it.
+open_source
+    The file's channels as a ``Source`` (wanted channels loaded, or sliced on demand) and the rate it stores.
+write
+    A recording's channels written to a (temporary) file in the format.
+ROWS, SEGMENT
+    Rows per block when reading CSV/TSV (``csv``); samples per segment when writing TDMS (``tdms``).
 """
 
 from __future__ import annotations
@@ -138,7 +181,31 @@ def iter_chunks(
     """The raw samples of one channel, ``chunk_samples`` at a time, without loading the whole file.
 
     For NPY, HDF5, MAT v7.3, WAV, netCDF and TDMS only one chunk is in memory at a time (see
-    :class:`_Source`); CSV/TSV, NPZ and MAT v5 load the channel first.
+    :class:`~gearfault.io.readers._source.Source`); CSV/TSV, NPZ and MAT v5 load the channel first.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The recording file.
+    channel : str
+        The channel to read (named as for :func:`read_recording`).
+    chunk_samples : int
+        Samples per chunk (default 2**20).
+    fmt : str, optional
+        Force a format (a name of :data:`FORMATS`) instead of guessing it from the extension.
+
+    Yields
+    ------
+    ndarray
+        The next ``chunk_samples`` raw samples (the last chunk may be shorter), as float, not divided by any
+        sensitivity.
+
+    Raises
+    ------
+    InputError
+        Naming the file: an unknown format, a folder or missing file, ``chunk_samples`` not a positive integer,
+        a missing channel (listing those that exist), non-numeric samples, or a file that cannot be read in its
+        format.
     """
     path = Path(path)
     kind = _format(path, fmt)
@@ -204,11 +271,13 @@ def read_recording(
     Parameters
     ----------
     path : path-like
+        The recording file; its format is guessed from the extension (:data:`FORMATS`) unless ``fmt`` is given.
     channel : str
         Channel name (CSV column, NPZ/MAT/HDF5/netCDF variable, TDMS ``group/channel``, or the index
         as a string for NPY and WAV).
     fs_hz : float, optional
-        Sampling rate (Hz); required when the file stores none, checked against the file's otherwise.
+        Sampling rate [Hz]; required when the file stores none, checked against the file's otherwise (to a
+        relative 1e-6).
     units : str
         Units after dividing by ``sensitivity``.
     sensitivity : float
@@ -219,9 +288,27 @@ def read_recording(
     fmt : str, optional
         Force a format instead of guessing it from the extension.
     metadata : dict, optional
+        Labels copied into the recording's ``metadata`` (condition, "synthetic": 0, ...).
     chunk_samples : int
         Samples read at a time; peak memory is the channels read plus one chunk for the formats that
         allow slicing (see :func:`iter_chunks`).
+
+    Returns
+    -------
+    Recording
+        ``signal`` = raw / ``sensitivity`` in ``units``, the rate, the channel name, ``source`` = the path, the
+        raw tacho waveform (or None) and the metadata.
+
+    Raises
+    ------
+    InputError
+        Naming the file: every problem listed in the module docstring (format, file, channel, samples, rate,
+        sensitivity, fewer than 2 samples, values beyond float32 after scaling).
+
+    Warns
+    -----
+    ClippingWarning
+        If more than 0.1 % of the samples sit at the largest magnitude.
     """
     path = Path(path)
     kind = _format(path, fmt)
@@ -280,7 +367,26 @@ def write_recording(
 ) -> Path:
     """Write a recording (signal under its channel name, the tacho as ``tacho``) atomically.
 
-    ``mat_version`` is "5" (scipy.io.savemat) or "7.3" (HDF5 with the MATLAB header) for ``.mat`` files.
+    Parameters
+    ----------
+    rec : Recording
+        The recording; its samples are written as they are (no sensitivity applied).
+    path : str or path-like
+        The file to write; its format comes from the extension unless ``fmt`` is given.
+    fmt : str, optional
+        Force a format (a name of :data:`FORMATS`).
+    mat_version : str
+        "5" (scipy.io.savemat) or "7.3" (HDF5 with the MATLAB header) for ``.mat`` files; default "5".
+
+    Returns
+    -------
+    pathlib.Path
+        The path written, as a :class:`~pathlib.Path`.
+
+    Raises
+    ------
+    InputError
+        If ``mat_version`` is neither "5" nor "7.3", or the format is unknown.
     """
     if mat_version not in ("5", "7.3"):
         raise InputError(f"mat_version = {mat_version!r}: must be '5' or '7.3'")

@@ -23,6 +23,7 @@ class Source:
     Attributes
     ----------
     path : Path
+        The file.
     fmt : str
         The format's name in the registry.
     names : list of str
@@ -32,7 +33,7 @@ class Source:
     lengths : dict
         Channel name -> samples (-1 where the container does not say without loading).
     fs : float, optional
-        The sampling rate the file stores (Hz).
+        The sampling rate the file stores [Hz]; None when it stores none.
     closers : list
         Handles to close.
     """
@@ -51,11 +52,40 @@ class Source:
         return list(self.names)
 
     def length(self, name: str) -> int:
-        """Samples of one channel."""
+        """Samples of one channel.
+
+        Parameters
+        ----------
+        name : str
+            A channel of :attr:`channels`.
+
+        Returns
+        -------
+        int
+            Its length (-1 where the container does not say without loading it).
+        """
         return int(self.lengths[name])
 
     def read(self, name: str, start: int, stop: int) -> np.ndarray:
-        """Samples ``start:stop`` of one channel as float; non-numeric samples are refused by file and channel."""
+        """Samples ``start:stop`` of one channel as float; non-numeric samples are refused by file and channel.
+
+        Parameters
+        ----------
+        name : str
+            A channel with an entry in :attr:`arrays`.
+        start, stop : int
+            The slice of samples.
+
+        Returns
+        -------
+        ndarray
+            The samples, flattened, as float.
+
+        Raises
+        ------
+        InputError
+            If the channel holds complex or non-numeric samples.
+        """
         raw = np.asarray(self.arrays[name][start:stop])
         if raw.dtype.kind not in "biuf":
             what = "complex numbers" if raw.dtype.kind == "c" else f"of type {raw.dtype}, not numbers"
@@ -71,7 +101,27 @@ class Source:
 
 
 def stored_fs(path: Path, value: Any, key: str = "fs_hz") -> float:
-    """The sampling rate a file stores, as a positive finite float, or an error that names the file and key."""
+    """The sampling rate a file stores, as a positive finite float, or an error that names the file and key.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file, for messages.
+    value : object
+        What the file stores (an attribute, a variable, a computed 1 / increment).
+    key : str
+        Where the file stores it, for messages.
+
+    Returns
+    -------
+    float
+        The rate [Hz].
+
+    Raises
+    ------
+    InputError
+        If ``value`` is not a single real number, or not finite and positive.
+    """
     arr = np.asarray(value)
     if arr.size != 1 or arr.dtype.kind not in "biuf":
         raise InputError(
@@ -97,6 +147,11 @@ class Flat:
 
     1-D variables and row or column vectors (MATLAB stores vectors as 1 x n or n x 1) slice along their
     long axis; any other shape is read whole once and flattened.
+
+    Parameters
+    ----------
+    var : h5py.Dataset or netCDF4.Variable
+        The variable to view.
     """
 
     def __init__(self, var: Any) -> None:

@@ -12,7 +12,9 @@ from gearfault.core.errors import InputError
 from gearfault.io.readers._source import Source
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY` (".tsv" files get the format "tsv", tab-delimited).
 NAME = "csv"
+#: File extensions read as CSV/TSV.
 EXTENSIONS = (".csv", ".txt", ".tsv")
 #: Rows read at a time.
 ROWS = 200_000
@@ -23,7 +25,30 @@ def _delimiter(fmt: str) -> str:
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
-    """The channels of a CSV/TSV file (those in ``wanted`` loaded), its time column's rate."""
+    """The channels of a CSV/TSV file (those in ``wanted`` loaded), its time column's rate.
+
+    The file is read :data:`ROWS` rows at a time, keeping only the wanted columns and the time column.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The text file: a header row, then one row per sample.
+    fmt : str
+        "tsv" for tab-delimited columns, "csv" for commas.
+    wanted : list of str
+        The columns to load; the other columns are listed as channels but not read.
+
+    Returns
+    -------
+    Source
+        Every column but the time column as a channel; the rate is 1 / the median step of the first 10 000 time
+        values [Hz], or None without a time column.
+
+    Raises
+    ------
+    InputError
+        If the first line is empty, there is a header but no data row, or the time column does not increase.
+    """
     delim = _delimiter(fmt)
     fs = None
     arrays = {}
@@ -70,7 +95,19 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
-    """A time column and one column per channel, full precision."""
+    """Write a header row, a time column and one column per channel, full precision (``%.17g``).
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        The file to write (the temporary file of an atomic write).
+    rec : Recording
+        The recording: its ``fs_hz`` [Hz] gives the time column t = i / fs_hz [s].
+    channels : dict of str to ndarray
+        Column name -> samples, in column order.
+    fmt : str
+        "tsv" for tabs, "csv" for commas.
+    """
     delim = _delimiter(fmt)
     t = np.arange(rec.signal.size) / rec.fs_hz
     np.savetxt(

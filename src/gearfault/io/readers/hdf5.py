@@ -13,12 +13,37 @@ import numpy as np
 from gearfault.io.readers._source import Flat, Source, stored_fs
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "hdf5"
+#: File extensions read as HDF5.
 EXTENSIONS = (".h5", ".hdf5")
 
 
 def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -> Source:
-    """Every dataset of the file; the rate from ``fs_hz`` (a dataset in MAT v7.3 files, an attribute otherwise)."""
+    """Every dataset of the file; the rate from ``fs_hz`` (a dataset in MAT v7.3 files, an attribute otherwise).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The HDF5 (or MAT v7.3) file, opened read-only until the source is closed.
+    fmt : str
+        Kept on the source ("hdf5", or "mat" when :mod:`~gearfault.io.readers.mat` delegates here).
+    wanted : list of str
+        Not needed: every dataset is sliced on demand.
+    mat : bool
+        The file is MAT v7.3: ``fs_hz`` is a dataset there, and is not listed as a channel.
+
+    Returns
+    -------
+    Source
+        Every dataset (by its path in the file, MATLAB's ``#refs#`` groups left out) as a flattened
+        :class:`~gearfault.io.readers._source.Flat` view.
+
+    Raises
+    ------
+    InputError
+        If ``fs_hz`` (the file attribute, or the MAT v7.3 dataset) is not a single positive number.
+    """
     f = h5py.File(path, "r")
     found: dict[str, Any] = {}
 
@@ -38,7 +63,19 @@ def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
-    """One dataset per channel, ``fs_hz`` and the metadata as JSON attributes."""
+    """Write one dataset per channel, and ``fs_hz`` and the metadata (as JSON) as file attributes.
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        The HDF5 file to create.
+    rec : Recording
+        Gives ``fs_hz`` [Hz] and ``metadata`` (values that JSON cannot hold are written as str).
+    channels : dict of str to ndarray
+        Written at the root of the file, one dataset per name.
+    fmt : str
+        Unused ("hdf5").
+    """
     with h5py.File(tmp, "w") as f:
         for k, v in channels.items():
             f[k] = v

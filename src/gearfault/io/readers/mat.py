@@ -13,13 +13,36 @@ from gearfault.io.readers import hdf5
 from gearfault.io.readers._source import Source, stored_fs
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "mat"
+#: File extensions read as MATLAB files (v5 or v7.3, told apart by content).
 EXTENSIONS = (".mat",)
 _MAT73_HEADER = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created by: gearfault. HDF5 schema 1.00 ."
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
-    """The file's variables (those in ``wanted`` loaded for v5) and its ``fs_hz``."""
+    """The file's variables (those in ``wanted`` loaded for v5) and its ``fs_hz``.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        A MAT v5 file, or a MAT v7.3 (HDF5) file, which :func:`gearfault.io.readers.hdf5.open_source` opens.
+    fmt : str
+        The registry name ("mat"), kept on the source.
+    wanted : list of str
+        The variables :func:`scipy.io.loadmat` loads from a v5 file (squeezed, flattened); the others are
+        listed with an unknown length.
+
+    Returns
+    -------
+    Source
+        Every variable but ``fs_hz`` as a channel; the rate from ``fs_hz`` [Hz] when the file has it.
+
+    Raises
+    ------
+    InputError
+        If the file's ``fs_hz`` variable holds anything but one positive number.
+    """
     if h5py.is_hdf5(path):  # MAT v7.3
         return hdf5.open_source(path, fmt, wanted, mat=True)
     names = [n for n, _shape, _cls in scipy.io.whosmat(path)]
@@ -32,7 +55,21 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str, *, version: str = "5") -> None:
-    """MAT v5 by ``scipy.io.savemat``, or v7.3 as HDF5 behind MATLAB's 512-byte header."""
+    """Write MAT v5 by ``scipy.io.savemat``, or v7.3 as HDF5 behind MATLAB's 512-byte header.
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        Target of the MAT file.
+    rec : Recording
+        Its ``fs_hz`` [Hz] is stored as the variable ``fs_hz``.
+    channels : dict of str to ndarray
+        One MATLAB variable per entry.
+    fmt : str
+        Ignored here; ``version`` picks the variant.
+    version : str
+        "5" or "7.3" (default "5"); any other value writes v5.
+    """
     if version == "7.3":
         with h5py.File(tmp, "w", userblock_size=512) as f:
             for k, v in channels.items():

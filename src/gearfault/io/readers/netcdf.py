@@ -10,12 +10,35 @@ import numpy as np
 from gearfault.io.readers._source import Flat, Source, stored_fs
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "netcdf"
+#: File extensions read as netCDF.
 EXTENSIONS = (".nc",)
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
-    """Every non-dimension variable and the file's ``fs_hz``."""
+    """Every non-dimension variable and the file's ``fs_hz``.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The netCDF file, opened (unmasked) until the source is closed.
+    fmt : str
+        Format name kept on the source ("netcdf").
+    wanted : list of str
+        Unused, since variables are sliced on demand.
+
+    Returns
+    -------
+    Source
+        Every variable that is not a dimension's coordinate variable, flattened; the rate from the global
+        attribute ``fs_hz`` [Hz], if present.
+
+    Raises
+    ------
+    InputError
+        When the global attribute ``fs_hz`` is not a positive number.
+    """
     import netCDF4
 
     ds = netCDF4.Dataset(path, "r")
@@ -29,7 +52,19 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
-    """One variable per channel on a ``time`` dimension, and ``fs_hz``."""
+    """Write one variable per channel on a ``time`` dimension, and the global attribute ``fs_hz``.
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        The netCDF file to write (xarray, netCDF4 engine).
+    rec : Recording
+        Its ``fs_hz`` [Hz] becomes the global attribute.
+    channels : dict of str to ndarray
+        Variable name -> samples (all of one length).
+    fmt : str
+        Not used (the format is "netcdf").
+    """
     import xarray as xr
 
     ds = xr.Dataset({k: ("time", v) for k, v in channels.items()}, attrs={"fs_hz": rec.fs_hz})

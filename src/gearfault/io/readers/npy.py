@@ -11,12 +11,34 @@ from gearfault.core.errors import InputError
 from gearfault.io.readers._source import Source
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "npy"
+#: File extensions read as NPY.
 EXTENSIONS = (".npy",)
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
-    """Every row of the array as a channel, by index."""
+    """Every row of the array as a channel, by index.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The NPY file, memory mapped (never unpickled).
+    fmt : str
+        "npy", the name the source keeps.
+    wanted : list of str
+        Ignored: a channel is a row of the memory map, read by slicing.
+
+    Returns
+    -------
+    Source
+        Channels ``"0"``, ``"1"``, ...; no sampling rate (the caller gives ``fs_hz``).
+
+    Raises
+    ------
+    InputError
+        If the array is neither 1-D nor 2-D.
+    """
     arr = np.load(path, mmap_mode="r", allow_pickle=False)
     if arr.ndim not in (1, 2):
         raise InputError(
@@ -28,6 +50,18 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
-    """The channels stacked as rows (the signal first)."""
+    """Write the channels stacked as rows of one 2-D array (the signal first); the rate is not stored.
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        Where the NPY array goes.
+    rec : Recording
+        Unused: an NPY file holds samples only.
+    channels : dict of str to ndarray
+        The rows, in order (all of one length).
+    fmt : str
+        Unused.
+    """
     with open(tmp, "wb") as fh:
         np.save(fh, np.vstack(list(channels.values())))

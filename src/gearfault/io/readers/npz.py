@@ -9,12 +9,34 @@ import numpy as np
 from gearfault.io.readers._source import Source, stored_fs
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "npz"
+#: File extensions read as NPZ.
 EXTENSIONS = (".npz",)
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
-    """The archive's arrays (those in ``wanted`` loaded) and its ``fs_hz``."""
+    """The archive's arrays (those in ``wanted`` loaded) and its ``fs_hz``.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The NPZ archive (pickles refused).
+    fmt : str
+        Kept on the source ("npz").
+    wanted : list of str
+        The arrays to load whole (flattened); the others are listed with an unknown length.
+
+    Returns
+    -------
+    Source
+        The archive's arrays, ``fs_hz`` excepted, as channels, and the rate [Hz] it stores, if any.
+
+    Raises
+    ------
+    InputError
+        When the archive's ``fs_hz`` is not a single, finite, positive number.
+    """
     z = np.load(path, allow_pickle=False)
     names = [k for k in z.files if k != "fs_hz"]
     fs = stored_fs(path, z["fs_hz"]) if "fs_hz" in z.files else None
@@ -24,6 +46,18 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
-    """One array per channel and ``fs_hz``."""
+    """Write one array per channel and ``fs_hz`` into an uncompressed archive.
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        The archive to create.
+    rec : Recording
+        Its rate ``fs_hz`` [Hz] is stored beside the channels.
+    channels : dict of str to ndarray
+        The arrays, saved under their names.
+    fmt : str
+        Not read: always "npz".
+    """
     with open(tmp, "wb") as fh:
         np.savez(fh, fs_hz=rec.fs_hz, **channels)

@@ -11,7 +11,9 @@ import numpy as np
 from gearfault.io.readers._source import Source, stored_fs
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "tdms"
+#: File extensions read as TDMS.
 EXTENSIONS = (".tdms",)
 #: Samples per segment when writing, as a DAQ streams them; readers can then fetch a slice cheaply.
 SEGMENT = 1 << 16
@@ -27,7 +29,28 @@ class _Channel:
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
-    """Every channel of every group."""
+    """Every channel of every group, streamed with ``TdmsFile.open``.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The TDMS file, open until the source is closed.
+    fmt : str
+        Stored on the source as its format (always "tdms").
+    wanted : list of str
+        Not needed: channels are read by offset and length.
+
+    Returns
+    -------
+    Source
+        Channels named ``group/channel``; the rate is 1 / ``wf_increment`` [Hz] of the last channel that has
+        that property, or None.
+
+    Raises
+    ------
+    InputError
+        If that rate is not a positive number.
+    """
     from nptdms import TdmsFile
 
     td = TdmsFile.open(path)
@@ -48,7 +71,19 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
-    """Group ``data``, one channel per array, in segments of :data:`SEGMENT` samples."""
+    """Write group ``data``, one channel per array, in segments of :data:`SEGMENT` samples.
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        The TDMS file to write.
+    rec : Recording
+        Gives the length (its signal's) and ``wf_increment`` = 1 / ``fs_hz`` [s], set in the first segment.
+    channels : dict of str to ndarray
+        One TDMS channel per entry, each as long as the signal.
+    fmt : str
+        Unused by this writer ("tdms").
+    """
     from nptdms import ChannelObject, TdmsWriter
 
     n = rec.signal.size

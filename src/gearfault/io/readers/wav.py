@@ -11,7 +11,9 @@ import scipy.io.wavfile
 from gearfault.io.readers._source import Source
 from gearfault.signals import Recording
 
+#: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "wav"
+#: File extensions read as WAV.
 EXTENSIONS = (".wav",)
 
 
@@ -24,7 +26,22 @@ class _Scaled:
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
-    """Every channel, by index, and the file's rate."""
+    """Every channel, by index, and the file's rate.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The WAV file, memory mapped unless its encoding prevents it.
+    fmt : str
+        "wav" (kept on the returned source).
+    wanted : list of str
+        Not used; each channel is a column of the sample array, sliced on demand.
+
+    Returns
+    -------
+    Source
+        Channels ``"0"``, ``"1"``, ...; integer samples divided by their type's maximum; the file's rate [Hz].
+    """
     try:
         rate, data = scipy.io.wavfile.read(path, mmap=True)
     except ValueError:  # compressed or odd encodings cannot be memory mapped
@@ -37,6 +54,18 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
-    """32-bit float samples, one channel per array, at the recording's rate (rounded to whole Hz)."""
+    """Write 32-bit float samples, one channel per array, at the recording's rate (rounded to whole Hz).
+
+    Parameters
+    ----------
+    tmp : pathlib.Path
+        Path of the WAV file.
+    rec : Recording
+        Its ``fs_hz`` [Hz], rounded, is the file's rate.
+    channels : dict of str to ndarray
+        Interleaved as the file's channels, in order.
+    fmt : str
+        "wav"; not used.
+    """
     data = np.vstack(list(channels.values())).T.astype(np.float32)
     scipy.io.wavfile.write(tmp, int(round(rec.fs_hz)), data)
