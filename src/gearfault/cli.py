@@ -350,7 +350,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = _stage_parser(sub, "record", "a Rerun recording (.rrd) of one case from its artefacts", _cmd_record)
     p.add_argument("what", choices=["spur", "planetary", "measured"])
     p.add_argument("--case", required=True, help="the recording's name, e.g. spur_pitted")
-    p.add_argument("--inputs", nargs="+", required=True, help="measured: RIG TSA CWT ORDER_GRID MODEL PSD [DISTANCE]")
+    p.add_argument(
+        "--inputs", nargs="+", required=True, help="measured: RIG TSA CWT ORDER_GRID MODEL PSD [DISTANCE LOCALIZATION]"
+    )
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "figure-gallery", "results/figures/gallery.md from the figures", _cmd_figure_gallery)
     p.add_argument("--inputs", nargs="+", required=True)

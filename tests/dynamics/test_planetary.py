@@ -13,7 +13,7 @@ from gearfault.dynamics.lin_parker import lin_parker_1999_example
 from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel, lin_parker_clamped_ring
 from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
 from gearfault.gears.examples import thesis_simulation_gearset
-from gearfault.gears.mesh_stiffness import ToothCrack
+from gearfault.gears.mesh_stiffness import MissingTooth, SurfaceDamage, ToothCrack
 from gearfault.gears.phasing import mesh_phasing, wrap01
 from gearfault.signals import amplitude_spectrum
 
@@ -49,7 +49,7 @@ def test_tables_carry_the_mesh_phasing(rot):
 def test_sun_crack_meets_each_planet_at_the_sun_fault_period():
     """The cracked sun tooth reduces one planet's stiffness every 1/(N |f_s - f_c|) (eqs 3.73-3.77 corrected)."""
     healthy, dt = RotationalPlanetaryModel(G, P).stiffness_tables()
-    cracked, _ = RotationalPlanetaryModel(G, P, sun_crack=ToothCrack(0.3)).stiffness_tables()
+    cracked, _ = RotationalPlanetaryModel(G, P, sun_fault=ToothCrack(0.3)).stiffness_tables()
     onsets = []
     for n in range(3):
         low = cracked[n] < healthy[n] * (1 - 1e-6)
@@ -65,11 +65,86 @@ def test_sun_crack_meets_each_planet_at_the_sun_fault_period():
 @pytest.mark.analytic
 def test_planet_crack_only_touches_its_sun_mesh():
     healthy, _ = RotationalPlanetaryModel(G, P).stiffness_tables()
-    cracked, _ = RotationalPlanetaryModel(G, P, planet_crack=ToothCrack(0.3), faulty_planet=1).stiffness_tables()
+    cracked, _ = RotationalPlanetaryModel(G, P, planet_fault=ToothCrack(0.3), faulty_planet=1).stiffness_tables()
     changed = np.any(cracked != healthy, axis=1)
     assert changed.tolist() == [False, True, False, False, False, False]
     share = np.mean(cracked[1] < healthy[1] * (1 - 1e-6))
     assert share == pytest.approx(G.contact_ratio_sun_planet / G.n_teeth_planet, rel=0.1)
+
+
+@pytest.mark.analytic
+def test_gear_tooth_ratio_of_gear_1_agrees_with_the_pitch_referenced_curves():
+    """The tooth-cycle ratio (built pair by pair from mesh counts) equals faulty/healthy of the angle-domain curve."""
+    from gearfault.dynamics.mesh_excitation import gear_tooth_ratio, pitch_referenced_curve
+    from gearfault.gears.mesh_line import planetary_mesh_line
+
+    line = planetary_mesh_line(G, "planet_ring", face_width_m=0.02)
+    fault = ToothCrack(0.4)
+    healthy, _ = pitch_referenced_curve(line, points_per_mesh=64)
+    faulty, _ = pitch_referenced_curve(line, points_per_mesh=64, fault=fault)
+    ratio = gear_tooth_ratio(line, fault, gear=1, points_per_mesh=64)
+    # the curves are rolled to their pitch point to the nearest grid point (here 0.05 of a step off): they agree
+    # to the crack's slope over that offset, except at the pair's entry and exit steps
+    off = np.abs(ratio / (faulty / healthy) - 1)
+    assert np.sum(off > 2e-3) <= 4
+    assert np.median(off[ratio < 1]) < 1e-3
+
+
+@pytest.mark.analytic
+def test_a_planet_tooth_on_both_flanks_meets_sun_and_ring_once_per_planet_revolution():
+    """Z_p mesh periods apart on each mesh, the ring contact about half a planet revolution after the sun one."""
+    fault = MissingTooth(0)
+    healthy, _ = RotationalPlanetaryModel(G, P).stiffness_tables()
+    both, _ = RotationalPlanetaryModel(G, P, planet_fault=fault, planet_fault_flanks="both").stiffness_tables()
+    ppm, zp = 64, G.n_teeth_planet
+    changed = np.any(both != healthy, axis=1)
+    assert changed.tolist() == [True, False, False, True, False, False]
+    onsets = {}
+    for row in (0, 3):
+        low = both[row] < healthy[row] * (1 - 1e-9)
+        onsets[row] = np.flatnonzero(low & ~np.roll(low, 1)) / ppm  # in mesh periods
+        assert np.diff(onsets[row]) == pytest.approx(zp, abs=0.05)
+    lag = (onsets[3][0] - onsets[0][0]) % zp
+    assert abs(lag - zp / 2) <= 1.0
+
+
+@pytest.mark.analytic
+def test_a_ring_tooth_is_passed_by_each_planet_once_per_carrier_revolution():
+    # over the whole ring tooth: from inside its tip circle to beyond its root
+    damage = SurfaceDamage(width_m=0.01, radius_from_m=0.9 * G.tip_radius_ring_m, radius_to_m=1.2 * G.tip_radius_ring_m)
+    healthy, _ = RotationalPlanetaryModel(G, P, max_mesh_periods=400).stiffness_tables()
+    faulty, _ = RotationalPlanetaryModel(G, P, ring_fault=damage, max_mesh_periods=400).stiffness_tables()
+    assert faulty.shape[1] == 400 * 64  # lcm(28, 36, 100) = 6300 mesh periods, capped
+    healthy, faulty = healthy[:, : 252 * 64], faulty[:, : 252 * 64]  # healthy tables repeat after lcm(28, 36)
+    assert np.all(faulty[:3] == healthy[:3])  # sun meshes untouched
+    ppm, zr, n = 64, G.n_teeth_ring, G.n_planets
+    starts = []
+    for row in range(3, 6):
+        low = faulty[row] < healthy[row] * (1 - 1e-9)
+        on = (np.flatnonzero(low[1:] & ~low[:-1]) + 1) / ppm
+        assert np.diff(on) == pytest.approx(zr, abs=0.05)
+        starts.append(on[0])
+    # the three planets pass the tooth Z_r / N mesh periods apart
+    assert np.diff(np.sort(np.array(starts) % zr)) == pytest.approx(zr / n, abs=0.05)
+
+
+@pytest.mark.analytic
+def test_mesh_forces_balance_the_equations_of_motion():
+    """M a + C_0 v + K_0 d + B^T F(t) = f at every output step, F the mesh forces (stiffness-proportional damping)."""
+    model = RotationalPlanetaryModel(G, P, damping=Damping("stiffness", 0.02, 3000.0), input_torque_n_m=50.0)
+    sol = model.simulate(duration_s=0.02, method=GeneralizedAlpha(step_s=2e-6, tol=1e-12), output_every=10)
+    forces = model.mesh_forces(sol)
+    system = model.system()
+    lhs = (
+        system.mass @ sol.acceleration
+        + system.damping @ sol.velocity
+        + system.stiffness @ sol.displacement
+        + system.springs.T @ forces
+    )
+    scale = np.max(np.abs(system.force))
+    assert np.max(np.abs(lhs - system.force[:, None])) < 1e-6 * scale
+    # the static load: the sun meshes together carry T / r_bs (compressive: negative in this sign convention)
+    assert -np.mean(np.sum(forces[:3], axis=0)) == pytest.approx(50.0 / G.base_radius_sun_m, rel=0.01)
 
 
 @pytest.mark.analytic
@@ -226,10 +301,10 @@ def test_bad_inputs():
         RotationalPlanetaryModel(G, P).simulate(duration_s=1e-3, method=GeneralizedAlpha(step_s=1e-5))
     with pytest.raises(InputError, match=r"duration_s = 0.001 s: shorter than one mesh period"):
         NonlinearPlanetaryModel(G, P).simulate(duration_s=1e-3, method=GeneralizedAlpha(step_s=1e-5))
-    with pytest.raises(InputError, match=r"faulty tooth = 28: must be below the sun's tooth count 28"):
-        RotationalPlanetaryModel(G, P, sun_crack=ToothCrack(0.3, tooth=28))
-    with pytest.raises(InputError, match=r"faulty tooth = 40: must be below the planet's tooth count 36"):
-        NonlinearPlanetaryModel(G, P, planet_crack=ToothCrack(0.3, tooth=40))
+    with pytest.raises(InputError, match=r"sun_fault.tooth = 28: must be below the sun's tooth count 28"):
+        RotationalPlanetaryModel(G, P, sun_fault=ToothCrack(0.3, tooth=28))
+    with pytest.raises(InputError, match=r"planet_fault.tooth = 40: must be below the planet's tooth count 36"):
+        NonlinearPlanetaryModel(G, P, planet_fault=ToothCrack(0.3, tooth=40))
     with pytest.raises(InputError, match=r"crack depth_ratio = 0\.9"):
         ToothCrack(0.9)
     with pytest.raises(InputError, match=r"rho_inf = 1\.2"):

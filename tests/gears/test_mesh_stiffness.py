@@ -11,8 +11,11 @@ from hypothesis import strategies as st
 from gearfault.core.errors import GeometryError, InputError
 from gearfault.gears.faults import ToothPitting, decaying_pulse
 from gearfault.gears.mesh_stiffness import (
+    MissingTooth,
+    SurfaceDamage,
     ToothCrack,
     chondros_j,
+    faulty_pair_stiffness,
     hertz_stiffness_per_width,
     kuang_yang_coefficients,
     mesh_stiffness_curve,
@@ -82,9 +85,9 @@ def test_chondros_j_values():
 def test_crack_lowers_stiffness_monotonically(percent):
     p = parey_2006_pair()
     depths = sorted(x / 100 for x in percent)
-    curves = [mesh_stiffness_curve(p, points_per_mesh=64, crack=ToothCrack(d)) for d in depths]
+    curves = [mesh_stiffness_curve(p, points_per_mesh=64, fault=ToothCrack(d)) for d in depths]
     healthy = mesh_stiffness_curve(p, points_per_mesh=64).stiffness_n_m
-    win = curves[0].cracked_in_contact
+    win = curves[0].faulty_in_contact
     assert np.all(curves[0].stiffness_n_m[win] < healthy[win])
     assert np.all(curves[0].stiffness_n_m[~win] == healthy[~win])
     for a, b in itertools.pairwise(curves):
@@ -95,8 +98,8 @@ def test_crack_lowers_stiffness_monotonically(percent):
 def test_crack_reduction_largest_in_single_contact_zone():
     p = parey_2006_pair()
     healthy = mesh_stiffness_curve(p)
-    cracked = mesh_stiffness_curve(p, crack=ToothCrack(0.3))
-    win = cracked.cracked_in_contact
+    cracked = mesh_stiffness_curve(p, fault=ToothCrack(0.3))
+    win = cracked.faulty_in_contact
     ratio = cracked.stiffness_n_m[win] / healthy.stiffness_n_m[win]
     n = healthy.n_in_contact[win]
     assert ratio[n == 1].mean() < ratio[n == 2].mean()
@@ -152,3 +155,72 @@ def test_pitting_on_the_pitch_circle():
 def test_contact_ratio_below_one():
     with pytest.raises(GeometryError, match=r"contact ratio = 0\.\d+: must be >= 1"):
         parey_2006_pair(addendum_coefficient=0.5)
+
+
+@pytest.mark.analytic
+def test_surface_damage_takes_its_width_out_of_contact_in_its_band_only():
+    """Over the damaged band the pair carries (f - w)/f of its stiffness (every term scales with the loaded
+    width); outside it, and on the other teeth, nothing changes."""
+    p = parey_2006_pair()
+    r_pitch = p.pitch_radius(1)
+    damage = SurfaceDamage(width_m=p.face_width_m / 4, radius_from_m=r_pitch - 2e-3, radius_to_m=r_pitch + 2e-3)
+    s = np.linspace(p.contact_start_m, p.contact_end_m, 400)
+    r1 = p.contact_radii(s)[0]
+    ratio = faulty_pair_stiffness(p, s, damage) / pair_stiffness(p, s)
+    inside = (r1 >= r_pitch - 2e-3) & (r1 <= r_pitch + 2e-3)
+    assert inside.any() and (~inside).any()
+    assert ratio[inside] == pytest.approx(0.75, rel=1e-12)
+    assert ratio[~inside] == pytest.approx(1.0, rel=1e-12)
+    healthy = mesh_stiffness_curve(p, points_per_mesh=64)
+    pitted = mesh_stiffness_curve(p, points_per_mesh=64, fault=damage)
+    lower = pitted.stiffness_n_m < healthy.stiffness_n_m
+    assert np.all(pitted.faulty_in_contact[lower])  # lower only while tooth 0 is in contact
+    assert np.all(pitted.stiffness_n_m <= healthy.stiffness_n_m)
+
+
+@pytest.mark.analytic
+def test_a_missing_tooth_leaves_the_mesh_without_stiffness_in_its_single_contact_zone():
+    p = parey_2006_pair()
+    healthy = mesh_stiffness_curve(p, points_per_mesh=64)
+    missing = mesh_stiffness_curve(p, points_per_mesh=64, fault=MissingTooth(0))
+    alone = missing.faulty_in_contact & (healthy.n_in_contact == 1)
+    assert alone.any()
+    assert np.all(missing.stiffness_n_m[alone] == 0.0)
+    # in double contact the other pair remains: the mesh keeps the neighbour's stiffness
+    both = missing.faulty_in_contact & (healthy.n_in_contact == 2)
+    assert np.all((missing.stiffness_n_m[both] > 0) & (missing.stiffness_n_m[both] < healthy.stiffness_n_m[both]))
+
+
+@pytest.mark.analytic
+def test_the_ring_tooth_is_loaded_at_its_pitch_radius_at_the_pitch_point():
+    """An internal gear's tooth gets the external fit at its load position mirrored about the pitch circle: at
+    the pitch point both mirror and true radius are the pitch radius, so the pair is symmetric there."""
+    from gearfault.gears.examples import thesis_rig_gearset
+    from gearfault.gears.mesh_line import planetary_mesh_line
+    from gearfault.gears.mesh_stiffness import tooth_stiffness_per_width
+
+    line = planetary_mesh_line(thesis_rig_gearset(), "planet_ring", face_width_m=0.02)
+    s_p = line.pitch_point_m
+    assert line.contact_radii(s_p)[1] == pytest.approx(line.pitch_radius(2), rel=1e-12)
+    f = line.face_width_m
+    k1 = f * tooth_stiffness_per_width(
+        line.pitch_radius(1), n_teeth=line.n_teeth_pinion, pitch_radius_m=line.pitch_radius(1), module_m=line.module_m
+    )
+    k2 = f * tooth_stiffness_per_width(
+        line.pitch_radius(2), n_teeth=line.n_teeth_gear, pitch_radius_m=line.pitch_radius(2), module_m=line.module_m
+    )
+    kh = f * hertz_stiffness_per_width(line.youngs_modulus_pa, line.poisson_ratio)
+    assert pair_stiffness(line, s_p) == pytest.approx(1 / (1 / k1 + 1 / k2 + 1 / kh), rel=1e-12)
+
+
+@pytest.mark.badinput
+def test_tooth_fault_inputs():
+    p = parey_2006_pair()
+    with pytest.raises(InputError, match="radius_to_m = 1 mm: must exceed radius_from_m = 2 mm"):
+        SurfaceDamage(width_m=1e-3, radius_from_m=2e-3, radius_to_m=1e-3)
+    with pytest.raises(InputError, match="wider than the face"):
+        faulty_pair_stiffness(p, np.array([p.pitch_point_m]), SurfaceDamage(1.0, 0.01, 0.2))
+    with pytest.raises(InputError, match="root crack is modelled on an external tooth"):
+        faulty_pair_stiffness(p, np.array([p.pitch_point_m]), ToothCrack(0.2), gear=2)
+    with pytest.raises(InputError, match="faulty tooth = 25: must be below the pinion tooth count 20"):
+        mesh_stiffness_curve(p, fault=MissingTooth(25))

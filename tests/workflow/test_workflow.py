@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from gearfault.io.artefacts import read_artefact
+from gearfault.io.schemas import SCHEMA_PLANETARY_CASE
 from tests.limits import HUNG_S
 from tests.workflow.conftest import REPO, planned_rules, snakemake
 
@@ -105,7 +106,7 @@ def test_run_writes_checked_artefacts(workdir):
     assert "333.33 Hz" in (workdir / "results/spur/comparison.md").read_text()
     for model in ("rotational", "nonlinear"):
         for case in ("healthy", "sun_crack", "planet_crack"):
-            ds = read_artefact(workdir / f"results/planetary/{model}_{case}.nc", schema="gearfault.planetary.case/1")
+            ds = read_artefact(workdir / f"results/planetary/{model}_{case}.nc", schema=SCHEMA_PLANETARY_CASE)
             assert float(ds.attrs["mesh_frequency_hz"]) == pytest.approx(131.25)
             assert ds["acceleration"].shape[0] == (6 if model == "rotational" else 15)
             assert (workdir / f"results/figures/ch3/planetary_{model}_{case}.png").exists()

@@ -61,6 +61,16 @@ from gearfault.stages import plan as _plan  # noqa: E402
 # Each rule also takes its artefact's schema version as a parameter, so that bumping the version when an artefact's
 # content changes makes Snakemake rerun that rule (the params rerun trigger), not only new checkouts.
 SCHEMA = {
+    "kinematics": _schemas.SCHEMA_KINEMATICS,
+    "modal_table": _schemas.SCHEMA_MODAL,
+    "mesh_phasing": _schemas.SCHEMA_PHASING,
+    "spur_stiffness": _schemas.SCHEMA_SPUR_STIFFNESS,
+    "spur_case": _schemas.SCHEMA_SPUR_CASE,
+    "spur_convergence": _schemas.SCHEMA_SPUR_CONVERGENCE,
+    "spur_comparison": _schemas.SCHEMA_SPUR_COMPARISON,
+    "planetary_case": _schemas.SCHEMA_PLANETARY_CASE,
+    "planetary_sidebands": _schemas.SCHEMA_PLANETARY_SIDEBANDS,
+    "planetary_validation": _schemas.SCHEMA_PLANETARY_VALIDATION,
     "rig": _schemas.SCHEMA_RIG,
     "tsa": _schemas.SCHEMA_TSA,
     "spectra": _schemas.SCHEMA_SPECTRA,

@@ -9,6 +9,7 @@ rule planetary_case:
         case="healthy|sun_crack|planet_crack",
     params:
         cfg=planetary_params(),
+        schema=SCHEMA["planetary_case"],
     log:
         "logs/planetary/{model}_{case}.log",
     threads: 1
@@ -33,6 +34,7 @@ rule planetary_sidebands:
         md="results/planetary/sidebands.md",
     params:
         cfg=planetary_params(),
+        schema=SCHEMA["planetary_sidebands"],
     log:
         "logs/planetary/sidebands.log",
     threads: 1
@@ -49,6 +51,7 @@ rule planetary_validation:
         "results/planetary/validation.nc",
     params:
         cfg=planetary_params(),
+        schema=SCHEMA["planetary_validation"],
     log:
         "logs/planetary/validation.log",
     threads: 1

@@ -6,6 +6,7 @@ rule spur_stiffness:
         "results/spur/mesh_stiffness.nc",
     params:
         cfg=stage_params("spur", gearsets=False),
+        schema=SCHEMA["spur_stiffness"],
     log:
         "logs/spur/mesh_stiffness.log",
     threads: 1
@@ -23,6 +24,7 @@ rule spur_case:
         case="healthy|pitted|cracked",
     params:
         cfg=stage_params("spur", gearsets=False),
+        schema=SCHEMA["spur_case"],
     log:
         "logs/spur/{case}.log",
     threads: 1
@@ -38,6 +40,7 @@ rule spur_convergence:
         "results/spur/convergence.nc",
     params:
         cfg=stage_params("spur", gearsets=False),
+        schema=SCHEMA["spur_convergence"],
     log:
         "logs/spur/convergence.log",
     threads: 1
@@ -57,6 +60,7 @@ rule spur_comparison:
         md="results/spur/comparison.md",
     params:
         cfg=stage_params("spur", gearsets=False),
+        schema=SCHEMA["spur_comparison"],
     log:
         "logs/spur/comparison.log",
     threads: 1

@@ -8,6 +8,7 @@ rule kinematics:
         "results/verification/kinematics.nc",
     params:
         cfg=stage_params("kinematics"),
+        schema=SCHEMA["kinematics"],
     log:
         "logs/verification/kinematics.log",
     threads: 1
@@ -23,6 +24,7 @@ rule modal_table:
         "results/verification/modal_table.nc",
     params:
         cfg=stage_params("modal_table", gearsets=False),
+        schema=SCHEMA["modal_table"],
     log:
         "logs/verification/modal_table.log",
     threads: 1
@@ -39,6 +41,7 @@ rule mesh_phasing:
         "results/verification/mesh_phasing.nc",
     params:
         cfg=stage_params("mesh_phasing"),
+        schema=SCHEMA["mesh_phasing"],
     log:
         "logs/verification/mesh_phasing.log",
     threads: 1

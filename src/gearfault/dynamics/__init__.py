@@ -49,12 +49,14 @@ LIN_PARKER_1999_TABLE_2, THESIS_TABLE_3_2_COMPUTED
 
 Planetary models (mesh_excitation, planetary_rotational, planetary_nonlinear)
 -----------------------------------------------------------------------------
-PlanetaryMeshExcitation, StiffnessForm
-    Phased, time-varying mesh stiffness [N/m] of every mesh, with an optional tooth crack; geometric or Fourier.
-pitch_referenced_curve
-    Mesh stiffness over one revolution of gear 1, referenced to a pitch-point contact.
+PlanetaryMeshExcitation, StiffnessForm, PlanetFlanks
+    Phased, time-varying mesh stiffness [N/m] of every mesh, with an optional fault on a sun, planet or ring
+    tooth (on the planet's sun flank, ring flank or both); geometric or Fourier.
+pitch_referenced_curve, gear_tooth_ratio
+    Mesh stiffness over one revolution of gear 1, referenced to a pitch-point contact, and the faulty-to-healthy
+    ratio over one tooth cycle of either gear.
 validate_planetary_model
-    The checks both planetary models make of their gear set, operating point and cracks.
+    The checks both planetary models make of their gear set, operating point and tooth faults.
 RotationalPlanetaryModel
     Purely rotational planetary model (N + 3 DOFs), a linear time-varying system.
 Damping, DampingModel

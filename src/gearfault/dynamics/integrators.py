@@ -444,7 +444,9 @@ def _c_array(x: FloatArray, ndim: int) -> FloatArray:
     return np.require(a, dtype=float, requirements=("C", "W"))
 
 
-def checked_initial_state(d0: FloatArray, v0: FloatArray, n: int) -> tuple[FloatArray, FloatArray]:
+def checked_initial_state(
+    d0: FloatArray, v0: FloatArray, n: int, names: tuple[str, str] = ("d0", "v0")
+) -> tuple[FloatArray, FloatArray]:
     """Initial displacement and velocity as fresh, C-contiguous float copies, checked for shape and finiteness.
 
     Parameters
@@ -453,6 +455,8 @@ def checked_initial_state(d0: FloatArray, v0: FloatArray, n: int) -> tuple[Float
         Initial displacement and velocity, in the model's coordinates ([m] or [rad], and their rates).
     n : int
         Number of degrees of freedom.
+    names : tuple of str
+        The two arrays' names in error messages.
 
     Returns
     -------
@@ -462,11 +466,10 @@ def checked_initial_state(d0: FloatArray, v0: FloatArray, n: int) -> tuple[Float
     Raises
     ------
     InputError
-        If either does not have shape ``(n,)`` or holds a non-finite value; the message names it ``d0`` or ``v0``
-        by its position.
+        If either does not have shape ``(n,)`` or holds a non-finite value; the message gives its name.
     """
     out = []
-    for name, x in (("d0", d0), ("v0", v0)):
+    for name, x in zip(names, (d0, v0), strict=True):
         a = np.ascontiguousarray(x, dtype=float)
         if a.shape != (n,) or not np.all(np.isfinite(a)):
             raise InputError(f"{name} has shape {a.shape}: need {n} finite values")
@@ -518,7 +521,7 @@ def integrate(
     every = require_int(output_every, "output_every", minimum=1)
     n = int(np.size(d0))
     q0, v0_ = checked_initial_state(d0, v0, n)
-    a0_, _ = checked_initial_state(a0, v0, n)
+    a0_, _ = checked_initial_state(a0, v0, n, names=("a0", "v0"))
     analytic = kernel.iteration_matrix is not None
     out, iters, refresh, fail_t, fail_res = _step_loop(
         kernel.residual,

@@ -106,6 +106,31 @@ class LinearTimeVaryingSystem:
         i0 %= p
         return self.stiffness_tables[:, i0] * (1 - fr) + self.stiffness_tables[:, (i0 + 1) % p] * fr
 
+    def spring_forces(self, time_s: FloatArray, displacement: FloatArray, velocity: FloatArray) -> FloatArray:
+        """The force in each time-varying spring along a trajectory: ``k_j(t) (b_j . d) + beta_k k_j(t) (b_j . v)``.
+
+        Parameters
+        ----------
+        time_s : ndarray, shape (n_t,)
+            Times [s] (the tables repeat, so any time is valid).
+        displacement, velocity : ndarray, shape (n, n_t)
+            The trajectory at those times, in the system's coordinates (as :class:`TimeIntegration` holds it).
+
+        Returns
+        -------
+        ndarray, shape (m, n_t)
+            Elastic plus stiffness-proportional damping force of each spring [N] (positive in compression of
+            ``delta_j = b_j . d``); a constant damping ``C_0`` is not split among the springs and is left out.
+        """
+        t = np.asarray(time_s, dtype=float)
+        p = self.stiffness_tables.shape[1]
+        x = t / self.table_dt
+        i0 = np.floor(x)
+        fr = x - i0
+        i0 = i0.astype(np.int64) % p
+        k = self.stiffness_tables[:, i0] * (1 - fr) + self.stiffness_tables[:, (i0 + 1) % p] * fr
+        return k * (self.springs @ displacement + self.stiffness_damping * (self.springs @ velocity))
+
     def matrices(self, t: float) -> tuple[FloatArray, FloatArray]:
         """C(t) and K(t).
 

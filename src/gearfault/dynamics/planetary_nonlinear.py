@@ -64,7 +64,7 @@ from gearfault.dynamics.integrators import (
 from gearfault.dynamics.lin_parker import LinParkerModel
 from gearfault.dynamics.mesh_excitation import PlanetaryMeshExcitation, validate_planetary_model
 from gearfault.gears.kinematics import KinematicsResult
-from gearfault.gears.mesh_stiffness import ToothCrack
+from gearfault.gears.mesh_stiffness import ToothFault
 from gearfault.gears.planetary import PlanetaryGearSet
 
 # Parameter vector layout (floats):
@@ -306,7 +306,7 @@ def _first_order_rhs(t, y, pr, phis, tables, force):  # pragma: no cover - compi
 class NonlinearPlanetaryModel:
     """The 15-DOF model (see the module docstring).
 
-    The speed, the cracks and the fields from ``faulty_planet`` on define its mesh excitation
+    The speed, the faults and the fields from ``faulty_planet`` on define its mesh excitation
     (:class:`PlanetaryMeshExcitation`, :attr:`excitation`), in the geometric stiffness form.
 
     Parameters
@@ -324,12 +324,12 @@ class NonlinearPlanetaryModel:
         zeta [-] (>= 0) of the stiffness-proportional damping beta = 2 zeta / (2 pi f_ref).
     damping_reference_hz : float
         f_ref [Hz] (> 0), the frequency at which that damping has the ratio zeta.
-    sun_crack : ToothCrack, optional
-        Sun-tooth root crack of the mesh excitation.
-    planet_crack : ToothCrack, optional
-        Planet-tooth root crack (sun side) of planet ``faulty_planet``.
+    sun_fault : ToothCrack, SurfaceDamage or MissingTooth, optional
+        Sun-tooth fault of the mesh excitation.
+    planet_fault : ToothCrack, SurfaceDamage or MissingTooth, optional
+        Planet-tooth fault (on the flank that meshes with the sun) of planet ``faulty_planet``.
     faulty_planet : int
-        Index, from 0, of the cracked planet.
+        Index, from 0, of the faulty planet.
     points_per_mesh : int
         Resolution of the mesh-stiffness tables per mesh period (>= 16).
     face_width_m : float
@@ -350,8 +350,8 @@ class NonlinearPlanetaryModel:
     input_torque_n_m: float = 100.0
     damping_ratio: float = 0.02
     damping_reference_hz: float = 3000.0
-    sun_crack: ToothCrack | None = None
-    planet_crack: ToothCrack | None = None
+    sun_fault: ToothFault | None = None
+    planet_fault: ToothFault | None = None
     faulty_planet: int = 0
     points_per_mesh: int = 64
     face_width_m: float = 0.02
@@ -662,8 +662,8 @@ class NonlinearPlanetaryModel:
                 "input_torque_n_m",
                 "damping_ratio",
                 "damping_reference_hz",
-                "sun_crack",
-                "planet_crack",
+                "sun_fault",
+                "planet_fault",
                 "faulty_planet",
                 "points_per_mesh",
                 "face_width_m",

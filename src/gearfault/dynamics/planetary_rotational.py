@@ -1,4 +1,4 @@
-"""Purely rotational planetary model with time-varying, phased mesh stiffness and a sun-tooth crack
+"""Purely rotational planetary model with time-varying, phased mesh stiffness and local tooth faults
 (thesis section 3.2.2).
 
 It is the Lin & Parker (1999) model of :mod:`gearfault.dynamics.lin_parker`
@@ -33,9 +33,14 @@ from gearfault.core.validation import require_choice, require_int, require_non_n
 from gearfault.dynamics.integrators import GeneralizedAlpha, TimeIntegration
 from gearfault.dynamics.lin_parker import LinParkerModel
 from gearfault.dynamics.linear_systems import LinearTimeVaryingSystem, integrate_linear
-from gearfault.dynamics.mesh_excitation import PlanetaryMeshExcitation, StiffnessForm, validate_planetary_model
+from gearfault.dynamics.mesh_excitation import (
+    PlanetaryMeshExcitation,
+    PlanetFlanks,
+    StiffnessForm,
+    validate_planetary_model,
+)
 from gearfault.gears.kinematics import KinematicsResult, kinematics
-from gearfault.gears.mesh_stiffness import ToothCrack
+from gearfault.gears.mesh_stiffness import ToothFault
 from gearfault.gears.planetary import PlanetaryGearSet
 
 DampingModel = Literal["modal", "stiffness", "mass"]
@@ -92,7 +97,7 @@ class Damping:
 class RotationalPlanetaryModel:
     """The purely rotational planetary model (see the module docstring).
 
-    The speed, cracks and the last five fields (``faulty_planet`` to ``face_width_m``) define its mesh excitation
+    The speed, faults and the fields from ``faulty_planet`` on define its mesh excitation
     (:class:`PlanetaryMeshExcitation`, :attr:`excitation`).
 
     Parameters
@@ -108,13 +113,13 @@ class RotationalPlanetaryModel:
         Torque on the sun [N m] (>= 0); the carrier carries the balancing load.
     damping : Damping
         Modal, stiffness- or mass-proportional damping.
-    sun_crack : ToothCrack, optional
-        Root crack on a sun tooth.
-    planet_crack : ToothCrack, optional
-        Root crack on a tooth of planet ``faulty_planet``; it opens on the sun side,
-        so it reduces that planet's sun-mesh stiffness (thesis section 3.2.3).
+    sun_fault : ToothCrack, SurfaceDamage or MissingTooth, optional
+        Local fault on a sun tooth.
+    planet_fault : ToothCrack, SurfaceDamage or MissingTooth, optional
+        Local fault on a tooth of planet ``faulty_planet``; on the flanks ``planet_fault_flanks`` names (the
+        thesis's planet crack opens on the sun side and reduces that planet's sun-mesh stiffness, section 3.2.3).
     faulty_planet : int
-        Zero-based index of the planet that carries ``planet_crack``.
+        Zero-based index of the planet that carries ``planet_fault``.
     stiffness_form : {"geometry", "fourier"}
         Mesh stiffness as computed from the geometry, or as its Fourier series (the thesis's form).
     n_harmonics : int
@@ -123,12 +128,19 @@ class RotationalPlanetaryModel:
         Points of the stiffness tables per mesh period (>= 16).
     face_width_m : float
         Face width of the tooth-stiffness shape [m] (the curve is scaled to the mean stiffness).
+    ring_fault : SurfaceDamage or MissingTooth, optional
+        Local fault on a ring tooth.
+    planet_fault_flanks : {"sun", "ring", "both"}
+        The planet tooth's flanks the planet fault acts on.
+    max_mesh_periods : int, optional
+        Cap on the stiffness tables' length in mesh periods (:class:`PlanetaryMeshExcitation`); a ring fault makes
+        them lcm(Z_s, Z_p, Z_r) mesh periods long, which a short simulation does not need.
 
     Raises
     ------
     InputError
         If :func:`~gearfault.dynamics.mesh_excitation.validate_planetary_model` refuses the gear set, operating point
-        or cracks, ``stiffness_form`` is neither "geometry" nor "fourier", or ``n_harmonics`` is not an integer >= 1.
+        or faults, ``stiffness_form`` is neither "geometry" nor "fourier", or ``n_harmonics`` is not an integer >= 1.
     """
 
     gearset: PlanetaryGearSet
@@ -136,13 +148,16 @@ class RotationalPlanetaryModel:
     sun_speed_hz: float = 6.0
     input_torque_n_m: float = 100.0
     damping: Damping = field(default_factory=Damping)
-    sun_crack: ToothCrack | None = None
-    planet_crack: ToothCrack | None = None
+    sun_fault: ToothFault | None = None
+    planet_fault: ToothFault | None = None
     faulty_planet: int = 0
     stiffness_form: StiffnessForm = "geometry"
     n_harmonics: int = 15
     points_per_mesh: int = 64
     face_width_m: float = 0.02
+    ring_fault: ToothFault | None = None
+    planet_fault_flanks: PlanetFlanks = "sun"
+    max_mesh_periods: int | None = None
 
     def __post_init__(self) -> None:
         validate_planetary_model(self)
@@ -252,7 +267,14 @@ class RotationalPlanetaryModel:
     @property
     def excitation(self) -> PlanetaryMeshExcitation:
         """The phased mesh-stiffness excitation of this model's meshes."""
-        return PlanetaryMeshExcitation.of_model(self, stiffness_form=self.stiffness_form, n_harmonics=self.n_harmonics)
+        return PlanetaryMeshExcitation.of_model(
+            self,
+            stiffness_form=self.stiffness_form,
+            n_harmonics=self.n_harmonics,
+            ring_fault=self.ring_fault,
+            planet_fault_flanks=self.planet_fault_flanks,
+            max_mesh_periods=self.max_mesh_periods,
+        )
 
     def stiffness_tables(self) -> tuple[FloatArray, float]:
         """Tables k_j(t) of every mesh and their time step (s): :attr:`PlanetaryMeshExcitation.tables`.
@@ -333,6 +355,22 @@ class RotationalPlanetaryModel:
         d = np.zeros(self.n_dof)
         d[free] = np.linalg.solve(k[np.ix_(free, free)], f[free])
         return d
+
+    def mesh_forces(self, solution: TimeIntegration) -> FloatArray:
+        """The dynamic force of every mesh along a simulated trajectory, along its line of action.
+
+        Parameters
+        ----------
+        solution : TimeIntegration
+            A trajectory of this model (:meth:`simulate`), its time counted from the tables' t = 0.
+
+        Returns
+        -------
+        ndarray, shape (2 N, n_t)
+            ``k_j(t) delta_j`` (plus the stiffness-proportional damping force, with that damping) of each mesh, rows
+            as :attr:`PlanetaryMeshExcitation.mesh_labels` [N]; the static load appears as the mean.
+        """
+        return self.system().spring_forces(solution.time_s, solution.displacement, solution.velocity)
 
     def simulate(
         self,

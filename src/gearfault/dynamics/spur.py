@@ -516,7 +516,7 @@ class SpurModel:
         MeshStiffnessCurve
             At ``points_per_mesh`` points per mesh period, even when ``constant_mesh_stiffness`` is set.
         """
-        return mesh_stiffness_curve(self.pair, points_per_mesh=self.points_per_mesh, crack=self.crack)
+        return mesh_stiffness_curve(self.pair, points_per_mesh=self.points_per_mesh, fault=self.crack)
 
     def natural_frequencies_hz(self, mesh_stiffness_n_m: float | None = None) -> FloatArray:
         """Undamped natural frequencies with the mesh in contact (max stiffness by default) (Hz).

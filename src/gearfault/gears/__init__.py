@@ -89,8 +89,14 @@ MeshLine, Mesh, planetary_mesh_line
 
 Tooth faults
 ------------
+ToothFault
+    Any local tooth fault that the mesh-stiffness model takes: a crack, surface damage or a missing tooth.
 ToothCrack, chondros_j
     A root crack on one pinion tooth (Chondros's cracked-beam spring, eq 3.46) and its compliance J(a/h).
+SurfaceDamage, MissingTooth
+    Part of a tooth's face width out of contact over a band of its profile (pitting, a chip), and a missing tooth.
+faulty_pair_stiffness
+    Stiffness (N/m) of the tooth pair that holds the faulty tooth, on either gear of the pair.
 ToothPitting, decaying_pulse
     A pit on one pinion flank and the decaying sinusoidal force pulse x(t) it adds (eqs 3.43-3.45).
 

@@ -1,5 +1,5 @@
 """Time-varying mesh stiffness of a spur pair: Kuang & Yang tooth stiffness, Hertz contact,
-series combination of the pairs in contact, and a tooth-root crack (thesis section 3.2.1.2-3.2.1.4).
+series combination of the pairs in contact, and local tooth faults (thesis section 3.2.1.2-3.2.1.4).
 
 Units: the Kuang & Yang fit (eqs 3.27-3.31) gives a stiffness per unit face
 width in N/(mm um) = 1e9 N/m**2 (the thesis's "N/(um/mm)" is garbled). Here every
@@ -10,6 +10,16 @@ tooth compliance of eq 3.48 corrected to ``1/k_C = 1/k_H + d**2 cos**2(a_r)/K_th
 (the printed ``K_theta / d**2 cos a`` lacks the square and is ambiguous;
 docs/ERRATA.md E-DY-12). ``a_r`` is the load angle at the contact radius and
 ``d = r - r_root``.
+
+The other local faults act on the contact of the faulty tooth (:data:`ToothFault`):
+
+- :class:`SurfaceDamage` takes a part of the face width out of contact over a band of the profile: pitting, or a
+  chip at the tip. The pair's stiffness there is that of the remaining width (Hertz, bending and shear scale with
+  the loaded width), the area-loss model of Liang, Zuo & Pandey (2014) for pits and of Chen & Shao for a chip;
+- :class:`MissingTooth` carries no load at all: the mesh loses that pair for its whole engagement.
+
+An internal gear's tooth (the ring) is given the Kuang & Yang fit of an external tooth with its load position
+mirrored about the pitch circle, ``r' = 2 R - r`` (its tip points inwards).
 """
 
 from __future__ import annotations
@@ -22,7 +32,7 @@ import numpy as np
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
-from gearfault.core.validation import require_int, require_non_negative
+from gearfault.core.validation import require_int, require_non_negative, require_positive
 from gearfault.gears.spur_pair import SpurPair
 
 #: Unit of the Kuang & Yang fit, N/(mm um), in N/m**2.
@@ -175,6 +185,113 @@ class ToothCrack:
         )
 
 
+@dataclass(frozen=True, slots=True)
+class SurfaceDamage:
+    """Part of one tooth's face width out of contact over a band of its profile: pitting, or a chipped tip.
+
+    Parameters
+    ----------
+    width_m : float
+        Face width out of contact [m]: the pitted width along the face, or the width of the chip; at most the
+        face width.
+    radius_from_m : float
+        Inner end of the damaged band of the tooth's profile, as a radius on that gear [m].
+    radius_to_m : float
+        Outer end of the band [m] (``> radius_from_m``); the tip radius for a chip.
+    tooth : int
+        Index of the damaged tooth.
+
+    Raises
+    ------
+    InputError
+        If a length is not positive, the band is empty or ``tooth`` is negative.
+    """
+
+    width_m: float
+    radius_from_m: float
+    radius_to_m: float
+    tooth: int = 0
+
+    def __post_init__(self) -> None:
+        require_positive(self.width_m, "damage width_m")
+        require_positive(self.radius_from_m, "damage radius_from_m")
+        if not require_positive(self.radius_to_m, "damage radius_to_m") > self.radius_from_m:
+            raise InputError(
+                f"damage radius_to_m = {self.radius_to_m * 1e3:.4g} mm: must exceed radius_from_m = "
+                f"{self.radius_from_m * 1e3:.4g} mm (the band of the profile that is damaged)"
+            )
+        require_int(self.tooth, "damage tooth", minimum=0)
+
+
+@dataclass(frozen=True, slots=True)
+class MissingTooth:
+    """A tooth that is not there (broken off or ground away): its pair carries no load during its engagement.
+
+    Parameters
+    ----------
+    tooth : int
+        Index of the missing tooth.
+
+    Raises
+    ------
+    InputError
+        If ``tooth`` is negative.
+    """
+
+    tooth: int = 0
+
+    def __post_init__(self) -> None:
+        require_int(self.tooth, "missing tooth", minimum=0)
+
+
+#: A local fault on one tooth: a root crack, surface damage (pitting, chipping) or a missing tooth.
+ToothFault = ToothCrack | SurfaceDamage | MissingTooth
+
+
+def faulty_pair_stiffness(pair: SpurPair | Any, s_m: FloatArray, fault: ToothFault, *, gear: int = 1) -> FloatArray:
+    """Stiffness of the tooth pair that holds the faulty tooth, in contact at position ``s_m`` on T1T2.
+
+    Parameters
+    ----------
+    pair : SpurPair or MeshLine
+        The gear pair, or any object with the same interface.
+    s_m : ndarray
+        Contact position(s) on T1T2, from T1 [m].
+    fault : ToothCrack, SurfaceDamage or MissingTooth
+        The fault of the tooth.
+    gear : {1, 2}
+        The gear that carries the faulty tooth. A root crack is modelled on gear 1 (an external tooth) only.
+
+    Returns
+    -------
+    ndarray
+        Pair stiffness [N/m], of the shape of ``s_m``.
+
+    Raises
+    ------
+    InputError
+        If ``gear`` is not 1 or 2, a crack is put on gear 2, or surface damage is wider than the face.
+    """
+    if gear not in (1, 2):
+        raise InputError(f"gear = {gear!r}: must be 1 (the pinion) or 2")
+    s = np.asarray(s_m, dtype=float)
+    if isinstance(fault, MissingTooth):
+        return np.zeros_like(s)
+    if isinstance(fault, ToothCrack):
+        if gear != 1:
+            raise InputError("a root crack is modelled on an external tooth (gear 1 of the pair) only")
+        return pair_stiffness(pair, s, crack_spring_n_m_rad=fault.rotational_spring_n_m_rad(pair))
+    if fault.width_m > pair.face_width_m:
+        raise InputError(
+            f"damage width_m = {fault.width_m * 1e3:.4g} mm: wider than the face ({pair.face_width_m * 1e3:.4g} mm)"
+        )
+    r = pair.contact_radii(s)[gear - 1]
+    loaded = np.where(
+        (r >= fault.radius_from_m) & (r <= fault.radius_to_m), 1.0 - fault.width_m / pair.face_width_m, 1.0
+    )
+    return loaded * pair_stiffness(pair, s)
+
+
 @dataclass(frozen=True)
 class MeshStiffnessCurve:
     """Mesh stiffness over one pinion revolution.
@@ -187,8 +304,8 @@ class MeshStiffnessCurve:
         Mesh stiffness k_m [N/m].
     n_in_contact : ndarray of int, shape (n,)
         Number of tooth pairs in contact.
-    cracked_in_contact : ndarray of bool, shape (n,)
-        Whether the cracked tooth is in contact.
+    faulty_in_contact : ndarray of bool, shape (n,)
+        Whether the faulty tooth is in contact.
     mesh_period_rad : float
         Angular pitch of the pinion, 2 pi / Z_1 [rad].
     """
@@ -196,7 +313,7 @@ class MeshStiffnessCurve:
     angle_rad: FloatArray
     stiffness_n_m: FloatArray
     n_in_contact: np.ndarray
-    cracked_in_contact: np.ndarray
+    faulty_in_contact: np.ndarray
     mesh_period_rad: float
 
     def fourier(self, n_harmonics: int) -> FourierStiffness:
@@ -280,7 +397,8 @@ def pair_stiffness(pair: SpurPair | Any, s_m: FloatArray, *, crack_spring_n_m_ra
     """Stiffness of one tooth pair in contact at position ``s_m`` on T1T2 (N/m), eqs 3.32-3.35.
 
     ``1/k = 1/(k_1(r_1) f) + 1/(k_2(r_2) f) + 1/(k_h f)`` (+ the crack compliance on the pinion tooth).
-    The contact radii are those of an external pair, ``r_1 = hypot(r_b1, s)`` and ``r_2 = hypot(r_b2, T1T2 - s)``.
+    For an external pair the contact radii are ``r_1 = hypot(r_b1, s)`` and ``r_2 = hypot(r_b2, T1T2 - s)``; an
+    internal gear 2 is loaded at ``r_2 = hypot(r_b2, s + T1T2)``, mirrored about its pitch circle for the fit.
 
     Parameters
     ----------
@@ -300,7 +418,11 @@ def pair_stiffness(pair: SpurPair | Any, s_m: FloatArray, *, crack_spring_n_m_ra
     s = np.asarray(s_m, dtype=float)
     f = pair.face_width_m
     r1 = np.hypot(pair.base_radius(1), s)
-    r2 = np.hypot(pair.base_radius(2), pair.line_of_action_m - s)
+    if getattr(pair, "internal_gear", False):
+        # the ring tooth: the external-tooth fit at the load position mirrored about its pitch circle
+        r2 = 2 * pair.pitch_radius(2) - np.hypot(pair.base_radius(2), s + pair.line_of_action_m)
+    else:
+        r2 = np.hypot(pair.base_radius(2), pair.line_of_action_m - s)
     k1 = f * tooth_stiffness_per_width(
         r1,
         n_teeth=pair.n_teeth_pinion,
@@ -350,7 +472,7 @@ def contact_positions(pair: SpurPair | Any, angle_rad: FloatArray) -> FloatArray
 
 
 def mesh_stiffness_curve(
-    pair: SpurPair | Any, *, points_per_mesh: int = 256, crack: ToothCrack | None = None
+    pair: SpurPair | Any, *, points_per_mesh: int = 256, fault: ToothFault | None = None
 ) -> MeshStiffnessCurve:
     """Mesh stiffness over one pinion revolution, summing the pairs in contact.
 
@@ -360,19 +482,19 @@ def mesh_stiffness_curve(
         The gear pair (pinion driving).
     points_per_mesh : int
         Grid points per mesh period (angular pitch), >= 16.
-    crack : ToothCrack, optional
-        A root crack on one pinion tooth.
+    fault : ToothCrack, SurfaceDamage or MissingTooth, optional
+        A local fault on one pinion tooth.
 
     Returns
     -------
     MeshStiffnessCurve
         The stiffness [N/m] on ``Z_1 * points_per_mesh`` pinion angles, with the pairs in contact and where the
-        cracked tooth meshes.
+        faulty tooth meshes.
 
     Raises
     ------
     InputError
-        If ``points_per_mesh`` is not an integer >= 16, or the crack's tooth is not below Z_1.
+        If ``points_per_mesh`` is not an integer >= 16, or the faulty tooth is not below Z_1.
 
     Examples
     --------
@@ -383,24 +505,23 @@ def mesh_stiffness_curve(
     """
     points_per_mesh = require_int(points_per_mesh, "points_per_mesh", minimum=16)
     z = pair.n_teeth_pinion
-    if crack is not None and crack.tooth >= z:
-        raise InputError(f"crack tooth = {crack.tooth}: must be below the pinion tooth count {z}")
+    if fault is not None and fault.tooth >= z:
+        raise InputError(f"faulty tooth = {fault.tooth}: must be below the pinion tooth count {z}")
     n = z * points_per_mesh
     theta = np.arange(n) * (2 * math.pi / n)
     s = contact_positions(pair, theta)
     active = (s >= pair.contact_start_m - 1e-15) & (s < pair.contact_end_m)
     k = np.zeros_like(s)
     k[active] = pair_stiffness(pair, s[active])
-    cracked = np.zeros(n, dtype=bool)
-    if crack is not None and crack.depth_ratio > 0:
-        spring = crack.rotational_spring_n_m_rad(pair)
-        row = active[crack.tooth]
-        k[crack.tooth, row] = pair_stiffness(pair, s[crack.tooth, row], crack_spring_n_m_rad=spring)
-        cracked = row
+    faulty = np.zeros(n, dtype=bool)
+    if fault is not None and not (isinstance(fault, ToothCrack) and fault.depth_ratio == 0):
+        row = active[fault.tooth]
+        k[fault.tooth, row] = faulty_pair_stiffness(pair, s[fault.tooth, row], fault)
+        faulty = row
     return MeshStiffnessCurve(
         angle_rad=theta,
         stiffness_n_m=k.sum(axis=0),
         n_in_contact=active.sum(axis=0).astype(np.int8),
-        cracked_in_contact=cracked,
+        faulty_in_contact=faulty,
         mesh_period_rad=2 * math.pi / z,
     )

@@ -91,12 +91,12 @@ def run_spur_stiffness(stage_config: Mapping[str, Any], out: str | Path) -> Path
     min_ratio, mean_ratio, single_ratio, double_ratio, spring = [], [], [], [], []
     cracked_curves = []
     for d in depths:
-        c = mesh_stiffness_curve(pair, points_per_mesh=ppm, crack=ToothCrack(d)) if d > 0 else healthy
+        c = mesh_stiffness_curve(pair, points_per_mesh=ppm, fault=ToothCrack(d)) if d > 0 else healthy
         cracked_curves.append(c.stiffness_n_m)
         win = (
-            c.cracked_in_contact
+            c.faulty_in_contact
             if d > 0
-            else mesh_stiffness_curve(pair, points_per_mesh=ppm, crack=ToothCrack(1e-9)).cracked_in_contact
+            else mesh_stiffness_curve(pair, points_per_mesh=ppm, fault=ToothCrack(1e-9)).faulty_in_contact
         )
         ratio = c.stiffness_n_m[win] / healthy.stiffness_n_m[win]
         n_c = healthy.n_in_contact[win]
