@@ -613,7 +613,7 @@ def a_truncated(env):
 def a_wrong_schema(env):
     return _grid(env, env.rig), [
         str(env.rig),
-        "artefact schema 'gearfault.measured.recording/2'",
+        "artefact schema 'gearfault.measured.recording/3'",
         "expected 'gearfault.measured.tsa/2'",
     ]
 

@@ -5,7 +5,7 @@ reproduce, and go beyond, the thesis *Fault detection of a planetary gear
 system based on non-linear dynamic modeling and vibration signals via
 non-stationary time series models*.
 
-The public API lives in the subpackages, in layers: cli -> stages -> figures -> io -> {diagnosis, dynamics, rig}
+The public API lives in the subpackages, in layers: cli -> stages -> figures -> io -> rig -> {diagnosis, dynamics}
 -> {signals, tsmodels, gears} -> core. A layer imports only the layers after it, and the packages of one braced
 group do not import each other (import-linter's contract in pyproject.toml, run by ``make lint``). The science
 layers (core, gears, dynamics, signals, tsmodels, diagnosis, rig) never import xarray, rerun, snakemake, matplotlib
@@ -27,7 +27,8 @@ tsmodels
 diagnosis
     Fault detection and localisation (thesis section 7.2) and the detection study.
 rig
-    The built-in synthetic test rig: recordings labelled synthetic.
+    The built-in synthetic test rigs, analytic and dynamic (driven by the planetary model): recordings labelled
+    synthetic.
 io
     netCDF artefacts and their codecs, the config schema, models from a config, readers and Rerun recordings.
 figures

@@ -45,6 +45,23 @@ def test_grid_model_and_psd_artefacts(tsa):
     assert float(psd.attrs["mesh_frequency_hz"]) == pytest.approx(73 * 6.0, rel=0.01)
 
 
+def test_a_minimum_on_the_grid_edge_is_said_in_the_artefact_and_the_log(tsa, caplog):
+    """A grid of na = 2..3 cannot hold the minimum of a mesh-harmonic signal: the stage says which edge and which
+    key widens it; the module's grid (na = 2..10) says whatever it finds, and an interior minimum says nothing."""
+    import logging
+
+    cfg, t, tmp = tsa
+    narrow = {**cfg, "fstar": {**cfg["fstar"], "na_range": [2, 3], "pa_range": [1, 2]}}
+    with caplog.at_level(logging.WARNING, logger="gearfault.stages.fstar"):
+        g = read_artefact(run_order_grid(narrow, t, tmp / "narrow.nc"))
+    assert int(g.attrs["best_na"]) == 3
+    assert "na = 3 is the largest AR order of the grid" in g.attrs["minimum_on_edge"]
+    assert "widen fstar.na_range" in caplog.text and "BIC minimum on the grid's edge" in caplog.text
+    wide = read_artefact(run_order_grid(cfg, t, tmp / "wide.nc"))
+    interior = 2 < int(wide.attrs["best_na"]) < 10 and int(wide.attrs["best_pa"]) < 4
+    assert (wide.attrs["minimum_on_edge"] == "") == interior
+
+
 def test_long_basis_follows_the_kinematics():
     # 24 revolutions of 23/24/73: carrier 24 and 48, planet passes 72, planet rotation 73 cycles per record
     assert long_basis_indices(24, 3, 73, 24) == (0, 47, 48, 95, 96, 143, 144, 145, 146)

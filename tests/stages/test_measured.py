@@ -41,14 +41,19 @@ def test_missing_manifest_entry_and_unknown_condition(tmp_path, stage_config):
     with pytest.raises(ConfigError, match="'measured.recordings' has no entry for condition 'run1'"):
         run_recording(cfg, "run1", tmp_path / "r.nc")
     cfg = stage_config(measured={"conditions": ["broken_shaft"]})
-    with pytest.raises(ConfigError, match="the synthetic rig knows healthy, mild_pitting"):
+    with pytest.raises(ConfigError, match="the dynamic rig knows healthy, mild_pitting"):
         run_recording(cfg, "broken_shaft", tmp_path / "r.nc")
 
 
 def test_sideband_comparison_against_the_reference(tmp_path, stage_config):
-    """healthy vs a missing tooth on the rig: the sideband lines rise by several dB, many by 6 dB or more."""
+    """healthy vs a missing tooth on the analytic rig: the sideband lines rise by several dB, many by 6 dB or more."""
     cfg = stage_config(
-        measured={"conditions": ["healthy", "missing_tooth"], "duration_s": 4.2, "long_average_revs": 2},
+        measured={
+            "rig": "analytic",
+            "conditions": ["healthy", "missing_tooth"],
+            "duration_s": 4.2,
+            "long_average_revs": 2,
+        },
     )
     spectra = []
     for c in ("healthy", "missing_tooth"):

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from gearfault.io.artefacts import read_artefact
-from gearfault.io.schemas import SCHEMA_PLANETARY_CASE
+from gearfault.io.schemas import SCHEMA_PLANETARY_CASE, SCHEMA_RIG
 from tests.limits import HUNG_S
 from tests.workflow.conftest import REPO, planned_rules, snakemake
 
@@ -118,7 +118,7 @@ def test_run_writes_checked_artefacts(workdir):
     assert set(sb["case"].values) <= {"sun_crack", "planet_crack"}
     assert "k·f_m + l·f_c + p·f_s" in (workdir / "results/planetary/sidebands.md").read_text()
     for cond in ("healthy", "severe_pitting"):
-        rig = read_artefact(workdir / f"results/rig/{cond}.nc", schema="gearfault.measured.recording/2")
+        rig = read_artefact(workdir / f"results/rig/{cond}.nc", schema=SCHEMA_RIG)
         assert int(rig.attrs["synthetic"]) == 1
         sp = read_artefact(workdir / f"results/spectra/{cond}.nc", schema="gearfault.measured.spectra/2")
         assert int(sp.attrs["synthetic"]) == 1

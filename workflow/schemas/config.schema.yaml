@@ -502,18 +502,86 @@ properties:
         default: synthetic
         description: Generate the built-in synthetic rig, or read the recordings listed under `recordings`.
       gearset: {type: string, unit: "-", default: thesis_rig, description: Gear set of the gearbox (a name under `gearsets`).}
+      rig:
+        type: string
+        unit: "-"
+        enum: [dynamic, analytic]
+        default: dynamic
+        description: "Which synthetic rig makes the recordings: `dynamic` simulates the gearbox with the rotational planetary model and carries its mesh forces through the ring, bearing and housing path to the sensor (gearfault.rig.dynamic, parameters under `dynamic_rig`); `analytic` writes down mesh harmonics, a transmission window and fault impacts (gearfault.rig.synthetic, parameters `speed_fluctuation` and `snr_db`)."
       conditions:
         type: array
         unit: "-"
         items: {type: string}
         minItems: 1
         default: [healthy, mild_pitting, severe_pitting, chipped_tooth, missing_tooth]
-        description: Conditions to process (the thesis's five by default); with `recordings`, the keys used there.
+        description: "Conditions to process (the thesis's five by default; the dynamic rig also knows root_crack, the analytic one sun_fault and ring_fault); with `recordings`, the keys used there."
+      fault_location: {type: string, unit: "-", enum: [planet, sun, ring], default: planet, description: "Member whose tooth carries the dynamic rig's fault (the thesis's faults are on a planet)."}
       seed: {type: integer, unit: "1", minimum: 0, default: 20261214, description: Seed of the synthetic rig's numpy Generator.}
       duration_s: {type: number, unit: s, exclusiveMinimum: 0, default: 8.2, description: Length of each synthetic recording.}
       carrier_speed_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 6.0, description: Synthetic rig carrier speed.}
-      speed_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.5, default: 0.01, description: Relative speed fluctuation of the synthetic rig.}
-      snr_db: {type: number, unit: dB, default: 20.0, description: Signal-to-noise ratio of the synthetic rig.}
+      speed_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.5, default: 0.01, description: "Relative amplitude of the analytic rig's sinusoidal speed fluctuation (the dynamic rig's is `dynamic_rig.speed_fluctuation`)."}
+      snr_db: {type: number, unit: dB, default: 20.0, description: "Signal-to-noise ratio of the analytic rig (the dynamic rig's is `dynamic_rig.snr_db`)."}
+      dynamic_rig:
+        type: object
+        unit: "-"
+        additionalProperties: false
+        default: {}
+        description: "The dynamic rig (measured.rig = dynamic): gearbox, faults, transfer path and measurement chain. Values the thesis gives are its own (Table 4.1 masses, section 4.1 pit width); the rest are stated assumptions; the noise levels are the calibration against the thesis's RSS/SSS (docs/user-guide.md)."
+        properties:
+          input_torque_n_m: {type: number, unit: N m, minimum: 0, default: 30.0, description: Mean torque on the sun (the thesis does not state the load).}
+          face_width_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.02, description: Face width of every gear (assumed).}
+          mass_sun_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.309, description: Sun mass (Table 4.1).}
+          mass_planet_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 0.605, description: Mass of one planet (Table 4.1's 1816 g for the three).}
+          mass_ring_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 1.224, description: Ring mass (Table 4.1).}
+          mass_carrier_kg: {type: number, unit: kg, exclusiveMinimum: 0, default: 1.5, description: Carrier mass (assumed).}
+          inertia_sun_kg_m2: {type: number, unit: kg m2, exclusiveMinimum: 0, default: 1.06e-4, description: Sun moment of inertia (a disc of its mass and tip radius).}
+          inertia_planet_kg_m2: {type: number, unit: kg m2, exclusiveMinimum: 0, default: 2.23e-4, description: Planet moment of inertia (likewise).}
+          inertia_carrier_kg_m2: {type: number, unit: kg m2, exclusiveMinimum: 0, default: 2.7e-3, description: Carrier moment of inertia (assumed).}
+          inertia_ring_kg_m2: {type: number, unit: kg m2, exclusiveMinimum: 0, default: 6.5e-3, description: Ring moment of inertia (a thin ring at its pitch radius).}
+          ring_support_stiffness_n_m: {type: number, unit: N/m, exclusiveMinimum: 0, default: 1.0e+9, description: Torsional support of the fixed ring, along its base circle.}
+          gear_damping_ratio: {type: number, unit: "1", minimum: 0, default: 0.03, description: Modal damping ratio of the gear train's modes.}
+          pit_width_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.007, description: Width of the pits along the face (thesis section 4.1).}
+          mild_pit_length_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.0005, description: Radial extent of the mildly pitted band round the pitch circle (assumed; the thesis gives the depth, 0.04 mm).}
+          severe_pit_length_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.0015, description: The same for severe pitting (assumed; thesis depth 0.11 mm).}
+          chip_width_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.01, description: Width of the chipped corner along the face (assumed).}
+          chip_height_m: {type: number, unit: m, exclusiveMinimum: 0, default: 0.0012, description: Radial extent of the chip from the tip (assumed).}
+          crack_depth_ratio: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.8, default: 0.3, description: Root-crack depth over tooth thickness (condition root_crack).}
+          planet_fault_flanks: {type: string, unit: "-", enum: [both, ring, sun], default: both, description: The planet tooth's flanks a planet fault acts on.}
+          bearing_path_gain: {type: number, unit: "1", minimum: 0, default: 0.3, description: Weight of the carrier-bearing route against a planet beneath the sensor.}
+          sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: Angle of the sensor on the ring from planet 0's position at t = 0 (counter-clockwise).}
+          housing_modes:
+            type: array
+            unit: "-"
+            minItems: 1
+            default:
+              - {frequency_hz: 2950.0, damping_ratio: 0.02, gain_m_s2_per_n: 0.02, path_decay_rad: 1.5}
+              - {frequency_hz: 5350.0, damping_ratio: 0.025, gain_m_s2_per_n: 0.015, path_decay_rad: 1.0}
+              - {frequency_hz: 6480.0, damping_ratio: 0.02, gain_m_s2_per_n: 0.015, path_decay_rad: 0.8}
+              - {frequency_hz: 7950.0, damping_ratio: 0.03, gain_m_s2_per_n: 0.012, path_decay_rad: 0.65}
+              - {frequency_hz: 9550.0, damping_ratio: 0.03, gain_m_s2_per_n: 0.01, path_decay_rad: 0.55}
+            description: "Structural modes of the housing at the sensor (assumed: the thesis does not measure them; placed near mesh harmonics 7, 12, 15, 18 and 22, which dominate its healthy model PSD). Higher modes die out sooner round the ring (path_decay_rad)."
+            items:
+              type: object
+              unit: "-"
+              description: One structural mode.
+              additionalProperties: false
+              required: [frequency_hz, damping_ratio, gain_m_s2_per_n]
+              properties:
+                frequency_hz: {type: number, unit: Hz, exclusiveMinimum: 0, description: Natural frequency.}
+                damping_ratio: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, description: Modal damping ratio.}
+                gain_m_s2_per_n: {type: number, unit: m s-2 N-1, exclusiveMinimum: 0, description: "Modal accelerance gain (acceleration per newton above the resonance)."}
+                path_decay_rad: {type: number, unit: rad, exclusiveMinimum: 0, default: 1.0, description: Angle over which a ring-mesh force's contribution to the mode falls by 1/e round the ring.}
+          snr_db: {type: number, unit: dB, default: 10.0, description: "Broadband noise at the sensor, relative to the gear vibration (sensor noise and the machine's non-synchronous vibration)."}
+          speed_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.2, default: 0.003, description: RMS of the slow random speed fluctuation.}
+          load_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.5, default: 0.02, description: RMS of the slow random load fluctuation.}
+          fluctuation_bandwidth_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 0.5, description: Bandwidth of both fluctuations.}
+          motor_speed_ratio: {type: number, unit: "1", exclusiveMinimum: 0, default: 1.0, description: Motor speed over input-shaft speed.}
+          motor_order_amplitudes_m_s2: {type: array, unit: m s-2, items: {type: number, minimum: 0}, default: [0.3, 0.1], description: "Motor-shaft orders 1, 2, ... at the sensor."}
+          line_frequency_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 50.0, description: Mains frequency.}
+          line_amplitudes_m_s2: {type: array, unit: m s-2, items: {type: number, minimum: 0}, default: [0.1, 0.05], description: "Mains harmonics 1, 2, ... at the sensor."}
+          carrier_tacho: {type: boolean, unit: "-", default: false, description: Reference the record to a carrier tacho instead of the input-shaft one.}
+          steps_per_sample: {type: integer, unit: "1", minimum: 2, default: 8, description: "Integration steps of the gearbox model per output sample (even)."}
+          transient_s: {type: number, unit: s, minimum: 0, default: 0.05, description: Simulated time dropped before the record starts.}
       recordings:
         type: object
         unit: "-"
@@ -543,6 +611,7 @@ properties:
         description: "Folders the manifest's recordings may lie in (relative ones from the working directory, as the recordings' paths). Not set: the working directory the stages run in (the project folder under Snakemake), where relative paths start. Each recording's path is resolved, following symlinks and '..', and logged; one that lies outside every data folder gives a warning naming the entry: add its folder here to silence it."
       bandpass_low_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10.0, description: Band-pass lower edge (thesis 10 Hz).}
       bandpass_high_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10000.0, description: Band-pass upper edge (thesis 10 kHz).}
+      bandpass_order: {type: integer, unit: "1", minimum: 1, maximum: 8, default: 1, description: "Butterworth order of each pass of the zero-phase band-pass (the thesis does not give it). 1 is 12 dB per octave at each edge, the slope of a single-pass second-order filter; at 4, the band-limited one-revolution TSA is so smooth that an AR(32) predicts even band-passed white noise to RSS/SSS 5.5e-5, below the thesis's 1e-3 whatever the data."}
       samples_per_rev: {type: integer, unit: "1", minimum: 64, default: 8192, description: TSA angle-grid points per carrier revolution.}
       max_speed_jump: {type: number, unit: "1", exclusiveMinimum: 0, default: 0.2, description: "Largest relative change between successive tacho pulse intervals; a larger jump is an error (a missed or extra pulse?)."}
       interpolation: {type: string, unit: "-", enum: [cubic, linear, bandlimited], default: cubic, description: "TSA interpolation between samples: cubic spline (under 1 % error to fs/5), linear, or bandlimited (4x windowed-sinc oversampling, then cubic: under 0.01 % to 0.4 fs)."}

@@ -70,6 +70,8 @@ spur_pair_from_config, spur_model_from_config
     The spur pair (profile shift X_1 = -X_2) and its 6-DOF model of one case.
 planetary_model_from_config
     The rotational or 15-DOF planetary model of one case.
+dynamic_rig_from_config
+    The dynamic rig's parameters from the ``measured`` section.
 
 Rerun recordings
 ----------------

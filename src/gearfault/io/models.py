@@ -328,3 +328,42 @@ def planetary_model_from_config(cfg: Mapping[str, Any], kind: str, case: str, *,
         )
     except GearfaultError as exc:
         raise ConfigError(f"{source}: config key 'planetary': {exc}") from None
+
+
+def dynamic_rig_from_config(measured: Mapping[str, Any], *, source: str = "config") -> Any:
+    """The :class:`~gearfault.rig.dynamic.DynamicRigParameters` of a validated ``measured`` section.
+
+    Parameters
+    ----------
+    measured : mapping
+        The ``measured`` section: ``carrier_speed_hz``, ``bandpass`` aside, and the ``dynamic_rig`` parameters.
+    source : str
+        Names the config in error messages.
+
+    Returns
+    -------
+    DynamicRigParameters
+        The rig at the section's carrier speed, its housing modes as
+        :class:`~gearfault.rig.transfer.HousingMode`.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``measured.dynamic_rig`` and the refused value, when the rig's checks refuse a combination the
+        schema allows (a housing mode above the Nyquist frequency, an odd ``steps_per_sample``).
+    """
+    from gearfault.rig.dynamic import DynamicRigParameters
+    from gearfault.rig.transfer import HousingMode
+
+    spec = dict(measured["dynamic_rig"])
+    try:
+        modes = tuple(HousingMode(**mode) for mode in spec.pop("housing_modes"))
+        return DynamicRigParameters(
+            carrier_speed_hz=measured["carrier_speed_hz"],
+            housing_modes=modes,
+            motor_order_amplitudes_m_s2=tuple(spec.pop("motor_order_amplitudes_m_s2")),
+            line_amplitudes_m_s2=tuple(spec.pop("line_amplitudes_m_s2")),
+            **spec,
+        )
+    except GearfaultError as exc:
+        raise ConfigError(f"{source}: config key 'measured.dynamic_rig': {exc}") from None

@@ -22,13 +22,13 @@ SCHEMA_PLANETARY_CASE = "gearfault.planetary.case/2"
 SCHEMA_PLANETARY_SIDEBANDS = "gearfault.planetary.sidebands/2"
 SCHEMA_PLANETARY_VALIDATION = "gearfault.planetary.validation/2"
 # measured-data path (gearfault.io.codecs.measured)
-SCHEMA_RIG = "gearfault.measured.recording/2"
+SCHEMA_RIG = "gearfault.measured.recording/3"
 SCHEMA_TSA = "gearfault.measured.tsa/2"
 SCHEMA_SPECTRA = "gearfault.measured.spectra/2"
 SCHEMA_CWT = "gearfault.measured.cwt/1"
 SCHEMA_SIDEBANDS = "gearfault.measured.sidebands/1"
 # FS-TAR models (gearfault.io.codecs.fstar)
-SCHEMA_GRID = "gearfault.fstar.order_grid/2"
+SCHEMA_GRID = "gearfault.fstar.order_grid/3"
 SCHEMA_MODEL = "gearfault.fstar.model/2"
 SCHEMA_PSD = "gearfault.fstar.psd/1"
 # diagnosis (gearfault.io.codecs.diagnosis)

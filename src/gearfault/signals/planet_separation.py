@@ -241,6 +241,7 @@ def planet_separation(
     psi = np.asarray(planet_angles_rad, dtype=float)
     if psi.ndim != 1 or psi.size < 1 or not np.all(np.isfinite(psi)):
         raise InputError(f"planet_angles_rad = {planet_angles_rad!r}: need one finite angle per planet")
+    psi = np.mod(psi, 2 * np.pi)  # any angle names a position; the sun's resampling needs them in [0, 2 pi)
     n_pl = psi.size
     require_choice(window, WINDOWS, "window")
     require_choice(interpolation, INTERPOLATIONS, "interpolation")

@@ -81,6 +81,18 @@ def _context(tsa: TsaArtefact) -> ModelContext:
     return ModelContext(tsa.condition, tsa.synthetic, fs, float(tsa.mean_carrier_speed_hz))
 
 
+def _edge_message(grid: Any, f: Mapping[str, Any]) -> str:
+    """Which edge of the grid its BIC minimum lies on, and the key that widens it ("" when inside)."""
+    where = {
+        "na_max": f"na = {grid.best_na} is the largest AR order of the grid (fstar.na_range[1]; the BIC may fall "
+        "further: widen fstar.na_range)",
+        "na_min": f"na = {grid.best_na} is the smallest AR order of the grid (lower fstar.na_range[0])",
+        "pa_max": f"pa = {grid.best_pa} is the largest basis size of the grid (fstar.pa_range[1]; widen it)",
+    }
+    edges = grid.minimum_on_edges()
+    return "BIC minimum on the grid's edge: " + "; ".join(where[e] for e in edges) if edges else ""
+
+
 def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: str | Path) -> Path:
     """BIC over (na, pa) for the one-revolution TSA (thesis Fig 7.1).
 
@@ -121,6 +133,9 @@ def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: s
             name=str(tsa_path),
         )
     log.info("%s: BIC minimum at na = %d, pa = %d", tsa_path, grid.best_na, grid.best_pa)
+    edge = _edge_message(grid, f)
+    if edge:
+        log.warning("%s: %s", tsa_path, edge)
     record = OrderGridArtefact(
         context=_context(tsa),
         na=grid.na_values,
@@ -139,6 +154,7 @@ def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: s
         ps=grid.ps,
         basis=grid.family,
         thesis_minimum="na = 32, pa = 9 (section 7.1.1, measured data)",
+        minimum_on_edge=edge,
         errata=errata_attr(*GRID_ERRATA),
     )
     return ORDER_GRID.write(record, out, config=stage_config)

@@ -32,9 +32,9 @@ from gearfault.io.codecs.measured import (
     TsaArtefact,
 )
 from gearfault.io.config import validate_config
-from gearfault.io.models import named_gearset
+from gearfault.io.models import dynamic_rig_from_config, named_gearset
 from gearfault.io.readers import read_recording
-from gearfault.rig import CONDITIONS, RigParameters, simulate_recording
+from gearfault.rig import CONDITIONS, DYNAMIC_CONDITIONS, RigParameters, simulate_dynamic_recording, simulate_recording
 from gearfault.signals import (
     SpeedReference,
     amplitude_spectrum,
@@ -98,20 +98,33 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
         or its tacho gives no usable pulses.
     """
     m, g = _cfg(stage_config)
+    sign = 1.0
     if m["source"] == "synthetic":
-        if condition not in CONDITIONS:
+        known = DYNAMIC_CONDITIONS if m["rig"] == "dynamic" else CONDITIONS
+        if condition not in known:
             raise ConfigError(
-                f"config key 'measured.conditions' has {condition!r}: the synthetic rig knows {', '.join(CONDITIONS)}"
+                f"config key 'measured.conditions' has {condition!r}: the {m['rig']} rig knows {', '.join(known)}"
             )
-        rec = simulate_recording(
-            condition=condition,
-            duration_s=m["duration_s"],
-            rng=_condition_seed(m["seed"], condition),
-            gearset=g,
-            params=RigParameters(
-                carrier_speed_hz=m["carrier_speed_hz"], speed_fluctuation=m["speed_fluctuation"], snr_db=m["snr_db"]
-            ),
-        )
+        if m["rig"] == "dynamic":
+            rec = simulate_dynamic_recording(
+                condition=condition,
+                duration_s=m["duration_s"],
+                rng=_condition_seed(m["seed"], condition),
+                location=m["fault_location"],
+                gearset=g,
+                params=dynamic_rig_from_config(m, source="stage parameters"),
+            )
+            sign = float(rec.metadata["planet_angles_sign"])
+        else:
+            rec = simulate_recording(
+                condition=condition,
+                duration_s=m["duration_s"],
+                rng=_condition_seed(m["seed"], condition),
+                gearset=g,
+                params=RigParameters(
+                    carrier_speed_hz=m["carrier_speed_hz"], speed_fluctuation=m["speed_fluctuation"], snr_db=m["snr_db"]
+                ),
+            )
         speed = rec.speed
         sensor = rec.metadata["planet0_sensor_carrier_angle_rad"]
     else:
@@ -147,7 +160,8 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             planet0_sensor_carrier_angle_rad=float(sensor),
             source_file=rec.source,
             synthetic=bool(int(rec.metadata.get("synthetic", 0))),
-            labels=rec.metadata,
+            labels={"rig": m["rig"] if m["source"] == "synthetic" else "recording", **rec.metadata},
+            planet_angles_sign=sign,
         ),
         out,
         config=stage_config,
@@ -156,7 +170,14 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
 
 def _filtered(m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> tuple[np.ndarray, dict[str, Any]]:
     """The band-passed signal of a recording and the arguments of its angle-domain averages (carrier revolutions)."""
-    x = bandpass(r.signal, fs_hz=r.fs_hz, low_hz=m["bandpass_low_hz"], high_hz=m["bandpass_high_hz"], name=name)
+    x = bandpass(
+        r.signal,
+        fs_hz=r.fs_hz,
+        low_hz=m["bandpass_low_hz"],
+        high_hz=m["bandpass_high_hz"],
+        order=m["bandpass_order"],
+        name=name,
+    )
     speed = r.speed
     if speed.shaft != "carrier":
         speed = speed.on_shaft("carrier", ratio=speed_ratio(g, speed.shaft, "carrier"))
@@ -215,7 +236,7 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
         n_teeth_sun=g.n_teeth_sun,
         n_teeth_planet=g.n_teeth_planet,
         n_teeth_ring=g.n_teeth_ring,
-        planet_angles_rad=g.planet_angles,
+        planet_angles_rad=[rec.planet_angles_sign * psi for psi in g.planet_angles],
         sensor_angle_rad=rec.planet0_sensor_carrier_angle_rad,
         window=m["planet_window"],
         window_width_rev=m["planet_window_width_rev"],

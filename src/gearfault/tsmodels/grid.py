@@ -89,6 +89,26 @@ class OrderGrid:
     ps: int
     family: str
 
+    def minimum_on_edges(self) -> tuple[str, ...]:
+        """The edges of the grid that its BIC minimum lies on, where a wider grid might move it.
+
+        The lower edge pa = 1 is not one: a stationary AR is a model of its own, not a limit of the grid.
+
+        Returns
+        -------
+        tuple of str
+            ``"na_max"``, ``"na_min"`` and/or ``"pa_max"``; empty when the minimum is inside (or the grid has a
+            single value along that axis).
+        """
+        edges = []
+        if self.na_values.size > 1 and self.best_na == int(self.na_values[-1]):
+            edges.append("na_max")
+        if self.na_values.size > 1 and self.best_na == int(self.na_values[0]):
+            edges.append("na_min")
+        if self.pa_values.size > 1 and self.best_pa == int(self.pa_values[-1]):
+            edges.append("pa_max")
+        return tuple(edges)
+
 
 def _range(values: Sequence[int] | range, name: str) -> np.ndarray:
     v = np.array(sorted({require_int(x, name, minimum=1) for x in values}), dtype=int)

@@ -130,6 +130,9 @@ class OrderGridArtefact:
         The basis family of the grid.
     thesis_minimum : str
         Where the thesis finds the minimum (na = 32, pa = 9, section 7.1.1, measured data).
+    minimum_on_edge : str
+        Empty when the BIC minimum lies inside the grid; otherwise which edge it lies on and the config key that
+        widens the grid (the stage also logs it as a warning).
     errata : str
         The thesis errata that concern the grid (E-TS-2, E-TS-4, E-TS-7, E-TS-8), one ``ID: summary`` line each.
     provenance : Provenance or None
@@ -153,6 +156,7 @@ class OrderGridArtefact:
     ps: int
     basis: str
     thesis_minimum: str
+    minimum_on_edge: str
     errata: str
     provenance: Provenance | None = field(default=None, compare=False)
 
@@ -184,6 +188,7 @@ _GRID = Layout(
         ("ps", int),
         "basis",
         "thesis_minimum",
+        "minimum_on_edge",
         "errata",
     ),
 )

@@ -60,11 +60,15 @@ class RecordingArtefact:
     units : str
         Units of ``signal`` (udunits, e.g. ``"m s-2"``).
     speed : SpeedReference
-        Tacho pulses of the input shaft (stored as ``pulse_time`` [s] and ``pulses_per_input_rev``, read back on
-        shaft ``"input"``), or the carrier's nominal speed (``nominal_speed_hz`` [Hz], read back on shaft
-        ``"carrier"``; written as 0 for a pulse reference).
+        Tacho pulses (stored as ``pulse_time`` [s] with ``pulses_per_rev``) or a nominal speed
+        (``nominal_speed_hz`` [Hz], written as 0 for a pulse reference), of the shaft named by ``speed_shaft``
+        (``"input"``, ``"sun"``, ``"carrier"``, ...), on which they are read back.
     planet0_sensor_carrier_angle_rad : float
         Carrier angle [rad], from the speed reference's revolution 0, at which planet 0 passes the sensor.
+    planet_angles_sign : float
+        +1 or -1 [-]: planet n passes the sensor ``planet_angles_sign * psi_n`` of carrier rotation before planet
+        0, psi_n its angle in the gear set (counter-clockwise); -1 when the carrier turns clockwise and the angles
+        count the other way (the dynamic rig), +1 for the analytic rig and for recordings.
     source_file : str
         The recording's file, or "synthetic".
     synthetic : bool
@@ -86,6 +90,7 @@ class RecordingArtefact:
     synthetic: bool
     labels: Mapping[str, Any] = field(default_factory=dict)
     provenance: Provenance | None = field(default=None, compare=False)
+    planet_angles_sign: float = 1.0
 
     @property
     def time_s(self) -> FloatArray:
@@ -112,7 +117,8 @@ def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
     xarray.Dataset
         ``acceleration`` (float32, ``units``) on ``time`` [s]; for a pulse reference, ``pulse_time`` [s] on
         ``pulse``; the attributes ``condition``, ``sampling_rate_hz``, ``source_file``, ``synthetic``,
-        ``pulses_per_input_rev``, ``nominal_speed_hz`` and ``planet0_sensor_carrier_angle_rad``.
+        ``speed_shaft``, ``pulses_per_rev``, ``nominal_speed_hz``, ``planet0_sensor_carrier_angle_rad`` and
+        ``planet_angles_sign``.
     """
     ds = xr.Dataset(
         {"acceleration": var(r.signal.astype(np.float32), "time", r.units, "ring-top acceleration")},
@@ -121,7 +127,7 @@ def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
     if r.speed.kind == "pulses":
         pulses = r.speed.pulse_times_s
         ds = ds.assign_coords(pulse=var(np.arange(pulses.size, dtype=np.int32), "pulse", "1"))
-        ds["pulse_time"] = var(pulses, "pulse", "s", "input-shaft tacho pulses")
+        ds["pulse_time"] = var(pulses, "pulse", "s", f"{r.speed.shaft}-shaft tacho pulses")
     attrs = {k: (int(v) if isinstance(v, bool) else v) for k, v in r.labels.items()}
     attrs.update(
         {
@@ -129,10 +135,12 @@ def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
             "sampling_rate_hz": r.fs_hz,
             "source_file": r.source_file,
             "synthetic": int(r.synthetic),
-            # the layout of this schema: pulses per input-shaft revolution, and nominal_speed_hz = 0 for none
-            "pulses_per_input_rev": float(r.speed.pulses_per_rev),
+            # the layout of this schema: the reference's shaft, its pulses per revolution, nominal_speed_hz = 0 for none
+            "speed_shaft": r.speed.shaft,
+            "pulses_per_rev": float(r.speed.pulses_per_rev),
             "nominal_speed_hz": float(r.speed.nominal_speed_hz) if r.speed.kind == "nominal" else 0.0,
             "planet0_sensor_carrier_angle_rad": float(r.planet0_sensor_carrier_angle_rad),
+            "planet_angles_sign": float(r.planet_angles_sign),
         }
     )
     ds.attrs = attrs
@@ -144,9 +152,11 @@ _RECORDING_ATTRS = (
     "sampling_rate_hz",
     "source_file",
     "synthetic",
-    "pulses_per_input_rev",
+    "speed_shaft",
+    "pulses_per_rev",
     "nominal_speed_hz",
     "planet0_sensor_carrier_angle_rad",
+    "planet_angles_sign",
 )
 
 
@@ -162,16 +172,17 @@ def recording_from_dataset(ds: xr.Dataset, provenance: Provenance) -> RecordingA
     Returns
     -------
     RecordingArtefact
-        The signal as float64; a pulse reference on the input shaft when ``pulse_time`` is present, the nominal
-        carrier speed otherwise.
+        The signal as float64; a pulse reference when ``pulse_time`` is present, the nominal speed otherwise, on
+        ``speed_shaft``.
     """
     a = ds.attrs
+    shaft = str(a["speed_shaft"])
     if "pulse_time" in ds:
         speed = SpeedReference.from_pulses(
-            ds["pulse_time"].values, pulses_per_rev=float(a["pulses_per_input_rev"]), shaft="input"
+            ds["pulse_time"].values, pulses_per_rev=float(a["pulses_per_rev"]), shaft=shaft
         )
     else:
-        speed = SpeedReference.from_nominal_speed(float(a["nominal_speed_hz"]), shaft="carrier")
+        speed = SpeedReference.from_nominal_speed(float(a["nominal_speed_hz"]), shaft=shaft)
     return RecordingArtefact(
         condition=str(a["condition"]),
         signal=ds["acceleration"].values.astype(float),
@@ -183,6 +194,7 @@ def recording_from_dataset(ds: xr.Dataset, provenance: Provenance) -> RecordingA
         synthetic=bool(int(a["synthetic"])),
         labels={k: v for k, v in a.items() if k not in _RECORDING_ATTRS and not _is_provenance(k)},
         provenance=provenance,
+        planet_angles_sign=float(a["planet_angles_sign"]),
     )
 
 

@@ -1,0 +1,637 @@
+"""A rig driven by the dynamics: ring-top accelerometer recordings of the 23/24/73 gearbox from its planetary model.
+
+Where :mod:`gearfault.rig.synthetic` writes down the signal a ring sensor hears (mesh harmonics, a window, impacts),
+this rig computes it, in four steps:
+
+1. **The gearbox.** The rotational planetary model (:class:`~gearfault.dynamics.planetary_rotational.\
+RotationalPlanetaryModel`, N + 3 DOFs) of the rig's gear set at the operating point: a carrier speed and a load
+   torque on the sun. Its mesh stiffnesses come from the tooth geometry (Kuang & Yang teeth, Hertz contact, the
+   face width), their means included, phased per planet as Parker & Lin (2004) prescribe; masses and inertias
+   follow the thesis's Table 4.1 where it gives them. A fault is one of the project's tooth-fault models on one
+   tooth: surface damage for pitting and a chipped tip (:class:`~gearfault.gears.mesh_stiffness.SurfaceDamage`),
+   a missing tooth (no contact over its engagement) or a root crack; on a planet tooth it acts on both flanks,
+   the one that meets the sun and the one that meets the ring. The model is integrated with generalized-alpha at
+   ``steps_per_sample`` steps per output sample and gives every mesh's force.
+   The rotational model, not the 15-DOF one: it costs 1 us per step against about 7 us, so a record of 8.2 s is
+   seconds, not a minute, and the translational motion that the 15-DOF model adds reaches the sensor in this rig
+   through the bearing path below, which takes the pins' constraint forces.
+2. **Speed and load.** Both drift slowly at random (:func:`~gearfault.rig.chain.slow_fluctuation`). The gearbox is
+   simulated at the mean speed and its mesh forces are carried to the fluctuating carrier angle (the mesh forces
+   are functions of the angle; a 1 % drift moves the structural resonances below by 1 %, which this neglects). The
+   forces scale with the load, which the model's linearity makes exact for a load that changes slowly.
+3. **The transfer path** (:mod:`gearfault.rig.transfer`): each planet's ring-mesh force round the ring to the
+   sensor both ways, plus the carrier-bearing resultant of all the mesh forces, into a housing with several
+   structural modes between 1 and 10 kHz. Mesh harmonics near a mode dominate the spectrum.
+4. **The measurement chain** (:mod:`gearfault.rig.chain`): a tacho on the input (sun) shaft, optionally one on the
+   carrier; motor-shaft orders and a line-frequency tone that the gears do not make; broadband sensor noise at an
+   SNR. The record is sampled at ``fs_hz`` after an anti-alias decimation of the simulation's doubled rate.
+
+Every record is labelled synthetic (``metadata["synthetic"] = 1``, ``metadata["rig"] = "dynamic"``).
+
+Calibration against the thesis's measured data: with the default noise levels (broadband noise 10 dB below the gear
+vibration, 0.3 % speed and 2 % load fluctuation, the tones below) and the workflow's processing (10 Hz - 10 kHz
+zero-phase band-pass of order 1, 8192-point TSA), the healthy one-revolution TSA, modelled by a stationary AR(32),
+leaves RSS/SSS of order 1e-3, as the thesis's FS-TAR(32) did on its recordings (0.1 %, section 7.1.1);
+``tests/rig/test_dynamic.py`` asserts the band 1e-4 to 1e-2. The band-pass order matters more than the noise: the
+one-revolution TSA averages the noise down 48-fold, and an order-4 band-pass leaves a TSA so smooth that an AR(32)
+predicts it (and band-passed white noise alike) to about 5e-5.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import scipy.interpolate
+import scipy.signal
+
+from gearfault.core.errors import InputError
+from gearfault.core.validation import require_choice, require_int, require_non_negative, require_positive
+from gearfault.dynamics.integrators import GeneralizedAlpha
+from gearfault.dynamics.lin_parker import LinParkerModel
+from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
+from gearfault.gears.examples import thesis_rig_gearset
+from gearfault.gears.kinematics import kinematics, speed_ratio
+from gearfault.gears.mesh_line import planetary_mesh_line
+from gearfault.gears.mesh_stiffness import MissingTooth, SurfaceDamage, ToothCrack, ToothFault, mesh_stiffness_curve
+from gearfault.gears.planetary import PlanetaryGearSet
+from gearfault.rig.chain import (
+    crossings,
+    cumulative_angle,
+    slow_fluctuation,
+    tacho_waveform,
+    tones,
+    white_noise,
+)
+from gearfault.rig.transfer import HousingMode, bearing_path_force, housing_response, ring_path_weight
+from gearfault.signals import Recording, SpeedReference
+
+#: The conditions of the dynamic rig: the thesis's five (section 4.1) and a root crack, each the fault model it uses.
+DYNAMIC_CONDITIONS: dict[str, str] = {
+    "healthy": "none",
+    "mild_pitting": "pitting",
+    "severe_pitting": "pitting",
+    "chipped_tooth": "chip",
+    "missing_tooth": "missing",
+    "root_crack": "crack",
+}
+
+#: Where a fault may sit.
+LOCATIONS: tuple[str, ...] = ("planet", "sun", "ring")
+
+#: The default housing: five structural modes between 1 and 10 kHz, 2-3 % damping (assumed: the thesis does not
+#: measure the housing; the frequencies sit near mesh harmonics 7, 12, 15, 18 and 22 of the 438 Hz mesh, which
+#: dominate the thesis's healthy model PSD, section 7.3).
+DEFAULT_HOUSING_MODES: tuple[HousingMode, ...] = (
+    HousingMode(2950.0, 0.02, 0.02, 1.5),
+    HousingMode(5350.0, 0.025, 0.015, 1.0),
+    HousingMode(6480.0, 0.02, 0.015, 0.8),
+    HousingMode(7950.0, 0.03, 0.012, 0.65),
+    HousingMode(9550.0, 0.03, 0.01, 0.55),
+)
+
+
+@dataclass(frozen=True)
+class DynamicRigParameters:
+    """Parameters of the dynamic rig (SI units; the thesis's values where it gives them, else stated assumptions).
+
+    Parameters
+    ----------
+    carrier_speed_hz : float
+        Mean carrier speed [Hz] (thesis: 6 Hz).
+    input_torque_n_m : float
+        Mean torque on the sun [N m] (assumed: the thesis does not state the load).
+    fs_hz : float
+        Sampling rate of the record [Hz] (thesis: 51.2 kHz).
+    face_width_m : float
+        Face width of every gear [m] (assumed; the pits of section 4.1 are 7 mm wide "over the face width").
+    mass_sun_kg : float
+        Sun mass [kg] (Table 4.1: 309 g).
+    mass_planet_kg : float
+        Mass of one planet [kg] (Table 4.1 prints 1816 g for the planets; taken as their total).
+    mass_ring_kg : float
+        Ring mass [kg] (Table 4.1: 1224 g).
+    mass_carrier_kg : float
+        Carrier mass [kg] (assumed).
+    inertia_sun_kg_m2 : float
+        Sun moment of inertia [kg m^2] (a solid disc of its mass and tip radius).
+    inertia_planet_kg_m2 : float
+        Planet moment of inertia [kg m^2] (likewise).
+    inertia_carrier_kg_m2 : float
+        Carrier moment of inertia [kg m^2] (assumed).
+    inertia_ring_kg_m2 : float
+        Ring moment of inertia [kg m^2] (a thin ring of its mass at its pitch radius).
+    ring_support_stiffness_n_m : float
+        Torsional support of the fixed ring, along its base circle [N/m].
+    gear_damping_ratio : float
+        Modal damping ratio of the gear train's modes [-].
+    pit_width_m : float
+        Width of the pits along the face [m] (thesis section 4.1: 7 mm).
+    mild_pit_length_m : float
+        Radial extent of the pitted band of the profile, mild pitting [m] (assumed; the thesis gives its depth,
+        0.04 mm, which a surface-contact model does not see).
+    severe_pit_length_m : float
+        The same for severe pitting [m] (thesis depth 0.11 mm; assumed to have spread over a wider band).
+    chip_width_m : float
+        Width of the chipped corner along the face [m] (assumed).
+    chip_height_m : float
+        Radial extent of the chip, from the tip [m] (assumed).
+    crack_depth_ratio : float
+        Depth of the root crack over the tooth thickness [-].
+    planet_fault_flanks : {"both", "ring", "sun"}
+        The planet tooth's flanks a planet fault acts on.
+    bearing_path_gain : float
+        Weight of the carrier-bearing route against a planet beneath the sensor [-].
+    sensor_angle_rad : float
+        Angle of the sensor on the ring, counter-clockwise from planet 0's position at t = 0 [rad].
+    housing_modes : tuple of HousingMode
+        The housing's structural modes at the sensor.
+    snr_db : float
+        Signal-to-noise power ratio of the sensor noise [dB].
+    speed_fluctuation : float
+        RMS of the slow speed fluctuation, a fraction of the mean speed [-].
+    load_fluctuation : float
+        RMS of the slow load fluctuation, a fraction of the mean torque [-].
+    fluctuation_bandwidth_hz : float
+        Bandwidth of both fluctuations [Hz].
+    motor_speed_ratio : float
+        Motor speed over input-shaft speed [-] (1: the motor drives the sun directly).
+    motor_order_amplitudes_m_s2 : tuple of float
+        Amplitudes of motor-shaft orders 1, 2, ... at the sensor [m/s^2].
+    line_frequency_hz : float
+        Mains frequency [Hz].
+    line_amplitudes_m_s2 : tuple of float
+        Amplitudes of its harmonics 1, 2, ... [m/s^2].
+    carrier_tacho : bool
+        Reference the record to a carrier tacho instead of the input-shaft one (both are simulated).
+    steps_per_sample : int
+        Integration steps per output sample (even; the simulation runs at twice ``fs_hz`` and is decimated).
+    transient_s : float
+        Simulated time dropped before the record starts [s] (the start from the static deflection).
+
+    Raises
+    ------
+    InputError
+        Naming the parameter, for a value out of its range.
+    """
+
+    carrier_speed_hz: float = 6.0
+    input_torque_n_m: float = 30.0
+    fs_hz: float = 51200.0
+    face_width_m: float = 0.02
+    mass_sun_kg: float = 0.309
+    mass_planet_kg: float = 0.605
+    mass_ring_kg: float = 1.224
+    mass_carrier_kg: float = 1.5
+    inertia_sun_kg_m2: float = 1.06e-4
+    inertia_planet_kg_m2: float = 2.23e-4
+    inertia_carrier_kg_m2: float = 2.7e-3
+    inertia_ring_kg_m2: float = 6.5e-3
+    ring_support_stiffness_n_m: float = 1.0e9
+    gear_damping_ratio: float = 0.03
+    pit_width_m: float = 0.007
+    mild_pit_length_m: float = 0.5e-3
+    severe_pit_length_m: float = 1.5e-3
+    chip_width_m: float = 0.01
+    chip_height_m: float = 1.2e-3
+    crack_depth_ratio: float = 0.3
+    planet_fault_flanks: str = "both"
+    bearing_path_gain: float = 0.3
+    sensor_angle_rad: float = 0.0
+    housing_modes: tuple[HousingMode, ...] = field(default=DEFAULT_HOUSING_MODES)
+    snr_db: float = 10.0
+    speed_fluctuation: float = 0.003
+    load_fluctuation: float = 0.02
+    fluctuation_bandwidth_hz: float = 0.5
+    motor_speed_ratio: float = 1.0
+    motor_order_amplitudes_m_s2: tuple[float, ...] = (0.3, 0.1)
+    line_frequency_hz: float = 50.0
+    line_amplitudes_m_s2: tuple[float, ...] = (0.1, 0.05)
+    carrier_tacho: bool = False
+    steps_per_sample: int = 8
+    transient_s: float = 0.05
+
+    def __post_init__(self) -> None:
+        for key in (
+            "carrier_speed_hz",
+            "fs_hz",
+            "face_width_m",
+            "mass_sun_kg",
+            "mass_planet_kg",
+            "mass_ring_kg",
+            "mass_carrier_kg",
+            "inertia_sun_kg_m2",
+            "inertia_planet_kg_m2",
+            "inertia_carrier_kg_m2",
+            "inertia_ring_kg_m2",
+            "ring_support_stiffness_n_m",
+            "pit_width_m",
+            "mild_pit_length_m",
+            "severe_pit_length_m",
+            "chip_width_m",
+            "chip_height_m",
+            "fluctuation_bandwidth_hz",
+            "motor_speed_ratio",
+            "line_frequency_hz",
+        ):
+            require_positive(getattr(self, key), key)
+        for key in (
+            "input_torque_n_m",
+            "gear_damping_ratio",
+            "bearing_path_gain",
+            "speed_fluctuation",
+            "load_fluctuation",
+            "transient_s",
+        ):
+            require_non_negative(getattr(self, key), key)
+        require_choice(self.planet_fault_flanks, ("both", "ring", "sun"), "planet_fault_flanks")
+        steps = require_int(self.steps_per_sample, "steps_per_sample", minimum=2)
+        if steps % 2:
+            raise InputError(f"steps_per_sample = {steps}: must be even (the simulation runs at twice fs_hz)")
+        if self.speed_fluctuation >= 0.2 or self.load_fluctuation >= 0.5:
+            raise InputError(
+                f"speed_fluctuation = {self.speed_fluctuation}, load_fluctuation = {self.load_fluctuation}: "
+                "slow drifts of a few per cent are modelled; keep them below 0.2 and 0.5"
+            )
+        if max(m.frequency_hz for m in self.housing_modes) >= self.fs_hz / 2:
+            raise InputError(
+                f"housing mode at {max(m.frequency_hz for m in self.housing_modes):g} Hz: at or above the record's "
+                f"Nyquist frequency {self.fs_hz / 2:g} Hz"
+            )
+
+    def lin_parker(self, gearset: PlanetaryGearSet) -> LinParkerModel:
+        """The gear train's lumped parameters for the rotational model, mean mesh stiffnesses from the geometry.
+
+        Parameters
+        ----------
+        gearset : PlanetaryGearSet
+            The rig's gear set.
+
+        Returns
+        -------
+        LinParkerModel
+            Masses [kg], inertias over squared base radii [kg], the geometric mean mesh stiffnesses [N/m] at this
+            face width and the ring support [N/m] (the bearing stiffnesses, unused by the rotational model, are
+            set to the mesh stiffness's order).
+        """
+        g = gearset
+        means = [
+            float(mesh_stiffness_curve(planetary_mesh_line(g, m, face_width_m=self.face_width_m)).stiffness_n_m.mean())
+            for m in ("sun_planet", "planet_ring")
+        ]
+        return LinParkerModel(
+            n_planets=g.n_planets,
+            mass_carrier_kg=self.mass_carrier_kg,
+            mass_ring_kg=self.mass_ring_kg,
+            mass_sun_kg=self.mass_sun_kg,
+            mass_planet_kg=self.mass_planet_kg,
+            inertia_carrier_kg=self.inertia_carrier_kg_m2 / g.centre_distance_sun_planet_m**2,
+            inertia_ring_kg=self.inertia_ring_kg_m2 / g.base_radius_ring_m**2,
+            inertia_sun_kg=self.inertia_sun_kg_m2 / g.base_radius_sun_m**2,
+            inertia_planet_kg=self.inertia_planet_kg_m2 / g.base_radius_planet_m**2,
+            mesh_stiffness_sun_n_m=means[0],
+            mesh_stiffness_ring_n_m=means[1],
+            bearing_stiffness_carrier_n_m=1e8,
+            bearing_stiffness_ring_n_m=1e8,
+            bearing_stiffness_sun_n_m=1e8,
+            bearing_stiffness_planet_n_m=1e8,
+            torsional_stiffness_carrier_n_m=0.0,
+            torsional_stiffness_ring_n_m=self.ring_support_stiffness_n_m,
+            torsional_stiffness_sun_n_m=0.0,
+            pressure_angle_sun_rad=g.pressure_angle_sun_rad,
+            pressure_angle_ring_rad=g.pressure_angle_ring_rad,
+        )
+
+
+def tooth_fault(
+    condition: str,
+    *,
+    location: str = "planet",
+    gearset: PlanetaryGearSet | None = None,
+    params: DynamicRigParameters | None = None,
+    severity: float = 1.0,
+    tooth: int = 0,
+) -> ToothFault | None:
+    """The tooth-fault model of a condition, on a tooth of the sun, a planet or the ring.
+
+    Pitting takes ``pit_width_m`` of the face out of contact over a band of the profile centred on the gear's
+    reference pitch radius (``mild_pit_length_m`` or ``severe_pit_length_m`` long); a chip takes ``chip_width_m``
+    over ``chip_height_m`` from the tip; a missing tooth carries nothing; a root crack has ``crack_depth_ratio``.
+
+    Parameters
+    ----------
+    condition : str
+        One of :data:`DYNAMIC_CONDITIONS`.
+    location : {"planet", "sun", "ring"}
+        The member whose tooth is faulty.
+    gearset : PlanetaryGearSet, optional
+        Default: the thesis's rig.
+    params : DynamicRigParameters, optional
+        The fault sizes.
+    severity : float
+        Multiplies the fault's size [-]: the damaged width (up to the face width) or the crack depth (up to
+        0.79); 0 is no fault, and a missing tooth is missing at any severity above 0.
+    tooth : int
+        Index of the faulty tooth.
+
+    Returns
+    -------
+    ToothCrack, SurfaceDamage, MissingTooth or None
+        None for "healthy" or severity 0.
+
+    Raises
+    ------
+    InputError
+        For an unknown condition or location, a negative severity, or a root crack on the ring (modelled on
+        external teeth only).
+    """
+    require_choice(condition, tuple(DYNAMIC_CONDITIONS), "condition")
+    require_choice(location, LOCATIONS, "fault location")
+    sev = require_non_negative(severity, "severity")
+    kind = DYNAMIC_CONDITIONS[condition]
+    if kind == "none" or sev == 0.0:
+        return None
+    g = gearset or thesis_rig_gearset()
+    p = params or DynamicRigParameters()
+    if kind == "missing":
+        return MissingTooth(tooth)
+    if kind == "crack":
+        if location == "ring":
+            raise InputError("condition 'root_crack' on the ring: a root crack is modelled on external teeth only")
+        return ToothCrack(min(p.crack_depth_ratio * sev, 0.79), tooth=tooth)
+    # the operating pitch radius of the gear's mesh (the planet's with the ring)
+    mesh, gear = {"sun": ("sun_planet", 1), "planet": ("planet_ring", 1), "ring": ("planet_ring", 2)}[location]
+    pitch = planetary_mesh_line(g, mesh, face_width_m=p.face_width_m).pitch_radius(gear)
+    width = min(sev * (p.pit_width_m if kind == "pitting" else p.chip_width_m), p.face_width_m)
+    if kind == "pitting":
+        half = 0.5 * (p.mild_pit_length_m if condition == "mild_pitting" else p.severe_pit_length_m)
+        return SurfaceDamage(width, pitch - half, pitch + half, tooth=tooth)
+    tip = getattr(g, f"tip_radius_{location}_m")
+    if location == "ring":  # the ring's tip points inwards: the chip runs from its tip circle outwards
+        return SurfaceDamage(width, tip, tip + p.chip_height_m, tooth=tooth)
+    return SurfaceDamage(width, tip - p.chip_height_m, tip + 1e-9, tooth=tooth)
+
+
+@dataclass(frozen=True)
+class DynamicRecordingParts:
+    """The pieces of one dynamic-rig record before noise, for tests and figures.
+
+    Attributes
+    ----------
+    time_s : ndarray, shape (n,)
+        Sample times [s].
+    vibration_m_s2 : ndarray, shape (n,)
+        The gear vibration at the sensor, through the transfer path [m/s^2].
+    extraneous_m_s2 : ndarray, shape (n,)
+        Motor orders and line tones [m/s^2].
+    noise_m_s2 : ndarray, shape (n,)
+        Sensor noise [m/s^2].
+    carrier_angle_rev : ndarray, shape (n,)
+        Carrier angle [rev], in its sense of rotation.
+    sun_angle_rev : ndarray, shape (n,)
+        Sun (input-shaft) angle [rev].
+    mesh_forces_n : ndarray, shape (2 N, n)
+        Every mesh's force at the record's samples [N] (sun meshes, then ring meshes).
+    """
+
+    time_s: np.ndarray
+    vibration_m_s2: np.ndarray
+    extraneous_m_s2: np.ndarray
+    noise_m_s2: np.ndarray
+    carrier_angle_rev: np.ndarray
+    sun_angle_rev: np.ndarray
+    mesh_forces_n: np.ndarray
+
+
+def simulate_dynamic_parts(
+    *,
+    condition: str,
+    duration_s: float,
+    rng: np.random.Generator,
+    location: str = "planet",
+    severity: float = 1.0,
+    gearset: PlanetaryGearSet | None = None,
+    params: DynamicRigParameters | None = None,
+    faulty_planet: int = 0,
+    faulty_tooth: int = 0,
+) -> DynamicRecordingParts:
+    """Simulate one record of the dynamic rig and return its pieces (see :func:`simulate_dynamic_recording`).
+
+    Parameters
+    ----------
+    condition : str
+        One of :data:`DYNAMIC_CONDITIONS`.
+    duration_s : float
+        Record length [s].
+    rng : numpy.random.Generator
+        The only source of randomness: the fluctuations, the tones' phases and the noise, drawn in that order.
+    location : {"planet", "sun", "ring"}
+        The member with the faulty tooth.
+    severity : float
+        Multiplier of the condition's fault size [-] (:func:`tooth_fault`).
+    gearset : PlanetaryGearSet, optional
+        Default: the thesis's rig, 23/24/73 with three planets.
+    params : DynamicRigParameters, optional
+        The rig.
+    faulty_planet : int
+        Which planet carries a planet fault.
+    faulty_tooth : int
+        Index of the faulty tooth.
+
+    Returns
+    -------
+    DynamicRecordingParts
+        The vibration, the extraneous tones and the noise, the shaft angles and the mesh forces.
+
+    Raises
+    ------
+    InputError
+        For an argument out of range (naming it), or a gear set the rotational model refuses.
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator (e.g. numpy.random.default_rng(seed))")
+    g = gearset or thesis_rig_gearset()
+    p = params or DynamicRigParameters()
+    dur = require_positive(duration_s, "duration_s")
+    fault = tooth_fault(condition, location=location, gearset=g, params=p, severity=severity, tooth=faulty_tooth)
+    kin = kinematics(g, carrier_speed_hz=p.carrier_speed_hz)
+    sun_per_carrier = speed_ratio(g, "sun", "carrier")
+    over = 2
+    fs_sim = p.fs_hz * over
+    n_out = int(round(dur * p.fs_hz))
+    t_sim = np.arange(n_out * over) / fs_sim  # real time at the simulation's rate
+    # 2. slow speed and load, in real time; the gearbox is simulated in the time tau of its mean speed
+    xi_speed = slow_fluctuation(rng, t_sim, bandwidth_hz=p.fluctuation_bandwidth_hz, rms=p.speed_fluctuation)
+    xi_load = slow_fluctuation(rng, t_sim, bandwidth_hz=p.fluctuation_bandwidth_hz, rms=p.load_fluctuation)
+    f_c0 = abs(kin.carrier_speed_hz)
+    theta_c = cumulative_angle(f_c0 * (1.0 + xi_speed), t_sim, start_rev=f_c0 * p.transient_s)
+    tau = theta_c / f_c0
+    # 1. the gearbox at its mean speed, from the static deflection
+    h = 1.0 / (p.fs_hz * p.steps_per_sample)
+    every = p.steps_per_sample // over
+    t_end = float(tau[-1]) + 4.0 / fs_sim
+    model = RotationalPlanetaryModel(
+        g,
+        p.lin_parker(g),
+        sun_speed_hz=abs(kin.sun_speed_hz),
+        input_torque_n_m=p.input_torque_n_m,
+        damping=Damping("modal", p.gear_damping_ratio),
+        sun_fault=fault if location == "sun" else None,
+        planet_fault=fault if location == "planet" else None,
+        ring_fault=fault if location == "ring" else None,
+        faulty_planet=faulty_planet,
+        face_width_m=p.face_width_m,
+        planet_fault_flanks=p.planet_fault_flanks,
+        max_mesh_periods=int(math.ceil(t_end * kin.mesh_frequency_hz)) + 2,
+    )
+    solution = model.simulate(duration_s=t_end, method=GeneralizedAlpha(step_s=h, tol=1e-10), output_every=every)
+    forces_tau = model.mesh_forces(solution)
+    spline = scipy.interpolate.make_interp_spline(solution.time_s, forces_tau.T, k=3)
+    forces = spline(tau).T * (1.0 + xi_load)
+    # 3. round the ring and through the bearings, into the housing
+    n = g.n_planets
+    sense = 1.0 if kin.carrier_speed_hz > 0 else -1.0
+    psi = np.asarray(g.planet_angles)[:, None]
+    angle_from_sensor = psi + sense * 2 * math.pi * theta_c[None, :] - p.sensor_angle_rad
+    bearing = bearing_path_force(
+        forces[:n],
+        forces[n:],
+        angle_from_sensor,
+        pressure_angle_sun_rad=g.pressure_angle_sun_rad,
+        pressure_angle_ring_rad=g.pressure_angle_ring_rad,
+    )
+    per_mode = [
+        np.sum(ring_path_weight(angle_from_sensor, decay_rad=mode.path_decay_rad) * forces[n:], axis=0)
+        + p.bearing_path_gain * bearing
+        for mode in p.housing_modes
+    ]
+    accel = housing_response(per_mode, fs_hz=fs_sim, modes=p.housing_modes)
+    vibration = scipy.signal.decimate(accel, over, ftype="fir", zero_phase=True)
+    t = t_sim[::over]
+    # 4. the measurement chain
+    theta_s = theta_c * float(sun_per_carrier)
+    extraneous = tones(rng, theta_s[::over] * p.motor_speed_ratio, p.motor_order_amplitudes_m_s2) + tones(
+        rng, p.line_frequency_hz * t, p.line_amplitudes_m_s2
+    )
+    noise = white_noise(rng, vibration, snr_db=p.snr_db)
+    return DynamicRecordingParts(
+        time_s=t,
+        vibration_m_s2=vibration,
+        extraneous_m_s2=extraneous,
+        noise_m_s2=noise,
+        carrier_angle_rev=theta_c[::over],
+        sun_angle_rev=theta_s[::over],
+        mesh_forces_n=forces[:, ::over],
+    )
+
+
+def simulate_dynamic_recording(
+    *,
+    condition: str,
+    duration_s: float,
+    rng: np.random.Generator,
+    location: str = "planet",
+    severity: float = 1.0,
+    gearset: PlanetaryGearSet | None = None,
+    params: DynamicRigParameters | None = None,
+    faulty_planet: int = 0,
+    faulty_tooth: int = 0,
+) -> Recording:
+    """One ring-top accelerometer recording of the dynamic rig (see the module docstring).
+
+    Parameters
+    ----------
+    condition, duration_s, rng, location, severity, gearset, params, faulty_planet, faulty_tooth
+        As for :func:`simulate_dynamic_parts`: the condition, the record's length [s], the random generator, where
+        the fault sits and its size, the gear set, the rig, the faulty planet and tooth.
+
+    Returns
+    -------
+    Recording
+        Acceleration [m/s^2] with the input-shaft tacho (or the carrier's, with ``carrier_tacho``), its pulse times
+        and metadata (``synthetic = 1``, ``rig = "dynamic"``, condition, fault, speeds, the sensor's carrier angle).
+
+    Raises
+    ------
+    InputError
+        For an argument out of range, naming it.
+    """
+    g = gearset or thesis_rig_gearset()
+    p = params or DynamicRigParameters()
+    parts = simulate_dynamic_parts(
+        condition=condition,
+        duration_s=duration_s,
+        rng=rng,
+        location=location,
+        severity=severity,
+        gearset=g,
+        params=p,
+        faulty_planet=faulty_planet,
+        faulty_tooth=faulty_tooth,
+    )
+    x = parts.vibration_m_s2 + parts.extraneous_m_s2 + parts.noise_m_s2
+    shaft, angle = ("carrier", parts.carrier_angle_rev) if p.carrier_tacho else ("sun", parts.sun_angle_rev)
+    pulses = crossings(angle, parts.time_s)
+    if pulses.size < 2:
+        raise InputError(f"duration_s = {duration_s:g} s: too short for two tacho pulses on the {shaft} shaft")
+    kin = kinematics(g, carrier_speed_hz=p.carrier_speed_hz)
+    sense = 1.0 if kin.carrier_speed_hz > 0 else -1.0
+    # the carrier angle (in its sense of rotation, from the first pulse) at which planet 0 passes the sensor
+    first = float(np.interp(pulses[0], parts.time_s, parts.carrier_angle_rev))
+    at_sensor = (sense * (p.sensor_angle_rad - g.planet_angles[0]) / (2 * math.pi)) % 1.0
+    fault = tooth_fault(condition, location=location, gearset=g, params=p, severity=severity)
+    meta = {
+        "synthetic": 1,
+        "rig": "dynamic",
+        "condition": condition,
+        "severity": float(severity) if fault is not None else 0.0,
+        "fault_location": location if fault is not None else "none",
+        "fault_model": type(fault).__name__ if fault is not None else "none",
+        "gearset": g.name,
+        "carrier_speed_hz": p.carrier_speed_hz,
+        "sun_speed_hz": p.carrier_speed_hz * float(speed_ratio(g, "sun", "carrier")),
+        "speed_fluctuation": p.speed_fluctuation,
+        "load_fluctuation": p.load_fluctuation,
+        "input_torque_n_m": p.input_torque_n_m,
+        "snr_db": p.snr_db,
+        "faulty_planet": faulty_planet,
+        "sensor_angle_rad": p.sensor_angle_rad,
+        "planet0_sensor_carrier_angle_rad": 2 * math.pi * ((at_sensor - first) % 1.0),
+        # planet n passes the sensor -sense * psi_n after planet 0 in carrier angle (psi counter-clockwise): planet
+        # separation, which takes planet n to pass psi_n before planet 0, needs the angles times this sign
+        "planet_angles_sign": sense,
+    }
+    return Recording(
+        signal=x,
+        fs_hz=p.fs_hz,
+        channel="ring_top",
+        units="m s-2",
+        source="synthetic",
+        tacho=tacho_waveform(angle),
+        speed=SpeedReference.from_pulses(pulses, pulses_per_rev=1, shaft=shaft),
+        metadata=meta,
+    )
+
+
+def without_noise(params: DynamicRigParameters | None = None) -> DynamicRigParameters:
+    """The same rig without sensor noise, tones or fluctuations (for tests and illustrations).
+
+    Parameters
+    ----------
+    params : DynamicRigParameters, optional
+        The rig to quiet; the default rig if None.
+
+    Returns
+    -------
+    DynamicRigParameters
+        A copy with SNR 300 dB, no extraneous tones and no speed or load fluctuation.
+    """
+    return replace(
+        params or DynamicRigParameters(),
+        snr_db=300.0,
+        motor_order_amplitudes_m_s2=(),
+        line_amplitudes_m_s2=(),
+        speed_fluctuation=0.0,
+        load_fluctuation=0.0,
+    )

@@ -1,0 +1,167 @@
+"""analytic + badinput: the dynamic rig's realism at the ring sensor, with the values asserted.
+
+- McFadden & Smith's sideband rule: around each mesh harmonic only carrier orders that are multiples of N survive;
+- the strongest mesh-harmonic families are those nearest the housing modes;
+- a planet fault repeats at the hunting period: the one-revolution TSA keeps a small share of its energy, the
+  hunting-period TSA nearly all of it;
+- the healthy one-revolution TSA, band-passed as the workflow does and modelled by AR(32), leaves RSS/SSS between
+  1e-4 and 1e-2 (the thesis: 1e-3);
+- the same seed gives the same samples.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from gearfault.core.errors import InputError
+from gearfault.gears.examples import thesis_rig_gearset
+from gearfault.gears.kinematics import speed_ratio
+from gearfault.io.config import config_schema
+from gearfault.rig.chain import crossings
+from gearfault.rig.dynamic import (
+    DynamicRigParameters,
+    simulate_dynamic_parts,
+    simulate_dynamic_recording,
+    tooth_fault,
+    without_noise,
+)
+from gearfault.rig.transfer import HousingMode
+from gearfault.signals import SpeedReference, bandpass, synchronous_average
+from gearfault.tsmodels import fit_fstar
+
+G = thesis_rig_gearset()
+QUIET = without_noise()
+FS = QUIET.fs_hz
+ZR, ZP = G.n_teeth_ring, G.n_teeth_planet
+
+
+def _carrier(parts) -> SpeedReference:
+    return SpeedReference.from_pulses(
+        crossings(parts.carrier_angle_rev, parts.time_s), pulses_per_rev=1, shaft="carrier"
+    )
+
+
+def _family_amplitudes(average: np.ndarray, n_harmonics: int) -> np.ndarray:
+    """RMS of the carrier orders 73 k - 3 .. 73 k + 3 of a one-revolution average, k = 1..n_harmonics."""
+    a = np.abs(np.fft.rfft(average)) / (average.size / 2)
+    return np.array([np.sqrt(np.sum(a[ZR * k - 3 : ZR * k + 4] ** 2)) for k in range(1, n_harmonics + 1)])
+
+
+@pytest.fixture(scope="module")
+def quiet_healthy():
+    return simulate_dynamic_parts(condition="healthy", duration_s=8.3, rng=np.random.default_rng(5), params=QUIET)
+
+
+@pytest.fixture(scope="module")
+def quiet_missing():
+    return simulate_dynamic_parts(condition="missing_tooth", duration_s=8.3, rng=np.random.default_rng(5), params=QUIET)
+
+
+@pytest.mark.analytic
+def test_only_multiples_of_n_survive_at_the_ring_sensor(quiet_healthy):
+    """McFadden & Smith (1985): around the 73-tooth mesh orders 72 and 75 dominate, 73 and 74 nearly vanish."""
+    avg = synchronous_average(
+        quiet_healthy.vibration_m_s2, fs_hz=FS, speed=_carrier(quiet_healthy), samples_per_rev=8192
+    )
+    amp = np.abs(np.fft.rfft(avg.average)) / 4096
+    for k in (1, 2, 3):
+        band = np.arange(ZR * k - 4, ZR * k + 5)
+        top = band[np.argmax(amp[band])]
+        assert top % 3 == 0, (k, top)
+        off = [o for o in band if o % 3]
+        assert np.max(amp[off]) < 0.05 * amp[top], (k, amp[band].round(4))
+    assert set(np.argsort(amp[68:80])[::-1][:2] + 68) == {72, 75}
+
+
+@pytest.mark.analytic
+def test_the_strongest_mesh_harmonics_are_those_nearest_the_housing_modes():
+    """With three housing modes far from the default ones, the three strongest harmonic families are the ones
+    nearest them (2.19, 4.82 and 8.32 kHz for harmonics 5, 11 and 19 of the 438 Hz mesh)."""
+    modes = (
+        HousingMode(2200.0, 0.01, 0.05, 1.0),
+        HousingMode(4800.0, 0.01, 0.05, 1.0),
+        HousingMode(8300.0, 0.01, 0.05, 1.0),
+    )
+    p = dataclasses.replace(QUIET, housing_modes=modes, gear_damping_ratio=0.1)
+    parts = simulate_dynamic_parts(condition="healthy", duration_s=2.0, rng=np.random.default_rng(1), params=p)
+    avg = synchronous_average(parts.vibration_m_s2, fs_hz=FS, speed=_carrier(parts), samples_per_rev=8192)
+    fam = _family_amplitudes(avg.average, 22)
+    f_mesh = ZR * p.carrier_speed_hz
+    nearest = {int(round(m.frequency_hz / f_mesh)) for m in modes}
+    assert nearest == {5, 11, 19}
+    assert set((np.argsort(fam)[::-1][:3] + 1).tolist()) == nearest
+
+
+@pytest.mark.analytic
+def test_a_planet_fault_repeats_at_the_hunting_period(quiet_healthy, quiet_missing):
+    """The missing planet tooth's signature repeats after Z_p / gcd(Z_p, Z_r) = 24 carrier revolutions: the
+    one-revolution TSA keeps under 10 % of its energy, the 24-revolution TSA over 90 %."""
+    d = quiet_missing.vibration_m_s2 - quiet_healthy.vibration_m_s2
+    speed = _carrier(quiet_healthy)
+    spr = 2048
+    one = synchronous_average(d, fs_hz=FS, speed=speed, samples_per_rev=spr, revs_per_average=1)
+    long = synchronous_average(d, fs_hz=FS, speed=speed, samples_per_rev=spr, revs_per_average=24)
+    assert long.n_averages == 2
+    # the energy of d on the same angle grid: the order-tracked record over the two hunting periods
+    from gearfault.signals import order_track
+
+    tracked = order_track(d, fs_hz=FS, speed=speed, samples_per_rev=spr).signal[: 48 * spr]
+    total = np.mean(tracked**2)
+    assert np.mean(one.average**2) / total < 0.10
+    assert np.mean(long.average**2) / total > 0.90
+
+
+@pytest.mark.analytic
+def test_the_healthy_tsa_leaves_the_thesis_prediction_error_to_an_ar32():
+    """At the default noise levels and the workflow's processing (10 Hz - 10 kHz band-pass of the schema's order,
+    8192-point carrier TSA over 8.2 s), AR(32) leaves RSS/SSS in [1e-4, 1e-2] (thesis section 7.1.1: 1e-3)."""
+    measured = config_schema()["properties"]["measured"]["properties"]
+    order = measured["bandpass_order"]["default"]
+    rec = simulate_dynamic_recording(condition="healthy", duration_s=8.2, rng=np.random.default_rng(20261214))
+    x = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10000.0, order=order)
+    carrier = rec.speed.on_shaft("carrier", ratio=speed_ratio(G, rec.speed.shaft, "carrier"))
+    avg = synchronous_average(x, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192)
+    rss_sss = fit_fstar(avg.average, na=32, pa=1, ps=1).rss_sss
+    assert 1e-4 <= rss_sss <= 1e-2, rss_sss
+
+
+def test_the_same_seed_gives_the_same_samples():
+    kw = dict(condition="severe_pitting", duration_s=0.4)
+    a = simulate_dynamic_recording(rng=np.random.default_rng(11), **kw)
+    b = simulate_dynamic_recording(rng=np.random.default_rng(11), **kw)
+    c = simulate_dynamic_recording(rng=np.random.default_rng(12), **kw)
+    assert np.array_equal(a.signal, b.signal) and np.array_equal(a.speed.pulse_times_s, b.speed.pulse_times_s)
+    assert not np.array_equal(a.signal, c.signal)
+    assert a.metadata["synthetic"] == 1 and a.metadata["rig"] == "dynamic"
+
+
+@pytest.mark.analytic
+def test_every_condition_and_location_makes_its_fault_model():
+    assert tooth_fault("healthy") is None
+    assert tooth_fault("mild_pitting", severity=0.0) is None
+    mild, severe = tooth_fault("mild_pitting"), tooth_fault("severe_pitting")
+    assert mild.width_m == severe.width_m == 0.007
+    assert (severe.radius_to_m - severe.radius_from_m) == pytest.approx(3 * (mild.radius_to_m - mild.radius_from_m))
+    assert type(tooth_fault("missing_tooth", location="ring")).__name__ == "MissingTooth"
+    chip = tooth_fault("chipped_tooth", location="ring")
+    assert chip.radius_from_m == pytest.approx(G.tip_radius_ring_m)  # the ring's tip points inwards
+    assert tooth_fault("root_crack", severity=5.0).depth_ratio == 0.79
+
+
+@pytest.mark.badinput
+def test_bad_rig_inputs():
+    with pytest.raises(InputError, match="root crack is modelled on external teeth only"):
+        tooth_fault("root_crack", location="ring")
+    with pytest.raises(InputError, match="steps_per_sample = 3: must be even"):
+        DynamicRigParameters(steps_per_sample=3)
+    with pytest.raises(
+        InputError, match="housing mode at 30000 Hz: at or above the record's Nyquist frequency 25600 Hz"
+    ):
+        DynamicRigParameters(housing_modes=(HousingMode(30000.0, 0.02, 0.01),))
+    with pytest.raises(InputError, match="damping_ratio = 1.5: must lie in"):
+        HousingMode(3000.0, 1.5, 0.01)
+    with pytest.raises(InputError, match="pass a numpy.random.Generator"):
+        simulate_dynamic_recording(condition="healthy", duration_s=1.0, rng=42)
