@@ -12,8 +12,8 @@ from gearfault.diagnosis.study import (
     average_record,
     healthy_reference,
     record_statistics,
-    summarize_study,
 )
+from gearfault.diagnosis.summary import summarize_study
 from gearfault.gears.examples import thesis_rig_gearset
 from gearfault.rig import RigParameters, simulate_recording
 

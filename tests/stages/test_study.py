@@ -112,3 +112,23 @@ def test_bad_jobs_and_missing_pieces(study_config, study, tmp_path):
     with pytest.raises(ConfigError, match="detection_study.*needs at least 100 healthy"):
         design_from_config(study_config(pfa=0.01))
     assert not (tmp_path / "s.nc").exists() and not (tmp_path / "x.nc").exists()
+
+
+def test_the_study_draws_from_the_dynamic_rig_when_asked(study_config, tmp_path):
+    """detection_study.rig = dynamic: the records come from the dynamic rig (its label in the study's table), each
+    severity a multiple of the severe pitting, and differ from the analytic rig's records of the same seeds."""
+    cfg = study_config(rig="dynamic", locations=["planet"], severities=[2.0], n_healthy=4, pfa=0.25, chunk_records=8)
+    design, _g, chunk = design_from_config(cfg)
+    assert design.rig == "dynamic"
+    jobs = study_jobs(design, chunk)
+    ref = run_study_reference(cfg, "c0-reference", tmp_path / "c0-reference.nc")
+    paths = [run_study_job(cfg, j, ref, tmp_path / f"{j}.nc") for j in jobs]
+    out = run_study_summary(cfg, paths, tmp_path / "study.nc", tmp_path / "study.md")
+    assert "dynamic synthetic rig" in (tmp_path / "study.md").read_text()
+    st = read_artefact(out)
+    peak = st["fstar_distance_peak"].values
+    assert peak.size == 4 + 2 and np.all(np.isfinite(peak))
+    analytic = study_config(locations=["planet"], severities=[2.0], n_healthy=4, pfa=0.25, chunk_records=8)
+    ref_a = run_study_reference(analytic, "c0-reference", tmp_path / "a-reference.nc")
+    job = run_study_job(analytic, jobs[0], ref_a, tmp_path / "a-job.nc")
+    assert not np.allclose(read_artefact(job)["fstar_distance_peak"].values, peak[: read_artefact(job).sizes["record"]])

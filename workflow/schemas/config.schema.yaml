@@ -516,6 +516,12 @@ properties:
         default: [healthy, mild_pitting, severe_pitting, chipped_tooth, missing_tooth]
         description: "Conditions to process (the thesis's five by default; the dynamic rig also knows root_crack, the analytic one sun_fault and ring_fault); with `recordings`, the keys used there."
       fault_location: {type: string, unit: "-", enum: [planet, sun, ring], default: planet, description: "Member whose tooth carries the dynamic rig's fault (the thesis's faults are on a planet)."}
+      compare_rigs:
+        type: [array, "null"]
+        unit: "-"
+        items: {type: string, enum: [dynamic, analytic]}
+        default: null
+        description: "Synthetic rigs whose FS-TAR chain (recording to localisation, under results/comparison/<rig>/) the reproduction table sets beside this run's data; null takes the other synthetic rig (none with recordings), [] none."
       seed: {type: integer, unit: "1", minimum: 0, default: 20261214, description: Seed of the synthetic rig's numpy Generator.}
       duration_s: {type: number, unit: s, exclusiveMinimum: 0, default: 8.2, description: Length of each synthetic recording.}
       carrier_speed_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 6.0, description: Synthetic rig carrier speed.}
@@ -719,6 +725,7 @@ properties:
       moderate_severity: {type: number, unit: "1", minimum: 0, default: 0.25, description: "Severity from which the AUC goal (>= 0.95 for the FS-TAR distance) is checked."}
       severe_severity: {type: number, unit: "1", minimum: 0, default: 0.6, description: "Severity from which the localisation goal (>= 95 %) is checked (the rig's severe pitting)."}
       seed: {type: integer, unit: "1", minimum: 0, default: 20261215, description: Seed of every record (one SeedSequence per record; independent of the job split).}
+      rig: {type: string, unit: "-", enum: [analytic, dynamic], default: analytic, description: "Synthetic rig that draws the study's records: the analytic rig (0.2 s a record at 25.6 kHz) or the dynamic one (about 2.5 s a record; its severities multiply the severe-pitting damage on the faulty member's tooth). The default grid of 1168 records takes 4 min on the analytic rig and about 50 min on the dynamic one, on two cores."}
       chunk_records: {type: integer, unit: "1", minimum: 1, default: 64, description: "Records per job (one cell and group per job, split further above this); more jobs run in parallel."}
   recordings:
     type: object

@@ -60,6 +60,9 @@ healthy_reference, HealthyReference
     A cell's reference: the mean FS-TAR model of its healthy records and their energies.
 record_statistics, RecordResult
     Every statistic of one record against the reference, and where it would be localised.
+
+The study's population (gearfault.diagnosis.summary)
+----------------------------------------------------
 StudyRecords
     The per-record table of a study or of one of its jobs.
 summarize_study, StudySummary

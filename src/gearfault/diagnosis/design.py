@@ -76,6 +76,10 @@ class StudyDesign:
         Severity [-] from which the localisation-accuracy goal (>= 95 %) is measured, >= 0.
     seed : int
         Root of every record's seed (:meth:`record_seed`) and of the study's other random draws.
+    rig : {"analytic", "dynamic"}
+        Which synthetic rig draws the records: the analytic one (0.2 s a record at 25.6 kHz) or the dynamic one
+        (about 2.5 s; its severity multiplies the severe-pitting damage, 7 mm of the face width, on the faulty
+        member's tooth).
 
     Raises
     ------
@@ -105,6 +109,7 @@ class StudyDesign:
     moderate_severity: float = 0.25
     severe_severity: float = 0.6
     seed: int = 20261215
+    rig: str = "analytic"
 
     def __post_init__(self) -> None:
         bad = [loc for loc in self.locations if loc not in LOCATIONS]
@@ -144,6 +149,8 @@ class StudyDesign:
             raise InputError(f"detector = {self.detector!r}: must be one of {list(STATISTICS)}")
         require_non_negative(self.moderate_severity, "moderate_severity")
         require_non_negative(self.severe_severity, "severe_severity")
+        if self.rig not in ("analytic", "dynamic"):
+            raise InputError(f"rig = {self.rig!r}: must be 'analytic' or 'dynamic'")
 
     @property
     def cells(self) -> list[tuple[float, float]]:

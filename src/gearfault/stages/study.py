@@ -38,13 +38,11 @@ from gearfault.diagnosis.study import (
     FSTAR_STATISTICS,
     HealthyReference,
     StudyDesign,
-    StudyRecords,
-    StudySummary,
     average_record,
     healthy_reference,
     record_statistics,
-    summarize_study,
 )
+from gearfault.diagnosis.summary import StudyRecords, StudySummary, summarize_study
 from gearfault.io.artefacts import config_sha256
 from gearfault.io.codecs.diagnosis import (
     STUDY,
@@ -55,7 +53,7 @@ from gearfault.io.codecs.diagnosis import (
     StudyJobArtefact,
     StudyReferenceArtefact,
 )
-from gearfault.rig import RigParameters, simulate_recording
+from gearfault.rig import DynamicRigParameters, RigParameters, simulate_dynamic_recording, simulate_recording
 from gearfault.stages.plan import (  # noqa: F401 (the planning functions are part of this stage's API)
     GROUPS,
     design_from_config,
@@ -85,14 +83,33 @@ def _rig_params(design: StudyDesign, cell: int) -> RigParameters:
 
 def _averaged(design: StudyDesign, g: Any, cell: int, group: str, severity_index: int, replicate: int) -> Any:
     sev = design.severities[severity_index] if group not in ("healthy", "reference") else 0.0
-    rec = simulate_recording(
-        condition=_RIG_CONDITION["healthy" if group == "reference" else group],
-        severity=sev,
-        duration_s=design.duration_s,
-        rng=np.random.default_rng(design.record_seed(cell, group, severity_index, replicate)),
-        gearset=g,
-        params=_rig_params(design, cell),
-    )
+    rng = np.random.default_rng(design.record_seed(cell, group, severity_index, replicate))
+    if design.rig == "dynamic":
+        snr, fluct = design.cells[cell]
+        faulty = group not in ("healthy", "reference")
+        rec = simulate_dynamic_recording(
+            condition="severe_pitting" if faulty else "healthy",
+            location=group if faulty else "planet",
+            severity=sev if faulty else 1.0,
+            duration_s=design.duration_s,
+            rng=rng,
+            gearset=g,
+            params=DynamicRigParameters(
+                carrier_speed_hz=design.carrier_speed_hz,
+                fs_hz=design.fs_hz,
+                snr_db=float(snr),
+                speed_fluctuation=float(fluct),
+            ),
+        )
+    else:
+        rec = simulate_recording(
+            condition=_RIG_CONDITION["healthy" if group == "reference" else group],
+            severity=sev,
+            duration_s=design.duration_s,
+            rng=rng,
+            gearset=g,
+            params=_rig_params(design, cell),
+        )
     sensor = rec.metadata["planet0_sensor_carrier_angle_rad"]
     return average_record(rec, gearset=g, design=design, sensor_angle_rad=sensor, name=f"{group} record")
 
@@ -381,9 +398,9 @@ def summary_markdown(s: StudySummary, design: StudyDesign, n_records: int) -> li
     """
     sev = [f"{v:g}" for v in s.severities]
     lines = [
-        "# Detection study (synthetic rig, not measurements)",
+        f"# Detection study ({design.rig} synthetic rig, not measurements)",
         "",
-        f"{n_records} records: {len(s.cells)} cells (SNR, speed fluctuation) = "
+        f"{n_records} records of the {design.rig} rig: {len(s.cells)} cells (SNR, speed fluctuation) = "
         f"{', '.join(_cell_label(c) for c in s.cells)}; {design.n_healthy} healthy records per cell; "
         f"{design.seeds_per_cell} seeds per location, severity and cell. Thresholds at PFA = {design.pfa:g} "
         "from each cell's healthy population.",

@@ -12,7 +12,8 @@ import xarray as xr
 
 from gearfault.core.typing import FloatArray
 from gearfault.diagnosis.localization import CANDIDATES, WITNESSES, LocalizationEvidence, WitnessEnergies
-from gearfault.diagnosis.study import HealthyReference, StudyRecords, StudySummary
+from gearfault.diagnosis.study import HealthyReference
+from gearfault.diagnosis.summary import StudyRecords, StudySummary
 from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, strings, var
 from gearfault.io.schemas import (
     SCHEMA_DISTANCE,
@@ -744,7 +745,7 @@ def study_from_dataset(ds: xr.Dataset, provenance: Provenance) -> StudyArtefact:
     Returns
     -------
     StudyArtefact
-        With the :class:`~gearfault.diagnosis.study.StudySummary` rebuilt from the arrays and ``goal_*``
+        With the :class:`~gearfault.diagnosis.summary.StudySummary` rebuilt from the arrays and ``goal_*``
         attributes, and the records' statistics named by the ``statistic`` coordinate.
     """
     a = ds.attrs
