@@ -8,6 +8,9 @@
 - ``test_planet_separation``: McFadden planet and sun averages (64 samples per tooth).
 - ``test_rig_generation``: the synthetic rig's 8.2 s severe-pitting recording (420 k samples at 51.2 kHz:
   planetary mesh model, faults, transfer paths, noise, tacho).
+- ``test_dynamic_rig_record``: the dynamic rig's 8.2 s severe-pitting recording (3.4 M steps of the rotational
+  planetary model, transfer path, measurement chain): the cost per simulated record; stores its time per second
+  of record and its ratio to the analytic rig's record, measured in the same run.
 
 `make test` runs each body once without timing, as a correctness check.
 """
@@ -20,7 +23,7 @@ import numpy as np
 import pytest
 import scipy.interpolate
 
-from gearfault.rig import simulate_recording
+from gearfault.rig import simulate_dynamic_recording, simulate_recording
 from gearfault.signals import planet_separation, synchronous_average
 from gearfault.signals.angle import revolution_times
 
@@ -111,3 +114,16 @@ def test_rig_generation(benchmark):
         rounds=3,
     )
     assert r.signal.size == int(round(8.2 * r.fs_hz)) and np.all(np.isfinite(r.signal))
+
+
+def test_dynamic_rig_record(benchmark):
+    kw = dict(condition="severe_pitting", duration_s=8.2)
+    simulate_dynamic_recording(rng=np.random.default_rng(1), condition="healthy", duration_s=0.2)  # compile once
+    r = benchmark.pedantic(simulate_dynamic_recording, kwargs=dict(rng=np.random.default_rng(1), **kw), rounds=2)
+    assert r.signal.size == int(round(8.2 * r.fs_hz)) and np.all(np.isfinite(r.signal))
+    if benchmark.stats:
+        t0 = time.perf_counter()
+        simulate_recording(rng=np.random.default_rng(1), **kw)
+        analytic = time.perf_counter() - t0
+        median = benchmark.stats.stats.median
+        benchmark.extra_info.update(seconds_per_record_second=median / 8.2, dynamic_over_analytic=median / analytic)

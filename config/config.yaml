@@ -183,6 +183,9 @@ planetary:                     # thesis sections 3.2.2-3.2.3: fault simulations 
 
 measured:                      # chapters 4-7 data: the built-in synthetic rig (the thesis's recordings are not available)
   source: synthetic            # or "recordings" with the manifest below (see docs/user-guide.md)
+  rig: dynamic                 # the planetary model through a ring/bearing/housing path; or "analytic"
+  fault_location: planet       # the dynamic rig's faulty tooth: planet, sun or ring
+  compare_rigs: null           # null: the FS-TAR chain also runs on the other rig, for the reproduction table
   gearset: thesis_rig
   conditions: [healthy, mild_pitting, severe_pitting, chipped_tooth, missing_tooth]
   seed: 20261214
@@ -193,6 +196,7 @@ measured:                      # chapters 4-7 data: the built-in synthetic rig (
   recordings: {}
   bandpass_low_hz: 10.0        # thesis section 4.2.1
   bandpass_high_hz: 10000.0
+  bandpass_order: 1            # per pass of the zero-phase Butterworth (the thesis gives only the band)
   samples_per_rev: 8192
   max_speed_jump: 0.2          # relative change between pulse intervals above which the tacho is refused
   interpolation: cubic
@@ -238,4 +242,5 @@ detection_study:               # FS-TAR statistics against classical indicators 
   pfa: 0.01
   n_bootstrap: 1000
   seed: 20261215
+  rig: analytic                # 0.2 s a record; "dynamic" costs about 2.5 s a record (50 min for this grid)
   chunk_records: 64

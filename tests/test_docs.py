@@ -16,7 +16,7 @@ def test_there_are_examples(repo):
     assert len(_blocks(repo)) >= 5
 
 
-@pytest.mark.parametrize("index", range(5))
+@pytest.mark.parametrize("index", range(6))
 def test_user_guide_example_runs(repo, index, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     code = _blocks(repo)[index]

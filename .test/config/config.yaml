@@ -20,6 +20,7 @@ measured:
   duration_s: 1.2
   long_average_revs: 2
   samples_per_rev: 2048
+  dynamic_rig: {snr_db: 30.0}   # 7 revolutions: a quieter sensor keeps the one-revolution lines clear of noise
 fstar:
   na_range: [2, 12]
   pa_range: [1, 5]

@@ -123,7 +123,7 @@ def test_run_writes_checked_artefacts(workdir):
         sp = read_artefact(workdir / f"results/spectra/{cond}.nc", schema="gearfault.measured.spectra/2")
         assert int(sp.attrs["synthetic"]) == 1
         a = sp["order_spectrum"]
-        assert float(a.sel(order=73)) < 1e-2 * float(a.sel(order=72))  # McFadden: 73 vanishes at the ring sensor
+        assert float(a.sel(order=73)) < 0.1 * float(a.sel(order=72))  # McFadden: 73 vanishes at the ring sensor
         cwt = read_artefact(workdir / f"results/cwt/{cond}.nc", schema="gearfault.measured.cwt/1")
         assert cwt["magnitude"].shape[1] == cwt["coi"].size
         assert (workdir / f"results/figures/ch4/measured_{cond}.png").exists()

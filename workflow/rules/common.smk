@@ -35,11 +35,40 @@ def planetary_params():
     return canonical_json(part)
 
 
-def measured_params():
-    """The measured-data stages depend on their section and on the gear set."""
+def measured_params(prefix=""):
+    """The measured-data stages depend on their section and on the gear set; under ``results/comparison/<rig>/``
+    the same chain runs on the other synthetic rig."""
     name = CFG["measured"]["gearset"]
-    part = {"measured": CFG["measured"], "gearsets": {name: CFG["gearsets"][name]}}
+    measured = CFG["measured"]
+    if prefix:
+        measured = {**measured, "source": "synthetic", "rig": prefix.split("/")[1]}
+    part = {"measured": measured, "gearsets": {name: CFG["gearsets"][name]}}
     return canonical_json(part)
+
+
+def compare_rigs():
+    """The synthetic rigs the reproduction sets beside the measured chain's data: ``measured.compare_rigs``, or by
+    default the other synthetic rig (none for recordings)."""
+    m = CFG["measured"]
+    if m["compare_rigs"] is not None:
+        return [r for r in m["compare_rigs"] if not (m["source"] == "synthetic" and r == m["rig"])]
+    if m["source"] != "synthetic":
+        return []
+    return [r for r in ("dynamic", "analytic") if r != m["rig"]]
+
+
+def comparison_targets():
+    """The FS-TAR chain on each comparison rig, for the reproduction table."""
+    conds = CFG["measured"]["conditions"]
+    targets = []
+    for rig in compare_rigs():
+        pre = f"results/comparison/{rig}/"
+        for kind in ("order_grid", "model", "psd"):
+            targets += expand(f"{pre}fstar/{{condition}}_{kind}.nc", condition=conds)
+        if faulty_conditions():
+            targets += expand(f"{pre}diagnosis/{{condition}}_distance.nc", condition=faulty_conditions())
+            targets += [f"{pre}diagnosis/localization.nc"]
+    return targets
 
 
 def fstar_params(*keys):
@@ -212,6 +241,7 @@ def all_targets(gallery=True):
     for kind in ("order_grid", "model", "psd"):
         targets += expand(f"results/fstar/{{condition}}_{kind}.nc", condition=conds)
         targets += expand(f"results/figures/ch7/fstar_{kind}_{{condition}}.{{ext}}", condition=conds, ext=FIG_EXT)
+    targets += comparison_targets()
     if gallery:
         targets += ["results/figures/gallery.md", "results/reproduction.md", "results/reproduction.html"]
     return targets

@@ -3,18 +3,18 @@
 
 rule diagnosis_distance:
     input:
-        ref=lambda w: f"results/fstar/{reference_condition()}_model.nc",
-        model="results/fstar/{condition}_model.nc",
-        tsa="results/tsa/{condition}.nc",
-        sidebands="results/spectra/sidebands.nc",
-        ref_tsa=lambda w: f"results/tsa/{reference_condition()}.nc",
+        ref=lambda w: f"results/{w.prefix}fstar/{reference_condition()}_model.nc",
+        model="results/{prefix}fstar/{condition}_model.nc",
+        tsa="results/{prefix}tsa/{condition}.nc",
+        sidebands="results/{prefix}spectra/sidebands.nc",
+        ref_tsa=lambda w: f"results/{w.prefix}tsa/{reference_condition()}.nc",
     output:
-        "results/diagnosis/{condition}_distance.nc",
+        "results/{prefix}diagnosis/{condition}_distance.nc",
     params:
-        cfg=measured_params(),
+        cfg=lambda w: measured_params(w.prefix),
         schema=SCHEMA["distance"],
     log:
-        "logs/diagnosis/{condition}_distance.log",
+        "logs/{prefix}diagnosis/{condition}_distance.log",
     threads: 1
     resources:
         mem_mb=1500,
@@ -28,15 +28,15 @@ rule diagnosis_distance:
 rule diagnosis_localization:
     localrule: True
     input:
-        expand("results/diagnosis/{condition}_distance.nc", condition=faulty_conditions()),
+        lambda w: expand(f"results/{w.prefix}diagnosis/{{condition}}_distance.nc", condition=faulty_conditions()),
     output:
-        nc="results/diagnosis/localization.nc",
-        md="results/diagnosis/localization.md",
+        nc="results/{prefix}diagnosis/localization.nc",
+        md="results/{prefix}diagnosis/localization.md",
     params:
-        cfg=measured_params(),
+        cfg=lambda w: measured_params(w.prefix),
         schema=SCHEMA["localization"],
     log:
-        "logs/diagnosis/localization.log",
+        "logs/{prefix}diagnosis/localization.log",
     threads: 1
     resources:
         mem_mb=800,

@@ -7,14 +7,14 @@ PSD_KEYS = ("psd_frequencies", "psd_time_step", "n_harmonics")
 
 rule fstar_order_grid:
     input:
-        "results/tsa/{condition}.nc",
+        "results/{prefix}tsa/{condition}.nc",
     output:
-        "results/fstar/{condition}_order_grid.nc",
+        "results/{prefix}fstar/{condition}_order_grid.nc",
     params:
         cfg=fstar_params(*GRID_KEYS),
         schema=SCHEMA["fstar_grid"],
     log:
-        "logs/fstar/{condition}_order_grid.log",
+        "logs/{prefix}fstar/{condition}_order_grid.log",
     threads: 1
     resources:
         mem_mb=1500,
@@ -25,15 +25,15 @@ rule fstar_order_grid:
 
 rule fstar_model:
     input:
-        "results/tsa/{condition}.nc",
-        "results/fstar/{condition}_order_grid.nc",
+        "results/{prefix}tsa/{condition}.nc",
+        "results/{prefix}fstar/{condition}_order_grid.nc",
     output:
-        "results/fstar/{condition}_model.nc",
+        "results/{prefix}fstar/{condition}_model.nc",
     params:
         cfg=fstar_params(*MODEL_KEYS),
         schema=SCHEMA["fstar_model"],
     log:
-        "logs/fstar/{condition}_model.log",
+        "logs/{prefix}fstar/{condition}_model.log",
     threads: 1
     resources:
         mem_mb=4000,
@@ -44,14 +44,14 @@ rule fstar_model:
 
 rule fstar_psd:
     input:
-        "results/fstar/{condition}_model.nc",
+        "results/{prefix}fstar/{condition}_model.nc",
     output:
-        "results/fstar/{condition}_psd.nc",
+        "results/{prefix}fstar/{condition}_psd.nc",
     params:
         cfg=fstar_params(*PSD_KEYS),
         schema=SCHEMA["fstar_psd"],
     log:
-        "logs/fstar/{condition}_psd.log",
+        "logs/{prefix}fstar/{condition}_psd.log",
     threads: 1
     resources:
         mem_mb=1500,

@@ -5,16 +5,18 @@ import re
 wildcard_constraints:
     # only the configured conditions, so that results/spectra/sidebands.nc is never a "condition"
     condition="|".join(re.escape(c) for c in CFG["measured"]["conditions"]),
+    # empty for the measured chain; comparison/<rig>/ for the same chain on another synthetic rig (reproduction)
+    prefix="(comparison/(dynamic|analytic)/)?",
 
 
 rule measured_recording:
     output:
-        "results/rig/{condition}.nc",
+        "results/{prefix}rig/{condition}.nc",
     params:
-        cfg=measured_params(),
+        cfg=lambda w: measured_params(w.prefix),
         schema=SCHEMA["rig"],
     log:
-        "logs/rig/{condition}.log",
+        "logs/{prefix}rig/{condition}.log",
     threads: 1
     resources:
         mem_mb=1500,
@@ -26,14 +28,14 @@ rule measured_recording:
 
 rule measured_tsa:
     input:
-        "results/rig/{condition}.nc",
+        "results/{prefix}rig/{condition}.nc",
     output:
-        "results/tsa/{condition}.nc",
+        "results/{prefix}tsa/{condition}.nc",
     params:
-        cfg=measured_params(),
+        cfg=lambda w: measured_params(w.prefix),
         schema=SCHEMA["tsa"],
     log:
-        "logs/tsa/{condition}.log",
+        "logs/{prefix}tsa/{condition}.log",
     threads: 1
     resources:
         mem_mb=2000,
@@ -44,15 +46,15 @@ rule measured_tsa:
 
 rule measured_spectra:
     input:
-        "results/rig/{condition}.nc",
-        "results/tsa/{condition}.nc",
+        "results/{prefix}rig/{condition}.nc",
+        "results/{prefix}tsa/{condition}.nc",
     output:
-        "results/spectra/{condition}.nc",
+        "results/{prefix}spectra/{condition}.nc",
     params:
-        cfg=measured_params(),
+        cfg=lambda w: measured_params(w.prefix),
         schema=SCHEMA["spectra"],
     log:
-        "logs/spectra/{condition}.log",
+        "logs/{prefix}spectra/{condition}.log",
     threads: 1
     resources:
         mem_mb=2000,
@@ -64,15 +66,15 @@ rule measured_spectra:
 rule measured_sidebands:
     localrule: True
     input:
-        expand("results/spectra/{condition}.nc", condition=CFG["measured"]["conditions"]),
+        lambda w: expand(f"results/{w.prefix}spectra/{{condition}}.nc", condition=CFG["measured"]["conditions"]),
     output:
-        nc="results/spectra/sidebands.nc",
-        md="results/spectra/sidebands.md",
+        nc="results/{prefix}spectra/sidebands.nc",
+        md="results/{prefix}spectra/sidebands.md",
     params:
-        cfg=measured_params(),
+        cfg=lambda w: measured_params(w.prefix),
         schema=SCHEMA["sidebands"],
     log:
-        "logs/spectra/sidebands.log",
+        "logs/{prefix}spectra/sidebands.log",
     threads: 1
     resources:
         mem_mb=1000,

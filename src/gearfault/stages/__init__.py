@@ -118,6 +118,8 @@ run_reproduction
     (:mod:`gearfault.stages.reproduction`).
 reproduction_rows, errata_rows, Row
     The table's sections, the errata the artefacts name, and one row (five strings).
+RIG_PHYSICS
+    Why each synthetic rig's FS-TAR quantities sit where they do, in words, for the table's explanations.
 ERRATA
     Path of docs/ERRATA.md relative to the page, the errata links' target.
 """

@@ -27,6 +27,7 @@ from gearfault.io.codecs import read_any
 from gearfault.io.codecs.diagnosis import DistanceArtefact, LocalizationArtefact, StudyArtefact
 from gearfault.io.codecs.dynamics import PlanetarySidebandsArtefact, SpurComparisonArtefact
 from gearfault.io.codecs.fstar import FstarModelArtefact, OrderGridArtefact, PsdArtefact
+from gearfault.io.codecs.measured import RecordingArtefact
 from gearfault.io.codecs.verification import KinematicsArtefact, MeshPhasingArtefact, ModalTableArtefact
 
 ERRATA = "../docs/ERRATA.md"
@@ -190,63 +191,104 @@ def _sidebands(s: PlanetarySidebandsArtefact) -> list[Row]:
     return rows
 
 
-def _fstar(
-    grids: dict[str, OrderGridArtefact], models: dict[str, FstarModelArtefact], psds: dict[str, PsdArtefact]
-) -> list[Row]:
+#: Why each data set's FS-TAR quantities sit where they do, in terms of its physics.
+RIG_PHYSICS = {
+    "analytic": (
+        "three mesh harmonics through a transmission window and band-limited noise: its averages are nearly "
+        "deterministic, so BIC takes the grid's largest order and a constant basis"
+    ),
+    "dynamic": (
+        "a line-rich average (each mesh-harmonic family splits into the carrier orders McFadden's rule keeps, "
+        "shaped by the housing modes) whose noise the 48-revolution average lowers 48-fold: every further pole pair "
+        "resolves another line, so BIC falls to the grid's largest order; within a revolution the planets' passage "
+        "modulates amplitudes, which a constant AR carries, so p_a stays 1"
+    ),
+    "recording": "recorded data",
+}
+
+
+def _fstar_values(grid: OrderGridArtefact | None, model: FstarModelArtefact | None, psd: PsdArtefact | None) -> dict:
+    edge = " (on the grid's edge)" if grid is not None and grid.minimum_on_edge else ""
+    return {
+        "bic": f"({grid.best_na}, {grid.best_pa}){edge}" if grid is not None else "—",
+        "structure": model.structure if model is not None else "—",
+        "rss": f"{model.rss_sss_percent:.2g} %" if model is not None else "—",
+        "harmonics": psd.dominant_harmonics if psd is not None else "—",
+    }
+
+
+def _fstar(data: dict[str, dict[str, dict[type, Any]]], rigs: Sequence[str]) -> list[Row]:
+    """Rows of the FS-TAR section: one quantity and condition per row, thesis, other rig, this run's rig."""
+    main, other = rigs[0], (rigs[1] if len(rigs) > 1 else None)
+    conds = list(data.get(main, {}))
     rows: list[Row] = []
-    for c, g in grids.items():
-        m = models.get(c)
-        rows.append(
-            (
-                f"BIC minimum, {c.replace('_', ' ')}",
-                "(n_a, p_a) = (32, 9) (Fig 7.1)",
-                "—",
-                f"({g.best_na}, {g.best_pa})" + (f"; refined {m.structure}" if m is not None else ""),
-                "the synthetic rig's averages are near-deterministic, so BIC takes the grid's largest order and a "
-                f"constant basis; not measurements ({_e('E-TS-2', 'E-TS-5')})",
+    thesis = {
+        "bic": "(32, 9) (Fig 7.1)",
+        "structure": "FS-TAR(32)[7,11] (section 7.1.1)",
+        "rss": "0.1 % (section 7.1.1)",
+        "harmonics": "7, 12, 15, 18, 22 healthy; 3, 4 pitted (section 7.3)",
+    }
+    names = {
+        "bic": "BIC minimum (n_a, p_a)",
+        "structure": "refined structure (APD)",
+        "rss": "RSS/SSS",
+        "harmonics": "dominant mesh harmonics of the model PSD",
+    }
+    for c in conds:
+        values = {
+            rig: _fstar_values(
+                *(data.get(rig, {}).get(c, {}).get(k) for k in (OrderGridArtefact, FstarModelArtefact, PsdArtefact))
             )
-        )
-        if m is not None:
+            for rig in rigs
+        }
+        for key in ("bic", "structure", "rss", "harmonics"):
+            why = f"{main} rig: {RIG_PHYSICS.get(main, '')}" if key == "bic" else ""
+            if key == "rss" and main == "dynamic":
+                why = "calibrated: broadband noise 10 dB below the gear vibration, band-pass of order 1 (E-TS-7)"
+            if key == "harmonics":
+                why = f"the housing modes and the gear train's own modes shape the spectrum ({_e('E-TS-1')}: the PSD formula)"
             rows.append(
                 (
-                    f"RSS/SSS, {c.replace('_', ' ')}",
-                    "0.1 % (section 7.1.1)",
-                    "—",
-                    f"{m.rss_sss_percent:.2g} %",
-                    f"near-deterministic synthetic averages ({_e('E-TS-7')})",
+                    f"{names[key]}, {c.replace('_', ' ')}",
+                    thesis[key],
+                    values[other][key] if other else "—",
+                    values[main][key],
+                    why,
                 )
             )
-    for c, p in psds.items():
-        rows.append(
-            (
-                f"dominant mesh harmonics of the model PSD, {c.replace('_', ' ')}",
-                p.thesis_dominant_harmonics,
-                "—",
-                p.dominant_harmonics,
-                "the synthetic rig's mesh amplitudes fall with harmonic order (5, 2, 1 m/s²), so the low "
-                f"harmonics lead; not measurements ({_e('E-TS-1')}: the PSD formula)",
-            )
-        )
     return rows
 
 
-def _diagnosis(loc: LocalizationArtefact | None, distances: dict[str, DistanceArtefact]) -> list[Row]:
-    rows: list[Row] = []
-    for c, d in distances.items():
-        row = loc.row(c) if loc is not None else None
-        verdict = (
-            f"localised **{loc.component[row]}** (confidence {float(loc.confidence[row]):.2f})"
-            if loc is not None and row is not None
-            else "not localised (no localisation table)"
+def _diagnosis(data: dict[str, dict[str, dict[type, Any]]], loc: dict[str, Any], rigs: Sequence[str]) -> list[Row]:
+    main, other = rigs[0], (rigs[1] if len(rigs) > 1 else None)
+
+    def verdict(rig: str, c: str) -> tuple[str, str]:
+        d = data.get(rig, {}).get(c, {}).get(DistanceArtefact)
+        table = loc.get(rig)
+        if d is None:
+            return "—", ""
+        row = table.row(c) if table is not None else None
+        if table is None or row is None:
+            return f"peaks at {_f(d.evidence.peak_rate_per_rev, 3)} per revolution; not localised", ""
+        text = (
+            f"peaks at {_f(d.evidence.peak_rate_per_rev, 3)} per revolution; **{table.component[row]}** "
+            f"({float(table.confidence[row]):.2f}); true {d.true_fault_location}"
         )
+        return text, str(table.decided_by[row]).split(";")[0]
+
+    rows: list[Row] = []
+    for c, kinds in data.get(main, {}).items():
+        if DistanceArtefact not in kinds:
+            continue
+        text, decided = verdict(main, c)
         rows.append(
             (
                 f"AR(∞) distance and localisation, {c.replace('_', ' ')}",
-                "peaks every 1/3.04 revolution: a planet fault (section 7.2)",
-                "kinematics: planet 3.042, ring 3, sun 9.522 contacts per carrier revolution",
-                f"dominant rate {_f(d.evidence.peak_rate_per_rev, 3)} per revolution; {verdict}; true "
-                f"{d.true_fault_location}",
-                str(loc.decided_by[row]).split(";")[0] if loc is not None and row is not None else "—",
+                "peaks every 1/3.04 revolution: a planet fault (section 7.2); planet 3.042, ring 3, sun 9.522 "
+                "contacts per carrier revolution",
+                verdict(other, c)[0] if other else "—",
+                text,
+                decided,
             )
         )
     return rows
@@ -325,19 +367,37 @@ def reproduction_rows(artefacts: Sequence[Any], thesis_phasing: dict[str, Any]) 
     def condition(rec: Any) -> str:
         return rec.context.condition if hasattr(rec, "context") else rec.condition
 
-    def keyed(kind: type) -> dict[str, Any]:
-        return {condition(r): r for r in by.get(kind, [])}
-
-    grids, models, psds = keyed(OrderGridArtefact), keyed(FstarModelArtefact), keyed(PsdArtefact)
-    if grids or psds:
-        sections["FS-TAR models (chapters 6-7)"] = _fstar(grids, models, psds)
-    dist = keyed(DistanceArtefact)
-    if dist:
-        sections["Fault detection and localisation (section 7.2)"] = _diagnosis(one(LocalizationArtefact), dist)
+    # the measured chain's records, and the same chain on the other synthetic rig (results/comparison/<rig>/)
+    data: dict[str, dict[str, dict[type, Any]]] = defaultdict(lambda: defaultdict(dict))
+    loc: dict[str, Any] = {}
+    main = next((str(r.labels.get("rig", "")) for r in by.get(RecordingArtefact, []) if not _compared(r)), "") or "rig"
+    for kind in (OrderGridArtefact, FstarModelArtefact, PsdArtefact, DistanceArtefact, LocalizationArtefact):
+        for rec in by.get(kind, []):
+            rig = _compared(rec) or main
+            if kind is LocalizationArtefact:
+                loc.setdefault(rig, rec)
+            else:
+                data[rig][condition(rec)].setdefault(kind, rec)
+    rigs = [main, *sorted(r for r in data if r != main)]
+    if data.get(main):
+        sides = f": the thesis, the {rigs[1]} rig and the {main} rig" if len(rigs) > 1 else ""
+        sections[f"FS-TAR models (chapters 6-7){sides}"] = _fstar(data, rigs)
+        dist = _diagnosis(data, loc, rigs)
+        if dist:
+            sections[f"Fault detection and localisation (section 7.2){sides}"] = dist
     st = one(StudyArtefact)
     if st is not None:
         sections["Detection study (beyond the thesis)"] = _study(st)
     return sections
+
+
+def _compared(rec: Any) -> str:
+    """The comparison rig a record belongs to (its path lies under ``results/comparison/<rig>/``), or ""."""
+    path = Path(rec.provenance.path if getattr(rec, "provenance", None) is not None else "").as_posix()
+    marker = "/comparison/"
+    if marker not in f"/{path}":
+        return ""
+    return f"/{path}".split(marker, 1)[1].split("/", 1)[0]
 
 
 def _synthetic(rec: Any) -> bool:
@@ -417,7 +477,11 @@ def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html:
             "",
         ]
     for title, rows in sections.items():
-        lines += [f"## {title}", "", "| quantity | thesis | reference | gearfault | agreement / explanation |"]
+        header = "| quantity | thesis | reference | gearfault | agreement / explanation |"
+        if ": the thesis, the " in title:  # the rigs side by side: the reference column holds the other rig
+            other, main = title.split(": the thesis, the ", 1)[1].removesuffix(" rig").split(" rig and the ")
+            header = f"| quantity | thesis | {other} rig | {main} rig (this run) | explanation |"
+        lines += [f"## {title}", "", header]
         lines.append("|---|---|---|---|---|")
         lines += [f"| {' | '.join(r)} |" for r in rows]
         lines.append("")
