@@ -21,6 +21,7 @@ measured:
   long_average_revs: 2
   samples_per_rev: 2048
   dynamic_rig: {snr_db: 30.0}   # 7 revolutions: a quieter sensor keeps the one-revolution lines clear of noise
+  compare_rigs: []              # the side-by-side table has its own test (tests/stages/test_reproduction.py)
 fstar:
   na_range: [2, 12]
   pa_range: [1, 5]
