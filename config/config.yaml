@@ -243,4 +243,6 @@ detection_study:               # FS-TAR statistics against classical indicators 
   n_bootstrap: 1000
   seed: 20261215
   rig: analytic                # 0.2 s a record; "dynamic" costs about 2.5 s a record (50 min for this grid)
+  # compare: the same study on the dynamic rig, on a grid it can afford, beside this one in detection_study.md
+  # (schema default: 1 cell, 20 healthy and 36 faulty records; null for none)
   chunk_records: 64

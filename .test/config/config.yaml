@@ -41,3 +41,4 @@ detection_study:              # 1 cell, 10 healthy records (PFA 0.1), 3 seeds x 
   chunk_records: 8
   n_reference: 2
   na: 12
+  compare: null                # the side-by-side study has its own test (tests/stages/test_study.py)

@@ -179,7 +179,7 @@ def _cmd_study(args: argparse.Namespace) -> None:
     else:
         if not args.inputs or not args.markdown:
             raise InputError("gearfault study summary: give --inputs (every job artefact) and --markdown")
-        study.run_study_summary(params, args.inputs, args.out, args.markdown)
+        study.run_study_summary(params, args.inputs, args.out, args.markdown, compare=args.compare)
 
 
 def _cmd_figure_gallery(args: argparse.Namespace) -> None:
@@ -342,6 +342,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--reference", help="for 'job': the cell's reference artefact (c<cell>-reference.nc)")
     p.add_argument("--inputs", nargs="*", default=[], help="for 'summary': every job artefact")
     p.add_argument("--markdown", help="for 'summary': the summary table")
+    p.add_argument("--compare", help="for 'summary': another rig's study artefact, set beside this one in the table")
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "figure-study", "detection-study figures (ROC, AUC against severity)", _cmd_figure_study)
     p.add_argument("what", choices=["roc", "auc"])

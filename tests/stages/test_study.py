@@ -116,19 +116,26 @@ def test_bad_jobs_and_missing_pieces(study_config, study, tmp_path):
 
 def test_the_study_draws_from_the_dynamic_rig_when_asked(study_config, tmp_path):
     """detection_study.rig = dynamic: the records come from the dynamic rig (its label in the study's table), each
-    severity a multiple of the severe pitting, and differ from the analytic rig's records of the same seeds."""
-    cfg = study_config(rig="dynamic", locations=["planet"], severities=[2.0], n_healthy=4, pfa=0.25, chunk_records=8)
-    design, _g, chunk = design_from_config(cfg)
-    assert design.rig == "dynamic"
-    jobs = study_jobs(design, chunk)
-    ref = run_study_reference(cfg, "c0-reference", tmp_path / "c0-reference.nc")
-    paths = [run_study_job(cfg, j, ref, tmp_path / f"{j}.nc") for j in jobs]
-    out = run_study_summary(cfg, paths, tmp_path / "study.nc", tmp_path / "study.md")
-    assert "dynamic synthetic rig" in (tmp_path / "study.md").read_text()
-    st = read_artefact(out)
-    peak = st["fstar_distance_peak"].values
+    severity a multiple of the severe pitting, and differ from the analytic rig's records of the same seeds; the
+    analytic study's table sets the dynamic one beside it when given (detection_study.compare)."""
+    grid = dict(locations=["planet"], severities=[2.0], n_healthy=4, pfa=0.25, chunk_records=8)
+    runs = {}
+    for rig, root in (("dynamic", tmp_path / "comparison" / "dynamic"), ("analytic", tmp_path)):
+        cfg = study_config(rig=rig, **grid)
+        design, _g, chunk = design_from_config(cfg)
+        assert design.rig == rig
+        jobs = study_jobs(design, chunk)
+        ref = run_study_reference(cfg, "c0-reference", root / "c0-reference.nc")
+        runs[rig] = (cfg, [run_study_job(cfg, j, ref, root / f"{j}.nc") for j in jobs], root)
+    cfg, paths, root = runs["dynamic"]
+    dyn = run_study_summary(cfg, paths, root / "study.nc", root / "study.md")
+    assert "dynamic synthetic rig" in (root / "study.md").read_text()
+    peak = read_artefact(dyn)["fstar_distance_peak"].values
     assert peak.size == 4 + 2 and np.all(np.isfinite(peak))
-    analytic = study_config(locations=["planet"], severities=[2.0], n_healthy=4, pfa=0.25, chunk_records=8)
-    ref_a = run_study_reference(analytic, "c0-reference", tmp_path / "a-reference.nc")
-    job = run_study_job(analytic, jobs[0], ref_a, tmp_path / "a-job.nc")
-    assert not np.allclose(read_artefact(job)["fstar_distance_peak"].values, peak[: read_artefact(job).sizes["record"]])
+    cfg, paths, root = runs["analytic"]
+    ana = run_study_summary(cfg, paths, root / "study.nc", root / "study.md", compare=dyn)
+    assert not np.allclose(read_artefact(ana)["fstar_distance_peak"].values, peak)
+    md = (root / "study.md").read_text()
+    assert "## Side by side: the analytic rig (above) and the dynamic rig" in md
+    rows = [line for line in md.splitlines() if line.startswith("| analytic |") or line.startswith("| dynamic |")]
+    assert len(rows) == 2 and all("| planet | 2 |" in r for r in rows)

@@ -116,14 +116,22 @@ SCHEMA = {
 }
 
 
-SUMMARY_ONLY_STUDY_KEYS = ("n_bootstrap", "moderate_severity", "severe_severity", "detector", "enabled")
+SUMMARY_ONLY_STUDY_KEYS = ("n_bootstrap", "moderate_severity", "severe_severity", "detector", "enabled", "compare")
 
 
-def study_params(jobs=False):
+def study_section(prefix=""):
+    """The study's section; under ``results/comparison/<rig>/`` the comparison study's, whose keys replace it."""
+    section = CFG["detection_study"]
+    if not prefix:
+        return section
+    return {**{k: v for k, v in section.items() if k != "compare"}, **(section["compare"] or {}), "compare": None}
+
+
+def study_params(jobs=False, prefix=""):
     """The detection study depends on its section, the measured gear set and the carrier speed; the record jobs do
     not depend on the keys only the summary reads (changing the bootstrap reruns the summary, not the records)."""
     name = CFG["measured"]["gearset"]
-    section = CFG["detection_study"]
+    section = study_section(prefix)
     if jobs:
         section = {k: v for k, v in section.items() if k not in SUMMARY_ONLY_STUDY_KEYS}
     part = {
@@ -148,10 +156,10 @@ def measured_recording_inputs(wildcards):
     return files
 
 
-def study_job_names():
+def study_job_names(prefix=""):
     """The study's jobs for this config (c<cell>-<group>-<piece>); a bad study section fails here, by key."""
     try:
-        design, _g, chunk = _plan.design_from_config(json.loads(study_params()))
+        design, _g, chunk = _plan.design_from_config(json.loads(study_params(prefix=prefix)))
     except ConfigError as exc:
         raise WorkflowError(f"gearfault: {exc}") from None
     return _plan.study_jobs(design, chunk)
@@ -245,6 +253,12 @@ def all_targets(gallery=True):
     if gallery:
         targets += ["results/figures/gallery.md", "results/reproduction.md", "results/reproduction.html"]
     return targets
+
+
+def compare_study_prefix():
+    """``comparison/<rig>/`` of the comparison study, or "" when there is none."""
+    compare = CFG["detection_study"]["compare"]
+    return f"comparison/{compare.get('rig', CFG['detection_study']['rig'])}/" if compare else ""
 
 
 def study_targets():

@@ -53,14 +53,14 @@ rule diagnosis_localization:
 
 rule study_reference:
     output:
-        "results/diagnosis/study/{cell}-reference.nc",
+        "results/{prefix}diagnosis/study/{cell}-reference.nc",
     wildcard_constraints:
         cell=r"c\d+",
     params:
-        cfg=study_params(jobs=True),
+        cfg=lambda w: study_params(jobs=True, prefix=w.prefix),
         schema=SCHEMA["study_reference"],
     log:
-        "logs/diagnosis/study/{cell}-reference.log",
+        "logs/{prefix}diagnosis/study/{cell}-reference.log",
     threads: 1
     resources:
         mem_mb=1500,
@@ -73,16 +73,16 @@ rule study_reference:
 
 rule study_job:
     input:
-        reference=lambda w: f"results/diagnosis/study/{w.job.split('-', 1)[0]}-reference.nc",
+        reference=lambda w: f"results/{w.prefix}diagnosis/study/{w.job.split('-', 1)[0]}-reference.nc",
     output:
-        "results/diagnosis/study/{job}.nc",
+        "results/{prefix}diagnosis/study/{job}.nc",
     wildcard_constraints:
         job=r"c\d+-(healthy|planet|sun|ring)-\d+",
     params:
-        cfg=study_params(jobs=True),
+        cfg=lambda w: study_params(jobs=True, prefix=w.prefix),
         schema=SCHEMA["study_job"],
     log:
-        "logs/diagnosis/study/{job}.log",
+        "logs/{prefix}diagnosis/study/{job}.log",
     threads: 1
     resources:
         mem_mb=1500,
@@ -95,22 +95,26 @@ rule study_job:
 
 rule detection_study:
     input:
-        expand("results/diagnosis/study/{job}.nc", job=study_job_names()),
+        jobs=lambda w: expand(f"results/{w.prefix}diagnosis/study/{{job}}.nc", job=study_job_names(w.prefix)),
+        # the comparison study (detection_study.compare), set beside this one in the markdown
+        compare=lambda w: [] if w.prefix or not compare_study_prefix()
+        else [f"results/{compare_study_prefix()}diagnosis/detection_study.nc"],
     output:
-        nc="results/diagnosis/detection_study.nc",
-        md="results/diagnosis/detection_study.md",
+        nc="results/{prefix}diagnosis/detection_study.nc",
+        md="results/{prefix}diagnosis/detection_study.md",
     params:
-        cfg=study_params(),
+        cfg=lambda w: study_params(prefix=w.prefix),
         schema=SCHEMA["study"],
+        compare=lambda w, input: f"--compare {input.compare[0]}" if input.compare else "",
     log:
-        "logs/diagnosis/detection_study.log",
+        "logs/{prefix}diagnosis/detection_study.log",
     threads: 1
     resources:
         mem_mb=2000,
         runtime=20,
     shell:
-        "gearfault -v study summary --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
-        " --markdown {output.md:q} > {log:q} 2>&1"
+        "gearfault -v study summary --inputs {input.jobs:q} --params {params.cfg:q} {params.compare}"
+        " --out {output.nc:q} --markdown {output.md:q} > {log:q} 2>&1"
 
 
 # `snakemake -c2 --configfile config/sweep.yaml --directory runs/sweep -- study`: the study (or a sweep) alone.

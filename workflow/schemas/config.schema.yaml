@@ -727,6 +727,26 @@ properties:
       seed: {type: integer, unit: "1", minimum: 0, default: 20261215, description: Seed of every record (one SeedSequence per record; independent of the job split).}
       rig: {type: string, unit: "-", enum: [analytic, dynamic], default: analytic, description: "Synthetic rig that draws the study's records: the analytic rig (0.2 s a record at 25.6 kHz) or the dynamic one (about 2.5 s a record; its severities multiply the severe-pitting damage on the faulty member's tooth). The default grid of 1168 records takes 4 min on the analytic rig and about 50 min on the dynamic one, on two cores."}
       chunk_records: {type: integer, unit: "1", minimum: 1, default: 64, description: "Records per job (one cell and group per job, split further above this); more jobs run in parallel."}
+      compare:
+        type: [object, "null"]
+        unit: "-"
+        additionalProperties: false
+        description: "A second study on another rig, its results beside this one's in detection_study.md (results/comparison/<rig>/diagnosis/): the keys given here replace this section's; null runs none. The default is the dynamic rig on a grid it can afford in make reproduce (1 cell, 20 healthy and 36 faulty records, about 2 s each)."
+        default: {rig: dynamic, n_healthy: 20, pfa: 0.05, seeds_per_cell: 4, severities: [0.5, 1.0, 2.0], snr_db: [10.0], speed_fluctuation: [0.01], n_bootstrap: 200, moderate_severity: 1.0, severe_severity: 2.0, chunk_records: 12}
+        properties:
+          rig: {type: string, unit: "-", enum: [analytic, dynamic], description: The comparison study's rig.}
+          n_healthy: {type: integer, unit: "1", minimum: 2, description: Healthy records per cell.}
+          pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, description: False-alarm probability.}
+          seeds_per_cell: {type: integer, unit: "1", minimum: 2, description: Faulty records per (location, severity, cell).}
+          severities: {type: array, unit: "1", items: {type: number, exclusiveMinimum: 0}, minItems: 1, description: "Severities, increasing (on the dynamic rig, multiples of the severe pitting)."}
+          locations: {type: array, unit: "-", items: {type: string, enum: [planet, sun, ring]}, minItems: 1, uniqueItems: true, description: Fault locations.}
+          snr_db: {type: array, unit: dB, items: {type: number}, minItems: 1, description: Signal-to-noise ratios.}
+          speed_fluctuation: {type: array, unit: "1", items: {type: number, minimum: 0, exclusiveMaximum: 0.5}, minItems: 1, description: Speed fluctuations.}
+          n_bootstrap: {type: integer, unit: "1", minimum: 10, description: Bootstrap resamples of each AUC interval.}
+          moderate_severity: {type: number, unit: "1", minimum: 0, description: Severity from which the AUC goal is checked.}
+          severe_severity: {type: number, unit: "1", minimum: 0, description: Severity from which the localisation goal is checked.}
+          chunk_records: {type: integer, unit: "1", minimum: 1, description: Records per job.}
+          seed: {type: integer, unit: "1", minimum: 0, description: Seed of every record.}
   recordings:
     type: object
     unit: "-"

@@ -27,7 +27,7 @@ def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, An
     ----------
     stage_config : mapping
         The config (validated here, defaults filled in). It reads ``detection_study`` (every key but
-        ``enabled`` and ``chunk_records`` goes to the design; ``chunk_records`` sets the job size),
+        ``enabled``, ``compare`` and ``chunk_records`` goes to the design; ``chunk_records`` sets the job size),
         ``measured.carrier_speed_hz`` and ``measured.gearset``, and that gear set under ``gearsets``.
 
     Returns
@@ -48,7 +48,7 @@ def design_from_config(stage_config: Mapping[str, Any]) -> tuple[StudyDesign, An
     cfg = validate_config(stage_config, source="stage parameters")
     s, m = cfg["detection_study"], cfg["measured"]
     g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
-    keys = {k: v for k, v in s.items() if k not in ("enabled", "chunk_records")}
+    keys = {k: v for k, v in s.items() if k not in ("enabled", "chunk_records", "compare")}
     for key in ("locations", "severities", "snr_db", "speed_fluctuation"):
         keys[key] = tuple(keys[key])
     try:

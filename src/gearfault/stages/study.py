@@ -317,7 +317,11 @@ def _summary(records: StudyRecords, design: StudyDesign) -> StudySummary:
 
 
 def run_study_summary(
-    stage_config: Mapping[str, Any], jobs: list[str | Path], out: str | Path, markdown: str | Path
+    stage_config: Mapping[str, Any],
+    jobs: list[str | Path],
+    out: str | Path,
+    markdown: str | Path,
+    compare: str | Path | None = None,
 ) -> Path:
     """Gather the jobs, compute the detection quality, write the artefact and the markdown summary.
 
@@ -332,6 +336,9 @@ def run_study_summary(
         The study artefact to write (``results/diagnosis/detection_study.nc``).
     markdown : str or Path
         The summary as markdown (:func:`summary_markdown`).
+    compare : str or Path, optional
+        Another study's artefact (the same study on the other synthetic rig), whose headline results the markdown
+        sets beside this study's (:func:`side_by_side_markdown`).
 
     Returns
     -------
@@ -367,8 +374,59 @@ def run_study_summary(
         reference_models="; ".join(sorted({p.cell.reference_model for p in parts})),
     )
     path = STUDY.write(study, out, config=stage_config)
-    write_text_atomic(markdown, summary_markdown(summary, design, int(records.group.size)))
+    lines = summary_markdown(summary, design, int(records.group.size))
+    if compare is not None:
+        other = STUDY.read(compare)
+        lines += side_by_side_markdown(study, design.rig, other, _rig_of(compare))
+    write_text_atomic(markdown, lines)
     return path
+
+
+def _rig_of(path: str | Path) -> str:
+    parts = Path(path).as_posix().split("/comparison/", 1)
+    return parts[1].split("/", 1)[0] if len(parts) == 2 else "other"
+
+
+def side_by_side_markdown(main: StudyArtefact, main_rig: str, other: StudyArtefact, other_rig: str) -> list[str]:
+    """The two studies' headline results in one table: per location, the detection statistic's AUC and the
+    localisation accuracy at each study's severities, and the detection rate at its PFA.
+
+    Parameters
+    ----------
+    main, other : StudyArtefact
+        This study and the comparison study.
+    main_rig, other_rig : str
+        Their rigs ("analytic", "dynamic").
+
+    Returns
+    -------
+    list of str
+        Markdown lines: a heading, a note on what the severities mean on each rig, and the table.
+    """
+    lines = [
+        "",
+        f"## Side by side: the {main_rig} rig (above) and the {other_rig} rig",
+        "",
+        "The same chain on both rigs' records. Severities differ in meaning: on the analytic rig an impact amplitude "
+        "relative to the first mesh harmonic; on the dynamic rig a multiple of the severe pitting (7 mm of the face "
+        "width out of contact over 1.5 mm of the profile) on the faulty member's tooth. The comparison study's "
+        "grid is smaller (its records cost about 10 times more).",
+        "",
+        "| rig | records | location | severity | AUC (fstar_distance_peak, worst cell) | detection rate at PFA | "
+        "localisation accuracy |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for rig, st in ((main_rig, main), (other_rig, other)):
+        s = st.summary
+        n = int(st.records.group.size)
+        stat = list(s.statistics).index("fstar_distance_peak") if "fstar_distance_peak" in s.statistics else 0
+        for li, loc in enumerate(s.locations):
+            for si, sev in enumerate(s.severities):
+                auc = float(np.nanmin(s.auc[stat, :, li, si]))
+                rate = float(np.nanmean(s.detection_rate[stat, :, li, si]))
+                acc = float(s.accuracy[si, li])
+                lines.append(f"| {rig} | {n} | {loc} | {sev:g} | {auc:.3f} | {rate:.2f} | {acc:.2f} |")
+    return lines
 
 
 def _cell_label(c: tuple[float, float]) -> str:
