@@ -24,3 +24,4 @@ detection_study:
   speed_fluctuation: [0.01, 0.05]
   pfa: 0.01
   chunk_records: 4               # records per job: small jobs for a scheduler to spread (the default study: 64)
+  compare: null                  # the default config's second study on the dynamic rig is not part of the sweep

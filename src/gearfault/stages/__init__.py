@@ -90,6 +90,8 @@ run_study_job
     One job's records against its cell's reference.
 run_study_summary, summary_markdown
     Every job gathered into the detection quality, and its markdown tables.
+side_by_side_markdown
+    Two studies' headline results (on the two rigs) in one markdown table.
 run_study_in_memory
     The whole study in one process, for a notebook.
 design_from_config, study_jobs, study_references, reference_of, GROUPS

@@ -393,10 +393,14 @@ def side_by_side_markdown(main: StudyArtefact, main_rig: str, other: StudyArtefa
 
     Parameters
     ----------
-    main, other : StudyArtefact
-        This study and the comparison study.
-    main_rig, other_rig : str
-        Their rigs ("analytic", "dynamic").
+    main : StudyArtefact
+        This study.
+    main_rig : str
+        Its rig ("analytic" or "dynamic").
+    other : StudyArtefact
+        The comparison study.
+    other_rig : str
+        Its rig.
 
     Returns
     -------
