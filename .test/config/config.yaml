@@ -38,7 +38,7 @@ detection_study:              # 1 cell, 10 healthy records (PFA 0.1), 3 seeds x 
   speed_fluctuation: [0.01]
   duration_s: 1.2
   long_average_revs: 2
-  chunk_records: 8
+  chunk_records: 10           # the 10 healthy records in one job: 4 record jobs
   n_reference: 2
   na: 12
   compare: null                # the side-by-side study has its own test (tests/stages/test_study.py)

@@ -1,11 +1,12 @@
 """Shared by the workflow tests: two cold runs of the CI-sized DAG per session, and a snakemake runner.
 
-The DAG runs in a temporary working directory with the repository's Snakefile and
-`.test/config/config.yaml` merged over the default config. `workdir` is a local run; `second_cold_run` is a second
-cold run in another folder, through Snakemake's SLURM executor on the local test cluster where this machine can
-host one (root, apt-get or SLURM installed) and locally otherwise. The determinism test compares the two (two cold
-runs, byte for byte) and the SLURM test checks that the second went through SLURM: one DAG run serves both, which
-keeps `make test` within its budget (the SLURM run alone takes 5 to 7 minutes on 2 cores).
+The DAG runs in a temporary working directory with the repository's Snakefile and `.test/config/config.yaml`
+merged over the default config. `workdir` is a local run of the whole DAG; `second_cold_run` is a second cold run,
+in another folder, of every netCDF artefact and Rerun recording the first wrote (not the figures and markdown
+tables, which nothing compares). It goes through Snakemake's SLURM executor on the local test cluster where this
+machine can host one (root, apt-get or SLURM installed) and runs locally otherwise. The determinism test compares
+the two (two cold runs, byte for byte) and the SLURM test checks that the second went through SLURM: one DAG run
+serves both, which keeps `make test` within its budget (the SLURM run takes about 2.5 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -156,7 +157,12 @@ def second_cold_run(request, workdir, tmp_path_factory) -> ColdRun:
     # --cores 2, as in the local run: under the SLURM executor it caps each job's threads (and so its BLAS threads)
     # as locally, and at the node's two CPUs, not the number of jobs at once.
     args = PROFILE_ARGS if cluster is not None else ()
-    rc, out, seconds = _run(snakemake_cmd(wd, *args, cores=2), timeout=HUNG_S)
+    # Every artefact the two tests compare (netCDF and Rerun recordings), with all the jobs they need; not the
+    # figures, markdown tables and gallery, which neither compares (about a third of the local run's CPU time).
+    compared = sorted(
+        p.relative_to(workdir).as_posix() for pattern in ("*.nc", "*.rrd") for p in (workdir / "results").rglob(pattern)
+    )
+    rc, out, seconds = _run(snakemake_cmd(wd, *args, "--", *compared, cores=2), timeout=HUNG_S)
     executor = "slurm" if cluster is not None else "local"
     print(f"second cold run of the CI DAG ({executor}): {seconds:.0f} s")
     assert rc == 0, out[-5000:]

@@ -8,7 +8,9 @@ from gearfault.core.errors import ConfigError
 from gearfault.io.config import validate_config
 
 try:
-    CFG = validate_config(config, source="workflow config")
+    # A job's own Snakemake process (a cluster job starts two) skips building the models: the process that
+    # planned the DAG built them from the same config.
+    CFG = validate_config(config, source="workflow config", build_models=workflow.is_main_process)
 except ConfigError as exc:
     raise WorkflowError(f"gearfault: {exc}") from None
 

@@ -43,6 +43,7 @@ rule fstar_model:
 
 
 rule fstar_psd:
+    localrule: True
     input:
         "results/{prefix}fstar/{condition}_model.nc",
     output:

@@ -27,6 +27,7 @@ rule measured_recording:
 
 
 rule measured_tsa:
+    localrule: True
     input:
         "results/{prefix}rig/{condition}.nc",
     output:
@@ -45,6 +46,7 @@ rule measured_tsa:
 
 
 rule measured_spectra:
+    localrule: True
     input:
         "results/{prefix}rig/{condition}.nc",
         "results/{prefix}tsa/{condition}.nc",

@@ -47,6 +47,7 @@ rule planetary_sidebands:
 
 
 rule planetary_validation:
+    localrule: True
     output:
         "results/planetary/validation.nc",
     params:

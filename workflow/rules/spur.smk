@@ -2,6 +2,7 @@
 
 
 rule spur_stiffness:
+    localrule: True
     output:
         "results/spur/mesh_stiffness.nc",
     params:

@@ -20,6 +20,7 @@ rule kinematics:
 
 
 rule modal_table:
+    localrule: True
     output:
         "results/verification/modal_table.nc",
     params:

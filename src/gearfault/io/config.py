@@ -223,7 +223,7 @@ def _fill_defaults(instance: Any, schema: dict[str, Any], root: dict[str, Any]) 
                 _fill_defaults(value, extra, root)
 
 
-def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dict[str, Any]:
+def validate_config(config: Mapping[str, Any], *, source: str = "config", build_models: bool = True) -> dict[str, Any]:
     """Validate ``config`` against the schema and return a copy with defaults filled in.
 
     Also builds every gear set and model once, so that geometric errors
@@ -235,6 +235,11 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
         The configuration (as loaded from YAML or given by Snakemake).
     source : str
         Where it came from, for messages (a file name).
+    build_models : bool
+        Build the gear sets and models too (default). The workflow passes False in the Snakemake processes that
+        run one job (a cluster job parses the Snakefile twice): the process that planned the DAG has already
+        built them from the same config, and building imports the dynamics (numba, scipy.linalg), about 0.6 s a
+        parse.
 
     Returns
     -------
@@ -257,9 +262,17 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
     if errors:
         raise ConfigError(f"{source}: {_format_error(errors[0])}")
     _fill_defaults(cfg, schema, schema)
-    for name, spec in cfg["gearsets"].items():
-        gearset_from_config(name, spec, source=source)
     given = set(config)
+    _check_cross_references(cfg, given, source)
+    if build_models:
+        _build_models(cfg, given, source)
+    if "measured" in given:
+        _check_measured(cfg["measured"], source)
+    return cfg
+
+
+def _check_cross_references(cfg: dict[str, Any], given: set[str], source: str) -> None:
+    """Keys that must agree with other keys: gear set names, operating points, the spur pair's time span."""
     for stage in ("kinematics", "mesh_phasing"):
         if stage not in given:
             continue
@@ -273,51 +286,58 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config") -> dic
     for name in kin.get("gearsets", []):
         if name not in kin.get("operating_points", {}):
             raise ConfigError(f"{source}: config key 'kinematics.operating_points' has no speed for gear set {name!r}")
+    if "spur" in given and cfg["spur"]["discard_s"] >= cfg["spur"]["duration_s"]:
+        raise ConfigError(
+            f"{source}: config key 'spur.discard_s' = {cfg['spur']['discard_s']}: must be shorter than "
+            f"spur.duration_s = {cfg['spur']['duration_s']}"
+        )
+
+
+def _build_models(cfg: dict[str, Any], given: set[str], source: str) -> None:
+    """Build every gear set and every model the given sections describe; a ConfigError names the key."""
+    for name, spec in cfg["gearsets"].items():
+        gearset_from_config(name, spec, source=source)
     if "spur" in given:
         for case in cfg["spur"]["cases"]:
             spur_model_from_config(cfg["spur"], case, source=source)
-            if cfg["spur"]["discard_s"] >= cfg["spur"]["duration_s"]:
-                raise ConfigError(
-                    f"{source}: config key 'spur.discard_s' = {cfg['spur']['discard_s']}: must be shorter than "
-                    f"spur.duration_s = {cfg['spur']['duration_s']}"
-                )
         for x in cfg["spur"]["stiffness_profile_shifts"]:
             spur_pair_from_config(cfg["spur"]["pair"], profile_shift=x, source=source)
     if "planetary" in given:
         for kind in cfg["planetary"]["models"]:
             for case in cfg["planetary"]["cases"]:
                 planetary_model_from_config(cfg, kind, case, source=source)
-    if "measured" in given:
-        m = cfg["measured"]
-        names = m["conditions"]
-        reserved = {"sidebands"}  # file names of the cross-condition artefacts beside results/spectra/{condition}.nc
-        for c in names:
-            if c in reserved or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_-]*", c):
-                raise ConfigError(
-                    f"{source}: config key 'measured.conditions' has {c!r}: a condition must be letters, digits, '_' "
-                    f"or '-' and not one of {sorted(reserved)}"
-                )
-        if len(set(names)) != len(names):
-            raise ConfigError(f"{source}: config key 'measured.conditions' = {names}: lists a condition twice")
-        if m["source"] == "recordings":
-            for c in names:
-                if c not in m["recordings"]:
-                    raise ConfigError(
-                        f"{source}: config key 'measured.recordings' has no entry for condition {c!r} (listed in "
-                        f"measured.conditions); add one with its path and channel, or drop the condition"
-                    )
-            check_recording_paths(m, source=source)
-        if m["reference_condition"] is None:
-            m["reference_condition"] = names[0]
-        if m["reference_condition"] not in names:
-            raise ConfigError(
-                f"{source}: config key 'measured.reference_condition' = {m['reference_condition']!r}: must be one "
-                f"of measured.conditions {names}"
-            )
     if "modal_table" in given:
         for n in cfg["modal_table"]["n_planets"]:
             lin_parker_from_config(cfg["modal_table"]["model"], n_planets=n, source=source)
-    return cfg
+
+
+def _check_measured(m: dict[str, Any], source: str) -> None:
+    """The measured section's conditions, recordings and reference condition (filled in when null)."""
+    names = m["conditions"]
+    reserved = {"sidebands"}  # file names of the cross-condition artefacts beside results/spectra/{condition}.nc
+    for c in names:
+        if c in reserved or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_-]*", c):
+            raise ConfigError(
+                f"{source}: config key 'measured.conditions' has {c!r}: a condition must be letters, digits, '_' "
+                f"or '-' and not one of {sorted(reserved)}"
+            )
+    if len(set(names)) != len(names):
+        raise ConfigError(f"{source}: config key 'measured.conditions' = {names}: lists a condition twice")
+    if m["source"] == "recordings":
+        for c in names:
+            if c not in m["recordings"]:
+                raise ConfigError(
+                    f"{source}: config key 'measured.recordings' has no entry for condition {c!r} (listed in "
+                    f"measured.conditions); add one with its path and channel, or drop the condition"
+                )
+        check_recording_paths(m, source=source)
+    if m["reference_condition"] is None:
+        m["reference_condition"] = names[0]
+    if m["reference_condition"] not in names:
+        raise ConfigError(
+            f"{source}: config key 'measured.reference_condition' = {m['reference_condition']!r}: must be one "
+            f"of measured.conditions {names}"
+        )
 
 
 def _refuse_non_finite(node: Any, source: str, path: tuple[str, ...] = ()) -> None:
