@@ -116,11 +116,13 @@ def test_kill_9_during_long_rules_then_resume_is_byte_identical(workdir, tmp_pat
     # orphaned jobs of the second kill may still be writing; the resumed run reruns incomplete jobs itself
     r = snakemake(wd, "--", *TARGETS)
     assert r.returncode == 0, r.stderr[-3000:]
-    assert _no_truncated_artefacts(wd) >= 20
+    # the 15-DOF planet-crack case; two conditions' recording, TSA, spectra, grid and model, the sidebands and the
+    # distance; the study's reference, its 4 record jobs and the summary
+    assert _no_truncated_artefacts(wd) == 1 + 12 + 6
     left = [p for p in (wd / "results").rglob("*.tmp")]
     assert not left, left
     mine, clean = digests(wd), digests(workdir)
-    assert set(mine) <= set(clean) and len(mine) >= 20
+    assert set(mine) <= set(clean) and len(mine) == 19
     differ = [k for k in mine if mine[k] != clean[k]]
     assert not differ, f"{len(differ)} of {len(mine)} artefacts differ from the clean run's: {differ}"
     r = snakemake(wd, "-n", "--", *TARGETS)
