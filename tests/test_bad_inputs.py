@@ -170,6 +170,44 @@ def c_yaml_duplicate_key(env):
     return argv, [str(p), "line 3", "'measured.seed' is given twice", "first on line 2", "delete one"]
 
 
+def c_yaml_alias(env):
+    argv, p = _validate(env, "alias", "measured:\n  conditions: &c [healthy]\nfstar:\n  pa_range: *c\n")
+    return argv, [str(p), "line 2", "YAML anchor &c", "no anchors or aliases", "write the value out"]
+
+
+def c_yaml_alias_expansion(env):
+    # nine levels of ten aliases each: 10^9 strings once expanded, from eleven short lines
+    lines = ["a0: &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
+    lines += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 10)}]" for i in range(1, 10)]
+    argv, p = _validate(env, "laughs", "\n".join(lines) + "\n")
+    return argv, [str(p), "line 1", "YAML anchor &a0", "can expand without bound"]
+
+
+def c_yaml_recursive_alias(env):
+    argv, p = _validate(env, "recursive", "measured:\n  conditions: &loop [healthy, *loop]\n")
+    return argv, [str(p), "line 2", "YAML anchor &loop", "write the value out"]
+
+
+def c_yaml_nested_too_deep(env):
+    argv, p = _validate(env, "deep", "measured:\n  conditions: " + "[" * 40 + "]" * 40 + "\n")
+    return argv, [str(p), "line 2", "nested 17 levels deep", "more than the 16", "check the indentation"]
+
+
+def c_params_duplicate_key(env):
+    argv = ["modal-table", "--params", '{"modal_table": {}, "modal_table": {}}', "--out", str(env.file("m.nc"))]
+    return argv, ["--params gives the key 'modal_table' twice", "delete one"]
+
+
+def c_params_nested_too_deep(env):
+    argv = ["modal-table", "--params", '{"a": ' + "[" * 30 + "]" * 30 + "}", "--out", str(env.file("m.nc"))]
+    return argv, ["--params nests deeper than the 16 levels"]
+
+
+def c_params_nesting_beyond_the_parser(env):
+    argv = ["modal-table", "--params", '{"a": ' + "[" * 100_000 + "]" * 100_000 + "}", "--out", str(env.file("m.nc"))]
+    return argv, ["--params nests deeper than the 16 levels"]
+
+
 def c_yaml_not_utf8(env):
     argv, p = _validate(env, "latin1", "measured:\n  source: synth\xe9tic\n".encode("latin-1"))
     return argv, [str(p), "line 2", "not UTF-8", "0xe9", "save the file as UTF-8"]

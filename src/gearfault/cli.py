@@ -25,13 +25,33 @@ from gearfault import __version__
 from gearfault.core.errors import ConfigError, GearfaultError, InputError
 
 
+def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """json's object_pairs_hook: a key given twice in one object is an error, as in a YAML config."""
+    out: dict[str, Any] = {}
+    for k, v in pairs:
+        if k in out:
+            raise ConfigError(f"--params gives the key {k!r} twice in one object; JSON would keep the last: delete one")
+        out[k] = v
+    return out
+
+
 def _json_arg(text: str) -> dict[str, Any]:
+    from gearfault.io.config import MAX_CONFIG_DEPTH
+
     try:
-        value = json.loads(text)
+        value = json.loads(text, object_pairs_hook=_unique_keys)
     except json.JSONDecodeError as exc:
         raise ConfigError(f"--params is not valid JSON ({exc.msg} at character {exc.pos})") from None
+    except RecursionError:
+        raise ConfigError(f"--params nests deeper than the {MAX_CONFIG_DEPTH} levels a config may have") from None
     if not isinstance(value, dict):
         raise ConfigError(f"--params must be a JSON object, got {type(value).__name__}")
+    level, depth = [value], 0
+    while level:
+        depth += 1
+        if depth > MAX_CONFIG_DEPTH:
+            raise ConfigError(f"--params nests deeper than the {MAX_CONFIG_DEPTH} levels a config may have")
+        level = [c for n in level for c in (n.values() if isinstance(n, dict) else n) if isinstance(c, (dict, list))]
     return value
 
 

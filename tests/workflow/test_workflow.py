@@ -245,6 +245,17 @@ def test_bad_config_is_one_clear_error(tmp_path):
     assert "Traceback" not in r.stdout + r.stderr
 
 
+def test_a_config_file_with_an_alias_is_refused_before_any_job(tmp_path):
+    """Snakemake reads --configfile itself; the Snakefile reads each file again as the CLI does."""
+    bad = tmp_path / "alias.yaml"
+    bad.write_text("measured:\n  conditions: &c [healthy]\n  reference_condition: healthy\nfstar:\n  x: *c\n")
+    r = snakemake(tmp_path, "-n", configfiles=(bad,))
+    out = r.stdout + r.stderr
+    assert r.returncode != 0
+    assert f"{bad}: line 2: YAML anchor &c: configs take no anchors or aliases" in out, out[-2000:]
+    assert "Traceback" not in out
+
+
 def _rule_blocks() -> dict[str, str]:
     """Each rule's text in workflow/rules/*.smk and the Snakefile."""
     blocks = {}

@@ -5,9 +5,13 @@ from pathlib import Path
 
 from gearfault.core.canonical import canonical_json
 from gearfault.core.errors import ConfigError
-from gearfault.io.config import validate_config
+from gearfault.io.config import load_yaml, validate_config
 
 try:
+    # Snakemake has already read the config files; read them again as the CLI does, which refuses anchors and
+    # aliases, keys given twice and nesting too deep, naming the file and line
+    for _configfile in workflow.configfiles:
+        load_yaml(_configfile)
     # A job's own Snakemake process (a cluster job starts two) skips building the models: the process that
     # planned the DAG built them from the same config.
     CFG = validate_config(config, source="workflow config", build_models=workflow.is_main_process)

@@ -36,6 +36,8 @@ from gearfault.io.models import (
 )
 
 SCHEMA_PATH = Path(__file__).with_name("config.schema.yaml")
+#: the deepest nesting of mappings and lists a config file (or ``--params``) may have
+MAX_CONFIG_DEPTH = 16
 log = logging.getLogger(__name__)
 
 
@@ -56,7 +58,10 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
     """Read a YAML mapping with ``yaml.safe_load``; errors name the file.
 
     Besides YAML syntax, refuses what PyYAML accepts silently or reports as a Python error: a file that is
-    not UTF-8 text, a folder, and a key given twice in one mapping (YAML keeps only the last one).
+    not UTF-8 text, a folder, a key given twice in one mapping (YAML keeps only the last one), anchors and
+    aliases (``&name`` / ``*name``: a config is plain keys and values, and aliases let a few lines expand to
+    gigabytes or recurse forever), and nesting deeper than :data:`MAX_CONFIG_DEPTH` levels. These are checked
+    on the parser's events, before anything is built.
 
     Parameters
     ----------
@@ -72,7 +77,7 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
     ------
     ConfigError
         Naming the file (and the line where known): missing, a folder, unreadable, not UTF-8, not valid YAML,
-        a duplicated key, or a top level that is not a mapping.
+        a duplicated key, an anchor or alias, nesting too deep, or a top level that is not a mapping.
     """
     path = Path(path)
     try:
@@ -91,6 +96,7 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
             f"{path}: line {line}: not UTF-8 text (byte 0x{raw[exc.start]:02x}); save the file as UTF-8"
         ) from None
     try:
+        _refuse_aliases_and_depth(text, path)
         _refuse_duplicate_keys(text, path)
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
@@ -102,6 +108,30 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: the top level must be a mapping of keys, got {type(data).__name__}")
     return data
+
+
+def _refuse_aliases_and_depth(text: str, path: Path) -> None:
+    """A :class:`ConfigError` at the first anchor, alias or too-deep collection, from the parser's events."""
+    depth = 0
+    for event in yaml.parse(text, Loader=yaml.SafeLoader):
+        line = event.start_mark.line + 1
+        anchor = getattr(event, "anchor", None)
+        if isinstance(event, yaml.AliasEvent) or anchor is not None:
+            sign = "*" if isinstance(event, yaml.AliasEvent) else "&"
+            raise ConfigError(
+                f"{path}: line {line}: YAML {'alias' if sign == '*' else 'anchor'} {sign}{anchor}: configs take no "
+                f"anchors or aliases (they can expand without bound); write the value out, or put shared values in "
+                f"a second file given with another --configfile"
+            )
+        if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            depth += 1
+            if depth > MAX_CONFIG_DEPTH:
+                raise ConfigError(
+                    f"{path}: line {line}: nested {depth} levels deep, more than the {MAX_CONFIG_DEPTH} a config "
+                    f"may have (the deepest key of the schema is 4 levels down); check the indentation or brackets"
+                )
+        elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+            depth -= 1
 
 
 def _refuse_duplicate_keys(text: str, path: Path) -> None:
