@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import subprocess
 import sys
 from collections.abc import Callable
@@ -208,6 +209,16 @@ def c_params_nesting_beyond_the_parser(env):
     return argv, ["--params nests deeper than the 16 levels"]
 
 
+def c_yaml_key_not_text(env):
+    argv, p = _validate(env, "int_key", "measured:\n  recordings:\n    1: {path: a.h5, channel: x}\n")
+    return argv, [str(p), "line 3", "'measured.recordings.1' is read as a YAML int", "quote it, as '1'"]
+
+
+def c_yaml_key_read_as_a_boolean(env):
+    argv, p = _validate(env, "bool_key", "measured:\n  conditions: [on]\n  recordings:\n    on: {path: a}\n")
+    return argv, [str(p), "line 4", "'measured.recordings.on' is read as a YAML bool", "quote it"]
+
+
 def c_yaml_not_utf8(env):
     argv, p = _validate(env, "latin1", "measured:\n  source: synth\xe9tic\n".encode("latin-1"))
     return argv, [str(p), "line 2", "not UTF-8", "0xe9", "save the file as UTF-8"]
@@ -246,6 +257,11 @@ def c_config_unknown_key(env):
 def c_config_wrong_type(env):
     argv, p = _validate(env, "type", "measured:\n  samples_per_rev: lots\n")
     return argv, [str(p), "'measured.samples_per_rev' = 'lots' (str)", "must be of type integer"]
+
+
+def c_config_float_for_an_integer(env):
+    argv, p = _validate(env, "float_int", "measured:\n  samples_per_rev: 2048.0\n")
+    return argv, [str(p), "'measured.samples_per_rev' = 2048.0 (float)", "must be of type integer", "write 2048"]
 
 
 def c_config_out_of_range(env):
@@ -692,6 +708,38 @@ def a_variable_removed(env):
 def a_attribute_removed(env):
     p = _altered(env, "altered_attr.nc", drop_attr="samples_per_rev")
     return _grid(env, p), [str(p), "lacks attribute samples_per_rev", "delete it and rerun"]
+
+
+def _kinematics_to(env: Env, out: Path) -> list[str]:
+    kinematics = {"gearsets": ["thesis_rig"], "operating_points": {"thesis_rig": {"carrier_speed_hz": 6.0}}}
+    params = {"gearsets": {"thesis_rig": env.gearsets["thesis_rig"]}, "kinematics": kinematics}
+    return ["kinematics", "--params", json.dumps(params), "--out", str(out)]
+
+
+def a_out_is_a_fifo(env):
+    p = env.file("out_fifo.nc")
+    if not p.exists():
+        os.mkfifo(p)
+    return _kinematics_to(env, p), [str(p), "the output path is a FIFO, not a regular file", "give a file path"]
+
+
+def a_out_is_a_folder(env):
+    p = env.file("out_folder.nc")
+    p.mkdir(exist_ok=True)
+    return _kinematics_to(env, p), [str(p), "the output path is a folder, not a regular file"]
+
+
+def a_out_name_too_long(env):
+    p = env.file("k" * 250 + ".nc")
+    return _kinematics_to(env, p), [str(p), "cannot write the output (File name too long)", "shorten the file"]
+
+
+def a_out_under_a_symlink_loop(env):
+    loop = env.file("loop")
+    if not loop.is_symlink():
+        loop.symlink_to(loop)
+    p = loop / "k.nc"
+    return _kinematics_to(env, p), [str(p), "Too many levels of symbolic links", "points back at itself"]
 
 
 def a_wrong_number_of_inputs(env):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import os
 import signal
 import subprocess
@@ -11,6 +12,7 @@ import time
 import pytest
 
 from gearfault.core.atomic import atomic_path, remove_stale_temporaries, temporary_path
+from gearfault.core.errors import ArtefactError
 from tests.limits import HUNG_S
 
 WRITER = """
@@ -73,3 +75,27 @@ def test_files_get_the_usual_permissions_not_mkstemps(tmp_path):
         os.umask(umask)
     assert (tmp_path / "c.nc").stat().st_mode & 0o777 == 0o644
     assert bare.stat().st_mode & 0o777 == 0o644
+
+
+@pytest.mark.parametrize(
+    ("code", "fix"),
+    [(errno.ENOSPC, "free some space"), (errno.EROFS, "read-only"), (errno.EACCES, "permissions")],
+)
+def test_a_refused_write_is_one_error_naming_the_path_and_leaves_nothing(tmp_path, code, fix):
+    """A full disk, a read-only file system or a folder without write permission (which root, as in CI, does
+    not meet) raised inside the write: ArtefactError with the cause and the fix, no temporary, no target."""
+    target = tmp_path / "artefact.nc"
+    with pytest.raises(ArtefactError) as info:
+        with atomic_path(target) as tmp:
+            tmp.write_bytes(b"half")
+            raise OSError(code, os.strerror(code))
+    assert str(info.value).startswith(f"{target}: cannot write the output ({os.strerror(code)})")
+    assert fix in str(info.value)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_error_that_is_not_the_file_systems_passes_through(tmp_path):
+    with pytest.raises(KeyError):
+        with atomic_path(tmp_path / "a.nc"):
+            raise KeyError("x")
+    assert list(tmp_path.iterdir()) == []

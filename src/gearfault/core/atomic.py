@@ -3,12 +3,20 @@
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import re
 import socket
+import stat
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
+
+from gearfault.core.errors import ArtefactError
+
+#: errors of the file system a user can cause and fix (no space, read-only, no permission, name too long, ...)
+_WRITE_ERRNOS = {errno.ENOSPC, errno.EROFS, errno.EACCES, errno.EPERM, errno.ENAMETOOLONG, errno.EDQUOT, errno.ELOOP}
+_WRITE_ERRNOS |= {errno.ENOTDIR, errno.EEXIST, errno.EISDIR, errno.EFBIG}
 
 
 @contextlib.contextmanager
@@ -37,8 +45,12 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
 
     Raises
     ------
+    ArtefactError
+        ``target`` exists and is not a regular file (a folder, a device, a FIFO), or the file system refused
+        the write (no space left, read-only, no permission, a name too long, a symlink loop), naming the path
+        and the cause.
     BaseException
-        Whatever the ``with`` block raised, re-raised after the temporary file is removed.
+        Whatever else the ``with`` block raised, re-raised after the temporary file is removed.
     """
     target = Path(target)
     tmp = temporary_path(target)
@@ -47,10 +59,62 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
         with open(tmp, "rb+") as fh:
             os.fsync(fh.fileno())
         os.replace(tmp, target)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
+    except BaseException as exc:
+        with contextlib.suppress(OSError):
             tmp.unlink()
+        if isinstance(exc, OSError) and not isinstance(exc, ArtefactError) and exc.errno in _WRITE_ERRNOS:
+            raise _write_error(target, exc) from None
         raise
+
+
+def _write_error(target: Path, exc: OSError) -> ArtefactError:
+    """The one-line error for a write the file system refused."""
+    fix = {
+        errno.ENOSPC: "free some space or write elsewhere",
+        errno.EDQUOT: "free some of your quota or write elsewhere",
+        errno.EROFS: "the file system is read-only: write elsewhere",
+        errno.ENAMETOOLONG: "shorten the file or folder name",
+        errno.ELOOP: "a symbolic link on the path points back at itself: fix or remove it",
+    }.get(exc.errno or 0, "check the folder's permissions or write elsewhere")
+    return ArtefactError(f"{target}: cannot write the output ({os.strerror(exc.errno or 0)}); {fix}")
+
+
+def check_output_target(target: str | os.PathLike[str]) -> Path:
+    """Refuse an output path that exists and is not a regular file: writing would replace a folder's entry,
+    a device node or a FIFO.
+
+    Parameters
+    ----------
+    target : str or os.PathLike
+        The output file.
+
+    Returns
+    -------
+    pathlib.Path
+        ``target`` as a path.
+
+    Raises
+    ------
+    ArtefactError
+        Naming the path and what it is.
+    """
+    target = Path(target)
+    try:
+        mode = os.stat(target).st_mode
+    except FileNotFoundError:
+        return target  # new file (or a dangling symlink, which the rename replaces)
+    except OSError as exc:
+        raise _write_error(target, exc) from None
+    if not stat.S_ISREG(mode):
+        kind = (
+            "a folder"
+            if stat.S_ISDIR(mode)
+            else "a device"
+            if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
+            else ("a FIFO" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+        )
+        raise ArtefactError(f"{target}: the output path is {kind}, not a regular file; give a file path to write")
+    return target
 
 
 def temporary_path(target: str | os.PathLike[str]) -> Path:
@@ -68,13 +132,23 @@ def temporary_path(target: str | os.PathLike[str]) -> Path:
     -------
     pathlib.Path
         Path of the new, empty temporary file, in ``target``'s folder.
+
+    Raises
+    ------
+    ArtefactError
+        As :func:`check_output_target`, or when the folder cannot be created or written.
     """
-    target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    remove_stale_temporaries(target)
-    fd, name = tempfile.mkstemp(
-        prefix=f".{target.stem}.{_host()}.{os.getpid()}.", suffix=f"{target.suffix}.tmp", dir=target.parent
-    )
+    target = check_output_target(target)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        remove_stale_temporaries(target)
+        fd, name = tempfile.mkstemp(
+            prefix=f".{target.stem}.{_host()}.{os.getpid()}.", suffix=f"{target.suffix}.tmp", dir=target.parent
+        )
+    except OSError as exc:
+        if exc.errno in _WRITE_ERRNOS:
+            raise _write_error(target, exc) from None
+        raise
     os.close(fd)
     # the usual permissions (0666 minus the umask), not mkstemp's 0600, whoever renames the file
     umask = os.umask(0)

@@ -41,6 +41,18 @@ MAX_CONFIG_DEPTH = 16
 log = logging.getLogger(__name__)
 
 
+def _is_integer(checker: Any, instance: Any) -> bool:
+    """JSON Schema counts 2048.0 as an integer; a config's integer keys take ints only (a float would reach the
+    stage as a float and fail there, far from its key)."""
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+_Validator = jsonschema.validators.extend(
+    jsonschema.Draft202012Validator,
+    type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine("integer", _is_integer),
+)
+
+
 @cache
 def config_schema() -> dict[str, Any]:
     """The config JSON schema as a dict (read from :data:`SCHEMA_PATH` once a process).
@@ -135,7 +147,8 @@ def _refuse_aliases_and_depth(text: str, path: Path) -> None:
 
 
 def _refuse_duplicate_keys(text: str, path: Path) -> None:
-    """A :class:`ConfigError` if a mapping of the YAML document repeats a key (composing only, no objects built)."""
+    """A :class:`ConfigError` if a mapping of the YAML document repeats a key or has a key that is not text
+    (composing only, no objects built)."""
     loader = yaml.SafeLoader(text)
     try:
         root = loader.get_single_node()
@@ -148,6 +161,13 @@ def _refuse_duplicate_keys(text: str, path: Path) -> None:
             seen: dict[str, int] = {}
             for k, v in node.value:
                 key = str(k.value) if isinstance(k, yaml.ScalarNode) else None
+                if key is not None and k.tag != "tag:yaml.org,2002:str":
+                    kind = k.tag.rsplit(":", 1)[-1]
+                    full = f"{where}.{key}" if where else key
+                    raise ConfigError(
+                        f"{path}: line {k.start_mark.line + 1}: config key {full!r} is read as a YAML {kind}, not "
+                        f"text (YAML reads 1, 2.5, yes, on and null as values): quote it, as '{key}'"
+                    )
                 if key is not None and key != "<<":
                     full = f"{where}.{key}" if where else key
                     if key in seen:
@@ -197,6 +217,8 @@ def _format_error(err: jsonschema.ValidationError) -> str:
     if v == "type":
         expected = s["type"] if isinstance(s["type"], str) else " or ".join(s["type"])
         msg = f"config key {key!r} = {_describe(inst)}: must be of type {expected}"
+        if isinstance(inst, float) and "integer" in expected and inst.is_integer():
+            msg += f"; write {int(inst)}, without the decimal point"
         if isinstance(inst, str):
             try:
                 float(inst)
@@ -287,7 +309,7 @@ def validate_config(config: Mapping[str, Any], *, source: str = "config", build_
     schema = config_schema()
     cfg = copy.deepcopy(dict(config))
     _refuse_non_finite(cfg, source)
-    validator = jsonschema.Draft202012Validator(schema)
+    validator = _Validator(schema)
     errors = sorted(validator.iter_errors(cfg), key=lambda e: (list(map(str, e.absolute_path)), e.validator))
     if errors:
         raise ConfigError(f"{source}: {_format_error(errors[0])}")
