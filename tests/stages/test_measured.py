@@ -1,5 +1,7 @@
 """workflow-level (no Snakemake) + badinput: the measured-data stages on the synthetic rig and on a manifest."""
 
+import hashlib
+
 import numpy as np
 import pytest
 
@@ -29,6 +31,7 @@ def test_manifest_recordings_run_through_the_same_stages(tmp_path, stage_config)
     run_cwt(cfg, t, tmp_path / "cwt.nc")
     rig = read_artefact(r)
     assert int(rig.attrs["synthetic"]) == 0 and rig.attrs["source_file"] == str(path)
+    assert rig.attrs["source_sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
     spec = read_artefact(s)
     assert float(spec["order_spectrum"].sel(order=72)) > 100 * float(spec["order_spectrum"].sel(order=73))
     tsa = read_artefact(t)

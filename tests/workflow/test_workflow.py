@@ -6,16 +6,20 @@ and `.test/config/config.yaml` merged over the default config.
 
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from gearfault.io.artefacts import read_artefact
+from gearfault.io.readers import write_recording
 from gearfault.io.schemas import SCHEMA_PLANETARY_CASE, SCHEMA_RIG
+from gearfault.rig import simulate_recording
 from tests.limits import HUNG_S
 from tests.workflow.conftest import REPO, planned_rules, snakemake
 
@@ -254,6 +258,32 @@ def test_a_config_file_with_an_alias_is_refused_before_any_job(tmp_path):
     assert r.returncode != 0
     assert f"{bad}: line 2: YAML anchor &c: configs take no anchors or aliases" in out, out[-2000:]
     assert "Traceback" not in out
+
+
+def test_replacing_a_recording_reruns_its_jobs(tmp_path):
+    """A manifest recording is an input of its record job: replacing the file plans that job (and what follows)
+    again, and only for its condition."""
+    for c in ("run1", "run2"):
+        rec = simulate_recording(condition="healthy", duration_s=0.3, rng=np.random.default_rng(len(c)))
+        write_recording(rec, tmp_path / f"{c}.h5")
+    over = tmp_path / "manifest.yaml"
+    entry = "{{path: {c}.h5, channel: ring_top, tacho_channel: tacho}}"
+    over.write_text(
+        "measured:\n  source: recordings\n  conditions: [run1, run2]\n  recordings:\n"
+        + "".join(f"    {c}: {entry.format(c=c)}\n" for c in ("run1", "run2"))
+    )
+    targets = ("--", "results/rig/run1.nc", "results/rig/run2.nc")
+    r = snakemake(tmp_path, *targets, configfiles=(over,))
+    assert r.returncode == 0, r.stderr[-3000:]
+    time.sleep(1.1)  # a new modification time on file systems with 1 s resolution
+    rec = simulate_recording(condition="severe_pitting", duration_s=0.3, rng=np.random.default_rng(9))
+    (tmp_path / "new").mkdir()
+    write_recording(rec, tmp_path / "new" / "run2.h5")
+    os.replace(tmp_path / "new" / "run2.h5", tmp_path / "run2.h5")
+    r = snakemake(tmp_path, "-n", *targets, configfiles=(over,))
+    out = r.stdout + r.stderr
+    assert "output: results/rig/run2.nc" in out and "output: results/rig/run1.nc" not in out, out[-3000:]
+    assert "Updated input files: run2.h5" in out, out[-3000:]
 
 
 def _rule_blocks() -> dict[str, str]:

@@ -152,6 +152,15 @@ def recording_params():
     return canonical_json({"recordings": CFG["recordings"]})
 
 
+def recording_file(wildcards):
+    """A manifest recording is an input of its condition's record job, so replacing the file reruns the job and
+    everything after it; the synthetic rig has none."""
+    m = CFG["measured"]
+    if wildcards.prefix or m["source"] != "recordings":
+        return []
+    return [str(m["recordings"][wildcards.condition]["path"])]
+
+
 def measured_recording_inputs(wildcards):
     """A condition's artefacts in the order `gearfault record measured` takes them; the distance if it has one."""
     c = wildcards.condition

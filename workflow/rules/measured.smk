@@ -10,6 +10,8 @@ wildcard_constraints:
 
 
 rule measured_recording:
+    input:
+        recording_file,
     output:
         "results/{prefix}rig/{condition}.nc",
     params:

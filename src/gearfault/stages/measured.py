@@ -8,6 +8,7 @@ conditions, :func:`run_sidebands`. Each stage's ``stage_config`` is validated an
 
 from __future__ import annotations
 
+import hashlib
 import logging
 from collections.abc import Mapping
 from pathlib import Path
@@ -70,7 +71,8 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
 
     A synthetic record draws from its own random stream, seeded by ``measured.seed`` and the condition's name. A
     file is read with its manifest entry; its speed reference is the tacho's pulses (input shaft) or, without a
-    tacho channel, the nominal carrier speed.
+    tacho channel, the nominal carrier speed. The artefact records the file's content as the attribute
+    ``source_sha256`` (the workflow also reruns the job when the file is replaced: it is the rule's input).
 
     Parameters
     ----------
@@ -99,6 +101,7 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
     """
     m, g = _cfg(stage_config)
     sign = 1.0
+    checksum: dict[str, str] = {}
     if m["source"] == "synthetic":
         known = DYNAMIC_CONDITIONS if m["rig"] == "dynamic" else CONDITIONS
         if condition not in known:
@@ -141,6 +144,8 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             metadata={"synthetic": 0, "condition": condition},
         )
         sensor = float(e["sensor_angle_rad"])
+        with open(e["path"], "rb") as fh:  # the content read, whatever becomes of the file afterwards
+            checksum = {"source_sha256": hashlib.file_digest(fh, "sha256").hexdigest()}
         if rec.tacho is not None:
             pulses = pulse_times_from_tacho(rec.tacho, fs_hz=rec.fs_hz, name=e["path"])
             speed = SpeedReference.from_pulses(pulses, pulses_per_rev=float(e["pulses_per_rev"]), shaft="input")
@@ -160,7 +165,7 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             planet0_sensor_carrier_angle_rad=float(sensor),
             source_file=rec.source,
             synthetic=bool(int(rec.metadata.get("synthetic", 0))),
-            labels={"rig": m["rig"] if m["source"] == "synthetic" else "recording", **rec.metadata},
+            labels={"rig": m["rig"] if m["source"] == "synthetic" else "recording", **rec.metadata, **checksum},
             planet_angles_sign=sign,
         ),
         out,
