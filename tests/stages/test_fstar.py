@@ -103,3 +103,23 @@ def test_distance_and_localisation_stages(tsa, repo):
 
     with pytest.raises(InputError, match="planet0_sensor_carrier_angle_rad = -1.2 but the reference"):
         _check_comparable(a, b, "healthy_model.nc", "run2_model.nc")
+
+
+def test_a_model_unstable_at_every_time_is_said_in_the_psd_artefact_and_the_log(tsa, caplog):
+    """A tampered model whose first AR coefficient puts a pole at 2.5 at every time: the PSD map is all NaN,
+    the artefact counts every time as masked and the log says why and what to change."""
+    import dataclasses
+    import logging
+
+    from gearfault.io.codecs.fstar import FSTAR_MODEL
+
+    cfg, t, tmp = tsa
+    m = FSTAR_MODEL.read(run_model(cfg, t, run_order_grid(cfg, t, tmp / "g1.nc"), tmp / "m1.nc"))
+    a = np.zeros_like(m.a)
+    a[0] = 2.5
+    bad = FSTAR_MODEL.write(dataclasses.replace(m, a=a), tmp / "unstable.nc", config=cfg)
+    with caplog.at_level(logging.WARNING, logger="gearfault.stages.fstar"):
+        psd = read_artefact(run_psd(cfg, bad, tmp / "psd_unstable.nc"))
+    assert np.isnan(psd["psd_db"].values).all()
+    assert int(psd.attrs["masked_unstable_times"]) == psd.sizes["time"]
+    assert "unstable at every one of its" in caplog.text and "fstar.na_range" in caplog.text

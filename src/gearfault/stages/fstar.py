@@ -262,6 +262,13 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
     model = ref.model
     baseline = fit_fstar(x, na=na, t0=model.t0, name=str(tsa_path))
     stable, unstable_frac = model.stability()
+    if unstable_frac == 1.0:
+        log.warning(
+            "%s: the fitted %s is unstable at every time (attribute unstable_time_fraction = 1); its PSD and "
+            "distance are not defined: fit lower orders (fstar.na_range) or check the signal",
+            tsa_path,
+            model.structure,
+        )
     step = f["psd_time_step"]
     freq, zeta = model.modal(fs_hz=fs)
     t = np.arange(x.size) / fs
@@ -348,6 +355,17 @@ def run_psd(stage_config: Mapping[str, Any], model_path: str | Path, out: str | 
     freq, psd = model_psd(a, s2, fs_hz=fs, n_frequencies=f["psd_frequencies"], one_sided=True)
     stable_t = ~frozen_unstable(a)
     psd[~stable_t] = np.nan  # an unstable frozen model has no PSD: never used silently
+    n_bad = int(np.sum(~stable_t))
+    if n_bad == stable_t.size:
+        log.warning(
+            "%s: the frozen-time model %s is unstable at every one of its %d times, so its PSD map is all NaN "
+            "(attribute masked_unstable_times); fit lower orders (fstar.na_range) or check the signal",
+            model_path,
+            md.structure,
+            n_bad,
+        )
+    elif n_bad:
+        log.info("%s: unstable at %d of %d times; those times of the PSD map are NaN", model_path, n_bad, a.shape[1])
     fm = g.n_teeth_ring * md.context.mean_carrier_speed_hz
     hp = harmonic_power(freq, psd, mesh_frequency_hz=fm, n_harmonics=f["n_harmonics"])
     with np.errstate(divide="ignore", invalid="ignore"):
