@@ -128,3 +128,21 @@ def test_wrong_schema(tmp_path):
     p = write_artefact(_ds(), tmp_path / "a.nc", schema="test/1", config={}, title="t")
     with pytest.raises(ArtefactError, match="schema 'test/1', expected 'other/2'"):
         read_artefact(p, schema="other/2")
+
+
+def test_a_flipped_bit_in_a_variable_is_refused_on_read(tmp_path):
+    """Every numeric variable carries HDF5's Fletcher-32 checksum: one changed byte in the middle of a variable's
+    data (small enough to be stored uncompressed, so the change would otherwise read back as a wrong value) makes
+    the read fail with an ArtefactError naming the file, where it would have returned the altered number."""
+    values = np.full(1000, 1.2345678901234567)
+    ds = xr.Dataset({"x": ("n", values, {"units": "1"})})
+    p = write_artefact(ds, tmp_path / "a.nc", schema="test/1", config={}, title="t")
+    raw = bytearray(p.read_bytes())
+    at = raw.find(values[:8].tobytes())
+    assert at > 0, "the variable's bytes are not stored as written"
+    raw[at + 4000] ^= 0x01
+    bad = tmp_path / "flipped.nc"
+    bad.write_bytes(bytes(raw))
+    assert read_artefact(p)["x"].values.tolist() == values.tolist()
+    with pytest.raises(ArtefactError, match=str(bad)):
+        read_artefact(bad)

@@ -154,6 +154,8 @@ def _encoding(ds: xr.Dataset) -> dict[str, dict[str, Any]]:
                 e.update(zlib=True, complevel=1, shuffle=True)
         elif var.dtype.kind in "iub":
             e["_FillValue"] = None
+        if var.dtype.kind in "fiub" and var.ndim and var.size:
+            e["fletcher32"] = True  # HDF5 checks each chunk on read: a flipped bit is an error, not a wrong value
         enc[str(name)] = e
     return enc
 
