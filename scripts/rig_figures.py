@@ -28,11 +28,19 @@ def transfer_path_figure(path: Path) -> Path:
     phi = np.linspace(0, 2 * math.pi, 721)
     ax = axes[0]
     for m in p.housing_modes:
-        ax.plot(np.degrees(phi), ring_path_weight(phi, decay_rad=m.path_decay_rad), lw=1.2,
-                label=f"{m.frequency_hz / 1e3:.2f} kHz mode (decay {m.path_decay_rad:g} rad)")
+        ax.plot(
+            np.degrees(phi),
+            ring_path_weight(phi, decay_rad=m.path_decay_rad),
+            lw=1.2,
+            label=f"{m.frequency_hz / 1e3:.2f} kHz mode (decay {m.path_decay_rad:g} rad)",
+        )
     ax.axhline(p.bearing_path_gain, color="k", ls="--", lw=1, label="bearing path (any planet position)")
-    ax.set(xlabel="planet's angle from the sensor (deg)", ylabel="weight", xlim=(0, 360),
-           title="round the ring both ways: far planets are heard in the low modes only")
+    ax.set(
+        xlabel="planet's angle from the sensor (deg)",
+        ylabel="weight",
+        xlim=(0, 360),
+        title="round the ring both ways: far planets are heard in the low modes only",
+    )
     ax.legend(fontsize=7)
     ax = axes[1]
     f = np.linspace(10, 12000, 4000)
@@ -63,16 +71,24 @@ def spectra_figure(path: Path) -> Path:
         ax.semilogy(orders * 6.0 / 1e3, np.maximum(amp, 1e-5), lw=0.7)
         for k in range(1, 24):
             ax.axvline(k * 438.0 / 1e3, color="0.85", lw=0.6, zorder=0)
-        ax.set(ylabel="m/s²", ylim=(1e-4, 20), xlim=(0, 11),
-               title=f"{cond.replace('_', ' ')}: one-revolution TSA (synthetic); grey: mesh harmonics")
+        ax.set(
+            ylabel="m/s²",
+            ylim=(1e-4, 20),
+            xlim=(0, 11),
+            title=f"{cond.replace('_', ' ')}: one-revolution TSA (synthetic); grey: mesh harmonics",
+        )
     axes[1].set(xlabel="frequency (kHz) = carrier order x 6 Hz")
     ax = axes[2]
     for cond, color in (("healthy", "C0"), ("missing_tooth", "C3")):
         orders, amp = long[cond]
         band = (orders > 15 * 73 - 12) & (orders < 15 * 73 + 12)
         ax.semilogy(orders[band], np.maximum(amp[band], 1e-5), lw=0.8, color=color, label=cond.replace("_", " "))
-    ax.set(xlabel="carrier order", ylabel="m/s²", ylim=(1e-4, 20),
-           title="24-revolution (hunting-period) TSA around mesh harmonic 15: the missing tooth's sidebands")
+    ax.set(
+        xlabel="carrier order",
+        ylabel="m/s²",
+        ylim=(1e-4, 20),
+        title="24-revolution (hunting-period) TSA around mesh harmonic 15: the missing tooth's sidebands",
+    )
     ax.legend(fontsize=8)
     return save(fig, path, dpi=110, title="Dynamic rig spectra: mesh-harmonic families shaped by the housing modes")
 

@@ -22,6 +22,7 @@ from gearfault.gears.kinematics import speed_ratio
 from gearfault.io.config import config_schema
 from gearfault.rig.chain import crossings
 from gearfault.rig.dynamic import (
+    DynamicRecord,
     DynamicRigParameters,
     simulate_dynamic_parts,
     simulate_dynamic_recording,
@@ -52,12 +53,12 @@ def _family_amplitudes(average: np.ndarray, n_harmonics: int) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def quiet_healthy():
-    return simulate_dynamic_parts(condition="healthy", duration_s=8.3, rng=np.random.default_rng(5), params=QUIET)
+    return simulate_dynamic_parts(DynamicRecord("healthy", 8.3, params=QUIET), np.random.default_rng(5))
 
 
 @pytest.fixture(scope="module")
 def quiet_missing():
-    return simulate_dynamic_parts(condition="missing_tooth", duration_s=8.3, rng=np.random.default_rng(5), params=QUIET)
+    return simulate_dynamic_parts(DynamicRecord("missing_tooth", 8.3, params=QUIET), np.random.default_rng(5))
 
 
 @pytest.mark.analytic
@@ -86,7 +87,7 @@ def test_the_strongest_mesh_harmonics_are_those_nearest_the_housing_modes():
         HousingMode(8300.0, 0.01, 0.05, 1.0),
     )
     p = dataclasses.replace(QUIET, housing_modes=modes, gear_damping_ratio=0.1)
-    parts = simulate_dynamic_parts(condition="healthy", duration_s=2.0, rng=np.random.default_rng(1), params=p)
+    parts = simulate_dynamic_parts(DynamicRecord("healthy", 2.0, params=p), np.random.default_rng(1))
     avg = synchronous_average(parts.vibration_m_s2, fs_hz=FS, speed=_carrier(parts), samples_per_rev=8192)
     fam = _family_amplitudes(avg.average, 22)
     f_mesh = ZR * p.carrier_speed_hz

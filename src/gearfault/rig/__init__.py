@@ -26,8 +26,9 @@ without_noise
 
 Dynamic rig (dynamic)
 ---------------------
-simulate_dynamic_recording, simulate_dynamic_parts, DynamicRecordingParts
-    One recording of a condition, and its pieces before noise (vibration, tones, noise, angles, mesh forces).
+simulate_dynamic_recording, simulate_dynamic_parts, DynamicRecord, DynamicRecordingParts
+    One recording of a condition, and its pieces before noise (vibration, tones, noise, angles, mesh forces) for
+    a record's specification.
 DYNAMIC_CONDITIONS, LOCATIONS
     Its conditions (the thesis's five and a root crack, each a tooth-fault model) and where a fault may sit.
 DynamicRigParameters, DEFAULT_HOUSING_MODES
@@ -66,6 +67,7 @@ _EXPORTS = {
         for name in (
             "DEFAULT_HOUSING_MODES",
             "DYNAMIC_CONDITIONS",
+            "DynamicRecord",
             "DynamicRecordingParts",
             "DynamicRigParameters",
             "LOCATIONS",

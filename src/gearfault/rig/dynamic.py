@@ -374,6 +374,60 @@ def tooth_fault(
 
 
 @dataclass(frozen=True)
+class DynamicRecord:
+    """What one record of the dynamic rig is: the condition, its length, the fault's place and size, the rig.
+
+    Attributes
+    ----------
+    condition : str
+        One of :data:`DYNAMIC_CONDITIONS`.
+    duration_s : float
+        Record length [s].
+    location : {"planet", "sun", "ring"}
+        The member with the faulty tooth.
+    severity : float
+        Multiplier of the condition's fault size [-] (:func:`tooth_fault`).
+    gearset : PlanetaryGearSet
+        Default: the thesis's rig, 23/24/73 with three planets.
+    params : DynamicRigParameters
+        The rig; default ``DynamicRigParameters()``.
+    faulty_planet : int
+        Which planet carries a planet fault.
+    faulty_tooth : int
+        Index of the faulty tooth.
+    """
+
+    condition: str
+    duration_s: float
+    location: str = "planet"
+    severity: float = 1.0
+    gearset: PlanetaryGearSet = field(default_factory=thesis_rig_gearset)
+    params: DynamicRigParameters = field(default_factory=DynamicRigParameters)
+    faulty_planet: int = 0
+    faulty_tooth: int = 0
+
+    def __post_init__(self) -> None:
+        require_positive(self.duration_s, "duration_s")
+
+    def fault(self) -> ToothFault | None:
+        """The faulty tooth of this record (:func:`tooth_fault`); None for the healthy condition.
+
+        Returns
+        -------
+        ToothFault or None
+            The fault's geometry on the faulty member's tooth.
+        """
+        return tooth_fault(
+            self.condition,
+            location=self.location,
+            gearset=self.gearset,
+            params=self.params,
+            severity=self.severity,
+            tooth=self.faulty_tooth,
+        )
+
+
+@dataclass(frozen=True)
 class DynamicRecordingParts:
     """The pieces of one dynamic-rig record before noise, for tests and figures.
 
@@ -404,40 +458,15 @@ class DynamicRecordingParts:
     mesh_forces_n: np.ndarray
 
 
-def simulate_dynamic_parts(
-    *,
-    condition: str,
-    duration_s: float,
-    rng: np.random.Generator,
-    location: str = "planet",
-    severity: float = 1.0,
-    gearset: PlanetaryGearSet | None = None,
-    params: DynamicRigParameters | None = None,
-    faulty_planet: int = 0,
-    faulty_tooth: int = 0,
-) -> DynamicRecordingParts:
+def simulate_dynamic_parts(record: DynamicRecord, rng: np.random.Generator) -> DynamicRecordingParts:
     """Simulate one record of the dynamic rig and return its pieces (see :func:`simulate_dynamic_recording`).
 
     Parameters
     ----------
-    condition : str
-        One of :data:`DYNAMIC_CONDITIONS`.
-    duration_s : float
-        Record length [s].
+    record : DynamicRecord
+        The condition, length, fault and rig.
     rng : numpy.random.Generator
         The only source of randomness: the fluctuations, the tones' phases and the noise, drawn in that order.
-    location : {"planet", "sun", "ring"}
-        The member with the faulty tooth.
-    severity : float
-        Multiplier of the condition's fault size [-] (:func:`tooth_fault`).
-    gearset : PlanetaryGearSet, optional
-        Default: the thesis's rig, 23/24/73 with three planets.
-    params : DynamicRigParameters, optional
-        The rig.
-    faulty_planet : int
-        Which planet carries a planet fault.
-    faulty_tooth : int
-        Index of the faulty tooth.
 
     Returns
     -------
@@ -451,10 +480,9 @@ def simulate_dynamic_parts(
     """
     if not isinstance(rng, np.random.Generator):
         raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator (e.g. numpy.random.default_rng(seed))")
-    g = gearset or thesis_rig_gearset()
-    p = params or DynamicRigParameters()
-    dur = require_positive(duration_s, "duration_s")
-    fault = tooth_fault(condition, location=location, gearset=g, params=p, severity=severity, tooth=faulty_tooth)
+    g, p, dur = record.gearset, record.params, record.duration_s
+    fault = record.fault()
+    location, faulty_planet = record.location, record.faulty_planet
     kin = kinematics(g, carrier_speed_hz=p.carrier_speed_hz)
     sun_per_carrier = speed_ratio(g, "sun", "carrier")
     over = 2
@@ -543,8 +571,9 @@ def simulate_dynamic_recording(
     Parameters
     ----------
     condition, duration_s, rng, location, severity, gearset, params, faulty_planet, faulty_tooth
-        As for :func:`simulate_dynamic_parts`: the condition, the record's length [s], the random generator, where
-        the fault sits and its size, the gear set, the rig, the faulty planet and tooth.
+        The fields of :class:`DynamicRecord` (the condition, the record's length [s], where the fault sits and its
+        size, the gear set, the rig, the faulty planet and tooth; None for the default gear set and rig) and the
+        random generator, as for :func:`simulate_dynamic_parts`.
 
     Returns
     -------
@@ -557,19 +586,9 @@ def simulate_dynamic_recording(
     InputError
         For an argument out of range, naming it.
     """
-    g = gearset or thesis_rig_gearset()
-    p = params or DynamicRigParameters()
-    parts = simulate_dynamic_parts(
-        condition=condition,
-        duration_s=duration_s,
-        rng=rng,
-        location=location,
-        severity=severity,
-        gearset=g,
-        params=p,
-        faulty_planet=faulty_planet,
-        faulty_tooth=faulty_tooth,
-    )
+    g, p = gearset or thesis_rig_gearset(), params or DynamicRigParameters()
+    record = DynamicRecord(condition, duration_s, location, severity, g, p, faulty_planet, faulty_tooth)
+    parts = simulate_dynamic_parts(record, rng)
     x = parts.vibration_m_s2 + parts.extraneous_m_s2 + parts.noise_m_s2
     shaft, angle = ("carrier", parts.carrier_angle_rev) if p.carrier_tacho else ("sun", parts.sun_angle_rev)
     pulses = crossings(angle, parts.time_s)
@@ -580,7 +599,7 @@ def simulate_dynamic_recording(
     # the carrier angle (in its sense of rotation, from the first pulse) at which planet 0 passes the sensor
     first = float(np.interp(pulses[0], parts.time_s, parts.carrier_angle_rev))
     at_sensor = (sense * (p.sensor_angle_rad - g.planet_angles[0]) / (2 * math.pi)) % 1.0
-    fault = tooth_fault(condition, location=location, gearset=g, params=p, severity=severity)
+    fault = record.fault()
     meta = {
         "synthetic": 1,
         "rig": "dynamic",
