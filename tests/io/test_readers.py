@@ -1,9 +1,11 @@
 """crosscheck + badinput: every reader round-trips a recording written in its format; bad files give clear errors."""
 
+import struct
 import warnings
 
 import numpy as np
 import pytest
+import scipy.io.wavfile
 
 from gearfault.core.errors import InputError
 from gearfault.io.readers import ClippingWarning, read_recording, write_recording
@@ -147,3 +149,47 @@ def test_reading_one_channel_of_a_large_file_holds_one_channel_in_memory(tmp_pat
     assert back.signal.size == n
     # the result is one channel; allow one chunk and small buffers
     assert peak < 1.5 * one_channel, (ext, peak / one_channel)
+
+
+def _pcm_wav(path, samples: np.ndarray, bits: int, rate: int = 8000) -> None:
+    """A mono PCM WAV written byte by byte from the RIFF layout (independent of scipy's writer): samples are the
+    integers to store, little-endian, ``bits`` wide (8-bit unsigned, wider signed, as the format has it)."""
+    width = bits // 8
+    if bits == 8:
+        data = samples.astype(np.uint8).tobytes()
+    else:
+        data = b"".join(int(v).to_bytes(width, "little", signed=True) for v in samples)
+    fmt = struct.pack("<HHIIHH", 1, 1, rate, rate * width, width, bits)
+    body = b"WAVE" + b"fmt " + struct.pack("<I", len(fmt)) + fmt + b"data" + struct.pack("<I", len(data)) + data
+    path.write_bytes(b"RIFF" + struct.pack("<I", len(body)) + body)
+
+
+@pytest.mark.parametrize(
+    ("bits", "stored", "expected"),
+    [
+        # 8-bit PCM is unsigned with its zero at 128
+        (8, [0, 64, 128, 192, 255], [-1.0, -0.5, 0.0, 0.5, 127 / 128]),
+        (16, [-32768, -16384, 0, 16384, 32767], [-1.0, -0.5, 0.0, 0.5, 32767 / 32768]),
+        (24, [-(2**23), -(2**22), 0, 2**22, 2**23 - 1], [-1.0, -0.5, 0.0, 0.5, (2**23 - 1) / 2**23]),
+        (32, [-(2**31), -(2**30), 0, 2**30, 2**31 - 1], [-1.0, -0.5, 0.0, 0.5, (2**31 - 1) / 2**31]),
+    ],
+)
+def test_every_pcm_width_is_scaled_exactly_to_full_scale(tmp_path, bits, stored, expected):
+    """Integer PCM becomes x / 2^(bits-1) (8-bit: (x - 128) / 128), exactly, and the sensitivity divides it:
+    the zero sample reads 0 and half scale reads 0.5 / sensitivity, with no offset or 1/32767 error."""
+    p = tmp_path / f"pcm{bits}.wav"
+    _pcm_wav(p, np.array(stored * 40), bits)
+    with pytest.warns(ClippingWarning, match="clipped"):  # a fifth of the samples sit at full scale
+        rec = read_recording(p, channel="0", sensitivity=0.5)
+    assert rec.signal[:5].tolist() == [v / 0.5 for v in expected]
+    assert rec.fs_hz == 8000.0
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_float_wav_samples_are_read_as_they_are(tmp_path, dtype):
+    x = np.array([-1.5, -0.25, 0.0, 0.125, 3.0] * 40, dtype=dtype)
+    p = tmp_path / "f.wav"
+    scipy.io.wavfile.write(p, 8000, x)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ClippingWarning)  # the test values repeat their extremes
+        assert read_recording(p, channel="0").signal[:5].tolist() == x[:5].astype(float).tolist()

@@ -1,5 +1,10 @@
-"""WAV recordings: each channel of the file (``0``, ``1``, ...), memory mapped where the encoding allows; integer
-PCM is scaled to [-1, 1] by its type's maximum, float samples are read as they are."""
+"""WAV recordings: each channel of the file (``0``, ``1``, ...), memory mapped where the encoding allows.
+
+Integer PCM is scaled to [-1, 1) by its full scale, as the WAV convention has it: signed 16-, 24- and 32-bit
+samples are divided by 2^(bits-1) (scipy reads 24-bit samples left-aligned in 32 bits, so 2^31 there), and
+unsigned 8-bit samples, whose zero is 128, become (x - 128) / 128. Every integer sample so maps to an exact
+binary fraction. Float samples are read as they are.
+"""
 
 from __future__ import annotations
 
@@ -18,11 +23,22 @@ EXTENSIONS = (".wav",)
 
 
 class _Scaled:
-    def __init__(self, arr: np.ndarray, scale: float) -> None:
-        self.arr, self.scale = arr, scale
+    def __init__(self, arr: np.ndarray, offset: float, scale: float) -> None:
+        self.arr, self.offset, self.scale = arr, offset, scale
 
     def __getitem__(self, sl: slice) -> np.ndarray:
-        return np.asarray(self.arr[sl], dtype=float) / self.scale
+        return (np.asarray(self.arr[sl], dtype=float) - self.offset) / self.scale
+
+
+def _offset_and_scale(dtype: np.dtype) -> tuple[float, float]:
+    """Zero and full scale of a sample type: (0, 2^(bits-1)) signed, (2^(bits-1), 2^(bits-1)) unsigned, (0, 1)
+    float."""
+    if np.issubdtype(dtype, np.signedinteger):
+        return 0.0, -float(np.iinfo(dtype).min)
+    if np.issubdtype(dtype, np.unsignedinteger):
+        half = float(np.iinfo(dtype).max // 2 + 1)
+        return half, half
+    return 0.0, 1.0
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
@@ -40,16 +56,17 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Returns
     -------
     Source
-        Channels ``"0"``, ``"1"``, ...; integer samples divided by their type's maximum; the file's rate [Hz].
+        Channels ``"0"``, ``"1"``, ...; integer samples scaled by their full scale (module docstring); the file's
+        rate [Hz].
     """
     try:
         rate, data = scipy.io.wavfile.read(path, mmap=True)
     except ValueError:  # compressed or odd encodings cannot be memory mapped
         rate, data = scipy.io.wavfile.read(path)
     data = data.reshape(-1, 1) if data.ndim == 1 else data
-    scale = float(np.iinfo(data.dtype).max) if np.issubdtype(data.dtype, np.integer) else 1.0
+    offset, scale = _offset_and_scale(data.dtype)
     names = [str(i) for i in range(data.shape[1])]
-    arrays = {str(i): _Scaled(data[:, i], scale) for i in range(data.shape[1])}
+    arrays = {str(i): _Scaled(data[:, i], offset, scale) for i in range(data.shape[1])}
     return Source(path, fmt, names, arrays, {n: data.shape[0] for n in names}, float(rate))
 
 
