@@ -25,6 +25,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import h5py
+import netCDF4
 import numpy as np
 import pytest
 import scipy.io
@@ -439,6 +441,57 @@ def r_nan_samples(env):
     p = _npz(env, "nan", accel=x, fs_hz=FS)
     entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
     return _record(env, entry), [str(p), "'accel' has 1 NaN/Inf samples (first at sample 37)", "clean or cut"]
+
+
+def _matrix_case(env, ext: str):
+    x, _ = _signal()
+    m = np.vstack([x, x, x])
+    p = env.file(f"matrix{ext}")
+    if ext == ".npz":
+        np.savez(p, accel=m, fs_hz=FS)
+    elif ext == ".mat":
+        scipy.io.savemat(p, {"accel": m, "fs_hz": FS})
+    else:
+        with h5py.File(p, "w") as f:
+            f.create_dataset("accel", data=m)
+            f.attrs["fs_hz"] = FS
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), f"channel 'accel' has shape (3, {x.size})", "one row or column"]
+
+
+def r_matrix_channel_npz(env):
+    return _matrix_case(env, ".npz")
+
+
+def r_matrix_channel_mat(env):
+    return _matrix_case(env, ".mat")
+
+
+def r_matrix_channel_hdf5(env):
+    return _matrix_case(env, ".h5")
+
+
+def r_netcdf_fill_values(env):
+    x, _ = _signal()
+    p = env.file("gap.nc")
+    with netCDF4.Dataset(p, "w") as d:
+        d.createDimension("time", x.size)
+        v = d.createVariable("accel", "f8", ("time",), fill_value=-999.0)
+        v[:1234] = x[:1234]  # the rest is never written: it reads as the fill value
+        d.fs_hz = FS
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "missing samples", "first at sample 1234", "_FillValue", "fill the gap"]
+
+
+def r_hdf5_missing_value(env):
+    x, _ = _signal()
+    x[5000:5010] = -1e20
+    p = env.file("missing.h5")
+    with h5py.File(p, "w") as f:
+        f.create_dataset("accel", data=x).attrs["missing_value"] = -1e20
+        f.attrs["fs_hz"] = FS
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "10 missing samples", "first at sample 5000", "missing_value"]
 
 
 def r_no_sampling_rate(env):

@@ -142,37 +142,87 @@ def _short(value: Any) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+def check_one_dimensional(path: Path, name: str, shape: tuple[int, ...]) -> None:
+    """Refuse a channel stored as a matrix: a channel is one row or one column of samples.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file, for the message.
+    name : str
+        The channel.
+    shape : tuple of int
+        Its stored shape.
+
+    Raises
+    ------
+    InputError
+        If more than one axis has more than one element, naming the shape.
+    """
+    if sum(n > 1 for n in shape) > 1:
+        raise InputError(
+            f"{path}: channel {name!r} has shape {tuple(shape)}: a recording channel is one row or column of "
+            f"samples; store each channel as its own 1-D variable (or a 1 x n or n x 1 vector)"
+        )
+
+
+def _missing_markers(var: Any) -> list[float]:
+    """The values a netCDF or HDF5 variable declares as missing (``_FillValue``, ``missing_value``)."""
+    attrs = var.ncattrs() if hasattr(var, "ncattrs") else list(var.attrs)
+    get = var.getncattr if hasattr(var, "ncattrs") else var.attrs.get
+    out: list[float] = []
+    for key in ("_FillValue", "missing_value"):
+        if key in attrs:
+            out += [float(v) for v in np.atleast_1d(np.asarray(get(key), dtype=float))]
+    return out
+
+
 class Flat:
     """A flattened view of an h5py or netCDF4 variable, sliced without reading the rest.
 
     1-D variables and row or column vectors (MATLAB stores vectors as 1 x n or n x 1) slice along their
-    long axis; any other shape is read whole once and flattened.
+    long axis; a matrix is refused when read (:func:`check_one_dimensional`). Samples equal to the variable's
+    ``_FillValue`` or ``missing_value`` are refused with the index of the first.
 
     Parameters
     ----------
     var : h5py.Dataset or netCDF4.Variable
         The variable to view.
+    path : pathlib.Path
+        Its file, for messages.
+    name : str
+        Its channel name, for messages.
     """
 
-    def __init__(self, var: Any) -> None:
-        self.var = var
+    def __init__(self, var: Any, path: Path, name: str) -> None:
+        self.var, self.path, self.name = var, path, name
         shape = tuple(var.shape)
         self.axis = None
         if len(shape) <= 1:
             self.axis = 0
         elif len(shape) == 2 and 1 in shape:
             self.axis = 1 if shape[0] == 1 else 0
-        self._whole: np.ndarray | None = None
+        self.missing = _missing_markers(var)
 
     def __getitem__(self, sl: slice) -> np.ndarray:
         if self.var.ndim == 0:  # a scalar variable: one sample
-            return np.atleast_1d(np.asarray(self.var[()]))[sl]
-        if self.axis == 0 and self.var.ndim <= 1:
-            return np.asarray(self.var[sl])
-        if self.axis == 0:
-            return np.asarray(self.var[sl, 0])
-        if self.axis == 1:
-            return np.asarray(self.var[0, sl])
-        if self._whole is None:
-            self._whole = np.asarray(self.var[()]).ravel()
-        return self._whole[sl]
+            raw = np.atleast_1d(np.asarray(self.var[()]))[sl]
+        elif self.axis == 0 and self.var.ndim <= 1:
+            raw = np.asarray(self.var[sl])
+        elif self.axis == 0:
+            raw = np.asarray(self.var[sl, 0])
+        elif self.axis == 1:
+            raw = np.asarray(self.var[0, sl])
+        else:
+            check_one_dimensional(self.path, self.name, tuple(self.var.shape))
+            raw = np.asarray(self.var[()]).ravel()[sl]
+        if self.missing and raw.dtype.kind in "iuf":
+            bad = np.flatnonzero(np.isin(raw, self.missing))
+            if bad.size:
+                first = (sl.start or 0) + int(bad[0])
+                raise InputError(
+                    f"{self.path}: channel {self.name!r} has {bad.size} missing samples in this block, the first at "
+                    f"sample {first} (its value {float(raw[bad[0]])!r} is the variable's _FillValue or missing_value); "
+                    f"fill the gap or cut the record before it"
+                )
+        return raw

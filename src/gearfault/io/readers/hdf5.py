@@ -57,7 +57,7 @@ def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -
         fs = stored_fs(path, found.pop("fs_hz")[()])
     elif "fs_hz" in f.attrs:
         fs = stored_fs(path, f.attrs["fs_hz"])
-    arrays = {k: Flat(v) for k, v in found.items()}
+    arrays = {k: Flat(v, path, k) for k, v in found.items()}
     lengths = {k: int(np.prod(v.shape)) for k, v in found.items()}
     return Source(path, fmt, list(found), arrays, lengths, fs, [f])
 

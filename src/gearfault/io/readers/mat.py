@@ -10,7 +10,7 @@ import numpy as np
 import scipy.io
 
 from gearfault.io.readers import hdf5
-from gearfault.io.readers._source import Source, stored_fs
+from gearfault.io.readers._source import Source, check_one_dimensional, stored_fs
 from gearfault.signals import Recording
 
 #: Format name in :data:`~gearfault.io.readers.REGISTRY`.
@@ -49,7 +49,10 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     m = scipy.io.loadmat(path, squeeze_me=True, variable_names=[w for w in [*wanted, "fs_hz"] if w in names])
     fs = stored_fs(path, m["fs_hz"]) if "fs_hz" in m else None
     channels = [n for n in names if n != "fs_hz"]
-    arrays = {k: np.ravel(m[k]) for k in wanted if k in m}
+    arrays = {}
+    for k in (k for k in wanted if k in m):
+        check_one_dimensional(path, k, np.shape(m[k]))
+        arrays[k] = np.ravel(m[k])
     lengths = {k: (arrays[k].size if k in arrays else -1) for k in channels}
     return Source(path, fmt, channels, arrays, lengths, fs)
 

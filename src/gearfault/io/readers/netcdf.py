@@ -46,7 +46,7 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     fs = stored_fs(path, ds.getncattr("fs_hz")) if "fs_hz" in ds.ncattrs() else None
     dims = set(ds.dimensions)
     vs = {k: v for k, v in ds.variables.items() if k not in dims}
-    arrays = {k: Flat(v) for k, v in vs.items()}
+    arrays = {k: Flat(v, path, k) for k, v in vs.items()}
     lengths = {k: int(np.prod(v.shape)) for k, v in vs.items()}
     return Source(path, fmt, list(vs), arrays, lengths, fs, [ds])
 

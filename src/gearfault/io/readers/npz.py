@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gearfault.io.readers._source import Source, stored_fs
+from gearfault.io.readers._source import Source, check_one_dimensional, stored_fs
 from gearfault.signals import Recording
 
 #: Format name in :data:`~gearfault.io.readers.REGISTRY`.
@@ -40,7 +40,10 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     z = np.load(path, allow_pickle=False)
     names = [k for k in z.files if k != "fs_hz"]
     fs = stored_fs(path, z["fs_hz"]) if "fs_hz" in z.files else None
-    arrays = {k: np.ravel(z[k]) for k in wanted if k in z.files}
+    arrays = {}
+    for k in (k for k in wanted if k in z.files):
+        check_one_dimensional(path, k, z[k].shape)
+        arrays[k] = np.ravel(z[k])
     lengths = {k: (arrays[k].size if k in arrays else -1) for k in names}
     return Source(path, fmt, names, arrays, lengths, fs, [z])
 
