@@ -193,3 +193,35 @@ def test_float_wav_samples_are_read_as_they_are(tmp_path, dtype):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ClippingWarning)  # the test values repeat their extremes
         assert read_recording(p, channel="0").signal[:5].tolist() == x[:5].astype(float).tolist()
+
+
+def _two_rate_tdms(path, fast: np.ndarray, slow: np.ndarray, fs_fast: float, fs_slow: float) -> None:
+    from nptdms import ChannelObject, TdmsWriter
+
+    with TdmsWriter(path) as w:
+        w.write_segment(
+            [
+                ChannelObject("data", "fast", fast, properties={"wf_increment": 1.0 / fs_fast}),
+                ChannelObject("data", "slow", slow, properties={"wf_increment": 1.0 / fs_slow}),
+            ]
+        )
+
+
+def test_each_channel_has_its_own_rate_in_tdms_and_hdf5(tmp_path):
+    """Channels of one file at different rates: the chosen channel's rate is used (TDMS took the last channel's
+    wf_increment for every channel); a tacho at another rate than the signal is refused, naming both rates."""
+    import h5py
+
+    rng = np.random.default_rng(4)
+    fast, slow = rng.normal(size=9600), rng.normal(size=1200)
+    _two_rate_tdms(tmp_path / "two.tdms", fast, slow, 48000.0, 6000.0)
+    with h5py.File(tmp_path / "two.h5", "w") as f:
+        f.create_dataset("fast", data=fast).attrs["fs_hz"] = 48000.0
+        f.create_dataset("slow", data=slow).attrs["fs_hz"] = 6000.0
+        f.attrs["fs_hz"] = 6000.0  # the file's rate applies only to channels without their own
+    for p, (a, b) in ((tmp_path / "two.tdms", ("data/fast", "data/slow")), (tmp_path / "two.h5", ("fast", "slow"))):
+        assert read_recording(p, channel=a).fs_hz == 48000.0
+        assert read_recording(p, channel=b).fs_hz == 6000.0
+        np.testing.assert_array_equal(read_recording(p, channel=b).signal, slow)
+        with pytest.raises(InputError, match=r"sampled at 48000 Hz and the tacho channel .* at 6000 Hz"):
+            read_recording(p, channel=a, tacho_channel=b)

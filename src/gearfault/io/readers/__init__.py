@@ -138,8 +138,9 @@ def _tdms_warnings() -> Any:
 
 def _read_channels_chunked(
     path: Path, fmt: str, names: list[str], chunk_samples: int
-) -> tuple[dict[str, np.ndarray], float | None, list[str]]:
-    """The named channels (those that exist), the file's sampling rate and every channel name."""
+) -> tuple[dict[str, np.ndarray], dict[str, float | None], list[str]]:
+    """The named channels (those that exist), their sampling rates (None where the file stores none) and every
+    channel name."""
     import logging
 
     catch = _tdms_warnings()
@@ -157,7 +158,7 @@ def _read_channels_chunked(
                 for i in range(0, n, chunk_samples):
                     buf[i : i + chunk_samples] = src.read(name, i, min(i + chunk_samples, n))
                 out[name] = buf
-            return out, src.fs, src.channels
+            return out, {name: src.rate(name) for name in out}, src.channels
         finally:
             src.close()
     finally:
@@ -317,7 +318,7 @@ def read_recording(
         raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
     wanted = [channel] + ([tacho_channel] if tacho_channel is not None else [])
     try:
-        chans, fs_file, names = _read_channels_chunked(path, kind, wanted, chunk_samples)
+        chans, rates, names = _read_channels_chunked(path, kind, wanted, chunk_samples)
     except InputError:
         raise
     except Exception as exc:  # the readers raise many types on corrupt input
@@ -326,6 +327,14 @@ def read_recording(
         if w not in chans:
             _pick(path, dict.fromkeys(names), w, what)
     x = chans[channel]
+    fs_file = rates[channel]
+    if tacho_channel is not None and rates[tacho_channel] is not None and fs_file is not None:
+        if abs(rates[tacho_channel] / fs_file - 1) > 1e-6:
+            raise InputError(
+                f"{path}: channel {channel!r} is sampled at {fs_file:.10g} Hz and the tacho channel "
+                f"{tacho_channel!r} at {rates[tacho_channel]:.10g} Hz; the tacho must share the signal's rate "
+                f"(resample it, or give a nominal speed instead of the tacho)"
+            )
     if fs_hz is None and fs_file is None:
         raise InputError(f"{path}: the file stores no sampling rate; give fs_hz in the manifest")
     if fs_hz is not None and (not np.isfinite(fs_hz) or fs_hz <= 0):

@@ -36,6 +36,9 @@ class Source:
         The sampling rate the file stores [Hz]; None when it stores none.
     closers : list
         Handles to close.
+    channel_fs : dict
+        Channel name -> its own sampling rate [Hz], where the format stores one per channel (TDMS
+        ``wf_increment``, an HDF5 dataset's ``fs_hz``); it overrides :attr:`fs` for that channel.
     """
 
     path: Path
@@ -45,6 +48,22 @@ class Source:
     lengths: dict[str, int]
     fs: float | None = None
     closers: list[Any] = field(default_factory=list)
+    channel_fs: dict[str, float] = field(default_factory=dict)
+
+    def rate(self, name: str) -> float | None:
+        """The sampling rate of one channel: its own where the file stores one, else the file's.
+
+        Parameters
+        ----------
+        name : str
+            A channel of :attr:`channels`.
+
+        Returns
+        -------
+        float or None
+            The rate [Hz], or None when the file stores none.
+        """
+        return self.channel_fs.get(name, self.fs)
 
     @property
     def channels(self) -> list[str]:

@@ -59,7 +59,8 @@ def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -
         fs = stored_fs(path, f.attrs["fs_hz"])
     arrays = {k: Flat(v, path, k) for k, v in found.items()}
     lengths = {k: int(np.prod(v.shape)) for k, v in found.items()}
-    return Source(path, fmt, list(found), arrays, lengths, fs, [f])
+    own = {k: stored_fs(path, v.attrs["fs_hz"], f"{k}'s fs_hz") for k, v in found.items() if "fs_hz" in v.attrs}
+    return Source(path, fmt, list(found), arrays, lengths, fs, [f], channel_fs=own)
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:

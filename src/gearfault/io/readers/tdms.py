@@ -1,5 +1,5 @@
-"""TDMS recordings (NI / LabVIEW): channels ``group/channel``, streamed with ``TdmsFile.open``; the rate from a
-channel's ``wf_increment`` property."""
+"""TDMS recordings (NI / LabVIEW): channels ``group/channel``, streamed with ``TdmsFile.open``; each channel's
+rate from its own ``wf_increment`` property."""
 
 from __future__ import annotations
 
@@ -43,8 +43,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Returns
     -------
     Source
-        Channels named ``group/channel``; the rate is 1 / ``wf_increment`` [Hz] of the last channel that has
-        that property, or None.
+        Channels named ``group/channel``; each channel's rate is its own 1 / ``wf_increment`` [Hz] (channels
+        of one file may have different rates); no file-wide rate.
 
     Raises
     ------
@@ -57,7 +57,7 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     names: list[str] = []
     lengths: dict[str, int] = {}
     arrays: dict[str, Any] = {}
-    fs = None
+    rates: dict[str, float] = {}
     for group in td.groups():
         for ch in group.channels():
             name = f"{group.name}/{ch.name}"
@@ -66,8 +66,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
             arrays[name] = _Channel(ch)
             inc = ch.properties.get("wf_increment")
             if inc:
-                fs = stored_fs(path, 1.0 / float(inc), "1 / wf_increment")
-    return Source(path, fmt, names, arrays, lengths, fs, [td])
+                rates[name] = stored_fs(path, 1.0 / float(inc), f"1 / wf_increment of {name!r}")
+    return Source(path, fmt, names, arrays, lengths, None, [td], channel_fs=rates)
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:
