@@ -494,6 +494,28 @@ def r_hdf5_missing_value(env):
     return _record(env, entry), [str(p), "10 missing samples", "first at sample 5000", "missing_value"]
 
 
+def r_recording_is_a_device(env):
+    # a .h5 name for /dev/null: a regression would read an empty file and fail on another message, never hang
+    p = env.file("device.h5")
+    if not p.is_symlink():
+        p.symlink_to("/dev/null")
+    entry = {"path": str(p), "channel": "accel", "fs_hz": FS, "nominal_speed_hz": CARRIER_HZ}
+    argv = _record(env, entry, data_folders=[str(env.d), "/dev"])  # the link resolves to /dev/null
+    return argv, [f"{p}: is a device, not a regular file", "give the path of a recording file"]
+
+
+def r_recording_under_a_symlink_loop(env):
+    loop = env.file("rec_loop")
+    if not loop.is_symlink():
+        loop.symlink_to(loop)
+    entry = {"path": str(loop / "run.h5"), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [
+        "'measured.recordings.run1.path'",
+        str(loop / "run.h5"),
+        "a symbolic link on the path points back at itself",
+    ]
+
+
 def r_no_sampling_rate(env):
     x, _ = _signal()
     p = env.file("nofs.npy")

@@ -106,15 +106,34 @@ def check_output_target(target: str | os.PathLike[str]) -> Path:
     except OSError as exc:
         raise _write_error(target, exc) from None
     if not stat.S_ISREG(mode):
-        kind = (
-            "a folder"
-            if stat.S_ISDIR(mode)
-            else "a device"
-            if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
-            else ("a FIFO" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+        raise ArtefactError(
+            f"{target}: the output path is {file_kind(mode)}, not a regular file; give a file path to write"
         )
-        raise ArtefactError(f"{target}: the output path is {kind}, not a regular file; give a file path to write")
     return target
+
+
+def file_kind(mode: int) -> str:
+    """What a path is, from its ``st_mode``: "a regular file", "a folder", "a device", "a FIFO", "a socket".
+
+    Parameters
+    ----------
+    mode : int
+        ``os.stat(path).st_mode``.
+
+    Returns
+    -------
+    str
+        The kind, with its article, for messages.
+    """
+    if stat.S_ISREG(mode):
+        return "a regular file"
+    if stat.S_ISDIR(mode):
+        return "a folder"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISFIFO(mode):
+        return "a FIFO"
+    return "a socket" if stat.S_ISSOCK(mode) else "not a regular file"
 
 
 def temporary_path(target: str | os.PathLike[str]) -> Path:

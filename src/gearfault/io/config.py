@@ -438,7 +438,13 @@ def check_recording_paths(
     out: dict[str, Path] = {}
     for name, entry in measured.get("recordings", {}).items():
         raw = str(entry["path"])
-        resolved = (base / raw).resolve()
+        try:
+            resolved = (base / raw).resolve()
+        except (OSError, RuntimeError) as exc:  # RuntimeError: a symlink loop (Python < 3.13)
+            raise ConfigError(
+                f"{source}: config key 'measured.recordings.{name}.path' = {raw!r}: cannot be resolved ({exc}); "
+                f"a symbolic link on the path points back at itself, or the path is not readable"
+            ) from None
         out[name] = resolved
         exists = "" if resolved.is_file() else " (no such file yet)"
         log.info("%s: measured.recordings.%s.path = %r -> %s%s", source, name, raw, resolved, exists)

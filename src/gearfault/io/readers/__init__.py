@@ -65,6 +65,7 @@ ROWS, SEGMENT
 from __future__ import annotations
 
 import os
+import stat
 import warnings
 from collections.abc import Iterator
 from pathlib import Path
@@ -73,7 +74,7 @@ from typing import Any
 
 import numpy as np
 
-from gearfault.core.atomic import atomic_path
+from gearfault.core.atomic import atomic_path, file_kind
 from gearfault.core.errors import InputError
 from gearfault.io.readers import csv, hdf5, mat, netcdf, npy, npz, tdms, wav
 from gearfault.signals.recording import Recording
@@ -236,11 +237,17 @@ def iter_chunks(
 
 
 def _require_file(path: Path) -> None:
-    if path.is_dir():
-        raise InputError(f"{path}: is a folder, not a recording file; give the path of the file")
-    if not path.is_file():
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
         where = "" if path.is_absolute() else f", relative to the working directory {Path.cwd()}"
-        raise InputError(f"{path}: recording not found (looked for {path.resolve()}{where}); check the path")
+        raise InputError(f"{path}: recording not found (looked for {path.resolve()}{where}); check the path") from None
+    except OSError as exc:  # a symlink loop, a name too long, no permission on a folder of the path
+        raise InputError(f"{path}: cannot open the recording ({os.strerror(exc.errno or 0)}); check the path") from None
+    if stat.S_ISDIR(mode):
+        raise InputError(f"{path}: is a folder, not a recording file; give the path of the file")
+    if not stat.S_ISREG(mode):  # a FIFO would block the reader forever, a device would stream without end
+        raise InputError(f"{path}: is {file_kind(mode)}, not a regular file; give the path of a recording file")
 
 
 def _unreadable(path: Path, kind: str, exc: Exception) -> InputError:
