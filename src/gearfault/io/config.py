@@ -124,8 +124,18 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
 
 def _refuse_aliases_and_depth(text: str, path: Path) -> None:
     """A :class:`ConfigError` at the first anchor, alias or too-deep collection, from the parser's events."""
+    loader = yaml.SafeLoader(text)
+    try:
+        _walk_events(loader, path)
+    finally:
+        loader.dispose()
+
+
+def _walk_events(loader: yaml.SafeLoader, path: Path) -> None:
+    """Raise at the first anchor, alias or collection nested deeper than :data:`MAX_CONFIG_DEPTH`."""
     depth = 0
-    for event in yaml.parse(text, Loader=yaml.SafeLoader):
+    while loader.check_event():
+        event = loader.get_event()
         line = event.start_mark.line + 1
         anchor = getattr(event, "anchor", None)
         if isinstance(event, yaml.AliasEvent) or anchor is not None:
@@ -140,7 +150,7 @@ def _refuse_aliases_and_depth(text: str, path: Path) -> None:
             if depth > MAX_CONFIG_DEPTH:
                 raise ConfigError(
                     f"{path}: line {line}: nested {depth} levels deep, more than the {MAX_CONFIG_DEPTH} a config "
-                    f"may have (the deepest key of the schema is 4 levels down); check the indentation or brackets"
+                    f"may have (the default config nests 4 levels); check the indentation or brackets"
                 )
         elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
             depth -= 1
