@@ -516,6 +516,13 @@ def r_recording_under_a_symlink_loop(env):
     ]
 
 
+def r_csv_decimal_commas(env):
+    p = env.file("comma.csv")
+    p.write_text("time;accel\n0,0;1,5\n0,001;2,5\n0,002;3,5\n", encoding="utf-8")
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "line 2 writes numbers with a decimal comma", "export the file with a decimal"]
+
+
 def r_no_sampling_rate(env):
     x, _ = _signal()
     p = env.file("nofs.npy")

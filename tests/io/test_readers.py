@@ -225,3 +225,25 @@ def test_each_channel_has_its_own_rate_in_tdms_and_hdf5(tmp_path):
         np.testing.assert_array_equal(read_recording(p, channel=b).signal, slow)
         with pytest.raises(InputError, match=r"sampled at 48000 Hz and the tacho channel .* at 6000 Hz"):
             read_recording(p, channel=a, tacho_channel=b)
+
+
+@pytest.mark.parametrize(
+    ("name", "text"),
+    [
+        ("bom", "\ufefftime,accel\n"),  # Excel's UTF-8 export starts with a byte-order mark
+        ("quoted", '"time","accel"\n'),
+        ("semicolons", "time;accel\n"),
+    ],
+)
+def test_csv_header_variants_read_the_same_samples(tmp_path, name, text):
+    """A byte-order mark, quoted names and semicolon columns give the same channel and rate as a plain file."""
+    x = np.random.default_rng(3).normal(size=2000)
+    t = np.arange(x.size) / 1000.0
+    sep = ";" if name == "semicolons" else ","
+    p = tmp_path / f"{name}.csv"
+    p.write_text(
+        text + "".join(f"{float(a)!r}{sep}{float(b)!r}\n" for a, b in zip(t, x, strict=True)), encoding="utf-8"
+    )
+    rec = read_recording(p, channel="accel")
+    assert rec.fs_hz == pytest.approx(1000.0, rel=1e-12)
+    np.testing.assert_array_equal(rec.signal, x)

@@ -1,10 +1,16 @@
 """CSV and TSV recordings: a header row naming the columns, an optional time column (``time``, ``time_s`` or ``t``)
-that gives the sampling rate, one column per channel. Read block by block, keeping only the wanted columns."""
+that gives the sampling rate, one column per channel. Read block by block, keeping only the wanted columns.
+
+A byte-order mark is skipped, quoted column names are unquoted, a ``.csv`` whose header has semicolons and no
+commas is read with semicolons between columns, and numbers with a decimal comma are refused (not guessed).
+"""
 
 from __future__ import annotations
 
+import re
 import warnings
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -22,6 +28,19 @@ ROWS = 200_000
 
 def _delimiter(fmt: str) -> str:
     return "\t" if fmt == "tsv" else ","
+
+
+def _refuse_decimal_commas(path: Path, fh: Any, delim: str) -> None:
+    """Peek at the first data row: numbers written with a decimal comma are refused, not misread."""
+    at = fh.tell()
+    row = fh.readline()
+    fh.seek(at)
+    fields = [f.strip() for f in row.strip().split(delim)]
+    if delim != "," and any(re.fullmatch(r"[-+]?\d+,\d+([eE][-+]?\d+)?", f) for f in fields):
+        raise InputError(
+            f"{path}: line 2 writes numbers with a decimal comma ({row.strip()[:60]!r}); export the file with a "
+            f"decimal point (e.g. LabVIEW/Excel: a '.' decimal separator), as the reader does not guess locales"
+        )
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
@@ -52,14 +71,17 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     delim = _delimiter(fmt)
     fs = None
     arrays = {}
-    with open(path, encoding="utf-8") as fh:
+    with open(path, encoding="utf-8-sig") as fh:  # -sig: a byte-order mark is not part of the first column's name
         first = fh.readline()
         if not first.strip():
             raise InputError(
                 f"{path}: the first line is empty; a {fmt.upper()} recording starts with a header row "
                 f"naming its columns (e.g. time{delim}accel)"
             )
-        header = [h.strip() for h in first.strip().split(delim)]
+        if delim == "," and ";" in first and "," not in first:
+            delim = ";"  # the European export: semicolons between columns
+        header = [h.strip().strip('"').strip("'").strip() for h in first.strip().split(delim)]
+        _refuse_decimal_commas(path, fh, delim)
         tcol = next((i for i, c in enumerate(header) if c.lower() in ("time", "time_s", "t")), None)
         cols = [header.index(w) for w in wanted if w in header]
         use = sorted(set(cols + ([tcol] if tcol is not None else [])))
