@@ -244,7 +244,10 @@ def _fstar(data: dict[str, dict[str, dict[type, Any]]], rigs: Sequence[str]) -> 
         for key in ("bic", "structure", "rss", "harmonics"):
             why = f"{main} rig: {RIG_PHYSICS.get(main, '')}" if key == "bic" else ""
             if key == "rss" and main == "dynamic":
-                why = "calibrated: broadband noise 10 dB below the gear vibration, band-pass of order 1 (E-TS-7)"
+                why = (
+                    "calibrated: broadband noise at measured.dynamic_rig.snr_db (default 10 dB below the gear "
+                    "vibration) and a band-pass of measured.bandpass_order (default 1) (E-TS-7)"
+                )
             if key == "harmonics":
                 why = f"the housing modes and the gear train's own modes shape the spectrum ({_e('E-TS-1')}: the PSD formula)"
             rows.append(
