@@ -516,6 +516,18 @@ def r_recording_under_a_symlink_loop(env):
     ]
 
 
+def r_csv_time_gap(env):
+    x, _ = _signal()
+    t = np.arange(x.size) / FS
+    keep = np.r_[0:3000, 3005 : x.size]  # five samples lost
+    p = env.file("gap.csv")
+    p.write_text(
+        "time,accel\n" + "".join(f"{float(t[k])!r},{float(x[k])!r}\n" for k in keep.tolist()), encoding="utf-8"
+    )
+    entry = {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ}
+    return _record(env, entry), [str(p), "at data row 3001", "6 times its usual step", "samples are missing"]
+
+
 def r_csv_decimal_commas(env):
     p = env.file("comma.csv")
     p.write_text("time;accel\n0,0;1,5\n0,001;2,5\n0,002;3,5\n", encoding="utf-8")

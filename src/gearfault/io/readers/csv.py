@@ -66,7 +66,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Raises
     ------
     InputError
-        If the first line is empty, there is a header but no data row, or the time column does not increase.
+        If the first line is empty, there is a header but no data row, or the time column does not increase or
+        has a gap (a step over 1.5 or under 0.5 times its median step).
     """
     delim = _delimiter(fmt)
     fs = None
@@ -110,7 +111,19 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
                         f"{path}: column {header[i]!r} must increase from row to row (it gives the sampling "
                         f"rate); data row {k + 2} has {t[k + 1]:.9g} after {t[k]:.9g}"
                     )
-                fs = 1.0 / float(np.median(d[:10000]))
+                step = float(np.median(d[:10000]))
+                # a step 1.5 times the usual one, or half of it, is a lost or doubled sample, not rounding of the
+                # written times: refuse it, as the record would be resampled on a broken time base
+                off = np.flatnonzero((d > 1.5 * step) | (d < 0.5 * step))
+                if off.size:
+                    k = int(off[0])
+                    raise InputError(
+                        f"{path}: column {header[i]!r} steps from {t[k]:.9g} to {t[k + 1]:.9g} at data row {k + 2}, "
+                        f"{d[k] / step:.3g} times its usual step of {step:.6g} ({off.size} such steps): samples "
+                        f"are missing or repeated there; cut the record before it, or drop the time column and "
+                        f"give fs_hz"
+                    )
+                fs = 1.0 / step
         else:
             arrays[header[i]] = data[:, j]
     return Source(path, fmt, names, arrays, {n: data.shape[0] for n in names}, fs)
