@@ -37,6 +37,8 @@ temporary_path, remove_stale_temporaries
     The temporary file beside a target, and removal of those left by dead processes of this host.
 write_text_atomic
     Write lines of text to a file atomically (UTF-8).
+check_output_target, file_kind
+    Refuse an output path that is a folder, device or FIFO; what a path is, from its mode, for messages.
 canonical_json
     JSON with sorted keys and no whitespace, the form that is hashed into artefacts.
 

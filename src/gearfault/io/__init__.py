@@ -48,11 +48,12 @@ SCHEMA_DISTANCE, SCHEMA_LOCALIZATION, SCHEMA_STUDY_REFERENCE, SCHEMA_STUDY_JOB, 
 Configuration
 -------------
 load_yaml
-    A YAML mapping from a file; errors name the file and line (duplicated keys refused).
+    A YAML mapping from a file; errors name the file and line (duplicated or non-text keys, anchors and
+    aliases, and nesting deeper than ``MAX_CONFIG_DEPTH`` refused).
 validate_config
     A config checked against the schema, defaults filled in, every gear set and model built once.
-config_schema, SCHEMA_PATH
-    The config JSON schema (as a dict) and the file it is read from.
+config_schema, SCHEMA_PATH, MAX_CONFIG_DEPTH
+    The config JSON schema (as a dict), the file it is read from, and the deepest nesting a config may have.
 check_recording_paths
     Resolve a manifest's recordings and warn about any outside ``measured.data_folders``.
 config_reference_markdown
