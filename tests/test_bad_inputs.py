@@ -407,7 +407,7 @@ def r_wrong_format_for_extension(env):
 
 def r_truncated_hdf5(env):
     p = _truncated(env, "trunc.h5", env.good_h5)
-    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "cannot read as hdf5", "is the file complete"]
+    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "HDF5 superblock declares", "truncated", "copy it again"]
 
 
 def r_truncated_mat(env):
@@ -415,7 +415,7 @@ def r_truncated_mat(env):
     src = env.file("full.mat")
     scipy.io.savemat(src, {"accel": x, "fs_hz": FS})
     p = _truncated(env, "trunc.mat", src)
-    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "cannot read as mat", "is the file complete"]
+    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "MAT data elements", "truncated", "copy it again"]
 
 
 def r_pickled_npy(env):

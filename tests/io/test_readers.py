@@ -59,14 +59,52 @@ def test_unknown_format(tmp_path):
         read_recording(p, channel="a", fs_hz=1.0)
 
 
+def _netcdf3(rec, path):
+    import netCDF4
+
+    with netCDF4.Dataset(path, "w", format="NETCDF3_64BIT_OFFSET") as ds:
+        ds.createDimension("time", rec.signal.size)
+        ds.createVariable("accel", "f8", ("time",))[:] = rec.signal
+        ds.fs_hz = FS
+    return path
+
+
+#: (format, how to write it, channel, what the refusal says): every format states its length somewhere, and a
+#: file shorter than that is refused, never read up to the cut
+TRUNCATION = [
+    (".csv", {}, "accel", "truncated|no line end"),
+    (".tsv", {}, "accel", "truncated|no line end"),
+    (".npy", {}, "0", r"the NPY header declares an array of shape \(2, 4096\) \(float64, 65536 bytes\)"),
+    (".npz", {}, "accel", r"cannot read as npz .*is the file complete"),
+    (".mat", {"mat_version": "5"}, "accel", r"MAT data elements 1-\d need \d+ bytes after the header"),
+    (".mat", {"mat_version": "7.3"}, "accel", r"the HDF5 superblock declares \d+ bytes but the file holds"),
+    (".wav", {}, "0", r"the WAV header declares 32768 bytes of samples but the file holds"),
+    (".h5", {}, "accel", r"the HDF5 superblock declares \d+ bytes but the file holds"),
+    (".nc", {}, "accel", r"the HDF5 superblock declares \d+ bytes but the file holds"),
+    ("netcdf3", {}, "accel", r"the netCDF-3 file holds \d+ bytes, fewer than its header declares"),
+    (".tdms", {}, "data/accel", r"the TDMS file's last segment declares more data than the file holds"),
+]
+
+
 @pytest.mark.badinput
-@pytest.mark.parametrize("ext", [".npz", ".h5", ".wav", ".mat", ".nc", ".tdms"])
-def test_corrupt_file(tmp_path, rec, ext):
-    path = write_recording(rec, tmp_path / f"r{ext}")
+@pytest.mark.parametrize("cut", [0.25, 0.6, 0.95, 0.9995])
+@pytest.mark.parametrize(("ext", "kw", "channel", "says"), TRUNCATION, ids=[f"{t[0]}{t[1]}" for t in TRUNCATION])
+def test_truncated_file_is_refused_in_every_format(tmp_path, rec, ext, kw, channel, says, cut):
+    rec = Recording(rec.signal, FS, "accel", tacho=rec.tacho if ext != "netcdf3" else None)
+    if ext == "netcdf3":
+        path = _netcdf3(rec, tmp_path / "full.nc")
+    else:
+        path = write_recording(rec, tmp_path / f"full{ext}", **kw)
     data = path.read_bytes()
-    path.write_bytes(data[: len(data) // 4])
-    with pytest.raises(InputError, match=rf"r\{ext}: cannot read as .*is the file complete and in this format\?"):
-        read_recording(path, channel="data/accel" if ext == ".tdms" else "accel", fs_hz=FS)
+    cut_path = path.with_name("cut" + path.suffix)
+    cut_path.write_bytes(data[: int(len(data) * cut)])
+    with pytest.raises(InputError, match=rf"cut\{path.suffix}: .*({says})") as err:
+        read_recording(cut_path, channel=channel, fs_hz=FS if ext == ".npy" else None)
+    assert "\n" not in str(err.value)
+    assert "copy it again" in str(err.value) or "complete" in str(err.value)
+    # the whole file reads, to the last sample
+    whole = read_recording(path, channel=channel, fs_hz=FS if ext == ".npy" else None)
+    assert whole.signal.size == rec.signal.size
 
 
 @pytest.mark.badinput

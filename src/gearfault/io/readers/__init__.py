@@ -10,7 +10,10 @@ SI units (``raw / sensitivity``). Every problem names the file and what to fix:
 an unknown format, a corrupt or truncated file, a folder or a missing file, a
 missing channel (with the channels that exist), complex or non-numeric samples,
 a sampling rate that is missing, not a positive number or disagrees with the one
-stored in the file, a CSV time column that does not increase, NaN or Inf
+stored in the file, a CSV time column that does not increase, has a gap or
+jitters off the uniform grid, a file shorter than its header declares (every
+format: WAV data chunk, NPY shape, MAT v5 data elements, HDF5 superblock, netCDF-3
+variables, TDMS segments, a CSV whose last line is cut), NaN or Inf
 samples, values beyond the float32 range the artefacts store. Nothing is ever
 unpickled. A signal that sits at its extreme value for more than 0.1 % of the
 samples raises a :class:`ClippingWarning`.
@@ -58,12 +61,14 @@ open_source
     The file's channels as a ``Source`` (wanted channels loaded, or sliced on demand) and the rate it stores.
 write
     A recording's channels written to a (temporary) file in the format.
-ROWS, SEGMENT
-    Rows per block when reading CSV/TSV (``csv``); samples per segment when writing TDMS (``tdms``).
+ROWS, JITTER, SEGMENT
+    Rows per block when reading CSV/TSV and the largest distance of a written time from the uniform grid, in
+    steps (``csv``); samples per segment when writing TDMS (``tdms``).
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import stat
 import warnings
@@ -122,8 +127,9 @@ def _pick(path: Path, channels: dict[str, Any], channel: str, what: str = "chann
     return np.asarray(channels[channel], dtype=float).ravel()
 
 
-def _tdms_warnings() -> Any:
-    """Catch npTDMS's warnings: it reads a truncated file partially and only logs, so treat those as corrupt."""
+@contextlib.contextmanager
+def _tdms_truncation(path: Path) -> Iterator[None]:
+    """Refuse a truncated TDMS file: npTDMS reads it partially and only logs a warning, so catch that."""
     import logging
 
     class _Catch(logging.Handler):
@@ -134,7 +140,21 @@ def _tdms_warnings() -> Any:
         def emit(self, record: logging.LogRecord) -> None:
             self.messages.append(record.getMessage())
 
-    return _Catch()
+    catch = _Catch()
+    loggers = [logging.getLogger(n) for n in ("nptdms", "nptdms.reader", "nptdms.tdms_segment")]
+    saved = [(lg.handlers, lg.propagate) for lg in loggers]
+    for lg in loggers:  # only this handler hears them: the error below says it once, by file
+        lg.handlers, lg.propagate = [catch], False
+    try:
+        yield
+    finally:
+        for lg, (handlers, propagate) in zip(loggers, saved, strict=True):
+            lg.handlers, lg.propagate = handlers, propagate
+        if any("less data than expected" in m or "not a multiple" in m for m in catch.messages):
+            raise InputError(
+                f"{path}: the TDMS file's last segment declares more data than the file holds ({catch.messages[0]}): "
+                "the file is truncated; copy it again from the source"
+            )
 
 
 def _read_channels_chunked(
@@ -142,12 +162,7 @@ def _read_channels_chunked(
 ) -> tuple[dict[str, np.ndarray], dict[str, float | None], list[str]]:
     """The named channels (those that exist), their sampling rates (None where the file stores none) and every
     channel name."""
-    import logging
-
-    catch = _tdms_warnings()
-    logger = logging.getLogger("nptdms")
-    logger.addHandler(catch)
-    try:
+    with _tdms_truncation(path):
         src = REGISTRY[fmt].open_source(path, fmt, names)
         try:
             out = {}
@@ -162,10 +177,6 @@ def _read_channels_chunked(
             return out, {name: src.rate(name) for name in out}, src.channels
         finally:
             src.close()
-    finally:
-        logger.removeHandler(catch)
-        if any("less data than expected" in m or "not a multiple" in m for m in catch.messages):
-            raise ValueError("truncated TDMS file: " + catch.messages[0])
 
 
 def _extremes(x: np.ndarray, block: int = 1 << 18) -> tuple[float, int]:
@@ -215,7 +226,8 @@ def iter_chunks(
     if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
         raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
     try:
-        src = REGISTRY[kind].open_source(path, kind, [channel])
+        with _tdms_truncation(path):
+            src = REGISTRY[kind].open_source(path, kind, [channel])
     except InputError:
         raise
     except Exception as exc:

@@ -156,6 +156,34 @@ def stored_fs(path: Path, value: Any, key: str = "fs_hz") -> float:
     return fs
 
 
+def hdf5_truncation(path: Path, exc: Exception) -> InputError | None:
+    """The error for an HDF5 file shorter than its superblock declares (HDF5 says "truncated file: eof = ...,
+    stored_eof = ..."), or None when ``exc`` is about something else.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file, for the message.
+    exc : Exception
+        What h5py raised on opening it.
+
+    Returns
+    -------
+    InputError or None
+        The error naming both sizes and the fix.
+    """
+    import re
+
+    m = re.search(r"truncated file: eof = (\d+).*stored_eof = (\d+)", str(exc))
+    if m is None:
+        return None
+    present, declared = int(m.group(1)), int(m.group(2))
+    return InputError(
+        f"{path}: the HDF5 superblock declares {declared} bytes but the file holds {present}: the file is truncated; "
+        f"copy it again from the source"
+    )
+
+
 def _short(value: Any) -> str:
     text = " ".join(repr(value).split())
     return text if len(text) <= 60 else text[:57] + "..."

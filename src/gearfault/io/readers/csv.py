@@ -24,6 +24,9 @@ NAME = "csv"
 EXTENSIONS = (".csv", ".txt", ".tsv")
 #: Rows read at a time.
 ROWS = 200_000
+#: Largest distance of a written time from the uniform grid, in steps (beyond the rounding of the written
+#: digits), before the column counts as jittered and is refused.
+JITTER = 0.05
 
 
 def _delimiter(fmt: str) -> str:
@@ -43,6 +46,78 @@ def _refuse_decimal_commas(path: Path, fh: Any, delim: str) -> None:
         )
 
 
+def _check_last_row(path: Path, delim: str, n_columns: int) -> None:
+    """Refuse a file cut while being written: its last line has no line end, or fewer fields than the header."""
+    with open(path, "rb") as fh:
+        fh.seek(0, 2)
+        size = fh.tell()
+        fh.seek(max(size - 65536, 0))
+        tail = fh.read()
+    if not tail.strip():
+        return
+    body = tail.rstrip(b"\r\n")
+    last = body.rsplit(b"\n", 1)[-1].decode("utf-8", errors="replace").strip()
+    fields = len(last.split(delim))
+    if fields < n_columns:
+        raise InputError(
+            f"{path}: the last line ({last[:60]!r}) has {fields} of the header's {n_columns} columns: the file is "
+            f"truncated; copy it again from the source, or delete that line"
+        )
+    if not tail.endswith(b"\n"):
+        raise InputError(
+            f"{path}: the last line ({last[:60]!r}) has no line end, as in a file cut while it was written: is the "
+            f"file complete? If it is, end it with a newline"
+        )
+
+
+def _decimals(t: np.ndarray) -> int:
+    """Decimal places the time column was written with (at most 15), from its first 1000 values."""
+    head = t[:1000]
+    for k in range(16):
+        scaled = head * 10.0**k
+        if np.all(np.abs(scaled - np.round(scaled)) <= 1e-6 * np.maximum(np.abs(scaled), 1.0) + 1e-9):
+            return k
+    return 15
+
+
+def _rate_from_times(path: Path, name: str, t: np.ndarray) -> float:
+    """The rate of a time column: the least-squares step over all rows, which rounding of the written times does
+    not bias; refuse gaps, steps that go back, and times that wander off the uniform grid."""
+    d = np.diff(t)
+    if not np.all(d > 0):
+        k = int(np.flatnonzero(~(d > 0))[0])
+        raise InputError(
+            f"{path}: column {name!r} must increase from row to row (it gives the sampling rate); data row "
+            f"{k + 2} has {t[k + 1]:.9g} after {t[k]:.9g}"
+        )
+    med = float(np.median(d[:10000]))
+    # a step 1.5 times the usual one, or half of it, is a lost or doubled sample, not rounding of the written
+    # times: refuse it, as the record would be resampled on a broken time base
+    off = np.flatnonzero((d > 1.5 * med) | (d < 0.5 * med))
+    if off.size:
+        k = int(off[0])
+        raise InputError(
+            f"{path}: column {name!r} steps from {t[k]:.9g} to {t[k + 1]:.9g} at data row {k + 2}, "
+            f"{d[k] / med:.3g} times its usual step of {med:.6g} ({off.size} such steps): samples are missing or "
+            f"repeated there; cut the record before it, or drop the time column and give fs_hz"
+        )
+    i = np.arange(t.size, dtype=float) - (t.size - 1) / 2
+    step = float(np.dot(i, t - t.mean()) / np.dot(i, i))
+    resid = t - (t.mean() + step * i)
+    quantum = 10.0 ** -_decimals(t)
+    tol = max(JITTER * step, 0.51 * quantum)
+    bad = np.flatnonzero(np.abs(resid) > tol)
+    if bad.size:
+        k = int(bad[0])
+        raise InputError(
+            f"{path}: column {name!r} is off the uniform time grid at data row {k + 2} (time {t[k]:.9g}, "
+            f"{resid[k] / step:+.3g} steps from it; {bad.size} rows are more than {tol / step:.3g} steps off): the "
+            f"samples were not taken at one rate; resample the record to a uniform rate, or, if the times are only "
+            f"approximate, drop the time column and give fs_hz"
+        )
+    return 1.0 / step
+
+
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     """The channels of a CSV/TSV file (those in ``wanted`` loaded), its time column's rate.
 
@@ -60,14 +135,16 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Returns
     -------
     Source
-        Every column but the time column as a channel; the rate is 1 / the median step of the first 10 000 time
-        values [Hz], or None without a time column.
+        Every column but the time column as a channel; the rate is 1 / the least-squares step of the time
+        column [Hz] (unbiased by the rounding of the written times), or None without a time column.
 
     Raises
     ------
     InputError
-        If the first line is empty, there is a header but no data row, or the time column does not increase or
-        has a gap (a step over 1.5 or under 0.5 times its median step).
+        If the first line is empty, the last line has no line end or too few columns (a truncated file), there is
+        a header but no data row, or the time column does not increase, has a gap (a step over 1.5 or under 0.5
+        times its median step) or wanders off the uniform grid by more than :data:`JITTER` steps beyond the
+        rounding of its digits.
     """
     delim = _delimiter(fmt)
     fs = None
@@ -83,6 +160,7 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
             delim = ";"  # the European export: semicolons between columns
         header = [h.strip().strip('"').strip("'").strip() for h in first.strip().split(delim)]
         _refuse_decimal_commas(path, fh, delim)
+        _check_last_row(path, delim, len(header))
         tcol = next((i for i, c in enumerate(header) if c.lower() in ("time", "time_s", "t")), None)
         cols = [header.index(w) for w in wanted if w in header]
         use = sorted(set(cols + ([tcol] if tcol is not None else [])))
@@ -102,28 +180,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
         raise InputError(f"{path}: a header row ({', '.join(header)}) but no data rows; is the file complete?")
     for j, i in enumerate(use):
         if i == tcol:
-            t = data[:, j]
-            if t.size > 1:
-                d = np.diff(t)
-                if not np.all(d > 0):
-                    k = int(np.flatnonzero(~(d > 0))[0])
-                    raise InputError(
-                        f"{path}: column {header[i]!r} must increase from row to row (it gives the sampling "
-                        f"rate); data row {k + 2} has {t[k + 1]:.9g} after {t[k]:.9g}"
-                    )
-                step = float(np.median(d[:10000]))
-                # a step 1.5 times the usual one, or half of it, is a lost or doubled sample, not rounding of the
-                # written times: refuse it, as the record would be resampled on a broken time base
-                off = np.flatnonzero((d > 1.5 * step) | (d < 0.5 * step))
-                if off.size:
-                    k = int(off[0])
-                    raise InputError(
-                        f"{path}: column {header[i]!r} steps from {t[k]:.9g} to {t[k + 1]:.9g} at data row {k + 2}, "
-                        f"{d[k] / step:.3g} times its usual step of {step:.6g} ({off.size} such steps): samples "
-                        f"are missing or repeated there; cut the record before it, or drop the time column and "
-                        f"give fs_hz"
-                    )
-                fs = 1.0 / step
+            if data.shape[0] > 1:
+                fs = _rate_from_times(path, header[i], data[:, j])
         else:
             arrays[header[i]] = data[:, j]
     return Source(path, fmt, names, arrays, {n: data.shape[0] for n in names}, fs)

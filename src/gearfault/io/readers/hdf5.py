@@ -10,7 +10,7 @@ from typing import Any
 import h5py
 import numpy as np
 
-from gearfault.io.readers._source import Flat, Source, stored_fs
+from gearfault.io.readers._source import Flat, Source, hdf5_truncation, stored_fs
 from gearfault.signals import Recording
 
 #: Format name in :data:`~gearfault.io.readers.REGISTRY`.
@@ -42,9 +42,13 @@ def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -
     Raises
     ------
     InputError
-        If ``fs_hz`` (the file attribute, or the MAT v7.3 dataset) is not a single positive number.
+        If the file is shorter than its superblock declares (truncated), or ``fs_hz`` (the file attribute, or
+        the MAT v7.3 dataset) is not a single positive number.
     """
-    f = h5py.File(path, "r")
+    try:
+        f = h5py.File(path, "r")
+    except OSError as exc:
+        raise (hdf5_truncation(path, exc) or exc) from None
     found: dict[str, Any] = {}
 
     def visit(name: str, obj: Any) -> None:

@@ -3,6 +3,7 @@ header, sliced); one variable per channel and, optionally, ``fs_hz``."""
 
 from __future__ import annotations
 
+import struct
 from pathlib import Path
 
 import h5py
@@ -10,6 +11,7 @@ import numpy as np
 import scipy.io
 
 from gearfault.io.readers import hdf5
+from gearfault.core.errors import InputError
 from gearfault.io.readers._source import Source, check_one_dimensional, stored_fs
 from gearfault.signals import Recording
 
@@ -18,6 +20,34 @@ NAME = "mat"
 #: File extensions read as MATLAB files (v5 or v7.3, told apart by content).
 EXTENSIONS = (".mat",)
 _MAT73_HEADER = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created by: gearfault. HDF5 schema 1.00 ."
+
+
+def _check_complete_v5(path: Path) -> None:
+    """Walk the top-level data elements of a MAT v5 file: one that declares more bytes than the file holds is a
+    truncated file. scipy would read the variables before the cut and drop the rest without a word."""
+    size = path.stat().st_size
+    with open(path, "rb") as fh:
+        head = fh.read(128)
+        if len(head) < 128 or head[126:128] not in (b"IM", b"MI"):
+            return  # MAT v4 or not MATLAB at all: scipy says what it is
+        end = "<" if head[126:128] == b"IM" else ">"
+        at, count = 128, 0
+        while at < size:
+            fh.seek(at)
+            tag = fh.read(8)
+            if len(tag) < 8:
+                at += 8
+                break
+            mdtype, nbytes = struct.unpack(end + "II", tag)
+            # a "small data element" packs its size in the upper half of the first word and takes 8 bytes
+            at += 8 if mdtype >> 16 else 8 + nbytes + (-nbytes % 8 if mdtype != 15 else 0)
+            count += 1
+    declared = at
+    if declared > size:
+        raise InputError(
+            f"{path}: MAT data elements 1-{count} need {declared - 128} bytes after the header, but the file holds "
+            f"{size - 128}: the file is truncated; copy it again from the source, or save it again"
+        )
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
@@ -41,10 +71,12 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Raises
     ------
     InputError
-        If the file's ``fs_hz`` variable holds anything but one positive number.
+        If a v5 file holds fewer bytes than its data elements declare (truncated), or the file's ``fs_hz``
+        variable holds anything but one positive number.
     """
     if h5py.is_hdf5(path):  # MAT v7.3
         return hdf5.open_source(path, fmt, wanted, mat=True)
+    _check_complete_v5(path)
     names = [n for n, _shape, _cls in scipy.io.whosmat(path)]
     m = scipy.io.loadmat(path, squeeze_me=True, variable_names=[w for w in [*wanted, "fs_hz"] if w in names])
     fs = stored_fs(path, m["fs_hz"]) if "fs_hz" in m else None

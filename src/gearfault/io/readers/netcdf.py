@@ -7,13 +7,41 @@ from pathlib import Path
 
 import numpy as np
 
-from gearfault.io.readers._source import Flat, Source, stored_fs
+from gearfault.core.errors import InputError
+from gearfault.io.readers._source import Flat, Source, hdf5_truncation, stored_fs
 from gearfault.signals import Recording
 
 #: Format name in :data:`~gearfault.io.readers.REGISTRY`.
 NAME = "netcdf"
 #: File extensions read as netCDF.
 EXTENSIONS = (".nc",)
+
+
+def _check_complete(path: Path, data_model: str) -> None:
+    """Refuse a netCDF file shorter than it declares. netCDF-4 files are HDF5 (HDF5 states its end of file);
+    netCDF-3 files state every variable's offset and size, which scipy's reader checks against the file (the
+    netCDF library would read the missing samples as zeros)."""
+    if data_model.startswith("NETCDF4"):
+        import h5py
+
+        try:
+            h5py.File(path, "r").close()
+        except OSError as exc:
+            err = hdf5_truncation(path, exc)
+            if err is not None:
+                raise err from None
+        return
+    if data_model not in ("NETCDF3_CLASSIC", "NETCDF3_64BIT_OFFSET"):
+        return  # CDF-5: scipy does not read it
+    import scipy.io
+
+    try:
+        scipy.io.netcdf_file(path, "r", mmap=True).close()
+    except (ValueError, TypeError, OSError):
+        raise InputError(
+            f"{path}: the netCDF-3 file holds {path.stat().st_size} bytes, fewer than its header declares for its "
+            f"variables: the file is truncated; copy it again from the source"
+        ) from None
 
 
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
@@ -37,11 +65,21 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Raises
     ------
     InputError
-        When the global attribute ``fs_hz`` is not a positive number.
+        When the file is shorter than it declares (truncated), or the global attribute ``fs_hz`` is not a
+        positive number.
     """
     import netCDF4
 
-    ds = netCDF4.Dataset(path, "r")
+    try:
+        ds = netCDF4.Dataset(path, "r")
+    except OSError as exc:
+        _check_complete(path, "NETCDF4")  # an HDF5 file cut short: say so, rather than "HDF error"
+        raise exc from None
+    try:
+        _check_complete(path, ds.data_model)
+    except InputError:
+        ds.close()
+        raise
     ds.set_auto_mask(False)
     fs = stored_fs(path, ds.getncattr("fs_hz")) if "fs_hz" in ds.ncattrs() else None
     dims = set(ds.dimensions)

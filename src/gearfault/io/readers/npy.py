@@ -17,6 +17,27 @@ NAME = "npy"
 EXTENSIONS = (".npy",)
 
 
+def _check_complete(path: Path) -> None:
+    """Refuse an NPY file that holds fewer data bytes than its header's shape and dtype declare."""
+    with open(path, "rb") as fh:
+        try:
+            version = np.lib.format.read_magic(fh)
+            read = np.lib.format.read_array_header_1_0 if version == (1, 0) else np.lib.format.read_array_header_2_0
+            shape, _fortran, dtype = read(fh)
+        except Exception:  # not an NPY header at all: np.load says what is wrong
+            return
+        start = fh.tell()
+    if dtype.hasobject:
+        return  # object arrays are pickles, refused by np.load
+    declared = int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
+    present = path.stat().st_size - start
+    if present < declared:
+        raise InputError(
+            f"{path}: the NPY header declares an array of shape {tuple(shape)} ({dtype}, {declared} bytes) but the "
+            f"file holds {present} bytes of data: the file is truncated; copy it again from the source"
+        )
+
+
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     """Every row of the array as a channel, by index.
 
@@ -37,8 +58,10 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Raises
     ------
     InputError
-        If the array is neither 1-D nor 2-D.
+        If the file holds fewer bytes than its header declares (truncated), or the array is neither 1-D nor
+        2-D.
     """
+    _check_complete(path)
     arr = np.load(path, mmap_mode="r", allow_pickle=False)
     if arr.ndim not in (1, 2):
         raise InputError(

@@ -8,11 +8,13 @@ binary fraction. Float samples are read as they are.
 
 from __future__ import annotations
 
+import struct
 from pathlib import Path
 
 import numpy as np
 import scipy.io.wavfile
 
+from gearfault.core.errors import InputError
 from gearfault.io.readers._source import Source
 from gearfault.signals import Recording
 
@@ -41,6 +43,48 @@ def _offset_and_scale(dtype: np.dtype) -> tuple[float, float]:
     return 0.0, 1.0
 
 
+def _declared_data(path: Path) -> tuple[int, int] | None:
+    """(bytes the ``data`` chunk declares, bytes present after its header), walking the RIFF/RIFX/RF64 chunks;
+    None when the file is not RIFF-shaped enough to tell (scipy then says what is wrong)."""
+    size = path.stat().st_size
+    with open(path, "rb") as fh:
+        head = fh.read(12)
+        if len(head) < 12 or head[8:12] != b"WAVE" or head[:4] not in (b"RIFF", b"RIFX", b"RF64"):
+            return None
+        end = ">" if head[:4] == b"RIFX" else "<"
+        rf64_data = None
+        at = 12
+        while at + 8 <= size:
+            fh.seek(at)
+            cid, n = struct.unpack(end + "4sI", fh.read(8))
+            if cid == b"ds64" and n >= 24:  # RF64: the 64-bit sizes, the data chunk's second
+                rf64_data = struct.unpack("<QQ", fh.read(16))[1]
+            if cid == b"data":
+                declared = rf64_data if (head[:4] == b"RF64" and n == 0xFFFFFFFF and rf64_data) else n
+                return int(declared), size - (at + 8)
+            at += 8 + n + (n & 1)  # chunks are padded to an even size
+    return None
+
+
+def _check_complete(path: Path) -> None:
+    """Refuse a WAV file whose ``data`` chunk declares more bytes than the file holds (a cut copy or an
+    unfinished recording); scipy would read the samples that are there without a word."""
+    found = _declared_data(path)
+    if found is None:
+        return
+    declared, present = found
+    if declared == 0xFFFFFFFF:
+        raise InputError(
+            f"{path}: the WAV data chunk declares 0xFFFFFFFF bytes, the placeholder of a recording that was never "
+            f"finalised; finalise the file (e.g. sox in.wav out.wav) so that its header states its length"
+        )
+    if declared > present:
+        raise InputError(
+            f"{path}: the WAV header declares {declared} bytes of samples but the file holds {present}: the file "
+            f"is truncated; copy it again from the source, or cut the recording properly"
+        )
+
+
 def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     """Every channel, by index, and the file's rate.
 
@@ -58,7 +102,14 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Source
         Channels ``"0"``, ``"1"``, ...; integer samples scaled by their full scale (module docstring); the file's
         rate [Hz].
+
+    Raises
+    ------
+    InputError
+        If the ``data`` chunk declares more bytes than the file holds (a truncated file), or the
+        0xFFFFFFFF placeholder of an unfinished recording.
     """
+    _check_complete(path)
     try:
         rate, data = scipy.io.wavfile.read(path, mmap=True)
     except ValueError:  # compressed or odd encodings cannot be memory mapped
