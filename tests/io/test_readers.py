@@ -8,7 +8,7 @@ import pytest
 import scipy.io.wavfile
 
 from gearfault.core.errors import InputError
-from gearfault.io.readers import ClippingWarning, read_recording, write_recording
+from gearfault.io.readers import ClippingWarning, iter_chunks, read_recording, write_recording
 from gearfault.signals.recording import Recording
 
 FS = 51200.0
@@ -285,3 +285,65 @@ def test_csv_header_variants_read_the_same_samples(tmp_path, name, text):
     rec = read_recording(p, channel="accel")
     assert rec.fs_hz == pytest.approx(1000.0, rel=1e-12)
     np.testing.assert_array_equal(rec.signal, x)
+
+
+def test_csv_rate_is_unbiased_by_rounded_times(tmp_path):
+    """Times written to 1 us at 51.2 kHz step 19 or 20 us; the median step would say 50 kHz, the fit says 51.2."""
+    n, fs = 20000, 51200.0
+    t = np.arange(n) / fs
+    p = tmp_path / "rounded.csv"
+    np.savetxt(p, np.c_[t, np.sin(t)], fmt=["%.6f", "%.6g"], delimiter=",", header="time,accel", comments="")
+    assert read_recording(p, channel="accel").fs_hz == pytest.approx(fs, rel=1e-6)
+
+
+@pytest.mark.badinput
+def test_csv_time_jitter_is_refused_at_the_first_bad_row(tmp_path):
+    n, fs = 20000, 51200.0
+    t = np.arange(n) / fs
+    t[7000:] += 0.2 / fs  # a slip of a fifth of a step: not a gap, but off the grid from there on
+    p = tmp_path / "jitter.csv"
+    np.savetxt(p, np.c_[t, np.sin(t)], fmt="%.12g", delimiter=",", header="time,accel", comments="")
+    with pytest.raises(InputError, match=r"jitter\.csv: column 'time' is off the uniform time grid at data row \d+"):
+        read_recording(p, channel="accel")
+    # within the rounding of the written digits and 5 % of a step, the column is uniform
+    t = np.arange(n) / fs + np.random.default_rng(0).uniform(-0.03, 0.03, n) / fs
+    np.savetxt(p, np.c_[t, np.sin(t)], fmt="%.12g", delimiter=",", header="time,accel", comments="")
+    assert read_recording(p, channel="accel").fs_hz == pytest.approx(fs, rel=1e-5)
+
+
+def _with_indirection(path, other, raw):
+    """Add to an HDF5-based file an external link, a dataset in external raw storage, a virtual dataset and a
+    soft link, each 100 samples."""
+    import h5py
+
+    with h5py.File(path, "a") as f:
+        f["by_external_link"] = h5py.ExternalLink(str(other), "/x")
+        f.create_dataset("in_raw_file", shape=(100,), dtype="f8", external=[(str(raw), 0, 800)])
+        layout = h5py.VirtualLayout(shape=(100,), dtype="f8")
+        layout[:] = h5py.VirtualSource(str(other), "x", shape=(100,))
+        f.create_virtual_dataset("virtual", layout)
+        f["soft"] = h5py.SoftLink("/accel")
+
+
+@pytest.mark.badinput
+@pytest.mark.parametrize(("ext", "mat"), [(".h5", "5"), (".nc", "5"), (".mat", "7.3")])
+def test_samples_in_another_file_are_refused(tmp_path, rec, ext, mat):
+    import h5py
+
+    other, raw = tmp_path / "elsewhere.h5", tmp_path / "elsewhere.bin"
+    with h5py.File(other, "w") as f:
+        f["x"] = np.arange(100.0)
+    np.arange(100.0).tofile(raw)
+    path = write_recording(rec, tmp_path / f"r{ext}", mat_version=mat)
+    _with_indirection(path, other, raw)
+    for channel, says in [
+        ("by_external_link", rf"an external link to {other}:/x"),
+        ("in_raw_file", rf"a dataset whose samples are stored in the raw file {raw}"),
+        ("virtual", rf"a virtual dataset of samples in {other}"),
+    ]:
+        with pytest.raises(InputError, match=rf"r\{ext}: channel '{channel}' is {says}; .*copy the samples into"):
+            read_recording(path, channel=channel, fs_hz=FS)
+        with pytest.raises(InputError, match="reads only samples stored in the file itself"):
+            list(iter_chunks(path, channel=channel))
+    # a soft link stays inside the file, and is followed
+    np.testing.assert_array_equal(read_recording(path, channel="soft", fs_hz=FS).signal, rec.signal)

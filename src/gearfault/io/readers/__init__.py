@@ -47,7 +47,9 @@ mat
 wav
     Each channel of a WAV file, integer PCM scaled by its type's maximum.
 hdf5
-    One dataset per channel and an ``fs_hz`` attribute, sliced.
+    One dataset per channel and an ``fs_hz`` attribute, sliced; samples stored in another file (external
+    links, virtual datasets, external raw storage) refused, also for netCDF-4 and MAT v7.3 by
+    ``hdf5.check_indirection``.
 netcdf
     One variable per channel and an ``fs_hz`` global attribute, sliced.
 tdms

@@ -1,5 +1,10 @@
 """HDF5 recordings: one dataset per channel (nested groups allowed, named by their path) and an ``fs_hz`` file
-attribute; datasets are sliced, never loaded whole."""
+attribute; datasets are sliced, never loaded whole.
+
+Only samples stored in the file itself are read: a channel that is an external link, a virtual dataset or a
+dataset in external raw storage is refused (any of them reads another file, which the manifest's
+``measured.data_folders`` does not vouch for). Soft links within the file are followed.
+"""
 
 from __future__ import annotations
 
@@ -10,6 +15,7 @@ from typing import Any
 import h5py
 import numpy as np
 
+from gearfault.core.errors import InputError
 from gearfault.io.readers._source import Flat, Source, hdf5_truncation, stored_fs
 from gearfault.signals import Recording
 
@@ -17,6 +23,63 @@ from gearfault.signals import Recording
 NAME = "hdf5"
 #: File extensions read as HDF5.
 EXTENSIONS = (".h5", ".hdf5")
+
+
+def _datasets(f: h5py.File) -> tuple[dict[str, Any], dict[str, str]]:
+    """The datasets whose samples the file holds (by path; soft links within the file resolved), and what the
+    others are: external links, virtual datasets and datasets in external raw files, each of which reads
+    samples from another file."""
+    found: dict[str, Any] = {}
+    indirect: dict[str, str] = {}
+
+    def visit(name: str, link: Any) -> None:
+        if name.startswith("#"):  # MATLAB's #refs# and #subsystem#
+            return
+        if isinstance(link, h5py.ExternalLink):
+            indirect[name] = f"an external link to {link.filename}:{link.path}"
+            return
+        obj = f.get(name)
+        if not isinstance(obj, h5py.Dataset):
+            return
+        if obj.is_virtual:
+            sources = sorted({vs.file_name for vs in obj.virtual_sources()})
+            indirect[name] = f"a virtual dataset of samples in {', '.join(sources)}"
+        elif obj.external:
+            indirect[name] = f"a dataset whose samples are stored in the raw file {obj.external[0][0]!s}"
+        else:
+            found[name] = obj
+
+    f.visititems_links(visit)
+    return found, indirect
+
+
+def _refuse_indirection(path: Path, wanted: list[str], indirect: dict[str, str]) -> None:
+    for name in wanted:
+        if name in indirect:
+            raise InputError(
+                f"{path}: channel {name!r} is {indirect[name]}; gearfault reads only samples stored in the file "
+                f"itself (a link may reach any file on the machine, outside measured.data_folders): copy the "
+                f"samples into the file (e.g. h5copy, or save the variable again) and read that copy"
+            )
+
+
+def check_indirection(path: Path, wanted: list[str]) -> None:
+    """Refuse a wanted channel of an HDF5-based file (netCDF-4, MAT v7.3) whose samples live in another file.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file (HDF5 underneath).
+    wanted : list of str
+        The channels to be read, by their path in the file.
+
+    Raises
+    ------
+    InputError
+        If one of them is an external link, a virtual dataset or a dataset in external raw storage.
+    """
+    with h5py.File(path, "r") as f:
+        _refuse_indirection(path, wanted, _datasets(f)[1])
 
 
 def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -> Source:
@@ -29,7 +92,8 @@ def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -
     fmt : str
         Kept on the source ("hdf5", or "mat" when :mod:`~gearfault.io.readers.mat` delegates here).
     wanted : list of str
-        Not needed: every dataset is sliced on demand.
+        The channels to be read: each is refused if its samples live in another file (an external link, a
+        virtual dataset, external raw storage). Every dataset is sliced on demand.
     mat : bool
         The file is MAT v7.3: ``fs_hz`` is a dataset there, and is not listed as a channel.
 
@@ -42,20 +106,16 @@ def open_source(path: Path, fmt: str, wanted: list[str], *, mat: bool = False) -
     Raises
     ------
     InputError
-        If the file is shorter than its superblock declares (truncated), or ``fs_hz`` (the file attribute, or
+        If the file is shorter than its superblock declares (truncated), a wanted channel's samples live in
+        another file, or ``fs_hz`` (the file attribute, or
         the MAT v7.3 dataset) is not a single positive number.
     """
     try:
         f = h5py.File(path, "r")
     except OSError as exc:
         raise (hdf5_truncation(path, exc) or exc) from None
-    found: dict[str, Any] = {}
-
-    def visit(name: str, obj: Any) -> None:
-        if isinstance(obj, h5py.Dataset) and not name.startswith("#"):
-            found[name] = obj
-
-    f.visititems(visit)
+    found, indirect = _datasets(f)
+    _refuse_indirection(path, wanted, indirect)
     fs = None
     if mat and "fs_hz" in found:
         fs = stored_fs(path, found.pop("fs_hz")[()])

@@ -54,7 +54,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     fmt : str
         Format name kept on the source ("netcdf").
     wanted : list of str
-        Unused, since variables are sliced on demand.
+        The variables to be read: in a netCDF-4 file, each is refused if its samples live in another file
+        (:func:`gearfault.io.readers.hdf5.check_indirection`). Variables are sliced on demand.
 
     Returns
     -------
@@ -65,7 +66,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Raises
     ------
     InputError
-        When the file is shorter than it declares (truncated), or the global attribute ``fs_hz`` is not a
+        When the file is shorter than it declares (truncated), a wanted variable's samples live in another
+        file, or the global attribute ``fs_hz`` is not a
         positive number.
     """
     import netCDF4
@@ -77,6 +79,10 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
         raise exc from None
     try:
         _check_complete(path, ds.data_model)
+        if ds.data_model.startswith("NETCDF4"):  # HDF5 underneath: its links and virtual datasets read other files
+            from gearfault.io.readers.hdf5 import check_indirection
+
+            check_indirection(path, [w for w in wanted if w in ds.variables])
     except InputError:
         ds.close()
         raise
