@@ -347,3 +347,75 @@ def test_samples_in_another_file_are_refused(tmp_path, rec, ext, mat):
             list(iter_chunks(path, channel=channel))
     # a soft link stays inside the file, and is followed
     np.testing.assert_array_equal(read_recording(path, channel="soft", fs_hz=FS).signal, rec.signal)
+
+
+def _matrix_file(tmp_path, ext, m):
+    """``m`` (samples x channels) stored as the variable ``data``: as it is (NPZ, MAT v5 and v7.3, NPY), or
+    transposed (HDF5, netCDF: channels x samples)."""
+    import h5py
+    import netCDF4
+    import scipy.io
+
+    p = tmp_path / f"matrix{ext}"
+    if ext == ".npz":
+        np.savez(p, data=m, fs_hz=FS)
+    elif ext == ".mat":
+        scipy.io.savemat(p, {"data": m, "fs_hz": FS})
+    elif ext == ".mat73":
+        p = tmp_path / "matrix.mat"
+        write_recording(Recording(m[:, 0], FS, "unused"), p, mat_version="7.3")
+        with h5py.File(p, "a") as f:
+            f["data"] = m
+    elif ext == ".h5":
+        with h5py.File(p, "w") as f:
+            f["data"] = m.T
+            f.attrs["fs_hz"] = FS
+    elif ext == ".nc":
+        with netCDF4.Dataset(p, "w") as ds:
+            ds.createDimension("channel", m.shape[1])
+            ds.createDimension("time", m.shape[0])
+            ds.createVariable("data", "f8", ("channel", "time"))[:] = m.T
+            ds.fs_hz = FS
+    else:
+        np.save(p, m)
+    return p
+
+
+@pytest.mark.parametrize(("ext", "axis"), [(".npz", 1), (".mat", 1), (".mat73", 1), (".h5", 0), (".nc", 0)])
+def test_a_row_or_column_of_a_matrix_is_read_when_the_manifest_picks_it(tmp_path, ext, axis):
+    n = 3000
+    m = np.c_[np.random.default_rng(1).standard_normal(n), np.sin(np.arange(n)), (np.arange(n) % 300 < 9) * 1.0]
+    p = _matrix_file(tmp_path, ext, m)
+    back = read_recording(p, channel="data", channel_axis=axis, channel_index=1, tacho_channel="data", tacho_index=2)
+    np.testing.assert_array_equal(back.signal, m[:, 1])
+    np.testing.assert_array_equal(back.tacho, m[:, 2])
+    chunks = list(iter_chunks(p, channel="data", channel_axis=axis, channel_index=0, chunk_samples=700))
+    assert [c.size for c in chunks] == [700] * 4 + [200]
+    np.testing.assert_array_equal(np.concatenate(chunks), m[:, 0])
+    with pytest.raises(InputError, match=r"channel 'data' has shape \((3000, 3|3, 3000)\): .*give channel_axis"):
+        read_recording(p, channel="data")
+    other = "columns" if axis == 1 else "rows"
+    with pytest.raises(InputError, match=rf"channel_index = 3, but channel 'data' .* has 3 {other} .* 0 to 2"):
+        read_recording(p, channel="data", channel_axis=axis, channel_index=3)
+
+
+def test_npy_channels_are_its_columns_with_channel_axis_1(tmp_path):
+    m = np.random.default_rng(2).standard_normal((100, 2))
+    p = _matrix_file(tmp_path, ".npy", m)
+    back = read_recording(p, channel="1", fs_hz=FS, channel_axis=1, tacho_channel="0")
+    np.testing.assert_array_equal(back.signal, m[:, 1])
+    np.testing.assert_array_equal(back.tacho, m[:, 0])
+    # by default the rows are the channels: row 1 has two samples
+    np.testing.assert_array_equal(read_recording(p, channel="1", fs_hz=FS).signal, m[1])
+    with pytest.raises(InputError, match="NPY file's channels are named by their index"):
+        read_recording(p, channel="1", fs_hz=FS, channel_axis=1, channel_index=1)
+
+
+@pytest.mark.badinput
+def test_picking_a_row_of_a_one_dimensional_channel_is_refused(tmp_path, rec):
+    p = write_recording(rec, tmp_path / "r.npz")
+    with pytest.raises(InputError, match=r"channel 'accel' has shape \(4096,\); .*remove them from the manifest"):
+        read_recording(p, channel="accel", channel_axis=0, channel_index=0)
+    p = write_recording(rec, tmp_path / "r.wav")
+    with pytest.raises(InputError, match="WAV channels are 1-D; remove channel_axis"):
+        read_recording(p, channel="0", channel_axis=0, channel_index=0)

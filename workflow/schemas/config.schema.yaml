@@ -606,6 +606,9 @@ properties:
             units: {type: string, unit: "-", default: "m s-2", description: Units after the sensitivity.}
             sensitivity: {type: number, unit: raw per SI unit, default: 1.0, description: "Sensor sensitivity (e.g. V per m/s^2)."}
             tacho_channel: {type: [string, "null"], unit: "-", default: null, description: Tacho channel; null uses nominal_speed_hz.}
+            channel_axis: {type: [integer, "null"], unit: "-", enum: [0, 1, null], default: null, description: "For channels stored in a 2-D variable (NPZ, MAT, HDF5, netCDF): the axis that counts channels, 0 one channel per row, 1 one per column (MATLAB's samples x channels); with channel_index (and tacho_index). For NPY, 1 names the columns of the array '0', '1', ... instead of its rows. null: channels are 1-D."}
+            channel_index: {type: [integer, "null"], unit: "1", minimum: 0, default: null, description: "The signal's row or column of the channel's 2-D variable (with channel_axis)."}
+            tacho_index: {type: [integer, "null"], unit: "1", minimum: 0, default: null, description: "The tacho's row or column of tacho_channel's 2-D variable (with channel_axis); tacho_channel may name the same variable as channel."}
             pulses_per_rev: {type: number, unit: "1", exclusiveMinimum: 0, default: 1, description: Tacho pulses per input-shaft revolution.}
             nominal_speed_hz: {type: [number, "null"], unit: Hz, exclusiveMinimum: 0, default: null, description: Carrier speed when there is no tacho.}
             sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: "Carrier angle, counted from the speed reference's first pulse, at which planet 0 is beneath the sensor (planet separation)."}

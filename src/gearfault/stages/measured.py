@@ -142,6 +142,9 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             sensitivity=e["sensitivity"],
             tacho_channel=e["tacho_channel"],
             metadata={"synthetic": 0, "condition": condition},
+            channel_axis=e["channel_axis"],
+            channel_index=e["channel_index"],
+            tacho_index=e["tacho_index"],
         )
         sensor = float(e["sensor_angle_rad"])
         with open(e["path"], "rb") as fh:  # the content read, whatever becomes of the file afterwards

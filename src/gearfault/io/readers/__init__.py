@@ -75,6 +75,7 @@ import os
 import stat
 import warnings
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -159,24 +160,71 @@ def _tdms_truncation(path: Path) -> Iterator[None]:
             )
 
 
+@dataclass(frozen=True)
+class _Layout:
+    """Where a channel sits in a 2-D variable: the manifest's channel_axis, channel_index and tacho_index."""
+
+    axis: int | None = None
+    index: int | None = None
+    tacho_index: int | None = None
+
+    def check(self, path: Path, fmt: str, tacho_channel: str | None) -> None:
+        for key, v in (("channel_axis", self.axis), ("channel_index", self.index), ("tacho_index", self.tacho_index)):
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 0):
+                raise InputError(f"{path}: {key} = {v!r}: must be a whole number >= 0")
+        if self.axis is not None and self.axis not in (0, 1):
+            raise InputError(
+                f"{path}: channel_axis = {self.axis}: must be 0 (one channel per row) or 1 (one per column)"
+            )
+        picks = self.index is not None or self.tacho_index is not None
+        if picks and self.axis is None:
+            raise InputError(
+                f"{path}: channel_index or tacho_index is given without channel_axis; give channel_axis (0: one "
+                f"channel per row, 1: one per column) too"
+            )
+        if fmt == "npy" and picks:
+            raise InputError(
+                f"{path}: an NPY file's channels are named by their index; give channel: '<index>' with "
+                f"channel_axis, not channel_index or tacho_index"
+            )
+        if self.axis is not None and not picks and fmt != "npy":
+            raise InputError(
+                f"{path}: channel_axis = {self.axis} is given without channel_index; give the row or column of the "
+                f"signal as channel_index (and the tacho's as tacho_index)"
+            )
+        if self.tacho_index is not None and tacho_channel is None:
+            raise InputError(f"{path}: tacho_index is given without tacho_channel; name the tacho's variable too")
+
+    def view(self, src: Any, fmt: str, name: str, role: str) -> tuple[Any, int] | None:
+        """The picked row or column of ``name`` for ``role`` ("signal" or "tacho"), or None to read it whole."""
+        index = self.index if role == "signal" else self.tacho_index
+        if self.axis is None or fmt == "npy" or index is None:
+            return None
+        return src.pick(name, self.axis, index, "channel_index" if role == "signal" else "tacho_index")
+
+
 def _read_channels_chunked(
-    path: Path, fmt: str, names: list[str], chunk_samples: int
+    path: Path, fmt: str, wanted: list[tuple[str, str]], chunk_samples: int, layout: _Layout
 ) -> tuple[dict[str, np.ndarray], dict[str, float | None], list[str]]:
-    """The named channels (those that exist), their sampling rates (None where the file stores none) and every
-    channel name."""
+    """The wanted (role, channel) pairs that exist, read (picked from a 2-D variable where the layout says so):
+    role -> samples, role -> the channel's rate (None where the file stores none), and every channel name."""
     with _tdms_truncation(path):
-        src = REGISTRY[fmt].open_source(path, fmt, names)
+        src = REGISTRY[fmt].open_source(path, fmt, list(dict.fromkeys(n for _r, n in wanted)))
         try:
-            out = {}
-            for name in names:
+            if fmt == "npy" and layout.axis is not None:
+                src.channels_along(layout.axis)
+            out, rates = {}, {}
+            for role, name in wanted:
                 if name not in src.channels:
                     continue
-                n = src.length(name)
+                picked = layout.view(src, fmt, name, role)
+                n = src.length(name) if picked is None else picked[1]
                 buf = np.empty(n)
                 for i in range(0, n, chunk_samples):
-                    buf[i : i + chunk_samples] = src.read(name, i, min(i + chunk_samples, n))
-                out[name] = buf
-            return out, {name: src.rate(name) for name in out}, src.channels
+                    j = min(i + chunk_samples, n)
+                    buf[i:j] = src.read(name, i, j) if picked is None else src.read_view(name, picked[0], i, j)
+                out[role], rates[role] = buf, src.rate(name)
+            return out, rates, src.channels
         finally:
             src.close()
 
@@ -191,7 +239,13 @@ def _extremes(x: np.ndarray, block: int = 1 << 18) -> tuple[float, int]:
 
 
 def iter_chunks(
-    path: str | os.PathLike[str], *, channel: str, chunk_samples: int = 1 << 20, fmt: str | None = None
+    path: str | os.PathLike[str],
+    *,
+    channel: str,
+    chunk_samples: int = 1 << 20,
+    fmt: str | None = None,
+    channel_axis: int | None = None,
+    channel_index: int | None = None,
 ) -> Iterator[np.ndarray]:
     """The raw samples of one channel, ``chunk_samples`` at a time, without loading the whole file.
 
@@ -208,6 +262,8 @@ def iter_chunks(
         Samples per chunk (default 2**20).
     fmt : str, optional
         Force a format (a name of :data:`FORMATS`) instead of guessing it from the extension.
+    channel_axis, channel_index : int, optional
+        A row or column of a 2-D variable, as for :func:`read_recording`.
 
     Yields
     ------
@@ -227,9 +283,13 @@ def iter_chunks(
     _require_file(path)
     if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
         raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
+    layout = _Layout(channel_axis, channel_index)
+    layout.check(path, kind, None)
     try:
         with _tdms_truncation(path):
             src = REGISTRY[kind].open_source(path, kind, [channel])
+            if kind == "npy" and layout.axis is not None:
+                src.channels_along(layout.axis)
     except InputError:
         raise
     except Exception as exc:
@@ -237,10 +297,12 @@ def iter_chunks(
     try:
         if channel not in src.channels:
             _pick(path, dict.fromkeys(src.channels), channel)
-        n = src.length(channel)
+        picked = layout.view(src, kind, channel, "signal")
+        n = src.length(channel) if picked is None else picked[1]
         for i in range(0, n, chunk_samples):
+            j = min(i + chunk_samples, n)
             try:
-                chunk = src.read(channel, i, min(i + chunk_samples, n))
+                chunk = src.read(channel, i, j) if picked is None else src.read_view(channel, picked[0], i, j)
             except InputError:
                 raise
             except Exception as exc:  # a corrupt block in the middle of the file
@@ -287,6 +349,9 @@ def read_recording(
     fmt: str | None = None,
     metadata: dict[str, Any] | None = None,
     chunk_samples: int = 1 << 20,
+    channel_axis: int | None = None,
+    channel_index: int | None = None,
+    tacho_index: int | None = None,
 ) -> Recording:
     """Read one channel (and optionally a tacho channel) of a recording.
 
@@ -314,6 +379,15 @@ def read_recording(
     chunk_samples : int
         Samples read at a time; peak memory is the channels read plus one chunk for the formats that
         allow slicing (see :func:`iter_chunks`).
+    channel_axis : int, optional
+        For a channel stored in a 2-D variable (NPZ, MAT, HDF5, netCDF), the axis that counts channels: 0,
+        one channel per row; 1, one per column (MATLAB's samples x channels). For NPY, 1 names the columns
+        of the file's array ``"0"``, ``"1"``, ... instead of its rows. None (default): channels are 1-D.
+    channel_index : int, optional
+        The signal's row or column of ``channel``'s 2-D variable (with ``channel_axis``).
+    tacho_index : int, optional
+        The tacho's row or column of ``tacho_channel``'s 2-D variable (with ``channel_axis``); the two may
+        name the same variable.
 
     Returns
     -------
@@ -325,7 +399,8 @@ def read_recording(
     ------
     InputError
         Naming the file: every problem listed in the module docstring (format, file, channel, samples, rate,
-        sensitivity, fewer than 2 samples, values beyond float32 after scaling).
+        sensitivity, fewer than 2 samples, values beyond float32 after scaling), and a 2-D channel without
+        ``channel_axis`` and ``channel_index``, or with an index out of range or a 1-D channel.
 
     Warns
     -----
@@ -337,23 +412,25 @@ def read_recording(
     _require_file(path)
     if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int) or chunk_samples < 1:
         raise InputError(f"chunk_samples = {chunk_samples!r}: must be a positive integer")
-    wanted = [channel] + ([tacho_channel] if tacho_channel is not None else [])
+    layout = _Layout(channel_axis, channel_index, tacho_index)
+    layout.check(path, kind, tacho_channel)
+    wanted = [("signal", channel)] + ([("tacho", tacho_channel)] if tacho_channel is not None else [])
     try:
-        chans, rates, names = _read_channels_chunked(path, kind, wanted, chunk_samples)
+        chans, rates, names = _read_channels_chunked(path, kind, wanted, chunk_samples, layout)
     except InputError:
         raise
     except Exception as exc:  # the readers raise many types on corrupt input
         raise _unreadable(path, kind, exc) from None
-    for w, what in zip(wanted, ("channel", "tacho channel"), strict=False):
-        if w not in chans:
+    for (role, w), what in zip(wanted, ("channel", "tacho channel"), strict=False):
+        if role not in chans:
             _pick(path, dict.fromkeys(names), w, what)
-    x = chans[channel]
-    fs_file = rates[channel]
-    if tacho_channel is not None and rates[tacho_channel] is not None and fs_file is not None:
-        if abs(rates[tacho_channel] / fs_file - 1) > 1e-6:
+    x = chans["signal"]
+    fs_file = rates["signal"]
+    if tacho_channel is not None and rates["tacho"] is not None and fs_file is not None:
+        if abs(rates["tacho"] / fs_file - 1) > 1e-6:
             raise InputError(
                 f"{path}: channel {channel!r} is sampled at {fs_file:.10g} Hz and the tacho channel "
-                f"{tacho_channel!r} at {rates[tacho_channel]:.10g} Hz; the tacho must share the signal's rate "
+                f"{tacho_channel!r} at {rates['tacho']:.10g} Hz; the tacho must share the signal's rate "
                 f"(resample it, or give a nominal speed instead of the tacho)"
             )
     if fs_hz is None and fs_file is None:
@@ -371,7 +448,7 @@ def read_recording(
         raise InputError(f"{path}: sensitivity = {sensitivity!r}: must be a finite non-zero number")
     if x.size < 2:
         raise InputError(f"{path}: channel {channel!r} has {x.size} sample(s); a recording needs at least 2")
-    tacho = chans[tacho_channel] if tacho_channel is not None else None
+    tacho = chans["tacho"] if tacho_channel is not None else None
     peak, at_peak = _extremes(x)
     if np.isfinite(peak) and peak / abs(sensitivity) > _FLOAT32_MAX:
         raise InputError(

@@ -39,6 +39,8 @@ class Source:
     channel_fs : dict
         Channel name -> its own sampling rate [Hz], where the format stores one per channel (TDMS
         ``wf_increment``, an HDF5 dataset's ``fs_hz``); it overrides :attr:`fs` for that channel.
+    matrix : object, optional
+        The file's one 2-D array when its channels are its rows (NPY), for :meth:`channels_along`.
     """
 
     path: Path
@@ -49,6 +51,7 @@ class Source:
     fs: float | None = None
     closers: list[Any] = field(default_factory=list)
     channel_fs: dict[str, float] = field(default_factory=dict)
+    matrix: Any = None
 
     def rate(self, name: str) -> float | None:
         """The sampling rate of one channel: its own where the file stores one, else the file's.
@@ -105,13 +108,107 @@ class Source:
         InputError
             If the channel holds complex or non-numeric samples.
         """
-        raw = np.asarray(self.arrays[name][start:stop])
+        arr = self.arrays[name]
+        if isinstance(arr, np.ndarray) and arr.ndim > 1:  # a matrix loaded whole (NPZ, MAT v5), or a vector
+            check_one_dimensional(self.path, name, arr.shape)
+            arr = arr.reshape(-1)
+        raw = np.asarray(arr[start:stop])
         if raw.dtype.kind not in "biuf":
             what = "complex numbers" if raw.dtype.kind == "c" else f"of type {raw.dtype}, not numbers"
             raise InputError(
                 f"{self.path}: channel {name!r} holds samples {what}; a recording channel holds real samples"
             )
         return raw.astype(float, copy=False).ravel()
+
+    def pick(self, name: str, axis: int, index: int, key: str) -> tuple[Any, int]:
+        """Row (``axis`` 0) or column (``axis`` 1) ``index`` of channel ``name``'s 2-D variable.
+
+        Parameters
+        ----------
+        name : str
+            A channel of :attr:`channels` whose variable is 2-D.
+        axis : int
+            The axis that counts channels: 0, one channel per row; 1, one per column (MATLAB's samples x
+            channels).
+        index : int
+            The row or column, from 0.
+        key : str
+            The manifest key that gave ``index`` ("channel_index" or "tacho_index"), for messages.
+
+        Returns
+        -------
+        view : object
+            The row or column, sliceable over its samples (read without loading the rest where the format
+            allows).
+        length : int
+            Its samples.
+
+        Raises
+        ------
+        InputError
+            If the variable is not 2-D, the format stores only 1-D channels, or ``index`` is out of range; each
+            message names the shape and the valid indices.
+        """
+        arr = self.arrays.get(name)
+        shape = tuple(getattr(arr, "shape", ()))
+        if not hasattr(arr, "shape"):
+            raise InputError(
+                f"{self.path}: {key} is given for channel {name!r}, but {self.fmt.upper()} channels are 1-D; remove "
+                f"channel_axis, channel_index and tacho_index from the manifest entry"
+            )
+        if len(shape) != 2:
+            raise InputError(
+                f"{self.path}: channel {name!r} has shape {shape}; channel_axis and {key} pick a row or column of a "
+                f"2-D variable" + ("; remove them from the manifest entry" if len(shape) < 2 else "")
+            )
+        if not 0 <= index < shape[axis]:
+            what = "rows" if axis == 0 else "columns"
+            raise InputError(
+                f"{self.path}: {key} = {index}, but channel {name!r} (shape {shape}) has {shape[axis]} {what} "
+                f"along channel_axis = {axis}; give an index from 0 to {shape[axis] - 1}"
+            )
+        view = arr.picked(axis, index) if isinstance(arr, Flat) else (arr[index] if axis == 0 else arr[:, index])
+        return view, int(shape[1 - axis])
+
+    def read_view(self, name: str, view: Any, start: int, stop: int) -> np.ndarray:
+        """Samples ``start:stop`` of a view from :meth:`pick`, as float (checked as :meth:`read` does).
+
+        Parameters
+        ----------
+        name : str
+            The channel the view was picked from, for messages.
+        view : object
+            What :meth:`pick` returned.
+        start, stop : int
+            The slice of samples.
+
+        Returns
+        -------
+        ndarray
+            The samples as float.
+        """
+        saved = self.arrays[name]
+        try:
+            self.arrays[name] = view
+            return self.read(name, start, stop)
+        finally:
+            self.arrays[name] = saved
+
+    def channels_along(self, axis: int) -> None:
+        """Name the channels of a file's one 2-D array (NPY) along ``axis``: rows (0) or columns (1), ``"0"``,
+        ``"1"``, ...
+
+        Parameters
+        ----------
+        axis : int
+            The axis that counts channels.
+        """
+        if self.matrix is None or axis == 0:
+            return
+        arr = self.matrix
+        self.names = [str(i) for i in range(arr.shape[1])]
+        self.arrays = {n: arr[:, i] for i, n in enumerate(self.names)}
+        self.lengths = dict.fromkeys(self.names, int(arr.shape[0]))
 
     def close(self) -> None:
         """Close every handle the format opened."""
@@ -209,7 +306,8 @@ def check_one_dimensional(path: Path, name: str, shape: tuple[int, ...]) -> None
     if sum(n > 1 for n in shape) > 1:
         raise InputError(
             f"{path}: channel {name!r} has shape {tuple(shape)}: a recording channel is one row or column of "
-            f"samples; store each channel as its own 1-D variable (or a 1 x n or n x 1 vector)"
+            f"samples; give channel_axis (0: one channel per row, 1: one per column) and channel_index in the "
+            f"manifest entry, or store each channel as its own 1-D variable"
         )
 
 
@@ -250,9 +348,37 @@ class Flat:
         elif len(shape) == 2 and 1 in shape:
             self.axis = 1 if shape[0] == 1 else 0
         self.missing = _missing_markers(var)
+        self.selection: tuple[int, int] | None = None
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """The variable's stored shape."""
+        return tuple(self.var.shape)
+
+    def picked(self, axis: int, index: int) -> Flat:
+        """A view of row (``axis`` 0) or column (``axis`` 1) ``index`` of a 2-D variable.
+
+        Parameters
+        ----------
+        axis : int
+            The axis that counts channels.
+        index : int
+            The row or column.
+
+        Returns
+        -------
+        Flat
+            The view; it slices the samples of that row or column only.
+        """
+        view = Flat(self.var, self.path, self.name)
+        view.selection = (axis, index)
+        return view
 
     def __getitem__(self, sl: slice) -> np.ndarray:
-        if self.var.ndim == 0:  # a scalar variable: one sample
+        if self.selection is not None:
+            axis, index = self.selection
+            raw = np.asarray(self.var[index, sl] if axis == 0 else self.var[sl, index])
+        elif self.var.ndim == 0:  # a scalar variable: one sample
             raw = np.atleast_1d(np.asarray(self.var[()]))[sl]
         elif self.axis == 0 and self.var.ndim <= 1:
             raw = np.asarray(self.var[sl])

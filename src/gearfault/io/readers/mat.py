@@ -12,7 +12,7 @@ import scipy.io
 
 from gearfault.io.readers import hdf5
 from gearfault.core.errors import InputError
-from gearfault.io.readers._source import Source, check_one_dimensional, stored_fs
+from gearfault.io.readers._source import Source, stored_fs
 from gearfault.signals import Recording
 
 #: Format name in :data:`~gearfault.io.readers.REGISTRY`.
@@ -60,7 +60,7 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     fmt : str
         The registry name ("mat"), kept on the source.
     wanted : list of str
-        The variables :func:`scipy.io.loadmat` loads from a v5 file (squeezed, flattened); the others are
+        The variables :func:`scipy.io.loadmat` loads from a v5 file (squeezed); the others are
         listed with an unknown length.
 
     Returns
@@ -83,8 +83,7 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     channels = [n for n in names if n != "fs_hz"]
     arrays = {}
     for k in (k for k in wanted if k in m):
-        check_one_dimensional(path, k, np.shape(m[k]))
-        arrays[k] = np.ravel(m[k])
+        arrays[k] = np.atleast_1d(np.asarray(m[k]))  # a matrix is refused when read, unless picked
     lengths = {k: (arrays[k].size if k in arrays else -1) for k in channels}
     return Source(path, fmt, channels, arrays, lengths, fs)
 

@@ -1,5 +1,5 @@
-"""NPY recordings: a 1-D array (one channel, named ``0``) or a 2-D array of channels x samples (``0``, ``1``, ...),
-memory mapped. The file stores no sampling rate."""
+"""NPY recordings: a 1-D array (one channel, named ``0``) or a 2-D array of channels x samples (``0``, ``1``, ...;
+with the manifest's ``channel_axis: 1``, samples x channels), memory mapped. The file stores no sampling rate."""
 
 from __future__ import annotations
 
@@ -53,7 +53,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Returns
     -------
     Source
-        Channels ``"0"``, ``"1"``, ...; no sampling rate (the caller gives ``fs_hz``).
+        Channels ``"0"``, ``"1"``, ... (the rows; :meth:`~gearfault.io.readers._source.Source.channels_along`
+        names the columns instead); no sampling rate (the caller gives ``fs_hz``).
 
     Raises
     ------
@@ -67,9 +68,11 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
         raise InputError(
             f"{path}: an array of shape {arr.shape}; an NPY recording is 1-D (one channel) or 2-D (channels x samples)"
         )
+    matrix = arr if arr.ndim == 2 else None
     arr = arr.reshape(1, -1) if arr.ndim == 1 else arr
     names = [str(i) for i in range(arr.shape[0])]
-    return Source(path, fmt, names, {str(i): arr[i] for i in range(arr.shape[0])}, {n: arr.shape[1] for n in names})
+    arrays = {str(i): arr[i] for i in range(arr.shape[0])}
+    return Source(path, fmt, names, arrays, {n: arr.shape[1] for n in names}, matrix=matrix)
 
 
 def write(tmp: Path, rec: Recording, channels: dict[str, np.ndarray], fmt: str) -> None:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gearfault.io.readers._source import Source, check_one_dimensional, stored_fs
+from gearfault.io.readers._source import Source, stored_fs
 from gearfault.signals import Recording
 
 #: Format name in :data:`~gearfault.io.readers.REGISTRY`.
@@ -25,7 +25,7 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     fmt : str
         Kept on the source ("npz").
     wanted : list of str
-        The arrays to load whole (flattened); the others are listed with an unknown length.
+        The arrays to load whole; the others are listed with an unknown length.
 
     Returns
     -------
@@ -42,8 +42,7 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     fs = stored_fs(path, z["fs_hz"]) if "fs_hz" in z.files else None
     arrays = {}
     for k in (k for k in wanted if k in z.files):
-        check_one_dimensional(path, k, z[k].shape)
-        arrays[k] = np.ravel(z[k])
+        arrays[k] = z[k]  # a matrix is refused when read, unless the manifest picks a row or column
     lengths = {k: (arrays[k].size if k in arrays else -1) for k in names}
     return Source(path, fmt, names, arrays, lengths, fs, [z])
 
