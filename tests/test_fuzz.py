@@ -2,7 +2,10 @@
 
 Three entry points that take data from outside: the recording readers (every format of
 :data:`gearfault.io.readers.FORMATS`: random bytes, truncated and corrupted valid files, random
-shapes, dtypes, NaN/Inf and extreme values), the angle-domain averages (synchronous average, order
+shapes, dtypes, NaN/Inf and extreme values; and, each with its exact answer, what the readers verify:
+every WAV PCM width scaled exactly, CSV/TSV as spreadsheets and loggers write it (byte-order marks,
+quoted headers, semicolons, rounded or slipped times), a row or column picked from a matrix, a file cut
+anywhere refused, and per-channel rates), the angle-domain averages (synchronous average, order
 tracking, planet separation: random record lengths and tacho pulse trains with NaN, duplicates,
 decreasing, huge and tiny times, too few revolutions), and FS-TAR estimation (``fit_fstar`` and
 the BIC order grid: random orders and basis sizes on short, constant, NaN and random signals).
@@ -433,3 +436,151 @@ def test_order_grid(x, na_range, pa_range, ps, basis, method):
         except GearfaultError:
             return
     assert g.best_na in g.na_values and g.best_pa in g.pa_values and np.isfinite(g.model.bic)
+
+
+# ------------------------------------------------------------------------------------------ what readers verify
+# Beyond "only gearfault's errors escape": the classes of input the readers verify, each with its exact answer.
+
+
+def _pcm_wav(path: Path, codes: np.ndarray, bits: int, rate: int = 8000) -> None:
+    """A mono PCM WAV of integer sample codes (8-bit unsigned, 16/24/32-bit signed), written byte by byte."""
+    import struct
+
+    if bits == 8:
+        data = codes.astype("u1").tobytes()
+    elif bits == 24:
+        data = b"".join(int(c).to_bytes(3, "little", signed=True) for c in codes)
+    else:
+        data = codes.astype(f"<i{bits // 8}").tobytes()
+    width = bits // 8
+    fmt = struct.pack("<HHIIHH", 1, 1, rate, rate * width, width, bits)
+    body = b"WAVE" + b"fmt " + struct.pack("<I", len(fmt)) + fmt + b"data" + struct.pack("<I", len(data)) + data
+    path.write_bytes(b"RIFF" + struct.pack("<I", len(body) + (len(data) & 1)) + body + b"\0" * (len(data) & 1))
+
+
+@FUZZ
+@given(bits=st.sampled_from([8, 16, 24, 32]), data=st.data())
+def test_wav_pcm_of_every_width_is_scaled_exactly(folder, bits, data):
+    lo, hi = (0, 255) if bits == 8 else (-(2 ** (bits - 1)), 2 ** (bits - 1) - 1)
+    codes = np.array(data.draw(st.lists(st.integers(lo, hi), min_size=2, max_size=40)), dtype=np.int64)
+    path = _fresh(folder, ".wav")
+    _pcm_wav(path, codes, bits)
+    zero, full = (128, 128) if bits == 8 else (0, 2 ** (bits - 1))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # a short random record may look clipped
+        back = read_recording(path, channel="0")
+    np.testing.assert_array_equal(back.signal, (codes - zero) / full)
+    assert back.fs_hz == 8000.0
+
+
+@FUZZ
+@given(
+    bom=st.booleans(),
+    quoted=st.booleans(),
+    sep=st.sampled_from([",", ";", "\t"]),
+    decimals=st.integers(6, 12),
+    n=st.integers(100, 300),
+    slip=st.one_of(st.none(), st.tuples(st.floats(0.0, 1.0), st.sampled_from([-0.3, 0.3, 0.45]))),
+    seed=st.integers(0, 2**16),
+)
+def test_csv_as_spreadsheets_and_loggers_write_it(folder, bom, quoted, sep, decimals, n, slip, seed):
+    """A uniform time column, written to any number of decimals, gives the rate to 1e-3 and the samples exactly;
+    one slip of a third of a step or more off the grid is refused, naming its row."""
+    fs = 51200.0
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) / fs + rng.uniform(-0.02, 0.02, n) / fs
+    if slip is not None:
+        t[1 + int(slip[0] * (n - 2)) :] += slip[1] / fs
+    x = rng.standard_normal(n)
+    names = ['"time"', '"accel"'] if quoted else ["time", "accel"]
+    lines = [sep.join(names)] + [f"{ti:.{decimals}f}{sep}{xi!r}" for ti, xi in zip(t.tolist(), x.tolist(), strict=True)]
+    path = _fresh(folder, ".tsv" if sep == "\t" else ".csv")
+    path.write_bytes(("\ufeff" if bom else "").encode() + ("\n".join(lines) + "\n").encode())
+    if slip is None:
+        back = read_recording(path, channel="accel")
+        np.testing.assert_array_equal(back.signal, x)
+        assert back.fs_hz == pytest.approx(fs, rel=1e-3)
+    else:
+        with pytest.raises(GearfaultError, match=r"data row \d+"):
+            read_recording(path, channel="accel")
+
+
+@FUZZ
+@given(
+    fmt=st.sampled_from(["npz", "mat", "hdf5", "netcdf"]),
+    shape=st.tuples(st.integers(1, 5), st.integers(1, 40)),
+    axis=st.sampled_from([0, 1]),
+    index=st.integers(0, 6),
+    seed=st.integers(0, 2**16),
+)
+def test_a_matrix_channel_is_the_row_or_column_picked_or_a_clear_error(folder, fmt, shape, axis, index, seed):
+    m = np.random.default_rng(seed).standard_normal(shape)
+    path = _fresh(folder, _EXT[fmt])
+    assert _write_any(path, fmt, m, FS)
+    squeezed = fmt == "mat" and 1 in shape  # loadmat squeezes a 1 x n matrix to a vector
+    ok = index < shape[axis] and shape[1 - axis] >= 2 and not squeezed
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        if ok:
+            back = read_recording(path, channel="accel", channel_axis=axis, channel_index=index)
+            np.testing.assert_array_equal(back.signal, m[index] if axis == 0 else m[:, index])
+        else:
+            with pytest.raises(GearfaultError, match=str(path)):
+                read_recording(path, channel="accel", channel_axis=axis, channel_index=index)
+
+
+@pytest.mark.parametrize(
+    ("key", "ext", "channel"),
+    [(k, v[0], v[2]) for k, v in zip(IDS, VALID, strict=True)],
+    ids=IDS,
+)
+@FUZZ
+@given(cut=st.floats(0.0, 1.0, exclude_min=True, exclude_max=True))
+def test_a_file_cut_anywhere_is_refused(folder, valid_bytes, key, ext, channel, cut):
+    """Completeness: a file shorter than it declares is an error, never a shorter record. CSV/TSV declare no
+    length: a cut just after a line end leaves a valid, shorter file, so those cuts are skipped."""
+    raw = valid_bytes[key]
+    at = min(max(int(cut * len(raw)), 1), len(raw) - 1)
+    assume(ext not in (".csv", ".tsv", ".txt") or raw[at - 1 : at] != b"\n")
+    path = _fresh(folder, ext)
+    path.write_bytes(raw[:at])
+    with warnings.catch_warnings(), pytest.raises(GearfaultError, match=str(path)):
+        warnings.simplefilter("ignore")
+        read_recording(path, channel=channel, fs_hz=FS if ext == ".npy" else None)
+
+
+@FUZZ
+@given(
+    fmt=st.sampled_from(["tdms", "hdf5"]),
+    rates=st.tuples(st.floats(100.0, 1e5), st.one_of(st.none(), st.floats(100.0, 1e5))),
+)
+def test_each_channel_has_its_own_rate(folder, fmt, rates):
+    """TDMS and HDF5 store a rate per channel: the signal's is the one used, and a tacho at another rate is
+    refused."""
+    fs_signal, fs_tacho = rates
+    fs_tacho = fs_signal if fs_tacho is None else fs_tacho
+    x, pulses = np.random.default_rng(0).standard_normal(300), (np.arange(300) % 30 < 3).astype(float)
+    path = _fresh(folder, _EXT[fmt])
+    if fmt == "tdms":
+        from nptdms import ChannelObject, TdmsWriter
+
+        with TdmsWriter(str(path)) as w:
+            w.write_segment(
+                [
+                    ChannelObject("data", "accel", x, properties={"wf_increment": 1.0 / fs_signal}),
+                    ChannelObject("data", "tacho", pulses, properties={"wf_increment": 1.0 / fs_tacho}),
+                ]
+            )
+        channel, tacho = "data/accel", "data/tacho"
+    else:
+        with h5py.File(path, "w") as f:
+            f["accel"], f["tacho"] = x, pulses
+            f["accel"].attrs["fs_hz"], f["tacho"].attrs["fs_hz"] = fs_signal, fs_tacho
+            f.attrs["fs_hz"] = 1.0  # the file's rate yields to each channel's own
+        channel, tacho = "accel", "tacho"
+    assert read_recording(path, channel=channel).fs_hz == pytest.approx(fs_signal, rel=1e-12)
+    if abs(fs_tacho / fs_signal - 1) > 1e-6:
+        with pytest.raises(GearfaultError, match="the tacho must share the signal's rate"):
+            read_recording(path, channel=channel, tacho_channel=tacho)
+    else:
+        assert read_recording(path, channel=channel, tacho_channel=tacho).tacho.size == 300

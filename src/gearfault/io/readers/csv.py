@@ -24,8 +24,8 @@ NAME = "csv"
 EXTENSIONS = (".csv", ".txt", ".tsv")
 #: Rows read at a time.
 ROWS = 200_000
-#: Largest distance of a written time from the uniform grid, in steps (beyond the rounding of the written
-#: digits), before the column counts as jittered and is refused.
+#: Largest distance of a written time from the uniform grid, in steps, on top of half the last written digit,
+#: before the column counts as jittered and is refused.
 JITTER = 0.05
 
 
@@ -105,7 +105,7 @@ def _rate_from_times(path: Path, name: str, t: np.ndarray) -> float:
     step = float(np.dot(i, t - t.mean()) / np.dot(i, i))
     resid = t - (t.mean() + step * i)
     quantum = 10.0 ** -_decimals(t)
-    tol = max(JITTER * step, 0.51 * quantum)
+    tol = JITTER * step + 0.51 * quantum
     bad = np.flatnonzero(np.abs(resid) > tol)
     if bad.size:
         k = int(bad[0])
