@@ -842,6 +842,356 @@ def a_wrong_number_of_inputs(env):
     return argv, ["gearfault fstar grid: give 1 input artefact(s) with --inputs"]
 
 
+# ------------------------------------------------- what the readers verify: length, indirection, layout, time
+def _nominal(p: Path, **over) -> dict:
+    return {"path": str(p), "channel": "accel", "nominal_speed_hz": CARRIER_HZ} | over
+
+
+def _written(env: Env, name: str, **kw) -> Path:
+    x, tacho = _signal()
+    return write_recording(Recording(x, FS, "accel", tacho=tacho), env.file(name), **kw)
+
+
+def r_truncated_wav(env):
+    p = _truncated(env, "trunc.wav", _written(env, "full.wav"), 0.7)
+    return _record(env, _nominal(p, channel="0")), [str(p), "the WAV header declares", "the file is truncated", "copy it again"]
+
+
+def r_unfinished_wav(env):
+    src = _written(env, "stream.wav")
+    raw = bytearray(src.read_bytes())
+    at = raw.index(b"data") + 4
+    raw[at : at + 4] = b"\xff\xff\xff\xff"  # what a recorder writes before it knows the length
+    p = env.file("unfinished.wav")
+    p.write_bytes(bytes(raw))
+    return _record(env, _nominal(p, channel="0")), [str(p), "0xFFFFFFFF", "never finalised", "finalise the file"]
+
+
+def r_truncated_npy(env):
+    p = _truncated(env, "trunc.npy", _written(env, "full.npy"), 0.9)
+    return _record(env, _nominal(p, channel="0", fs_hz=FS)), [str(p), "NPY header declares an array of shape (2, 61440)", "truncated"]
+
+
+def r_truncated_npz(env):
+    p = _truncated(env, "trunc.npz", _written(env, "full.npz"), 0.9)
+    return _record(env, _nominal(p)), [str(p), "cannot read as npz", "is the file complete"]
+
+
+def r_truncated_mat73(env):
+    p = _truncated(env, "trunc73.mat", _written(env, "full73.mat", mat_version="7.3"), 0.9)
+    return _record(env, _nominal(p)), [str(p), "HDF5 superblock declares", "truncated", "copy it again"]
+
+
+def r_truncated_netcdf4(env):
+    p = _truncated(env, "trunc4.nc", _written(env, "full4.nc"), 0.9)
+    return _record(env, _nominal(p)), [str(p), "HDF5 superblock declares", "truncated", "copy it again"]
+
+
+def r_truncated_netcdf3(env):
+    x, _ = _signal()
+    src = env.file("full3.nc")
+    with netCDF4.Dataset(src, "w", format="NETCDF3_CLASSIC") as d:
+        d.createDimension("time", x.size)
+        d.createVariable("accel", "f8", ("time",))[:] = x
+        d.fs_hz = FS
+    p = _truncated(env, "trunc3.nc", src, 0.9)
+    return _record(env, _nominal(p)), [str(p), "netCDF-3 file holds", "fewer than its header declares", "truncated"]
+
+
+def r_truncated_tdms(env):
+    p = _truncated(env, "trunc.tdms", _written(env, "full.tdms"), 0.9)
+    entry = _nominal(p, channel="data/accel")
+    return _record(env, entry), [str(p), "last segment declares more data than the file holds", "truncated"]
+
+
+def r_csv_last_row_cut(env):
+    p = env.file("cut.csv")
+    p.write_text("time,accel,tacho\n0.0,1.0,0\n0.001,2.0,0\n0.002,3.0\n")
+    return _record(env, _nominal(p)), [str(p), "the last line ('0.002,3.0') has 2 of the header's 3 columns", "truncated"]
+
+
+def r_csv_without_a_last_line_end(env):
+    p = env.file("noend.csv")
+    p.write_text("time,accel\n0.0,1.0\n0.001,2.0\n0.002,3.0")
+    return _record(env, _nominal(p)), [str(p), "the last line ('0.002,3.0') has no line end", "end it with a newline"]
+
+
+def r_csv_time_jitter(env):
+    x, _ = _signal()
+    t = np.arange(x.size) / FS
+    t[20000:] += 0.3 / FS  # the logger's clock slipped by a third of a sample
+    p = env.file("slip.csv")
+    p.write_text("time,accel\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(t.tolist(), x.tolist(), strict=True)))
+    return _record(env, _nominal(p)), [str(p), "column 'time' is off the uniform time grid at data row", "resample"]
+
+
+def _indirect(env: Env, name: str, kind: str, ext: str = ".h5") -> Path:
+    """A good recording plus a channel 'accel2' whose samples live in another file."""
+    other = env.file("elsewhere.h5")
+    if not other.exists():
+        with h5py.File(other, "w") as f:
+            f["x"] = _signal()[0]
+    p = _written(env, name + ext, **({"mat_version": "7.3"} if ext == ".mat" else {}))
+    with h5py.File(p, "a") as f:
+        if kind == "link":
+            f["accel2"] = h5py.ExternalLink(str(other), "/x")
+        elif kind == "virtual":
+            n = f["accel"].shape[0]
+            layout = h5py.VirtualLayout(shape=(n,), dtype="f8")
+            layout[:] = h5py.VirtualSource(str(other), "x", shape=(n,))
+            f.create_virtual_dataset("accel2", layout)
+        else:
+            raw = env.file("elsewhere.bin")
+            _signal()[0].tofile(raw)
+            f.create_dataset("accel2", shape=(_signal()[0].size,), dtype="f8", external=[(str(raw), 0, _signal()[0].size * 8)])
+    return p
+
+
+def r_hdf5_external_link(env):
+    p = _indirect(env, "extlink", "link")
+    return _record(env, _nominal(p, channel="accel2")), [str(p), "'accel2' is an external link to", "copy the samples into the file"]
+
+
+def r_hdf5_virtual_dataset(env):
+    p = _indirect(env, "virtual", "virtual")
+    return _record(env, _nominal(p, channel="accel2")), [str(p), "'accel2' is a virtual dataset of samples in", "h5copy"]
+
+
+def r_hdf5_external_raw_storage(env):
+    p = _indirect(env, "extraw", "raw")
+    return _record(env, _nominal(p, channel="accel2")), [str(p), "stored in the raw file", "elsewhere.bin", "copy the samples"]
+
+
+def r_netcdf_external_link(env):
+    p = _indirect(env, "extlink_nc", "link", ".nc")
+    return _record(env, _nominal(p, channel="accel2")), [str(p), "'accel2' is an external link to", "measured.data_folders"]
+
+
+def r_mat73_virtual_dataset(env):
+    p = _indirect(env, "virtual73", "virtual", ".mat")
+    return _record(env, _nominal(p, channel="accel2")), [str(p), "'accel2' is a virtual dataset", "copy the samples"]
+
+
+def _matrix_npz(env: Env) -> Path:
+    x, tacho = _signal()
+    return _npz(env, "matrix2", data=np.c_[x, tacho], fs_hz=FS)
+
+
+def r_matrix_index_out_of_range(env):
+    p = _matrix_npz(env)
+    entry = _nominal(p, channel="data", channel_axis=1, channel_index=2)
+    return _record(env, entry), [str(p), "channel_index = 2", "has 2 columns along channel_axis = 1", "from 0 to 1"]
+
+
+def r_matrix_pick_on_a_vector(env):
+    x, _ = _signal()
+    p = _npz(env, "vector", accel=x, fs_hz=FS)
+    entry = _nominal(p, channel_axis=0, channel_index=0)
+    return _record(env, entry), [str(p), f"channel 'accel' has shape ({x.size},)", "remove them from the manifest"]
+
+
+def r_matrix_index_without_axis(env):
+    p = _matrix_npz(env)
+    return _record(env, _nominal(p, channel="data", channel_index=0)), [str(p), "without channel_axis", "give channel_axis"]
+
+
+def r_matrix_axis_without_index(env):
+    p = _matrix_npz(env)
+    return _record(env, _nominal(p, channel="data", channel_axis=1)), [str(p), "without channel_index", "give the row or column"]
+
+
+def r_matrix_tacho_index_without_tacho(env):
+    p = _matrix_npz(env)
+    entry = _nominal(p, channel="data", channel_axis=1, channel_index=0, tacho_index=1)
+    return _record(env, entry), [str(p), "tacho_index is given without tacho_channel", "name the tacho's variable"]
+
+
+def r_matrix_of_three_axes(env):
+    p = env.file("cube.h5")
+    with h5py.File(p, "w") as f:
+        f["data"] = np.zeros((2, 3, 1000))
+    entry = _nominal(p, channel="data", channel_axis=0, channel_index=0, fs_hz=FS)
+    return _record(env, entry), [str(p), "channel 'data' has shape (2, 3, 1000)", "pick a row or column of a 2-D variable"]
+
+
+def r_npy_channel_index(env):
+    p = _written(env, "rows.npy")
+    entry = _nominal(p, channel="0", fs_hz=FS, channel_axis=1, channel_index=0)
+    return _record(env, entry), [str(p), "NPY file's channels are named by their index", "give channel: '<index>'"]
+
+
+def r_pick_on_a_wav(env):
+    p = _written(env, "pick.wav")
+    entry = _nominal(p, channel="0", channel_axis=0, channel_index=0)
+    return _record(env, entry), [str(p), "WAV channels are 1-D", "remove channel_axis"]
+
+
+def r_tacho_at_another_rate(env):
+    x, tacho = _signal()
+    p = env.file("two_rates.h5")
+    with h5py.File(p, "w") as f:
+        f["accel"], f["tacho"] = x, tacho
+        f["accel"].attrs["fs_hz"], f["tacho"].attrs["fs_hz"] = FS, FS / 2
+    entry = {"path": str(p), "channel": "accel", "tacho_channel": "tacho"}
+    return _record(env, entry), [str(p), "sampled at 51200 Hz", "'tacho' at 25600 Hz", "the tacho must share"]
+
+
+def r_channel_rate_not_positive(env):
+    x, _ = _signal()
+    p = env.file("bad_channel_rate.h5")
+    with h5py.File(p, "w") as f:
+        f["accel"] = x
+        f["accel"].attrs["fs_hz"] = -5.0
+    return _record(env, _nominal(p)), [str(p), "(accel's fs_hz) is -5.0 Hz", "must be a positive number"]
+
+
+def r_recording_is_a_fifo(env):
+    p = env.file("fifo.csv")
+    if not p.exists():
+        os.mkfifo(p)
+    return _record(env, _nominal(p)), [f"{p}: is a FIFO, not a regular file", "give the path of a recording file"]
+
+
+def r_recording_is_a_symlink_to_a_folder(env):
+    p = env.file("dir_link.h5")
+    if not p.is_symlink():
+        p.symlink_to(env.d)
+    return _record(env, _nominal(p)), [f"{p}: is a folder, not a recording file", "give the path of the file"]
+
+
+# ------------------------------------------------------------------------------------- more config values
+def c_manifest_channel_axis_not_0_or_1(env):
+    argv, p = _validate(env, "axis2", "measured:\n  recordings:\n    run1: {path: a.mat, channel: data, channel_axis: 2}\n")
+    return argv, [str(p), "'measured.recordings.run1.channel_axis' = 2", "must be one of 0, 1, None"]
+
+
+def c_manifest_channel_index_negative(env):
+    text = "measured:\n  recordings:\n    run1: {path: a.mat, channel: data, channel_axis: 1, channel_index: -1}\n"
+    argv, p = _validate(env, "index_neg", text)
+    return argv, [str(p), "'measured.recordings.run1.channel_index' = -1", "must be >= 0"]
+
+
+def c_manifest_unknown_key(env):
+    argv, p = _validate(env, "chanel", "measured:\n  recordings:\n    run1: {path: a.mat, chanel: accel}\n")
+    return argv, [str(p), "'measured.recordings.run1.chanel'", "did you mean 'channel'?"]
+
+
+def c_data_folders_empty(env):
+    argv, p = _validate(env, "nofolders", "measured:\n  data_folders: []\n")
+    return argv, [str(p), "'measured.data_folders' = []", "must not be empty"]
+
+
+def c_seed_negative(env):
+    argv, p = _validate(env, "seed", "measured:\n  seed: -1\n")
+    return argv, [str(p), "'measured.seed' = -1", "must be >= 0"]
+
+
+def c_pfa_not_a_probability(env):
+    argv, p = _validate(env, "pfa", "detection_study:\n  pfa: 1.5\n")
+    return argv, [str(p), "'detection_study.pfa' = 1.5", "must be > 0 and < 1"]
+
+
+def c_severities_empty(env):
+    argv, p = _validate(env, "sev", "detection_study:\n  severities: []\n")
+    return argv, [str(p), "'detection_study.severities' = []", "must not be empty"]
+
+
+def c_locations_repeated(env):
+    argv, p = _validate(env, "locs", "detection_study:\n  locations: [sun, sun]\n")
+    return argv, [str(p), "'detection_study.locations'", "sun"]
+
+
+def c_params_json_syntax(env):
+    argv = ["modal-table", "--params", '{"modal_table": {', "--out", str(env.file("m.nc"))]
+    return argv, ["--params", "not valid JSON"]
+
+
+def c_figure_dpi_too_high(env):
+    argv, p = _validate(env, "dpi", "figures:\n  dpi: 100000\n")
+    return argv, [str(p), "'figures.dpi' = 100000", "must be >= 30 and <= 600"]
+
+
+# ----------------------------------------------------------------------------------- more artefact cases
+def a_flipped_bit(env):
+    import netCDF4
+
+    p = env.file("flipped_tsa.nc")
+    p.write_bytes(env.tsa.read_bytes())
+    with netCDF4.Dataset(p) as ds:  # where a numeric variable's first chunk lies in the file
+        name = next(v for v in ds.variables.values() if v.ndim and v.dtype.kind == "f" and v.size > 100).name
+    with h5py.File(p, "r") as f:
+        offset = f[name].id.get_chunk_info(0).byte_offset
+    raw = bytearray(p.read_bytes())
+    raw[offset + 3] ^= 0x10
+    p.write_bytes(bytes(raw))
+    return _grid(env, p), [str(p), f"variable {name} fails its Fletcher-32 checksum", "delete it and rerun"]
+
+
+def a_attribute_of_the_wrong_type(env):
+    import netCDF4
+
+    p = env.file("attr_type.nc")
+    p.write_bytes(env.tsa.read_bytes())
+    with netCDF4.Dataset(p, "a") as ds:
+        ds.setncattr("samples_per_rev", "many")
+    return _grid(env, p), [str(p), "attribute samples_per_rev = 'many' is not what", "delete it and rerun"]
+
+
+def a_schema_of_a_newer_version(env):
+    import netCDF4
+
+    p = env.file("newer.nc")
+    p.write_bytes(env.tsa.read_bytes())
+    with netCDF4.Dataset(p, "a") as ds:
+        ds.setncattr("gearfault_schema", "gearfault.measured.tsa/99")
+    return _grid(env, p), [str(p), "'gearfault.measured.tsa/99'", "expected 'gearfault.measured.tsa/2'"]
+
+
+def a_input_is_a_recording_not_an_artefact(env):
+    return _grid(env, env.good_h5), [str(env.good_h5), "not a gearfault artefact", "give the artefact"]
+
+
+def a_out_over_an_input(env):
+    argv = _grid(env, env.tsa)
+    argv[argv.index("--out") + 1] = str(env.tsa)
+    return argv, [str(env.tsa), "--out is also one of the --inputs", "give another output path"]
+
+
+# ---------------------------------------------------------------------------------- more orders and tachos
+def m_pa_range_empty(env):
+    return _grid(env, env.tsa, pa_range=[5, 2]), ["'fstar.pa_range' = [5, 2]", "first value must not exceed"]
+
+
+def m_na_range_three_values(env):
+    return _grid(env, env.tsa, na_range=[2, 4, 6]), ["'fstar.na_range'", "[2, 4, 6]", "2"]
+
+
+def t_pulses_per_rev_negative(env):
+    entry = {"path": str(env.good_h5), "channel": "accel", "tacho_channel": "tacho", "pulses_per_rev": -2}
+    return _record(env, entry), ["'measured.recordings.run1.pulses_per_rev' = -2", "must be > 0"]
+
+
+def t_tacho_channel_missing(env):
+    entry = {"path": str(env.good_h5), "channel": "accel", "tacho_channel": "speed"}
+    return _record(env, entry), [str(env.good_h5), "tacho channel 'speed' not found", "the file has 'accel', 'tacho'"]
+
+
+def t_constant_tacho(env):
+    x, _ = _signal()
+    p = _npz(env, "flat_tacho", accel=x, tacho=np.ones_like(x), fs_hz=FS)
+    return _record(env, {"path": str(p), "channel": "accel", "tacho_channel": "tacho"}), [str(p), "pulse"]
+
+
+def g_too_few_planets(env):
+    argv, p = _validate(env, "twoplanets", _gearset_yaml(n_planets=2))
+    return argv, [str(p), "'gearsets.g.n_planets' = 2", "must be >= 3"]
+
+
+def g_too_few_teeth(env):
+    argv, p = _validate(env, "teeth", _gearset_yaml(n_teeth_sun=2))
+    return argv, [str(p), "'gearsets.g.n_teeth_sun' = 2", "must be >= 3"]
+
+
 CASES: dict[str, Callable[[Env], Case]] = {
     f.__name__[2:].replace("_", "-"): f
     for f in [v for k, v in dict(globals()).items() if k[:2] in ("c_", "g_", "r_", "t_", "m_", "a_") and callable(v)]
@@ -850,9 +1200,9 @@ CATEGORY = {"c": "config", "g": "geometry", "r": "recording", "t": "tacho", "m":
 IDS = [f"{CATEGORY[f.__name__[0]]}:{name}" for name, f in CASES.items()]
 
 
-def test_the_matrix_covers_every_category_with_forty_cases():
+def test_the_matrix_covers_every_category_with_150_cases():
     counts = {c: sum(i.startswith(c + ":") for i in IDS) for c in CATEGORY.values()}
-    assert len(set(IDS)) >= 40 and min(counts.values()) >= 5, counts
+    assert len(set(IDS)) >= 150 and min(counts.values()) >= 8, counts
 
 
 def _check(rc: int, err: str, command: str, expect: list[str]) -> None:

@@ -16,9 +16,11 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import os
 import sys
 import warnings
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 from gearfault import __version__
@@ -413,6 +415,19 @@ def _one_line_warning(
     logging.getLogger("gearfault.warnings").warning("%s: %s", category.__name__, " ".join(str(message).split()))
 
 
+def _refuse_out_over_an_input(args: argparse.Namespace) -> None:
+    """An output that is one of the inputs would replace the artefact the stage reads with what it writes."""
+    outs = [getattr(args, k, None) for k in ("out", "markdown")]
+    ins = [Path(p) for p in (getattr(args, "inputs", None) or [])]
+    for out in (Path(o) for o in outs if o):
+        for inp in ins:
+            if inp.exists() and out.exists() and os.path.samefile(out, inp):
+                raise InputError(
+                    f"{out}: --out is also one of the --inputs; the stage would overwrite what it reads: give "
+                    f"another output path"
+                )
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line and return its exit status.
 
@@ -439,6 +454,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         stream=sys.stderr,
     )
     try:
+        _refuse_out_over_an_input(args)
         with warnings.catch_warnings():
             warnings.showwarning = _one_line_warning
             args.func(args)

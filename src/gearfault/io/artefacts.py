@@ -263,6 +263,12 @@ def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) ->
         with xr.open_dataset(path, engine="netcdf4") as handle:
             ds = handle.load()
     except (OSError, ValueError, RuntimeError, KeyError) as exc:
+        damaged = _failed_checksum(path)
+        if damaged is not None:
+            raise ArtefactError(
+                f"{path}: variable {damaged} fails its Fletcher-32 checksum: the file was damaged or altered on "
+                "disk after it was written; delete it and rerun the stage that writes it"
+            ) from None
         raise ArtefactError(
             f"{path}: not a readable netCDF file ({type(exc).__name__}: {str(exc).splitlines()[0][:200]}); "
             "delete it and rerun the stage that writes it"
@@ -270,7 +276,8 @@ def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) ->
     found = ds.attrs.get("gearfault_schema")
     if found is None or "config_sha256" not in ds.attrs:
         raise ArtefactError(
-            f"{path}: a netCDF file, but not a gearfault artefact (no gearfault_schema/config_sha256 attributes)"
+            f"{path}: a netCDF file, but not a gearfault artefact (no gearfault_schema/config_sha256 attributes); "
+            "give the artefact the stage before this one wrote (under results/)"
         )
     if int(ds.attrs.get("gearfault_artefact_format", -1)) != ARTEFACT_FORMAT_VERSION:
         raise ArtefactError(
@@ -281,6 +288,29 @@ def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) ->
         raise ArtefactError(f"{path}: artefact schema {found!r}, expected {schema!r}")
     _check_contents(ds, path)
     return ds
+
+
+def _failed_checksum(path: Path) -> str | None:
+    """The first variable whose stored Fletcher-32 checksums do not match its bytes, or None."""
+    import h5py
+
+    try:
+        f = h5py.File(path, "r")
+    except OSError:
+        return None
+    with f:
+        found: list[str] = []
+
+        def visit(name: str, obj: object) -> None:
+            if found or not isinstance(obj, h5py.Dataset) or not obj.fletcher32:
+                return
+            try:
+                obj[()]
+            except OSError:
+                found.append(name)
+
+        f.visititems(visit)
+    return found[0] if found else None
 
 
 def _check_contents(ds: xr.Dataset, path: Path) -> None:

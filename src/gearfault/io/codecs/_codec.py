@@ -19,6 +19,7 @@ from typing import Any, Generic, TypeVar
 import numpy as np
 import xarray as xr
 
+from gearfault.core.errors import ArtefactError
 from gearfault.io.artefacts import read_artefact, write_artefact
 
 T = TypeVar("T")
@@ -157,10 +158,21 @@ class Codec(Generic[T]):
         ------
         ArtefactError
             Naming the file, if it is missing, foreign, of another schema or altered
-            (:func:`~gearfault.io.artefacts.read_artefact`).
+            (:func:`~gearfault.io.artefacts.read_artefact`), or if a variable or attribute holds a value of
+            another type than its writer stores (an attribute edited to a word where a number belongs).
         """
         ds = read_artefact(path, schema=self.schema)
-        return self.from_dataset(ds, provenance_of(ds, path))
+        try:
+            return self.from_dataset(ds, provenance_of(ds, path))
+        except (ValueError, TypeError, KeyError) as exc:
+            text = str(exc).splitlines()[0][:120] if str(exc) else ""
+            # name the attribute whose value the conversion quoted, when one did
+            named = [f"{k} = {v!r}" for k, v in ds.attrs.items() if isinstance(v, str) and v and repr(v) in text]
+            what = f"attribute {named[0]}" if named else f"a variable or attribute ({type(exc).__name__}: {text})"
+            raise ArtefactError(
+                f"{path}: {what} is not what {self.schema} stores there; the file was altered after it was "
+                f"written: delete it and rerun the stage that writes it"
+            ) from None
 
     def decode(self, ds: xr.Dataset) -> T:
         """The record of a dataset already read (for instance by :func:`gearfault.io.codecs.read_any`).
