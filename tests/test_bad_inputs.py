@@ -1259,3 +1259,54 @@ def test_a_python_warning_is_one_log_line(env, capsys, caplog):
     assert rec.name == "gearfault.warnings"
     assert rec.getMessage() == f"ClippingWarning: {p}: channel 'accel' looks clipped at +-0.5"
     assert capsys.readouterr().err == ""
+
+
+# ------------------------------------------------------------------ the file system refusing a write, for real
+def _kinematics_argv(env: Env, out: Path) -> list[str]:
+    return [str(GEARFAULT), *_kinematics_to(env, out)]
+
+
+def test_a_file_size_limit_is_one_line_and_leaves_nothing(env):
+    """netCDF reports a refused write as "NetCDF: HDF error"; the cause (here ``ulimit -f``, which any process
+    can set) is found and named, and no temporary file is left."""
+    import resource
+
+    folder = env.file("fsize")
+    folder.mkdir(exist_ok=True)
+    out = folder / "k.nc"
+
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (8192, 8192))
+
+    r = subprocess.run(_kinematics_argv(env, out), capture_output=True, text=True, timeout=HUNG_S, preexec_fn=limit)
+    _check(r.returncode, r.stderr, "kinematics", [str(out), "(File too large)", "file-size limit (ulimit -f)"])
+    assert list(folder.iterdir()) == []
+
+
+@pytest.fixture
+def tiny_tmpfs(tmp_path):
+    """A 256 KiB tmpfs (needs the right to mount, which root in a container may lack: then the test is skipped)."""
+    mnt = tmp_path / "tiny"
+    mnt.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", str(mnt)], capture_output=True)
+    if r.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here: {r.stderr.decode().strip()}")
+    try:
+        yield mnt
+    finally:
+        subprocess.run(["umount", str(mnt)], check=False)
+
+
+def test_a_full_disk_is_one_line_and_leaves_nothing(env, tiny_tmpfs):
+    (tiny_tmpfs / "fill").write_bytes(b"0" * 200 * 1024)
+    out = tiny_tmpfs / "k.nc"
+    r = subprocess.run(_kinematics_argv(env, out), capture_output=True, text=True, timeout=HUNG_S)
+    _check(r.returncode, r.stderr, "kinematics", [str(out), "(No space left on device)", "free some space"])
+    assert sorted(p.name for p in tiny_tmpfs.iterdir()) == ["fill"]
+
+
+def test_a_read_only_file_system_is_one_line(env, tiny_tmpfs):
+    subprocess.run(["mount", "-o", "remount,ro", str(tiny_tmpfs)], check=True)
+    out = tiny_tmpfs / "k.nc"
+    r = subprocess.run(_kinematics_argv(env, out), capture_output=True, text=True, timeout=HUNG_S)
+    _check(r.returncode, r.stderr, "kinematics", [str(out), "(Read-only file system)", "write elsewhere"])

@@ -39,6 +39,9 @@ write_text_atomic
     Write lines of text to a file atomically (UTF-8).
 check_output_target, file_kind
     Refuse an output path that is a folder, device or FIFO; what a path is, from its mode, for messages.
+library_write_error
+    The cause of a write a library refused without an errno (netCDF's "HDF error"): a full disk, a
+    file-size limit, a folder without write permission.
 canonical_json
     JSON with sorted keys and no whitespace, the form that is hashed into artefacts.
 

@@ -67,9 +67,49 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
         raise
 
 
+def library_write_error(target: str | os.PathLike[str], tmp: Path, exc: Exception) -> ArtefactError | None:
+    """The one-line error for a write a library refused without an errno (netCDF's "NetCDF: HDF error"), by
+    finding the file system's cause: a full disk, a file-size limit (``ulimit -f``) or a folder without write
+    permission; None when none of them is the cause.
+
+    Parameters
+    ----------
+    target : str or os.PathLike
+        The final file, for the message.
+    tmp : pathlib.Path
+        The temporary file that was being written.
+    exc : Exception
+        What the library raised.
+
+    Returns
+    -------
+    ArtefactError or None
+        The error naming the path, the cause and the fix.
+    """
+    import resource
+    import shutil
+
+    target = Path(target)
+    folder = tmp.parent
+    try:
+        free = shutil.disk_usage(folder).free
+    except OSError:
+        free = None
+    written = tmp.stat().st_size if tmp.exists() else 0
+    soft, _hard = resource.getrlimit(resource.RLIMIT_FSIZE)
+    if soft != resource.RLIM_INFINITY and written >= soft - (1 << 16):
+        return _write_error(target, OSError(errno.EFBIG, os.strerror(errno.EFBIG)))
+    if free is not None and free < (1 << 20):  # under 1 MiB left: the disk filled while the file was written
+        return _write_error(target, OSError(errno.ENOSPC, os.strerror(errno.ENOSPC)))
+    if not os.access(folder, os.W_OK):
+        return _write_error(target, OSError(errno.EACCES, os.strerror(errno.EACCES)))
+    return None
+
+
 def _write_error(target: Path, exc: OSError) -> ArtefactError:
     """The one-line error for a write the file system refused."""
     fix = {
+        errno.EFBIG: "the file would exceed this process's file-size limit (ulimit -f): raise it or write less",
         errno.ENOSPC: "free some space or write elsewhere",
         errno.EDQUOT: "free some of your quota or write elsewhere",
         errno.EROFS: "the file system is read-only: write elsewhere",

@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from gearfault.core.atomic import atomic_path
+from gearfault.core.atomic import atomic_path, library_write_error
 from gearfault.core.canonical import canonical_json
 from gearfault.core.errors import ArtefactError
 
@@ -227,7 +227,10 @@ def write_artefact(
     )
     ds.attrs = attrs
     with atomic_path(path) as tmp:
-        ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=_encoding(ds))
+        try:
+            ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=_encoding(ds))
+        except RuntimeError as exc:  # netCDF says "HDF error" for a full disk: find the cause
+            raise (library_write_error(path, tmp, exc) or exc) from None
     return path
 
 
