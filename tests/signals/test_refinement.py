@@ -106,3 +106,20 @@ def test_bad_settings_are_refused_by_name(kw, match):
             "spacing_orders": N} | kw
     with pytest.raises(InputError, match=match):
         refine_speed(x, **args)
+
+
+def test_the_refined_angle_gathers_the_smeared_line():
+    _t, _theta, x, pulses = _record(0.03, 7)
+    refined = refine_speed(x, fs_hz=FS, speed=SpeedReference.from_pulses(pulses, shaft="carrier"),
+                           orders=CANDIDATES, spacing_orders=N)
+    assert refined.improved and refined.line_share < 0.9 < 0.99 < refined.line_share_refined
+
+
+def test_a_line_that_cannot_be_followed_leaves_the_seed_and_says_so():
+    """At +-3 % without a tacho the first pass cannot hold the line (its phase swings by 6.5 rad at order 72); every
+    candidate then changes the mean speed, and the seed is returned as it was."""
+    _t, _theta, x, _pulses = _record(0.03, 7)
+    nominal = SpeedReference.from_nominal_speed(FC, shaft="carrier")
+    refined = refine_speed(x, fs_hz=FS, speed=nominal, orders=CANDIDATES, spacing_orders=N)
+    assert not refined.followed and not refined.improved
+    assert refined.speed is nominal

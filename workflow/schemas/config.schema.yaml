@@ -609,7 +609,8 @@ properties:
             channel_axis: {type: [integer, "null"], unit: "-", enum: [0, 1, null], default: null, description: "For channels stored in a 2-D variable (NPZ, MAT, HDF5, netCDF): the axis that counts channels, 0 one channel per row, 1 one per column (MATLAB's samples x channels); with channel_index (and tacho_index). For NPY, 1 names the columns of the array '0', '1', ... instead of its rows. null: channels are 1-D."}
             channel_index: {type: [integer, "null"], unit: "1", minimum: 0, default: null, description: "The signal's row or column of the channel's 2-D variable (with channel_axis)."}
             tacho_index: {type: [integer, "null"], unit: "1", minimum: 0, default: null, description: "The tacho's row or column of tacho_channel's 2-D variable (with channel_axis); tacho_channel may name the same variable as channel."}
-            pulses_per_rev: {type: number, unit: "1", exclusiveMinimum: 0, default: 1, description: Tacho pulses per input-shaft revolution.}
+            pulses_per_rev: {type: number, unit: "1", exclusiveMinimum: 0, default: 1, description: "Tacho pulses per revolution of tacho_shaft."}
+            tacho_shaft: {type: string, unit: "-", enum: [input, carrier], default: input, description: "The shaft the tacho is on: the input (sun) shaft or the carrier."}
             nominal_speed_hz: {type: [number, "null"], unit: Hz, exclusiveMinimum: 0, default: null, description: Carrier speed when there is no tacho.}
             sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: "Carrier angle, counted from the speed reference's first pulse, at which planet 0 is beneath the sensor (planet separation)."}
       data_folders:
@@ -622,6 +623,7 @@ properties:
       bandpass_high_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 10000.0, description: Band-pass upper edge (thesis 10 kHz).}
       bandpass_order: {type: integer, unit: "1", minimum: 1, maximum: 8, default: 1, description: "Butterworth order of each pass of the zero-phase band-pass (the thesis does not give it). 1 is 12 dB per octave at each edge, the slope of a single-pass second-order filter; at 4, the band-limited one-revolution TSA is so smooth that an AR(32) predicts even band-passed white noise to RSS/SSS 5.5e-5, below the thesis's 1e-3 whatever the data."}
       samples_per_rev: {type: integer, unit: "1", minimum: 64, default: 8192, description: TSA angle-grid points per carrier revolution.}
+      angle_refinement: {type: string, unit: "-", enum: [auto, always, never], default: auto, description: "Refine the carrier angle by the phase of the strongest mesh line (computed order tracking seeded by the tacho or the nominal speed; a coarse tacho keeps its high orders): always, never, or auto (for recordings, not for the synthetic rigs, whose tacho is exact). The recording artefact says which line and how well (speed_refinement_* attributes); a record on which no line can be followed keeps its reference, with a warning."}
       max_speed_jump: {type: number, unit: "1", exclusiveMinimum: 0, default: 0.2, description: "Largest relative change between successive tacho pulse intervals; a larger jump is an error (a missed or extra pulse?)."}
       interpolation: {type: string, unit: "-", enum: [cubic, linear, bandlimited], default: cubic, description: "TSA interpolation between samples: cubic spline (under 1 % error to fs/5), linear, or bandlimited (4x windowed-sinc oversampling, then cubic: under 0.01 % to 0.4 fs)."}
       long_average_revs:

@@ -21,6 +21,15 @@ check_pulses
 revolution_times
     Cubic spline t(r) [s] through the pulses, with fractional pulses per revolution.
 
+The angle refined from the vibration (gearfault.signals.refinement)
+--------------------------------------------------------------------
+refine_speed, RefinedSpeed
+    The shaft angle from the phase of a strong gear-mesh line, seeded by a tacho or a nominal speed
+    (computed order tracking), and its result: the reference, the line, and how much of it was gathered.
+BAND_FRACTIONS, STORED_SAMPLES_PER_REV
+    The demodulation band of the first and later passes as fractions of the line spacing; angle samples
+    per revolution kept in the refined reference.
+
 Angle-domain averaging and order tracking
 -----------------------------------------
 synchronous_average, SynchronousAverage

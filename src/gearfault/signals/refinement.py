@@ -21,7 +21,8 @@ The band must hold the line's phase modulation and exclude its neighbours: on a 
 from the ring, the mesh lines stand N orders apart (the planet-pass modulation), so the first pass keeps
 B = 0.45 N, narrow against the smeared neighbours, and later passes 0.65 N, once the line is sharp. Among the
 candidate orders the caller gives (the true orders of the gear's lines, which the angle scale is read from),
-the strongest in the seed's order spectrum is tracked. The origin of the seed (its revolution 0) is kept on
+the two strongest in the seed's order spectrum (power within half an order) are tracked, and the one whose
+line the refined angle gathers best is kept (a fluctuation may smear the strongest line onto a neighbour). The origin of the seed (its revolution 0) is kept on
 average; the refined reference counts revolutions from it.
 """
 
@@ -60,8 +61,15 @@ class RefinedSpeed:
     corrections_rev : tuple of float
         RMS change of the angle made by each pass [rev]; it falls as the passes converge.
     line_share : float
-        Share of the order spectrum's power within the first band around the tracked line, in the seed's
-        spectrum [-]: how much of the record the tracked line is.
+        Share of the power in the first band around the tracked line that lies within two spectral lines
+        (2 / revolutions) of it, on the seed's angle [-]: a speed fluctuation smears the line over the band.
+    line_share_refined : float
+        The same share on the refined angle [-]; it exceeds :attr:`line_share` when the refinement gathered
+        the line back.
+    followed : bool
+        Whether a line could be followed: tracking the wrong line (or slipping cycles) changes the mean speed
+        by its orders' ratio, more than half an order's worth from the seed's. When none could, :attr:`speed`
+        is the seed itself.
     """
 
     speed: SpeedReference
@@ -69,6 +77,13 @@ class RefinedSpeed:
     bandwidths_orders: tuple[float, ...]
     corrections_rev: tuple[float, ...]
     line_share: float
+    line_share_refined: float
+    followed: bool = True
+
+    @property
+    def improved(self) -> bool:
+        """Whether a line was followed and the refined angle gathers more of it than the seed did."""
+        return bool(self.followed and self.line_share_refined > self.line_share)
 
 
 def _angle_of(ref: SpeedReference, times_s: FloatArray, duration_s: float) -> FloatArray:
@@ -147,30 +162,71 @@ def refine_speed(
             "planet-pass sidebands)"
         )
     duration = (a.size - 1) / fs
-    seed_origin = {"pulses": "refined tacho", "nominal": "vibration"}.get(speed.kind, "refined angle")
     bands = tuple(spacing * (BAND_FRACTIONS[0] if i == 0 else BAND_FRACTIONS[1]) for i in range(passes))
     spr = 1 << int(np.ceil(np.log2(8 * (float(cands.max()) + max(bands)))))
-    ref, tracked, share, corrections = speed, float(cands[0]), float("nan"), []
-    for i, band in enumerate(bands):
+    ot = order_track(a, fs_hz=fs, speed=speed, samples_per_rev=spr, name=name)
+    spec = np.fft.fft(ot.signal)
+    order_axis = np.fft.fftfreq(spec.size, d=1.0 / spr)
+    power = np.abs(spec) ** 2
+    # each candidate's power within half an order (a neighbour's line never counts for it); a speed
+    # fluctuation may smear the strongest line onto a neighbour, so the two strongest are tried
+    strength = np.array([power[np.abs(order_axis - c) < 0.5].sum() for c in cands])
+    tried = [_track(a, fs, speed, float(c), bands, spr, duration, name) for c in cands[np.argsort(-strength)[:2]]]
+    # tracking a line at the wrong order rescales the angle by the orders' ratio: the mean speed then leaves the
+    # seed's by more than half an order's worth, and that candidate is not the line it was taken for
+    seed_speed = speed.mean_speed_hz(duration)
+    plausible = [r for r in tried if abs(r.speed.mean_speed_hz() / seed_speed - 1) < 0.5 / r.tracked_order]
+    best = max(plausible or tried, key=lambda r: r.line_share_refined)
+    seed_share = _share(spec, order_axis, best.tracked_order, bands[0])
+    if not plausible:  # no line could be followed: the seed stands, and the result says so
+        return RefinedSpeed(speed, best.tracked_order, bands, best.corrections_rev, seed_share, seed_share, False)
+    return RefinedSpeed(best.speed, best.tracked_order, bands, best.corrections_rev, seed_share, best.line_share_refined)
+
+
+def _track(
+    a: np.ndarray,
+    fs: float,
+    speed: SpeedReference,
+    tracked: float,
+    bands: tuple[float, ...],
+    spr: int,
+    duration: float,
+    name: str,
+) -> RefinedSpeed:
+    """The passes of :func:`refine_speed` on one line (``line_share`` left NaN)."""
+    seed_origin = {"pulses": "refined tacho", "nominal": "vibration"}.get(speed.kind, "refined angle")
+    ref, corrections = speed, []
+    for band in bands:
         ot = order_track(a, fs_hz=fs, speed=ref, samples_per_rev=spr, name=name)
-        t_of_rev, _ = ref.revolutions(duration_s=duration, name=name)
+        t_of_rev, total = ref.revolutions(duration_s=duration, name=name)
         n = ot.signal.size
         phi = np.arange(n) / spr
         spec = np.fft.fft(ot.signal)
         order_axis = np.fft.fftfreq(n, d=1.0 / spr)
-        if i == 0:  # the strongest candidate in the seed's spectrum
-            power = np.abs(spec) ** 2
-            in_band = [power[np.abs(order_axis - c) <= band].sum() for c in cands]
-            tracked = float(cands[int(np.argmax(in_band))])
-            share = float(max(in_band) / max(power[order_axis > 0].sum(), np.finfo(float).tiny))
         spec[np.abs(order_axis - tracked) > band] = 0.0
         psi = np.unwrap(np.angle(np.fft.ifft(spec)))
         delta = psi / (2 * np.pi * tracked) - phi
         delta -= delta.mean()  # the line's own phase: the seed's origin is kept on average
         corrections.append(float(np.sqrt(np.mean(delta**2))))
         keep = slice(None, None, max(spr // STORED_SAMPLES_PER_REV, 1))
-        times, angle = t_of_rev(phi[keep]), (phi + delta)[keep]
+        # past the last whole revolution, the current angle continues, shifted to join the refined one
+        tail = np.arange(n / spr, total, 1.0 / STORED_SAMPLES_PER_REV)
+        times = np.r_[t_of_rev(phi[keep]), t_of_rev(tail)]
+        angle = np.r_[(phi + delta)[keep], tail + delta[-1]]
         ok = np.concatenate([[True], np.diff(angle) > 0])  # a phase slip at the record's ends: drop the sample
         times, angle = _from_origin(times[ok], angle[ok])
         ref = SpeedReference.from_angle(times, angle, shaft=speed.shaft, origin=seed_origin)
-    return RefinedSpeed(ref, tracked, bands, tuple(corrections), share)
+    ot = order_track(a, fs_hz=fs, speed=ref, samples_per_rev=spr, name=name)
+    spec = np.fft.fft(ot.signal)
+    refined_share = _share(spec, np.fft.fftfreq(spec.size, d=1.0 / spr), tracked, bands[0])
+    return RefinedSpeed(ref, tracked, bands, tuple(corrections), float("nan"), refined_share)
+
+
+def _share(spec: np.ndarray, order_axis: np.ndarray, order: float, band: float) -> float:
+    """Share of the power within +-``band`` of ``order`` that lies in the line's own two bins either side (a
+    line smeared by a speed fluctuation spreads over the band)."""
+    power = np.abs(spec) ** 2
+    near = np.abs(order_axis - order)
+    step = float(order_axis[1] - order_axis[0])
+    in_band = max(float(power[near <= band].sum()), float(np.finfo(float).tiny))
+    return float(power[near <= 2.01 * step].sum() / in_band)

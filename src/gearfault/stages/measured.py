@@ -49,6 +49,7 @@ from gearfault.signals import (
     sideband_lines,
     synchronous_average,
 )
+from gearfault.signals.refinement import refine_speed
 
 log = logging.getLogger(__name__)
 
@@ -151,7 +152,9 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             checksum = {"source_sha256": hashlib.file_digest(fh, "sha256").hexdigest()}
         if rec.tacho is not None:
             pulses = pulse_times_from_tacho(rec.tacho, fs_hz=rec.fs_hz, name=e["path"])
-            speed = SpeedReference.from_pulses(pulses, pulses_per_rev=float(e["pulses_per_rev"]), shaft="input")
+            speed = SpeedReference.from_pulses(
+                pulses, pulses_per_rev=float(e["pulses_per_rev"]), shaft=str(e["tacho_shaft"])
+            )
         elif e["nominal_speed_hz"] is None:
             raise ConfigError(
                 f"config key 'measured.recordings.{condition}': give tacho_channel or nominal_speed_hz as the speed reference"
@@ -168,7 +171,11 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             planet0_sensor_carrier_angle_rad=float(sensor),
             source_file=rec.source,
             synthetic=bool(int(rec.metadata.get("synthetic", 0))),
-            labels={"rig": m["rig"] if m["source"] == "synthetic" else "recording", **rec.metadata, **checksum},
+            labels={
+                "rig": m["rig"] if m["source"] == "synthetic" else "recording",
+                **rec.metadata,
+                **checksum,
+            },
             planet_angles_sign=sign,
         ),
         out,
@@ -176,8 +183,55 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
     )
 
 
-def _filtered(m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> tuple[np.ndarray, dict[str, Any]]:
-    """The band-passed signal of a recording and the arguments of its angle-domain averages (carrier revolutions)."""
+def _refined_speed(
+    x: np.ndarray, fs_hz: float, carrier: SpeedReference, g: Any, m: Mapping[str, Any], *, name: str
+) -> tuple[SpeedReference, str]:
+    """The carrier angle refined by the phase of the strongest mesh line (:func:`refine_speed`), and what the
+    averages were referenced to, in words; the reference unchanged, with a warning, when no line could be
+    followed.
+
+    The candidates are every mesh harmonic k Z_r below the band-pass edge with its planet-pass neighbours
+    k Z_r + l, |l| <= N; the lines stand N orders apart on the ring (the demodulation band's bound). A seed the
+    order tracking refuses (too few revolutions, a missed pulse) is left to the averages, which say why."""
+    kind = carrier.origin or carrier.kind
+    fc = carrier.mean_speed_hz((x.size - 1) / fs_hz)
+    zr, n = int(g.n_teeth_ring), int(g.n_planets)
+    top = min(float(m["bandpass_high_hz"]), 0.4 * fs_hz)
+    k_max = max(1, int(top // (zr * fc))) if np.isfinite(fc) and fc > 0 else 1
+    orders = [k * zr + lag for k in range(1, k_max + 1) for lag in range(-n, n + 1)]
+    try:
+        res = refine_speed(x, fs_hz=fs_hz, speed=carrier, orders=orders, spacing_orders=n, name=name)
+    except InputError as exc:
+        log.debug("%s: angle refinement skipped: %s", name, exc)
+        return carrier, kind
+    if not res.improved:
+        log.warning(
+            "%s: the carrier angle could not be refined from the vibration (no mesh line near carrier orders "
+            "%d-%d could be followed; the best, order %g, gathered %.2f of its band's power, %.2f before): the "
+            "%s reference is kept; set measured.angle_refinement: never to skip the attempt",
+            name,
+            orders[0],
+            orders[-1],
+            res.tracked_order,
+            res.line_share_refined,
+            res.line_share,
+            kind,
+        )
+        return carrier, kind
+    how = (
+        f"{res.speed.origin}: {kind} refined by the phase of carrier order {res.tracked_order:g} (its line holds "
+        f"{res.line_share:.3f} of its band's power on the {kind}, {res.line_share_refined:.3f} refined)"
+    )
+    log.info("%s: %s", name, how)
+    return res.speed, how
+
+
+def _filtered(
+    m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str
+) -> tuple[np.ndarray, dict[str, Any], str]:
+    """The band-passed signal of a recording, the arguments of its angle-domain averages (carrier revolutions,
+    the angle refined from the vibration where ``measured.angle_refinement`` says so), and that reference in
+    words."""
     x = bandpass(
         r.signal,
         fs_hz=r.fs_hz,
@@ -189,6 +243,9 @@ def _filtered(m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> 
     speed = r.speed
     if speed.shaft != "carrier":
         speed = speed.on_shaft("carrier", ratio=speed_ratio(g, speed.shaft, "carrier"))
+    how = speed.origin or speed.kind
+    if m["angle_refinement"] == "always" or (m["angle_refinement"] == "auto" and not r.synthetic):
+        speed, how = _refined_speed(x, r.fs_hz, speed, g, m, name=name)
     kw: dict[str, Any] = dict(
         fs_hz=r.fs_hz,
         speed=speed,
@@ -197,7 +254,7 @@ def _filtered(m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> 
         max_speed_jump=m["max_speed_jump"],
         name=name,
     )
-    return x, kw
+    return x, kw, how
 
 
 def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | Path) -> Path:
@@ -230,7 +287,7 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
     """
     m, g = _cfg(stage_config)
     rec = RECORDING.read(recording)
-    x, kw = _filtered(m, g, rec, str(recording))
+    x, kw, how = _filtered(m, g, rec, str(recording))
     hunting = kinematics(g, carrier_speed_hz=1.0).hunting_period_planet_fault_carrier_revs
     long_revs = m["long_average_revs"] or hunting
     one = synchronous_average(x, revs_per_average=1, **kw)
@@ -275,6 +332,7 @@ def run_tsa(stage_config: Mapping[str, Any], recording: str | Path, out: str | P
         planet0_sensor_carrier_angle_rad=rec.planet0_sensor_carrier_angle_rad,
         mean_carrier_speed_hz=kw["speed"].mean_speed_hz(),
         errata=errata_attr("E-SG-1"),
+        speed_reference=how,
     )
     return TSA.write(tsa, out, config=stage_config)
 
@@ -307,7 +365,7 @@ def run_spectra(stage_config: Mapping[str, Any], recording: str | Path, tsa: str
     rec = RECORDING.read(recording)
     t = TSA.read(tsa)
     spr = m["samples_per_rev"]
-    x, kw = _filtered(m, g, rec, str(recording))
+    x, kw, _how = _filtered(m, g, rec, str(recording))
     tracked = order_track(x, **kw)
     orders_tr, amp_tr = amplitude_spectrum(tracked.signal, fs_hz=spr, window="flattop")
     order_1, amp_1 = amplitude_spectrum(t.one_rev.average, fs_hz=spr, window="rect")

@@ -60,8 +60,9 @@ class RecordingArtefact:
     units : str
         Units of ``signal`` (udunits, e.g. ``"m s-2"``).
     speed : SpeedReference
-        Tacho pulses (stored as ``pulse_time`` [s] with ``pulses_per_rev``) or a nominal speed
-        (``nominal_speed_hz`` [Hz], written as 0 for a pulse reference), of the shaft named by ``speed_shaft``
+        Tacho pulses (stored as ``pulse_time`` [s] with ``pulses_per_rev``), a sampled angle (``speed_angle``
+        [rev] at ``speed_angle_time`` [s]) or a nominal speed (``nominal_speed_hz`` [Hz], written as 0 for the
+        others), its origin as ``speed_origin``, of the shaft named by ``speed_shaft``
         (``"input"``, ``"sun"``, ``"carrier"``, ...), on which they are read back.
     planet0_sensor_carrier_angle_rad : float
         Carrier angle [rad], from the speed reference's revolution 0, at which planet 0 passes the sensor.
@@ -116,8 +117,10 @@ def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
     -------
     xarray.Dataset
         ``acceleration`` (float32, ``units``) on ``time`` [s]; for a pulse reference, ``pulse_time`` [s] on
-        ``pulse``; the attributes ``condition``, ``sampling_rate_hz``, ``source_file``, ``synthetic``,
-        ``speed_shaft``, ``pulses_per_rev``, ``nominal_speed_hz``, ``planet0_sensor_carrier_angle_rad`` and
+        ``pulse``; for a sampled angle (a refined tacho, or the vibration alone), ``speed_angle`` [rev] on
+        ``speed_angle_time`` [s]; the attributes ``condition``, ``sampling_rate_hz``, ``source_file``,
+        ``synthetic``, ``speed_shaft``, ``pulses_per_rev``, ``nominal_speed_hz``, ``speed_origin`` (tacho,
+        nominal speed, refined tacho, vibration), ``planet0_sensor_carrier_angle_rad`` and
         ``planet_angles_sign``.
     """
     ds = xr.Dataset(
@@ -128,6 +131,11 @@ def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
         pulses = r.speed.pulse_times_s
         ds = ds.assign_coords(pulse=var(np.arange(pulses.size, dtype=np.int32), "pulse", "1"))
         ds["pulse_time"] = var(pulses, "pulse", "s", f"{r.speed.shaft}-shaft tacho pulses")
+    if r.speed.kind == "angle":
+        ds = ds.assign_coords(speed_angle_time=var(r.speed.angle_time_s, "speed_angle_time", "s", "time"))
+        ds["speed_angle"] = var(
+            r.speed.angle_rev, "speed_angle_time", "1", f"{r.speed.shaft} angle [rev] ({r.speed.origin})"
+        )
     attrs = {k: (int(v) if isinstance(v, bool) else v) for k, v in r.labels.items()}
     attrs.update(
         {
@@ -139,6 +147,7 @@ def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
             "speed_shaft": r.speed.shaft,
             "pulses_per_rev": float(r.speed.pulses_per_rev),
             "nominal_speed_hz": float(r.speed.nominal_speed_hz) if r.speed.kind == "nominal" else 0.0,
+            "speed_origin": r.speed.origin,
             "planet0_sensor_carrier_angle_rad": float(r.planet0_sensor_carrier_angle_rad),
             "planet_angles_sign": float(r.planet_angles_sign),
         }
@@ -155,6 +164,7 @@ _RECORDING_ATTRS = (
     "speed_shaft",
     "pulses_per_rev",
     "nominal_speed_hz",
+    "speed_origin",
     "planet0_sensor_carrier_angle_rad",
     "planet_angles_sign",
 )
@@ -172,17 +182,22 @@ def recording_from_dataset(ds: xr.Dataset, provenance: Provenance) -> RecordingA
     Returns
     -------
     RecordingArtefact
-        The signal as float64; a pulse reference when ``pulse_time`` is present, the nominal speed otherwise, on
-        ``speed_shaft``.
+        The signal as float64; a sampled angle when ``speed_angle`` is present, a pulse reference when
+        ``pulse_time`` is, the nominal speed otherwise, on ``speed_shaft``.
     """
     a = ds.attrs
     shaft = str(a["speed_shaft"])
-    if "pulse_time" in ds:
+    origin = {"origin": str(a["speed_origin"])} if "speed_origin" in a else {}
+    if "speed_angle" in ds:
+        speed = SpeedReference.from_angle(
+            ds["speed_angle_time"].values, ds["speed_angle"].values, shaft=shaft, **origin
+        )
+    elif "pulse_time" in ds:
         speed = SpeedReference.from_pulses(
-            ds["pulse_time"].values, pulses_per_rev=float(a["pulses_per_rev"]), shaft=shaft
+            ds["pulse_time"].values, pulses_per_rev=float(a["pulses_per_rev"]), shaft=shaft, **origin
         )
     else:
-        speed = SpeedReference.from_nominal_speed(float(a["nominal_speed_hz"]), shaft=shaft)
+        speed = SpeedReference.from_nominal_speed(float(a["nominal_speed_hz"]), shaft=shaft, **origin)
     return RecordingArtefact(
         condition=str(a["condition"]),
         signal=ds["acceleration"].values.astype(float),
@@ -288,6 +303,10 @@ class TsaArtefact:
         residuals' long names.
     provenance : Provenance or None
         Where the record was read from; None for one built in memory.
+    speed_reference : str
+        What the averages' carrier angle came from, in words: "tacho", "nominal speed", or the tacho or
+        nominal speed refined by the phase of a mesh line, with the line and how much of it the refinement
+        gathered (the ``speed_reference`` attribute).
     """
 
     condition: str
@@ -315,6 +334,7 @@ class TsaArtefact:
     errata: str
     residual_description: str = "k = 1..3"
     provenance: Provenance | None = field(default=None, compare=False)
+    speed_reference: str = "tacho"
 
     @property
     def angle_rate_hz(self) -> float:
@@ -376,6 +396,7 @@ _TSA = Layout(
         ("mean_carrier_speed_hz", float),
         "errata",
         ("bandpass", str, "bandpass_hz"),
+        "speed_reference",
     ),
 )
 
