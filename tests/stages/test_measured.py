@@ -9,6 +9,7 @@ from gearfault.core.errors import ConfigError
 from gearfault.io.artefacts import read_artefact
 from gearfault.io.readers import write_recording
 from gearfault.rig import simulate_recording
+from gearfault.signals import Recording, bandpass
 from gearfault.stages.measured import run_cwt, run_recording, run_sidebands, run_spectra, run_tsa
 
 
@@ -102,3 +103,39 @@ def test_a_missed_tacho_pulse_names_the_recording_and_the_limit(tmp_path, stage_
         InputError, match=r"rig\.nc: the speed changes by .* missed or extra pulse\? Raise max_speed_jump"
     ):
         run_tsa(cfg, r, tmp_path / "tsa.nc")
+
+
+def test_a_coarse_carrier_tacho_is_refined_through_the_manifest(tmp_path, stage_config):
+    """crosscheck: a record from the independent generator of tests/signals/test_refinement.py (+-3 % at 2 Hz,
+    one tacho pulse per carrier revolution) goes through the manifest as a user would give it; the TSA stage
+    refines the angle and keeps carrier order 1000, which the tacho alone smears to under a tenth."""
+    from tests.signals.test_refinement import FS, TONE, _record
+
+    t, _theta, x, pulses = _record(0.03, 11)
+    tacho = np.zeros_like(t)
+    tacho[np.searchsorted(t, pulses)] = 1.0  # one sample high at each pulse
+    path = write_recording(Recording(x, FS, "accel", tacho=tacho), tmp_path / "coarse.h5")
+    entry = {"path": str(path), "channel": "accel", "tacho_channel": "tacho", "tacho_shaft": "carrier"}
+    kept = {}
+    for refine in ("auto", "never"):
+        cfg = stage_config(
+            measured={
+                "source": "recordings",
+                "conditions": ["run"],
+                "samples_per_rev": 8192,
+                "bandpass_high_hz": 12000.0,
+                "angle_refinement": refine,
+                "recordings": {"run": entry},
+            },
+        )
+        r = run_recording(cfg, "run", tmp_path / f"rig_{refine}.nc")
+        tsa = read_artefact(run_tsa(cfg, r, tmp_path / f"tsa_{refine}.nc"))
+        avg = tsa["tsa_one_rev"].values
+        kept[refine] = (2 * abs(np.fft.rfft(avg)[1000]) / avg.size / TONE, tsa.attrs["speed_reference"])
+    # the band-pass (first order each pass, 12 kHz) takes its own share of order 1000 (6 kHz): measured on a tone
+    tone = np.cos(2 * np.pi * 6000.0 * t)
+    gain = np.std(bandpass(tone, fs_hz=FS, low_hz=10.0, high_hz=12000.0, order=1)[5000:-5000]) / np.std(tone)
+    assert 0.75 < gain < 0.85
+    assert kept["never"][0] / gain < 0.15 and kept["never"][1] == "tacho"
+    assert kept["auto"][0] / gain >= 0.95
+    assert kept["auto"][1].startswith("refined tacho: tacho refined by the phase of carrier order 7")
