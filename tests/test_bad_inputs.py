@@ -407,7 +407,12 @@ def r_wrong_format_for_extension(env):
 
 def r_truncated_hdf5(env):
     p = _truncated(env, "trunc.h5", env.good_h5)
-    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "HDF5 superblock declares", "truncated", "copy it again"]
+    return _record(env, {"path": str(p), "channel": "accel"}), [
+        str(p),
+        "HDF5 superblock declares",
+        "truncated",
+        "copy it again",
+    ]
 
 
 def r_truncated_mat(env):
@@ -415,7 +420,12 @@ def r_truncated_mat(env):
     src = env.file("full.mat")
     scipy.io.savemat(src, {"accel": x, "fs_hz": FS})
     p = _truncated(env, "trunc.mat", src)
-    return _record(env, {"path": str(p), "channel": "accel"}), [str(p), "MAT data elements", "truncated", "copy it again"]
+    return _record(env, {"path": str(p), "channel": "accel"}), [
+        str(p),
+        "MAT data elements",
+        "truncated",
+        "copy it again",
+    ]
 
 
 def r_pickled_npy(env):
@@ -854,7 +864,12 @@ def _written(env: Env, name: str, **kw) -> Path:
 
 def r_truncated_wav(env):
     p = _truncated(env, "trunc.wav", _written(env, "full.wav"), 0.7)
-    return _record(env, _nominal(p, channel="0")), [str(p), "the WAV header declares", "the file is truncated", "copy it again"]
+    return _record(env, _nominal(p, channel="0")), [
+        str(p),
+        "the WAV header declares",
+        "the file is truncated",
+        "copy it again",
+    ]
 
 
 def r_unfinished_wav(env):
@@ -869,7 +884,11 @@ def r_unfinished_wav(env):
 
 def r_truncated_npy(env):
     p = _truncated(env, "trunc.npy", _written(env, "full.npy"), 0.9)
-    return _record(env, _nominal(p, channel="0", fs_hz=FS)), [str(p), "NPY header declares an array of shape (2, 61440)", "truncated"]
+    return _record(env, _nominal(p, channel="0", fs_hz=FS)), [
+        str(p),
+        "NPY header declares an array of shape (2, 61440)",
+        "truncated",
+    ]
 
 
 def r_truncated_npz(env):
@@ -907,7 +926,11 @@ def r_truncated_tdms(env):
 def r_csv_last_row_cut(env):
     p = env.file("cut.csv")
     p.write_text("time,accel,tacho\n0.0,1.0,0\n0.001,2.0,0\n0.002,3.0\n")
-    return _record(env, _nominal(p)), [str(p), "the last line ('0.002,3.0') has 2 of the header's 3 columns", "truncated"]
+    return _record(env, _nominal(p)), [
+        str(p),
+        "the last line ('0.002,3.0') has 2 of the header's 3 columns",
+        "truncated",
+    ]
 
 
 def r_csv_without_a_last_line_end(env):
@@ -943,28 +966,47 @@ def _indirect(env: Env, name: str, kind: str, ext: str = ".h5") -> Path:
         else:
             raw = env.file("elsewhere.bin")
             _signal()[0].tofile(raw)
-            f.create_dataset("accel2", shape=(_signal()[0].size,), dtype="f8", external=[(str(raw), 0, _signal()[0].size * 8)])
+            f.create_dataset(
+                "accel2", shape=(_signal()[0].size,), dtype="f8", external=[(str(raw), 0, _signal()[0].size * 8)]
+            )
     return p
 
 
 def r_hdf5_external_link(env):
     p = _indirect(env, "extlink", "link")
-    return _record(env, _nominal(p, channel="accel2")), [str(p), "'accel2' is an external link to", "copy the samples into the file"]
+    return _record(env, _nominal(p, channel="accel2")), [
+        str(p),
+        "'accel2' is an external link to",
+        "copy the samples into the file",
+    ]
 
 
 def r_hdf5_virtual_dataset(env):
     p = _indirect(env, "virtual", "virtual")
-    return _record(env, _nominal(p, channel="accel2")), [str(p), "'accel2' is a virtual dataset of samples in", "h5copy"]
+    return _record(env, _nominal(p, channel="accel2")), [
+        str(p),
+        "'accel2' is a virtual dataset of samples in",
+        "h5copy",
+    ]
 
 
 def r_hdf5_external_raw_storage(env):
     p = _indirect(env, "extraw", "raw")
-    return _record(env, _nominal(p, channel="accel2")), [str(p), "stored in the raw file", "elsewhere.bin", "copy the samples"]
+    return _record(env, _nominal(p, channel="accel2")), [
+        str(p),
+        "stored in the raw file",
+        "elsewhere.bin",
+        "copy the samples",
+    ]
 
 
 def r_netcdf_external_link(env):
     p = _indirect(env, "extlink_nc", "link", ".nc")
-    return _record(env, _nominal(p, channel="accel2")), [str(p), "'accel2' is an external link to", "measured.data_folders"]
+    return _record(env, _nominal(p, channel="accel2")), [
+        str(p),
+        "'accel2' is an external link to",
+        "measured.data_folders",
+    ]
 
 
 def r_mat73_virtual_dataset(env):
@@ -992,12 +1034,20 @@ def r_matrix_pick_on_a_vector(env):
 
 def r_matrix_index_without_axis(env):
     p = _matrix_npz(env)
-    return _record(env, _nominal(p, channel="data", channel_index=0)), [str(p), "without channel_axis", "give channel_axis"]
+    return _record(env, _nominal(p, channel="data", channel_index=0)), [
+        str(p),
+        "without channel_axis",
+        "give channel_axis",
+    ]
 
 
 def r_matrix_axis_without_index(env):
     p = _matrix_npz(env)
-    return _record(env, _nominal(p, channel="data", channel_axis=1)), [str(p), "without channel_index", "give the row or column"]
+    return _record(env, _nominal(p, channel="data", channel_axis=1)), [
+        str(p),
+        "without channel_index",
+        "give the row or column",
+    ]
 
 
 def r_matrix_tacho_index_without_tacho(env):
@@ -1011,7 +1061,11 @@ def r_matrix_of_three_axes(env):
     with h5py.File(p, "w") as f:
         f["data"] = np.zeros((2, 3, 1000))
     entry = _nominal(p, channel="data", channel_axis=0, channel_index=0, fs_hz=FS)
-    return _record(env, entry), [str(p), "channel 'data' has shape (2, 3, 1000)", "pick a row or column of a 2-D variable"]
+    return _record(env, entry), [
+        str(p),
+        "channel 'data' has shape (2, 3, 1000)",
+        "pick a row or column of a 2-D variable",
+    ]
 
 
 def r_npy_channel_index(env):
@@ -1061,7 +1115,9 @@ def r_recording_is_a_symlink_to_a_folder(env):
 
 # ------------------------------------------------------------------------------------- more config values
 def c_manifest_channel_axis_not_0_or_1(env):
-    argv, p = _validate(env, "axis2", "measured:\n  recordings:\n    run1: {path: a.mat, channel: data, channel_axis: 2}\n")
+    argv, p = _validate(
+        env, "axis2", "measured:\n  recordings:\n    run1: {path: a.mat, channel: data, channel_axis: 2}\n"
+    )
     return argv, [str(p), "'measured.recordings.run1.channel_axis' = 2", "must be one of 0, 1, None"]
 
 

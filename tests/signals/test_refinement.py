@@ -74,8 +74,9 @@ def test_no_tacho_at_1_percent_keeps_order_1000(seed):
 def test_the_refined_angle_keeps_the_tachos_origin():
     """Revolution 0 stays at the first pulse (to well under a tooth), so planet separation keeps its sensor angle."""
     t, theta, x, pulses = _record(0.03, 4)
-    sp = refine_speed(x, fs_hz=FS, speed=SpeedReference.from_pulses(pulses, shaft="carrier"), orders=CANDIDATES,
-                      spacing_orders=N).speed
+    sp = refine_speed(
+        x, fs_hz=FS, speed=SpeedReference.from_pulses(pulses, shaft="carrier"), orders=CANDIDATES, spacing_orders=N
+    ).speed
     error = np.interp(sp.angle_time_s, t, theta) - (sp.angle_rev - sp.angle_rev[0])
     assert abs(float(np.median(error))) < 0.02 / ZR  # 2 % of a ring tooth
     assert float(np.percentile(np.abs(error), 90)) < 2e-4  # rev
@@ -102,16 +103,21 @@ def test_a_wrong_nominal_speed_is_refined_too():
 )
 def test_bad_settings_are_refused_by_name(kw, match):
     _t, _theta, x, pulses = _record(0.01, 6, duration_s=1.0)
-    args = {"fs_hz": FS, "speed": SpeedReference.from_pulses(pulses, shaft="carrier"), "orders": CANDIDATES,
-            "spacing_orders": N} | kw
+    args = {
+        "fs_hz": FS,
+        "speed": SpeedReference.from_pulses(pulses, shaft="carrier"),
+        "orders": CANDIDATES,
+        "spacing_orders": N,
+    } | kw
     with pytest.raises(InputError, match=match):
         refine_speed(x, **args)
 
 
 def test_the_refined_angle_gathers_the_smeared_line():
     _t, _theta, x, pulses = _record(0.03, 7)
-    refined = refine_speed(x, fs_hz=FS, speed=SpeedReference.from_pulses(pulses, shaft="carrier"),
-                           orders=CANDIDATES, spacing_orders=N)
+    refined = refine_speed(
+        x, fs_hz=FS, speed=SpeedReference.from_pulses(pulses, shaft="carrier"), orders=CANDIDATES, spacing_orders=N
+    )
     assert refined.improved and refined.line_share < 0.9 < 0.99 < refined.line_share_refined
 
 

@@ -32,6 +32,23 @@ WITNESSES, WITNESS_RATIO
 SIDEBAND_SUN_EXCESS_DB
     The sun-order sideband rise over the carrier lines [dB] that votes for the sun.
 
+Detection calibrated on the user's healthy data (gearfault.diagnosis.calibration)
+---------------------------------------------------------------------------------
+calibrate, Calibration
+    The reference and the null distribution of every statistic and witness, from healthy records cut into
+    segments of two hunting periods; thresholds and p-values at a false-alarm probability.
+assess, Assessment
+    One record against the calibration: aligned to the reference, p-values, decisions, and "none",
+    "undetermined" or the component, with the reasoning in one sentence.
+CALIBRATED_ANSWERS
+    The answers of the calibrated localisation.
+split_record, hunting_revs, SEGMENT_ANGLE_SAMPLES_PER_REV
+    Disjoint segments of whole carrier revolutions; K, the long TSA's revolutions; the angle samples per
+    revolution of a segment's carrier reference.
+carrier_offset, CarrierOffset, shift_origin
+    A record's carrier-angle offset against the reference (cross-correlation of the long TSAs), and the
+    record recounted from it.
+
 Detection quality (gearfault.diagnosis.detection; exported here)
 ----------------------------------------------------------------
 auc, auc_interval, AUCInterval

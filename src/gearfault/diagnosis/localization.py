@@ -152,16 +152,26 @@ class WitnessEnergies:
         Returns
         -------
         dict of str to float
-            Keyed by :data:`WITNESSES` [-]: "planet" is this record's :attr:`planet_contrast` (the reference
-            plays no part in it), "sun" and "ring" the energies over the reference's; NaN where the
+            Keyed by :data:`WITNESSES` [-]: "planet" is the largest of each planet's energy over that planet's
+            in the reference, over the median of those ratios (a static load-share difference between planets,
+            which the reference has too, does not stand out; :attr:`planet_contrast` when the reference's
+            planets hold no energy); "sun" and "ring" the energies over the reference's; NaN where the
             reference's energy is not positive.
         """
 
         def ratio(a: float, b: float) -> float:
             return a / b if b > 0 else float("nan")
 
+        ref_planets = np.asarray(reference.planet_residual_energy, dtype=float)
+        mine = np.asarray(self.planet_residual_energy, dtype=float)
+        if ref_planets.shape == mine.shape and np.all(ref_planets > 0):
+            per_planet = mine / ref_planets
+            med = float(np.median(per_planet))
+            planet = float(np.max(per_planet) / med) if med > 0 else float("nan")
+        else:
+            planet = self.planet_contrast
         return {
-            "planet": self.planet_contrast,
+            "planet": planet,
             "sun": ratio(self.sun_residual_energy, reference.sun_residual_energy),
             "ring": ratio(self.one_rev_difference_energy, reference.one_rev_difference_energy),
         }
@@ -211,7 +221,8 @@ WITNESS_RATIO = 2.0
 #: Sun-order sideband lines risen this many dB more than the carrier-only lines count for the sun.
 SIDEBAND_SUN_EXCESS_DB = 3.0
 #: The witnesses, each named after the component it testifies for: "planet" is the largest planet-separated residual
-#: energy over the median planet's, "sun" the sun-separated residual energy over the healthy reference's, and "ring"
+#: energy over the median planet's, each taken relative to the same planet's in the healthy reference (a static
+#: load-share difference is not a fault), "sun" the sun-separated residual energy over the healthy reference's, and "ring"
 #: the energy of the one-revolution TSA's difference signal (carrier-synchronous: a ring fault survives it in full)
 #: over the healthy reference's.
 WITNESSES = ("planet", "sun", "ring")

@@ -85,7 +85,7 @@ def average_record(
     Parameters
     ----------
     recording : Recording
-        The record, with tacho pulses as its speed reference.
+        The record, with a speed reference (tacho pulses on any shaft, a nominal speed or a sampled angle).
     gearset : PlanetaryGearSet
         Its gear set (tooth counts, planets and their angles).
     design : StudyDesign
@@ -103,11 +103,11 @@ def average_record(
     Raises
     ------
     InputError
-        If the recording's speed reference is not tacho pulses, or the band-pass, the averaging or the
+        If the recording has no speed reference, or the band-pass, the averaging or the
         separation refuses the record.
     """
-    if recording.speed is None or recording.speed.kind != "pulses":
-        raise InputError(f"{name}: the study needs tacho pulses (a sun-shaft tacho)")
+    if recording.speed is None:
+        raise InputError(f"{name}: the record needs a speed reference (tacho pulses, a nominal speed or an angle)")
     zs, zp, zr = gearset.n_teeth_sun, gearset.n_teeth_planet, gearset.n_teeth_ring
     k = design.long_average_revs or zp // int(np.gcd(zp, zr))
     x = bandpass(

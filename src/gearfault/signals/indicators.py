@@ -81,7 +81,7 @@ def gear_indicators(
     tsa: SynchronousAverage,
     *,
     mesh_order: float,
-    n_harmonics: int = 3,
+    n_harmonics: int | None = None,
     n_sidebands: int = 1,
     history: Sequence[FloatArray] = (),
 ) -> GearIndicators:
@@ -96,8 +96,12 @@ def gear_indicators(
         The average; at least 8 samples, all finite.
     mesh_order : float
         Mesh order per reference revolution [1/rev] (Z_r for a carrier TSA).
-    n_harmonics, n_sidebands : int
-        Mesh harmonics of the regular signal and the sidebands either side (MATLAB tsaregular's defaults).
+    n_harmonics : int, optional
+        Mesh harmonics of the regular signal; None (default) takes every one the average holds
+        (:meth:`SynchronousAverage.mesh_harmonics`), as the indicators' definitions have it (Lebold et al.
+        2000: the shaft orders, the mesh frequency and its harmonics with their first sidebands).
+    n_sidebands : int
+        Sidebands either side of each harmonic (MATLAB tsaregular's default 1).
     history : sequence of ndarray
         Residual signals of the earlier records of the run (for NA4), oldest first, computed with the same
         settings; empty for the first record.
@@ -120,7 +124,8 @@ def gear_indicators(
     dif = x - reg
     res = tsa.residual(mesh_order=mesh_order, n_harmonics=n_harmonics, n_sidebands=n_sidebands)
     orders, amp = tsa.order_spectrum()
-    harm = [float(amp[int(np.argmin(np.abs(orders - k * mesh_order)))]) for k in range(1, n_harmonics + 1)]
+    n_h = tsa.mesh_harmonics(mesh_order, n_harmonics)
+    harm = [float(amp[int(np.argmin(np.abs(orders - k * mesh_order)))]) for k in range(1, n_h + 1)]
     rms = float(np.sqrt(np.mean(x**2)))
     var_hist = [float(np.var(np.asarray(r))) for r in history] + [float(np.var(res))]
     mean_var = float(np.mean(var_hist))

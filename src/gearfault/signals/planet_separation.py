@@ -95,7 +95,7 @@ class PlanetSeparatedAverages:
     n_teeth_planet: int
     n_teeth_sun: int
 
-    def planet_residuals(self, *, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+    def planet_residuals(self, *, n_harmonics: int | None = None, n_sidebands: int = 1) -> FloatArray:
         """Each planet average less its tooth-mesh orders k Z_p +- n_sidebands (k = 1..n_harmonics) and its mean.
 
         What is left is the planet's local, non-mesh content, where a tooth fault shows. The orders are per
@@ -103,8 +103,10 @@ class PlanetSeparatedAverages:
 
         Parameters
         ----------
-        n_harmonics : int
-            Tooth-mesh harmonics removed, >= 1.
+        n_harmonics : int, optional
+            Tooth-mesh harmonics removed, >= 1; None (default) removes every one the average holds (to its
+            Nyquist order, samples_per_tooth / 2 harmonics): a band-passed record holds none above the band's
+            edge, and a real gearbox carries far more than three.
         n_sidebands : int
             Orders removed either side of each harmonic, >= 0.
 
@@ -120,13 +122,15 @@ class PlanetSeparatedAverages:
         """
         return np.vstack([_without_mesh(p, self.n_teeth_planet, n_harmonics, n_sidebands) for p in self.planets])
 
-    def sun_residual(self, *, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+    def sun_residual(self, *, n_harmonics: int | None = None, n_sidebands: int = 1) -> FloatArray:
         """The sun average less its tooth-mesh orders k Z_s +- n_sidebands and its mean.
 
         Parameters
         ----------
-        n_harmonics, n_sidebands : int
-            As for :meth:`planet_residuals`, in sun orders relative to the carrier.
+        n_harmonics : int, optional
+            As for :meth:`planet_residuals` (every harmonic by default), in sun orders relative to the carrier.
+        n_sidebands : int
+            As for :meth:`planet_residuals`.
 
         Returns
         -------
@@ -141,11 +145,12 @@ class PlanetSeparatedAverages:
         return _without_mesh(self.sun, self.n_teeth_sun, n_harmonics, n_sidebands)
 
 
-def _without_mesh(avg: FloatArray, z: int, n_harmonics: int, n_sidebands: int) -> FloatArray:
-    kk = require_int(n_harmonics, "n_harmonics", minimum=1)
+def _without_mesh(avg: FloatArray, z: int, n_harmonics: int | None, n_sidebands: int) -> FloatArray:
     ns = require_int(n_sidebands, "n_sidebands", minimum=0)
     c = np.fft.rfft(avg)
     o = np.arange(c.size)
+    # every harmonic the average holds (to its Nyquist order), unless a count is given
+    kk = max(1, (c.size - 1) // z) if n_harmonics is None else require_int(n_harmonics, "n_harmonics", minimum=1)
     drop = o == 0
     for k in range(1, kk + 1):
         drop |= np.abs(o - k * z) <= ns

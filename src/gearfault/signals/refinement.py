@@ -180,7 +180,9 @@ def refine_speed(
     seed_share = _share(spec, order_axis, best.tracked_order, bands[0])
     if not plausible:  # no line could be followed: the seed stands, and the result says so
         return RefinedSpeed(speed, best.tracked_order, bands, best.corrections_rev, seed_share, seed_share, False)
-    return RefinedSpeed(best.speed, best.tracked_order, bands, best.corrections_rev, seed_share, best.line_share_refined)
+    return RefinedSpeed(
+        best.speed, best.tracked_order, bands, best.corrections_rev, seed_share, best.line_share_refined
+    )
 
 
 def _track(

@@ -165,13 +165,42 @@ class SynchronousAverage:
             mask |= np.abs(k - o) < 0.5 / self.revs_per_average
         return np.fft.irfft(np.where(mask, c, 0), n=self.average.size)
 
-    def _line_orders(self, mesh_order: float, n_harmonics: int, n_sidebands: int) -> tuple[list[float], list[float]]:
+    def mesh_harmonics(self, mesh_order: float, n_harmonics: int | None = None) -> int:
+        """How many mesh harmonics k x mesh_order the regular, residual and difference signals take: every one
+        the average holds below its Nyquist order (``samples_per_rev / 2``) when ``n_harmonics`` is None.
+
+        Parameters
+        ----------
+        mesh_order : float
+            Mesh order per reference revolution [1/rev], > 0.
+        n_harmonics : int, optional
+            A count to use instead, >= 1.
+
+        Returns
+        -------
+        int
+            The count, at least 1.
+
+        Raises
+        ------
+        InputError
+            When ``mesh_order`` is not positive or ``n_harmonics`` is not an integer >= 1.
+        """
+        m = require_positive(mesh_order, "mesh_order")
+        if n_harmonics is not None:
+            return require_int(n_harmonics, "n_harmonics", minimum=1)
+        return max(1, int(np.floor((self.samples_per_rev / 2) / m)))
+
+    def _line_orders(
+        self, mesh_order: float, n_harmonics: int | None, n_sidebands: int
+    ) -> tuple[list[float], list[float]]:
+        n_harmonics = self.mesh_harmonics(mesh_order, n_harmonics)
         mesh = [h * mesh_order for h in range(1, n_harmonics + 1)]
         shaft = [float(o) for o in range(1, n_sidebands + 1)]
         side = [m + s for m in mesh for s in range(-n_sidebands, n_sidebands + 1) if s != 0]
         return mesh + shaft, side
 
-    def regular(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+    def regular(self, *, mesh_order: float, n_harmonics: int | None = None, n_sidebands: int = 1) -> FloatArray:
         """Regular signal: the mesh harmonics k x mesh_order, their +-n_sidebands orders and the first
         n_sidebands shaft orders (MATLAB ``tsaregular``; orders of the reference shaft).
 
@@ -180,9 +209,11 @@ class SynchronousAverage:
         Parameters
         ----------
         mesh_order : float
-            Mesh order per reference revolution [1/rev] (Z_r for a carrier TSA).
-        n_harmonics : int
-            Mesh harmonics k = 1..n_harmonics, >= 1.
+            Mesh order per reference revolution [1/rev] (Z_r for a carrier TSA), > 0.
+        n_harmonics : int, optional
+            Mesh harmonics k = 1..n_harmonics, >= 1; None (default) takes every harmonic the average holds
+            (:meth:`mesh_harmonics`): a band-passed record holds nothing above the band's edge, so that is every
+            harmonic below it. A fixed count suits one gearbox: a real one carries many more than three.
         n_sidebands : int
             Sidebands kept either side of each harmonic, and shaft orders 1..n_sidebands kept, >= 0.
 
@@ -194,19 +225,16 @@ class SynchronousAverage:
         Raises
         ------
         InputError
-            When ``n_harmonics`` or ``n_sidebands`` is not an integer in its range.
+            When ``mesh_order`` is not positive, or ``n_harmonics`` or ``n_sidebands`` is not an integer in its
+            range.
         """
-        main, side = self._line_orders(
-            mesh_order,
-            require_int(n_harmonics, "n_harmonics", minimum=1),
-            require_int(n_sidebands, "n_sidebands", minimum=0),
-        )
+        main, side = self._line_orders(mesh_order, n_harmonics, require_int(n_sidebands, "n_sidebands", minimum=0))
         return self._keep(np.array(main + side))
 
-    def residual(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+    def residual(self, *, mesh_order: float, n_harmonics: int | None = None, n_sidebands: int = 1) -> FloatArray:
         """Residual signal: the average less its mesh harmonics and shaft orders (MATLAB ``tsaresidual``).
 
-        Removed are the mesh harmonics k x mesh_order (k = 1..n_harmonics) and the shaft orders
+        Removed are the mesh harmonics k x mesh_order (k = 1..n_harmonics, every one by default) and the shaft orders
         1..n_sidebands, not the sidebands of the harmonics; the mean stays.
 
         Parameters
@@ -225,14 +253,10 @@ class SynchronousAverage:
         InputError
             As for :meth:`regular`.
         """
-        main, _ = self._line_orders(
-            mesh_order,
-            require_int(n_harmonics, "n_harmonics", minimum=1),
-            require_int(n_sidebands, "n_sidebands", minimum=0),
-        )
+        main, _ = self._line_orders(mesh_order, n_harmonics, require_int(n_sidebands, "n_sidebands", minimum=0))
         return self.average - self._keep(np.array(main))
 
-    def difference(self, *, mesh_order: float, n_harmonics: int = 3, n_sidebands: int = 1) -> FloatArray:
+    def difference(self, *, mesh_order: float, n_harmonics: int | None = None, n_sidebands: int = 1) -> FloatArray:
         """Difference signal: the average less the regular signal (MATLAB ``tsadifference``).
 
         Parameters

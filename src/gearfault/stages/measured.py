@@ -226,9 +226,7 @@ def _refined_speed(
     return res.speed, how
 
 
-def _filtered(
-    m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str
-) -> tuple[np.ndarray, dict[str, Any], str]:
+def _filtered(m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> tuple[np.ndarray, dict[str, Any], str]:
     """The band-passed signal of a recording, the arguments of its angle-domain averages (carrier revolutions,
     the angle refined from the vibration where ``measured.angle_refinement`` says so), and that reference in
     words."""

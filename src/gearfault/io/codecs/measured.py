@@ -299,8 +299,9 @@ class TsaArtefact:
     errata : str
         The thesis erratum behind these averages (E-SG-1), as an ``ID: summary`` line.
     residual_description : str
-        Which mesh harmonics k the residuals remove (default ``"k = 1..3"``); stored at the end of the
-        residuals' long names.
+        Which mesh harmonics k the residuals remove (default ``"every k the average holds"``, which for a
+        band-passed record is every harmonic below the band's edge); stored at the end of the residuals' long
+        names.
     provenance : Provenance or None
         Where the record was read from; None for one built in memory.
     speed_reference : str
@@ -332,7 +333,7 @@ class TsaArtefact:
     planet0_sensor_carrier_angle_rad: float
     mean_carrier_speed_hz: float
     errata: str
-    residual_description: str = "k = 1..3"
+    residual_description: str = "every k the average holds"
     provenance: Provenance | None = field(default=None, compare=False)
     speed_reference: str = "tacho"
 
@@ -449,7 +450,7 @@ def tsa_from_dataset(ds: xr.Dataset, provenance: Provenance) -> TsaArtefact:
     """
     a = ds.attrs
     spr = int(a["samples_per_rev"])
-    res = str(ds["sun_residual"].attrs.get("long_name", "")).rpartition("+- 1, ")[2] or "k = 1..3"
+    res = str(ds["sun_residual"].attrs.get("long_name", "")).rpartition("+- 1, ")[2] or "every k the average holds"
     return TsaArtefact(
         **_TSA.decode(ds),
         units=str(ds["tsa_one_rev"].attrs["units"]),

@@ -10,8 +10,8 @@ import h5py
 import numpy as np
 import scipy.io
 
-from gearfault.io.readers import hdf5
 from gearfault.core.errors import InputError
+from gearfault.io.readers import hdf5
 from gearfault.io.readers._source import Source, stored_fs
 from gearfault.signals import Recording
 

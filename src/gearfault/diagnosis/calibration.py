@@ -1,0 +1,597 @@
+"""Detection calibrated on the user's own healthy data: null distributions, p-values and decisions at a
+false-alarm probability, and a localisation that says how sure it is.
+
+A fixed threshold suits the rig it was tuned on and no other: the FS-TAR distance, the variance ratio and the
+classical indicators all scale with the gearbox, the sensor, the noise and the speed. Here the healthy data
+set the scale:
+
+1. Every healthy recording is cut into disjoint segments of 2 K carrier revolutions (K the planet-fault
+   hunting period; the K-revolution TSA needs two periods), each with its own carrier angle from the
+   recording's speed reference, so every segment starts at a whole carrier revolution.
+2. The first ``n_reference`` segments make the reference (:func:`~gearfault.diagnosis.study.healthy_reference`:
+   the mean FS-TAR model and the witness energies); every other healthy segment is measured against it
+   (:func:`~gearfault.diagnosis.study.record_statistics`) and gives one draw of the null distribution of
+   every statistic and every witness.
+3. A record to assess is cut the same way; each statistic is the median over its segments, and its p-value is
+   (1 + #{null >= value}) / (1 + n_null). The median of m null draws exceeds a high quantile of one draw no
+   more often than one draw does, so the decision at PFA p (p-value <= p) raises false alarms at most at p.
+4. A p below 1 / (1 + n_null) cannot be resolved: asking for one is an error that says how much more healthy
+   data it needs, and the smallest PFA the data support.
+
+Localisation reads the three witnesses the same way: each has its own null, so "stands out" means "beyond
+what healthy segments reach at the PFA", not a ratio set for one rig. The planet witness compares each
+planet's residual energy with that planet's in the reference before comparing the planets, so a static
+load-share difference between planets (which every carrier has) is not a fault. The answer is "none" when
+the detector does not exceed its threshold, "undetermined" when it does but no witness stands out, and
+otherwise the component whose witness stands out (the planet first, since a sun or ring fault reaches every
+planet alike; then the sun or the ring, whichever stands further beyond its threshold).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gearfault.core.errors import InputError
+from gearfault.core.typing import FloatArray
+from gearfault.core.validation import require_in_open_interval, require_int
+from gearfault.diagnosis.design import STATISTICS, StudyDesign
+from gearfault.diagnosis.localization import WITNESSES
+from gearfault.diagnosis.study import (
+    HealthyReference,
+    RecordResult,
+    average_record,
+    healthy_reference,
+    record_statistics,
+)
+from gearfault.gears.kinematics import speed_ratio
+from gearfault.gears.planetary import PlanetaryGearSet
+from gearfault.signals import Recording, SpeedReference
+
+#: Angle samples per revolution of a segment's carrier reference (linear between them).
+SEGMENT_ANGLE_SAMPLES_PER_REV = 256
+
+
+def hunting_revs(gearset: PlanetaryGearSet, design: StudyDesign) -> int:
+    """K, the carrier revolutions of the long TSA: ``design.long_average_revs`` or Z_p / gcd(Z_p, Z_r).
+
+    Parameters
+    ----------
+    gearset : PlanetaryGearSet
+        The gear set.
+    design : StudyDesign
+        The processing.
+
+    Returns
+    -------
+    int
+        K [rev].
+    """
+    zp, zr = gearset.n_teeth_planet, gearset.n_teeth_ring
+    return int(design.long_average_revs or zp // int(np.gcd(zp, zr)))
+
+
+def split_record(
+    recording: Recording, *, gearset: PlanetaryGearSet, revs: int, name: str = "record"
+) -> list[Recording]:
+    """Disjoint segments of ``revs`` carrier revolutions, each starting at a whole carrier revolution.
+
+    Parameters
+    ----------
+    recording : Recording
+        A record with a speed reference on any shaft of ``gearset``.
+    gearset : PlanetaryGearSet
+        Gives the speed ratio to the carrier.
+    revs : int
+        Carrier revolutions per segment, >= 1.
+    name : str
+        The record's name in messages and in the segments' sources (``name[j]``).
+
+    Returns
+    -------
+    list of Recording
+        The segments in order (a trailing partial one dropped); each has a sampled carrier angle as its
+        speed reference, revolution 0 at its start.
+
+    Raises
+    ------
+    InputError
+        If the record has no speed reference, or the reference refuses the record.
+    """
+    k = require_int(revs, "revs", minimum=1)
+    if recording.speed is None:
+        raise InputError(f"{name}: a record to segment needs a speed reference (tacho, nominal speed or angle)")
+    fs = recording.fs_hz
+    carrier = recording.speed
+    if carrier.shaft != "carrier":
+        carrier = carrier.on_shaft("carrier", ratio=speed_ratio(gearset, carrier.shaft, "carrier"))
+    t_of_rev, total = carrier.revolutions(duration_s=(recording.signal.size - 1) / fs, name=name)
+    out = []
+    for j in range(int(np.floor(total / k + 1e-9))):
+        r = j * k + np.linspace(0.0, k, k * SEGMENT_ANGLE_SAMPLES_PER_REV + 1)
+        t = np.asarray(t_of_rev(r), dtype=float)
+        i0 = int(np.floor(t[0] * fs))
+        i1 = min(int(np.ceil(t[-1] * fs)) + 2, recording.signal.size)
+        seg_speed = SpeedReference.from_angle(t - i0 / fs, r - j * k, shaft="carrier", origin=carrier.origin)
+        out.append(
+            Recording(
+                signal=recording.signal[i0:i1],
+                fs_hz=fs,
+                channel=recording.channel,
+                units=recording.units,
+                source=f"{name}[{j}]",
+                speed=seg_speed,
+                metadata=dict(recording.metadata),
+            )
+        )
+    return out
+
+
+@dataclass(frozen=True)
+class CarrierOffset:
+    """Where a record's carrier revolution 0 lies on the reference's (:func:`carrier_offset`).
+
+    Attributes
+    ----------
+    offset_rev : float
+        The record's revolution ``offset_rev`` is the reference's revolution 0 [rev], in [0, K).
+    uncertainty_rev : float
+        Half the spread of the cross-correlation peak's parabola at 90 % of its height, at least half a grid
+        step [rev].
+    ambiguity : float
+        The best cross-correlation away from the peak (more than half a tooth of the ring from it) over the
+        peak's [-]: near 1, the offset is one of several that fit almost as well.
+    """
+
+    offset_rev: float
+    uncertainty_rev: float
+    ambiguity: float
+
+
+def carrier_offset(
+    average: FloatArray, reference: FloatArray, *, samples_per_rev: int, n_teeth_ring: int
+) -> CarrierOffset:
+    """The carrier-angle offset of a K-revolution TSA against the reference's, by circular cross-correlation.
+
+    Records taken with an input-shaft tacho (or none) start at any carrier angle; the gear's pattern repeats
+    every K carrier revolutions (the hunting period), so the offset is the lag that best aligns the two
+    K-revolution averages, refined between grid points by a parabola through the peak.
+
+    Parameters
+    ----------
+    average, reference : ndarray, shape (K * samples_per_rev,)
+        The record's and the reference's long TSA on the same grid.
+    samples_per_rev : int
+        Grid points per carrier revolution [1/rev].
+    n_teeth_ring : int
+        Z_r: the ambiguity is read more than half a ring tooth (1 / (2 Z_r) rev) from the peak.
+
+    Returns
+    -------
+    CarrierOffset
+        The offset, its uncertainty and how ambiguous it is.
+
+    Raises
+    ------
+    InputError
+        If the two averages differ in length or are constant.
+    """
+    x = np.asarray(average, dtype=float) - np.mean(average)
+    y = np.asarray(reference, dtype=float) - np.mean(reference)
+    if x.shape != y.shape or x.ndim != 1:
+        raise InputError(f"averages of shapes {x.shape} and {y.shape}: align averages on one grid")
+    if not (np.any(x) and np.any(y)):
+        raise InputError("a constant average: there is nothing to align")
+    n = x.size
+    xc = np.fft.irfft(np.fft.rfft(x) * np.conj(np.fft.rfft(y)), n=n)  # xc[l] = sum x[i + l] y[i]
+    i = int(np.argmax(xc))
+    a, b, c = xc[(i - 1) % n], xc[i], xc[(i + 1) % n]
+    den = a - 2 * b + c
+    frac = 0.5 * (a - c) / den if den < 0 else 0.0
+    lag = (i + frac) % n
+    # 90 % of the peak on the parabola: |u| = sqrt(0.1 b / (-den / 2)) grid steps
+    half = np.sqrt(0.1 * b / (-0.5 * den)) if den < 0 and b > 0 else 0.5
+    away = np.abs(((np.arange(n) - i + n / 2) % n) - n / 2) > samples_per_rev / (2 * n_teeth_ring)
+    ambiguity = float(np.max(xc[away]) / b) if b > 0 and np.any(away) else 1.0
+    return CarrierOffset(float(lag / samples_per_rev), float(max(half, 0.5) / samples_per_rev), ambiguity)
+
+
+def shift_origin(
+    recording: Recording, offset_rev: float, *, gearset: PlanetaryGearSet, name: str = "record"
+) -> Recording:
+    """The record with its carrier revolution ``offset_rev`` as revolution 0 (a sampled carrier angle).
+
+    Parameters
+    ----------
+    recording : Recording
+        A record with a speed reference.
+    offset_rev : float
+        Carrier revolutions from the record's revolution 0 to the new one [rev], >= 0.
+    gearset : PlanetaryGearSet
+        Gives the speed ratio to the carrier.
+    name : str
+        The record's name in messages.
+
+    Returns
+    -------
+    Recording
+        The same samples, with the shifted carrier reference.
+
+    Raises
+    ------
+    InputError
+        If the record has no speed reference or is shorter than the offset.
+    """
+    if recording.speed is None:
+        raise InputError(f"{name}: a record to align needs a speed reference")
+    carrier = recording.speed
+    if carrier.shaft != "carrier":
+        carrier = carrier.on_shaft("carrier", ratio=speed_ratio(gearset, carrier.shaft, "carrier"))
+    t_of_rev, total = carrier.revolutions(duration_s=(recording.signal.size - 1) / recording.fs_hz, name=name)
+    if not 0 <= offset_rev < total - 1:
+        raise InputError(f"{name}: a carrier offset of {offset_rev:.4g} revolutions does not fit its {total:.4g}")
+    r = np.arange(offset_rev, total, 1.0 / SEGMENT_ANGLE_SAMPLES_PER_REV)
+    speed = SpeedReference.from_angle(t_of_rev(r), r - offset_rev, shaft="carrier", origin=carrier.origin)
+    return Recording(
+        signal=recording.signal,
+        fs_hz=recording.fs_hz,
+        channel=recording.channel,
+        units=recording.units,
+        source=recording.source,
+        speed=speed,
+        metadata=dict(recording.metadata),
+    )
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """The healthy data's reference and the null distribution of every statistic and witness (:func:`calibrate`).
+
+    Attributes
+    ----------
+    reference : HealthyReference
+        The mean model and energies of the first ``n_reference`` healthy segments.
+    null : dict of str to ndarray
+        Per statistic of :data:`~gearfault.diagnosis.design.STATISTICS`, its value on every other healthy
+        segment.
+    null_witnesses : dict of str to ndarray
+        Per witness of :data:`~gearfault.diagnosis.localization.WITNESSES`, its ratio on those segments [-].
+    pfa : float
+        The false-alarm probability the thresholds are set at [-].
+    detector : str
+        The statistic whose decision is the detection.
+    segment_revs : int
+        Carrier revolutions per segment (2 K).
+    n_segments : int
+        Healthy segments in all (reference and null).
+    reference_average : ndarray, shape (K * samples_per_rev,)
+        The mean long TSA of the reference segments: what other records are aligned to.
+    sensor_angle_rad : float
+        Carrier angle, from the reference's revolution 0, at which planet 0 passes the sensor [rad]; every
+        aligned record shares it.
+    sources : tuple of str
+        The healthy records the segments came from.
+    offsets : tuple of CarrierOffset
+        The carrier offset of each healthy record after the first against the first.
+    """
+
+    reference: HealthyReference
+    null: dict[str, FloatArray]
+    null_witnesses: dict[str, FloatArray]
+    pfa: float
+    detector: str
+    segment_revs: int
+    n_segments: int
+    reference_average: FloatArray = field(repr=False, default_factory=lambda: np.zeros(0))
+    sensor_angle_rad: float = 0.0
+    sources: tuple[str, ...] = field(default=())
+    offsets: tuple[CarrierOffset, ...] = field(default=())
+
+    @property
+    def n_null(self) -> int:
+        """Healthy segments in the null distributions."""
+        return int(next(iter(self.null.values())).size)
+
+    @property
+    def smallest_pfa(self) -> float:
+        """The smallest false-alarm probability the null resolves, 1 / (1 + n_null) [-]."""
+        return 1.0 / (1 + self.n_null)
+
+    def threshold(self, statistic: str) -> float:
+        """The statistic's threshold at :attr:`pfa`: a value whose p-value is at most the PFA is an alarm.
+
+        Parameters
+        ----------
+        statistic : str
+            A statistic of :attr:`null` or a witness of :attr:`null_witnesses`.
+
+        Returns
+        -------
+        float
+            The smallest null value v with (1 + #{null >= v}) / (1 + n) <= pfa, just above it; +inf when the
+            null cannot resolve the PFA.
+        """
+        null = self.null.get(statistic, self.null_witnesses.get(statistic))
+        if null is None:
+            raise InputError(f"statistic {statistic!r}: one of {', '.join((*self.null, *self.null_witnesses))}")
+        v = np.sort(null[np.isfinite(null)])[::-1]
+        # with a value just above the k-th largest null value, k - 1 values are >= it: p = k / (1 + n)
+        k = int(np.floor(self.pfa * (1 + v.size)))
+        return float(np.nextafter(v[k - 1], np.inf)) if k >= 1 else float("inf")
+
+    def p_value(self, statistic: str, value: float) -> float:
+        """(1 + #{null >= value}) / (1 + n_null) of a statistic or witness.
+
+        Parameters
+        ----------
+        statistic : str
+            As for :meth:`threshold`.
+        value : float
+            The observed value.
+
+        Returns
+        -------
+        float
+            The p-value in (0, 1] [-]; 1 for a NaN value.
+        """
+        null = self.null.get(statistic, self.null_witnesses.get(statistic))
+        if null is None:
+            raise InputError(f"statistic {statistic!r}: one of {', '.join((*self.null, *self.null_witnesses))}")
+        if not np.isfinite(value):
+            return 1.0
+        finite = null[np.isfinite(null)]
+        return float((1 + np.sum(finite >= value)) / (1 + finite.size))
+
+
+def calibrate(
+    healthy: Sequence[Recording],
+    *,
+    gearset: PlanetaryGearSet,
+    design: StudyDesign,
+    sensor_angle_rad: float = 0.0,
+    pfa: float | None = None,
+    names: Sequence[str] | None = None,
+) -> Calibration:
+    """The reference and null distributions of the healthy records, cut into 2 K-revolution segments.
+
+    Parameters
+    ----------
+    healthy : sequence of Recording
+        Healthy records of the gearbox (one long one, or several), each with a speed reference.
+    gearset : PlanetaryGearSet
+        The gear set.
+    design : StudyDesign
+        The processing: band-pass, angle grid, ``long_average_revs``, AR order ``na``, ``n_reference``,
+        ``detector`` and (unless ``pfa`` is given) ``pfa``.
+    sensor_angle_rad : float
+        Carrier angle at which planet 0 passes the sensor, from the first record's revolution 0 [rad]. The
+        other records are aligned to the first by their carrier offset (:func:`carrier_offset`), so they
+        share it.
+    pfa : float, optional
+        The false-alarm probability, in (0, 1); ``design.pfa`` when None.
+    names : sequence of str, optional
+        The records' names for messages (their sources by default).
+
+    Returns
+    -------
+    Calibration
+        The reference, the nulls and the PFA.
+
+    Raises
+    ------
+    InputError
+        If no record is given, the records hold fewer than ``n_reference + 1`` segments, or too few for the
+        PFA: the message gives the segments and seconds the data hold, the smallest PFA they support, and how
+        many more revolutions the PFA asked needs.
+    """
+    recs = list(healthy)
+    if not recs:
+        raise InputError("calibrate: give one or more healthy records")
+    p = require_in_open_interval(design.pfa if pfa is None else pfa, "pfa", 0.0, 1.0)
+    labels = list(names) if names is not None else [r.source for r in recs]
+    sensor = float(sensor_angle_rad)
+    k = hunting_revs(gearset, design)
+    seg_revs = 2 * k
+    segments: list[Recording] = []
+    offsets: list[CarrierOffset] = []
+    first: FloatArray | None = None
+    for rec, name in zip(recs, labels, strict=True):
+        if first is not None:  # the first record's origin is everyone's
+            rec, off = _aligned(rec, first, gearset=gearset, design=design, sensor=sensor, seg_revs=seg_revs, name=name)
+            offsets.append(off)
+        pieces = split_record(rec, gearset=gearset, revs=seg_revs, name=name)
+        if first is None and pieces:
+            first = average_record(pieces[0], gearset=gearset, design=design, sensor_angle_rad=sensor).long.average
+        segments += pieces
+    n_ref = int(design.n_reference)
+    need_null = int(np.ceil(1.0 / p - 1 - 1e-9))  # 1 / (1 + n) <= p
+    if len(segments) < n_ref + max(need_null, 1):
+        have = max(len(segments) - n_ref, 0)
+        supported = f"the smallest PFA they support is {1 / (1 + have):.3g}" if have else "they support no PFA"
+        fc = recs[0].speed.mean_speed_hz() if recs[0].speed is not None else float("nan")
+        if recs[0].speed is not None and recs[0].speed.shaft != "carrier":
+            fc = fc / float(speed_ratio(gearset, recs[0].speed.shaft, "carrier"))
+        more = (n_ref + need_null - len(segments)) * seg_revs
+        raise InputError(
+            f"healthy data ({', '.join(labels)}): {len(segments)} segment(s) of {seg_revs} carrier revolutions "
+            f"({seg_revs / fc:.3g} s each at {fc:.4g} Hz); {n_ref} make the reference and a PFA of {p:g} needs "
+            f"{need_null} more for the null distribution; {supported}: record {more} carrier revolutions "
+            f"(about {more / fc:.3g} s) more of the healthy gearbox, list more healthy recordings, or raise the PFA"
+        )
+    averaged = [
+        average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source) for s in segments
+    ]
+    ref = healthy_reference(averaged[:n_ref], gearset=gearset, design=design)
+    results = [record_statistics(a, ref, gearset=gearset, design=design) for a in averaged[n_ref:]]
+    null = {s: np.array([r.statistics[s] for r in results]) for s in STATISTICS}
+    null_w = {w: np.array([r.witnesses.get(w, np.nan) for r in results]) for w in WITNESSES}
+    mean_long = np.mean([a.long.average for a in averaged[:n_ref]], axis=0)
+    return Calibration(
+        ref, null, null_w, p, design.detector, seg_revs, len(segments), mean_long, sensor, tuple(labels), tuple(offsets)
+    )
+
+
+def _aligned(
+    rec: Recording,
+    reference_average: FloatArray,
+    *,
+    gearset: PlanetaryGearSet,
+    design: StudyDesign,
+    sensor: float,
+    seg_revs: int,
+    name: str,
+) -> tuple[Recording, CarrierOffset]:
+    """The record shifted so that its revolution 0 is the reference's, and the offset found."""
+    pieces = split_record(rec, gearset=gearset, revs=seg_revs, name=name)
+    if not pieces:
+        raise InputError(
+            f"{name}: shorter than one segment of {seg_revs} carrier revolutions (two hunting periods), the "
+            "length the healthy data are calibrated on: record longer"
+        )
+    own = average_record(pieces[0], gearset=gearset, design=design, sensor_angle_rad=sensor, name=name).long.average
+    off = carrier_offset(
+        own, reference_average, samples_per_rev=design.samples_per_rev, n_teeth_ring=gearset.n_teeth_ring
+    )
+    return shift_origin(rec, off.offset_rev, gearset=gearset, name=name), off
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """One record against the calibration (:func:`assess`).
+
+    Attributes
+    ----------
+    statistics : dict of str to float
+        Each statistic, the median over the record's segments.
+    p_values : dict of str to float
+        Each statistic's p-value under the healthy null [-].
+    alarms : dict of str to bool
+        Each statistic's decision at the PFA (p-value <= PFA).
+    detected : bool
+        The detector statistic's decision.
+    witnesses : dict of str to float
+        Each witness ratio, the median over the segments [-].
+    witness_p_values : dict of str to float
+        Each witness's p-value under its healthy null [-].
+    component : str
+        "none", "undetermined", "planet", "sun" or "ring".
+    reasoning : str
+        The decision in one sentence.
+    n_segments : int
+        Segments of the record.
+    offset : CarrierOffset
+        The record's carrier offset against the reference, by which it was aligned.
+    segment_results : tuple of RecordResult
+        Every segment's statistics.
+    """
+
+    statistics: dict[str, float]
+    p_values: dict[str, float]
+    alarms: dict[str, bool]
+    detected: bool
+    witnesses: dict[str, float]
+    witness_p_values: dict[str, float]
+    component: str
+    reasoning: str
+    n_segments: int
+    offset: CarrierOffset
+    segment_results: tuple[RecordResult, ...] = field(default=(), repr=False)
+
+
+#: The answers of a calibrated localisation.
+CALIBRATED_ANSWERS = ("none", "undetermined", "planet", "sun", "ring")
+
+
+def assess(
+    recording: Recording,
+    calibration: Calibration,
+    *,
+    gearset: PlanetaryGearSet,
+    design: StudyDesign,
+    name: str = "record",
+) -> Assessment:
+    """Every statistic of one record against the healthy null: p-values, decisions at the PFA, and where.
+
+    The record may start at any carrier angle: it is first aligned to the reference (:func:`carrier_offset`,
+    :func:`shift_origin`), which also gives it the reference's sensor angle and planet labels.
+
+    Parameters
+    ----------
+    recording : Recording
+        The record, with a speed reference.
+    calibration : Calibration
+        From :func:`calibrate`, with the same ``gearset`` and ``design``.
+    gearset : PlanetaryGearSet
+        The gear set.
+    design : StudyDesign
+        The processing the calibration used.
+    name : str
+        The record's name in messages.
+
+    Returns
+    -------
+    Assessment
+        The statistics, p-values, alarms, detection, witnesses and the located component, with the reasoning.
+
+    Raises
+    ------
+    InputError
+        If the record is shorter than one segment (2 K carrier revolutions) once aligned, or the averaging
+        refuses it.
+    """
+    sensor = calibration.sensor_angle_rad
+    seg = calibration.segment_revs
+    aligned, offset = _aligned(
+        recording, calibration.reference_average, gearset=gearset, design=design, sensor=sensor, seg_revs=seg, name=name
+    )
+    segments = split_record(aligned, gearset=gearset, revs=seg, name=name)
+    if not segments:
+        raise InputError(
+            f"{name}: shorter than one segment of {seg} carrier revolutions (two hunting periods) once aligned to "
+            f"the reference (its first {offset.offset_rev:.3g} revolutions precede the reference's origin): "
+            "record longer"
+        )
+    results = tuple(
+        record_statistics(
+            average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source),
+            calibration.reference,
+            gearset=gearset,
+            design=design,
+        )
+        for s in segments
+    )
+    stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in STATISTICS}
+    p = {s: calibration.p_value(s, v) for s, v in stats.items()}
+    alarms = {s: bool(v <= calibration.pfa) for s, v in p.items()}
+    wit = {w: float(np.nanmedian([r.witnesses.get(w, np.nan) for r in results])) for w in WITNESSES}
+    wp = {w: calibration.p_value(w, v) for w, v in wit.items()}
+    component, reasoning = _decide(calibration, stats, p, wit, wp)
+    return Assessment(
+        stats, p, alarms, alarms[calibration.detector], wit, wp, component, reasoning, len(segments), offset, results
+    )
+
+
+def _decide(
+    cal: Calibration,
+    stats: dict[str, float],
+    p: dict[str, float],
+    wit: dict[str, float],
+    wp: dict[str, float],
+) -> tuple[str, str]:
+    det = cal.detector
+    head = f"{det} = {stats[det]:.3g} (p = {p[det]:.3g}, threshold {cal.threshold(det):.3g} at PFA {cal.pfa:g})"
+    witnesses = "; ".join(
+        f"{w} witness {wit[w]:.2f}x (p = {wp[w]:.3g}, threshold {cal.threshold(w):.2f}x)" for w in WITNESSES
+    )
+    if p[det] > cal.pfa:
+        return "none", f"not detected: {head}; {witnesses}"
+    standing = [w for w in WITNESSES if wp[w] <= cal.pfa]
+    if not standing:
+        return "undetermined", f"detected, {head}, but no witness stands out beyond healthy segments: {witnesses}"
+    if "planet" in standing:
+        top = "planet"  # a sun or ring fault reaches every planet alike: one planet standing out is the planet's
+    else:
+        top = max(standing, key=lambda w: wit[w] / cal.threshold(w))
+    return top, f"detected, {head}; the {top} witness stands out: {witnesses}"
