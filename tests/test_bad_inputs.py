@@ -771,8 +771,8 @@ def a_truncated(env):
 def a_wrong_schema(env):
     return _grid(env, env.rig), [
         str(env.rig),
-        "artefact schema 'gearfault.measured.recording/3'",
-        "expected 'gearfault.measured.tsa/2'",
+        "artefact schema 'gearfault.measured.recording/4'",
+        "expected 'gearfault.measured.tsa/3'",
     ]
 
 
@@ -1200,7 +1200,7 @@ def a_schema_of_a_newer_version(env):
     p.write_bytes(env.tsa.read_bytes())
     with netCDF4.Dataset(p, "a") as ds:
         ds.setncattr("gearfault_schema", "gearfault.measured.tsa/99")
-    return _grid(env, p), [str(p), "'gearfault.measured.tsa/99'", "expected 'gearfault.measured.tsa/2'"]
+    return _grid(env, p), [str(p), "'gearfault.measured.tsa/99'", "expected 'gearfault.measured.tsa/3'"]
 
 
 def a_input_is_a_recording_not_an_artefact(env):

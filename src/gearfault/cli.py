@@ -186,6 +186,22 @@ def _cmd_diagnosis(args: argparse.Namespace) -> None:
         diagnosis.run_localization(params, args.inputs, args.out, args.markdown)
 
 
+def _cmd_detection(args: argparse.Namespace) -> None:
+    from gearfault.stages import detection
+
+    params = _params(args)
+    if args.what == "calibration":
+        detection.run_calibration(params, args.inputs, args.out)
+    elif args.what == "assessment":
+        if len(args.inputs) != 2:
+            raise InputError("gearfault detection assessment: --inputs CALIBRATION RECORDING")
+        detection.run_assessment(params, args.inputs[0], args.inputs[1], args.out)
+    else:
+        if len(args.inputs) < 2 or not args.markdown:
+            raise InputError("gearfault detection table: --inputs CALIBRATION ASSESSMENT... and --markdown")
+        detection.run_detection_table(params, args.inputs[0], args.inputs[1:], args.out, args.markdown)
+
+
 def _cmd_study(args: argparse.Namespace) -> None:
     from gearfault.stages import study
 
@@ -357,6 +373,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("what", choices=["distance", "localization"])
     p.add_argument("--inputs", nargs="+", required=True)
     p.add_argument("--markdown", help="markdown table, for 'localization'")
+    p.add_argument("--out", required=True)
+    p = _stage_parser(
+        sub,
+        "detection",
+        "detection calibrated on the healthy recordings: calibration, assessment, table",
+        _cmd_detection,
+    )
+    p.add_argument("what", choices=["calibration", "assessment", "table"])
+    p.add_argument(
+        "--inputs", nargs="+", required=True, help="calibration: healthy recordings; assessment: CALIBRATION RECORDING"
+    )
+    p.add_argument("--markdown", help="for 'table': the markdown table")
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "study", "detection study: a cell's reference, a job of records, or the summary", _cmd_study)
     p.add_argument("what", choices=["reference", "job", "summary"])

@@ -132,7 +132,7 @@ def test_run_writes_checked_artefacts(workdir):
         assert cwt["magnitude"].shape[1] == cwt["coi"].size
         assert (workdir / f"results/figures/ch4/measured_{cond}.png").exists()
         assert (workdir / f"results/figures/ch4/recording_{cond}.png").exists()
-        tsa = read_artefact(workdir / f"results/tsa/{cond}.nc", schema="gearfault.measured.tsa/2")
+        tsa = read_artefact(workdir / f"results/tsa/{cond}.nc", schema="gearfault.measured.tsa/3")
         assert tsa["planet_average"].shape[0] == 3 and int(tsa.attrs["synthetic"]) == 1
     sbm = read_artefact(workdir / "results/spectra/sidebands.nc", schema="gearfault.measured.sidebands/1")
     assert list(sbm["condition"].values) == ["healthy", "severe_pitting"] and int(sbm.attrs["synthetic"]) == 1

@@ -52,6 +52,13 @@ def measured_params(prefix=""):
     return canonical_json(part)
 
 
+def detection_params(prefix=""):
+    """The calibrated detection reads the measured section, its gear set and the detection section."""
+    part = json.loads(measured_params(prefix))
+    part["detection"] = CFG["detection"]
+    return canonical_json(part)
+
+
 def compare_rigs():
     """The synthetic rigs the reproduction sets beside the measured chain's data: ``measured.compare_rigs``, or by
     default the other synthetic rig (none for recordings)."""
@@ -119,6 +126,9 @@ SCHEMA = {
     "study_reference": _schemas.SCHEMA_STUDY_REFERENCE,
     "study_job": _schemas.SCHEMA_STUDY_JOB,
     "study": _schemas.SCHEMA_STUDY,
+    "calibration": _schemas.SCHEMA_CALIBRATION,
+    "assessment": _schemas.SCHEMA_ASSESSMENT,
+    "detection": _schemas.SCHEMA_DETECTION,
 }
 
 
@@ -189,6 +199,21 @@ def faulty_conditions():
     return [c for c in CFG["measured"]["conditions"] if c != reference_condition()]
 
 
+def healthy_conditions():
+    """The conditions the calibrated detection is calibrated on (measured.reference_conditions)."""
+    return CFG["measured"]["reference_conditions"] or [reference_condition()]
+
+
+def assessed_conditions():
+    return [c for c in CFG["measured"]["conditions"] if c not in healthy_conditions()]
+
+
+def calibrated_detection():
+    """Whether the DAG runs the calibrated detection (detection.enabled; auto: for recordings)."""
+    on = CFG["detection"]["enabled"]
+    return on == "always" or (on == "auto" and CFG["measured"]["source"] == "recordings")
+
+
 def figure_params():
     return canonical_json(CFG["figures"])
 
@@ -255,6 +280,8 @@ def all_targets(gallery=True):
         targets += expand("results/diagnosis/{condition}_distance.nc", condition=faulty)
         targets += expand("results/figures/ch7/distance_{condition}.{ext}", condition=faulty, ext=FIG_EXT)
         targets += ["results/diagnosis/localization.nc", "results/diagnosis/localization.md"]
+    if calibrated_detection() and assessed_conditions():
+        targets += ["results/diagnosis/detection.nc", "results/diagnosis/detection.md"]
     if CFG["detection_study"]["enabled"]:
         targets += study_targets()
     if CFG["recordings"]["enabled"]:

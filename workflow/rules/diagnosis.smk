@@ -46,6 +46,72 @@ rule diagnosis_localization:
         " --markdown {output.md:q} > {log:q} 2>&1"
 
 
+# Detection calibrated on the healthy recordings (measured.reference_conditions): their segments give every
+# statistic's null distribution; each other condition gets p-values and a decision at detection.pfa.
+
+
+rule detection_calibration:
+    input:
+        lambda w: expand(f"results/{w.prefix}rig/{{condition}}.nc", condition=healthy_conditions()),
+    output:
+        "results/{prefix}diagnosis/calibration.nc",
+    params:
+        cfg=lambda w: detection_params(w.prefix),
+        schema=SCHEMA["calibration"],
+    log:
+        "logs/{prefix}diagnosis/calibration.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    shell:
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
+        " gearfault -v detection calibration --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+
+
+rule detection_assessment:
+    input:
+        cal="results/{prefix}diagnosis/calibration.nc",
+        rec="results/{prefix}rig/{condition}.nc",
+    output:
+        "results/{prefix}diagnosis/{condition}_detection.nc",
+    params:
+        cfg=lambda w: detection_params(w.prefix),
+        schema=SCHEMA["assessment"],
+    log:
+        "logs/{prefix}diagnosis/{condition}_detection.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    shell:
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
+        " gearfault -v detection assessment --inputs {input.cal:q} {input.rec:q} --params {params.cfg:q}"
+        " --out {output:q} > {log:q} 2>&1"
+
+
+rule detection_table:
+    localrule: True
+    input:
+        cal="results/{prefix}diagnosis/calibration.nc",
+        rows=lambda w: expand(f"results/{w.prefix}diagnosis/{{condition}}_detection.nc", condition=assessed_conditions()),
+    output:
+        nc="results/{prefix}diagnosis/detection.nc",
+        md="results/{prefix}diagnosis/detection.md",
+    params:
+        cfg=lambda w: detection_params(w.prefix),
+        schema=SCHEMA["detection"],
+    log:
+        "logs/{prefix}diagnosis/detection.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=5,
+    shell:
+        "gearfault -v detection table --inputs {input.cal:q} {input.rows:q} --params {params.cfg:q}"
+        " --out {output.nc:q} --markdown {output.md:q} > {log:q} 2>&1"
+
+
 # The detection study and sweeps (config/sweep.yaml): one healthy-reference job per (SNR, fluctuation)
 # cell, record jobs of at most detection_study.chunk_records records that read their cell's reference, run side by
 # side, then the summary. BLAS is pinned to the job's threads so that two jobs do not oversubscribe two cores.

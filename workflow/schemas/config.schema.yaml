@@ -636,6 +636,7 @@ properties:
       sideband_orders: {type: integer, unit: "1", minimum: 1, default: 12, description: "Carrier orders l either side of each mesh harmonic (lines k fm + l fc + p fs)."}
       sideband_sun_orders: {type: integer, unit: "1", minimum: 0, default: 1, description: "Sun-speed orders p of the sideband lines k fm + l fc + p fs."}
       reference_condition: {type: [string, "null"], unit: "-", default: null, description: "Condition the others are compared with in the sideband comparison (Figs 4.3-4.4); null takes the first of `conditions`."}
+      reference_conditions: {type: [array, "null"], unit: "-", items: {type: string}, minItems: 1, uniqueItems: true, default: null, description: "The healthy conditions the calibrated detection is calibrated on (each a condition of `conditions`; several recordings of the healthy gearbox, or one long one, cut into segments of two hunting periods); null: the reference condition alone."}
       planet_window: {type: string, unit: "-", enum: [hann, tukey, rectangular], default: hann, description: "Window of McFadden's planet separation (Hann per McFadden 1994)."}
       planet_window_width_rev: {type: [number, "null"], unit: "1", exclusiveMinimum: 0, maximum: 1, default: null, description: "Planet-separation window width in carrier revolutions; null gives 1/N."}
       samples_per_tooth: {type: integer, unit: "1", minimum: 8, default: 64, description: Angle-grid points per tooth of the planet and sun averages.}
@@ -677,6 +678,18 @@ properties:
         unit: "-"
         default: true
         description: "Also model the long (hunting-period) average, with the order found on the one-revolution grid and a Fourier basis at the carrier, planet-pass and planet-rotation harmonics of the long record."
+  detection:
+    type: object
+    unit: "-"
+    description: "Detection calibrated on the healthy recordings (measured.reference_conditions) -> results/diagnosis/{calibration,<condition>_detection,detection}.nc and detection.md: every statistic's null distribution from healthy segments, a p-value per statistic and a decision at the PFA, and 'none', 'undetermined' or the component."
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {type: string, unit: "-", enum: [auto, always, never], default: auto, description: "Run it: always, never, or auto (for recordings, not for the synthetic rigs, whose records are too short to calibrate on)."}
+      pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "False-alarm probability of every decision; the healthy data must hold at least 1/pfa - 1 + n_reference segments of two hunting periods (the calibration says how many more it needs)."}
+      na: {type: integer, unit: "1", minimum: 1, default: 24, description: AR order of every segment's FS-TAR model.}
+      n_reference: {type: integer, unit: "1", minimum: 1, default: 4, description: Healthy segments whose models are averaged into the reference; the others make the null distributions.}
+      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er], default: fstar_distance_peak, description: The statistic whose decision is the detection.}
   detection_study:
     type: object
     unit: "-"

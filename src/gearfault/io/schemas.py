@@ -22,8 +22,8 @@ SCHEMA_PLANETARY_CASE = "gearfault.planetary.case/2"
 SCHEMA_PLANETARY_SIDEBANDS = "gearfault.planetary.sidebands/2"
 SCHEMA_PLANETARY_VALIDATION = "gearfault.planetary.validation/2"
 # measured-data path (gearfault.io.codecs.measured)
-SCHEMA_RIG = "gearfault.measured.recording/3"
-SCHEMA_TSA = "gearfault.measured.tsa/2"
+SCHEMA_RIG = "gearfault.measured.recording/4"
+SCHEMA_TSA = "gearfault.measured.tsa/3"
 SCHEMA_SPECTRA = "gearfault.measured.spectra/2"
 SCHEMA_CWT = "gearfault.measured.cwt/1"
 SCHEMA_SIDEBANDS = "gearfault.measured.sidebands/1"
@@ -37,6 +37,9 @@ SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/2"
 SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/1"
 SCHEMA_STUDY = "gearfault.diagnosis.detection_study/1"
 SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
+SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/1"
+SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/1"
+SCHEMA_DETECTION = "gearfault.diagnosis.detection/1"
 
 
 def schema_name(schema: str) -> str:

@@ -82,6 +82,13 @@ run_distance
 run_localization, localization_markdown
     Every condition's fault location in one table, and that table as markdown.
 
+Calibrated detection (:mod:`gearfault.stages.detection`)
+--------------------------------------------------------
+reference_conditions
+    The healthy conditions the detection is calibrated on.
+run_calibration, run_assessment, run_detection_table, detection_markdown
+    The calibration of the healthy recordings, one condition against it, and the table over all (markdown).
+
 Detection study (:mod:`gearfault.stages.study`, planning in :mod:`gearfault.stages.plan`)
 -----------------------------------------------------------------------------------------
 run_study_reference, cell_reference, read_study_reference

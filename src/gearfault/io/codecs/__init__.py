@@ -50,6 +50,12 @@ LocalizationArtefact, LOCALIZATION, localization_to_dataset, localization_from_d
     The localisation decisions over the conditions.
 StudyReferenceArtefact, STUDY_REFERENCE, study_reference_to_dataset, study_reference_from_dataset
     A detection-study cell's healthy reference.
+CalibrationArtefact, CALIBRATION, calibration_to_dataset, calibration_from_dataset
+    The detection calibrated on the healthy recordings: reference, null distributions, thresholds, alignment.
+AssessmentArtefact, ASSESSMENT, assessment_to_dataset, assessment_from_dataset
+    One condition against the calibration: p-values, decisions, witnesses, location and reasoning.
+DetectionArtefact, DETECTION, detection_to_dataset, detection_from_dataset
+    Every condition's calibrated detection in one table.
 StudyJobArtefact, STUDY_JOB, study_job_to_dataset, study_job_from_dataset
     The records of one study job.
 StudyArtefact, STUDY, study_to_dataset, study_from_dataset

@@ -1,5 +1,6 @@
 """Codecs of the diagnosis artefacts: the AR(infinity) distance with its localisation evidence, the localisation
-table, and the detection study's healthy references, record jobs and summary."""
+table, the detection study's healthy references, record jobs and summary, and the detection calibrated on the
+healthy recordings (its calibration and each condition's assessment)."""
 
 from __future__ import annotations
 
@@ -11,11 +12,15 @@ import numpy as np
 import xarray as xr
 
 from gearfault.core.typing import FloatArray
+from gearfault.diagnosis.calibration import Assessment, Calibration, CarrierOffset
 from gearfault.diagnosis.localization import CANDIDATES, WITNESSES, LocalizationEvidence, WitnessEnergies
 from gearfault.diagnosis.study import HealthyReference
 from gearfault.diagnosis.summary import StudyRecords, StudySummary
 from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, strings, var
 from gearfault.io.schemas import (
+    SCHEMA_ASSESSMENT,
+    SCHEMA_CALIBRATION,
+    SCHEMA_DETECTION,
     SCHEMA_DISTANCE,
     SCHEMA_LOCALIZATION,
     SCHEMA_STUDY,
@@ -24,6 +29,9 @@ from gearfault.io.schemas import (
 )
 
 __all__ = [
+    "ASSESSMENT",
+    "CALIBRATION",
+    "DETECTION",
     "DISTANCE",
     "LOCALIZATION",
     "SCHEMA_DISTANCE",
@@ -34,6 +42,9 @@ __all__ = [
     "STUDY",
     "STUDY_JOB",
     "STUDY_REFERENCE",
+    "AssessmentArtefact",
+    "CalibrationArtefact",
+    "DetectionArtefact",
     "DistanceArtefact",
     "LocalizationArtefact",
     "StudyArtefact",
@@ -783,3 +794,412 @@ def study_from_dataset(ds: xr.Dataset, provenance: Provenance) -> StudyArtefact:
 
 
 STUDY = Codec(SCHEMA_STUDY, study_to_dataset, study_from_dataset, lambda st: "Detection study on the synthetic rig")
+
+
+# ------------------------------------------------------------------------------- calibrated detection
+def _reference_vars(ref: HealthyReference, prefix: str = "") -> tuple[dict[str, Any], dict[str, Any]]:
+    """A healthy reference's variables and coordinates (the layout of :data:`STUDY_REFERENCE`)."""
+    na, n = ref.a.shape
+    w = ref.witnesses
+    data = {
+        "a": var(ref.a, ("lag", "tau"), "1", "mean AR coefficient trajectories a_i[tau]"),
+        "residual": var(ref.residual, "tau", "1", "residual signal of the first reference record"),
+        "planet_residual_energy": var(np.asarray(w.planet_residual_energy, dtype=float), "planet", "1"),
+        "sun_residual_energy": var(float(w.sun_residual_energy), (), "1"),
+        "one_rev_difference_energy": var(float(w.one_rev_difference_energy), (), "1"),
+        "residual_variance": var(float(ref.residual_variance), (), "1"),
+    }
+    coords = {
+        "lag": var(np.arange(1, na + 1, dtype=np.int32), "lag", "1"),
+        "tau": var(np.arange(n, dtype=np.int32), "tau", "1", "sample of the average"),
+        "planet": var(np.arange(len(w.planet_residual_energy), dtype=np.int32), "planet", "1"),
+    }
+    return data, coords
+
+
+def _reference_of(ds: xr.Dataset) -> HealthyReference:
+    return HealthyReference(
+        a=np.asarray(ds["a"].values, dtype=float),
+        residual_variance=float(ds["residual_variance"].values),
+        witnesses=WitnessEnergies(
+            planet_residual_energy=np.asarray(ds["planet_residual_energy"].values, dtype=float),
+            sun_residual_energy=float(ds["sun_residual_energy"].values),
+            one_rev_difference_energy=float(ds["one_rev_difference_energy"].values),
+        ),
+        residual=np.asarray(ds["residual"].values, dtype=float),
+        structure=str(ds.attrs["reference_model"]),
+    )
+
+
+@dataclass(frozen=True)
+class CalibrationArtefact:
+    """The healthy recordings' calibration (:func:`gearfault.diagnosis.calibration.calibrate`).
+
+    Attributes
+    ----------
+    calibration : Calibration
+        The reference, the null distributions, the PFA and the alignment of the healthy records.
+    reference_conditions : tuple of str
+        The healthy conditions it was made from.
+    synthetic : bool
+        True when they are the synthetic rig's.
+    provenance : Provenance or None
+        Where it was read from; None in memory.
+    """
+
+    calibration: Calibration
+    reference_conditions: tuple[str, ...]
+    synthetic: bool
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+def calibration_to_dataset(c: CalibrationArtefact) -> xr.Dataset:
+    """A :class:`CalibrationArtefact` as the dataset :data:`CALIBRATION` writes.
+
+    Parameters
+    ----------
+    c : CalibrationArtefact
+        The calibration.
+
+    Returns
+    -------
+    xarray.Dataset
+        The reference (as :data:`STUDY_REFERENCE`), ``null_<statistic>`` and ``null_witness_<witness>`` on
+        ``null_segment``, ``threshold`` on ``statistic`` and ``witness_threshold`` on ``witness``,
+        ``reference_average`` on ``angle``; the PFA, detector, segment length, sensor angle, sources and offsets
+        as attributes.
+    """
+    cal = c.calibration
+    data, coords = _reference_vars(cal.reference)
+    stats, wits = list(cal.null), list(cal.null_witnesses)
+    for s in stats:
+        data[f"null_{s}"] = var(cal.null[s], "null_segment", "1", f"{s} of each healthy segment against the reference")
+    for w in wits:
+        data[f"null_witness_{w}"] = var(
+            cal.null_witnesses[w], "null_segment", "1", f"{w} witness of each healthy segment"
+        )
+    data["threshold"] = var(np.array([cal.threshold(s) for s in stats]), "statistic", "1", "threshold at the PFA")
+    data["witness_threshold"] = var(np.array([cal.threshold(w) for w in wits]), "witness", "1", "threshold at the PFA")
+    data["reference_average"] = var(cal.reference_average, "angle", "1", "mean long TSA of the reference segments")
+    coords |= {
+        "null_segment": var(np.arange(cal.n_null, dtype=np.int32), "null_segment", "1"),
+        "statistic": var(strings(stats), "statistic", "1"),
+        "witness": var(strings(wits), "witness", "1"),
+        "angle": var(np.arange(cal.reference_average.size, dtype=np.int32), "angle", "1", "sample of the long TSA"),
+    }
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs = {
+        "reference_model": cal.reference.structure,
+        "reference_conditions": json.dumps(list(c.reference_conditions)),
+        "synthetic": int(c.synthetic),
+        "pfa": float(cal.pfa),
+        "smallest_pfa": float(cal.smallest_pfa),
+        "detector": cal.detector,
+        "segment_revs": int(cal.segment_revs),
+        "n_segments": int(cal.n_segments),
+        "sensor_angle_rad": float(cal.sensor_angle_rad),
+        "sources": json.dumps(list(cal.sources)),
+        "offsets_json": json.dumps([[o.offset_rev, o.uncertainty_rev, o.ambiguity] for o in cal.offsets]),
+    }
+    return ds
+
+
+def calibration_from_dataset(ds: xr.Dataset, provenance: Provenance) -> CalibrationArtefact:
+    """The :class:`CalibrationArtefact` of a calibration dataset (the reader half of :data:`CALIBRATION`).
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`calibration_to_dataset` wrote, and where it was read from.
+
+    Returns
+    -------
+    CalibrationArtefact
+        The calibration, its healthy conditions and whether they are synthetic.
+    """
+    a = ds.attrs
+    stats = [str(s) for s in ds["statistic"].values]
+    wits = [str(w) for w in ds["witness"].values]
+    cal = Calibration(
+        reference=_reference_of(ds),
+        null={s: np.asarray(ds[f"null_{s}"].values, dtype=float) for s in stats},
+        null_witnesses={w: np.asarray(ds[f"null_witness_{w}"].values, dtype=float) for w in wits},
+        pfa=float(a["pfa"]),
+        detector=str(a["detector"]),
+        segment_revs=int(a["segment_revs"]),
+        n_segments=int(a["n_segments"]),
+        reference_average=np.asarray(ds["reference_average"].values, dtype=float),
+        sensor_angle_rad=float(a["sensor_angle_rad"]),
+        sources=tuple(json.loads(a["sources"])),
+        offsets=tuple(CarrierOffset(*o) for o in json.loads(a["offsets_json"])),
+    )
+    return CalibrationArtefact(cal, tuple(json.loads(a["reference_conditions"])), bool(int(a["synthetic"])), provenance)
+
+
+CALIBRATION = Codec(
+    SCHEMA_CALIBRATION,
+    calibration_to_dataset,
+    calibration_from_dataset,
+    lambda c: f"Detection calibrated on {', '.join(c.reference_conditions)}",
+)
+
+
+@dataclass(frozen=True)
+class AssessmentArtefact:
+    """One condition against the calibration (:func:`gearfault.diagnosis.calibration.assess`).
+
+    Attributes
+    ----------
+    condition : str
+        The condition.
+    assessment : Assessment
+        Its statistics, p-values, alarms, witnesses, decision and reasoning (without the per-segment results).
+    thresholds : dict of str to float
+        Each statistic's and witness's threshold at the PFA.
+    pfa : float
+        The false-alarm probability [-].
+    detector : str
+        The statistic whose decision is the detection.
+    synthetic : bool
+        True for the synthetic rig's record.
+    true_location : str
+        The rig's fault location, or "unknown" for recordings.
+    provenance : Provenance or None
+        Where it was read from; None in memory.
+    """
+
+    condition: str
+    assessment: Assessment
+    thresholds: dict[str, float]
+    pfa: float
+    detector: str
+    synthetic: bool
+    true_location: str = "unknown"
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+def assessment_to_dataset(r: AssessmentArtefact) -> xr.Dataset:
+    """An :class:`AssessmentArtefact` as the dataset :data:`ASSESSMENT` writes.
+
+    Parameters
+    ----------
+    r : AssessmentArtefact
+        One condition's assessment.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``value``, ``p_value``, ``alarm`` (0/1) and ``threshold`` on ``statistic``; ``witness_ratio``,
+        ``witness_p_value`` and ``witness_threshold`` on ``witness``; the decision, its reasoning, the carrier
+        offset and the PFA as attributes.
+    """
+    a = r.assessment
+    stats, wits = list(a.statistics), list(a.witnesses)
+    ds = xr.Dataset(
+        {
+            "value": var(np.array([a.statistics[s] for s in stats]), "statistic", "1", "median over the segments"),
+            "p_value": var(
+                np.array([a.p_values[s] for s in stats]), "statistic", "1", "p-value under the healthy null"
+            ),
+            "alarm": var(np.array([a.alarms[s] for s in stats], dtype=np.int8), "statistic", "1", "p-value <= PFA"),
+            "threshold": var(np.array([r.thresholds[s] for s in stats]), "statistic", "1", "threshold at the PFA"),
+            "witness_ratio": var(np.array([a.witnesses[w] for w in wits]), "witness", "1", "median over the segments"),
+            "witness_p_value": var(np.array([a.witness_p_values[w] for w in wits]), "witness", "1"),
+            "witness_threshold": var(np.array([r.thresholds[w] for w in wits]), "witness", "1"),
+        },
+        coords={"statistic": var(strings(stats), "statistic", "1"), "witness": var(strings(wits), "witness", "1")},
+    )
+    ds.attrs = {
+        "condition": r.condition,
+        "component": a.component,
+        "detected": int(a.detected),
+        "reasoning": a.reasoning,
+        "n_segments": int(a.n_segments),
+        "carrier_offset_rev": float(a.offset.offset_rev),
+        "carrier_offset_uncertainty_rev": float(a.offset.uncertainty_rev),
+        "carrier_offset_ambiguity": float(a.offset.ambiguity),
+        "pfa": float(r.pfa),
+        "detector": r.detector,
+        "synthetic": int(r.synthetic),
+        "true_location": r.true_location,
+    }
+    return ds
+
+
+def assessment_from_dataset(ds: xr.Dataset, provenance: Provenance) -> AssessmentArtefact:
+    """The :class:`AssessmentArtefact` of an assessment dataset (the reader half of :data:`ASSESSMENT`).
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`assessment_to_dataset` wrote, and where it was read from.
+
+    Returns
+    -------
+    AssessmentArtefact
+        The condition's assessment and the thresholds it was decided at.
+    """
+    at = ds.attrs
+    stats = [str(s) for s in ds["statistic"].values]
+    wits = [str(w) for w in ds["witness"].values]
+    a = Assessment(
+        statistics=dict(zip(stats, ds["value"].values.astype(float).tolist(), strict=True)),
+        p_values=dict(zip(stats, ds["p_value"].values.astype(float).tolist(), strict=True)),
+        alarms=dict(zip(stats, ds["alarm"].values.astype(bool).tolist(), strict=True)),
+        detected=bool(int(at["detected"])),
+        witnesses=dict(zip(wits, ds["witness_ratio"].values.astype(float).tolist(), strict=True)),
+        witness_p_values=dict(zip(wits, ds["witness_p_value"].values.astype(float).tolist(), strict=True)),
+        component=str(at["component"]),
+        reasoning=str(at["reasoning"]),
+        n_segments=int(at["n_segments"]),
+        offset=CarrierOffset(
+            float(at["carrier_offset_rev"]),
+            float(at["carrier_offset_uncertainty_rev"]),
+            float(at["carrier_offset_ambiguity"]),
+        ),
+    )
+    thresholds = dict(zip(stats, ds["threshold"].values.astype(float).tolist(), strict=True))
+    thresholds |= dict(zip(wits, ds["witness_threshold"].values.astype(float).tolist(), strict=True))
+    return AssessmentArtefact(
+        str(at["condition"]),
+        a,
+        thresholds,
+        float(at["pfa"]),
+        str(at["detector"]),
+        bool(int(at["synthetic"])),
+        str(at["true_location"]),
+        provenance,
+    )
+
+
+ASSESSMENT = Codec(
+    SCHEMA_ASSESSMENT,
+    assessment_to_dataset,
+    assessment_from_dataset,
+    lambda r: f"Calibrated detection of {r.condition}",
+)
+
+
+@dataclass(frozen=True)
+class DetectionArtefact:
+    """The calibrated detection of every condition in one table (the stage's summary of its assessments).
+
+    Attributes
+    ----------
+    rows : tuple of AssessmentArtefact
+        One per condition, in the order of the conditions.
+    reference_conditions : tuple of str
+        The healthy conditions the calibration was made from.
+    smallest_pfa : float
+        The smallest PFA the healthy data support [-].
+    provenance : Provenance or None
+        Where it was read from; None in memory.
+    """
+
+    rows: tuple[AssessmentArtefact, ...]
+    reference_conditions: tuple[str, ...]
+    smallest_pfa: float
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+def detection_to_dataset(t: DetectionArtefact) -> xr.Dataset:
+    """A :class:`DetectionArtefact` as the dataset :data:`DETECTION` writes.
+
+    Parameters
+    ----------
+    t : DetectionArtefact
+        The table.
+
+    Returns
+    -------
+    xarray.Dataset
+        Per ``condition``: ``component``, ``detected``, ``reasoning``, ``carrier_offset_rev``, and ``p_value``,
+        ``value`` on (``condition``, ``statistic``) and ``witness_p_value`` on (``condition``, ``witness``).
+    """
+    rows = t.rows
+    stats = list(rows[0].assessment.statistics)
+    wits = list(rows[0].assessment.witnesses)
+    ds = xr.Dataset(
+        {
+            "component": var(strings([r.assessment.component for r in rows]), "condition", "1"),
+            "detected": var(np.array([r.assessment.detected for r in rows], dtype=np.int8), "condition", "1"),
+            "reasoning": var(strings([r.assessment.reasoning for r in rows]), "condition", "1"),
+            "true_location": var(strings([r.true_location for r in rows]), "condition", "1"),
+            "carrier_offset_rev": var(np.array([r.assessment.offset.offset_rev for r in rows]), "condition", "1"),
+            "value": var(
+                np.array([[r.assessment.statistics[s] for s in stats] for r in rows]), ("condition", "statistic"), "1"
+            ),
+            "p_value": var(
+                np.array([[r.assessment.p_values[s] for s in stats] for r in rows]), ("condition", "statistic"), "1"
+            ),
+            "witness_p_value": var(
+                np.array([[r.assessment.witness_p_values[w] for w in wits] for r in rows]),
+                ("condition", "witness"),
+                "1",
+            ),
+        },
+        coords={
+            "condition": var(strings([r.condition for r in rows]), "condition", "1"),
+            "statistic": var(strings(stats), "statistic", "1"),
+            "witness": var(strings(wits), "witness", "1"),
+        },
+    )
+    ds.attrs = {
+        "reference_conditions": json.dumps(list(t.reference_conditions)),
+        "pfa": float(rows[0].pfa),
+        "smallest_pfa": float(t.smallest_pfa),
+        "detector": rows[0].detector,
+        "synthetic": int(all(r.synthetic for r in rows)),
+    }
+    return ds
+
+
+def detection_from_dataset(ds: xr.Dataset, provenance: Provenance) -> DetectionArtefact:
+    """The :class:`DetectionArtefact` of a detection table (the reader half of :data:`DETECTION`); each row's
+    thresholds are not stored in the table and read back empty.
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`detection_to_dataset` wrote, and where it was read from.
+
+    Returns
+    -------
+    DetectionArtefact
+        One row per condition.
+    """
+    at = ds.attrs
+    stats = [str(s) for s in ds["statistic"].values]
+    wits = [str(w) for w in ds["witness"].values]
+    rows = []
+    for i, c in enumerate(ds["condition"].values):
+        pv = ds["p_value"].values[i]
+        a = Assessment(
+            statistics=dict(zip(stats, ds["value"].values[i].astype(float).tolist(), strict=True)),
+            p_values=dict(zip(stats, pv.astype(float).tolist(), strict=True)),
+            alarms={s: bool(v <= float(at["pfa"])) for s, v in zip(stats, pv, strict=True)},
+            detected=bool(int(ds["detected"].values[i])),
+            witnesses=dict.fromkeys(wits, float("nan")),
+            witness_p_values=dict(zip(wits, ds["witness_p_value"].values[i].astype(float).tolist(), strict=True)),
+            component=str(ds["component"].values[i]),
+            reasoning=str(ds["reasoning"].values[i]),
+            n_segments=0,
+            offset=CarrierOffset(float(ds["carrier_offset_rev"].values[i]), float("nan"), float("nan")),
+        )
+        rows.append(
+            AssessmentArtefact(
+                str(c),
+                a,
+                {},
+                float(at["pfa"]),
+                str(at["detector"]),
+                bool(int(at["synthetic"])),
+                str(ds["true_location"].values[i]),
+            )
+        )
+    return DetectionArtefact(
+        tuple(rows), tuple(json.loads(at["reference_conditions"])), float(at["smallest_pfa"]), provenance
+    )
+
+
+DETECTION = Codec(SCHEMA_DETECTION, detection_to_dataset, detection_from_dataset, lambda t: "Calibrated detection")

@@ -1,0 +1,309 @@
+"""Detection calibrated on the healthy recordings (:mod:`gearfault.diagnosis.calibration`): the calibration of
+``measured.reference_conditions``, each other condition's assessment, and the table over all of them.
+
+No fixed threshold applies: the healthy recordings, cut into segments of two hunting periods, give the null
+distribution of every statistic and witness, and each condition gets a p-value per statistic and a decision at
+``detection.pfa``. Recordings get the carrier angle refined from the vibration first where
+``measured.angle_refinement`` says so, as the thesis chain does.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gearfault.core.atomic import write_text_atomic
+from gearfault.core.errors import ConfigError, InputError
+from gearfault.diagnosis.calibration import assess, calibrate
+from gearfault.diagnosis.design import StudyDesign
+from gearfault.gears.kinematics import speed_ratio
+from gearfault.io.codecs.diagnosis import (
+    ASSESSMENT,
+    CALIBRATION,
+    DETECTION,
+    AssessmentArtefact,
+    CalibrationArtefact,
+    DetectionArtefact,
+)
+from gearfault.io.codecs.measured import RECORDING, RecordingArtefact
+from gearfault.io.config import validate_config
+from gearfault.io.models import named_gearset
+from gearfault.signals import Recording
+
+log = logging.getLogger(__name__)
+
+
+def reference_conditions(cfg: Mapping[str, Any]) -> list[str]:
+    """The healthy conditions the detection is calibrated on: ``measured.reference_conditions``, or the reference.
+
+    Parameters
+    ----------
+    cfg : mapping
+        A validated config.
+
+    Returns
+    -------
+    list of str
+        The conditions, each in ``measured.conditions``.
+
+    Raises
+    ------
+    ConfigError
+        If one is not among ``measured.conditions``.
+    """
+    m = cfg["measured"]
+    refs = list(m["reference_conditions"] or [m["reference_condition"] or m["conditions"][0]])
+    missing = [c for c in refs if c not in m["conditions"]]
+    if missing:
+        raise ConfigError(
+            f"config key 'measured.reference_conditions' names {missing}, which are not among measured.conditions "
+            f"({', '.join(m['conditions'])}); list each healthy recording under measured.conditions and the manifest"
+        )
+    return refs
+
+
+def _design(cfg: Mapping[str, Any], fs_hz: float, carrier_speed_hz: float) -> StudyDesign:
+    m, d = cfg["measured"], cfg["detection"]
+    pfa = float(d["pfa"])
+    try:
+        return StudyDesign(
+            locations=("planet",),
+            severities=(1.0,),
+            seeds_per_cell=2,
+            n_healthy=max(2, int(np.ceil(1 / pfa))),
+            pfa=pfa,
+            snr_db=(0.0,),
+            speed_fluctuation=(0.0,),
+            carrier_speed_hz=carrier_speed_hz,
+            fs_hz=fs_hz,
+            bandpass_low_hz=m["bandpass_low_hz"],
+            bandpass_high_hz=m["bandpass_high_hz"],
+            samples_per_rev=m["samples_per_rev"],
+            long_average_revs=m["long_average_revs"],
+            na=d["na"],
+            n_reference=d["n_reference"],
+            detector=d["detector"],
+        )
+    except InputError as exc:
+        raise ConfigError(f"config sections 'detection' and 'measured': {exc}") from None
+
+
+def _recording(cfg: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> Recording:
+    """A recording artefact as a :class:`Recording` on its carrier angle (refined where configured)."""
+    from gearfault.stages.measured import _refined_speed
+
+    m = cfg["measured"]
+    speed = r.speed
+    if speed.shaft != "carrier":
+        speed = speed.on_shaft("carrier", ratio=speed_ratio(g, speed.shaft, "carrier"))
+    if m["angle_refinement"] == "always" or (m["angle_refinement"] == "auto" and not r.synthetic):
+        speed, _how = _refined_speed(r.signal, r.fs_hz, speed, g, m, name=name)
+    return Recording(r.signal, r.fs_hz, r.condition, units=r.units, source=name, speed=speed)
+
+
+def _setup(stage_config: Mapping[str, Any], first: RecordingArtefact) -> tuple[dict[str, Any], Any, StudyDesign]:
+    cfg = validate_config(stage_config, source="stage parameters")
+    m = cfg["measured"]
+    g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
+    speed = first.speed
+    fc = speed.mean_speed_hz((first.signal.size - 1) / first.fs_hz)
+    if speed.shaft != "carrier":
+        fc /= float(speed_ratio(g, speed.shaft, "carrier"))
+    return cfg, g, _design(cfg, first.fs_hz, fc)
+
+
+def run_calibration(stage_config: Mapping[str, Any], recordings: Sequence[str | Path], out: str | Path) -> Path:
+    """The calibration of the healthy recordings: reference, null distributions, thresholds at the PFA.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; it reads ``measured`` (gear set, band-pass, angle grid, long average, refinement) and
+        ``detection`` (``pfa``, ``na``, ``n_reference``, ``detector``).
+    recordings : sequence of str or Path
+        The recording artefacts of ``measured.reference_conditions`` (``results/rig/{condition}.nc``).
+    out : str or Path
+        The calibration artefact (``results/diagnosis/calibration.nc``).
+
+    Returns
+    -------
+    Path
+        ``out``.
+
+    Raises
+    ------
+    ConfigError
+        If the config is invalid or the design refuses its values.
+    InputError
+        If the healthy recordings are too short for the PFA (naming them, the smallest PFA they support and
+        how much more they need), or one cannot be averaged.
+    """
+    if not recordings:
+        raise ConfigError("config key 'measured.reference_conditions': no healthy recording to calibrate on")
+    arts = [RECORDING.read(p) for p in recordings]
+    cfg, g, design = _setup(stage_config, arts[0])
+    recs = [_recording(cfg, g, a, str(p)) for a, p in zip(arts, recordings, strict=True)]
+    try:
+        cal = calibrate(
+            recs,
+            gearset=g,
+            design=design,
+            sensor_angle_rad=arts[0].planet0_sensor_carrier_angle_rad,
+            names=[str(p) for p in recordings],
+        )
+    except InputError as exc:
+        raise InputError(f"{exc} (config keys detection.pfa = {design.pfa:g}, measured.reference_conditions)") from None
+    log.info(
+        "calibrated on %d healthy segments of %d carrier revolutions (%d in the null): smallest PFA %.3g",
+        cal.n_segments,
+        cal.segment_revs,
+        cal.n_null,
+        cal.smallest_pfa,
+    )
+    record = CalibrationArtefact(cal, tuple(a.condition for a in arts), all(a.synthetic for a in arts))
+    return CALIBRATION.write(record, out, config=stage_config)
+
+
+def run_assessment(
+    stage_config: Mapping[str, Any], calibration: str | Path, recording: str | Path, out: str | Path
+) -> Path:
+    """One condition against the calibration: aligned to the reference, p-values, decisions and location.
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config, as for :func:`run_calibration`.
+    calibration : str or Path
+        The calibration artefact.
+    recording : str or Path
+        The condition's recording artefact.
+    out : str or Path
+        The assessment artefact (``results/diagnosis/{condition}_detection.nc``).
+
+    Returns
+    -------
+    Path
+        ``out``.
+
+    Raises
+    ------
+    InputError
+        If the record is shorter than one segment once aligned, or cannot be averaged.
+    """
+    from gearfault.stages.diagnosis import _true_location
+
+    c = CALIBRATION.read(calibration)
+    art = RECORDING.read(recording)
+    cfg, g, design = _setup(stage_config, art)
+    if design.pfa != c.calibration.pfa:
+        raise InputError(
+            f"{calibration}: calibrated at PFA {c.calibration.pfa:g}, but detection.pfa = {design.pfa:g}; rerun the "
+            "calibration"
+        )
+    a = assess(_recording(cfg, g, art, str(recording)), c.calibration, gearset=g, design=design, name=str(recording))
+    cal = c.calibration
+    thresholds = {k: cal.threshold(k) for k in (*cal.null, *cal.null_witnesses)}
+    record = AssessmentArtefact(
+        art.condition, a, thresholds, cal.pfa, cal.detector, art.synthetic, _true_location(art.condition, art.synthetic)
+    )
+    log.info("%s: %s", art.condition, a.reasoning)
+    return ASSESSMENT.write(record, out, config=stage_config)
+
+
+def run_detection_table(
+    stage_config: Mapping[str, Any],
+    calibration: str | Path,
+    assessments: Sequence[str | Path],
+    out: str | Path,
+    markdown: str | Path,
+) -> Path:
+    """Every condition's calibrated detection in one table, and as markdown (:func:`detection_markdown`).
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config, validated and stored as provenance.
+    calibration : str or Path
+        The calibration artefact.
+    assessments : sequence of str or Path
+        The conditions' assessment artefacts.
+    out : str or Path
+        The table (``results/diagnosis/detection.nc``).
+    markdown : str or Path
+        The markdown table (``results/diagnosis/detection.md``).
+
+    Returns
+    -------
+    Path
+        ``out``.
+
+    Raises
+    ------
+    ConfigError
+        If there is no condition to assess.
+    """
+    validate_config(stage_config, source="stage parameters")
+    if not assessments:
+        raise ConfigError(
+            "config keys 'measured.conditions' and 'measured.reference_conditions': no condition to assess besides "
+            "the healthy ones"
+        )
+    c = CALIBRATION.read(calibration)
+    table = DetectionArtefact(
+        tuple(ASSESSMENT.read(p) for p in assessments), c.reference_conditions, c.calibration.smallest_pfa
+    )
+    path = DETECTION.write(table, out, config=stage_config)
+    write_text_atomic(markdown, detection_markdown(table, c))
+    return path
+
+
+def detection_markdown(t: DetectionArtefact, c: CalibrationArtefact | None = None) -> list[str]:
+    """The calibrated detection as markdown: the calibration, then one row and one sentence per condition.
+
+    Parameters
+    ----------
+    t : DetectionArtefact
+        The table.
+    c : CalibrationArtefact, optional
+        The calibration, for its segments and thresholds.
+
+    Returns
+    -------
+    list of str
+        The lines.
+    """
+    r0 = t.rows[0]
+    lines = [
+        f"# Calibrated detection against {', '.join(f'`{x}`' for x in t.reference_conditions)}",
+        "",
+        f"Data: {'the synthetic rig (not measurements)' if all(r.synthetic for r in t.rows) else 'recordings'}.",
+        "",
+    ]
+    if c is not None:
+        cal = c.calibration
+        lines += [
+            f"The healthy recordings give {cal.n_segments} segments of {cal.segment_revs} carrier revolutions: "
+            f"{cal.n_segments - cal.n_null} make the reference and {cal.n_null} the null distribution of every "
+            f"statistic. Decisions at PFA {cal.pfa:g} (the smallest these data support: {cal.smallest_pfa:.3g}); "
+            f"detection by `{cal.detector}` (threshold {cal.threshold(cal.detector):.3g}).",
+            "",
+        ]
+    lines += [
+        f"| condition | true location | detected | located | {r0.detector} p | planet p | sun p | ring p |"
+        " carrier offset (rev) |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in t.rows:
+        a = r.assessment
+        lines.append(
+            f"| {r.condition} | {r.true_location} | {'yes' if a.detected else 'no'} | {a.component} | "
+            f"{a.p_values[r.detector]:.3g} | {a.witness_p_values['planet']:.3g} | {a.witness_p_values['sun']:.3g} | "
+            f"{a.witness_p_values['ring']:.3g} | {a.offset.offset_rev:.3f} |"
+        )
+    lines += ["", "## Why", ""]
+    lines += [f"- **{r.condition}**: {r.assessment.component}: {r.assessment.reasoning}." for r in t.rows]
+    return lines

@@ -1,0 +1,108 @@
+"""workflow-level (no Snakemake) + badinput: the calibrated detection through the manifest, as a user runs it.
+
+A healthy baseline and later records of one gearbox (the analytic rig with its mesh phases fixed), written to
+files in two formats and cropped so that each starts at a carrier angle nobody wrote down; the manifest gives
+paths, channels and the input-shaft tacho, and no sensor angle.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gearfault.core.errors import InputError
+from gearfault.io.artefacts import read_artefact
+from gearfault.io.readers import write_recording
+from gearfault.rig import RigParameters, simulate_recording
+from gearfault.signals import Recording
+from gearfault.stages.detection import run_assessment, run_calibration, run_detection_table
+from gearfault.stages.measured import run_recording
+
+FS = 12800.0
+PARAMS = RigParameters(
+    fs_hz=FS,
+    snr_db=10.0,
+    speed_fluctuation=0.01,
+    mesh_phases_rad=(0.3, 1.1, 2.0),
+    resonances_hz=(1800.0, 3200.0),
+    resonance_damping=(0.04, 0.03),
+    resonance_gains=(1.0, 0.8),
+)
+
+
+def _file(tmp_path, name: str, condition: str, duration_s: float, seed: int, crop_s: float, ext: str):
+    rec = simulate_recording(condition=condition, duration_s=duration_s, rng=np.random.default_rng(seed), params=PARAMS)
+    i0 = int(crop_s * FS)
+    tacho = rec.tacho[i0:] if rec.tacho is not None else None
+    cut = Recording(rec.signal[i0:], FS, "accel", tacho=tacho)
+    return write_recording(cut, tmp_path / f"{name}{ext}")
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("detection")
+    files = {
+        "baseline": _file(d, "baseline", "healthy", 8.0 * 12 + 1, 1, 0.37, ".h5"),
+        "week1": _file(d, "week1", "healthy", 21.0, 21, 2.9, ".wav"),
+        "week2": _file(d, "week2", "severe_pitting", 21.0, 22, 1.3, ".h5"),
+        "week3": _file(d, "week3", "sun_fault", 21.0, 23, 0.8, ".wav"),
+    }
+    channel = {".h5": ("accel", "tacho"), ".wav": ("0", "1")}
+    manifest = {
+        c: {"path": str(p), "channel": channel[p.suffix][0], "tacho_channel": channel[p.suffix][1]}
+        for c, p in files.items()
+    }
+    cfg = {
+        "measured": {
+            "source": "recordings",
+            "conditions": list(files),
+            "reference_conditions": ["baseline"],
+            "recordings": manifest,
+            "samples_per_rev": 1024,
+            "bandpass_high_hz": 3000.0,
+            "angle_refinement": "never",
+        },
+        "detection": {"pfa": 0.1, "na": 16, "n_reference": 3},
+    }
+    from gearfault.io.config import load_yaml
+
+    cfg["gearsets"] = {"thesis_rig": load_yaml("config/config.yaml")["gearsets"]["thesis_rig"]}
+    rig = {c: run_recording(cfg, c, d / f"rig_{c}.nc") for c in files}
+    cal = run_calibration(cfg, [rig["baseline"]], d / "calibration.nc")
+    rows = [run_assessment(cfg, cal, rig[c], d / f"{c}_detection.nc") for c in ("week1", "week2", "week3")]
+    table = run_detection_table(cfg, cal, rows, d / "detection.nc", d / "detection.md")
+    return cfg, d, rig, cal, table
+
+
+def test_every_later_record_is_called_what_it_is(run):
+    _cfg, d, _rig, _cal, table = run
+    ds = read_artefact(table)
+    assert dict(zip(ds["condition"].values, ds["component"].values, strict=True)) == {
+        "week1": "none",
+        "week2": "planet",
+        "week3": "sun",
+    }
+    md = (d / "detection.md").read_text()
+    assert "# Calibrated detection against `baseline`" in md and "Data: recordings." in md
+    assert "12 segments of 48 carrier revolutions: 3 make the reference and 9 the null" in md
+    assert "- **week3**: sun: detected, fstar_distance_peak = " in md and "the sun witness stands out" in md
+
+
+def test_the_calibration_artefact_holds_the_null_and_thresholds(run):
+    _cfg, _d, _rig, cal, _table = run
+    ds = read_artefact(cal)
+    assert ds.sizes["null_segment"] == 9 and float(ds.attrs["smallest_pfa"]) == pytest.approx(0.1)
+    t = ds["threshold"].sel(statistic="fstar_distance_peak").item()
+    assert t > ds["null_fstar_distance_peak"].max().item()
+
+
+@pytest.mark.badinput
+def test_too_little_healthy_data_names_the_keys_and_the_smallest_pfa(run, tmp_path):
+    cfg, _d, rig, _cal, _table = run
+    strict = {**cfg, "detection": {**cfg["detection"], "pfa": 0.01}}
+    with pytest.raises(InputError) as err:
+        run_calibration(strict, [rig["baseline"]], tmp_path / "cal.nc")
+    msg = str(err.value)
+    assert "a PFA of 0.01 needs 99 more for the null distribution" in msg
+    assert "the smallest PFA they support is 0.1" in msg and "(config keys detection.pfa = 0.01" in msg
+    assert not (tmp_path / "cal.nc").exists()
