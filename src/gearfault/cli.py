@@ -196,6 +196,10 @@ def _cmd_detection(args: argparse.Namespace) -> None:
         if len(args.inputs) != 2:
             raise InputError("gearfault detection assessment: --inputs CALIBRATION RECORDING")
         detection.run_assessment(params, args.inputs[0], args.inputs[1], args.out)
+    elif args.what == "trend":
+        if len(args.inputs) < 2 or not args.markdown or not args.figure:
+            raise InputError("gearfault detection trend: --inputs CALIBRATION ASSESSMENT..., --markdown and --figure")
+        detection.run_trend(params, args.inputs[0], args.inputs[1:], args.out, args.markdown, args.figure)
     else:
         if len(args.inputs) < 2 or not args.markdown:
             raise InputError("gearfault detection table: --inputs CALIBRATION ASSESSMENT... and --markdown")
@@ -380,11 +384,12 @@ def build_parser() -> argparse.ArgumentParser:
         "detection calibrated on the healthy recordings: calibration, assessment, table",
         _cmd_detection,
     )
-    p.add_argument("what", choices=["calibration", "assessment", "table"])
+    p.add_argument("what", choices=["calibration", "assessment", "table", "trend"])
     p.add_argument(
         "--inputs", nargs="+", required=True, help="calibration: healthy recordings; assessment: CALIBRATION RECORDING"
     )
-    p.add_argument("--markdown", help="for 'table': the markdown table")
+    p.add_argument("--markdown", help="for 'table' and 'trend': the markdown table")
+    p.add_argument("--figure", help="for 'trend': the figure")
     p.add_argument("--out", required=True)
     p = _stage_parser(sub, "study", "detection study: a cell's reference, a job of records, or the summary", _cmd_study)
     p.add_argument("what", choices=["reference", "job", "summary"])

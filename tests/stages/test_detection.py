@@ -10,12 +10,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gearfault.core.errors import InputError
+from gearfault.core.errors import ConfigError, InputError
 from gearfault.io.artefacts import read_artefact
 from gearfault.io.readers import write_recording
 from gearfault.rig import RigParameters, simulate_recording
 from gearfault.signals import Recording
-from gearfault.stages.detection import run_assessment, run_calibration, run_detection_table
+from gearfault.stages.detection import run_assessment, run_calibration, run_detection_table, run_trend
 from gearfault.stages.measured import run_recording
 
 FS = 12800.0
@@ -48,8 +48,9 @@ def run(tmp_path_factory):
         "week3": _file(d, "week3", "sun_fault", 21.0, 23, 0.8, ".wav"),
     }
     channel = {".h5": ("accel", "tacho"), ".wav": ("0", "1")}
+    dates = {"baseline": "2026-01-05", "week1": "2026-01-12", "week2": "2026-01-26", "week3": "2026-01-19T08:30"}
     manifest = {
-        c: {"path": str(p), "channel": channel[p.suffix][0], "tacho_channel": channel[p.suffix][1]}
+        c: {"path": str(p), "channel": channel[p.suffix][0], "tacho_channel": channel[p.suffix][1], "date": dates[c]}
         for c, p in files.items()
     }
     cfg = {
@@ -71,6 +72,7 @@ def run(tmp_path_factory):
     cal = run_calibration(cfg, [rig["baseline"]], d / "calibration.nc")
     rows = [run_assessment(cfg, cal, rig[c], d / f"{c}_detection.nc") for c in ("week1", "week2", "week3")]
     table = run_detection_table(cfg, cal, rows, d / "detection.nc", d / "detection.md")
+    run_trend(cfg, cal, rows, d / "trend.nc", d / "trend.md", d / "trend.png")
     return cfg, d, rig, cal, table
 
 
@@ -106,3 +108,27 @@ def test_too_little_healthy_data_names_the_keys_and_the_smallest_pfa(run, tmp_pa
     assert "a PFA of 0.01 needs 99 more for the null distribution" in msg
     assert "the smallest PFA they support is 0.1" in msg and "(config keys detection.pfa = 0.01" in msg
     assert not (tmp_path / "cal.nc").exists()
+
+
+def test_the_trend_is_in_date_order_with_the_first_alarm(run):
+    _cfg, d, _rig, _cal, _table = run
+    ds = read_artefact(d / "trend.nc")
+    assert list(ds["condition"].values) == ["week1", "week3", "week2"]  # by date, not by name
+    assert ds.attrs["first_alarm_condition"] == "week3" and ds.attrs["first_alarm_date"] == "2026-01-19T08:30"
+    md = (d / "trend.md").read_text()
+    assert "First alarm: 2026-01-19T08:30 (week3: sun)." in md
+    assert (d / "trend.png").stat().st_size > 20_000
+
+
+@pytest.mark.badinput
+def test_an_undated_record_in_a_trend_names_its_key(run, tmp_path):
+    cfg, d, _rig, cal, _table = run
+    m = {**cfg["measured"], "recordings": {**cfg["measured"]["recordings"]}}
+    m["recordings"]["week2"] = {k: v for k, v in m["recordings"]["week2"].items() if k != "date"}
+    rows = [d / f"{c}_detection.nc" for c in ("week1", "week2", "week3")]
+    with pytest.raises(ConfigError, match=r"config key 'measured.recordings.week2.date' is not set: a trend needs"):
+        run_trend({**cfg, "measured": m}, cal, rows, tmp_path / "t.nc", tmp_path / "t.md", tmp_path / "t.png")
+    m["recordings"]["week2"] = {**m["recordings"]["week2"], "date": "26/01/2026"}
+    with pytest.raises(ConfigError, match=r"'measured.recordings.week2.date' = '26/01/2026' is not an ISO 8601 date"):
+        run_trend({**cfg, "measured": m}, cal, rows, tmp_path / "t.nc", tmp_path / "t.md", tmp_path / "t.png")
+    assert not (tmp_path / "t.nc").exists()

@@ -59,6 +59,19 @@ def detection_params(prefix=""):
     return canonical_json(part)
 
 
+def trend_params(prefix=""):
+    """The trend reads the detection's parameters and the figure settings."""
+    part = json.loads(detection_params(prefix))
+    part["figures"] = CFG["figures"]
+    return canonical_json(part)
+
+
+def dated():
+    """Whether every assessed recording has a date in the manifest (then the DAG draws the trend)."""
+    manifest = CFG["measured"]["recordings"]
+    return bool(assessed_conditions()) and all(manifest.get(c, {}).get("date") for c in assessed_conditions())
+
+
 def compare_rigs():
     """The synthetic rigs the reproduction sets beside the measured chain's data: ``measured.compare_rigs``, or by
     default the other synthetic rig (none for recordings)."""
@@ -129,6 +142,7 @@ SCHEMA = {
     "calibration": _schemas.SCHEMA_CALIBRATION,
     "assessment": _schemas.SCHEMA_ASSESSMENT,
     "detection": _schemas.SCHEMA_DETECTION,
+    "trend": _schemas.SCHEMA_TREND,
 }
 
 
@@ -282,6 +296,8 @@ def all_targets(gallery=True):
         targets += ["results/diagnosis/localization.nc", "results/diagnosis/localization.md"]
     if calibrated_detection() and assessed_conditions():
         targets += ["results/diagnosis/detection.nc", "results/diagnosis/detection.md"]
+        if dated():
+            targets += ["results/diagnosis/trend.nc", "results/diagnosis/trend.md", f"results/figures/ch7/trend.{FIG_EXT}"]
     if CFG["detection_study"]["enabled"]:
         targets += study_targets()
     if CFG["recordings"]["enabled"]:

@@ -112,6 +112,29 @@ rule detection_table:
         " --out {output.nc:q} --markdown {output.md:q} > {log:q} 2>&1"
 
 
+rule detection_trend:
+    localrule: True
+    input:
+        cal="results/{prefix}diagnosis/calibration.nc",
+        rows=lambda w: expand(f"results/{w.prefix}diagnosis/{{condition}}_detection.nc", condition=assessed_conditions()),
+    output:
+        nc="results/{prefix}diagnosis/trend.nc",
+        md="results/{prefix}diagnosis/trend.md",
+        fig=f"results/{{prefix}}figures/ch7/trend.{FIG_EXT}",
+    params:
+        cfg=lambda w: trend_params(w.prefix),
+        schema=SCHEMA["trend"],
+    log:
+        "logs/{prefix}diagnosis/trend.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=5,
+    shell:
+        "gearfault -v detection trend --inputs {input.cal:q} {input.rows:q} --params {params.cfg:q}"
+        " --out {output.nc:q} --markdown {output.md:q} --figure {output.fig:q} > {log:q} 2>&1"
+
+
 # The detection study and sweeps (config/sweep.yaml): one healthy-reference job per (SNR, fluctuation)
 # cell, record jobs of at most detection_study.chunk_records records that read their cell's reference, run side by
 # side, then the summary. BLAS is pinned to the job's threads so that two jobs do not oversubscribe two cores.

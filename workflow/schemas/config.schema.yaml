@@ -613,6 +613,7 @@ properties:
             tacho_shaft: {type: string, unit: "-", enum: [input, carrier], default: input, description: "The shaft the tacho is on: the input (sun) shaft or the carrier."}
             nominal_speed_hz: {type: [number, "null"], unit: Hz, exclusiveMinimum: 0, default: null, description: Carrier speed when there is no tacho.}
             sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: "Carrier angle, counted from the speed reference's first pulse, at which planet 0 is beneath the sensor (planet separation)."}
+            date: {type: [string, "null"], unit: "-", default: null, description: "When the recording was taken, ISO 8601 (2026-03-01 or 2026-03-01T14:30): the time axis of the trend (results/diagnosis/trend.{nc,md}), which needs one for every recording but the healthy ones."}
       data_folders:
         type: array
         unit: "-"

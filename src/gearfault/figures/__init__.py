@@ -48,6 +48,11 @@ psd_figure
 distance_figure
     The AR(inf) distance over one and two revolutions, with the localisation (Fig 7.3).
 
+Calibrated detection over time (:mod:`gearfault.figures.trend`)
+---------------------------------------------------------------
+trend_figure
+    The detector statistic and the three witnesses against the recordings' dates, thresholds and first alarm.
+
 Detection study (:mod:`gearfault.figures.study`)
 ------------------------------------------------
 roc_figure

@@ -44,8 +44,9 @@ SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD
     FS-TAR: BIC order grid, APD-refined model, frozen-time PSD.
 SCHEMA_DISTANCE, SCHEMA_LOCALIZATION, SCHEMA_STUDY_REFERENCE, SCHEMA_STUDY_JOB, SCHEMA_STUDY
     Diagnosis: AR(infinity) distance, localisation, the detection study's references, jobs and summary.
-SCHEMA_CALIBRATION, SCHEMA_ASSESSMENT, SCHEMA_DETECTION
-    Detection calibrated on the healthy recordings: the calibration, each condition's assessment, the table.
+SCHEMA_CALIBRATION, SCHEMA_ASSESSMENT, SCHEMA_DETECTION, SCHEMA_TREND
+    Detection calibrated on the healthy recordings: the calibration, each condition's assessment, the table,
+    and the table over a dated series.
 
 Configuration
 -------------

@@ -40,6 +40,7 @@ SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
 SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/1"
 SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/1"
 SCHEMA_DETECTION = "gearfault.diagnosis.detection/1"
+SCHEMA_TREND = "gearfault.diagnosis.trend/1"
 
 
 def schema_name(schema: str) -> str:

@@ -88,6 +88,8 @@ reference_conditions
     The healthy conditions the detection is calibrated on.
 run_calibration, run_assessment, run_detection_table, detection_markdown
     The calibration of the healthy recordings, one condition against it, and the table over all (markdown).
+run_trend, trend_markdown, recording_dates
+    The table over a dated series in date order, with the first alarm (markdown and figure); the dates.
 
 Detection study (:mod:`gearfault.stages.study`, planning in :mod:`gearfault.stages.plan`)
 -----------------------------------------------------------------------------------------

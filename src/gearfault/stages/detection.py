@@ -25,9 +25,11 @@ from gearfault.io.codecs.diagnosis import (
     ASSESSMENT,
     CALIBRATION,
     DETECTION,
+    TREND,
     AssessmentArtefact,
     CalibrationArtefact,
     DetectionArtefact,
+    TrendArtefact,
 )
 from gearfault.io.codecs.measured import RECORDING, RecordingArtefact
 from gearfault.io.config import validate_config
@@ -306,4 +308,133 @@ def detection_markdown(t: DetectionArtefact, c: CalibrationArtefact | None = Non
         )
     lines += ["", "## Why", ""]
     lines += [f"- **{r.condition}**: {r.assessment.component}: {r.assessment.reasoning}." for r in t.rows]
+    return lines
+
+
+def recording_dates(cfg: Mapping[str, Any], conditions: Sequence[str]) -> list[str]:
+    """Each condition's ``date`` from the manifest, as an ISO 8601 string, checked.
+
+    Parameters
+    ----------
+    cfg : mapping
+        A validated config with a manifest (``measured.recordings``).
+    conditions : sequence of str
+        The conditions of the trend.
+
+    Returns
+    -------
+    list of str
+        The dates, as given.
+
+    Raises
+    ------
+    ConfigError
+        Naming the key, when a condition has no manifest entry, no date, or one that is not ISO 8601.
+    """
+    import datetime as dt
+
+    manifest = cfg["measured"]["recordings"]
+    out = []
+    for c in conditions:
+        key = f"measured.recordings.{c}.date"
+        d = manifest.get(c, {}).get("date")
+        if d is None:
+            raise ConfigError(
+                f"config key '{key}' is not set: a trend needs the date of every recording; give it as ISO 8601 "
+                "(e.g. 2026-03-01 or 2026-03-01T14:30)"
+            )
+        try:
+            dt.datetime.fromisoformat(str(d))
+        except ValueError:
+            raise ConfigError(
+                f"config key '{key}' = {d!r} is not an ISO 8601 date; write it as 2026-03-01 or 2026-03-01T14:30"
+            ) from None
+        out.append(str(d))
+    return out
+
+
+def run_trend(
+    stage_config: Mapping[str, Any],
+    calibration: str | Path,
+    assessments: Sequence[str | Path],
+    out: str | Path,
+    markdown: str | Path,
+    figure: str | Path,
+) -> Path:
+    """The calibrated detection over a dated series: every statistic per recording in date order, the first
+    alarm, as markdown and as a figure (:func:`gearfault.figures.trend.trend_figure`).
+
+    Parameters
+    ----------
+    stage_config : mapping
+        The config; the dates are the manifest's ``measured.recordings.<condition>.date``, and
+        ``figures.dpi`` the figure's resolution.
+    calibration : str or Path
+        The calibration artefact.
+    assessments : sequence of str or Path
+        The dated conditions' assessment artefacts, in any order.
+    out, markdown, figure : str or Path
+        ``results/diagnosis/trend.nc``, ``trend.md`` and ``results/figures/ch7/trend.<ext>``.
+
+    Returns
+    -------
+    Path
+        ``out``.
+
+    Raises
+    ------
+    ConfigError
+        If a recording of the trend has no date, or one that is not ISO 8601 (naming its key).
+    """
+    import datetime as dt
+
+    from gearfault.figures.trend import trend_figure
+
+    cfg = validate_config(stage_config, source="stage parameters")
+    if not assessments:
+        raise ConfigError("config key 'measured.conditions': no dated recording besides the healthy ones")
+    rows = [ASSESSMENT.read(p) for p in assessments]
+    dates = recording_dates(cfg, [r.condition for r in rows])
+    order = sorted(range(len(rows)), key=lambda i: dt.datetime.fromisoformat(dates[i]))
+    c = CALIBRATION.read(calibration)
+    table = DetectionArtefact(tuple(rows[i] for i in order), c.reference_conditions, c.calibration.smallest_pfa)
+    trend = TrendArtefact(table, tuple(dates[i] for i in order), dict(rows[0].thresholds))
+    path = TREND.write(trend, out, config=stage_config)
+    write_text_atomic(markdown, trend_markdown(trend))
+    trend_figure(trend, figure, dpi=int(cfg["figures"]["dpi"]))
+    return path
+
+
+def trend_markdown(t: TrendArtefact) -> list[str]:
+    """The trend as markdown: one row per recording in date order, and the first alarm.
+
+    Parameters
+    ----------
+    t : TrendArtefact
+        The trend.
+
+    Returns
+    -------
+    list of str
+        The lines.
+    """
+    rows = t.detection.rows
+    det = rows[0].detector
+    i = t.first_alarm
+    first = "none" if i is None else f"{t.dates[i]} ({rows[i].condition}: {rows[i].assessment.component})"
+    lines = [
+        f"# Calibrated detection over time, against {', '.join(f'`{x}`' for x in t.detection.reference_conditions)}",
+        "",
+        f"Decisions at PFA {rows[0].pfa:g}; `{det}` threshold {t.thresholds[det]:.3g}. First alarm: {first}.",
+        "",
+        f"| date | recording | {det} | p | detected | located | planet / sun / ring witness |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for d, r in zip(t.dates, rows, strict=True):
+        a = r.assessment
+        w = " / ".join(f"{a.witnesses[k]:.2f}" for k in ("planet", "sun", "ring"))
+        lines.append(
+            f"| {d} | {r.condition} | {a.statistics[det]:.3g} | {a.p_values[det]:.3g} | "
+            f"{'yes' if a.detected else 'no'} | {a.component} | {w} |"
+        )
     return lines

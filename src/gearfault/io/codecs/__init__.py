@@ -56,6 +56,8 @@ AssessmentArtefact, ASSESSMENT, assessment_to_dataset, assessment_from_dataset
     One condition against the calibration: p-values, decisions, witnesses, location and reasoning.
 DetectionArtefact, DETECTION, detection_to_dataset, detection_from_dataset
     Every condition's calibrated detection in one table.
+TrendArtefact, TREND, trend_to_dataset, trend_from_dataset
+    The calibrated detection over a dated series of recordings, with the first alarm.
 StudyJobArtefact, STUDY_JOB, study_job_to_dataset, study_job_from_dataset
     The records of one study job.
 StudyArtefact, STUDY, study_to_dataset, study_from_dataset

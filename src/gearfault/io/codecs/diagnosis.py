@@ -26,6 +26,7 @@ from gearfault.io.schemas import (
     SCHEMA_STUDY,
     SCHEMA_STUDY_JOB,
     SCHEMA_STUDY_REFERENCE,
+    SCHEMA_TREND,
 )
 
 __all__ = [
@@ -42,6 +43,7 @@ __all__ = [
     "STUDY",
     "STUDY_JOB",
     "STUDY_REFERENCE",
+    "TREND",
     "AssessmentArtefact",
     "CalibrationArtefact",
     "DetectionArtefact",
@@ -50,6 +52,7 @@ __all__ = [
     "StudyArtefact",
     "StudyJobArtefact",
     "StudyReferenceArtefact",
+    "TrendArtefact",
 ]
 
 #: How the artefacts name each witness (:data:`gearfault.diagnosis.localization.WITNESSES`).
@@ -1203,3 +1206,112 @@ def detection_from_dataset(ds: xr.Dataset, provenance: Provenance) -> DetectionA
 
 
 DETECTION = Codec(SCHEMA_DETECTION, detection_to_dataset, detection_from_dataset, lambda t: "Calibrated detection")
+
+
+@dataclass(frozen=True)
+class TrendArtefact:
+    """The calibrated detection over a dated series of recordings, in date order.
+
+    Attributes
+    ----------
+    detection : DetectionArtefact
+        One row per recording, in date order.
+    dates : tuple of str
+        Each recording's date (ISO 8601), in the same order.
+    thresholds : dict of str to float
+        Each statistic's and witness's threshold at the PFA.
+    provenance : Provenance or None
+        Where it was read from; None in memory.
+    """
+
+    detection: DetectionArtefact
+    dates: tuple[str, ...]
+    thresholds: dict[str, float]
+    provenance: Provenance | None = field(default=None, compare=False)
+
+    @property
+    def first_alarm(self) -> int | None:
+        """Index of the first recording whose detection raised an alarm, or None."""
+        hits = [i for i, r in enumerate(self.detection.rows) if r.assessment.detected]
+        return hits[0] if hits else None
+
+
+def trend_to_dataset(t: TrendArtefact) -> xr.Dataset:
+    """A :class:`TrendArtefact` as the dataset :data:`TREND` writes.
+
+    Parameters
+    ----------
+    t : TrendArtefact
+        The trend.
+
+    Returns
+    -------
+    xarray.Dataset
+        The detection table (:func:`detection_to_dataset`) on ``condition`` in date order, ``date`` per
+        condition, ``threshold`` per statistic and ``witness_threshold`` per witness, and the first alarm's
+        condition and date as attributes ("none" without one).
+    """
+    ds = detection_to_dataset(t.detection)
+    stats = [str(s) for s in ds["statistic"].values]
+    wits = [str(w) for w in ds["witness"].values]
+    ds["date"] = var(strings(list(t.dates)), "condition", "1", "date of the recording (ISO 8601)")
+    ds["threshold"] = var(np.array([t.thresholds[s] for s in stats]), "statistic", "1", "threshold at the PFA")
+    ds["witness_threshold"] = var(np.array([t.thresholds[w] for w in wits]), "witness", "1", "threshold at the PFA")
+    ds["witness_ratio"] = var(
+        np.array([[r.assessment.witnesses[w] for w in wits] for r in t.detection.rows]), ("condition", "witness"), "1"
+    )
+    i = t.first_alarm
+    ds.attrs["first_alarm_condition"] = "none" if i is None else t.detection.rows[i].condition
+    ds.attrs["first_alarm_date"] = "none" if i is None else t.dates[i]
+    return ds
+
+
+def trend_from_dataset(ds: xr.Dataset, provenance: Provenance) -> TrendArtefact:
+    """The :class:`TrendArtefact` of a trend dataset (the reader half of :data:`TREND`).
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`trend_to_dataset` wrote, and where it was read from.
+
+    Returns
+    -------
+    TrendArtefact
+        The rows in date order, their dates and the thresholds.
+    """
+    det = detection_from_dataset(ds, provenance)
+    wits = [str(w) for w in ds["witness"].values]
+    rows = []
+    for i, r in enumerate(det.rows):
+        ratios = dict(zip(wits, ds["witness_ratio"].values[i].astype(float).tolist(), strict=True))
+        a = r.assessment
+        rows.append(
+            AssessmentArtefact(
+                r.condition,
+                Assessment(
+                    a.statistics,
+                    a.p_values,
+                    a.alarms,
+                    a.detected,
+                    ratios,
+                    a.witness_p_values,
+                    a.component,
+                    a.reasoning,
+                    a.n_segments,
+                    a.offset,
+                ),
+                r.thresholds,
+                r.pfa,
+                r.detector,
+                r.synthetic,
+                r.true_location,
+            )
+        )
+    stats = [str(s) for s in ds["statistic"].values]
+    thresholds = dict(zip(stats, ds["threshold"].values.astype(float).tolist(), strict=True))
+    thresholds |= dict(zip(wits, ds["witness_threshold"].values.astype(float).tolist(), strict=True))
+    detection = DetectionArtefact(tuple(rows), det.reference_conditions, det.smallest_pfa, provenance)
+    return TrendArtefact(detection, tuple(str(d) for d in ds["date"].values), thresholds, provenance)
+
+
+TREND = Codec(SCHEMA_TREND, trend_to_dataset, trend_from_dataset, lambda t: "Calibrated detection over time")
