@@ -262,7 +262,7 @@ def test_a_config_file_with_an_alias_is_refused_before_any_job(tmp_path):
 
 def test_replacing_a_recording_reruns_its_jobs(tmp_path):
     """A manifest recording is an input of its record job: replacing the file plans that job (and what follows)
-    again, and only for its condition."""
+    again, and only for its condition; adding a recording plans only its own jobs."""
     for c in ("run1", "run2"):
         rec = simulate_recording(condition="healthy", duration_s=0.3, rng=np.random.default_rng(len(c)))
         write_recording(rec, tmp_path / f"{c}.h5")
@@ -284,6 +284,16 @@ def test_replacing_a_recording_reruns_its_jobs(tmp_path):
     out = r.stdout + r.stderr
     assert "output: results/rig/run2.nc" in out and "output: results/rig/run1.nc" not in out, out[-3000:]
     assert "Updated input files: run2.h5" in out, out[-3000:]
+    # a recording added to the manifest plans its own jobs alone: the others' parameters do not name it
+    rec = simulate_recording(condition="healthy", duration_s=0.3, rng=np.random.default_rng(3))
+    write_recording(rec, tmp_path / "run3.h5")
+    over.write_text(
+        "measured:\n  source: recordings\n  conditions: [run1, run2, run3]\n  recordings:\n"
+        + "".join(f"    {c}: {entry.format(c=c)}\n" for c in ("run1", "run2", "run3"))
+    )
+    r = snakemake(tmp_path, "-n", "--", "results/rig/run1.nc", "results/rig/run3.nc", configfiles=(over,))
+    out = r.stdout + r.stderr
+    assert "output: results/rig/run3.nc" in out and "output: results/rig/run1.nc" not in out, out[-3000:]
 
 
 def _rule_blocks() -> dict[str, str]:

@@ -52,8 +52,35 @@ def measured_params(prefix=""):
     return canonical_json(part)
 
 
+def condition_params(prefix="", condition=None, detection=False):
+    """A condition's own jobs depend on the measured section without the other conditions (only its own manifest
+    entry), so adding a recording reruns its jobs and the tables over all conditions, nothing else."""
+    part = json.loads(measured_params(prefix))
+    m = part["measured"]
+    m["conditions"] = [condition]
+    m["recordings"] = {condition: m["recordings"][condition]} if condition in (m.get("recordings") or {}) else {}
+    m["reference_condition"] = None
+    m["reference_conditions"] = None
+    if detection:
+        part["detection"] = CFG["detection"]
+    return canonical_json(part)
+
+
+def calibration_params(prefix=""):
+    """The calibration depends on the healthy conditions' entries alone."""
+    part = json.loads(measured_params(prefix))
+    m = part["measured"]
+    healthy = healthy_conditions()
+    m["conditions"] = healthy
+    m["recordings"] = {c: e for c, e in (m.get("recordings") or {}).items() if c in healthy}
+    m["reference_condition"] = None
+    m["reference_conditions"] = healthy
+    part["detection"] = CFG["detection"]
+    return canonical_json(part)
+
+
 def detection_params(prefix=""):
-    """The calibrated detection reads the measured section, its gear set and the detection section."""
+    """The calibrated detection's tables read the measured section, its gear set and the detection section."""
     part = json.loads(measured_params(prefix))
     part["detection"] = CFG["detection"]
     return canonical_json(part)

@@ -11,7 +11,7 @@ rule diagnosis_distance:
     output:
         "results/{prefix}diagnosis/{condition}_distance.nc",
     params:
-        cfg=lambda w: measured_params(w.prefix),
+        cfg=lambda w: condition_params(w.prefix, w.condition),
         schema=SCHEMA["distance"],
     log:
         "logs/{prefix}diagnosis/{condition}_distance.log",
@@ -56,7 +56,7 @@ rule detection_calibration:
     output:
         "results/{prefix}diagnosis/calibration.nc",
     params:
-        cfg=lambda w: detection_params(w.prefix),
+        cfg=lambda w: calibration_params(w.prefix),
         schema=SCHEMA["calibration"],
     log:
         "logs/{prefix}diagnosis/calibration.log",
@@ -76,7 +76,7 @@ rule detection_assessment:
     output:
         "results/{prefix}diagnosis/{condition}_detection.nc",
     params:
-        cfg=lambda w: detection_params(w.prefix),
+        cfg=lambda w: condition_params(w.prefix, w.condition, detection=True),
         schema=SCHEMA["assessment"],
     log:
         "logs/{prefix}diagnosis/{condition}_detection.log",

@@ -15,7 +15,7 @@ rule measured_recording:
     output:
         "results/{prefix}rig/{condition}.nc",
     params:
-        cfg=lambda w: measured_params(w.prefix),
+        cfg=lambda w: condition_params(w.prefix, w.condition),
         schema=SCHEMA["rig"],
     log:
         "logs/{prefix}rig/{condition}.log",
@@ -35,7 +35,7 @@ rule measured_tsa:
     output:
         "results/{prefix}tsa/{condition}.nc",
     params:
-        cfg=lambda w: measured_params(w.prefix),
+        cfg=lambda w: condition_params(w.prefix, w.condition),
         schema=SCHEMA["tsa"],
     log:
         "logs/{prefix}tsa/{condition}.log",
@@ -55,7 +55,7 @@ rule measured_spectra:
     output:
         "results/{prefix}spectra/{condition}.nc",
     params:
-        cfg=lambda w: measured_params(w.prefix),
+        cfg=lambda w: condition_params(w.prefix, w.condition),
         schema=SCHEMA["spectra"],
     log:
         "logs/{prefix}spectra/{condition}.log",
@@ -94,7 +94,7 @@ rule measured_cwt:
     output:
         "results/cwt/{condition}.nc",
     params:
-        cfg=measured_params(),
+        cfg=lambda w: condition_params("", w.condition),
         schema=SCHEMA["cwt"],
     log:
         "logs/cwt/{condition}.log",
