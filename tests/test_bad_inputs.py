@@ -1308,7 +1308,8 @@ def test_a_python_warning_is_one_log_line(env, capsys, caplog):
     """A warning on the way (here a clipped channel) is one log line naming its category, not two with source."""
     x, tacho = _signal()
     p = _npz(env, "clipped", accel=np.clip(x, -0.5, 0.5), tacho=tacho, fs_hz=FS)
-    argv = _record(env, {"path": str(p), "channel": "accel", "tacho_channel": "tacho"})
+    # the sensor angle given: a pure tone has no planet passes to estimate it from (another warning)
+    argv = _record(env, {"path": str(p), "channel": "accel", "tacho_channel": "tacho", "sensor_angle_rad": 0.0})
     with caplog.at_level(logging.WARNING):
         assert main(argv) == 0
     (rec,) = [r for r in caplog.records if r.levelno >= logging.WARNING]

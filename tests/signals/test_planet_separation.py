@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from gearfault.core.errors import InputError
+from gearfault.gears.examples import thesis_rig_gearset
 from gearfault.rig import simulate_recording
 from gearfault.rig.synthetic import without_noise
 from gearfault.signals.planet_separation import planet_separation
@@ -117,3 +118,23 @@ def test_bad_inputs_name_the_recording():
         planet_separation(x, speed=SpeedReference.from_nominal_speed(25.0, shaft="sun"), **kw)
     with pytest.raises(InputError, match="angles no window covered"):
         planet_separation(x, speed=CARRIER, window_width_rev=0.01, **kw)
+
+
+def test_the_planet_pass_angle_is_read_from_the_mesh_band_envelope():
+    """crosscheck: on the analytic rig, whose metadata say where planet 0 passes, the envelope's planet-pass
+    phase finds it modulo 2 pi / N to 0.01 rad, from the one-revolution TSA alone; a record started later by a
+    quarter revolution finds it a quarter revolution earlier."""
+    from gearfault.gears.kinematics import speed_ratio
+    from gearfault.signals import bandpass, synchronous_average
+    from gearfault.signals.planet_separation import planet_pass_angle
+
+    g = thesis_rig_gearset()
+    rec = simulate_recording(condition="healthy", duration_s=8.2, rng=np.random.default_rng(3))
+    carrier = rec.speed.on_shaft("carrier", ratio=speed_ratio(g, rec.speed.shaft, "carrier"))
+    x = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0)
+    avg = synchronous_average(x, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192).average
+    angle, depth = planet_pass_angle(avg, n_planets=3, mesh_order=73)
+    truth = rec.metadata["planet0_sensor_carrier_angle_rad"] % (2 * np.pi / 3)
+    assert abs(angle - truth) < 0.01 and depth > 0.1
+    later, _ = planet_pass_angle(np.roll(avg, -2048), n_planets=3, mesh_order=73)
+    assert abs(((later - (truth - np.pi / 2)) + np.pi / 3) % (2 * np.pi / 3) - np.pi / 3) < 0.01

@@ -612,7 +612,7 @@ properties:
             pulses_per_rev: {type: number, unit: "1", exclusiveMinimum: 0, default: 1, description: "Tacho pulses per revolution of tacho_shaft."}
             tacho_shaft: {type: string, unit: "-", enum: [input, carrier], default: input, description: "The shaft the tacho is on: the input (sun) shaft or the carrier."}
             nominal_speed_hz: {type: [number, "null"], unit: Hz, exclusiveMinimum: 0, default: null, description: Carrier speed when there is no tacho.}
-            sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: "Carrier angle, counted from the speed reference's first pulse, at which planet 0 is beneath the sensor (planet separation)."}
+            sensor_angle_rad: {type: [number, "null"], unit: rad, default: null, description: "Carrier angle, counted from the speed reference's first pulse, at which planet 0 is beneath the sensor (planet separation); null estimates it from the envelope of the mesh band over the carrier revolution (the phase of its planet-pass order N, modulo 2 pi / N; the recording artefact's sensor_angle attribute says so)."}
             date: {type: [string, "null"], unit: "-", default: null, description: "When the recording was taken, ISO 8601 (2026-03-01 or 2026-03-01T14:30): the time axis of the trend (results/diagnosis/trend.{nc,md}), which needs one for every recording but the healthy ones."}
       data_folders:
         type: array

@@ -39,6 +39,8 @@ order_track, OrderTracked
     The record resampled at equal angle steps (computed order tracking), and its result.
 planet_separation, PlanetSeparatedAverages
     McFadden's windowed averages per planet and for the sun, and their result.
+planet_separation.planet_pass_angle
+    The carrier angle of a planet pass from the mesh band's envelope: ``sensor_angle_rad`` when it is unknown.
 Window, planet_separation.WINDOWS
     The planet-separation windows: ``"hann"``, ``"tukey"`` and ``"rectangular"``.
 resample_at

@@ -315,3 +315,48 @@ def planet_separation(
         n_teeth_planet=zp,
         n_teeth_sun=zs,
     )
+
+
+def planet_pass_angle(average: FloatArray, *, n_planets: int, mesh_order: float) -> tuple[float, float]:
+    """Where a planet passes beneath a ring sensor, from the envelope of the mesh band over a carrier revolution.
+
+    A sensor on the ring hears each planet's meshes loudest while the planet passes beneath it, so the
+    envelope of the mesh band in the one-revolution carrier TSA rises N times a revolution. The phase of the
+    envelope's order N gives the carrier angle of the passes, modulo 1 / N revolution: which pass is planet 0's
+    cannot be told from equally spaced planets (the answer is the one in [0, 2 pi / N)), which only relabels the
+    planets, consistently when every record is aligned to one reference.
+
+    Parameters
+    ----------
+    average : ndarray, shape (samples_per_rev,)
+        The one-revolution carrier TSA, revolution 0 at the speed reference's origin.
+    n_planets : int
+        N, >= 1.
+    mesh_order : float
+        The mesh order in carrier orders (Z_r); orders below half of it are left out of the envelope.
+
+    Returns
+    -------
+    angle_rad : float
+        Carrier angle of a planet pass, in [0, 2 pi / N) [rad]: a ``sensor_angle_rad`` for planet separation.
+    depth : float
+        The envelope's order-N amplitude over its mean [-]: near 0, the passes cannot be heard and the angle
+        means little.
+
+    Raises
+    ------
+    InputError
+        If the average is not 1-D with at least 4 N samples per revolution, or the counts are invalid.
+    """
+    n = require_int(n_planets, "n_planets", minimum=1)
+    x = np.asarray(average, dtype=float)
+    if x.ndim != 1 or x.size < 4 * n or not np.all(np.isfinite(x)):
+        raise InputError(f"average of shape {x.shape}: need a finite 1-D average of {4 * n} samples or more")
+    c = np.fft.fft(x)
+    orders = np.fft.fftfreq(x.size, d=1.0 / x.size)
+    c[orders < float(mesh_order) / 2] = 0.0  # the mesh band alone, one-sided: the analytic signal
+    env = np.abs(np.fft.ifft(2 * c)) ** 2
+    e = np.fft.rfft(env)
+    depth = float(2 * abs(e[n]) / abs(e[0])) if abs(e[0]) > 0 else 0.0
+    angle = float(np.mod(-np.angle(e[n]) / n, 2 * np.pi / n))
+    return angle, depth

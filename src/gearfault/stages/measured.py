@@ -147,7 +147,6 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             channel_index=e["channel_index"],
             tacho_index=e["tacho_index"],
         )
-        sensor = float(e["sensor_angle_rad"])
         with open(e["path"], "rb") as fh:  # the content read, whatever becomes of the file afterwards
             checksum = {"source_sha256": hashlib.file_digest(fh, "sha256").hexdigest()}
         if rec.tacho is not None:
@@ -161,6 +160,12 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
             )
         else:
             speed = SpeedReference.from_nominal_speed(e["nominal_speed_hz"], shaft="carrier")
+        if e["sensor_angle_rad"] is None:
+            sensor, how = _estimated_sensor_angle(rec.signal, rec.fs_hz, speed, g, m, name=str(e["path"]))
+            checksum["sensor_angle"] = how
+        else:
+            sensor = float(e["sensor_angle_rad"])
+            checksum["sensor_angle"] = "given (measured.recordings.<condition>.sensor_angle_rad)"
     return RECORDING.write(
         RecordingArtefact(
             condition=condition,
@@ -181,6 +186,33 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
         out,
         config=stage_config,
     )
+
+
+def _estimated_sensor_angle(
+    x: np.ndarray, fs_hz: float, speed: SpeedReference, g: Any, m: Mapping[str, Any], *, name: str
+) -> tuple[float, str]:
+    """The carrier angle of planet 0's pass from the mesh band's envelope in the one-revolution TSA
+    (:func:`~gearfault.signals.planet_separation.planet_pass_angle`), and how it was found; 0 when the record
+    cannot be averaged (the TSA stage then says why)."""
+    from gearfault.signals.planet_separation import planet_pass_angle
+
+    carrier = (
+        speed if speed.shaft == "carrier" else speed.on_shaft("carrier", ratio=speed_ratio(g, speed.shaft, "carrier"))
+    )
+    try:
+        y = bandpass(x, fs_hz=fs_hz, low_hz=m["bandpass_low_hz"], high_hz=m["bandpass_high_hz"], name=name)
+        one = synchronous_average(y, fs_hz=fs_hz, speed=carrier, samples_per_rev=m["samples_per_rev"], name=name)
+    except InputError as exc:
+        log.debug("%s: sensor angle not estimated: %s", name, exc)
+        return 0.0, "0 (the record could not be averaged to estimate it)"
+    angle, depth = planet_pass_angle(one.average, n_planets=g.n_planets, mesh_order=float(g.n_teeth_ring))
+    how = (
+        f"estimated from the mesh band's envelope: {angle:.4f} rad, modulo 2 pi / {g.n_planets} (the planets' labels "
+        f"are a convention; envelope modulation {depth:.2f})"
+    )
+    if depth < 0.05:
+        log.warning("%s: the planet passes hardly modulate the mesh band (%.3f): the sensor angle %s", name, depth, how)
+    return angle, how
 
 
 def _refined_speed(
