@@ -55,6 +55,7 @@ MEASURED_RULES = {
 }
 FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
 DIAGNOSIS_RULES = {"diagnosis_distance", "diagnosis_localization", "figure_distance"}
+DETECTION_RULES = {"detection_calibration", "detection_assessment", "detection_table", "detection_trend"}
 STUDY_RULES = {"study_reference", "study_job", "detection_study", "figure_detection_study"}
 RECORDING_RULES = {"recording_spur", "recording_planetary", "recording_measured"}
 REPORT_RULES = {"figure_gallery", "reproduction"}
@@ -310,6 +311,7 @@ def test_every_job_rule_declares_threads_and_resources():
     (the aggregate targets `all` and `study` run nothing)."""
     blocks = _rule_blocks()
     every = VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES
+    every |= DETECTION_RULES
     every |= STUDY_RULES | RECORDING_RULES | REPORT_RULES | {"all", "study"}
     assert set(blocks) == every
     missing = {}
@@ -357,3 +359,31 @@ def test_sweep_config_expands_into_hundreds_of_jobs(tmp_path):
         "study": 1,
         "total": 204,
     }
+
+
+def test_recordings_with_dates_plan_the_calibrated_detection_and_the_trend(tmp_path):
+    """For recordings (detection.enabled: auto) the DAG calibrates on the healthy conditions, assesses every other
+    one and, when every one has a date, draws the trend; the synthetic default plans none of it."""
+    for c in ("base", "w1", "w2"):
+        rec = simulate_recording(condition="healthy", duration_s=0.3, rng=np.random.default_rng(len(c)))
+        write_recording(rec, tmp_path / f"{c}.h5")
+    over = tmp_path / "manifest.yaml"
+    over.write_text(
+        "measured:\n  source: recordings\n  conditions: [base, w1, w2]\n  reference_conditions: [base]\n"
+        "  recordings:\n"
+        + "".join(
+            f"    {c}: {{path: {c}.h5, channel: ring_top, tacho_channel: tacho, date: '2026-02-0{i + 1}'}}\n"
+            for i, c in enumerate(("base", "w1", "w2"))
+        )
+    )
+    r = snakemake(tmp_path, "-n", configfiles=(over,))
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert DETECTION_RULES <= planned_rules(r)
+    out = r.stdout + r.stderr
+    for target in (
+        "results/diagnosis/w1_detection.nc",
+        "results/diagnosis/w2_detection.nc",
+        "results/diagnosis/trend.md",
+    ):
+        assert target in out, target
+    assert "results/diagnosis/base_detection.nc" not in out
