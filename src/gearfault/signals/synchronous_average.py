@@ -160,9 +160,15 @@ class SynchronousAverage:
         """The average with only the given shaft orders (per reference revolution) kept."""
         c = np.fft.rfft(self.average)
         k = np.fft.rfftfreq(self.average.size, d=1.0 / self.samples_per_rev)  # orders per revolution
+        # bins are 1 / revs_per_average apart, so an order keeps at most the bin nearest to it (each order's
+        # nearest bin, checked, instead of a pass over every bin per order: hundreds of orders with every harmonic)
+        o = np.atleast_1d(np.asarray(orders, dtype=float))
+        idx = np.rint(o * self.revs_per_average).astype(np.int64)
+        ok = (idx >= 0) & (idx < c.size)
+        idx, o = idx[ok], o[ok]
+        idx = idx[np.abs(k[idx] - o) < 0.5 / self.revs_per_average]
         mask = np.zeros(c.size, dtype=bool)
-        for o in np.atleast_1d(orders):
-            mask |= np.abs(k - o) < 0.5 / self.revs_per_average
+        mask[idx] = True
         return np.fft.irfft(np.where(mask, c, 0), n=self.average.size)
 
     def mesh_harmonics(self, mesh_order: float, n_harmonics: int | None = None) -> int:
