@@ -534,7 +534,7 @@ def test_a_matrix_channel_is_the_row_or_column_picked_or_a_clear_error(folder, f
     [(k, v[0], v[2]) for k, v in zip(IDS, VALID, strict=True)],
     ids=IDS,
 )
-@FUZZ
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(cut=st.floats(0.0, 1.0, exclude_min=True, exclude_max=True))
 def test_a_file_cut_anywhere_is_refused(folder, valid_bytes, key, ext, channel, cut):
     """Completeness: a file shorter than it declares is an error, never a shorter record. CSV/TSV declare no

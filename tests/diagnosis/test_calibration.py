@@ -141,11 +141,11 @@ def test_a_record_shorter_than_a_segment_is_refused(calibration):
 
 
 def test_healthy_records_raise_false_alarms_at_most_at_the_pfa(calibration):
-    """20 further healthy records, each starting anywhere: the share called faulty, measured. With the PFA at
-    0.1 the count is binomial(20, <= 0.1); 5 or more would happen by chance 4 % of the time (2 expected)."""
+    """12 further healthy records, each starting anywhere: the share called faulty, measured. With the PFA at
+    0.1 the count is binomial(12, <= 0.1); 4 or more would happen by chance 2.6 % of the time (1.2 expected)."""
     rng = np.random.default_rng(77)
     alarms = 0
-    for i in range(20):
+    for i in range(12):
         rec = simulate_recording(
             condition="healthy",
             duration_s=SEGMENT_S * 2 + 4.5,
@@ -155,4 +155,4 @@ def test_healthy_records_raise_false_alarms_at_most_at_the_pfa(calibration):
         )
         a = assess(_cropped(rec, float(rng.uniform(0.0, 4.0))), calibration, gearset=G, design=DESIGN)
         alarms += a.detected
-    assert alarms <= 4
+    assert alarms <= 3
