@@ -480,23 +480,8 @@ def study_reference_to_dataset(r: StudyReferenceArtefact) -> xr.Dataset:
         ``n_reference`` and ``reference_model`` as attributes.
     """
     ref = r.reference
-    na, n = ref.a.shape
-    w = ref.witnesses
-    ds = xr.Dataset(
-        {
-            "a": var(ref.a, ("lag", "tau"), "1", "mean AR coefficient trajectories a_i[tau]"),
-            "residual": var(ref.residual, "tau", "1", "residual signal of the first record"),
-            "planet_residual_energy": var(np.asarray(w.planet_residual_energy, dtype=float), "planet", "1"),
-            "sun_residual_energy": var(float(w.sun_residual_energy), (), "1"),
-            "one_rev_difference_energy": var(float(w.one_rev_difference_energy), (), "1"),
-            "residual_variance": var(float(ref.residual_variance), (), "1"),
-        },
-        coords={
-            "lag": var(np.arange(1, na + 1, dtype=np.int32), "lag", "1"),
-            "tau": var(np.arange(n, dtype=np.int32), "tau", "1", "sample of the average"),
-            "planet": var(np.arange(len(w.planet_residual_energy), dtype=np.int32), "planet", "1"),
-        },
-    )
+    data, coords = _reference_vars(ref)
+    ds = xr.Dataset(data, coords=coords)
     ds.attrs = r.cell.attrs() | {"n_reference": r.n_reference, "reference_model": ref.structure}
     return ds
 
@@ -515,17 +500,7 @@ def study_reference_from_dataset(ds: xr.Dataset, provenance: Provenance) -> Stud
     StudyReferenceArtefact
         With ``config_sha256`` from the artefact's attribute ("" if absent).
     """
-    reference = HealthyReference(
-        a=np.asarray(ds["a"].values, dtype=float),
-        residual_variance=float(ds["residual_variance"].values),
-        witnesses=WitnessEnergies(
-            planet_residual_energy=np.asarray(ds["planet_residual_energy"].values, dtype=float),
-            sun_residual_energy=float(ds["sun_residual_energy"].values),
-            one_rev_difference_energy=float(ds["one_rev_difference_energy"].values),
-        ),
-        residual=np.asarray(ds["residual"].values, dtype=float),
-        structure=str(ds.attrs["reference_model"]),
-    )
+    reference = _reference_of(ds)
     return StudyReferenceArtefact(
         StudyCell.of(ds), reference, int(ds.attrs["n_reference"]), str(ds.attrs.get("config_sha256", "")), provenance
     )
