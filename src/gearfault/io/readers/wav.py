@@ -75,8 +75,9 @@ def _check_complete(path: Path) -> None:
     declared, present = found
     if declared == 0xFFFFFFFF:
         raise InputError(
-            f"{path}: the WAV data chunk declares 0xFFFFFFFF bytes, the placeholder of a recording that was never "
-            f"finalised; finalise the file (e.g. sox in.wav out.wav) so that its header states its length"
+            f"{path}: the WAV data chunk declares 0xFFFFFFFF bytes, what a recorder writes before it knows the length "
+            f"(the recording was never finalised); finalise the file (e.g. sox in.wav out.wav) so that its header "
+            f"states its length"
         )
     if declared > present:
         raise InputError(
@@ -106,8 +107,8 @@ def open_source(path: Path, fmt: str, wanted: list[str]) -> Source:
     Raises
     ------
     InputError
-        If the ``data`` chunk declares more bytes than the file holds (a truncated file), or the
-        0xFFFFFFFF placeholder of an unfinished recording.
+        If the ``data`` chunk declares more bytes than the file holds (a truncated file), or 0xFFFFFFFF, the
+        size an unfinished recording carries.
     """
     _check_complete(path)
     try:
