@@ -73,6 +73,8 @@ The detection study (gearfault.diagnosis.study)
 -----------------------------------------------
 average_record, AveragedRecord
     A record's band-pass, carrier TSAs and planet/sun separation.
+carrier_reference
+    A speed reference carried to the carrier (through the gear set's speed ratio).
 healthy_reference, HealthyReference
     A cell's reference: the mean FS-TAR model of its healthy records and their energies.
 record_statistics, RecordResult

@@ -43,10 +43,10 @@ from gearfault.diagnosis.study import (
     HealthyReference,
     RecordResult,
     average_record,
+    carrier_reference,
     healthy_reference,
     record_statistics,
 )
-from gearfault.gears.kinematics import speed_ratio
 from gearfault.gears.planetary import PlanetaryGearSet
 from gearfault.signals import Recording, SpeedReference
 
@@ -104,9 +104,7 @@ def split_record(
     if recording.speed is None:
         raise InputError(f"{name}: a record to segment needs a speed reference (tacho, nominal speed or angle)")
     fs = recording.fs_hz
-    carrier = recording.speed
-    if carrier.shaft != "carrier":
-        carrier = carrier.on_shaft("carrier", ratio=speed_ratio(gearset, carrier.shaft, "carrier"))
+    carrier = carrier_reference(recording.speed, gearset)
     t_of_rev, total = carrier.revolutions(duration_s=(recording.signal.size - 1) / fs, name=name)
     out = []
     for j in range(int(np.floor(total / k + 1e-9))):
@@ -226,9 +224,7 @@ def shift_origin(
     """
     if recording.speed is None:
         raise InputError(f"{name}: a record to align needs a speed reference")
-    carrier = recording.speed
-    if carrier.shaft != "carrier":
-        carrier = carrier.on_shaft("carrier", ratio=speed_ratio(gearset, carrier.shaft, "carrier"))
+    carrier = carrier_reference(recording.speed, gearset)
     t_of_rev, total = carrier.revolutions(duration_s=(recording.signal.size - 1) / recording.fs_hz, name=name)
     if not 0 <= offset_rev < total - 1:
         raise InputError(f"{name}: a carrier offset of {offset_rev:.4g} revolutions does not fit its {total:.4g}")
@@ -410,9 +406,8 @@ def calibrate(
     if len(segments) < n_ref + max(need_null, 1):
         have = max(len(segments) - n_ref, 0)
         supported = f"the smallest PFA they support is {1 / (1 + have):.3g}" if have else "they support no PFA"
-        fc = recs[0].speed.mean_speed_hz() if recs[0].speed is not None else float("nan")
-        if recs[0].speed is not None and recs[0].speed.shaft != "carrier":
-            fc = fc / float(speed_ratio(gearset, recs[0].speed.shaft, "carrier"))
+        speed = recs[0].speed
+        fc = carrier_reference(speed, gearset).mean_speed_hz() if speed is not None else float("nan")
         more = (n_ref + need_null - len(segments)) * seg_revs
         raise InputError(
             f"healthy data ({', '.join(labels)}): {len(segments)} segment(s) of {seg_revs} carrier revolutions "

@@ -40,6 +40,7 @@ from gearfault.gears.kinematics import long_average_cycles, speed_ratio
 from gearfault.gears.planetary import PlanetaryGearSet
 from gearfault.signals import (
     Recording,
+    SpeedReference,
     SynchronousAverage,
     bandpass,
     gear_indicators,
@@ -47,6 +48,26 @@ from gearfault.signals import (
     synchronous_average,
 )
 from gearfault.tsmodels import Basis, ar_distance, fit_fstar, prediction_errors
+
+
+def carrier_reference(speed: SpeedReference, gearset: PlanetaryGearSet) -> SpeedReference:
+    """A speed reference carried to the carrier (unchanged when it counts the carrier already).
+
+    Parameters
+    ----------
+    speed : SpeedReference
+        A reference on any shaft of ``gearset``.
+    gearset : PlanetaryGearSet
+        Gives the speed ratio (:func:`gearfault.gears.kinematics.speed_ratio`).
+
+    Returns
+    -------
+    SpeedReference
+        The reference counting carrier revolutions.
+    """
+    if speed.shaft == "carrier":
+        return speed
+    return speed.on_shaft("carrier", ratio=speed_ratio(gearset, speed.shaft, "carrier"))
 
 
 @dataclass(frozen=True)
@@ -117,7 +138,7 @@ def average_record(
         high_hz=design.bandpass_high_hz,
         name=name,
     )
-    carrier = recording.speed.on_shaft("carrier", ratio=speed_ratio(gearset, recording.speed.shaft, "carrier"))
+    carrier = carrier_reference(recording.speed, gearset)
     kw = dict(fs_hz=recording.fs_hz, speed=carrier, name=name)
     long = synchronous_average(x, samples_per_rev=design.samples_per_rev, revs_per_average=k, **kw)
     spr = design.samples_per_rev

@@ -20,7 +20,7 @@ from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.diagnosis.calibration import assess, calibrate
 from gearfault.diagnosis.design import StudyDesign
-from gearfault.gears.kinematics import speed_ratio
+from gearfault.diagnosis.study import carrier_reference
 from gearfault.io.codecs.diagnosis import (
     ASSESSMENT,
     CALIBRATION,
@@ -99,9 +99,7 @@ def _recording(cfg: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) 
     from gearfault.stages.measured import _refined_speed
 
     m = cfg["measured"]
-    speed = r.speed
-    if speed.shaft != "carrier":
-        speed = speed.on_shaft("carrier", ratio=speed_ratio(g, speed.shaft, "carrier"))
+    speed = carrier_reference(r.speed, g)
     if m["angle_refinement"] == "always" or (m["angle_refinement"] == "auto" and not r.synthetic):
         speed, _how = _refined_speed(r.signal, r.fs_hz, speed, g, m, name=name)
     return Recording(r.signal, r.fs_hz, r.condition, units=r.units, source=name, speed=speed)
@@ -111,10 +109,7 @@ def _setup(stage_config: Mapping[str, Any], first: RecordingArtefact) -> tuple[d
     cfg = validate_config(stage_config, source="stage parameters")
     m = cfg["measured"]
     g = named_gearset(cfg, "measured.gearset", m["gearset"], source="stage parameters")
-    speed = first.speed
-    fc = speed.mean_speed_hz((first.signal.size - 1) / first.fs_hz)
-    if speed.shaft != "carrier":
-        fc /= float(speed_ratio(g, speed.shaft, "carrier"))
+    fc = carrier_reference(first.speed, g).mean_speed_hz((first.signal.size - 1) / first.fs_hz)
     return cfg, g, _design(cfg, first.fs_hz, fc)
 
 

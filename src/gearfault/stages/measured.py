@@ -19,6 +19,7 @@ import numpy as np
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errata import errata_attr
 from gearfault.core.errors import ConfigError, InputError
+from gearfault.diagnosis.study import carrier_reference
 from gearfault.gears.kinematics import kinematics, speed_ratio
 from gearfault.io.codecs.measured import (
     CWT,
@@ -196,9 +197,7 @@ def _estimated_sensor_angle(
     cannot be averaged (the TSA stage then says why)."""
     from gearfault.signals.planet_separation import planet_pass_angle
 
-    carrier = (
-        speed if speed.shaft == "carrier" else speed.on_shaft("carrier", ratio=speed_ratio(g, speed.shaft, "carrier"))
-    )
+    carrier = carrier_reference(speed, g)
     try:
         y = bandpass(x, fs_hz=fs_hz, low_hz=m["bandpass_low_hz"], high_hz=m["bandpass_high_hz"], name=name)
         one = synchronous_average(y, fs_hz=fs_hz, speed=carrier, samples_per_rev=m["samples_per_rev"], name=name)
@@ -270,9 +269,7 @@ def _filtered(m: Mapping[str, Any], g: Any, r: RecordingArtefact, name: str) -> 
         order=m["bandpass_order"],
         name=name,
     )
-    speed = r.speed
-    if speed.shaft != "carrier":
-        speed = speed.on_shaft("carrier", ratio=speed_ratio(g, speed.shaft, "carrier"))
+    speed = carrier_reference(r.speed, g)
     how = speed.origin or speed.kind
     if m["angle_refinement"] == "always" or (m["angle_refinement"] == "auto" and not r.synthetic):
         speed, how = _refined_speed(x, r.fs_hz, speed, g, m, name=name)
