@@ -6,6 +6,10 @@
 #                    .hypothesis/ and replayed first; `make test` always draws the same, seeded examples)
 #   make test-portability  the numerical tests under each OpenBLAS kernel (Haswell, SkylakeX, Zen), 1 and 2 BLAS
 #                    threads and numpy's native and AVX2 SIMD paths (results/portability/matrix.md)
+#   make test-install  `pip install .` alone (no extras, no pins) into a fresh venv per Python of PYTHON_VERSIONS,
+#                    then scripts/install_check.py there: the library and the CLI stages work without Snakemake
+#   make test-pythons  the test suite, bar the workflow runs, in a pinned venv per Python of PYTHON_VERSIONS
+#   make test-lowest   the same at the lower bounds of the declared ranges (constraints-lowest.txt, Python 3.11)
 #   make lint        ruff + import-linter only
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
@@ -20,14 +24,14 @@ STAMP := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | sha256s
 # matrices take one of two times (2x apart) from run to run, which no tolerance can absorb.
 BENCH_ENV = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 
-.PHONY: all venv reproduce test test-portability fuzz lint bench clean distclean slurm-up slurm-down reproduce-slurm
+.PHONY: all venv reproduce test test-install test-pythons test-lowest test-portability fuzz lint bench clean distclean slurm-up slurm-down reproduce-slurm
 
 all: test
 
 $(STAMP): pyproject.toml constraints.txt
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --upgrade "pip==26.3" 2>&1 | grep -v "^WARNING: Location" || true
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[dev]' 2>&1 | grep -v "^WARNING: Location" || true
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[dev,slurm]' 2>&1 | grep -v "^WARNING: Location" || true
 	$(BIN)/python -c "import gearfault, snakemake, xarray, netCDF4, pytest" 
 	@rm -f $(VENV)/.installed-*
 	@touch $@
@@ -36,7 +40,7 @@ venv: $(STAMP)
 
 reproduce: venv
 	$(BIN)/snakemake --cores $(CORES)
-	$(BIN)/snakemake --report results/report.html 2>&1 | grep -v "RuntimeWarning\|tracemalloc\|never awaited\|TBDString" || true
+	$(BIN)/snakemake --report results/report.html
 	@test -s results/report.html
 	@echo "Done: results/reproduction.md, results/report.html, results/figures/gallery.md, results/recordings/*.rrd"
 
@@ -47,6 +51,39 @@ lint: venv
 
 test: lint
 	$(BIN)/python -m pytest
+
+# Python versions the package supports; each is pyenv's newest 3.X.* if pyenv has one, else python3.X on PATH.
+PYTHON_VERSIONS ?= 3.11 3.12 3.13
+PYENV_ROOT ?= $(HOME)/.pyenv
+python_for = $(or $(lastword $(sort $(wildcard $(PYENV_ROOT)/versions/$(1).*/bin/python))),$(shell command -v python$(1)),$(error no Python $(1): install it, e.g. pyenv install $(1)))
+# The suite without the workflow runs (those need the one pinned venv's Snakemake and take minutes each).
+UNIT_TESTS = -m "not workflow and not reliability and not slurm" -p no:cacheprovider -q
+
+test-install:
+	@for v in $(PYTHON_VERSIONS); do \
+		py=$$(case $$v in 3.11) echo "$(call python_for,3.11)";; 3.12) echo "$(call python_for,3.12)";; \
+			3.13) echo "$(call python_for,3.13)";; *) echo "python$$v";; esac); \
+		dir=$$(mktemp -d /tmp/gearfault-install-$$v.XXXX); echo "== Python $$v ($$py): pip install . into $$dir"; \
+		$$py -m venv $$dir && $$dir/bin/python -m pip install --quiet --disable-pip-version-check . 2>&1 \
+			| grep -v "^WARNING: Location" || true; \
+		(cd $$dir && PATH=$$dir/bin:$$PATH $$dir/bin/python $(CURDIR)/scripts/install_check.py) || exit 1; \
+		rm -rf $$dir; done
+
+test-pythons:
+	@for v in $(PYTHON_VERSIONS); do \
+		py=$$(case $$v in 3.11) echo "$(call python_for,3.11)";; 3.12) echo "$(call python_for,3.12)";; \
+			3.13) echo "$(call python_for,3.13)";; *) echo "python$$v";; esac); \
+		venv=.venv-$$v; echo "== Python $$v ($$py): $$venv"; \
+		test -x $$venv/bin/python || $$py -m venv $$venv; \
+		$$venv/bin/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[dev,slurm]' 2>&1 \
+			| grep -v "^WARNING: Location" || true; \
+		$$venv/bin/python -m pytest $(UNIT_TESTS) || exit 1; done
+
+test-lowest:
+	@test -x .venv-lowest/bin/python || $(call python_for,3.11) -m venv .venv-lowest
+	.venv-lowest/bin/python -m pip install --quiet --disable-pip-version-check -c constraints-lowest.txt -e '.[dev]' 2>&1 \
+		| grep -v "^WARNING: Location" || true
+	.venv-lowest/bin/python -m pytest $(UNIT_TESTS)
 
 FUZZ_ROUNDS ?= 10
 fuzz: venv

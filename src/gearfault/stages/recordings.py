@@ -13,7 +13,20 @@ from gearfault.io.codecs.dynamics import PLANETARY_CASE, SPUR_CASE
 from gearfault.io.codecs.fstar import FSTAR_MODEL, ORDER_GRID, PSD
 from gearfault.io.codecs.measured import CWT, RECORDING, TSA
 from gearfault.io.config import validate_config
-from gearfault.io.recordings import record_measured, record_planetary, record_spur
+
+
+def _recorders() -> Any:
+    """The recording writers of :mod:`gearfault.io.recordings`, or a clear error when Rerun is not installed."""
+    try:
+        from gearfault.io import recordings
+    except ModuleNotFoundError as exc:
+        if exc.name != "rerun" and not str(exc.name).startswith("rerun."):
+            raise
+        raise InputError(
+            "the Rerun recordings (gearfault record) need the rerun-sdk package, which the library alone does not "
+            "install: pip install 'gearfault[workflow]' (the Snakemake workflow and Rerun)"
+        ) from None
+    return recordings
 
 
 def _max_raw(stage_config: Mapping[str, Any]) -> int:
@@ -53,13 +66,15 @@ def run_record(
     ConfigError
         If the config is invalid.
     InputError
-        If ``what`` is none of the three, or ``measured`` is given other than 6 or 8 inputs.
+        If ``what`` is none of the three, ``measured`` is given other than 6 or 8 inputs, or rerun-sdk is not
+        installed (``pip install 'gearfault[workflow]'``).
     """
     max_raw = _max_raw(stage_config)
+    rec = _recorders()
     if what == "spur":
-        return record_spur(SPUR_CASE.read(inputs[0]), out, case)
+        return rec.record_spur(SPUR_CASE.read(inputs[0]), out, case)
     if what == "planetary":
-        return record_planetary(PLANETARY_CASE.read(inputs[0]), out, case)
+        return rec.record_planetary(PLANETARY_CASE.read(inputs[0]), out, case)
     if what != "measured":
         raise InputError(f"gearfault record {what!r}: choose spur, planetary or measured")
     if len(inputs) not in (6, 8):
@@ -70,4 +85,4 @@ def run_record(
     codecs = (RECORDING, TSA, CWT, ORDER_GRID, FSTAR_MODEL, PSD, DISTANCE, LOCALIZATION)
     names = ("rig", "tsa", "cwt", "grid", "model", "psd", "distance", "localization")
     arts = {n: c.read(p) for n, c, p in zip(names, codecs, inputs, strict=False)}
-    return record_measured(case, out, max_raw_samples=max_raw, **arts)
+    return rec.record_measured(case, out, max_raw_samples=max_raw, **arts)
