@@ -123,3 +123,60 @@ def test_a_model_unstable_at_every_time_is_said_in_the_psd_artefact_and_the_log(
     assert np.isnan(psd["psd_db"].values).all()
     assert int(psd.attrs["masked_unstable_times"]) == psd.sizes["time"]
     assert "unstable at every one of its" in caplog.text and "fstar.na_range" in caplog.text
+
+
+def test_a_job_log_shows_the_grid_move(tsa, tmp_path):
+    """Under Snakemake a job's output goes to its log, not a terminal: the CLI stage writes progress lines there
+    (percent, rate, time left) and a last one when it ends, instead of a tqdm bar nobody sees."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    cfg, t, _ = tsa
+    log = tmp_path / "grid.log"
+    with open(log, "w") as fh:
+        subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "gearfault.cli",
+                "-v",
+                "fstar",
+                "grid",
+                "--inputs",
+                str(t),
+                "--params",
+                json.dumps(cfg),
+                "--out",
+                str(tmp_path / "grid.nc"),
+            ],
+            stdout=fh,
+            stderr=subprocess.STDOUT,
+            check=True,
+            env={**os.environ, "GEARFAULT_PROGRESS_INTERVAL_S": "1e-9"},
+        )
+    lines = [ln for ln in log.read_text().splitlines() if "gearfault.progress" in ln]
+    assert any("BIC grid severe_pitting: 1/4 p_a columns (25 %)" in ln and "left" in ln for ln in lines), lines
+    assert "BIC grid severe_pitting: 4/4 p_a columns (100 %)" in lines[-1] and "done in" in lines[-1]
+
+
+def test_progress_lines_come_at_the_interval_and_say_how_long_is_left(caplog):
+    import logging
+
+    from gearfault.stages._progress import Progress
+
+    now = [0.0]
+    with caplog.at_level(logging.INFO, logger="gearfault.progress"):
+        with Progress("APD x", "removal", total=40, interval_s=10.0, clock=lambda: now[0]) as p:
+            for k in range(1, 41):
+                now[0] = k * 1.0  # one removal a second
+                p.update(k)
+    msgs = [r.getMessage() for r in caplog.records]
+    assert msgs[0] == "APD x: 10/40 removals (25 %), 1 removals/s, about 0:00:30 left"
+    assert len(msgs) == 5 and msgs[-1] == "APD x: 40/40 removals (100 %), 1 removals/s, done in 0:00:40"
+    caplog.clear()
+    with caplog.at_level(logging.INFO, logger="gearfault.progress"):
+        with Progress("quiet", total=3, enabled=False, interval_s=0.0) as p:
+            p.update(3)
+    assert caplog.records == []

@@ -29,7 +29,7 @@ planet alike; then the sun or the ring, whichever stands further beyond its thre
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -349,6 +349,7 @@ def calibrate(
     sensor_angle_rad: float = 0.0,
     pfa: float | None = None,
     names: Sequence[str] | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> Calibration:
     """The reference and null distributions of the healthy records, cut into 2 K-revolution segments.
 
@@ -369,6 +370,8 @@ def calibrate(
         The false-alarm probability, in (0, 1); ``design.pfa`` when None.
     names : sequence of str, optional
         The records' names for messages (their sources by default).
+    progress : callable, optional
+        ``progress(done, total)`` after each segment is averaged and each null segment measured.
 
     Returns
     -------
@@ -415,11 +418,18 @@ def calibrate(
             f"{need_null} more for the null distribution; {supported}: record {more} carrier revolutions "
             f"(about {more / fc:.3g} s) more of the healthy gearbox, list more healthy recordings, or raise the PFA"
         )
-    averaged = [
-        average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source) for s in segments
-    ]
+    steps = 2 * len(segments) - n_ref
+    averaged = []
+    for i, s in enumerate(segments):
+        averaged.append(average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source))
+        if progress is not None:
+            progress(i + 1, steps)
     ref = healthy_reference(averaged[:n_ref], gearset=gearset, design=design)
-    results = [record_statistics(a, ref, gearset=gearset, design=design) for a in averaged[n_ref:]]
+    results = []
+    for i, a in enumerate(averaged[n_ref:]):
+        results.append(record_statistics(a, ref, gearset=gearset, design=design))
+        if progress is not None:
+            progress(len(segments) + i + 1, steps)
     null = {s: np.array([r.statistics[s] for r in results]) for s in STATISTICS}
     null_w = {w: np.array([r.witnesses.get(w, np.nan) for r in results]) for w in WITNESSES}
     mean_long = np.mean([a.long.average for a in averaged[:n_ref]], axis=0)
@@ -506,6 +516,7 @@ def assess(
     gearset: PlanetaryGearSet,
     design: StudyDesign,
     name: str = "record",
+    progress: Callable[[int, int], None] | None = None,
 ) -> Assessment:
     """Every statistic of one record against the healthy null: p-values, decisions at the PFA, and where.
 
@@ -524,6 +535,8 @@ def assess(
         The processing the calibration used.
     name : str
         The record's name in messages.
+    progress : callable, optional
+        ``progress(done, total)`` after each segment (the stages report it in the job's log).
 
     Returns
     -------
@@ -548,15 +561,19 @@ def assess(
             f"the reference (its first {offset.offset_rev:.3g} revolutions precede the reference's origin): "
             "record longer"
         )
-    results = tuple(
-        record_statistics(
-            average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source),
-            calibration.reference,
-            gearset=gearset,
-            design=design,
+    measured = []
+    for i, s in enumerate(segments):
+        measured.append(
+            record_statistics(
+                average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source),
+                calibration.reference,
+                gearset=gearset,
+                design=design,
+            )
         )
-        for s in segments
-    )
+        if progress is not None:
+            progress(i + 1, len(segments))
+    results = tuple(measured)
     stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in STATISTICS}
     p = {s: calibration.p_value(s, v) for s, v in stats.items()}
     alarms = {s: bool(v <= calibration.pfa) for s, v in p.items()}

@@ -35,6 +35,7 @@ from gearfault.io.codecs.measured import RECORDING, RecordingArtefact
 from gearfault.io.config import validate_config
 from gearfault.io.models import named_gearset
 from gearfault.signals import Recording
+from gearfault.stages._progress import Progress
 
 log = logging.getLogger(__name__)
 
@@ -145,13 +146,15 @@ def run_calibration(stage_config: Mapping[str, Any], recordings: Sequence[str | 
     cfg, g, design = _setup(stage_config, arts[0])
     recs = [_recording(cfg, g, a, str(p)) for a, p in zip(arts, recordings, strict=True)]
     try:
-        cal = calibrate(
-            recs,
-            gearset=g,
-            design=design,
-            sensor_angle_rad=arts[0].planet0_sensor_carrier_angle_rad,
-            names=[str(p) for p in recordings],
-        )
+        with Progress("calibration: healthy segments averaged, then measured", "segment") as bar:
+            cal = calibrate(
+                recs,
+                gearset=g,
+                design=design,
+                sensor_angle_rad=arts[0].planet0_sensor_carrier_angle_rad,
+                names=[str(p) for p in recordings],
+                progress=bar.update,
+            )
     except InputError as exc:
         raise InputError(f"{exc} (config keys detection.pfa = {design.pfa:g}, measured.reference_conditions)") from None
     log.info(
@@ -201,7 +204,15 @@ def run_assessment(
             f"{calibration}: calibrated at PFA {c.calibration.pfa:g}, but detection.pfa = {design.pfa:g}; rerun the "
             "calibration"
         )
-    a = assess(_recording(cfg, g, art, str(recording)), c.calibration, gearset=g, design=design, name=str(recording))
+    with Progress(f"assessment of {art.condition}", "segment") as bar:
+        a = assess(
+            _recording(cfg, g, art, str(recording)),
+            c.calibration,
+            gearset=g,
+            design=design,
+            name=str(recording),
+            progress=bar.update,
+        )
     cal = c.calibration
     thresholds = {k: cal.threshold(k) for k in (*cal.null, *cal.null_witnesses)}
     record = AssessmentArtefact(

@@ -120,7 +120,7 @@ def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: s
     f, _m, _g = _cfg(stage_config)
     tsa = TSA.read(tsa_path)
     x = tsa.one_rev.average
-    bar, update = progress_bar(f"BIC grid {tsa.condition}")
+    bar, update = progress_bar(f"BIC grid {tsa.condition}", "p_a column")
     with bar:
         grid = select_fstar_order(
             x,
@@ -246,7 +246,7 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
     ctx = _context(tsa)
     x, fs = tsa.one_rev.average, ctx.sampling_rate_hz
     na = grid.best_na
-    bar, update = progress_bar(f"APD {tsa.condition}")
+    bar, update = progress_bar(f"APD {tsa.condition}", "removal")
     with bar:
         ref = refine_basis(
             x,

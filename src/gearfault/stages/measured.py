@@ -51,6 +51,7 @@ from gearfault.signals import (
     synchronous_average,
 )
 from gearfault.signals.refinement import refine_speed
+from gearfault.stages._progress import integration_progress
 
 log = logging.getLogger(__name__)
 
@@ -111,14 +112,15 @@ def run_recording(stage_config: Mapping[str, Any], condition: str, out: str | Pa
                 f"config key 'measured.conditions' has {condition!r}: the {m['rig']} rig knows {', '.join(known)}"
             )
         if m["rig"] == "dynamic":
-            rec = simulate_dynamic_recording(
-                condition=condition,
-                duration_s=m["duration_s"],
-                rng=_condition_seed(m["seed"], condition),
-                location=m["fault_location"],
-                gearset=g,
-                params=dynamic_rig_from_config(m, source="stage parameters"),
-            )
+            with integration_progress(f"dynamic rig, {condition}"):
+                rec = simulate_dynamic_recording(
+                    condition=condition,
+                    duration_s=m["duration_s"],
+                    rng=_condition_seed(m["seed"], condition),
+                    location=m["fault_location"],
+                    gearset=g,
+                    params=dynamic_rig_from_config(m, source="stage parameters"),
+                )
             sign = float(rec.metadata["planet_angles_sign"])
         else:
             rec = simulate_recording(

@@ -28,7 +28,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from tqdm import tqdm
 
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
@@ -54,6 +53,7 @@ from gearfault.io.codecs.diagnosis import (
     StudyReferenceArtefact,
 )
 from gearfault.rig import DynamicRigParameters, RigParameters, simulate_dynamic_recording, simulate_recording
+from gearfault.stages._progress import progress_iter
 from gearfault.stages.plan import (  # noqa: F401 (the planning functions are part of this stage's API)
     GROUPS,
     design_from_config,
@@ -127,8 +127,8 @@ def _run_records(
     """The records ``indices`` of one cell and group, against the cell's reference."""
     idx = list(indices)
     results, severity, replicate = [], [], []
-    # progress=None: a bar on a terminal, quiet in CI logs (tqdm's disable=None)
-    for i in tqdm(idx, desc=desc, unit="record", leave=False, disable=True if progress is False else None):
+    # progress=None: a bar on a terminal, log lines in a job's log; False: silent
+    for i in progress_iter(idx, desc, "record", enabled=False if progress is False else None):
         si, rep = (0, i) if group == "healthy" else divmod(i, design.seeds_per_cell)
         results.append(record_statistics(_averaged(design, g, cell, group, si, rep), ref, gearset=g, design=design))
         severity.append(0.0 if group == "healthy" else float(design.severities[si]))
