@@ -75,3 +75,34 @@ def test_without_a_comparison_the_table_keeps_one_column(both):
     assert "FS-TAR models (chapters 6-7)" in sections
     rows = sections["FS-TAR models (chapters 6-7)"]
     assert all(r[2] == "—" for r in rows)
+
+
+def test_the_page_says_whose_data_it_shows(both):
+    """On the synthetic rig the page names the rig; on a user's recordings it names each condition's file (and
+    its checksum), and no longer says the synthetic rig made them."""
+    import dataclasses
+
+    from gearfault.io.codecs.measured import RecordingArtefact
+    from gearfault.stages.reproduction import data_lines
+
+    files, _tmp = both
+    arts = [read_any(f) for f in files]
+    text = "\n".join(data_lines(arts))
+    assert "the dynamic synthetic rig, not measurements" in text and "healthy, severe_pitting" in text
+    assert "also ran on the analytic synthetic rig" in text
+    own = [a for a in arts if "comparison" not in str(a.provenance.path)]
+    users = [
+        dataclasses.replace(
+            a,
+            synthetic=False,
+            source_file=f"/data/gearbox/{a.condition}.wav",
+            labels={"rig": "recording", "source_sha256": "ab" * 32},
+        )
+        if isinstance(a, RecordingArtefact)
+        else a
+        for a in own
+    ]
+    text = "\n".join(data_lines(users))
+    assert "your recordings" in text and "synthetic rig, not measurements" not in text
+    assert "- `healthy`: `/data/gearbox/healthy.wav`, sha256 abababababababab..." in text
+    assert "- `severe_pitting`: `/data/gearbox/severe_pitting.wav`" in text

@@ -129,6 +129,8 @@ run_reproduction
     (:mod:`gearfault.stages.reproduction`).
 reproduction_rows, errata_rows, Row
     The table's sections, the errata the artefacts name, and one row (five strings).
+data_lines
+    The page's statement of whose data chapters 4-7 show: which synthetic rig, or which recordings.
 RIG_PHYSICS
     Why each synthetic rig's FS-TAR quantities sit where they do, in words, for the table's explanations.
 ERRATA

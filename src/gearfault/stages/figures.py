@@ -351,8 +351,12 @@ def write_report_captions(out_dir: str | Path) -> list[Path]:
         "modeling and vibration signals via non-stationary time series models* as a Snakemake DAG.",
         "",
         "The figures are grouped by thesis chapter: " + "; ".join(CHAPTERS.values()) + ". Each caption names the "
-        "thesis figure it reproduces and the config keys behind it. The data of chapters 4-7 are **the "
-        "synthetic rig, not measurements**, unless ``measured.source`` is ``recordings``. The side-by-side "
+        "thesis figure it reproduces and the config keys behind it. "
+        "{% if snakemake.config['measured']['source'] == 'recordings' %}The data of chapters 4-7 are **your "
+        "recordings**: {% for c, e in snakemake.config['measured']['recordings'].items() %}``{{ c }}`` from "
+        "``{{ e['path'] }}``{% if not loop.last %}; {% endif %}{% endfor %}.{% else %}The data of chapters 4-7 are "
+        "**the {{ snakemake.config['measured']['rig'] }} synthetic rig, not measurements** (the thesis's recordings "
+        "are not available).{% endif %} The detection study runs on the synthetic rig. The side-by-side "
         "table of thesis, reference and gearfault values is ``results/reproduction.md``; the misprints the "
         "project corrects are in ``docs/ERRATA.md``.",
         "",

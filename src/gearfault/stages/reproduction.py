@@ -403,13 +403,6 @@ def _compared(rec: Any) -> str:
     return f"/{path}".split(marker, 1)[1].split("/", 1)[0]
 
 
-def _synthetic(rec: Any) -> bool:
-    """Whether a record was computed from the synthetic rig (records of chapter 3 and the tables say nothing)."""
-    if hasattr(rec, "context"):
-        return bool(rec.context.synthetic)
-    return bool(getattr(rec, "synthetic", False)) or isinstance(rec, StudyArtefact)
-
-
 def errata_rows(artefacts: Sequence[Any]) -> list[tuple[str, str, str]]:
     """Every erratum named in an artefact's ``errata`` attribute: (linked id, what it corrects, artefacts).
 
@@ -439,6 +432,57 @@ def errata_rows(artefacts: Sequence[Any]) -> list[tuple[str, str, str]]:
     return [(_e(e), REGISTRY.get(e, ""), ", ".join(sorted(where[e]))) for e in ids]
 
 
+def data_lines(arts: Sequence[Any]) -> list[str]:
+    """The page's statement of whose data chapters 4-7 show: which synthetic rig, or which recordings.
+
+    Parameters
+    ----------
+    arts : sequence
+        The page's artefacts; the recordings of the measured chain (not those under ``results/comparison/``)
+        decide, and the detection study (always on a synthetic rig) and the comparison rigs are named apart.
+
+    Returns
+    -------
+    list of str
+        Markdown lines, ending with a blank line (none if no chapter 4-7 artefact is among ``arts``).
+    """
+    records = [a for a in arts if isinstance(a, RecordingArtefact)]
+    main = sorted((a for a in records if not _compared(a)), key=lambda a: a.condition)
+    compared = sorted({_compared(a) for a in records if _compared(a)})
+    study = [a for a in arts if isinstance(a, StudyArtefact)]
+    out: list[str] = []
+    if main and all(a.synthetic for a in main):
+        rig = str(main[0].labels.get("rig", "")) or "synthetic"
+        out.append(
+            f"Chapters 4-7 run on **the {rig} synthetic rig, not measurements** (conditions "
+            f"{', '.join(a.condition for a in main)}): the thesis's recordings are not available, so their rows "
+            "compare methods, not gearboxes."
+        )
+    elif main:
+        out.append("Chapters 4-7 run on **your recordings** (measured.source: recordings):")
+        out.append("")
+        out += [
+            f"- `{a.condition}`: `{a.source_file}`"
+            + (" (synthetic)" if a.synthetic else "")
+            + (f", sha256 {a.labels['source_sha256'][:16]}..." if a.labels.get("source_sha256") else "")
+            for a in main
+        ]
+        out.append("")
+        out.append(
+            "The thesis's numbers come from its Coventry rig; where this page sets them beside yours, the rows compare "
+            "gearboxes and recordings, not only methods."
+        )
+    if compared:
+        out.append("")
+        out.append(
+            f"The same FS-TAR chain also ran on the {' and '.join(compared)} synthetic rig (results/comparison/)."
+        )
+    if study:
+        out.append("")
+        out.append("The detection study (results/diagnosis/detection_study.md) runs on the synthetic rig, always.")
+    return [*out, ""] if out else []
+
+
 def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html: str | Path) -> Path:
     """Write the side-by-side table as markdown and as a self-contained HTML page.
 
@@ -465,7 +509,6 @@ def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html:
         raise InputError("gearfault reproduction: give the artefacts with --inputs")
     arts = [read_any(p) for p in inputs]
     sections = reproduction_rows(arts, THESIS_TABLE_3_6)
-    synthetic = any(_synthetic(a) for a in arts)
     lines = [
         "# Reproduction: the thesis beside the references and gearfault",
         "",
@@ -473,12 +516,7 @@ def run_reproduction(inputs: Sequence[str | Path], out_md: str | Path, out_html:
         "reason for a difference, with the erratum that changed the number (docs/ERRATA.md).",
         "",
     ]
-    if synthetic:
-        lines += [
-            "Chapters 4-7 run on **the synthetic rig, not measurements**: the thesis's recordings are not "
-            "available, so their rows compare methods, not gearboxes.",
-            "",
-        ]
+    lines += data_lines(arts)
     for title, rows in sections.items():
         header = "| quantity | thesis | reference | gearfault | agreement / explanation |"
         if ": the thesis, the " in title:  # the rigs side by side: the reference column holds the other rig
