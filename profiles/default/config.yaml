@@ -9,3 +9,6 @@ max-checksum-file-size: 200000000
 default-resources:
   mem_mb: 1000
   runtime: 10
+  # A constant, not Snakemake's max(2 * input.size_mb, 1000): at `snakemake --report` time that default is left
+  # an unawaited coroutine per rule, and Python prints three RuntimeWarning lines for each (about 150 in all).
+  disk_mb: 1000

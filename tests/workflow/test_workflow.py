@@ -196,6 +196,11 @@ def test_report_is_offline_html_with_captions(workdir):
     assert "Thesis Fig 7.1" in html and "Chapter 3" in html
     assert not re.search(r"<script[^>]+src=\"https?://", html)  # no external scripts
     assert not list((workdir / "results").rglob("*.tmp"))
+    # run directly, as a user would, the report command prints no Python warnings (the Makefile filters nothing)
+    noise = [ln for ln in (r.stdout + r.stderr).splitlines() if "Warning" in ln or "never awaited" in ln]
+    assert noise == [], noise[:6]
+    # and the captions say whose data the chapters 4-7 figures show (here: the CI config's synthetic rig)
+    assert "the dynamic synthetic rig, not measurements" in html
 
 
 def test_second_run_is_a_no_op(workdir):

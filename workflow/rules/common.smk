@@ -5,7 +5,7 @@ from pathlib import Path
 
 from gearfault.core.canonical import canonical_json
 from gearfault.core.errors import ConfigError
-from gearfault.io.config import load_yaml, validate_config
+from gearfault.io.config import check_manifest_headers, load_yaml, validate_config
 
 try:
     # Snakemake has already read the config files; read them again as the CLI does, which refuses anchors and
@@ -15,6 +15,9 @@ try:
     # A job's own Snakemake process (a cluster job starts two) skips building the models: the process that
     # planned the DAG built them from the same config.
     CFG = validate_config(config, source="workflow config", build_models=workflow.is_main_process)
+    if workflow.is_main_process and CFG["measured"]["source"] == "recordings":
+        # what the recordings' headers say (channels, one sampling rate for all), before any job runs
+        check_manifest_headers(CFG["measured"], source="workflow config")
 except ConfigError as exc:
     raise WorkflowError(f"gearfault: {exc}") from None
 
@@ -22,6 +25,27 @@ except ConfigError as exc:
 # (the project's .venv): put its bin folder first on PATH for the shell jobs.
 shell.prefix(f'set -euo pipefail; export PATH="{Path(sys.executable).parent}:$PATH"; ')
 FIG_EXT = CFG["figures"]["format"]
+
+
+def params_file(text):
+    """A job's parameters as a file named by their content: ``.snakemake/gearfault/params/<sha256>.json``.
+
+    The rules pass it as ``--params-file``, so a failed job's command (which Snakemake prints) is one short line,
+    not kilobytes of JSON; the name changes exactly when the content does, so Snakemake's params trigger still
+    reruns a job whose parameters changed. Written once, atomically (by whichever process plans the DAG first)."""
+    import hashlib
+    import os
+    import tempfile
+
+    folder = Path(".snakemake") / "gearfault" / "params"
+    path = folder / f"{hashlib.sha256(text.encode()).hexdigest()[:20]}.json"
+    if not path.is_file():
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".json")
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    return str(path)
 
 
 def stage_params(stage, *, gearsets=True):

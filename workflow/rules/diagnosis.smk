@@ -11,7 +11,7 @@ rule diagnosis_distance:
     output:
         "results/{prefix}diagnosis/{condition}_distance.nc",
     params:
-        cfg=lambda w: condition_params(w.prefix, w.condition),
+        cfg=lambda w: params_file(condition_params(w.prefix, w.condition)),
         schema=SCHEMA["distance"],
     log:
         "logs/{prefix}diagnosis/{condition}_distance.log",
@@ -22,7 +22,7 @@ rule diagnosis_distance:
     shell:
         "gearfault -v diagnosis distance --inputs {input.ref:q} {input.model:q} {input.tsa:q} {input.sidebands:q}"
         " {input.ref_tsa:q}"
-        " --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        " --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule diagnosis_localization:
@@ -33,7 +33,7 @@ rule diagnosis_localization:
         nc="results/{prefix}diagnosis/localization.nc",
         md="results/{prefix}diagnosis/localization.md",
     params:
-        cfg=lambda w: measured_params(w.prefix),
+        cfg=lambda w: params_file(measured_params(w.prefix)),
         schema=SCHEMA["localization"],
     log:
         "logs/{prefix}diagnosis/localization.log",
@@ -42,7 +42,7 @@ rule diagnosis_localization:
         mem_mb=800,
         runtime=5,
     shell:
-        "gearfault -v diagnosis localization --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
+        "gearfault -v diagnosis localization --inputs {input:q} --params-file {params.cfg:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"
 
 
@@ -56,7 +56,7 @@ rule detection_calibration:
     output:
         "results/{prefix}diagnosis/calibration.nc",
     params:
-        cfg=lambda w: calibration_params(w.prefix),
+        cfg=lambda w: params_file(calibration_params(w.prefix)),
         schema=SCHEMA["calibration"],
     log:
         "logs/{prefix}diagnosis/calibration.log",
@@ -66,7 +66,7 @@ rule detection_calibration:
         runtime=30,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
-        " gearfault -v detection calibration --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        " gearfault -v detection calibration --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule detection_assessment:
@@ -76,7 +76,7 @@ rule detection_assessment:
     output:
         "results/{prefix}diagnosis/{condition}_detection.nc",
     params:
-        cfg=lambda w: condition_params(w.prefix, w.condition, detection=True),
+        cfg=lambda w: params_file(condition_params(w.prefix, w.condition, detection=True)),
         schema=SCHEMA["assessment"],
     log:
         "logs/{prefix}diagnosis/{condition}_detection.log",
@@ -86,7 +86,7 @@ rule detection_assessment:
         runtime=20,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
-        " gearfault -v detection assessment --inputs {input.cal:q} {input.rec:q} --params {params.cfg:q}"
+        " gearfault -v detection assessment --inputs {input.cal:q} {input.rec:q} --params-file {params.cfg:q}"
         " --out {output:q} > {log:q} 2>&1"
 
 
@@ -99,7 +99,7 @@ rule detection_table:
         nc="results/{prefix}diagnosis/detection.nc",
         md="results/{prefix}diagnosis/detection.md",
     params:
-        cfg=lambda w: detection_params(w.prefix),
+        cfg=lambda w: params_file(detection_params(w.prefix)),
         schema=SCHEMA["detection"],
     log:
         "logs/{prefix}diagnosis/detection.log",
@@ -108,7 +108,7 @@ rule detection_table:
         mem_mb=800,
         runtime=5,
     shell:
-        "gearfault -v detection table --inputs {input.cal:q} {input.rows:q} --params {params.cfg:q}"
+        "gearfault -v detection table --inputs {input.cal:q} {input.rows:q} --params-file {params.cfg:q}"
         " --out {output.nc:q} --markdown {output.md:q} > {log:q} 2>&1"
 
 
@@ -122,7 +122,7 @@ rule detection_trend:
         md="results/{prefix}diagnosis/trend.md",
         fig=f"results/{{prefix}}figures/ch7/trend.{FIG_EXT}",
     params:
-        cfg=lambda w: trend_params(w.prefix),
+        cfg=lambda w: params_file(trend_params(w.prefix)),
         schema=SCHEMA["trend"],
     log:
         "logs/{prefix}diagnosis/trend.log",
@@ -131,7 +131,7 @@ rule detection_trend:
         mem_mb=800,
         runtime=5,
     shell:
-        "gearfault -v detection trend --inputs {input.cal:q} {input.rows:q} --params {params.cfg:q}"
+        "gearfault -v detection trend --inputs {input.cal:q} {input.rows:q} --params-file {params.cfg:q}"
         " --out {output.nc:q} --markdown {output.md:q} --figure {output.fig:q} > {log:q} 2>&1"
 
 
@@ -146,7 +146,7 @@ rule study_reference:
     wildcard_constraints:
         cell=r"c\d+",
     params:
-        cfg=lambda w: study_params(jobs=True, prefix=w.prefix),
+        cfg=lambda w: params_file(study_params(jobs=True, prefix=w.prefix)),
         schema=SCHEMA["study_reference"],
     log:
         "logs/{prefix}diagnosis/study/{cell}-reference.log",
@@ -156,7 +156,7 @@ rule study_reference:
         runtime=10,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
-        " gearfault -v study reference --job {wildcards.cell}-reference --params {params.cfg:q} --out {output:q}"
+        " gearfault -v study reference --job {wildcards.cell}-reference --params-file {params.cfg:q} --out {output:q}"
         " > {log:q} 2>&1"
 
 
@@ -168,7 +168,7 @@ rule study_job:
     wildcard_constraints:
         job=r"c\d+-(healthy|planet|sun|ring)-\d+",
     params:
-        cfg=lambda w: study_params(jobs=True, prefix=w.prefix),
+        cfg=lambda w: params_file(study_params(jobs=True, prefix=w.prefix)),
         schema=SCHEMA["study_job"],
     log:
         "logs/{prefix}diagnosis/study/{job}.log",
@@ -178,7 +178,7 @@ rule study_job:
         runtime=30,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
-        " gearfault -v study job --job {wildcards.job} --reference {input.reference:q} --params {params.cfg:q}"
+        " gearfault -v study job --job {wildcards.job} --reference {input.reference:q} --params-file {params.cfg:q}"
         " --out {output:q} > {log:q} 2>&1"
 
 
@@ -192,7 +192,7 @@ rule detection_study:
         nc="results/{prefix}diagnosis/detection_study.nc",
         md="results/{prefix}diagnosis/detection_study.md",
     params:
-        cfg=lambda w: study_params(prefix=w.prefix),
+        cfg=lambda w: params_file(study_params(prefix=w.prefix)),
         schema=SCHEMA["study"],
         compare=lambda w, input: f"--compare {input.compare[0]}" if input.compare else "",
     log:
@@ -202,7 +202,7 @@ rule detection_study:
         mem_mb=2000,
         runtime=20,
     shell:
-        "gearfault -v study summary --inputs {input.jobs:q} --params {params.cfg:q} {params.compare}"
+        "gearfault -v study summary --inputs {input.jobs:q} --params-file {params.cfg:q} {params.compare}"
         " --out {output.nc:q} --markdown {output.md:q} > {log:q} 2>&1"
 
 

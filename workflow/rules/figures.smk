@@ -15,7 +15,7 @@ rule figure_modes:
         n=r"\d+",
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/modes_N{n}_{ext}.log",
     threads: 1
@@ -24,7 +24,7 @@ rule figure_modes:
         runtime=5,
     shell:
         "gearfault figure-modes --input {input:q} --n-planets {wildcards.n} --out {output:q}"
-        " --params {params.cfg:q} > {log:q} 2>&1"
+        " --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_spur_stiffness:
@@ -40,7 +40,7 @@ rule figure_spur_stiffness:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/spur_mesh_stiffness_{ext}.log",
     threads: 1
@@ -48,7 +48,7 @@ rule figure_spur_stiffness:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-spur stiffness --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-spur stiffness --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_spur_case:
@@ -65,7 +65,7 @@ rule figure_spur_case:
         case="healthy|pitted|cracked",
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/spur_{case}_{ext}.log",
     threads: 1
@@ -73,7 +73,7 @@ rule figure_spur_case:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-spur case --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-spur case --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_spur_comparison:
@@ -89,7 +89,7 @@ rule figure_spur_comparison:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/spur_comparison_{ext}.log",
     threads: 1
@@ -97,7 +97,7 @@ rule figure_spur_comparison:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-spur comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-spur comparison --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_planetary_stiffness:
@@ -114,7 +114,7 @@ rule figure_planetary_stiffness:
         case="healthy|sun_crack|planet_crack",
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_mesh_stiffness_{case}_{ext}.log",
     threads: 1
@@ -122,7 +122,7 @@ rule figure_planetary_stiffness:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-planetary stiffness --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-planetary stiffness --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_planetary_case:
@@ -140,7 +140,7 @@ rule figure_planetary_case:
         case="healthy|sun_crack|planet_crack",
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_{model}_{case}_{ext}.log",
     threads: 1
@@ -148,7 +148,7 @@ rule figure_planetary_case:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-planetary case --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-planetary case --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_planetary_comparison:
@@ -168,7 +168,7 @@ rule figure_planetary_comparison:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_comparison_{ext}.log",
     threads: 1
@@ -176,7 +176,7 @@ rule figure_planetary_comparison:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-planetary comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-planetary comparison --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_planetary_validation:
@@ -192,7 +192,7 @@ rule figure_planetary_validation:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_validation_{ext}.log",
     threads: 1
@@ -200,7 +200,7 @@ rule figure_planetary_validation:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-planetary validation --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-planetary validation --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_measured_recording:
@@ -216,7 +216,7 @@ rule figure_measured_recording:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/recording_{condition}_{ext}.log",
     threads: 1
@@ -224,7 +224,7 @@ rule figure_measured_recording:
         mem_mb=1500,
         runtime=5,
     shell:
-        "gearfault figure-measured recording --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-measured recording --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_measured_condition:
@@ -242,7 +242,7 @@ rule figure_measured_condition:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/measured_{condition}_{ext}.log",
     threads: 1
@@ -250,7 +250,7 @@ rule figure_measured_condition:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-measured condition --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-measured condition --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_measured_comparison:
@@ -267,7 +267,7 @@ rule figure_measured_comparison:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/spectra_comparison_{ext}.log",
     threads: 1
@@ -275,7 +275,7 @@ rule figure_measured_comparison:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-measured comparison --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-measured comparison --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_fstar:
@@ -292,7 +292,7 @@ rule figure_fstar:
         kind="order_grid|model|psd",
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
         what=lambda w: {"order_grid": "grid", "model": "model", "psd": "psd"}[w.kind],
     log:
         "logs/figures/fstar_{kind}_{condition}_{ext}.log",
@@ -301,7 +301,7 @@ rule figure_fstar:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-fstar {params.what} --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-fstar {params.what} --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_distance:
@@ -318,7 +318,7 @@ rule figure_distance:
     wildcard_constraints:
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/distance_{condition}_{ext}.log",
     threads: 1
@@ -326,7 +326,7 @@ rule figure_distance:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-fstar distance --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-fstar distance --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
 
 
 rule figure_detection_study:
@@ -343,7 +343,7 @@ rule figure_detection_study:
         what="roc|auc",
         ext=r"png|svg|pdf",
     params:
-        cfg=figure_params(),
+        cfg=params_file(figure_params()),
     log:
         "logs/figures/detection_study_{what}_{ext}.log",
     threads: 1
@@ -351,7 +351,7 @@ rule figure_detection_study:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault figure-study {wildcards.what} --inputs {input:q} --out {output:q} --params {params.cfg:q}"
+        "gearfault figure-study {wildcards.what} --inputs {input:q} --out {output:q} --params-file {params.cfg:q}"
         " > {log:q} 2>&1"
 
 
@@ -362,7 +362,7 @@ rule figure_gallery:
     output:
         "results/figures/gallery.md",
     params:
-        cfg=gallery_params(),
+        cfg=params_file(gallery_params()),
     log:
         "logs/figures/gallery.log",
     threads: 1
@@ -370,4 +370,4 @@ rule figure_gallery:
         mem_mb=500,
         runtime=5,
     shell:
-        "gearfault figure-gallery --inputs {input:q} --out {output:q} --params {params.cfg:q} > {log:q} 2>&1"
+        "gearfault figure-gallery --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"

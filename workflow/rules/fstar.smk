@@ -11,7 +11,7 @@ rule fstar_order_grid:
     output:
         "results/{prefix}fstar/{condition}_order_grid.nc",
     params:
-        cfg=fstar_params(*GRID_KEYS),
+        cfg=params_file(fstar_params(*GRID_KEYS)),
         schema=SCHEMA["fstar_grid"],
     log:
         "logs/{prefix}fstar/{condition}_order_grid.log",
@@ -20,7 +20,7 @@ rule fstar_order_grid:
         mem_mb=1500,
         runtime=10,
     shell:
-        "gearfault -v fstar grid --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v fstar grid --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule fstar_model:
@@ -30,7 +30,7 @@ rule fstar_model:
     output:
         "results/{prefix}fstar/{condition}_model.nc",
     params:
-        cfg=fstar_params(*MODEL_KEYS),
+        cfg=params_file(fstar_params(*MODEL_KEYS)),
         schema=SCHEMA["fstar_model"],
     log:
         "logs/{prefix}fstar/{condition}_model.log",
@@ -39,7 +39,7 @@ rule fstar_model:
         mem_mb=4000,
         runtime=30,
     shell:
-        "gearfault -v fstar model --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v fstar model --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule fstar_psd:
@@ -49,7 +49,7 @@ rule fstar_psd:
     output:
         "results/{prefix}fstar/{condition}_psd.nc",
     params:
-        cfg=fstar_params(*PSD_KEYS),
+        cfg=params_file(fstar_params(*PSD_KEYS)),
         schema=SCHEMA["fstar_psd"],
     log:
         "logs/{prefix}fstar/{condition}_psd.log",
@@ -58,4 +58,4 @@ rule fstar_psd:
         mem_mb=1500,
         runtime=10,
     shell:
-        "gearfault -v fstar psd --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v fstar psd --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"

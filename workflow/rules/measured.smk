@@ -15,7 +15,7 @@ rule measured_recording:
     output:
         "results/{prefix}rig/{condition}.nc",
     params:
-        cfg=lambda w: condition_params(w.prefix, w.condition),
+        cfg=lambda w: params_file(condition_params(w.prefix, w.condition)),
         schema=SCHEMA["rig"],
     log:
         "logs/{prefix}rig/{condition}.log",
@@ -24,7 +24,7 @@ rule measured_recording:
         mem_mb=1500,
         runtime=10,
     shell:
-        "gearfault -v measured recording --condition {wildcards.condition} --params {params.cfg:q}"
+        "gearfault -v measured recording --condition {wildcards.condition} --params-file {params.cfg:q}"
         " --out {output:q} > {log:q} 2>&1"
 
 
@@ -35,7 +35,7 @@ rule measured_tsa:
     output:
         "results/{prefix}tsa/{condition}.nc",
     params:
-        cfg=lambda w: condition_params(w.prefix, w.condition),
+        cfg=lambda w: params_file(condition_params(w.prefix, w.condition)),
         schema=SCHEMA["tsa"],
     log:
         "logs/{prefix}tsa/{condition}.log",
@@ -44,7 +44,7 @@ rule measured_tsa:
         mem_mb=2000,
         runtime=10,
     shell:
-        "gearfault -v measured tsa --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v measured tsa --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule measured_spectra:
@@ -55,7 +55,7 @@ rule measured_spectra:
     output:
         "results/{prefix}spectra/{condition}.nc",
     params:
-        cfg=lambda w: condition_params(w.prefix, w.condition),
+        cfg=lambda w: params_file(condition_params(w.prefix, w.condition)),
         schema=SCHEMA["spectra"],
     log:
         "logs/{prefix}spectra/{condition}.log",
@@ -64,7 +64,7 @@ rule measured_spectra:
         mem_mb=2000,
         runtime=10,
     shell:
-        "gearfault -v measured spectra --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v measured spectra --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule measured_sidebands:
@@ -75,7 +75,7 @@ rule measured_sidebands:
         nc="results/{prefix}spectra/sidebands.nc",
         md="results/{prefix}spectra/sidebands.md",
     params:
-        cfg=lambda w: measured_params(w.prefix),
+        cfg=lambda w: params_file(measured_params(w.prefix)),
         schema=SCHEMA["sidebands"],
     log:
         "logs/{prefix}spectra/sidebands.log",
@@ -84,7 +84,7 @@ rule measured_sidebands:
         mem_mb=1000,
         runtime=5,
     shell:
-        "gearfault -v measured sidebands --inputs {input:q} --params {params.cfg:q} --out {output.nc:q}"
+        "gearfault -v measured sidebands --inputs {input:q} --params-file {params.cfg:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"
 
 
@@ -94,7 +94,7 @@ rule measured_cwt:
     output:
         "results/cwt/{condition}.nc",
     params:
-        cfg=lambda w: condition_params("", w.condition),
+        cfg=lambda w: params_file(condition_params("", w.condition)),
         schema=SCHEMA["cwt"],
     log:
         "logs/cwt/{condition}.log",
@@ -103,4 +103,4 @@ rule measured_cwt:
         mem_mb=2000,
         runtime=10,
     shell:
-        "gearfault -v measured cwt --inputs {input:q} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v measured cwt --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"

@@ -8,7 +8,7 @@ rule planetary_case:
         model="rotational|nonlinear",
         case="healthy|sun_crack|planet_crack",
     params:
-        cfg=planetary_params(),
+        cfg=params_file(planetary_params()),
         schema=SCHEMA["planetary_case"],
     log:
         "logs/planetary/{model}_{case}.log",
@@ -17,7 +17,7 @@ rule planetary_case:
         mem_mb=2000,
         runtime=20,
     shell:
-        "gearfault -v planetary case --model {wildcards.model} --case {wildcards.case} --params {params.cfg:q}"
+        "gearfault -v planetary case --model {wildcards.model} --case {wildcards.case} --params-file {params.cfg:q}"
         " --out {output:q} > {log:q} 2>&1"
 
 
@@ -33,7 +33,7 @@ rule planetary_sidebands:
         nc="results/planetary/sidebands.nc",
         md="results/planetary/sidebands.md",
     params:
-        cfg=planetary_params(),
+        cfg=params_file(planetary_params()),
         schema=SCHEMA["planetary_sidebands"],
     log:
         "logs/planetary/sidebands.log",
@@ -42,7 +42,7 @@ rule planetary_sidebands:
         mem_mb=1000,
         runtime=10,
     shell:
-        "gearfault -v planetary sidebands --params {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
+        "gearfault -v planetary sidebands --params-file {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"
 
 
@@ -51,7 +51,7 @@ rule planetary_validation:
     output:
         "results/planetary/validation.nc",
     params:
-        cfg=planetary_params(),
+        cfg=params_file(planetary_params()),
         schema=SCHEMA["planetary_validation"],
     log:
         "logs/planetary/validation.log",
@@ -60,4 +60,4 @@ rule planetary_validation:
         mem_mb=2000,
         runtime=20,
     shell:
-        "gearfault -v planetary validation --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v planetary validation --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"

@@ -10,7 +10,7 @@ rule recording_spur:
     wildcard_constraints:
         case="healthy|pitted|cracked",
     params:
-        cfg=recording_params(),
+        cfg=params_file(recording_params()),
     log:
         "logs/recordings/spur_{case}.log",
     threads: 1
@@ -18,7 +18,7 @@ rule recording_spur:
         mem_mb=1500,
         runtime=5,
     shell:
-        "gearfault -v record spur --case spur_{wildcards.case} --inputs {input:q} --params {params.cfg:q}"
+        "gearfault -v record spur --case spur_{wildcards.case} --inputs {input:q} --params-file {params.cfg:q}"
         " --out {output:q} > {log:q} 2>&1"
 
 
@@ -32,7 +32,7 @@ rule recording_planetary:
         model="rotational|nonlinear",
         case="healthy|sun_crack|planet_crack",
     params:
-        cfg=recording_params(),
+        cfg=params_file(recording_params()),
     log:
         "logs/recordings/planetary_{model}_{case}.log",
     threads: 1
@@ -41,7 +41,7 @@ rule recording_planetary:
         runtime=5,
     shell:
         "gearfault -v record planetary --case planetary_{wildcards.model}_{wildcards.case} --inputs {input:q}"
-        " --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        " --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule recording_measured:
@@ -51,7 +51,7 @@ rule recording_measured:
     output:
         "results/recordings/measured_{condition}.rrd",
     params:
-        cfg=recording_params(),
+        cfg=params_file(recording_params()),
     log:
         "logs/recordings/measured_{condition}.log",
     threads: 1
@@ -60,4 +60,4 @@ rule recording_measured:
         runtime=10,
     shell:
         "gearfault -v record measured --case measured_{wildcards.condition} --inputs {input:q}"
-        " --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        " --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"

@@ -6,7 +6,7 @@ rule spur_stiffness:
     output:
         "results/spur/mesh_stiffness.nc",
     params:
-        cfg=stage_params("spur", gearsets=False),
+        cfg=params_file(stage_params("spur", gearsets=False)),
         schema=SCHEMA["spur_stiffness"],
     log:
         "logs/spur/mesh_stiffness.log",
@@ -15,7 +15,7 @@ rule spur_stiffness:
         mem_mb=800,
         runtime=5,
     shell:
-        "gearfault -v spur stiffness --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v spur stiffness --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule spur_case:
@@ -24,7 +24,7 @@ rule spur_case:
     wildcard_constraints:
         case="healthy|pitted|cracked",
     params:
-        cfg=stage_params("spur", gearsets=False),
+        cfg=params_file(stage_params("spur", gearsets=False)),
         schema=SCHEMA["spur_case"],
     log:
         "logs/spur/{case}.log",
@@ -33,14 +33,14 @@ rule spur_case:
         mem_mb=1500,
         runtime=10,
     shell:
-        "gearfault -v spur case --case {wildcards.case} --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v spur case --case {wildcards.case} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule spur_convergence:
     output:
         "results/spur/convergence.nc",
     params:
-        cfg=stage_params("spur", gearsets=False),
+        cfg=params_file(stage_params("spur", gearsets=False)),
         schema=SCHEMA["spur_convergence"],
     log:
         "logs/spur/convergence.log",
@@ -49,7 +49,7 @@ rule spur_convergence:
         mem_mb=800,
         runtime=10,
     shell:
-        "gearfault -v spur convergence --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v spur convergence --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule spur_comparison:
@@ -60,7 +60,7 @@ rule spur_comparison:
         nc="results/spur/comparison.nc",
         md="results/spur/comparison.md",
     params:
-        cfg=stage_params("spur", gearsets=False),
+        cfg=params_file(stage_params("spur", gearsets=False)),
         schema=SCHEMA["spur_comparison"],
     log:
         "logs/spur/comparison.log",
@@ -69,5 +69,5 @@ rule spur_comparison:
         mem_mb=800,
         runtime=10,
     shell:
-        "gearfault -v spur comparison --params {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
+        "gearfault -v spur comparison --params-file {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
         " --markdown {output.md:q} > {log:q} 2>&1"

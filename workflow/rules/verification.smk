@@ -7,7 +7,7 @@ rule kinematics:
     output:
         "results/verification/kinematics.nc",
     params:
-        cfg=stage_params("kinematics"),
+        cfg=params_file(stage_params("kinematics")),
         schema=SCHEMA["kinematics"],
     log:
         "logs/verification/kinematics.log",
@@ -16,7 +16,7 @@ rule kinematics:
         mem_mb=500,
         runtime=5,
     shell:
-        "gearfault -v kinematics --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v kinematics --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule modal_table:
@@ -24,7 +24,7 @@ rule modal_table:
     output:
         "results/verification/modal_table.nc",
     params:
-        cfg=stage_params("modal_table", gearsets=False),
+        cfg=params_file(stage_params("modal_table", gearsets=False)),
         schema=SCHEMA["modal_table"],
     log:
         "logs/verification/modal_table.log",
@@ -33,7 +33,7 @@ rule modal_table:
         mem_mb=500,
         runtime=5,
     shell:
-        "gearfault -v modal-table --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v modal-table --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
 
 
 rule mesh_phasing:
@@ -41,7 +41,7 @@ rule mesh_phasing:
     output:
         "results/verification/mesh_phasing.nc",
     params:
-        cfg=stage_params("mesh_phasing"),
+        cfg=params_file(stage_params("mesh_phasing")),
         schema=SCHEMA["mesh_phasing"],
     log:
         "logs/verification/mesh_phasing.log",
@@ -50,4 +50,4 @@ rule mesh_phasing:
         mem_mb=500,
         runtime=5,
     shell:
-        "gearfault -v mesh-phasing --params {params.cfg:q} --out {output:q} > {log:q} 2>&1"
+        "gearfault -v mesh-phasing --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
