@@ -306,6 +306,56 @@ def c_manifest_entry_missing(env):
     return argv, [str(p), "'measured.recordings' has no entry for condition 'week12'", "add one with its path"]
 
 
+def _two_wavs(env: Env, rates: tuple[float, float]) -> tuple[Path, Path]:
+    from gearfault.io.readers import write_recording
+    from gearfault.signals.recording import Recording
+
+    out = []
+    for name, fs in zip(("base", "later"), rates, strict=True):
+        x = np.sin(2 * np.pi * 438.0 * np.arange(int(fs * 0.5)) / fs)
+        p = env.file(f"{name}_{int(fs)}.wav")
+        write_recording(Recording(signal=x, fs_hz=fs, channel="0", units="m s-2", source=str(p)), p)
+        out.append(p)
+    return out[0], out[1]
+
+
+def _manifest_yaml(env: Env, a: Path, b: Path, extra: str = "") -> str:
+    return (
+        "measured:\n  source: recordings\n  conditions: [base, later]\n"
+        f"  data_folders: [{env.d}]\n  recordings:\n"
+        f"    base: {{path: {a}, channel: '0', nominal_speed_hz: 6.0}}\n"
+        f"    later: {{path: {b}, channel: '0', nominal_speed_hz: 6.0{extra}}}\n"
+    )
+
+
+def c_manifest_two_sampling_rates(env):
+    """Known from the headers before any job runs: both files and both rates, and a fix that can be followed."""
+    a, b = _two_wavs(env, (51200.0, 25600.0))
+    argv, _p = _validate(env, "tworates", _manifest_yaml(env, a, b))
+    return argv, [
+        "sampled at different rates",
+        f"base ({a}) at 51200 Hz",
+        f"later ({b}) at 25600 Hz",
+        "nothing above 12800 Hz",
+        "resample_poly",
+    ]
+
+
+def c_manifest_rate_disagrees_with_the_header(env):
+    a, b = _two_wavs(env, (51200.0, 51200.0))
+    argv, _p = _validate(env, "fsdiff", _manifest_yaml(env, a, b, ", fs_hz: 50000.0"))
+    return argv, ["'measured.recordings.later.fs_hz' = 50000 Hz", "says 51200 Hz", "fix the manifest"]
+
+
+def c_manifest_channel_not_in_the_file(env):
+    a, b = _two_wavs(env, (51200.0, 51200.0))
+    text = _manifest_yaml(env, a, b).replace(
+        "later: {path: " + str(b) + ", channel: '0'", f"later: {{path: {b}, channel: '3'"
+    )
+    argv, _p = _validate(env, "nochan", text)
+    return argv, ["'measured.recordings.later'", str(b), "'3'"]
+
+
 def c_manifest_entry_without_path(env):
     argv, p = _validate(
         env, "nopath", "measured:\n  source: recordings\n  conditions: [a]\n  recordings:\n    a: {channel: accel}\n"

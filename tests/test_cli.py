@@ -61,3 +61,36 @@ def test_missing_artefact(capsys, tmp_path):
 def test_validate_config(capsys, repo):
     assert main(["validate-config", str(repo / "config/config.yaml"), str(repo / ".test/config/config.yaml")]) == 0
     assert "valid" in capsys.readouterr().out
+
+
+def test_validate_config_reads_the_manifest_headers(tmp_path, capsys, caplog):
+    """validate-config lists every recording from its header (format, rate, length, speed reference) and warns when
+    tacho-referenced and nominal-speed records would be compared."""
+    import logging
+
+    import numpy as np
+
+    from gearfault.io.readers import write_recording
+    from gearfault.signals.recording import Recording
+
+    fs = 25600.0
+    t = np.arange(int(2 * fs)) / fs
+    paths = {}
+    for name in ("base", "later"):
+        p = tmp_path / f"{name}.h5"
+        tacho = ((t * 6.0) % 1.0 < 0.1).astype(float)
+        write_recording(Recording(np.sin(2 * np.pi * 438 * t), fs, "acc", "m s-2", str(p), tacho=tacho), p)
+        paths[name] = p
+    cfg = tmp_path / "own.yaml"
+    cfg.write_text(
+        "measured:\n  source: recordings\n  conditions: [base, later]\n"
+        f"  data_folders: [{tmp_path}]\n  recordings:\n"
+        f"    base: {{path: {paths['base']}, channel: acc, tacho_channel: tacho, tacho_shaft: carrier}}\n"
+        f"    later: {{path: {paths['later']}, channel: acc, nominal_speed_hz: 6.0}}\n"
+    )
+    with caplog.at_level(logging.WARNING, logger="gearfault.io.config"):
+        assert main(["validate-config", str(cfg)]) == 0
+    out = capsys.readouterr().out
+    assert f"base: {paths['base']} (hdf5, 25600 Hz, 2 s, tacho (carrier, 1 pulses/rev))" in out
+    assert f"later: {paths['later']} (hdf5, 25600 Hz, 2 s, nominal speed)" in out
+    assert "later have a nominal speed only, the others a tacho" in caplog.text

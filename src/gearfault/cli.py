@@ -269,13 +269,21 @@ def _cmd_config_reference(args: argparse.Namespace) -> None:
 
 
 def _cmd_validate(args: argparse.Namespace) -> None:
-    from gearfault.io.config import load_yaml, validate_config
+    from gearfault.io.config import check_manifest_headers, load_yaml, validate_config
 
     merged: dict[str, Any] = {}
     for path in args.configfile:
         _deep_update(merged, load_yaml(path))
-    validate_config(merged, source=" + ".join(args.configfile))
-    print(f"{' + '.join(args.configfile)}: valid")
+    source = " + ".join(args.configfile)
+    cfg = validate_config(merged, source=source)
+    if cfg["measured"]["source"] == "recordings":
+        rows = check_manifest_headers(cfg["measured"], source=source)
+        for r in rows:
+            print(
+                f"  {r['condition']}: {r['path']} ({r['format']}, {r['fs_hz']:g} Hz, {r['duration_s']:.4g} s, "
+                f"{r['speed_reference']})"
+            )
+    print(f"{source}: valid")
 
 
 def _deep_update(base: dict[str, Any], new: dict[str, Any]) -> None:

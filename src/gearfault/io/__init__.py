@@ -59,6 +59,9 @@ config_schema, SCHEMA_PATH, MAX_CONFIG_DEPTH
     The config JSON schema (as a dict), the file it is read from, and the deepest nesting a config may have.
 check_recording_paths
     Resolve a manifest's recordings and warn about any outside ``measured.data_folders``.
+check_manifest_headers
+    A manifest's recordings checked from their headers alone before any job runs: channels, rates (one rate
+    for all), speed-reference kinds.
 config_reference_markdown
     The config reference (docs/config-reference.md), generated from the schema.
 log

@@ -26,7 +26,7 @@ from typing import Any
 import jsonschema
 import yaml
 
-from gearfault.core.errors import ConfigError
+from gearfault.core.errors import ConfigError, GearfaultError
 from gearfault.io.models import (
     gearset_from_config,
     lin_parker_from_config,
@@ -527,3 +527,97 @@ def config_reference_markdown() -> str:
 
     walk(schema, "")
     return "\n".join(lines) + "\n"
+
+
+def check_manifest_headers(
+    measured: Mapping[str, Any], *, source: str = "config", cwd: str | os.PathLike[str] | None = None
+) -> list[dict[str, Any]]:
+    """What can be known of a manifest's recordings before any job runs, from their headers alone.
+
+    Every entry of ``measured.recordings`` is probed (:func:`~gearfault.io.readers.probe_recording`: the channels,
+    the rate and the length, not the samples). Refused, naming the key, the files and the fix: a channel the file
+    does not hold, a file that stores no rate when the entry gives no ``fs_hz``, an ``fs_hz`` that disagrees with
+    the file's, and recordings at **different sampling rates** (their averages would hold different bands: the
+    lower rate's record has nothing above its Nyquist frequency, which the distance would call a fault). Records
+    referenced to a tacho beside records with a nominal speed only are allowed, with a warning: the comparison is
+    unequal (the distance stage says so again and lowers its confidence).
+
+    Parameters
+    ----------
+    measured : mapping
+        A validated ``measured`` section.
+    source : str
+        Where the config came from, for messages.
+    cwd : path-like, optional
+        The folder relative paths start from (the working directory by default).
+
+    Returns
+    -------
+    list of dict
+        One row per recording: ``condition``, ``path``, ``format``, ``fs_hz``, ``duration_s`` (NaN where the
+        header does not say) and ``speed_reference`` (``"tacho (<shaft>, <n> pulses/rev)"`` or ``"nominal
+        speed"``).
+
+    Raises
+    ------
+    ConfigError
+        As listed above; a file that cannot be read is refused with the reader's message and the key.
+    """
+    from gearfault.io.readers import probe_recording
+
+    base = Path.cwd() if cwd is None else Path(cwd)
+    rows: list[dict[str, Any]] = []
+    for name, e in (measured.get("recordings") or {}).items():
+        key = f"measured.recordings.{name}"
+        path = base / str(e["path"])
+        try:
+            h = probe_recording(path, channel=str(e["channel"]), channel_axis=e.get("channel_axis"))
+        except GearfaultError as exc:
+            raise ConfigError(f"{source}: config key '{key}': {exc}") from None
+        given = e.get("fs_hz")
+        if given is None and h.fs_hz is None:
+            raise ConfigError(
+                f"{source}: config key '{key}.fs_hz' is not given and {e['path']} stores no sampling rate; give "
+                "the rate the file was recorded at as fs_hz"
+            )
+        if given is not None and h.fs_hz is not None and abs(float(given) / h.fs_hz - 1) > 1e-6:
+            raise ConfigError(
+                f"{source}: config key '{key}.fs_hz' = {given:g} Hz, but {e['path']} says {h.fs_hz:.10g} Hz; fix "
+                "the manifest (or leave fs_hz out: the file's rate is used)"
+            )
+        fs = float(given if given is not None else h.fs_hz)  # type: ignore[arg-type]
+        if e.get("tacho_channel") is not None:
+            speed = f"tacho ({e.get('tacho_shaft', 'input')}, {e.get('pulses_per_rev', 1):g} pulses/rev)"
+        else:
+            speed = "nominal speed"
+        rows.append(
+            {
+                "condition": name,
+                "path": str(e["path"]),
+                "format": h.format,
+                "fs_hz": fs,
+                "duration_s": h.n_samples / fs if h.n_samples >= 0 else float("nan"),
+                "speed_reference": speed,
+            }
+        )
+    rates = sorted({r["fs_hz"] for r in rows})
+    if len(rates) > 1 and rates[-1] / rates[0] - 1 > 1e-6:
+        listing = "; ".join(f"{r['condition']} ({r['path']}) at {r['fs_hz']:g} Hz" for r in rows)
+        raise ConfigError(
+            f"{source}: config key 'measured.recordings': the recordings are sampled at different rates: {listing}. "
+            f"Their averages would hold different bands (the {rates[0]:g} Hz records have nothing above "
+            f"{rates[0] / 2:g} Hz), and the distance would call the difference a fault. Resample them to one rate "
+            f"first, e.g. scipy.signal.resample_poly(x, up, down) from {rates[-1]:g} to {rates[0]:g} Hz, and give "
+            "that rate in each entry's fs_hz"
+        )
+    kinds = {r["speed_reference"] == "nominal speed" for r in rows}
+    if len(kinds) > 1:
+        nominal = [r["condition"] for r in rows if r["speed_reference"] == "nominal speed"]
+        log.warning(
+            "%s: measured.recordings: %s have a nominal speed only, the others a tacho: their averages are less "
+            "sharp at high orders (unless measured.angle_refinement follows the mesh), so a distance between the two "
+            "kinds is partly the speed reference's; give them a tacho_channel where the recorder has one",
+            source,
+            ", ".join(nominal),
+        )
+    return rows

@@ -25,6 +25,10 @@ Reading and writing
 -------------------
 read_recording
     One channel (and optionally a tacho channel) of a recording file, in SI units.
+probe_recording
+    What a file's header says (channels, the channel's sampling rate and length) without reading its samples.
+RecordingHeader
+    What :func:`probe_recording` returns.
 iter_chunks
     The raw samples of one channel, a chunk at a time, without loading the whole file.
 write_recording
@@ -336,6 +340,86 @@ def _unreadable(path: Path, kind: str, exc: Exception) -> InputError:
     return InputError(
         f"{path}: cannot read as {kind} ({type(exc).__name__}: {msg}); is the file complete and in this format?"
     )
+
+
+@dataclass(frozen=True)
+class RecordingHeader:
+    """What a recording file's header says about one channel, read without its samples.
+
+    Parameters
+    ----------
+    path : str
+        The file.
+    format : str
+        Its format's name in :data:`REGISTRY`.
+    channels : tuple of str
+        Every channel of the file.
+    fs_hz : float or None
+        The channel's sampling rate the file stores [Hz]; None when it stores none.
+    n_samples : int
+        The channel's samples; -1 where the container does not say without loading (NPZ, MAT v5).
+    """
+
+    path: str
+    format: str
+    channels: tuple[str, ...]
+    fs_hz: float | None
+    n_samples: int
+
+
+def probe_recording(
+    path: str | os.PathLike[str], *, channel: str, fmt: str | None = None, channel_axis: int | None = None
+) -> RecordingHeader:
+    """Read what a recording's header says about ``channel``: the file's channels, the rate and the length.
+
+    The samples are not read (a CSV/TSV file's time column is, as it is the rate), so a manifest of long recordings
+    is checked in seconds before any job runs (``gearfault validate-config``).
+
+    Parameters
+    ----------
+    path : path-like
+        The recording file.
+    channel : str
+        The channel the manifest names.
+    fmt : str, optional
+        Force a format instead of guessing it from the extension.
+    channel_axis : int, optional
+        As for :func:`read_recording` (NPY: 1 names the file's columns as channels).
+
+    Returns
+    -------
+    RecordingHeader
+        The channels, the channel's rate (or the file's; None when it stores none) and its length.
+
+    Raises
+    ------
+    InputError
+        Naming the file: an unknown format, a missing, special or unreadable file, a channel the file does not hold
+        (listing those it does).
+    """
+    path = Path(path)
+    kind = _format(path, fmt)
+    _require_file(path)
+    try:
+        with _tdms_truncation(path):
+            src = REGISTRY[kind].open_source(path, kind, [])
+            try:
+                if kind == "npy" and channel_axis is not None:
+                    src.channels_along(channel_axis)
+                names = tuple(src.channels)
+                if channel not in names:
+                    _pick(path, dict.fromkeys(names), channel)
+                try:
+                    n = int(src.length(channel))
+                except Exception:  # containers that load a variable to know its length
+                    n = -1
+                return RecordingHeader(str(path), kind, names, src.rate(channel), n)
+            finally:
+                src.close()
+    except InputError:
+        raise
+    except Exception as exc:  # the readers raise many types on corrupt input
+        raise _unreadable(path, kind, exc) from None
 
 
 def read_recording(
