@@ -140,8 +140,14 @@ _DTYPES = st.sampled_from(["<f8", "<f4", "<i2", "<i8", "|u1", "|b1", "<c16", "<U
 def _arrays(draw):
     dtype = np.dtype(draw(_DTYPES))
     shape = draw(_SHAPES)
-    if dtype.kind == "f":
-        elements = _ELEMENTS.filter(lambda v: dtype.itemsize == 8 or not np.isfinite(v) or abs(v) < 3e38)
+    if dtype.kind == "f" and dtype.itemsize == 8:
+        elements = _ELEMENTS
+    elif dtype.kind == "f":
+        # values a float32 holds exactly (hypothesis refuses to round 16777217.0 or a subnormal silently)
+        elements = st.one_of(
+            st.floats(width=32, allow_nan=True, allow_infinity=True, allow_subnormal=False),
+            st.sampled_from([0.0, -3.0e38, 3.0e38, float("nan"), float("inf")]),
+        )
     elif dtype.kind == "c":
         elements = st.complex_numbers(allow_nan=True, allow_infinity=True)
     elif dtype.kind == "U":

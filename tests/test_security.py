@@ -281,7 +281,15 @@ def test_validate_config_checks_the_manifest(project, caplog, repo):
 
 def test_the_warning_is_one_line_of_the_command(project, repo):
     """From a real process: validation succeeds and stderr carries one WARNING line naming the entry."""
+    import numpy as np
+
+    from gearfault.io.readers import write_recording
+    from gearfault.signals.recording import Recording
+
     work, outside = project
+    # validate-config reads the recording's header (channels, rate): the file must be a real recording
+    x = np.sin(np.arange(4096) / 10.0)
+    write_recording(Recording(x, 25600.0, "accel", "m s-2", "secret"), outside / "secret.h5")
     cfg = work / "my_rig.yaml"
     cfg.write_text(
         "measured:\n  source: recordings\n  conditions: [week12]\n"
