@@ -7,6 +7,7 @@ import sys
 import pytest
 
 from gearfault.cli import main
+from gearfault.core.errors import ConfigError
 from tests.limits import HUNG_S
 
 pytestmark = pytest.mark.badinput
@@ -94,3 +95,19 @@ def test_validate_config_reads_the_manifest_headers(tmp_path, capsys, caplog):
     assert f"base: {paths['base']} (hdf5, 25600 Hz, 2 s, tacho (carrier, 1 pulses/rev))" in out
     assert f"later: {paths['later']} (hdf5, 25600 Hz, 2 s, nominal speed)" in out
     assert "later have a nominal speed only, the others a tacho" in caplog.text
+
+
+def test_a_json_params_file_is_read_as_json(tmp_path):
+    """The rules pass parameters as .json files: read as JSON, 4e-06 stays a number (YAML 1.1 reads it as text)."""
+    import argparse
+
+    from gearfault.cli import _params
+
+    p = tmp_path / "p.json"
+    p.write_text('{"spur": {"convergence_steps_s": [4e-06, 2e-06]}}')
+    assert _params(argparse.Namespace(params_file=str(p), params=None)) == {
+        "spur": {"convergence_steps_s": [4e-06, 2e-06]}
+    }
+    p.write_text('{"a": 1, "a": 2}')
+    with pytest.raises(ConfigError, match=f"--params-file {p} gives the key 'a' twice"):
+        _params(argparse.Namespace(params_file=str(p), params=None))

@@ -27,32 +27,32 @@ from gearfault import __version__
 from gearfault.core.errors import ConfigError, GearfaultError, InputError
 
 
-def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+def _unique_keys(pairs: list[tuple[str, Any]], what: str = "--params") -> dict[str, Any]:
     """json's object_pairs_hook: a key given twice in one object is an error, as in a YAML config."""
     out: dict[str, Any] = {}
     for k, v in pairs:
         if k in out:
-            raise ConfigError(f"--params gives the key {k!r} twice in one object; JSON would keep the last: delete one")
+            raise ConfigError(f"{what} gives the key {k!r} twice in one object; JSON would keep the last: delete one")
         out[k] = v
     return out
 
 
-def _json_arg(text: str) -> dict[str, Any]:
+def _json_arg(text: str, what: str = "--params") -> dict[str, Any]:
     from gearfault.io.config import MAX_CONFIG_DEPTH
 
     try:
-        value = json.loads(text, object_pairs_hook=_unique_keys)
+        value = json.loads(text, object_pairs_hook=lambda pairs: _unique_keys(pairs, what))
     except json.JSONDecodeError as exc:
-        raise ConfigError(f"--params is not valid JSON ({exc.msg} at character {exc.pos})") from None
+        raise ConfigError(f"{what} is not valid JSON ({exc.msg} at character {exc.pos})") from None
     except RecursionError:
-        raise ConfigError(f"--params nests deeper than the {MAX_CONFIG_DEPTH} levels a config may have") from None
+        raise ConfigError(f"{what} nests deeper than the {MAX_CONFIG_DEPTH} levels a config may have") from None
     if not isinstance(value, dict):
-        raise ConfigError(f"--params must be a JSON object, got {type(value).__name__}")
+        raise ConfigError(f"{what} must be a JSON object, got {type(value).__name__}")
     level, depth = [value], 0
     while level:
         depth += 1
         if depth > MAX_CONFIG_DEPTH:
-            raise ConfigError(f"--params nests deeper than the {MAX_CONFIG_DEPTH} levels a config may have")
+            raise ConfigError(f"{what} nests deeper than the {MAX_CONFIG_DEPTH} levels a config may have")
         level = [c for n in level for c in (n.values() if isinstance(n, dict) else n) if isinstance(c, (dict, list))]
     return value
 
@@ -61,6 +61,13 @@ def _params(args: argparse.Namespace) -> dict[str, Any]:
     if args.params_file:
         from gearfault.io.config import load_yaml
 
+        if str(args.params_file).endswith(".json"):
+            # JSON as JSON: YAML 1.1 would read a number such as 4e-06 (no decimal point) as a string
+            try:
+                text = Path(args.params_file).read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError) as exc:
+                raise ConfigError(f"--params-file {args.params_file}: cannot be read ({exc})") from None
+            return _json_arg(text, f"--params-file {args.params_file}")
         return load_yaml(args.params_file)
     return _json_arg(args.params)
 
