@@ -5,14 +5,22 @@ house style and writes one image file (png, svg or pdf, by the path's suffix), r
 stages (:mod:`gearfault.stages.figures`) read the artefacts and call them. This layer sits between the stages and
 io: it draws records and reads no file itself, and no layer below it imports matplotlib.
 
-House style (:mod:`gearfault.figures.style`)
---------------------------------------------
+House style and checker (:mod:`gearfault.figures.style`)
+--------------------------------------------------------
 RC
     The rcParams of every figure (no top/right spines, 9 pt text, constrained layout, deterministic SVG ids).
 new_figure
     ``plt.subplots`` under the house style.
 save
-    Write a figure atomically, without timestamps in its metadata, with an optional title, and close it.
+    Check a figure, write it atomically, without timestamps in its metadata, with an optional title, and close it.
+figure_problems, CHECKS, exempt, STRICT_ENV
+    The checker :func:`save` runs: axes with data but without labels in words with a unit in [brackets],
+    colour-mapped images without a colour bar, several labelled lines without a legend; its checks; the
+    explicit opt-out of one axes (a schematic drawing, a text or legend-only panel); and the environment
+    variable (``GEARFAULT_STRICT_FIGURES=1``) that makes :func:`save` raise instead of warning.
+axis_label, unit_text, to_db, minmax_envelope
+    ``"Quantity [unit]"`` from an artefact's units attribute (``"m s-2"`` as ``m/s²``); amplitudes in dB re 1
+    unit; a long trace as its minimum and maximum per bin (drawn as an envelope, not a solid block).
 
 Chapter 3: dynamic models
 -------------------------

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gearfault.figures.style import new_figure, save
+from gearfault.figures.style import axis_label, exempt, new_figure, save, unit_text
 from gearfault.io.codecs.diagnosis import DistanceArtefact, LocalizationArtefact
 from gearfault.io.codecs.fstar import FstarModelArtefact, OrderGridArtefact, PsdArtefact
 
@@ -15,10 +15,16 @@ def _label(condition: str, synthetic: bool) -> str:
     return f"{condition.replace('_', ' ')} ({'synthetic rig' if synthetic else 'recording'})"
 
 
+def _indices(text: str) -> str:
+    """Space-separated basis indices as the basis functions they name ("G_0, G_2"; "none" when empty)."""
+    return ", ".join(f"G_{i}" for i in text.split()) or "none"
+
+
 def grid_figure(g: OrderGridArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """BIC over (na, pa) as a 3-D surface and as a map with the minimum marked.
 
-    The map also marks the thesis's minimum (32, 9) and gives the RSS/SSS of the grid's best model.
+    The map (with its colour bar) also marks the thesis's minimum (32, 9); its legend gives the RSS/SSS of the
+    grid's best model.
 
     Parameters
     ----------
@@ -40,18 +46,19 @@ def grid_figure(g: OrderGridArtefact, path: str | Path, *, dpi: int = 120) -> Pa
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     pp, nn = np.meshgrid(pa, na)
     ax.plot_surface(nn, pp, bic, cmap="viridis", linewidth=0, antialiased=True)
-    ax.set(xlabel="n_a", ylabel="p_a", zlabel="BIC", title="BIC surface (Fig 7.1)")
+    ax.set(xlabel="AR order n_a [-]", ylabel="Basis size p_a [-]", zlabel="BIC [-]", title="BIC surface (Fig 7.1)")
+    exempt(ax, "colorbar", reason="the surface's colour repeats its height, the BIC, which the z axis states")
     ax2 = fig.add_subplot(1, 2, 2)
     im = ax2.pcolormesh(pa, na, bic, shading="nearest", cmap="viridis")
-    fig.colorbar(im, ax=ax2, label="BIC")
+    fig.colorbar(im, ax=ax2, label="BIC [-]")
     bn, bp = g.best_na, g.best_pa
-    ax2.plot(bp, bn, "r*", ms=14, label=f"minimum ({bn}, {bp})")
-    ax2.plot(9, 32, "wx", ms=10, mew=2, label="thesis (32, 9)")
+    ax2.plot(bp, bn, "r*", ms=14, label=f"minimum ({bn}, {bp}); RSS/SSS {g.best_rss_sss_percent:.3g} %")
+    ax2.plot(9, 32, "X", color="w", mec="k", ms=10, label="thesis minimum (32, 9)")
     ax2.legend(fontsize=8, loc="upper right")
     ax2.set(
-        xlabel="p_a (basis size)",
-        ylabel="n_a (AR order)",
-        title=f"RSS/SSS at the minimum {g.best_rss_sss_percent:.3g} %",
+        xlabel="Basis size p_a [-]",
+        ylabel="AR order n_a [-]",
+        title="BIC over the (n_a, p_a) grid",
     )
     return save(
         fig,
@@ -89,34 +96,59 @@ def model_figure(m: FstarModelArtefact, path: str | Path, *, dpi: int = 120) -> 
     ax.plot(t, m.signal, lw=0.5, label="TSA")
     ax.plot(t, m.prediction, lw=0.5, alpha=0.8, label="one-step prediction")
     ax.plot(t, m.residual, lw=0.5, color="k", label="residual (prediction error)")
-    ax.set(xlabel="time (ms)", ylabel=m.units, title=f"{m.structure}: RSS/SSS {m.rss_sss_percent:.3g} %")
+    ax.set(
+        xlabel="Time in the revolution [ms]",
+        ylabel=axis_label("Acceleration", m.units),
+        title=f"TSA, prediction and residual: {m.structure}, RSS/SSS {m.rss_sss_percent:.3g} %",
+    )
     ax.legend(fontsize=7)
     ax = axes[0, 1]
     a = m.a
     for i in range(min(a.shape[0], 6)):
         ax.plot(t, a[i], lw=0.7, label=f"a_{i + 1}")
-    ax.set(xlabel="time (ms)", ylabel="1", title="AR coefficient trajectories (first six; Fig 7.2)")
+    ax.set(
+        xlabel="Time in the revolution [ms]",
+        ylabel="AR coefficient a_i(t) [-]",
+        title="AR coefficient trajectories (first six; Fig 7.2)",
+    )
     ax.legend(fontsize=7, ncol=3)
     ax = axes[1, 0]
     ax.plot(t, m.sigma2, lw=0.8)
-    ax.set(xlabel="time (ms)", ylabel=f"({m.units})2", title="innovations variance sigma^2[t]")
+    ax.set(
+        xlabel="Time in the revolution [ms]",
+        ylabel=axis_label("Innovations variance σ²(t)", m.units, power=2),
+        title="Innovations variance",
+    )
     ax = axes[1, 1]
     fr = m.frozen_frequency_hz
     damp = m.frozen_damping
     tm = np.repeat(m.time_mode_s[:, None] * 1e3, fr.shape[1], axis=1)
     keep = (damp > 0) & (damp < 0.2)
     sc = ax.scatter(tm[keep], fr[keep], c=damp[keep], s=1, cmap="plasma")
-    fig.colorbar(sc, ax=ax, label="damping ratio")
-    ax.set(xlabel="time (ms)", ylabel="Hz", title="frozen natural frequencies (damping < 0.2)")
+    fig.colorbar(sc, ax=ax, label="Damping ratio [-]")
+    ax.set(
+        xlabel="Time in the revolution [ms]",
+        ylabel="Natural frequency [Hz]",
+        title="Frozen-time natural frequencies (damping ratio < 0.2)",
+    )
     ax = axes[2, 0]
     steps = np.arange(m.apd.size)
-    ax.plot(steps, m.apd_bic, "o-", ms=3)
-    ax.axvline(m.apd_chosen_step, color="C3", lw=1, label="chosen")
-    ax.set(xlabel="APD removal step", ylabel="BIC", title=f"APD path from {m.extended_structure}")
+    ax.plot(steps, m.apd_bic, "o-", ms=3, label="BIC after the step")
+    ax.axvline(m.apd_chosen_step, color="C3", lw=1, label="chosen structure")
+    ax.set(
+        xlabel="APD removal step [-]",
+        ylabel="BIC [-]",
+        title=f"BIC along the APD path from {m.extended_structure}",
+    )
     ax.legend(fontsize=7)
     ax = axes[2, 1]
     ax.semilogy(steps[1:], m.apd[1:], "o-", ms=3)
-    ax.set(xlabel="APD removal step", ylabel="APD", title=f"kept AR {m.ar_indices}; var {m.var_indices}")
+    ax.set(
+        xlabel="APD removal step [-]",
+        ylabel="Averaged percentage deviation, APD [-]",
+        title=f"APD of each removal; kept basis functions: AR {_indices(m.ar_indices)}, "
+        f"variance {_indices(m.var_indices)}",
+    )
     return save(
         fig,
         path,
@@ -152,16 +184,24 @@ def psd_figure(p: PsdArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     z = p.psd_db.T
     top = float(np.nanmax(z)) if np.isfinite(z).any() else 0.0
     im = ax.pcolormesh(t, f / 1e3, z, shading="auto", cmap="magma", vmin=top - 80, vmax=top)
-    fig.colorbar(im, ax=ax, label="dB (80 dB range)")
+    fig.colorbar(im, ax=ax, label=f"PSD [dB re 1 ({unit_text(p.units)})²/Hz], 80 dB range")
     fm = p.mesh_frequency_hz
     for k in range(1, int(f[-1] // fm) + 1):
         ax.axhline(k * fm / 1e3, color="w", lw=0.3, alpha=0.4)
-    ax.set(xlabel="time (ms)", ylabel="kHz", title="model PSD S(f, t) (Figs 6.3-6.4; faint lines: k f_m)")
+    ax.set(
+        xlabel="Time in the revolution [ms]",
+        ylabel="Frequency [kHz]",
+        title="Model PSD S(f, t) (Figs 6.3-6.4); faint lines: mesh harmonics k f_m",
+    )
     ax = axes[1]
     hp = p.harmonic_power_db
     for k in [int(k) for k in p.dominant_harmonics.split()]:
         ax.plot(t, hp[:, k - 1], lw=0.8, label=f"k = {k}")
-    ax.set(xlabel="time (ms)", ylabel="dB", title="PSD at the five strongest mesh harmonics")
+    ax.set(
+        xlabel="Time in the revolution [ms]",
+        ylabel=f"PSD at k f_m [dB re 1 ({unit_text(p.units)})²/Hz]",
+        title="PSD at the five strongest mesh harmonics",
+    )
     ax.legend(fontsize=7)
     return save(
         fig, path, dpi=dpi, title=f"FS-TAR model PSD, {_label(p.condition, p.synthetic)} ({p.structure})", title_size=11
@@ -193,13 +233,23 @@ def distance_figure(
     fig, axes = new_figure(2, 1, figsize=(11, 6.5))
     ax = axes[0]
     ax.plot(d.tau * 360, d.distance, lw=0.8)
-    ax.set(xlabel="carrier angle (deg)", ylabel="d", title="AR(inf) distance over one carrier revolution (Fig 7.3-a)")
+    ax.set(
+        xlabel="Carrier angle [deg]",
+        ylabel="AR(∞) distance d [-]",
+        title="AR(∞) distance over one carrier revolution (Fig 7.3-a)",
+    )
     ax = axes[1]
     if d.distance_two_revolutions is not None:
         ax.plot(d.tau_two, d.distance_two_revolutions, lw=0.6)
-        ax.set(xlabel="carrier revolutions (long-average models)", ylabel="d", title="over two revolutions (Fig 7.3-b)")
+        ax.set(
+            xlabel="Carrier angle, long-average models [rev]",
+            ylabel="AR(∞) distance d [-]",
+            title="AR(∞) distance over two carrier revolutions (Fig 7.3-b)",
+        )
     else:
         ax.text(0.5, 0.5, "no long-average models", ha="center", transform=ax.transAxes)
+        ax.set_axis_off()
+        exempt(ax, reason="a text panel: the artefact has no long-average models")
     row = localization.row(d.condition)
     verdict = (
         f"localised {localization.component[row]} (confidence {float(localization.confidence[row]):.2f}; "

@@ -6,9 +6,10 @@ import math
 from pathlib import Path
 
 import numpy as np
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
-from gearfault.figures.style import new_figure, save
+from gearfault.figures.style import exempt, new_figure, save
 from gearfault.io.codecs.verification import ModalTableArtefact
 
 # Drawing radii (arbitrary units): ring, carrier (planet-centre circle), sun, planet.
@@ -94,8 +95,29 @@ def draw_mode(ax, shape: np.ndarray, labels: list[str], n_planets: int, *, ampli
         sp.set_visible(False)
 
 
+def _legend_handles() -> list[Line2D]:
+    """Proxy artists of the gallery's legend: the members' colours and the undeformed (dashed) outline."""
+    names = {"sun": "sun", "planet": "planets", "ring": "ring", "carrier": "carrier (planet-centre circle)"}
+    handles = [
+        Line2D(
+            [],
+            [],
+            color=_COLOURS[k],
+            lw=0.6 if k == "carrier" else 1.4,
+            ls=":" if k == "carrier" else "-",
+            label=f"{label}, deformed",
+        )
+        for k, label in names.items()
+    ]
+    handles.append(Line2D([], [], color="0.75", lw=0.8, ls="--", label="undeformed"))
+    return handles
+
+
 def mode_shape_gallery(modal: ModalTableArtefact, n_planets: int, path: str | Path, *, dpi: int = 120) -> Path:
     """One panel per distinct non-zero frequency of the ``n_planets`` model (thesis Figs 3.6-3.11).
+
+    A legend below the panels names the members by colour (sun, planets, ring, carrier) and the undeformed
+    outline (dashed grey).
 
     Parameters
     ----------
@@ -140,9 +162,11 @@ def mode_shape_gallery(modal: ModalTableArtefact, n_planets: int, path: str | Pa
         draw_mode(ax, shape, labels, n_planets)
         kind = str(modal.mode_type[row][j])
         ax.set_title(f"{freqs[j]:.1f} Hz\n{kind} (m = {int(modal.multiplicity[row][j])})", fontsize=8)
+        exempt(ax, "labels", "units", reason="a schematic drawing of a mode shape, in drawing units without axes")
+    fig.legend(handles=_legend_handles(), loc="outside lower center", ncol=6, fontsize=8, frameon=False)
     fig.suptitle(
         f"Mode shapes, Lin & Parker (1999) example, N = {n_planets} (thesis Figs 3.6-3.11)\n"
-        "dashed: undeformed; solid: deformed; radius markers show rotation",
+        "radius markers show each body's rotation",
         fontsize=9,
     )
     path = Path(path)

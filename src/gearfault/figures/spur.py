@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gearfault.figures.style import new_figure, save
+from gearfault.figures.style import axis_label, new_figure, save, to_db, unit_text
 from gearfault.io.codecs.dynamics import SPUR_RESPONSES, SpurCaseArtefact, SpurStiffnessArtefact
 
 
@@ -44,8 +44,8 @@ def stiffness_figure(st: SpurStiffnessArtefact, path: str | Path, *, dpi: int = 
         )
     ax.plot(ang[two] / period, st.stiffness_fourier15[two] / 1e8, "k:", lw=1, label="X = 0, 15 harmonics")
     ax.set(
-        xlabel="pinion angle (mesh periods)",
-        ylabel="mesh stiffness (1e8 N/m)",
+        xlabel="Pinion angle [mesh periods]",
+        ylabel="Mesh stiffness [10⁸ N/m]",
         title="Mesh stiffness and profile shift (thesis Figs 3.15-3.17)",
     )
     ax.legend(fontsize=7)
@@ -59,8 +59,8 @@ def stiffness_figure(st: SpurStiffnessArtefact, path: str | Path, *, dpi: int = 
             label=f"a/h = {depths[i]:.2f}",
         )
     ax.set(
-        xlabel="pinion angle (mesh periods); cracked tooth enters at 0",
-        ylabel="mesh stiffness (1e8 N/m)",
+        xlabel="Pinion angle, cracked tooth entering at 0 [mesh periods]",
+        ylabel="Mesh stiffness [10⁸ N/m]",
         title="Cracked pinion tooth (thesis Fig 3.23)",
     )
     ax.legend(fontsize=7)
@@ -69,15 +69,19 @@ def stiffness_figure(st: SpurStiffnessArtefact, path: str | Path, *, dpi: int = 
     ax.plot(depths, st.double_contact_ratio, "s-", label="double-contact zone (mean)")
     ax.plot(depths, st.min_stiffness_ratio, "^-", label="minimum")
     ax.set(
-        xlabel="crack depth ratio a/h",
-        ylabel="cracked / healthy stiffness",
+        xlabel="Crack depth ratio a/h [-]",
+        ylabel="Cracked / healthy stiffness [-]",
         title="Stiffness against crack depth (Chondros spring, eq 3.48 corrected)",
     )
     ax.legend(fontsize=7)
     ax = axes[1, 1]
     h = np.arange(1, st.fourier_cos.size + 1)
     ax.bar(h, np.hypot(st.fourier_cos, st.fourier_sin) / 1e6)
-    ax.set(xlabel="harmonic of the mesh frequency", ylabel="amplitude (1e6 N/m)", title="Fourier series of k_m (X = 0)")
+    ax.set(
+        xlabel="Harmonic of the mesh frequency [-]",
+        ylabel="Amplitude [10⁶ N/m]",
+        title="Fourier series of the mesh stiffness k_m (X = 0)",
+    )
     return save(fig, path, dpi=dpi)
 
 
@@ -113,31 +117,35 @@ def response_figure(c: SpurCaseArtefact, path: str | Path, *, dpi: int = 120) ->
     ]
     for ax, (name, title) in zip(axes.ravel(), panels, strict=False):
         ax.plot((t[rev] - t[0]) * 1e3, c.responses[name][rev], lw=0.7)
-        ax.set(xlabel="time (ms)", ylabel=SPUR_RESPONSES[name][0], title=title)
+        unit, words = SPUR_RESPONSES[name]
+        ax.set(xlabel="Time [ms]", ylabel=axis_label(words[0].upper() + words[1:], unit), title=title)
     ax = axes[2, 1]
     f = c.frequency_hz
     band = f < 6000
-    ax.plot(f[band], c.spectra["pinion_bearing_acceleration"][band], lw=0.7)
+    unit = SPUR_RESPONSES["pinion_bearing_acceleration"][0]
+    ax.plot(f[band], to_db(c.spectra["pinion_bearing_acceleration"][band]), lw=0.7, label="amplitude spectrum")
     for k in range(1, 18):
-        ax.axvline(k * fm, color="0.85", lw=0.6, zorder=0)
+        ax.axvline(k * fm, color="0.85", lw=0.6, zorder=0, label="mesh harmonics" if k == 1 else None)
+    ax.legend(fontsize=7, loc="upper right")
     ax.set(
-        xlabel="frequency (Hz); grey lines: mesh harmonics",
-        ylabel="m s-2",
+        xlabel="Frequency [Hz]",
+        ylabel=f"Amplitude [dB re 1 {unit_text(unit)}]",
         title="FFT of the pinion bearing acceleration (Fig 3.38)",
     )
     return save(fig, path, dpi=dpi, title=f"6-DOF spur pair, {case} pinion, one pinion revolution", title_size=11)
 
 
 def comparison_figure(cases: list[SpurCaseArtefact], path: str | Path, *, dpi: int = 120) -> Path:
-    """Pinion bearing acceleration of every case over one pinion revolution, and their spectra.
+    """Pinion bearing acceleration of every case over one pinion revolution, and their spectra, case by case.
 
-    Each case is drawn over its first 20 mesh periods (the 20-tooth pinion's revolution), and its amplitude
-    spectrum below 6 kHz on a log scale.
+    One row per case (shared axes): its acceleration over its first 20 mesh periods (the 20-tooth pinion's
+    revolution), and its amplitude spectrum below 6 kHz in dB re 1 m/s^2. In a faulty case's panels the healthy
+    case is drawn thin, black and half transparent over it, so neither hides the other.
 
     Parameters
     ----------
     cases : list of SpurCaseArtefact
-        The case artefacts to overlay, each labelled by its case.
+        The case artefacts, one row each, labelled by their case.
     path, dpi
         Output file and dots per inch, see :func:`~gearfault.figures.style.save`.
 
@@ -146,15 +154,34 @@ def comparison_figure(cases: list[SpurCaseArtefact], path: str | Path, *, dpi: i
     Path
         Where the comparison was saved.
     """
-    fig, axes = new_figure(2, 1, figsize=(11, 7))
-    for c in cases:
+    name = "pinion_bearing_acceleration"
+    unit = SPUR_RESPONSES[name][0]
+    healthy = next((c for c in cases if c.case == "healthy"), None)
+    fig, axes = new_figure(
+        len(cases), 2, figsize=(12, 2.3 * len(cases) + 0.8), sharex="col", sharey="col", squeeze=False
+    )
+
+    def traces(c: SpurCaseArtefact) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         t = c.time_s
         rev = t < t[0] + 20 / c.mesh_frequency_hz
-        axes[0].plot((t[rev] - t[0]) * 1e3, c.responses["pinion_bearing_acceleration"][rev], lw=0.7, label=c.case)
         f = c.frequency_hz
         band = f < 6000
-        axes[1].semilogy(f[band], c.spectra["pinion_bearing_acceleration"][band] + 1e-6, lw=0.7, label=c.case)
-    axes[0].set(xlabel="time (ms)", ylabel="m s-2", title="Pinion bearing acceleration, healthy vs faulty")
-    axes[1].set(xlabel="frequency (Hz)", ylabel="m s-2", title="Amplitude spectra")
-    axes[0].legend()
-    return save(fig, path, dpi=dpi)
+        return (t[rev] - t[0]) * 1e3, c.responses[name][rev], f[band], to_db(c.spectra[name][band])
+
+    for row, c in zip(axes, cases, strict=True):
+        ref = healthy if healthy is not None and c is not healthy else None
+        t, x, f, a = traces(c)
+        colour = "C0" if ref is None else "C3"
+        row[0].plot(t, x, lw=0.8, color=colour, label=c.case)
+        row[1].plot(f, a, lw=0.6, color=colour, label=c.case)
+        if ref is not None:
+            tr, xr, fr, ar = traces(ref)
+            row[0].plot(tr, xr, lw=0.5, color="k", alpha=0.55, label="healthy")
+            row[1].plot(fr, ar, lw=0.4, color="k", alpha=0.55, label="healthy")
+        row[0].set(ylabel=axis_label("Acceleration", unit), title=f"{c.case}: pinion bearing acceleration")
+        row[1].set(ylabel=f"Amplitude [dB re 1 {unit_text(unit)}]", title=f"{c.case}: amplitude spectrum")
+        for ax in row:
+            ax.legend(fontsize=7, loc="upper right")
+    axes[-1][0].set_xlabel("Time, one pinion revolution [ms]")
+    axes[-1][1].set_xlabel("Frequency [Hz]")
+    return save(fig, path, dpi=dpi, title="6-DOF spur pair: pinion bearing acceleration, case by case", title_size=11)

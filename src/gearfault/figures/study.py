@@ -46,7 +46,14 @@ def roc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
     """
     sm, rec = st.summary, st.records
     locs, sevs, stats = list(sm.locations), list(sm.severities), list(sm.statistics)
-    fig, axes = new_figure(len(locs), len(sevs), figsize=(2.6 * len(sevs) + 1.5, 2.4 * len(locs) + 0.6), squeeze=False)
+    fig, axes = new_figure(
+        len(locs),
+        len(sevs),
+        figsize=(2.6 * len(sevs) + 1.5, 2.4 * len(locs) + 0.6),
+        squeeze=False,
+        sharex=True,
+        sharey=True,
+    )
     cell = _hardest_cell(st)
     in_cell = rec.cell == cell
     group = np.where(in_cell, rec.group, "")
@@ -70,9 +77,9 @@ def roc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
             ax.axvline(st.pfa, color="0.5", lw=0.6, ls="--")
             ax.set(xlim=(0, 1), ylim=(0, 1.02), title=f"{loc}, severity {s:g}")
             if ki == 0:
-                ax.set_ylabel("detection rate")
+                ax.set_ylabel("Detection rate [-]")
             if li == len(locs) - 1:
-                ax.set_xlabel("false-alarm rate")
+                ax.set_xlabel("False-alarm rate [-]")
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)
     return save(
@@ -122,15 +129,25 @@ def auc_figure(st: StudyArtefact, path: str | Path, *, dpi: int = 120) -> Path:
                 hi = s.auc_high[si, worst_cell, li, np.arange(sevs.size)]
                 ax.fill_between(sevs, lo, hi, color=cmap(si % 20), alpha=0.15, lw=0)
         ax.axhline(0.95, color="0.5", lw=0.6, ls="--")
-        ax.set(xscale="log", ylim=(0.3, 1.02), xlabel="severity (impact / first mesh harmonic)", title=f"{loc} faults")
-        if li == 0:
-            ax.set_ylabel("AUC, worst (SNR, fluctuation) cell")
+        ax.set(
+            xscale="log",
+            ylim=(0.3, 1.02),
+            xlabel="Severity, impact / first mesh harmonic [-]",
+            ylabel="AUC, worst (SNR, fluctuation) cell [-]",
+            title=f"{loc} faults",
+        )
     ax = axes[0][-1]
     acc = s.accuracy
     for li, loc in enumerate(locs):
         ax.plot(sevs, 100 * acc[:, li], marker="s", label=loc)
     ax.axhline(95, color="0.5", lw=0.6, ls="--")
-    ax.set(xscale="log", ylim=(0, 102), xlabel="severity", ylabel="%", title="localisation accuracy")
+    ax.set(
+        xscale="log",
+        ylim=(0, 102),
+        xlabel="Severity, impact / first mesh harmonic [-]",
+        ylabel="Localisation accuracy [%]",
+        title="Localisation accuracy",
+    )
     ax.legend(fontsize=7, frameon=False)
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside right center", fontsize=7, frameon=False)

@@ -45,13 +45,31 @@ def trend_figure(t: TrendArtefact, path: str | Path, *, dpi: int = 120) -> Path:
         v = np.asarray(values, dtype=float)
         alarm = np.asarray([r.assessment.detected for r in rows]) if key == det else v >= t.thresholds[key]
         ax.plot(dates, v, "-", color="0.6", lw=1.0)
+        # one legend, on the first panel, explains the markers of all four
+        first_panel = key == det
         ax.plot(
-            [d for d, a in zip(dates, alarm, strict=True) if not a], v[~alarm], "o", color="tab:blue", label="below"
+            [d for d, a in zip(dates, alarm, strict=True) if not a],
+            v[~alarm],
+            "o",
+            color="tab:blue",
+            label="below the threshold" if first_panel else "_below",
         )
-        ax.plot([d for d, a in zip(dates, alarm, strict=True) if a], v[alarm], "o", color="tab:red", label="alarm")
+        ax.plot(
+            [d for d, a in zip(dates, alarm, strict=True) if a],
+            v[alarm],
+            "o",
+            color="tab:red",
+            label="alarm" if first_panel else "_alarm",
+        )
         thr = t.thresholds[key]
         if np.isfinite(thr):
-            ax.axhline(thr, ls="--", color="tab:red", lw=1.0, label=f"threshold at PFA {rows[0].pfa:g}")
+            ax.axhline(
+                thr,
+                ls="--",
+                color="tab:red",
+                lw=1.0,
+                label=f"threshold at PFA {rows[0].pfa:g}" if first_panel else "_threshold",
+            )
         if first is not None:
             ax.axvline(dates[first], color="tab:red", lw=0.8, alpha=0.6)
         ax.set_ylabel(label, fontsize=8)
@@ -65,7 +83,7 @@ def trend_figure(t: TrendArtefact, path: str | Path, *, dpi: int = 120) -> Path:
             color="tab:red",
         )
     axes[0].legend(fontsize=7, loc="upper left")
-    axes[-1].set_xlabel("date of the recording")
+    axes[-1].set_xlabel("Date of the recording [YYYY-MM-DD]")
     fig.autofmt_xdate()
     data = "synthetic rig" if all(r.synthetic for r in rows) else "recordings"
     return save(fig, path, dpi=dpi, title=f"Calibrated detection over time ({data})")
