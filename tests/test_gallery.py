@@ -49,3 +49,15 @@ def test_gallery_groups_by_chapter_and_quotes_the_config():
     with pytest.raises(KeyError, match="add it to"):
         entry_for("ch9/unknown.png")
     assert len({e.pattern for e in ENTRIES}) == len(ENTRIES)
+
+
+def test_the_gallery_says_whose_data_chapters_4_to_7_show():
+    from gearfault.figures.gallery import data_sentence, gallery_markdown
+
+    figs = ["ch3/modes_N3.png", "ch7/distance_mild_pitting.png"]
+    synthetic = {"measured": {"source": "synthetic", "rig": "dynamic", "recordings": {}}}
+    md = "\n".join(gallery_markdown(figs, config=synthetic))
+    assert md.count("Data: the dynamic synthetic rig, not measurements") == 1  # chapter 7 only, not chapter 3
+    own = {"measured": {"source": "recordings", "rig": "dynamic", "recordings": {"base": {"path": "d/b.wav"}}}}
+    assert data_sentence(own) == "Data: your recordings: `base` from `d/b.wav`."
+    assert "synthetic rig" not in "\n".join(gallery_markdown(figs, config=own))

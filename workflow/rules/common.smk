@@ -299,6 +299,11 @@ def gallery_params():
             for k in keys:
                 v = v.get(k) if isinstance(v, dict) else None
             part[".".join(keys)] = v
+    # whose data chapters 4-7 show (the gallery says it once per chapter): the rig, or each recording's path
+    m = CFG["measured"]
+    part["measured.source"] = m["source"]
+    part["measured.rig"] = m["rig"]
+    part["measured.recordings"] = {c: {"path": str(e["path"])} for c, e in (m.get("recordings") or {}).items()}
     return canonical_json(part)
 
 

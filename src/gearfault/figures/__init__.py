@@ -81,6 +81,9 @@ gallery_markdown
     ``results/figures/gallery.md``: every figure by chapter, with its caption and config values.
 caption_rst, report_rules
     A figure rule's Snakemake report caption, and the rules whose figures go into the report.
+data_sentence, DATA_SENTENCE_RST, DATA_CHAPTERS
+    Whose data the chapter 4-7 figures show (the synthetic rig, which one, or the recordings, which files): for
+    the gallery, as the report captions' Jinja template, and the chapters it is said for.
 """
 
 from __future__ import annotations

@@ -109,7 +109,7 @@ ENTRIES: tuple[GalleryEntry, ...] = (
         "ch3/spur_comparison",
         "3",
         "Figs 3.30–3.38 (comparison)",
-        "Spur pair: the cases' statistics and spectra side by side (healthy, pitted, cracked).",
+        "Spur pair: each case's time trace and spectrum, one row per case, the healthy one drawn over the faulty ones (healthy, pitted, cracked).",
         (("spur", "cases"),),
     ),
     GalleryEntry(
@@ -251,6 +251,44 @@ def entry_for(relative: str) -> tuple[GalleryEntry, dict[str, str]]:
     raise KeyError(f"figure {relative!r} is in no gallery entry; add it to gearfault.figures.gallery.ENTRIES")
 
 
+#: The chapters whose figures show the measured-data chain (the synthetic rig's records or the user's recordings).
+DATA_CHAPTERS: tuple[str, ...] = ("4", "6", "7")
+
+
+def data_sentence(config: dict | None) -> str:
+    """Whose data the chapter 4-7 figures show, from the config's ``measured`` section.
+
+    Parameters
+    ----------
+    config : dict, optional
+        The workflow config as nested sections (``measured.source``, ``measured.rig``, ``measured.recordings``).
+
+    Returns
+    -------
+    str
+        "Data: the dynamic synthetic rig, not measurements." or "Data: your recordings: `healthy` from
+        `data/base.wav`; ..." ("" without a ``measured`` section).
+    """
+    m = (config or {}).get("measured")
+    if not isinstance(m, dict) or "source" not in m:
+        return ""
+    if m["source"] == "recordings":
+        files = "; ".join(
+            f"`{c}` from `{e.get('path')}`" for c, e in (m.get("recordings") or {}).items() if isinstance(e, dict)
+        )
+        return f"Data: your recordings: {files}." if files else "Data: your recordings."
+    return f"Data: the {m.get('rig', '')} synthetic rig, not measurements (the thesis's recordings are not available)."
+
+
+#: The same sentence as a Jinja template over the Snakemake config, for the report's captions.
+DATA_SENTENCE_RST = (
+    "{% if snakemake.config['measured']['source'] == 'recordings' %}Data: your recordings: "
+    "{% for c, e in snakemake.config['measured']['recordings'].items() %}``{{ c }}`` from ``{{ e['path'] }}``"
+    "{% if not loop.last %}; {% endif %}{% endfor %}.{% else %}Data: the {{ snakemake.config['measured']['rig'] }} "
+    "synthetic rig, not measurements.{% endif %}"
+)
+
+
 def gallery_markdown(figures: Iterable[str], *, config: dict | None = None) -> list[str]:
     """The gallery (markdown lines) of the given figure paths (relative to results/figures/), by chapter.
 
@@ -288,6 +326,8 @@ def gallery_markdown(figures: Iterable[str], *, config: dict | None = None) -> l
         if not items:
             continue
         lines += [f"## {CHAPTERS[ch]}", ""]
+        if ch in DATA_CHAPTERS and data_sentence(config):
+            lines += [data_sentence(config), ""]
         for f, e, cap in items:
             cfg = ""
             if config is not None and e.config_keys:
@@ -340,6 +380,8 @@ def caption_rst(rule: str) -> str:
         keys += [k for k in e.config_keys if k not in keys]
     cfg = ", ".join(f"``{'.'.join(k)}`` = {{{{ snakemake.config{''.join(f'[{x!r}]' for x in k)} }}}}" for k in keys)
     text = "\n".join(out)
+    if any(e.chapter in DATA_CHAPTERS and "study" not in e.rule for e in entries):  # the study names its own rig
+        text += f"\n\n{DATA_SENTENCE_RST}"
     if cfg:
         text += f"\n\nConfig: {cfg}."
     return text + "\n"
