@@ -94,9 +94,15 @@ fuzz: venv
 test-portability: venv
 	$(BIN)/python scripts/portability_matrix.py --out results/portability
 
+# Every run is appended to a history keyed by commit and machine; keep it between clones with a folder outside
+# the clone, e.g. make bench BENCH_HISTORY=~/.local/share/gearfault/bench-history
+BENCH_HISTORY ?= results/bench/history
+
 bench: venv
 	@mkdir -p results/bench
 	$(BENCH_ENV) $(BIN)/python -m pytest benchmarks --benchmark-enable --benchmark-json=results/bench/latest.json -q
+	$(BIN)/python benchmarks/history.py append results/bench/latest.json --dir $(BENCH_HISTORY)
+	$(BIN)/python benchmarks/history.py trend --dir $(BENCH_HISTORY) --out results/bench/trend
 	$(BENCH_ENV) $(BIN)/python benchmarks/gate.py results/bench/latest.json --baseline benchmarks/baseline.json \
 		--summary results/bench/summary.md --confirm
 

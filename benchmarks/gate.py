@@ -15,6 +15,12 @@ fail on noise. A benchmark missing from the baseline is reported as new, not fai
 run is reported as missing. The in-run ratios the benchmarks store in ``extra_info`` (naive over fast,
 QR over normal equations, ...) go into the summary beside the medians.
 
+Across machines the gate compares **calibration-normalised** medians: every run also times two fixed kernels
+(benchmarks/test_bench_calibration.py: a GEMM and a pure-Python loop), and each median is divided by the
+geometric mean of theirs before it is set against the baseline's, normalised the same way. A CPU that is
+uniformly slower moves the kernels as much as the benchmarks, and the gate judges the code, not the machine.
+Without the kernels in both runs the raw medians are compared (and the summary says so).
+
 On a virtual machine the hypervisor may give this guest's CPU to others ("steal"): each benchmark records the
 fraction of CPU time stolen while it ran (benchmarks/conftest.py, from /proc/stat). The summary shows it, a
 regression measured under more than 5 % steal says so (the code may not be slower: rerun on a quiet host), and
@@ -31,6 +37,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 DEFAULT_TOLERANCE = 0.30
+#: The calibration kernels' benchmark names (benchmarks/test_bench_calibration.py)
+CALIBRATION = ("test_calibration_gemm", "test_calibration_python_loop")
 #: CPU steal above which a median is not comparable to one measured on a quiet host
 STEAL_WARN = 0.05
 
@@ -57,22 +65,40 @@ def load_medians(path: str | Path) -> tuple[dict[str, float], dict[str, dict], d
     return med, extra, data.get("machine_info", {})
 
 
+def machine_unit(medians: dict[str, float]) -> float | None:
+    """The geometric mean of the calibration kernels' medians [s], or None unless both were run."""
+    if not all(k in medians and medians[k] > 0 for k in CALIBRATION):
+        return None
+    return statistics.geometric_mean(medians[k] for k in CALIBRATION)
+
+
 def compare(latest: dict[str, float], baseline: dict[str, float], tolerance: float = DEFAULT_TOLERANCE) -> list[Row]:
-    """One row per benchmark of either run."""
+    """One row per benchmark of either run; normalised by the calibration kernels when both runs have them.
+
+    A row's ``baseline_s`` is then the baseline's median scaled to this machine (baseline median times this run's
+    calibration unit over the baseline's), so its ratio is the calibration-normalised ratio; the kernels
+    themselves are listed with status "calibration" and never fail.
+    """
     if not 0 < tolerance < 10:
         raise ValueError(f"tolerance = {tolerance}: give a fraction such as 0.3")
+    unit_now, unit_base = machine_unit(latest), machine_unit(baseline)
+    scale = unit_now / unit_base if unit_now is not None and unit_base is not None else 1.0
     rows = []
     for name in sorted(set(latest) | set(baseline)):
+        if name in CALIBRATION:
+            base = baseline.get(name)
+            rows.append(Row(name, latest.get(name, float("nan")), base, "calibration"))
+            continue
         if name not in latest:
-            rows.append(Row(name, float("nan"), baseline[name], "missing"))
+            rows.append(Row(name, float("nan"), baseline[name] * scale, "missing"))
             continue
         base = baseline.get(name)
         if base is None:
             rows.append(Row(name, latest[name], None, "new"))
             continue
-        r = latest[name] / base
+        r = latest[name] / (base * scale)
         status = "regressed" if r > 1 + tolerance else ("faster" if r < 1 / (1 + tolerance) else "ok")
-        rows.append(Row(name, latest[name], base, status))
+        rows.append(Row(name, latest[name], base * scale, status))
     return rows
 
 
@@ -85,7 +111,15 @@ def _fmt(s: float | None) -> str:
     return f"{s / 1e-9:.3g} ns"
 
 
-def summary_markdown(rows: list[Row], extra: dict[str, dict], machine: dict, tolerance: float) -> list[str]:
+def summary_markdown(
+    rows: list[Row], extra: dict[str, dict], machine: dict, tolerance: float, scale: float | None = None
+) -> list[str]:
+    norm = (
+        f"Medians are compared **calibration-normalised**: this machine ran the calibration kernels {scale:.3g}x "
+        "as long as the baseline's, and the baseline medians below are scaled by that factor."
+        if scale is not None
+        else "The calibration kernels are missing from this run or the baseline: raw medians are compared."
+    )
     lines = [
         "# Benchmarks",
         "",
@@ -93,6 +127,8 @@ def summary_markdown(rows: list[Row], extra: dict[str, dict], machine: dict, tol
         f"{machine.get('cpu', {}).get('brand_raw', machine.get('processor', '?'))}, "
         f"Python {machine.get('python_version', '?')}. Gate: median within +{100 * tolerance:.0f} % of "
         "`benchmarks/baseline.json`.",
+        "",
+        norm,
         "",
     ]
     run_steal = machine.get("cpu_steal_fraction")
@@ -107,7 +143,8 @@ def summary_markdown(rows: list[Row], extra: dict[str, dict], machine: dict, tol
             ),
             "",
         ]
-    lines += ["| benchmark | median | baseline median | ratio | status | CPU steal |", "|---|---|---|---|---|---|"]
+    head = "baseline median (scaled)" if scale is not None else "baseline median"
+    lines += [f"| benchmark | median | {head} | ratio | status | CPU steal |", "|---|---|---|---|---|---|"]
     for r in rows:
         ratio = "—" if r.ratio is None or r.ratio != r.ratio else f"{r.ratio:.2f}"
         st = extra.get(r.name, {}).get("cpu_steal_fraction")
@@ -216,8 +253,10 @@ def main(argv: list[str] | None = None) -> int:
             latest[name] = min(latest[name], med)  # a regression must reproduce
         rows = compare(latest, baseline, a.tolerance)
     if a.summary:
+        u_now, u_base = machine_unit(latest), machine_unit(baseline)
+        scale = u_now / u_base if u_now is not None and u_base is not None else None
         Path(a.summary).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.summary).write_text("\n".join(summary_markdown(rows, extra, machine, a.tolerance)))
+        Path(a.summary).write_text("\n".join(summary_markdown(rows, extra, machine, a.tolerance, scale)))
     bad = [r for r in rows if r.status == "regressed"]
     for r in bad:
         st = extra.get(r.name, {}).get("cpu_steal_fraction")

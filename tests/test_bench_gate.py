@@ -145,3 +145,45 @@ def test_a_deliberately_slowed_function_fails_the_gate(tmp_path):
         text=True,
     )
     assert r.returncode == 1 and "test_tsa[linear] regressed" in r.stderr
+
+
+CAL = {"test_calibration_gemm": 0.004, "test_calibration_python_loop": 0.02}
+
+
+def test_a_uniformly_slower_cpu_passes_and_a_slowed_function_on_it_fails(tmp_path, capsys):
+    """The gate divides by the calibration kernels measured in the same run: a machine 1.8x slower at everything
+    (kernels included) passes against a baseline from a faster one, which raw medians would fail; a function slowed
+    1.6x on that slow machine still fails, by its normalised ratio."""
+    base = _json(tmp_path / "b.json", {"t_a": 1.0, "t_b": 0.01, **CAL})
+    assert gate.main([str(base), "--write-baseline", str(tmp_path / "base.json")]) == 0
+    slower = {k: 1.8 * v for k, v in {"t_a": 1.0, "t_b": 0.01, **CAL}.items()}
+    run = _json(tmp_path / "slow_cpu.json", slower)
+    summary = tmp_path / "s.md"
+    assert gate.main([str(run), "--baseline", str(tmp_path / "base.json"), "--summary", str(summary)]) == 0
+    md = summary.read_text()
+    assert "calibration-normalised" in md and "1.8x as long" in md
+    assert "| `t_a` | 1.8 s | 1.8 s | 1.00 | ok | — |" in md
+    assert "| `test_calibration_gemm` | 7.2 ms | 4 ms | 1.80 | calibration | — |" in md
+    raw = _json(tmp_path / "raw.json", {"t_a": 1.8, "t_b": 0.018})  # the same run without the kernels
+    assert gate.main([str(raw), "--baseline", str(tmp_path / "base.json")]) == 1
+    capsys.readouterr()
+    slowed = _json(tmp_path / "slowed.json", {**slower, "t_b": 0.01 * 1.8 * 1.6})
+    assert gate.main([str(slowed), "--baseline", str(tmp_path / "base.json")]) == 1
+    err = capsys.readouterr().err
+    assert "t_b regressed" in err and "1.60x" in err and "t_a regressed" not in err
+
+
+def test_history_is_keyed_by_commit_and_machine_and_draws_a_trend(tmp_path):
+    import history
+
+    runs = [_json(tmp_path / f"r{i}.json", {"t_a": 1.0 + 0.1 * i, **CAL}) for i in range(3)]
+    for r in runs:
+        f = history.append(r, tmp_path / "hist")
+    lines = [json.loads(x) for x in f.read_text().splitlines()]
+    assert len(lines) == 3 and {ln["machine_key"] for ln in lines} == {f.stem}
+    first = lines[0]
+    assert first["commit"] and first["machine"]["blas"] and first["medians_s"]["t_a"] == 1.0
+    assert first["calibration_unit_s"] == pytest.approx((0.004 * 0.02) ** 0.5)
+    assert first["normalised"]["t_a"] == pytest.approx(1.0 / first["calibration_unit_s"])
+    figs = history.trend(tmp_path / "hist", tmp_path / "trend")
+    assert [p.name for p in figs] == ["t_a.png"] and figs[0].stat().st_size > 1000
