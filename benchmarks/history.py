@@ -37,8 +37,13 @@ def commit() -> str:
     """The source tree's commit, with ``-dirty`` when it has uncommitted changes, or "unknown"."""
     try:
         head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO, capture_output=True, text=True, check=True)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO, capture_output=True,
-                               text=True, check=True)
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=REPO,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
     return head.stdout.strip()[:12] + ("-dirty" if dirty.stdout.strip() else "")
@@ -65,7 +70,7 @@ def machine_key(machine: dict) -> str:
 
 def record(latest: Path) -> dict:
     """The history line of one pytest-benchmark JSON run."""
-    medians, extra, info = gate.load_medians(latest)
+    medians, _extra, info = gate.load_medians(latest)
     unit = gate.machine_unit(medians)
     machine = {
         "cpu": info.get("cpu", {}).get("brand_raw", info.get("processor", "?")),
@@ -125,8 +130,9 @@ def trend(folder: Path, out: Path) -> list[Path]:
             y = [(r["normalised"] or {})[name] if normalised else r["medians_s"][name] for r in runs]
             ax.plot(range(1, len(runs) + 1), y, "o-", label=key)
             for i, r in enumerate(runs, start=1):
-                ax.annotate(r["commit"][:7], (i, y[i - 1]), fontsize=6, rotation=45, xytext=(2, 2),
-                            textcoords="offset points")
+                ax.annotate(
+                    r["commit"][:7], (i, y[i - 1]), fontsize=6, rotation=45, xytext=(2, 2), textcoords="offset points"
+                )
         ax.set_xlabel("Run, in the order appended [-]")
         ax.set_ylabel("Median over the calibration unit [-]" if normalised else "Median [s]")
         ax.set_title(name, fontsize=9)
