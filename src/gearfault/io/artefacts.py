@@ -2,9 +2,10 @@
 
 Every artefact gearfault writes goes through :func:`write_artefact`:
 
-- CF conventions (``Conventions = "CF-1.11"``), named dimensions and a
-  ``units`` attribute on every variable and coordinate (``"1"`` when
-  dimensionless);
+- CF conventions (``Conventions = "CF-1.11"``, ``history``, ``references``,
+  ``comment``), named dimensions and a ``units`` attribute on every variable
+  and coordinate (``"1"`` when dimensionless; ``units_variable`` naming a
+  string variable of per-row units where rows differ);
 - provenance attributes: the stage's config as sorted JSON and its sha256,
   the versions of the packages that computed it, the git commit of the source
   tree, the artefact's schema name and version;
@@ -53,6 +54,16 @@ PROVENANCE_PACKAGES = (
     "rerun-sdk",
 )
 _INSTITUTION = "gearfault (open planetary-gearbox fault detection)"
+_REFERENCES = (
+    "The thesis 'Fault detection of a planetary gear system based on non-linear dynamic modeling and vibration "
+    "signals via non-stationary time series models', with the corrections of gearfault's docs/ERRATA.md"
+)
+_COMMENT = (
+    "Artefact of a gearfault stage: its configuration is config_json, the software that computed it "
+    "software_versions and git_commit. Time coordinates hold elapsed seconds from the origin their long_name "
+    "names (the date in their units is nominal); a level in dB has units 1 and a decibel_reference; a variable "
+    "whose rows have units of their own names the string variable holding them in units_variable."
+)
 
 
 def config_sha256(config: Mapping[str, Any]) -> str:
@@ -134,12 +145,22 @@ def source_commit(here: str | Path) -> str:
     return sha + ("-dirty" if dirty else "")
 
 
+def _has_units(ds: xr.Dataset, name: Any) -> bool:
+    """``units``, or a ``units_variable`` naming a string variable of ``ds`` that holds each row's units."""
+    a = ds[name].attrs
+    if "units" in a:
+        return True
+    row_units = a.get("units_variable")
+    return isinstance(row_units, str) and row_units in ds.variables and ds[row_units].dtype.kind in "OUS"
+
+
 def _check_units(ds: xr.Dataset) -> None:
-    missing = [str(n) for n in list(ds.data_vars) + list(ds.coords) if "units" not in ds[n].attrs]
+    missing = [str(n) for n in list(ds.data_vars) + list(ds.coords) if not _has_units(ds, n)]
     if missing:
         raise ArtefactError(
             f"artefact variables without a 'units' attribute: {', '.join(missing)} "
-            "(use '1' for dimensionless quantities)"
+            "(use '1' for dimensionless quantities, or 'units_variable' naming the string variable that holds "
+            "each row's units)"
         )
 
 
@@ -174,7 +195,8 @@ def write_artefact(
     Parameters
     ----------
     ds : xarray.Dataset
-        The data. Every variable and coordinate must carry ``units``.
+        The data. Every variable and coordinate must carry ``units`` (or ``units_variable``, the name of a
+        string variable of ``ds`` holding each row's units).
     path : path-like
         Target ``.nc`` file; its folder is created if needed.
     schema : str
@@ -196,7 +218,8 @@ def write_artefact(
     Raises
     ------
     ArtefactError
-        If a variable or coordinate of ``ds`` has no ``units`` attribute.
+        If a variable or coordinate of ``ds`` has neither a ``units`` attribute nor a ``units_variable`` naming
+        a string variable of ``ds``.
     """
     path = Path(path)
     _check_units(ds)
@@ -207,6 +230,10 @@ def write_artefact(
         "title": title,
         "institution": _INSTITUTION,
         "source": f"gearfault {package_versions()['gearfault']}",
+        # CF 2.6.2: no date in the history (equal inputs give byte-identical files); git_commit dates the source
+        "history": f"written by gearfault {package_versions()['gearfault']} as {schema}",
+        "references": _REFERENCES,
+        "comment": _COMMENT,
         "gearfault_schema": schema,
         "gearfault_artefact_format": ARTEFACT_FORMAT_VERSION,
         "config_json": cfg_json,
@@ -263,7 +290,9 @@ def read_artefact(path: str | os.PathLike[str], *, schema: str | None = None) ->
     if not path.is_file():
         raise ArtefactError(f"{path}: artefact not found (run the stage that writes it, e.g. via snakemake)")
     try:
-        with xr.open_dataset(path, engine="netcdf4") as handle:
+        # decode_times=False: time coordinates are elapsed seconds with a nominal date in their units
+        # (gearfault.io.codecs._codec.TIME_UNITS); they are read back as the seconds they hold, not as dates
+        with xr.open_dataset(path, engine="netcdf4", decode_times=False) as handle:
             ds = handle.load()
     except (OSError, ValueError, RuntimeError, KeyError) as exc:
         damaged = _failed_checksum(path)

@@ -18,6 +18,15 @@ Codec
 Provenance
     Where a record read from an artefact came from (file, schema, config hash, commit, version).
 
+Every artefact is CF-1.11 complete: each variable and coordinate has a ``long_name`` (recurring index coordinates
+get theirs from one table when their codec gives none), udunits ``units``, CF flag attributes on its 0/1 flags,
+and time coordinates in elapsed seconds with ``standard_name = "time"`` and ``axis = "T"``. Three encodings stand
+in for what udunits cannot say: a level in dB has units ``"1"``, "level in dB" in its long name and
+``decibel_reference`` / ``decibel_reference_units`` (what 0 dB is); a variable whose rows have units of their own
+(a planetary case's DOFs, the kinematics' printed constants) has no ``units`` but ``units_variable``, the string
+variable of each row's units; a time coordinate's units are ``s since 1970-01-01 00:00:00``, a nominal date
+(the seconds count from the origin its long name names; the artefacts hold no dates).
+
 Measured-data path (:mod:`~gearfault.io.codecs.measured`)
 ---------------------------------------------------------
 RecordingArtefact, RECORDING, recording_to_dataset, recording_from_dataset
@@ -66,6 +75,8 @@ StudyCell
     The (SNR [dB], speed fluctuation) cell a study reference or job belongs to.
 WITNESS_ATTRS
     The artefact attribute name of each localisation witness.
+STATISTIC_LONG_NAMES, WITNESS_LONG_NAMES
+    The CF long names of the detection statistics and of the localisation witnesses.
 
 Dynamics (:mod:`~gearfault.io.codecs.dynamics`)
 -----------------------------------------------

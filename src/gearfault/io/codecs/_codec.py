@@ -138,7 +138,11 @@ class Codec(Generic[T]):
             The written file (:func:`~gearfault.io.artefacts.write_artefact`).
         """
         return write_artefact(
-            self.to_dataset(record), path, schema=self.schema, config=config, title=self.title(record)
+            with_coordinate_names(self.to_dataset(record)),
+            path,
+            schema=self.schema,
+            config=config,
+            title=self.title(record),
         )
 
     def read(self, path: str | os.PathLike[str]) -> T:
@@ -190,7 +194,9 @@ class Codec(Generic[T]):
         return self.from_dataset(ds, provenance_of(ds))
 
 
-def var(values: Any, dims: str | tuple[str, ...], units: str, long_name: str | None = None, **attrs: Any) -> tuple:
+def var(
+    values: Any, dims: str | tuple[str, ...], units: str | None, long_name: str | None = None, **attrs: Any
+) -> tuple:
     """An xarray variable tuple ``(dims, values, attrs)`` with ``units`` and, if given, ``long_name``.
 
     Parameters
@@ -199,8 +205,9 @@ def var(values: Any, dims: str | tuple[str, ...], units: str, long_name: str | N
         The data.
     dims : str or tuple of str
         Its dimensions (a single name for 1-D data, ``()`` for a scalar).
-    units : str
-        udunits string (``"1"`` when dimensionless).
+    units : str or None
+        udunits string (``"1"`` when dimensionless); None only for a variable whose rows have units of their own,
+        named by a ``units_variable`` attribute (:func:`units_per_row`).
     long_name : str, optional
         CF ``long_name``.
     **attrs
@@ -211,7 +218,7 @@ def var(values: Any, dims: str | tuple[str, ...], units: str, long_name: str | N
     tuple
         ``(dims, values, attributes)``, as :class:`xarray.Dataset` accepts it.
     """
-    a: dict[str, Any] = {"units": units}
+    a: dict[str, Any] = {} if units is None else {"units": units}
     if long_name is not None:
         a["long_name"] = long_name
     a.update(attrs)
@@ -233,6 +240,160 @@ def strings(values: Any) -> np.ndarray:
     return np.array([str(v) for v in values], dtype=str)
 
 
+#: Units of every time coordinate. CF (section 4.4) reads a variable named ``time``, or with ``standard_name =
+#: "time"`` or ``axis = "T"``, as a time coordinate, and a time coordinate needs units ``<unit> since <date>``:
+#: compliance-checker fails ``"s"`` there. The artefacts' times are elapsed seconds from an origin that is no date
+#: (the first sample of a record, the start of a simulation or of an averaged revolution, which ``long_name``
+#: names) and gearfault writes no wall-clock dates, so the date below is a nominal origin: only differences of
+#: times are meaningful, and the values are the seconds from the origin unchanged (``read_artefact`` does not
+#: decode them to dates). ``comment`` says so in every such coordinate (:data:`TIME_ATTRS`).
+TIME_UNITS = "s since 1970-01-01 00:00:00"
+#: CF attributes of a time coordinate besides its units and long name.
+TIME_ATTRS: Mapping[str, str] = {
+    "standard_name": "time",
+    "axis": "T",
+    "calendar": "standard",
+    "units_metadata": "leap_seconds: none",  # elapsed seconds: no leap second is counted
+    "comment": (
+        "elapsed time in seconds from the origin the long_name names; the date in units is a nominal origin, "
+        "not when the data were recorded"
+    ),
+}
+
+
+def time_coord(values: Any, dim: str, long_name: str) -> tuple:
+    """A time coordinate: elapsed seconds in :data:`TIME_UNITS`, with :data:`TIME_ATTRS`.
+
+    Parameters
+    ----------
+    values : array_like
+        Elapsed times [s] from the origin ``long_name`` names.
+    dim : str
+        The coordinate's dimension (and name).
+    long_name : str
+        What the time is and where it counts from.
+
+    Returns
+    -------
+    tuple
+        ``(dims, values, attributes)`` (see :func:`var`).
+    """
+    return var(values, dim, TIME_UNITS, long_name, **TIME_ATTRS)
+
+
+#: The values of every 0/1 flag variable (int8, as the flags are stored).
+FLAG_VALUES = np.array([0, 1], dtype=np.int8)
+
+
+def flag_attrs(meanings: str) -> dict[str, Any]:
+    """CF flag attributes of a 0/1 variable: ``flag_values`` 0, 1 (int8) and their ``flag_meanings``.
+
+    Parameters
+    ----------
+    meanings : str
+        Two space-separated words, the meaning of 0 then of 1 (``"unstable stable"``).
+
+    Returns
+    -------
+    dict
+        ``flag_values`` and ``flag_meanings``.
+
+    Raises
+    ------
+    ValueError
+        If ``meanings`` is not two words.
+    """
+    if len(meanings.split()) != 2:
+        raise ValueError(f"flag_meanings {meanings!r}: need two words, for 0 and for 1")
+    return {"flag_values": FLAG_VALUES, "flag_meanings": meanings}
+
+
+def decibel_attrs(reference: str, reference_units: str) -> dict[str, str]:
+    """The attributes that say what a level in dB is relative to (dB is no udunits unit: its variable's units are
+    ``"1"`` and its long name says "level in dB").
+
+    Parameters
+    ----------
+    reference : str
+        What 0 dB is, in words, with its value (``"1 (m s-2)2 Hz-1"``, ``"an amplitude ratio of 1: ..."``).
+    reference_units : str
+        udunits string of the quantity whose level is given (``"(m s-2)2 Hz-1"`` for a PSD, ``"1"`` for a ratio).
+
+    Returns
+    -------
+    dict of str to str
+        ``decibel_reference`` and ``decibel_reference_units``.
+    """
+    return {"decibel_reference": reference, "decibel_reference_units": reference_units}
+
+
+def units_per_row(variable: str) -> dict[str, str]:
+    """The attribute of a variable whose rows have units of their own, held by the string variable ``variable``.
+
+    No udunits string covers rows in rad s-2 beside rows in m s-2, so such a variable has no ``units`` attribute;
+    ``units_variable`` names the string variable (on the variable's first dimension) that holds each row's
+    udunits string. :func:`~gearfault.io.artefacts.write_artefact` accepts it in place of ``units``.
+
+    Parameters
+    ----------
+    variable : str
+        Name of the string variable with each row's units.
+
+    Returns
+    -------
+    dict of str to str
+        ``units_variable``.
+    """
+    return {"units_variable": variable}
+
+
+#: Long names of the coordinates that recur across artefacts with one meaning; :meth:`Codec.write` gives them to a
+#: coordinate its codec wrote without one (:func:`with_coordinate_names`).
+COORDINATE_LONG_NAMES: Mapping[str, str] = {
+    "lag": "lag i of the AR coefficient a_i, in samples",
+    "pole": "frozen-time AR pole, by ascending natural frequency",
+    "ar_function": "position of the AR basis function among those kept",
+    "var_function": "position of the variance basis function among those kept",
+    "record": "record number",
+    "line": "sideband line number",
+    "pulse": "tacho pulse number",
+    "rank": "rank by power, 1 the strongest",
+    "mode": "vibration mode number",
+    "statistic": "detection statistic",
+    "witness": "localisation witness",
+    "condition": "operating condition",
+    "location": "fault location",
+    "truth": "true fault location",
+    "predicted": "fault location predicted by the localisation",
+    "cell_index": "(SNR, speed fluctuation) cell of the detection study",
+    "null_segment": "healthy segment of the null distributions",
+    "refinement": "step refinement, from one step to the next finer one",
+    "row": "row of the comparison table",
+    "configuration": "gear-set arrangement of thesis Table 3.4",
+    "gearset": "gear set",
+    "mesh": "gear mesh (sun-planet or ring-planet, by planet)",
+}
+
+
+def with_coordinate_names(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` with a long name from :data:`COORDINATE_LONG_NAMES` on each coordinate its codec left without one.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A codec's dataset.
+
+    Returns
+    -------
+    xarray.Dataset
+        The same dataset (changed in place): a coordinate's own long name is kept.
+    """
+    for name in ds.coords:
+        if "long_name" not in ds[name].attrs and name in COORDINATE_LONG_NAMES:
+            ds[name].attrs["long_name"] = COORDINATE_LONG_NAMES[str(name)]
+    return ds
+
+
 Text = str | Callable[[Any], str]
 
 
@@ -246,8 +407,9 @@ class Var:
         The record's field (also the variable's name unless ``name`` is given).
     dims : str or tuple of str
         The variable's dimensions.
-    units : str or callable
-        A udunits string, or a function of the record giving one.
+    units : str, callable or None
+        A udunits string, or a function of the record giving one; None for rows with units of their own
+        (:func:`units_per_row` in ``extra``).
     long_name : str or callable, optional
         CF ``long_name``, or a function of the record giving one.
     name : str, optional
@@ -255,14 +417,15 @@ class Var:
     dtype : numpy dtype, optional
         The dtype stored (float32, int8, int32, str); the field's own otherwise.
     flag : bool
-        A 0/1 flag stored as int8 and read back as bool.
+        A 0/1 flag stored as int8 and read back as bool, with CF ``flag_values`` and ``flag_meanings`` (``"false
+        true"`` unless ``extra`` gives them: :func:`flag_attrs`).
     extra : dict
         Further attributes (standard_name, flag_values, ...).
     """
 
     field: str
     dims: str | tuple[str, ...]
-    units: Text
+    units: Text | None
     long_name: Text | None = None
     name: str | None = None
     dtype: Any = None
@@ -296,7 +459,10 @@ class Var:
             values = np.asarray(values).astype(self.dtype)
         units = self.units(record) if callable(self.units) else self.units
         long_name = self.long_name(record) if callable(self.long_name) else self.long_name
-        return var(values, self.dims, units, long_name, **self.extra)
+        extra = dict(self.extra)
+        if self.flag and "flag_values" not in extra:
+            extra |= flag_attrs("false true")
+        return var(values, self.dims, units, long_name, **extra)
 
     def decode(self, ds: xr.Dataset) -> Any:
         """The field's value read back from ``ds``: bool for a flag, str for a str dtype, the stored array else.

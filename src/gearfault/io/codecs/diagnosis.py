@@ -16,7 +16,17 @@ from gearfault.diagnosis.calibration import Assessment, Calibration, CarrierOffs
 from gearfault.diagnosis.localization import CANDIDATES, WITNESSES, LocalizationEvidence, WitnessEnergies
 from gearfault.diagnosis.study import HealthyReference
 from gearfault.diagnosis.summary import StudyRecords, StudySummary
-from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, strings, var
+from gearfault.io.codecs._codec import (
+    Codec,
+    Layout,
+    Provenance,
+    Var,
+    attrs,
+    decibel_attrs,
+    flag_attrs,
+    strings,
+    var,
+)
 from gearfault.io.schemas import (
     SCHEMA_ASSESSMENT,
     SCHEMA_CALIBRATION,
@@ -61,6 +71,47 @@ WITNESS_ATTRS = {
     "sun": "sun_separation_ratio",
     "ring": "synchronous_difference_ratio",
 }
+
+
+#: Long names of the detection statistics (:data:`gearfault.diagnosis.design.STATISTICS`; docs/indicators.md).
+STATISTIC_LONG_NAMES = {
+    "fstar_distance_peak": "FS-TAR distance peak: largest AR(inf) distance from the healthy reference over tau",
+    "fstar_distance_mean": "FS-TAR distance mean: mean AR(inf) distance from the healthy reference over tau",
+    "fstar_variance_ratio": "FS-TAR variance ratio: mean square prediction error of the reference model over its "
+    "residual variance",
+    "rms": "root mean square of the average",
+    "kurtosis": "kurtosis of the average",
+    "crest_factor": "crest factor of the average (peak over RMS)",
+    "fm0": "FM0: peak-to-peak of the average over the sum of its mesh-harmonic amplitudes",
+    "fm4": "FM4: kurtosis of the difference signal",
+    "na4": "NA4: kurtosis of the residual signal over the run-averaged variance",
+    "m6a": "M6A: sixth normalised moment of the difference signal",
+    "m8a": "M8A: eighth normalised moment of the difference signal",
+    "er": "energy ratio: RMS of the difference signal over RMS of the regular signal",
+}
+#: Long names of the localisation witnesses (:data:`gearfault.diagnosis.localization.WITNESSES`).
+WITNESS_LONG_NAMES = {
+    "planet": "planet witness: largest planet residual energy over the median planet's",
+    "sun": "sun witness: sun residual energy over the reference's",
+    "ring": "ring witness: one-revolution TSA difference energy over the reference's",
+}
+
+
+def _statistic(name: str) -> str:
+    return STATISTIC_LONG_NAMES.get(name, f"detection statistic {name}")
+
+
+def _witness(name: str) -> str:
+    return WITNESS_LONG_NAMES.get(name, f"localisation witness {name}")
+
+
+#: A level in dB of a ratio of like quantities: 0 dB is a ratio of 1.
+_SIDEBAND_DB = decibel_attrs(
+    "an amplitude ratio of 1: the same sideband line's amplitude in the reference condition (reference_condition)",
+    "1",
+)
+_EXCESS_DB = decibel_attrs("equal median changes of the sun-order and carrier-only lines", "1")
+_DETECTED = flag_attrs("not_detected detected")
 
 
 # ------------------------------------------------------------------------------------------------ distance
@@ -148,17 +199,19 @@ def distance_to_dataset(d: DistanceArtefact) -> xr.Dataset:
         share in ``evidence_json``), with ``distance_mean`` and ``distance_peak``.
     """
     data: dict[str, Any] = {"distance": var(d.distance, "tau", "1", "AR(inf) distance over one carrier revolution")}
-    coords: dict[str, Any] = {"tau": var(d.tau, "tau", "1", "normalised time in the revolution")}
+    coords: dict[str, Any] = {"tau": var(d.tau, "tau", "1", "normalised time (t - 1)/(N - 1) in the revolution")}
     if d.distance_long is not None:
-        data["distance_long"] = var(d.distance_long, "tau_long", "1", f"over {d.long_revolutions} revolutions")
+        data["distance_long"] = var(
+            d.distance_long, "tau_long", "1", f"AR(inf) distance over the {d.long_revolutions}-revolution record"
+        )
         data["distance_two_revolutions"] = var(
             d.distance_two_revolutions,
             "tau_two",
             "1",
             "the first two revolutions of the long-record distance (Fig 7.3-b)",
         )
-        coords["tau_long"] = var(d.tau_long, "tau_long", "1", "carrier revolutions")
-        coords["tau_two"] = var(d.tau_two, "tau_two", "1", "carrier revolutions")
+        coords["tau_long"] = var(d.tau_long, "tau_long", "1", "carrier angle of the long record, in revolutions")
+        coords["tau_two"] = var(d.tau_two, "tau_two", "1", "carrier angle of its first two revolutions, in revolutions")
     ev = d.evidence
     ds = xr.Dataset(data, coords=coords)
     ds.attrs = {
@@ -317,12 +370,18 @@ class LocalizationArtefact:
 
 _LOCALIZATION = Layout(
     variables=(
-        Var("component", "condition", "1", dtype=str),
-        Var("confidence", "condition", "1", dtype=float),
-        Var("detection", "condition", "1", dtype=float),
-        Var("distance_peak", "condition", "1", dtype=float),
-        Var("distance_mean", "condition", "1", dtype=float),
-        Var("planet_separation_contrast", "condition", "1", dtype=float),
+        Var("component", "condition", "1", "component the condition is localised to", dtype=str),
+        Var("confidence", "condition", "1", "confidence of the localisation, in [0, 1]", dtype=float),
+        Var(
+            "detection",
+            "condition",
+            "1",
+            "peak-to-median ratio of the AR(inf) distance less 1 (the larger of the one-revolution and long records')",
+            dtype=float,
+        ),
+        Var("distance_peak", "condition", "1", "largest AR(inf) distance over one revolution", dtype=float),
+        Var("distance_mean", "condition", "1", "mean AR(inf) distance over one revolution", dtype=float),
+        Var("planet_separation_contrast", "condition", "1", WITNESS_LONG_NAMES["planet"], dtype=float),
         Var("sun_separation_ratio", "condition", "1", "sun residual energy over the reference's", dtype=float),
         Var(
             "synchronous_difference_ratio",
@@ -334,16 +393,25 @@ _LOCALIZATION = Layout(
         Var(
             "sideband_sun_excess_db",
             "condition",
-            "dB",
-            "sun-order lines' median change less the carrier lines'",
+            "1",
+            "sun-order lines' median change less the carrier-only lines', level in dB",
             name="sideband_sun_excess",
             dtype=float,
+            extra=_EXCESS_DB,
         ),
-        Var("sideband_median_change_db", "condition", "dB", name="sideband_median_change", dtype=float),
-        Var("decided_by", "condition", "1", dtype=str),
-        Var("true_location", "condition", "1", dtype=str),
+        Var(
+            "sideband_median_change_db",
+            "condition",
+            "1",
+            "median change of the resolved sideband lines against the reference, level in dB",
+            name="sideband_median_change",
+            dtype=float,
+            extra=_SIDEBAND_DB,
+        ),
+        Var("decided_by", "condition", "1", "what decided the localisation, in one sentence", dtype=str),
+        Var("true_location", "condition", "1", "fault location of the rig (unknown for recordings)", dtype=str),
     ),
-    coords=(Var("conditions", "condition", "1", name="condition", dtype=str),),
+    coords=(Var("conditions", "condition", "1", "operating condition", name="condition", dtype=str),),
     attributes=attrs(("synthetic", bool), "reference_condition"),
 )
 
@@ -518,11 +586,11 @@ _RECORDS = Layout(
     variables=(
         Var("group", "record", "1", "healthy or fault location", dtype=str),
         Var("severity", "record", "1", "impact / first mesh harmonic", dtype=float),
-        Var("replicate", "record", "1", dtype=np.int32),
+        Var("replicate", "record", "1", "number of the record within its cell, group and severity", dtype=np.int32),
         Var("cell", "record", "1", "(SNR, fluctuation) cell", dtype=np.int32),
         Var("localized", "record", "1", "component localised if detected", dtype=str),
-        Var("confidence", "record", "1", dtype=float),
-        Var("decided_by", "record", "1", dtype=str),
+        Var("confidence", "record", "1", "confidence of the localisation, in [0, 1]", dtype=float),
+        Var("decided_by", "record", "1", "what decided the localisation, in words", dtype=str),
     )
 )
 
@@ -530,9 +598,9 @@ _RECORDS = Layout(
 def _records_data(rec: StudyRecords) -> dict[str, Any]:
     data = dict(_RECORDS.encode(rec).data_vars)
     for k, v in rec.statistics.items():
-        data[k] = var(np.asarray(v, dtype=float), "record", "1", k.replace("_", " "))
+        data[k] = var(np.asarray(v, dtype=float), "record", "1", _statistic(k))
     for k, v in rec.witnesses.items():
-        data[f"witness_{k}"] = var(np.asarray(v, dtype=float), "record", "1", f"{k} witness ratio")
+        data[f"witness_{k}"] = var(np.asarray(v, dtype=float), "record", "1", _witness(k))
     return data
 
 
@@ -694,15 +762,25 @@ def study_to_dataset(st: StudyArtefact) -> xr.Dataset:
         "accuracy": var(
             s.accuracy, ("severity_level", "location"), "1", "share of faulty records localised to their component"
         ),
-        "cell_snr_db": var(np.array([c[0] for c in s.cells]), "cell_index", "dB"),
-        "cell_speed_fluctuation": var(np.array([c[1] for c in s.cells]), "cell_index", "1"),
+        "cell_snr_db": var(
+            np.array([c[0] for c in s.cells]),
+            "cell_index",
+            "1",
+            "signal-to-noise ratio of the cell, level in dB",
+            **decibel_attrs("a signal-to-noise power ratio of 1: equal signal and noise powers", "1"),
+        ),
+        "cell_speed_fluctuation": var(
+            np.array([c[1] for c in s.cells]), "cell_index", "1", "speed fluctuation of the cell, fraction of the speed"
+        ),
     }
     coords = {
         "record": var(np.arange(n, dtype=np.int32), "record", "1", "record of the study"),
         "statistic": var(strings(s.statistics), "statistic", "1"),
         "cell_index": var(np.arange(len(s.cells), dtype=np.int32), "cell_index", "1"),
         "location": var(strings(s.locations), "location", "1"),
-        "severity_level": var(np.array(s.severities), "severity_level", "1", "severity"),
+        "severity_level": var(
+            np.array(s.severities), "severity_level", "1", "fault severity (impact over the first mesh harmonic)"
+        ),
         "truth": var(strings(CANDIDATES), "truth", "1"),
         "predicted": var(strings(CANDIDATES), "predicted", "1"),
     }
@@ -782,15 +860,32 @@ def _reference_vars(ref: HealthyReference, prefix: str = "") -> tuple[dict[str, 
     data = {
         "a": var(ref.a, ("lag", "tau"), "1", "mean AR coefficient trajectories a_i[tau]"),
         "residual": var(ref.residual, "tau", "1", "residual signal of the first reference record"),
-        "planet_residual_energy": var(np.asarray(w.planet_residual_energy, dtype=float), "planet", "1"),
-        "sun_residual_energy": var(float(w.sun_residual_energy), (), "1"),
-        "one_rev_difference_energy": var(float(w.one_rev_difference_energy), (), "1"),
-        "residual_variance": var(float(ref.residual_variance), (), "1"),
+        "planet_residual_energy": var(
+            np.asarray(w.planet_residual_energy, dtype=float),
+            "planet",
+            "1",
+            "sum of squares of each planet's separated residual (signal units squared)",
+        ),
+        "sun_residual_energy": var(
+            float(w.sun_residual_energy), (), "1", "mean square of the sun's separated residual (signal units squared)"
+        ),
+        "one_rev_difference_energy": var(
+            float(w.one_rev_difference_energy),
+            (),
+            "1",
+            "mean square of the one-revolution TSA's difference signal (signal units squared)",
+        ),
+        "residual_variance": var(
+            float(ref.residual_variance),
+            (),
+            "1",
+            "mean square prediction error of the reference model on its records (signal units squared)",
+        ),
     }
     coords = {
         "lag": var(np.arange(1, na + 1, dtype=np.int32), "lag", "1"),
         "tau": var(np.arange(n, dtype=np.int32), "tau", "1", "sample of the average"),
-        "planet": var(np.arange(len(w.planet_residual_energy), dtype=np.int32), "planet", "1"),
+        "planet": var(np.arange(len(w.planet_residual_energy), dtype=np.int32), "planet", "1", "planet number"),
     }
     return data, coords
 
@@ -851,10 +946,12 @@ def calibration_to_dataset(c: CalibrationArtefact) -> xr.Dataset:
     data, coords = _reference_vars(cal.reference)
     stats, wits = list(cal.null), list(cal.null_witnesses)
     for s in stats:
-        data[f"null_{s}"] = var(cal.null[s], "null_segment", "1", f"{s} of each healthy segment against the reference")
+        data[f"null_{s}"] = var(
+            cal.null[s], "null_segment", "1", f"{_statistic(s)}, of each healthy segment against the reference"
+        )
     for w in wits:
         data[f"null_witness_{w}"] = var(
-            cal.null_witnesses[w], "null_segment", "1", f"{w} witness of each healthy segment"
+            cal.null_witnesses[w], "null_segment", "1", f"{_witness(w)}, of each healthy segment"
         )
     data["threshold"] = var(np.array([cal.threshold(s) for s in stats]), "statistic", "1", "threshold at the PFA")
     data["witness_threshold"] = var(np.array([cal.threshold(w) for w in wits]), "witness", "1", "threshold at the PFA")
@@ -975,15 +1072,32 @@ def assessment_to_dataset(r: AssessmentArtefact) -> xr.Dataset:
     stats, wits = list(a.statistics), list(a.witnesses)
     ds = xr.Dataset(
         {
-            "value": var(np.array([a.statistics[s] for s in stats]), "statistic", "1", "median over the segments"),
+            "value": var(
+                np.array([a.statistics[s] for s in stats]), "statistic", "1", "statistic's median over the segments"
+            ),
             "p_value": var(
                 np.array([a.p_values[s] for s in stats]), "statistic", "1", "p-value under the healthy null"
             ),
-            "alarm": var(np.array([a.alarms[s] for s in stats], dtype=np.int8), "statistic", "1", "p-value <= PFA"),
+            "alarm": var(
+                np.array([a.alarms[s] for s in stats], dtype=np.int8),
+                "statistic",
+                "1",
+                "1 where the p-value is at most the PFA",
+                **flag_attrs("no_alarm alarm"),
+            ),
             "threshold": var(np.array([r.thresholds[s] for s in stats]), "statistic", "1", "threshold at the PFA"),
-            "witness_ratio": var(np.array([a.witnesses[w] for w in wits]), "witness", "1", "median over the segments"),
-            "witness_p_value": var(np.array([a.witness_p_values[w] for w in wits]), "witness", "1"),
-            "witness_threshold": var(np.array([r.thresholds[w] for w in wits]), "witness", "1"),
+            "witness_ratio": var(
+                np.array([a.witnesses[w] for w in wits]), "witness", "1", "witness ratio's median over the segments"
+            ),
+            "witness_p_value": var(
+                np.array([a.witness_p_values[w] for w in wits]),
+                "witness",
+                "1",
+                "witness p-value under the healthy null",
+            ),
+            "witness_threshold": var(
+                np.array([r.thresholds[w] for w in wits]), "witness", "1", "witness threshold at the PFA"
+            ),
         },
         coords={"statistic": var(strings(stats), "statistic", "1"), "witness": var(strings(wits), "witness", "1")},
     )
@@ -1099,21 +1213,45 @@ def detection_to_dataset(t: DetectionArtefact) -> xr.Dataset:
     wits = list(rows[0].assessment.witnesses)
     ds = xr.Dataset(
         {
-            "component": var(strings([r.assessment.component for r in rows]), "condition", "1"),
-            "detected": var(np.array([r.assessment.detected for r in rows], dtype=np.int8), "condition", "1"),
-            "reasoning": var(strings([r.assessment.reasoning for r in rows]), "condition", "1"),
-            "true_location": var(strings([r.true_location for r in rows]), "condition", "1"),
-            "carrier_offset_rev": var(np.array([r.assessment.offset.offset_rev for r in rows]), "condition", "1"),
+            "component": var(
+                strings([r.assessment.component for r in rows]), "condition", "1", "component the fault is located in"
+            ),
+            "detected": var(
+                np.array([r.assessment.detected for r in rows], dtype=np.int8),
+                "condition",
+                "1",
+                "1 where the detector raised an alarm",
+                **_DETECTED,
+            ),
+            "reasoning": var(
+                strings([r.assessment.reasoning for r in rows]), "condition", "1", "reasoning of the decision, in words"
+            ),
+            "true_location": var(
+                strings([r.true_location for r in rows]), "condition", "1", "fault location of the rig (or unknown)"
+            ),
+            "carrier_offset_rev": var(
+                np.array([r.assessment.offset.offset_rev for r in rows]),
+                "condition",
+                "1",
+                "carrier revolution of the record at the reference's revolution 0, in revolutions",
+            ),
             "value": var(
-                np.array([[r.assessment.statistics[s] for s in stats] for r in rows]), ("condition", "statistic"), "1"
+                np.array([[r.assessment.statistics[s] for s in stats] for r in rows]),
+                ("condition", "statistic"),
+                "1",
+                "statistic's median over the segments",
             ),
             "p_value": var(
-                np.array([[r.assessment.p_values[s] for s in stats] for r in rows]), ("condition", "statistic"), "1"
+                np.array([[r.assessment.p_values[s] for s in stats] for r in rows]),
+                ("condition", "statistic"),
+                "1",
+                "p-value under the healthy null",
             ),
             "witness_p_value": var(
                 np.array([[r.assessment.witness_p_values[w] for w in wits] for r in rows]),
                 ("condition", "witness"),
                 "1",
+                "witness p-value under the healthy null",
             ),
         },
         coords={
@@ -1233,7 +1371,10 @@ def trend_to_dataset(t: TrendArtefact) -> xr.Dataset:
     ds["threshold"] = var(np.array([t.thresholds[s] for s in stats]), "statistic", "1", "threshold at the PFA")
     ds["witness_threshold"] = var(np.array([t.thresholds[w] for w in wits]), "witness", "1", "threshold at the PFA")
     ds["witness_ratio"] = var(
-        np.array([[r.assessment.witnesses[w] for w in wits] for r in t.detection.rows]), ("condition", "witness"), "1"
+        np.array([[r.assessment.witnesses[w] for w in wits] for r in t.detection.rows]),
+        ("condition", "witness"),
+        "1",
+        "witness ratio's median over the segments",
     )
     i = t.first_alarm
     ds.attrs["first_alarm_condition"] = "none" if i is None else t.detection.rows[i].condition

@@ -9,7 +9,17 @@ import numpy as np
 import xarray as xr
 
 from gearfault.core.typing import FloatArray
-from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, var
+from gearfault.io.codecs._codec import (
+    TIME_ATTRS,
+    TIME_UNITS,
+    Codec,
+    Layout,
+    Provenance,
+    Var,
+    attrs,
+    units_per_row,
+    var,
+)
 from gearfault.io.schemas import (
     SCHEMA_PLANETARY_CASE,
     SCHEMA_PLANETARY_SIDEBANDS,
@@ -129,29 +139,34 @@ _SPUR_STIFFNESS = Layout(
             "N m-1",
             "mesh stiffness, X_1 = -X_2 = profile_shift",
         ),
-        Var("pairs_in_contact_vs_shift", ("profile_shift", "angle"), "1"),
-        Var("contact_ratio", "profile_shift", "1"),
+        Var("pairs_in_contact_vs_shift", ("profile_shift", "angle"), "1", "tooth pairs in contact, each profile shift"),
+        Var("contact_ratio", "profile_shift", "1", "contact ratio of the shifted pair"),
         Var("stiffness_fourier15", "angle", "N m-1", "15-harmonic Fourier series of the healthy stiffness"),
-        Var("fourier_cos", "harmonic", "N m-1"),
-        Var("fourier_sin", "harmonic", "N m-1"),
-        Var("stiffness_vs_crack", ("crack_depth_ratio", "angle"), "N m-1"),
+        Var("fourier_cos", "harmonic", "N m-1", "cosine coefficient of the healthy stiffness at the mesh harmonic"),
+        Var("fourier_sin", "harmonic", "N m-1", "sine coefficient of the healthy stiffness at the mesh harmonic"),
+        Var("stiffness_vs_crack", ("crack_depth_ratio", "angle"), "N m-1", "mesh stiffness, each crack depth"),
         Var(
             "min_stiffness_ratio",
             "crack_depth_ratio",
             "1",
             "min stiffness while the cracked tooth is in mesh / healthy min",
         ),
-        Var("mean_stiffness_ratio", "crack_depth_ratio", "1"),
+        Var(
+            "mean_stiffness_ratio",
+            "crack_depth_ratio",
+            "1",
+            "mean cracked/healthy stiffness ratio while the cracked tooth is in mesh",
+        ),
         Var("single_contact_ratio", "crack_depth_ratio", "1", "mean cracked/healthy ratio in the single-contact zone"),
         Var("double_contact_ratio", "crack_depth_ratio", "1", "mean cracked/healthy ratio in the double-contact zone"),
         Var("crack_spring", "crack_depth_ratio", "N m rad-1", "K_theta, eq 3.46"),
-        Var("chondros_j", "crack_depth_ratio", "1"),
-        Var("pairs_in_contact", "angle", "1"),
+        Var("chondros_j", "crack_depth_ratio", "1", "Chondros compliance function J(a/h) (eq 3.47)"),
+        Var("pairs_in_contact", "angle", "1", "tooth pairs in contact on the healthy, unshifted pair"),
     ),
     coords=(
-        Var("profile_shift", "profile_shift", "1"),
+        Var("profile_shift", "profile_shift", "1", "profile shift coefficient X_1 = -X_2"),
         Var("angle_rad", "angle", "rad", "pinion angle", name="angle"),
-        Var("crack_depth_ratio", "crack_depth_ratio", "1"),
+        Var("crack_depth_ratio", "crack_depth_ratio", "1", "crack depth over tooth thickness a/h"),
     ),
     attributes=attrs("errata", ("pair_contact_ratio", float, "contact_ratio"), ("mesh_period_rad", float), "method"),
 )
@@ -172,7 +187,7 @@ def spur_stiffness_to_dataset(s: SpurStiffnessArtefact) -> xr.Dataset:
         coordinate for the Fourier coefficients.
     """
     return _SPUR_STIFFNESS.encode(s).assign_coords(
-        harmonic=var(np.arange(1, s.fourier_cos.size + 1, dtype=np.int32), "harmonic", "1")
+        harmonic=var(np.arange(1, s.fourier_cos.size + 1, dtype=np.int32), "harmonic", "1", "mesh harmonic k")
     )
 
 
@@ -210,7 +225,7 @@ SPUR_RESPONSES = {
     "mesh_force": ("N", "dynamic tooth load"),
     "transmission_error": ("m", "dynamic transmission error r_b1 phi_1 - r_b2 phi_2"),
     "mesh_deflection": ("m", "mesh deflection along the line of action"),
-    "mesh_stiffness": ("N m-1", "mesh stiffness"),
+    "mesh_stiffness": ("N m-1", "mesh stiffness of the tooth pairs in contact"),
 }
 #: The responses whose amplitude spectra a spur case stores.
 SPUR_SPECTRA = (
@@ -280,8 +295,8 @@ class SpurCaseArtefact:
 
 _SPUR_CASE = Layout(
     coords=(
-        Var("time_s", "time", "s", name="time", extra={"standard_name": "time", "axis": "T"}),
-        Var("frequency_hz", "frequency", "Hz", name="frequency"),
+        Var("time_s", "time", TIME_UNITS, "time from the start of the simulation", name="time", extra=TIME_ATTRS),
+        Var("frequency_hz", "frequency", "Hz", "frequency of the amplitude spectra", name="frequency"),
     ),
     attributes=attrs(
         "case",
@@ -313,7 +328,7 @@ def spur_case_to_dataset(c: SpurCaseArtefact) -> xr.Dataset:
     ds = _SPUR_CASE.encode(c, **{k: float(c.pitting[k]) for k in _PITTING if k in c.pitting})
     for name, (unit, long_name) in SPUR_RESPONSES.items():
         ds[name] = var(np.asarray(c.responses[name]), "time", unit, long_name)
-    ds["contact_state"] = var(c.contact_state, "time", "1", **_FLAG3)
+    ds["contact_state"] = var(c.contact_state, "time", "1", "contact state of the tooth pair", **_FLAG3)
     for name in SPUR_SPECTRA:
         unit, long_name = SPUR_RESPONSES[name]
         ds[f"{name}_spectrum"] = var(c.spectra[name], "frequency", unit, f"amplitude spectrum of {long_name}")
@@ -388,10 +403,18 @@ class SpurConvergenceArtefact:
 
 _SPUR_CONVERGENCE = Layout(
     variables=(
-        Var("relative_rms_error", ("step", "quantity"), "1", "against the finest step"),
-        Var("observed_order", ("refinement", "quantity"), "1"),
+        Var("relative_rms_error", ("step", "quantity"), "1", "relative RMS error against the finest step"),
+        Var(
+            "observed_order",
+            ("refinement", "quantity"),
+            "1",
+            "observed order of convergence, log2 of the ratio of successive errors",
+        ),
     ),
-    coords=(Var("step_s", "step", "s", name="step"), Var("quantity", "quantity", "1", dtype=object)),
+    coords=(
+        Var("step_s", "step", "s", "integration time step", name="step"),
+        Var("quantity", "quantity", "1", "compared response", dtype=object),
+    ),
     attributes=attrs(("reference_step_s", float), ("window_s", float)),
 )
 
@@ -480,14 +503,14 @@ class SpurComparisonArtefact:
 
 _SPUR_COMPARISON = Layout(
     variables=(
-        Var("rms", "case", "m s-2"),
-        Var("peak", "case", "m s-2"),
-        Var("crest_factor", "case", "1"),
-        Var("kurtosis", "case", "1"),
+        Var("rms", "case", "m s-2", "RMS of the pinion bearing acceleration (mean removed)"),
+        Var("peak", "case", "m s-2", "largest magnitude of the pinion bearing acceleration"),
+        Var("crest_factor", "case", "1", "crest factor (peak over RMS) of the pinion bearing acceleration"),
+        Var("kurtosis", "case", "1", "Pearson kurtosis of the pinion bearing acceleration"),
         Var("harmonic_amplitude", ("case", "harmonic"), "m s-2", "pinion bearing acceleration at k f_m"),
         Var("separation_share", "case", "1", "time share without drive-flank contact"),
     ),
-    coords=(Var("case", "case", "1", dtype=object),),
+    coords=(Var("case", "case", "1", "spur case (pinion condition)", dtype=object),),
     attributes=attrs(("mesh_frequency_hz", float), "errata"),
 )
 
@@ -506,7 +529,8 @@ def spur_comparison_to_dataset(c: SpurComparisonArtefact) -> xr.Dataset:
         Its layout on ``case``, with a 1-based ``harmonic`` coordinate.
     """
     nh = c.harmonic_amplitude.shape[1]
-    return _SPUR_COMPARISON.encode(c).assign_coords(harmonic=var(np.arange(1, nh + 1, dtype=np.int32), "harmonic", "1"))
+    harmonic = var(np.arange(1, nh + 1, dtype=np.int32), "harmonic", "1", "mesh harmonic k")
+    return _SPUR_COMPARISON.encode(c).assign_coords(harmonic=harmonic)
 
 
 def spur_comparison_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpurComparisonArtefact:
@@ -649,18 +673,32 @@ class PlanetaryCaseArtefact:
         return [str(d) for d in self.dof].index(label)
 
 
-_MIXED = "mixed: see dof_units"
+#: Rotations in rad s-2 beside translations in m s-2: no single udunits string, so these variables carry no
+#: ``units`` and name the string variable of each DOF's units instead (:func:`~gearfault.io.codecs._codec.units_per_row`).
+_PER_DOF = units_per_row("dof_units")
 _PLANETARY_CASE = Layout(
     variables=(
-        Var("acceleration", ("dof", "time"), _MIXED, "acceleration of every DOF (rotations: rad s-2)"),
-        Var("dof_units", "dof", "1", dtype=object),
-        Var("acceleration_spectrum", ("dof", "frequency"), _MIXED, "Hann-window amplitude spectrum"),
-        Var("mesh_stiffness_n_m", ("mesh", "time"), "N m-1", name="mesh_stiffness"),
+        Var(
+            "acceleration",
+            ("dof", "time"),
+            None,
+            "acceleration of every DOF, in its dof_units (rotations in rad s-2, translations in m s-2)",
+            extra=_PER_DOF,
+        ),
+        Var("dof_units", "dof", "1", "udunits string of each DOF's acceleration", dtype=object),
+        Var(
+            "acceleration_spectrum",
+            ("dof", "frequency"),
+            None,
+            "Hann-window amplitude spectrum of every DOF's acceleration, in its dof_units",
+            extra=_PER_DOF,
+        ),
+        Var("mesh_stiffness_n_m", ("mesh", "time"), "N m-1", "stiffness of each mesh", name="mesh_stiffness"),
     ),
     coords=(
-        Var("dof", "dof", "1", dtype=object),
-        Var("time_s", "time", "s", name="time", extra={"standard_name": "time"}),
-        Var("frequency_hz", "frequency", "Hz", name="frequency"),
+        Var("dof", "dof", "1", "degree of freedom (member.coordinate)", dtype=object),
+        Var("time_s", "time", TIME_UNITS, "time from the start of the simulation", name="time", extra=TIME_ATTRS),
+        Var("frequency_hz", "frequency", "Hz", "frequency of the spectra", name="frequency"),
         Var("mesh", "mesh", "1", dtype=object),
     ),
     attributes=attrs(
@@ -702,7 +740,9 @@ def planetary_case_to_dataset(c: PlanetaryCaseArtefact) -> xr.Dataset:
         extra["crack_depth_ratio"] = c.crack_depth_ratio
     ds = _PLANETARY_CASE.encode(c, **extra)
     ds = ds.assign_coords(mode=var(np.arange(c.natural_frequency_hz.size, dtype=np.int32), "mode", "1"))
-    ds["natural_frequency"] = var(c.natural_frequency_hz, "mode", "Hz", "at mean mesh stiffness, at rest")
+    ds["natural_frequency"] = var(
+        c.natural_frequency_hz, "mode", "Hz", "natural frequency at mean mesh stiffness, at rest"
+    )
     return ds
 
 
@@ -799,16 +839,21 @@ class PlanetarySidebandsArtefact:
 
 _PLANETARY_SIDEBANDS = Layout(
     variables=(
-        Var("model", "line", "1", dtype=object),
-        Var("case", "line", "1", dtype=object),
+        Var("model", "line", "1", "planetary model of the line (rotational or nonlinear)", dtype=object),
+        Var("case", "line", "1", "faulty case the line rose in", dtype=object),
         Var("k", "line", "1", "mesh harmonic", dtype=np.int32),
         Var("l", "line", "1", "carrier order", dtype=np.int32),
         Var("p", "line", "1", "sun order", dtype=np.int32),
         Var("r", "line", "1", "order of the planet-fault frequency f_m/Z_p", dtype=np.int32),
-        Var("line_frequency_hz", "line", "Hz", name="line_frequency"),
-        Var("healthy_amplitude", "line", "rad s-2"),
-        Var("faulty_amplitude", "line", "rad s-2"),
-        Var("rise_ratio", "line", "1"),
+        Var("line_frequency_hz", "line", "Hz", "line frequency from its indices", name="line_frequency"),
+        Var(
+            "healthy_amplitude",
+            "line",
+            "rad s-2",
+            "healthy case's largest sun acceleration amplitude within one bin of the faulty peak",
+        ),
+        Var("faulty_amplitude", "line", "rad s-2", "faulty case's largest sun acceleration amplitude at the line"),
+        Var("rise_ratio", "line", "1", "faulty over healthy amplitude"),
     ),
     attributes=attrs("dof", ("rise_factor", float), "reference"),
 )
@@ -921,14 +966,34 @@ _PLANETARY_VALIDATION = Layout(
             "Lin & Parker model, ring DOFs removed",
             name="lin_parker_frequency",
         ),
-        Var("rotational_harmonic_amplitude", "harmonic", "rad s-2"),
-        Var("nonlinear_harmonic_amplitude", "harmonic", "rad s-2"),
-        Var("stiff_frequency_hz", "frequency", "Hz", name="stiff_frequency"),
-        Var("stiff_rotational_spectrum", "frequency", "rad s-2"),
-        Var("stiff_nonlinear_spectrum", "frequency", "rad s-2"),
+        Var(
+            "rotational_harmonic_amplitude",
+            "harmonic",
+            "rad s-2",
+            "sun angular acceleration at k f_m, rotational model, stiff bearings",
+        ),
+        Var(
+            "nonlinear_harmonic_amplitude",
+            "harmonic",
+            "rad s-2",
+            "sun angular acceleration at k f_m, 15-DOF model, stiff bearings",
+        ),
+        Var("stiff_frequency_hz", "frequency", "Hz", "frequency of the stiff-bearing spectra", name="stiff_frequency"),
+        Var(
+            "stiff_rotational_spectrum",
+            "frequency",
+            "rad s-2",
+            "Hann amplitude spectrum of the sun angular acceleration, rotational model, stiff bearings",
+        ),
+        Var(
+            "stiff_nonlinear_spectrum",
+            "frequency",
+            "rad s-2",
+            "Hann amplitude spectrum of the sun angular acceleration, 15-DOF model, stiff bearings",
+        ),
         Var("energy_relative_variation", "step", "1", "(max E - min E) / max V over 0.02 s"),
     ),
-    coords=(Var("energy_steps_s", "step", "s", name="step"),),
+    coords=(Var("energy_steps_s", "step", "s", "time step of the energy test", name="step"),),
     attributes=attrs(("max_relative_frequency_difference", float), ("stiff_bearing_n_m", float), "errata"),
 )
 
@@ -949,7 +1014,7 @@ def planetary_validation_to_dataset(v: PlanetaryValidationArtefact) -> xr.Datase
     n_mode, n_h = v.linearised_frequency_hz.size, v.rotational_harmonic_amplitude.size
     ds = _PLANETARY_VALIDATION.encode(v).assign_coords(
         mode=var(np.arange(n_mode, dtype=np.int32), "mode", "1"),
-        harmonic=var(np.arange(1, n_h + 1, dtype=np.int32), "harmonic", "1"),
+        harmonic=var(np.arange(1, n_h + 1, dtype=np.int32), "harmonic", "1", "mesh harmonic k"),
     )
     return ds
 

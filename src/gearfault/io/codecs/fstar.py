@@ -9,7 +9,18 @@ import numpy as np
 import xarray as xr
 
 from gearfault.core.typing import FloatArray
-from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, var
+from gearfault.io.codecs._codec import (
+    TIME_ATTRS,
+    TIME_UNITS,
+    Codec,
+    Layout,
+    Provenance,
+    Var,
+    attrs,
+    decibel_attrs,
+    flag_attrs,
+    var,
+)
 from gearfault.io.schemas import SCHEMA_GRID, SCHEMA_MODEL, SCHEMA_PSD
 
 __all__ = [
@@ -171,11 +182,11 @@ _GRID = Layout(
             "eq 5.19 as printed (e^2/sigma^4; not scale invariant, E-TS-2)",
         ),
         Var("rss_sss", ("na", "pa"), "1", "RSS/SSS (a ratio)"),
-        Var("solver", "pa", "1", dtype=str),
+        Var("solver", "pa", "1", "least-squares path of the fits with this AR basis size", dtype=str),
     ),
     coords=(
-        Var("na", "na", "1", "AR order", dtype=np.int32),
-        Var("pa", "pa", "1", "AR basis size", dtype=np.int32),
+        Var("na", "na", "1", "AR order n_a", dtype=np.int32),
+        Var("pa", "pa", "1", "AR basis size p_a", dtype=np.int32),
     ),
     attributes=attrs(
         ("best_na", int),
@@ -442,8 +453,14 @@ _MODEL = Layout(
         Var("sigma2", "time", _u2, "innovations variance"),
         Var("theta", ("lag", "ar_function"), "1", "AR projection coefficients"),
         Var("s", "var_function", _u2, "variance projection coefficients"),
-        Var("ar_index", "ar_function", "1", dtype=np.int32),
-        Var("var_index", "var_function", "1", dtype=np.int32),
+        Var("ar_index", "ar_function", "1", "index of the kept AR basis function in the basis", dtype=np.int32),
+        Var(
+            "var_index",
+            "var_function",
+            "1",
+            "index of the kept variance basis function in the basis",
+            dtype=np.int32,
+        ),
         Var(
             "frozen_frequency_hz",
             ("time_mode", "pole"),
@@ -452,17 +469,43 @@ _MODEL = Layout(
             name="frozen_frequency",
         ),
         Var("frozen_damping", ("time_mode", "pole"), "1", "frozen damping ratio"),
-        Var("apd_removed_kind", "step", "1", dtype=str),
-        Var("apd_removed_index", "step", "1", dtype=np.int32),
+        Var(
+            "apd_removed_kind",
+            "step",
+            "1",
+            "kind of basis function the APD step removed (ar, var; - for the extended model)",
+            dtype=str,
+        ),
+        Var(
+            "apd_removed_index",
+            "step",
+            "1",
+            "index of the basis function the APD step removed (-1 for the extended model)",
+            dtype=np.int32,
+        ),
         Var("apd", "step", "1", "APD of the removal (eq 5.21 corrected)"),
         Var("apd_bic", "step", "1", "BIC after the removal"),
-        Var("apd_rss_sss", "step", "1"),
-        Var("apd_n_ar", "step", "1", dtype=np.int32),
-        Var("apd_n_var", "step", "1", dtype=np.int32),
+        Var("apd_rss_sss", "step", "1", "RSS/SSS after the removal (a ratio)"),
+        Var("apd_n_ar", "step", "1", "AR basis functions left after the APD step", dtype=np.int32),
+        Var("apd_n_var", "step", "1", "variance basis functions left after the APD step", dtype=np.int32),
     ),
     coords=(
-        Var("time_s", "time", "s", "time in the averaged revolution (nominal)", name="time"),
-        Var("time_mode_s", "time_mode", "s", name="time_mode"),
+        Var(
+            "time_s",
+            "time",
+            TIME_UNITS,
+            "time in the averaged revolution at the angle-grid rate, from its start",
+            name="time",
+            extra=TIME_ATTRS,
+        ),
+        Var(
+            "time_mode_s",
+            "time_mode",
+            TIME_UNITS,
+            "time of the frozen-time modes in the averaged revolution, from its start",
+            name="time_mode",
+            extra=TIME_ATTRS,
+        ),
     ),
     attributes=attrs(
         "structure",
@@ -488,11 +531,39 @@ _MODEL = Layout(
 )
 _LONG = Layout(
     variables=(
-        Var("a", ("lag", "time_long"), "1", name="a_long", dtype=np.float32),
-        Var("sigma2", "time_long", lambda lg: lg.units2, name="sigma2_long"),
-        Var("residual", "time_long", lambda lg: lg.units, name="residual_long"),
+        Var(
+            "a",
+            ("lag", "time_long"),
+            "1",
+            "AR coefficient trajectories a_i[t] of the long-average model",
+            name="a_long",
+            dtype=np.float32,
+        ),
+        Var(
+            "sigma2",
+            "time_long",
+            lambda lg: lg.units2,
+            "innovations variance of the long-average model",
+            name="sigma2_long",
+        ),
+        Var(
+            "residual",
+            "time_long",
+            lambda lg: lg.units,
+            "one-step prediction error of the long-average model",
+            name="residual_long",
+        ),
     ),
-    coords=(Var("time_s", "time_long", "s", "time in the long average", name="time_long"),),
+    coords=(
+        Var(
+            "time_s",
+            "time_long",
+            TIME_UNITS,
+            "time in the long average at the angle-grid rate, from its start",
+            name="time_long",
+            extra=TIME_ATTRS,
+        ),
+    ),
     attributes=attrs(
         ("structure", str, "long_structure"),
         ("basis", str, "long_basis"),
@@ -540,7 +611,7 @@ def model_to_dataset(m: FstarModelArtefact) -> xr.Dataset:
         ar_function=var(np.arange(m.theta.shape[1], dtype=np.int32), "ar_function", "1"),
         var_function=var(np.arange(m.s.size, dtype=np.int32), "var_function", "1"),
         pole=var(np.arange(na, dtype=np.int32), "pole", "1"),
-        step=var(np.arange(m.apd.size, dtype=np.int32), "step", "1", "APD removal step"),
+        step=var(np.arange(m.apd.size, dtype=np.int32), "step", "1", "APD removal step (0 is the extended model)"),
     )
     attrs_ = m.context.attrs() | ds.attrs
     if m.long is not None:
@@ -647,11 +718,16 @@ _PSD = Layout(
         Var(
             "psd_db",
             ("time", "frequency"),
-            "dB",
-            lambda p: f"10 log10 one-sided PSD, re 1 ({p.units})2/Hz (eq 6.5 corrected)",
+            "1",
+            lambda p: f"one-sided PSD level in dB, 10 log10 of the PSD re 1 ({p.units})2/Hz (eq 6.5 corrected)",
             dtype=np.float32,
         ),
-        Var("harmonic_power_db", ("time", "harmonic"), "dB", "PSD at the mesh harmonics k f_m"),
+        Var(
+            "harmonic_power_db",
+            ("time", "harmonic"),
+            "1",
+            lambda p: f"PSD level in dB at the mesh harmonics k f_m, re 1 ({p.units})2/Hz",
+        ),
         Var(
             "dominant_harmonic",
             ("time", "rank"),
@@ -659,9 +735,26 @@ _PSD = Layout(
             "mesh harmonics with the most power, strongest first",
             dtype=np.int32,
         ),
-        Var("frozen_stable", "time", "1", flag=True),
+        Var(
+            "frozen_stable",
+            "time",
+            "1",
+            "1 where the frozen-time AR part is stable",
+            flag=True,
+            extra=flag_attrs("unstable stable"),
+        ),
     ),
-    coords=(Var("time_s", "time", "s", name="time"), Var("frequency_hz", "frequency", "Hz", name="frequency")),
+    coords=(
+        Var(
+            "time_s",
+            "time",
+            TIME_UNITS,
+            "time in the averaged revolution at the model's rate, from its start",
+            name="time",
+            extra=TIME_ATTRS,
+        ),
+        Var("frequency_hz", "frequency", "Hz", "frequency of the one-sided PSD", name="frequency"),
+    ),
     attributes=attrs(
         "condition",
         ("synthetic", bool),
@@ -687,13 +780,19 @@ def psd_to_dataset(p: PsdArtefact) -> xr.Dataset:
     Returns
     -------
     xarray.Dataset
-        The layout with ``harmonic`` (1-based) and ``rank`` coordinates; ``units`` is kept in the long name of
-        ``psd_db``.
+        The layout with ``harmonic`` (1-based) and ``rank`` coordinates; the levels in dB have units "1" and
+        ``decibel_reference`` / ``decibel_reference_units`` (the PSD's units, ``(<units>)2 Hz-1``), from which
+        ``units`` is read back.
     """
-    return _PSD.encode(p).assign_coords(
-        harmonic=var(np.arange(1, p.harmonic_power_db.shape[1] + 1, dtype=np.int32), "harmonic", "1"),
+    ds = _PSD.encode(p).assign_coords(
+        harmonic=var(
+            np.arange(1, p.harmonic_power_db.shape[1] + 1, dtype=np.int32), "harmonic", "1", "mesh harmonic k"
+        ),
         rank=var(np.arange(1, p.dominant_harmonic.shape[1] + 1, dtype=np.int32), "rank", "1"),
     )
+    for name in ("psd_db", "harmonic_power_db"):  # 0 dB is a PSD of 1 in the signal's units squared per Hz
+        ds[name].attrs |= decibel_attrs(f"1 ({p.units})2 Hz-1", f"({p.units})2 Hz-1")
+    return ds
 
 
 def psd_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PsdArtefact:
@@ -702,14 +801,20 @@ def psd_from_dataset(ds: xr.Dataset, provenance: Provenance) -> PsdArtefact:
     Parameters
     ----------
     ds, provenance
-        A PSD dataset, whose ``psd_db`` long name carries the units; provenance.
+        A PSD dataset, whose ``psd_db`` carries the units in ``decibel_reference_units`` (in its long name, for
+        one written before that attribute); provenance.
 
     Returns
     -------
     PsdArtefact
-        With ``units`` parsed from the long name of ``psd_db`` (``re 1 (<units>)2/Hz``).
+        With ``units`` parsed from ``decibel_reference_units`` of ``psd_db`` (``(<units>)2 Hz-1``).
     """
-    units = str(ds["psd_db"].attrs["long_name"]).partition("re 1 (")[2].partition(")2/Hz")[0]
+    a = ds["psd_db"].attrs
+    ref = str(a.get("decibel_reference_units", ""))
+    if ref.startswith("(") and ref.endswith(")2 Hz-1"):
+        units = ref[1 : -len(")2 Hz-1")]
+    else:  # written before the decibel attributes: the units stand in the long name
+        units = str(a["long_name"]).partition("re 1 (")[2].partition(")2/Hz")[0]
     return PsdArtefact(**_PSD.decode(ds), units=units, provenance=provenance)
 
 

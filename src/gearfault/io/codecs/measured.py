@@ -14,7 +14,20 @@ import numpy as np
 import xarray as xr
 
 from gearfault.core.typing import FloatArray
-from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, var
+from gearfault.io.artefacts import _COMMENT, _REFERENCES
+from gearfault.io.codecs._codec import (
+    TIME_ATTRS,
+    TIME_UNITS,
+    Codec,
+    Layout,
+    Provenance,
+    Var,
+    attrs,
+    decibel_attrs,
+    flag_attrs,
+    time_coord,
+    var,
+)
 from gearfault.io.schemas import SCHEMA_CWT, SCHEMA_RIG, SCHEMA_SIDEBANDS, SCHEMA_SPECTRA, SCHEMA_TSA
 from gearfault.signals import SpeedReference, SynchronousAverage
 
@@ -125,16 +138,25 @@ def recording_to_dataset(r: RecordingArtefact) -> xr.Dataset:
     """
     ds = xr.Dataset(
         {"acceleration": var(r.signal.astype(np.float32), "time", r.units, "ring-top acceleration")},
-        coords={"time": var(r.time_s, "time", "s", standard_name="time")},
+        coords={"time": time_coord(r.time_s, "time", "time from the first sample of the record")},
     )
     if r.speed.kind == "pulses":
         pulses = r.speed.pulse_times_s
-        ds = ds.assign_coords(pulse=var(np.arange(pulses.size, dtype=np.int32), "pulse", "1"))
-        ds["pulse_time"] = var(pulses, "pulse", "s", f"{r.speed.shaft}-shaft tacho pulses")
+        ds = ds.assign_coords(pulse=var(np.arange(pulses.size, dtype=np.int32), "pulse", "1", "tacho pulse number"))
+        ds["pulse_time"] = var(
+            pulses, "pulse", "s", f"time of each {r.speed.shaft}-shaft tacho pulse from the first sample of the record"
+        )
     if r.speed.kind == "angle":
-        ds = ds.assign_coords(speed_angle_time=var(r.speed.angle_time_s, "speed_angle_time", "s", "time"))
+        ds = ds.assign_coords(
+            speed_angle_time=time_coord(
+                r.speed.angle_time_s, "speed_angle_time", "time of each sampled shaft angle from the first sample"
+            )
+        )
         ds["speed_angle"] = var(
-            r.speed.angle_rev, "speed_angle_time", "1", f"{r.speed.shaft} angle [rev] ({r.speed.origin})"
+            r.speed.angle_rev,
+            "speed_angle_time",
+            "1",
+            f"{r.speed.shaft}-shaft angle in revolutions ({r.speed.origin})",
         )
     attrs = {k: (int(v) if isinstance(v, bool) else v) for k, v in r.labels.items()}
     attrs.update(
@@ -207,13 +229,15 @@ def recording_from_dataset(ds: xr.Dataset, provenance: Provenance) -> RecordingA
         planet0_sensor_carrier_angle_rad=float(a.get("planet0_sensor_carrier_angle_rad", 0.0)),
         source_file=str(a["source_file"]),
         synthetic=bool(int(a["synthetic"])),
-        labels={k: v for k, v in a.items() if k not in _RECORDING_ATTRS and not _is_provenance(k)},
+        labels={k: v for k, v in a.items() if k not in _RECORDING_ATTRS and not _is_provenance(k, v)},
         provenance=provenance,
         planet_angles_sign=float(a["planet_angles_sign"]),
     )
 
 
-def _is_provenance(key: str) -> bool:
+def _is_provenance(key: str, value: Any) -> bool:
+    if key in ("history", "references", "comment"):  # the writer's CF text, unless a label of the same name replaced it
+        return value == _REFERENCES or value == _COMMENT or str(value).startswith("written by gearfault ")
     return key in (
         "Conventions",
         "title",
@@ -427,9 +451,16 @@ def tsa_to_dataset(t: TsaArtefact) -> xr.Dataset:
     ds["tsa_one_rev"] = var(t.one_rev.average, "angle", u, "carrier TSA over one revolution (thesis)")
     ds["tsa_long"] = var(t.long.average, "angle_long", u, f"carrier TSA over {k} revolutions")
     ds = ds.assign_coords(
-        angle=var(t.one_rev.angle_rev, "angle", "1", "carrier angle (revolutions)"),
-        angle_long=var(t.long.angle_rev, "angle_long", "1", "carrier angle (revolutions)"),
-        planet=var(np.arange(t.planets.shape[0], dtype=np.int32), "planet", "1", "planet index"),
+        angle=var(t.one_rev.angle_rev, "angle", "1", "carrier angle of the one-revolution average, in revolutions"),
+        angle_long=var(
+            t.long.angle_rev, "angle_long", "1", f"carrier angle of the {k}-revolution average, in revolutions"
+        ),
+        planet=var(
+            np.arange(t.planets.shape[0], dtype=np.int32),
+            "planet",
+            "1",
+            "planet number (0 is the recording's planet 0)",
+        ),
     )
     return ds
 
@@ -569,10 +600,21 @@ def _units(r: Any) -> str:
     return r.units
 
 
+_RESOLVED_FLAGS = flag_attrs("unresolved resolved")
+_PATTERN_FLAGS = flag_attrs("outside_healthy_pattern in_healthy_pattern")
 _LINE_VARS = (
-    Var("line_resolved", "line", "1", _RESOLVED, name="sideband_resolved", flag=True),
-    Var("line_healthy_pattern", "line", "1", _PATTERN, name="sideband_healthy_pattern", flag=True),
+    Var("line_resolved", "line", "1", _RESOLVED, name="sideband_resolved", flag=True, extra=_RESOLVED_FLAGS),
+    Var(
+        "line_healthy_pattern",
+        "line",
+        "1",
+        _PATTERN,
+        name="sideband_healthy_pattern",
+        flag=True,
+        extra=_PATTERN_FLAGS,
+    ),
 )
+_LABEL = "sideband line as text, k fm + l fc + p fs"
 _SPECTRA = Layout(
     variables=(
         Var(
@@ -594,7 +636,7 @@ _SPECTRA = Layout(
         Var("line_k", "line", "1", "mesh harmonic k", name="sideband_k", dtype=np.int32),
         Var("line_l", "line", "1", "carrier orders l", name="sideband_l", dtype=np.int32),
         Var("line_p", "line", "1", "sun orders p", name="sideband_p", dtype=np.int32),
-        Var("line_label", "line", "1", name="sideband_label", dtype=str),
+        Var("line_label", "line", "1", _LABEL, name="sideband_label", dtype=str),
         Var("line_order", "line", "1", _ORDERS, name="sideband_order"),
         Var("line_frequency_hz", "line", "Hz", _FREQUENCY, name="sideband_frequency"),
         Var(
@@ -607,9 +649,9 @@ _SPECTRA = Layout(
         *_LINE_VARS,
     ),
     coords=(
-        Var("order", "order", "1", "carrier order"),
-        Var("order_long", "order_long", "1", "carrier order"),
-        Var("order_tracked", "order_tracked", "1", "carrier order"),
+        Var("order", "order", "1", "carrier order of the one-revolution TSA spectrum"),
+        Var("order_long", "order_long", "1", "carrier order of the long TSA spectrum"),
+        Var("order_tracked", "order_tracked", "1", "carrier order of the order-tracked record's spectrum"),
     ),
     attributes=attrs(
         "condition",
@@ -637,7 +679,7 @@ def spectra_to_dataset(s: SpectraArtefact) -> xr.Dataset:
         Three spectra on their own ``order*`` coordinates and the ``sideband_*`` variables on a ``line`` index.
     """
     ds = _SPECTRA.encode(s)
-    return ds.assign_coords(line=var(np.arange(s.line_order.size, dtype=np.int32), "line", "1"))
+    return ds.assign_coords(line=var(np.arange(s.line_order.size, dtype=np.int32), "line", "1", "sideband line number"))
 
 
 def spectra_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SpectraArtefact:
@@ -708,8 +750,15 @@ _CWT = Layout(
         Var("coi_hz", "time", "Hz", "cone of influence", name="coi"),
     ),
     coords=(
-        Var("frequency_hz", "frequency", "Hz", name="frequency"),
-        Var("time_s", "time", "s", "time in the averaged revolution", name="time"),
+        Var("frequency_hz", "frequency", "Hz", "frequency of the scalogram row", name="frequency"),
+        Var(
+            "time_s",
+            "time",
+            TIME_UNITS,
+            "time in the averaged revolution at the nominal carrier speed, from its start",
+            name="time",
+            extra=TIME_ATTRS,
+        ),
     ),
     attributes=attrs("condition", ("synthetic", bool), "wavelet", "time_axis"),
 )
@@ -822,15 +871,20 @@ class SidebandsArtefact:
         return self.conditions.index(condition) if condition in self.conditions else None
 
 
+_RATIO_DB = decibel_attrs(
+    "an amplitude ratio of 1: the same line's flat-top amplitude in the reference condition (reference_condition)",
+    "1",
+)
 _SIDEBANDS = Layout(
     variables=(
         Var("amplitude", ("condition", "line"), _units, "flat-top amplitude at the line"),
         Var(
             "change_db",
             ("condition", "line"),
-            "dB",
-            lambda s: f"amplitude relative to {s.reference_condition}",
+            "1",
+            lambda s: f"flat-top amplitude relative to {s.reference_condition}, level in dB (20 log10 of the ratio)",
             name="change",
+            extra=_RATIO_DB,
         ),
         Var(
             "lines_risen",
@@ -842,17 +896,18 @@ _SIDEBANDS = Layout(
         Var(
             "median_change_db",
             "condition",
-            "dB",
-            lambda s: f"median change of the resolved lines relative to {s.reference_condition}",
+            "1",
+            lambda s: f"median change of the resolved lines relative to {s.reference_condition}, level in dB",
             name="median_change",
+            extra=_RATIO_DB,
         ),
-        Var("resolved", "line", "1", _RESOLVED, flag=True),
-        Var("healthy_pattern", "line", "1", _PATTERN, flag=True),
-        Var("label", "line", "1", dtype=str),
+        Var("resolved", "line", "1", _RESOLVED, flag=True, extra=_RESOLVED_FLAGS),
+        Var("healthy_pattern", "line", "1", _PATTERN, flag=True, extra=_PATTERN_FLAGS),
+        Var("label", "line", "1", _LABEL, dtype=str),
         Var("order", "line", "1", _ORDERS),
         Var("frequency_hz", "line", "Hz", _FREQUENCY, name="frequency"),
     ),
-    coords=(Var("conditions", "condition", "1", name="condition", dtype=str),),
+    coords=(Var("conditions", "condition", "1", "operating condition", name="condition", dtype=str),),
     attributes=attrs("reference_condition", ("synthetic", bool)),
 )
 
@@ -870,7 +925,8 @@ def sidebands_to_dataset(s: SidebandsArtefact) -> xr.Dataset:
     xarray.Dataset
         Its layout on the ``condition`` coordinate and a ``line`` index.
     """
-    return _SIDEBANDS.encode(s).assign_coords(line=var(np.arange(s.order.size, dtype=np.int32), "line", "1"))
+    lines = np.arange(s.order.size, dtype=np.int32)
+    return _SIDEBANDS.encode(s).assign_coords(line=var(lines, "line", "1", "sideband line number"))
 
 
 def sidebands_from_dataset(ds: xr.Dataset, provenance: Provenance) -> SidebandsArtefact:

@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from gearfault.core.typing import FloatArray
-from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, var
+from gearfault.io.codecs._codec import Codec, Layout, Provenance, Var, attrs, flag_attrs, units_per_row, var
 from gearfault.io.schemas import SCHEMA_KINEMATICS, SCHEMA_MODAL, SCHEMA_PHASING
 
 __all__ = [
@@ -26,11 +26,11 @@ __all__ = [
     "ModalTableArtefact",
 ]
 
-FLAG = {"flag_values": np.array([0, 1], dtype=np.int8), "flag_meanings": "false true"}
+FLAG = flag_attrs("false true")
 
 
-def _flag(name: str, dims: str | tuple[str, ...], long_name: str | None = None) -> Var:
-    return Var(name, dims, "1", long_name, flag=True, extra=FLAG)
+def _flag(name: str, dims: str | tuple[str, ...], long_name: str, meanings: str) -> Var:
+    return Var(name, dims, "1", long_name, flag=True, extra=flag_attrs(meanings))
 
 
 def _text(name: str, dims: str | tuple[str, ...], long_name: str | None = None, **kw: Any) -> Var:
@@ -188,28 +188,53 @@ class KinematicsArtefact:
         return float(self.quantities[quantity][list(self.gearset).index(gearset)])
 
 
-_MIXED = "mixed: see printed_unit"
+#: Each printed constant has its own unit (Hz, m or 1): the value columns carry no ``units`` and name the string
+#: variable that holds each row's udunits string instead (:func:`~gearfault.io.codecs._codec.units_per_row`).
+_PER_ROW = units_per_row("printed_unit")
+_TEETH = {
+    "n_teeth_sun": "sun teeth Z_s",
+    "n_teeth_planet": "planet teeth Z_p",
+    "n_teeth_ring": "ring teeth Z_r",
+    "n_planets": "number of planets N",
+}
 _KINEMATICS = Layout(
     variables=(
-        *(
-            Var(k, "gearset", "1", dtype=np.int32)
-            for k in ("n_teeth_sun", "n_teeth_planet", "n_teeth_ring", "n_planets")
+        *(Var(k, "gearset", "1", long_name, dtype=np.int32) for k, long_name in _TEETH.items()),
+        _flag(
+            "assemblable",
+            "gearset",
+            "1 if every planet angle satisfies the assembly condition",
+            "not_assemblable assemblable",
         ),
-        _flag("assemblable", "gearset"),
-        _flag("concentric", "gearset"),
-        Var("contact_ratio_sun_planet", "gearset", "1"),
-        Var("contact_ratio_ring_planet", "gearset", "1"),
-        _text("printed_gearset", "printed"),
-        _text("printed_quantity", "printed"),
-        _text("printed_where", "printed"),
-        _text("printed_unit", "printed"),
-        Var("printed_value", "printed", _MIXED, "value printed in the thesis"),
-        Var("computed_value", "printed", _MIXED, "value computed by gearfault"),
-        Var("relative_difference", "printed", "1"),
-        _flag("consistent", "printed"),
-        _flag("is_reference", "printed"),
-        _text("errata_id", "printed"),
-        _text("explanation", "printed"),
+        _flag(
+            "concentric",
+            "gearset",
+            "1 if the concentricity error is at most 1e-3 of the sun-planet centre distance",
+            "not_concentric concentric",
+        ),
+        Var("contact_ratio_sun_planet", "gearset", "1", "contact ratio of the sun-planet mesh"),
+        Var("contact_ratio_ring_planet", "gearset", "1", "contact ratio of the ring-planet mesh"),
+        _text("printed_gearset", "printed", "gear set of the printed constant"),
+        _text("printed_quantity", "printed", "what the thesis calls the constant"),
+        _text("printed_where", "printed", "section or table of the thesis that prints the constant"),
+        _text("printed_unit", "printed", "udunits string of the printed and computed values"),
+        Var("printed_value", "printed", None, "value printed in the thesis, in printed_unit", extra=_PER_ROW),
+        Var("computed_value", "printed", None, "value computed by gearfault, in printed_unit", extra=_PER_ROW),
+        Var("relative_difference", "printed", "1", "abs(computed - printed) / abs(printed)"),
+        _flag(
+            "consistent",
+            "printed",
+            "1 if the relative difference is at most kinematics.consistency_rtol",
+            "inconsistent consistent",
+        ),
+        _flag(
+            "is_reference",
+            "printed",
+            "1 for the constant the rig's operating speed is taken from",
+            "not_reference reference",
+        ),
+        _text("errata_id", "printed", "ERRATA id of a discrepancy (E-K-*), reference, or empty"),
+        _text("explanation", "printed", "how the printed and computed values relate"),
     ),
     coords=(
         _text("gearset", "gearset", "gear set name"),
@@ -365,19 +390,19 @@ class ModalTableArtefact:
 _MODAL = Layout(
     variables=(
         Var("frequency_hz", ("n_planets", "mode"), "Hz", "undamped natural frequency"),
-        _text("mode_type", ("n_planets", "mode"), "rotational/translational/planet"),
-        Var("multiplicity", ("n_planets", "mode"), "1", dtype=np.int32),
+        _text("mode_type", ("n_planets", "mode"), "mode type (rotational, translational or planet)"),
+        Var("multiplicity", ("n_planets", "mode"), "1", "multiplicity of the mode", dtype=np.int32),
         Var("mode_shape", ("n_planets", "dof", "mode"), "kg-1/2", "mass-normalised mode shape"),
-        _text("dof_label", ("n_planets", "dof")),
-        Var("table_n_planets", "row", "1", dtype=np.int32),
-        _text("table_mode_type", "row"),
-        Var("table_multiplicity", "row", "1", dtype=np.int32),
+        _text("dof_label", ("n_planets", "dof"), "degree of freedom of each row of a mode shape"),
+        Var("table_n_planets", "row", "1", "planet count of the comparison row", dtype=np.int32),
+        _text("table_mode_type", "row", "mode type of the comparison row"),
+        Var("table_multiplicity", "row", "1", "multiplicity of the comparison row's mode", dtype=np.int32),
         Var("reference_hz", "row", "Hz", "Lin & Parker (1999) Table 2"),
         Var("thesis_computed_hz", "row", "Hz", "thesis Table 3.2 'Computed' column (not reproducible, E-LP-2)"),
-        Var("gearfault_hz", "row", "Hz"),
+        Var("gearfault_hz", "row", "Hz", "natural frequency of the row computed by gearfault"),
         Var("relative_error", "row", "1", "|gearfault - reference| / reference"),
     ),
-    coords=(Var("n_planets", "n_planets", "1", dtype=np.int32),),
+    coords=(Var("n_planets", "n_planets", "1", "planet count of the model", dtype=np.int32),),
     attributes=attrs(
         "errata",
         "reference",
@@ -405,7 +430,7 @@ def modal_to_dataset(m: ModalTableArtefact) -> xr.Dataset:
     n_modes, n_rows = m.frequency_hz.shape[1], m.reference_hz.size
     return _MODAL.encode(m).assign_coords(
         mode=var(np.arange(n_modes, dtype=np.int32), "mode", "1"),
-        dof=var(np.arange(m.mode_shape.shape[1], dtype=np.int32), "dof", "1"),
+        dof=var(np.arange(m.mode_shape.shape[1], dtype=np.int32), "dof", "1", "row of a mode shape (see dof_label)"),
         row=var(np.arange(n_rows, dtype=np.int32), "row", "1"),
     )
 
@@ -583,32 +608,42 @@ class MeshPhasingArtefact:
 _GS, _GC, _GCP = "gearset", ("gearset", "configuration"), ("gearset", "configuration", "planet")
 _PHASING = Layout(
     variables=(
-        Var("planet_angle_deg", ("gearset", "planet"), "degree"),
+        Var("planet_angle_deg", ("gearset", "planet"), "degree", "planet angle in the gear set"),
         Var("gamma_rs", _GS, "1", "gamma_rs of planet 1 from the contact geometry (eqs 3.62-3.70, corrected)"),
         Var("gamma_rs_tooth_angle", _GS, "1", "gamma_rs from the planet flank angles (independent route), mod 1"),
-        _flag("routes_agree", _GS),
+        _flag("routes_agree", _GS, "1 if the two routes to gamma_rs agree modulo 1", "disagree agree"),
         Var("gamma_rs_thesis_variant", _GS, "1", "thesis variant: sun base pitch, printed sign (E-MP-2)"),
         Var("gamma_rs_standard_planet", _GS, "1", "gamma_rs with a standard planet tooth thickness (E-MP-4)"),
-        Var("planet_base_thickness_m", _GS, "m"),
-        Var("standard_planet_base_thickness_m", _GS, "m"),
-        _flag("q3_before_p2", _GS),
-        _flag("assemblable", _GS),
-        Var("contact_ratio_sun_planet", _GS, "1"),
-        Var("contact_ratio_ring_planet", _GS, "1"),
-        _text("planet_rotation", _GS),
-        _text("progression", _GS),
-        _text("config_fixed", "configuration"),
-        _text("config_input", "configuration"),
-        _text("config_input_direction", "configuration"),
-        _text("config_planet_rotation_table_3_4", "configuration"),
+        Var("planet_base_thickness_m", _GS, "m", "base tooth thickness of the planet"),
+        Var(
+            "standard_planet_base_thickness_m",
+            _GS,
+            "m",
+            "base tooth thickness of a standard planet tooth (half the circular pitch)",
+        ),
+        _flag("q3_before_p2", _GS, "1 if Q3 lies before P2 (B2Q3 < B2P2)", "q3_after_p2 q3_before_p2"),
+        _flag("assemblable", _GS, "1 if the gear set has no assembly violation", "assembly_violation assemblable"),
+        Var("contact_ratio_sun_planet", _GS, "1", "contact ratio of the sun-planet mesh"),
+        Var("contact_ratio_ring_planet", _GS, "1", "contact ratio of the ring-planet mesh"),
+        _text("planet_rotation", _GS, "planet sense of rotation in the gear set's own arrangement"),
+        _text("progression", _GS, "contact progression on the lines of action (thesis Table 3.4)"),
+        _text("config_fixed", "configuration", "fixed member of the arrangement"),
+        _text("config_input", "configuration", "input member of the arrangement"),
+        _text("config_input_direction", "configuration", "input direction of the arrangement (cw or ccw)"),
+        _text("config_planet_rotation_table_3_4", "configuration", "planet sense of rotation Table 3.4 prints"),
         _text("config_planet_rotation", _GC, "planet sense of rotation from the kinematics"),
-        _text("config_progression", _GC),
-        Var("config_gamma_sn", _GCP, "1"),
-        Var("config_gamma_rs_per_planet", _GCP, "1"),
+        _text("config_progression", _GC, "contact progression of the arrangement"),
+        Var("config_gamma_sn", _GCP, "1", "sun-planet mesh phase gamma_sn in the arrangement, fraction of T_m"),
+        Var(
+            "config_gamma_rs_per_planet",
+            _GCP,
+            "1",
+            "ring-planet relative to sun-planet mesh phase in the arrangement, fraction of T_m",
+        ),
         Var("thesis_table_3_6_gamma_sn", "planet", "1", "Table 3.6 (28/36/100)"),
         Var("thesis_table_3_6_gamma_rn", "planet", "1", "Table 3.6 (28/36/100)"),
     ),
-    coords=(_text("gearset", _GS), Var("planet", "planet", "1", dtype=np.int32)),
+    coords=(_text("gearset", _GS, "gear set"), Var("planet", "planet", "1", "planet number 1..N", dtype=np.int32)),
     attributes=attrs("errata", ("thesis_printed_gamma_rs", float), "gamma_rs_explanation", "base_pitch", "reference"),
 )
 
@@ -633,7 +668,8 @@ def phasing_to_dataset(m: MeshPhasingArtefact) -> xr.Dataset:
     for name, values in m.geometry.items():
         ds[f"geometry_{name}"] = var(values, _GS, "m", f"{name.removesuffix('_m').upper()} (eqs 3.62-3.69)")
     n_conf = m.config_fixed.size
-    return ds.assign_coords(configuration=var(np.arange(n_conf, dtype=np.int32), "configuration", "1"))
+    configurations = np.arange(n_conf, dtype=np.int32)
+    return ds.assign_coords(configuration=var(configurations, "configuration", "1", "arrangement of thesis Table 3.4"))
 
 
 def phasing_from_dataset(ds: xr.Dataset, provenance: Provenance) -> MeshPhasingArtefact:
