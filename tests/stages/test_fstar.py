@@ -180,3 +180,38 @@ def test_progress_lines_come_at_the_interval_and_say_how_long_is_left(caplog):
         with Progress("quiet", total=3, enabled=False, interval_s=0.0) as p:
             p.update(3)
     assert caplog.records == []
+
+
+def test_records_at_other_speeds_and_speed_references_are_compared_with_a_caveat(tsa, caplog):
+    """Both averages lie on the same carrier-angle grid, so a record 5 % faster, averaged on a nominal speed, is
+    compared with the tacho-referenced reference (it was refused after the whole chain had run); the distance
+    artefact and the log say why the comparison is unequal, and the localisation's confidence is lowered."""
+    import dataclasses
+    import logging
+
+    from gearfault.io.codecs.diagnosis import DISTANCE
+    from gearfault.io.codecs.measured import TSA
+    from gearfault.stages.diagnosis import comparison_caveats, run_distance, run_localization
+    from gearfault.stages.measured import run_sidebands, run_spectra
+
+    cfg, t, tmp = tsa
+    m = tmp / "model.nc"
+    if not m.exists():
+        run_model(cfg, t, run_order_grid(cfg, t, tmp / "grid.nc"), m)
+    ref = TSA.read(t)
+    faster = dataclasses.replace(ref, sampling_rate_hz=1.05 * ref.sampling_rate_hz, speed_reference="nominal speed")
+    caveats, factor = comparison_caveats(ref, faster, "healthy.nc", "run2.nc")
+    assert len(caveats) == 2 and factor == 0.25
+    assert "5.0 % apart" in caveats[0] and "run2.nc is averaged on a nominal speed alone" in caveats[1]
+    assert comparison_caveats(ref, ref, "a", "b") == ([], 1.0)
+    t2 = TSA.write(faster, tmp / "tsa_faster.nc", config=cfg)
+    sb = run_sidebands(cfg, [run_spectra(cfg, tmp / "rig.nc", t, tmp / "spectra.nc")], tmp / "sb.nc", tmp / "sb.md")
+    with caplog.at_level(logging.WARNING, logger="gearfault.stages.diagnosis"):
+        d = run_distance(cfg, m, m, t2, sb, t, tmp / "dist_faster.nc")
+    assert caplog.text.count("unequal comparison") == 2
+    art = DISTANCE.read(d)
+    assert art.confidence_factor == 0.25 and art.caveats == tuple(
+        c.replace("run2.nc", str(t2)).replace("healthy.nc", str(t)) for c in caveats
+    )
+    loc = read_artefact(run_localization(cfg, [d], tmp / "loc2.nc", tmp / "loc2.md"))
+    assert "confidence halved" in str(loc["decided_by"].values[0])

@@ -32,7 +32,7 @@ SCHEMA_GRID = "gearfault.fstar.order_grid/3"
 SCHEMA_MODEL = "gearfault.fstar.model/2"
 SCHEMA_PSD = "gearfault.fstar.psd/1"
 # diagnosis (gearfault.io.codecs.diagnosis)
-SCHEMA_DISTANCE = "gearfault.diagnosis.distance/3"
+SCHEMA_DISTANCE = "gearfault.diagnosis.distance/4"
 SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/2"
 SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/1"
 SCHEMA_STUDY = "gearfault.diagnosis.detection_study/1"

@@ -81,6 +81,9 @@ run_distance
     The AR(inf) distance of one condition from the reference, with the localisation evidence (Fig 7.3).
 run_localization, localization_markdown
     Every condition's fault location in one table, and that table as markdown.
+comparison_caveats, SPEED_MISMATCH
+    Why a distance between two averages is not like for like (mean speeds more than ``SPEED_MISMATCH`` apart, a
+    nominal-speed record against a measured angle) and what is left of the localisation's confidence.
 
 Calibrated detection (:mod:`gearfault.stages.detection`)
 --------------------------------------------------------

@@ -35,9 +35,9 @@ log = logging.getLogger(__name__)
 
 
 def _comparable(t: TsaArtefact) -> dict[str, Any]:
-    """What two averages must share to be compared."""
+    """What two averages must share to be compared (the angle grid, not the time-equivalent rate: both are
+    averaged on carrier angle, so records at other mean speeds or sampling rates share the grid)."""
     return {
-        "sampling_rate_hz": t.sampling_rate_hz,
         "n_teeth_ring": t.n_teeth_ring,
         "n_teeth_planet": t.n_teeth_planet,
         "planet0_sensor_carrier_angle_rad": t.planet0_sensor_carrier_angle_rad,
@@ -48,8 +48,6 @@ def _comparable(t: TsaArtefact) -> dict[str, Any]:
 def _check_comparable(ref: Mapping[str, Any], other: Mapping[str, Any], ref_path: Any, other_path: Any) -> None:
     """Same sampling rate, same gear set, same angular origin and grid: else the distance means nothing."""
     for key, what, rtol in (
-        # angle-domain averages: the grid must match exactly; the time-equivalent rate follows the mean speed
-        ("sampling_rate_hz", "sampling rates (more than 1 % apart)", 0.01),
         ("n_teeth_ring", "gear sets (ring teeth)", 0.0),
         ("n_teeth_planet", "gear sets (planet teeth)", 0.0),
         ("planet0_sensor_carrier_angle_rad", "angular origins (carrier angle of the first pulse)", 1e-9),
@@ -59,10 +57,65 @@ def _check_comparable(ref: Mapping[str, Any], other: Mapping[str, Any], ref_path
         if a is None or b is None:
             continue
         if not np.isclose(float(a), float(b), rtol=rtol, atol=1e-12):
+            fix = {
+                "samples_per_rev": "average both with the same measured.samples_per_rev (rerun the TSA stage of both)",
+                "planet0_sensor_carrier_angle_rad": "give both records the same measured.recordings.<condition>."
+                "sensor_angle_rad, or leave it out of both so that it is estimated",
+            }.get(key, "compare records of the same gearbox (measured.gearset)")
             raise InputError(
                 f"{other_path}: {key} = {b} but the reference {ref_path} has {a}; models on different {what} "
-                "cannot be compared: average both records the same way"
+                f"cannot be compared: {fix}"
             )
+
+
+#: Mean carrier speeds further apart than this make the comparison unequal: the housing's resonances stay in Hz
+#: and move in carrier orders by as much as the speed changes.
+SPEED_MISMATCH = 0.01
+
+
+def _speed_kind(t: TsaArtefact) -> str:
+    """ "nominal" when the average's angle came from a nominal speed alone, else "measured" (a tacho, or the
+    angle refined from the vibration)."""
+    return "nominal" if str(t.speed_reference).strip().startswith("nominal speed") else "measured"
+
+
+def comparison_caveats(ref: TsaArtefact, cur: TsaArtefact, ref_path: Any, cur_path: Any) -> tuple[list[str], float]:
+    """Why a distance between two averages is not a like-for-like comparison, and what is left of its confidence.
+
+    Parameters
+    ----------
+    ref, cur : TsaArtefact
+        The reference's and the condition's averages.
+    ref_path, cur_path : str or Path
+        Their files, for the messages.
+
+    Returns
+    -------
+    caveats : list of str
+        One sentence per caveat: mean carrier speeds more than :data:`SPEED_MISMATCH` apart; one average on a
+        nominal speed alone and the other on a measured angle (a tacho, or refined from the vibration).
+    factor : float
+        0.5 per caveat: the localisation's confidence is multiplied by it [-].
+    """
+    out = []
+    f_ref, f_cur = float(ref.sampling_rate_hz), float(cur.sampling_rate_hz)
+    spr = float(cur.one_rev.samples_per_rev)
+    if f_ref > 0 and f_cur > 0 and abs(f_cur / f_ref - 1) > SPEED_MISMATCH:
+        out.append(
+            f"{cur_path} ran at a mean carrier speed of {f_cur / spr:.4g} Hz and the reference {ref_path} at "
+            f"{f_ref / spr:.4g} Hz ({100 * abs(f_cur / f_ref - 1):.1f} % apart): the housing's resonances, fixed in "
+            "Hz, sit at other carrier orders, so part of the distance is the speed's; compare records taken at "
+            "the same speed where you can"
+        )
+    kinds = _speed_kind(ref), _speed_kind(cur)
+    if kinds[0] != kinds[1]:
+        nominal = cur_path if kinds[1] == "nominal" else ref_path
+        out.append(
+            f"{nominal} is averaged on a nominal speed alone and the other record on a measured angle: its high "
+            "orders are smeared by the speed's fluctuation, which the distance sees as a difference; give it a "
+            "tacho channel, or let measured.angle_refinement follow the mesh"
+        )
+    return out, 0.5 ** len(out)
 
 
 def _witness_energies(t: TsaArtefact, n_planets: int) -> WitnessEnergies:
@@ -124,8 +177,9 @@ def run_distance(
     ConfigError
         If the config is invalid or names an undefined gear set.
     InputError
-        If the two models' sampling rates, or the two averages' sampling rates, gear sets, angular origins or
-        angle grids, differ: their distance would mean nothing.
+        If the two averages' gear sets, angular origins or angle grids differ: their distance would mean nothing.
+        Records at other mean speeds or sampling rates share the angle grid and are compared, with a caveat
+        (:func:`comparison_caveats`) that the artefact stores and the localisation's confidence reflects.
     """
     cfg = validate_config(stage_config, source="stage parameters")
     m = cfg["measured"]
@@ -135,13 +189,10 @@ def run_distance(
     t = TSA.read(tsa)
     rt = TSA.read(ref_tsa)
     sb = SIDEBANDS.read(sidebands)
-    _check_comparable(
-        {"sampling_rate_hz": ref.context.sampling_rate_hz},
-        {"sampling_rate_hz": cur.context.sampling_rate_hz},
-        ref_model,
-        model,
-    )
     _check_comparable(_comparable(rt), _comparable(t), ref_tsa, tsa)
+    caveats, factor = comparison_caveats(rt, t, ref_tsa, tsa)
+    for c in caveats:
+        log.warning("%s: unequal comparison: %s (the localisation's confidence is lowered)", tsa, c)
     d1 = ar_distance((ref.a, None), (cur.a, None))
     d_long = None
     revs_long = cur.long.revs if cur.long is not None else 0
@@ -182,6 +233,8 @@ def run_distance(
         "detection study's (results/diagnosis/detection_study.nc), on its own averaging",
         sideband_median_change_db=float(sb.median_change_db[row]) if row is not None else float("nan"),
         true_fault_location=_true_location(cond, int(cur.context.synthetic)),
+        caveats=tuple(caveats),
+        confidence_factor=factor,
     )
     return DISTANCE.write(record, out, config=stage_config)
 
@@ -232,7 +285,7 @@ def run_localization(
         reference_condition=rows[0].reference_condition,
         synthetic=all(r.synthetic for r in rows),
         component=np.array([d.component for d in decisions], dtype=str),
-        confidence=np.array([d.confidence for d in decisions]),
+        confidence=np.array([d.confidence * r.confidence_factor for r, d in zip(rows, decisions, strict=True)]),
         detection=np.array([r.evidence.detection for r in rows]),
         distance_peak=np.array([r.distance_peak for r in rows]),
         distance_mean=np.array([r.distance_mean for r in rows]),
@@ -241,7 +294,13 @@ def run_localization(
         synchronous_difference_ratio=np.array([r.evidence.witnesses["ring"] for r in rows]),
         sideband_sun_excess_db=np.array([r.evidence.sideband_sun_excess_db for r in rows], dtype=float),
         sideband_median_change_db=np.array([r.sideband_median_change_db for r in rows]),
-        decided_by=np.array([explain_location(r.evidence, d) for r, d in zip(rows, decisions, strict=True)], dtype=str),
+        decided_by=np.array(
+            [
+                explain_location(r.evidence, d) + "".join(f"; confidence halved: {c}" for c in r.caveats)
+                for r, d in zip(rows, decisions, strict=True)
+            ],
+            dtype=str,
+        ),
         true_location=np.array([r.true_fault_location for r in rows], dtype=str),
     )
     path = LOCALIZATION.write(table, out, config=stage_config)

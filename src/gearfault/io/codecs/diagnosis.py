@@ -154,6 +154,11 @@ class DistanceArtefact:
         The rig's fault location, "unknown" for recordings.
     provenance : Provenance or None
         Where the record was read from; None for one built in memory.
+    caveats : tuple of str
+        Why the two records are not compared on equal terms (mean speeds apart, a nominal-speed record against
+        a tacho-referenced one), one sentence each; empty when they are.
+    confidence_factor : float
+        What the caveats leave of a localisation's confidence, in (0, 1] [-] (1 without caveats).
     """
 
     condition: str
@@ -171,6 +176,8 @@ class DistanceArtefact:
     sideband_median_change_db: float
     true_fault_location: str
     provenance: Provenance | None = field(default=None, compare=False)
+    caveats: tuple[str, ...] = ()
+    confidence_factor: float = 1.0
 
     @property
     def distance_mean(self) -> float:
@@ -229,6 +236,9 @@ def distance_to_dataset(d: DistanceArtefact) -> xr.Dataset:
         "distance_mean": d.distance_mean,
         "distance_peak": d.distance_peak,
         "true_fault_location": d.true_fault_location,
+        "comparison_caveats": " ".join(d.caveats),
+        "comparison_caveats_json": json.dumps(list(d.caveats)),
+        "confidence_factor": float(d.confidence_factor),
     }
     return ds
 
@@ -282,6 +292,8 @@ def distance_from_dataset(ds: xr.Dataset, provenance: Provenance) -> DistanceArt
         sideband_median_change_db=float(a["sideband_median_change_db"]),
         true_fault_location=str(a["true_fault_location"]),
         provenance=provenance,
+        caveats=tuple(json.loads(a.get("comparison_caveats_json", "[]"))),
+        confidence_factor=float(a.get("confidence_factor", 1.0)),
     )
 
 
