@@ -42,7 +42,7 @@ from gearfault.io.codecs.dynamics import (
 from gearfault.io.codecs.fstar import PSD, PsdArtefact
 from gearfault.io.codecs.measured import RECORDING, SIDEBANDS, RecordingArtefact, SidebandsArtefact
 from gearfault.io.codecs.verification import KINEMATIC_QUANTITIES, KINEMATICS, KinematicsArtefact
-from gearfault.io.schemas import SCHEMA_CWT, SCHEMA_MODEL, SCHEMA_PSD
+from gearfault.io.schemas import SCHEMA_MODEL, SCHEMA_PSD
 from gearfault.signals import SpeedReference
 
 _FLAG_WORD = re.compile(r"^[A-Za-z0-9_.+@-]+$")
@@ -51,13 +51,6 @@ _TIME_UNITS = re.compile(r"^s since \d{4}-\d{2}-\d{2}")
 #: compliance-checker failures (high or medium) that gearfault artefacts still show: (schema, message pattern,
 #: why). The workflow test fails on any other, and also if one of these no longer occurs (then drop it here).
 KNOWN_FAILURES: tuple[tuple[str, str, str], ...] = (
-    (
-        SCHEMA_CWT,
-        r'Coordinate variable "frequency" must be strictly monotonic',
-        "gearfault.signals.cwt takes the rows' frequencies from ssqueezepy's scale_to_freq, which rounds them to "
-        "the FFT resolution fs/N: the lowest rows repeat a frequency. The codec stores the scalogram as computed; "
-        "the fix belongs in gearfault.signals.cwt.",
-    ),
     (
         SCHEMA_PSD,
         r"spatio-temporal dimensions are not in the recommended order",

@@ -68,3 +68,18 @@ def test_cwt_bad_inputs():
         cwt_scalogram(np.full(1000, np.nan), fs_hz=1000.0)
     with pytest.raises(InputError, match="above the Nyquist frequency"):
         cwt_scalogram(np.zeros(1000), fs_hz=1000.0, wavelet="morlet", f_max_hz=600.0)
+
+
+def test_the_frequency_axis_is_strictly_increasing_and_follows_the_scales():
+    """One frequency per row, c / scale (a CF coordinate must be strictly monotonic): ssqueezepy's scale_to_freq
+    rounds the large scales to FFT bins, where neighbouring rows used to share one frequency."""
+    from gearfault.signals.cwt import cwt_scalogram
+
+    x = np.random.default_rng(0).standard_normal(4096)
+    f = cwt_scalogram(x, fs_hz=12800.0, voices_per_octave=16).frequency_hz
+    assert np.all(np.diff(f) > 0)
+    assert np.unique(f).size == f.size
+    ratio = f[1:] / f[:-1]
+    # 16 voices per octave; ssqueezepy's log-piecewise scales keep 4 per octave at the largest scales
+    fine = np.isclose(ratio, 2 ** (1 / 16), rtol=1e-6)  # the scales are float32
+    assert np.all(fine | np.isclose(ratio, 2 ** (1 / 4), rtol=1e-6)) and fine.mean() > 0.8

@@ -34,8 +34,9 @@ class Scalogram:
     magnitude : ndarray, shape (n_freqs, n_times)
         Modulus of the coefficients (units of the signal).
     frequency_hz : ndarray, shape (n_freqs,)
-        Frequency of each row [Hz], non-decreasing (ssqueezepy maps scales onto FFT-bin frequencies, so
-        neighbouring low-frequency scales can share one).
+        Frequency of each row [Hz], increasing: the wavelet's peak frequency at each scale, c / scale, with c
+        read off the FFT grid at the smallest scales (ssqueezepy's ``scale_to_freq`` rounds the large scales to
+        FFT bins, so neighbouring low-frequency rows would share one).
     time_s : ndarray, shape (n_times,)
         Time of each column [s], from 0 at the first sample.
     coi_hz : ndarray, shape (n_times,)
@@ -66,8 +67,14 @@ def _raw(x: FloatArray, fs: float, wavelet: str, nv: int) -> tuple[np.ndarray, n
     from ssqueezepy.experimental import scale_to_freq
 
     wx, scales = ssqueezepy.cwt(np.asarray(x, dtype=float), wavelet, fs=fs, nv=nv)
-    f = np.asarray(scale_to_freq(scales, wavelet, len(x), fs=fs), dtype=float)
-    return np.abs(wx), f
+    s = np.asarray(scales, dtype=float).ravel()
+    f_bins = np.asarray(scale_to_freq(scales, wavelet, len(x), fs=fs), dtype=float)
+    # scale_to_freq reads each scale's peak off the FFT grid, so neighbouring low-frequency scales share a bin;
+    # the peak frequency of a dilated wavelet is exactly c / scale, with c read where the grid is fine (the
+    # smallest scales, hundreds of bins per octave): one frequency per scale, strictly monotonic
+    fine = s <= np.quantile(s, 0.25)
+    c = float(np.median(f_bins[fine] * s[fine]))
+    return np.abs(wx), c / s
 
 
 @cache
