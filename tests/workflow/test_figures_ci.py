@@ -109,6 +109,10 @@ def test_every_ci_figure_passes_the_checker(workdir, tmp_path, monkeypatch):
 
     monkeypatch.setattr(style, "figure_problems", recording)
     monkeypatch.setenv(style.STRICT_ENV, "1")
+    # the checker reads the figure before it is rendered: an empty file stands for the render (most of the cost)
+    import matplotlib.figure
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", lambda self, fname, **kw: Path(fname).write_bytes(b""))
     cfg = _config()
     failures = {}
     for current in written:
