@@ -146,7 +146,7 @@ def _arrays(draw):
         # values a float32 holds exactly (hypothesis refuses to round 16777217.0 or a subnormal silently)
         elements = st.one_of(
             st.floats(width=32, allow_nan=True, allow_infinity=True, allow_subnormal=False),
-            st.sampled_from([0.0, -3.0e38, 3.0e38, float("nan"), float("inf")]),
+            st.sampled_from([0.0, float(np.float32(-3.0e38)), float(np.float32(3.0e38)), float("nan"), float("inf")]),
         )
     elif dtype.kind == "c":
         elements = st.complex_numbers(allow_nan=True, allow_infinity=True)
