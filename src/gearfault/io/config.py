@@ -414,6 +414,18 @@ def _refuse_non_finite(node: Any, source: str, path: tuple[str, ...] = ()) -> No
             _refuse_non_finite(v, source, (*path, str(i)))
 
 
+def _refuse_symlink_loop(path: Path) -> None:
+    """Raise OSError (ELOOP) when ``path`` runs into a symbolic-link loop; a missing file is not an error here."""
+    import errno
+
+    try:
+        os.stat(path)
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise
+        return
+
+
 def check_recording_paths(
     measured: Mapping[str, Any], *, source: str = "config", cwd: str | os.PathLike[str] | None = None
 ) -> dict[str, Path]:
@@ -450,6 +462,7 @@ def check_recording_paths(
         raw = str(entry["path"])
         try:
             resolved = (base / raw).resolve()
+            _refuse_symlink_loop(base / raw)  # Python 3.13's resolve() returns a looping path instead of raising
         except (OSError, RuntimeError) as exc:  # RuntimeError: a symlink loop (Python < 3.13)
             raise ConfigError(
                 f"{source}: config key 'measured.recordings.{name}.path' = {raw!r}: cannot be resolved ({exc}); "
