@@ -176,6 +176,11 @@ def test_progress_lines_come_at_the_interval_and_say_how_long_is_left(caplog):
     assert msgs[0] == "APD x: 10/40 removals (25 %), 1 removals/s, about 0:00:30 left"
     assert len(msgs) == 5 and msgs[-1] == "APD x: 40/40 removals (100 %), 1 removals/s, done in 0:00:40"
     caplog.clear()
+    with caplog.at_level(logging.INFO, logger="gearfault.progress"):  # an integrator's last tick is short of the total
+        with Progress("run", total=1000, interval_s=1e9, clock=lambda: now[0]) as p:
+            p.update(996)
+    assert caplog.records[-1].getMessage().endswith(", done in 0:00:00")
+    caplog.clear()
     with caplog.at_level(logging.INFO, logger="gearfault.progress"):
         with Progress("quiet", total=3, enabled=False, interval_s=0.0) as p:
             p.update(3)

@@ -115,13 +115,16 @@ class Progress:
             self._last = now
             log.info("%s", self.line(now))
 
-    def line(self, now: float | None = None) -> str:
-        """The progress line: done of total, percent, rate and the time left.
+    def line(self, now: float | None = None, *, final: bool = False) -> str:
+        """The progress line: done of total, percent, rate and the time left (or, at the end, the time taken).
 
         Parameters
         ----------
         now : float, optional
             The clock's reading (default: now).
+        final : bool
+            The closing line: says how long the work took, also when the last report fell a few steps short of
+            the total (an integrator reports about a hundred times a run).
 
         Returns
         -------
@@ -136,11 +139,11 @@ class Progress:
         else:
             text = f"{self.desc}: {self.done} {units}"
         text += f", {rate:.3g} {units}/s"
-        if self.total and 0 < self.done < self.total and rate > 0:
+        if final or (self.total and self.done >= self.total):
+            text += f", done in {datetime.timedelta(seconds=round(elapsed))}"
+        elif self.total and 0 < self.done < self.total and rate > 0:
             left = datetime.timedelta(seconds=round((self.total - self.done) / rate))
             text += f", about {left} left"
-        elif self.total and self.done >= self.total:
-            text += f", done in {datetime.timedelta(seconds=round(elapsed))}"
         return text
 
     def close(self) -> None:
@@ -149,7 +152,7 @@ class Progress:
             self._bar.close()
             self._bar = None
         elif not self._silent and self.done:
-            log.info("%s", self.line())
+            log.info("%s", self.line(final=True))
         self._silent = True
 
     def __enter__(self) -> Progress:
