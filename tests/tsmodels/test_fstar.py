@@ -273,7 +273,7 @@ def test_gram_path_falls_back_on_a_nearly_deterministic_signal():
     t = np.arange(6000)
     x = sum(np.cos(0.05 * k * t + k) for k in range(1, 6)) + 1e-5 * rng.standard_normal(t.size)
     kw = dict(na_range=range(8, 25, 4), pa_range=range(1, 4), basis="thesis")
-    fast = select_fstar_order(x, **kw)
+    fast = select_fstar_order(x, method="gram", **kw)
     qr = select_fstar_order(x, method="qr", **kw)
     np.testing.assert_allclose(fast.bic, qr.bic, rtol=1e-6)
     assert (fast.best_na, fast.best_pa) == (qr.best_na, qr.best_pa)
@@ -312,11 +312,12 @@ def test_rss_agreement_check_catches_what_the_condition_estimate_lets_through(mo
     b = phi.T @ y
     cols, nas = np.arange(24), np.array([6, 12, 24])
     lstsq = np.array([np.sum((y - phi[:, :k] @ np.linalg.lstsq(phi[:, :k], y, rcond=None)[0]) ** 2) for k in nas])
-    rss, _, solver = grid._factor(phi, y, cols, nas, 1, gram, b, "gram")
+    assert grid._gram(phi, y, cols, nas, 1, gram, b) is None  # refused: the grid's QR takes this pa
+    rss, _, solver = grid._GridQR(phi, y, 24, 1).rss(nas, 1)
     assert solver == "qr"
     np.testing.assert_allclose(rss, lstsq, rtol=1e-5)
     monkeypatch.setattr(grid, "_RSS_AGREEMENT", np.inf)  # the condition estimate alone
-    rss_unguarded, _, solver_unguarded = grid._factor(phi, y, cols, nas, 1, gram, b, "gram")
+    rss_unguarded, _, solver_unguarded = grid._gram(phi, y, cols, nas, 1, gram, b)
     assert solver_unguarded == "cholesky"
     assert rss_unguarded[-1] > 1.001 * lstsq[-1]
 
@@ -333,7 +334,8 @@ def test_guarded_gram_grid_matches_qr_on_the_rigs_average():
         xb, fs_hz=rec.fs_hz, speed=rec.speed.on_shaft("carrier", ratio=Fraction(96, 23)), samples_per_rev=8192
     ).average
     kw = dict(na_range=range(30, 41, 2), pa_range=range(1, 3))
-    np.testing.assert_allclose(select_fstar_order(x, **kw).bic, select_fstar_order(x, method="qr", **kw).bic, rtol=1e-6)
+    gram, qr = select_fstar_order(x, method="gram", **kw), select_fstar_order(x, method="qr", **kw)
+    np.testing.assert_allclose(gram.bic, qr.bic, rtol=1e-6)
 
 
 def test_prediction_errors_reproduce_the_fit_and_follow_scipy(tar4):
@@ -369,3 +371,69 @@ def test_normal_equations_solver_agrees_with_qr_and_falls_back(tar4):
     np.testing.assert_array_equal(nt.theta, qt.theta)
     with pytest.raises(InputError, match="solver"):
         fit_fstar(x, na=2, solver="svd")
+
+
+@pytest.fixture(scope="module")
+def rig_averages():
+    """The workflow's one-revolution averages of both synthetic rigs (healthy, 8.2 s, 10 Hz - 10 kHz, 8192 points),
+    the signals on which every pa of the Gram path falls back."""
+    from gearfault.gears.examples import thesis_rig_gearset
+    from gearfault.gears.kinematics import speed_ratio
+    from gearfault.rig import simulate_recording
+    from gearfault.rig.dynamic import simulate_dynamic_recording
+    from gearfault.signals import bandpass, synchronous_average
+
+    g = thesis_rig_gearset()
+    out = {}
+    for rig, simulate in (("analytic", simulate_recording), ("dynamic", simulate_dynamic_recording)):
+        rec = simulate(condition="healthy", duration_s=8.2, rng=np.random.default_rng(20261214), gearset=g)
+        xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0)
+        carrier = rec.speed.on_shaft("carrier", ratio=speed_ratio(g, rec.speed.shaft, "carrier"))
+        out[rig] = synchronous_average(xb, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192).average
+    return out
+
+
+@pytest.mark.crosscheck
+@pytest.mark.parametrize("rig", ["analytic", "dynamic"])
+def test_grid_qr_equals_one_lstsq_fit_per_model_on_the_rigs_averages(rig_averages, rig):
+    """On the workflow's own averages, the grid's single factorisation gives every model's RSS as one SVD
+    least-squares fit of that model (LAPACK gelsd) on the same sample does, from the smallest model to the largest
+    of the thesis grid (na 40, pa 15: 600 parameters). To 1e-6 where the model's regressor has a condition number
+    up to 1e11; the analytic rig's largest models reach 1e14 at RSS/SSS 3e-9, where it agrees to 1e-5 (measured:
+    7e-6 at FS-TAR(32)[15], a BIC error of 0.06; LAPACK's own drivers differ by 3e-7 there, and nesting the na
+    models in one QR per pa costs 2e-6)."""
+    x = rig_averages[rig]
+    kw = dict(na_range=[2, 17, 32, 40], pa_range=[1, 7, 15])
+    qr = select_fstar_order(x, method="qr", **kw)
+    naive = select_fstar_order(x, method="lstsq", **kw)
+    assert set(qr.solver) == {"qr"}
+    np.testing.assert_allclose(qr.rss_sss[:, :2], naive.rss_sss[:, :2], rtol=1e-6)  # pa 1 and 7
+    np.testing.assert_allclose(qr.rss_sss, naive.rss_sss, rtol=1e-5 if rig == "analytic" else 1e-6)
+    np.testing.assert_allclose(qr.bic, naive.bic, rtol=0, atol=0.1)
+    assert qr.rss_sss.min() < (1e-8 if rig == "analytic" else 2e-3)
+
+
+@pytest.mark.crosscheck
+def test_apd_walk_equals_refitting_every_candidate(tar4):
+    """The walk's downdated factor and warm-started variance fits give what refitting every candidate model with
+    fit_fstar gives: the same removal at every step, its APD (eq 5.21 corrected) and BIC to 1e-6 relative."""
+    _a, x = tar4
+    kw = dict(na=4, pa_max=7, ps_max=3, basis="fourier")
+    fast = refine_basis(x, **kw)
+    ext = fast.extended
+    ar_idx, var_idx = ext.ar_basis.indices, ext.var_basis.indices
+    for step in fast.path[1:]:
+        best = None
+        for kind, idx in (("ar", ar_idx), ("var", var_idx)):
+            for j in idx[1:]:
+                ar_c = tuple(i for i in ar_idx if i != j) if kind == "ar" else ar_idx
+                var_c = tuple(i for i in var_idx if i != j) if kind == "var" else var_idx
+                m = fit_fstar(x, na=4, basis=Basis("fourier", ar_c), var_basis=Basis("fourier", var_c), t0=ext.t0)
+                d = apd(ext.a, ext.sigma2, m.a, m.sigma2)
+                if best is None or d < best[0]:
+                    best = (d, kind, j, m.bic, ar_c, var_c)
+        d, kind, j, bic_ref, ar_idx, var_idx = best
+        assert (step.removed_kind, step.removed_index) == (kind, j)
+        assert step.apd == pytest.approx(d, rel=1e-6)
+        assert step.bic == pytest.approx(bic_ref, rel=1e-6)
+        assert (step.ar_indices, step.var_indices) == (ar_idx, var_idx)

@@ -129,12 +129,16 @@ def fit_variance(
     tol: float = 1e-9,
     name: str = "model",
     positive_on: FloatArray | None = None,
+    start: FloatArray | None = None,
 ) -> VarianceFit:
     """Variance coefficients from squared residuals (REFERENCE-fstar A2).
 
     ``ols``: s0 = argmin sum (e2 - g^T s)^2 (unbiased, since E e^2 = sigma^2). ``irls``: then maximum
-    likelihood by Fisher scoring, which is weighted least squares of e2 on the basis with weights
-    1/sigma^4 at the current s; each step is halved until sigma^2 stays positive at every sample.
+    likelihood. Each step is Newton's, on the observed information, where that is positive definite, and
+    otherwise Fisher scoring's (weighted least squares of e2 on the basis with weights 1/sigma^4 at the
+    current s: the IRLS step); it is halved until sigma^2 stays positive at every sample and the likelihood
+    does not fall. Both converge to the same maximum; Fisher scoring alone creeps there linearly (about 90
+    steps for a 13-function variance basis on a gear average), Newton's steps reach it in about 5.
 
     Parameters
     ----------
@@ -145,11 +149,17 @@ def fit_variance(
     positive_on : ndarray, shape (p_s, N), optional
         The variance basis over the whole record, where sigma^2 must stay positive too (the model's
         trajectory covers the samples before the estimation sample); default ``gs``.
+    start : ndarray, shape (p_s,), optional
+        Where IRLS starts (for instance a neighbouring model's coefficients), used when sigma^2 is positive
+        there; otherwise, and by default, it starts from the OLS fit. The maximum it converges to is the same.
     """
     if method not in ("ols", "irls"):
         raise InputError(f"variance method = {method!r}: must be 'ols' or 'irls'")
     chk = gs if positive_on is None else positive_on
-    s, *_ = np.linalg.lstsq(gs.T, e2, rcond=None)
+    if method == "irls" and start is not None and start.shape == (gs.shape[0],) and np.min(chk.T @ start) > 0:
+        s = np.asarray(start, dtype=float)
+    else:
+        s, *_ = np.linalg.lstsq(gs.T, e2, rcond=None)
     sig = chk.T @ s
     if np.min(sig) <= 0:
         if method == "ols":
@@ -167,26 +177,34 @@ def fit_variance(
     if method == "ols":
         return VarianceFit(s=s, n_iter=0, converged=True, method="ols")
     floor = 1e-12 * float(np.mean(e2))
-    ll = _loglik(e2, gs.T @ s)
+    sig = gs.T @ s
+    ll = _loglik(e2, sig)
+    work = np.empty_like(gs)
     for it in range(1, max_iter + 1):
-        sig = gs.T @ s
         w = 1.0 / sig**2
-        a = (gs * w) @ gs.T
-        b = (gs * w) @ e2
+        grad = gs @ (w * (e2 - sig))  # twice the score
+        np.multiply(gs, w * (2.0 * e2 / sig - 1.0), out=work)
+        observed = work @ gs.T  # twice the observed information
         try:
-            s_new = np.linalg.solve(a, b)
+            scipy.linalg.cho_factor(observed, check_finite=False)
+            step = np.linalg.solve(observed, grad)
         except np.linalg.LinAlgError:
-            s_new = np.linalg.lstsq(a, b, rcond=None)[0]
-        step = s_new - s
+            fisher = np.multiply(gs, w, out=work) @ gs.T  # twice the expected information
+            try:
+                step = np.linalg.solve(fisher, grad)
+            except np.linalg.LinAlgError:
+                step = np.linalg.lstsq(fisher, grad, rcond=None)[0]
         for _ in range(60):
             cand = s + step
             sc = gs.T @ cand
-            if np.min(chk.T @ cand) > floor and np.min(sc) > floor and _loglik(e2, sc) >= ll - 1e-9 * abs(ll):
-                break
+            if np.min(sc) > floor and (chk is gs or np.min(chk.T @ cand) > floor):
+                ll_c = _loglik(e2, sc)
+                if ll_c >= ll - 1e-9 * abs(ll):
+                    break
             step = step / 2
         else:
             return VarianceFit(s=s, n_iter=it, converged=False, method="irls")
-        s, ll = cand, _loglik(e2, gs.T @ cand)
+        s, ll, sig = cand, ll_c, sc
         if np.max(np.abs(step)) <= tol * max(np.max(np.abs(s)), 1e-300):
             return VarianceFit(s=s, n_iter=it, converged=True, method="irls")
     return VarianceFit(s=s, n_iter=max_iter, converged=False, method="irls")

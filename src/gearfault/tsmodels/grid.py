@@ -13,6 +13,16 @@ Cholesky fails, whose Gram block has a condition estimate above 1e15, or whose e
 normal-equations yy - |z|^2 disagree by more than 1e-6 (relative) falls back to Householder QR (same
 tail-sum identity). The last check matters for nearly deterministic signals: at RSS/SSS = 3e-8 the
 error of z is amplified 3e7 times, and the Gram path there misplaced BICs by hundreds.
+
+The QR path factorises once for the whole grid (:class:`_GridQR`): one Householder QR of the largest
+regressor with its columns in *basis-major* order and y appended, [Phi_bm | y] = Q [[R, z], [0, rho]].
+In that order the subset I(pa) is the leading block of na_max pa columns, so R[:k, :k] and z[:k] are that
+model's factor and projected data, and its RSS is rho^2 + sum_{j >= k} z_j^2 without any cancellation.
+The nested na models at that pa need I(pa) lag-major again; a QR of the small k x (k + 1) matrix
+[R[:k, :k] P | z[:k]] re-triangularises it, and the tail sums of its last column give every na. The
+large factorisation costs what one fit of the largest model costs, and the per-pa work is O(k^3) with
+k <= na_max pa_max instead of O(N' k^2): on the workflow's own 8 192-sample averages, where every pa of
+the Gram path falls back, the whole grid costs about one QR of the 8 192 x 600 regressor.
 With a time-varying variance (ps > 1) each model's residual series is formed from the same factor and
 the variance fitted by IRLS.
 """
@@ -125,7 +135,7 @@ def select_fstar_order(
     ps: int = 1,
     basis: str = "thesis",
     variance: str = "irls",
-    method: str = "gram",
+    method: str = "qr",
     progress: Callable[[int, int], None] | None = None,
     name: str = "signal",
 ) -> OrderGrid:
@@ -144,9 +154,10 @@ def select_fstar_order(
         Family of the AR and variance bases.
     variance : {"irls", "ols"}
         Variance estimation when ps > 1.
-    method : {"gram", "qr", "lstsq"}
-        Gram + Cholesky (fast, QR fallback per pa), Householder QR per pa, or a naive least-squares fit
-        of every model (the reference, a few hundred times slower).
+    method : {"qr", "gram", "lstsq"}
+        One Householder QR for the whole grid (robust; the default), Gram + Cholesky (faster on
+        well-conditioned signals, falling back to that QR for each pa it cannot trust), or a naive
+        least-squares fit of every model (the reference, a few hundred times slower).
     progress : callable, optional
         Called as progress(done, total) after each pa.
     name : str
@@ -193,6 +204,7 @@ def select_fstar_order(
     y = xs[t0:]
     sss = float(np.sum(a[t0:] ** 2))
     gram = b = None
+    tri = _GridQR(phi, y, na_max, pa_max) if method == "qr" else None
     if method == "gram":
         gram = scipy.linalg.blas.dsyrk(1.0, phi, trans=1, lower=0)  # upper triangle of Phi^T Phi
         gram = np.triu(gram) + np.triu(gram, 1).T
@@ -204,10 +216,16 @@ def select_fstar_order(
     log_n = float(np.log(n_used))
     for jp, pa in enumerate(pas):
         cols = np.array([i * pa_max + j for i in range(na_max) for j in range(pa)])
+        found = None
         if method == "lstsq":
-            rss, resid_of, solver = _naive(phi, y, cols, nas, pa), None, "lstsq"
-        else:
-            rss, resid_of, solver = _factor(phi, y, cols, nas, pa, gram, b, method)
+            found = _naive(phi, y, cols, nas, pa), None, "lstsq"
+        elif method == "gram":
+            assert gram is not None and b is not None
+            found = _gram(phi, y, cols, nas, pa, gram, b)
+        if found is None:  # the QR method, or a pa the Gram path cannot trust: the grid's one factorisation
+            tri = tri if tri is not None else _GridQR(phi, y, na_max, pa_max)
+            found = tri.rss(nas, pa)
+        rss, resid_of, solver = found
         solvers.append(solver)
         for jn, na in enumerate(nas):
             k = int(na) * int(pa)
@@ -246,62 +264,48 @@ def select_fstar_order(
     )
 
 
-def _factor(
+def _gram(
     phi: FloatArray,
     y: FloatArray,
     cols: np.ndarray,
     nas: np.ndarray,
     pa: int,
-    gram: FloatArray | None,
-    b: FloatArray | None,
-    method: str,
+    gram: FloatArray,
+    b: FloatArray,
+) -> tuple[FloatArray, Callable[[int], FloatArray], str] | None:
+    """RSS for every na at one pa from the Gram matrix, and model jn's residual series; None if untrustworthy."""
+    g = gram[np.ix_(cols, cols)]
+    d = 1.0 / np.sqrt(np.diag(g))
+    ge = g * d[:, None] * d[None, :]
+    try:
+        chol = scipy.linalg.cholesky(ge, lower=True, check_finite=False)
+        # LAPACK's reciprocal condition estimate of the equilibrated Gram matrix (O(k^2) from the factor)
+        rcond, info = scipy.linalg.lapack.dpocon(chol, np.linalg.norm(ge, 1), uplo="L")
+        if info != 0 or rcond < 1.0 / _COND_FALLBACK:
+            return None
+    except np.linalg.LinAlgError:
+        return None
+    z = scipy.linalg.solve_triangular(chol, d * b[cols], lower=True, check_finite=False)
+
+    def resid(k: int) -> FloatArray:
+        theta = d[:k] * scipy.linalg.solve_triangular(chol[:k, :k].T, z[:k], lower=False, check_finite=False)
+        full = np.zeros(phi.shape[1])  # scatter into the full regressor: a matrix-vector product, no copy
+        full[cols[:k]] = theta
+        return y - phi @ full
+
+    rss_top = float(np.sum(resid(cols.size) ** 2))
+    # a posteriori check: the explicit RSS of the largest model against the normal-equations value
+    # yy - |z|^2; they part when the squared condition number has eaten the digits the RSS needs
+    # (a small RSS/SSS amplifies the error in z by SSS/RSS)
+    if abs(rss_top - (float(y @ y) - float(z @ z))) > _RSS_AGREEMENT * rss_top:
+        return None
+    return _nested(rss_top, z, nas, pa, resid, "cholesky")
+
+
+def _nested(
+    rss_top: float, z: FloatArray, nas: np.ndarray, pa: int, resid: Callable[[int], FloatArray], solver: str
 ) -> tuple[FloatArray, Callable[[int], FloatArray], str]:
-    """RSS for every na at one pa, and a function giving model jn's residual series."""
-    if method == "gram":
-        assert gram is not None and b is not None
-        g = gram[np.ix_(cols, cols)]
-        d = 1.0 / np.sqrt(np.diag(g))
-        ge = g * d[:, None] * d[None, :]
-        try:
-            chol = scipy.linalg.cholesky(ge, lower=True, check_finite=False)
-            # LAPACK's reciprocal condition estimate of the equilibrated Gram matrix (O(k^2) from the factor)
-            rcond, info = scipy.linalg.lapack.dpocon(chol, np.linalg.norm(ge, 1), uplo="L")
-            if info != 0 or rcond < 1.0 / _COND_FALLBACK:
-                raise np.linalg.LinAlgError("ill conditioned")
-        except np.linalg.LinAlgError:
-            return _factor(phi, y, cols, nas, pa, None, None, "qr")
-        z = scipy.linalg.solve_triangular(chol, d * b[cols], lower=True, check_finite=False)
-
-        def theta_of(k: int) -> FloatArray:
-            return d[:k] * scipy.linalg.solve_triangular(chol[:k, :k].T, z[:k], lower=False, check_finite=False)
-
-        def resid(k: int) -> FloatArray:
-            full = np.zeros(phi.shape[1])  # scatter into the full regressor: a matrix-vector product, no copy
-            full[cols[:k]] = theta_of(k)
-            return y - phi @ full
-
-        rss_top = float(np.sum(resid(cols.size) ** 2))
-        # a posteriori check: the explicit RSS of the largest model against the normal-equations value
-        # yy - |z|^2; they part when the squared condition number has eaten the digits the RSS needs
-        # (a small RSS/SSS amplifies the error in z by SSS/RSS)
-        if abs(rss_top - (float(y @ y) - float(z @ z))) > _RSS_AGREEMENT * rss_top:
-            return _factor(phi, y, cols, nas, pa, None, None, "qr")
-        solver = "cholesky"
-    else:
-        sub = phi[:, cols]
-        scale = np.sqrt(np.einsum("ij,ij->j", sub, sub))
-        q, r = scipy.linalg.qr(sub / scale, mode="economic", check_finite=False)
-        z = q.T @ y
-        del q
-
-        def theta_of(k: int) -> FloatArray:
-            return scipy.linalg.solve_triangular(r[:k, :k], z[:k], check_finite=False) / scale[:k]
-
-        def resid(k: int) -> FloatArray:
-            return y - sub[:, :k] @ theta_of(k)
-
-        rss_top = float(np.sum(resid(cols.size) ** 2))
-        solver = "qr"
+    """RSS(na) = RSS_top + sum_{j >= na pa} z_j^2 for nested models whose columns lead z's order."""
     tail = np.concatenate([np.cumsum((z**2)[::-1])[::-1], [0.0]])  # tail[k] = sum_{j >= k} z_j^2
     rss = np.array([rss_top + tail[int(na) * pa] for na in nas])
 
@@ -311,11 +315,55 @@ def _factor(
     return rss, resid_of, solver
 
 
+class _GridQR:
+    """One Householder QR of the grid's largest regressor, basis-major, with y appended (module docstring)."""
+
+    def __init__(self, phi: FloatArray, y: FloatArray, na_max: int, pa_max: int) -> None:
+        k_all = na_max * pa_max
+        self.phi, self.y, self.na_max, self.pa_max = phi, y, na_max, pa_max
+        self.scale = np.sqrt(np.einsum("ij,ij->j", phi, phi))  # per lag-major column
+        bm = np.array([i * pa_max + j for j in range(pa_max) for i in range(na_max)])  # basis-major order
+        aug = np.empty((phi.shape[0], k_all + 1), order="F")
+        aug[:, :k_all] = phi[:, bm] / self.scale[bm]
+        aug[:, k_all] = y
+        lwork = int(scipy.linalg.lapack.dgeqrf_lwork(*aug.shape)[0])
+        qr, _, _, info = scipy.linalg.lapack.dgeqrf(aug, lwork=max(lwork, 1), overwrite_a=True)
+        if info != 0:
+            raise InputError(f"order grid: the QR factorisation failed (LAPACK dgeqrf info = {info})")
+        r = np.triu(qr[: k_all + 1, : k_all + 1])
+        del qr, aug
+        self.r, self.z, self.rho2 = r[:k_all, :k_all], r[:k_all, k_all], float(r[k_all, k_all] ** 2)
+        self.tail = np.concatenate([np.cumsum((self.z**2)[::-1])[::-1], [0.0]])
+
+    def rss(self, nas: np.ndarray, pa: int) -> tuple[FloatArray, Callable[[int], FloatArray], str]:
+        """RSS for every na at one pa, and a function giving model jn's residual series."""
+        na_max, pa_max, k = self.na_max, self.pa_max, self.na_max * pa
+        perm = np.array([j * na_max + i for i in range(na_max) for j in range(pa)])  # I(pa) lag-major, bm positions
+        small = np.empty((k, k + 1), order="F")
+        small[:, :k] = self.r[:k, :k][:, perm]
+        small[:, k] = self.z[:k]
+        r2 = scipy.linalg.qr(small, mode="r", overwrite_a=True, check_finite=False)[0]
+        r2, z2 = np.triu(r2[:, :k]), r2[:, k]
+        cols = np.array([i * pa_max + j for i in range(na_max) for j in range(pa)])  # lag-major columns of phi
+
+        def resid(kk: int) -> FloatArray:
+            theta = scipy.linalg.solve_triangular(r2[:kk, :kk], z2[:kk], check_finite=False)
+            full = np.zeros(self.phi.shape[1])
+            full[cols[:kk]] = theta / self.scale[cols[:kk]]
+            return self.y - self.phi @ full
+
+        return _nested(self.rho2 + float(self.tail[k]), z2, nas, pa, resid, "qr")
+
+
 def _naive(phi: FloatArray, y: FloatArray, cols: np.ndarray, nas: np.ndarray, pa: int) -> FloatArray:
     return np.array([float(np.sum(_naive_resid(phi, y, cols[: int(na) * pa]) ** 2)) for na in nas])
 
 
 def _naive_resid(phi: FloatArray, y: FloatArray, cols: np.ndarray) -> FloatArray:
+    """One SVD least-squares fit (LAPACK gelsd) of the column-equilibrated model, no singular value cut off above
+    machine precision: numpy's default cut-off (eps max(M, N)) drops directions of the workflow's averages, whose
+    largest models reach condition numbers of 1e14, and moves their RSS by 0.3 %."""
     sub = phi[:, cols]
-    theta, *_ = np.linalg.lstsq(sub, y, rcond=None)
-    return y - sub @ theta
+    scale = np.sqrt(np.einsum("ij,ij->j", sub, sub))
+    theta = scipy.linalg.lstsq(sub / scale, y, cond=np.finfo(float).eps, lapack_driver="gelsd", check_finite=False)[0]
+    return y - sub @ (theta / scale)
