@@ -42,7 +42,8 @@ reproduce: venv
 	$(BIN)/snakemake --cores $(CORES)
 	$(BIN)/snakemake --report results/report.html
 	@test -s results/report.html
-	@echo "Done: results/reproduction.md, results/report.html, results/figures/gallery.md, results/recordings/*.rrd"
+	$(BIN)/gearfault job-resources results/benchmarks --out results/job_resources.md
+	@echo "Done: results/reproduction.md, results/report.html, results/figures/gallery.md, results/recordings/*.rrd, results/job_resources.md"
 
 lint: venv
 	$(BIN)/ruff check src tests benchmarks

@@ -150,6 +150,19 @@ def summary_markdown(
         st = extra.get(r.name, {}).get("cpu_steal_fraction")
         steal = f"{100 * st:.0f} %" if isinstance(st, int | float) else "—"
         lines.append(f"| `{r.name}` | {_fmt(r.median_s)} | {_fmt(r.baseline_s)} | {ratio} | {r.status} | {steal} |")
+    goals = goal_rows(rows, extra)
+    if goals:
+        lines += [
+            "",
+            "## Goals",
+            "",
+            "A benchmark's `goal_<quantity>` in extra_info sets a limit on its median (`goal_s`) or on the value it "
+            "stores under that quantity's name (`goal_us_per_step` on `us_per_step`).",
+            "",
+            "| benchmark | measured | goal | met |",
+            "|---|---|---|---|",
+        ]
+        lines += [f"| `{n}` | {m} | ≤ {g} | {ok} |" for n, m, g, ok in goals]
     ratios = [
         (name, k, v)
         for name, info in sorted(extra.items())
@@ -161,6 +174,26 @@ def summary_markdown(
         lines.append("|---|---|---|")
         lines += [f"| `{n}` | {k} | {v:.3g} |" for n, k, v in ratios]
     return [*lines, ""]
+
+
+def goal_rows(rows: list[Row], extra: dict[str, dict]) -> list[tuple[str, str, str, str]]:
+    """(benchmark, measured, goal, "met"/"missed") for every ``goal_*`` a benchmark stored in its extra_info."""
+    medians = {r.name: r.median_s for r in rows}
+    out = []
+    for name, info in sorted(extra.items()):
+        for key, limit in sorted(info.items()):
+            if not key.startswith("goal_") or not isinstance(limit, int | float):
+                continue
+            quantity = key[len("goal_") :]
+            if quantity == "s":
+                value, shown, goal = medians.get(name), _fmt(medians.get(name)), _fmt(float(limit))
+            else:
+                value = info.get(quantity)
+                value = float(value) if isinstance(value, int | float) else None
+                shown, goal = (f"{value:.3g}" if value is not None else "—"), f"{limit:.3g} ({quantity})"
+            met = "—" if value is None else ("met" if value <= limit else "**missed**")
+            out.append((name, shown, goal, met))
+    return out
 
 
 def _rerun(rows: list[Row], latest_path: Path) -> dict[str, float]:

@@ -1,7 +1,14 @@
 """benchmark: the FS-TAR order grid and the model PSD map (thesis chapter 7 sizes).
 
 - ``test_order_grid_full``: the thesis grid na = 2..40 x pa = 1..15 (585 models, ps = 1) on 8 533 samples
-  (one carrier revolution at 51.2 kHz), Gram + Cholesky; goal <= 0.5 s on 2 cores.
+  (one carrier revolution at 51.2 kHz) of an easy TAR(4), by the default (QR) path; goal <= 0.5 s on 2 cores.
+- ``test_order_grid_rig_average[analytic|dynamic]``: the same grid on the workflow's own one-revolution averages
+  of both synthetic rigs (healthy, 8.2 s, 10 Hz - 10 kHz, 8 192 points), where every pa of the Gram path falls
+  back; goal <= 0.5 s. extra_info: the Gram path's time in the same run (``gram_over_qr``) and the path each pa
+  took.
+- ``test_apd_rig_average[analytic|dynamic]``: APD from FS-TAR(40)[13,13] on those averages; goal <= 3 s.
+  extra_info: the first step refitted candidate by candidate with ``fit_fstar`` in the same run, extrapolated to
+  the whole walk's candidate count (``refit_over_walk``). The dynamic rig's cases run only under ``make bench``.
 - ``test_order_grid_subgrid_fast`` / ``test_order_grid_subgrid_naive``: the same sub-grid (na = 30..34 x
   pa = 7..9, 15 models) by the fast path and by one numpy lstsq per model, in the same run; the naive test
   stores the time ratio and an extrapolation of the naive loop to the full grid (cost ~ N' k^2 per model).
@@ -26,11 +33,13 @@ import scipy.signal
 
 from gearfault.tsmodels import (
     Basis,
+    apd,
     ar_distance,
     fit_fstar,
     fit_fstarma,
     model_psd,
     pi_weights,
+    refine_basis,
     select_fstar_order,
     simulate_tarma,
 )
@@ -56,7 +65,7 @@ def test_order_grid_full(benchmark, signal):
     g = benchmark.pedantic(
         select_fstar_order, args=(signal,), kwargs=dict(na_range=range(2, 41), pa_range=range(1, 16)), rounds=5
     )
-    assert g.bic.shape == (39, 15) and set(g.solver) <= {"cholesky", "qr"}
+    assert g.bic.shape == (39, 15) and set(g.solver) == {"qr"}
     benchmark.extra_info.update(best=(g.best_na, g.best_pa), goal_s=0.5)
 
 
@@ -153,3 +162,79 @@ def test_ar_distance_direct(benchmark, tarma_pair):
         # both models' weights, as the distance needs
         full = 2 * benchmark.stats.stats.median * N / times.size
         benchmark.extra_info.update(direct_pi_weights_estimate_s=full, direct_over_fast=full / t_fast)
+
+
+@pytest.fixture(scope="module")
+def rig_averages():
+    """The workflow's one-revolution averages of the analytic and the dynamic rig (healthy, 8.2 s, seed 20261214),
+    band-passed 10 Hz - 10 kHz and averaged on 8 192 points per carrier revolution, as the measured stage does."""
+    from gearfault.gears.examples import thesis_rig_gearset
+    from gearfault.gears.kinematics import speed_ratio
+    from gearfault.rig import simulate_recording
+    from gearfault.rig.dynamic import simulate_dynamic_recording
+    from gearfault.signals import bandpass, synchronous_average
+
+    g = thesis_rig_gearset()
+    cache = {}
+
+    def average(rig: str) -> np.ndarray:
+        if rig not in cache:
+            simulate = simulate_recording if rig == "analytic" else simulate_dynamic_recording
+            rec = simulate(condition="healthy", duration_s=8.2, rng=np.random.default_rng(20261214), gearset=g)
+            xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0)
+            carrier = rec.speed.on_shaft("carrier", ratio=speed_ratio(g, rec.speed.shaft, "carrier"))
+            cache[rig] = synchronous_average(xb, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192).average
+        return cache[rig]
+
+    return average
+
+
+def _timed_only(benchmark, rig: str) -> None:
+    if benchmark.disabled and rig == "dynamic":
+        pytest.skip("the dynamic rig's record costs 5 s to simulate: timed under make bench only")
+
+
+@pytest.mark.parametrize("rig", ["analytic", "dynamic"])
+def test_order_grid_rig_average(benchmark, rig_averages, rig):
+    _timed_only(benchmark, rig)
+    x = rig_averages(rig)
+    grid = dict(na_range=range(2, 41), pa_range=range(1, 16))
+    t = time.perf_counter()
+    gram = select_fstar_order(x, method="gram", **grid)
+    t_gram = time.perf_counter() - t
+    g = benchmark.pedantic(select_fstar_order, args=(x,), kwargs=grid, rounds=5)
+    assert set(g.solver) == {"qr"} and (g.best_na, g.best_pa) == (gram.best_na, gram.best_pa)
+    np.testing.assert_allclose(g.bic, gram.bic, rtol=1e-6)
+    t_qr = benchmark.stats.stats.median if benchmark.stats else float("nan")
+    benchmark.extra_info.update(
+        goal_s=0.5,
+        best=(g.best_na, g.best_pa),
+        gram_solvers="".join(s[0] for s in gram.solver),
+        gram_over_qr=t_gram / t_qr,
+    )
+
+
+@pytest.mark.parametrize("rig", ["analytic", "dynamic"])
+def test_apd_rig_average(benchmark, rig_averages, rig):
+    _timed_only(benchmark, rig)
+    x = rig_averages(rig)
+    r = benchmark.pedantic(refine_basis, args=(x,), kwargs=dict(na=40, pa_max=13, ps_max=13), rounds=3)
+    n_candidates = sum(len(s.ar_indices) + len(s.var_indices) - 2 for s in r.path[:-1])
+    assert len(r.path) == 25 and n_candidates == 300
+    info = dict(goal_s=3.0, chosen=r.path[r.chosen_step].ar_indices, candidate_fits=n_candidates)
+    if benchmark.stats:  # the first step refitted candidate by candidate, for the in-run ratio
+        ext = r.extended
+        t = time.perf_counter()
+        best = None
+        for kind, idx in (("ar", ext.ar_basis.indices), ("var", ext.var_basis.indices)):
+            for j in idx[1:]:
+                ar_c = tuple(i for i in ext.ar_basis.indices if i != j or kind != "ar")
+                var_c = tuple(i for i in ext.var_basis.indices if i != j or kind != "var")
+                m = fit_fstar(x, na=40, basis=Basis("thesis", ar_c), var_basis=Basis("thesis", var_c), t0=ext.t0)
+                d = apd(ext.a, ext.sigma2, m.a, m.sigma2)
+                best = (d, kind, j) if best is None or d < best[0] else best
+        t_step = time.perf_counter() - t
+        assert best[1:] == (r.path[1].removed_kind, r.path[1].removed_index)
+        refit_walk = t_step / 24 * n_candidates
+        info.update(refit_walk_estimate_s=refit_walk, refit_over_walk=refit_walk / benchmark.stats.stats.median)
+    benchmark.extra_info.update(info)

@@ -1,6 +1,6 @@
 """benchmark: the 15-DOF planetary model under generalized-alpha, against scipy solve_ivp (Radau, LSODA).
 
-- ``test_genalpha_us_per_step``: 20 000 steps of 5 us (extra_info: us per step; goal <= 3 us on 2 cores);
+- ``test_genalpha_us_per_step``: 20 000 steps of 5 us (extra_info: us per step; goal <= 2 us on 2 cores);
 - ``test_genalpha_one_carrier_revolution``: one carrier revolution (0.762 s) at 5 us, 10 points per period
   of 20 kHz;
 - ``test_solve_ivp_*``: one mesh period (7.6 ms) with the compiled first-order right-hand side (the same
@@ -70,6 +70,7 @@ def test_genalpha_us_per_step(benchmark):
     benchmark.extra_info.update(sol.statistics)
     if benchmark.stats is not None:
         benchmark.extra_info["us_per_step"] = benchmark.stats.stats.median / n_steps * 1e6
+    benchmark.extra_info["goal_us_per_step"] = 2.0
     assert np.all(np.isfinite(sol.acceleration))
 
 

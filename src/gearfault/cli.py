@@ -269,6 +269,14 @@ def _cmd_figure_measured(args: argparse.Namespace) -> None:
     figures.run_figure_measured(args.what, args.inputs, args.out, _params(args))
 
 
+def _cmd_job_resources(args: argparse.Namespace) -> None:
+    from gearfault.stages.resources import job_resources_markdown
+
+    text = job_resources_markdown(args.bench_dir, args.out)
+    if args.out is None:
+        print(text, end="")
+
+
 def _cmd_config_reference(args: argparse.Namespace) -> None:
     from gearfault.io.config import config_reference_markdown
 
@@ -436,6 +444,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("report-captions", help="write the Snakemake report's captions (workflow/report/*.rst)")
     p.add_argument("--out-dir", default="workflow/report")
     p.set_defaults(func=_cmd_report_captions)
+    p = sub.add_parser(
+        "job-resources", help="time and peak memory per rule, from the run's Snakemake benchmark files (markdown)"
+    )
+    p.add_argument("bench_dir", nargs="?", default="results/benchmarks")
+    p.add_argument("--out", help="write the markdown here instead of printing it")
+    p.set_defaults(func=_cmd_job_resources)
     p = sub.add_parser("config-reference", help="print the config reference (markdown) generated from the schema")
     p.set_defaults(func=_cmd_config_reference)
     p = sub.add_parser("validate-config", help="check config files (merged left to right) against the schema")

@@ -392,3 +392,20 @@ def test_recordings_with_dates_plan_the_calibrated_detection_and_the_trend(tmp_p
     ):
         assert target in out, target
     assert "results/diagnosis/base_detection.nc" not in out
+
+
+def test_every_job_left_a_benchmark_file_that_the_resources_table_reads(workdir):
+    """Every rule has a benchmark: directive: each job that left a log left results/benchmarks/{rule}/...tsv, and
+    `gearfault job-resources` turns them into the per-rule table (time and peak memory, against 1 GiB)."""
+    from gearfault.stages.resources import job_resources, job_resources_markdown
+
+    logs = {p.relative_to(workdir / "logs").with_suffix("").as_posix() for p in (workdir / "logs").rglob("*.log")}
+    bench = workdir / "results" / "benchmarks"
+    tsvs = {p.relative_to(bench).with_suffix("").as_posix() for p in bench.rglob("*.tsv")}
+    per_rule = {t.split("/", 1)[1] for t in tsvs}
+    assert logs <= per_rule, sorted(logs - per_rule)[:10]
+    rules = job_resources(bench)
+    assert sum(r.jobs for r in rules) == len(tsvs) >= 50
+    assert all(r.max_rss_mib > 10 and r.total_s > 0 for r in rules)
+    md = job_resources_markdown(bench)
+    assert md.count("\n| `") == len(rules)

@@ -15,6 +15,8 @@ rule diagnosis_distance:
         schema=SCHEMA["distance"],
     log:
         "logs/{prefix}diagnosis/{condition}_distance.log",
+    benchmark:
+        "results/benchmarks/diagnosis_distance/{prefix}diagnosis/{condition}_distance.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -37,6 +39,8 @@ rule diagnosis_localization:
         schema=SCHEMA["localization"],
     log:
         "logs/{prefix}diagnosis/localization.log",
+    benchmark:
+        "results/benchmarks/diagnosis_localization/{prefix}diagnosis/localization.tsv",
     threads: 1
     resources:
         mem_mb=800,
@@ -60,6 +64,8 @@ rule detection_calibration:
         schema=SCHEMA["calibration"],
     log:
         "logs/{prefix}diagnosis/calibration.log",
+    benchmark:
+        "results/benchmarks/detection_calibration/{prefix}diagnosis/calibration.tsv",
     threads: 1
     resources:
         mem_mb=2000,
@@ -80,6 +86,8 @@ rule detection_assessment:
         schema=SCHEMA["assessment"],
     log:
         "logs/{prefix}diagnosis/{condition}_detection.log",
+    benchmark:
+        "results/benchmarks/detection_assessment/{prefix}diagnosis/{condition}_detection.tsv",
     threads: 1
     resources:
         mem_mb=2000,
@@ -103,6 +111,8 @@ rule detection_table:
         schema=SCHEMA["detection"],
     log:
         "logs/{prefix}diagnosis/detection.log",
+    benchmark:
+        "results/benchmarks/detection_table/{prefix}diagnosis/detection.tsv",
     threads: 1
     resources:
         mem_mb=800,
@@ -126,6 +136,8 @@ rule detection_trend:
         schema=SCHEMA["trend"],
     log:
         "logs/{prefix}diagnosis/trend.log",
+    benchmark:
+        "results/benchmarks/detection_trend/{prefix}diagnosis/trend.tsv",
     threads: 1
     resources:
         mem_mb=800,
@@ -150,6 +162,8 @@ rule study_reference:
         schema=SCHEMA["study_reference"],
     log:
         "logs/{prefix}diagnosis/study/{cell}-reference.log",
+    benchmark:
+        "results/benchmarks/study_reference/{prefix}diagnosis/study/{cell}-reference.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -172,6 +186,8 @@ rule study_job:
         schema=SCHEMA["study_job"],
     log:
         "logs/{prefix}diagnosis/study/{job}.log",
+    benchmark:
+        "results/benchmarks/study_job/{prefix}diagnosis/study/{job}.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -197,6 +213,8 @@ rule detection_study:
         compare=lambda w, input: f"--compare {input.compare[0]}" if input.compare else "",
     log:
         "logs/{prefix}diagnosis/detection_study.log",
+    benchmark:
+        "results/benchmarks/detection_study/{prefix}diagnosis/detection_study.tsv",
     threads: 1
     resources:
         mem_mb=2000,

@@ -18,6 +18,8 @@ rule figure_modes:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/modes_N{n}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_modes/figures/modes_N{n}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=800,
@@ -43,6 +45,8 @@ rule figure_spur_stiffness:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/spur_mesh_stiffness_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_spur_stiffness/figures/spur_mesh_stiffness_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -68,6 +72,8 @@ rule figure_spur_case:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/spur_{case}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_spur_case/figures/spur_{case}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -92,6 +98,8 @@ rule figure_spur_comparison:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/spur_comparison_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_spur_comparison/figures/spur_comparison_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -117,6 +125,8 @@ rule figure_planetary_stiffness:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_mesh_stiffness_{case}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_planetary_stiffness/figures/planetary_mesh_stiffness_{case}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -143,6 +153,8 @@ rule figure_planetary_case:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_{model}_{case}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_planetary_case/figures/planetary_{model}_{case}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -171,6 +183,8 @@ rule figure_planetary_comparison:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_comparison_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_planetary_comparison/figures/planetary_comparison_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -195,6 +209,8 @@ rule figure_planetary_validation:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/planetary_validation_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_planetary_validation/figures/planetary_validation_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -219,6 +235,8 @@ rule figure_measured_recording:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/recording_{condition}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_measured_recording/figures/recording_{condition}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -245,6 +263,8 @@ rule figure_measured_condition:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/measured_{condition}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_measured_condition/figures/measured_{condition}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -270,6 +290,8 @@ rule figure_measured_comparison:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/spectra_comparison_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_measured_comparison/figures/spectra_comparison_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -296,6 +318,8 @@ rule figure_fstar:
         what=lambda w: {"order_grid": "grid", "model": "model", "psd": "psd"}[w.kind],
     log:
         "logs/figures/fstar_{kind}_{condition}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_fstar/figures/fstar_{kind}_{condition}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -321,6 +345,8 @@ rule figure_distance:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/distance_{condition}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_distance/figures/distance_{condition}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -346,6 +372,8 @@ rule figure_detection_study:
         cfg=params_file(figure_params()),
     log:
         "logs/figures/detection_study_{what}_{ext}.log",
+    benchmark:
+        "results/benchmarks/figure_detection_study/figures/detection_study_{what}_{ext}.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -365,6 +393,8 @@ rule figure_gallery:
         cfg=params_file(gallery_params()),
     log:
         "logs/figures/gallery.log",
+    benchmark:
+        "results/benchmarks/figure_gallery/figures/gallery.tsv",
     threads: 1
     resources:
         mem_mb=500,

@@ -15,6 +15,8 @@ rule fstar_order_grid:
         schema=SCHEMA["fstar_grid"],
     log:
         "logs/{prefix}fstar/{condition}_order_grid.log",
+    benchmark:
+        "results/benchmarks/fstar_order_grid/{prefix}fstar/{condition}_order_grid.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -34,6 +36,8 @@ rule fstar_model:
         schema=SCHEMA["fstar_model"],
     log:
         "logs/{prefix}fstar/{condition}_model.log",
+    benchmark:
+        "results/benchmarks/fstar_model/{prefix}fstar/{condition}_model.tsv",
     threads: 1
     resources:
         mem_mb=4000,
@@ -53,6 +57,8 @@ rule fstar_psd:
         schema=SCHEMA["fstar_psd"],
     log:
         "logs/{prefix}fstar/{condition}_psd.log",
+    benchmark:
+        "results/benchmarks/fstar_psd/{prefix}fstar/{condition}_psd.tsv",
     threads: 1
     resources:
         mem_mb=1500,

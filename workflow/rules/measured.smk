@@ -19,6 +19,8 @@ rule measured_recording:
         schema=SCHEMA["rig"],
     log:
         "logs/{prefix}rig/{condition}.log",
+    benchmark:
+        "results/benchmarks/measured_recording/{prefix}rig/{condition}.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -39,6 +41,8 @@ rule measured_tsa:
         schema=SCHEMA["tsa"],
     log:
         "logs/{prefix}tsa/{condition}.log",
+    benchmark:
+        "results/benchmarks/measured_tsa/{prefix}tsa/{condition}.tsv",
     threads: 1
     resources:
         mem_mb=2000,
@@ -59,6 +63,8 @@ rule measured_spectra:
         schema=SCHEMA["spectra"],
     log:
         "logs/{prefix}spectra/{condition}.log",
+    benchmark:
+        "results/benchmarks/measured_spectra/{prefix}spectra/{condition}.tsv",
     threads: 1
     resources:
         mem_mb=2000,
@@ -79,6 +85,8 @@ rule measured_sidebands:
         schema=SCHEMA["sidebands"],
     log:
         "logs/{prefix}spectra/sidebands.log",
+    benchmark:
+        "results/benchmarks/measured_sidebands/{prefix}spectra/sidebands.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -98,6 +106,8 @@ rule measured_cwt:
         schema=SCHEMA["cwt"],
     log:
         "logs/cwt/{condition}.log",
+    benchmark:
+        "results/benchmarks/measured_cwt/cwt/{condition}.tsv",
     threads: 1
     resources:
         mem_mb=2000,

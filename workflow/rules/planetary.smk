@@ -12,6 +12,8 @@ rule planetary_case:
         schema=SCHEMA["planetary_case"],
     log:
         "logs/planetary/{model}_{case}.log",
+    benchmark:
+        "results/benchmarks/planetary_case/planetary/{model}_{case}.tsv",
     threads: 1
     resources:
         mem_mb=2000,
@@ -37,6 +39,8 @@ rule planetary_sidebands:
         schema=SCHEMA["planetary_sidebands"],
     log:
         "logs/planetary/sidebands.log",
+    benchmark:
+        "results/benchmarks/planetary_sidebands/planetary/sidebands.tsv",
     threads: 1
     resources:
         mem_mb=1000,
@@ -55,6 +59,8 @@ rule planetary_validation:
         schema=SCHEMA["planetary_validation"],
     log:
         "logs/planetary/validation.log",
+    benchmark:
+        "results/benchmarks/planetary_validation/planetary/validation.tsv",
     threads: 1
     resources:
         mem_mb=2000,

@@ -13,6 +13,8 @@ rule recording_spur:
         cfg=params_file(recording_params()),
     log:
         "logs/recordings/spur_{case}.log",
+    benchmark:
+        "results/benchmarks/recording_spur/recordings/spur_{case}.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -35,6 +37,8 @@ rule recording_planetary:
         cfg=params_file(recording_params()),
     log:
         "logs/recordings/planetary_{model}_{case}.log",
+    benchmark:
+        "results/benchmarks/recording_planetary/recordings/planetary_{model}_{case}.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -54,6 +58,8 @@ rule recording_measured:
         cfg=params_file(recording_params()),
     log:
         "logs/recordings/measured_{condition}.log",
+    benchmark:
+        "results/benchmarks/recording_measured/recordings/measured_{condition}.tsv",
     threads: 1
     resources:
         mem_mb=3000,

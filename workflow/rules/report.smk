@@ -10,6 +10,8 @@ rule reproduction:
         html="results/reproduction.html",
     log:
         "logs/reproduction.log",
+    benchmark:
+        "results/benchmarks/reproduction/reproduction.tsv",
     threads: 1
     resources:
         mem_mb=800,

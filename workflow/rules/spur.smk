@@ -10,6 +10,8 @@ rule spur_stiffness:
         schema=SCHEMA["spur_stiffness"],
     log:
         "logs/spur/mesh_stiffness.log",
+    benchmark:
+        "results/benchmarks/spur_stiffness/spur/mesh_stiffness.tsv",
     threads: 1
     resources:
         mem_mb=800,
@@ -28,6 +30,8 @@ rule spur_case:
         schema=SCHEMA["spur_case"],
     log:
         "logs/spur/{case}.log",
+    benchmark:
+        "results/benchmarks/spur_case/spur/{case}.tsv",
     threads: 1
     resources:
         mem_mb=1500,
@@ -44,6 +48,8 @@ rule spur_convergence:
         schema=SCHEMA["spur_convergence"],
     log:
         "logs/spur/convergence.log",
+    benchmark:
+        "results/benchmarks/spur_convergence/spur/convergence.tsv",
     threads: 1
     resources:
         mem_mb=800,
@@ -64,6 +70,8 @@ rule spur_comparison:
         schema=SCHEMA["spur_comparison"],
     log:
         "logs/spur/comparison.log",
+    benchmark:
+        "results/benchmarks/spur_comparison/spur/comparison.tsv",
     threads: 1
     resources:
         mem_mb=800,

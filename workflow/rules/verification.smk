@@ -11,6 +11,8 @@ rule kinematics:
         schema=SCHEMA["kinematics"],
     log:
         "logs/verification/kinematics.log",
+    benchmark:
+        "results/benchmarks/kinematics/verification/kinematics.tsv",
     threads: 1
     resources:
         mem_mb=500,
@@ -28,6 +30,8 @@ rule modal_table:
         schema=SCHEMA["modal_table"],
     log:
         "logs/verification/modal_table.log",
+    benchmark:
+        "results/benchmarks/modal_table/verification/modal_table.tsv",
     threads: 1
     resources:
         mem_mb=500,
@@ -45,6 +49,8 @@ rule mesh_phasing:
         schema=SCHEMA["mesh_phasing"],
     log:
         "logs/verification/mesh_phasing.log",
+    benchmark:
+        "results/benchmarks/mesh_phasing/verification/mesh_phasing.tsv",
     threads: 1
     resources:
         mem_mb=500,

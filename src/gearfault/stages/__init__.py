@@ -123,6 +123,13 @@ run_figure_gallery
 write_report_captions
     The Snakemake report's captions (workflow/report/*.rst).
 
+What a run cost (:mod:`gearfault.stages.resources`)
+---------------------------------------------------
+job_resources, job_resources_markdown, RuleResources
+    Time and peak memory per rule from the run's Snakemake benchmark files, and that table as markdown.
+MEMORY_BUDGET_MIB
+    The peak memory per job the workflow aims at [MiB].
+
 Recordings and the reproduction table
 -------------------------------------
 run_record
