@@ -21,11 +21,11 @@ FAMILIES, MAX_INDEX
 FS-TAR estimation and order selection
 -------------------------------------
 fit_fstar, FSTARResult
-    FS-TAR by least squares (QR) with the variance by OLS then IRLS maximum likelihood.
+    FS-TAR by least squares (QR) with the variance by OLS then maximum likelihood (Newton/IRLS).
 prediction_errors
     A fitted model's one-step errors on another record (model-based detection).
 select_fstar_order, OrderGrid
-    The BIC order grid over (na, pa): one Gram matrix, one Cholesky per pa.
+    The BIC order grid over (na, pa): one QR factorisation for the whole grid (or one Gram matrix).
 refine_basis, APDRefinement, APDStep
     APD backward elimination against the extended model (eq 5.21 corrected), and one step of its path.
 apd
