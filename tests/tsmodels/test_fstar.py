@@ -437,3 +437,56 @@ def test_apd_walk_equals_refitting_every_candidate(tar4):
         assert step.apd == pytest.approx(d, rel=1e-6)
         assert step.bic == pytest.approx(bic_ref, rel=1e-6)
         assert (step.ar_indices, step.var_indices) == (ar_idx, var_idx)
+
+
+def _from_roots(roots: np.ndarray) -> np.ndarray:
+    return np.real(np.poly(roots))[1:]
+
+
+@pytest.mark.crosscheck
+def test_step_down_stability_agrees_with_the_roots_near_and_far_from_the_circle():
+    """The Schur-Cohn step-down decides as the companion matrices' eigenvalues do, on 3000 order-40 polynomials
+    built from roots, one pair of them at moduli from 0.5 to 1.2 (0.9999, 0.999999 and 1.0000001 among them).
+    (On the workflow's FS-TAR(40)[13] of both rigs' averages, 8 192 times each, unstable at 15 % and 0.6 % of
+    them, it decided every time alone and as the roots do, 200 times faster.)"""
+    from gearfault.tsmodels import frozen_poles, frozen_unstable
+
+    rng = np.random.default_rng(0)
+    cols = []
+    for _ in range(3000):
+        r = rng.uniform(0.2, 1.0, 20)
+        r[0] = rng.choice([0.5, 0.99, 0.9999, 0.999999, 1.0000001, 1.001, 1.2])
+        th = rng.uniform(0, np.pi, 20)
+        cols.append(_from_roots(np.r_[r * np.exp(1j * th), r * np.exp(-1j * th)]))
+    a = np.array(cols).T
+    by_roots = np.any(np.abs(frozen_poles(a)) >= 1.0, axis=1)
+    assert 0.3 < by_roots.mean() < 0.6
+    np.testing.assert_array_equal(frozen_unstable(a), by_roots)
+
+
+@pytest.mark.analytic
+def test_step_down_matches_exact_rational_arithmetic():
+    """Where the step-down decides alone (reflection coefficients away from +-1) it is the exact Schur-Cohn test:
+    the same recursion in rational arithmetic on the same float coefficients gives the same answer."""
+    from fractions import Fraction
+
+    from gearfault.tsmodels import frozen_unstable
+
+    def exact(coef):
+        c = [Fraction(float(v)) for v in coef]
+        for p in range(len(c), 0, -1):
+            k = c[p - 1]
+            if abs(k) >= 1:
+                return True
+            c = [(c[i] - k * c[p - 2 - i]) / (1 - k * k) for i in range(p - 1)]
+        return False
+
+    rng = np.random.default_rng(3)
+    cols = []
+    for _ in range(60):
+        r = rng.uniform(0.3, 0.98, 4)
+        r[0] = rng.choice([0.9, 0.999, 1.01, 1.3])
+        th = rng.uniform(0.1, 3.0, 4)
+        cols.append(_from_roots(np.r_[r * np.exp(1j * th), r * np.exp(-1j * th)]))
+    a = np.array(cols).T
+    assert [exact(a[:, i]) for i in range(a.shape[1])] == frozen_unstable(a).tolist()
