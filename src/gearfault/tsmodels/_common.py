@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 import scipy.linalg.blas
+import scipy.linalg.lapack
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -50,15 +51,18 @@ def require_samples(n_used: int, n_params: int, name: str, what: str) -> None:
         )
 
 
-def ar_regressors(x: FloatArray, na: int, g: FloatArray, t0: int, column_major: bool = True) -> FloatArray:
+def ar_regressors(
+    x: FloatArray, na: int, g: FloatArray, t0: int, column_major: bool = True, extra_columns: int = 0
+) -> FloatArray:
     """Lag-major FS-TAR regressor: row t (t = t0..N-1) is [-x[t-1] g[:, t], ..., -x[t-na] g[:, t]].
 
     ``g`` has shape (p, N): the basis at the current time t (not t - i), as in the Fassois-school code.
+    ``extra_columns`` more columns are left unset at the end (for y, say).
     """
     n = x.size
     p = g.shape[0]
     gt = g[:, t0:].T  # (N', p)
-    phi = np.empty((n - t0, na * p), order="F" if column_major else "C")
+    phi = np.empty((n - t0, na * p + extra_columns), order="F" if column_major else "C")
     for i in range(1, na + 1):
         phi[:, (i - 1) * p : i * p] = -x[t0 - i : n - i, None] * gt
     return phi
@@ -98,7 +102,22 @@ def solve_ls(phi: FloatArray, y: FloatArray, name: str, solver: str = "qr") -> t
             if np.isfinite(cond) and cond <= NORMAL_MAX_CONDITION:
                 theta = scipy.linalg.cho_solve((c, False), ps.T @ y, check_finite=False) / scale
                 return theta, cond
-    q, r = scipy.linalg.qr(phi / scale, mode="economic", check_finite=False)
+    k = phi.shape[1]
+    aug = np.empty((phi.shape[0], k + 1), order="F")  # [phi / scale | y]: its R holds Q^T y, no Q is formed
+    np.divide(phi, scale, out=aug[:, :k])
+    aug[:, k] = y
+    return _qr_solve(aug, scale, name)
+
+
+def _qr_solve(aug: FloatArray, scale: FloatArray, name: str) -> tuple[FloatArray, float]:
+    """theta of min |y - phi theta| from [phi / scale | y] (Fortran order, overwritten) by one Householder QR."""
+    k = aug.shape[1] - 1
+    lwork = int(scipy.linalg.lapack.dgeqrf_lwork(*aug.shape)[0])
+    qr, _, _, info = scipy.linalg.lapack.dgeqrf(aug, lwork=max(lwork, 1), overwrite_a=True)
+    if info != 0:
+        raise InputError(f"{name}: the QR factorisation failed (LAPACK dgeqrf info = {info})")
+    r, z = np.triu(qr[:k, :k]), qr[:k, k].copy()
+    del qr
     d = np.abs(np.diag(r))
     cond = float(np.linalg.cond(r)) if d.min() > 0 else np.inf
     if not np.isfinite(cond) or cond > MAX_CONDITION:
@@ -106,8 +125,26 @@ def solve_ls(phi: FloatArray, y: FloatArray, name: str, solver: str = "qr") -> t
             f"{name}: the regressor matrix is singular to working precision (condition number {cond:.3g} > "
             f"{MAX_CONDITION:.0e} after column scaling): lower na or pa, or check the signal"
         )
-    theta = scipy.linalg.solve_triangular(r, q.T @ y, check_finite=False) / scale
+    theta = scipy.linalg.solve_triangular(r, z, check_finite=False) / scale
     return theta, cond
+
+
+def solve_ls_consuming(aug: FloatArray, name: str) -> tuple[FloatArray, float]:
+    """:func:`solve_ls` by QR on [phi | y] given as one Fortran-ordered array, which it overwrites.
+
+    For the largest regressors (a 196 608-sample record of order 40): the only copy of the regressor in memory
+    is the caller's, where :func:`solve_ls` makes a second.
+    """
+    k = aug.shape[1] - 1
+    phi = aug[:, :k]
+    scale = np.sqrt(np.einsum("ij,ij->j", phi, phi))
+    if np.any(scale == 0):
+        raise InputError(
+            f"{name}: the regressor has an all-zero column (a lag or basis function without signal); "
+            "the model is singular: lower na or pa"
+        )
+    np.divide(phi, scale, out=phi)
+    return _qr_solve(aug, scale, name)
 
 
 @dataclass(frozen=True)

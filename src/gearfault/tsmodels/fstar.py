@@ -29,6 +29,7 @@ from gearfault.tsmodels._common import (
     gaussian_loglik,
     require_samples,
     solve_ls,
+    solve_ls_consuming,
 )
 from gearfault.tsmodels.basis import Basis, as_basis
 from gearfault.tsmodels.frozen import FrozenTimeAnalysis, model_psd
@@ -239,15 +240,30 @@ def fit_fstar(
     xs = a_sig / scale  # estimation on a unit-RMS copy; results are mapped back
     g_a = ar_b.evaluate(n)
     g_s = var_b.evaluate(n)
-    phi = ar_regressors(xs, n_a, g_a, start)
     y = xs[start:]
-    theta, cond = solve_ls(phi, y, name, solver)
-    e = y - phi @ theta
+
+    def solve(w: FloatArray | None) -> tuple[FloatArray, float]:
+        if solver != "qr":
+            phi = ar_regressors(xs, n_a, g_a, start)
+            return solve_ls(phi if w is None else phi * w[:, None], y if w is None else y * w, name, solver)
+        aug = ar_regressors(xs, n_a, g_a, start, extra_columns=1)  # the one copy of the regressor, consumed
+        aug[:, k] = y
+        if w is not None:
+            aug *= w[:, None]
+        return solve_ls_consuming(aug, name)
+
+    def residuals(theta: FloatArray) -> FloatArray:
+        # e[t] = x[t] + sum_i a_i[t] x[t - i], from the trajectories: no regressor needed
+        traj = theta.reshape(n_a, ar_b.size) @ g_a[:, start:]
+        return y + np.einsum("it,it->t", np.stack([xs[start - i : n - i] for i in range(1, n_a + 1)]), traj)
+
+    theta, cond = solve(None)
+    e = residuals(theta)
     vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name, positive_on=g_s)
     for _ in range(stages):
         w = 1.0 / np.sqrt(g_s[:, start:].T @ vf.s)
-        theta, cond = solve_ls(phi * w[:, None], y * w, name, solver)
-        e = y - phi @ theta
+        theta, cond = solve(w)
+        e = residuals(theta)
         vf = fit_variance(e**2, g_s[:, start:], method=variance, name=name, positive_on=g_s)
     return _result(a_sig, scale, n_a, ar_b, var_b, theta, vf, e, start, cond, g_a, g_s)
 
