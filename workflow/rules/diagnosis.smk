@@ -19,7 +19,7 @@ rule diagnosis_distance:
         "results/benchmarks/diagnosis_distance/{prefix}diagnosis/{condition}_distance.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=500,
         runtime=10,
     shell:
         "gearfault -v diagnosis distance --inputs {input.ref:q} {input.model:q} {input.tsa:q} {input.sidebands:q}"
@@ -43,7 +43,7 @@ rule diagnosis_localization:
         "results/benchmarks/diagnosis_localization/{prefix}diagnosis/localization.tsv",
     threads: 1
     resources:
-        mem_mb=800,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault -v diagnosis localization --inputs {input:q} --params-file {params.cfg:q} --out {output.nc:q}"
@@ -166,7 +166,7 @@ rule study_reference:
         "results/benchmarks/study_reference/{prefix}diagnosis/study/{cell}-reference.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=1000,
         runtime=10,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
@@ -190,7 +190,7 @@ rule study_job:
         "results/benchmarks/study_job/{prefix}diagnosis/study/{job}.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=1100,
         runtime=30,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
@@ -217,7 +217,7 @@ rule detection_study:
         "results/benchmarks/detection_study/{prefix}diagnosis/detection_study.tsv",
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=700,
         runtime=20,
     shell:
         "gearfault -v study summary --inputs {input.jobs:q} --params-file {params.cfg:q} {params.compare}"

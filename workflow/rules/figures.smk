@@ -22,7 +22,7 @@ rule figure_modes:
         "results/benchmarks/figure_modes/figures/modes_N{n}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=800,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-modes --input {input:q} --n-planets {wildcards.n} --out {output:q}"
@@ -49,7 +49,7 @@ rule figure_spur_stiffness:
         "results/benchmarks/figure_spur_stiffness/figures/spur_mesh_stiffness_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-spur stiffness --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -76,7 +76,7 @@ rule figure_spur_case:
         "results/benchmarks/figure_spur_case/figures/spur_{case}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-spur case --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -102,7 +102,7 @@ rule figure_spur_comparison:
         "results/benchmarks/figure_spur_comparison/figures/spur_comparison_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-spur comparison --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -129,7 +129,7 @@ rule figure_planetary_stiffness:
         "results/benchmarks/figure_planetary_stiffness/figures/planetary_mesh_stiffness_{case}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-planetary stiffness --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -157,7 +157,7 @@ rule figure_planetary_case:
         "results/benchmarks/figure_planetary_case/figures/planetary_{model}_{case}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-planetary case --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -187,7 +187,7 @@ rule figure_planetary_comparison:
         "results/benchmarks/figure_planetary_comparison/figures/planetary_comparison_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-planetary comparison --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -213,7 +213,7 @@ rule figure_planetary_validation:
         "results/benchmarks/figure_planetary_validation/figures/planetary_validation_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-planetary validation --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -239,7 +239,7 @@ rule figure_measured_recording:
         "results/benchmarks/figure_measured_recording/figures/recording_{condition}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=600,
         runtime=5,
     shell:
         "gearfault figure-measured recording --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -267,7 +267,7 @@ rule figure_measured_condition:
         "results/benchmarks/figure_measured_condition/figures/measured_{condition}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=600,
         runtime=5,
     shell:
         "gearfault figure-measured condition --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -294,7 +294,7 @@ rule figure_measured_comparison:
         "results/benchmarks/figure_measured_comparison/figures/spectra_comparison_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=600,
         runtime=5,
     shell:
         "gearfault figure-measured comparison --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -322,7 +322,7 @@ rule figure_fstar:
         "results/benchmarks/figure_fstar/figures/fstar_{kind}_{condition}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=600,
         runtime=5,
     shell:
         "gearfault figure-fstar {params.what} --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -349,7 +349,7 @@ rule figure_distance:
         "results/benchmarks/figure_distance/figures/distance_{condition}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-fstar distance --inputs {input:q} --out {output:q} --params-file {params.cfg:q} > {log:q} 2>&1"
@@ -376,7 +376,7 @@ rule figure_detection_study:
         "results/benchmarks/figure_detection_study/figures/detection_study_{what}_{ext}.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     shell:
         "gearfault figure-study {wildcards.what} --inputs {input:q} --out {output:q} --params-file {params.cfg:q}"

@@ -19,7 +19,7 @@ rule fstar_order_grid:
         "results/benchmarks/fstar_order_grid/{prefix}fstar/{condition}_order_grid.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=600,
         runtime=10,
     shell:
         "gearfault -v fstar grid --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
@@ -40,7 +40,7 @@ rule fstar_model:
         "results/benchmarks/fstar_model/{prefix}fstar/{condition}_model.tsv",
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=1400,
         runtime=30,
     shell:
         "gearfault -v fstar model --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
@@ -61,7 +61,7 @@ rule fstar_psd:
         "results/benchmarks/fstar_psd/{prefix}fstar/{condition}_psd.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=500,
         runtime=10,
     shell:
         "gearfault -v fstar psd --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"

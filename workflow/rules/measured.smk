@@ -23,7 +23,7 @@ rule measured_recording:
         "results/benchmarks/measured_recording/{prefix}rig/{condition}.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=1300,
         runtime=10,
     shell:
         "gearfault -v measured recording --condition {wildcards.condition} --params-file {params.cfg:q}"
@@ -45,7 +45,7 @@ rule measured_tsa:
         "results/benchmarks/measured_tsa/{prefix}tsa/{condition}.tsv",
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=800,
         runtime=10,
     shell:
         "gearfault -v measured tsa --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
@@ -67,7 +67,7 @@ rule measured_spectra:
         "results/benchmarks/measured_spectra/{prefix}spectra/{condition}.tsv",
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=700,
         runtime=10,
     shell:
         "gearfault -v measured spectra --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
@@ -89,7 +89,7 @@ rule measured_sidebands:
         "results/benchmarks/measured_sidebands/{prefix}spectra/sidebands.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=700,
         runtime=5,
     shell:
         "gearfault -v measured sidebands --inputs {input:q} --params-file {params.cfg:q} --out {output.nc:q}"
@@ -110,7 +110,7 @@ rule measured_cwt:
         "results/benchmarks/measured_cwt/cwt/{condition}.tsv",
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=900,
         runtime=10,
     shell:
         "gearfault -v measured cwt --inputs {input:q} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"

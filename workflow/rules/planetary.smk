@@ -16,7 +16,7 @@ rule planetary_case:
         "results/benchmarks/planetary_case/planetary/{model}_{case}.tsv",
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=700,
         runtime=20,
     shell:
         "gearfault -v planetary case --model {wildcards.model} --case {wildcards.case} --params-file {params.cfg:q}"
@@ -43,7 +43,7 @@ rule planetary_sidebands:
         "results/benchmarks/planetary_sidebands/planetary/sidebands.tsv",
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=700,
         runtime=10,
     shell:
         "gearfault -v planetary sidebands --params-file {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
@@ -63,7 +63,7 @@ rule planetary_validation:
         "results/benchmarks/planetary_validation/planetary/validation.tsv",
     threads: 1
     resources:
-        mem_mb=2000,
+        mem_mb=700,
         runtime=20,
     shell:
         "gearfault -v planetary validation --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"

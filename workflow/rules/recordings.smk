@@ -17,7 +17,7 @@ rule recording_spur:
         "results/benchmarks/recording_spur/recordings/spur_{case}.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=600,
         runtime=5,
     shell:
         "gearfault -v record spur --case spur_{wildcards.case} --inputs {input:q} --params-file {params.cfg:q}"
@@ -41,7 +41,7 @@ rule recording_planetary:
         "results/benchmarks/recording_planetary/recordings/planetary_{model}_{case}.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=600,
         runtime=5,
     shell:
         "gearfault -v record planetary --case planetary_{wildcards.model}_{wildcards.case} --inputs {input:q}"
@@ -62,7 +62,7 @@ rule recording_measured:
         "results/benchmarks/recording_measured/recordings/measured_{condition}.tsv",
     threads: 1
     resources:
-        mem_mb=3000,
+        mem_mb=700,
         runtime=10,
     shell:
         "gearfault -v record measured --case measured_{wildcards.condition} --inputs {input:q}"

@@ -14,7 +14,7 @@ rule reproduction:
         "results/benchmarks/reproduction/reproduction.tsv",
     threads: 1
     resources:
-        mem_mb=800,
+        mem_mb=700,
         runtime=5,
     shell:
         "gearfault -v reproduction --inputs {input:q} --out {output.md:q} --html {output.html:q} > {log:q} 2>&1"

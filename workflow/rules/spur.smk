@@ -14,7 +14,7 @@ rule spur_stiffness:
         "results/benchmarks/spur_stiffness/spur/mesh_stiffness.tsv",
     threads: 1
     resources:
-        mem_mb=800,
+        mem_mb=700,
         runtime=5,
     shell:
         "gearfault -v spur stiffness --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
@@ -34,7 +34,7 @@ rule spur_case:
         "results/benchmarks/spur_case/spur/{case}.tsv",
     threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=700,
         runtime=10,
     shell:
         "gearfault -v spur case --case {wildcards.case} --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
@@ -52,7 +52,7 @@ rule spur_convergence:
         "results/benchmarks/spur_convergence/spur/convergence.tsv",
     threads: 1
     resources:
-        mem_mb=800,
+        mem_mb=700,
         runtime=10,
     shell:
         "gearfault -v spur convergence --params-file {params.cfg:q} --out {output:q} > {log:q} 2>&1"
@@ -74,7 +74,7 @@ rule spur_comparison:
         "results/benchmarks/spur_comparison/spur/comparison.tsv",
     threads: 1
     resources:
-        mem_mb=800,
+        mem_mb=700,
         runtime=10,
     shell:
         "gearfault -v spur comparison --params-file {params.cfg:q} --inputs {input:q} --out {output.nc:q}"
