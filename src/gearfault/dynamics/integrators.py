@@ -337,6 +337,7 @@ def _step_loop(
     q = q0.copy()
     v = v0.copy()
     acc = a0.copy()
+    acc_prev = a0.copy()
     pseudo = a0.copy()
     bp = (1.0 - am) / (h * h * bt * (1.0 - af))
     gp = g / (h * bt)
@@ -371,12 +372,14 @@ def _step_loop(
                 _progress_tick(step + 1, n_steps)
         t1 = (step + 1) * h
         for k in range(n):
-            # Predictor: x''_{n+1} = x''_n (closer than Arnold & Bruels's 0; same fixed point, fewer iterations).
-            anew = (acc[k] - am * pseudo[k]) / (1.0 - am)
+            # Predictor: x''_{n+1} extrapolated linearly from x''_n and x''_{n-1} (x''_n on the first step):
+            # closer than Arnold & Bruels's 0 or x''_n alone; the same fixed point, fewer Newton iterations.
+            a_pred = 2.0 * acc[k] - acc_prev[k] if step > 0 else acc[k]
+            anew = ((1.0 - af) * a_pred + af * acc[k] - am * pseudo[k]) / (1.0 - am)
             q[k] = q[k] + h * v[k] + h * h * (0.5 - bt) * pseudo[k] + h * h * bt * anew
             v[k] = v[k] + h * (1.0 - g) * pseudo[k] + h * g * anew
             pseudo[k] = anew  # holds the predicted pseudo-acceleration for now
-            x_acc[k] = acc[k]
+            x_acc[k] = a_pred
         converged = False
         prev = 1e300
         res = 0.0
@@ -433,7 +436,8 @@ def _step_loop(
             fail_res = res
             break
         for k in range(n):
-            pseudo[k] += (1.0 - af) / (1.0 - am) * (x_acc[k] - acc[k])
+            pseudo[k] += (1.0 - af) / (1.0 - am) * (x_acc[k] - (2.0 * acc[k] - acc_prev[k] if step > 0 else acc[k]))
+            acc_prev[k] = acc[k]
             acc[k] = x_acc[k]
     return out, total_iter, n_refresh, fail_t, fail_res
 
