@@ -8,6 +8,7 @@ on this machine between runs).
     python benchmarks/gate.py run1.json run2.json run3.json --write-baseline benchmarks/baseline.json
     python benchmarks/gate.py run1.json run2.json --baseline benchmarks/baseline.json \
         --write-baseline benchmarks/baseline.json --only-new      # add new benchmarks, keep the others' medians
+                                                                  # (scaled to the baseline machine's calibration)
 
 The gate compares **medians** (robust to the one slow round a 2-core machine throws in) with a relative
 tolerance, 30 % by default: µs-scale benchmarks move 20–30 % from run to run here, so a tighter gate would
@@ -252,11 +253,16 @@ def main(argv: list[str] | None = None) -> int:
         if a.only_new:
             kept = json.loads(Path(a.baseline).read_text())
             added = sorted(set(medians) - set(kept["medians_s"]))
-            kept["medians_s"].update({n: medians[n] for n in added})
+            # in the baseline machine's units: a median measured on a machine whose calibration kernels ran k
+            # times as long is stored divided by k, so the baseline stays one machine's
+            u_now, u_base = machine_unit(medians), machine_unit(kept["medians_s"])
+            to_base = u_base / u_now if u_now is not None and u_base is not None else 1.0
+            kept["medians_s"].update({n: medians[n] * to_base for n in added})
             for n in added:
                 st = [r[1][n]["cpu_steal_fraction"] for r in runs if "cpu_steal_fraction" in r[1].get(n, {})]
                 steal = f", CPU steal up to {100 * max(st):.0f} %" if st else ", CPU steal not recorded"
-                kept.setdefault("added", {})[n] = f"median of {len(runs)} runs{steal}"
+                scaled = f", scaled by {to_base:.3g} to the baseline machine's calibration" if to_base != 1.0 else ""
+                kept.setdefault("added", {})[n] = f"median of {len(runs)} runs{steal}{scaled}"
             Path(a.write_baseline).write_text(json.dumps(kept, indent=1, sort_keys=True) + "\n")
             print(f"gate: added {len(added)} benchmarks to {a.write_baseline}: {', '.join(added) or 'none'}")
             return 0

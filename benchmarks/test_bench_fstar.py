@@ -167,7 +167,8 @@ def test_ar_distance_direct(benchmark, tarma_pair):
 @pytest.fixture(scope="module")
 def rig_averages():
     """The workflow's one-revolution averages of the analytic and the dynamic rig (healthy, 8.2 s, seed 20261214),
-    band-passed 10 Hz - 10 kHz and averaged on 8 192 points per carrier revolution, as the measured stage does."""
+    band-passed 10 Hz - 10 kHz at the workflow's order 1 and averaged on 8 192 points per carrier revolution, as the
+    measured stage does."""
     from gearfault.gears.examples import thesis_rig_gearset
     from gearfault.gears.kinematics import speed_ratio
     from gearfault.rig import simulate_recording
@@ -181,7 +182,7 @@ def rig_averages():
         if rig not in cache:
             simulate = simulate_recording if rig == "analytic" else simulate_dynamic_recording
             rec = simulate(condition="healthy", duration_s=8.2, rng=np.random.default_rng(20261214), gearset=g)
-            xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0)
+            xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0, order=1)  # the workflow's
             carrier = rec.speed.on_shaft("carrier", ratio=speed_ratio(g, rec.speed.shaft, "carrier"))
             cache[rig] = synchronous_average(xb, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192).average
         return cache[rig]
@@ -204,7 +205,7 @@ def test_order_grid_rig_average(benchmark, rig_averages, rig):
     t_gram = time.perf_counter() - t
     g = benchmark.pedantic(select_fstar_order, args=(x,), kwargs=grid, rounds=5)
     assert set(g.solver) == {"qr"} and (g.best_na, g.best_pa) == (gram.best_na, gram.best_pa)
-    np.testing.assert_allclose(g.bic, gram.bic, rtol=1e-6)
+    np.testing.assert_allclose(g.bic, gram.bic, rtol=0, atol=0.05)  # the Gram path's guard admits 1e-6 of RSS
     t_qr = benchmark.stats.stats.median if benchmark.stats else float("nan")
     benchmark.extra_info.update(
         goal_s=0.5,

@@ -187,3 +187,30 @@ def test_history_is_keyed_by_commit_and_machine_and_draws_a_trend(tmp_path):
     assert first["normalised"]["t_a"] == pytest.approx(1.0 / first["calibration_unit_s"])
     figs = history.trend(tmp_path / "hist", tmp_path / "trend")
     assert [p.name for p in figs] == ["t_a.png"] and figs[0].stat().st_size > 1000
+
+
+def test_only_new_stores_a_slower_machines_medians_in_the_baselines_units(tmp_path):
+    """A benchmark added from a machine whose calibration kernels ran 2x as long is stored at half its median, so
+    the baseline stays one machine's and a later run on either machine is judged fairly."""
+    cal = {"test_calibration_gemm": 0.002, "test_calibration_python_loop": 0.015}
+    base = _json(tmp_path / "b.json", {**cal, "t_old": 1.0})
+    assert gate.main([str(base), "--write-baseline", str(tmp_path / "base.json")]) == 0
+    slow = _json(tmp_path / "s.json", {**{k: 2 * v for k, v in cal.items()}, "t_old": 2.0, "t_new": 3.0})
+    args = [str(slow), "--baseline", str(tmp_path / "base.json"), "--write-baseline", str(tmp_path / "base.json")]
+    assert gate.main([*args, "--only-new"]) == 0
+    stored = json.loads((tmp_path / "base.json").read_text())
+    assert stored["medians_s"]["t_new"] == pytest.approx(1.5) and stored["medians_s"]["t_old"] == 1.0
+    assert "scaled by 0.5" in stored["added"]["t_new"]
+    assert gate.main([str(slow), "--baseline", str(tmp_path / "base.json")]) == 0  # 2x everything: no regression
+
+
+def test_the_summary_sets_each_goal_against_its_figure(tmp_path):
+    latest = _json(
+        tmp_path / "l.json",
+        {"t_grid": 0.4, "t_step": 0.08},
+        {"t_grid": {"goal_s": 0.5}, "t_step": {"us_per_step": 3.5, "goal_us_per_step": 2.0}},
+    )
+    assert gate.main([str(latest), "--summary", str(tmp_path / "s.md")]) == 0
+    md = (tmp_path / "s.md").read_text()
+    assert "| `t_grid` | 400 ms | ≤ 500 ms | met |" in md
+    assert "| `t_step` | 3.5 | ≤ 2 (us_per_step) | **missed** |" in md

@@ -375,8 +375,9 @@ def test_normal_equations_solver_agrees_with_qr_and_falls_back(tar4):
 
 @pytest.fixture(scope="module")
 def rig_averages():
-    """The workflow's one-revolution averages of both synthetic rigs (healthy, 8.2 s, 10 Hz - 10 kHz, 8192 points),
-    the signals on which every pa of the Gram path falls back."""
+    """The workflow's one-revolution averages of both synthetic rigs (healthy, 8.2 s, 10 Hz - 10 kHz band-pass of
+    the workflow's order 1, 8192 points), the signals on which every pa of the Gram path falls back; and the
+    analytic rig's with an order-4 band-pass, nearly deterministic (RSS/SSS 3e-9), as a harder case."""
     from gearfault.gears.examples import thesis_rig_gearset
     from gearfault.gears.kinematics import speed_ratio
     from gearfault.rig import simulate_recording
@@ -387,30 +388,36 @@ def rig_averages():
     out = {}
     for rig, simulate in (("analytic", simulate_recording), ("dynamic", simulate_dynamic_recording)):
         rec = simulate(condition="healthy", duration_s=8.2, rng=np.random.default_rng(20261214), gearset=g)
-        xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0)
         carrier = rec.speed.on_shaft("carrier", ratio=speed_ratio(g, rec.speed.shaft, "carrier"))
-        out[rig] = synchronous_average(xb, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192).average
+        for name, order in ((rig, 1), (f"{rig}-order4", 4)):
+            if name == "dynamic-order4":
+                continue
+            xb = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10_000.0, order=order)
+            out[name] = synchronous_average(xb, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192).average
     return out
 
 
 @pytest.mark.crosscheck
-@pytest.mark.parametrize("rig", ["analytic", "dynamic"])
+@pytest.mark.parametrize("rig", ["analytic", "dynamic", "analytic-order4"])
 def test_grid_qr_equals_one_lstsq_fit_per_model_on_the_rigs_averages(rig_averages, rig):
     """On the workflow's own averages, the grid's single factorisation gives every model's RSS as one SVD
     least-squares fit of that model (LAPACK gelsd) on the same sample does, from the smallest model to the largest
-    of the thesis grid (na 40, pa 15: 600 parameters). To 1e-6 where the model's regressor has a condition number
-    up to 1e11; the analytic rig's largest models reach 1e14 at RSS/SSS 3e-9, where it agrees to 1e-5 (measured:
-    7e-6 at FS-TAR(32)[15], a BIC error of 0.06; LAPACK's own drivers differ by 3e-7 there, and nesting the na
-    models in one QR per pa costs 2e-6)."""
+    of the thesis grid (na 40, pa 15: 600 parameters), to 1e-6.
+
+    Measured on an AMD EPYC (OpenBLAS Haswell kernel): 3e-10 (analytic) and 6e-11 (dynamic) at worst. The harder
+    order-4 case reaches a condition number of 1.9e14 at RSS/SSS 3e-9 and agrees to 7.5e-6 at pa 15 (a BIC error
+    of 0.06; LAPACK's own drivers differ by 3e-7 there), 5e-9 up to pa 7. Every bound keeps a margin of ten or
+    more over those figures, so that another BLAS kernel's rounding cannot fail it."""
     x = rig_averages[rig]
     kw = dict(na_range=[2, 17, 32, 40], pa_range=[1, 7, 15])
     qr = select_fstar_order(x, method="qr", **kw)
     naive = select_fstar_order(x, method="lstsq", **kw)
     assert set(qr.solver) == {"qr"}
+    hard = rig == "analytic-order4"
     np.testing.assert_allclose(qr.rss_sss[:, :2], naive.rss_sss[:, :2], rtol=1e-6)  # pa 1 and 7
-    np.testing.assert_allclose(qr.rss_sss, naive.rss_sss, rtol=1e-5 if rig == "analytic" else 1e-6)
-    np.testing.assert_allclose(qr.bic, naive.bic, rtol=0, atol=0.1)
-    assert qr.rss_sss.min() < (1e-8 if rig == "analytic" else 2e-3)
+    np.testing.assert_allclose(qr.rss_sss, naive.rss_sss, rtol=1e-4 if hard else 1e-6)
+    np.testing.assert_allclose(qr.bic, naive.bic, rtol=0, atol=1.0 if hard else 1e-3)
+    assert qr.rss_sss.min() < {"analytic": 3e-6, "dynamic": 2e-3, "analytic-order4": 1e-8}[rig]
 
 
 @pytest.mark.crosscheck
@@ -446,7 +453,8 @@ def _from_roots(roots: np.ndarray) -> np.ndarray:
 @pytest.mark.crosscheck
 def test_step_down_stability_agrees_with_the_roots_near_and_far_from_the_circle():
     """The Schur-Cohn step-down decides as the companion matrices' eigenvalues do, on 3000 order-40 polynomials
-    built from roots, one pair of them at moduli from 0.5 to 1.2 (0.9999, 0.999999 and 1.0000001 among them).
+    built from roots, one pair of them at moduli from 0.5 to 1.2, at least 1e-3 from the unit circle (closer, the
+    eigenvalues of a clustered order-40 polynomial are themselves unreliable: the exact test below covers it).
     (On the workflow's FS-TAR(40)[13] of both rigs' averages, 8 192 times each, unstable at 15 % and 0.6 % of
     them, it decided every time alone and as the roots do, 200 times faster.)"""
     from gearfault.tsmodels import frozen_poles, frozen_unstable
@@ -455,7 +463,7 @@ def test_step_down_stability_agrees_with_the_roots_near_and_far_from_the_circle(
     cols = []
     for _ in range(3000):
         r = rng.uniform(0.2, 1.0, 20)
-        r[0] = rng.choice([0.5, 0.99, 0.9999, 0.999999, 1.0000001, 1.001, 1.2])
+        r[0] = rng.choice([0.5, 0.99, 0.999, 1.001, 1.01, 1.2])
         th = rng.uniform(0, np.pi, 20)
         cols.append(_from_roots(np.r_[r * np.exp(1j * th), r * np.exp(-1j * th)]))
     a = np.array(cols).T
@@ -466,8 +474,8 @@ def test_step_down_stability_agrees_with_the_roots_near_and_far_from_the_circle(
 
 @pytest.mark.analytic
 def test_step_down_matches_exact_rational_arithmetic():
-    """Where the step-down decides alone (reflection coefficients away from +-1) it is the exact Schur-Cohn test:
-    the same recursion in rational arithmetic on the same float coefficients gives the same answer."""
+    """It is the exact Schur-Cohn test: the same recursion in rational arithmetic on the same float coefficients
+    gives the same answer, for order-8 polynomials with a root pair 1e-4 inside or outside the circle too."""
     from fractions import Fraction
 
     from gearfault.tsmodels import frozen_unstable
@@ -483,9 +491,9 @@ def test_step_down_matches_exact_rational_arithmetic():
 
     rng = np.random.default_rng(3)
     cols = []
-    for _ in range(60):
+    for _ in range(100):
         r = rng.uniform(0.3, 0.98, 4)
-        r[0] = rng.choice([0.9, 0.999, 1.01, 1.3])
+        r[0] = rng.choice([0.9, 0.9999, 1.0001, 1.01, 1.3])
         th = rng.uniform(0.1, 3.0, 4)
         cols.append(_from_roots(np.r_[r * np.exp(1j * th), r * np.exp(-1j * th)]))
     a = np.array(cols).T
