@@ -109,13 +109,20 @@ def solve_ls(phi: FloatArray, y: FloatArray, name: str, solver: str = "qr") -> t
     return _qr_solve(aug, scale, name)
 
 
+def householder(a: FloatArray, name: str) -> tuple[FloatArray, FloatArray]:
+    """LAPACK dgeqrf of a Fortran-ordered array, in place: (its R in the upper triangle and the reflectors below,
+    the reflectors' tau). No Q is formed: with y appended as the last column, R's last column is Q^T y."""
+    lwork = int(scipy.linalg.lapack.dgeqrf_lwork(*a.shape)[0])
+    qr, tau, _, info = scipy.linalg.lapack.dgeqrf(a, lwork=max(lwork, 1), overwrite_a=True)
+    if info != 0:
+        raise InputError(f"{name}: the QR factorisation failed (LAPACK dgeqrf info = {info})")
+    return qr, tau
+
+
 def _qr_solve(aug: FloatArray, scale: FloatArray, name: str) -> tuple[FloatArray, float]:
     """theta of min |y - phi theta| from [phi / scale | y] (Fortran order, overwritten) by one Householder QR."""
     k = aug.shape[1] - 1
-    lwork = int(scipy.linalg.lapack.dgeqrf_lwork(*aug.shape)[0])
-    qr, _, _, info = scipy.linalg.lapack.dgeqrf(aug, lwork=max(lwork, 1), overwrite_a=True)
-    if info != 0:
-        raise InputError(f"{name}: the QR factorisation failed (LAPACK dgeqrf info = {info})")
+    qr = householder(aug, name)[0]
     r, z = np.triu(qr[:k, :k]), qr[:k, k].copy()
     del qr
     d = np.abs(np.diag(r))

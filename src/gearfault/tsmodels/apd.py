@@ -30,7 +30,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 import scipy.linalg
@@ -40,7 +39,14 @@ from threadpoolctl import threadpool_limits
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_positive
-from gearfault.tsmodels._common import ar_regressors, bic, checked_signal, fit_variance, gaussian_loglik
+from gearfault.tsmodels._common import (
+    ar_regressors,
+    bic,
+    checked_signal,
+    fit_variance,
+    gaussian_loglik,
+    householder,
+)
 from gearfault.tsmodels.basis import FAMILIES, Basis
 from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
 
@@ -336,7 +342,7 @@ def _triangularise(a: FloatArray, y: FloatArray) -> tuple[FloatArray, FloatArray
     k = a.shape[1]
     aug = np.empty((a.shape[0], k + 1), order="F")
     aug[:, :k], aug[:, k] = a, y
-    r = _qr_r(aug)
+    r = householder(aug, "APD refinement")[0]
     return np.triu(r[:k, :k]), r[:k, k].copy()
 
 
@@ -375,8 +381,7 @@ def _retriangularise_banded(t: FloatArray, n_cols: int, bandwidth: int, panel: i
     for c in range(0, n_cols, panel):
         b = min(panel, n_cols - c)
         r_end = min(c + b + bandwidth, rows)
-        qr_p = _qr_r(np.asfortranarray(t[c:r_end, c : c + b]), keep_tau=True)
-        qr, tau = qr_p
+        qr, tau = householder(np.asfortranarray(t[c:r_end, c : c + b]), "APD refinement")
         t[c:r_end, c : c + b] = qr
         if c + b < t.shape[1]:
             rest = np.asfortranarray(t[c:r_end, c + b :])
@@ -386,12 +391,3 @@ def _retriangularise_banded(t: FloatArray, n_cols: int, bandwidth: int, panel: i
             if info != 0:
                 raise InputError(f"APD refinement: applying the QR reflectors failed (LAPACK dormqr info = {info})")
             t[c:r_end, c + b :] = cq
-
-
-def _qr_r(a: FloatArray, keep_tau: bool = False) -> Any:
-    """LAPACK dgeqrf of a Fortran-ordered array, in place: R in its upper triangle (and the reflectors' tau)."""
-    lwork = int(scipy.linalg.lapack.dgeqrf_lwork(*a.shape)[0])
-    qr, tau, _, info = scipy.linalg.lapack.dgeqrf(a, lwork=max(lwork, 1), overwrite_a=True)
-    if info != 0:
-        raise InputError(f"APD refinement: the QR factorisation failed (LAPACK dgeqrf info = {info})")
-    return (qr, tau) if keep_tau else qr

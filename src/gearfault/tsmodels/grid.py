@@ -46,6 +46,7 @@ from gearfault.tsmodels._common import (
     checked_signal,
     fit_variance,
     gaussian_loglik,
+    householder,
 )
 from gearfault.tsmodels.basis import FAMILIES, Basis
 from gearfault.tsmodels.fstar import FSTARResult, fit_fstar
@@ -326,10 +327,7 @@ class _GridQR:
         aug = np.empty((phi.shape[0], k_all + 1), order="F")
         aug[:, :k_all] = phi[:, bm] / self.scale[bm]
         aug[:, k_all] = y
-        lwork = int(scipy.linalg.lapack.dgeqrf_lwork(*aug.shape)[0])
-        qr, _, _, info = scipy.linalg.lapack.dgeqrf(aug, lwork=max(lwork, 1), overwrite_a=True)
-        if info != 0:
-            raise InputError(f"order grid: the QR factorisation failed (LAPACK dgeqrf info = {info})")
+        qr = householder(aug, "order grid")[0]
         r = np.triu(qr[: k_all + 1, : k_all + 1])
         del qr, aug
         self.r, self.z, self.rho2 = r[:k_all, :k_all], r[:k_all, k_all], float(r[k_all, k_all] ** 2)
