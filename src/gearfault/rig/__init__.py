@@ -52,6 +52,17 @@ crossings, tacho_waveform
     Pulse times [s] of whole revolutions, and a once-per-revolution tacho waveform [V].
 tones, white_noise
     Harmonics of a rotating or electrical source, and broadband noise at an SNR [dB].
+
+Blind trial of the calibrated diagnosis (blind; exported here)
+--------------------------------------------------------------
+BlindTrial, run_blind_trial, BlindTrialResult
+    A trial's size and what it hides, and its scores: AUC, localisation accuracy and false-alarm rate of the
+    calibrated chain on records whose sensor angle, start angle and mean speed the workflow is not told; the
+    baseline may come from the other rig (a transfer trial).
+blind_baseline, BlindBaseline, blind_records, BlindRecords
+    One rig's calibrated healthy baseline (sensor angle estimated), and its later healthy and faulty records.
+hidden_gearbox, HiddenGearbox, blind_recording, estimate_sensor_angle, BLIND_RIGS
+    What a rig's gearbox hides, one cropped record of it, and the sensor angle from the mesh band's envelope.
 """
 
 from __future__ import annotations
@@ -77,5 +88,22 @@ _EXPORTS = {
         )
     },
     "HousingMode": "gearfault.rig.transfer",
+    **{
+        name: "gearfault.rig.blind"
+        for name in (
+            "BLIND_RIGS",
+            "BlindBaseline",
+            "BlindRecords",
+            "BlindTrial",
+            "BlindTrialResult",
+            "HiddenGearbox",
+            "blind_baseline",
+            "blind_recording",
+            "blind_records",
+            "estimate_sensor_angle",
+            "hidden_gearbox",
+            "run_blind_trial",
+        )
+    },
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
