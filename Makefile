@@ -10,6 +10,8 @@
 #                    then scripts/install_check.py there: the library and the CLI stages work without Snakemake
 #   make test-pythons  the test suite, bar the workflow runs, in a pinned venv per Python of PYTHON_VERSIONS
 #   make test-lowest   the same at the lower bounds of the declared ranges (constraints-lowest.txt, Python 3.11)
+#   make blind-trial the calibrated detection on synthetic records whose sensor angle, start and speed it is not
+#                    told, both rigs and both transfer directions (results/diagnosis/blind_trial.md; ~40 min)
 #   make lint        ruff + import-linter only
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
@@ -24,7 +26,7 @@ STAMP := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | sha256s
 # matrices take one of two times (2x apart) from run to run, which no tolerance can absorb.
 BENCH_ENV = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 
-.PHONY: all venv reproduce test test-install test-pythons test-lowest test-portability fuzz lint bench clean distclean slurm-up slurm-down reproduce-slurm
+.PHONY: all venv reproduce blind-trial test test-install test-pythons test-lowest test-portability fuzz lint bench clean distclean slurm-up slurm-down reproduce-slurm
 
 all: test
 
@@ -44,6 +46,9 @@ reproduce: venv
 	@test -s results/report.html
 	$(BIN)/gearfault job-resources results/benchmarks --out results/job_resources.md
 	@echo "Done: results/reproduction.md, results/report.html, results/figures/gallery.md, results/recordings/*.rrd, results/job_resources.md"
+
+blind-trial: venv
+	$(BIN)/snakemake --cores $(CORES) blind_trial
 
 lint: venv
 	$(BIN)/ruff check src tests benchmarks

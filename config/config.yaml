@@ -246,3 +246,16 @@ detection_study:               # FS-TAR statistics against classical indicators 
   # compare: the same study on the dynamic rig, on a grid it can afford, beside this one in detection_study.md
   # (schema default: 1 cell, 20 healthy and 36 faulty records; null for none)
   chunk_records: 64
+
+blind_trial:                   # the calibrated detection on records whose sensor angle, start and speed it is not told
+  enabled: false               # about 40 min on two cores: `make blind-trial` runs it (results/diagnosis/blind_trial.md)
+  rigs: [analytic, dynamic]    # every rig's baseline calibrates; every rig's records are assessed (transfer pairs too)
+  severities: [0.25, 0.6]
+  seeds_per_severity: 8
+  n_healthy: 20
+  baseline_segments: 13        # 3 make the reference, 10 the null: PFA 0.1 needs 9
+  baseline_records: 1          # one long healthy recording; more: separate recordings, each its own start and speed
+  n_reference: 3
+  pfa: 0.1
+  speed_spread: 0.005          # each record's mean speed within +-0.5 % of measured.carrier_speed_hz
+  seed: 20261224

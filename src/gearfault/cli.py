@@ -231,6 +231,12 @@ def _cmd_study(args: argparse.Namespace) -> None:
         study.run_study_summary(params, args.inputs, args.out, args.markdown, compare=args.compare)
 
 
+def _cmd_blind_trial(args: argparse.Namespace) -> None:
+    from gearfault.stages import blind
+
+    blind.run_blind_trial_stage(_params(args), args.out, args.markdown)
+
+
 def _cmd_figure_gallery(args: argparse.Namespace) -> None:
     from gearfault.stages import figures
 
@@ -422,6 +428,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--markdown", help="for 'summary': the summary table")
     p.add_argument("--compare", help="for 'summary': another rig's study artefact, set beside this one in the table")
     p.add_argument("--out", required=True)
+    p = _stage_parser(
+        sub,
+        "blind-trial",
+        "blind trial of the calibrated detection on the synthetic rigs (unknown sensor angle, start and speed)",
+        _cmd_blind_trial,
+    )
+    p.add_argument("--out", required=True, help="the artefact (results/diagnosis/blind_trial.nc)")
+    p.add_argument("--markdown", required=True, help="its tables (results/diagnosis/blind_trial.md)")
     p = _stage_parser(sub, "figure-study", "detection-study figures (ROC, AUC against severity)", _cmd_figure_study)
     p.add_argument("what", choices=["roc", "auc"])
     p.add_argument("--inputs", nargs="+", required=True)

@@ -56,6 +56,7 @@ MEASURED_RULES = {
 FSTAR_RULES = {"fstar_order_grid", "fstar_model", "fstar_psd", "figure_fstar"}
 DIAGNOSIS_RULES = {"diagnosis_distance", "diagnosis_localization", "figure_distance"}
 DETECTION_RULES = {"detection_calibration", "detection_assessment", "detection_table", "detection_trend"}
+BLIND_RULES = {"blind_trial"}  # not in `all` unless blind_trial.enabled
 STUDY_RULES = {"study_reference", "study_job", "detection_study", "figure_detection_study"}
 RECORDING_RULES = {"recording_spur", "recording_planetary", "recording_measured"}
 REPORT_RULES = {"figure_gallery", "reproduction"}
@@ -316,7 +317,7 @@ def test_every_job_rule_declares_threads_and_resources():
     (the aggregate targets `all` and `study` run nothing)."""
     blocks = _rule_blocks()
     every = VERIFICATION_RULES | SPUR_RULES | PLANETARY_RULES | MEASURED_RULES | FSTAR_RULES | DIAGNOSIS_RULES
-    every |= DETECTION_RULES
+    every |= DETECTION_RULES | BLIND_RULES
     every |= STUDY_RULES | RECORDING_RULES | REPORT_RULES | {"all", "study"}
     assert set(blocks) == every
     missing = {}
@@ -409,3 +410,17 @@ def test_every_job_left_a_benchmark_file_that_the_resources_table_reads(workdir)
     assert all(r.max_rss_mib > 10 and r.total_s > 0 for r in rules)
     md = job_resources_markdown(bench)
     assert md.count("\n| `") == len(rules)
+
+
+def test_the_blind_trial_is_planned_only_when_enabled_or_asked_for(tmp_path):
+    """It takes about 40 minutes on two cores: `make reproduce` leaves it out unless blind_trial.enabled."""
+    r = snakemake(tmp_path, "-n")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "blind_trial" not in planned_rules(r)
+    over = tmp_path / "blind.yaml"
+    over.write_text("blind_trial:\n  enabled: true\n")
+    r = snakemake(tmp_path, "-n", configfiles=(over,))
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "blind_trial" in planned_rules(r)
+    r = snakemake(tmp_path, "-n", "blind_trial")
+    assert r.returncode == 0 and planned_rules(r) == {"blind_trial"}, r.stdout[-2000:]

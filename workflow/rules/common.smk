@@ -194,6 +194,7 @@ SCHEMA = {
     "assessment": _schemas.SCHEMA_ASSESSMENT,
     "detection": _schemas.SCHEMA_DETECTION,
     "trend": _schemas.SCHEMA_TREND,
+    "blind_trial": _schemas.SCHEMA_BLIND_TRIAL,
 }
 
 
@@ -217,6 +218,24 @@ def study_params(jobs=False, prefix=""):
         section = {k: v for k, v in section.items() if k not in SUMMARY_ONLY_STUDY_KEYS}
     part = {
         "detection_study": section,
+        "measured": {"gearset": name, "carrier_speed_hz": CFG["measured"]["carrier_speed_hz"]},
+        "gearsets": {name: CFG["gearsets"][name]},
+    }
+    return canonical_json(part)
+
+
+def blind_trial_params():
+    """The blind trial depends on its section, the detection study's sampling and averaging, the calibrated
+    detection's model, and the measured gear set and speed."""
+    name = CFG["measured"]["gearset"]
+    study = CFG["detection_study"]
+    part = {
+        "blind_trial": {k: v for k, v in CFG["blind_trial"].items() if k != "enabled"},
+        "detection_study": {
+            k: study[k]
+            for k in ("fs_hz", "bandpass_low_hz", "bandpass_high_hz", "samples_per_rev", "long_average_revs")
+        },
+        "detection": {k: CFG["detection"][k] for k in ("na", "detector")},
         "measured": {"gearset": name, "carrier_speed_hz": CFG["measured"]["carrier_speed_hz"]},
         "gearsets": {name: CFG["gearsets"][name]},
     }
@@ -364,6 +383,8 @@ def all_targets(gallery=True):
         targets += expand(f"results/fstar/{{condition}}_{kind}.nc", condition=conds)
         targets += expand(f"results/figures/ch7/fstar_{kind}_{{condition}}.{{ext}}", condition=conds, ext=FIG_EXT)
     targets += comparison_targets()
+    if CFG["blind_trial"]["enabled"]:
+        targets += BLIND_TRIAL_TARGETS
     if gallery:
         targets += ["results/figures/gallery.md", "results/reproduction.md", "results/reproduction.html"]
     return targets
@@ -375,6 +396,9 @@ def compare_study_prefix():
     return f"comparison/{compare.get('rig', CFG['detection_study']['rig'])}/" if compare else ""
 
 
+BLIND_TRIAL_TARGETS = ["results/diagnosis/blind_trial.nc", "results/diagnosis/blind_trial.md"]
+
+
 def study_targets():
     """The detection study's (or a sweep's) artefacts and figures: `snakemake ... -- study` builds only these."""
     return ["results/diagnosis/detection_study.nc", "results/diagnosis/detection_study.md"] + expand(
@@ -384,4 +408,6 @@ def study_targets():
 
 def reproduction_inputs():
     """Every artefact the side-by-side table reads (the .nc targets of the DAG)."""
-    return [t for t in all_targets(gallery=False) if t.endswith(".nc") and "/study/" not in t]
+    return [
+        t for t in all_targets(gallery=False) if t.endswith(".nc") and "/study/" not in t and t not in BLIND_TRIAL_TARGETS
+    ]

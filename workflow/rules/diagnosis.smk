@@ -229,3 +229,27 @@ rule study:
     localrule: True
     input:
         study_targets(),
+
+
+# The blind trial of the calibrated detection (blind_trial): each rig's gearbox hides its sensor angle, every record
+# starts at a random carrier angle and speed; every rig's baseline calibrates, every rig's records are assessed.
+# Not in `all` unless blind_trial.enabled: `make blind-trial` (or `snakemake -c2 blind_trial`) runs it.
+rule blind_trial:
+    output:
+        nc=BLIND_TRIAL_TARGETS[0],
+        md=BLIND_TRIAL_TARGETS[1],
+    params:
+        cfg=lambda w: params_file(blind_trial_params()),
+        schema=SCHEMA["blind_trial"],
+    log:
+        "logs/diagnosis/blind_trial.log",
+    benchmark:
+        "results/benchmarks/blind_trial/diagnosis/blind_trial.tsv",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=120,
+    shell:
+        "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
+        " gearfault -v blind-trial --params-file {params.cfg:q} --out {output.nc:q} --markdown {output.md:q}"
+        " > {log:q} 2>&1"

@@ -766,6 +766,35 @@ properties:
           severe_severity: {type: number, unit: "1", minimum: 0, description: Severity from which the localisation goal is checked.}
           chunk_records: {type: integer, unit: "1", minimum: 1, description: Records per job.}
           seed: {type: integer, unit: "1", minimum: 0, description: Seed of every record.}
+  blind_trial:
+    type: object
+    unit: "-"
+    description: "Blind trial of the calibrated detection (detection section) on the synthetic rigs -> results/diagnosis/blind_trial.{nc,md}: each rig's gearbox hides its sensor angle, every record starts at a random carrier angle and mean speed; every rig's baseline calibrates, every rig's records are assessed (same-rig and transfer pairs). Processing as detection_study (sampling rate, band-pass, angle grid), model as detection (AR order, detector). Not in make reproduce unless enabled: make blind-trial runs it (about 40 min on two cores with both rigs)."
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {type: boolean, unit: "-", default: false, description: "Run it in make reproduce (make blind-trial runs it either way)."}
+      rigs:
+        type: array
+        unit: "-"
+        items: {type: string, enum: [analytic, dynamic]}
+        minItems: 1
+        uniqueItems: true
+        default: [analytic, dynamic]
+        description: The rigs; each calibrates the chain on its baseline and draws later records, and every pair is scored.
+      locations: {type: array, unit: "-", items: {type: string, enum: [planet, sun, ring]}, minItems: 1, uniqueItems: true, default: [planet, sun, ring], description: Fault locations.}
+      severities: {type: array, unit: "1", items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [0.25, 0.6], description: "Severities on each rig's own scale (analytic: impact over the first mesh harmonic; dynamic: multiples of the severe pitting)."}
+      seeds_per_severity: {type: integer, unit: "1", minimum: 2, default: 8, description: Faulty later records per location and severity.}
+      n_healthy: {type: integer, unit: "1", minimum: 2, default: 20, description: "Healthy later records: the measured false-alarm rate's denominator and the AUC's healthy side."}
+      baseline_segments: {type: integer, unit: "1", minimum: 2, default: 13, description: "Segments of two hunting periods in the baseline; at least n_reference + 1/pfa - 1."}
+      baseline_records: {type: integer, unit: "1", minimum: 1, default: 1, description: "Healthy recordings the baseline comes from: 1 is one long recording cut into segments; more are separate recordings, each with its own start and speed."}
+      n_reference: {type: integer, unit: "1", minimum: 1, default: 3, description: Baseline segments averaged into the reference; the others make the null.}
+      pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: False-alarm probability of every decision.}
+      snr_db: {type: number, unit: dB, default: 10.0, description: Signal-to-noise ratio of every record.}
+      speed_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.5, default: 0.01, description: Slow random speed fluctuation within a record, a fraction of the speed.}
+      speed_spread: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.2, default: 0.005, description: "Each record's mean speed is drawn uniformly within this fraction of measured.carrier_speed_hz (a speed-controlled drive at one set point)."}
+      n_bootstrap: {type: integer, unit: "1", minimum: 10, default: 1000, description: Bootstrap resamples of each AUC interval.}
+      seed: {type: integer, unit: "1", minimum: 0, default: 20261224, description: Root of every draw (sensor angles, mesh phases, crops, speeds, noise).}
   recordings:
     type: object
     unit: "-"

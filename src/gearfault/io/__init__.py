@@ -47,6 +47,8 @@ SCHEMA_DISTANCE, SCHEMA_LOCALIZATION, SCHEMA_STUDY_REFERENCE, SCHEMA_STUDY_JOB, 
 SCHEMA_CALIBRATION, SCHEMA_ASSESSMENT, SCHEMA_DETECTION, SCHEMA_TREND
     Detection calibrated on the healthy recordings: the calibration, each condition's assessment, the table,
     and the table over a dated series.
+SCHEMA_BLIND_TRIAL
+    The blind trial of that calibrated chain on the synthetic rigs (both rigs, both transfer directions).
 
 Configuration
 -------------

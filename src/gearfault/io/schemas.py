@@ -41,6 +41,7 @@ SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/1"
 SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/1"
 SCHEMA_DETECTION = "gearfault.diagnosis.detection/1"
 SCHEMA_TREND = "gearfault.diagnosis.trend/1"
+SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/1"
 
 
 def schema_name(schema: str) -> str:

@@ -110,6 +110,14 @@ design_from_config, study_jobs, study_references, reference_of, GROUPS
     Planning without the science: the design from a config, the job names, the reference job names, a job's
     reference, the record groups (Snakemake plans the DAG with these).
 
+Blind trial (:mod:`gearfault.stages.blind`)
+-------------------------------------------
+run_blind_trial_stage, blind_markdown
+    The calibrated detection on both rigs' records, whose sensor angle, start and speed it is not told, every
+    (calibration rig, record rig) pair scored; its markdown tables with the goals.
+trial_from_config
+    The trial, its processing, the gear set, the rigs and the bootstrap size from a config.
+
 Figures (:mod:`gearfault.stages.figures`)
 -----------------------------------------
 run_figure_modes

@@ -67,6 +67,9 @@ DetectionArtefact, DETECTION, detection_to_dataset, detection_from_dataset
     Every condition's calibrated detection in one table.
 TrendArtefact, TREND, trend_to_dataset, trend_from_dataset
     The calibrated detection over a dated series of recordings, with the first alarm.
+BlindTrialArtefact, BLIND_TRIAL, blind_trial_to_dataset, blind_trial_from_dataset
+    The blind trial of the calibrated chain: AUC, localisation accuracy and false alarms per (calibration rig,
+    record rig) pair, and every record's answer.
 StudyJobArtefact, STUDY_JOB, study_job_to_dataset, study_job_from_dataset
     The records of one study job.
 StudyArtefact, STUDY, study_to_dataset, study_from_dataset

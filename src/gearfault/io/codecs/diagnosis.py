@@ -1,6 +1,7 @@
 """Codecs of the diagnosis artefacts: the AR(infinity) distance with its localisation evidence, the localisation
-table, the detection study's healthy references, record jobs and summary, and the detection calibrated on the
-healthy recordings (its calibration and each condition's assessment)."""
+table, the detection study's healthy references, record jobs and summary, the detection calibrated on the
+healthy recordings (its calibration and each condition's assessment), and the blind trial of that calibrated
+chain on the synthetic rigs."""
 
 from __future__ import annotations
 
@@ -29,6 +30,7 @@ from gearfault.io.codecs._codec import (
 )
 from gearfault.io.schemas import (
     SCHEMA_ASSESSMENT,
+    SCHEMA_BLIND_TRIAL,
     SCHEMA_CALIBRATION,
     SCHEMA_DETECTION,
     SCHEMA_DISTANCE,
@@ -38,9 +40,11 @@ from gearfault.io.schemas import (
     SCHEMA_STUDY_REFERENCE,
     SCHEMA_TREND,
 )
+from gearfault.rig.blind import BlindTrial, BlindTrialResult
 
 __all__ = [
     "ASSESSMENT",
+    "BLIND_TRIAL",
     "CALIBRATION",
     "DETECTION",
     "DISTANCE",
@@ -55,6 +59,7 @@ __all__ = [
     "STUDY_REFERENCE",
     "TREND",
     "AssessmentArtefact",
+    "BlindTrialArtefact",
     "CalibrationArtefact",
     "DetectionArtefact",
     "DistanceArtefact",
@@ -1443,3 +1448,173 @@ def trend_from_dataset(ds: xr.Dataset, provenance: Provenance) -> TrendArtefact:
 
 
 TREND = Codec(SCHEMA_TREND, trend_to_dataset, trend_from_dataset, lambda t: "Calibrated detection over time")
+
+
+@dataclass(frozen=True)
+class BlindTrialArtefact:
+    """A blind trial of the calibrated diagnosis: one result per (calibration rig, record rig) pair.
+
+    Attributes
+    ----------
+    results : tuple of BlindTrialResult
+        Each pair's scores and per-record answers; every pair scores the same plan of records (locations,
+        severities, seeds), drawn on its record rig.
+    trial : BlindTrial
+        The trial's size and what it hid.
+    provenance : Provenance or None
+        Where it was read from; None in memory.
+    """
+
+    results: tuple[BlindTrialResult, ...]
+    trial: BlindTrial
+    provenance: Provenance | None = field(default=None, compare=False)
+
+
+_BLIND_PAIR_FLOATS = {
+    "false_alarm_rate": ("1", "healthy later records whose answer is not none"),
+    "threshold": ("1", "detector threshold at the PFA, from the baseline"),
+    "sensor_angle_estimate": ("rad", "carrier angle of a planet pass estimated on the baseline"),
+    "envelope_depth": ("1", "planet-pass modulation of the mesh band's envelope on the baseline"),
+}
+
+
+def blind_trial_to_dataset(b: BlindTrialArtefact) -> xr.Dataset:
+    """A :class:`BlindTrialArtefact` as the dataset :data:`BLIND_TRIAL` writes.
+
+    Parameters
+    ----------
+    b : BlindTrialArtefact
+        The trial's results.
+
+    Returns
+    -------
+    xarray.Dataset
+        Per pair (``pair``): the rigs, the baseline's recordings, the false-alarm rate, threshold and sensor-angle
+        estimate; per pair, location and severity: AUC with its bootstrap bounds and the localisation accuracy; per
+        pair and record: the answer, the detector statistic and the carrier offset; per record: its truth and
+        severity. The trial's fields are attributes (``trial_<name>``).
+    """
+    rs = b.results
+    r0 = rs[0]
+    dims3 = ("pair", "location", "severity_level")
+    data: dict[str, Any] = {
+        "calibration_rig": var(strings([r.calibration_rig for r in rs]), "pair", "1", "rig of the healthy baseline"),
+        "record_rig": var(strings([r.record_rig for r in rs]), "pair", "1", "rig of the later records"),
+        "baseline_records": var(
+            np.array([r.baseline_records for r in rs], dtype=np.int32),
+            "pair",
+            "1",
+            "healthy recordings of the baseline",
+        ),
+        **{
+            k: var(
+                np.array([getattr(r, "sensor_angle_rad" if k == "sensor_angle_estimate" else k) for r in rs]),
+                "pair",
+                u,
+                n,
+            )
+            for k, (u, n) in _BLIND_PAIR_FLOATS.items()
+        },
+        "auc": var(
+            np.array([r.auc for r in rs]), dims3, "1", "area under the ROC curve of the detector (Mann-Whitney)"
+        ),
+        "auc_low": var(np.array([r.auc_low for r in rs]), dims3, "1", "95 % percentile-bootstrap lower bound"),
+        "auc_high": var(np.array([r.auc_high for r in rs]), dims3, "1", "95 % percentile-bootstrap upper bound"),
+        "accuracy": var(
+            np.array([r.accuracy for r in rs]), dims3, "1", "share of faulty records localised to their component"
+        ),
+        "answer": var(
+            np.array([strings(r.answers) for r in rs]), ("pair", "record"), "1", "none, undetermined or the component"
+        ),
+        "detector_value": var(
+            np.array([r.detector_values for r in rs]),
+            ("pair", "record"),
+            "1",
+            "detector statistic, median over segments",
+        ),
+        "offset_rev": var(
+            np.array([r.offsets_rev for r in rs]), ("pair", "record"), "1", "carrier offset found against the baseline"
+        ),
+        "truth": var(strings(r0.truth), "record", "1", "true fault location (none when healthy)"),
+        "record_severity": var(np.asarray(r0.severity), "record", "1", "fault severity on the record rig's scale"),
+    }
+    coords = {
+        "pair": var(np.arange(len(rs), dtype=np.int32), "pair", "1", "(calibration rig, record rig) pair"),
+        "record": var(np.arange(len(r0.truth), dtype=np.int32), "record", "1", "later record"),
+        "location": var(strings(r0.locations), "location", "1"),
+        "severity_level": var(np.array(r0.severities), "severity_level", "1", "fault severity on each rig's scale"),
+    }
+    ds = xr.Dataset(data, coords=coords)
+    t = b.trial
+    ds.attrs = {
+        "synthetic": 1,
+        "detector": r0.detector,
+        "pfa": r0.pfa,
+        **{f"trial_{k}": (" ".join(map(str, v)) if isinstance(v, tuple) else v) for k, v in t.__dict__.items()},
+    }
+    return ds
+
+
+def blind_trial_from_dataset(ds: xr.Dataset, provenance: Provenance) -> BlindTrialArtefact:
+    """The :class:`BlindTrialArtefact` of a blind-trial dataset (the reader half of :data:`BLIND_TRIAL`).
+
+    Parameters
+    ----------
+    ds, provenance
+        What :func:`blind_trial_to_dataset` wrote, and where it was read from.
+
+    Returns
+    -------
+    BlindTrialArtefact
+        The pairs' results and the trial.
+    """
+    a = ds.attrs
+    tr = {k[len("trial_") :]: v for k, v in a.items() if k.startswith("trial_")}
+    trial = BlindTrial(
+        locations=tuple(str(tr["locations"]).split()),
+        severities=tuple(float(v) for v in str(tr["severities"]).split()),
+        seeds_per_severity=int(tr["seeds_per_severity"]),
+        n_healthy=int(tr["n_healthy"]),
+        baseline_segments=int(tr["baseline_segments"]),
+        baseline_records=int(tr["baseline_records"]),
+        pfa=float(tr["pfa"]),
+        snr_db=float(tr["snr_db"]),
+        speed_fluctuation=float(tr["speed_fluctuation"]),
+        speed_spread=float(tr["speed_spread"]),
+        seed=int(tr["seed"]),
+    )
+    truth = tuple(str(v) for v in ds["truth"].values)
+    results = tuple(
+        BlindTrialResult(
+            calibration_rig=str(ds["calibration_rig"].values[i]),
+            record_rig=str(ds["record_rig"].values[i]),
+            locations=tuple(str(v) for v in ds["location"].values),
+            severities=tuple(float(v) for v in ds["severity_level"].values),
+            auc=ds["auc"].values[i],
+            auc_low=ds["auc_low"].values[i],
+            auc_high=ds["auc_high"].values[i],
+            accuracy=ds["accuracy"].values[i],
+            false_alarm_rate=float(ds["false_alarm_rate"].values[i]),
+            answers=tuple(str(v) for v in ds["answer"].values[i]),
+            detector_values=ds["detector_value"].values[i],
+            truth=truth,
+            severity=ds["record_severity"].values,
+            offsets_rev=ds["offset_rev"].values[i],
+            sensor_angle_rad=float(ds["sensor_angle_estimate"].values[i]),
+            envelope_depth=float(ds["envelope_depth"].values[i]),
+            baseline_records=int(ds["baseline_records"].values[i]),
+            threshold=float(ds["threshold"].values[i]),
+            detector=str(a["detector"]),
+            pfa=float(a["pfa"]),
+        )
+        for i in range(ds.sizes["pair"])
+    )
+    return BlindTrialArtefact(results, trial, provenance)
+
+
+BLIND_TRIAL = Codec(
+    SCHEMA_BLIND_TRIAL,
+    blind_trial_to_dataset,
+    blind_trial_from_dataset,
+    lambda b: "Blind trial of the calibrated diagnosis on the synthetic rigs",
+)
