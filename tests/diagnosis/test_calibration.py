@@ -156,3 +156,33 @@ def test_healthy_records_raise_false_alarms_at_most_at_the_pfa(calibration):
         a = assess(_cropped(rec, float(rng.uniform(0.0, 4.0))), calibration, gearset=G, design=DESIGN)
         alarms += a.detected
     assert alarms <= 3
+
+
+def test_among_standing_witnesses_the_one_furthest_beyond_its_null_wins(calibration):
+    """Each witness crosses its threshold by chance at the PFA: a ring fault whose planet witness crosses by a hair
+    is the ring's, a planet fault that lifts the sun residual a little is the planet's."""
+    import dataclasses
+
+    from gearfault.diagnosis.calibration import _decide
+
+    rng = np.random.default_rng(0)
+    nulls = {
+        "planet": np.exp(rng.normal(0.1, 0.08, 10)),
+        "sun": np.exp(rng.normal(0.0, 0.02, 10)),
+        "ring": np.exp(rng.normal(0.0, 0.02, 10)),
+    }
+    cal = dataclasses.replace(calibration, null_witnesses=nulls)
+    logs = np.log(nulls["ring"])
+    assert cal.witness_score("ring", 1.2) == pytest.approx((np.log(1.2) - logs.mean()) / logs.std(ddof=1))
+    assert cal.witness_score("ring", 0.0) == -np.inf
+    det = cal.detector
+    stats, p = {det: 10 * cal.threshold(det)}, {det: cal.smallest_pfa}
+    for wit, want in (
+        ({"planet": nulls["planet"].max() * 1.01, "sun": 1.0, "ring": 1.5}, "ring"),
+        ({"planet": 3.0, "sun": nulls["sun"].max() * 1.02, "ring": 1.0}, "planet"),
+        ({"planet": nulls["planet"].max() * 1.01, "sun": 2.0, "ring": nulls["ring"].max() * 1.01}, "sun"),
+    ):
+        wp = {w: cal.p_value(w, v) for w, v in wit.items()}
+        assert sum(wp[w] <= cal.pfa for w in wit) >= 2  # several stand out
+        component, why = _decide(cal, stats, p, wit, wp)
+        assert component == want and "furthest beyond its healthy null" in why, why

@@ -23,8 +23,11 @@ what healthy segments reach at the PFA", not a ratio set for one rig. The planet
 planet's residual energy with that planet's in the reference before comparing the planets, so a static
 load-share difference between planets (which every carrier has) is not a fault. The answer is "none" when
 the detector does not exceed its threshold, "undetermined" when it does but no witness stands out, and
-otherwise the component whose witness stands out (the planet first, since a sun or ring fault reaches every
-planet alike; then the sun or the ring, whichever stands further beyond its threshold).
+otherwise the component whose witness stands out; when several do, the one that stands furthest beyond its own
+null, measured in that null's spread (:meth:`Calibration.witness_score`: the log-ratio's distance from the null's
+mean in null standard deviations). Each witness crosses its threshold by chance at the PFA, so a rule that let one
+witness win whenever it crossed (say the planet's, since a sun or ring fault reaches every planet alike) would
+hand it every such chance crossing: on the analytic rig, one ring and one sun fault in eight were called "planet".
 """
 
 from __future__ import annotations
@@ -317,6 +320,30 @@ class Calibration:
         k = int(np.floor(self.pfa * (1 + v.size)))
         return float(np.nextafter(v[k - 1], np.inf)) if k >= 1 else float("inf")
 
+    def witness_score(self, witness: str, value: float) -> float:
+        """How far a witness ratio lies beyond its healthy null, in the null's own spread.
+
+        Parameters
+        ----------
+        witness : str
+            One of :attr:`null_witnesses`.
+        value : float
+            The observed ratio [-], > 0.
+
+        Returns
+        -------
+        float
+            (ln value - mean(ln null)) / sd(ln null) [-], the standard deviation (ddof 1) at least 1e-3; -inf for a
+            ratio that is not positive and finite.
+        """
+        null = self.null_witnesses.get(witness)
+        if null is None:
+            raise InputError(f"witness {witness!r}: one of {', '.join(self.null_witnesses)}")
+        logs = np.log(null[np.isfinite(null) & (null > 0)])
+        if not (np.isfinite(value) and value > 0) or logs.size < 2:
+            return float("-inf")
+        return float((np.log(value) - logs.mean()) / max(float(logs.std(ddof=1)), 1e-3))
+
     def p_value(self, statistic: str, value: float) -> float:
         """(1 + #{null >= value}) / (1 + n_null) of a statistic or witness.
 
@@ -602,8 +629,7 @@ def _decide(
     standing = [w for w in WITNESSES if wp[w] <= cal.pfa]
     if not standing:
         return "undetermined", f"detected, {head}, but no witness stands out beyond healthy segments: {witnesses}"
-    if "planet" in standing:
-        top = "planet"  # a sun or ring fault reaches every planet alike: one planet standing out is the planet's
-    else:
-        top = max(standing, key=lambda w: wit[w] / cal.threshold(w))
-    return top, f"detected, {head}; the {top} witness stands out: {witnesses}"
+    score = {w: cal.witness_score(w, wit[w]) for w in standing}
+    top = max(standing, key=lambda w: score[w])
+    beyond = "stands out" if len(standing) == 1 else "stands out furthest beyond its healthy null"
+    return top, f"detected, {head}; the {top} witness {beyond} ({score[top]:.1f} null standard deviations): {witnesses}"
