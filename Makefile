@@ -55,8 +55,11 @@ lint: venv
 	$(BIN)/ruff format --check src tests benchmarks
 	$(BIN)/lint-imports
 
+# Two pytest-xdist workers: the workflow tests (whose cold DAG runs wait on job start-up much of the time) on one,
+# the rest beside them; conftest.py keeps each file, and all the workflow tests, on one worker.
+TEST_WORKERS ?= 2
 test: lint
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_WORKERS)
 
 # Python versions the package supports; each is pyenv's newest 3.X.* if pyenv has one, else python3.X on PATH.
 PYTHON_VERSIONS ?= 3.11 3.12 3.13
