@@ -254,7 +254,8 @@ blind_trial:                   # the calibrated detection on records whose senso
   seeds_per_severity: 8
   n_healthy: 20
   baseline_segments: 13        # 3 make the reference, 10 the null: PFA 0.1 needs 9
-  baseline_records: 1          # one long healthy recording; more: separate recordings, each its own start and speed
+  baseline_records: 13         # separate healthy recordings (1: one long one; its segments understate the spread
+                               # between recordings: 13 of 20 healthy dynamic-rig records were then called faulty)
   n_reference: 3
   pfa: 0.1
   speed_spread: 0.005          # each record's mean speed within +-0.5 % of measured.carrier_speed_hz

@@ -21,6 +21,7 @@ SMALL = {
         "seeds_per_severity": 2,
         "n_healthy": 3,
         "baseline_segments": 5,
+        "baseline_records": 1,
         "n_reference": 1,
         "pfa": 0.25,
         "n_bootstrap": 10,
@@ -68,7 +69,7 @@ def test_the_markdown_has_a_row_per_pair_location_and_severity_and_the_goals(tri
 
 
 def test_a_baseline_too_short_for_the_pfa_is_refused_by_its_key(stage_config):
-    cfg = stage_config(blind_trial={"baseline_segments": 4, "n_reference": 3, "pfa": 0.1})
+    cfg = stage_config(blind_trial={"baseline_segments": 4, "baseline_records": 1, "n_reference": 3, "pfa": 0.1})
     with pytest.raises(ConfigError, match=r"blind_trial\.baseline_segments' = 4.*needs 12 segments"):
         trial_from_config(cfg)
 

@@ -787,7 +787,7 @@ properties:
       seeds_per_severity: {type: integer, unit: "1", minimum: 2, default: 8, description: Faulty later records per location and severity.}
       n_healthy: {type: integer, unit: "1", minimum: 2, default: 20, description: "Healthy later records: the measured false-alarm rate's denominator and the AUC's healthy side."}
       baseline_segments: {type: integer, unit: "1", minimum: 2, default: 13, description: "Segments of two hunting periods in the baseline; at least n_reference + 1/pfa - 1."}
-      baseline_records: {type: integer, unit: "1", minimum: 1, default: 1, description: "Healthy recordings the baseline comes from: 1 is one long recording cut into segments; more are separate recordings, each with its own start and speed."}
+      baseline_records: {type: integer, unit: "1", minimum: 1, default: 13, description: "Healthy recordings the baseline comes from: 1 is one long recording cut into segments; more are separate recordings, each with its own start and speed (a baseline from one recording understates the spread between recordings: on the dynamic rig 13 of 20 healthy later records were then called faulty at PFA 0.1)."}
       n_reference: {type: integer, unit: "1", minimum: 1, default: 3, description: Baseline segments averaged into the reference; the others make the null.}
       pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: False-alarm probability of every decision.}
       snr_db: {type: number, unit: dB, default: 10.0, description: Signal-to-noise ratio of every record.}

@@ -76,7 +76,8 @@ class BlindTrial:
         Healthy recordings the baseline's segments come from, >= 1 and at most ``baseline_segments``: 1 is one
         long recording cut into segments; more are separate recordings (each with its own start, mean speed and
         fluctuation, as a manifest's ``reference_conditions``), ``baseline_segments / baseline_records`` segments
-        each, rounded up.
+        each, rounded up. The default, one segment from each of 13 recordings, lets the null see the spread
+        between recordings, which the segments of one recording understate.
     pfa : float
         False-alarm probability of the decisions [-], in (0, 1).
     snr_db : float
@@ -101,7 +102,7 @@ class BlindTrial:
     seeds_per_severity: int = 8
     n_healthy: int = 20
     baseline_segments: int = 13
-    baseline_records: int = 1
+    baseline_records: int = 13
     pfa: float = 0.1
     snr_db: float = 10.0
     speed_fluctuation: float = 0.01

@@ -157,6 +157,14 @@ def run_calibration(stage_config: Mapping[str, Any], recordings: Sequence[str | 
             )
     except InputError as exc:
         raise InputError(f"{exc} (config keys detection.pfa = {design.pfa:g}, measured.reference_conditions)") from None
+    if len(recs) == 1:
+        log.warning(
+            "%s: the only healthy recording; its segments share one speed, load and mounting, so the null "
+            "distribution understates how much healthy recordings differ from one another (on the dynamic rig's blind "
+            "trial, 13 of 20 later healthy records were then called faulty at PFA 0.1, 1 of 20 with 13 recordings): "
+            "list several healthy recordings in measured.reference_conditions",
+            recordings[0],
+        )
     log.info(
         "calibrated on %d healthy segments of %d carrier revolutions (%d in the null): smallest PFA %.3g",
         cal.n_segments,
