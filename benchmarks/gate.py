@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 from dataclasses import dataclass
@@ -217,7 +218,12 @@ def _rerun(rows: list[Row], latest_path: Path) -> dict[str, float]:
             "--benchmark-enable",
             f"--benchmark-json={out}",
         ]
-        subprocess.run(cmd, cwd=Path(__file__).resolve().parents[1], capture_output=True, text=True, check=False)
+        # a pytest-xdist worker's variables would make pytest-benchmark in the child think it runs under xdist,
+        # and it then times nothing
+        env = {k: v for k, v in os.environ.items() if not k.startswith("PYTEST_XDIST")}
+        subprocess.run(
+            cmd, cwd=Path(__file__).resolve().parents[1], capture_output=True, text=True, check=False, env=env
+        )
         return load_medians(out)[0] if out.exists() else {}
 
 

@@ -107,7 +107,9 @@ def test_a_deliberately_slowed_function_fails_the_gate(tmp_path):
     bench = "benchmarks/test_bench_signals.py::test_tsa[linear]"
 
     def run(out, slow=None):
-        env = {**os.environ, "OMP_NUM_THREADS": "1"}
+        # without the pytest-xdist worker's variables (make test runs on two workers), or pytest-benchmark in the
+        # child believes it runs under xdist and times nothing
+        env = {k: v for k, v in os.environ.items() if not k.startswith("PYTEST_XDIST")} | {"OMP_NUM_THREADS": "1"}
         env.pop("GEARFAULT_BENCH_SLOWDOWN", None)
         if slow:
             env["GEARFAULT_BENCH_SLOWDOWN"] = slow
