@@ -16,6 +16,7 @@ from gearfault.diagnosis.design import StudyDesign
 from gearfault.gears.examples import thesis_rig_gearset
 from gearfault.rig.blind import (
     BlindTrial,
+    assess_blind_records,
     blind_baseline,
     blind_recording,
     blind_records,
@@ -59,6 +60,14 @@ def test_the_workflow_is_told_neither_the_sensor_angle_nor_the_start(trial_resul
     assert np.ptp(r.offsets_rev) > 2.0
     # the estimate is a planet pass's carrier angle, in [0, 2 pi / N)
     assert 0 <= base.sensor_angle_rad < 2 * np.pi / G.n_planets and base.envelope_depth > 0.2
+
+
+def test_drawing_the_records_one_at_a_time_gives_the_same_answers(trial_result):
+    base, _, r = trial_result
+    (streamed,) = assess_blind_records([base], "analytic", TRIAL, design=DESIGN, gearset=G, n_bootstrap=50)
+    assert streamed.answers == r.answers and streamed.truth == r.truth
+    np.testing.assert_array_equal(streamed.detector_values, r.detector_values)
+    np.testing.assert_array_equal(streamed.auc, r.auc)
 
 
 def test_the_same_seed_gives_the_same_samples_and_another_seed_others():

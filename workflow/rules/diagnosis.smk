@@ -247,8 +247,9 @@ rule blind_trial:
         "results/benchmarks/blind_trial/diagnosis/blind_trial.tsv",
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=120,
+        # one later record in memory at a time: a dynamic-rig record's simulation peaks at 680 MB
+        mem_mb=1400,
+        runtime=60,
     shell:
         "OMP_NUM_THREADS={threads} OPENBLAS_NUM_THREADS={threads} MKL_NUM_THREADS={threads}"
         " gearfault -v blind-trial --params-file {params.cfg:q} --out {output.nc:q} --markdown {output.md:q}"

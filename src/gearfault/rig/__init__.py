@@ -61,6 +61,9 @@ BlindTrial, run_blind_trial, BlindTrialResult
     baseline may come from the other rig (a transfer trial).
 blind_baseline, BlindBaseline, blind_records, BlindRecords
     One rig's calibrated healthy baseline (sensor angle estimated), and its later healthy and faulty records.
+assess_blind_records, blind_plan, blind_later_record
+    A rig's later records drawn one at a time and assessed against several baselines; the plan of later records,
+    and one record of it.
 hidden_gearbox, HiddenGearbox, blind_recording, estimate_sensor_angle, BLIND_RIGS
     What a rig's gearbox hides, one cropped record of it, and the sensor angle from the mesh band's envelope.
 """
@@ -97,6 +100,9 @@ _EXPORTS = {
             "BlindTrial",
             "BlindTrialResult",
             "HiddenGearbox",
+            "assess_blind_records",
+            "blind_later_record",
+            "blind_plan",
             "blind_baseline",
             "blind_recording",
             "blind_records",

@@ -32,7 +32,7 @@ long, on the faulty member's tooth).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -414,6 +414,69 @@ class BlindRecords:
     recordings: tuple[Recording, ...] = field(repr=False)
 
 
+def blind_plan(trial: BlindTrial) -> list[tuple[str, float, int]]:
+    """The later records of a trial, in order: (location, severity, replicate), "none" for the healthy ones.
+
+    Parameters
+    ----------
+    trial : BlindTrial
+        Its ``n_healthy``, locations, severities and ``seeds_per_severity``.
+
+    Returns
+    -------
+    list of tuple
+        ``n_healthy`` healthy entries, then per location and severity ``seeds_per_severity`` faulty ones.
+    """
+    plan = [("none", 0.0, i) for i in range(trial.n_healthy)]
+    plan += [
+        (loc, float(s), i) for loc in trial.locations for s in trial.severities for i in range(trial.seeds_per_severity)
+    ]
+    return plan
+
+
+def blind_later_record(
+    rig: str,
+    entry: tuple[str, float, int],
+    trial: BlindTrial,
+    *,
+    design: StudyDesign,
+    gearset: PlanetaryGearSet,
+) -> Recording:
+    """One later record of the plan (:func:`blind_plan`), from its own SeedSequence: the same whatever else is drawn.
+
+    Parameters
+    ----------
+    rig : str
+        One of :data:`BLIND_RIGS`.
+    entry : tuple
+        (location, severity, replicate) of the plan.
+    trial : BlindTrial
+        The trial.
+    design : StudyDesign
+        The sampling rate, speed and hunting period.
+    gearset : PlanetaryGearSet
+        The gear set.
+
+    Returns
+    -------
+    Recording
+        The record (:func:`blind_recording`, one segment once aligned).
+    """
+    loc, sev, i = entry
+    g = ("none", *LOCATIONS).index(loc)
+    ss = np.random.SeedSequence([int(trial.seed), BLIND_RIGS.index(rig), 2, g, int(round(sev * 1e6)), int(i)])
+    return blind_recording(
+        hidden_gearbox(rig, trial),
+        location=loc,
+        severity=sev,
+        segments=1,
+        trial=trial,
+        design=design,
+        gearset=gearset,
+        rng=np.random.default_rng(ss),
+    )
+
+
 def blind_records(
     rig: str,
     trial: BlindTrial,
@@ -422,7 +485,8 @@ def blind_records(
     gearset: PlanetaryGearSet,
     progress: Callable[[int, int], None] | None = None,
 ) -> BlindRecords:
-    """The rig's healthy and faulty later records, each from its own SeedSequence.
+    """The rig's healthy and faulty later records, all in memory (a notebook's view; the trial itself draws and
+    assesses them one at a time, :func:`assess_blind_records`).
 
     Parameters
     ----------
@@ -440,29 +504,12 @@ def blind_records(
     Returns
     -------
     BlindRecords
-        ``n_healthy`` healthy records, then per location and severity ``seeds_per_severity`` faulty ones.
+        The records of :func:`blind_plan`, in its order.
     """
-    gearbox = hidden_gearbox(rig, trial)
-    plan = [("none", 0.0, i) for i in range(trial.n_healthy)]
-    plan += [
-        (loc, float(s), i) for loc in trial.locations for s in trial.severities for i in range(trial.seeds_per_severity)
-    ]
+    plan = blind_plan(trial)
     recs = []
-    for loc, sev, i in plan:
-        g = ("none", *LOCATIONS).index(loc)
-        ss = np.random.SeedSequence([int(trial.seed), BLIND_RIGS.index(rig), 2, g, int(round(sev * 1e6)), i])
-        recs.append(
-            blind_recording(
-                gearbox,
-                location=loc,
-                severity=sev,
-                segments=1,
-                trial=trial,
-                design=design,
-                gearset=gearset,
-                rng=np.random.default_rng(ss),
-            )
-        )
+    for entry in plan:
+        recs.append(blind_later_record(rig, entry, trial, design=design, gearset=gearset))
         if progress is not None:
             progress(len(recs), len(plan))
     return BlindRecords(rig, tuple(p[0] for p in plan), np.array([p[1] for p in plan]), tuple(recs))
@@ -578,8 +625,74 @@ def run_blind_trial(
         out.append(assess(rec, cal, gearset=gearset, design=design, name=f"{records.rig} record {i}"))
         if progress is not None:
             progress(i + 1, len(records.recordings))
-    truth = np.asarray(records.location)
-    sev = np.asarray(records.severity, dtype=float)
+    return _scored(baseline, records.rig, out, records.location, records.severity, trial, n_bootstrap)
+
+
+def assess_blind_records(
+    baselines: Sequence[BlindBaseline],
+    record_rig: str,
+    trial: BlindTrial,
+    *,
+    design: StudyDesign,
+    gearset: PlanetaryGearSet,
+    n_bootstrap: int = 1000,
+    progress: Callable[[int, int], None] | None = None,
+) -> tuple[BlindTrialResult, ...]:
+    """Draw the record rig's later records one at a time and assess each against every baseline.
+
+    One record is in memory at a time (a rig's 68 default records hold about 240 MB together), and each is drawn
+    once for all the baselines; the values are those of :func:`run_blind_trial` on :func:`blind_records`.
+
+    Parameters
+    ----------
+    baselines : sequence of BlindBaseline
+        The calibrated baselines, of either rig.
+    record_rig : str
+        The rig that draws the later records.
+    trial : BlindTrial
+        Their plan (:func:`blind_plan`).
+    design : StudyDesign
+        The processing the baselines were calibrated with.
+    gearset : PlanetaryGearSet
+        The gear set.
+    n_bootstrap : int
+        Bootstrap resamples of each AUC interval, >= 10.
+    progress : callable, optional
+        ``progress(done, total)`` after each record.
+
+    Returns
+    -------
+    tuple of BlindTrialResult
+        One per baseline, in their order.
+    """
+    plan = blind_plan(trial)
+    out: list[list[Assessment]] = [[] for _ in baselines]
+    for i, entry in enumerate(plan):
+        rec = blind_later_record(record_rig, entry, trial, design=design, gearset=gearset)
+        for b, got in zip(baselines, out, strict=True):
+            got.append(assess(rec, b.calibration, gearset=gearset, design=design, name=f"{record_rig} record {i}"))
+        if progress is not None:
+            progress(i + 1, len(plan))
+    loc = tuple(p[0] for p in plan)
+    sev = np.array([p[1] for p in plan])
+    return tuple(
+        _scored(b, record_rig, got, loc, sev, trial, n_bootstrap) for b, got in zip(baselines, out, strict=True)
+    )
+
+
+def _scored(
+    baseline: BlindBaseline,
+    record_rig: str,
+    out: Sequence[Assessment],
+    location: Sequence[str],
+    severity: FloatArray,
+    trial: BlindTrial,
+    n_bootstrap: int,
+) -> BlindTrialResult:
+    """A baseline's assessments of the later records, scored."""
+    cal = baseline.calibration
+    truth = np.asarray(location)
+    sev = np.asarray(severity, dtype=float)
     answers = np.array([a.component for a in out])
     det = np.array([a.statistics[cal.detector] for a in out])
     healthy = truth == "none"
@@ -594,7 +707,7 @@ def run_blind_trial(
             acc[li, si] = float(np.mean(answers[sel] == loc))
     return BlindTrialResult(
         calibration_rig=baseline.gearbox.rig,
-        record_rig=records.rig,
+        record_rig=record_rig,
         locations=tuple(trial.locations),
         severities=tuple(float(s) for s in trial.severities),
         auc=a,

@@ -27,7 +27,7 @@ from gearfault.diagnosis.design import StudyDesign
 from gearfault.io.codecs.diagnosis import BLIND_TRIAL, BlindTrialArtefact
 from gearfault.io.config import validate_config
 from gearfault.io.models import named_gearset
-from gearfault.rig.blind import BlindTrial, blind_baseline, blind_records, run_blind_trial
+from gearfault.rig.blind import BlindTrial, assess_blind_records, blind_baseline
 from gearfault.stages._progress import Progress
 
 log = logging.getLogger(__name__)
@@ -124,34 +124,32 @@ def run_blind_trial_stage(stage_config: Mapping[str, Any], out: str | Path, mark
         If the config is invalid.
     """
     trial, design, g, rigs, n_boot = trial_from_config(stage_config)
-    baselines, records = {}, {}
+    baselines = []
     for rig in rigs:
         with Progress(f"blind trial: {rig} baseline, segments averaged then measured", "segment") as bar:
-            baselines[rig] = blind_baseline(rig, trial, design=design, gearset=g, progress=bar.update)
-        with Progress(f"blind trial: {rig} later records drawn", "record") as bar:
-            records[rig] = blind_records(rig, trial, design=design, gearset=g, progress=bar.update)
-    results = []
-    for cal_rig in rigs:
-        for rec_rig in rigs:
-            with Progress(f"blind trial: {rec_rig} records against the {cal_rig} baseline", "record") as bar:
-                r = run_blind_trial(
-                    baselines[cal_rig],
-                    records[rec_rig],
-                    trial,
-                    design=design,
-                    gearset=g,
-                    n_bootstrap=n_boot,
-                    progress=bar.update,
-                )
-            log.info(
-                "%s baseline, %s records: false alarms %.3f, AUC %s, accuracy %s",
-                cal_rig,
-                rec_rig,
-                r.false_alarm_rate,
-                np.round(r.auc, 3).tolist(),
-                np.round(r.accuracy, 3).tolist(),
-            )
-            results.append(r)
+            baselines.append(blind_baseline(rig, trial, design=design, gearset=g, progress=bar.update))
+    scored = {}
+    for rec_rig in rigs:
+        # each later record is drawn once and assessed against every baseline, one record in memory at a time
+        with Progress(f"blind trial: {rec_rig} later records drawn and assessed", "record") as bar:
+            for b, r in zip(
+                baselines,
+                assess_blind_records(
+                    baselines, rec_rig, trial, design=design, gearset=g, n_bootstrap=n_boot, progress=bar.update
+                ),
+                strict=True,
+            ):
+                scored[b.gearbox.rig, rec_rig] = r
+    results = [scored[c, r] for c in rigs for r in rigs]
+    for r in results:
+        log.info(
+            "%s baseline, %s records: false alarms %.3f, AUC %s, accuracy %s",
+            r.calibration_rig,
+            r.record_rig,
+            r.false_alarm_rate,
+            np.round(r.auc, 3).tolist(),
+            np.round(r.accuracy, 3).tolist(),
+        )
     art = BlindTrialArtefact(tuple(results), trial)
     path = BLIND_TRIAL.write(art, out, config=stage_config)
     write_text_atomic(markdown, blind_markdown(art))
