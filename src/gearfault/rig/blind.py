@@ -26,8 +26,8 @@ writes three mesh harmonics through a window, the dynamic one computes mesh forc
 measures how much of the chain's decision comes from the healthy reference being the same machine.
 
 The severity scale is each rig's own: the analytic rig's is the impact over the first mesh harmonic (mild
-pitting 0.25, severe 0.6), the dynamic rig's multiplies the severe-pitting damage (a 7 mm wide pit, 1.5 mm
-long, on the faulty member's tooth).
+pitting 0.25, severe 0.6), the dynamic rig's multiplies the width of the severe pitting (7 mm of the 20 mm face,
+1.5 mm long, on the faulty member's tooth).
 """
 
 from __future__ import annotations
