@@ -48,6 +48,8 @@ split_record, hunting_revs, SEGMENT_ANGLE_SAMPLES_PER_REV
 carrier_offset, CarrierOffset, shift_origin
     A record's carrier-angle offset against the reference (cross-correlation of the long TSAs), and the
     record recounted from it.
+estimate_sensor_angle
+    Where planet 0 passes the sensor, from the mesh band's envelope in a record's one-revolution TSA.
 
 Detection quality (gearfault.diagnosis.detection; exported here)
 ----------------------------------------------------------------

@@ -51,7 +51,8 @@ from gearfault.diagnosis.study import (
     record_statistics,
 )
 from gearfault.gears.planetary import PlanetaryGearSet
-from gearfault.signals import Recording, SpeedReference
+from gearfault.signals import Recording, SpeedReference, bandpass, synchronous_average
+from gearfault.signals.planet_separation import planet_pass_angle
 
 #: Angle samples per revolution of a segment's carrier reference (linear between them).
 SEGMENT_ANGLE_SAMPLES_PER_REV = 256
@@ -128,6 +129,57 @@ def split_record(
             )
         )
     return out
+
+
+def estimate_sensor_angle(
+    signal: FloatArray,
+    *,
+    fs_hz: float,
+    speed: SpeedReference,
+    gearset: PlanetaryGearSet,
+    bandpass_low_hz: float,
+    bandpass_high_hz: float,
+    samples_per_rev: int,
+    name: str = "record",
+) -> tuple[float, float]:
+    """Where planet 0 passes the sensor, from the mesh band's envelope in the record's one-revolution carrier TSA.
+
+    The record is band-passed and averaged over carrier revolutions (its speed reference carried to the carrier),
+    and :func:`~gearfault.signals.planet_separation.planet_pass_angle` reads the planet passes off the envelope.
+
+    Parameters
+    ----------
+    signal : ndarray
+        The record [signal unit].
+    fs_hz : float
+        Its sampling rate [Hz].
+    speed : SpeedReference
+        Its speed reference, on any shaft of ``gearset``.
+    gearset : PlanetaryGearSet
+        The planets and the ring's tooth count.
+    bandpass_low_hz, bandpass_high_hz : float
+        The band-pass before averaging [Hz].
+    samples_per_rev : int
+        Angle-grid points per carrier revolution [1/rev].
+    name : str
+        The record's name in messages.
+
+    Returns
+    -------
+    angle_rad : float
+        Carrier angle of a planet pass from the reference's revolution 0, in [0, 2 pi / N) [rad].
+    depth : float
+        The envelope's planet-pass modulation [-]: near 0, the angle means little.
+
+    Raises
+    ------
+    InputError
+        If the band-pass or the average refuses the record.
+    """
+    x = bandpass(signal, fs_hz=fs_hz, low_hz=bandpass_low_hz, high_hz=bandpass_high_hz, name=name)
+    carrier = carrier_reference(speed, gearset)
+    one = synchronous_average(x, fs_hz=fs_hz, speed=carrier, samples_per_rev=samples_per_rev, name=name)
+    return planet_pass_angle(one.average, n_planets=gearset.n_planets, mesh_order=float(gearset.n_teeth_ring))
 
 
 @dataclass(frozen=True)

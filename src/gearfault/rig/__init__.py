@@ -64,8 +64,8 @@ blind_baseline, BlindBaseline, blind_records, BlindRecords
 assess_blind_records, blind_plan, blind_later_record
     A rig's later records drawn one at a time and assessed against several baselines; the plan of later records,
     and one record of it.
-hidden_gearbox, HiddenGearbox, blind_recording, estimate_sensor_angle, BLIND_RIGS
-    What a rig's gearbox hides, one cropped record of it, and the sensor angle from the mesh band's envelope.
+hidden_gearbox, HiddenGearbox, blind_recording, BLIND_RIGS
+    What a rig's gearbox hides, and one cropped record of it.
 """
 
 from __future__ import annotations
@@ -106,7 +106,6 @@ _EXPORTS = {
             "blind_baseline",
             "blind_recording",
             "blind_records",
-            "estimate_sensor_angle",
             "hidden_gearbox",
             "run_blind_trial",
         )

@@ -7,8 +7,8 @@ a user would:
 
 1. **Baseline.** One long healthy recording (``baseline_segments`` segments of two hunting periods, plus a
    hunting period of slack), cropped at a random time so that it starts at an unknown carrier angle. The sensor
-   angle is estimated from it (:func:`~gearfault.signals.planet_separation.planet_pass_angle` on the mesh band's
-   envelope of its one-revolution TSA), and it is calibrated (:func:`~gearfault.diagnosis.calibrate`): the
+   angle is estimated from it (:func:`~gearfault.diagnosis.calibration.estimate_sensor_angle`: the mesh band's
+   envelope in its one-revolution TSA), and it is calibrated (:func:`~gearfault.diagnosis.calibrate`): the
    first ``n_reference`` segments make the reference, the others the null of every statistic and witness.
 2. **Later records.** ``n_healthy`` healthy records and ``seeds_per_severity`` faulty records per location and
    severity, each with its own random crop (start angle), mean speed (within ``speed_spread`` of the nominal),
@@ -40,15 +40,20 @@ import numpy as np
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_in_open_interval, require_int, require_non_negative
-from gearfault.diagnosis.calibration import Assessment, Calibration, assess, calibrate, hunting_revs
+from gearfault.diagnosis.calibration import (
+    Assessment,
+    Calibration,
+    assess,
+    calibrate,
+    estimate_sensor_angle,
+    hunting_revs,
+)
 from gearfault.diagnosis.design import LOCATIONS, StudyDesign
 from gearfault.diagnosis.detection import auc_interval
-from gearfault.diagnosis.study import carrier_reference
 from gearfault.gears.planetary import PlanetaryGearSet
 from gearfault.rig.dynamic import DynamicRigParameters, simulate_dynamic_recording
 from gearfault.rig.synthetic import RigParameters, simulate_recording
-from gearfault.signals import Recording, SpeedReference, bandpass, synchronous_average
-from gearfault.signals.planet_separation import planet_pass_angle
+from gearfault.signals import Recording, SpeedReference
 
 #: The rigs a trial draws from.
 BLIND_RIGS = ("analytic", "dynamic")
@@ -278,45 +283,6 @@ def _cropped(rec: Recording, t0: float) -> Recording:
     )
 
 
-def estimate_sensor_angle(
-    recording: Recording, *, gearset: PlanetaryGearSet, design: StudyDesign, name: str = "record"
-) -> tuple[float, float]:
-    """The carrier angle at which a planet passes the sensor, from the mesh band's envelope over a revolution.
-
-    Parameters
-    ----------
-    recording : Recording
-        A record with a speed reference.
-    gearset : PlanetaryGearSet
-        The planets and the ring's tooth count.
-    design : StudyDesign
-        The band-pass and the angle grid.
-    name : str
-        The record's name in messages.
-
-    Returns
-    -------
-    angle_rad : float
-        In [0, 2 pi / N) [rad], from the record's carrier revolution 0.
-    depth : float
-        The envelope's planet-pass modulation [-] (near 0: the angle means little).
-    """
-    if recording.speed is None:
-        raise InputError(f"{name}: the sensor angle needs a speed reference")
-    x = bandpass(
-        recording.signal,
-        fs_hz=recording.fs_hz,
-        low_hz=design.bandpass_low_hz,
-        high_hz=design.bandpass_high_hz,
-        name=name,
-    )
-    carrier = carrier_reference(recording.speed, gearset)
-    one = synchronous_average(
-        x, fs_hz=recording.fs_hz, speed=carrier, samples_per_rev=design.samples_per_rev, name=name
-    )
-    return planet_pass_angle(one.average, n_planets=gearset.n_planets, mesh_order=float(gearset.n_teeth_ring))
-
-
 @dataclass(frozen=True)
 class BlindBaseline:
     """One rig's calibrated baseline (:func:`blind_baseline`).
@@ -385,7 +351,18 @@ def blind_baseline(
         for j in range(n_rec)
     ]
     names = [f"{rig} baseline {j}" for j in range(n_rec)]
-    angle, depth = estimate_sensor_angle(recs[0], gearset=gearset, design=design, name=names[0])
+    first = recs[0]
+    assert first.speed is not None  # both rigs write tacho pulses
+    angle, depth = estimate_sensor_angle(
+        first.signal,
+        fs_hz=first.fs_hz,
+        speed=first.speed,
+        gearset=gearset,
+        bandpass_low_hz=design.bandpass_low_hz,
+        bandpass_high_hz=design.bandpass_high_hz,
+        samples_per_rev=design.samples_per_rev,
+        name=names[0],
+    )
     cal = calibrate(
         recs, gearset=gearset, design=design, sensor_angle_rad=angle, pfa=trial.pfa, names=names, progress=progress
     )

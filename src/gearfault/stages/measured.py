@@ -197,16 +197,22 @@ def _estimated_sensor_angle(
     """The carrier angle of planet 0's pass from the mesh band's envelope in the one-revolution TSA
     (:func:`~gearfault.signals.planet_separation.planet_pass_angle`), and how it was found; 0 when the record
     cannot be averaged (the TSA stage then says why)."""
-    from gearfault.signals.planet_separation import planet_pass_angle
+    from gearfault.diagnosis.calibration import estimate_sensor_angle
 
-    carrier = carrier_reference(speed, g)
     try:
-        y = bandpass(x, fs_hz=fs_hz, low_hz=m["bandpass_low_hz"], high_hz=m["bandpass_high_hz"], name=name)
-        one = synchronous_average(y, fs_hz=fs_hz, speed=carrier, samples_per_rev=m["samples_per_rev"], name=name)
+        angle, depth = estimate_sensor_angle(
+            x,
+            fs_hz=fs_hz,
+            speed=speed,
+            gearset=g,
+            bandpass_low_hz=m["bandpass_low_hz"],
+            bandpass_high_hz=m["bandpass_high_hz"],
+            samples_per_rev=m["samples_per_rev"],
+            name=name,
+        )
     except InputError as exc:
         log.debug("%s: sensor angle not estimated: %s", name, exc)
         return 0.0, "0 (the record could not be averaged to estimate it)"
-    angle, depth = planet_pass_angle(one.average, n_planets=g.n_planets, mesh_order=float(g.n_teeth_ring))
     how = (
         f"estimated from the mesh band's envelope: {angle:.4f} rad, modulo 2 pi / {g.n_planets} (the planets' labels "
         f"are a convention; envelope modulation {depth:.2f})"
