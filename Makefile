@@ -55,9 +55,10 @@ lint: venv
 	$(BIN)/ruff format --check src tests benchmarks
 	$(BIN)/lint-imports
 
-# Two pytest-xdist workers: the workflow tests (whose cold DAG runs wait on job start-up much of the time) on one,
-# the rest beside them; conftest.py keeps each file, and all the workflow tests, on one worker.
-TEST_WORKERS ?= 2
+# pytest-xdist workers (0: none, the tests in this process). With 2, conftest.py keeps each file, and all the
+# workflow tests, on one worker; on a 2-core machine that was slower (pytest 21:40 against 12:52 in one process: the
+# CI DAG's cold run took 487 s beside the other worker, 130 s alone), so it is off unless asked for.
+TEST_WORKERS ?= 0
 test: lint
 	$(BIN)/python -m pytest -n $(TEST_WORKERS)
 
