@@ -413,7 +413,7 @@ def test_every_job_left_a_benchmark_file_that_the_resources_table_reads(workdir)
 
 
 def test_the_blind_trial_is_planned_only_when_enabled_or_asked_for(tmp_path):
-    """It takes about 40 minutes on two cores: `make reproduce` leaves it out unless blind_trial.enabled."""
+    """It takes about 26 minutes on two cores: `make reproduce` leaves it out unless blind_trial.enabled."""
     r = snakemake(tmp_path, "-n")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "blind_trial" not in planned_rules(r)
