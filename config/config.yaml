@@ -172,8 +172,8 @@ planetary:                     # thesis sections 3.2.2-3.2.3: fault simulations 
   transient_s: 0.1
   carrier_revolutions: 2
   output_rate_hz: 20000.0
-  rotational_step_s: 1.0e-5
-  nonlinear_step_s: 5.0e-6
+  rotational_step_s: 6.25e-7     # <= 1 % RMS acceleration error on every DOF (docs/user-guide.md)
+  nonlinear_step_s: 1.25e-6      # likewise
   newton_tol: 1.0e-7
   sideband_harmonics: 20
   sideband_l_max: 8

@@ -15,6 +15,8 @@ planetary:
   carrier_revolutions: 1
   transient_s: 0.02
   points_per_mesh: 32
+  rotational_step_s: 2.5e-6     # coarser than the defaults (9 % / 2 % RMS acceleration error): CI runs the chain
+  nonlinear_step_s: 2.5e-6
 measured:
   conditions: [healthy, severe_pitting]
   duration_s: 1.2

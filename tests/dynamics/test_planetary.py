@@ -10,8 +10,12 @@ import scipy.linalg
 from gearfault.core.errors import InputError
 from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha
 from gearfault.dynamics.lin_parker import lin_parker_1999_example
-from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel, lin_parker_clamped_ring
-from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
+from gearfault.dynamics.planetary_nonlinear import (
+    NONLINEAR_DEFAULT_STEP_S,
+    NonlinearPlanetaryModel,
+    lin_parker_clamped_ring,
+)
+from gearfault.dynamics.planetary_rotational import ROTATIONAL_DEFAULT_STEP_S, Damping, RotationalPlanetaryModel
 from gearfault.gears.examples import thesis_simulation_gearset
 from gearfault.gears.mesh_stiffness import MissingTooth, SurfaceDamage, ToothCrack
 from gearfault.gears.phasing import mesh_phasing, wrap01
@@ -243,6 +247,55 @@ def test_equations_of_motion_against_a_finite_difference_lagrangian(non):
     assert np.max(np.abs(ours - lagrange)) < 2e-5 * scale
 
 
+def _kernel_matrices(model, q, v, a, t, h):
+    """The analytic iteration matrix at (q, v, a, t) for a generalized-alpha step h, and its residual's tangent
+    ``bp dr/da + gp dr/dv + dr/dq`` by central differences along (dq, gp dq, bp dq)."""
+    ga = GeneralizedAlpha(step_s=h)
+    bp = (1 - ga.alpha_m) / (h * h * ga.beta * (1 - ga.alpha_f))
+    gp = ga.gamma / (h * ga.beta)
+    k = model.kernel()
+    n = model.n_dof
+    work = np.zeros(k.work_size)
+
+    def res(qq, vv, aa):
+        out = np.empty(n)
+        k.residual(qq, vv, aa, t, k.params, k.arrays, k.tables, work, out)
+        return out
+
+    s = np.empty((n, n))
+    k.iteration_matrix(q, v, a, t, k.params, k.arrays, k.tables, work, bp, gp, s)
+    fd = np.empty((n, n))
+    for c in range(n):
+        e = np.zeros(n)
+        e[c] = 10 * k.eps[c]
+        fd[:, c] = (res(q + e, v + gp * e, a + bp * e) - res(q - e, v - gp * e, a - bp * e)) / (2 * e[c])
+    return s, fd
+
+
+@pytest.mark.analytic
+def test_analytic_iteration_matrix_is_the_residual_tangent(non):
+    """At rest without load every term of the tangent is in S: it equals central differences of the residual."""
+    still = dataclasses.replace(non, input_torque_n_m=0.0)
+    n = still.n_dof
+    s, fd = _kernel_matrices(still, np.zeros(n), np.zeros(n), np.zeros(n), 0.0031, 5e-6)
+    scale = np.sqrt(np.outer(np.abs(np.diag(fd)), np.abs(np.diag(fd))))  # [N/m], [N/rad], [N m/rad] alike
+    assert np.max(np.abs(s - fd) / scale) < 1e-9
+
+
+@pytest.mark.analytic
+def test_iteration_matrix_left_out_terms_barely_slow_newton(non):
+    """Running under load, S leaves out the geometric and centripetal stiffness and d(M a)/dq. Newton's contraction
+    with S, the spectral radius of I - S^-1 S_exact, is 8e-7 at the default step and 1.1e-5 at 4x it (bounds 1e-5
+    and 1e-4): one correction takes a residual from 1e4 tolerances to a tenth of one. Leaving out the gyroscopic
+    terms too would make it 4e-5."""
+    sol = non.simulate(duration_s=0.009, method=GeneralizedAlpha(step_s=5e-6))
+    q, v, a = (np.ascontiguousarray(x[:, -1]) for x in (sol.displacement, sol.velocity, sol.acceleration))
+    for h, bound in ((5e-6, 1e-5), (2e-5, 1e-4)):
+        s, fd = _kernel_matrices(non, q, v, a, float(sol.time_s[-1]), h)
+        contraction = np.max(np.abs(np.linalg.eigvals(np.eye(non.n_dof) - np.linalg.solve(s, fd))))
+        assert 0 < contraction < bound, h
+
+
 @pytest.mark.analytic
 def test_energy_is_conserved_without_damping_and_forcing(non):
     """Validation (c): rho_inf = 1, constant stiffness, no damping, no load; the variation falls ~h^2."""
@@ -361,3 +414,33 @@ def test_compiled_15dof_kernel_equals_the_numpy_integrator(non):
     assert np.max(np.abs(ours.acceleration - ref.acceleration) / scale) < 1e-4
     dscale = np.abs(ref.displacement).max(axis=1, keepdims=True)
     assert np.max(np.abs(ours.displacement - ref.displacement) / dscale) < 1e-5  # Newton tolerances differ
+
+
+def _acceleration_error(model, h, tol, reference_steps=8, duration_s=0.04, transient_s=0.015):
+    """Worst-DOF RMS error of the acceleration output at step h after the transient, relative to the DOF's RMS,
+    against the same model at h / reference_steps; both sampled every 10 us."""
+    out = {}
+    for step in (h, h / reference_steps):
+        every = round(1e-5 / step)
+        sol = model.simulate(duration_s=duration_s, method=GeneralizedAlpha(step_s=step, tol=tol), output_every=every)
+        out[step] = sol.acceleration[:, sol.time_s > transient_s]
+    a, ref = out[h], out[h / reference_steps]
+    n = min(a.shape[1], ref.shape[1])
+    err = np.sqrt(np.mean((a[:, :n] - ref[:, :n]) ** 2, axis=1)) / np.sqrt(np.mean(ref[:, :n] ** 2, axis=1))
+    return float(err.max())
+
+
+@pytest.mark.analytic
+@pytest.mark.parametrize(
+    ("kind", "h", "tol"),
+    [("rotational", ROTATIONAL_DEFAULT_STEP_S, 1e-10), ("nonlinear", NONLINEAR_DEFAULT_STEP_S, 1e-7)],
+)
+def test_default_step_keeps_the_acceleration_within_one_percent(kind, h, tol):
+    """The default step is the largest of 5 us / 2^k with <= 1 % RMS acceleration error on every DOF against a
+    converged run after the start transient: its double exceeds 1 %."""
+    model = RotationalPlanetaryModel(G, P) if kind == "rotational" else NonlinearPlanetaryModel(G, P)
+    at_default = _acceleration_error(model, h, tol)
+    at_double = _acceleration_error(model, 2 * h, tol, reference_steps=16)
+    assert at_default <= 0.01
+    assert at_double > 0.01
+    assert at_double / at_default == pytest.approx(4.0, rel=0.15)  # second order

@@ -480,8 +480,8 @@ properties:
       transient_s: {type: number, unit: s, minimum: 0, default: 0.1, description: Simulated time dropped before the analysis window.}
       carrier_revolutions: {type: integer, unit: "1", minimum: 1, default: 2, description: Analysis window in carrier revolutions.}
       output_rate_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 20000.0, description: Sampling rate of the stored responses.}
-      rotational_step_s: {type: number, unit: s, exclusiveMinimum: 0, default: 1.0e-5, description: Step of the rotational model.}
-      nonlinear_step_s: {type: number, unit: s, exclusiveMinimum: 0, default: 5.0e-6, description: Step of the 15-DOF model.}
+      rotational_step_s: {type: number, unit: s, exclusiveMinimum: 0, default: 6.25e-7, description: Step of the rotational model (the default keeps the acceleration output within 1 % RMS of a converged run on every DOF).}
+      nonlinear_step_s: {type: number, unit: s, exclusiveMinimum: 0, default: 1.25e-6, description: Step of the 15-DOF model (the default keeps the acceleration output within 1 % RMS of a converged run on every DOF).}
       newton_tol: {type: number, unit: "1", exclusiveMinimum: 0, default: 1.0e-7, description: Newton tolerance relative to the largest generalised force.}
       sideband_harmonics: {type: integer, unit: "1", minimum: 1, default: 20, description: Mesh harmonics k of the sideband table.}
       sideband_l_max: {type: integer, unit: "1", minimum: 0, default: 8, description: Largest |l| (carrier orders) of k f_m + l f_c + p f_s.}

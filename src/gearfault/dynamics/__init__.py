@@ -57,12 +57,13 @@ pitch_referenced_curve, gear_tooth_ratio
     ratio over one tooth cycle of either gear.
 validate_planetary_model
     The checks both planetary models make of their gear set, operating point and tooth faults.
-RotationalPlanetaryModel
-    Purely rotational planetary model (N + 3 DOFs), a linear time-varying system.
+RotationalPlanetaryModel, ROTATIONAL_DEFAULT_STEP_S
+    Purely rotational planetary model (N + 3 DOFs), a linear time-varying system, and its default step [s].
 Damping, DampingModel
     Its damping: constant modal ratio, stiffness- or mass-proportional.
-NonlinearPlanetaryModel
-    Fifteen-DOF nonlinear planetary model with translations, integrated through its compiled residual.
+NonlinearPlanetaryModel, NONLINEAR_DEFAULT_STEP_S, REFRESH_EVERY
+    Fifteen-DOF nonlinear planetary model with translations, integrated through its compiled residual and its
+    analytic iteration matrix; its default step [s], and the steps between refreshes of that matrix.
 lin_parker_clamped_ring
     Lin & Parker mass and stiffness matrices with the ring's DOFs removed, for validation.
 

@@ -35,9 +35,11 @@ Damping is stiffness proportional on the deformations only (mesh deflections and
 bearing deflections), so it never damps the rigid rotation: ``c = beta k``.
 
 Time integration is the shared generalized-alpha loop (:func:`gearfault.dynamics.integrators.integrate`) over
-this model's compiled residual kernel (:meth:`NonlinearPlanetaryModel.kernel`); the iteration matrix
-``S = beta' M + gamma' C_t + K_t`` is formed there by finite differences of the residual and reused (modified
-Newton) until convergence slows. The mesh stiffness is the rotational model's
+this model's compiled residual kernel (:meth:`NonlinearPlanetaryModel.kernel`) and its analytic iteration
+matrix ``S = beta' M + gamma' C_t + K_t`` (:func:`_iteration_matrix_into`: everything but the geometric and
+centripetal stiffness and ``d(M a)/dq``, which slow Newton's contraction to about 1e-6 per correction), formed
+anew every :data:`REFRESH_EVERY` steps and whenever convergence slows. The code evaluates the angles psi through
+their sines and cosines (the unit vectors between centres), which is the same formula without atan2. The mesh stiffness is the rotational model's
 (:class:`~gearfault.dynamics.mesh_excitation.PlanetaryMeshExcitation`).
 """
 
@@ -55,6 +57,7 @@ from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_int, require_non_negative, require_positive
 from gearfault.dynamics.integrators import (
+    ITERATION_MATRIX_SIGNATURE,
     RESIDUAL_SIGNATURE,
     GeneralizedAlpha,
     ResidualKernel,
@@ -69,71 +72,86 @@ from gearfault.gears.planetary import PlanetaryGearSet
 
 # Parameter vector layout (floats):
 # 0 m_s, 1 I_s, 2 m_c, 3 I_c, 4 m_p, 5 I_p, 6 R_s, 7 R_p, 8 R_r, 9 R_c, 10 a_s, 11 a_r,
-# 12 k_s, 13 k_c, 14 k_p, 15 beta (stiffness-proportional damping), 16 table_dt, 17 N
-_P_LEN = 18
+# 12 k_s, 13 k_c, 14 k_p, 15 beta (stiffness-proportional damping), 16 table_dt, 17 N,
+# 18 cos a_s, 19 sin a_s, 20 cos a_r, 21 sin a_r (derived, so that the kernels make no call for them)
+_P_LEN = 22
+#: Steps between refreshes of the analytic iteration matrix: the carrier turns and the mesh stiffness moves little
+#: in 16 steps, so Newton needs about 1.75 corrections per step, against 1.0 with a refresh at every step, whose
+#: cost (forming S and its LU) is about two corrections'.
+REFRESH_EVERY = 16
+#: Default generalized-alpha step [s]: the largest step of 5 us / 2^k whose acceleration output has <= 1 % RMS
+#: error on every DOF against a converged run (a step 8x smaller) after the start transient, on the thesis's
+#: simulation gear set: 0.49 % at 1.25 us, 2.0 % at 2.5 us, 7.7 % at 5 us (the error falls as step^2).
+#: ``tests/dynamics/test_planetary.py`` asserts it.
+NONLINEAR_DEFAULT_STEP_S = 1.25e-6
 
 
 @numba.njit(cache=True)
-def _deflections(q, i, phi, pr, grad_s, grad_r):  # pragma: no cover - compiled
-    """delta_s, delta_r of planet i and their gradients (full length) written into grad_s, grad_r."""
-    rs, rp, rr, rc, a_s, a_r = pr[6], pr[7], pr[8], pr[9], pr[10], pr[11]
-    xs, ys, xc, yc, thc = q[0], q[1], q[3], q[4], q[5]
+def _deflections(q, i, cb, sb, pr, grad_s, grad_r):  # pragma: no cover - compiled
+    """delta_s, delta_r of planet i (at carrier-frame angle b, cos b = cb, sin b = sb) and their gradients.
+
+    Only the entries a mesh touches are written: 0-5 and the planet's own three (``6 + 3 i`` on); a caller reads
+    no others. The angles psi of eqs 3.106/3.107 enter only through their sine and cosine, which are the
+    components of the unit vector between the centres: no atan2 and no trigonometric call.
+    """
+    rs, rp, rr, rc = pr[6], pr[7], pr[8], pr[9]
+    ca, sa, cr, sr = pr[18], pr[19], pr[20], pr[21]
+    xs, ys, xc, yc = q[0], q[1], q[3], q[4]
     o = 6 + 3 * i
     xi, eta = q[o], q[o + 1]
-    b = thc + phi
-    cb, sb = math.cos(b), math.sin(b)
     px = xc + (rc + xi) * cb - eta * sb
     py = yc + (rc + xi) * sb + eta * cb
     # derivatives of p wrt theta_c, xi, eta
     dpx_t = -(rc + xi) * sb - eta * cb
     dpy_t = (rc + xi) * cb - eta * sb
-    for k in range(grad_s.shape[0]):
-        grad_s[k] = 0.0
-        grad_r[k] = 0.0
-    # ---- sun mesh
+    # ---- sun mesh: psi = angle of (dx, dy); sin(a_s - psi) and cos(a_s - psi) by the angle-difference rule
     wx = xs - xc - xi * cb + eta * sb
     wy = ys - yc - xi * sb - eta * cb
     dx = px - xs
     dy = py - ys
     r2 = dx * dx + dy * dy
-    psi = math.atan2(dy, dx)
-    ds_x = math.sin(a_s - psi)
-    ds_y = math.cos(a_s - psi)
-    dd_x = -math.cos(a_s - psi)
-    dd_y = math.sin(a_s - psi)
-    wdd = wx * dd_x + wy * dd_y
+    inv_r = 1.0 / math.sqrt(r2)
+    cp, sp = dx * inv_r, dy * inv_r
+    ds_x = sa * cp - ca * sp
+    ds_y = ca * cp + sa * sp
+    dd_x = -ds_y
+    dd_y = ds_x
+    wdd = (wx * dd_x + wy * dd_y) / r2
     delta_s = wx * ds_x + wy * ds_y + rs * (q[2] - q[5]) + rp * q[o + 2]
     # psi derivatives: dpsi = (dx dY - dy dX)/r2 with X = px - xs, Y = py - ys
-    # x_s
-    grad_s[0] = ds_x + wdd * (dy / r2)
-    grad_s[1] = ds_y + wdd * (-dx / r2)
+    grad_s[0] = ds_x + wdd * dy
+    grad_s[1] = ds_y - wdd * dx
     grad_s[2] = rs
-    grad_s[3] = -ds_x + wdd * (-dy / r2)
-    grad_s[4] = -ds_y + wdd * (dx / r2)
+    grad_s[3] = -ds_x - wdd * dy
+    grad_s[4] = -ds_y + wdd * dx
     dw_t_x = xi * sb + eta * cb
     dw_t_y = -xi * cb + eta * sb
-    grad_s[5] = dw_t_x * ds_x + dw_t_y * ds_y + wdd * ((dx * dpy_t - dy * dpx_t) / r2) - rs
-    grad_s[o] = -cb * ds_x - sb * ds_y + wdd * ((dx * sb - dy * cb) / r2)
-    grad_s[o + 1] = sb * ds_x - cb * ds_y + wdd * ((dx * cb + dy * sb) / r2)
+    grad_s[5] = dw_t_x * ds_x + dw_t_y * ds_y + wdd * (dx * dpy_t - dy * dpx_t) - rs
+    grad_s[o] = -cb * ds_x - sb * ds_y + wdd * (dx * sb - dy * cb)
+    grad_s[o + 1] = sb * ds_x - cb * ds_y + wdd * (dx * cb + dy * sb)
     grad_s[o + 2] = rp
-    # ---- ring mesh (ring fixed at the origin)
+    # ---- ring mesh (ring fixed at the origin): psi_r = angle of p, sin/cos(psi_r + a_r) by the angle-sum rule
     ux = xc + xi * cb - eta * sb
     uy = yc + xi * sb + eta * cb
     pr2 = px * px + py * py
-    psr = math.atan2(py, px)
-    dr_x = math.sin(psr + a_r)
-    dr_y = -math.cos(psr + a_r)
-    ddr_x = math.cos(psr + a_r)
-    ddr_y = math.sin(psr + a_r)
-    udd = ux * ddr_x + uy * ddr_y
+    inv_p = 1.0 / math.sqrt(pr2)
+    cq, sq = px * inv_p, py * inv_p
+    dr_x = sq * cr + cq * sr
+    dr_y = -(cq * cr - sq * sr)
+    ddr_x = -dr_y
+    ddr_y = dr_x
+    udd = (ux * ddr_x + uy * ddr_y) / pr2
     delta_r = ux * dr_x + uy * dr_y - rr * q[5] - rp * q[o + 2]
-    grad_r[3] = dr_x + udd * (-py / pr2)
-    grad_r[4] = dr_y + udd * (px / pr2)
+    grad_r[0] = 0.0
+    grad_r[1] = 0.0
+    grad_r[2] = 0.0
+    grad_r[3] = dr_x - udd * py
+    grad_r[4] = dr_y + udd * px
     du_t_x = -xi * sb - eta * cb
     du_t_y = xi * cb - eta * sb
-    grad_r[5] = du_t_x * dr_x + du_t_y * dr_y + udd * ((px * dpy_t - py * dpx_t) / pr2) - rr
-    grad_r[o] = cb * dr_x + sb * dr_y + udd * ((px * sb - py * cb) / pr2)
-    grad_r[o + 1] = -sb * dr_x + cb * dr_y + udd * ((px * cb + py * sb) / pr2)
+    grad_r[5] = du_t_x * dr_x + du_t_y * dr_y + udd * (px * dpy_t - py * dpx_t) - rr
+    grad_r[o] = cb * dr_x + sb * dr_y + udd * (px * sb - py * cb)
+    grad_r[o + 1] = -sb * dr_x + cb * dr_y + udd * (px * cb + py * sb)
     grad_r[o + 2] = -rp
     return delta_s, delta_r
 
@@ -191,19 +209,118 @@ def _residual_into(q, v, a, t, pr, phis, tables, force, out, gs, gr):  # pragma:
         rot = i_p * (a[5] + a[o + 2])
         out[5] += rot
         out[o + 2] += rot
-        # meshes
-        d_s, d_r = _deflections(q, i, phis[i], pr, gs, gr)
+        # meshes: the gradients are nonzero on DOFs 0-5 and the planet's own three only
+        d_s, d_r = _deflections(q, i, cb, sb, pr, gs, gr)
         k_s = _table(tables, i, t, dt)
         k_r = _table(tables, npl + i, t, dt)
         vs = 0.0
         vr = 0.0
-        for k in range(n):
+        for k in range(6):
+            vs += gs[k] * v[k]
+            vr += gr[k] * v[k]
+        for k in range(o, o + 3):
             vs += gs[k] * v[k]
             vr += gr[k] * v[k]
         fs = k_s * d_s + beta * k_s * vs
         fr2 = k_r * d_r + beta * k_r * vr
-        for k in range(n):
+        for k in range(6):
             out[k] += fs * gs[k] + fr2 * gr[k]
+        for k in range(o, o + 3):
+            out[k] += fs * gs[k] + fr2 * gr[k]
+
+
+@numba.njit(cache=True)
+def _iteration_matrix_into(q, v, t, pr, phis, tables, bp, gp, s, gs, gr):  # pragma: no cover - compiled
+    """s = bp M(q) + gp C(q, v) + K(q, t): the residual's tangent, less three terms that are small at any step.
+
+    Exact: M(q); the damping of bearings and meshes; the Coriolis and centripetal terms' velocity derivatives
+    (gyroscopic, the largest term after M at the default step); the bearings' and meshes' stiffness
+    ``k g g^T``. Left out: the geometric stiffness ``f dg/dq`` (mesh force over centre distance, about 1e-6 of
+    ``bp M``), ``d(M a)/dq`` and the centripetal stiffness ``m_p theta_c'^2``. They slow Newton's convergence by
+    that ratio and do not move its fixed point, which is the residual's zero.
+    """
+    n = q.shape[0]
+    npl = phis.shape[0]
+    ms, i_s, mc, i_c, mp, i_p = pr[0], pr[1], pr[2], pr[3], pr[4], pr[5]
+    rc = pr[9]
+    ks, kc, kp, beta, dt = pr[12], pr[13], pr[14], pr[15], pr[16]
+    for r in range(n):
+        for c in range(n):
+            s[r, c] = 0.0
+    cks = 1.0 + gp * beta
+    s[0, 0] = bp * ms + cks * ks
+    s[1, 1] = bp * ms + cks * ks
+    s[2, 2] = bp * i_s
+    s[3, 3] = bp * mc + cks * kc
+    s[4, 4] = bp * mc + cks * kc
+    s[5, 5] = bp * i_c
+    thd = v[5]
+    for i in range(npl):
+        o = 6 + 3 * i
+        b = q[5] + phis[i]
+        cb, sb = math.cos(b), math.sin(b)
+        xi, eta = q[o], q[o + 1]
+        xid, etad = v[o], v[o + 1]
+        # mass: m_p J^T J over (x_c, y_c, theta_c, xi, eta) and the planet inertia over (theta_c, theta_n)
+        j5x = -(rc + xi) * sb - eta * cb
+        j5y = (rc + xi) * cb - eta * sb
+        bm = bp * mp
+        s[3, 3] += bm
+        s[4, 4] += bm
+        s[3, 5] += bm * j5x
+        s[5, 3] += bm * j5x
+        s[4, 5] += bm * j5y
+        s[5, 4] += bm * j5y
+        s[5, 5] += bm * (j5x * j5x + j5y * j5y) + bp * i_p
+        s[3, o] += bm * cb
+        s[o, 3] += bm * cb
+        s[3, o + 1] -= bm * sb
+        s[o + 1, 3] -= bm * sb
+        s[4, o] += bm * sb
+        s[o, 4] += bm * sb
+        s[4, o + 1] += bm * cb
+        s[o + 1, 4] += bm * cb
+        # J_5 . e_r = -eta, J_5 . e_t = R_c + xi
+        s[5, o] -= bm * eta
+        s[o, 5] -= bm * eta
+        s[5, o + 1] += bm * (rc + xi)
+        s[o + 1, 5] += bm * (rc + xi)
+        s[o, o] += bm + cks * kp
+        s[o + 1, o + 1] += bm + cks * kp
+        s[5, o + 2] += bp * i_p
+        s[o + 2, 5] += bp * i_p
+        s[o + 2, o + 2] += bp * i_p
+        # gyroscopic: d(a_r)/dv and d(a_t)/dv on (theta_c, xi, eta), through the rows of J^T:
+        # theta_c with (dar5, dat5); xi with (0, 2 theta_c'); eta with (-2 theta_c', 0)
+        gm = gp * mp
+        dar5 = -2.0 * etad - 2.0 * thd * (rc + xi)
+        dat5 = 2.0 * xid - 2.0 * thd * eta
+        _gyro_column(s, 5, o, gm * dar5, gm * dat5, cb, sb, rc + xi, eta)
+        _gyro_column(s, o, o, 0.0, 2.0 * gm * thd, cb, sb, rc + xi, eta)
+        _gyro_column(s, o + 1, o, -2.0 * gm * thd, 0.0, cb, sb, rc + xi, eta)
+        # meshes: (1 + gp beta) k g g^T on the nine DOFs a mesh touches (0-5 and o..o+2)
+        _deflections(q, i, cb, sb, pr, gs, gr)
+        cs = cks * _table(tables, i, t, dt)
+        cr = cks * _table(tables, npl + i, t, dt)
+        for a in range(o + 3):
+            if 6 <= a < o:
+                continue
+            fa = cs * gs[a]
+            ga = cr * gr[a]
+            for c in range(6):
+                s[a, c] += fa * gs[c] + ga * gr[c]
+            for c in range(o, o + 3):
+                s[a, c] += fa * gs[c] + ga * gr[c]
+
+
+@numba.njit(cache=True, inline="always")
+def _gyro_column(s, col, o, dar, dat, cb, sb, lever, eta):  # pragma: no cover - compiled
+    """Add the velocity derivative (dar, dat) of a planet's (radial, tangential) force, times m_p, to column col."""
+    s[3, col] += cb * dar - sb * dat
+    s[4, col] += sb * dar + cb * dat
+    s[5, col] += dat * lever - dar * eta
+    s[o, col] += dar
+    s[o + 1, col] += dat
 
 
 @numba.njit(cache=True)
@@ -233,6 +350,16 @@ def _residual_kernel(q, v, a, t, params, arrays, tables, work, out):  # pragma: 
     )
 
 
+@numba.njit(ITERATION_MATRIX_SIGNATURE, cache=True)
+def _iteration_matrix_kernel(q, v, a, t, params, arrays, tables, work, bp, gp, s):  # pragma: no cover - compiled
+    """:func:`_iteration_matrix_into` in the step loop's signature (``params`` as :func:`_residual_kernel`'s)."""
+    n = q.shape[0]
+    npl = int(params[17])
+    _iteration_matrix_into(
+        q, v, t, params[:_P_LEN], params[_P_LEN : _P_LEN + npl], tables, bp, gp, s, work[:n], work[n : 2 * n]
+    )
+
+
 @numba.njit(cache=True)
 def _potential(q, t, pr, phis, tables):  # pragma: no cover - compiled
     """V(q, t): mesh and bearing strain energy (J)."""
@@ -244,7 +371,8 @@ def _potential(q, t, pr, phis, tables):  # pragma: no cover - compiled
     for i in range(npl):
         o = 6 + 3 * i
         v += 0.5 * pr[14] * (q[o] ** 2 + q[o + 1] ** 2)
-        d_s, d_r = _deflections(q, i, phis[i], pr, gs, gr)
+        b = q[5] + phis[i]
+        d_s, d_r = _deflections(q, i, math.cos(b), math.sin(b), pr, gs, gr)
         v += 0.5 * _table(tables, i, t, pr[16]) * d_s**2 + 0.5 * _table(tables, npl + i, t, pr[16]) * d_r**2
     return v
 
@@ -428,9 +556,10 @@ class NonlinearPlanetaryModel:
 
         Returns
         -------
-        ndarray, shape (18,)
+        ndarray, shape (22,)
             m_s, I_s, m_c, I_c, m_p, I_p, R_s, R_p, R_r, R_c, a_s, a_r, k_s, k_c, k_p, beta, dt, N (SI: [kg],
-            [kg m^2], [m], [rad], [N/m], [s]; the moments of inertia are the params' I/r**2 times r**2).
+            [kg m^2], [m], [rad], [N/m], [s]; the moments of inertia are the params' I/r**2 times r**2), then
+            cos a_s, sin a_s, cos a_r, sin a_r [-].
         """
         p = self.params
         rs, rp, rr, rc = self.radii()
@@ -456,6 +585,10 @@ class NonlinearPlanetaryModel:
                 beta,
                 dt,
                 float(self.gearset.n_planets),
+                math.cos(p.pressure_angle_sun_rad),
+                math.sin(p.pressure_angle_sun_rad),
+                math.cos(p.pressure_angle_ring_rad),
+                math.sin(p.pressure_angle_ring_rad),
             ]
         )
 
@@ -721,8 +854,9 @@ class NonlinearPlanetaryModel:
         Returns
         -------
         ResidualKernel
-            Without an analytic iteration matrix (finite differences, steps of 1e-8 rad and 1e-10 m), the Newton
-            step test weighting rotations by R_c.
+            With the analytic iteration matrix (:func:`_iteration_matrix_into`) formed anew at every step, so that
+            each step is one or two Newton corrections; the finite-difference steps (1e-8 rad, 1e-10 m) serve
+            the tests that check that matrix. The Newton step test weights rotations by R_c.
         """
         tab, dt = self.tables()
         labels = self.dof_labels
@@ -737,7 +871,9 @@ class NonlinearPlanetaryModel:
             eps=np.array([1e-8 if lab.endswith("theta") else 1e-10 for lab in labels]),
             eps_weight=np.array([self.radii()[3] if lab.endswith("theta") else 1.0 for lab in labels]),
             force_scale=max(1.0, float(np.max(np.abs(self.forces())))),
+            iteration_matrix=_iteration_matrix_kernel,
             work_size=2 * self.n_dof,
+            refresh_every=REFRESH_EVERY,
         )
 
     def simulate(
@@ -757,7 +893,8 @@ class NonlinearPlanetaryModel:
             Simulated time [s]; at least one mesh period.
         method : GeneralizedAlpha, optional
             Spectral radius, step, Newton tolerance (relative to the largest generalised force, at least 1) and
-            iterations per step; the default is rho_inf = 0.8, a 5 us step and a tolerance of 1e-7.
+            iterations per step; the default is rho_inf = 0.8, a step of :data:`NONLINEAR_DEFAULT_STEP_S`
+            (1.25 us) and a tolerance of 1e-7.
         output_every : int
             Keep every n-th step.
         static_start : bool
@@ -778,7 +915,7 @@ class NonlinearPlanetaryModel:
         ConvergenceError
             If a step's Newton iteration does not converge (:func:`~gearfault.dynamics.integrators.integrate`).
         """
-        ga = method if method is not None else GeneralizedAlpha()
+        ga = method if method is not None else GeneralizedAlpha(step_s=NONLINEAR_DEFAULT_STEP_S)
         mesh_period = self.kin.mesh_period_s
         if require_positive(duration_s, "duration_s") < mesh_period:
             raise InputError(f"duration_s = {duration_s:g} s: shorter than one mesh period ({mesh_period:.4g} s)")

@@ -45,6 +45,12 @@ from gearfault.gears.planetary import PlanetaryGearSet
 
 DampingModel = Literal["modal", "stiffness", "mass"]
 
+#: Default generalized-alpha step [s]: the largest step of 5 us / 2^k whose acceleration output has <= 1 % RMS
+#: error on every DOF against a converged run (a step 8x smaller) after the start transient, on the thesis's
+#: simulation gear set: 0.54 % at 0.625 us, 2.2 % at 1.25 us, 37 % at 5 us. The sun is worst: its 11.2 kHz mode,
+#: damped 2 %, amplifies the step's frequency error. ``tests/dynamics/test_planetary.py`` asserts it.
+ROTATIONAL_DEFAULT_STEP_S = 6.25e-7
+
 
 @dataclass(frozen=True, slots=True)
 class Damping:
@@ -392,8 +398,8 @@ class RotationalPlanetaryModel:
         duration_s : float
             Simulated time [s]; at least one mesh period.
         method : GeneralizedAlpha, optional
-            Spectral radius, step and Newton tolerance; the default is rho_inf = 0.8, a 5 us step and a tolerance
-            of 1e-10.
+            Spectral radius, step and Newton tolerance; the default is rho_inf = 0.8, a step of
+            :data:`ROTATIONAL_DEFAULT_STEP_S` (0.625 us) and a tolerance of 1e-10.
         output_every : int
             Keep every n-th step.
         engine : {"numba", "numpy"}
@@ -412,7 +418,7 @@ class RotationalPlanetaryModel:
         ConvergenceError
             If the integration does not converge (see :func:`~gearfault.dynamics.integrators.integrate`).
         """
-        ga = method if method is not None else GeneralizedAlpha(tol=1e-10)
+        ga = method if method is not None else GeneralizedAlpha(step_s=ROTATIONAL_DEFAULT_STEP_S, tol=1e-10)
         mesh_period = self.kin.mesh_period_s
         if require_positive(duration_s, "duration_s") < mesh_period:
             raise InputError(
