@@ -1,6 +1,8 @@
 """benchmark: the 15-DOF planetary model under generalized-alpha, against scipy solve_ivp (Radau, LSODA).
 
-- ``test_genalpha_us_per_step``: 20 000 steps of 5 us (extra_info: us per step; goal <= 2 us on 2 cores);
+- ``test_genalpha_us_per_step``: 20 000 steps of 5 us (extra_info: us per step; goal <= 2 us on 2 cores). Its
+  in-run baseline (``finite_difference_over_analytic``) is the same steps with the iteration matrix by finite
+  differences, reused until convergence slows: the model's Newton before it had an analytic matrix;
 - ``test_genalpha_one_carrier_revolution``: one carrier revolution (0.762 s) at 5 us, 10 points per period
   of 20 kHz;
 - ``test_solve_ivp_*``: one mesh period (7.6 ms) with the compiled first-order right-hand side (the same
@@ -12,13 +14,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from gearfault.dynamics.integrators import GeneralizedAlpha
+from gearfault.dynamics.integrators import GeneralizedAlpha, integrate
 from gearfault.dynamics.lin_parker import lin_parker_1999_example
 from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
 from gearfault.gears.examples import thesis_simulation_gearset
@@ -72,6 +75,20 @@ def test_genalpha_us_per_step(benchmark):
         benchmark.extra_info["us_per_step"] = benchmark.stats.stats.median / n_steps * 1e6
     benchmark.extra_info["goal_us_per_step"] = 2.0
     assert np.all(np.isfinite(sol.acceleration))
+    # the in-run baseline: finite-difference iteration matrix, modified Newton (same residual, same predictor)
+    fd_kernel = dataclasses.replace(MODEL.kernel(), iteration_matrix=None, refresh_every=0)
+    q0, v0 = MODEL.initial_state()
+    a0 = sol.acceleration[:, 0].copy()
+    times, fd = [], None
+    for _ in range(3 if benchmark.stats is not None else 1):
+        t0 = time.perf_counter()
+        fd = integrate(fd_kernel, q0, v0, a0, method=GeneralizedAlpha(step_s=H), n_steps=n_steps, output_every=20)
+        times.append(time.perf_counter() - t0)
+    benchmark.extra_info["finite_difference_iterations_per_step"] = fd.statistics["newton_iterations_per_step"]
+    if benchmark.stats is not None:
+        benchmark.extra_info["finite_difference_over_analytic"] = float(np.median(times)) / benchmark.stats.stats.median
+    scale = np.abs(fd.acceleration).max(axis=1)
+    assert np.max(np.abs(fd.acceleration - sol.acceleration).max(axis=1) / scale) < 1e-4  # the same solution
 
 
 def test_genalpha_one_carrier_revolution(benchmark):

@@ -38,7 +38,7 @@ def _unique_keys(pairs: list[tuple[str, Any]], what: str = "--params") -> dict[s
 
 
 def _json_arg(text: str, what: str = "--params") -> dict[str, Any]:
-    from gearfault.io.config import MAX_CONFIG_DEPTH
+    from gearfault.core.validation import MAX_CONFIG_DEPTH
 
     try:
         value = json.loads(text, object_pairs_hook=lambda pairs: _unique_keys(pairs, what))
@@ -59,8 +59,6 @@ def _json_arg(text: str, what: str = "--params") -> dict[str, Any]:
 
 def _params(args: argparse.Namespace) -> dict[str, Any]:
     if args.params_file:
-        from gearfault.io.config import load_yaml
-
         if str(args.params_file).endswith(".json"):
             # JSON as JSON: YAML 1.1 would read a number such as 4e-06 (no decimal point) as a string
             try:
@@ -68,6 +66,8 @@ def _params(args: argparse.Namespace) -> dict[str, Any]:
             except (OSError, UnicodeDecodeError) as exc:
                 raise ConfigError(f"--params-file {args.params_file}: cannot be read ({exc})") from None
             return _json_arg(text, f"--params-file {args.params_file}")
+        from gearfault.io.config import load_yaml  # jsonschema and PyYAML, which a JSON file does not need
+
         return load_yaml(args.params_file)
     return _json_arg(args.params)
 

@@ -28,6 +28,8 @@ require_choice
     A string that is one of the allowed values.
 float_array
     A value as a float array, with an :class:`InputError` naming it when it is not numeric.
+MAX_CONFIG_DEPTH
+    The deepest nesting of mappings and lists a config file or ``--params`` may have (16).
 
 Files and serialisation
 -----------------------

@@ -17,6 +17,10 @@ import numpy as np
 
 from gearfault.core.errors import InputError
 
+#: the deepest nesting of mappings and lists a config file (or ``--params``) may have; here, not in
+#: :mod:`gearfault.io.config`, so that every job reads its JSON parameters without importing jsonschema
+MAX_CONFIG_DEPTH = 16
+
 
 def _fmt(value: Any) -> str:
     return repr(value)

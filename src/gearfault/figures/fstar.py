@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from gearfault.figures.style import axis_label, exempt, new_figure, save, unit_text
-from gearfault.io.codecs.diagnosis import DistanceArtefact, LocalizationArtefact
 from gearfault.io.codecs.fstar import FstarModelArtefact, OrderGridArtefact, PsdArtefact
+
+if TYPE_CHECKING:  # the distance figure's inputs; importing their codec at run time would load the diagnosis layer
+    from gearfault.io.codecs.diagnosis import DistanceArtefact, LocalizationArtefact
 
 
 def _label(condition: str, synthetic: bool) -> str:

@@ -48,9 +48,7 @@ import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.validation import require_choice, require_int, require_non_negative, require_positive
-from gearfault.dynamics.integrators import GeneralizedAlpha
 from gearfault.dynamics.lin_parker import LinParkerModel
-from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
 from gearfault.gears.examples import thesis_rig_gearset
 from gearfault.gears.kinematics import kinematics, speed_ratio
 from gearfault.gears.mesh_line import planetary_mesh_line
@@ -478,6 +476,11 @@ def simulate_dynamic_parts(record: DynamicRecord, rng: np.random.Generator) -> D
     InputError
         For an argument out of range (naming it), or a gear set the rotational model refuses.
     """
+    # The planetary model and its compiled kernels load here, not at import: the stages that read this module's
+    # conditions and parameters without simulating (TSA, detection, the study's summaries) do not pay for numba.
+    from gearfault.dynamics.integrators import GeneralizedAlpha
+    from gearfault.dynamics.planetary_rotational import Damping, RotationalPlanetaryModel
+
     if not isinstance(rng, np.random.Generator):
         raise InputError(f"rng = {rng!r}: pass a numpy.random.Generator (e.g. numpy.random.default_rng(seed))")
     g, p, dur = record.gearset, record.params, record.duration_s

@@ -220,11 +220,12 @@ def run_figure_fstar(what: str, artefacts: list[str | Path], out: str | Path, pa
         If ``what`` is none of the four.
     """
     from gearfault.figures import fstar as fig
-    from gearfault.io.codecs.diagnosis import DISTANCE, LOCALIZATION
     from gearfault.io.codecs.fstar import FSTAR_MODEL, ORDER_GRID, PSD
 
     dpi = int(params.get("dpi", 120))
     if what == "distance":
+        from gearfault.io.codecs.diagnosis import DISTANCE, LOCALIZATION  # the diagnosis layer, for this one only
+
         if len(artefacts) != 2:
             raise InputError("gearfault figure-fstar distance: --inputs DISTANCE LOCALIZATION")
         return fig.distance_figure(DISTANCE.read(artefacts[0]), LOCALIZATION.read(artefacts[1]), out, dpi=dpi)
