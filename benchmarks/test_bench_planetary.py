@@ -1,10 +1,11 @@
 """benchmark: the 15-DOF planetary model under generalized-alpha, against scipy solve_ivp (Radau, LSODA).
 
-- ``test_genalpha_us_per_step``: 20 000 steps of 5 us (extra_info: us per step; goal <= 2 us on 2 cores). Its
+- ``test_genalpha_us_per_step``: 20 000 steps of the default step (extra_info: us per step; goal <= 2 us on 2
+  cores). Its
   in-run baseline (``finite_difference_over_analytic``) is the same steps with the iteration matrix by finite
   differences, reused until convergence slows: the model's Newton before it had an analytic matrix;
-- ``test_genalpha_one_carrier_revolution``: one carrier revolution (0.762 s) at 5 us, 10 points per period
-  of 20 kHz;
+- ``test_genalpha_one_carrier_revolution``: one carrier revolution (0.762 s) at the default step, output at
+  20 kHz;
 - ``test_solve_ivp_*``: one mesh period (7.6 ms) with the compiled first-order right-hand side (the same
   residual and mass matrix) at rtol 1e-3, against gen-alpha at the largest step whose error (against a DOP853
   rtol 1e-11 reference) is no worse: matched accuracy. extra_info holds the errors and the time ratio.
@@ -23,11 +24,11 @@ from scipy.integrate import solve_ivp
 
 from gearfault.dynamics.integrators import GeneralizedAlpha, integrate
 from gearfault.dynamics.lin_parker import lin_parker_1999_example
-from gearfault.dynamics.planetary_nonlinear import NonlinearPlanetaryModel
+from gearfault.dynamics.planetary_nonlinear import NONLINEAR_DEFAULT_STEP_S, NonlinearPlanetaryModel
 from gearfault.gears.examples import thesis_simulation_gearset
 
 MODEL = NonlinearPlanetaryModel(thesis_simulation_gearset(), lin_parker_1999_example(3), points_per_mesh=64)
-H = 5e-6
+H = NONLINEAR_DEFAULT_STEP_S  # the step users run (1.25 us: <= 1 % RMS acceleration error)
 
 
 @pytest.fixture(scope="module")
@@ -75,18 +76,26 @@ def test_genalpha_us_per_step(benchmark):
         benchmark.extra_info["us_per_step"] = benchmark.stats.stats.median / n_steps * 1e6
     benchmark.extra_info["goal_us_per_step"] = 2.0
     assert np.all(np.isfinite(sol.acceleration))
-    # the in-run baseline: finite-difference iteration matrix, modified Newton (same residual, same predictor)
-    fd_kernel = dataclasses.replace(MODEL.kernel(), iteration_matrix=None, refresh_every=0)
+    # The in-run baseline: the iteration matrix by finite differences, reused until convergence slows (same
+    # residual, same predictor). Timed alternately with the analytic matrix, so that a noisy host slows both alike.
+    kernel = MODEL.kernel()
+    fd_kernel = dataclasses.replace(kernel, iteration_matrix=None, refresh_every=0)
     q0, v0 = MODEL.initial_state()
     a0 = sol.acceleration[:, 0].copy()
-    times, fd = [], None
+    method = GeneralizedAlpha(step_s=H)
+    times: dict[str, list[float]] = {"analytic": [], "fd": []}
+    runs = {}
     for _ in range(3 if benchmark.stats is not None else 1):
-        t0 = time.perf_counter()
-        fd = integrate(fd_kernel, q0, v0, a0, method=GeneralizedAlpha(step_s=H), n_steps=n_steps, output_every=20)
-        times.append(time.perf_counter() - t0)
+        for name, k in (("analytic", kernel), ("fd", fd_kernel)):
+            t0 = time.perf_counter()
+            runs[name] = integrate(k, q0, v0, a0, method=method, n_steps=n_steps, output_every=20)
+            times[name].append(time.perf_counter() - t0)
+    fd = runs["fd"]
     benchmark.extra_info["finite_difference_iterations_per_step"] = fd.statistics["newton_iterations_per_step"]
     if benchmark.stats is not None:
-        benchmark.extra_info["finite_difference_over_analytic"] = float(np.median(times)) / benchmark.stats.stats.median
+        benchmark.extra_info["finite_difference_over_analytic"] = float(
+            np.median(times["fd"]) / np.median(times["analytic"])
+        )
     scale = np.abs(fd.acceleration).max(axis=1)
     assert np.max(np.abs(fd.acceleration - sol.acceleration).max(axis=1) / scale) < 1e-4  # the same solution
 
@@ -95,13 +104,13 @@ def test_genalpha_one_carrier_revolution(benchmark):
     t_rev = 1 / abs(MODEL.kin.carrier_speed_hz)
     sol = benchmark.pedantic(
         MODEL.simulate,
-        kwargs=dict(duration_s=t_rev, method=GeneralizedAlpha(step_s=H), output_every=10),
+        kwargs=dict(duration_s=t_rev, method=GeneralizedAlpha(step_s=H), output_every=40),
         rounds=3,
         iterations=1,
     )
     benchmark.extra_info["carrier_revolution_s"] = t_rev
     benchmark.extra_info.update(sol.statistics)
-    assert sol.time_s[-1] == pytest.approx(t_rev, abs=2 * H * 10)
+    assert sol.time_s[-1] == pytest.approx(t_rev, abs=2 * H * 40)
 
 
 @pytest.mark.parametrize("method", ["Radau", "LSODA"])

@@ -156,6 +156,20 @@ def _deflections(q, i, cb, sb, pr, grad_s, grad_r):  # pragma: no cover - compil
     return delta_s, delta_r
 
 
+@numba.njit(cache=True, inline="always")
+def _table_index(tables, t, dt):  # pragma: no cover - compiled
+    """(i0, i1, fr): the two table columns around t and the weight of the second, shared by every mesh's table."""
+    p = tables.shape[1]
+    x = t / dt
+    i0 = int(math.floor(x))
+    fr = x - i0
+    i0 = i0 % p
+    i1 = i0 + 1
+    if i1 == p:
+        i1 = 0
+    return i0, i1, fr
+
+
 @numba.njit(cache=True)
 def _table(tables, j, t, dt):  # pragma: no cover - compiled
     p = tables.shape[1]
@@ -185,6 +199,7 @@ def _residual_into(q, v, a, t, pr, phis, tables, force, out, gs, gr):  # pragma:
     out[5] += i_c * a[5]
     thd = v[5]
     thdd = a[5]
+    i0, i1, fr = _table_index(tables, t, dt)
     for i in range(npl):
         o = 6 + 3 * i
         b = q[5] + phis[i]
@@ -211,8 +226,8 @@ def _residual_into(q, v, a, t, pr, phis, tables, force, out, gs, gr):  # pragma:
         out[o + 2] += rot
         # meshes: the gradients are nonzero on DOFs 0-5 and the planet's own three only
         d_s, d_r = _deflections(q, i, cb, sb, pr, gs, gr)
-        k_s = _table(tables, i, t, dt)
-        k_r = _table(tables, npl + i, t, dt)
+        k_s = tables[i, i0] * (1.0 - fr) + tables[i, i1] * fr
+        k_r = tables[npl + i, i0] * (1.0 - fr) + tables[npl + i, i1] * fr
         vs = 0.0
         vr = 0.0
         for k in range(6):
@@ -255,6 +270,7 @@ def _iteration_matrix_into(q, v, t, pr, phis, tables, bp, gp, s, gs, gr):  # pra
     s[4, 4] = bp * mc + cks * kc
     s[5, 5] = bp * i_c
     thd = v[5]
+    i0, i1, fr = _table_index(tables, t, dt)
     for i in range(npl):
         o = 6 + 3 * i
         b = q[5] + phis[i]
@@ -300,8 +316,8 @@ def _iteration_matrix_into(q, v, t, pr, phis, tables, bp, gp, s, gs, gr):  # pra
         _gyro_column(s, o + 1, o, -2.0 * gm * thd, 0.0, cb, sb, rc + xi, eta)
         # meshes: (1 + gp beta) k g g^T on the nine DOFs a mesh touches (0-5 and o..o+2)
         _deflections(q, i, cb, sb, pr, gs, gr)
-        cs = cks * _table(tables, i, t, dt)
-        cr = cks * _table(tables, npl + i, t, dt)
+        cs = cks * (tables[i, i0] * (1.0 - fr) + tables[i, i1] * fr)
+        cr = cks * (tables[npl + i, i0] * (1.0 - fr) + tables[npl + i, i1] * fr)
         for a in range(o + 3):
             if 6 <= a < o:
                 continue
