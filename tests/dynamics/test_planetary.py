@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 import scipy.linalg
+from scipy.integrate import solve_ivp
 
 from gearfault.core.errors import InputError
 from gearfault.dynamics.integrators import ConvergenceError, GeneralizedAlpha
@@ -416,31 +417,47 @@ def test_compiled_15dof_kernel_equals_the_numpy_integrator(non):
     assert np.max(np.abs(ours.displacement - ref.displacement) / dscale) < 1e-5  # Newton tolerances differ
 
 
-def _acceleration_error(model, h, tol, reference_steps=8, duration_s=0.04, transient_s=0.015):
-    """Worst-DOF RMS error of the acceleration output at step h after the transient, relative to the DOF's RMS,
-    against the same model at h / reference_steps; both sampled every 10 us."""
-    out = {}
-    for step in (h, h / reference_steps):
-        every = round(1e-5 / step)
-        sol = model.simulate(duration_s=duration_s, method=GeneralizedAlpha(step_s=step, tol=tol), output_every=every)
-        out[step] = sol.acceleration[:, sol.time_s > transient_s]
-    a, ref = out[h], out[h / reference_steps]
-    n = min(a.shape[1], ref.shape[1])
-    err = np.sqrt(np.mean((a[:, :n] - ref[:, :n]) ** 2, axis=1)) / np.sqrt(np.mean(ref[:, :n] ** 2, axis=1))
-    return float(err.max())
+def _dop853_acceleration(model, kind, duration_s):
+    """The acceleration as a function of time from scipy's DOP853, an integrator independent of ours, on the
+    model's first-order form (rtol 1e-9: far below the errors measured)."""
+    if kind == "nonlinear":
+        rhs, y0 = model.first_order_rhs()
+    else:
+        system, n = model.system(), model.n_dof
+        m_inv, outer = np.linalg.inv(system.mass), np.einsum("ji,jk->jik", system.springs, system.springs)
+
+        def rhs(t, y):  # M a = f - C(t) v - K(t) d, as LinearTimeVaryingSystem.matrices has C and K
+            km = np.tensordot(system.spring_stiffness(t), outer, 1)
+            c, k = system.damping + system.stiffness_damping * km, system.stiffness + km
+            return np.concatenate([y[n:], m_inv @ (system.force - c @ y[n:] - k @ y[:n])])
+
+        y0 = np.concatenate([model.static_deflection(), np.zeros(n)])
+    ref = solve_ivp(rhs, (0, duration_s), y0, method="DOP853", rtol=1e-9, atol=1e-13, dense_output=True)
+    n = model.n_dof
+    return lambda times: np.array([rhs(t, ref.sol(t))[n:] for t in times]).T
 
 
-@pytest.mark.analytic
+@pytest.mark.crosscheck
 @pytest.mark.parametrize(
     ("kind", "h", "tol"),
     [("rotational", ROTATIONAL_DEFAULT_STEP_S, 1e-10), ("nonlinear", NONLINEAR_DEFAULT_STEP_S, 1e-7)],
 )
 def test_default_step_keeps_the_acceleration_within_one_percent(kind, h, tol):
-    """The default step is the largest of 5 us / 2^k with <= 1 % RMS acceleration error on every DOF against a
-    converged run after the start transient: its double exceeds 1 %."""
+    """Against scipy's DOP853 at rtol 1e-9, after the start transient, the default step's acceleration output has
+    <= 1 % RMS error on every DOF (15-DOF 0.49 %, rotational 0.54 %); its double has more (2.0 %, 2.2 %): the
+    default is the largest step of 5 us / 2^k that keeps 1 %, and the error is second order."""
     model = RotationalPlanetaryModel(G, P) if kind == "rotational" else NonlinearPlanetaryModel(G, P)
-    at_default = _acceleration_error(model, h, tol)
-    at_double = _acceleration_error(model, 2 * h, tol, reference_steps=16)
-    assert at_default <= 0.01
-    assert at_double > 0.01
-    assert at_double / at_default == pytest.approx(4.0, rel=0.15)  # second order
+    duration_s, transient_s = 0.04, 0.015
+    exact = _dop853_acceleration(model, kind, duration_s)
+    err = {}
+    for step in (h, 2 * h):
+        sol = model.simulate(
+            duration_s=duration_s, method=GeneralizedAlpha(step_s=step, tol=tol), output_every=round(1e-5 / step)
+        )
+        late = sol.time_s > transient_s
+        ref = exact(sol.time_s[late])
+        a = sol.acceleration[:, late]
+        err[step] = float(np.max(np.sqrt(np.mean((a - ref) ** 2, axis=1) / np.mean(ref**2, axis=1))))
+    assert err[h] <= 0.01
+    assert err[2 * h] > 0.01
+    assert err[2 * h] / err[h] == pytest.approx(4.0, rel=0.15)  # second order

@@ -39,8 +39,8 @@ this model's compiled residual kernel (:meth:`NonlinearPlanetaryModel.kernel`) a
 matrix ``S = beta' M + gamma' C_t + K_t`` (:func:`_iteration_matrix_into`: everything but the geometric and
 centripetal stiffness and ``d(M a)/dq``, which slow Newton's contraction to about 1e-6 per correction), formed
 anew every :data:`REFRESH_EVERY` steps and whenever convergence slows. The code evaluates the angles psi through
-their sines and cosines (the unit vectors between centres), which is the same formula without atan2. The mesh stiffness is the rotational model's
-(:class:`~gearfault.dynamics.mesh_excitation.PlanetaryMeshExcitation`).
+their sines and cosines (the unit vectors between centres), which is the same formula without atan2. The mesh
+stiffness is the rotational model's (:class:`~gearfault.dynamics.mesh_excitation.PlanetaryMeshExcitation`).
 """
 
 from __future__ import annotations
@@ -80,7 +80,7 @@ _P_LEN = 22
 #: cost (forming S and its LU) is about two corrections'.
 REFRESH_EVERY = 16
 #: Default generalized-alpha step [s]: the largest step of 5 us / 2^k whose acceleration output has <= 1 % RMS
-#: error on every DOF against a converged run (a step 8x smaller) after the start transient, on the thesis's
+#: error on every DOF against scipy's DOP853 (rtol 1e-9) after the start transient, on the thesis's
 #: simulation gear set: 0.49 % at 1.25 us, 2.0 % at 2.5 us, 7.7 % at 5 us (the error falls as step^2).
 #: ``tests/dynamics/test_planetary.py`` asserts it.
 NONLINEAR_DEFAULT_STEP_S = 1.25e-6

@@ -46,7 +46,7 @@ from gearfault.gears.planetary import PlanetaryGearSet
 DampingModel = Literal["modal", "stiffness", "mass"]
 
 #: Default generalized-alpha step [s]: the largest step of 5 us / 2^k whose acceleration output has <= 1 % RMS
-#: error on every DOF against a converged run (a step 8x smaller) after the start transient, on the thesis's
+#: error on every DOF against scipy's DOP853 (rtol 1e-9) after the start transient, on the thesis's
 #: simulation gear set: 0.54 % at 0.625 us, 2.2 % at 1.25 us, 37 % at 5 us. The sun is worst: its 11.2 kHz mode,
 #: damped 2 %, amplifies the step's frequency error. ``tests/dynamics/test_planetary.py`` asserts it.
 ROTATIONAL_DEFAULT_STEP_S = 6.25e-7
