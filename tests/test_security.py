@@ -2,8 +2,9 @@
 
 1. A scan of the syntax trees (not a grep) of every Python file in ``src/``, ``workflow/``,
    ``benchmarks/`` and ``tests/``: YAML is read only by ``yaml.safe_load`` (no ``yaml.load``,
-   ``unsafe_load``, ``full_load``, no ``Loader=``; the one other reader is ``yaml.SafeLoader``'s node
-   API in ``gearfault/io/config.py``, which composes nodes to find repeated keys and builds no object);
+   ``unsafe_load``, ``full_load``, no ``Loader=``; the other readers are in ``gearfault/io/config.py``:
+   ``yaml.SafeLoader``'s node API, which composes nodes to find repeated keys and builds no object, and
+   ``yaml.CSafeLoader``, libyaml's build of the same safe loader, for the project's own schema);
    no ``pickle``, ``cPickle``, ``dill``, ``marshal`` or ``shelve``; no ``eval``, ``exec`` or ``compile``
    builtins (save the listed uses in ``tests/test_docs.py``, which runs the documentation's own
    examples); no ``np.load(..., allow_pickle=True)``. The Snakefile and the ``.smk`` rules are not
@@ -85,8 +86,8 @@ def scan_python(source: str, rel: str) -> list[str]:
         elif isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in yaml_names:
             if node.attr in UNSAFE_YAML:
                 bad(node, f"yaml.{node.attr}")
-            if node.attr == "SafeLoader" and rel not in SAFE_LOADER_USERS:
-                bad(node, "yaml.SafeLoader outside io/config.py (use yaml.safe_load)")
+            if node.attr in ("SafeLoader", "CSafeLoader") and rel not in SAFE_LOADER_USERS:
+                bad(node, f"yaml.{node.attr} outside io/config.py (use yaml.safe_load)")
         elif isinstance(node, ast.Call):
             f = node.func
             if isinstance(f, ast.Name) and f.id in BUILTINS:
@@ -131,6 +132,7 @@ VIOLATIONS = [
     "from yaml import load\nload(s)",
     "from yaml import *",
     "import yaml\nyaml.SafeLoader(s)",
+    "import yaml\nyaml.CSafeLoader(s)",
     "import pickle",
     "import cPickle",
     "from dill import loads",

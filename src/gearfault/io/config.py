@@ -61,10 +61,15 @@ def config_schema() -> dict[str, Any]:
     dict
         The parsed schema (JSON Schema draft 2020-12, with the project's ``unit`` keyword).
     """
-    # libyaml's safe loader when PyYAML has it (0.17 s against 0.65 s for this file, in every job); the same data
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    # libyaml's safe loader where PyYAML was built with it (0.17 s against 0.65 s for this file, in every job):
+    # yaml.safe_load's own steps, with the C class of the same safe loader
+    safe_loader = yaml.CSafeLoader if yaml.__with_libyaml__ else yaml.SafeLoader
     with open(SCHEMA_PATH, encoding="utf-8") as fh:
-        return yaml.load(fh, Loader=loader)  # noqa: S506 - a safe loader
+        loader = safe_loader(fh)
+        try:
+            return loader.get_single_data()
+        finally:
+            loader.dispose()
 
 
 def load_yaml(path: str | Path) -> dict[str, Any]:
