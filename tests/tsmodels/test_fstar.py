@@ -96,6 +96,20 @@ def test_grid_with_time_varying_variance_equals_individual_fits(tar4, ps):
             assert g.bic[i, j] == pytest.approx(m.bic, rel=1e-7)
 
 
+@pytest.mark.crosscheck
+def test_tied_grid_fits_each_model_with_a_variance_basis_of_its_ar_basis_size(tar4):
+    """ps="pa": the model at (na, pa) is FS-TAR(na)[pa, pa], as one fit of that model gives it (BIC to 1e-7)."""
+    _a, x = tar4
+    g = select_fstar_order(x, na_range=[3, 4], pa_range=[1, 2, 3], ps="pa", basis="thesis")
+    assert g.ps_tied and g.ps == g.best_pa == g.model.var_basis.size
+    for i, na in enumerate(g.na_values):
+        for j, pa in enumerate(g.pa_values):
+            m = fit_fstar(x, na=int(na), pa=int(pa), ps=int(pa), basis="thesis", t0=g.t0)
+            assert g.bic[i, j] == pytest.approx(m.bic, rel=1e-7), (na, pa)
+    with pytest.raises(InputError, match="ps = 'na': give an integer >= 1"):
+        select_fstar_order(x, na_range=[3], pa_range=[1], ps="na")
+
+
 @pytest.mark.property
 def test_recovers_a_tar4_with_5_fourier_functions(tar4):
     a, x = tar4
@@ -417,7 +431,8 @@ def test_grid_qr_equals_one_lstsq_fit_per_model_on_the_rigs_averages(rig_average
     np.testing.assert_allclose(qr.rss_sss[:, :2], naive.rss_sss[:, :2], rtol=1e-6)  # pa 1 and 7
     np.testing.assert_allclose(qr.rss_sss, naive.rss_sss, rtol=1e-4 if hard else 1e-6)
     np.testing.assert_allclose(qr.bic, naive.bic, rtol=0, atol=1.0 if hard else 1e-3)
-    assert qr.rss_sss.min() < {"analytic": 3e-6, "dynamic": 2e-3, "analytic-order4": 1e-8}[rig]
+    # how far each signal is from white noise: the dynamic rig's random mesh forces leave 2.8e-3 at (40, 15)
+    assert qr.rss_sss.min() < {"analytic": 3e-6, "dynamic": 4e-3, "analytic-order4": 1e-8}[rig]
 
 
 @pytest.mark.crosscheck

@@ -24,7 +24,10 @@ large factorisation costs what one fit of the largest model costs, and the per-p
 k <= na_max pa_max instead of O(N' k^2): on the workflow's own 8 192-sample averages, where every pa of
 the Gram path falls back, the whole grid costs about one QR of the 8 192 x 600 regressor.
 With a time-varying variance (ps > 1) each model's residual series is formed from the same factor and
-the variance fitted by IRLS.
+the variance fitted by IRLS. ``ps="pa"`` ties the variance basis to the AR basis, FS-TAR(na)[pa, pa]: one
+functional subspace of size pa for every trajectory, as the thesis's extended model FS-TAR(na)[13, 13] has
+(section 7.1.1). A planet that passes the sensor changes the innovations' variance as much as the dynamics,
+and a grid with a constant variance cannot see that part of the non-stationarity.
 """
 
 from __future__ import annotations
@@ -82,9 +85,11 @@ class OrderGrid:
     model : FSTARResult
         The chosen model refitted by QR on the same sample.
     ps : int
-        Size of every model's variance basis.
+        Size of the chosen model's variance basis (every model's, unless ``ps_tied``).
     family : str
         Family of the AR and variance bases.
+    ps_tied : bool
+        Each model's variance basis had the size of its AR basis (FS-TAR(na)[pa, pa]).
     """
 
     na_values: np.ndarray
@@ -99,6 +104,7 @@ class OrderGrid:
     model: FSTARResult
     ps: int
     family: str
+    ps_tied: bool = False
 
     def minimum_on_edges(self) -> tuple[str, ...]:
         """The edges of the grid that its BIC minimum lies on, where a wider grid might move it.
@@ -133,7 +139,7 @@ def select_fstar_order(
     *,
     na_range: Sequence[int] | range,
     pa_range: Sequence[int] | range,
-    ps: int = 1,
+    ps: int | str = 1,
     basis: str = "thesis",
     variance: str = "irls",
     method: str = "qr",
@@ -149,8 +155,9 @@ def select_fstar_order(
     na_range, pa_range : sequences of int
         The AR orders and AR basis sizes to try (deduplicated and sorted). The thesis's grid is na = 2..40
         and pa = 1..15.
-    ps : int
-        Size of the (complete) variance basis of every model; 1 is a constant variance.
+    ps : int or "pa"
+        Size of the (complete) variance basis of every model; 1 is a constant variance. ``"pa"`` gives each
+        model a variance basis of its AR basis size, FS-TAR(na)[pa, pa], and the BIC counts both.
     basis : str
         Family of the AR and variance bases.
     variance : {"irls", "ols"}
@@ -179,7 +186,10 @@ def select_fstar_order(
     a = checked_signal(x, name)
     nas = _range(na_range, "na_range")
     pas = _range(pa_range, "pa_range")
-    n_s = require_int(ps, "ps", minimum=1)
+    tied = isinstance(ps, str)
+    if tied and ps != "pa":
+        raise InputError(f"ps = {ps!r}: give an integer >= 1 (one variance basis for every model) or 'pa' (tied)")
+    n_s = int(pas[-1]) if tied else require_int(ps, "ps", minimum=1)
     require_choice(basis, FAMILIES, "basis")
     require_choice(method, ("gram", "qr", "lstsq"), "method")
     na_max, pa_max = int(nas[-1]), int(pas[-1])
@@ -200,7 +210,7 @@ def select_fstar_order(
     scale = float(np.sqrt(np.mean(a**2)))
     xs = a / scale
     g_a = Basis.complete(basis, pa_max).evaluate(n)
-    g_s = Basis.complete(basis, n_s).evaluate(n)[:, t0:]
+    g_s_full = Basis.complete(basis, n_s).evaluate(n)[:, t0:]  # a complete basis: size p is its first p rows
     phi = ar_regressors(xs, na_max, g_a, t0)  # (N', na_max pa_max), Fortran order
     y = xs[t0:]
     sss = float(np.sum(a[t0:] ** 2))
@@ -228,10 +238,12 @@ def select_fstar_order(
             found = tri.rss(nas, pa)
         rss, resid_of, solver = found
         solvers.append(solver)
+        n_sj = int(pa) if tied else n_s
+        g_s = g_s_full[:n_sj]
         for jn, na in enumerate(nas):
             k = int(na) * int(pa)
             c2 = scale**2  # back to the data's units: e scales by scale, sigma^2 by scale^2
-            if n_s == 1:
+            if n_sj == 1:
                 s2 = rss[jn] * c2 / n_used
                 ll = -0.5 * n_used * (np.log(2 * np.pi * s2) + 1.0)
                 printed = n_used * np.log(s2) + n_used / s2 + k * log_n  # sum e^2 / s2^2 = N' / s2
@@ -241,14 +253,15 @@ def select_fstar_order(
                 sig = g_s.T @ vf.s
                 ll = gaussian_loglik(e * scale, sig * c2)
                 printed = bic_thesis_printed(e * scale, sig * c2, k, n_used)
-            bic_t[jn, jp] = -2.0 * ll + (k + n_s) * log_n
+            bic_t[jn, jp] = -2.0 * ll + (k + n_sj) * log_n
             bic_p[jn, jp] = printed
             rss_t[jn, jp] = rss[jn] * c2 / sss
         if progress is not None:
             progress(jp + 1, pas.size)
     jn, jp = np.unravel_index(int(np.nanargmin(bic_t)), bic_t.shape)
     best_na, best_pa = int(nas[jn]), int(pas[jp])
-    model = fit_fstar(a, na=best_na, pa=best_pa, ps=n_s, basis=basis, t0=t0, variance=variance, name=name)
+    best_ps = best_pa if tied else n_s
+    model = fit_fstar(a, na=best_na, pa=best_pa, ps=best_ps, basis=basis, t0=t0, variance=variance, name=name)
     return OrderGrid(
         na_values=nas,
         pa_values=pas,
@@ -260,8 +273,9 @@ def select_fstar_order(
         t0=t0,
         solver=tuple(solvers),
         model=model,
-        ps=n_s,
+        ps=best_ps,
         family=basis,
+        ps_tied=tied,
     )
 
 
