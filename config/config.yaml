@@ -214,7 +214,7 @@ measured:                      # chapters 4-7 data: the built-in synthetic rig (
 fstar:                         # chapters 5-7: FS-TAR on each condition's TSA (results/fstar/)
   na_range: [2, 40]            # BIC grid of the thesis (Fig 7.1)
   pa_range: [1, 15]
-  ps_grid: 1
+  ps_grid: pa                  # FS-TAR(na)[pa, pa]: one functional subspace for the AR and the variance (thesis)
   basis: thesis                # eq 7.1 as printed; 'fourier' is the periodic, orthogonal family
   extended_basis: 13           # APD starts from FS-TAR(na)[13,13] (thesis)
   apd_threshold: null          # null: whole path, minimum BIC

@@ -22,7 +22,7 @@ measured:
   duration_s: 1.2
   long_average_revs: 2
   samples_per_rev: 2048
-  dynamic_rig: {snr_db: 30.0}   # 7 revolutions: a quieter sensor keeps the one-revolution lines clear of noise
+  dynamic_rig: {snr_db: 30.0, random_force_rms_n: 0.0}   # 7 revolutions average too little of the random mesh forces: CI keeps the one-revolution lines clear of them
   compare_rigs: []              # the side-by-side table has its own test (tests/stages/test_reproduction.py)
 fstar:
   na_range: [2, 12]

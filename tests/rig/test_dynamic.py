@@ -6,6 +6,9 @@
   hunting-period TSA nearly all of it;
 - the healthy one-revolution TSA, band-passed as the workflow does and modelled by AR(32), leaves RSS/SSS between
   1e-4 and 1e-2 (the thesis: 1e-3);
+- on that TSA the BIC of the thesis's grid, FS-TAR(na)[pa, pa] over eq 7.1's basis, has its minimum inside the grid
+  and non-stationary (the thesis: n_a = 32, p_a = 9), and a grid with a constant variance, or the rig without its
+  random mesh forces, leaves a stationary AR;
 - the same seed gives the same samples.
 """
 
@@ -31,7 +34,7 @@ from gearfault.rig.dynamic import (
 )
 from gearfault.rig.transfer import HousingMode
 from gearfault.signals import SpeedReference, bandpass, synchronous_average
-from gearfault.tsmodels import fit_fstar
+from gearfault.tsmodels import fit_fstar, select_fstar_order
 
 G = thesis_rig_gearset()
 QUIET = without_noise()
@@ -116,17 +119,45 @@ def test_a_planet_fault_repeats_at_the_hunting_period(quiet_healthy, quiet_missi
 
 
 @pytest.mark.analytic
-def test_the_healthy_tsa_leaves_the_thesis_prediction_error_to_an_ar32():
-    """At the default noise levels and the workflow's processing (10 Hz - 10 kHz band-pass of the schema's order,
-    8192-point carrier TSA over 8.2 s), AR(32) leaves RSS/SSS in [1e-4, 1e-2] (thesis section 7.1.1: 1e-3)."""
+def _workflow_tsa(params: DynamicRigParameters | None = None) -> np.ndarray:
+    """The healthy one-revolution TSA as the workflow makes it: 10 Hz - 10 kHz band-pass of the schema's order,
+    8192-point carrier TSA over 8.2 s."""
     measured = config_schema()["properties"]["measured"]["properties"]
     order = measured["bandpass_order"]["default"]
-    rec = simulate_dynamic_recording(condition="healthy", duration_s=8.2, rng=np.random.default_rng(20261214))
+    rec = simulate_dynamic_recording(
+        condition="healthy", duration_s=8.2, rng=np.random.default_rng(20261214), params=params
+    )
     x = bandpass(rec.signal, fs_hz=rec.fs_hz, low_hz=10.0, high_hz=10000.0, order=order)
     carrier = rec.speed.on_shaft("carrier", ratio=speed_ratio(G, rec.speed.shaft, "carrier"))
-    avg = synchronous_average(x, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192)
-    rss_sss = fit_fstar(avg.average, na=32, pa=1, ps=1).rss_sss
+    return synchronous_average(x, fs_hz=rec.fs_hz, speed=carrier, samples_per_rev=8192).average
+
+
+@pytest.fixture(scope="module")
+def healthy_tsa() -> np.ndarray:
+    return _workflow_tsa()
+
+
+def test_the_healthy_tsa_leaves_the_thesis_prediction_error_to_an_ar32(healthy_tsa):
+    """At the default noise levels, AR(32) leaves RSS/SSS in [1e-4, 1e-2] (thesis section 7.1.1: 1e-3)."""
+    rss_sss = fit_fstar(healthy_tsa, na=32, pa=1, ps=1).rss_sss
     assert 1e-4 <= rss_sss <= 1e-2, rss_sss
+
+
+def test_the_bic_minimum_lies_inside_the_grid_and_is_non_stationary(healthy_tsa):
+    """The tied grid FS-TAR(na)[pa, pa] over eq 7.1's basis (the workflow's default grid, here on na 24..40 and
+    pa 1..12) has its minimum inside, at pa > 1, clear of the best stationary AR by more than 100. On this draw it
+    is the thesis's (32, 9); the default record of ``make reproduce`` is another draw (docs/user-guide.md).
+
+    The two parts of the rig that make it so are checked by taking them away: with a constant variance (ps = 1)
+    the same TSA selects a stationary AR, and so does the rig without its random mesh forces and direct route."""
+    grid = dict(na_range=range(24, 41), pa_range=range(1, 13), basis="thesis")
+    tied = select_fstar_order(healthy_tsa, ps="pa", **grid)
+    assert tied.minimum_on_edges() == () and 24 < tied.best_na < 40 and 1 < tied.best_pa < 12
+    stationary_margin = float(np.nanmin(tied.bic[:, 0]) - np.nanmin(tied.bic))
+    assert stationary_margin > 100.0, stationary_margin
+    assert select_fstar_order(healthy_tsa, ps=1, **grid).best_pa == 1
+    plain = dataclasses.replace(DynamicRigParameters(), random_force_rms_n=0.0, direct_path_gain_m_s2_per_n=0.0)
+    assert select_fstar_order(_workflow_tsa(plain), ps="pa", **grid).best_pa == 1
 
 
 def test_the_same_seed_gives_the_same_samples():

@@ -554,6 +554,9 @@ properties:
           crack_depth_ratio: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.8, default: 0.3, description: Root-crack depth over tooth thickness (condition root_crack).}
           planet_fault_flanks: {type: string, unit: "-", enum: [both, ring, sun], default: both, description: The planet tooth's flanks a planet fault acts on.}
           bearing_path_gain: {type: number, unit: "1", minimum: 0, default: 0.3, description: Weight of the carrier-bearing route against a planet beneath the sensor.}
+          direct_path_gain_m_s2_per_n: {type: number, unit: m s-2 N-1, minimum: 0, default: 0.1, description: "Accelerance of the ring segment beneath the sensor to the dynamic ring-mesh force of a planet there (assumed: flat, the segment's mass line); 0 for no direct route."}
+          direct_path_decay_rad: {type: number, unit: rad, exclusiveMinimum: 0, default: 0.3, description: Angle round the ring over which the direct route falls by 1/e (assumed).}
+          random_force_rms_n: {type: number, unit: N, minimum: 0, default: 50.0, description: "RMS of the white random part of every ring-mesh force in the record's band (roughness, friction, oil film; independent per planet): the innovations of the TSA's models. The calibration against the thesis's RSS/SSS (docs/user-guide.md)."}
           sensor_angle_rad: {type: number, unit: rad, default: 0.0, description: Angle of the sensor on the ring from planet 0's position at t = 0 (counter-clockwise).}
           housing_modes:
             type: array
@@ -577,7 +580,7 @@ properties:
                 damping_ratio: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, description: Modal damping ratio.}
                 gain_m_s2_per_n: {type: number, unit: m s-2 N-1, exclusiveMinimum: 0, description: "Modal accelerance gain (acceleration per newton above the resonance)."}
                 path_decay_rad: {type: number, unit: rad, exclusiveMinimum: 0, default: 1.0, description: Angle over which a ring-mesh force's contribution to the mode falls by 1/e round the ring.}
-          snr_db: {type: number, unit: dB, default: 10.0, description: "Broadband noise at the sensor, relative to the gear vibration (sensor noise and the machine's non-synchronous vibration)."}
+          snr_db: {type: number, unit: dB, default: 40.0, description: "White noise of the sensor and its amplifier, relative to the gear vibration (the machine's own random vibration is random_force_rms_n)."}
           speed_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.2, default: 0.003, description: RMS of the slow random speed fluctuation.}
           load_fluctuation: {type: number, unit: "1", minimum: 0, exclusiveMaximum: 0.5, default: 0.02, description: RMS of the slow random load fluctuation.}
           fluctuation_bandwidth_hz: {type: number, unit: Hz, exclusiveMinimum: 0, default: 0.5, description: Bandwidth of both fluctuations.}
@@ -666,7 +669,7 @@ properties:
         maxItems: 2
         default: [1, 15]
         description: "AR basis sizes of the BIC grid, [first, last] inclusive (thesis 1-15)."
-      ps_grid: {type: integer, unit: "1", minimum: 1, default: 1, description: Variance basis size of every grid model (1 is a constant variance).}
+      ps_grid: {type: [integer, string], unit: "1", minimum: 1, pattern: "^pa$", default: pa, description: "Variance basis size of every grid model: an integer (1 is a constant variance), or pa for FS-TAR(na)[pa, pa], a variance basis of each model's AR basis size (the thesis's one functional subspace order)."}
       basis: {type: string, unit: "-", enum: [thesis, fourier, legendre, chebyshev], default: thesis, description: "Basis family: thesis eq 7.1 (half-period harmonics), periodic Fourier, Legendre or Chebyshev."}
       extended_basis: {type: integer, unit: "1", minimum: 2, default: 13, description: "Size of the extended AR and variance bases that APD refinement starts from (thesis 13)."}
       apd_threshold: {type: [number, "null"], unit: "1", exclusiveMinimum: 0, default: null, description: "Stop APD elimination before a removal above this APD; null walks the whole path and keeps the minimum-BIC structure."}

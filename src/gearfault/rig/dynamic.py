@@ -21,20 +21,33 @@ RotationalPlanetaryModel`, N + 3 DOFs) of the rig's gear set at the operating po
    forces scale with the load, which the model's linearity makes exact for a load that changes slowly.
 3. **The transfer path** (:mod:`gearfault.rig.transfer`): each planet's ring-mesh force round the ring to the
    sensor both ways, plus the carrier-bearing resultant of all the mesh forces, into a housing with several
-   structural modes between 1 and 10 kHz. Mesh harmonics near a mode dominate the spectrum.
-4. **The measurement chain** (:mod:`gearfault.rig.chain`): a tacho on the input (sun) shaft, optionally one on the
+   structural modes between 1 and 10 kHz. Mesh harmonics near a mode dominate the spectrum. A third, direct route
+   carries the dynamic part of the ring-mesh force of a planet close to the sensor into the ring segment beneath
+   it (``direct_path_gain_m_s2_per_n``, a flat, mass-controlled accelerance, falling off round the ring over
+   ``direct_path_decay_rad``): the sensor hears a passing planet broadband, and the others only through the
+   housing's modes.
+4. **Random mesh forces.** Each ring-mesh force carries a random part (``random_force_rms_n``: surface roughness,
+   friction and the oil film; white, independent per planet) that takes the same three routes. It is what a
+   one-revolution TSA cannot average out completely, and what its AR model cannot predict: the innovations.
+   Since a planet is heard broadband only while it passes the sensor, their variance and their colour change
+   three times per carrier revolution, which is the non-stationarity that FS-TAR models (thesis chapter 7).
+5. **The measurement chain** (:mod:`gearfault.rig.chain`): a tacho on the input (sun) shaft, optionally one on the
    carrier; motor-shaft orders and a line-frequency tone that the gears do not make; broadband sensor noise at an
    SNR. The record is sampled at ``fs_hz`` after an anti-alias decimation of the simulation's doubled rate.
 
 Every record is labelled synthetic (``metadata["synthetic"] = 1``, ``metadata["rig"] = "dynamic"``).
 
-Calibration against the thesis's measured data: with the default noise levels (broadband noise 10 dB below the gear
-vibration, 0.3 % speed and 2 % load fluctuation, the tones below) and the workflow's processing (10 Hz - 10 kHz
-zero-phase band-pass of order 1, 8192-point TSA), the healthy one-revolution TSA, modelled by a stationary AR(32),
-leaves RSS/SSS of order 1e-3, as the thesis's FS-TAR(32) did on its recordings (0.1 %, section 7.1.1);
-``tests/rig/test_dynamic.py`` asserts the band 1e-4 to 1e-2. The band-pass order matters more than the noise: the
-one-revolution TSA averages the noise down 48-fold, and an order-4 band-pass leaves a TSA so smooth that an AR(32)
-predicts it (and band-passed white noise alike) to about 5e-5.
+Calibration against the thesis's measured data. The sensor's own noise is 40 dB below the gear vibration; what
+the one-revolution TSA cannot average out is the machine's random vibration, 50 N RMS per ring mesh through the
+three routes. With the workflow's processing (10 Hz - 10 kHz zero-phase band-pass of order 1, 8192-point TSA) the
+healthy one-revolution TSA, modelled by a stationary AR(32), leaves RSS/SSS of about 3e-3, against the 1e-3 of the
+thesis's FS-TAR(32) on its recordings (section 7.1.1); ``tests/rig/test_dynamic.py`` asserts the band 1e-4 to 1e-2.
+The random part and the direct route together give the thesis's order grid, FS-TAR(na)[pa, pa] over eq 7.1's
+basis, its interior minimum at the thesis's n_a = 32, p_a = 9 on each of the five default conditions (the periodic
+basis: n_a 32-36, p_a = 7, where its functions first hold the planet-pass rate, 3 per revolution). Without them (white
+sensor noise at 10 dB, the housing route alone, as this rig had before) the same grid selects a stationary AR at
+its largest order. The band-pass order matters: the one-revolution TSA averages the noise down 48-fold, and an
+order-4 band-pass leaves a TSA so smooth that an AR(32) predicts it to about 1e-6.
 """
 
 from __future__ import annotations
@@ -141,6 +154,14 @@ class DynamicRigParameters:
         The planet tooth's flanks a planet fault acts on.
     bearing_path_gain : float
         Weight of the carrier-bearing route against a planet beneath the sensor [-].
+    direct_path_gain_m_s2_per_n : float
+        Accelerance of the ring segment beneath the sensor to the dynamic ring-mesh force of a planet there
+        [(m/s^2)/N] (assumed: flat, the segment's mass line).
+    direct_path_decay_rad : float
+        Angle round the ring over which that direct route falls by 1/e [rad] (assumed).
+    random_force_rms_n : float
+        RMS of the white random part of every ring-mesh force in the record's band, 0 to fs/2, independent per
+        planet [N] (assumed: the calibration against the thesis's prediction error, module docstring).
     sensor_angle_rad : float
         Angle of the sensor on the ring, counter-clockwise from planet 0's position at t = 0 [rad].
     housing_modes : tuple of HousingMode
@@ -196,9 +217,12 @@ class DynamicRigParameters:
     crack_depth_ratio: float = 0.3
     planet_fault_flanks: str = "both"
     bearing_path_gain: float = 0.3
+    direct_path_gain_m_s2_per_n: float = 0.1
+    direct_path_decay_rad: float = 0.3
+    random_force_rms_n: float = 50.0
     sensor_angle_rad: float = 0.0
     housing_modes: tuple[HousingMode, ...] = field(default=DEFAULT_HOUSING_MODES)
-    snr_db: float = 10.0
+    snr_db: float = 40.0
     speed_fluctuation: float = 0.003
     load_fluctuation: float = 0.02
     fluctuation_bandwidth_hz: float = 0.5
@@ -232,12 +256,15 @@ class DynamicRigParameters:
             "fluctuation_bandwidth_hz",
             "motor_speed_ratio",
             "line_frequency_hz",
+            "direct_path_decay_rad",
         ):
             require_positive(getattr(self, key), key)
         for key in (
             "input_torque_n_m",
             "gear_damping_ratio",
             "bearing_path_gain",
+            "direct_path_gain_m_s2_per_n",
+            "random_force_rms_n",
             "speed_fluctuation",
             "load_fluctuation",
             "transient_s",
@@ -444,7 +471,8 @@ class DynamicRecordingParts:
     sun_angle_rev : ndarray, shape (n,)
         Sun (input-shaft) angle [rev].
     mesh_forces_n : ndarray, shape (2 N, n)
-        Every mesh's force at the record's samples [N] (sun meshes, then ring meshes).
+        Every mesh's force at the record's samples [N] (sun meshes, then ring meshes; the ring meshes' random
+        part included).
     """
 
     time_s: np.ndarray
@@ -464,7 +492,8 @@ def simulate_dynamic_parts(record: DynamicRecord, rng: np.random.Generator) -> D
     record : DynamicRecord
         The condition, length, fault and rig.
     rng : numpy.random.Generator
-        The only source of randomness: the fluctuations, the tones' phases and the noise, drawn in that order.
+        The only source of randomness: the fluctuations, the random mesh forces, the tones' phases and the noise,
+        drawn in that order.
 
     Returns
     -------
@@ -495,6 +524,10 @@ def simulate_dynamic_parts(record: DynamicRecord, rng: np.random.Generator) -> D
     # 2. slow speed and load, in real time; the gearbox is simulated in the time tau of its mean speed
     xi_speed = slow_fluctuation(rng, t_sim, bandwidth_hz=p.fluctuation_bandwidth_hz, rms=p.speed_fluctuation)
     xi_load = slow_fluctuation(rng, t_sim, bandwidth_hz=p.fluctuation_bandwidth_hz, rms=p.load_fluctuation)
+    n = g.n_planets
+    # white at the simulation's rate, twice the record's: sqrt(over) puts random_force_rms_n in the record's band
+    rms_sim = p.random_force_rms_n * math.sqrt(over)
+    random_ring = rms_sim * rng.standard_normal((n, t_sim.size)) if p.random_force_rms_n else 0.0
     f_c0 = abs(kin.carrier_speed_hz)
     theta_c = cumulative_angle(f_c0 * (1.0 + xi_speed), t_sim, start_rev=f_c0 * p.transient_s)
     tau = theta_c / f_c0
@@ -520,8 +553,8 @@ def simulate_dynamic_parts(record: DynamicRecord, rng: np.random.Generator) -> D
     forces_tau = model.mesh_forces(solution)
     spline = scipy.interpolate.make_interp_spline(solution.time_s, forces_tau.T, k=3)
     forces = spline(tau).T * (1.0 + xi_load)
-    # 3. round the ring and through the bearings, into the housing
-    n = g.n_planets
+    forces[n:] += random_ring
+    # 3. round the ring and through the bearings, into the housing; the segment beneath the sensor directly
     sense = 1.0 if kin.carrier_speed_hz > 0 else -1.0
     psi = np.asarray(g.planet_angles)[:, None]
     angle_from_sensor = psi + sense * 2 * math.pi * theta_c[None, :] - p.sensor_angle_rad
@@ -538,6 +571,10 @@ def simulate_dynamic_parts(record: DynamicRecord, rng: np.random.Generator) -> D
         for mode in p.housing_modes
     ]
     accel = housing_response(per_mode, fs_hz=fs_sim, modes=p.housing_modes)
+    if p.direct_path_gain_m_s2_per_n:
+        dynamic_ring = forces[n:] - forces[n:].mean(axis=1, keepdims=True)  # the static load is no acceleration
+        near = ring_path_weight(angle_from_sensor, decay_rad=p.direct_path_decay_rad)
+        accel += p.direct_path_gain_m_s2_per_n * np.sum(near * dynamic_ring, axis=0)
     vibration = scipy.signal.decimate(accel, over, ftype="fir", zero_phase=True)
     t = t_sim[::over]
     # 4. the measurement chain
@@ -647,11 +684,12 @@ def without_noise(params: DynamicRigParameters | None = None) -> DynamicRigParam
     Returns
     -------
     DynamicRigParameters
-        A copy with SNR 300 dB, no extraneous tones and no speed or load fluctuation.
+        A copy with SNR 300 dB, no random mesh forces, no extraneous tones and no speed or load fluctuation.
     """
     return replace(
         params or DynamicRigParameters(),
         snr_db=300.0,
+        random_force_rms_n=0.0,
         motor_order_amplitudes_m_s2=(),
         line_amplitudes_m_s2=(),
         speed_fluctuation=0.0,

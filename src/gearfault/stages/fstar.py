@@ -56,7 +56,7 @@ from gearfault.tsmodels import (
 )
 
 log = logging.getLogger(__name__)
-GRID_ERRATA = ("E-TS-2", "E-TS-4", "E-TS-7", "E-TS-8")
+GRID_ERRATA = ("E-TS-2", "E-TS-4", "E-TS-5", "E-TS-7", "E-TS-8")
 MODEL_ERRATA = ("E-TS-2", "E-TS-3", "E-TS-4", "E-TS-5", "E-TS-6", "E-TS-7", "E-TS-8")
 
 
@@ -99,7 +99,8 @@ def run_order_grid(stage_config: Mapping[str, Any], tsa_path: str | Path, out: s
     Parameters
     ----------
     stage_config : mapping
-        The config; it reads ``fstar.na_range``, ``fstar.pa_range`` (inclusive ranges), ``fstar.ps_grid``,
+        The config; it reads ``fstar.na_range``, ``fstar.pa_range`` (inclusive ranges), ``fstar.ps_grid`` (an
+        integer, or ``"pa"`` for FS-TAR(na)[pa, pa]),
         ``fstar.basis`` and ``fstar.variance`` (see the module docstring for the checks).
     tsa_path : str or Path
         The condition's TSA artefact; its one-revolution average is modelled, on the angle grid's time-equivalent

@@ -198,10 +198,11 @@ RIG_PHYSICS = {
         "deterministic, so BIC takes the grid's largest order and a constant basis"
     ),
     "dynamic": (
-        "a line-rich average (each mesh-harmonic family splits into the carrier orders McFadden's rule keeps, "
-        "shaped by the housing modes) whose noise the 48-revolution average lowers 48-fold: every further pole pair "
-        "resolves another line, so BIC falls to the grid's largest order; within a revolution the planets' passage "
-        "modulates amplitudes, which a constant AR carries, so p_a stays 1"
+        "the mesh-harmonic lines, shaped by the housing modes, plus the random mesh forces the 48-revolution average "
+        "leaves; a planet is heard broadband only while it passes the sensor, so the innovations' variance and colour "
+        "change three times a revolution, which the tied grid FS-TAR(na)[pa, pa] pays for at p_a = 9 with eq 7.1's "
+        "basis (7 with the periodic one); with a constant variance (fstar.ps_grid = 1) or white sensor noise instead "
+        "of the random forces the lines alone set the order and BIC takes a stationary AR at the grid's largest n_a"
     ),
     "recording": "recorded data",
 }
@@ -245,8 +246,9 @@ def _fstar(data: dict[str, dict[str, dict[type, Any]]], rigs: Sequence[str]) -> 
             why = f"{main} rig: {RIG_PHYSICS.get(main, '')}" if key == "bic" else ""
             if key == "rss" and main == "dynamic":
                 why = (
-                    "calibrated: broadband noise at measured.dynamic_rig.snr_db (default 10 dB below the gear "
-                    "vibration) and a band-pass of measured.bandpass_order (default 1) (E-TS-7)"
+                    "calibrated: random ring-mesh forces of measured.dynamic_rig.random_force_rms_n (default 50 N) "
+                    "through the ring, bearing and direct routes, sensor noise 40 dB below the gear vibration, and a "
+                    "band-pass of measured.bandpass_order (default 1) (E-TS-7)"
                 )
             if key == "harmonics":
                 why = f"the housing modes and the gear train's own modes shape the spectrum ({_e('E-TS-1')}: the PSD formula)"
