@@ -35,6 +35,14 @@ def transfer_path_figure(path: Path) -> Path:
             label=f"{m.frequency_hz / 1e3:.2f} kHz mode (decay {m.path_decay_rad:g} rad)",
         )
     ax.axhline(p.bearing_path_gain, color="k", ls="--", lw=1, label="bearing path (any planet position)")
+    ax.plot(
+        np.degrees(phi),
+        ring_path_weight(phi, decay_rad=p.direct_path_decay_rad),
+        color="k",
+        lw=1.6,
+        ls=":",
+        label=f"direct route into the ring under the sensor (decay {p.direct_path_decay_rad:g} rad)",
+    )
     ax.set(
         xlabel="planet's angle from the sensor (deg)",
         ylabel="weight",
@@ -46,6 +54,7 @@ def transfer_path_figure(path: Path) -> Path:
     f = np.linspace(10, 12000, 4000)
     total = sum(m.accelerance(f) for m in p.housing_modes)
     ax.semilogy(f / 1e3, np.abs(total), lw=1.2, label="housing accelerance (sum of the modes)")
+    ax.axhline(p.direct_path_gain_m_s2_per_n, color="k", ls=":", lw=1.6, label="direct route, a planet beneath the sensor")
     fm = 73 * p.carrier_speed_hz
     for k in range(1, 28):
         ax.axvline(k * fm / 1e3, color="0.8", lw=0.6, zorder=0)
