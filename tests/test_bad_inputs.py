@@ -770,9 +770,9 @@ def m_na_range_not_integer(env):
 def m_na_larger_than_the_data(env):
     return _grid(env, env.tsa, na_range=[2, 2000]), [
         str(env.tsa),
-        "FS-TAR(2000)[3,1] (na_range up to 2000",
+        "FS-TAR(2000)[3,3] (na_range up to 2000",
         "1024-sample record",
-        "lower na_range to at most 146",
+        "lower na_range to at most 145",
     ]
 
 
@@ -780,7 +780,7 @@ def m_pa_larger_than_the_data(env):
     return _grid(env, env.tsa, pa_range=[1, 600]), [
         str(env.tsa),
         "pa_range up to 600",
-        "pa_range to at most 84",
+        "pa_range to at most 72",
     ]
 
 

@@ -198,7 +198,8 @@ def select_fstar_order(
     n_used = n - t0
     if n_used < 2 * (na_max * pa_max + n_s):
         fit_na = (n - 2 * n_s) // (2 * pa_max + 1)  # largest na with n - na >= 2 (na pa_max + ps)
-        fit_pa = ((n - na_max) // 2 - n_s) // na_max  # largest pa at na_max
+        # largest pa at na_max: na pa + ps <= (n - na) / 2, with ps = pa when tied
+        fit_pa = ((n - na_max) // 2) // (na_max + 1) if tied else ((n - na_max) // 2 - n_s) // na_max
         hints = [f"lower na_range to at most {fit_na} at this pa_range"] if fit_na >= 1 else []
         hints += [f"pa_range to at most {fit_pa} at this na_range"] if fit_pa >= 1 else []
         raise InputError(
