@@ -218,6 +218,7 @@ fstar:                         # chapters 5-7: FS-TAR on each condition's TSA (r
   basis: thesis                # eq 7.1 as printed; 'fourier' is the periodic, orthogonal family
   extended_basis: 13           # APD starts from FS-TAR(na)[13,13] (thesis)
   apd_threshold: null          # null: whole path, minimum BIC
+  apd_ar_deviation: mean       # eq 5.20 sums the na lags ('sum'): then every variance function goes first (E-TS-3)
   variance: irls
   psd_frequencies: 1024
   psd_time_step: 8

@@ -9,6 +9,8 @@
 - on that TSA the BIC of the thesis's grid, FS-TAR(na)[pa, pa] over eq 7.1's basis, has its minimum inside the grid
   and non-stationary (the thesis: n_a = 32, p_a = 9), and a grid with a constant variance, or the rig without its
   random mesh forces, leaves a stationary AR;
+- APD from FS-TAR(32)[13, 13] keeps a time-varying variance with the lag-averaged APD, and eq 5.20's sum strips
+  the variance basis first;
 - the same seed gives the same samples.
 """
 
@@ -34,7 +36,7 @@ from gearfault.rig.dynamic import (
 )
 from gearfault.rig.transfer import HousingMode
 from gearfault.signals import SpeedReference, bandpass, synchronous_average
-from gearfault.tsmodels import fit_fstar, select_fstar_order
+from gearfault.tsmodels import fit_fstar, refine_basis, select_fstar_order
 
 G = thesis_rig_gearset()
 QUIET = without_noise()
@@ -158,6 +160,22 @@ def test_the_bic_minimum_lies_inside_the_grid_and_is_non_stationary(healthy_tsa)
     assert select_fstar_order(healthy_tsa, ps=1, **grid).best_pa == 1
     plain = dataclasses.replace(DynamicRigParameters(), random_force_rms_n=0.0, direct_path_gain_m_s2_per_n=0.0)
     assert select_fstar_order(_workflow_tsa(plain), ps="pa", **grid).best_pa == 1
+
+
+def test_apd_keeps_the_variance_that_changes_within_the_revolution(healthy_tsa):
+    """From FS-TAR(32)[13, 13] over eq 7.1's basis, APD with the AR part averaged over the lags (erratum E-TS-3)
+    keeps at least half of the variance functions, at a BIC far below the stationary AR's. Eq 5.20's sum drops all
+    12 removable variance functions before any AR function, and its path never comes back below the stationary
+    AR: the refined model is FS-TAR(32)[1,1]."""
+    kw = dict(na=32, pa_max=13, ps_max=13, basis="thesis")
+    mean = refine_basis(healthy_tsa, **kw)
+    stationary = mean.path[-1]
+    assert (len(stationary.ar_indices), len(stationary.var_indices)) == (1, 1)
+    assert len(mean.var_indices) >= 7, mean.model.structure
+    assert mean.path[mean.chosen_step].bic < stationary.bic - 1000.0
+    summed = refine_basis(healthy_tsa, ar_deviation="sum", **kw)
+    assert [s.removed_kind for s in summed.path[1:13]] == ["var"] * 12
+    assert summed.model.structure == "FS-TAR(32)[1,1]"
 
 
 def test_the_same_seed_gives_the_same_samples():

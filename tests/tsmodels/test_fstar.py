@@ -210,6 +210,19 @@ def test_apd_uses_absolute_denominators():
     assert d == pytest.approx(0.1, rel=1e-9)
 
 
+@pytest.mark.analytic
+def test_apd_averages_the_lags_and_eq_5_20_sums_them():
+    """Three lags off by 10 %, 20 % and 30 %, the variance by 5 %: mean 0.2 + 0.05, eq 5.20's sum 0.6 + 0.05."""
+    t = np.linspace(0, 1, 500)
+    a_in = np.stack([np.cos(2 * np.pi * t) + 2.0] * 3)
+    a_c = a_in * np.array([[0.9], [0.8], [0.7]])
+    s2 = np.full(500, 2.0)
+    assert apd(a_in, s2, a_c, 1.05 * s2) == pytest.approx(0.25, rel=1e-12)
+    assert apd(a_in, s2, a_c, 1.05 * s2, ar_deviation="sum") == pytest.approx(0.65, rel=1e-12)
+    with pytest.raises(InputError, match="ar_deviation"):
+        apd(a_in, s2, a_c, s2, ar_deviation="max")
+
+
 @pytest.mark.property
 def test_fstarma_2sls_recovers_a_tvarma():
     rng = np.random.default_rng(8)
@@ -436,11 +449,13 @@ def test_grid_qr_equals_one_lstsq_fit_per_model_on_the_rigs_averages(rig_average
 
 
 @pytest.mark.crosscheck
-def test_apd_walk_equals_refitting_every_candidate(tar4):
+@pytest.mark.parametrize("deviation", ["mean", "sum"])
+def test_apd_walk_equals_refitting_every_candidate(tar4, deviation):
     """The walk's downdated factor and warm-started variance fits give what refitting every candidate model with
-    fit_fstar gives: the same removal at every step, its APD (eq 5.21 corrected) and BIC to 1e-6 relative."""
+    fit_fstar gives: the same removal at every step, its APD (eq 5.21 corrected, either AR weighting) and BIC to
+    1e-6 relative."""
     _a, x = tar4
-    kw = dict(na=4, pa_max=7, ps_max=3, basis="fourier")
+    kw = dict(na=4, pa_max=7, ps_max=3, basis="fourier", ar_deviation=deviation)
     fast = refine_basis(x, **kw)
     ext = fast.extended
     ar_idx, var_idx = ext.ar_basis.indices, ext.var_basis.indices
@@ -451,7 +466,7 @@ def test_apd_walk_equals_refitting_every_candidate(tar4):
                 ar_c = tuple(i for i in ar_idx if i != j) if kind == "ar" else ar_idx
                 var_c = tuple(i for i in var_idx if i != j) if kind == "var" else var_idx
                 m = fit_fstar(x, na=4, basis=Basis("fourier", ar_c), var_basis=Basis("fourier", var_c), t0=ext.t0)
-                d = apd(ext.a, ext.sigma2, m.a, m.sigma2)
+                d = apd(ext.a, ext.sigma2, m.a, m.sigma2, ar_deviation=deviation)
                 if best is None or d < best[0]:
                     best = (d, kind, j, m.bic, ar_c, var_c)
         d, kind, j, bic_ref, ar_idx, var_idx = best

@@ -673,6 +673,7 @@ properties:
       basis: {type: string, unit: "-", enum: [thesis, fourier, legendre, chebyshev], default: thesis, description: "Basis family: thesis eq 7.1 (half-period harmonics), periodic Fourier, Legendre or Chebyshev."}
       extended_basis: {type: integer, unit: "1", minimum: 2, default: 13, description: "Size of the extended AR and variance bases that APD refinement starts from (thesis 13)."}
       apd_threshold: {type: [number, "null"], unit: "1", exclusiveMinimum: 0, default: null, description: "Stop APD elimination before a removal above this APD; null walks the whole path and keeps the minimum-BIC structure."}
+      apd_ar_deviation: {type: string, unit: "-", enum: [mean, sum], default: mean, description: "The AR part of APD: the mean of the na lags' relative deviations, on the variance part's scale, or their sum as eq 5.20 prints it (which drops the whole variance basis first at na = 32: E-TS-3)."}
       variance: {type: string, unit: "-", enum: [irls, ols], default: irls, description: Innovations-variance estimation (IRLS maximum likelihood after OLS, or OLS only).}
       psd_frequencies: {type: integer, unit: "1", minimum: 16, default: 1024, description: Frequencies of the model PSD map from 0 to fs/2.}
       psd_time_step: {type: integer, unit: "1", minimum: 1, default: 8, description: Samples between the stored times of the PSD map and the frozen modes.}

@@ -221,7 +221,7 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
     ----------
     stage_config : mapping
         The config; it reads ``fstar.basis``, ``fstar.extended_basis`` (size of both extended bases),
-        ``fstar.apd_threshold``, ``fstar.variance``, ``fstar.psd_time_step`` (decimation of the stored frozen
+        ``fstar.apd_threshold``, ``fstar.apd_ar_deviation``, ``fstar.variance``, ``fstar.psd_time_step`` (decimation of the stored frozen
         modes and long model) and ``fstar.long_average`` (whether to model the long average), and the gear set's
         planet count and tooth numbers for the long model's basis.
     tsa_path : str or Path
@@ -257,6 +257,7 @@ def run_model(stage_config: Mapping[str, Any], tsa_path: str | Path, grid_path: 
             basis=f["basis"],
             threshold=f["apd_threshold"],
             variance=f["variance"],
+            ar_deviation=f["apd_ar_deviation"],
             progress=update,
             name=str(tsa_path),
         )

@@ -4,11 +4,15 @@ Start from the extended model FS-TAR(na)[pa_max, ps_max] and keep its trajectori
 (it stays the reference; it is never the previous step). At every step each remaining AR and variance
 function (G_0 is kept) is removed in turn and the model refitted; the averaged percentage deviation
 
-    APD = sum_k sum_t |a_k^in[t] - a_k^c[t]| / sum_t |a_k^in[t]|
+    APD = (1/na) sum_k sum_t |a_k^in[t] - a_k^c[t]| / sum_t |a_k^in[t]|
           + sum_t |sigma2^in[t] - sigma2^c[t]| / sum_t sigma2^in[t]
 
-(erratum E-TS-3: the absolute value in the denominator, no index k on sigma) picks the removal that
-changes the model least. The path records the structure, APD, BIC and RSS/SSS after each removal; the
+(erratum E-TS-3: the absolute value in the denominator, no index k on sigma; the AR part averaged over
+the na lags) picks the removal that changes the model least. Eq 5.20 sums the lags (``ar_deviation="sum"``):
+each variance function is then na times cheaper to remove than an AR one, and at na = 32 the walk strips the
+whole variance basis before it touches the AR basis, so a variance that changes within the revolution is the
+first thing lost. The thesis's own refined FS-TAR(32)[7,11] keeps 11 of its 13 variance functions, which
+the sum cannot give there. The path records the structure, APD, BIC and RSS/SSS after each removal; the
 result is the structure of minimum BIC along it (or the last one before the APD threshold is crossed).
 
 AR removals downdate a QR factor instead of refitting. The current model's regressor is kept factorised
@@ -38,7 +42,7 @@ from threadpoolctl import threadpool_limits
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
-from gearfault.core.validation import require_int, require_positive
+from gearfault.core.validation import require_choice, require_int, require_positive
 from gearfault.tsmodels._common import (
     ar_regressors,
     bic,
@@ -114,7 +118,9 @@ class APDRefinement:
         return self.model.var_basis.indices
 
 
-def apd(a_ref: FloatArray, s2_ref: FloatArray, a_c: FloatArray, s2_c: FloatArray) -> float:
+def apd(
+    a_ref: FloatArray, s2_ref: FloatArray, a_c: FloatArray, s2_c: FloatArray, *, ar_deviation: str = "mean"
+) -> float:
     """Eq 5.21 corrected (E-TS-3): AR deviations over sum |a_k^in|, plus the variance deviation.
 
     Parameters
@@ -125,6 +131,9 @@ def apd(a_ref: FloatArray, s2_ref: FloatArray, a_c: FloatArray, s2_c: FloatArray
         Its innovations variance trajectory sigma2^in[t] [(signal unit)^2].
     a_c, s2_c : ndarray
         The candidate model's trajectories a_k^c[t] and sigma2^c[t], shaped and in units as the reference's.
+    ar_deviation : {"mean", "sum"}
+        The AR part as the mean of the na lags' relative deviations (the default, on the variance part's
+        scale), or their sum, as eq 5.20 prints it.
 
     Returns
     -------
@@ -135,7 +144,9 @@ def apd(a_ref: FloatArray, s2_ref: FloatArray, a_c: FloatArray, s2_c: FloatArray
     d = np.subtract(a_ref, a_c)
     num = np.abs(d, out=d).sum(axis=1)  # in place: a second large temporary costs ten times the arithmetic
     den = np.abs(a_ref).sum(axis=1)
-    ar = float(np.sum(num / np.where(den > 0, den, 1.0)))
+    require_choice(ar_deviation, ("mean", "sum"), "ar_deviation")
+    per_lag = num / np.where(den > 0, den, 1.0)
+    ar = float(np.mean(per_lag) if ar_deviation == "mean" else np.sum(per_lag))
     return ar + float(np.abs(np.subtract(s2_ref, s2_c)).sum() / np.sum(s2_ref))
 
 
@@ -149,6 +160,7 @@ def refine_basis(
     threshold: float | None = None,
     max_removals: int | None = None,
     variance: str = "irls",
+    ar_deviation: str = "mean",
     progress: Callable[[int, int], None] | None = None,
     name: str = "signal",
 ) -> APDRefinement:
@@ -172,6 +184,9 @@ def refine_basis(
         removal whose variance fit fails is skipped, and the walk ends when no removal is left.
     variance : {"irls", "ols"}
         Variance estimation of every model, as in :func:`~gearfault.tsmodels.fstar.fit_fstar`.
+    ar_deviation : {"mean", "sum"}
+        How :func:`apd` weighs the AR part: the mean over the lags (default) or eq 5.20's sum (see the module
+        docstring).
     progress : callable, optional
         progress(step, max_steps) after each removal.
     name : str
@@ -190,7 +205,7 @@ def refine_basis(
         parameters, a singular regressor, a failing variance fit).
     """
     with threadpool_limits(limits=1, user_api="blas"):  # see the module docstring
-        return _refine(x, na, pa_max, ps_max, basis, threshold, max_removals, variance, progress, name)
+        return _refine(x, na, pa_max, ps_max, basis, threshold, max_removals, variance, ar_deviation, progress, name)
 
 
 def _refine(
@@ -202,11 +217,13 @@ def _refine(
     threshold: float | None,
     max_removals: int | None,
     variance: str,
+    ar_deviation: str,
     progress: Callable[[int, int], None] | None,
     name: str,
 ) -> APDRefinement:
     a = checked_signal(x, name)
     n_a = require_int(na, "na", minimum=1)
+    ar_weight = 1.0 / n_a if require_choice(ar_deviation, ("mean", "sum"), "ar_deviation") == "mean" else 1.0
     if basis not in FAMILIES:
         raise InputError(f"basis = {basis!r}: must be one of {', '.join(FAMILIES)}")
     thr = None if threshold is None else require_positive(threshold, "threshold")
@@ -307,7 +324,8 @@ def _refine(
                         # flat enough along a thinned variance basis that a warm start would end elsewhere on it
                 except InputError:
                     continue  # a removal the variance fit cannot survive is not a candidate
-                d = ar_apd + float(np.abs(np.subtract(s2_ref, s2)).sum()) / s2_ref_sum  # = apd(a_ref, s2_ref, a, s2)
+                # = apd(a_ref, s2_ref, a, s2, ar_deviation=ar_deviation)
+                d = ar_weight * ar_apd + float(np.abs(np.subtract(s2_ref, s2)).sum()) / s2_ref_sum
                 if best is None or d < best[0]:
                     best = (d, kind, j, (r_c, z_c, cand_pos, e, ar_apd, s_c, s2, cand_var))
         if best is None:
