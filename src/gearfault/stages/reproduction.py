@@ -250,6 +250,14 @@ def _fstar(data: dict[str, dict[str, dict[type, Any]]], rigs: Sequence[str]) -> 
                     "through the ring, bearing and direct routes, sensor noise 40 dB below the gear vibration, and a "
                     "band-pass of measured.bandpass_order (default 1) (E-TS-7)"
                 )
+            if key == "structure" and main == "dynamic":
+                why = (
+                    "APD from FS-TAR(n_a)[13,13], its AR part averaged over the lags (E-TS-3), keeps most variance "
+                    "functions and few AR ones: the planets' passage changes how loud the random mesh forces are at "
+                    "the sensor more than their colour, because the housing modes keep their frequencies and only "
+                    "their weights move with the planets; the thesis's 7 AR functions point to a transfer path "
+                    "whose resonances moved with the planets"
+                )
             if key == "harmonics":
                 why = f"the housing modes and the gear train's own modes shape the spectrum ({_e('E-TS-1')}: the PSD formula)"
             rows.append(
