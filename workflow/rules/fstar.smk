@@ -1,7 +1,7 @@
 # FS-TAR models of each condition's averages (thesis chapters 5-7): BIC grid, APD-refined model, model PSD.
 
 GRID_KEYS = ("na_range", "pa_range", "ps_grid", "basis", "variance")
-MODEL_KEYS = ("basis", "extended_basis", "apd_threshold", "variance", "psd_time_step", "long_average")
+MODEL_KEYS = ("basis", "extended_basis", "apd_threshold", "apd_ar_deviation", "variance", "psd_time_step", "long_average")
 PSD_KEYS = ("psd_frequencies", "psd_time_step", "n_harmonics")
 
 
