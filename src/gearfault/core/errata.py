@@ -51,11 +51,16 @@ ERRATA: dict[str, str] = {
     "E-TS-1": "Eq 6.5: the model PSD is sigma^2[t] T_s / |A(e^{j 2 pi f T_s}, t)|^2 (the square and T_s were missing).",
     "E-TS-2": "Eq 5.19: BIC uses e^2/sigma^2 (not sigma^4), counts every parameter (na pa + ps) and the "
     "samples used N'; the printed form is not scale invariant and is reported only for comparison.",
-    "E-TS-3": "Eq 5.21: APD divides by sum_t |a_k^in[t]| (absolute value) and the variance term has no index k.",
+    "E-TS-3": (
+        "Eqs 5.20-5.21: APD divides by sum_t |a_k^in[t]| (absolute value), the variance term has no index k, and the "
+        "AR part is averaged over the na lags (the printed sum drops the whole variance basis first; variant: "
+        "fstar.apd_ar_deviation = sum)."
+    ),
     "E-TS-4": "Eq 7.1 basis (half-period harmonics) is not orthogonal as section 5.1.1 says; it is used as "
     "printed ('thesis' family) and a periodic Fourier family is offered.",
     "E-TS-5": "Section 7.1.1 FS-TAR(32)[7,11] after a (32, 9) BIC minimum: read as 7 AR and 11 variance "
-    "functions kept by APD out of 13; the kept indices are recorded.",
+    "functions kept by APD out of 13; the kept indices are recorded. The grid's models are read as "
+    "FS-TAR(na)[pa, pa], one subspace order for the AR and the variance (fstar.ps_grid = pa).",
     "E-TS-6": "Eqs 5.7/5.16 sigma_w^2 = E{e^2}: the innovations variance is time dependent, sigma_w^2[t].",
     "E-TS-7": "RSS/SSS '0.1 %' is a ratio of 1e-3; stored as a ratio, the percent form labelled.",
     "E-TS-8": "Sign convention x[t] + sum a_i[t] x[t-i] = w[t]; statsmodels AutoReg parameters are -a.",
