@@ -260,6 +260,12 @@ def _fstar(data: dict[str, dict[str, dict[type, Any]]], rigs: Sequence[str]) -> 
                 )
             if key == "harmonics":
                 why = f"the housing modes and the gear train's own modes shape the spectrum ({_e('E-TS-1')}: the PSD formula)"
+                if main == "dynamic":
+                    why += (
+                        "; the default housing modes lie at mesh harmonics 6.7, 12.2, 14.8, 18.1 and 21.8, and the "
+                        "direct route, flat in frequency, brings the mesh force's strongest harmonic, the first, "
+                        "to the sensor without a mode"
+                    )
             rows.append(
                 (
                     f"{names[key]}, {c.replace('_', ' ')}",
