@@ -5,7 +5,8 @@
 - ``test_order_grid_rig_average[analytic|dynamic]``: the same grid on the workflow's own one-revolution averages
   of both synthetic rigs (healthy, 8.2 s, 10 Hz - 10 kHz, 8 192 points), where every pa of the Gram path falls
   back; goal <= 0.5 s. extra_info: the Gram path's time in the same run (``gram_over_qr``) and the path each pa
-  took.
+  took. ``tied`` is the workflow's default grid, FS-TAR(na)[pa, pa] with one IRLS variance fit per model (each
+  started from its neighbour's); its extra_info holds its time over the constant-variance grid's in the same run.
 - ``test_apd_rig_average[analytic|dynamic]``: APD from FS-TAR(40)[13,13] on those averages; goal <= 3 s.
   extra_info: the first step refitted candidate by candidate with ``fit_fstar`` in the same run, extrapolated to
   the whole walk's candidate count (``refit_over_walk``). The dynamic rig's cases run only under ``make bench``.
@@ -195,24 +196,28 @@ def _timed_only(benchmark, rig: str) -> None:
         pytest.skip("the dynamic rig's record costs 5 s to simulate: timed under make bench only")
 
 
+@pytest.mark.parametrize("ps", [1, "pa"], ids=["ps1", "tied"])
 @pytest.mark.parametrize("rig", ["analytic", "dynamic"])
-def test_order_grid_rig_average(benchmark, rig_averages, rig):
+def test_order_grid_rig_average(benchmark, rig_averages, rig, ps):
     _timed_only(benchmark, rig)
+    if ps == "pa" and benchmark.disabled:
+        pytest.skip("the tied grid's 546 variance fits: timed under make bench only (tests/tsmodels check them)")
     x = rig_averages(rig)
-    grid = dict(na_range=range(2, 41), pa_range=range(1, 16))
+    grid = dict(na_range=range(2, 41), pa_range=range(1, 16), ps=ps)
     t = time.perf_counter()
     gram = select_fstar_order(x, method="gram", **grid)
     t_gram = time.perf_counter() - t
-    g = benchmark.pedantic(select_fstar_order, args=(x,), kwargs=grid, rounds=5)
+    g = benchmark.pedantic(select_fstar_order, args=(x,), kwargs=grid, rounds=5 if ps == 1 else 3)
     assert set(g.solver) == {"qr"} and (g.best_na, g.best_pa) == (gram.best_na, gram.best_pa)
     np.testing.assert_allclose(g.bic, gram.bic, rtol=0, atol=0.05)  # the Gram path's guard admits 1e-6 of RSS
     t_qr = benchmark.stats.stats.median if benchmark.stats else float("nan")
-    benchmark.extra_info.update(
-        goal_s=0.5,
-        best=(g.best_na, g.best_pa),
-        gram_solvers="".join(s[0] for s in gram.solver),
-        gram_over_qr=t_gram / t_qr,
-    )
+    info = dict(goal_s=0.5, best=(g.best_na, g.best_pa), gram_solvers="".join(s[0] for s in gram.solver))
+    info.update(gram_over_qr=t_gram / t_qr)
+    if ps == "pa" and benchmark.stats:  # what the variance fits cost: the constant-variance grid, same run
+        t = time.perf_counter()
+        select_fstar_order(x, na_range=range(2, 41), pa_range=range(1, 16))
+        info.update(tied_over_constant_variance=t_qr / (time.perf_counter() - t))
+    benchmark.extra_info.update(info)
 
 
 @pytest.mark.parametrize("rig", ["analytic", "dynamic"])

@@ -230,8 +230,9 @@ def fit_variance(
         np.multiply(gs, w * (2.0 * e2 / sig - 1.0), out=work)
         observed = work @ gs.T  # twice the observed information
         try:
-            scipy.linalg.cho_factor(observed, check_finite=False)
-            step = np.linalg.solve(observed, grad)
+            step = scipy.linalg.cho_solve(
+                scipy.linalg.cho_factor(observed, check_finite=False), grad, check_finite=False
+            )
         except np.linalg.LinAlgError:
             fisher = np.multiply(gs, w, out=work) @ gs.T  # twice the expected information
             try:

@@ -27,7 +27,10 @@ With a time-varying variance (ps > 1) each model's residual series is formed fro
 the variance fitted by IRLS. ``ps="pa"`` ties the variance basis to the AR basis, FS-TAR(na)[pa, pa]: one
 functional subspace of size pa for every trajectory, as the thesis's extended model FS-TAR(na)[13, 13] has
 (section 7.1.1). A planet that passes the sensor changes the innovations' variance as much as the dynamics,
-and a grid with a constant variance cannot see that part of the non-stationarity.
+and a grid with a constant variance cannot see that part of the non-stationarity. The variance fits are
+most of a tied grid's cost, so each model's residual series is formed from the lagged signal (na pa N'
+operations, not the largest regressor's na_max pa_max N') and its IRLS starts from the neighbouring model's
+variance, where a few Newton steps reach the maximum that an OLS start reaches in about twice as many.
 """
 
 from __future__ import annotations
@@ -216,7 +219,8 @@ def select_fstar_order(
     y = xs[t0:]
     sss = float(np.sum(a[t0:] ** 2))
     gram = b = None
-    tri = _GridQR(phi, y, na_max, pa_max) if method == "qr" else None
+    pred = _Prediction(xs, g_a, na_max, t0)
+    tri = _GridQR(phi, y, na_max, pa_max, pred) if method == "qr" else None
     if method == "gram":
         gram = scipy.linalg.blas.dsyrk(1.0, phi, trans=1, lower=0)  # upper triangle of Phi^T Phi
         gram = np.triu(gram) + np.triu(gram, 1).T
@@ -226,6 +230,7 @@ def select_fstar_order(
     rss_t = np.full_like(bic_t, np.nan)
     solvers = []
     log_n = float(np.log(n_used))
+    starts: dict[int, FloatArray] = {}  # the last variance fit at each na: where the next one starts
     for jp, pa in enumerate(pas):
         cols = np.array([i * pa_max + j for i in range(na_max) for j in range(pa)])
         found = None
@@ -233,9 +238,9 @@ def select_fstar_order(
             found = _naive(phi, y, cols, nas, pa), None, "lstsq"
         elif method == "gram":
             assert gram is not None and b is not None
-            found = _gram(phi, y, cols, nas, pa, gram, b)
+            found = _gram(phi, y, cols, nas, pa, gram, b, pred)
         if found is None:  # the QR method, or a pa the Gram path cannot trust: the grid's one factorisation
-            tri = tri if tri is not None else _GridQR(phi, y, na_max, pa_max)
+            tri = tri if tri is not None else _GridQR(phi, y, na_max, pa_max, pred)
             found = tri.rss(nas, pa)
         rss, resid_of, solver = found
         solvers.append(solver)
@@ -250,7 +255,14 @@ def select_fstar_order(
                 printed = n_used * np.log(s2) + n_used / s2 + k * log_n  # sum e^2 / s2^2 = N' / s2
             else:
                 e = resid_of(jn) if resid_of is not None else _naive_resid(phi, y, cols[:k])
-                vf = fit_variance(e**2, g_s, method=variance, name=name)
+                # IRLS starts from the neighbouring model's variance (na - 1 at this pa, else na at pa - 1 padded
+                # with a zero coefficient, the same variance): a few Newton steps instead of an OLS fit and ten
+                # (the maximum is the same; the comparison with one fit per model holds the BIC to 1e-7)
+                prev = starts.get(int(nas[jn - 1])) if jn > 0 else None  # this pa's, fitted just before
+                prev = starts.get(int(na)) if prev is None else prev  # the previous pa's at this na
+                start = None if prev is None else np.pad(prev, (0, n_sj - prev.size))
+                vf = fit_variance(e**2, g_s, method=variance, name=name, start=start)
+                starts[int(na)] = vf.s
                 sig = g_s.T @ vf.s
                 ll = gaussian_loglik(e * scale, sig * c2)
                 printed = bic_thesis_printed(e * scale, sig * c2, k, n_used)
@@ -288,8 +300,17 @@ def _gram(
     pa: int,
     gram: FloatArray,
     b: FloatArray,
+    pred: Callable[[FloatArray, int], FloatArray] | None = None,
 ) -> tuple[FloatArray, Callable[[int], FloatArray], str] | None:
-    """RSS for every na at one pa from the Gram matrix, and model jn's residual series; None if untrustworthy."""
+    """RSS for every na at one pa from the Gram matrix, and model jn's residual series; None if untrustworthy.
+    ``pred(theta, pa)`` is Phi theta (default: the product with ``phi``, a single-pa grid's)."""
+    if pred is None:
+
+        def pred(theta: FloatArray, pa: int) -> FloatArray:
+            full = np.zeros(phi.shape[1])
+            full[cols[: theta.size]] = theta
+            return phi @ full
+
     g = gram[np.ix_(cols, cols)]
     d = 1.0 / np.sqrt(np.diag(g))
     ge = g * d[:, None] * d[None, :]
@@ -305,9 +326,7 @@ def _gram(
 
     def resid(k: int) -> FloatArray:
         theta = d[:k] * scipy.linalg.solve_triangular(chol[:k, :k].T, z[:k], lower=False, check_finite=False)
-        full = np.zeros(phi.shape[1])  # scatter into the full regressor: a matrix-vector product, no copy
-        full[cols[:k]] = theta
-        return y - phi @ full
+        return y - pred(theta, pa)
 
     rss_top = float(np.sum(resid(cols.size) ** 2))
     # a posteriori check: the explicit RSS of the largest model against the normal-equations value
@@ -331,12 +350,52 @@ def _nested(
     return rss, resid_of, solver
 
 
+def _product(phi: FloatArray, pa_max: int) -> Callable[[FloatArray, int], FloatArray]:
+    """Phi theta with the lag-major regressor itself, for a lag-major theta of I(pa)."""
+
+    def product(theta: FloatArray, pa: int) -> FloatArray:
+        full = np.zeros(phi.shape[1])
+        na = theta.size // pa
+        full.reshape(-1, pa_max)[:na, :pa] = theta.reshape(na, pa)
+        return phi @ full
+
+    return product
+
+
+class _Prediction:
+    """Phi theta of a grid model without its regressor: for the lag-major theta of FS-TAR(na)[pa],
+
+        (Phi theta)[t] = -sum_j g_j[t] sum_i theta_ij x[t - i],
+
+    one (N' x na) (na x pa) product with the lagged signal, na pa N' multiply-adds. The grid's regressor
+    product costs na_max pa_max N' whatever the model, which made the residual series of the small models as
+    dear as the largest one's."""
+
+    def __init__(self, x: FloatArray, g: FloatArray, na_max: int, t0: int) -> None:
+        n = x.size
+        self.lags = np.stack([x[t0 - i : n - i] for i in range(1, na_max + 1)], axis=1)  # (N', na_max)
+        self.gt = np.ascontiguousarray(g[:, t0:].T)  # (N', pa_max)
+
+    def __call__(self, theta: FloatArray, pa: int) -> FloatArray:
+        """Phi theta for ``theta`` of length na pa, lag-major (the leading na pa columns of I(pa))."""
+        na = theta.size // pa
+        return -np.einsum("tj,tj->t", self.lags[:, :na] @ theta.reshape(na, pa), self.gt[:, :pa])
+
+
 class _GridQR:
     """One Householder QR of the grid's largest regressor, basis-major, with y appended (module docstring)."""
 
-    def __init__(self, phi: FloatArray, y: FloatArray, na_max: int, pa_max: int) -> None:
+    def __init__(
+        self,
+        phi: FloatArray,
+        y: FloatArray,
+        na_max: int,
+        pa_max: int,
+        pred: Callable[[FloatArray, int], FloatArray] | None = None,
+    ) -> None:
         k_all = na_max * pa_max
-        self.phi, self.y, self.na_max, self.pa_max = phi, y, na_max, pa_max
+        self.y, self.na_max, self.pa_max = y, na_max, pa_max
+        self.pred = pred if pred is not None else _product(phi, pa_max)
         self.scale = np.sqrt(np.einsum("ij,ij->j", phi, phi))  # per lag-major column
         bm = np.array([i * pa_max + j for j in range(pa_max) for i in range(na_max)])  # basis-major order
         aug = np.empty((phi.shape[0], k_all + 1), order="F")
@@ -361,9 +420,7 @@ class _GridQR:
 
         def resid(kk: int) -> FloatArray:
             theta = scipy.linalg.solve_triangular(r2[:kk, :kk], z2[:kk], check_finite=False)
-            full = np.zeros(self.phi.shape[1])
-            full[cols[:kk]] = theta / self.scale[cols[:kk]]
-            return self.y - self.phi @ full
+            return self.y - self.pred(theta / self.scale[cols[:kk]], pa)
 
         return _nested(self.rho2 + float(self.tail[k]), z2, nas, pa, resid, "qr")
 
