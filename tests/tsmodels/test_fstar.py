@@ -157,6 +157,25 @@ def test_variance_ols_and_irls_recover_a_known_trajectory():
     assert ll(ml.s) >= ll(ols.s)
 
 
+@pytest.mark.analytic
+def test_a_variance_held_at_the_positivity_boundary_off_the_estimation_sample_is_not_called_converged():
+    """sigma^2[t] = (t - 500)/N on t >= t0 = 1000 with the basis {1, t}: the maximum on the estimation sample puts
+    sigma^2 < 0 at t < 500, which the record's positivity forbids. The halved steps stop on that boundary, a point
+    that depends on the start and is no maximum: converged=False. On the estimation sample alone the maximum is
+    interior and is found."""
+    rng = np.random.default_rng(7)
+    n, t0 = 20000, 1000
+    t = np.arange(n)
+    g = np.vstack([np.ones(n), t / n])
+    sig = (t[t0:] - 500.0) / n
+    e2 = (rng.standard_normal(n - t0) * np.sqrt(sig)) ** 2
+    free = fit_variance(e2, g[:, t0:], method="irls")
+    assert free.converged and (g.T @ free.s)[0] < 0  # the unconstrained maximum is negative at t = 0
+    np.testing.assert_allclose(free.s, [-500.0 / n, 1.0], atol=0.02)
+    held = fit_variance(e2, g[:, t0:], method="irls", positive_on=g)
+    assert not held.converged and np.all(g.T @ held.s > 0)
+
+
 @pytest.mark.crosscheck
 def test_model_psd_equals_freqz_for_frozen_coefficients():
     fs = 2000.0

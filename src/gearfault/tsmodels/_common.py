@@ -182,7 +182,10 @@ def fit_variance(
     otherwise Fisher scoring's (weighted least squares of e2 on the basis with weights 1/sigma^4 at the
     current s: the IRLS step); it is halved until sigma^2 stays positive at every sample and the likelihood
     does not fall. Both converge to the same maximum; Fisher scoring alone creeps there linearly (about 90
-    steps for a 13-function variance basis on a gear average), Newton's steps reach it in about 5.
+    steps for a 13-function variance basis on a gear average), Newton's steps reach it in about 5. Where
+    that maximum would put sigma^2 <= 0 off the estimation sample (``positive_on``), the steps stop at the
+    first boundary point they meet, which is not a maximum and depends on the start: the fit then reports
+    ``converged=False``.
 
     Parameters
     ----------
@@ -239,19 +242,25 @@ def fit_variance(
                 step = np.linalg.solve(fisher, grad)
             except np.linalg.LinAlgError:
                 step = np.linalg.lstsq(fisher, grad, rcond=None)[0]
+        outside = False  # the step was cut because sigma^2 went non-positive off the estimation sample
         for _ in range(60):
             cand = s + step
             sc = gs.T @ cand
-            if np.min(sc) > floor and (chk is gs or np.min(chk.T @ cand) > floor):
-                ll_c = _loglik(e2, sc)
-                if ll_c >= ll - 1e-9 * abs(ll):
-                    break
+            if np.min(sc) > floor:
+                if chk is not gs and np.min(chk.T @ cand) <= floor:
+                    outside = True
+                else:
+                    ll_c = _loglik(e2, sc)
+                    if ll_c >= ll - 1e-9 * abs(ll):
+                        break
             step = step / 2
         else:
             return VarianceFit(s=s, n_iter=it, converged=False, method="irls")
         s, ll, sig = cand, ll_c, sc
         if np.max(np.abs(step)) <= tol * max(np.max(np.abs(s)), 1e-300):
-            return VarianceFit(s=s, n_iter=it, converged=True, method="irls")
+            # a step cut to nothing by positivity where the likelihood does not reach (t < t0) is the boundary, not
+            # a maximum: the halving stops at the first boundary point it meets, which depends on the start
+            return VarianceFit(s=s, n_iter=it, converged=not outside, method="irls")
     return VarianceFit(s=s, n_iter=max_iter, converged=False, method="irls")
 
 
