@@ -5,7 +5,8 @@
 #   make fuzz        the property-based tests with fresh random examples, FUZZ_ROUNDS times (failures kept in
 #                    .hypothesis/ and replayed first; `make test` always draws the same, seeded examples)
 #   make test-portability  the numerical tests under each OpenBLAS kernel (Haswell, SkylakeX, Zen), 1 and 2 BLAS
-#                    threads and numpy's native and AVX2 SIMD paths (results/portability/matrix.md)
+#                    threads and numpy's native and AVX2 SIMD paths, less repeats and combinations no CPU has
+#                    (results/portability/matrix.md)
 #   make test-install  `pip install .` alone (no extras, no pins) into a fresh venv per Python of PYTHON_VERSIONS,
 #                    then scripts/install_check.py there: the library and the CLI stages work without Snakemake
 #   make test-pythons  the test suite, bar the workflow runs, in a pinned venv per Python of PYTHON_VERSIONS

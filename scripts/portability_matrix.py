@@ -10,7 +10,9 @@ machine:
 
 A test that passes under every combination does not depend on a particular machine's rounding. Core types the CPU
 cannot execute (SkylakeX without AVX-512) are skipped and listed as such; forcing them would only die of an illegal
-instruction.
+instruction. So are combinations that would repeat a run bit for bit (a core type for which OpenBLAS reports a
+kernel already run: "Zen" is Haswell in this build) and those no machine has (the SkylakeX kernel with numpy's AVX2
+loops): an AVX-512 Intel machine then makes 6 runs instead of 12, an AVX2 machine 2 instead of 4.
 
 Usage: ``python scripts/portability_matrix.py [--out results/portability] [pytest args ...]`` (``make
 test-portability``). Exit status 1 if any combination fails.
@@ -82,6 +84,21 @@ def blas_architecture(env: dict[str, str]) -> str:
     return "/".join(json.loads(r.stdout)) if r.returncode == 0 else f"error: {r.stderr.strip()[-200:]}"
 
 
+def _redundant(core: str, arch: str, threads: int, simd: str, done: dict[tuple[str, int, str], str]) -> str:
+    """Why a combination need not run, or "" if it must.
+
+    - OpenBLAS runs the same kernel under another core type (this OpenBLAS build gives "Zen" its Haswell kernel):
+      the run would repeat one already made, bit for bit.
+    - An AVX-512 kernel with numpy's AVX2 loops: no machine computes that way, since a CPU that runs the SkylakeX
+      kernel has AVX-512 and numpy uses it there. Each such run cost 6-7 minutes of CI's 90.
+    """
+    if (arch, threads, simd) in done:
+        return f"skipped: under {core} OpenBLAS runs its {arch} kernel, as in the {done[arch, threads, simd]} run above"
+    if core == "SkylakeX" and simd == "AVX2":
+        return "skipped: no CPU runs the SkylakeX kernel with numpy's AVX2 loops (it has AVX-512, which numpy uses)"
+    return ""
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=REPO / "results" / "portability")
@@ -95,6 +112,7 @@ def main(argv: list[str] | None = None) -> int:
         simd_levels.append(("AVX2", " ".join(disable_for_avx2)))
     rows = []
     failed = 0
+    done: dict[tuple[str, int, str], str] = {}  # (kernel OpenBLAS reports, threads, numpy SIMD) -> core type run
     for core, need in CORE_TYPES.items():
         missing = [f for f in need if f not in flags]
         if missing:
@@ -110,6 +128,14 @@ def main(argv: list[str] | None = None) -> int:
                 if disabled:
                     env["NPY_DISABLE_CPU_FEATURES"] = disabled
                 arch = blas_architecture(env)
+                why_not = _redundant(core, arch, threads, simd, done)
+                if why_not:
+                    rows.append(
+                        {"core": core, "threads": threads, "simd": simd, "blas_reported": arch, "status": why_not}
+                    )
+                    print(f"{core:9s} threads={threads} numpy SIMD={simd:6s} BLAS={arch:10s} {why_not}", flush=True)
+                    continue
+                done[(arch, threads, simd)] = core
                 t0 = time.monotonic()
                 r = subprocess.run(
                     [
