@@ -33,9 +33,10 @@ def _same_values(a: np.ndarray, b: np.ndarray) -> bool:
 def compare_artefacts(before: Path, after: Path, ignore: tuple[str, ...]) -> list[str]:
     """The differences between two netCDF artefacts, one line each."""
     out = []
-    with xr.open_dataset(before, engine="netcdf4", decode_times=False) as a, xr.open_dataset(
-        after, engine="netcdf4", decode_times=False
-    ) as b:
+    with (
+        xr.open_dataset(before, engine="netcdf4", decode_times=False) as a,
+        xr.open_dataset(after, engine="netcdf4", decode_times=False) as b,
+    ):
         a.load()
         b.load()
         va, vb = set(map(str, a.variables)), set(map(str, b.variables))

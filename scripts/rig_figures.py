@@ -54,7 +54,9 @@ def transfer_path_figure(path: Path) -> Path:
     f = np.linspace(10, 12000, 4000)
     total = sum(m.accelerance(f) for m in p.housing_modes)
     ax.semilogy(f / 1e3, np.abs(total), lw=1.2, label="housing accelerance (sum of the modes)")
-    ax.axhline(p.direct_path_gain_m_s2_per_n, color="k", ls=":", lw=1.6, label="direct route, a planet beneath the sensor")
+    ax.axhline(
+        p.direct_path_gain_m_s2_per_n, color="k", ls=":", lw=1.6, label="direct route, a planet beneath the sensor"
+    )
     fm = 73 * p.carrier_speed_hz
     for k in range(1, 28):
         ax.axvline(k * fm / 1e3, color="0.8", lw=0.6, zorder=0)

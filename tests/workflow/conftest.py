@@ -3,10 +3,18 @@
 The DAG runs in a temporary working directory with the repository's Snakefile and `.test/config/config.yaml`
 merged over the default config. `workdir` is a local run of the whole DAG; `second_cold_run` is a second cold run,
 in another folder, of every netCDF artefact and Rerun recording the first wrote (not the figures and markdown
-tables, which nothing compares). It goes through Snakemake's SLURM executor on the local test cluster where this
-machine can host one (root, apt-get or SLURM installed) and runs locally otherwise. The determinism test compares
-the two (two cold runs, byte for byte) and the SLURM test checks that the second went through SLURM: one DAG run
-serves both, which keeps `make test` within its budget (the SLURM run takes about 2.5 minutes on 2 cores).
+tables, which nothing compares). Where this machine can host the local test cluster (root, apt-get or SLURM
+installed), the jobs of :data:`SLURM_TARGETS` go through Snakemake's SLURM executor first and a local run in the
+same folder then builds the rest; otherwise all of it runs locally. The determinism test compares the two runs
+(two cold runs, byte for byte) and the SLURM test checks what went through SLURM: one DAG run serves both, which
+keeps `make test` within its budget.
+
+Why a subset through SLURM: each SLURM job starts Snakemake twice (batch step and job step), so the whole ~50-job
+set took 5:20 through SLURM on 2 cores, its jobs' wall times summing to 730 s for 243 s of CPU, where the same
+jobs run locally in about 4 minutes. The subset holds every kind of job the executor must get right: a
+multi-threaded nonlinear simulation, the measured chain from recording to AR(inf) distance for one condition (2
+conditions' recordings and TSAs, grids, models), and the detection study with its reference, record jobs and
+summary: 20 jobs.
 """
 
 from __future__ import annotations
@@ -57,6 +65,15 @@ def snakemake(
 
 def planned_rules(result: subprocess.CompletedProcess) -> set[str]:
     return set(re.findall(r"^(?:local)?rule (\w+):", result.stdout + result.stderr, flags=re.M))
+
+
+#: The targets the SLURM executor builds in `second_cold_run` (20 jobs: module docstring); the kill -9 test builds
+#: the same ones, for the same reason: they hold the long rules.
+SLURM_TARGETS = (
+    "results/planetary/nonlinear_planet_crack.nc",
+    "results/diagnosis/severe_pitting_distance.nc",
+    "results/diagnosis/detection_study.nc",
+)
 
 
 @pytest.fixture(scope="session")
@@ -137,10 +154,11 @@ def _run(cmd: list[str], timeout: float) -> tuple[int, str, float]:
 
 @dataclass(frozen=True)
 class ColdRun:
-    """A finished cold run of the CI DAG: its folder, how it ran, its merged output and wall time."""
+    """A finished cold run of the CI DAG: its folder, how it ran, the merged output of its SLURM part (of the whole
+    run when local) and its wall time."""
 
     path: Path
-    executor: str  # "slurm" or "local"
+    executor: str  # "slurm" (SLURM_TARGETS through SLURM, the rest locally) or "local"
     cluster: Path | None  # the SLURM state folder (logs) when executor == "slurm"
     output: str
     seconds: float
@@ -162,8 +180,13 @@ def second_cold_run(request, workdir, tmp_path_factory) -> ColdRun:
     compared = sorted(
         p.relative_to(workdir).as_posix() for pattern in ("*.nc", "*.rrd") for p in (workdir / "results").rglob(pattern)
     )
-    rc, out, seconds = _run(snakemake_cmd(wd, *args, "--", *compared, cores=2), timeout=HUNG_S)
+    seconds = 0.0
+    out = ""
+    if cluster is not None:
+        rc, out, seconds = _run(snakemake_cmd(wd, *args, "--", *SLURM_TARGETS, cores=2), timeout=HUNG_S)
+        assert rc == 0, out[-5000:]
+    rc, rest, rest_s = _run(snakemake_cmd(wd, "--", *compared, cores=2), timeout=HUNG_S)
+    assert rc == 0, rest[-5000:]
     executor = "slurm" if cluster is not None else "local"
-    print(f"second cold run of the CI DAG ({executor}): {seconds:.0f} s")
-    assert rc == 0, out[-5000:]
-    return ColdRun(wd, executor, cluster, out, seconds)
+    print(f"second cold run of the CI DAG ({executor}): {seconds:.0f} s through SLURM, {rest_s:.0f} s locally")
+    return ColdRun(wd, executor, cluster, out if cluster is not None else rest, seconds + rest_s)

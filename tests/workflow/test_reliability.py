@@ -24,7 +24,7 @@ import pytest
 
 from gearfault.io.artefacts import read_artefact
 from tests.limits import HUNG_S
-from tests.workflow.conftest import snakemake, snakemake_cmd
+from tests.workflow.conftest import SLURM_TARGETS, snakemake, snakemake_cmd
 
 pytestmark = [pytest.mark.workflow, pytest.mark.reliability]
 
@@ -86,11 +86,7 @@ KILL_POINTS = [
 ]
 
 
-TARGETS = [
-    "results/planetary/nonlinear_planet_crack.nc",
-    "results/diagnosis/severe_pitting_distance.nc",
-    "results/diagnosis/detection_study.nc",
-]
+TARGETS = list(SLURM_TARGETS)
 
 
 def test_kill_9_during_long_rules_then_resume_is_byte_identical(workdir, tmp_path):

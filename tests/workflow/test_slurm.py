@@ -3,13 +3,14 @@
 The session fixture `slurm_cluster` (tests/workflow/conftest.py) brings the cluster up with
 scripts/slurm/start_local_slurm.sh (installing the Debian packages when they are missing; the GEARFAULT_SLURM_*
 settings of the environment apply) and stops it at the end only if it was not up before. `second_cold_run` runs
-the CI-sized DAG with profiles/slurm and profiles/slurm-local in a temporary directory; this test checks that its
-jobs went through SLURM (their SLURM job ids, completed with exit status 0 in slurmctld's log), and that every
-results/**/*.nc is byte-identical to the session's cold local run of the same DAG (the `workdir` fixture). The
-determinism test compares the same two runs' recordings.
+the CI-sized DAG's long-rule targets (`SLURM_TARGETS`, 20 jobs) with profiles/slurm and profiles/slurm-local in a
+temporary directory, then the rest of its artefacts locally in the same folder; this test checks that the SLURM
+part's jobs went through SLURM (their SLURM job ids, completed with exit status 0 in slurmctld's log), and that
+every results/**/*.nc is byte-identical to the session's cold local run of the same DAG (the `workdir` fixture),
+the SLURM-built ones among them. The determinism test compares the same two runs' recordings.
 
-On the 2-core CI machine the SLURM run takes 5 to 7 minutes against 2 to 3 for the local run: each of its ~50
-SLURM jobs starts Snakemake twice (batch step and job step), about 3 s of CPU each (docs/cluster.md).
+Each SLURM job starts Snakemake twice (batch step and job step), about 3 s of CPU each (docs/cluster.md): the
+whole ~50-job set took 5:20 through SLURM on the 2-core CI machine, hence the subset.
 """
 
 from __future__ import annotations
@@ -51,7 +52,9 @@ def test_slurm_run_equals_local_run(request, second_cold_run, workdir):
     # Every job that is not a local rule went through SLURM, and SLURM ran it to exit status 0.
     remote_jobs = set(re.findall(r"^rule \w+:\n(?:    .*\n)*?    jobid: (\d+)$", out, flags=re.M))
     submitted = dict(re.findall(r"^Job (\d+) has been submitted with SLURM jobid (\d+)", out, flags=re.M))
-    assert remote_jobs, "no job was planned for SLURM:\n" + out[-3000:]
+    assert len(remote_jobs) >= 12, f"{len(remote_jobs)} jobs planned for SLURM:\n" + out[-3000:]
+    ran = set(re.findall(r"^rule (\w+):", out, flags=re.M))
+    assert {"planetary_case", "fstar_model", "diagnosis_distance", "study_job"} <= ran, ran
     assert set(submitted) == remote_jobs, f"jobs not submitted to SLURM: {sorted(remote_jobs - set(submitted))}"
     ctld_log = (slurm_cluster / "log" / "slurmctld.log").read_text()
     completed = set(re.findall(r"_job_complete: JobId=(\d+) WEXITSTATUS 0$", ctld_log, flags=re.M))

@@ -11,6 +11,7 @@ import re
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -211,7 +212,6 @@ def test_second_run_is_a_no_op(workdir):
 
 
 def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
-    over = tmp_path / "over.yaml"
     # every case but the recordings' redraws a figure (the gallery follows) and rewrites an artefact that the
     # reproduction table reads
     cases = [
@@ -240,11 +240,18 @@ def test_changed_stage_parameter_reruns_only_that_stage(workdir, tmp_path):
         ("detection_study:\n  n_bootstrap: 200\n", {"detection_study", "figure_detection_study"}),
         ("detection_study:\n  na: 6\n", STUDY_RULES),
     ]
-    for text, expected in cases:
+
+    def plan(i: int, text: str) -> set[str]:
+        over = tmp_path / f"over{i}.yaml"
         over.write_text(text)
-        r = snakemake(workdir, "-n", configfiles=(over,))
+        return planned_rules(snakemake(workdir, "-n", configfiles=(over,)))
+
+    # two dry runs at a time (a dry run takes no lock and writes nothing): each is ~7 s of one core's DAG building
+    with ThreadPoolExecutor(2) as pool:
+        planned = list(pool.map(plan, range(len(cases)), [text for text, _ in cases]))
+    for (text, expected), rules in zip(cases, planned, strict=True):
         extra = set() if expected == RECORDING_RULES else REPORT_RULES
-        assert planned_rules(r) == expected | extra | {"all"}, text
+        assert rules == expected | extra | {"all"}, text
 
 
 def test_bad_config_is_one_clear_error(tmp_path):
