@@ -66,11 +66,12 @@ def test_too_short_distance():
 
 
 def test_witnesses_decide_where_the_rate_cannot():
-    """Within one revolution planet and ring share a rate; the separated average that stands out decides,
-    and the decision names it (the study's values: planet contrast 12x, sun 53x, synchronous 24x)."""
+    """Within one revolution planet and ring share a rate; the separated average that rose most over its healthy one
+    decides, and the decision names it (the analytic rig's detection study: planet 9.9x, sun 44x, ring 23x at
+    severity 0.6)."""
     zr_zp = 73 / 24
     one_rev = _peaks(_train(zr_zp, 1), 1)
-    p = localize(one_rev, witnesses={"planet": 11.7, "sun": 1.5, "ring": 1.7}, **GEAR)
+    p = localize(one_rev, witnesses={"planet": 9.9, "sun": 1.0, "ring": 1.1}, **GEAR)
     assert p.component == "planet" and p.decided_by.startswith("planet separation")
     r = localize(one_rev, witnesses={"planet": 1.1, "sun": 11.8, "ring": 23.7}, **GEAR)
     assert r.component == "ring" and r.decided_by.startswith("one-revolution TSA")
@@ -79,12 +80,19 @@ def test_witnesses_decide_where_the_rate_cannot():
     assert s.component == "sun" and "points at planet" in s.decided_by
     # confidence grows with the witness's margin over the runner-up
     assert s.confidence > r.confidence
-    # a missing planet tooth lifts the sun and synchronous averages more than the planet contrast (the DAG's
-    # values); one planet standing out still decides
-    m = localize(one_rev, witnesses={"planet": 40.5, "sun": 64.8, "ring": 106.6}, **GEAR)
+    # a missing planet tooth on the analytic rig raises every average, its own planet's most (the DAG's values)
+    m = localize(one_rev, witnesses={"planet": 3303.0, "sun": 10.1, "ring": 3.7}, **GEAR)
     assert m.component == "planet" and m.decided_by.startswith("planet separation")
     weak = localize(one_rev, witnesses={"planet": 1.2, "sun": 1.3, "ring": 1.1}, **GEAR)
     assert "no separated average stands out" in weak.decided_by
+
+
+def test_a_strong_sun_or_ring_fault_that_also_raises_the_planets_is_not_called_planet():
+    """A sun or ring fault of severity 1.2 on the analytic rig raises the planet-separated averages 3.4 and 3.6 times
+    (past WITNESS_RATIO), its own 980 and 510 times: the witness that rose most decides, none goes first."""
+    one_rev = _peaks(_train(73 / 24, 1), 1)
+    assert localize(one_rev, witnesses={"planet": 3.4, "sun": 980.0, "ring": 1.5}, **GEAR).component == "sun"
+    assert localize(one_rev, witnesses={"planet": 3.6, "sun": 1.9, "ring": 510.0}, **GEAR).component == "ring"
 
 
 def test_sideband_vote_for_the_sun_without_witnesses():
@@ -108,3 +116,20 @@ def test_a_long_distance_alone_is_read_at_its_own_length():
     planet_long = _peaks(_train(73 / 24, 24), 24, n=1024)
     assert localize(ring_long, revolutions=24, **GEAR).component == "ring"
     assert localize(planet_long, revolutions=24, **GEAR).component == "planet"
+
+
+def test_the_planet_witness_is_each_planets_rise_over_its_own_healthy_energy():
+    """analytic: a fault the structure carries to the sensor whichever planet is near raises every planet's separated
+    average alike (the dynamic rig: 2.6-3.7 times at severity 1); the witness is that rise, not 1. A static load-share
+    difference between planets, which the reference has too, cancels; one planet raised alone gives its rise."""
+    from gearfault.diagnosis import WitnessEnergies
+
+    ref = WitnessEnergies(np.array([250.0, 230.0, 280.0]), 1.3, 2.6)
+    every = WitnessEnergies(ref.planet_residual_energy * 2.6, 1.3, 2.6).ratios(ref)
+    assert every == pytest.approx({"planet": 2.6, "sun": 1.0, "ring": 1.0})
+    assert WitnessEnergies(ref.planet_residual_energy.copy(), 1.3, 2.6).ratios(ref)["planet"] == pytest.approx(1.0)
+    one = WitnessEnergies(ref.planet_residual_energy * np.array([1.0, 9.9, 1.0]), 1.3, 2.6).ratios(ref)
+    assert one["planet"] == pytest.approx(9.9)
+    # without the reference's planet energies, the contrast within the record stands in
+    flat = WitnessEnergies(np.zeros(3), 1.3, 2.6)
+    assert WitnessEnergies(np.array([1.0, 4.0, 1.0]), 1.3, 2.6).ratios(flat)["planet"] == pytest.approx(4.0)

@@ -150,3 +150,43 @@ def test_each_location_stands_out_in_its_own_average(chain, condition, location)
     assert faulty.statistics["fstar_variance_ratio"] > 1.1
     assert faulty.statistics["fstar_distance_peak"] > 3 * healthy.statistics["fstar_distance_peak"]
     assert max(healthy.witnesses.values()) < 2.5
+
+
+def test_witnesses_localise_against_the_cells_healthy_null_not_a_fixed_ratio():
+    """analytic: each witness's threshold is its healthy records' 0.9 quantile (higher rule) and the record goes to
+    the witness furthest beyond its null on a log scale. A sun witness of 1.6 against a null of 0.95-1.05 decides
+    (below the fixed 2x rule); a planet rise of 3.4 beside a sun witness of 980 does not; a record with no witness
+    above its threshold keeps the chain's location, and so does a cell whose null is too small for the PFA."""
+    from gearfault.diagnosis.summary import calibrated_locations
+
+    rng = np.random.default_rng(5)
+    group = ["healthy"] * 10 + ["sun", "sun", "planet", "planet", "ring", "ring"]
+    w = {
+        "planet": np.r_[rng.uniform(0.9, 1.4, 10), 1.2, 3.4, 2.6, 3.0, 1.1, 1.2],
+        "sun": np.r_[rng.uniform(0.95, 1.05, 10), 1.6, 980.0, 1.02, 1.0, 1.0, 1.01],
+        "ring": np.r_[rng.uniform(0.95, 1.05, 10), 1.0, 1.5, 1.0, 1.01, 1.01, 1.3],
+    }
+    chain = ["ring"] * 16
+    got = calibrated_locations(chain, w, group=group, cell=[0] * 16, n_cells=1, pfa=0.1)
+    assert got[10:].tolist() == ["sun", "sun", "planet", "planet", "ring", "ring"]
+    # the first ring record's witnesses are all inside their nulls: the chain's answer stands
+    assert w["ring"][14] <= np.quantile(w["ring"][:10], 0.9, method="higher")
+    # a PFA the 10 healthy records cannot set leaves every record with the chain's answer
+    assert calibrated_locations(chain, w, group=group, cell=[0] * 16, n_cells=1, pfa=0.05).tolist() == chain
+    # the summary's accuracy follows the calibrated locations
+    stats = {name: np.r_[np.zeros(10), np.ones(6)] + np.linspace(0, 0.01, 16) for name in STATISTICS}
+    d = StudyDesign(
+        severities=(0.6,),
+        seeds_per_cell=2,
+        n_healthy=10,
+        pfa=0.1,
+        snr_db=(20.0,),
+        speed_fluctuation=(0.01,),
+        n_bootstrap=50,
+    )
+    sev = np.r_[np.zeros(10), np.full(6, 0.6)]
+    kw = dict(group=group, severity=sev, cell=[0] * 16, localized=chain, design=d)
+    plain = summarize_study(stats, **kw, rng=np.random.default_rng(0))
+    calibrated = summarize_study(stats, **kw, witnesses=w, rng=np.random.default_rng(0))
+    assert plain.accuracy[0].tolist() == [0.0, 0.0, 1.0]  # the chain said "ring" throughout
+    assert calibrated.accuracy[0].tolist() == [1.0, 1.0, 1.0]

@@ -369,7 +369,7 @@ def _localization() -> LocalizationArtefact:
         detection=two,
         distance_peak=two,
         distance_mean=two,
-        planet_separation_contrast=two,
+        planet_separation_ratio=two,
         sun_separation_ratio=two,
         synchronous_difference_ratio=two,
         sideband_sun_excess_db=np.array([0.0, 4.5]),

@@ -61,6 +61,8 @@ threshold_at_pfa, detection_rate
     The threshold at a false-alarm probability on the healthy population, and the detection rate there.
 monotonicity, confusion_matrix
     Spearman correlation with severity, and the localisation confusion counts.
+log_null_score
+    How far a ratio lies beyond a healthy null of such ratios, in the null's spread on a log scale.
 
 Study design (gearfault.diagnosis.design; StudyDesign exported here)
 --------------------------------------------------------------------
@@ -88,6 +90,8 @@ StudyRecords
     The per-record table of a study or of one of its jobs.
 summarize_study, StudySummary
     AUCs, detection rates, monotonicity, the confusion matrix and the study's goals.
+calibrated_locations
+    Each record's location by the witness furthest beyond its cell's healthy null.
 """
 
 from __future__ import annotations
@@ -104,6 +108,7 @@ _EXPORTS = {
             "auc_interval",
             "confusion_matrix",
             "detection_rate",
+            "log_null_score",
             "monotonicity",
             "roc_curve",
             "threshold_at_pfa",

@@ -41,6 +41,7 @@ from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_in_open_interval, require_int
 from gearfault.diagnosis.design import STATISTICS, StudyDesign
+from gearfault.diagnosis.detection import log_null_score
 from gearfault.diagnosis.localization import WITNESSES
 from gearfault.diagnosis.study import (
     HealthyReference,
@@ -391,10 +392,7 @@ class Calibration:
         null = self.null_witnesses.get(witness)
         if null is None:
             raise InputError(f"witness {witness!r}: one of {', '.join(self.null_witnesses)}")
-        logs = np.log(null[np.isfinite(null) & (null > 0)])
-        if not (np.isfinite(value) and value > 0) or logs.size < 2:
-            return float("-inf")
-        return float((np.log(value) - logs.mean()) / max(float(logs.std(ddof=1)), 1e-3))
+        return log_null_score(null, value)
 
     def p_value(self, statistic: str, value: float) -> float:
         """(1 + #{null >= value}) / (1 + n_null) of a statistic or witness.

@@ -180,6 +180,37 @@ def threshold_at_pfa(healthy: FloatArray, pfa: float) -> float:
     return float(np.quantile(h, 1 - pfa, method="higher"))
 
 
+def log_null_score(null: FloatArray, value: float) -> float:
+    """How far a positive ratio lies beyond a healthy null of such ratios, in the null's own spread.
+
+    Witness ratios are energies over a reference's: their spread grows with their level, so they are compared on a
+    log scale, where the spread of different witnesses can be set side by side.
+
+    Parameters
+    ----------
+    null : array_like
+        The ratio on healthy records [-]; only its positive finite values count.
+    value : float
+        The observed ratio [-].
+
+    Returns
+    -------
+    float
+        (ln value - mean(ln null)) / sd(ln null) [-], the standard deviation (ddof 1) at least 1e-3; -inf for a value
+        that is not positive and finite, or a null with fewer than 2 usable values.
+
+    Examples
+    --------
+    >>> round(log_null_score([0.5, 1.0, 2.0], 4.0), 6)
+    2.0
+    """
+    v = np.asarray(null, dtype=float).ravel()
+    logs = np.log(v[np.isfinite(v) & (v > 0)])
+    if not (np.isfinite(value) and value > 0) or logs.size < 2:
+        return float("-inf")
+    return float((np.log(value) - logs.mean()) / max(float(logs.std(ddof=1)), 1e-3))
+
+
 def detection_rate(healthy: FloatArray, faulty: FloatArray, *, pfa: float = 0.01) -> tuple[float, float]:
     """(detection rate, threshold) with the threshold set at ``pfa`` on the healthy population.
 

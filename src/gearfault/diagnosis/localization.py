@@ -15,8 +15,8 @@ ring tooth (planet passes)    N                           3
 Within one carrier revolution a planet fault (3.04) and a ring fault (3) cannot be told apart by rate:
 the resolution of a one-revolution record is one cycle per revolution. Over a K-revolution (hunting
 period) record they differ by K (Z_r/Z_p - N) cycles, 73 against 72 for K = 24, which the long-average
-model resolves; McFadden planet separation adds a second, independent witness (one planet stands out for
-a planet fault, none for a ring fault). :func:`localize` scores each candidate by the share of the
+model resolves; McFadden planet separation adds a second, independent witness (the planets' separated
+averages rise over their healthy ones for a planet fault, the one-revolution TSA's for a ring fault). :func:`localize` scores each candidate by the share of the
 distance's periodic energy at its rate and says which evidence decided.
 """
 
@@ -142,7 +142,7 @@ class WitnessEnergies:
         return float(np.max(self.planet_residual_energy) / med) if med > 0 else float("nan")
 
     def ratios(self, reference: WitnessEnergies) -> dict[str, float]:
-        """The witnesses against a healthy reference: planet contrast, sun and synchronous energy ratios.
+        """The witnesses against a healthy reference: the planets' rise, sun and synchronous energy ratios.
 
         Parameters
         ----------
@@ -153,10 +153,11 @@ class WitnessEnergies:
         -------
         dict of str to float
             Keyed by :data:`WITNESSES` [-]: "planet" is the largest of each planet's energy over that planet's
-            in the reference, over the median of those ratios (a static load-share difference between planets,
-            which the reference has too, does not stand out; :attr:`planet_contrast` when the reference's
-            planets hold no energy); "sun" and "ring" the energies over the reference's; NaN where the
-            reference's energy is not positive.
+            in the reference (a static load-share difference between planets, which the reference has too,
+            cancels; a fault on one planet raises its own separated average, and on a gearbox whose structure
+            carries the fault to the sensor whichever planet is near, every planet's: both count);
+            :attr:`planet_contrast` when the reference's planets hold no energy. "sun" and "ring" are the
+            energies over the reference's; NaN where the reference's energy is not positive.
         """
 
         def ratio(a: float, b: float) -> float:
@@ -165,9 +166,7 @@ class WitnessEnergies:
         ref_planets = np.asarray(reference.planet_residual_energy, dtype=float)
         mine = np.asarray(self.planet_residual_energy, dtype=float)
         if ref_planets.shape == mine.shape and np.all(ref_planets > 0):
-            per_planet = mine / ref_planets
-            med = float(np.median(per_planet))
-            planet = float(np.max(per_planet) / med) if med > 0 else float("nan")
+            planet = float(np.max(mine / ref_planets))
         else:
             planet = self.planet_contrast
         return {
@@ -221,13 +220,13 @@ WITNESS_RATIO = 2.0
 #: Sun-order sideband lines risen this many dB more than the carrier-only lines count for the sun.
 SIDEBAND_SUN_EXCESS_DB = 3.0
 #: The witnesses, each named after the component it testifies for: "planet" is the largest planet-separated residual
-#: energy over the median planet's, each taken relative to the same planet's in the healthy reference (a static
-#: load-share difference is not a fault), "sun" the sun-separated residual energy over the healthy reference's, and "ring"
-#: the energy of the one-revolution TSA's difference signal (carrier-synchronous: a ring fault survives it in full)
-#: over the healthy reference's.
+#: energy, each taken relative to the same planet's in the healthy reference (a static load-share difference is not a
+#: fault), "sun" the sun-separated residual energy over the healthy reference's, and "ring" the energy of the
+#: one-revolution TSA's difference signal (carrier-synchronous: a ring fault survives it in full) over the healthy
+#: reference's.
 WITNESSES = ("planet", "sun", "ring")
 _WITNESS_LABELS = {
-    "planet": "planet separation (largest planet over the median planet)",
+    "planet": "planet separation (most raised planet residual over its healthy one)",
     "sun": "sun separation (sun residual over the healthy one)",
     "ring": "one-revolution TSA (synchronous difference energy over the healthy one)",
 }
@@ -412,9 +411,10 @@ def decide_location(
     """The component the evidence points at.
 
     Three witnesses from the separated averages decide where the rates cannot (planet against ring within one
-    revolution): the planet if one planet's separated average stands out from the others by :data:`WITNESS_RATIO`
-    (a sun or ring fault reaches every planet alike), else the sun or the ring, whichever average stands out more
-    against the healthy reference, if it does by :data:`WITNESS_RATIO`. The sideband table adds a vote for the sun
+    revolution): whichever of the planet, sun and ring averages rose most over the healthy reference's, if it rose by
+    :data:`WITNESS_RATIO` or more. No witness goes first: a strong sun or ring fault also raises the planet-separated
+    averages (a sun fault of severity 1.2 on the analytic rig, 3.4 times), and a planet fault the others, each less
+    than its own. The sideband table adds a vote for the sun
     when the sun-order lines rose :data:`SIDEBAND_SUN_EXCESS_DB` or more above the carrier-only lines (the thesis's
     conclusion: combine the spectra with the models); it decides only when no finite witness is given.
 
@@ -464,10 +464,9 @@ def decide_location(
     )
     strength_factor = 1.0 if calibrated else min(ev.detection / detection_threshold, 1.0)
     if given and given.get(top, 0.0) >= WITNESS_RATIO:
-        # the margin over the runner-up of the same kind: planet against 1 (no planet stands out), sun
-        # against ring and ring against sun
-        rest = sorted((v for k, v in given.items() if k not in (top, "planet")), reverse=True)
-        runner = 1.0 if top == "planet" or not rest else rest[0]
+        # the margin over the runner-up witness (1 when no other rose)
+        rest = sorted((v for k, v in given.items() if k != top), reverse=True)
+        runner = rest[0] if rest else 1.0
         # how far the winner's witness stands above the runner-up's, on a log scale: 10x apart -> 1
         margin = float(np.clip(np.log10(given[top] / max(runner, 1.0)), 0.0, 1.0))
         confidence = float(np.clip((0.5 + 0.5 * margin) * strength_factor, 0, 1))
@@ -485,14 +484,12 @@ def _finite_witnesses(ev: LocalizationEvidence) -> dict[str, float]:
 
 
 def _witness_top(given: Mapping[str, float]) -> str:
-    """The witness that speaks first: one planet standing out is a planet fault's alone (a sun or ring fault reaches
-    every planet alike: planet contrast 1.0-1.3 in the detection study at any severity), while any strong fault
-    lifts the sun and synchronous averages over the healthy ones (a missing planet tooth: 65x and 107x). So the
-    planet witness decides first; the sun and ring witnesses then compare with each other."""
-    if given.get("planet", 0.0) >= WITNESS_RATIO:
-        return "planet"
-    rest = {k: v for k, v in given.items() if k != "planet"}
-    return max(rest, key=rest.get) if rest else "planet"
+    """The witness that rose most over its healthy reference. They are all energy ratios against the same reference,
+    and each component's fault raises its own witness most: on the analytic rig a planet fault of severity 1.2 raises
+    its planet's average 205 times and the sun's 1.9; a sun fault the sun's 980 times and the planets' 3.4 at most; on
+    the dynamic rig, which carries a planet fault to the sensor whichever planet is near, a planet fault of severity 1
+    raises every planet's 2.6 to 3.7 times and the sun's and ring's not at all."""
+    return max(given, key=given.get)
 
 
 def explain_location(evidence: LocalizationEvidence, decision: LocalizationDecision) -> str:

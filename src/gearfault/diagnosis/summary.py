@@ -16,7 +16,13 @@ import numpy as np
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.diagnosis.design import CLASSICAL_STATISTICS, FSTAR_STATISTICS, STATISTICS, StudyDesign
-from gearfault.diagnosis.detection import auc_interval, confusion_matrix, monotonicity, threshold_at_pfa
+from gearfault.diagnosis.detection import (
+    auc_interval,
+    confusion_matrix,
+    log_null_score,
+    monotonicity,
+    threshold_at_pfa,
+)
 from gearfault.diagnosis.localization import CANDIDATES, WITNESSES
 from gearfault.diagnosis.study import RecordResult
 
@@ -198,6 +204,80 @@ class StudySummary:
     goals: dict[str, object] = field(default_factory=dict)
 
 
+def calibrated_locations(
+    localized: Sequence[str],
+    witnesses: Mapping[str, FloatArray],
+    *,
+    group: Sequence[str],
+    cell: Sequence[int],
+    n_cells: int,
+    pfa: float,
+) -> np.ndarray:
+    """Each record's location by its witnesses against its cell's healthy population.
+
+    For each cell and witness, the healthy records' ratios are the null: its threshold is their (1 - pfa) quantile
+    (:func:`~gearfault.diagnosis.detection.threshold_at_pfa`) and a record's score is its distance beyond them on a log
+    scale (:func:`~gearfault.diagnosis.detection.log_null_score`). A record with any witness above its threshold goes
+    to the one that scores highest; no fixed ratio decides. Where none is above, or a cell's null is too small for
+    ``pfa``, the record keeps ``localized``.
+
+    Parameters
+    ----------
+    localized : sequence of str
+        Each record's location by the chain's own rules (:attr:`RecordResult.localized`).
+    witnesses : mapping of str to ndarray, shape (n,)
+        Each witness ratio of every record [-].
+    group : sequence of str
+        "healthy" or the fault location of each record.
+    cell : sequence of int
+        Each record's cell index.
+    n_cells : int
+        Number of cells.
+    pfa : float
+        False-alarm probability of each witness's threshold [-].
+
+    Returns
+    -------
+    ndarray of str, shape (n,)
+        The locations.
+
+    Raises
+    ------
+    InputError
+        If a witness's length differs from ``group``'s.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> group = ["healthy"] * 20 + ["planet", "sun"]
+    >>> rng = np.random.default_rng(0)
+    >>> w = {"planet": np.r_[rng.uniform(0.9, 1.3, 20), 3.0, 1.4], "sun": np.r_[rng.uniform(0.95, 1.05, 20), 1.0, 1.6]}
+    >>> calibrated_locations(["ring"] * 22, w, group=group, cell=[0] * 22, n_cells=1, pfa=0.05)[-2:].tolist()
+    ['planet', 'sun']
+    """
+    grp = np.asarray(group, dtype=str)
+    cel = np.asarray(cell, dtype=int)
+    out = np.asarray(localized, dtype=str).astype(object)
+    vals = {k: np.asarray(v, dtype=float) for k, v in witnesses.items()}
+    for k, v in vals.items():
+        if v.shape != grp.shape:
+            raise InputError(f"witness {k!r} has shape {v.shape}; expected {grp.shape} like group")
+    for ci in range(n_cells):
+        in_cell = cel == ci
+        nulls: dict[str, FloatArray] = {}
+        for k, v in vals.items():
+            h = v[in_cell & (grp == "healthy")]
+            h = h[np.isfinite(h) & (h > 0)]
+            if h.size >= 2 and pfa >= 1.0 / h.size:
+                nulls[k] = h
+        thr = {k: threshold_at_pfa(h, pfa) for k, h in nulls.items()}
+        for i in np.flatnonzero(in_cell):
+            standing = [k for k in nulls if np.isfinite(vals[k][i]) and vals[k][i] > thr[k]]
+            if standing:
+                out[i] = max(standing, key=lambda k: log_null_score(nulls[k], vals[k][i]))
+    return out.astype(str)
+
+
 def summarize_study(
     statistics: Mapping[str, FloatArray],
     *,
@@ -207,13 +287,16 @@ def summarize_study(
     localized: Sequence[str],
     design: StudyDesign,
     detector: str | None = None,
+    witnesses: Mapping[str, FloatArray] | None = None,
     rng: np.random.Generator,
 ) -> StudySummary:
     """AUC with bootstrap intervals, detection rate at ``design.pfa``, monotonicity, and the localisation
     confusion matrix with the detection decision of ``detector`` at its calibrated threshold.
 
     A record counts as detected when its ``detector`` value is above its cell's threshold; a record not
-    detected is localised to "none".
+    detected is localised to "none". With ``witnesses``, a detected record is localised by them against its cell's
+    healthy population (:func:`calibrated_locations`): the witness furthest beyond its healthy null, of those above
+    their threshold at ``design.pfa``; where none is, by ``localized``.
 
     Parameters
     ----------
@@ -231,6 +314,9 @@ def summarize_study(
         The cells, locations, severities, ``pfa``, ``n_bootstrap`` and the goals' severities.
     detector : str, optional
         The statistic that decides detection; default ``design.detector``.
+    witnesses : mapping of str to ndarray, shape (n,), optional
+        Each witness ratio of every record (:data:`~gearfault.diagnosis.localization.WITNESSES`); None: every
+        detected record takes ``localized``.
     rng : numpy.random.Generator
         Source of the bootstrap resamples.
 
@@ -299,6 +385,8 @@ def summarize_study(
     for ci in range(len(cells)):
         sel = cel == ci
         det[sel] = v[sel] > thr[di, ci]
+    if witnesses is not None:
+        loc_pred = calibrated_locations(loc_pred, witnesses, group=grp, cell=cel, n_cells=len(cells), pfa=design.pfa)
     predicted = np.where(det, loc_pred, "none")
     truth = np.where(grp == "healthy", "none", grp)
     conf = np.zeros((len(sevs), len(CANDIDATES), len(CANDIDATES)), dtype=int)

@@ -289,7 +289,7 @@ def run_localization(
         detection=np.array([r.evidence.detection for r in rows]),
         distance_peak=np.array([r.distance_peak for r in rows]),
         distance_mean=np.array([r.distance_mean for r in rows]),
-        planet_separation_contrast=np.array([r.evidence.witnesses["planet"] for r in rows]),
+        planet_separation_ratio=np.array([r.evidence.witnesses["planet"] for r in rows]),
         sun_separation_ratio=np.array([r.evidence.witnesses["sun"] for r in rows]),
         synchronous_difference_ratio=np.array([r.evidence.witnesses["ring"] for r in rows]),
         sideband_sun_excess_db=np.array([r.evidence.sideband_sun_excess_db for r in rows], dtype=float),
@@ -328,7 +328,7 @@ def localization_markdown(t: LocalizationArtefact) -> list[str]:
         "",
         f"Data: {'the synthetic rig (not measurements)' if t.synthetic else 'recordings'}.",
         "",
-        "| condition | true location | localised | confidence | AR(inf) peak / mean | planet contrast | sun ratio |"
+        "| condition | true location | localised | confidence | AR(inf) peak / mean | planet ratio | sun ratio |"
         " synchronous ratio | sideband change (dB) | decided by |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
@@ -336,7 +336,7 @@ def localization_markdown(t: LocalizationArtefact) -> list[str]:
         lines.append(
             f"| {c} | {t.true_location[i]} | {t.component[i]} | {t.confidence[i]:.2f} | "
             f"{t.distance_peak[i]:.3g} / {t.distance_mean[i]:.3g} | "
-            f"{t.planet_separation_contrast[i]:.2f} | {t.sun_separation_ratio[i]:.2f} | "
+            f"{t.planet_separation_ratio[i]:.2f} | {t.sun_separation_ratio[i]:.2f} | "
             f"{t.synchronous_difference_ratio[i]:.2f} | {t.sideband_median_change_db[i]:+.1f} | "
             f"{t.decided_by[i]} |"
         )

@@ -312,6 +312,7 @@ def _summary(records: StudyRecords, design: StudyDesign) -> StudySummary:
         cell=records.cell,
         localized=list(records.localized),
         design=design,
+        witnesses=records.witnesses,
         rng=np.random.default_rng(np.random.SeedSequence([int(design.seed), 2_000_003])),
     )
 

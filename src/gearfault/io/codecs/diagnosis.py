@@ -72,7 +72,7 @@ __all__ = [
 
 #: How the artefacts name each witness (:data:`gearfault.diagnosis.localization.WITNESSES`).
 WITNESS_ATTRS = {
-    "planet": "planet_separation_contrast",
+    "planet": "planet_separation_ratio",
     "sun": "sun_separation_ratio",
     "ring": "synchronous_difference_ratio",
 }
@@ -96,7 +96,7 @@ STATISTIC_LONG_NAMES = {
 }
 #: Long names of the localisation witnesses (:data:`gearfault.diagnosis.localization.WITNESSES`).
 WITNESS_LONG_NAMES = {
-    "planet": "planet witness: largest planet residual energy over the median planet's",
+    "planet": "planet witness: largest planet residual energy over the same planet's in the reference",
     "sun": "sun witness: sun residual energy over the reference's",
     "ring": "ring witness: one-revolution TSA difference energy over the reference's",
 }
@@ -333,8 +333,8 @@ class LocalizationArtefact:
         Largest d(tau) over one revolution [-].
     distance_mean : ndarray
         Mean d(tau) over one revolution [-].
-    planet_separation_contrast : ndarray
-        Planet witness: the largest planet residual energy over the median planet's [-].
+    planet_separation_ratio : ndarray
+        Planet witness: the largest planet residual energy over the same planet's in the reference [-].
     sun_separation_ratio : ndarray
         Sun witness: the sun residual energy over the reference's [-].
     synchronous_difference_ratio : ndarray
@@ -360,7 +360,7 @@ class LocalizationArtefact:
     detection: FloatArray
     distance_peak: FloatArray
     distance_mean: FloatArray
-    planet_separation_contrast: FloatArray
+    planet_separation_ratio: FloatArray
     sun_separation_ratio: FloatArray
     synchronous_difference_ratio: FloatArray
     sideband_sun_excess_db: FloatArray
@@ -398,7 +398,7 @@ _LOCALIZATION = Layout(
         ),
         Var("distance_peak", "condition", "1", "largest AR(inf) distance over one revolution", dtype=float),
         Var("distance_mean", "condition", "1", "mean AR(inf) distance over one revolution", dtype=float),
-        Var("planet_separation_contrast", "condition", "1", WITNESS_LONG_NAMES["planet"], dtype=float),
+        Var("planet_separation_ratio", "condition", "1", WITNESS_LONG_NAMES["planet"], dtype=float),
         Var("sun_separation_ratio", "condition", "1", "sun residual energy over the reference's", dtype=float),
         Var(
             "synchronous_difference_ratio",
