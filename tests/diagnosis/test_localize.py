@@ -67,8 +67,8 @@ def test_too_short_distance():
 
 def test_witnesses_decide_where_the_rate_cannot():
     """Within one revolution planet and ring share a rate; the separated average that rose most over its healthy one
-    decides, and the decision names it (the analytic rig's detection study: planet 9.9x, sun 44x, ring 23x at
-    severity 0.6)."""
+    decides, and the decision names it (each fault's own witness in the analytic rig's detection study at severity
+    0.6: planet 9.9x for a planet fault, sun 44x for a sun fault, ring 23x for a ring fault)."""
     zr_zp = 73 / 24
     one_rev = _peaks(_train(zr_zp, 1), 1)
     p = localize(one_rev, witnesses={"planet": 9.9, "sun": 1.0, "ring": 1.1}, **GEAR)
@@ -130,6 +130,7 @@ def test_the_planet_witness_is_each_planets_rise_over_its_own_healthy_energy():
     assert WitnessEnergies(ref.planet_residual_energy.copy(), 1.3, 2.6).ratios(ref)["planet"] == pytest.approx(1.0)
     one = WitnessEnergies(ref.planet_residual_energy * np.array([1.0, 9.9, 1.0]), 1.3, 2.6).ratios(ref)
     assert one["planet"] == pytest.approx(9.9)
-    # without the reference's planet energies, the contrast within the record stands in
-    flat = WitnessEnergies(np.zeros(3), 1.3, 2.6)
-    assert WitnessEnergies(np.array([1.0, 4.0, 1.0]), 1.3, 2.6).ratios(flat)["planet"] == pytest.approx(4.0)
+    # without the reference's planet energies the rise is undefined, as the sun's and ring's are without theirs
+    flat = WitnessEnergies(np.zeros(3), 0.0, 2.6)
+    undefined = WitnessEnergies(np.array([1.0, 4.0, 1.0]), 1.3, 2.6).ratios(flat)
+    assert np.isnan(undefined["planet"]) and np.isnan(undefined["sun"]) and undefined["ring"] == 1.0

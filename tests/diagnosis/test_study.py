@@ -153,10 +153,11 @@ def test_each_location_stands_out_in_its_own_average(chain, condition, location)
 
 
 def test_witnesses_localise_against_the_cells_healthy_null_not_a_fixed_ratio():
-    """analytic: each witness's threshold is its healthy records' 0.9 quantile (higher rule) and the record goes to
-    the witness furthest beyond its null on a log scale. A sun witness of 1.6 against a null of 0.95-1.05 decides
-    (below the fixed 2x rule); a planet rise of 3.4 beside a sun witness of 980 does not; a record with no witness
-    above its threshold keeps the chain's location, and so does a cell whose null is too small for the PFA."""
+    """analytic: a record goes to the witness furthest beyond its healthy null (log scale) when that lies further than
+    the healthy records' furthest witnesses reach at the PFA. A sun witness of 1.6 against a null of 0.95-1.05
+    decides (below the fixed 2x rule); a planet rise of 3.4 beside a sun witness of 980 does not; a record whose
+    witnesses all stay inside keeps the chain's answer, and so does every record of a cell whose null is too small
+    for the PFA or lacks a witness."""
     from gearfault.diagnosis.summary import calibrated_locations
 
     rng = np.random.default_rng(5)
@@ -166,27 +167,44 @@ def test_witnesses_localise_against_the_cells_healthy_null_not_a_fixed_ratio():
         "sun": np.r_[rng.uniform(0.95, 1.05, 10), 1.6, 980.0, 1.02, 1.0, 1.0, 1.01],
         "ring": np.r_[rng.uniform(0.95, 1.05, 10), 1.0, 1.5, 1.0, 1.01, 1.01, 1.3],
     }
-    chain = ["ring"] * 16
+    # the chain's answers: the first ring record's is wrong, and its witnesses all lie inside the healthy ones
+    chain = ["ring"] * 14 + ["planet", "ring"]
     got = calibrated_locations(chain, w, group=group, cell=[0] * 16, n_cells=1, pfa=0.1)
-    assert got[10:].tolist() == ["sun", "sun", "planet", "planet", "ring", "ring"]
-    # the first ring record's witnesses are all inside their nulls: the chain's answer stands
-    assert w["ring"][14] <= np.quantile(w["ring"][:10], 0.9, method="higher")
-    # a PFA the 10 healthy records cannot set leaves every record with the chain's answer
+    assert got[10:].tolist() == ["sun", "sun", "planet", "planet", "planet", "ring"]
+    # at PFA 0.1 the threshold is the largest of the 10 healthy records' furthest witnesses: none lies beyond it
+    assert got[:10].tolist() == chain[:10]
+    # a PFA the 10 healthy records cannot set, or a witness with one usable healthy value, leaves the chain's answers
     assert calibrated_locations(chain, w, group=group, cell=[0] * 16, n_cells=1, pfa=0.05).tolist() == chain
-    # the summary's accuracy follows the calibrated locations
+    gap = {**w, "ring": np.r_[np.full(9, np.nan), w["ring"][9:]]}
+    assert calibrated_locations(chain, gap, group=group, cell=[0] * 16, n_cells=1, pfa=0.1).tolist() == chain
+    # the summary's accuracy counts the calibrated locations, which it also returns per record
     stats = {name: np.r_[np.zeros(10), np.ones(6)] + np.linspace(0, 0.01, 16) for name in STATISTICS}
-    d = StudyDesign(
-        severities=(0.6,),
-        seeds_per_cell=2,
-        n_healthy=10,
-        pfa=0.1,
-        snr_db=(20.0,),
-        speed_fluctuation=(0.01,),
-        n_bootstrap=50,
-    )
+    d = StudyDesign(**{**SMALL, "seeds_per_cell": 2}, n_bootstrap=50)
     sev = np.r_[np.zeros(10), np.full(6, 0.6)]
     kw = dict(group=group, severity=sev, cell=[0] * 16, localized=chain, design=d)
     plain = summarize_study(stats, **kw, rng=np.random.default_rng(0))
     calibrated = summarize_study(stats, **kw, witnesses=w, rng=np.random.default_rng(0))
-    assert plain.accuracy[0].tolist() == [0.0, 0.0, 1.0]  # the chain said "ring" throughout
-    assert calibrated.accuracy[0].tolist() == [1.0, 1.0, 1.0]
+    assert plain.accuracy[0].tolist() == [0.0, 0.0, 0.5]  # the chain said "ring" for all but one ring record
+    assert calibrated.accuracy[0].tolist() == [1.0, 1.0, 0.5]
+    assert calibrated.located.tolist() == got.tolist() and plain.located.tolist() == chain
+
+
+@pytest.mark.badinput
+@pytest.mark.parametrize(
+    ("kw", "match"),
+    [
+        ({"localized": ["ring"] * 3}, "localized has shape"),
+        ({"witnesses": {"gear": np.ones(4)}}, "named after a location"),
+        ({"cell": [0, 0, 1, 0]}, r"must lie in \[0, 1\)"),
+        ({"pfa": 1.5}, "must be in"),
+    ],
+)
+def test_calibrated_locations_refuses_inconsistent_tables(kw, match):
+    from gearfault.diagnosis.summary import calibrated_locations
+
+    args = dict(
+        localized=["ring"] * 4, witnesses={"sun": np.ones(4)}, group=["healthy"] * 4, cell=[0] * 4, n_cells=1, pfa=0.5
+    )
+    args.update(kw)
+    with pytest.raises(InputError, match=match):
+        calibrated_locations(args.pop("localized"), args.pop("witnesses"), **args)

@@ -20,13 +20,13 @@ set the scale:
 
 Localisation reads the three witnesses the same way: each has its own null, so "stands out" means "beyond
 what healthy segments reach at the PFA", not a ratio set for one rig. The planet witness compares each
-planet's residual energy with that planet's in the reference before comparing the planets, so a static
+planet's residual energy with that planet's in the reference and takes the largest rise, so a static
 load-share difference between planets (which every carrier has) is not a fault. The answer is "none" when
 the detector does not exceed its threshold, "undetermined" when it does but no witness stands out, and
 otherwise the component whose witness stands out; when several do, the one that stands furthest beyond its own
 null, measured in that null's spread (:meth:`Calibration.witness_score`: the log-ratio's distance from the null's
 mean in null standard deviations). Each witness crosses its threshold by chance at the PFA, so a rule that let one
-witness win whenever it crossed (say the planet's, since a sun or ring fault reaches every planet alike) would
+witness win whenever it crossed (say the planet's, which a strong sun or ring fault also raises) would
 hand it every such chance crossing: on the analytic rig, one ring and one sun fault in eight were called "planet".
 """
 

@@ -16,8 +16,9 @@ Within one carrier revolution a planet fault (3.04) and a ring fault (3) cannot 
 the resolution of a one-revolution record is one cycle per revolution. Over a K-revolution (hunting
 period) record they differ by K (Z_r/Z_p - N) cycles, 73 against 72 for K = 24, which the long-average
 model resolves; McFadden planet separation adds a second, independent witness (the planets' separated
-averages rise over their healthy ones for a planet fault, the one-revolution TSA's for a ring fault). :func:`localize` scores each candidate by the share of the
-distance's periodic energy at its rate and says which evidence decided.
+averages rise over their healthy ones for a planet fault, the one-revolution TSA's for a ring fault).
+:func:`localize` scores each candidate by the share of the distance's periodic energy at its rate and says
+which evidence decided.
 """
 
 from __future__ import annotations
@@ -135,12 +136,6 @@ class WitnessEnergies:
     sun_residual_energy: float
     one_rev_difference_energy: float
 
-    @property
-    def planet_contrast(self) -> float:
-        """Largest planet residual energy over the median planet's (1-2 healthy)."""
-        med = float(np.median(self.planet_residual_energy))
-        return float(np.max(self.planet_residual_energy) / med) if med > 0 else float("nan")
-
     def ratios(self, reference: WitnessEnergies) -> dict[str, float]:
         """The witnesses against a healthy reference: the planets' rise, sun and synchronous energy ratios.
 
@@ -155,9 +150,9 @@ class WitnessEnergies:
             Keyed by :data:`WITNESSES` [-]: "planet" is the largest of each planet's energy over that planet's
             in the reference (a static load-share difference between planets, which the reference has too,
             cancels; a fault on one planet raises its own separated average, and on a gearbox whose structure
-            carries the fault to the sensor whichever planet is near, every planet's: both count);
-            :attr:`planet_contrast` when the reference's planets hold no energy. "sun" and "ring" are the
-            energies over the reference's; NaN where the reference's energy is not positive.
+            carries the fault to the sensor whichever planet is near, every planet's: both count). "sun" and
+            "ring" are the energies over the reference's. Each is NaN where the reference's energy is not
+            positive (for the planets: any planet's, or a different number of planets).
         """
 
         def ratio(a: float, b: float) -> float:
@@ -165,10 +160,11 @@ class WitnessEnergies:
 
         ref_planets = np.asarray(reference.planet_residual_energy, dtype=float)
         mine = np.asarray(self.planet_residual_energy, dtype=float)
-        if ref_planets.shape == mine.shape and np.all(ref_planets > 0):
-            planet = float(np.max(mine / ref_planets))
-        else:
-            planet = self.planet_contrast
+        planet = (
+            float(np.max(mine / ref_planets))
+            if ref_planets.shape == mine.shape and ref_planets.size and np.all(ref_planets > 0)
+            else float("nan")
+        )
         return {
             "planet": planet,
             "sun": ratio(self.sun_residual_energy, reference.sun_residual_energy),
@@ -414,9 +410,9 @@ def decide_location(
     revolution): whichever of the planet, sun and ring averages rose most over the healthy reference's, if it rose by
     :data:`WITNESS_RATIO` or more. No witness goes first: a strong sun or ring fault also raises the planet-separated
     averages (a sun fault of severity 1.2 on the analytic rig, 3.4 times), and a planet fault the others, each less
-    than its own. The sideband table adds a vote for the sun
-    when the sun-order lines rose :data:`SIDEBAND_SUN_EXCESS_DB` or more above the carrier-only lines (the thesis's
-    conclusion: combine the spectra with the models); it decides only when no finite witness is given.
+    than its own. The sideband table adds a vote for the sun when the sun-order lines rose
+    :data:`SIDEBAND_SUN_EXCESS_DB` or more above the carrier-only lines (the thesis's conclusion: combine the spectra
+    with the models); it decides only when no finite witness is given.
 
     Without a long record, a one-revolution distance whose two strongest candidates are the planet and the
     ring is "ambiguous" (confidence halved), unless a witness is given or the sun won.

@@ -12,8 +12,8 @@ Every record (healthy or with a fault of one location and severity) goes through
    model's prediction errors on this record over its own, and the classical indicators of the same
    K-revolution TSA (:func:`gearfault.signals.gear_indicators`; NA4 normalised by the reference);
 4. the localisation (:func:`gearfault.diagnosis.localize`) from d(tau) and the three separated-average
-   witnesses, as if detected; the calibrated detection decision is made later, on the healthy
-   population (:func:`gearfault.diagnosis.summary.summarize_study`).
+   witnesses, as if detected; the calibrated detection decision, and the location by the witnesses against
+   the healthy population, are made later (:func:`gearfault.diagnosis.summary.summarize_study`).
 
 Pure functions over arrays and :class:`~gearfault.signals.recording.Recording`; the stage draws the
 records from the synthetic rig and writes the artefacts.

@@ -2,8 +2,9 @@
 localisation accuracy, the goals), from the records that :mod:`gearfault.diagnosis.study` processes.
 
 :class:`StudyRecords` holds one entry per record (group, severity, replicate, cell, every statistic, the
-localisation); :func:`summarize_study` calibrates the detection thresholds on each cell's healthy population and
-tabulates the rest in a :class:`StudySummary`.
+localisation); :func:`summarize_study` calibrates the detection thresholds on each cell's healthy population,
+places each record by its witnesses against the same population (:func:`calibrated_locations`), and tabulates
+the rest in a :class:`StudySummary`.
 """
 
 from __future__ import annotations
@@ -175,16 +176,20 @@ class StudySummary:
     monotonicity : ndarray
         Spearman correlation of the statistic with severity, the healthy records at severity 0 included.
     confusion : ndarray of int
-        Localisation counts, all cells pooled, with the detection decision of ``detector``.
+        Localisation counts of :attr:`located`, all cells pooled, with the detection decision of ``detector``.
     accuracy : ndarray
-        The share of faulty records localised to their true component, cells pooled (not detected counts as
-        wrong).
+        The share of faulty records localised (:attr:`located`) to their true component, cells pooled (not
+        detected counts as wrong).
     false_alarm_rate : ndarray
         Share of the healthy records above the threshold [-].
     detector : str
         The statistic that decided detection for the localisation.
     goals : dict
         The study's three goals, measured: ``*_met`` flags (0 or 1) with the numbers behind them.
+    located : ndarray of str, shape (n_records,)
+        Where each record is localised if detected: by its witnesses against its cell's healthy population
+        (:func:`calibrated_locations`) when the study had them, else the chain's location; ``confusion`` and
+        ``accuracy`` count these. Empty for a summary read from an artefact written without it.
     """
 
     statistics: tuple[str, ...]
@@ -202,6 +207,7 @@ class StudySummary:
     false_alarm_rate: FloatArray
     detector: str
     goals: dict[str, object] = field(default_factory=dict)
+    located: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=str))
 
 
 def calibrated_locations(
@@ -215,36 +221,41 @@ def calibrated_locations(
 ) -> np.ndarray:
     """Each record's location by its witnesses against its cell's healthy population.
 
-    For each cell and witness, the healthy records' ratios are the null: its threshold is their (1 - pfa) quantile
-    (:func:`~gearfault.diagnosis.detection.threshold_at_pfa`) and a record's score is its distance beyond them on a log
-    scale (:func:`~gearfault.diagnosis.detection.log_null_score`). A record with any witness above its threshold goes
-    to the one that scores highest; no fixed ratio decides. Where none is above, or a cell's null is too small for
-    ``pfa``, the record keeps ``localized``.
+    Each witness's healthy ratios in the cell are its null, and a record's score for that witness is its distance
+    beyond them on a log scale (:func:`~gearfault.diagnosis.detection.log_null_score`). A record's largest score is
+    compared with the healthy records' largest scores: above their (1 - pfa) quantile
+    (:func:`~gearfault.diagnosis.detection.threshold_at_pfa`, the rule the study's detector uses), the record goes
+    to the witness that scores highest. The quantile is of the largest of the three scores, so a healthy record
+    crosses it at the PFA whichever witness crosses, not three times as often. No fixed ratio decides. A record
+    whose largest score stays inside keeps ``localized``; so does every record of a cell where a witness has fewer
+    than 2 usable healthy values, or the healthy records are too few for ``pfa``.
 
     Parameters
     ----------
     localized : sequence of str
         Each record's location by the chain's own rules (:attr:`RecordResult.localized`).
     witnesses : mapping of str to ndarray, shape (n,)
-        Each witness ratio of every record [-].
+        Each witness ratio of every record [-], keyed by the location it testifies for (a subset of "planet",
+        "sun" and "ring").
     group : sequence of str
         "healthy" or the fault location of each record.
     cell : sequence of int
-        Each record's cell index.
+        Each record's cell index, in [0, n_cells).
     n_cells : int
         Number of cells.
     pfa : float
-        False-alarm probability of each witness's threshold [-].
+        False-alarm probability of the threshold [-], in (0, 1).
 
     Returns
     -------
     ndarray of str, shape (n,)
-        The locations.
+        The locations: a witness's name, or the record's ``localized``.
 
     Raises
     ------
     InputError
-        If a witness's length differs from ``group``'s.
+        If ``localized``, ``cell`` or a witness differs in length from ``group``, a witness is not named after a
+        location, a cell index is outside [0, n_cells), or ``pfa`` is outside (0, 1).
 
     Examples
     --------
@@ -258,23 +269,38 @@ def calibrated_locations(
     grp = np.asarray(group, dtype=str)
     cel = np.asarray(cell, dtype=int)
     out = np.asarray(localized, dtype=str).astype(object)
-    vals = {k: np.asarray(v, dtype=float) for k, v in witnesses.items()}
-    for k, v in vals.items():
-        if v.shape != grp.shape:
-            raise InputError(f"witness {k!r} has shape {v.shape}; expected {grp.shape} like group")
+    for name, arr in (("localized", out), ("cell", cel)):
+        if arr.shape != grp.shape:
+            raise InputError(f"{name} has shape {arr.shape}; expected {grp.shape} like group")
+    unknown = sorted(set(witnesses) - set(CANDIDATES[:-1]))
+    if unknown:
+        raise InputError(f"witnesses {unknown}: each is named after a location, one of {', '.join(CANDIDATES[:-1])}")
+    if not 0 < pfa < 1:
+        raise InputError(f"pfa = {pfa}: must be in (0, 1)")
+    if cel.size and (cel.min() < 0 or cel.max() >= n_cells):
+        raise InputError(f"cell indices {sorted(set(cel.tolist()))}: must lie in [0, {n_cells})")
+    names = list(witnesses)
+    vals = np.array([np.asarray(witnesses[k], dtype=float) for k in names]).reshape(len(names), -1)
+    if vals.shape[1] != grp.size:
+        raise InputError(f"witnesses have {vals.shape[1]} values each; expected {grp.size} like group")
     for ci in range(n_cells):
-        in_cell = cel == ci
-        nulls: dict[str, FloatArray] = {}
-        for k, v in vals.items():
-            h = v[in_cell & (grp == "healthy")]
-            h = h[np.isfinite(h) & (h > 0)]
-            if h.size >= 2 and pfa >= 1.0 / h.size:
-                nulls[k] = h
-        thr = {k: threshold_at_pfa(h, pfa) for k, h in nulls.items()}
-        for i in np.flatnonzero(in_cell):
-            standing = [k for k in nulls if np.isfinite(vals[k][i]) and vals[k][i] > thr[k]]
-            if standing:
-                out[i] = max(standing, key=lambda k: log_null_score(nulls[k], vals[k][i]))
+        idx = np.flatnonzero(cel == ci)
+        healthy = grp[idx] == "healthy"
+        nulls = []
+        for v in vals[:, idx]:
+            h = v[healthy]
+            nulls.append(h[np.isfinite(h) & (h > 0)])
+        if not names or min(h.size for h in nulls) < 2:
+            continue
+        score = np.array([[log_null_score(h, x) for x in v] for h, v in zip(nulls, vals[:, idx], strict=True)])
+        best = score.max(axis=0)
+        null_best = best[healthy & np.isfinite(best)]
+        if null_best.size < 2 or pfa < 1.0 / null_best.size:
+            continue
+        thr = threshold_at_pfa(null_best, pfa)
+        top = np.argmax(score, axis=0)
+        for j in np.flatnonzero(best > thr):
+            out[idx[j]] = names[top[j]]
     return out.astype(str)
 
 
@@ -295,8 +321,8 @@ def summarize_study(
 
     A record counts as detected when its ``detector`` value is above its cell's threshold; a record not
     detected is localised to "none". With ``witnesses``, a detected record is localised by them against its cell's
-    healthy population (:func:`calibrated_locations`): the witness furthest beyond its healthy null, of those above
-    their threshold at ``design.pfa``; where none is, by ``localized``.
+    healthy population (:func:`calibrated_locations`): the witness furthest beyond its healthy null, when that
+    lies further than healthy records' furthest witnesses reach at ``design.pfa``; otherwise by ``localized``.
 
     Parameters
     ----------
@@ -414,6 +440,7 @@ def summarize_study(
         false_alarm_rate=far,
         detector=detector,
         goals=_goals(names, a, acc, sevs, design),
+        located=loc_pred,
     )
 
 

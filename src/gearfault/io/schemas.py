@@ -32,7 +32,7 @@ SCHEMA_GRID = "gearfault.fstar.order_grid/3"
 SCHEMA_MODEL = "gearfault.fstar.model/2"
 SCHEMA_PSD = "gearfault.fstar.psd/1"
 # diagnosis (gearfault.io.codecs.diagnosis)
-SCHEMA_DISTANCE = "gearfault.diagnosis.distance/4"
+SCHEMA_DISTANCE = "gearfault.diagnosis.distance/5"
 SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/3"
 SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/2"
 SCHEMA_STUDY = "gearfault.diagnosis.detection_study/2"
@@ -40,7 +40,7 @@ SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
 SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/2"
 SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/2"
 SCHEMA_DETECTION = "gearfault.diagnosis.detection/2"
-SCHEMA_TREND = "gearfault.diagnosis.trend/1"
+SCHEMA_TREND = "gearfault.diagnosis.trend/2"
 SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/2"
 
 

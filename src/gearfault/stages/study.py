@@ -499,7 +499,9 @@ def summary_markdown(s: StudySummary, design: StudyDesign, n_records: int) -> li
         lines.append(f"| {name} | " + " | ".join(f"{v:.2f}" for v in vals) + " |")
     lines += [
         "",
-        f"## Localisation accuracy (detection by `{s.detector}` at its threshold; not detected counts as wrong)",
+        f"## Localisation accuracy (detection by `{s.detector}` at its threshold; not detected counts as wrong; "
+        "placed by the witness furthest beyond the cell's healthy null where one lies beyond what healthy records "
+        "reach at the PFA, else by the chain)",
         "",
         "| severity | " + " | ".join(s.locations) + " |",
         "|---|" + "---|" * len(s.locations),

@@ -630,7 +630,7 @@ def _records_of(ds: xr.Dataset, statistics: tuple[str, ...]) -> StudyRecords:
 
 
 def _statistics_of(ds: xr.Dataset) -> tuple[str, ...]:
-    skip = {"group", "severity", "replicate", "cell", "localized", "confidence", "decided_by"}
+    skip = {"group", "severity", "replicate", "cell", "localized", "located", "confidence", "decided_by"}
     return tuple(
         str(k) for k in ds.data_vars if ds[k].dims == ("record",) and k not in skip and not k.startswith("witness_")
     )
@@ -779,6 +779,19 @@ def study_to_dataset(st: StudyArtefact) -> xr.Dataset:
         "accuracy": var(
             s.accuracy, ("severity_level", "location"), "1", "share of faulty records localised to their component"
         ),
+        **(
+            {
+                "located": var(
+                    strings(s.located),
+                    "record",
+                    "1",
+                    "component the record is localised to if detected: the witness furthest beyond the cell's "
+                    "healthy null, where one lies beyond what healthy records reach at the PFA, else localized",
+                )
+            }
+            if s.located.size == n
+            else {}
+        ),
         "cell_snr_db": var(
             np.array([c[0] for c in s.cells]),
             "cell_index",
@@ -853,6 +866,7 @@ def study_from_dataset(ds: xr.Dataset, provenance: Provenance) -> StudyArtefact:
         false_alarm_rate=ds["false_alarm_rate"].values,
         detector=str(a["detector"]),
         goals={k[len("goal_") :]: v for k, v in a.items() if k.startswith("goal_")},
+        located=ds["located"].values.astype(str) if "located" in ds else np.zeros(0, dtype=str),
     )
     return StudyArtefact(
         records=_records_of(ds, stats),
