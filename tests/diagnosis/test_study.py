@@ -153,11 +153,13 @@ def test_each_location_stands_out_in_its_own_average(chain, condition, location)
 
 
 def test_witnesses_localise_against_the_cells_healthy_null_not_a_fixed_ratio():
-    """analytic: a record goes to the witness furthest beyond its healthy null (log scale) when that lies further than
-    the healthy records' furthest witnesses reach at the PFA. A sun witness of 1.6 against a null of 0.95-1.05
+    """analytic: a record is placed by its witnesses when its furthest beyond its healthy null (log scale, in null
+    standard deviations) lies further than the healthy records' furthest reach at the PFA, on the one of those beyond
+    it that rose most over its healthy median. A sun witness of 1.6 against a null of 0.95-1.05
     decides (below the fixed 2x rule); a planet rise of 3.4 beside a sun witness of 980 does not; a record whose
     witnesses all stay inside keeps the chain's answer, and so does every record of a cell whose null is too small
     for the PFA or lacks a witness."""
+    from gearfault.diagnosis.detection import log_null_score
     from gearfault.diagnosis.summary import calibrated_locations
 
     rng = np.random.default_rng(5)
@@ -171,6 +173,12 @@ def test_witnesses_localise_against_the_cells_healthy_null_not_a_fixed_ratio():
     chain = ["ring"] * 14 + ["planet", "ring"]
     got = calibrated_locations(chain, w, group=group, cell=[0] * 16, n_cells=1, pfa=0.1)
     assert got[10:].tolist() == ["sun", "sun", "planet", "planet", "planet", "ring"]
+    # a tight null does not let a leak win: a planet fault raising its planet 181x and the one-revolution TSA 5.4x
+    # (the analytic rig at severity 1.2, 20 dB, 5 %) lies further beyond the ring's null in its spread, but rose less
+    leak = {k: np.r_[v[:10], {"planet": 181.0, "sun": 1.9, "ring": 5.4}[k]] for k, v in w.items()}
+    assert log_null_score(leak["ring"][:10], 5.4) > log_null_score(leak["planet"][:10], 181.0)
+    one = calibrated_locations(["ring"] * 11, leak, group=[*group[:10], "planet"], cell=[0] * 11, n_cells=1, pfa=0.1)
+    assert one[-1] == "planet"
     # at PFA 0.1 the threshold is the largest of the 10 healthy records' furthest witnesses: none lies beyond it
     assert got[:10].tolist() == chain[:10]
     # a PFA the 10 healthy records cannot set, or a witness with one usable healthy value, leaves the chain's answers

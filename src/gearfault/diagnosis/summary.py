@@ -225,8 +225,13 @@ def calibrated_locations(
     beyond them on a log scale (:func:`~gearfault.diagnosis.detection.log_null_score`). A record's largest score is
     compared with the healthy records' largest scores: above their (1 - pfa) quantile
     (:func:`~gearfault.diagnosis.detection.threshold_at_pfa`, the rule the study's detector uses), the record goes
-    to the witness that scores highest. The quantile is of the largest of the three scores, so a healthy record
-    crosses it at the PFA whichever witness crosses, not three times as often. No fixed ratio decides. A record
+    to the witness, of those whose score is above it, that rose most over its healthy level (its log ratio over the
+    null's median). The quantile is of the largest of the three scores, so a healthy record crosses it at the PFA
+    whichever witness crosses, not three times as often. The rise, not the score, chooses among the witnesses
+    beyond it: a witness with a tight null scores high for a small leak of another component's fault (a planet fault
+    of severity 1.2 on the analytic rig, 20 dB and 5 % fluctuation, raises its planet's average 181 times and the
+    one-revolution TSA's 5.4 times, which is 48 null standard deviations against the planet's 34). No fixed ratio
+    decides. A record
     whose largest score stays inside keeps ``localized``; so does every record of a cell where a witness has fewer
     than 2 usable healthy values, or the healthy records are too few for ``pfa``.
 
@@ -298,7 +303,13 @@ def calibrated_locations(
         if null_best.size < 2 or pfa < 1.0 / null_best.size:
             continue
         thr = threshold_at_pfa(null_best, pfa)
-        top = np.argmax(score, axis=0)
+        # among the witnesses beyond the threshold, the one that rose most over its healthy level (log ratio over
+        # the null's median): a witness whose null is tight scores high for a modest leak of another's fault
+        rise = np.log(np.where(vals[:, idx] > 0, vals[:, idx], np.nan)) - np.array(
+            [[np.median(np.log(h))] for h in nulls]
+        )
+        rise = np.where(score > thr, rise, -np.inf)
+        top = np.argmax(rise, axis=0)
         for j in np.flatnonzero(best > thr):
             out[idx[j]] = names[top[j]]
     return out.astype(str)
