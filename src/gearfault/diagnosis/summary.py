@@ -230,10 +230,9 @@ def calibrated_locations(
     whichever witness crosses, not three times as often. The rise, not the score, chooses among the witnesses
     beyond it: a witness with a tight null scores high for a small leak of another component's fault (a planet fault
     of severity 1.2 on the analytic rig, 20 dB and 5 % fluctuation, raises its planet's average 181 times and the
-    one-revolution TSA's 5.4 times, which is 48 null standard deviations against the planet's 34). No fixed ratio
-    decides. A record
-    whose largest score stays inside keeps ``localized``; so does every record of a cell where a witness has fewer
-    than 2 usable healthy values, or the healthy records are too few for ``pfa``.
+    one-revolution TSA's 5.4 times, which is 57 null standard deviations against the planet's 45). No fixed ratio
+    decides. A record whose largest score stays inside keeps ``localized``; so does every record of a cell where a
+    witness has fewer than 2 usable healthy values, or the healthy records are too few for ``pfa``.
 
     Parameters
     ----------
