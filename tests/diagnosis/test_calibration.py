@@ -158,9 +158,11 @@ def test_healthy_records_raise_false_alarms_at_most_at_the_pfa(calibration):
     assert alarms <= 3
 
 
-def test_among_standing_witnesses_the_one_furthest_beyond_its_null_wins(calibration):
+def test_among_standing_witnesses_the_one_that_rose_most_wins(calibration):
     """Each witness crosses its threshold by chance at the PFA: a ring fault whose planet witness crosses by a hair
-    is the ring's, a planet fault that lifts the sun residual a little is the planet's."""
+    is the ring's, a planet fault that lifts the sun residual a little is the planet's. A planet fault whose small
+    leak into a witness with a tight null lies further beyond that null, in its spread, than the planet's own rise
+    lies beyond the planet's is still the planet's: the rise over the healthy level chooses."""
     import dataclasses
 
     from gearfault.diagnosis.calibration import _decide
@@ -181,8 +183,12 @@ def test_among_standing_witnesses_the_one_furthest_beyond_its_null_wins(calibrat
         ({"planet": nulls["planet"].max() * 1.01, "sun": 1.0, "ring": 1.5}, "ring"),
         ({"planet": 3.0, "sun": nulls["sun"].max() * 1.02, "ring": 1.0}, "planet"),
         ({"planet": nulls["planet"].max() * 1.01, "sun": 2.0, "ring": nulls["ring"].max() * 1.01}, "sun"),
+        ({"planet": 3.0, "sun": 1.0, "ring": 1.3}, "planet"),
     ):
         wp = {w: cal.p_value(w, v) for w, v in wit.items()}
         assert sum(wp[w] <= cal.pfa for w in wit) >= 2  # several stand out
         component, why = _decide(cal, stats, p, wit, wp)
-        assert component == want and "furthest beyond its healthy null" in why, why
+        assert component == want and "rose most over its healthy level" in why, why
+    # the last case is the one a rule by null standard deviations gets wrong
+    assert cal.witness_score("ring", 1.3) > cal.witness_score("planet", 3.0)
+    assert cal.witness_rise("planet", 3.0) == pytest.approx(np.log(3.0) - np.median(np.log(nulls["planet"])))

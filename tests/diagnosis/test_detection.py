@@ -50,7 +50,7 @@ def test_threshold_and_detection_rate():
     assert threshold_at_pfa(h, 0.01) == 99.0
     rate, thr = detection_rate(h, [98.5, 99.5, 150.0, 10.0], pfa=0.01)
     assert thr == 99.0 and rate == 0.5
-    with pytest.raises(InputError, match="pfa = 0.001 needs at least 1000 healthy records; the population has 100"):
+    with pytest.raises(InputError, match="pfa = 0.001 needs at least 999 healthy records; the population has 100"):
         threshold_at_pfa(h, 0.001)
 
 

@@ -205,6 +205,8 @@ def test_witnesses_localise_against_the_cells_healthy_null_not_a_fixed_ratio():
         ({"witnesses": {"gear": np.ones(4)}}, "named after a location"),
         ({"cell": [0, 0, 1, 0]}, r"must lie in \[0, 1\)"),
         ({"pfa": 1.5}, "must be in"),
+        ({"witnesses": {"sun": np.ones(4), "ring": np.ones(3)}}, r"witness 'ring' has shape \(3,\)"),
+        ({"witnesses": {"sun": np.ones(5)}}, r"witness 'sun' has shape \(5,\)"),
     ],
 )
 def test_calibrated_locations_refuses_inconsistent_tables(kw, match):

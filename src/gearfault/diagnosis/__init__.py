@@ -57,12 +57,14 @@ auc, auc_interval, AUCInterval
     The Mann-Whitney AUC, and with a percentile-bootstrap interval.
 roc_curve
     False-alarm and detection rates at every threshold.
-threshold_at_pfa, detection_rate
-    The threshold at a false-alarm probability on the healthy population, and the detection rate there.
+threshold_at_pfa, detection_rate, pfa_rank
+    The threshold at a false-alarm probability on the healthy population (the p-value rule), the detection rate
+    there, and the threshold's rank among the healthy values.
 monotonicity, confusion_matrix
     Spearman correlation with severity, and the localisation confusion counts.
-log_null_score
-    How far a ratio lies beyond a healthy null of such ratios, in the null's spread on a log scale.
+log_null_score, log_null_rise
+    How far a ratio lies beyond a healthy null of such ratios, in the null's spread on a log scale, and how much it
+    rose over the null's median.
 
 Study design (gearfault.diagnosis.design; StudyDesign exported here)
 --------------------------------------------------------------------
@@ -91,7 +93,7 @@ StudyRecords
 summarize_study, StudySummary
     AUCs, detection rates, monotonicity, the confusion matrix and the study's goals.
 calibrated_locations
-    Each record's location by the witness furthest beyond its cell's healthy null.
+    Each record's location by the witnesses beyond its cell's healthy null: the one that rose most.
 """
 
 from __future__ import annotations
@@ -108,8 +110,10 @@ _EXPORTS = {
             "auc_interval",
             "confusion_matrix",
             "detection_rate",
+            "log_null_rise",
             "log_null_score",
             "monotonicity",
+            "pfa_rank",
             "roc_curve",
             "threshold_at_pfa",
         )

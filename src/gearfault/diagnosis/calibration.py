@@ -23,11 +23,13 @@ what healthy segments reach at the PFA", not a ratio set for one rig. The planet
 planet's residual energy with that planet's in the reference and takes the largest rise, so a static
 load-share difference between planets (which every carrier has) is not a fault. The answer is "none" when
 the detector does not exceed its threshold, "undetermined" when it does but no witness stands out, and
-otherwise the component whose witness stands out; when several do, the one that stands furthest beyond its own
-null, measured in that null's spread (:meth:`Calibration.witness_score`: the log-ratio's distance from the null's
-mean in null standard deviations). Each witness crosses its threshold by chance at the PFA, so a rule that let one
-witness win whenever it crossed (say the planet's, which a strong sun or ring fault also raises) would
-hand it every such chance crossing: on the analytic rig, one ring and one sun fault in eight were called "planet".
+otherwise the component whose witness stands out; when several do, the one that rose most over its healthy level
+(:meth:`Calibration.witness_rise`: the log of the ratio over the null's median). Each witness crosses its threshold
+by chance at the PFA, so a rule that let one witness win whenever it crossed (say the planet's, which a strong sun or
+ring fault also raises) would hand it every such chance crossing: on the analytic rig, one ring and one sun fault in
+eight were called "planet". Nor does the distance beyond the null in its own spread choose
+(:meth:`Calibration.witness_score`): a witness whose null is tight scores high for a small leak of another
+component's fault, and the detection study placed 16 of 64 strong planet faults on the ring that way.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_in_open_interval, require_int
 from gearfault.diagnosis.design import STATISTICS, StudyDesign
-from gearfault.diagnosis.detection import log_null_score
+from gearfault.diagnosis.detection import log_null_rise, log_null_score, pfa_rank
 from gearfault.diagnosis.localization import WITNESSES
 from gearfault.diagnosis.study import (
     HealthyReference,
@@ -369,8 +371,8 @@ class Calibration:
         if null is None:
             raise InputError(f"statistic {statistic!r}: one of {', '.join((*self.null, *self.null_witnesses))}")
         v = np.sort(null[np.isfinite(null)])[::-1]
-        # with a value just above the k-th largest null value, k - 1 values are >= it: p = k / (1 + n)
-        k = int(np.floor(self.pfa * (1 + v.size)))
+        # just above the k-th largest null value (threshold_at_pfa's rule), k - 1 values are >= it: p = k / (1 + n)
+        k = pfa_rank(v.size, self.pfa)
         return float(np.nextafter(v[k - 1], np.inf)) if k >= 1 else float("inf")
 
     def witness_score(self, witness: str, value: float) -> float:
@@ -393,6 +395,27 @@ class Calibration:
         if null is None:
             raise InputError(f"witness {witness!r}: one of {', '.join(self.null_witnesses)}")
         return log_null_score(null, value)
+
+    def witness_rise(self, witness: str, value: float) -> float:
+        """How much a witness ratio rose over its healthy level: ln value - median(ln null) [-].
+
+        Parameters
+        ----------
+        witness : str
+            One of :attr:`null_witnesses`.
+        value : float
+            The observed ratio [-], > 0.
+
+        Returns
+        -------
+        float
+            The log rise (:func:`~gearfault.diagnosis.detection.log_null_rise`); -inf for a ratio that is not
+            positive and finite.
+        """
+        null = self.null_witnesses.get(witness)
+        if null is None:
+            raise InputError(f"witness {witness!r}: one of {', '.join(self.null_witnesses)}")
+        return log_null_rise(null, value)
 
     def p_value(self, statistic: str, value: float) -> float:
         """(1 + #{null >= value}) / (1 + n_null) of a statistic or witness.
@@ -679,7 +702,10 @@ def _decide(
     standing = [w for w in WITNESSES if wp[w] <= cal.pfa]
     if not standing:
         return "undetermined", f"detected, {head}, but no witness stands out beyond healthy segments: {witnesses}"
-    score = {w: cal.witness_score(w, wit[w]) for w in standing}
-    top = max(standing, key=lambda w: score[w])
-    beyond = "stands out" if len(standing) == 1 else "stands out furthest beyond its healthy null"
-    return top, f"detected, {head}; the {top} witness {beyond} ({score[top]:.1f} null standard deviations): {witnesses}"
+    rise = {w: cal.witness_rise(w, wit[w]) for w in standing}
+    top = max(standing, key=lambda w: rise[w])
+    beyond = "stands out" if len(standing) == 1 else "stands out and rose most over its healthy level"
+    return top, (
+        f"detected, {head}; the {top} witness {beyond} ({np.exp(rise[top]):.2f}x its healthy median, "
+        f"{cal.witness_score(top, wit[top]):.1f} null standard deviations): {witnesses}"
+    )

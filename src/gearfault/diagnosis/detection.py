@@ -10,6 +10,7 @@ is refused with the number of records it needs.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -151,33 +152,71 @@ def roc_curve(healthy: FloatArray, faulty: FloatArray) -> tuple[FloatArray, Floa
 
 
 def threshold_at_pfa(healthy: FloatArray, pfa: float) -> float:
-    """The healthy population's (1 - pfa) quantile (an observed value).
+    """The alarm threshold at ``pfa`` on a healthy population: an observed value, above which is an alarm.
+
+    The rule is the p-value's: a score s above the k-th largest of the n healthy scores has p-value
+    (1 + #{healthy >= s}) / (1 + n) <= k / (1 + n), so the threshold is the k-th largest with k = floor(pfa (1 + n)).
+    A new healthy record, exchangeable with the population, then alarms with probability at most ``pfa``; the
+    population's own records alarm at (k - 1) / n. The calibrated assessment's thresholds
+    (:meth:`~gearfault.diagnosis.calibration.Calibration.threshold`) use the same rule.
 
     Parameters
     ----------
     healthy : array_like
         Healthy scores, at least 2 finite values.
     pfa : float
-        False-alarm probability [-], in (0, 1) and at least 1/len(healthy).
+        False-alarm probability [-], in (0, 1) and at least 1 / (1 + len(healthy)).
 
     Returns
     -------
     float
-        The threshold, in the unit of the scores: the smallest observed value at or above the quantile.
+        The threshold, in the unit of the scores: the k-th largest healthy score.
 
     Raises
     ------
     InputError
-        If ``pfa`` is outside (0, 1) or below 1/len(healthy), or the scores are unusable.
+        If ``pfa`` is outside (0, 1) or below 1 / (1 + len(healthy)), or the scores are unusable.
+
+    Examples
+    --------
+    >>> threshold_at_pfa([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0], 0.2)
+    7.0
     """
     h = _scores(healthy, "healthy")
     if not 0 < pfa < 1:
         raise InputError(f"pfa = {pfa}: must be in (0, 1)")
-    if pfa < 1.0 / h.size:
+    k = pfa_rank(h.size, pfa)
+    if k < 1:
         raise InputError(
-            f"pfa = {pfa:g} needs at least {int(np.ceil(1 / pfa))} healthy records; the population has {h.size}"
+            f"pfa = {pfa:g} needs at least {math.ceil(1 / pfa - 1 - 1e-9)} healthy records; the population has {h.size}"
         )
-    return float(np.quantile(h, 1 - pfa, method="higher"))
+    return float(np.sort(h)[::-1][k - 1])
+
+
+def pfa_rank(n: int, pfa: float) -> int:
+    """The rank k of the threshold at ``pfa`` among ``n`` healthy values: floor(pfa (1 + n)), at most n.
+
+    The threshold is the k-th largest value (:func:`threshold_at_pfa`). A relative 1e-9 absorbs the rounding of
+    pfa (1 + n), as in 0.29 * 100 = 28.999999999999996.
+
+    Parameters
+    ----------
+    n : int
+        Number of healthy values.
+    pfa : float
+        False-alarm probability [-].
+
+    Returns
+    -------
+    int
+        k; 0 when ``n`` values cannot resolve ``pfa`` (it is below 1 / (1 + n)).
+
+    Examples
+    --------
+    >>> pfa_rank(20, 0.1), pfa_rank(99, 0.01), pfa_rank(98, 0.01)
+    (2, 1, 0)
+    """
+    return min(n, int(math.floor(pfa * (1 + n) * (1 + 1e-9))))
 
 
 def log_null_score(null: FloatArray, value: float) -> float:
@@ -209,6 +248,37 @@ def log_null_score(null: FloatArray, value: float) -> float:
     if not (np.isfinite(value) and value > 0) or logs.size < 2:
         return float("-inf")
     return float((np.log(value) - logs.mean()) / max(float(logs.std(ddof=1)), 1e-3))
+
+
+def log_null_rise(null: FloatArray, value: float) -> float:
+    """How much a positive ratio rose over the healthy level of such ratios: ln(value) - median(ln null).
+
+    Unlike :func:`log_null_score` it is not divided by the null's spread, so witnesses whose nulls differ in
+    spread are compared by how much each rose: a tight null makes a small leak of another component's fault score
+    high, not rise high.
+
+    Parameters
+    ----------
+    null : array_like
+        The ratio on healthy records [-]; only its positive finite values count.
+    value : float
+        The observed ratio [-].
+
+    Returns
+    -------
+    float
+        The log rise [-]; -inf for a value that is not positive and finite, or a null with no usable value.
+
+    Examples
+    --------
+    >>> round(log_null_rise([0.5, 1.0, 2.0], 4.0), 6) == round(float(np.log(4.0)), 6)
+    True
+    """
+    v = np.asarray(null, dtype=float).ravel()
+    logs = np.log(v[np.isfinite(v) & (v > 0)])
+    if not (np.isfinite(value) and value > 0) or logs.size < 1:
+        return float("-inf")
+    return float(np.log(value) - np.median(logs))
 
 
 def detection_rate(healthy: FloatArray, faulty: FloatArray, *, pfa: float = 0.01) -> tuple[float, float]:

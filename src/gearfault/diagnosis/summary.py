@@ -20,8 +20,10 @@ from gearfault.diagnosis.design import CLASSICAL_STATISTICS, FSTAR_STATISTICS, S
 from gearfault.diagnosis.detection import (
     auc_interval,
     confusion_matrix,
+    log_null_rise,
     log_null_score,
     monotonicity,
+    pfa_rank,
     threshold_at_pfa,
 )
 from gearfault.diagnosis.localization import CANDIDATES, WITNESSES
@@ -284,9 +286,11 @@ def calibrated_locations(
     if cel.size and (cel.min() < 0 or cel.max() >= n_cells):
         raise InputError(f"cell indices {sorted(set(cel.tolist()))}: must lie in [0, {n_cells})")
     names = list(witnesses)
-    vals = np.array([np.asarray(witnesses[k], dtype=float) for k in names]).reshape(len(names), -1)
-    if vals.shape[1] != grp.size:
-        raise InputError(f"witnesses have {vals.shape[1]} values each; expected {grp.size} like group")
+    columns = [np.asarray(witnesses[k], dtype=float) for k in names]
+    for name, col in zip(names, columns, strict=True):
+        if col.shape != grp.shape:
+            raise InputError(f"witness {name!r} has shape {col.shape}; expected {grp.shape} like group")
+    vals = np.array(columns).reshape(len(names), grp.size)
     for ci in range(n_cells):
         idx = np.flatnonzero(cel == ci)
         healthy = grp[idx] == "healthy"
@@ -299,14 +303,12 @@ def calibrated_locations(
         score = np.array([[log_null_score(h, x) for x in v] for h, v in zip(nulls, vals[:, idx], strict=True)])
         best = score.max(axis=0)
         null_best = best[healthy & np.isfinite(best)]
-        if null_best.size < 2 or pfa < 1.0 / null_best.size:
+        if null_best.size < 2 or pfa_rank(null_best.size, pfa) < 1:
             continue
         thr = threshold_at_pfa(null_best, pfa)
         # among the witnesses beyond the threshold, the one that rose most over its healthy level (log ratio over
         # the null's median): a witness whose null is tight scores high for a modest leak of another's fault
-        rise = np.log(np.where(vals[:, idx] > 0, vals[:, idx], np.nan)) - np.array(
-            [[np.median(np.log(h))] for h in nulls]
-        )
+        rise = np.array([[log_null_rise(h, x) for x in v] for h, v in zip(nulls, vals[:, idx], strict=True)])
         rise = np.where(score > thr, rise, -np.inf)
         top = np.argmax(rise, axis=0)
         for j in np.flatnonzero(best > thr):
@@ -331,8 +333,9 @@ def summarize_study(
 
     A record counts as detected when its ``detector`` value is above its cell's threshold; a record not
     detected is localised to "none". With ``witnesses``, a detected record is localised by them against its cell's
-    healthy population (:func:`calibrated_locations`): the witness furthest beyond its healthy null, when that
-    lies further than healthy records' furthest witnesses reach at ``design.pfa``; otherwise by ``localized``.
+    healthy population (:func:`calibrated_locations`): when a witness lies further beyond its healthy null than
+    healthy records' furthest witnesses reach at ``design.pfa``, by the one of those that rose most over its
+    healthy median; otherwise by ``localized``.
 
     Parameters
     ----------

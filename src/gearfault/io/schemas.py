@@ -35,13 +35,13 @@ SCHEMA_PSD = "gearfault.fstar.psd/1"
 SCHEMA_DISTANCE = "gearfault.diagnosis.distance/5"
 SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/3"
 SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/2"
-SCHEMA_STUDY = "gearfault.diagnosis.detection_study/2"
+SCHEMA_STUDY = "gearfault.diagnosis.detection_study/3"
 SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
 SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/2"
-SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/2"
-SCHEMA_DETECTION = "gearfault.diagnosis.detection/2"
-SCHEMA_TREND = "gearfault.diagnosis.trend/2"
-SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/2"
+SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/3"
+SCHEMA_DETECTION = "gearfault.diagnosis.detection/3"
+SCHEMA_TREND = "gearfault.diagnosis.trend/3"
+SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/3"
 
 
 def schema_name(schema: str) -> str:

@@ -500,8 +500,8 @@ def summary_markdown(s: StudySummary, design: StudyDesign, n_records: int) -> li
     lines += [
         "",
         f"## Localisation accuracy (detection by `{s.detector}` at its threshold; not detected counts as wrong; "
-        "placed by the witness furthest beyond the cell's healthy null where one lies beyond what healthy records "
-        "reach at the PFA, else by the chain)",
+        "placed, where a witness lies further beyond the cell's healthy null than healthy records reach at the PFA, by "
+        "the one of those that rose most over its healthy median, else by the chain)",
         "",
         "| severity | " + " | ".join(s.locations) + " |",
         "|---|" + "---|" * len(s.locations),

@@ -785,8 +785,8 @@ def study_to_dataset(st: StudyArtefact) -> xr.Dataset:
                     strings(s.located),
                     "record",
                     "1",
-                    "component the record is localised to if detected: the witness furthest beyond the cell's "
-                    "healthy null, where one lies beyond what healthy records reach at the PFA, else localized",
+                    "component the record is localised to if detected: of the witnesses further beyond the cell's "
+                    "healthy null than healthy records reach at the PFA, the one that rose most; else localized",
                 )
             }
             if s.located.size == n
