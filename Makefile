@@ -56,12 +56,14 @@ lint: venv
 	$(BIN)/ruff format --check src tests benchmarks
 	$(BIN)/lint-imports
 
-# pytest-xdist workers (0: none, the tests in this process). With 2, conftest.py keeps each file, and all the
-# workflow tests, on one worker; on a 2-core machine that was slower (pytest 21:40 against 12:52 in one process: the
-# CI DAG's cold run took 487 s beside the other worker, 130 s alone), so it is off unless asked for.
-TEST_WORKERS ?= 0
+# Two phases. First every test but those that use the CI DAG's cold runs, on TEST_WORKERS pytest-xdist workers
+# (conftest.py keeps each file on one worker, so a module fixture is built once); then the cold-run tests in one
+# process (tests/workflow/conftest.py: each cold run keeps both cores busy and is built once per process; beside a
+# second worker it took 487 s where alone it took 130 s).
+TEST_WORKERS ?= 2
 test: lint
-	$(BIN)/python -m pytest -n $(TEST_WORKERS)
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) -m "not coldrun"
+	$(BIN)/python -m pytest -n 0 -m coldrun
 
 # Python versions the package supports; each is pyenv's newest 3.X.* if pyenv has one, else python3.X on PATH.
 PYTHON_VERSIONS ?= 3.11 3.12 3.13

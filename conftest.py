@@ -1,9 +1,26 @@
-"""Repository-level pytest configuration: which source files doctests may import, and how pytest-xdist shares
-the tests between workers (``make test`` runs ``pytest -n 2``)."""
+"""Repository-level pytest configuration: which source files doctests may import, which tests use the CI DAG's
+cold runs, and how pytest-xdist shares the tests between workers.
+
+``make test`` runs in two phases: every test but those that use the session's cold runs of the CI DAG
+(``-m "not coldrun"``) on two pytest-xdist workers, then those (``-m coldrun``) in one process, since each cold
+run already keeps both cores busy and runs once per process.
+"""
 
 import pytest
 
 collect_ignore = ["src/gearfault/__main__.py", "Snakefile", "workflow"]
+
+#: The session fixtures of tests/workflow/conftest.py that run the CI DAG cold (minutes each).
+COLD_RUN_FIXTURES = frozenset({"workdir", "second_cold_run", "slurm_cluster"})
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    """Mark ``coldrun`` every test that uses a cold run of the CI DAG, and every reliability or SLURM test."""
+    for item in items:
+        uses = COLD_RUN_FIXTURES & set(getattr(item, "fixturenames", ()))
+        if uses or item.get_closest_marker("reliability") or item.get_closest_marker("slurm"):
+            item.add_marker(pytest.mark.coldrun)
 
 
 @pytest.hookimpl(optionalhook=True)

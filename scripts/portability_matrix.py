@@ -14,7 +14,7 @@ instruction. So are combinations that would repeat a run bit for bit (a core typ
 kernel already run: "Zen" is Haswell in this build) and those no machine has (the SkylakeX kernel with numpy's AVX2
 loops): an AVX-512 Intel machine then makes 6 runs instead of 12, an AVX2 machine 2 instead of 4.
 
-Usage: ``python scripts/portability_matrix.py [--out results/portability] [pytest args ...]`` (``make
+Usage: ``python scripts/portability_matrix.py [--out results/portability] [--workers 2] [pytest args ...]`` (``make
 test-portability``). Exit status 1 if any combination fails.
 """
 
@@ -102,6 +102,13 @@ def _redundant(core: str, arch: str, threads: int, simd: str, done: dict[tuple[s
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=REPO / "results" / "portability")
+    ap.add_argument(
+        "--workers",
+        type=int,
+        default=2,
+        help="pytest-xdist workers per run (default 2; 0 runs the tests in the pytest process). Each worker has the "
+        "run's BLAS kernel and thread count, so the arithmetic is that of the combination whatever the workers",
+    )
     ap.add_argument("pytest_args", nargs="*", default=list(DEFAULT_PYTEST_ARGS))
     args = ap.parse_args(argv)
     flags = cpu_flags()
@@ -146,6 +153,8 @@ def main(argv: list[str] | None = None) -> int:
                         "-p",
                         "no:cacheprovider",
                         "--durations=0",
+                        "-n",
+                        str(args.workers),
                         *args.pytest_args,
                     ],
                     capture_output=True,
