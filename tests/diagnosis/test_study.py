@@ -146,6 +146,9 @@ def test_each_location_stands_out_in_its_own_average(chain, condition, location)
     assert faulty.localized == location
     w = faulty.witnesses
     assert w[location] > 1.5 * max(v for k, v in w.items() if k != location)
+    # the witnesses' detection statistic is the largest ratio: the faulty component's, far above a healthy record's
+    assert faulty.statistics["witness_peak"] == w[location]
+    assert healthy.statistics["witness_peak"] == max(healthy.witnesses.values()) < 2.0 < w[location]
     assert healthy.statistics["fstar_variance_ratio"] == pytest.approx(1.0, abs=0.03)
     assert faulty.statistics["fstar_variance_ratio"] > 1.1
     assert faulty.statistics["fstar_distance_peak"] > 3 * healthy.statistics["fstar_distance_peak"]
@@ -218,3 +221,12 @@ def test_calibrated_locations_refuses_inconsistent_tables(kw, match):
     args.update(kw)
     with pytest.raises(InputError, match=match):
         calibrated_locations(args.pop("localized"), args.pop("witnesses"), **args)
+
+
+def test_witness_peak_is_the_largest_finite_ratio():
+    """analytic: NaN ratios (a reference without the witnesses' energies) are skipped; none finite gives NaN."""
+    from gearfault.diagnosis.study import witness_peak
+
+    assert witness_peak({"planet": 1.2, "sun": 0.9, "ring": 3.5}) == 3.5
+    assert witness_peak({"planet": float("nan"), "sun": 0.9, "ring": 0.8}) == 0.9
+    assert np.isnan(witness_peak({"planet": float("nan"), "sun": float("nan")}))

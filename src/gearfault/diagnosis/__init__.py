@@ -70,8 +70,8 @@ Study design (gearfault.diagnosis.design; StudyDesign exported here)
 --------------------------------------------------------------------
 StudyDesign
     The grid of a detection study (gearfault.diagnosis.design; the study itself is gearfault.diagnosis.study).
-FSTAR_STATISTICS, CLASSICAL_STATISTICS, STATISTICS
-    The FS-TAR statistics, the classical condition indicators, and both.
+FSTAR_STATISTICS, CLASSICAL_STATISTICS, WITNESS_STATISTICS, STATISTICS
+    The FS-TAR statistics, the classical condition indicators, the witnesses' detection statistic, and all of them.
 LOCATIONS
     The fault locations a study may simulate.
 
@@ -83,8 +83,9 @@ carrier_reference
     A speed reference carried to the carrier (through the gear set's speed ratio).
 healthy_reference, HealthyReference
     A cell's reference: the mean FS-TAR model of its healthy records and their energies.
-record_statistics, RecordResult
-    Every statistic of one record against the reference, and where it would be localised.
+record_statistics, RecordResult, witness_peak
+    Every statistic of one record against the reference, and where it would be localised; the largest witness
+    ratio, the witnesses' detection statistic.
 
 The study's population (gearfault.diagnosis.summary)
 ----------------------------------------------------

@@ -17,7 +17,12 @@ from gearfault.core.validation import require_int, require_non_negative, require
 FSTAR_STATISTICS = ("fstar_distance_peak", "fstar_distance_mean", "fstar_variance_ratio")
 #: Classical statistics of the same average (Lebold et al. 2000; see docs/indicators.md).
 CLASSICAL_STATISTICS = ("rms", "kurtosis", "crest_factor", "fm0", "fm4", "na4", "m6a", "m8a", "er")
-STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS
+#: Detection by the localisation witnesses: the largest of the planet, sun and ring witness ratios. Each ratio is a
+#: residual energy over the healthy reference's, so a fault of any component raises it, and its null is calibrated
+#: like every other statistic's (on the analytic rig it separates faults of severity 0.25 that the FS-TAR distance
+#: misses: docs/indicators.md).
+WITNESS_STATISTICS = ("witness_peak",)
+STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS + WITNESS_STATISTICS
 LOCATIONS = ("planet", "sun", "ring")
 
 

@@ -21,7 +21,7 @@ records from the synthetic rig and writes the artefacts.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,6 +33,7 @@ from gearfault.diagnosis.design import (  # noqa: F401 (part of this API; kept a
     FSTAR_STATISTICS,
     LOCATIONS,
     STATISTICS,
+    WITNESS_STATISTICS,
     StudyDesign,
 )
 from gearfault.diagnosis.localization import WitnessEnergies, localize, witness_energies
@@ -279,6 +280,29 @@ class RecordResult:
     witnesses: dict[str, float] = field(default_factory=dict)
 
 
+def witness_peak(witnesses: Mapping[str, float]) -> float:
+    """The largest witness ratio: the detection statistic :data:`WITNESS_STATISTICS` names.
+
+    Parameters
+    ----------
+    witnesses : mapping of str to float
+        The witness ratios of a record [-] (:meth:`WitnessEnergies.ratios`).
+
+    Returns
+    -------
+    float
+        The largest finite ratio [-]; NaN when none is finite (a reference without the witnesses' energies).
+
+    Examples
+    --------
+    >>> witness_peak({"planet": 1.2, "sun": 43.0, "ring": float("nan")})
+    43.0
+    """
+    v = np.array([float(x) for x in witnesses.values()], dtype=float)
+    v = v[np.isfinite(v)]
+    return float(v.max()) if v.size else float("nan")
+
+
 def record_statistics(
     averaged: AveragedRecord, reference: HealthyReference, *, gearset: PlanetaryGearSet, design: StudyDesign
 ) -> RecordResult:
@@ -319,13 +343,14 @@ def record_statistics(
     ind = gear_indicators(
         averaged.long, mesh_order=averaged.mesh_order, n_sidebands=gearset.n_planets, history=(reference.residual,)
     )
+    witnesses = averaged.witnesses.ratios(reference.witnesses)
     stats = {
         "fstar_distance_peak": float(np.nanmax(d.distance)),
         "fstar_distance_mean": float(np.nanmean(d.distance)),
         "fstar_variance_ratio": float(np.nanmean(e**2) / reference.residual_variance),
         **{k: float(getattr(ind, k)) for k in CLASSICAL_STATISTICS},
+        "witness_peak": witness_peak(witnesses),
     }
-    witnesses = averaged.witnesses.ratios(reference.witnesses)
     loc = localize(
         d.distance,
         n_teeth_sun=gearset.n_teeth_sun,

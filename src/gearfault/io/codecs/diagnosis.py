@@ -93,6 +93,7 @@ STATISTIC_LONG_NAMES = {
     "m6a": "M6A: sixth normalised moment of the difference signal",
     "m8a": "M8A: eighth normalised moment of the difference signal",
     "er": "energy ratio: RMS of the difference signal over RMS of the regular signal",
+    "witness_peak": "witness peak: largest of the planet, sun and ring witness ratios over the healthy reference",
 }
 #: Long names of the localisation witnesses (:data:`gearfault.diagnosis.localization.WITNESSES`).
 WITNESS_LONG_NAMES = {
