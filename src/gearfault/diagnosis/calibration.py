@@ -391,20 +391,15 @@ class Calibration:
             (ln value - mean(ln null)) / sd(ln null) [-], the standard deviation (ddof 1) at least 1e-3; -inf for a
             ratio that is not positive and finite.
         """
-        null = self.null_witnesses.get(witness)
-        if null is None:
-            raise InputError(f"witness {witness!r}: one of {', '.join(self.null_witnesses)}")
-        return log_null_score(null, value)
+        return log_null_score(self._witness_null(witness), value)
 
     def witness_rise(self, witness: str, value: float) -> float:
         """How much a witness ratio rose over its healthy level: ln value - median(ln null) [-].
 
         Parameters
         ----------
-        witness : str
-            One of :attr:`null_witnesses`.
-        value : float
-            The observed ratio [-], > 0.
+        witness, value
+            As for :meth:`witness_score`.
 
         Returns
         -------
@@ -412,10 +407,13 @@ class Calibration:
             The log rise (:func:`~gearfault.diagnosis.detection.log_null_rise`); -inf for a ratio that is not
             positive and finite.
         """
+        return log_null_rise(self._witness_null(witness), value)
+
+    def _witness_null(self, witness: str) -> FloatArray:
         null = self.null_witnesses.get(witness)
         if null is None:
             raise InputError(f"witness {witness!r}: one of {', '.join(self.null_witnesses)}")
-        return log_null_rise(null, value)
+        return null
 
     def p_value(self, statistic: str, value: float) -> float:
         """(1 + #{null >= value}) / (1 + n_null) of a statistic or witness.

@@ -243,11 +243,16 @@ def log_null_score(null: FloatArray, value: float) -> float:
     >>> round(log_null_score([0.5, 1.0, 2.0], 4.0), 6)
     2.0
     """
-    v = np.asarray(null, dtype=float).ravel()
-    logs = np.log(v[np.isfinite(v) & (v > 0)])
+    logs = _usable_logs(null)
     if not (np.isfinite(value) and value > 0) or logs.size < 2:
         return float("-inf")
     return float((np.log(value) - logs.mean()) / max(float(logs.std(ddof=1)), 1e-3))
+
+
+def _usable_logs(null: FloatArray) -> FloatArray:
+    """The logs of a null's positive finite ratios."""
+    v = np.asarray(null, dtype=float).ravel()
+    return np.log(v[np.isfinite(v) & (v > 0)])
 
 
 def log_null_rise(null: FloatArray, value: float) -> float:
@@ -274,8 +279,7 @@ def log_null_rise(null: FloatArray, value: float) -> float:
     >>> round(log_null_rise([0.5, 1.0, 2.0], 4.0), 6) == round(float(np.log(4.0)), 6)
     True
     """
-    v = np.asarray(null, dtype=float).ravel()
-    logs = np.log(v[np.isfinite(v) & (v > 0)])
+    logs = _usable_logs(null)
     if not (np.isfinite(value) and value > 0) or logs.size < 1:
         return float("-inf")
     return float(np.log(value) - np.median(logs))
