@@ -56,7 +56,8 @@ def _table(rng, shift):
 
 def test_summary_measures_against_hand_counts():
     """analytic: the AUC is the Mann-Whitney U share, the detection rate counts records above the healthy
-    0.9 quantile (higher rule), undetected records are localised to none, and accuracy counts them wrong."""
+    threshold at PFA 0.1 (the k-th largest of 10, k = floor(0.1 * 11) = 1), undetected records are localised to
+    none, and accuracy counts them wrong."""
     rng = np.random.default_rng(3)
     group, sev, x = _table(rng, 1.5)
     localized = ["planet"] * 10 + ["planet", "planet", "ring"] + ["sun"] * 3 + ["ring"] * 3
@@ -67,7 +68,7 @@ def test_summary_measures_against_hand_counts():
         stats, group=group, severity=sev, cell=[0] * 19, localized=localized, design=d, rng=np.random.default_rng(0)
     )
     h = x[:10]
-    thr = np.quantile(h, 0.9, method="higher")
+    thr = np.sort(h)[-1]  # k = 1: the largest healthy value
     for li, loc in enumerate(("planet", "sun", "ring")):
         f = x[10 + 3 * li : 13 + 3 * li]
         u = scipy.stats.mannwhitneyu(f, h).statistic / 30

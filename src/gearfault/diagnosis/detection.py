@@ -3,8 +3,8 @@ probability set on a healthy population, monotonicity against severity, and the 
 
 Scores are "larger means more faulty". The AUC is the Mann-Whitney probability P(faulty > healthy) + 1/2
 P(tie); its interval is the percentile bootstrap over both samples with an explicit Generator. The
-threshold for a false-alarm probability p is the healthy population's (1 - p) empirical quantile
-("higher" rule: an observed healthy value), so with n healthy records a p below 1/n cannot be set and
+threshold for a false-alarm probability p is the k-th largest of the n healthy values, k = floor(p (1 + n)) (the
+p-value rule: a new healthy record alarms with probability at most p), so a p below 1 / (1 + n) cannot be set and
 is refused with the number of records it needs.
 """
 

@@ -225,10 +225,10 @@ def calibrated_locations(
 
     Each witness's healthy ratios in the cell are its null, and a record's score for that witness is its distance
     beyond them on a log scale (:func:`~gearfault.diagnosis.detection.log_null_score`). A record's largest score is
-    compared with the healthy records' largest scores: above their (1 - pfa) quantile
+    compared with the healthy records' largest scores: above their threshold at ``pfa``
     (:func:`~gearfault.diagnosis.detection.threshold_at_pfa`, the rule the study's detector uses), the record goes
     to the witness, of those whose score is above it, that rose most over its healthy level (its log ratio over the
-    null's median). The quantile is of the largest of the three scores, so a healthy record crosses it at the PFA
+    null's median). The threshold is on the largest of the three scores, so a healthy record crosses it at the PFA
     whichever witness crosses, not three times as often. The rise, not the score, chooses among the witnesses
     beyond it: a witness with a tight null scores high for a small leak of another component's fault (a planet fault
     of severity 1.2 on the analytic rig, 20 dB and 5 % fluctuation, raises its planet's average 181 times and the
