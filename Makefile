@@ -12,7 +12,7 @@
 #   make test-pythons  the test suite, bar the workflow runs, in a pinned venv per Python of PYTHON_VERSIONS
 #   make test-lowest   the same at the lower bounds of the declared ranges (constraints-lowest.txt, Python 3.11)
 #   make blind-trial the calibrated detection on synthetic records whose sensor angle, start and speed it is not
-#                    told, both rigs and both transfer directions (results/diagnosis/blind_trial.md; ~26 min)
+#                    told, both rigs and both transfer directions (results/diagnosis/blind_trial.md; ~16 min)
 #   make lint        ruff + import-linter only
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c

@@ -249,7 +249,7 @@ detection_study:               # FS-TAR statistics against classical indicators 
   chunk_records: 64
 
 blind_trial:                   # the calibrated detection on records whose sensor angle, start and speed it is not told
-  enabled: false               # about 26 min on two cores: `make blind-trial` runs it (results/diagnosis/blind_trial.md)
+  enabled: false               # about 16 min on two cores: `make blind-trial` runs it (results/diagnosis/blind_trial.md)
   rigs: [analytic, dynamic]    # every rig's baseline calibrates; every rig's records are assessed (transfer pairs too)
   severities: [0.25, 0.6]
   seeds_per_severity: 8

@@ -773,7 +773,7 @@ properties:
   blind_trial:
     type: object
     unit: "-"
-    description: "Blind trial of the calibrated detection (detection section) on the synthetic rigs -> results/diagnosis/blind_trial.{nc,md}: each rig's gearbox hides its sensor angle, every record starts at a random carrier angle and mean speed; every rig's baseline calibrates, every rig's records are assessed (same-rig and transfer pairs). Processing as detection_study (sampling rate, band-pass, angle grid), model as detection (AR order, detector). Not in make reproduce unless enabled: make blind-trial runs it (about 26 min on two cores with both rigs)."
+    description: "Blind trial of the calibrated detection (detection section) on the synthetic rigs -> results/diagnosis/blind_trial.{nc,md}: each rig's gearbox hides its sensor angle, every record starts at a random carrier angle and mean speed; every rig's baseline calibrates, every rig's records are assessed (same-rig and transfer pairs). Processing as detection_study (sampling rate, band-pass, angle grid), model as detection (AR order, detector). Not in make reproduce unless enabled: make blind-trial runs it (about 16 min on two cores with both rigs)."
     additionalProperties: false
     default: {}
     properties:
