@@ -58,6 +58,30 @@ def test_planning_the_dag_imports_neither_xarray_nor_scipy_stats():
     assert r.stdout.strip() == "[]"
 
 
+#: scipy subpackages whose import costs a workflow job more than its work, often (scipy.signal pulls in scipy.stats,
+#: scipy.optimize and scipy.spatial: about 2 s of CPU per process on the 2-core test machine); imported where used
+HEAVY_AT_IMPORT = ("scipy.signal", "scipy.stats", "scipy.interpolate", "scipy.optimize")
+
+
+def test_no_stage_module_imports_scipy_signal_stats_or_interpolate_before_it_needs_them():
+    """Every DAG job is a new process that imports one stage module; the science layers import the heavy scipy
+    subpackages inside the functions that use them (docs/CONVENTIONS.md, Imports), so a job that does not filter,
+    interpolate or rank does not pay for them."""
+    import subprocess
+    import sys
+
+    stages = sorted(p.stem for p in (PKG / "stages").glob("*.py") if not p.stem.startswith("_"))
+    code = (
+        "import importlib, sys\n"
+        f"for s in {stages!r}:\n"
+        "    importlib.import_module('gearfault.stages.' + s)\n"
+        "    importlib.import_module('gearfault.cli')\n"
+        f"print(sorted(m for m in {HEAVY_AT_IMPORT!r} if m in sys.modules))"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=HUNG_S, check=True)
+    assert r.stdout.strip() == "[]", r.stdout
+
+
 def test_lazy_exports_resolve_to_the_named_objects():
     import gearfault.diagnosis as diagnosis
     import gearfault.io as io

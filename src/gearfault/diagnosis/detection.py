@@ -15,7 +15,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.stats
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -50,6 +49,8 @@ def auc(healthy: FloatArray, faulty: FloatArray) -> float:
         If either sample has fewer than 2 values or a non-finite one.
     """
     h, f = _scores(healthy, "healthy"), _scores(faulty, "faulty")
+    import scipy.stats  # imported where used (docs/CONVENTIONS.md, Imports)
+
     u = scipy.stats.mannwhitneyu(f, h, alternative="two-sided").statistic
     return float(u / (h.size * f.size))
 
@@ -113,6 +114,8 @@ def auc_interval(
     fi = rng.integers(0, f.size, size=(b, f.size))
     hs, fs = h[hi], f[fi]
     both = np.concatenate([fs, hs], axis=1)
+    import scipy.stats  # imported where used (docs/CONVENTIONS.md, Imports)
+
     ranks = scipy.stats.rankdata(both, axis=1)
     u = ranks[:, : f.size].sum(axis=1) - f.size * (f.size + 1) / 2
     boot = u / (h.size * f.size)
@@ -334,6 +337,8 @@ def monotonicity(severity: FloatArray, score: FloatArray) -> float:
     s, v = np.asarray(severity, dtype=float), np.asarray(score, dtype=float)
     if s.shape != v.shape or s.size < 3:
         raise InputError(f"severity and score need the same shape with 3+ values, got {s.shape} and {v.shape}")
+    import scipy.stats  # imported where used (docs/CONVENTIONS.md, Imports)
+
     return float(scipy.stats.spearmanr(s, v).statistic)
 
 

@@ -10,8 +10,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import scipy.interpolate
-import scipy.signal
 
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_non_negative, require_positive
@@ -88,6 +86,9 @@ def slow_fluctuation(rng: np.random.Generator, time_s: FloatArray, *, bandwidth_
     bw = require_positive(bandwidth_hz, "fluctuation bandwidth_hz")
     if require_non_negative(rms, "fluctuation rms") == 0.0:
         return np.zeros_like(t)
+    import scipy.interpolate  # imported where used (docs/CONVENTIONS.md, Imports)
+    import scipy.signal
+
     fs_c = 20.0 * bw
     n_c = int(math.ceil(t[-1] * fs_c)) + 16
     coarse = rng.standard_normal(n_c)

@@ -56,8 +56,6 @@ import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-import scipy.interpolate
-import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.validation import require_choice, require_int, require_non_negative, require_positive
@@ -551,6 +549,9 @@ def simulate_dynamic_parts(record: DynamicRecord, rng: np.random.Generator) -> D
     )
     solution = model.simulate(duration_s=t_end, method=GeneralizedAlpha(step_s=h, tol=1e-10), output_every=every)
     forces_tau = model.mesh_forces(solution)
+    import scipy.interpolate  # imported where used (docs/CONVENTIONS.md, Imports)
+    import scipy.signal
+
     spline = scipy.interpolate.make_interp_spline(solution.time_s, forces_tau.T, k=3)
     forces = spline(tau).T * (1.0 + xi_load)
     forces[n:] += random_ring

@@ -27,7 +27,6 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
-import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.validation import require_choice, require_non_negative, require_positive
@@ -271,6 +270,8 @@ def simulate_recording(
         )
     x_fault = np.zeros(n)
     if times.size:
+        import scipy.signal  # imported where used (docs/CONVENTIONS.md, Imports)
+
         train = _impacts(times, amp * weights, n, fs)
         tk = np.arange(int(0.02 * fs)) / fs
         kernel = sum(

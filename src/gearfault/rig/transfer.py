@@ -28,7 +28,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -180,6 +179,8 @@ def housing_response(
         per_mode = np.repeat(per_mode, len(modes), axis=0)
     if per_mode.shape[0] != len(modes):
         raise InputError(f"housing_response: {per_mode.shape[0]} force signals for {len(modes)} modes")
+    import scipy.signal  # imported where used (docs/CONVENTIONS.md, Imports)
+
     out = np.zeros(per_mode.shape[1])
     for mode, x in zip(modes, per_mode, strict=True):
         if mode.frequency_hz >= fs / 2:

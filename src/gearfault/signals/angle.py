@@ -10,12 +10,16 @@ period (for instance the input shaft, or n pulses per revolution) keeps it small
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import scipy.interpolate
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import float_array, require_positive, require_real
+
+if TYPE_CHECKING:
+    import scipy.interpolate
 
 
 def pulse_times_from_tacho(
@@ -161,6 +165,8 @@ def revolution_times(pulse_times_s: FloatArray, *, pulses_per_rev: float = 1) ->
             f"{float(np.max(np.diff(p))):.3g} s apart gives no finite shaft speed: check pulses_per_rev (tacho "
             "pulses per revolution) and the pulse times"
         )
+    import scipy.interpolate  # imported where used (docs/CONVENTIONS.md, Imports)
+
     try:
         return scipy.interpolate.CubicSpline(r, p, bc_type="not-a-knot", extrapolate=True)
     except ValueError as exc:  # overflow in the spline's slopes: absurd pulses_per_rev against the pulse spacing

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -58,6 +57,8 @@ def bandpass(
         raise InputError(f"{name}: signal has shape {a.shape}; need a 1-D signal")
     if not np.all(np.isfinite(a)):
         raise InputError(f"{name}: the signal contains NaN or Inf samples")
+    import scipy.signal  # imported where used (docs/CONVENTIONS.md, Imports)
+
     sos = scipy.signal.butter(n, [lo, hi], btype="bandpass", fs=fs, output="sos")
     padlen = min(3 * (2 * sos.shape[0] + 1), a.size - 1)
     return scipy.signal.sosfiltfilt(sos, a, padlen=padlen)

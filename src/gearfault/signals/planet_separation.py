@@ -33,7 +33,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -167,6 +166,8 @@ def _weights(distance_rev: FloatArray, width_rev: float, window: str) -> FloatAr
     elif window == "hann":
         w = np.sin(np.pi * u) ** 2
     else:  # Tukey, cosine tapers over a quarter of the width at each end
+        import scipy.signal  # imported where used (docs/CONVENTIONS.md, Imports)
+
         w = scipy.signal.windows.tukey(1025, alpha=0.5)[np.clip(np.round(u * 1024).astype(int), 0, 1024)]
     return np.where(inside, w, 0.0)
 

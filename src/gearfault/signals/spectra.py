@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -71,6 +70,8 @@ def amplitude_spectrum(x: FloatArray, *, fs_hz: float, window: str = "rect") -> 
     if window == "rect":
         amp = np.abs(np.fft.rfft(a)) / n
     else:
+        import scipy.signal  # imported where used (docs/CONVENTIONS.md, Imports)
+
         w = np.hanning(n) if window == "hann" else scipy.signal.windows.flattop(n, sym=False)
         amp = np.abs(np.fft.rfft((a - a.mean()) * w)) / w.sum()
     amp[1 : (n + 1) // 2] *= 2.0

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.stats
 
 from gearfault.core.typing import FloatArray
 from gearfault.signals.spectra import _signal
@@ -60,6 +59,8 @@ def waveform_statistics(x: FloatArray, *, remove_mean: bool = True) -> WaveformS
     >>> round(s.rms, 6), round(s.crest_factor, 6), round(s.kurtosis, 6)
     (0.707107, 1.414214, 1.5)
     """
+    import scipy.stats  # imported where used (docs/CONVENTIONS.md, Imports)
+
     a = _signal(x)
     if remove_mean:
         a = a - a.mean()

@@ -28,11 +28,10 @@ of the record, so memory stays bounded on long recordings.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 from typing import Any, Literal
 
 import numpy as np
-import scipy.interpolate
-import scipy.signal
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
@@ -45,7 +44,6 @@ _BLOCK = 1 << 18  # output samples per interpolation block
 _MARGIN = 64  # input samples either side of a block (spline end effects and the FIR's half length decay well inside)
 _OVERSAMPLE = 4
 _HALF_LOBES = 16
-_FIR = scipy.signal.firwin(2 * _HALF_LOBES * _OVERSAMPLE + 1, 1.0 / _OVERSAMPLE, window=("kaiser", 8.0))
 #: Most angle-grid points an average may interpolate per sample of the record. Far more only interpolates
 #: between the same samples; it comes from a wrong speed reference or angle grid, and would run out of memory.
 MAX_GRID_PER_SAMPLE = 64
@@ -115,6 +113,9 @@ def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpol
             f"resampling position {bad:.6g} lies outside the {a.size}-sample record (0 to {a.size - 1}): the speed "
             "reference does not match the record (pulse times beyond its end, or a wrong pulses_per_rev?)"
         )
+    import scipy.interpolate  # imported where used (docs/CONVENTIONS.md, Imports)
+    import scipy.signal
+
     out = np.empty(pos.size)
     for b0 in range(0, pos.size, _BLOCK):
         p = pos[b0 : b0 + _BLOCK]
@@ -126,10 +127,20 @@ def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpol
         elif interpolation == "cubic":
             out[b0 : b0 + p.size] = scipy.interpolate.CubicSpline(np.arange(seg.size), seg)(p - i0)
         else:
-            up = scipy.signal.resample_poly(seg, _OVERSAMPLE, 1, window=_FIR)
+            up = scipy.signal.resample_poly(seg, _OVERSAMPLE, 1, window=_fir())
             grid = np.arange(up.size) / _OVERSAMPLE
             out[b0 : b0 + p.size] = scipy.interpolate.CubicSpline(grid, up)(p - i0)
     return out
+
+
+@cache
+def _fir() -> FloatArray:
+    """The band-limited interpolation's 4x oversampling low-pass: 16 lobes each side, Kaiser window (beta 8)."""
+    import scipy.signal  # imported where used (docs/CONVENTIONS.md, Imports)
+
+    fir = scipy.signal.firwin(2 * _HALF_LOBES * _OVERSAMPLE + 1, 1.0 / _OVERSAMPLE, window=("kaiser", 8.0))
+    fir.flags.writeable = False  # shared by every call
+    return fir
 
 
 @dataclass(frozen=True)
