@@ -5,9 +5,10 @@ merged over the default config. `workdir` is a local run of the whole DAG; `seco
 in another folder, of every netCDF artefact and Rerun recording the first wrote (not the figures and markdown
 tables, which nothing compares). Where this machine can host the local test cluster (root, apt-get or SLURM
 installed), the jobs of :data:`SLURM_TARGETS` go through Snakemake's SLURM executor first and a local run in the
-same folder then builds the rest; otherwise all of it runs locally. The determinism test compares the two runs
-(two cold runs, byte for byte) and the SLURM test checks what went through SLURM: one DAG run serves both, which
-keeps `make test` within its budget.
+same folder then builds the rest; otherwise all of it runs locally. That local part is killed with kill -9 three
+times during long jobs and resumed (:func:`_killed_and_resumed`). The determinism test compares the two runs
+(two cold runs, byte for byte), the kill test checks what each kill left, and the SLURM test checks what went
+through SLURM: one DAG run serves all three, which keeps `make test` within its budget.
 
 Why a subset through SLURM: each SLURM job starts Snakemake twice (batch step and job step), so the whole ~50-job
 set took 5:20 through SLURM on 2 cores, its jobs' wall times summing to 730 s for 243 s of CPU, where the same
@@ -67,8 +68,7 @@ def planned_rules(result: subprocess.CompletedProcess) -> set[str]:
     return set(re.findall(r"^(?:local)?rule (\w+):", result.stdout + result.stderr, flags=re.M))
 
 
-#: The targets the SLURM executor builds in `second_cold_run` (20 jobs: module docstring); the kill -9 test builds
-#: the same ones, for the same reason: they hold the long rules.
+#: The targets the SLURM executor builds in `second_cold_run` (20 jobs: module docstring).
 SLURM_TARGETS = (
     "results/planetary/nonlinear_planet_crack.nc",
     "results/diagnosis/severe_pitting_distance.nc",
@@ -152,21 +152,107 @@ def _run(cmd: list[str], timeout: float) -> tuple[int, str, float]:
     return proc.returncode, out, time.monotonic() - t0
 
 
+#: The long jobs of the second cold run's local part, outside SLURM_TARGETS (so they run locally with or without the
+#: cluster): (the job's log, its artefact), in order of preference. Each kill -9 lands in one that has not finished.
+KILL_CANDIDATES = (
+    ("logs/planetary/nonlinear_sun_crack.log", "results/planetary/nonlinear_sun_crack.nc"),
+    ("logs/cwt/severe_pitting.log", "results/cwt/severe_pitting.nc"),
+    ("logs/spur/cracked.log", "results/spur/cracked.nc"),
+    ("logs/planetary/nonlinear_healthy.log", "results/planetary/nonlinear_healthy.nc"),
+    ("logs/cwt/healthy.log", "results/cwt/healthy.nc"),
+    ("logs/planetary/rotational_sun_crack.log", "results/planetary/rotational_sun_crack.nc"),
+)
+#: The three kills: seconds into the chosen job, and what dies ("group": Snakemake and its jobs, as when a node
+#: dies; "snakemake": only Snakemake, so that its job runs on as an orphan and still writes its output).
+KILLS = ((1.5, "group"), (0.5, "snakemake"), (1.0, "group"))
+
+
+@dataclass(frozen=True)
+class Kill:
+    """One kill -9 of the second cold run's local part and what it left."""
+
+    log: str  # the log of the job it landed in
+    what: str  # "group" or "snakemake"
+    returncode: int  # Snakemake's exit status (-9)
+    complete: int  # artefacts under their final names, each opened as a complete artefact
+    truncated: tuple[str, ...]  # those that did not open, with the error
+    unlock_returncode: int  # of `snakemake --unlock`, the documented first step after a crash
+
+
 @dataclass(frozen=True)
 class ColdRun:
-    """A finished cold run of the CI DAG: its folder, how it ran, the merged output of its SLURM part (of the whole
-    run when local) and its wall time."""
+    """A finished cold run of the CI DAG: its folder, how it ran, the merged output of its SLURM part (of the local
+    part's last run when local), its wall time, the artefacts it built and the kills its local part survived."""
 
     path: Path
     executor: str  # "slurm" (SLURM_TARGETS through SLURM, the rest locally) or "local"
     cluster: Path | None  # the SLURM state folder (logs) when executor == "slurm"
     output: str
     seconds: float
+    targets: tuple[str, ...] = ()
+    kills: tuple[Kill, ...] = ()
+
+
+def _fresh(path: Path, since: float) -> bool:
+    """``path`` exists and was written at or after ``since`` (a job's log is truncated when the job starts)."""
+    try:
+        return path.stat().st_mtime >= since
+    except FileNotFoundError:
+        return False
+
+
+def _complete_artefacts(wd: Path) -> tuple[int, tuple[str, ...]]:
+    """How many .nc under their final names open as complete artefacts, and those that do not, with the error."""
+    from gearfault.io.artefacts import read_artefact
+
+    ok, bad = 0, []
+    for p in sorted((wd / "results").rglob("*.nc")):
+        try:
+            read_artefact(p).close()
+            ok += 1
+        except Exception as exc:
+            bad.append(f"{p.relative_to(wd)}: {type(exc).__name__}: {exc}")
+    return ok, tuple(bad)
+
+
+def _killed_and_resumed(wd: Path, targets: list[str]) -> tuple[tuple[Kill, ...], str, float]:
+    """Build ``targets`` locally in ``wd``, killing Snakemake (:data:`KILLS`) three times during long jobs
+    (:data:`KILL_CANDIDATES`), each time checking the artefacts and unlocking; then run to the end."""
+    cmd = snakemake_cmd(wd, "--", *targets, cores=2)
+    t0 = time.monotonic()
+    kills, used = [], set()
+    for after_s, what in KILLS:
+        pending = [log for log, artefact in KILL_CANDIDATES if not (wd / artefact).exists()]
+        assert pending, f"every long job of {KILL_CANDIDATES} finished before kill {len(kills) + 1}"
+        log = next((x for x in pending if x not in used), pending[0])
+        used.add(log)
+        started = time.time()
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            while not _fresh(wd / log, started):
+                assert proc.poll() is None, f"the run ended (rc {proc.returncode}) before {log} was written"
+                assert time.time() - started < HUNG_S, f"{log} was not written within {HUNG_S} s"
+                time.sleep(0.1)
+            time.sleep(after_s)
+        finally:
+            if what == "group":
+                os.killpg(proc.pid, signal.SIGKILL)  # the node died: Snakemake and its jobs
+            else:
+                os.kill(proc.pid, signal.SIGKILL)  # Snakemake died; its job runs on as an orphan
+            proc.wait(timeout=HUNG_S)
+        complete, truncated = _complete_artefacts(wd)
+        unlock = snakemake(wd, "--unlock")
+        kills.append(Kill(log, what, proc.returncode, complete, truncated, unlock.returncode))
+    # orphaned jobs of the snakemake-only kill may still be writing; the resumed run reruns incomplete jobs itself
+    rc, out, _ = _run(cmd, timeout=HUNG_S)
+    assert rc == 0, out[-5000:]
+    return tuple(kills), out, time.monotonic() - t0
 
 
 @pytest.fixture(scope="session")
 def second_cold_run(request, workdir, tmp_path_factory) -> ColdRun:
-    """A second cold run of the CI DAG in its own folder, after `workdir`: through SLURM where possible."""
+    """A second cold run of the CI DAG in its own folder, after `workdir`: through SLURM where possible, and its
+    local part killed with kill -9 three times and resumed (the reliability test's fault injection)."""
     try:
         cluster = request.getfixturevalue("slurm_cluster")
     except pytest.skip.Exception:
@@ -185,8 +271,9 @@ def second_cold_run(request, workdir, tmp_path_factory) -> ColdRun:
     if cluster is not None:
         rc, out, seconds = _run(snakemake_cmd(wd, *args, "--", *SLURM_TARGETS, cores=2), timeout=HUNG_S)
         assert rc == 0, out[-5000:]
-    rc, rest, rest_s = _run(snakemake_cmd(wd, "--", *compared, cores=2), timeout=HUNG_S)
-    assert rc == 0, rest[-5000:]
+    kills, rest, rest_s = _killed_and_resumed(wd, compared)
     executor = "slurm" if cluster is not None else "local"
     print(f"second cold run of the CI DAG ({executor}): {seconds:.0f} s through SLURM, {rest_s:.0f} s locally")
-    return ColdRun(wd, executor, cluster, out if cluster is not None else rest, seconds + rest_s)
+    return ColdRun(
+        wd, executor, cluster, out if cluster is not None else rest, seconds + rest_s, tuple(compared), kills
+    )

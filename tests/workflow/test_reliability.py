@@ -3,28 +3,26 @@
 - Determinism: a second cold run of the CI DAG (in another folder; through the local SLURM cluster where the
   machine can host one, see tests/workflow/conftest.py) gives byte-identical ``.nc`` artefacts, and its Rerun
   recordings compare equal with ``rerun rrd compare --unordered`` (the same data; chunk order may differ).
-- Fault injection: ``kill -9`` a run during long rules, three times at different points (twice the whole process
-  group, as when a node dies; once only Snakemake, so that its job runs on as an orphan and still writes its
-  output), then run again. The killed run builds the targets that hold the long rules (a nonlinear planetary
-  simulation, the measured chain to the AR(inf) distance, the detection study: 20 jobs) to keep the test short. After each kill no artefact under its final name is truncated; the resumed run
-  completes, leaves no temporary files, and its artefacts are byte-identical to the clean run's.
+- Fault injection: the same second run's local part is killed with ``kill -9`` during long jobs, three times
+  (twice the whole process group, as when a node dies; once only Snakemake, so that its job runs on as an orphan
+  and still writes its output), then run again. After each kill no artefact under its final name is truncated;
+  the resumed run completes, leaves no temporary files, and its artefacts are byte-identical to the clean run's.
+  One run serves both tests: a killed and resumed run that equals a clean one byte for byte is the stronger
+  determinism check, and it spares `make test` a third run of the long jobs.
 """
 
 from __future__ import annotations
 
 import hashlib
-import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
-from gearfault.io.artefacts import read_artefact
 from tests.limits import HUNG_S
-from tests.workflow.conftest import SLURM_TARGETS, snakemake, snakemake_cmd
+from tests.workflow.conftest import KILLS, snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.reliability]
 
@@ -62,64 +60,21 @@ def test_two_cold_runs_give_byte_identical_artefacts(workdir, second_cold_run):
         assert r.returncode == 0, f"{a.name}: {r.stdout[-500:]} {r.stderr[-500:]}"
 
 
-def _wait_for(path: Path, proc: subprocess.Popen, timeout: float) -> None:
-    t0 = time.monotonic()
-    while not path.exists():
-        assert proc.poll() is None, f"the run ended (rc {proc.returncode}) before {path.name} started"
-        assert time.monotonic() - t0 < timeout, f"{path} did not appear within {timeout} s"
-        time.sleep(0.1)
-
-
-def _no_truncated_artefacts(wd: Path) -> int:
-    """Every .nc under its final name opens as a complete artefact."""
-    files = sorted((wd / "results").rglob("*.nc"))
-    for p in files:
-        read_artefact(p).close()
-    return len(files)
-
-
-# (log file whose appearance means the long job has started, seconds to let it run, what to kill)
-KILL_POINTS = [
-    ("logs/planetary/nonlinear_planet_crack.log", 1.5, "group"),
-    ("logs/fstar/severe_pitting_order_grid.log", 0.5, "snakemake"),
-    ("logs/diagnosis/study/c0-planet-0.log", 1.0, "group"),
-]
-
-
-TARGETS = list(SLURM_TARGETS)
-
-
-def test_kill_9_during_long_rules_then_resume_is_byte_identical(workdir, tmp_path):
-    wd = tmp_path / "killed"
-    wd.mkdir()
-    cmd = snakemake_cmd(wd, "--", *TARGETS)
-    for log, after_s, what in KILL_POINTS:
-        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-        try:
-            _wait_for(wd / log, proc, timeout=HUNG_S)
-            time.sleep(after_s)
-        finally:
-            if what == "group":
-                os.killpg(proc.pid, signal.SIGKILL)  # the node died: Snakemake and its jobs
-            else:
-                os.kill(proc.pid, signal.SIGKILL)  # Snakemake died; its job runs on as an orphan
-            proc.wait(timeout=HUNG_S)
-        assert proc.returncode == -signal.SIGKILL
-        _no_truncated_artefacts(wd)
-        # Snakemake's lock survives SIGKILL: `--unlock` is the documented first step after a crash
-        r = snakemake(wd, "--unlock")
-        assert r.returncode == 0, r.stderr[-2000:]
-    # orphaned jobs of the second kill may still be writing; the resumed run reruns incomplete jobs itself
-    r = snakemake(wd, "--", *TARGETS)
-    assert r.returncode == 0, r.stderr[-3000:]
-    # the 15-DOF planet-crack case; two conditions' recording, TSA, spectra, grid and model, the sidebands and the
-    # distance; the study's reference, its 4 record jobs and the summary
-    assert _no_truncated_artefacts(wd) == 1 + 12 + 6
+def test_kill_9_during_long_rules_then_resume_is_byte_identical(workdir, second_cold_run):
+    """The second cold run's local part was killed three times during long jobs and resumed (`_killed_and_resumed`
+    in tests/workflow/conftest.py): after each kill every artefact under its final name is complete and
+    `--unlock` works; the resumed run leaves no temporary files, its artefacts are byte-identical to the clean
+    run's, and a dry run then has nothing to do."""
+    kills = second_cold_run.kills
+    assert [k.what for k in kills] == [what for _, what in KILLS]
+    assert len({k.log for k in kills}) == len(KILLS), [k.log for k in kills]  # three different long jobs
+    for k in kills:
+        assert k.returncode == -signal.SIGKILL, k
+        assert not k.truncated, f"after the kill during {k.log}: {k.truncated}"
+        assert k.unlock_returncode == 0, k
+    wd = second_cold_run.path
     left = [p for p in (wd / "results").rglob("*.tmp")]
     assert not left, left
-    mine, clean = digests(wd), digests(workdir)
-    assert set(mine) <= set(clean) and len(mine) == 19
-    differ = [k for k in mine if mine[k] != clean[k]]
-    assert not differ, f"{len(differ)} of {len(mine)} artefacts differ from the clean run's: {differ}"
-    r = snakemake(wd, "-n", "--", *TARGETS)
+    assert assert_same_bytes(workdir, wd) >= 40
+    r = snakemake(wd, "-n", "--", *second_cold_run.targets)
     assert "Nothing to be done" in r.stdout + r.stderr
