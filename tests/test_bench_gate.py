@@ -101,7 +101,7 @@ def test_regressions_under_cpu_steal_say_so(tmp_path, capsys):
 
 @pytest.mark.workflow
 def test_a_deliberately_slowed_function_fails_the_gate(tmp_path):
-    """Run one benchmark twice in child processes, the second with resample_at slowed by 50 ms per call
+    """Run one benchmark twice in child processes, the second with resample_at slowed by 0.5 s per call
     (benchmarks/conftest.py; the slowdown exists only in that child), and gate the second against the
     first: it fails and names the benchmark; the unslowed run passes against itself."""
     bench = "benchmarks/test_bench_signals.py::test_tsa[linear]"
@@ -140,7 +140,9 @@ def test_a_deliberately_slowed_function_fails_the_gate(tmp_path):
     assert 0 <= record["extra_info"]["cpu_steal_fraction"] <= 1  # benchmarks/conftest.py, from /proc/stat
     assert gate.main([str(base), "--write-baseline", str(tmp_path / "baseline.json")]) == 0
     assert gate.main([str(base), "--baseline", str(tmp_path / "baseline.json")]) == 0
-    slowed = run(tmp_path / "slow.json", slow="gearfault.signals.synchronous_average:resample_at:0.05")
+    # 0.5 s against a 35 ms TSA on a quiet host. Beside the other pytest worker the unslowed run's median once took
+    # 74 ms and the slowed run's work 38 ms: a 50 ms sleep then gave a ratio of 1.19, inside the gate's 30 %
+    slowed = run(tmp_path / "slow.json", slow="gearfault.signals.synchronous_average:resample_at:0.5")
     r = subprocess.run(
         [sys.executable, str(REPO / "benchmarks/gate.py"), str(slowed), "--baseline", str(tmp_path / "baseline.json")],
         capture_output=True,
