@@ -153,7 +153,7 @@ def _run(cmd: list[str], timeout: float) -> tuple[int, str, float]:
 
 
 #: The long jobs of the second cold run's local part, outside SLURM_TARGETS (so they run locally with or without the
-#: cluster): (the job's log, its artefact), in order of preference. Each kill -9 lands in one that has not finished.
+#: cluster): (the job's log, its artefact). Each kill -9 lands in whichever starts first of those not yet killed.
 KILL_CANDIDATES = (
     ("logs/planetary/nonlinear_sun_crack.log", "results/planetary/nonlinear_sun_crack.nc"),
     ("logs/cwt/severe_pitting.log", "results/cwt/severe_pitting.nc"),
@@ -222,17 +222,19 @@ def _killed_and_resumed(wd: Path, targets: list[str]) -> tuple[tuple[Kill, ...],
     t0 = time.monotonic()
     kills, used = [], set()
     for after_s, what in KILLS:
-        pending = [log for log, artefact in KILL_CANDIDATES if not (wd / artefact).exists()]
-        assert pending, f"every long job of {KILL_CANDIDATES} finished before kill {len(kills) + 1}"
-        log = next((x for x in pending if x not in used), pending[0])
-        used.add(log)
+        # Watch every long job not yet killed and not finished, and kill in whichever starts first: waiting for one
+        # chosen job would let Snakemake run the others to the end first, leaving none for the next kill.
+        watched = [log for log, artefact in KILL_CANDIDATES if log not in used and not (wd / artefact).exists()]
+        assert watched, f"every long job of {KILL_CANDIDATES} finished or was used before kill {len(kills) + 1}"
         started = time.time()
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
         try:
-            while not _fresh(wd / log, started):
-                assert proc.poll() is None, f"the run ended (rc {proc.returncode}) before {log} was written"
-                assert time.time() - started < HUNG_S, f"{log} was not written within {HUNG_S} s"
+            while not (begun := [x for x in watched if _fresh(wd / x, started)]):
+                assert proc.poll() is None, f"the run ended (rc {proc.returncode}) before any of {watched} started"
+                assert time.time() - started < HUNG_S, f"none of {watched} started within {HUNG_S} s"
                 time.sleep(0.1)
+            log = begun[0]
+            used.add(log)
             time.sleep(after_s)
         finally:
             if what == "group":
