@@ -114,7 +114,6 @@ def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpol
             "reference does not match the record (pulse times beyond its end, or a wrong pulses_per_rev?)"
         )
     import scipy.interpolate  # imported where used (docs/CONVENTIONS.md, Imports)
-    import scipy.signal
 
     out = np.empty(pos.size)
     for b0 in range(0, pos.size, _BLOCK):
@@ -127,6 +126,8 @@ def resample_at(x: FloatArray, positions: FloatArray, *, interpolation: Interpol
         elif interpolation == "cubic":
             out[b0 : b0 + p.size] = scipy.interpolate.CubicSpline(np.arange(seg.size), seg)(p - i0)
         else:
+            import scipy.signal  # the band-limited path only
+
             up = scipy.signal.resample_poly(seg, _OVERSAMPLE, 1, window=_fir())
             grid = np.arange(up.size) / _OVERSAMPLE
             out[b0 : b0 + p.size] = scipy.interpolate.CubicSpline(grid, up)(p - i0)
