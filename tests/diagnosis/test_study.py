@@ -11,11 +11,14 @@ from gearfault.diagnosis.study import (
     StudyDesign,
     average_record,
     healthy_reference,
+    low_order_power,
+    low_order_rise,
     record_statistics,
 )
 from gearfault.diagnosis.summary import summarize_study
 from gearfault.gears.examples import thesis_rig_gearset
 from gearfault.rig import RigParameters, simulate_recording
+from gearfault.signals import SynchronousAverage
 
 SMALL = dict(severities=(0.6,), seeds_per_cell=3, n_healthy=10, pfa=0.1, snr_db=(20.0,), speed_fluctuation=(0.01,))
 
@@ -231,3 +234,60 @@ def test_witness_peak_is_the_largest_finite_ratio():
     assert witness_peak({"planet": 1.2, "sun": 0.9, "ring": 3.5}) == 3.5
     assert witness_peak({"planet": float("nan"), "sun": 0.9, "ring": 0.8}) == 0.9
     assert np.isnan(witness_peak({"planet": float("nan"), "sun": float("nan")}))
+
+
+def test_low_order_power_is_the_dft_power_below_the_first_mesh_sidebands():
+    """analytic: a cosine of amplitude A at carrier order 9 in a 24-revolution average has power (A/2)^2 on line
+    9 x 24 and none elsewhere; order 80 lies above the band, which ends below Z_r - N_p = 70 (line 24 x 70 - 1)."""
+    g = thesis_rig_gearset()
+    k, spr = 24, 256
+    ang = np.arange(k * spr) / spr
+    x = 0.3 * np.cos(2 * np.pi * 9 * ang + 0.4) + 0.1 * np.cos(2 * np.pi * 80 * ang) + 5.0
+    p = low_order_power(SynchronousAverage(x, ang, 1, spr, k), g)
+    assert p.size == k * (g.n_teeth_ring - g.n_planets) - 1 == 1679
+    assert p[9 * k - 1] == pytest.approx(0.15**2, rel=1e-12)
+    assert np.delete(p, 9 * k - 1).max() < 1e-25
+
+
+def test_low_order_rise_against_hand_values():
+    """analytic: the reference itself rises by 0; one line raised by 3 local levels adds 3 / J; the local level is
+    the reference averaged over one carrier order (25 lines for K = 24), so a line where the reference is twice as
+    high locally rises half as much."""
+    j = 1679
+    r = np.ones(j)
+    assert low_order_rise(r, r, revs=24) == 0.0
+    p = r.copy()
+    p[100] += 3.0
+    assert low_order_rise(p, r, revs=24) == pytest.approx(3.0 / j, rel=1e-12)
+    r2 = r.copy()
+    r2[88:113] = 2.0  # the 25 lines around line 100 twice as high
+    p2 = r2.copy()
+    p2[100] += 3.0
+    assert low_order_rise(p2, r2, revs=24) == pytest.approx(1.5 / j, rel=1e-12)
+
+
+@pytest.mark.badinput
+def test_low_order_rise_refuses_averages_of_other_lengths():
+    with pytest.raises(InputError, match="same revolutions, with the same gear set"):
+        low_order_rise(np.ones(1679), np.ones(69), revs=24)
+
+
+def test_low_order_rise_sees_planet_pass_lines_that_a_healthy_record_does_not_have(chain):
+    """Physics: a healthy record's rise over the reference stays near 0; the same record with lines at the
+    planet-pass multiples 9, 12 ... 39 (where the dynamic rig's ring fault puts its lines), each of 0.5 % of the TSA's
+    RMS, rises far beyond it (healthy records of this chain: 0.02 to 0.05; these lines: 1.75), while its witness peak
+    does not move."""
+    import dataclasses
+
+    g, d, ref, averaged = chain
+    a = averaged("healthy", 0.0, 2)
+    long = a.long
+    ang = long.angle_rev
+    lines = sum(np.cos(2 * np.pi * q * ang + q) for q in range(9, 40, 3))
+    lines *= 0.005 * np.std(long.average) / np.std(lines) * np.sqrt(11)
+    moved = dataclasses.replace(a, long=dataclasses.replace(long, average=long.average + lines))
+    h = record_statistics(a, ref, gearset=g, design=d).statistics
+    f = record_statistics(moved, ref, gearset=g, design=d).statistics
+    assert abs(h["low_order_rise"]) < 0.2
+    assert f["low_order_rise"] > h["low_order_rise"] + 1.0
+    assert f["witness_peak"] == h["witness_peak"]

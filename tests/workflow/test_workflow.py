@@ -149,7 +149,7 @@ def test_run_writes_checked_artefacts(workdir):
     assert list(loc["condition"].values) == ["severe_pitting"] and int(loc.attrs["synthetic"]) == 1
     assert (workdir / "results/figures/ch7/distance_severe_pitting.png").exists()
     study = read_artefact(
-        workdir / "results/diagnosis/detection_study.nc", schema="gearfault.diagnosis.detection_study/3"
+        workdir / "results/diagnosis/detection_study.nc", schema="gearfault.diagnosis.detection_study/4"
     )
     assert study.sizes["record"] == 10 + 3 * 3 and int(study.attrs["synthetic"]) == 1  # the CI grid
     assert "## Goals" in (workdir / "results/diagnosis/detection_study.md").read_text()

@@ -694,7 +694,7 @@ properties:
       pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "False-alarm probability of every decision; the healthy data must hold at least 1/pfa - 1 + n_reference segments of two hunting periods (the calibration says how many more it needs)."}
       na: {type: integer, unit: "1", minimum: 1, default: 24, description: AR order of every segment's FS-TAR model.}
       n_reference: {type: integer, unit: "1", minimum: 1, default: 4, description: Healthy segments whose models are averaged into the reference; the others make the null distributions.}
-      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak], default: witness_peak, description: "The statistic whose decision is the detection: by default the largest localisation witness, which the blind trial found the better detector on both rigs (docs/user-guide.md); fstar_distance_peak is the thesis's."}
+      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak, low_order_rise], default: witness_peak, description: "The statistic whose decision is the detection: by default the largest localisation witness, which the blind trial found the better detector on both rigs (docs/user-guide.md); fstar_distance_peak is the thesis's."}
   detection_study:
     type: object
     unit: "-"
@@ -744,7 +744,7 @@ properties:
       n_reference: {type: integer, unit: "1", minimum: 1, default: 4, description: "Healthy records whose models are averaged into each cell's reference (its estimation noise falls as 1/sqrt(n))."}
       pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.01, description: False-alarm probability at which thresholds are set on the healthy population.}
       n_bootstrap: {type: integer, unit: "1", minimum: 10, default: 1000, description: Bootstrap resamples of each AUC interval.}
-      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak], default: fstar_distance_peak, description: "The statistic whose calibrated threshold decides detection before localisation (the thesis reads the distance's peaks)."}
+      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak, low_order_rise], default: fstar_distance_peak, description: "The statistic whose calibrated threshold decides detection before localisation (the thesis reads the distance's peaks)."}
       moderate_severity: {type: number, unit: "1", minimum: 0, default: 0.25, description: "Severity from which the AUC goal (>= 0.95 for the FS-TAR distance) is checked."}
       severe_severity: {type: number, unit: "1", minimum: 0, default: 0.6, description: "Severity from which the localisation goal (>= 95 %) is checked (the rig's severe pitting)."}
       seed: {type: integer, unit: "1", minimum: 0, default: 20261215, description: Seed of every record (one SeedSequence per record; independent of the job split).}

@@ -70,8 +70,9 @@ Study design (gearfault.diagnosis.design; StudyDesign exported here)
 --------------------------------------------------------------------
 StudyDesign
     The grid of a detection study (gearfault.diagnosis.design; the study itself is gearfault.diagnosis.study).
-FSTAR_STATISTICS, CLASSICAL_STATISTICS, WITNESS_STATISTICS, STATISTICS
-    The FS-TAR statistics, the classical condition indicators, the witnesses' detection statistic, and all of them.
+FSTAR_STATISTICS, CLASSICAL_STATISTICS, WITNESS_STATISTICS, SPECTRUM_STATISTICS, STATISTICS
+    The FS-TAR statistics, the classical condition indicators, the witnesses' detection statistic, the low-order
+    spectrum's, and all of them.
 LOCATIONS
     The fault locations a study may simulate.
 
@@ -86,6 +87,9 @@ healthy_reference, HealthyReference
 record_statistics, RecordResult, witness_peak
     Every statistic of one record against the reference, and where it would be localised; the largest witness
     ratio, the witnesses' detection statistic.
+low_order_power, low_order_rise
+    An average's power at the orders below the first mesh harmonic's sidebands, and its mean rise over the
+    reference's, relative to the reference's local level.
 
 The study's population (gearfault.diagnosis.summary)
 ----------------------------------------------------

@@ -22,7 +22,11 @@ CLASSICAL_STATISTICS = ("rms", "kurtosis", "crest_factor", "fm0", "fm4", "na4", 
 #: like every other statistic's (on the analytic rig it separates faults of severity 0.25 that the FS-TAR distance
 #: misses: docs/indicators.md).
 WITNESS_STATISTICS = ("witness_peak",)
-STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS + WITNESS_STATISTICS
+#: The low-order spectrum of the same average against the healthy reference's: the mean relative power rise at the
+#: carrier orders below the first mesh harmonic's sidebands (:func:`gearfault.diagnosis.study.low_order_rise`). A
+#: gearbox whose faults modulate the planet-pass rate puts them there rather than beside the mesh harmonics.
+SPECTRUM_STATISTICS = ("low_order_rise",)
+STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS + WITNESS_STATISTICS + SPECTRUM_STATISTICS
 LOCATIONS = ("planet", "sun", "ring")
 
 

@@ -9,8 +9,9 @@ Every record (healthy or with a fault of one location and severity) goes through
    (K, 2K, N K, K Z_r / Z_p; :func:`gearfault.gears.kinematics.long_average_cycles`), fitted by OLS;
 3. against the healthy reference of its (SNR, speed fluctuation) cell, fitted once on its own healthy
    record: the AR(infinity) distance d(tau) (peak and mean), the variance ratio of the reference
-   model's prediction errors on this record over its own, and the classical indicators of the same
-   K-revolution TSA (:func:`gearfault.signals.gear_indicators`; NA4 normalised by the reference);
+   model's prediction errors on this record over its own, the classical indicators of the same
+   K-revolution TSA (:func:`gearfault.signals.gear_indicators`; NA4 normalised by the reference), and the rise of
+   its low-order spectrum over the reference's (:func:`low_order_rise`);
 4. the localisation (:func:`gearfault.diagnosis.localize`) from d(tau) and the three separated-average
    witnesses, as if detected; the calibrated detection decision, and the location by the witnesses against
    the healthy population, are made later (:func:`gearfault.diagnosis.summary.summarize_study`).
@@ -32,6 +33,7 @@ from gearfault.diagnosis.design import (  # noqa: F401 (part of this API; kept a
     CLASSICAL_STATISTICS,
     FSTAR_STATISTICS,
     LOCATIONS,
+    SPECTRUM_STATISTICS,
     STATISTICS,
     WITNESS_STATISTICS,
     StudyDesign,
@@ -191,6 +193,8 @@ class HealthyReference:
         normalises NA4.
     structure : str
         The models' structure and their number, e.g. ``"FS-TAR(24)[9,1], mean of 4 healthy record(s)"``.
+    low_order_power : ndarray, shape (J,)
+        Mean power of the records' long TSA at the low orders (:func:`low_order_power`) [(signal unit)^2].
     """
 
     a: FloatArray
@@ -198,6 +202,7 @@ class HealthyReference:
     witnesses: WitnessEnergies
     residual: FloatArray
     structure: str
+    low_order_power: FloatArray
 
 
 def healthy_reference(
@@ -252,6 +257,7 @@ def healthy_reference(
         ),
         residual=recs[0].long.residual(mesh_order=recs[0].mesh_order, n_sidebands=gearset.n_planets),
         structure=f"{models[0].structure}, mean of {len(models)} healthy record(s)",
+        low_order_power=np.mean([low_order_power(r.long, gearset) for r in recs], axis=0),
     )
 
 
@@ -303,6 +309,86 @@ def witness_peak(witnesses: Mapping[str, float]) -> float:
     return float(v.max()) if v.size else float("nan")
 
 
+def low_order_power(average: SynchronousAverage, gearset: PlanetaryGearSet) -> FloatArray:
+    """Power of a K-revolution carrier TSA at its low orders: j / K, j = 1 .. K (Z_r - N_p) - 1.
+
+    The band ends below Z_r - N_p, the lowest of the first mesh harmonic's sidebands that the regular signal keeps
+    (:meth:`~gearfault.signals.SynchronousAverage.regular` with N_p sidebands), so it holds the carrier orders and
+    the planet-pass rate N_p and its multiples, not the meshing. A gearbox whose housing carries a fault as a
+    change of the planet-pass modulation puts it here: on the dynamic rig, a ring fault's lines are at orders 9,
+    12, 15 ... and a sun fault's at 3 +- 1/K and 6 +- 1/K, while the analytic rig puts its faults beside the mesh
+    harmonics.
+
+    Parameters
+    ----------
+    average : SynchronousAverage
+        A carrier TSA over K revolutions (``revs_per_average``).
+    gearset : PlanetaryGearSet
+        Gives Z_r and N_p.
+
+    Returns
+    -------
+    ndarray, shape (K (Z_r - N_p) - 1,)
+        |DFT|^2 / n^2 of the mean-free average at orders j / K [(signal unit)^2]; fewer lines when the average's
+        Nyquist order is lower.
+    """
+    x = np.asarray(average.average, dtype=float)
+    k = int(average.revs_per_average)
+    n_lines = k * (gearset.n_teeth_ring - gearset.n_planets) - 1
+    spec = np.fft.rfft(x - np.mean(x))[1 : n_lines + 1]
+    return (np.abs(spec) / x.size) ** 2
+
+
+def low_order_rise(power: FloatArray, reference_power: FloatArray, *, revs: int) -> float:
+    """Mean relative power rise of the low-order lines over the healthy reference: the statistic ``low_order_rise``.
+
+    mean_j (P_j - R_j) / L_j, with R the reference's mean power per line and L its local level, R averaged over
+    one carrier order (``revs`` lines, reflected at the ends; :func:`scipy.ndimage.uniform_filter1d`). A healthy
+    record gives about 0 whatever its spectrum's shape; lines a fault adds raise it, wherever they fall in the
+    band; no line's phase enters, so the record's start angle does not matter.
+
+    Parameters
+    ----------
+    power : ndarray, shape (J,)
+        The record's :func:`low_order_power` [(signal unit)^2].
+    reference_power : ndarray, shape (J,)
+        The reference's (:attr:`HealthyReference.low_order_power`).
+    revs : int
+        Carrier revolutions of the average, K: lines per carrier order.
+
+    Returns
+    -------
+    float
+        The rise [-]; NaN when the reference has no low-order power (a zero reference).
+
+    Raises
+    ------
+    InputError
+        If the two have different lengths (averages of different lengths or gear sets).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> low_order_rise(np.full(48, 2.0), np.ones(48), revs=24)
+    1.0
+    """
+    p = np.asarray(power, dtype=float)
+    r = np.asarray(reference_power, dtype=float)
+    if p.shape != r.shape:
+        raise InputError(
+            f"low-order power of {p.size} lines against a reference of {r.size}: average the record and the "
+            "reference over the same revolutions, with the same gear set"
+        )
+    import scipy.ndimage  # imported where used (docs/CONVENTIONS.md, Imports)
+
+    size = max(1, int(revs)) | 1  # odd, about one carrier order
+    level = scipy.ndimage.uniform_filter1d(r, size=min(size, max(1, r.size)), mode="reflect")
+    ok = level > 0
+    if not np.any(ok):
+        return float("nan")
+    return float(np.mean((p[ok] - r[ok]) / level[ok]))
+
+
 def record_statistics(
     averaged: AveragedRecord, reference: HealthyReference, *, gearset: PlanetaryGearSet, design: StudyDesign
 ) -> RecordResult:
@@ -350,6 +436,7 @@ def record_statistics(
         "fstar_variance_ratio": float(np.nanmean(e**2) / reference.residual_variance),
         **{k: float(getattr(ind, k)) for k in CLASSICAL_STATISTICS},
         "witness_peak": witness_peak(witnesses),
+        "low_order_rise": low_order_rise(low_order_power(averaged.long, gearset), reference.low_order_power, revs=revs),
     }
     loc = localize(
         d.distance,

@@ -34,14 +34,14 @@ SCHEMA_PSD = "gearfault.fstar.psd/1"
 # diagnosis (gearfault.io.codecs.diagnosis)
 SCHEMA_DISTANCE = "gearfault.diagnosis.distance/5"
 SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/3"
-SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/3"
-SCHEMA_STUDY = "gearfault.diagnosis.detection_study/3"
-SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/1"
-SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/3"
-SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/3"
-SCHEMA_DETECTION = "gearfault.diagnosis.detection/3"
-SCHEMA_TREND = "gearfault.diagnosis.trend/3"
-SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/3"
+SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/4"
+SCHEMA_STUDY = "gearfault.diagnosis.detection_study/4"
+SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/2"
+SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/4"
+SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/4"
+SCHEMA_DETECTION = "gearfault.diagnosis.detection/4"
+SCHEMA_TREND = "gearfault.diagnosis.trend/4"
+SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/4"
 
 
 def schema_name(schema: str) -> str:

@@ -94,6 +94,8 @@ STATISTIC_LONG_NAMES = {
     "m8a": "M8A: eighth normalised moment of the difference signal",
     "er": "energy ratio: RMS of the difference signal over RMS of the regular signal",
     "witness_peak": "witness peak: largest of the planet, sun and ring witness ratios over the healthy reference",
+    "low_order_rise": "low-order rise: mean power rise of the average's spectrum below the first mesh harmonic's "
+    "sidebands, relative to the healthy reference's local level",
 }
 #: Long names of the localisation witnesses (:data:`gearfault.diagnosis.localization.WITNESSES`).
 WITNESS_LONG_NAMES = {
@@ -913,8 +915,18 @@ def _reference_vars(ref: HealthyReference, prefix: str = "") -> tuple[dict[str, 
             "1",
             "mean square prediction error of the reference model on its records (signal units squared)",
         ),
+        "low_order_power": var(
+            np.asarray(ref.low_order_power, dtype=float),
+            "low_order_line",
+            "1",
+            "mean power of the reference records' average at carrier orders j / K below the first mesh harmonic's "
+            "sidebands (signal units squared)",
+        ),
     }
     coords = {
+        "low_order_line": var(
+            np.arange(1, len(ref.low_order_power) + 1, dtype=np.int32), "low_order_line", "1", "line j of order j / K"
+        ),
         "lag": var(np.arange(1, na + 1, dtype=np.int32), "lag", "1"),
         "tau": var(np.arange(n, dtype=np.int32), "tau", "1", "sample of the average"),
         "planet": var(np.arange(len(w.planet_residual_energy), dtype=np.int32), "planet", "1", "planet number"),
@@ -933,6 +945,7 @@ def _reference_of(ds: xr.Dataset) -> HealthyReference:
         ),
         residual=np.asarray(ds["residual"].values, dtype=float),
         structure=str(ds.attrs["reference_model"]),
+        low_order_power=np.asarray(ds["low_order_power"].values, dtype=float),
     )
 
 
