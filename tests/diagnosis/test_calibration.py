@@ -20,7 +20,13 @@ from gearfault.diagnosis.calibration import (
     shift_origin,
     split_record,
 )
-from gearfault.diagnosis.study import StudyDesign, average_record
+from gearfault.diagnosis.study import (
+    StudyDesign,
+    average_record,
+    low_order_deviation,
+    low_order_power,
+    low_order_spread,
+)
 from gearfault.gears.examples import thesis_rig_gearset
 from gearfault.rig import RigParameters, simulate_recording
 from gearfault.signals import Recording, SpeedReference
@@ -61,10 +67,14 @@ def _cropped(rec: Recording, t0: float) -> Recording:
 
 
 @pytest.fixture(scope="module")
-def calibration():
-    baseline = simulate_recording(
+def baseline():
+    return simulate_recording(
         condition="healthy", duration_s=SEGMENT_S * 13 + 1, rng=np.random.default_rng(1), gearset=G, params=PARAMS
     )
+
+
+@pytest.fixture(scope="module")
+def calibration(baseline):
     return calibrate(
         [baseline], gearset=G, design=DESIGN, sensor_angle_rad=baseline.metadata["planet0_sensor_carrier_angle_rad"]
     )
@@ -80,6 +90,25 @@ def test_the_null_has_every_segment_but_the_references(calibration):
     # ... and the p-value counts the null values at or above a value, plus one, over n + 1
     for v in null:
         assert calibration.p_value("fstar_distance_peak", v) == pytest.approx((1 + np.sum(null >= v)) / 11)
+
+
+def test_each_null_segment_deviates_from_the_spread_of_the_others(baseline, calibration):
+    """The low-order deviation of a null segment is measured as a later record's is, against the spread of healthy
+    segments it is not among (leave one out), and the calibration keeps the spread of all of them for later
+    records; every other statistic of a null segment is the reference's alone."""
+    sensor = calibration.sensor_angle_rad
+    segs = split_record(baseline, gearset=G, revs=48)
+    p = np.array(
+        [low_order_power(average_record(s, gearset=G, design=DESIGN, sensor_angle_rad=sensor).long, G) for s in segs]
+    )
+    ref = calibration.reference.low_order_power
+    assert np.allclose(ref, p[:3].mean(axis=0), rtol=1e-12)
+    null = p[3:]
+    assert np.allclose(calibration.low_order_spread, low_order_spread(null, ref, revs=24), rtol=1e-12)
+    for i, got in enumerate(calibration.null["low_order_deviation"]):
+        others = low_order_spread(np.delete(null, i, axis=0), ref, revs=24)
+        assert got == pytest.approx(low_order_deviation(null[i], ref, others, revs=24), rel=1e-12)
+    assert np.all(np.isfinite(calibration.null["low_order_deviation"]))
 
 
 @pytest.mark.parametrize(

@@ -11,8 +11,10 @@ from gearfault.diagnosis.study import (
     StudyDesign,
     average_record,
     healthy_reference,
+    low_order_deviation,
     low_order_power,
     low_order_rise,
+    low_order_spread,
     record_statistics,
 )
 from gearfault.diagnosis.summary import summarize_study
@@ -270,6 +272,54 @@ def test_low_order_rise_against_hand_values():
 def test_low_order_rise_refuses_averages_of_other_lengths():
     with pytest.raises(InputError, match="same revolutions, with the same gear set"):
         low_order_rise(np.ones(1679), np.ones(69), revs=24)
+
+
+def test_low_order_spread_and_deviation_against_hand_values():
+    """analytic: segments scattering by +-1 local level at every line have spread 1 (their mean square, with one
+    more segment's worth at the neighbours' level); a line where they scatter by 3 gets (n 9 + V) / (n + 1) with V
+    the median mean square over the 49 lines about it (1: one line of 49 is 9), and so do not its neighbours; a
+    record one line off by D where the spread is s deviates by (D / s)^2 / J, and the reference itself by 0."""
+    j, n = 1679, 4
+    r = np.ones(j)
+    signs = np.array([1.0, -1.0, 1.0, -1.0])[:, None]
+    segs = r + signs * np.ones(j)
+    assert np.allclose(low_order_spread(segs, r, revs=24), 1.0, rtol=1e-12)
+    segs[:, 500] = 1.0 + 3.0 * signs[:, 0]
+    s = low_order_spread(segs, r, revs=24)
+    assert s[500] == pytest.approx(np.sqrt((n * 9.0 + 1.0) / (n + 1)), rel=1e-12)
+    assert s[520] == pytest.approx(1.0, rel=1e-12)  # line 500 is within its 49 lines, and the median ignores it
+    assert low_order_deviation(r, r, s, revs=24) == 0.0
+    p = r.copy()
+    p[500] += 2.0
+    assert low_order_deviation(p, r, s, revs=24) == pytest.approx((2.0 / s[500]) ** 2 / j, rel=1e-12)
+
+
+def test_a_healthy_record_deviates_by_about_one_spread_squared():
+    """Property: records whose lines scatter about the reference as the healthy segments do (exponential power
+    about a line-dependent mean, as noise lines of a TSA spectrum) deviate by about 1 on average, where the mean
+    rise would stay at 0 for any scale; lines that wander ten times as much in every segment do not raise it."""
+    rng = np.random.default_rng(5)
+    j = 1679
+    mean = np.exp(rng.normal(0.0, 1.0, j))
+    mean[::7] *= 10.0  # lines of steady deterministic content
+    wander = np.ones(j)
+    wander[300:340] = 10.0  # lines that wander in every healthy record
+    draw = lambda m: mean * (1 + wander * (rng.exponential(1.0, (m, j)) - 1) / 10)  # noqa: E731
+    ref = draw(3).mean(axis=0)
+    spread = low_order_spread(draw(40), ref, revs=24)
+    dev = np.array([low_order_deviation(p, ref, spread, revs=24) for p in draw(50)])
+    assert np.mean(dev) == pytest.approx(1.0, abs=0.15)
+    faulty = draw(1)[0]
+    faulty[9 * 24 - 1 :: 3 * 24][:11] += 5 * mean[9 * 24 - 1 :: 3 * 24][:11]  # planet-pass multiples 9, 12 ... 39
+    assert low_order_deviation(faulty, ref, spread, revs=24) > np.max(dev) + 1.0
+
+
+@pytest.mark.badinput
+def test_low_order_deviation_refuses_a_spread_of_another_length():
+    with pytest.raises(InputError, match="same averaging and gear set"):
+        low_order_deviation(np.ones(1679), np.ones(1679), np.ones(69), revs=24)
+    with pytest.raises(InputError, match="same revolutions, with the same gear set"):
+        low_order_spread(np.ones((3, 1679)), np.ones(69), revs=24)
 
 
 def test_low_order_rise_sees_planet_pass_lines_that_a_healthy_record_does_not_have(chain):

@@ -12,6 +12,7 @@ import pytest
 
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.io.artefacts import read_artefact
+from gearfault.io.codecs.diagnosis import CALIBRATION
 from gearfault.io.readers import write_recording
 from gearfault.rig import RigParameters, simulate_recording
 from gearfault.signals import Recording
@@ -91,11 +92,21 @@ def test_every_later_record_is_called_what_it_is(run):
 
 
 def test_the_calibration_artefact_holds_the_null_and_thresholds(run):
-    _cfg, _d, _rig, cal, _table = run
+    _cfg, d, _rig, cal, _table = run
     ds = read_artefact(cal)
     assert ds.sizes["null_segment"] == 9 and float(ds.attrs["smallest_pfa"]) == pytest.approx(0.1)
     t = ds["threshold"].sel(statistic="fstar_distance_peak").item()
     assert t > ds["null_fstar_distance_peak"].max().item()
+    # the null segments' low-order spread travels with the calibration, so an assessment read back from the artefact
+    # measures low_order_deviation as the one in memory did
+    spread = ds["low_order_spread"]
+    assert spread.dims == ("low_order_line",) and spread.size == ds["low_order_power"].size
+    assert np.all(np.isfinite(spread.values)) and spread.min().item() > 0
+    back = CALIBRATION.read(cal).calibration
+    assert np.array_equal(back.low_order_spread, spread.values)
+    assert np.isfinite(back.null["low_order_deviation"]).all()
+    week2 = read_artefact(d / "week2_detection.nc")
+    assert np.isfinite(week2["p_value"].sel(statistic="low_order_deviation").item())
 
 
 @pytest.mark.badinput

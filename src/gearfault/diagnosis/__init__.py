@@ -73,6 +73,9 @@ StudyDesign
 FSTAR_STATISTICS, CLASSICAL_STATISTICS, WITNESS_STATISTICS, SPECTRUM_STATISTICS, STATISTICS
     The FS-TAR statistics, the classical condition indicators, the witnesses' detection statistic, the low-order
     spectrum's, and all of them.
+CALIBRATED_STATISTICS, ASSESSED_STATISTICS
+    The statistics a record has only against a calibration's healthy segments, and every statistic of a
+    calibrated assessment.
 LOCATIONS
     The fault locations a study may simulate.
 
@@ -90,6 +93,9 @@ record_statistics, RecordResult, witness_peak
 low_order_power, low_order_rise
     An average's power at the orders below the first mesh harmonic's sidebands, and its mean rise over the
     reference's, relative to the reference's local level.
+low_order_spread, low_order_deviation
+    Healthy segments' spread at each of those lines, and a record's mean squared deviation there, each line in
+    that spread.
 
 The study's population (gearfault.diagnosis.summary)
 ----------------------------------------------------

@@ -15,7 +15,12 @@ set the scale:
 3. A record to assess is cut the same way; each statistic is the median over its segments, and its p-value is
    (1 + #{null >= value}) / (1 + n_null). The median of m null draws exceeds a high quantile of one draw no
    more often than one draw does, so the decision at PFA p (p-value <= p) raises false alarms at most at p.
-4. A p below 1 / (1 + n_null) cannot be resolved: asking for one is an error that says how much more healthy
+4. A statistic of :data:`~gearfault.diagnosis.design.CALIBRATED_STATISTICS` needs the null segments themselves,
+   not only the reference: ``low_order_deviation`` standardises each low-order line by the null segments' spread
+   at that line (:func:`~gearfault.diagnosis.study.low_order_deviation`). Each null segment's own value takes the
+   spread of the other null segments (leave one out), so that it is measured as a later record is, by segments it
+   is not among.
+5. A p below 1 / (1 + n_null) cannot be resolved: asking for one is an error that says how much more healthy
    data it needs, and the smallest PFA the data support.
 
 Localisation reads the three witnesses the same way: each has its own null, so "stands out" means "beyond
@@ -35,14 +40,14 @@ component's fault, and the detection study placed 16 of 64 strong planet faults 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_in_open_interval, require_int
-from gearfault.diagnosis.design import STATISTICS, StudyDesign
+from gearfault.diagnosis.design import ASSESSED_STATISTICS, StudyDesign
 from gearfault.diagnosis.detection import log_null_rise, log_null_score, pfa_rank
 from gearfault.diagnosis.localization import WITNESSES
 from gearfault.diagnosis.study import (
@@ -51,6 +56,9 @@ from gearfault.diagnosis.study import (
     average_record,
     carrier_reference,
     healthy_reference,
+    low_order_deviation,
+    low_order_power,
+    low_order_spread,
     record_statistics,
 )
 from gearfault.gears.planetary import PlanetaryGearSet
@@ -308,7 +316,7 @@ class Calibration:
     reference : HealthyReference
         The mean model and energies of the first ``n_reference`` healthy segments.
     null : dict of str to ndarray
-        Per statistic of :data:`~gearfault.diagnosis.design.STATISTICS`, its value on every other healthy
+        Per statistic of :data:`~gearfault.diagnosis.design.ASSESSED_STATISTICS`, its value on every other healthy
         segment.
     null_witnesses : dict of str to ndarray
         Per witness of :data:`~gearfault.diagnosis.localization.WITNESSES`, its ratio on those segments [-].
@@ -329,6 +337,9 @@ class Calibration:
         The healthy records the segments came from.
     offsets : tuple of CarrierOffset
         The carrier offset of each healthy record after the first against the first.
+    low_order_spread : ndarray, shape (J,)
+        The null segments' spread at each low-order line (:func:`~gearfault.diagnosis.study.low_order_spread`),
+        against which a record's ``low_order_deviation`` is measured [-]; empty: that statistic is NaN.
     """
 
     reference: HealthyReference
@@ -342,6 +353,7 @@ class Calibration:
     sensor_angle_rad: float = 0.0
     sources: tuple[str, ...] = field(default=())
     offsets: tuple[CarrierOffset, ...] = field(default=())
+    low_order_spread: FloatArray = field(repr=False, default_factory=lambda: np.zeros(0))
 
     @property
     def n_null(self) -> int:
@@ -528,12 +540,43 @@ def calibrate(
         results.append(record_statistics(a, ref, gearset=gearset, design=design))
         if progress is not None:
             progress(len(segments) + i + 1, steps)
-    null = {s: np.array([r.statistics[s] for r in results]) for s in STATISTICS}
+    revs = averaged[0].long.revs_per_average
+    powers = np.array([low_order_power(a.long, gearset) for a in averaged[n_ref:]])
+    results = [
+        _with_deviation(r, pw, ref, _leave_one_out_spread(powers, i, ref, revs), revs)
+        for i, (r, pw) in enumerate(zip(results, powers, strict=True))
+    ]
+    null = {s: np.array([r.statistics[s] for r in results]) for s in ASSESSED_STATISTICS}
     null_w = {w: np.array([r.witnesses.get(w, np.nan) for r in results]) for w in WITNESSES}
     mean_long = np.mean([a.long.average for a in averaged[:n_ref]], axis=0)
     return Calibration(
-        ref, null, null_w, p, design.detector, seg_revs, len(segments), mean_long, sensor, tuple(labels), tuple(offsets)
+        ref,
+        null,
+        null_w,
+        p,
+        design.detector,
+        seg_revs,
+        len(segments),
+        mean_long,
+        sensor,
+        tuple(labels),
+        tuple(offsets),
+        low_order_spread(powers, ref.low_order_power, revs=revs),
     )
+
+
+def _leave_one_out_spread(powers: FloatArray, i: int, ref: HealthyReference, revs: int) -> FloatArray:
+    """The low-order spread of the null segments other than segment i; empty when i is the only one."""
+    others = np.delete(powers, i, axis=0)
+    return low_order_spread(others, ref.low_order_power, revs=revs) if others.shape[0] else np.zeros(0)
+
+
+def _with_deviation(
+    result: RecordResult, power: FloatArray, ref: HealthyReference, spread: FloatArray, revs: int
+) -> RecordResult:
+    """``result`` with the calibrated statistics added: NaN where no spread is known."""
+    dev = low_order_deviation(power, ref.low_order_power, spread, revs=revs) if spread.size else float("nan")
+    return replace(result, statistics={**result.statistics, "low_order_deviation": dev})
 
 
 def _aligned(
@@ -660,19 +703,16 @@ def assess(
             "record longer"
         )
     measured = []
+    spread = np.asarray(calibration.low_order_spread, dtype=float)
     for i, s in enumerate(segments):
-        measured.append(
-            record_statistics(
-                average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source),
-                calibration.reference,
-                gearset=gearset,
-                design=design,
-            )
-        )
+        a = average_record(s, gearset=gearset, design=design, sensor_angle_rad=sensor, name=s.source)
+        r = record_statistics(a, calibration.reference, gearset=gearset, design=design)
+        pw = low_order_power(a.long, gearset)
+        measured.append(_with_deviation(r, pw, calibration.reference, spread, a.long.revs_per_average))
         if progress is not None:
             progress(i + 1, len(segments))
     results = tuple(measured)
-    stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in STATISTICS}
+    stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in ASSESSED_STATISTICS}
     p = {s: calibration.p_value(s, v) for s, v in stats.items()}
     alarms = {s: bool(v <= calibration.pfa) for s, v in p.items()}
     wit = {w: float(np.nanmedian([r.witnesses.get(w, np.nan) for r in results])) for w in WITNESSES}

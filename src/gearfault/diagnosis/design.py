@@ -27,6 +27,13 @@ WITNESS_STATISTICS = ("witness_peak",)
 #: gearbox whose faults modulate the planet-pass rate puts them there rather than beside the mesh harmonics.
 SPECTRUM_STATISTICS = ("low_order_rise",)
 STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS + WITNESS_STATISTICS + SPECTRUM_STATISTICS
+#: Statistics that a record has only against a calibration (:func:`gearfault.diagnosis.calibrate`), not against a
+#: reference alone: each needs the healthy segments' spread. ``low_order_deviation`` standardises each low-order line
+#: by the healthy segments' own spread at that line (:func:`gearfault.diagnosis.study.low_order_deviation`). The
+#: detection study, whose records are measured against a reference in separate jobs, does not carry them.
+CALIBRATED_STATISTICS = ("low_order_deviation",)
+#: Every statistic of a calibrated assessment: the calibration's null, p-values and decisions.
+ASSESSED_STATISTICS = STATISTICS + CALIBRATED_STATISTICS
 LOCATIONS = ("planet", "sun", "ring")
 
 
@@ -77,8 +84,8 @@ class StudyDesign:
     n_bootstrap : int
         Bootstrap resamples of every AUC interval, at least 10.
     detector : str
-        The statistic, one of :data:`STATISTICS`, whose calibrated threshold decides detection before
-        localisation.
+        The statistic, one of :data:`ASSESSED_STATISTICS`, whose calibrated threshold decides detection before
+        localisation (one of :data:`STATISTICS` for a detection study, whose records have no calibration).
     moderate_severity : float
         Severity [-] from which the AUC goal (AUC >= 0.95) is measured, >= 0.
     severe_severity : float
@@ -154,8 +161,8 @@ class StudyDesign:
         require_int(self.na, "na", minimum=1)
         require_int(self.n_reference, "n_reference", minimum=1)
         require_int(self.n_bootstrap, "n_bootstrap", minimum=10)
-        if self.detector not in STATISTICS:
-            raise InputError(f"detector = {self.detector!r}: must be one of {list(STATISTICS)}")
+        if self.detector not in ASSESSED_STATISTICS:
+            raise InputError(f"detector = {self.detector!r}: must be one of {list(ASSESSED_STATISTICS)}")
         require_non_negative(self.moderate_severity, "moderate_severity")
         require_non_negative(self.severe_severity, "severe_severity")
         if self.rig not in ("analytic", "dynamic"):

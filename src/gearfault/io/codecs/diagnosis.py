@@ -78,7 +78,8 @@ WITNESS_ATTRS = {
 }
 
 
-#: Long names of the detection statistics (:data:`gearfault.diagnosis.design.STATISTICS`; docs/indicators.md).
+#: Long names of the detection statistics (:data:`gearfault.diagnosis.design.ASSESSED_STATISTICS`;
+#: docs/indicators.md).
 STATISTIC_LONG_NAMES = {
     "fstar_distance_peak": "FS-TAR distance peak: largest AR(inf) distance from the healthy reference over tau",
     "fstar_distance_mean": "FS-TAR distance mean: mean AR(inf) distance from the healthy reference over tau",
@@ -96,6 +97,8 @@ STATISTIC_LONG_NAMES = {
     "witness_peak": "witness peak: largest of the planet, sun and ring witness ratios over the healthy reference",
     "low_order_rise": "low-order rise: mean power rise of the average's spectrum below the first mesh harmonic's "
     "sidebands, relative to the healthy reference's local level",
+    "low_order_deviation": "low-order deviation: mean square of the low-order lines' relative deviation from the "
+    "healthy reference, each over the healthy segments' spread at that line",
 }
 #: Long names of the localisation witnesses (:data:`gearfault.diagnosis.localization.WITNESSES`).
 WITNESS_LONG_NAMES = {
@@ -984,7 +987,7 @@ def calibration_to_dataset(c: CalibrationArtefact) -> xr.Dataset:
     xarray.Dataset
         The reference (as :data:`STUDY_REFERENCE`), ``null_<statistic>`` and ``null_witness_<witness>`` on
         ``null_segment``, ``threshold`` on ``statistic`` and ``witness_threshold`` on ``witness``,
-        ``reference_average`` on ``angle``; the PFA, detector, segment length, sensor angle, sources and offsets
+        ``reference_average`` on ``angle``, ``low_order_spread`` on ``low_order_line``; the PFA, detector, segment length, sensor angle, sources and offsets
         as attributes.
     """
     cal = c.calibration
@@ -1001,6 +1004,13 @@ def calibration_to_dataset(c: CalibrationArtefact) -> xr.Dataset:
     data["threshold"] = var(np.array([cal.threshold(s) for s in stats]), "statistic", "1", "threshold at the PFA")
     data["witness_threshold"] = var(np.array([cal.threshold(w) for w in wits]), "witness", "1", "threshold at the PFA")
     data["reference_average"] = var(cal.reference_average, "angle", "1", "mean long TSA of the reference segments")
+    if cal.low_order_spread.size:
+        data["low_order_spread"] = var(
+            np.asarray(cal.low_order_spread, dtype=float),
+            "low_order_line",
+            "1",
+            "spread of the null segments' relative deviation from the reference power at each low-order line",
+        )
     coords |= {
         "null_segment": var(np.arange(cal.n_null, dtype=np.int32), "null_segment", "1"),
         "statistic": var(strings(stats), "statistic", "1"),
@@ -1052,6 +1062,9 @@ def calibration_from_dataset(ds: xr.Dataset, provenance: Provenance) -> Calibrat
         sensor_angle_rad=float(a["sensor_angle_rad"]),
         sources=tuple(json.loads(a["sources"])),
         offsets=tuple(CarrierOffset(*o) for o in json.loads(a["offsets_json"])),
+        low_order_spread=(
+            np.asarray(ds["low_order_spread"].values, dtype=float) if "low_order_spread" in ds else np.zeros(0)
+        ),
     )
     return CalibrationArtefact(cal, tuple(json.loads(a["reference_conditions"])), bool(int(a["synthetic"])), provenance)
 
