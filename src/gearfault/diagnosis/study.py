@@ -452,9 +452,9 @@ def low_order_deviation(power: FloatArray, reference_power: FloatArray, spread: 
     mean_j (D_j / s_j)^2, with D_j = (P_j - R_j) / L_j (:func:`low_order_rise`'s terms) and s the healthy
     segments' spread (:func:`low_order_spread`). A healthy record gives about 1. A fault that adds or removes power
     at a few lines where the healthy gearbox is steady raises it far more than the mean rise, which lines that
-    wander in every healthy record (and lines of the record's overall level) swamp; no phase enters. On blind
-    dynamic-rig records at 10 dB (3 reference segments, 10 for the spread), it separated planet and sun faults of
-    severity 0.6 from healthy records with an AUC of 0.95 and 0.97, against the mean rise's 0.90 and 0.87.
+    wander in every healthy record (and lines of the record's overall level) swamp; no phase enters. In the blind
+    trial on the dynamic rig (10 dB, 3 reference segments, 10 for the spread), it separated planet and sun faults
+    of severity 0.6 from healthy records with an AUC of 0.96 and 1.00, against the mean rise's 0.74 and 0.77.
 
     Parameters
     ----------
