@@ -20,6 +20,7 @@ from gearfault.diagnosis.calibration import (
     shift_origin,
     split_record,
 )
+from gearfault.diagnosis.detection import log_null_score
 from gearfault.diagnosis.study import (
     StudyDesign,
     average_record,
@@ -109,6 +110,13 @@ def test_each_null_segment_deviates_from_the_spread_of_the_others(baseline, cali
         others = low_order_spread(np.delete(null, i, axis=0), ref, revs=24)
         assert got == pytest.approx(low_order_deviation(null[i], ref, others, revs=24), rel=1e-12)
     assert np.all(np.isfinite(calibration.null["low_order_deviation"]))
+    # combined: each null segment's witness peak and low-order deviation scored against the other null segments'
+    for i, got in enumerate(calibration.null["combined"]):
+        want = max(
+            log_null_score(np.delete(calibration.null[k], i), calibration.null[k][i])
+            for k in ("witness_peak", "low_order_deviation")
+        )
+        assert got == pytest.approx(want, rel=1e-12)
 
 
 @pytest.mark.parametrize(

@@ -8,6 +8,7 @@ from gearfault.core.errors import InputError
 from gearfault.diagnosis.detection import (
     auc,
     auc_interval,
+    combined_score,
     confusion_matrix,
     detection_rate,
     monotonicity,
@@ -61,3 +62,21 @@ def test_monotonicity_and_confusion():
     assert m.tolist() == [[1, 0, 0, 1], [0, 0, 1, 0], [0, 0, 0, 0], [0, 0, 0, 0]]
     with pytest.raises(InputError, match="labels \\['gear'\\] are not among"):
         confusion_matrix(["gear"], ["planet"], ["planet"])
+
+
+@pytest.mark.analytic
+def test_combined_score_is_the_largest_log_score_of_its_statistics():
+    """Hand values: a = 4 against [0.5, 1, 2] lies ln 4 / ln 2 = 2 null standard deviations out on the log scale, b =
+    e^0.3 against logs (-0.1, 0, 0.1) lies 3 out; the larger decides, whatever the two statistics' own scales. A
+    statistic with fewer than 2 usable null values drops out, and with none left the score is NaN."""
+    nulls = {"a": [0.5, 1.0, 2.0], "b": np.exp([-0.1, 0.0, 0.1])}
+    assert combined_score({"a": 4.0, "b": 1.0}, nulls, ("a", "b")) == pytest.approx(2.0, rel=1e-12)
+    assert combined_score({"a": 4.0, "b": np.exp(0.3)}, nulls, ("a", "b")) == pytest.approx(3.0, rel=1e-12)
+    assert combined_score({"a": 4.0, "b": 1e6}, {**nulls, "b": [1.0]}, ("a", "b")) == pytest.approx(2.0, rel=1e-12)
+    assert np.isnan(combined_score({"a": 4.0}, {"a": [np.nan, 1.0]}, ("a",)))
+
+
+@pytest.mark.badinput
+def test_combined_score_names_a_missing_statistic():
+    with pytest.raises(InputError, match=r"missing \['b'\]"):
+        combined_score({"a": 1.0}, {"a": [1.0, 2.0]}, ("a", "b"))

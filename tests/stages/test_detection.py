@@ -107,6 +107,7 @@ def test_the_calibration_artefact_holds_the_null_and_thresholds(run):
     assert np.isfinite(back.null["low_order_deviation"]).all()
     week2 = read_artefact(d / "week2_detection.nc")
     assert np.isfinite(week2["p_value"].sel(statistic="low_order_deviation").item())
+    assert np.isfinite(week2["value"].sel(statistic="combined").item())
 
 
 @pytest.mark.badinput

@@ -65,6 +65,8 @@ monotonicity, confusion_matrix
 log_null_score, log_null_rise
     How far a ratio lies beyond a healthy null of such ratios, in the null's spread on a log scale, and how much it
     rose over the null's median.
+combined_score
+    The largest of several statistics' log-scores beyond their healthy nulls: one detector from several.
 
 Study design (gearfault.diagnosis.design; StudyDesign exported here)
 --------------------------------------------------------------------
@@ -73,9 +75,9 @@ StudyDesign
 FSTAR_STATISTICS, CLASSICAL_STATISTICS, WITNESS_STATISTICS, SPECTRUM_STATISTICS, STATISTICS
     The FS-TAR statistics, the classical condition indicators, the witnesses' detection statistic, the low-order
     spectrum's, and all of them.
-CALIBRATED_STATISTICS, ASSESSED_STATISTICS
-    The statistics a record has only against a calibration's healthy segments, and every statistic of a
-    calibrated assessment.
+CALIBRATED_STATISTICS, ASSESSED_STATISTICS, COMBINED_STATISTICS
+    The statistics a record has only against a calibration's healthy segments, every statistic of a calibrated
+    assessment, and those the ``combined`` statistic takes the largest score of.
 LOCATIONS
     The fault locations a study may simulate.
 
@@ -119,6 +121,7 @@ _EXPORTS = {
             "AUCInterval",
             "auc",
             "auc_interval",
+            "combined_score",
             "confusion_matrix",
             "detection_rate",
             "log_null_rise",

@@ -20,6 +20,9 @@ set the scale:
    at that line (:func:`~gearfault.diagnosis.study.low_order_deviation`). Each null segment's own value takes the
    spread of the other null segments (leave one out), so that it is measured as a later record is, by segments it
    is not among.
+   ``combined`` is one detector from two: the largest of the witness peak's and the low-order deviation's scores
+   beyond their nulls (:func:`~gearfault.diagnosis.detection.combined_score`), a null segment's scored against
+   the other null segments', so that its threshold allows for taking the larger of two.
 5. A p below 1 / (1 + n_null) cannot be resolved: asking for one is an error that says how much more healthy
    data it needs, and the smallest PFA the data support.
 
@@ -47,8 +50,8 @@ import numpy as np
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_in_open_interval, require_int
-from gearfault.diagnosis.design import ASSESSED_STATISTICS, StudyDesign
-from gearfault.diagnosis.detection import log_null_rise, log_null_score, pfa_rank
+from gearfault.diagnosis.design import ASSESSED_STATISTICS, COMBINED_STATISTICS, StudyDesign
+from gearfault.diagnosis.detection import combined_score, log_null_rise, log_null_score, pfa_rank
 from gearfault.diagnosis.localization import WITNESSES
 from gearfault.diagnosis.study import (
     HealthyReference,
@@ -546,7 +549,8 @@ def calibrate(
         _with_deviation(r, pw, ref, _leave_one_out_spread(powers, i, ref, revs), revs)
         for i, (r, pw) in enumerate(zip(results, powers, strict=True))
     ]
-    null = {s: np.array([r.statistics[s] for r in results]) for s in ASSESSED_STATISTICS}
+    null = {s: np.array([r.statistics[s] for r in results]) for s in ASSESSED_STATISTICS if s != "combined"}
+    null["combined"] = _combined_null(null)
     null_w = {w: np.array([r.witnesses.get(w, np.nan) for r in results]) for w in WITNESSES}
     mean_long = np.mean([a.long.average for a in averaged[:n_ref]], axis=0)
     return Calibration(
@@ -569,6 +573,21 @@ def _leave_one_out_spread(powers: FloatArray, i: int, ref: HealthyReference, rev
     """The low-order spread of the null segments other than segment i; empty when i is the only one."""
     others = np.delete(powers, i, axis=0)
     return low_order_spread(others, ref.low_order_power, revs=revs) if others.shape[0] else np.zeros(0)
+
+
+def _combined_null(null: dict[str, FloatArray]) -> FloatArray:
+    """``combined`` of each null segment, its statistics scored against the other null segments' (leave one out)."""
+    n = next(iter(null.values())).size
+    return np.array(
+        [
+            combined_score(
+                {s: null[s][i] for s in COMBINED_STATISTICS},
+                {s: np.delete(null[s], i) for s in COMBINED_STATISTICS},
+                COMBINED_STATISTICS,
+            )
+            for i in range(n)
+        ]
+    )
 
 
 def _with_deviation(
@@ -712,7 +731,8 @@ def assess(
         if progress is not None:
             progress(i + 1, len(segments))
     results = tuple(measured)
-    stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in ASSESSED_STATISTICS}
+    stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in ASSESSED_STATISTICS if s != "combined"}
+    stats["combined"] = combined_score(stats, calibration.null, COMBINED_STATISTICS)
     p = {s: calibration.p_value(s, v) for s, v in stats.items()}
     alarms = {s: bool(v <= calibration.pfa) for s, v in p.items()}
     wit = {w: float(np.nanmedian([r.witnesses.get(w, np.nan) for r in results])) for w in WITNESSES}

@@ -31,7 +31,13 @@ STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS + WITNESS_STATISTICS + SPEC
 #: reference alone: each needs the healthy segments' spread. ``low_order_deviation`` standardises each low-order line
 #: by the healthy segments' own spread at that line (:func:`gearfault.diagnosis.study.low_order_deviation`). The
 #: detection study, whose records are measured against a reference in separate jobs, does not carry them.
-CALIBRATED_STATISTICS = ("low_order_deviation",)
+#: ``combined`` is the largest of the :data:`COMBINED_STATISTICS`' log-scores beyond their healthy nulls
+#: (:func:`gearfault.diagnosis.detection.combined_score`).
+CALIBRATED_STATISTICS = ("low_order_deviation", "combined")
+#: The statistics ``combined`` reads: the witness peak, the better detector where faults lie beside the mesh
+#: harmonics (the analytic rig), and the low-order deviation, the better one where the housing carries them to the
+#: planet-pass orders (the dynamic rig). Each is scored in its own healthy spread, so neither's scale decides.
+COMBINED_STATISTICS = ("witness_peak", "low_order_deviation")
 #: Every statistic of a calibrated assessment: the calibration's null, p-values and decisions.
 ASSESSED_STATISTICS = STATISTICS + CALIBRATED_STATISTICS
 LOCATIONS = ("planet", "sun", "ring")

@@ -11,7 +11,7 @@ is refused with the number of records it needs.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -250,6 +250,48 @@ def log_null_score(null: FloatArray, value: float) -> float:
     if not (np.isfinite(value) and value > 0) or logs.size < 2:
         return float("-inf")
     return float((np.log(value) - logs.mean()) / max(float(logs.std(ddof=1)), 1e-3))
+
+
+def combined_score(values: Mapping[str, float], nulls: Mapping[str, FloatArray], statistics: Sequence[str]) -> float:
+    """The largest of several statistics' log-scores beyond their healthy nulls: one detector from several.
+
+    Each statistic is scored in its own null's spread on a log scale (:func:`log_null_score`), so a statistic
+    whose healthy values are large or widely spread does not outweigh the others; the largest score is the
+    combined statistic. Its own null comes from scoring each healthy value against the others (the calibration
+    does so), so its threshold at a PFA accounts for taking the largest of several.
+
+    Parameters
+    ----------
+    values : mapping of str to float
+        Each statistic's value for the record (positive ratios, as the witness peak and the low-order deviation).
+    nulls : mapping of str to array_like
+        Each statistic's values on healthy records that do not include the record.
+    statistics : sequence of str
+        The statistics to combine, each a key of both.
+
+    Returns
+    -------
+    float
+        The largest finite score [-]; NaN when none is finite (no statistic with 2 usable null values).
+
+    Raises
+    ------
+    InputError
+        If a statistic is missing from ``values`` or ``nulls``.
+
+    Examples
+    --------
+    >>> combined_score({"a": 4.0, "b": 1.0}, {"a": [0.5, 1.0, 2.0], "b": [0.9, 1.0, 1.1]}, ("a", "b"))
+    2.0
+    """
+    missing = [s for s in statistics if s not in values or s not in nulls]
+    if missing or not statistics:
+        raise InputError(
+            f"combined_score: statistics {list(statistics)} need a value and a null each; missing {missing}"
+        )
+    scores = np.array([log_null_score(nulls[s], float(values[s])) for s in statistics])
+    finite = scores[np.isfinite(scores)]
+    return float(finite.max()) if finite.size else float("nan")
 
 
 def _usable_logs(null: FloatArray) -> FloatArray:
