@@ -8,6 +8,7 @@ from gearfault.core.errors import InputError
 from gearfault.diagnosis.detection import (
     auc,
     auc_interval,
+    combined_p_value,
     combined_score,
     confusion_matrix,
     detection_rate,
@@ -80,3 +81,26 @@ def test_combined_score_is_the_largest_log_score_of_its_statistics():
 def test_combined_score_names_a_missing_statistic():
     with pytest.raises(InputError, match=r"missing \['b'\]"):
         combined_score({"a": 1.0}, {"a": [1.0, 2.0]}, ("a", "b"))
+
+
+@pytest.mark.analytic
+def test_combined_p_value_is_conformal_and_an_outlying_null_segment_does_not_set_it():
+    """Property: a healthy record drawn as the null's 10 values are (two statistics, one heavy-tailed) has a uniform
+    rank among the 11 scores, so p <= 0.1 (the record's score above all 10) happens with probability 1/11.
+    Analytic: with one outlying healthy value (1.5 among values near 1) a record at 1.6 is the most extreme of the
+    11 and gets p = 1/11, while the null scored leave one out puts the outlier at 15 null standard deviations, far
+    above the record's own score against the null that holds the outlier."""
+    rng = np.random.default_rng(11)
+    hits = 0
+    trials = 1000
+    for _ in range(trials):
+        a = np.exp(rng.standard_t(3, 11) * 0.1)
+        b = np.exp(rng.normal(0.0, 0.2, 11))
+        hits += combined_p_value({"a": a[0], "b": b[0]}, {"a": a[1:], "b": b[1:]}, ("a", "b")) <= 0.1
+    assert hits / trials == pytest.approx(1 / 11, abs=0.03)  # binomial sd 0.009
+    a = np.array([1.0, 1.02, 0.98, 1.01, 0.99, 1.0, 1.03, 0.97, 1.0, 1.5])
+    b = np.exp(np.linspace(-0.2, 0.2, 10))
+    nulls = {"a": a, "b": b}
+    assert combined_p_value({"a": 1.6, "b": 1.0}, nulls, ("a", "b")) == pytest.approx(1 / 11)
+    loo = combined_score({"a": 1.5, "b": b[-1]}, {"a": a[:-1], "b": b[:-1]}, ("a", "b"))
+    assert loo > 15 > combined_score({"a": 1.6, "b": 1.0}, nulls, ("a", "b"))

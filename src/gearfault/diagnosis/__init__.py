@@ -65,8 +65,9 @@ monotonicity, confusion_matrix
 log_null_score, log_null_rise
     How far a ratio lies beyond a healthy null of such ratios, in the null's spread on a log scale, and how much it
     rose over the null's median.
-combined_score
-    The largest of several statistics' log-scores beyond their healthy nulls: one detector from several.
+combined_score, combined_p_value
+    The largest of several statistics' log-scores beyond their healthy nulls: one detector from several; and its
+    conformal p-value, each null value scored against the others and the record.
 
 Study design (gearfault.diagnosis.design; StudyDesign exported here)
 --------------------------------------------------------------------
@@ -121,6 +122,7 @@ _EXPORTS = {
             "AUCInterval",
             "auc",
             "auc_interval",
+            "combined_p_value",
             "combined_score",
             "confusion_matrix",
             "detection_rate",

@@ -21,8 +21,12 @@ set the scale:
    spread of the other null segments (leave one out), so that it is measured as a later record is, by segments it
    is not among.
    ``combined`` is one detector from two: the largest of the witness peak's and the low-order deviation's scores
-   beyond their nulls (:func:`~gearfault.diagnosis.detection.combined_score`), a null segment's scored against
-   the other null segments', so that its threshold allows for taking the larger of two.
+   beyond their nulls (:func:`~gearfault.diagnosis.detection.combined_score`). Its p-value is conformal
+   (:func:`~gearfault.diagnosis.detection.combined_p_value`): every null segment is scored against the others and
+   the record, as the record is against them, so that it allows for taking the larger of two and an outlying
+   healthy segment does not set it. The calibration's null of ``combined`` (each null segment against the others
+   alone) and its threshold are what a record would be compared with were it not scored in; they are shown, but
+   the assessment decides by the conformal p-value.
 5. A p below 1 / (1 + n_null) cannot be resolved: asking for one is an error that says how much more healthy
    data it needs, and the smallest PFA the data support.
 
@@ -51,7 +55,13 @@ from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_in_open_interval, require_int
 from gearfault.diagnosis.design import ASSESSED_STATISTICS, COMBINED_STATISTICS, StudyDesign
-from gearfault.diagnosis.detection import combined_score, log_null_rise, log_null_score, pfa_rank
+from gearfault.diagnosis.detection import (
+    combined_p_value,
+    combined_score,
+    log_null_rise,
+    log_null_score,
+    pfa_rank,
+)
 from gearfault.diagnosis.localization import WITNESSES
 from gearfault.diagnosis.study import (
     HealthyReference,
@@ -734,6 +744,8 @@ def assess(
     stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in ASSESSED_STATISTICS if s != "combined"}
     stats["combined"] = combined_score(stats, calibration.null, COMBINED_STATISTICS)
     p = {s: calibration.p_value(s, v) for s, v in stats.items()}
+    # the conformal p-value: each null segment scored against the others and this record, as the record against them
+    p["combined"] = combined_p_value(stats, calibration.null, COMBINED_STATISTICS)
     alarms = {s: bool(v <= calibration.pfa) for s, v in p.items()}
     wit = {w: float(np.nanmedian([r.witnesses.get(w, np.nan) for r in results])) for w in WITNESSES}
     wp = {w: calibration.p_value(w, v) for w, v in wit.items()}

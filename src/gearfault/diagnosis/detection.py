@@ -294,6 +294,58 @@ def combined_score(values: Mapping[str, float], nulls: Mapping[str, FloatArray],
     return float(finite.max()) if finite.size else float("nan")
 
 
+def combined_p_value(values: Mapping[str, float], nulls: Mapping[str, FloatArray], statistics: Sequence[str]) -> float:
+    """The conformal p-value of :func:`combined_score`: the record scored against the null, and each null value
+    against the other null values and the record.
+
+    Scoring each null value against the others alone (leave one out) would not treat it as the record is treated:
+    an outlying healthy value, set against a tight remainder, scores far higher than a record set against a null
+    that holds that outlier, and its score would set the threshold. Here every one of the n + 1 values (the null's
+    and the record's) is scored against the other n, so under exchangeability (the record healthy like the null)
+    the record's rank is uniform and the p-value (1 + #{null scores >= the record's}) / (1 + n) raises false alarms
+    at most at the PFA, as a single statistic's p-value does.
+
+    Parameters
+    ----------
+    values, nulls, statistics
+        As for :func:`combined_score`; every null of ``statistics`` has the same length n (one value per healthy
+        segment).
+
+    Returns
+    -------
+    float
+        The p-value in (0, 1] [-]; 1 when the record's score is not finite.
+
+    Raises
+    ------
+    InputError
+        If a statistic is missing, or the nulls differ in length.
+
+    Examples
+    --------
+    >>> nulls = {"a": [1.0, 1.1, 0.9, 1.05, 0.95], "b": [2.0, 2.2, 1.8, 2.1, 1.9]}
+    >>> round(combined_p_value({"a": 5.0, "b": 2.0}, nulls, ("a", "b")), 6)
+    0.166667
+    """
+    t = combined_score(values, nulls, statistics)
+    arrays = {s: np.asarray(nulls[s], dtype=float).ravel() for s in statistics}
+    sizes = {a.size for a in arrays.values()}
+    if len(sizes) != 1:
+        raise InputError(f"combined_p_value: the nulls of {list(statistics)} differ in length {sorted(sizes)}")
+    n = sizes.pop()
+    if not np.isfinite(t):
+        return 1.0
+    others = [
+        combined_score(
+            {s: arrays[s][i] for s in statistics},
+            {s: np.append(np.delete(arrays[s], i), float(values[s])) for s in statistics},
+            statistics,
+        )
+        for i in range(n)
+    ]
+    return float((1 + np.sum(np.asarray(others) >= t)) / (1 + n))
+
+
 def _usable_logs(null: FloatArray) -> FloatArray:
     """The logs of a null's positive finite ratios."""
     v = np.asarray(null, dtype=float).ravel()
