@@ -88,7 +88,7 @@ def test_every_later_record_is_called_what_it_is(run):
     md = (d / "detection.md").read_text()
     assert "# Calibrated detection against `baseline`" in md and "Data: recordings." in md
     assert "12 segments of 48 carrier revolutions: 3 make the reference and 9 the null" in md
-    assert "- **week3**: sun: detected, witness_peak = " in md and "the sun witness stands out" in md
+    assert "- **week3**: sun: detected, combined = " in md and "the sun witness stands out" in md
 
 
 def test_the_calibration_artefact_holds_the_null_and_thresholds(run):

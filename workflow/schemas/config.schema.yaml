@@ -694,7 +694,7 @@ properties:
       pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "False-alarm probability of every decision; the healthy data must hold at least 1/pfa - 1 + n_reference segments of two hunting periods (the calibration says how many more it needs)."}
       na: {type: integer, unit: "1", minimum: 1, default: 24, description: AR order of every segment's FS-TAR model.}
       n_reference: {type: integer, unit: "1", minimum: 1, default: 4, description: Healthy segments whose models are averaged into the reference; the others make the null distributions.}
-      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak, low_order_rise, low_order_deviation, combined], default: witness_peak, description: "The statistic whose decision is the detection: by default the largest localisation witness, which the blind trial found the better detector on both rigs (docs/user-guide.md); fstar_distance_peak is the thesis's."}
+      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak, low_order_rise, low_order_deviation, combined], default: combined, description: "The statistic whose decision is the detection: by default the larger of the witness peak's and the low-order deviation's scores beyond their healthy nulls, which the blind trial found the better detector on both rigs, each of them better on one (docs/user-guide.md); fstar_distance_peak is the thesis's."}
   detection_study:
     type: object
     unit: "-"
