@@ -32,8 +32,8 @@ WITNESSES, WITNESS_RATIO
 SIDEBAND_SUN_EXCESS_DB
     The sun-order sideband rise over the carrier lines [dB] that votes for the sun.
 
-Detection calibrated on the user's healthy data (gearfault.diagnosis.calibration)
----------------------------------------------------------------------------------
+Detection calibrated on the user's healthy data (gearfault.diagnosis.calibration; exported here)
+------------------------------------------------------------------------------------------------
 calibrate, Calibration
     The reference and the null distribution of every statistic and witness, from healthy records cut into
     segments of two hunting periods; thresholds and p-values at a false-alarm probability.
@@ -76,9 +76,10 @@ StudyDesign
 FSTAR_STATISTICS, CLASSICAL_STATISTICS, WITNESS_STATISTICS, SPECTRUM_STATISTICS, STATISTICS
     The FS-TAR statistics, the classical condition indicators, the witnesses' detection statistic, the low-order
     spectrum's, and all of them.
-CALIBRATED_STATISTICS, ASSESSED_STATISTICS, COMBINED_STATISTICS
+CALIBRATED_STATISTICS, ASSESSED_STATISTICS, COMBINED_STATISTICS, CONFORMAL_STATISTICS
     The statistics a record has only against a calibration's healthy segments, every statistic of a calibrated
-    assessment, and those the ``combined`` statistic takes the largest score of.
+    assessment, those the ``combined`` statistic takes the largest score of, and those decided by a conformal
+    p-value rather than a fixed threshold.
 LOCATIONS
     The fault locations a study may simulate.
 
@@ -137,6 +138,23 @@ _EXPORTS = {
     **{
         name: "gearfault.diagnosis.localization"
         for name in ("CANDIDATES", "Localization", "WitnessEnergies", "contact_rates", "localize", "witness_energies")
+    },
+    **{
+        name: "gearfault.diagnosis.calibration"
+        for name in (
+            "CALIBRATED_ANSWERS",
+            "SEGMENT_ANGLE_SAMPLES_PER_REV",
+            "Assessment",
+            "Calibration",
+            "CarrierOffset",
+            "assess",
+            "calibrate",
+            "carrier_offset",
+            "estimate_sensor_angle",
+            "hunting_revs",
+            "shift_origin",
+            "split_record",
+        )
     },
     "StudyDesign": "gearfault.diagnosis.design",
 }

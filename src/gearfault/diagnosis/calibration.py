@@ -54,7 +54,12 @@ import numpy as np
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
 from gearfault.core.validation import require_in_open_interval, require_int
-from gearfault.diagnosis.design import ASSESSED_STATISTICS, COMBINED_STATISTICS, StudyDesign
+from gearfault.diagnosis.design import (
+    ASSESSED_STATISTICS,
+    COMBINED_STATISTICS,
+    CONFORMAL_STATISTICS,
+    StudyDesign,
+)
 from gearfault.diagnosis.detection import (
     combined_p_value,
     combined_score,
@@ -763,7 +768,13 @@ def _decide(
     wp: dict[str, float],
 ) -> tuple[str, str]:
     det = cal.detector
-    head = f"{det} = {stats[det]:.3g} (p = {p[det]:.3g}, threshold {cal.threshold(det):.3g} at PFA {cal.pfa:g})"
+    if det in CONFORMAL_STATISTICS:  # no fixed threshold decides: say what does
+        head = (
+            f"{det} = {stats[det]:.3g} (conformal p = {p[det]:.3g} at PFA {cal.pfa:g}; the null scored without this "
+            f"record reaches {cal.threshold(det):.3g})"
+        )
+    else:
+        head = f"{det} = {stats[det]:.3g} (p = {p[det]:.3g}, threshold {cal.threshold(det):.3g} at PFA {cal.pfa:g})"
     witnesses = "; ".join(
         f"{w} witness {wit[w]:.2f}x (p = {wp[w]:.3g}, threshold {cal.threshold(w):.2f}x)" for w in WITNESSES
     )

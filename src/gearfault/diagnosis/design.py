@@ -38,6 +38,10 @@ CALIBRATED_STATISTICS = ("low_order_deviation", "combined")
 #: harmonics (the analytic rig), and the low-order deviation, the better one where the housing carries them to the
 #: planet-pass orders (the dynamic rig). Each is scored in its own healthy spread, so neither's scale decides.
 COMBINED_STATISTICS = ("witness_peak", "low_order_deviation")
+#: Statistics whose decision is a conformal p-value, the null segments scored again with the record
+#: (:func:`gearfault.diagnosis.detection.combined_p_value`): no fixed threshold decides them, and the threshold shown
+#: (that of the null scored without the record) is a guide only.
+CONFORMAL_STATISTICS = ("combined",)
 #: Every statistic of a calibrated assessment: the calibration's null, p-values and decisions.
 ASSESSED_STATISTICS = STATISTICS + CALIBRATED_STATISTICS
 LOCATIONS = ("planet", "sun", "ring")

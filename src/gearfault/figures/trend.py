@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gearfault.diagnosis.design import CONFORMAL_STATISTICS
 from gearfault.figures.style import new_figure, save
 from gearfault.io.codecs.diagnosis import TrendArtefact
 
@@ -52,7 +53,7 @@ def trend_figure(t: TrendArtefact, path: str | Path, *, dpi: int = 120) -> Path:
             v[~alarm],
             "o",
             color="tab:blue",
-            label="below the threshold" if first_panel else "_below",
+            label=("no alarm" if det in CONFORMAL_STATISTICS else "below the threshold") if first_panel else "_below",
         )
         ax.plot(
             [d for d, a in zip(dates, alarm, strict=True) if a],
@@ -68,7 +69,12 @@ def trend_figure(t: TrendArtefact, path: str | Path, *, dpi: int = 120) -> Path:
                 ls="--",
                 color="tab:red",
                 lw=1.0,
-                label=f"threshold at PFA {rows[0].pfa:g}" if first_panel else "_threshold",
+                label=(
+                    f"threshold at PFA {rows[0].pfa:g}"
+                    + (" (null without the record; p conformal)" if det in CONFORMAL_STATISTICS else "")
+                )
+                if first_panel
+                else "_threshold",
             )
         if first is not None:
             ax.axvline(dates[first], color="tab:red", lw=0.8, alpha=0.6)

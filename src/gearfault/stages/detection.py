@@ -19,7 +19,7 @@ import numpy as np
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.diagnosis.calibration import assess, calibrate
-from gearfault.diagnosis.design import StudyDesign
+from gearfault.diagnosis.design import CONFORMAL_STATISTICS, StudyDesign
 from gearfault.diagnosis.study import carrier_reference
 from gearfault.io.codecs.diagnosis import (
     ASSESSMENT,
@@ -277,6 +277,13 @@ def run_detection_table(
     return path
 
 
+def _rule(detector: str, threshold: float) -> str:
+    """How the detector decides, in words: its threshold, or for a conformal statistic its p-value."""
+    if detector in CONFORMAL_STATISTICS:
+        return f"by its conformal p-value; the null scored without a record reaches {threshold:.3g}"
+    return f"threshold {threshold:.3g}"
+
+
 def detection_markdown(t: DetectionArtefact, c: CalibrationArtefact | None = None) -> list[str]:
     """The calibrated detection as markdown: the calibration, then one row and one sentence per condition.
 
@@ -305,7 +312,7 @@ def detection_markdown(t: DetectionArtefact, c: CalibrationArtefact | None = Non
             f"The healthy recordings give {cal.n_segments} segments of {cal.segment_revs} carrier revolutions: "
             f"{cal.n_segments - cal.n_null} make the reference and {cal.n_null} the null distribution of every "
             f"statistic. Decisions at PFA {cal.pfa:g} (the smallest these data support: {cal.smallest_pfa:.3g}); "
-            f"detection by `{cal.detector}` (threshold {cal.threshold(cal.detector):.3g}).",
+            f"detection by `{cal.detector}` ({_rule(cal.detector, cal.threshold(cal.detector))}).",
             "",
         ]
     lines += [
@@ -439,7 +446,7 @@ def trend_markdown(t: TrendArtefact) -> list[str]:
     lines = [
         f"# Calibrated detection over time, against {', '.join(f'`{x}`' for x in t.detection.reference_conditions)}",
         "",
-        f"Decisions at PFA {rows[0].pfa:g}; `{det}` threshold {t.thresholds[det]:.3g}. First alarm: {first}.",
+        f"Decisions at PFA {rows[0].pfa:g}; `{det}`: {_rule(det, t.thresholds[det])}. First alarm: {first}.",
         "",
         f"| date | recording | {det} | p | detected | located | planet / sun / ring witness |",
         "|---|---|---|---|---|---|---|",
