@@ -257,8 +257,9 @@ def combined_score(values: Mapping[str, float], nulls: Mapping[str, FloatArray],
 
     Each statistic is scored in its own null's spread on a log scale (:func:`log_null_score`), so a statistic
     whose healthy values are large or widely spread does not outweigh the others; the largest score is the
-    combined statistic. Its own null comes from scoring each healthy value against the others (the calibration
-    does so), so its threshold at a PFA accounts for taking the largest of several.
+    combined statistic. Decide by :func:`combined_p_value`, which scores each healthy value against the others and
+    the record, so that the decision at a PFA allows for taking the largest of several and one outlying healthy
+    value does not set it.
 
     Parameters
     ----------
