@@ -8,7 +8,8 @@
   20 kHz;
 - ``test_solve_ivp_*``: one mesh period (7.6 ms) with the compiled first-order right-hand side (the same
   residual and mass matrix) at rtol 1e-3, against gen-alpha at the largest step whose error (against a DOP853
-  rtol 1e-11 reference) is no worse: matched accuracy. extra_info holds the errors and the time ratio.
+  rtol 1e-11 reference) is no worse, found by bisection to within 2**(-5) of a factor of two: matched accuracy.
+  extra_info holds the errors and the time ratio.
 
 `make test` runs each body once without timing, as a correctness check.
 """
@@ -49,13 +50,30 @@ def window():
     for h in (5e-6, 2.5e-6, 1.25e-6, 6.25e-7, 3.125e-7):
         sol = MODEL.simulate(duration_s=t_end, method=GeneralizedAlpha(step_s=h))
         ga[h] = err(sol.time_s, sol.displacement)
+
+    def ga_err(h):
+        if h not in ga:
+            sol = MODEL.simulate(duration_s=t_end, method=GeneralizedAlpha(step_s=h))
+            ga[h] = err(sol.time_s, sol.displacement)
+        return ga[h]
+
     matched = {}
     for method in ("Radau", "LSODA"):
         s = solve_ivp(rhs, (0, t_end), y0, method=method, rtol=1e-3, atol=1e-12, dense_output=True)
         times = np.linspace(0, t_end, 400)
         e = err(times, s.sol(times)[:n])
         ok = [h for h, ge in ga.items() if ge <= e]
-        matched[method] = (e, max(ok) if ok else min(ga))
+        if not ok:
+            matched[method] = (e, min(ga))
+            continue
+        # the grid halves the step: bisect (in log step) between the largest step no worse and the next one up,
+        # so that gen-alpha is not run at up to twice the steps matched accuracy needs
+        lo = max(ok)
+        hi = min((h for h in ga if h > lo), default=2 * lo)
+        for _ in range(5):
+            mid = float(np.sqrt(lo * hi))
+            lo, hi = (mid, hi) if ga_err(mid) <= e else (lo, mid)
+        matched[method] = (e, lo)
     return {"t_end": t_end, "rhs": rhs, "y0": y0, "ga": ga, "matched": matched}
 
 
@@ -117,9 +135,12 @@ def test_genalpha_one_carrier_revolution(benchmark):
 def test_solve_ivp_one_mesh_period(benchmark, window, method):
     e, h = window["matched"][method]
     MODEL.simulate(duration_s=window["t_end"], method=GeneralizedAlpha(step_s=h))  # setup cached, as solve_ivp's
-    t0 = time.perf_counter()
-    MODEL.simulate(duration_s=window["t_end"], method=GeneralizedAlpha(step_s=h))
-    ga_time = time.perf_counter() - t0
+    ga_times = []
+    for _ in range(3):  # as many rounds as solve_ivp's, and their median
+        t0 = time.perf_counter()
+        MODEL.simulate(duration_s=window["t_end"], method=GeneralizedAlpha(step_s=h))
+        ga_times.append(time.perf_counter() - t0)
+    ga_time = float(np.median(ga_times))
     out = benchmark.pedantic(
         solve_ivp,
         args=(window["rhs"], (0, window["t_end"]), window["y0"]),
