@@ -13,6 +13,8 @@ from gearfault.diagnosis.detection import (
     confusion_matrix,
     detection_rate,
     monotonicity,
+    pfa_rank,
+    pfa_rank_size,
     roc_curve,
     threshold_at_pfa,
 )
@@ -54,6 +56,26 @@ def test_threshold_and_detection_rate():
     assert thr == 99.0 and rate == 0.5
     with pytest.raises(InputError, match="pfa = 0.001 needs at least 999 healthy records; the population has 100"):
         threshold_at_pfa(h, 0.001)
+
+
+@pytest.mark.analytic
+@pytest.mark.parametrize("pfa", [0.5, 0.29, 0.2, 0.1, 0.05, 0.01, 0.003])
+@pytest.mark.parametrize("rank", [1, 2, 3, 7])
+def test_pfa_rank_size_is_the_fewest_values_that_reach_the_rank(pfa, rank):
+    n = pfa_rank_size(pfa, rank)
+    # by brute force: the first n whose threshold at pfa is the rank-th largest value or a lower one
+    assert pfa_rank(n, pfa) >= rank and all(pfa_rank(m, pfa) < rank for m in range(n))
+    # and the threshold-at-pfa rule agrees on the values 0..n-1: the rank-th largest is the threshold
+    if n >= 2:
+        assert threshold_at_pfa(np.arange(float(n)), pfa) <= n - rank
+
+
+@pytest.mark.badinput
+def test_pfa_rank_size_refuses_a_pfa_outside_the_unit_interval_and_a_rank_below_one():
+    with pytest.raises(InputError, match="pfa"):
+        pfa_rank_size(1.0, 2)
+    with pytest.raises(InputError, match="rank"):
+        pfa_rank_size(0.1, 0)
 
 
 def test_monotonicity_and_confusion():

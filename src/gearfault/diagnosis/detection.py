@@ -18,7 +18,7 @@ import numpy as np
 
 from gearfault.core.errors import InputError
 from gearfault.core.typing import FloatArray
-from gearfault.core.validation import require_int
+from gearfault.core.validation import require_in_open_interval, require_int
 
 
 def _scores(x: FloatArray, name: str) -> FloatArray:
@@ -220,6 +220,40 @@ def pfa_rank(n: int, pfa: float) -> int:
     (2, 1, 0)
     """
     return min(n, int(math.floor(pfa * (1 + n) * (1 + 1e-9))))
+
+
+def pfa_rank_size(pfa: float, rank: int) -> int:
+    """The fewest healthy values whose threshold at ``pfa`` is their ``rank``-th largest or lower: the inverse of
+    :func:`pfa_rank`.
+
+    Parameters
+    ----------
+    pfa : float
+        False-alarm probability [-], in (0, 1).
+    rank : int
+        The rank k wanted, >= 1.
+
+    Returns
+    -------
+    int
+        The smallest n with ``pfa_rank(n, pfa) >= rank``: ceil(k / pfa - 1).
+
+    Raises
+    ------
+    InputError
+        If ``pfa`` is outside (0, 1) or ``rank`` is not a positive integer.
+
+    Examples
+    --------
+    >>> pfa_rank_size(0.1, 1), pfa_rank_size(0.1, 2), pfa_rank_size(0.05, 2)
+    (9, 19, 39)
+    """
+    p = require_in_open_interval(pfa, "pfa", 0.0, 1.0)
+    k = require_int(rank, "rank", minimum=1)
+    n = max(int(math.ceil(k / p - 1 - 1e-9)), k)
+    while pfa_rank(n, p) < k:  # the floor's rounding guard of pfa_rank
+        n += 1
+    return n
 
 
 def log_null_score(null: FloatArray, value: float) -> float:
