@@ -249,13 +249,14 @@ detection_study:               # FS-TAR statistics against classical indicators 
   chunk_records: 64
 
 blind_trial:                   # the calibrated detection on records whose sensor angle, start and speed it is not told
-  enabled: false               # about 16 min on two cores: `make blind-trial` runs it (results/diagnosis/blind_trial.md)
+  enabled: false               # one job of about 9 min (Zen 5): `make blind-trial` runs it (results/diagnosis/blind_trial.md)
   rigs: [analytic, dynamic]    # every rig's baseline calibrates; every rig's records are assessed (transfer pairs too)
   severities: [0.25, 0.6]
   seeds_per_severity: 8
   n_healthy: 20
-  baseline_segments: 13        # 3 make the reference, 10 the null: PFA 0.1 needs 9
-  baseline_records: 13         # separate healthy recordings (1: one long one; its segments understate the spread
+  baseline_segments: 43        # 3 make the reference, 40 the null: PFA 0.1 needs 9, 19 for a threshold that is
+                               # not the null's largest value, 39 for its fourth largest (outlying healthy segments)
+  baseline_records: 43         # separate healthy recordings (1: one long one; its segments understate the spread
                                # between recordings: 13 of 20 healthy dynamic-rig records were then called faulty)
   n_reference: 3
   pfa: 0.1

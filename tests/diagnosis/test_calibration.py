@@ -93,6 +93,21 @@ def test_the_null_has_every_segment_but_the_references(calibration):
         assert calibration.p_value("fstar_distance_peak", v) == pytest.approx((1 + np.sum(null >= v)) / 11)
 
 
+def test_a_null_whose_threshold_is_its_largest_value_says_how_many_segments_would_make_it_the_second(calibration):
+    import dataclasses
+
+    assert calibration.threshold_rank == 1  # 10 null segments at PFA 0.1: k = floor(0.1 * 11)
+    advice = calibration.null_size_advice()
+    assert "the 10 null segments put every threshold at their largest value" in advice
+    assert "19 null segments (9 more of 48 carrier revolutions each)" in advice
+    # with 19 or more the threshold is the second largest, and there is nothing to say
+    more = {s: np.concatenate([v, 0.5 * v[:9]]) for s, v in calibration.null.items()}
+    cal = dataclasses.replace(calibration, null=more)
+    assert cal.threshold_rank == 2 and cal.null_size_advice() == ""
+    t = cal.threshold("fstar_distance_peak")
+    assert np.sum(more["fstar_distance_peak"] >= t) == 1  # one null value at or above it: k - 1
+
+
 def test_each_null_segment_deviates_from_the_spread_of_the_others(baseline, calibration):
     """The low-order deviation of a null segment is measured as a later record's is, against the spread of healthy
     segments it is not among (leave one out), and the calibration keeps the spread of all of them for later
@@ -110,12 +125,14 @@ def test_each_null_segment_deviates_from_the_spread_of_the_others(baseline, cali
         others = low_order_spread(np.delete(null, i, axis=0), ref, revs=24)
         assert got == pytest.approx(low_order_deviation(null[i], ref, others, revs=24), rel=1e-12)
     assert np.all(np.isfinite(calibration.null["low_order_deviation"]))
-    # combined: each null segment's witness peak and low-order deviation scored against the other null segments'
+    # combined: each null segment's low-order deviation and each of its witnesses scored against the other null
+    # segments' (each witness on its own, not their peak)
+    nulls = [
+        calibration.null["low_order_deviation"],
+        *(calibration.null_witnesses[w] for w in ("planet", "sun", "ring")),
+    ]
     for i, got in enumerate(calibration.null["combined"]):
-        want = max(
-            log_null_score(np.delete(calibration.null[k], i), calibration.null[k][i])
-            for k in ("witness_peak", "low_order_deviation")
-        )
+        want = max(log_null_score(np.delete(v, i), v[i]) for v in nulls)
         assert got == pytest.approx(want, rel=1e-12)
 
 

@@ -29,7 +29,9 @@ G = thesis_rig_gearset()
 DESIGN = StudyDesign(
     n_healthy=10, pfa=0.1, fs_hz=25600.0, samples_per_rev=1024, bandpass_high_hz=3000.0, na=16, n_reference=3
 )
-TRIAL = BlindTrial(severities=(0.6,), seeds_per_severity=2, n_healthy=4, baseline_segments=13, pfa=0.1)
+TRIAL = BlindTrial(
+    severities=(0.6,), seeds_per_severity=2, n_healthy=4, baseline_segments=13, baseline_records=13, pfa=0.1
+)
 
 
 @pytest.fixture(scope="module")
@@ -99,7 +101,7 @@ def test_the_same_seed_gives_the_same_samples_and_another_seed_others():
         ("seeds_per_severity", 1, "seeds_per_severity"),
         ("pfa", 1.5, "pfa"),
         ("speed_spread", 0.3, "below 0.2"),
-        ("baseline_records", 20, "at most baseline_segments"),
+        ("baseline_records", 50, "at most baseline_segments"),
     ],
 )
 def test_a_bad_trial_is_refused_by_its_field(field, value, message):

@@ -694,7 +694,7 @@ properties:
       pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "False-alarm probability of every decision; the healthy data must hold at least 1/pfa - 1 + n_reference segments of two hunting periods (the calibration says how many more it needs)."}
       na: {type: integer, unit: "1", minimum: 1, default: 24, description: AR order of every segment's FS-TAR model.}
       n_reference: {type: integer, unit: "1", minimum: 1, default: 4, description: Healthy segments whose models are averaged into the reference; the others make the null distributions.}
-      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak, low_order_rise, low_order_deviation, combined], default: combined, description: "The statistic whose decision is the detection: by default the larger of the witness peak's and the low-order deviation's scores beyond their healthy nulls, which the blind trial found the better detector on both rigs, each of them better on one (docs/user-guide.md); fstar_distance_peak is the thesis's."}
+      detector: {type: string, unit: "-", enum: [fstar_distance_peak, fstar_distance_mean, fstar_variance_ratio, rms, kurtosis, crest_factor, fm0, fm4, na4, m6a, m8a, er, witness_peak, low_order_rise, low_order_deviation, combined], default: combined, description: "The statistic whose decision is the detection: by default combined, the largest of the low-order deviation's and each localisation witness's scores beyond their own healthy nulls, which the blind trial found the better detector on both rigs (docs/user-guide.md); fstar_distance_peak is the thesis's."}
   detection_study:
     type: object
     unit: "-"
@@ -773,7 +773,7 @@ properties:
   blind_trial:
     type: object
     unit: "-"
-    description: "Blind trial of the calibrated detection (detection section) on the synthetic rigs -> results/diagnosis/blind_trial.{nc,md}: each rig's gearbox hides its sensor angle, every record starts at a random carrier angle and mean speed; every rig's baseline calibrates, every rig's records are assessed (same-rig and transfer pairs). Processing as detection_study (sampling rate, band-pass, angle grid), model as detection (AR order, detector). Not in make reproduce unless enabled: make blind-trial runs it (about 16 min on two cores with both rigs)."
+    description: "Blind trial of the calibrated detection (detection section) on the synthetic rigs -> results/diagnosis/blind_trial.{nc,md}: each rig's gearbox hides its sensor angle, every record starts at a random carrier angle and mean speed; every rig's baseline calibrates, every rig's records are assessed (same-rig and transfer pairs). Processing as detection_study (sampling rate, band-pass, angle grid), model as detection (AR order, detector). Not in make reproduce unless enabled: make blind-trial runs it (one job of about 9 min with both rigs on a 2-core Zen 5; 16 min on an older EPYC with 13 baseline recordings)."
     additionalProperties: false
     default: {}
     properties:
@@ -790,8 +790,8 @@ properties:
       severities: {type: array, unit: "1", items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [0.25, 0.6], description: "Severities on each rig's own scale (analytic: impact over the first mesh harmonic; dynamic: multiples of the severe pitting)."}
       seeds_per_severity: {type: integer, unit: "1", minimum: 2, default: 8, description: Faulty later records per location and severity.}
       n_healthy: {type: integer, unit: "1", minimum: 2, default: 20, description: "Healthy later records: the measured false-alarm rate's denominator and the AUC's healthy side."}
-      baseline_segments: {type: integer, unit: "1", minimum: 2, default: 13, description: "Segments of two hunting periods in the baseline; at least n_reference + 1/pfa - 1."}
-      baseline_records: {type: integer, unit: "1", minimum: 1, default: 13, description: "Healthy recordings the baseline comes from: 1 is one long recording cut into segments; more are separate recordings, each with its own start and speed (a baseline from one recording understates the spread between recordings: on the dynamic rig 13 of 20 healthy later records were then called faulty at PFA 0.1)."}
+      baseline_segments: {type: integer, unit: "1", minimum: 2, default: 43, description: "Segments of two hunting periods in the baseline; at least n_reference + 1/pfa - 1, and n_reference + 2/pfa - 1 for thresholds that no single healthy segment sets (the largest null value is the threshold below that)."}
+      baseline_records: {type: integer, unit: "1", minimum: 1, default: 43, description: "Healthy recordings the baseline comes from: 1 is one long recording cut into segments; more are separate recordings, each with its own start and speed (a baseline from one recording understates the spread between recordings: on the dynamic rig 13 of 20 healthy later records were then called faulty at PFA 0.1)."}
       n_reference: {type: integer, unit: "1", minimum: 1, default: 3, description: Baseline segments averaged into the reference; the others make the null.}
       pfa: {type: number, unit: "1", exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1, description: False-alarm probability of every decision.}
       snr_db: {type: number, unit: dB, default: 10.0, description: Signal-to-noise ratio of every record.}

@@ -57,9 +57,9 @@ auc, auc_interval, AUCInterval
     The Mann-Whitney AUC, and with a percentile-bootstrap interval.
 roc_curve
     False-alarm and detection rates at every threshold.
-threshold_at_pfa, detection_rate, pfa_rank
+threshold_at_pfa, detection_rate, pfa_rank, pfa_rank_size
     The threshold at a false-alarm probability on the healthy population (the p-value rule), the detection rate
-    there, and the threshold's rank among the healthy values.
+    there, the threshold's rank among the healthy values, and how many healthy values a rank needs.
 monotonicity, confusion_matrix
     Spearman correlation with severity, and the localisation confusion counts.
 log_null_score, log_null_rise
@@ -76,10 +76,10 @@ StudyDesign
 FSTAR_STATISTICS, CLASSICAL_STATISTICS, WITNESS_STATISTICS, SPECTRUM_STATISTICS, STATISTICS
     The FS-TAR statistics, the classical condition indicators, the witnesses' detection statistic, the low-order
     spectrum's, and all of them.
-CALIBRATED_STATISTICS, ASSESSED_STATISTICS, COMBINED_STATISTICS, CONFORMAL_STATISTICS
+CALIBRATED_STATISTICS, ASSESSED_STATISTICS, COMBINED_STATISTICS, COMBINED_WITNESSES, CONFORMAL_STATISTICS
     The statistics a record has only against a calibration's healthy segments, every statistic of a calibrated
-    assessment, those the ``combined`` statistic takes the largest score of, and those decided by a conformal
-    p-value rather than a fixed threshold.
+    assessment, the statistics and the witnesses the ``combined`` statistic takes the largest score of, and those
+    decided by a conformal p-value rather than a fixed threshold.
 LOCATIONS
     The fault locations a study may simulate.
 
@@ -131,6 +131,7 @@ _EXPORTS = {
             "log_null_score",
             "monotonicity",
             "pfa_rank",
+            "pfa_rank_size",
             "roc_curve",
             "threshold_at_pfa",
         )

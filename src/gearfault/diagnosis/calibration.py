@@ -20,11 +20,13 @@ set the scale:
    at that line (:func:`~gearfault.diagnosis.study.low_order_deviation`). Each null segment's own value takes the
    spread of the other null segments (leave one out), so that it is measured as a later record is, by segments it
    is not among.
-   ``combined`` is one detector from two: the largest of the witness peak's and the low-order deviation's scores
-   beyond their nulls (:func:`~gearfault.diagnosis.detection.combined_score`). Its p-value is conformal
-   (:func:`~gearfault.diagnosis.detection.combined_p_value`): every null segment is scored against the others and
-   the record, as the record is against them, so that it allows for taking the larger of two and an outlying
-   healthy segment does not set it. The calibration's null of ``combined`` (each null segment against the others
+   ``combined`` is one detector from several: the largest of the low-order deviation's and each localisation
+   witness's scores beyond their own nulls (:func:`combined_parts`,
+   :func:`~gearfault.diagnosis.detection.combined_score`), so that every component's evidence counts in its own
+   healthy spread. Its p-value is conformal (:func:`~gearfault.diagnosis.detection.combined_p_value`): every null
+   segment is scored against the others and the record, as the record is against them, so that it allows for
+   taking the largest of several and an outlying healthy segment does not set it. With few null segments the
+   largest of several heavy-tailed healthy scores still sets the bar: :meth:`Calibration.null_size_advice`. The calibration's null of ``combined`` (each null segment against the others
    alone) and its threshold are what a record would be compared with were it not scored in; they are shown, but
    the assessment decides by the conformal p-value.
 5. A p below 1 / (1 + n_null) cannot be resolved: asking for one is an error that says how much more healthy
@@ -46,8 +48,9 @@ component's fault, and the detection study placed 16 of 64 strong planet faults 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -57,6 +60,7 @@ from gearfault.core.validation import require_in_open_interval, require_int
 from gearfault.diagnosis.design import (
     ASSESSED_STATISTICS,
     COMBINED_STATISTICS,
+    COMBINED_WITNESSES,
     CONFORMAL_STATISTICS,
     StudyDesign,
 )
@@ -66,6 +70,7 @@ from gearfault.diagnosis.detection import (
     log_null_rise,
     log_null_score,
     pfa_rank,
+    pfa_rank_size,
 )
 from gearfault.diagnosis.localization import WITNESSES
 from gearfault.diagnosis.study import (
@@ -383,6 +388,33 @@ class Calibration:
         """The smallest false-alarm probability the null resolves, 1 / (1 + n_null) [-]."""
         return 1.0 / (1 + self.n_null)
 
+    @property
+    def threshold_rank(self) -> int:
+        """k: every threshold at :attr:`pfa` is the k-th largest null value (:func:`pfa_rank`); 0 when the null
+        cannot resolve the PFA."""
+        return pfa_rank(self.n_null, self.pfa)
+
+    def null_size_advice(self) -> str:
+        """What the null's size means for the thresholds, and how many segments would make them robust.
+
+        With k = 1 every threshold is the largest null value, so one outlying healthy segment sets the bar for
+        every record: on the dynamic rig's blind trial at PFA 0.1, 10 null segments let one segment's witness peak
+        (1.48 among 1.0 to 1.19) hide 5 of 8 sun faults at severity 0.6 that 20 segments located.
+
+        Returns
+        -------
+        str
+            One sentence; empty when k >= 2 (no single healthy segment sets a threshold).
+        """
+        if self.threshold_rank >= 2:
+            return ""
+        need = pfa_rank_size(self.pfa, 2)
+        return (
+            f"at PFA {self.pfa:g} the {self.n_null} null segments put every threshold at their largest value, so one "
+            f"outlying healthy segment sets it for every record; {need} null segments ({need - self.n_null} more "
+            f"of {self.segment_revs} carrier revolutions each) would put it at the second largest"
+        )
+
     def threshold(self, statistic: str) -> float:
         """The statistic's threshold at :attr:`pfa`: a value whose p-value is at most the PFA is an alarm.
 
@@ -565,8 +597,8 @@ def calibrate(
         for i, (r, pw) in enumerate(zip(results, powers, strict=True))
     ]
     null = {s: np.array([r.statistics[s] for r in results]) for s in ASSESSED_STATISTICS if s != "combined"}
-    null["combined"] = _combined_null(null)
     null_w = {w: np.array([r.witnesses.get(w, np.nan) for r in results]) for w in WITNESSES}
+    null["combined"] = _combined_null(combined_parts(null, null_w))
     mean_long = np.mean([a.long.average for a in averaged[:n_ref]], axis=0)
     return Calibration(
         ref,
@@ -590,15 +622,47 @@ def _leave_one_out_spread(powers: FloatArray, i: int, ref: HealthyReference, rev
     return low_order_spread(others, ref.low_order_power, revs=revs) if others.shape[0] else np.zeros(0)
 
 
-def _combined_null(null: dict[str, FloatArray]) -> FloatArray:
-    """``combined`` of each null segment, its statistics scored against the other null segments' (leave one out)."""
-    n = next(iter(null.values())).size
+#: The names of ``combined``'s parts (:func:`combined_parts`): its statistics, then its witnesses as "<w>_witness".
+COMBINED_PARTS = (*COMBINED_STATISTICS, *(f"{w}_witness" for w in COMBINED_WITNESSES))
+
+
+def combined_parts(statistics: Mapping[str, Any], witnesses: Mapping[str, Any]) -> dict[str, Any]:
+    """What ``combined`` reads, by the names of :data:`COMBINED_PARTS`: the statistics of
+    :data:`~gearfault.diagnosis.design.COMBINED_STATISTICS` and the witnesses of
+    :data:`~gearfault.diagnosis.design.COMBINED_WITNESSES`, each witness as "<witness>_witness".
+
+    Parameters
+    ----------
+    statistics : mapping of str
+        A record's statistics, or a calibration's nulls of them.
+    witnesses : mapping of str
+        The same record's witness ratios, or the calibration's nulls of them.
+
+    Returns
+    -------
+    dict
+        The parts, values or nulls as given.
+
+    Examples
+    --------
+    >>> combined_parts({"low_order_deviation": 1.1, "rms": 3.0}, {"planet": 1.0, "sun": 2.0, "ring": 1.2})
+    {'low_order_deviation': 1.1, 'planet_witness': 1.0, 'sun_witness': 2.0, 'ring_witness': 1.2}
+    """
+    return {
+        **{s: statistics[s] for s in COMBINED_STATISTICS},
+        **{f"{w}_witness": witnesses[w] for w in COMBINED_WITNESSES},
+    }
+
+
+def _combined_null(parts: dict[str, FloatArray]) -> FloatArray:
+    """``combined`` of each null segment, its parts scored against the other null segments' (leave one out)."""
+    n = next(iter(parts.values())).size
     return np.array(
         [
             combined_score(
-                {s: null[s][i] for s in COMBINED_STATISTICS},
-                {s: np.delete(null[s], i) for s in COMBINED_STATISTICS},
-                COMBINED_STATISTICS,
+                {s: parts[s][i] for s in COMBINED_PARTS},
+                {s: np.delete(parts[s], i) for s in COMBINED_PARTS},
+                COMBINED_PARTS,
             )
             for i in range(n)
         ]
@@ -747,12 +811,13 @@ def assess(
             progress(i + 1, len(segments))
     results = tuple(measured)
     stats = {s: float(np.nanmedian([r.statistics[s] for r in results])) for s in ASSESSED_STATISTICS if s != "combined"}
-    stats["combined"] = combined_score(stats, calibration.null, COMBINED_STATISTICS)
+    wit = {w: float(np.nanmedian([r.witnesses.get(w, np.nan) for r in results])) for w in WITNESSES}
+    parts, null_parts = combined_parts(stats, wit), combined_parts(calibration.null, calibration.null_witnesses)
+    stats["combined"] = combined_score(parts, null_parts, COMBINED_PARTS)
     p = {s: calibration.p_value(s, v) for s, v in stats.items()}
     # the conformal p-value: each null segment scored against the others and this record, as the record against them
-    p["combined"] = combined_p_value(stats, calibration.null, COMBINED_STATISTICS)
+    p["combined"] = combined_p_value(parts, null_parts, COMBINED_PARTS)
     alarms = {s: bool(v <= calibration.pfa) for s, v in p.items()}
-    wit = {w: float(np.nanmedian([r.witnesses.get(w, np.nan) for r in results])) for w in WITNESSES}
     wp = {w: calibration.p_value(w, v) for w, v in wit.items()}
     component, reasoning = _decide(calibration, stats, p, wit, wp)
     return Assessment(

@@ -34,10 +34,16 @@ STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS + WITNESS_STATISTICS + SPEC
 #: ``combined`` is the largest of the :data:`COMBINED_STATISTICS`' log-scores beyond their healthy nulls
 #: (:func:`gearfault.diagnosis.detection.combined_score`).
 CALIBRATED_STATISTICS = ("low_order_deviation", "combined")
-#: The statistics ``combined`` reads: the witness peak, the better detector where faults lie beside the mesh
-#: harmonics (the analytic rig), and the low-order deviation, the better one where the housing carries them to the
-#: planet-pass orders (the dynamic rig). Each is scored in its own healthy spread, so neither's scale decides.
-COMBINED_STATISTICS = ("witness_peak", "low_order_deviation")
+#: The statistics ``combined`` reads besides the witnesses: the low-order deviation, the better detector where the
+#: housing carries faults to the planet-pass orders (the dynamic rig's sun faults).
+COMBINED_STATISTICS = ("low_order_deviation",)
+#: The localisation witnesses ``combined`` reads, each on its own (:data:`gearfault.diagnosis.localization.WITNESSES`):
+#: every component's evidence, the better detector where faults lie beside the mesh harmonics (the analytic rig).
+#: Each is scored in its own healthy spread, so no witness's healthy scatter hides another's rise: the witness peak,
+#: the largest raw ratio, let the planet witness's scatter (healthy ratios up to 1.5) hide ring faults that raise
+#: the ring witness less (on the dynamic rig's blind trial, ring faults of 0.6: AUC 0.66 by witness peak and
+#: low-order deviation, 0.94 by the witnesses on their own and the deviation, with 40 null segments).
+COMBINED_WITNESSES = ("planet", "sun", "ring")
 #: Statistics whose decision is a conformal p-value, the null segments scored again with the record
 #: (:func:`gearfault.diagnosis.detection.combined_p_value`): no fixed threshold decides them, and the threshold shown
 #: (that of the null scored without the record) is a guide only.

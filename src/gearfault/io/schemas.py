@@ -37,11 +37,11 @@ SCHEMA_LOCALIZATION = "gearfault.diagnosis.localization/3"
 SCHEMA_STUDY_JOB = "gearfault.diagnosis.study_job/4"
 SCHEMA_STUDY = "gearfault.diagnosis.detection_study/4"
 SCHEMA_STUDY_REFERENCE = "gearfault.diagnosis.study_reference/2"
-SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/5"
-SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/5"
-SCHEMA_DETECTION = "gearfault.diagnosis.detection/5"
-SCHEMA_TREND = "gearfault.diagnosis.trend/5"
-SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/5"
+SCHEMA_CALIBRATION = "gearfault.diagnosis.calibration/6"
+SCHEMA_ASSESSMENT = "gearfault.diagnosis.assessment/6"
+SCHEMA_DETECTION = "gearfault.diagnosis.detection/6"
+SCHEMA_TREND = "gearfault.diagnosis.trend/6"
+SCHEMA_BLIND_TRIAL = "gearfault.diagnosis.blind_trial/6"
 
 
 def schema_name(schema: str) -> str:

@@ -76,12 +76,15 @@ class BlindTrial:
         Healthy later records (the measured false-alarm rate's denominator, and the AUC's healthy side), >= 2.
     baseline_segments : int
         Segments of two hunting periods in the baseline, more than the design's ``n_reference``; the PFA needs
-        ``baseline_segments - n_reference >= 1 / pfa - 1``.
+        ``baseline_segments - n_reference >= 1 / pfa - 1``. The default, 40 null segments at PFA 0.1, puts every
+        threshold at the null's fourth largest value. With 10 it is the largest, and one outlying healthy
+        segment hid 5 of 8 dynamic-rig sun faults of 0.6 that 20 let through; with 20 (the second largest) two
+        outlying segments still hid 7 of 8 ring faults of 0.6 that 40 let through to 5.
     baseline_records : int
         Healthy recordings the baseline's segments come from, >= 1 and at most ``baseline_segments``: 1 is one
         long recording cut into segments; more are separate recordings (each with its own start, mean speed and
         fluctuation, as a manifest's ``reference_conditions``), ``baseline_segments / baseline_records`` segments
-        each, rounded up. The default, one segment from each of 13 recordings, lets the null see the spread
+        each, rounded up. The default, one segment from each of 43 recordings, lets the null see the spread
         between recordings, which the segments of one recording understate.
     pfa : float
         False-alarm probability of the decisions [-], in (0, 1).
@@ -106,8 +109,8 @@ class BlindTrial:
     severities: tuple[float, ...] = (0.25, 0.6)
     seeds_per_severity: int = 8
     n_healthy: int = 20
-    baseline_segments: int = 13
-    baseline_records: int = 13
+    baseline_segments: int = 43
+    baseline_records: int = 43
     pfa: float = 0.1
     snr_db: float = 10.0
     speed_fluctuation: float = 0.01

@@ -165,6 +165,9 @@ def run_calibration(stage_config: Mapping[str, Any], recordings: Sequence[str | 
             "list several healthy recordings in measured.reference_conditions",
             recordings[0],
         )
+    advice = cal.null_size_advice()
+    if advice:
+        log.warning("%s: %s (config key detection.pfa, measured.reference_conditions)", recordings[0], advice)
     log.info(
         "calibrated on %d healthy segments of %d carrier revolutions (%d in the null): smallest PFA %.3g",
         cal.n_segments,
@@ -315,6 +318,9 @@ def detection_markdown(t: DetectionArtefact, c: CalibrationArtefact | None = Non
             f"detection by `{cal.detector}` ({_rule(cal.detector, cal.threshold(cal.detector))}).",
             "",
         ]
+        advice = cal.null_size_advice()
+        if advice:
+            lines += [f"**Caution:** {advice[0].upper()}{advice[1:]}.", ""]
     lines += [
         f"| condition | true location | detected | located | {r0.detector} p | planet p | sun p | ring p |"
         " carrier offset (rev) |",

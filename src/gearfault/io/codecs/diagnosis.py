@@ -99,8 +99,8 @@ STATISTIC_LONG_NAMES = {
     "sidebands, relative to the healthy reference's local level",
     "low_order_deviation": "low-order deviation: mean square of the low-order lines' relative deviation from the "
     "healthy reference, each over the healthy segments' spread at that line",
-    "combined": "combined: the largest of the witness peak's and the low-order deviation's log-scores beyond their "
-    "healthy nulls",
+    "combined": "combined: the largest of the low-order deviation's and each localisation witness's log-scores "
+    "beyond their own healthy nulls",
 }
 #: Long names of the localisation witnesses (:data:`gearfault.diagnosis.localization.WITNESSES`).
 WITNESS_LONG_NAMES = {
