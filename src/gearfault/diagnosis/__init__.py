@@ -42,6 +42,8 @@ assess, Assessment
     "undetermined" or the component, with the reasoning in one sentence.
 CALIBRATED_ANSWERS
     The answers of the calibrated localisation.
+combined_parts, COMBINED_PARTS
+    What the ``combined`` statistic reads of a record or a null: the low-order deviation and each witness.
 split_record, hunting_revs, SEGMENT_ANGLE_SAMPLES_PER_REV
     Disjoint segments of whole carrier revolutions; K, the long TSA's revolutions; the angle samples per
     revolution of a segment's carrier reference.
@@ -144,6 +146,7 @@ _EXPORTS = {
         name: "gearfault.diagnosis.calibration"
         for name in (
             "CALIBRATED_ANSWERS",
+            "COMBINED_PARTS",
             "SEGMENT_ANGLE_SAMPLES_PER_REV",
             "Assessment",
             "Calibration",
@@ -151,6 +154,7 @@ _EXPORTS = {
             "assess",
             "calibrate",
             "carrier_offset",
+            "combined_parts",
             "estimate_sensor_angle",
             "hunting_revs",
             "shift_origin",
