@@ -158,13 +158,14 @@ def summary_markdown(
             "",
             "## Goals",
             "",
-            "A benchmark's `goal_<quantity>` in extra_info sets a limit on its median (`goal_s`) or on the value it "
-            "stores under that quantity's name (`goal_us_per_step` on `us_per_step`).",
+            "A benchmark's `goal_<quantity>` in extra_info sets an upper limit on its median (`goal_s`) or on the value "
+            "it stores under that quantity's name (`goal_us_per_step` on `us_per_step`); `goal_min_<quantity>` sets a "
+            "lower one (`goal_min_ratio_to_genalpha` on `ratio_to_genalpha`).",
             "",
             "| benchmark | measured | goal | met |",
             "|---|---|---|---|",
         ]
-        lines += [f"| `{n}` | {m} | ≤ {g} | {ok} |" for n, m, g, ok in goals]
+        lines += [f"| `{n}` | {m} | {g} | {ok} |" for n, m, g, ok in goals]
     ratios = [
         (name, k, v)
         for name, info in sorted(extra.items())
@@ -179,7 +180,8 @@ def summary_markdown(
 
 
 def goal_rows(rows: list[Row], extra: dict[str, dict]) -> list[tuple[str, str, str, str]]:
-    """(benchmark, measured, goal, "met"/"missed") for every ``goal_*`` a benchmark stored in its extra_info."""
+    """(benchmark, measured, goal, "met"/"missed") for every ``goal_*`` a benchmark stored in its extra_info: an
+    upper limit, or with ``goal_min_`` a lower one; the goal is shown with its comparison ("≤ 500 ms")."""
     medians = {r.name: r.median_s for r in rows}
     out = []
     for name, info in sorted(extra.items()):
@@ -187,14 +189,17 @@ def goal_rows(rows: list[Row], extra: dict[str, dict]) -> list[tuple[str, str, s
             if not key.startswith("goal_") or not isinstance(limit, int | float):
                 continue
             quantity = key[len("goal_") :]
+            at_least = quantity.startswith("min_")
+            quantity = quantity[len("min_") :] if at_least else quantity
             if quantity == "s":
                 value, shown, goal = medians.get(name), _fmt(medians.get(name)), _fmt(float(limit))
             else:
                 value = info.get(quantity)
                 value = float(value) if isinstance(value, int | float) else None
                 shown, goal = (f"{value:.3g}" if value is not None else "—"), f"{limit:.3g} ({quantity})"
-            met = "—" if value is None else ("met" if value <= limit else "**missed**")
-            out.append((name, shown, goal, met))
+            ok = None if value is None else (value >= limit if at_least else value <= limit)
+            met = "—" if ok is None else ("met" if ok else "**missed**")
+            out.append((name, shown, f"{'≥' if at_least else '≤'} {goal}", met))
     return out
 
 

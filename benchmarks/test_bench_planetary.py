@@ -151,6 +151,7 @@ def test_solve_ivp_one_mesh_period(benchmark, window, method):
     benchmark.extra_info.update(
         {
             "rtol": 1e-3,
+            "goal_min_ratio_to_genalpha": 20.0,
             "error": e,
             "genalpha_step_s": h,
             "genalpha_error": window["ga"][h],

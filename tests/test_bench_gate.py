@@ -211,10 +211,17 @@ def test_only_new_stores_a_slower_machines_medians_in_the_baselines_units(tmp_pa
 def test_the_summary_sets_each_goal_against_its_figure(tmp_path):
     latest = _json(
         tmp_path / "l.json",
-        {"t_grid": 0.4, "t_step": 0.08},
-        {"t_grid": {"goal_s": 0.5}, "t_step": {"us_per_step": 3.5, "goal_us_per_step": 2.0}},
+        {"t_grid": 0.4, "t_step": 0.08, "t_ivp": 0.1, "t_fast": 0.01},
+        {
+            "t_grid": {"goal_s": 0.5},
+            "t_step": {"us_per_step": 3.5, "goal_us_per_step": 2.0},
+            "t_ivp": {"ratio_to_genalpha": 10.5, "goal_min_ratio_to_genalpha": 20},
+            "t_fast": {"speedup": 25.0, "goal_min_speedup": 20},
+        },
     )
     assert gate.main([str(latest), "--summary", str(tmp_path / "s.md")]) == 0
     md = (tmp_path / "s.md").read_text()
     assert "| `t_grid` | 400 ms | ≤ 500 ms | met |" in md
     assert "| `t_step` | 3.5 | ≤ 2 (us_per_step) | **missed** |" in md
+    assert "| `t_ivp` | 10.5 | ≥ 20 (ratio_to_genalpha) | **missed** |" in md
+    assert "| `t_fast` | 25 | ≥ 20 (speedup) | met |" in md
