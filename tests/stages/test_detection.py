@@ -88,6 +88,11 @@ def test_every_later_record_is_called_what_it_is(run):
     md = (d / "detection.md").read_text()
     assert "# Calibrated detection against `baseline`" in md and "Data: recordings." in md
     assert "12 segments of 48 carrier revolutions: 3 make the reference and 9 the null" in md
+    # 9 null segments at PFA 0.1: every threshold is the largest null value, and the table says what would mend it
+    assert (
+        "**Caution:** At PFA 0.1 the 9 null segments put every threshold at their largest value, so one outlying "
+        "healthy segment sets it for every record; 19 null segments (10 more of 48 carrier revolutions each)" in md
+    )
     assert "- **week3**: sun: detected, combined = " in md and "the sun witness stands out" in md
 
 

@@ -26,9 +26,10 @@ set the scale:
    healthy spread. Its p-value is conformal (:func:`~gearfault.diagnosis.detection.combined_p_value`): every null
    segment is scored against the others and the record, as the record is against them, so that it allows for
    taking the largest of several and an outlying healthy segment does not set it. With few null segments the
-   largest of several heavy-tailed healthy scores still sets the bar: :meth:`Calibration.null_size_advice`. The calibration's null of ``combined`` (each null segment against the others
-   alone) and its threshold are what a record would be compared with were it not scored in; they are shown, but
-   the assessment decides by the conformal p-value.
+   largest of several heavy-tailed healthy scores still sets the bar (:meth:`Calibration.null_size_advice`).
+   The calibration's null of ``combined`` (each null segment against the others alone) and its threshold are
+   what a record would be compared with were it not scored in; they are shown, but the assessment decides by
+   the conformal p-value.
 5. A p below 1 / (1 + n_null) cannot be resolved: asking for one is an error that says how much more healthy
    data it needs, and the smallest PFA the data support.
 

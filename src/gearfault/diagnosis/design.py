@@ -31,8 +31,8 @@ STATISTICS = FSTAR_STATISTICS + CLASSICAL_STATISTICS + WITNESS_STATISTICS + SPEC
 #: reference alone: each needs the healthy segments' spread. ``low_order_deviation`` standardises each low-order line
 #: by the healthy segments' own spread at that line (:func:`gearfault.diagnosis.study.low_order_deviation`). The
 #: detection study, whose records are measured against a reference in separate jobs, does not carry them.
-#: ``combined`` is the largest of the :data:`COMBINED_STATISTICS`' log-scores beyond their healthy nulls
-#: (:func:`gearfault.diagnosis.detection.combined_score`).
+#: ``combined`` is the largest of the :data:`COMBINED_STATISTICS`' and :data:`COMBINED_WITNESSES`' log-scores beyond
+#: their healthy nulls (:func:`gearfault.diagnosis.detection.combined_score`).
 CALIBRATED_STATISTICS = ("low_order_deviation", "combined")
 #: The statistics ``combined`` reads besides the witnesses: the low-order deviation, the better detector where the
 #: housing carries faults to the planet-pass orders (the dynamic rig's sun faults).

@@ -298,7 +298,7 @@ def combined_score(values: Mapping[str, float], nulls: Mapping[str, FloatArray],
     Parameters
     ----------
     values : mapping of str to float
-        Each statistic's value for the record (positive ratios, as the witness peak and the low-order deviation).
+        Each statistic's value for the record (positive ratios, as the witness ratios and the low-order deviation).
     nulls : mapping of str to array_like
         Each statistic's values on healthy records that do not include the record.
     statistics : sequence of str
