@@ -566,8 +566,8 @@ def calibrate(
             first = average_record(pieces[0], gearset=gearset, design=design, sensor_angle_rad=sensor).long.average
         segments += pieces
     n_ref = int(design.n_reference)
-    need_null = int(np.ceil(1.0 / p - 1 - 1e-9))  # 1 / (1 + n) <= p
-    if len(segments) < n_ref + max(need_null, 1):
+    need_null = pfa_rank_size(p, 1)  # 1 / (1 + n) <= p
+    if len(segments) < n_ref + need_null:
         have = max(len(segments) - n_ref, 0)
         supported = f"the smallest PFA they support is {1 / (1 + have):.3g}" if have else "they support no PFA"
         speed = recs[0].speed

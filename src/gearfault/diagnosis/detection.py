@@ -191,7 +191,7 @@ def threshold_at_pfa(healthy: FloatArray, pfa: float) -> float:
     k = pfa_rank(h.size, pfa)
     if k < 1:
         raise InputError(
-            f"pfa = {pfa:g} needs at least {math.ceil(1 / pfa - 1 - 1e-9)} healthy records; the population has {h.size}"
+            f"pfa = {pfa:g} needs at least {pfa_rank_size(pfa, 1)} healthy records; the population has {h.size}"
         )
     return float(np.sort(h)[::-1][k - 1])
 

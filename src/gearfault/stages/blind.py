@@ -24,6 +24,7 @@ import numpy as np
 from gearfault.core.atomic import write_text_atomic
 from gearfault.core.errors import ConfigError, InputError
 from gearfault.diagnosis.design import StudyDesign
+from gearfault.diagnosis.detection import pfa_rank_size
 from gearfault.io.codecs.diagnosis import BLIND_TRIAL, BlindTrialArtefact
 from gearfault.io.config import validate_config
 from gearfault.io.models import named_gearset
@@ -92,7 +93,7 @@ def trial_from_config(stage_config: Mapping[str, Any]) -> tuple[BlindTrial, Stud
         )
     except InputError as exc:
         raise ConfigError(f"config section 'blind_trial': {exc}") from None
-    need = math.ceil(1 / trial.pfa - 1 - 1e-9)
+    need = pfa_rank_size(trial.pfa, 1)
     if trial.baseline_segments - design.n_reference < need:
         raise ConfigError(
             f"config key 'blind_trial.baseline_segments' = {trial.baseline_segments}: with n_reference = "
